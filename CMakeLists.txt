@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.25)
+project(hunt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(HUNT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HUNT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HUNT_BUILD_BENCH "Build the Google Benchmark programs (bench/)" ON)
+
+# -ffp-contract=off: fused multiply-adds would change results between machines
+# (stack.md); never -march=native, for the same reason.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(HUNT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d 2.4 CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# One library per layer; each directory's sources are globbed so adding a file needs no
+# CMake edit. Dependencies run one way: core <- physics, strategies <- apps.
+file(GLOB_RECURSE HUNT_CORE_SRC CONFIGURE_DEPENDS core/*.cpp)
+add_library(hunt_core STATIC ${HUNT_CORE_SRC})
+target_include_directories(hunt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hunt_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+
+file(GLOB_RECURSE HUNT_PHYSICS_SRC CONFIGURE_DEPENDS physics/*.cpp)
+add_library(hunt_physics STATIC ${HUNT_PHYSICS_SRC})
+target_link_libraries(hunt_physics PUBLIC hunt_core PRIVATE box2d::box2d)
+
+file(GLOB_RECURSE HUNT_STRATEGIES_SRC CONFIGURE_DEPENDS strategies/*.cpp)
+add_library(hunt_strategies STATIC ${HUNT_STRATEGIES_SRC})
+target_link_libraries(hunt_strategies PUBLIC hunt_core)
+
+file(GLOB_RECURSE HUNT_APP_SRC CONFIGURE_DEPENDS apps/*.cpp)
+list(FILTER HUNT_APP_SRC EXCLUDE REGEX ".*/apps/main\\.cpp$")
+add_library(hunt_app STATIC ${HUNT_APP_SRC})
+target_link_libraries(hunt_app PUBLIC hunt_core hunt_physics hunt_strategies
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+
+add_executable(hunt apps/main.cpp)
+target_link_libraries(hunt PRIVATE hunt_app)
+
+if(HUNT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  include(GoogleTest)
+  # One test program per layer (tests/<layer>/*.cpp).
+  foreach(layer core physics strategies apps)
+    file(GLOB_RECURSE T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)
+    if(T_SRC)
+      add_executable(test_${layer} ${T_SRC})
+      target_link_libraries(test_${layer} PRIVATE hunt_app GTest::gtest_main GTest::gmock
+                            nlohmann_json::nlohmann_json box2d::box2d yaml-cpp)
+      target_compile_definitions(test_${layer} PRIVATE
+        HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        HUNT_EXE="$<TARGET_FILE:hunt>")
+      add_dependencies(test_${layer} hunt)
+      gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           DISCOVERY_TIMEOUT 60)
+    endif()
+  endforeach()
+endif()
+
+if(HUNT_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB HUNT_BENCH_SRC CONFIGURE_DEPENDS bench/*.cpp)
+    if(HUNT_BENCH_SRC)
+      add_executable(hunt_bench ${HUNT_BENCH_SRC})
+      target_link_libraries(hunt_bench PRIVATE hunt_app box2d::box2d benchmark::benchmark)
+      target_compile_definitions(hunt_bench PRIVATE HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    endif()
+  endif()
+endif()

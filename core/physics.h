@@ -1,0 +1,35 @@
+// What the simulation loop needs of a physics engine. physics/ implements it with Box2D
+// (the only place that includes Box2D). Agents are addressed by index: robots in
+// world-file order, then the evader last.
+#pragma once
+
+#include "core/geometry.h"
+#include "core/sensing.h"
+
+namespace hunt {
+
+class Physics {
+ public:
+  virtual ~Physics() = default;
+  virtual int agent_count() const = 0;
+  virtual Vec2 position(int agent) const = 0;
+  // Sector readings of `agent` for a given heading (the heading lives in SimState).
+  virtual SectorScan scan(int agent, double heading) const = 0;
+  // Range and line of sight: `to` within `from`'s sensing range (centre distance) and no
+  // static obstacle or wall on the segment between the centres.
+  virtual bool sees(int from, int to) const = 0;
+  // The velocity (length per second) the agent will have during the next step.
+  virtual void set_velocity(int agent, const Vec2& v) = 0;
+  // Moves an agent instantly (scripted teleport). Contacts are resolved by the next step.
+  virtual void teleport(int agent, const Vec2& p) = 0;
+  // A failed robot stops for good and becomes a static obstacle.
+  virtual void freeze(int agent) = 0;
+  virtual void step(double dt) = 0;
+  // Contacts that began during the last step (agent–agent and agent–obstacle/wall).
+  virtual int contacts_begun_last_step() const = 0;
+  // Smallest surface-to-surface gap between any agent and any other body, now
+  // (negative: overlap). +infinity when nothing is within the query margin.
+  virtual double min_clearance() const = 0;
+};
+
+}  // namespace hunt

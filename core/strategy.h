@@ -1,0 +1,66 @@
+// The small interfaces the simulation loop runs over. Implementations live in
+// strategies/ (decisions) and physics/ (the world); apps/ wires them together.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/decision.h"
+#include "core/observation.h"
+#include "core/rng.h"
+
+namespace hunt {
+
+// Per-agent random streams, keyed by robot id (see core/rng.h).
+class RngStreams {
+ public:
+  virtual ~RngStreams() = default;
+  virtual Rng& robot(int id) = 0;
+};
+
+// A hunting team. Global-frame strategies (BCSLA family, greedy, DDR) take the shared
+// TeamView; local strategies (LILCS) take one LocalView per robot, in that robot's frame.
+class TeamStrategy {
+ public:
+  enum class ViewKind { Team, Local };
+  virtual ~TeamStrategy() = default;
+  virtual ViewKind view_kind() const { return ViewKind::Team; }
+  // ViewKind::Team: called once per tick.
+  virtual TeamDecision decide(const TeamView& view, RngStreams& rng) {
+    (void)view;
+    (void)rng;
+    return {};
+  }
+  // ViewKind::Local: called once per normal robot per tick. The target of a Position or
+  // Direction command is in the robot's own frame.
+  virtual AgentDecision decide_local(const LocalView& view, Rng& rng) {
+    (void)view;
+    (void)rng;
+    return {};
+  }
+  // Extra trace.csv columns this strategy fills (AgentDecision::extra, in order).
+  virtual std::vector<std::string> extra_columns() const { return {}; }
+};
+
+class EvaderStrategy {
+ public:
+  virtual ~EvaderStrategy() = default;
+  virtual EvaderDecision decide(const EvaderView& view, Rng& rng) = 0;
+  // The papers' capture condition: the safety-motion strategy finds no feasible
+  // direction among all Q candidates (seed 000 eq. 10). Strategies for which capture
+  // does not apply (seed 002) return false.
+  virtual bool captured(const EvaderView& view) const = 0;
+  virtual std::vector<std::string> extra_columns() const { return {}; }
+};
+
+// Direction optimization (seed 000 §4.6): turns an ideal position, given in the robot's
+// own polar coordinates (rho_r, theta_r), into a feasible turn and step of length at most
+// rho_a that keeps D_safe from every sector's detecting border.
+class MotionPlanner {
+ public:
+  virtual ~MotionPlanner() = default;
+  virtual Motion plan(const SectorScan& scan, double rho_r, double theta_r, double rho_a) const = 0;
+};
+
+}  // namespace hunt

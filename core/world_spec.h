@@ -1,0 +1,100 @@
+// The immutable description of one scenario (like MuJoCo's mjModel): arena, obstacles,
+// agents, strategies with their parameters, scripted events and limits. Loaded once from
+// a world file (core/world_loader.h), never mutated by a run; the evolving state lives in
+// core/sim_state.h.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace hunt {
+
+enum class Role { Robot, Evader };
+enum class Kinematics { Step, Omni, Differential };
+// Step: the hunting papers' agent, which turns by β and moves at most max_step per tick.
+// Omni: seed 002's evader, velocity (u1, u2) with u1 <= v_max.
+// Differential: seed 002's DDR, controls (u3, u4) inside the rhombus of eq. 14.
+
+const char* to_string(Role r);
+const char* to_string(Kinematics k);
+
+struct AgentSpec {
+  int id = 0;               // robots: positive, unique; the evader: 0
+  Role role = Role::Robot;
+  Pose pose;                // initial pose (heading in radians)
+  double radius = 0.2;
+  double max_step = 0.1;    // length per tick (Step kinematics)
+  double sensing_range = 3.0;
+  Kinematics kinematics = Kinematics::Step;
+  double v_max = 0.0;       // Omni / Differential: speed bound (length / second)
+  double b = 0.0;           // Differential: half the wheel base
+  std::optional<int> fail_at;  // tick at which the robot becomes dysfunctional
+};
+
+struct Obstacle {
+  enum class Kind { Box, Circle, Polygon };
+  Kind kind = Kind::Circle;
+  // Box: center, size (full extents), angle (radians). Circle: center, radius.
+  // Polygon: points. For Box, `points` also holds the four world-space corners
+  // (counter-clockwise) so consumers can treat boxes as polygons.
+  Vec2 center = Vec2::Zero();
+  Vec2 size = Vec2::Zero();
+  double angle = 0.0;
+  double radius = 0.0;
+  std::vector<Vec2> points;  // counter-clockwise after loading
+};
+
+struct Bounds {
+  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+  bool contains(const Vec2& p, double margin = 0.0) const {
+    return p.x() - margin >= xmin && p.x() + margin <= xmax && p.y() - margin >= ymin &&
+           p.y() + margin <= ymax;
+  }
+};
+
+// Parameters are numbers (booleans are stored as 0/1, integers as whole doubles);
+// every key has a default from the papers, the file only overrides.
+using Params = std::map<std::string, double>;
+
+struct StrategySpec {
+  std::string name;
+  Params params;  // complete after loading: defaults merged with the file's values
+};
+
+struct Event {
+  enum class Kind { TeleportEvader, Fail };
+  int at = 0;           // tick, applied before that tick's decisions
+  Kind kind = Kind::Fail;
+  Vec2 position = Vec2::Zero();  // TeleportEvader
+  int robot = 0;                 // Fail: robot id
+};
+
+struct WorldSpec {
+  std::string name;
+  std::string description;
+  std::string source;       // path of the world file it came from ("" if built in code)
+  uint64_t seed = 1;
+  int max_steps = 4000;
+  double dt = 1.0;
+  int rays_per_sector = 5;  // `sensor: {rays: K}`: rays cast per 40° sector
+  std::optional<Bounds> bounds;
+  std::vector<Obstacle> obstacles;
+  std::vector<AgentSpec> robots;  // in file order
+  AgentSpec evader;
+  StrategySpec team;
+  StrategySpec evader_strategy;
+  std::vector<Event> events;      // sorted by `at`, stable
+
+  const AgentSpec* robot_by_id(int id) const {
+    for (const auto& r : robots)
+      if (r.id == id) return &r;
+    return nullptr;
+  }
+};
+
+}  // namespace hunt
