@@ -30,6 +30,9 @@ class Physics {
   // Smallest surface-to-surface gap between any agent and any other body, now
   // (negative: overlap). +infinity when nothing is within the query margin.
   virtual double min_clearance() const = 0;
+  // The same, but only gaps smaller than `bound` matter (+infinity when none is): the loop
+  // tracks a running minimum, so it only has to look as far as the smallest gap so far.
+  virtual double min_clearance_below(double bound) const = 0;
 };
 
 }  // namespace hunt

@@ -26,6 +26,9 @@ class TeamStrategy {
   enum class ViewKind { Team, Local };
   virtual ~TeamStrategy() = default;
   virtual ViewKind view_kind() const { return ViewKind::Team; }
+  // True when the strategy reads RobotObs::sees_robots (it costs a ray cast per pair in
+  // range, so the loop fills it only on request).
+  virtual bool needs_robot_visibility() const { return false; }
   // ViewKind::Team: called once per tick.
   virtual TeamDecision decide(const TeamView& view, RngStreams& rng) {
     (void)view;

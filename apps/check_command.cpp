@@ -1,0 +1,84 @@
+#include <iostream>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "apps/number_format.h"
+#include "core/world_writer.h"
+
+namespace hunt {
+
+namespace {
+std::string num(double v) { return fmt_double(v); }
+std::string pose(const Pose& p) {
+  return "(" + num(p.p.x()) + ", " + num(p.p.y()) + ") heading " + num(rad2deg(p.heading)) + "°";
+}
+std::string params(const Params& ps) {
+  std::string s;
+  for (const auto& [k, v] : ps) s += (s.empty() ? "" : ", ") + k + "=" + num(v);
+  return s.empty() ? "(none)" : s;
+}
+std::string agent(const AgentSpec& a) {
+  std::string s = pose(a.pose) + ", radius " + num(a.radius);
+  if (a.kinematics == Kinematics::Step)
+    s += ", step " + num(a.max_step) + ", sensing " + num(a.sensing_range);
+  else
+    s += ", " + std::string(to_string(a.kinematics)) + " v_max " + num(a.v_max) +
+         (a.kinematics == Kinematics::Differential ? ", b " + num(a.b) : "");
+  if (a.fail_at) s += ", fails at tick " + std::to_string(*a.fail_at);
+  return s;
+}
+}  // namespace
+
+std::string describe_world(const WorldSpec& w) {
+  std::ostringstream o;
+  o << "world " << w.name << " (" << w.source << "): OK\n";
+  if (!w.description.empty()) o << "  " << w.description << "\n";
+  o << "  seed " << w.seed << ", max_steps " << w.max_steps << ", dt " << num(w.dt)
+    << ", " << w.rays_per_sector << " rays per sensor sector\n";
+  if (w.bounds)
+    o << "  bounds [" << num(w.bounds->xmin) << ", " << num(w.bounds->ymin) << "] – ["
+      << num(w.bounds->xmax) << ", " << num(w.bounds->ymax) << "] (walls)\n";
+  else
+    o << "  unbounded\n";
+  o << "  obstacles: " << w.obstacles.size() << "\n";
+  for (size_t i = 0; i < w.obstacles.size(); ++i) {
+    const Obstacle& b = w.obstacles[i];
+    o << "    [" << i << "] ";
+    switch (b.kind) {
+      case Obstacle::Kind::Box:
+        o << "box at (" << num(b.center.x()) << ", " << num(b.center.y()) << ") size "
+          << num(b.size.x()) << "×" << num(b.size.y()) << " angle " << num(rad2deg(b.angle)) << "°";
+        break;
+      case Obstacle::Kind::Circle:
+        o << "circle at (" << num(b.center.x()) << ", " << num(b.center.y()) << ") radius "
+          << num(b.radius);
+        break;
+      case Obstacle::Kind::Polygon:
+        o << "polygon with " << b.points.size() << " vertices";
+        break;
+    }
+    o << "\n";
+  }
+  o << "  team: " << w.team.name << " with " << w.robots.size() << " robots; "
+    << params(w.team.params) << "\n";
+  for (const auto& r : w.robots) o << "    robot " << r.id << ": " << agent(r) << "\n";
+  o << "  evader: " << w.evader_strategy.name << "; " << params(w.evader_strategy.params) << "\n";
+  o << "    " << agent(w.evader) << "\n";
+  o << "  events: " << w.events.size() << "\n";
+  for (const auto& e : w.events) {
+    o << "    tick " << e.at << ": ";
+    if (e.kind == Event::Kind::TeleportEvader)
+      o << "teleport the evader to (" << num(e.position.x()) << ", " << num(e.position.y()) << ")\n";
+    else
+      o << "robot " << e.robot << " fails\n";
+  }
+  return o.str();
+}
+
+int check_command(const CheckOptions& c) {
+  const WorldSpec spec = load_world_for_run(c.world, c.sets, "", std::nullopt);
+  std::cout << (c.resolved ? world_to_yaml(spec) : describe_world(spec));
+  return 0;
+}
+
+}  // namespace hunt

@@ -1,0 +1,35 @@
+// One episode from a loaded world: builds the physics world and the strategies, runs the
+// loop, and reports what summary.json says. Batch runs call the same function.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/simulation.h"
+#include "core/world_spec.h"
+
+namespace hunt {
+
+struct EpisodeResult {
+  Outcome outcome = Outcome::Running;
+  int steps = 0;
+  std::optional<int> capture_step;
+  int robots = 0;
+  std::vector<int> failed_robots;
+  int collisions = 0;
+  double min_clearance = 0.0;  // +inf when nothing ever came within sensing range
+  double wall_seconds = 0.0;
+};
+
+struct EpisodeColumns {
+  std::vector<std::string> team, evader;
+};
+
+// The extra trace columns the world's strategies add.
+EpisodeColumns episode_columns(const WorldSpec& spec);
+
+// Runs spec with spec.seed. `recorder` may be null.
+EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder);
+
+}  // namespace hunt

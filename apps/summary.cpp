@@ -1,0 +1,42 @@
+#include "apps/summary.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace hunt {
+
+namespace {
+nlohmann::ordered_json params_json(const Params& p) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : p) j[k] = v;
+  return j;
+}
+}  // namespace
+
+std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool with_timing) {
+  nlohmann::ordered_json j;
+  j["world"] = spec.name;
+  j["strategy"] = spec.team.name;
+  j["evader_strategy"] = spec.evader_strategy.name;
+  j["seed"] = spec.seed;
+  j["outcome"] = to_string(r.outcome);
+  j["captured"] = r.outcome == Outcome::Captured;
+  j["steps"] = r.steps;
+  if (r.capture_step) j["capture_step"] = *r.capture_step;
+  else j["capture_step"] = nullptr;
+  j["robots"] = r.robots;
+  j["failed_robots"] = r.failed_robots;
+  j["collisions"] = r.collisions;
+  if (std::isfinite(r.min_clearance)) j["min_clearance"] = r.min_clearance;
+  else j["min_clearance"] = nullptr;  // nothing ever came within sensing range
+  if (with_timing) j["wall_seconds"] = r.wall_seconds;
+  else j["wall_seconds"] = nullptr;
+  j["max_steps"] = spec.max_steps;
+  j["dt"] = spec.dt;
+  j["world_file"] = spec.source;
+  j["team_params"] = params_json(spec.team.params);
+  j["evader_params"] = params_json(spec.evader_strategy.params);
+  return j.dump(2) + "\n";
+}
+
+}  // namespace hunt

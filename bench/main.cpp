@@ -1,0 +1,46 @@
+// Runs the benchmarks, then prints hunt's overhead over the bare Box2D loop as ratios
+// (BM_HuntTick/N ÷ BM_BareBox2dTick/N, and BM_PhysicsTick/N ÷ BM_BareBox2dTick/N).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+namespace {
+
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median")
+        times_[r.run_name.str()] = r.GetAdjustedRealTime();
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    for (const char* n : {"5", "50", "500"}) {
+      const auto bare = times_.find(std::string("BM_BareBox2dTick/") + n);
+      if (bare == times_.end()) continue;
+      for (const char* what : {"BM_HuntTick/", "BM_HuntTickSearch/", "BM_PhysicsTick/"}) {
+        const auto t = times_.find(std::string(what) + n);
+        if (t != times_.end())
+          std::printf("ratio %s%s / BM_BareBox2dTick/%s = %.2f\n", what, n, n,
+                      t->second / bare->second);
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, double> times_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,339 @@
+#include "core/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hunt {
+
+namespace {
+
+class StreamsById final : public RngStreams {
+ public:
+  StreamsById(const WorldSpec& spec, std::vector<Rng>& rngs) : spec_(spec), rngs_(rngs) {}
+  Rng& robot(int id) override {
+    for (size_t i = 0; i < spec_.robots.size(); ++i)
+      if (spec_.robots[i].id == id) return rngs_[i];
+    throw std::out_of_range("no random stream for robot id " + std::to_string(id));
+  }
+
+ private:
+  const WorldSpec& spec_;
+  std::vector<Rng>& rngs_;
+};
+
+AgentState initial_state(const AgentSpec& a) {
+  AgentState s;
+  s.id = a.id;
+  s.role = a.role;
+  s.pose = a.pose;
+  return s;
+}
+
+const AgentSpec& agent_spec(const WorldSpec& spec, int index) {
+  return index < static_cast<int>(spec.robots.size()) ? spec.robots[index] : spec.evader;
+}
+
+}  // namespace
+
+Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts parts)
+    : spec_(spec), parts_(parts) {
+  if (!parts_.physics || !parts_.team || !parts_.evader || !parts_.planner)
+    throw std::invalid_argument("Simulation: every part is required");
+  const int n = static_cast<int>(spec.robots.size());
+  if (parts_.physics->agent_count() != n + 1)
+    throw std::invalid_argument("Simulation: physics world does not match the spec");
+  for (const auto& r : spec.robots) {
+    state_.agents.push_back(initial_state(r));
+    state_.robot_rng.emplace_back(seed, static_cast<uint64_t>(r.id));
+  }
+  state_.agents.push_back(initial_state(spec.evader));
+  state_.evader_rng = Rng(seed, kEvaderStream);
+  scans_.assign(n + 1, empty_scan(0.0));
+  sees_evader_.assign(n, false);
+  prev_position_.assign(n + 1, Vec2::Zero());
+}
+
+void Simulation::apply_events() {
+  const int t = state_.tick + 1;
+  for (const auto& e : spec_.events) {
+    if (e.at != t) continue;
+    if (e.kind == Event::Kind::TeleportEvader) {
+      parts_.physics->teleport(state_.evader_index(), e.position);
+      state_.agents.back().pose.p = e.position;
+    } else {
+      for (size_t i = 0; i < spec_.robots.size(); ++i)
+        if (spec_.robots[i].id == e.robot && !state_.agents[i].failed) {
+          state_.agents[i].failed = true;
+          parts_.physics->freeze(static_cast<int>(i));
+        }
+    }
+  }
+  for (size_t i = 0; i < spec_.robots.size(); ++i) {
+    const auto& f = spec_.robots[i].fail_at;
+    if (f && *f == t && !state_.agents[i].failed) {
+      state_.agents[i].failed = true;
+      parts_.physics->freeze(static_cast<int>(i));
+    }
+  }
+}
+
+void Simulation::sense() {
+  const int n = static_cast<int>(spec_.robots.size());
+  const int e = n;
+  for (int i = 0; i <= n; ++i) {
+    if (i < n && state_.agents[i].failed) continue;
+    scans_[i] = parts_.physics->scan(i, state_.agents[i].pose.heading);
+  }
+  for (int i = 0; i < n; ++i)
+    sees_evader_[i] = !state_.agents[i].failed && parts_.physics->sees(i, e);
+}
+
+TeamView Simulation::team_view() const {
+  TeamView v;
+  v.tick = state_.tick + 1;
+  v.dt = spec_.dt;
+  const int n = static_cast<int>(spec_.robots.size());
+  for (int i = 0; i < n; ++i) {
+    const AgentState& s = state_.agents[i];
+    if (s.failed) {
+      v.failed.push_back(s.id);
+      continue;
+    }
+    const AgentSpec& a = spec_.robots[i];
+    RobotObs o;
+    o.id = s.id;
+    o.pose = s.pose;
+    o.scan = scans_[i];
+    o.sees_evader = sees_evader_[i];
+    o.radius = a.radius;
+    o.max_step = a.max_step;
+    o.sensing_range = a.sensing_range;
+    o.kinematics = a.kinematics;
+    o.v_max = a.v_max;
+    o.b = a.b;
+    if (parts_.needs_robot_visibility)
+      for (int j = 0; j < n; ++j)
+        if (j != i && parts_.physics->sees(i, j)) o.sees_robots.push_back(state_.agents[j].id);
+    if (o.sees_evader) v.evader_seen_by.push_back(s.id);
+    v.robots.push_back(std::move(o));
+  }
+  const AgentState& ev = state_.evader();
+  if (!v.evader_seen_by.empty()) {
+    v.evader = ev.pose.p;
+    v.evader_heading = ev.pose.heading;
+    v.evader_velocity = ev.velocity;
+  }
+  v.evader_radius = spec_.evader.radius;
+  v.evader_v_max = spec_.evader.kinematics == Kinematics::Step ? spec_.evader.max_step / spec_.dt
+                                                               : spec_.evader.v_max;
+  return v;
+}
+
+LocalView Simulation::local_view(int i) const {
+  const int n = static_cast<int>(spec_.robots.size());
+  const AgentState& s = state_.agents[i];
+  const AgentSpec& a = spec_.robots[i];
+  const PolarFrame frame = PolarFrame::of_pose(s.pose);
+  LocalView v;
+  v.tick = state_.tick + 1;
+  v.dt = spec_.dt;
+  v.self = s.id;
+  v.scan = scans_[i];
+  v.radius = a.radius;
+  v.max_step = a.max_step;
+  v.sensing_range = a.sensing_range;
+  v.last_beta = s.motion.beta;
+  v.last_step = s.motion.step;
+  for (int j = 0; j < n; ++j) {
+    if (j == i || !parts_.physics->sees(i, j)) continue;
+    const AgentState& o = state_.agents[j];
+    v.robots.push_back({o.id, frame.to_local(o.pose.p), wrap_pi(o.pose.heading - s.pose.heading)});
+  }
+  if (sees_evader_[i]) {
+    const AgentState& ev = state_.evader();
+    v.evader = LocalSeen{0, frame.to_local(ev.pose.p), wrap_pi(ev.pose.heading - s.pose.heading)};
+  }
+  return v;
+}
+
+EvaderView Simulation::evader_view() const {
+  const int n = static_cast<int>(spec_.robots.size());
+  const AgentState& ev = state_.evader();
+  EvaderView v;
+  v.tick = state_.tick + 1;
+  v.dt = spec_.dt;
+  v.pose = ev.pose;
+  v.scan = scans_[n];
+  v.radius = spec_.evader.radius;
+  v.max_step = spec_.evader.max_step;
+  v.sensing_range = spec_.evader.sensing_range;
+  v.kinematics = spec_.evader.kinematics;
+  v.v_max = spec_.evader.v_max;
+  for (int j = 0; j < n; ++j) {
+    if (!parts_.physics->sees(n, j)) continue;
+    const AgentSpec& a = spec_.robots[j];
+    v.robots.push_back({a.id, state_.agents[j].pose, a.radius, a.v_max, a.b, a.kinematics});
+  }
+  return v;
+}
+
+Motion Simulation::plan_motion(int i, const Command& cmd, bool local_frame) const {
+  const AgentState& s = state_.agents[i];
+  const AgentSpec& a = agent_spec(spec_, i);
+  const PolarFrame frame = PolarFrame::of_pose(s.pose);
+  if (cmd.kind == Command::Kind::Position) {
+    const Vec2 local = local_frame ? cmd.target : frame.to_local(cmd.target);
+    const double rho_r = local.norm();
+    const double theta_r = rho_r > 0.0 ? angle_of(local) : 0.0;
+    const double rho_a = std::min(a.max_step, rho_r);  // seed 000 A8: no overshoot
+    return parts_.planner->plan(scans_[i], rho_r, theta_r, rho_a);
+  }
+  // Direction: an ideal direction of any length; the step is the requested one.
+  const Vec2 d = local_frame ? cmd.target : rotate(cmd.target, -s.pose.heading);
+  const double theta_r = d.norm() > 0.0 ? angle_of(d) : 0.0;
+  const double rho_a = cmd.step < 0.0 ? a.max_step : std::min(cmd.step, a.max_step);
+  return parts_.planner->plan(scans_[i], rho_a, theta_r, rho_a);
+}
+
+void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
+  AgentState& s = state_.agents[i];
+  const AgentSpec& a = agent_spec(spec_, i);
+  const double dt = spec_.dt;
+  s.u[0] = s.u[1] = s.u[2] = s.u[3] = 0.0;
+  s.motion = Motion{0.0, 0.0, true};
+  switch (cmd.kind) {
+    case Command::Kind::Stay:
+      parts_.physics->set_velocity(i, Vec2::Zero());
+      return;
+    case Command::Kind::Position:
+    case Command::Kind::Direction:
+    case Command::Kind::Motion: {
+      if (a.kinematics != Kinematics::Step)
+        throw std::logic_error("a turn-and-step command for an agent with " +
+                               std::string(to_string(a.kinematics)) + " kinematics");
+      Motion m = cmd.kind == Command::Kind::Motion ? cmd.motion : plan_motion(i, cmd, local_frame);
+      m.step = std::clamp(m.step, 0.0, a.max_step);
+      s.motion = m;
+      s.pose.heading = wrap_2pi(s.pose.heading + m.beta);  // turn first, then move (eq. 8)
+      parts_.physics->set_velocity(i, (m.step / dt) * unit(s.pose.heading));
+      return;
+    }
+    case Command::Kind::Controls: {
+      if (a.kinematics == Kinematics::Differential) {
+        // Eq. 14: |u4| <= (V_p − |u3|) / b, with |u3| <= V_p.
+        const double u3 = std::clamp(cmd.c1, -a.v_max, a.v_max);
+        const double w = (a.v_max - std::abs(u3)) / a.b;
+        const double u4 = std::clamp(cmd.c2, -w, w);
+        s.u[2] = u3;
+        s.u[3] = u4;
+        // Explicit Euler on eq. 1: the position moves along the heading at the tick's start.
+        parts_.physics->set_velocity(i, u3 * unit(s.pose.heading));
+        s.pose.heading = wrap_2pi(s.pose.heading + u4 * dt);
+      } else if (a.kinematics == Kinematics::Omni) {
+        const double u1 = std::clamp(cmd.c1, 0.0, a.v_max);
+        const double u2 = wrap_2pi(cmd.c2);
+        s.u[0] = u1;
+        s.u[1] = u2;
+        parts_.physics->set_velocity(i, u1 * unit(u2));
+        if (u1 > 0.0) s.pose.heading = u2;
+      } else {
+        throw std::logic_error("kinematic controls for a step agent");
+      }
+      return;
+    }
+  }
+}
+
+void Simulation::check_capture() {
+  if (!parts_.capture_applies || done()) return;
+  const int e = state_.evader_index();
+  scans_[e] = parts_.physics->scan(e, state_.agents[e].pose.heading);
+  if (parts_.evader->captured(evader_view())) {
+    state_.outcome = Outcome::Captured;
+    state_.capture_step = state_.tick;
+  }
+}
+
+void Simulation::start(Recorder* recorder) {
+  state_.tick = 0;
+  for (size_t i = 0; i < state_.agents.size(); ++i)
+    state_.agents[i].pose.p = parts_.physics->position(static_cast<int>(i));
+  state_.min_clearance = std::min(state_.min_clearance, parts_.physics->min_clearance());
+  sense();  // so views are valid before the first tick
+  if (recorder) {
+    TickRecord rec;
+    rec.robot.assign(spec_.robots.size(), nullptr);
+    recorder->record(spec_, state_, rec);
+  }
+  check_capture();
+  if (!done() && spec_.max_steps <= 0) state_.outcome = Outcome::Timeout;
+}
+
+void Simulation::tick(Recorder* recorder) {
+  if (done()) return;
+  apply_events();
+  sense();
+
+  const int n = static_cast<int>(spec_.robots.size());
+  const bool local = parts_.team->view_kind() == TeamStrategy::ViewKind::Local;
+  TeamDecision team;
+  if (local) {
+    for (int i = 0; i < n; ++i) {
+      if (state_.agents[i].failed) continue;
+      AgentDecision d = parts_.team->decide_local(local_view(i), state_.robot_rng[i]);
+      d.id = state_.agents[i].id;
+      if (d.ideal) d.ideal = PolarFrame::of_pose(state_.agents[i].pose).to_world(*d.ideal);
+      team.robots.push_back(std::move(d));
+    }
+  } else {
+    StreamsById streams(spec_, state_.robot_rng);
+    team = parts_.team->decide(team_view(), streams);
+  }
+  if (team.end != Outcome::Running) {  // the strategy ends the episode before moving
+    state_.outcome = team.end;
+    return;
+  }
+  const EvaderDecision evader = parts_.evader->decide(evader_view(), state_.evader_rng);
+
+  // Actuate: robots follow their decisions; failed or undecided robots stay.
+  TickRecord rec;
+  rec.team = &team;
+  rec.evader = &evader;
+  rec.robot.assign(n, nullptr);
+  for (const auto& d : team.robots)
+    for (int i = 0; i < n; ++i)
+      if (state_.agents[i].id == d.id && !state_.agents[i].failed) rec.robot[i] = &d;
+  for (int i = 0; i <= n; ++i) prev_position_[i] = state_.agents[i].pose.p;
+  for (int i = 0; i < n; ++i) {
+    if (state_.agents[i].failed || !rec.robot[i]) {
+      actuate(i, Command::stay(), false);
+      continue;
+    }
+    actuate(i, rec.robot[i]->command, local);
+  }
+  actuate(n, evader.command, true);
+
+  parts_.physics->step(spec_.dt);
+  state_.tick += 1;
+  for (int i = 0; i <= n; ++i) {
+    AgentState& s = state_.agents[i];
+    s.pose.p = parts_.physics->position(i);
+    s.velocity = (s.pose.p - prev_position_[i]) / spec_.dt;
+  }
+  state_.collisions += parts_.physics->contacts_begun_last_step();
+  state_.min_clearance =
+      std::min(state_.min_clearance, parts_.physics->min_clearance_below(state_.min_clearance));
+
+  if (recorder) recorder->record(spec_, state_, rec);
+  check_capture();
+  if (!done() && state_.tick >= spec_.max_steps) state_.outcome = Outcome::Timeout;
+}
+
+Outcome Simulation::run(Recorder* recorder) {
+  start(recorder);
+  while (!done()) tick(recorder);
+  return state_.outcome;
+}
+
+}  // namespace hunt

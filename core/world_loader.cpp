@@ -1,0 +1,951 @@
+#include "core/world_loader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <climits>
+#include <cstdint>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/yaml.h>
+
+#include "core/convex_polygon.h"
+#include "core/yaml_overrides.h"
+
+namespace hunt {
+
+namespace {
+
+std::string format_input_error(const std::string& file, int line, int column,
+                               const std::string& key, const std::string& problem) {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
+  s += ": ";
+  if (!key.empty()) s += key + ": ";
+  return s + problem;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, int line, int column, std::string key,
+                       std::string problem)
+    : std::runtime_error(format_input_error(file, line, column, key, problem)),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      problem_(std::move(problem)),
+      line_(line),
+      column_(column) {}
+
+// ---------------------------------------------------------------------------------------
+// did you mean
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Optimal-string-alignment distance: Levenshtein plus adjacent transpositions, the
+// commonest typo ("raduis").
+size_t edit_distance(const std::string& a, const std::string& b) {
+  const size_t n = a.size(), m = b.size();
+  std::vector<std::vector<size_t>> d(n + 1, std::vector<size_t>(m + 1));
+  for (size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (size_t i = 1; i <= n; ++i)
+    for (size_t j = 1; j <= m; ++j) {
+      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+}  // namespace
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  if (word.empty()) return "";
+  const std::string w = lower(word);
+  std::string best;
+  size_t best_d = SIZE_MAX;
+  for (const auto& c : candidates) {
+    const size_t d = edit_distance(w, lower(c));
+    if (d < best_d) best_d = d, best = c;
+  }
+  if (best_d <= std::max<size_t>(1, w.size() / 3)) return best;
+  // A truncated or extended name ("tau" for "tau_deg") is far in edits but obvious.
+  for (const auto& c : candidates) {
+    const std::string lc = lower(c);
+    if ((w.size() >= 3 && lc.starts_with(w)) || (lc.size() >= 3 && w.starts_with(lc))) return c;
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------------------------------
+// Text checks before YAML sees the bytes
+
+namespace {
+
+struct TextPos {
+  int line = 1, col = 1;
+};
+
+TextPos position_of(const std::string& text, size_t offset) {
+  TextPos p;
+  for (size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++p.line;
+      p.col = 1;
+    } else {
+      ++p.col;
+    }
+  }
+  return p;
+}
+
+std::string hex_byte(unsigned char c) {
+  const char* digits = "0123456789abcdef";
+  return std::string("0x") + digits[c >> 4] + digits[c & 15];
+}
+
+// Length of the well-formed UTF-8 sequence at text[i] (RFC 3629: no overlongs,
+// surrogates or code points past U+10FFFF), or 0.
+size_t utf8_sequence_length(const std::string& text, size_t i) {
+  auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  size_t len;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    len = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    len = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    len = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + len > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (size_t k = 2; k < len; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return len;
+}
+
+// Rejects what is not UTF-8 text: bad sequences, NUL and other control bytes (YAML
+// allows only tab, LF and CR among them).
+void check_text(const std::string& text, const std::string& source) {
+  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
+                           (text[0] == '\xFE' && text[1] == '\xFF')))
+    throw InputError(source, 1, 1, "", "not UTF-8 text (looks like UTF-16; save it as UTF-8)");
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const size_t len = utf8_sequence_length(text, i);
+    auto fail = [&](const std::string& problem) {
+      const TextPos p = position_of(text, i);
+      throw InputError(source, p.line, p.col, "", problem);
+    };
+    if (len == 0) fail("not UTF-8 text: invalid byte " + hex_byte(c));
+    if (c == 0) fail("not text: contains a NUL byte");
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
+      fail("not text: control character " + hex_byte(c));
+    i += len;
+  }
+}
+
+YAML::Node parse_document(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(source, e.mark.line + 1, e.mark.column + 1, "",
+                     "not valid YAML: nesting is too deep");
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+    const int col = e.mark.is_null() ? 1 : e.mark.column + 1;
+    throw InputError(source, line, col, "", "not valid YAML: " + e.msg);
+  }
+  if (docs.empty()) throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw InputError(source, m.is_null() ? 1 : m.line + 1, m.is_null() ? 1 : m.column + 1, "",
+                     "more than one YAML document ('---'); a world file holds exactly one");
+  }
+  return docs[0];
+}
+
+// ---------------------------------------------------------------------------------------
+// Locations: every node knows its key path and where it was written
+
+// The file (ov < 0) or the ov-th override, and a 1-based line and column in it.
+struct Loc {
+  int ov = -1;
+  int line = 1, col = 1;
+};
+
+// A node being converted, with its key path and location.
+struct Val {
+  YAML::Node node;
+  std::string path;
+  Loc loc;
+};
+
+std::string clip(const std::string& s) {
+  return s.size() <= 40 ? s : s.substr(0, 37) + "...";
+}
+
+// How a node reads in "expected X, got Y".
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar())
+    return (n.Tag() == "!" ? "the string '" : "'") + clip(n.Scalar()) + "'";
+  if (n.IsSequence()) {
+    const size_t k = n.size();
+    return "a list of " + std::to_string(k) + (k == 1 ? " item" : " items");
+  }
+  return "a map";
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
+  return s;
+}
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+class Ctx {
+ public:
+  Ctx(std::string source, const StrategyCatalog& catalog)
+      : source_(std::move(source)), catalog_(catalog) {}
+
+  const StrategyCatalog& catalog() const { return catalog_; }
+  std::vector<Override>& overrides() { return overrides_; }
+
+  [[noreturn]] void fail(const Loc& loc, const std::string& key,
+                         const std::string& problem) const {
+    const std::string& file = loc.ov < 0 ? source_ : overrides_[loc.ov].origin();
+    throw InputError(file, loc.line, loc.col, key, problem);
+  }
+  [[noreturn]] void fail(const Val& v, const std::string& problem) const {
+    fail(v.loc, v.path, problem);
+  }
+
+  Val root(const YAML::Node& node) const {
+    return {node, "", mark_loc(-1, node.Mark(), Loc{})};
+  }
+
+  // A map value; key_mark stands in for values without a useful mark (null values).
+  Val child(const Val& parent, const std::string& key, const YAML::Node& node,
+            const YAML::Mark& key_mark) const {
+    const std::string path = key_path_join(parent.path, key);
+    const YAML::Mark m = node.IsNull() || node.Mark().is_null() ? key_mark : node.Mark();
+    return {node, path, resolve(parent.loc, path, m, false)};
+  }
+  Val element(const Val& parent, size_t i, const YAML::Node& node) const {
+    const std::string path = key_path_index(parent.path, i);
+    return {node, path, resolve(parent.loc, path, node.Mark(), false)};
+  }
+  Loc key_loc(const Val& parent, const std::string& key, const YAML::Mark& key_mark) const {
+    return resolve(parent.loc, key_path_join(parent.path, key), key_mark, true);
+  }
+
+ private:
+  Loc mark_loc(int ov, const YAML::Mark& m, const Loc& fallback) const {
+    if (m.is_null()) return fallback;
+    if (ov < 0) return {ov, m.line + 1, m.column + 1};
+    // VALUE's first line sits after "KEY=" in the override text.
+    const int col = m.line == 0 ? overrides_[ov].value_column + m.column : m.column + 1;
+    return {ov, m.line + 1, col};
+  }
+
+  // The latest writer of `path` wins: an override whose value sits exactly there, one
+  // that created the key, or whoever wrote the parent.
+  Loc resolve(const Loc& parent, const std::string& path, const YAML::Mark& m,
+              bool for_key) const {
+    enum { Inherit, Exact, Created } how = Inherit;
+    int who = parent.ov, created_col = 1;
+    for (int i = 0; i < static_cast<int>(overrides_.size()); ++i) {
+      if (i < who) continue;  // replaced by a later writer of an ancestor
+      const Override& ov = overrides_[i];
+      if (ov.path == path) {
+        how = Exact, who = i;
+        continue;
+      }
+      for (const auto& [p, col] : ov.created)
+        if (p == path) how = Created, who = i, created_col = col;
+    }
+    switch (how) {
+      case Exact:
+        if (for_key) return {who, 1, overrides_[who].key_column()};
+        return mark_loc(who, m, Loc{who, 1, overrides_[who].value_column});
+      case Created:
+        return {who, 1, created_col};
+      case Inherit:
+        break;
+    }
+    return mark_loc(who, m, parent);
+  }
+
+  std::string source_;
+  const StrategyCatalog& catalog_;
+  std::vector<Override> overrides_;
+};
+
+std::string unknown_problem(const std::string& key, const std::vector<std::string>& allowed,
+                            const std::string& noun, const std::string& owner) {
+  std::string s = "unknown " + noun + " '" + key + "'" + owner;
+  const std::string guess = did_you_mean(key, allowed);
+  if (!guess.empty()) return s + ", did you mean '" + guess + "'?";
+  if (allowed.empty()) return s + " (there are none)";
+  return s + " (expected one of: " + join(allowed) + ")";
+}
+
+// A map whose keys have been checked: scalar, unique and among `allowed`.
+class MapReader {
+ public:
+  MapReader(const Ctx& ctx, const Val& v, const std::vector<std::string>& allowed,
+            const std::string& noun = "key", const std::string& owner = "")
+      : ctx_(ctx), self_(v) {
+    if (!v.node.IsMap()) ctx.fail(v, "expected a map, got " + describe(v.node));
+    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
+      // Copies: the iterator hands out a temporary pair.
+      const YAML::Node k = it->first;
+      if (!k.IsScalar()) {
+        ctx.fail(ctx.key_loc(v, "?", k.Mark()), v.path,
+                 "keys must be plain names, got " + describe(k) + " as a key");
+      }
+      const std::string key = k.Scalar();
+      const Loc kloc = ctx.key_loc(v, key, k.Mark());
+      const std::string path = key_path_join(v.path, key);
+      for (const auto& e : entries_)
+        if (e.key == key) {
+          std::string where;
+          if (e.key_loc.ov == kloc.ov)
+            where = " (first at " + std::to_string(e.key_loc.line) + ":" +
+                    std::to_string(e.key_loc.col) + ")";
+          ctx.fail(kloc, path, "duplicate key '" + key + "'" + where);
+        }
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        ctx.fail(kloc, path, unknown_problem(key, allowed, noun, owner));
+      entries_.push_back({key, kloc, ctx.child(v, key, it->second, k.Mark())});
+    }
+  }
+
+  struct Entry {
+    std::string key;
+    Loc key_loc;
+    Val val;
+  };
+
+  const Val& self() const { return self_; }
+  const std::vector<Entry>& entries() const { return entries_; }
+  const Val* find(const std::string& key) const {
+    for (const auto& e : entries_)
+      if (e.key == key) return &e.val;
+    return nullptr;
+  }
+  // Optional sections may be written with no value (`events:`): same as absent.
+  const Val* find_section(const std::string& key) const {
+    const Val* v = find(key);
+    return v && v->node.IsNull() ? nullptr : v;
+  }
+  const Val& require(const std::string& key) const {
+    if (const Val* v = find(key)) return *v;
+    ctx_.fail(self_.loc, key_path_join(self_.path, key), "missing required key '" + key + "'");
+  }
+
+ private:
+  const Ctx& ctx_;
+  Val self_;
+  std::vector<Entry> entries_;
+};
+
+// ---------------------------------------------------------------------------------------
+// Scalars
+
+enum class NumberParse { Ok, NotANumber, NonFinite, OutOfRange };
+
+// YAML 1.2 core-schema decimal spellings; infinities and NaN are recognised only to be
+// refused with a clear message.
+NumberParse parse_number(const std::string& s, double& out) {
+  std::string t = s;
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) t = t.substr(1);
+  const std::string lt = lower(t);
+  if (lt == ".inf" || lt == ".nan" || lt == "inf" || lt == "nan" || lt == "infinity")
+    return NumberParse::NonFinite;
+  // digits [. digits] [e [sign] digits], with at least one mantissa digit
+  size_t i = 0, mantissa = 0;
+  while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++mantissa;
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++mantissa;
+  }
+  if (mantissa == 0) return NumberParse::NotANumber;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    const size_t exp_start = i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+    if (i == exp_start) return NumberParse::NotANumber;
+  }
+  if (i != t.size()) return NumberParse::NotANumber;
+  const std::string digits = s[0] == '+' ? s.substr(1) : s;
+  const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), out);
+  if (res.ec == std::errc::result_out_of_range || !std::isfinite(out))
+    return NumberParse::OutOfRange;
+  return res.ec == std::errc() ? NumberParse::Ok : NumberParse::NotANumber;
+}
+
+double read_number(const Ctx& ctx, const Val& v) {
+  // A quoted "2.5" is a string in YAML; accepting it would hide a type error.
+  if (!v.node.IsScalar() || v.node.Tag() == "!")
+    ctx.fail(v, "expected a number, got " + describe(v.node));
+  double x = 0.0;
+  switch (parse_number(v.node.Scalar(), x)) {
+    case NumberParse::Ok:
+      return x;
+    case NumberParse::NonFinite:
+      ctx.fail(v, "non-finite number '" + v.node.Scalar() + "' is not allowed");
+    case NumberParse::OutOfRange:
+      ctx.fail(v, "number '" + clip(v.node.Scalar()) + "' is out of range");
+    case NumberParse::NotANumber:
+      break;
+  }
+  ctx.fail(v, "expected a number, got " + describe(v.node));
+}
+
+double read_positive(const Ctx& ctx, const Val& v) {
+  const double x = read_number(ctx, v);
+  if (!(x > 0.0)) ctx.fail(v, "must be > 0, got " + v.node.Scalar());
+  return x;
+}
+
+int read_int(const Ctx& ctx, const Val& v, int lo, int hi) {
+  const double x = read_number(ctx, v);
+  if (x != std::floor(x)) ctx.fail(v, "expected a whole number, got " + v.node.Scalar());
+  if (hi == INT_MAX && x > hi)
+    ctx.fail(v, "is too large (at most " + std::to_string(INT_MAX) + "), got " + v.node.Scalar());
+  if (x < lo || x > hi) {
+    const std::string range = hi == INT_MAX ? ">= " + std::to_string(lo)
+                                            : "in [" + std::to_string(lo) + ", " +
+                                                  std::to_string(hi) + "]";
+    ctx.fail(v, "must be " + range + ", got " + v.node.Scalar());
+  }
+  return static_cast<int>(x);
+}
+
+uint64_t read_seed(const Ctx& ctx, const Val& v) {
+  const double x = read_number(ctx, v);
+  const std::string& s = v.node.Scalar();
+  if (x != std::floor(x) || x < 0)
+    ctx.fail(v, "expected a non-negative integer, got " + s);
+  // Exact for plain digits up to 2^64-1; other spellings (1e3) go through double.
+  uint64_t seed = 0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), seed);
+  if (res.ec == std::errc() && res.ptr == s.data() + s.size()) return seed;
+  if (x >= 18446744073709551616.0) ctx.fail(v, "seed is too large (max 2^64 - 1), got " + s);
+  return static_cast<uint64_t>(x);
+}
+
+std::string read_string(const Ctx& ctx, const Val& v) {
+  if (!v.node.IsScalar()) ctx.fail(v, "expected a string, got " + describe(v.node));
+  return v.node.Scalar();
+}
+
+std::vector<Val> read_list(const Ctx& ctx, const Val& v, const std::string& of) {
+  if (!v.node.IsSequence())
+    ctx.fail(v, "expected a list of " + of + ", got " + describe(v.node));
+  std::vector<Val> out;
+  for (size_t i = 0; i < v.node.size(); ++i) out.push_back(ctx.element(v, i, v.node[i]));
+  return out;
+}
+
+// Exactly n numbers written as a list; `shape` spells them for the message ("[x, y]").
+std::vector<double> read_numbers(const Ctx& ctx, const Val& v, size_t n,
+                                 const std::string& shape) {
+  const std::string want = "expected " + std::to_string(n) + " numbers " + shape + ", got ";
+  if (!v.node.IsSequence()) ctx.fail(v, want + describe(v.node));
+  if (v.node.size() != n) ctx.fail(v, want + std::to_string(v.node.size()));
+  std::vector<double> out;
+  for (size_t i = 0; i < n; ++i) out.push_back(read_number(ctx, ctx.element(v, i, v.node[i])));
+  return out;
+}
+
+Vec2 read_vec2(const Ctx& ctx, const Val& v) {
+  const auto xs = read_numbers(ctx, v, 2, "[x, y]");
+  return {xs[0], xs[1]};
+}
+
+Pose read_pose(const Ctx& ctx, const Val& v) {
+  const auto xs = read_numbers(ctx, v, 3, "[x, y, heading_deg]");
+  return {Vec2(xs[0], xs[1]), deg2rad(xs[2])};
+}
+
+Kinematics read_kinematics(const Ctx& ctx, const Val& v) {
+  const std::string s = read_string(ctx, v);
+  const std::vector<std::string> names{"step", "omni", "differential"};
+  if (s == "step") return Kinematics::Step;
+  if (s == "omni") return Kinematics::Omni;
+  if (s == "differential") return Kinematics::Differential;
+  ctx.fail(v, unknown_problem(s, names, "kinematics", ""));
+}
+
+// ---------------------------------------------------------------------------------------
+// Strategies and their parameters
+
+std::string range_text(const ParamInfo& p) {
+  const bool has_lo = std::isfinite(p.lo), has_hi = std::isfinite(p.hi);
+  if (has_lo && has_hi)
+    return std::string("in ") + (p.lo_open ? "(" : "[") + fmt(p.lo) + ", " + fmt(p.hi) +
+           (p.hi_open ? ")" : "]");
+  if (has_lo) return (p.lo_open ? "> " : ">= ") + fmt(p.lo);
+  return (p.hi_open ? "< " : "<= ") + fmt(p.hi);
+}
+
+double read_param(const Ctx& ctx, const Val& v, const ParamInfo& p) {
+  if (p.type == ParamInfo::Type::Bool) {
+    const std::string s = v.node.IsScalar() && v.node.Tag() != "!" ? v.node.Scalar() : "";
+    if (s == "true" || s == "True" || s == "TRUE") return 1.0;
+    if (s == "false" || s == "False" || s == "FALSE") return 0.0;
+    ctx.fail(v, "expected true or false, got " + describe(v.node));
+  }
+  const double x = read_number(ctx, v);
+  const std::string& s = v.node.Scalar();
+  if (p.type == ParamInfo::Type::Integer && x != std::floor(x))
+    ctx.fail(v, "expected a whole number, got " + s);
+  const bool below = p.lo_open ? !(x > p.lo) : !(x >= p.lo);
+  const bool above = p.hi_open ? !(x < p.hi) : !(x <= p.hi);
+  if (below || above) ctx.fail(v, "must be " + range_text(p) + ", got " + s);
+  if (p.multiple_of > 0.0) {
+    const double q = x / p.multiple_of;
+    if (std::abs(q - std::round(q)) > 1e-9)
+      ctx.fail(v, "must be a multiple of " + fmt(p.multiple_of) + ", got " + s);
+  }
+  return x;
+}
+
+struct StrategyRead {
+  StrategySpec spec;
+  const StrategyInfo* info = nullptr;
+  Val name_val;
+};
+
+// `strategy` and `params` of a map (team, or the evader's).
+StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kind kind) {
+  const std::string kind_name = kind == StrategyInfo::Kind::Team ? "team" : "evader";
+  StrategyRead r;
+  r.name_val = m.require("strategy");
+  r.spec.name = read_string(ctx, r.name_val);
+  r.info = ctx.catalog().find(kind, r.spec.name);
+  if (!r.info)
+    ctx.fail(r.name_val, unknown_problem(r.spec.name, ctx.catalog().names(kind),
+                                         kind_name + " strategy", ""));
+  for (const auto& p : r.info->params) r.spec.params[p.name] = p.default_value;
+  if (const Val* pv = m.find_section("params")) {
+    std::vector<std::string> names;
+    for (const auto& p : r.info->params) names.push_back(p.name);
+    const MapReader pm(ctx, *pv, names, "parameter",
+                       " of " + kind_name + " strategy '" + r.spec.name + "'");
+    for (const auto& e : pm.entries())
+      r.spec.params[e.key] = read_param(ctx, e.val, *r.info->param(e.key));
+  }
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------
+// Agents
+
+const std::vector<std::string> kPhysicalKeys{"radius", "max_step", "sensing_range",
+                                             "kinematics", "v_max", "b"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// Reads the physical keys present in `m` over `a` (which holds the defaults).
+void read_physical(const Ctx& ctx, const MapReader& m, AgentSpec& a) {
+  if (const Val* v = m.find("radius")) a.radius = read_positive(ctx, *v);
+  if (const Val* v = m.find("max_step")) a.max_step = read_positive(ctx, *v);
+  if (const Val* v = m.find("sensing_range")) a.sensing_range = read_positive(ctx, *v);
+  if (const Val* v = m.find("kinematics")) a.kinematics = read_kinematics(ctx, *v);
+  if (const Val* v = m.find("v_max")) a.v_max = read_positive(ctx, *v);
+  if (const Val* v = m.find("b")) a.b = read_positive(ctx, *v);
+}
+
+// The bounds that make sense only for a resolved agent (defaults included).
+void check_kinematics_needs(const Ctx& ctx, const MapReader& m, const AgentSpec& a) {
+  const std::string k = to_string(a.kinematics);
+  if (a.kinematics != Kinematics::Step && !(a.v_max > 0.0))
+    ctx.fail(m.self().loc, key_path_join(m.self().path, "v_max"),
+             "kinematics '" + k + "' needs v_max > 0 (here or in robot_defaults)");
+  if (a.kinematics == Kinematics::Differential && !(a.b > 0.0))
+    ctx.fail(m.self().loc, key_path_join(m.self().path, "b"),
+             "kinematics 'differential' needs b > 0, half the wheel base (here or in "
+             "robot_defaults)");
+}
+
+// Where an agent was written, for the checks that come after reading.
+struct AgentSource {
+  Val map;
+  Val id;
+  Val pose;
+  std::optional<Val> kinematics;
+  std::string name;  // "robot 3" or "the evader"
+};
+
+AgentSpec read_robot(const Ctx& ctx, const Val& v, const AgentSpec& defaults,
+                     AgentSource& src) {
+  const MapReader m(ctx, v, with({"id", "pose", "fail_at"}, kPhysicalKeys));
+  AgentSpec a = defaults;
+  a.role = Role::Robot;
+  src.id = m.require("id");
+  const double id = read_number(ctx, src.id);
+  if (id != std::floor(id) || id < 1)
+    ctx.fail(src.id, "robot ids must be positive integers, got " + src.id.node.Scalar());
+  a.id = read_int(ctx, src.id, 1, INT_MAX);
+  src.pose = m.require("pose");
+  a.pose = read_pose(ctx, src.pose);
+  read_physical(ctx, m, a);
+  if (const Val* f = m.find("fail_at")) a.fail_at = read_int(ctx, *f, 1, INT_MAX);
+  check_kinematics_needs(ctx, m, a);
+  src.map = v;
+  if (const Val* k = m.find("kinematics")) src.kinematics = *k;
+  src.name = "robot " + std::to_string(a.id);
+  return a;
+}
+
+// ---------------------------------------------------------------------------------------
+// Obstacles
+
+Obstacle read_box(const Ctx& ctx, const Val& v) {
+  const MapReader m(ctx, v, {"center", "size", "angle_deg"});
+  Obstacle o;
+  o.kind = Obstacle::Kind::Box;
+  o.center = read_vec2(ctx, m.require("center"));
+  const Val& size = m.require("size");
+  read_numbers(ctx, size, 2, "[width, height]");
+  o.size = {read_positive(ctx, ctx.element(size, 0, size.node[0])),
+            read_positive(ctx, ctx.element(size, 1, size.node[1]))};
+  if (const Val* a = m.find("angle_deg")) o.angle = deg2rad(read_number(ctx, *a));
+  o.points = box_corners(o.center, o.size, o.angle);
+  return o;
+}
+
+Obstacle read_circle(const Ctx& ctx, const Val& v) {
+  const MapReader m(ctx, v, {"center", "radius"});
+  Obstacle o;
+  o.kind = Obstacle::Kind::Circle;
+  o.center = read_vec2(ctx, m.require("center"));
+  o.radius = read_positive(ctx, m.require("radius"));
+  return o;
+}
+
+Obstacle read_polygon(const Ctx& ctx, const Val& v) {
+  const MapReader m(ctx, v, {"points"});
+  const Val& pv = m.require("points");
+  const std::vector<Val> items = read_list(ctx, pv, "[x, y] points");
+  if (items.size() < 3 || items.size() > 8)
+    ctx.fail(pv, "a polygon needs 3 to 8 points (Box2D's limit is 8), got " +
+                     std::to_string(items.size()));
+  std::vector<Vec2> pts;
+  for (const auto& item : items) pts.push_back(read_vec2(ctx, item));
+  const PolygonDefect d = find_polygon_defect(pts);
+  const std::string at = "points[" + std::to_string(d.vertex) + "]";
+  const std::string edge = "points[" + std::to_string(d.other) + "]-points[" +
+                           std::to_string((d.other + 1) % pts.size()) + "]";
+  switch (d.kind) {
+    case PolygonDefect::Kind::Duplicate:
+      ctx.fail(items[d.vertex], "duplicate point: closer than " + fmt(kPolygonWeldDistance) +
+                                    " to points[" + std::to_string(d.other) + "]");
+    case PolygonDefect::Kind::Collinear:
+      ctx.fail(pv, "degenerate polygon: " + at + " lies on the line of edge " + edge +
+                       " (the polygon must be strictly convex)");
+    case PolygonDefect::Kind::NotConvex:
+      ctx.fail(pv, "not a convex polygon: " + at + " lies outside edge " + edge);
+    case PolygonDefect::Kind::None:
+      break;
+  }
+  Obstacle o;
+  o.kind = Obstacle::Kind::Polygon;
+  o.points = counter_clockwise(pts);
+  return o;
+}
+
+Obstacle read_obstacle(const Ctx& ctx, const Val& v) {
+  const MapReader m(ctx, v, {"box", "circle", "polygon"});
+  if (m.entries().empty())
+    ctx.fail(v, "an obstacle is a map with one key: box, circle or polygon");
+  if (m.entries().size() > 1) {
+    const auto& e = m.entries()[1];
+    ctx.fail(e.key_loc, e.val.path,
+             "an obstacle has exactly one shape, got both '" + m.entries()[0].key +
+                 "' and '" + e.key + "' (write two list items)");
+  }
+  const auto& e = m.entries()[0];
+  if (e.key == "box") return read_box(ctx, e.val);
+  if (e.key == "circle") return read_circle(ctx, e.val);
+  return read_polygon(ctx, e.val);
+}
+
+const char* obstacle_kind(const Obstacle& o) {
+  switch (o.kind) {
+    case Obstacle::Kind::Box: return "box";
+    case Obstacle::Kind::Circle: return "circle";
+    case Obstacle::Kind::Polygon: return "polygon";
+  }
+  return "?";
+}
+
+bool disc_overlaps_obstacle(const Vec2& c, double r, const Obstacle& o) {
+  if (o.kind == Obstacle::Kind::Circle) return (c - o.center).norm() < r + o.radius;
+  return disc_overlaps_convex(c, r, o.points);
+}
+
+std::string bounds_text(const Bounds& b) {
+  return "[" + fmt(b.xmin) + ", " + fmt(b.ymin) + ", " + fmt(b.xmax) + ", " + fmt(b.ymax) + "]";
+}
+
+Bounds read_bounds(const Ctx& ctx, const Val& v) {
+  const auto xs = read_numbers(ctx, v, 4, "[xmin, ymin, xmax, ymax]");
+  const Bounds b{xs[0], xs[1], xs[2], xs[3]};
+  if (!(b.xmin < b.xmax)) ctx.fail(v, "xmin must be < xmax, got " + bounds_text(b));
+  if (!(b.ymin < b.ymax)) ctx.fail(v, "ymin must be < ymax, got " + bounds_text(b));
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------
+// Whole-world checks
+
+// Every agent's disc inside the bounds, clear of obstacles and of the other agents.
+void check_placement(const Ctx& ctx, const WorldSpec& w, const std::vector<AgentSpec>& agents,
+                     const std::vector<AgentSource>& srcs) {
+  for (size_t i = 0; i < agents.size(); ++i) {
+    const AgentSpec& a = agents[i];
+    const Val& at = srcs[i].pose;
+    if (w.bounds && !w.bounds->contains(a.pose.p, a.radius))
+      ctx.fail(at, srcs[i].name + " is outside the bounds " + bounds_text(*w.bounds) +
+                       " (its disc of radius " + fmt(a.radius) + " must lie inside)");
+    for (size_t k = 0; k < w.obstacles.size(); ++k)
+      if (disc_overlaps_obstacle(a.pose.p, a.radius, w.obstacles[k]))
+        ctx.fail(at, srcs[i].name + " overlaps obstacles[" + std::to_string(k) + "] (" +
+                         obstacle_kind(w.obstacles[k]) + ")");
+    for (size_t j = 0; j < i; ++j) {
+      const double d = (a.pose.p - agents[j].pose.p).norm();
+      if (d < a.radius + agents[j].radius)
+        ctx.fail(at, srcs[i].name + " overlaps " + srcs[j].name + ": centres " + fmt(d) +
+                         " apart, radii sum to " + fmt(a.radius + agents[j].radius));
+    }
+  }
+}
+
+void check_team_fits(const Ctx& ctx, const StrategyRead& team, const Val& robots_val,
+                     const std::vector<AgentSpec>& robots,
+                     const std::vector<AgentSource>& srcs) {
+  const StrategyInfo& info = *team.info;
+  const int n = static_cast<int>(robots.size());
+  const std::string who = "team strategy '" + info.name + "'";
+  if (n < info.min_robots)
+    ctx.fail(robots_val, who + " needs at least " + std::to_string(info.min_robots) +
+                             " robots, got " + std::to_string(n));
+  if (n > info.max_robots)
+    ctx.fail(robots_val, who + " drives at most " + std::to_string(info.max_robots) +
+                             " robot" + (info.max_robots == 1 ? "" : "s") + ", got " +
+                             std::to_string(n));
+  std::vector<std::string> allowed;
+  for (Kinematics k : info.kinematics) allowed.push_back(to_string(k));
+  for (size_t i = 0; i < robots.size(); ++i) {
+    const Kinematics k = robots[i].kinematics;
+    if (std::find(info.kinematics.begin(), info.kinematics.end(), k) != info.kinematics.end())
+      continue;
+    const std::string problem = "kinematics '" + std::string(to_string(k)) +
+                                "' is not supported by " + who + " (it drives: " +
+                                join(allowed) + ")";
+    if (srcs[i].kinematics) ctx.fail(*srcs[i].kinematics, problem);
+    ctx.fail(srcs[i].map.loc, key_path_join(srcs[i].map.path, "kinematics"), problem);
+  }
+}
+
+Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
+  const MapReader m(ctx, v, {"at", "teleport_evader", "fail"});
+  Event e;
+  e.at = read_int(ctx, m.require("at"), 1, INT_MAX);
+  int actions = 0;
+  for (const auto& entry : m.entries()) {
+    if (entry.key == "at") continue;
+    if (++actions > 1)
+      ctx.fail(entry.key_loc, entry.val.path,
+               "an event has exactly one action, got both teleport_evader and fail "
+               "(write two events)");
+  }
+  if (actions == 0)
+    ctx.fail(v, "an event needs one action: teleport_evader: [x, y] or fail: ROBOT_ID");
+  const Val* tp = m.find("teleport_evader");
+  const Val* fl = m.find("fail");
+  if (tp) {
+    e.kind = Event::Kind::TeleportEvader;
+    e.position = read_vec2(ctx, *tp);
+    const double r = w.evader.radius;
+    if (w.bounds && !w.bounds->contains(e.position, r))
+      ctx.fail(*tp, "teleport target is outside the bounds " + bounds_text(*w.bounds) +
+                        " (the evader's disc of radius " + fmt(r) + " must lie inside)");
+    for (size_t k = 0; k < w.obstacles.size(); ++k)
+      if (disc_overlaps_obstacle(e.position, r, w.obstacles[k]))
+        ctx.fail(*tp, "teleport target overlaps obstacles[" + std::to_string(k) + "] (" +
+                          obstacle_kind(w.obstacles[k]) + ")");
+  } else {
+    e.kind = Event::Kind::Fail;
+    e.robot = read_int(ctx, *fl, INT_MIN, INT_MAX);
+    if (!w.robot_by_id(e.robot))
+      ctx.fail(*fl, "no robot has id " + fl->node.Scalar());
+  }
+  return e;
+}
+
+WorldSpec convert(const Ctx& ctx, const Val& root) {
+  const MapReader top(ctx, root,
+                      {"name", "description", "seed", "max_steps", "dt", "sensor", "bounds",
+                       "obstacles", "robot_defaults", "robots", "evader", "team", "events"});
+  WorldSpec w;
+  const Val& name = top.require("name");
+  w.name = read_string(ctx, name);
+  if (w.name.empty()) ctx.fail(name, "must not be empty");
+  if (const Val* v = top.find("description")) w.description = read_string(ctx, *v);
+  if (const Val* v = top.find("seed")) w.seed = read_seed(ctx, *v);
+  if (const Val* v = top.find("max_steps")) w.max_steps = read_int(ctx, *v, 1, INT_MAX);
+  if (const Val* v = top.find("dt")) w.dt = read_positive(ctx, *v);
+  if (const Val* v = top.find_section("sensor")) {
+    const MapReader m(ctx, *v, {"rays"});
+    if (const Val* r = m.find("rays")) w.rays_per_sector = read_int(ctx, *r, 1, 64);
+  }
+  if (const Val* v = top.find_section("bounds")) w.bounds = read_bounds(ctx, *v);
+  if (const Val* v = top.find_section("obstacles"))
+    for (const Val& item : read_list(ctx, *v, "obstacles"))
+      w.obstacles.push_back(read_obstacle(ctx, item));
+
+  AgentSpec defaults;
+  if (const Val* v = top.find_section("robot_defaults")) {
+    const MapReader m(ctx, *v, kPhysicalKeys);
+    read_physical(ctx, m, defaults);
+  }
+
+  const Val& robots_val = top.require("robots");
+  const std::vector<Val> robot_vals = read_list(ctx, robots_val, "robots");
+  if (robot_vals.empty()) ctx.fail(robots_val, "the team needs at least one robot");
+  std::vector<AgentSource> srcs(robot_vals.size());
+  for (size_t i = 0; i < robot_vals.size(); ++i) {
+    w.robots.push_back(read_robot(ctx, robot_vals[i], defaults, srcs[i]));
+    for (size_t j = 0; j < i; ++j)
+      if (w.robots[j].id == w.robots[i].id)
+        ctx.fail(srcs[i].id, "duplicate robot id " + std::to_string(w.robots[i].id) +
+                                 " (also robots[" + std::to_string(j) + "])");
+  }
+
+  const MapReader ev(ctx, top.require("evader"),
+                     with({"pose", "strategy", "params"}, kPhysicalKeys));
+  AgentSource evader_src;
+  w.evader = defaults;
+  w.evader.id = 0;
+  w.evader.role = Role::Evader;
+  evader_src.map = ev.self();
+  evader_src.pose = ev.require("pose");
+  evader_src.name = "the evader";
+  w.evader.pose = read_pose(ctx, evader_src.pose);
+  read_physical(ctx, ev, w.evader);
+  check_kinematics_needs(ctx, ev, w.evader);
+  if (const Val* k = ev.find("kinematics")) evader_src.kinematics = *k;
+  const StrategyRead evader_strategy = read_strategy(ctx, ev, StrategyInfo::Kind::Evader);
+  w.evader_strategy = evader_strategy.spec;
+
+  const MapReader team(ctx, top.require("team"), {"strategy", "params"});
+  const StrategyRead team_strategy = read_strategy(ctx, team, StrategyInfo::Kind::Team);
+  w.team = team_strategy.spec;
+  check_team_fits(ctx, team_strategy, robots_val, w.robots, srcs);
+  const auto& ek = evader_strategy.info->kinematics;
+  if (std::find(ek.begin(), ek.end(), w.evader.kinematics) == ek.end()) {
+    std::vector<std::string> allowed;
+    for (Kinematics k : ek) allowed.push_back(to_string(k));
+    const std::string problem = "kinematics '" + std::string(to_string(w.evader.kinematics)) +
+                                "' is not supported by evader strategy '" +
+                                evader_strategy.spec.name + "' (it drives: " + join(allowed) +
+                                ")";
+    if (evader_src.kinematics) ctx.fail(*evader_src.kinematics, problem);
+    ctx.fail(ev.self().loc, "evader.kinematics", problem);
+  }
+
+  std::vector<AgentSpec> agents = w.robots;
+  agents.push_back(w.evader);
+  srcs.push_back(evader_src);
+  check_placement(ctx, w, agents, srcs);
+
+  if (const Val* v = top.find_section("events")) {
+    for (const Val& item : read_list(ctx, *v, "events"))
+      w.events.push_back(read_event(ctx, item, w));
+  }
+  std::stable_sort(w.events.begin(), w.events.end(),
+                   [](const Event& a, const Event& b) { return a.at < b.at; });
+  return w;
+}
+
+}  // namespace
+
+WorldSpec load_world_text(const std::string& text, const std::string& source,
+                          const std::vector<std::string>& overrides,
+                          const StrategyCatalog& catalog) {
+  const std::string name = source.empty() ? "<text>" : source;
+  try {
+    check_text(text, name);
+    const YAML::Node doc = parse_document(text, name);
+    Ctx ctx(name, catalog);
+    const Val root = ctx.root(doc);
+    // Before the overrides, which would otherwise be blamed for a bad file.
+    if (!doc.IsMap())
+      ctx.fail(root, "the top level must be a map of world keys (name, robots, evader, team, "
+                     "...), got " + describe(doc));
+    for (const auto& text_override : overrides) {
+      Override ov = parse_override(text_override);
+      apply_override(doc, ov);
+      ctx.overrides().push_back(std::move(ov));
+    }
+    WorldSpec w = convert(ctx, root);
+    w.source = source;
+    return w;
+  } catch (const YAML::Exception& e) {
+    // Conversion never asks yaml-cpp to convert types, but no yaml-cpp exception may
+    // escape the loader whatever happens.
+    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+    const int col = e.mark.is_null() ? 1 : e.mark.column + 1;
+    throw InputError(name, line, col, "", "YAML error: " + e.msg);
+  }
+}
+
+WorldSpec load_world_file(const std::string& path, const std::vector<std::string>& overrides,
+                          const StrategyCatalog& catalog) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 1, 1, "", "is a directory, not a world file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 1, 1, "", "cannot open the world file (missing or unreadable)");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError(path, 1, 1, "", "cannot read the world file");
+  return load_world_text(buf.str(), path, overrides, catalog);
+}
+
+}  // namespace hunt

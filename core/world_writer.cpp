@@ -1,0 +1,111 @@
+#include "core/world_writer.h"
+
+#include <yaml-cpp/yaml.h>
+
+namespace hunt {
+
+namespace {
+
+void xy(YAML::Emitter& e, const Vec2& p) {
+  e << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << YAML::EndSeq;
+}
+
+void agent_keys(YAML::Emitter& e, const AgentSpec& a) {
+  e << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginSeq << a.pose.p.x()
+    << a.pose.p.y() << rad2deg(a.pose.heading) << YAML::EndSeq;
+  e << YAML::Key << "radius" << YAML::Value << a.radius;
+  e << YAML::Key << "max_step" << YAML::Value << a.max_step;
+  e << YAML::Key << "sensing_range" << YAML::Value << a.sensing_range;
+  e << YAML::Key << "kinematics" << YAML::Value << to_string(a.kinematics);
+  if (a.kinematics != Kinematics::Step) e << YAML::Key << "v_max" << YAML::Value << a.v_max;
+  if (a.kinematics == Kinematics::Differential) e << YAML::Key << "b" << YAML::Value << a.b;
+  if (a.fail_at) e << YAML::Key << "fail_at" << YAML::Value << *a.fail_at;
+}
+
+void params(YAML::Emitter& e, const Params& p) {
+  e << YAML::Key << "params" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (const auto& [k, v] : p) e << YAML::Key << k << YAML::Value << v;
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string world_to_yaml(const WorldSpec& w) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);  // doubles must read back exactly
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << w.name;
+  e << YAML::Key << "description" << YAML::Value << w.description;
+  e << YAML::Key << "seed" << YAML::Value << w.seed;
+  e << YAML::Key << "max_steps" << YAML::Value << w.max_steps;
+  e << YAML::Key << "dt" << YAML::Value << w.dt;
+  e << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "rays"
+    << YAML::Value << w.rays_per_sector << YAML::EndMap;
+  if (w.bounds)
+    e << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << w.bounds->xmin
+      << w.bounds->ymin << w.bounds->xmax << w.bounds->ymax << YAML::EndSeq;
+  if (!w.obstacles.empty()) {
+    e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+    for (const auto& o : w.obstacles) {
+      e << YAML::Flow << YAML::BeginMap;
+      switch (o.kind) {
+        case Obstacle::Kind::Box:
+          e << YAML::Key << "box" << YAML::Value << YAML::BeginMap << YAML::Key << "center"
+            << YAML::Value;
+          xy(e, o.center);
+          e << YAML::Key << "size" << YAML::Value;
+          xy(e, o.size);
+          e << YAML::Key << "angle_deg" << YAML::Value << rad2deg(o.angle) << YAML::EndMap;
+          break;
+        case Obstacle::Kind::Circle:
+          e << YAML::Key << "circle" << YAML::Value << YAML::BeginMap << YAML::Key << "center"
+            << YAML::Value;
+          xy(e, o.center);
+          e << YAML::Key << "radius" << YAML::Value << o.radius << YAML::EndMap;
+          break;
+        case Obstacle::Kind::Polygon:
+          e << YAML::Key << "polygon" << YAML::Value << YAML::BeginMap << YAML::Key << "points"
+            << YAML::Value << YAML::BeginSeq;
+          for (const auto& p : o.points) xy(e, p);
+          e << YAML::EndSeq << YAML::EndMap;
+          break;
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  e << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
+  for (const auto& r : w.robots) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << r.id;
+    agent_keys(e, r);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "evader" << YAML::Value << YAML::BeginMap;
+  agent_keys(e, w.evader);
+  e << YAML::Key << "strategy" << YAML::Value << w.evader_strategy.name;
+  params(e, w.evader_strategy.params);
+  e << YAML::EndMap;
+  e << YAML::Key << "team" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "strategy" << YAML::Value << w.team.name;
+  params(e, w.team.params);
+  e << YAML::EndMap;
+  if (!w.events.empty()) {
+    e << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;
+    for (const auto& ev : w.events) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "at" << YAML::Value << ev.at;
+      if (ev.kind == Event::Kind::TeleportEvader) {
+        e << YAML::Key << "teleport_evader" << YAML::Value;
+        xy(e, ev.position);
+      } else {
+        e << YAML::Key << "fail" << YAML::Value << ev.robot;
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace hunt

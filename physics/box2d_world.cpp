@@ -1,0 +1,440 @@
+#include "physics/box2d_world.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hunt::physics {
+namespace {
+
+// What a fixture (or body) is, packed into its user data: kind in the low two bits, index
+// (agent index, obstacle index or wall id) above. Kinds, not body types, tell a frozen robot
+// (a static body) from an obstacle.
+enum class Tag : uintptr_t { Agent = 1, Obstacle = 2, Wall = 3 };
+
+uintptr_t encode(Tag tag, int index) {
+  return (static_cast<uintptr_t>(index) << 2) | static_cast<uintptr_t>(tag);
+}
+Tag tag_of(b2Fixture* f) { return static_cast<Tag>(f->GetUserData().pointer & 3u); }
+int index_of(b2Fixture* f) { return static_cast<int>(f->GetUserData().pointer >> 2); }
+
+b2Vec2 to_b2(double x, double y) { return b2Vec2(static_cast<float>(x), static_cast<float>(y)); }
+b2Vec2 to_b2(const Vec2& v) { return to_b2(v.x(), v.y()); }
+Vec2 to_vec(const b2Vec2& v) { return Vec2(v.x, v.y); }
+
+// Body transform applied in double (exact for the identity of static bodies).
+Vec2 apply(const b2Transform& xf, const b2Vec2& v) {
+  const double c = xf.q.c, s = xf.q.s;
+  return Vec2(xf.p.x + (c * v.x - s * v.y), xf.p.y + (s * v.x + c * v.y));
+}
+
+// Thick enough that a body pushed at Box2D's 2 l.u./step limit cannot cross it.
+constexpr double kWallThickness = 2.0;
+
+std::invalid_argument bad_obstacle(int i, const std::string& why) {
+  return std::invalid_argument("obstacle " + std::to_string(i) + ": " + why);
+}
+
+// Box2D's b2PolygonShape::Set silently replaces degenerate input by a unit box and takes the
+// hull of non-convex input, so reject both here.
+void check_polygon(const std::vector<Vec2>& pts, int i) {
+  const size_t n = pts.size();
+  if (n < 3 || n > static_cast<size_t>(b2_maxPolygonVertices))
+    throw bad_obstacle(i, "polygon needs 3.." + std::to_string(b2_maxPolygonVertices) + " points");
+  double area2 = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    const Vec2& a = pts[k];
+    const Vec2& b = pts[(k + 1) % n];
+    const Vec2& c = pts[(k + 2) % n];
+    area2 += cross(a, b);
+    // Box2D welds vertices closer than half its linear slop; keep a margin.
+    if ((b - a).norm() < b2_linearSlop) throw bad_obstacle(i, "polygon edge too short");
+    if (cross(b - a, c - b) < 0.0) throw bad_obstacle(i, "polygon not convex and counter-clockwise");
+  }
+  if (!(area2 > 0.0)) throw bad_obstacle(i, "polygon has no area");
+}
+
+// Signed distance from p to a convex polygon's boundary (negative inside), in double.
+double signed_distance(const Vec2& p, const b2PolygonShape& poly, const b2Transform& xf) {
+  Vec2 v[b2_maxPolygonVertices];
+  const int n = poly.m_count;
+  for (int k = 0; k < n; ++k) v[k] = apply(xf, poly.m_vertices[k]);
+  double inside = -std::numeric_limits<double>::infinity();  // max over edges of the line distance
+  double outside = std::numeric_limits<double>::infinity();  // min over edges of the segment distance
+  bool out = false;
+  for (int k = 0; k < n; ++k) {
+    const Vec2& a = v[k];
+    const Vec2 e = v[(k + 1) % n] - a;
+    const double len = e.norm();
+    const Vec2 w = p - a;
+    const double line = cross(e, w) / -len;  // CCW polygon: outward normal is (e.y, -e.x)
+    inside = std::max(inside, line);
+    if (line > 0.0) out = true;
+    const double t = std::clamp(w.dot(e) / (len * len), 0.0, 1.0);
+    outside = std::min(outside, (w - t * e).norm());
+  }
+  return out ? outside : inside;
+}
+
+// Surface gap between a circle (centre c, radius r) and a fixture's shape.
+double gap_to(const Vec2& c, double r, b2Fixture* f) {
+  const b2Transform& xf = f->GetBody()->GetTransform();
+  const b2Shape* s = f->GetShape();
+  if (s->GetType() == b2Shape::e_circle) {
+    const auto* circle = static_cast<const b2CircleShape*>(s);
+    return (apply(xf, circle->m_p) - c).norm() - r - circle->m_radius;
+  }
+  return signed_distance(c, *static_cast<const b2PolygonShape*>(s), xf) - r;
+}
+
+// Distance along the unit ray (o, u) to a circle fixture's surface. Box2D's float ray–circle
+// test loses digits to cancellation (errors up to ~1e-4 at a 3.0 range near grazing), so the
+// hit it found is redone in double; `fallback` (Box2D's own) when double says it just misses.
+double ray_circle(const Vec2& o, const Vec2& u, b2Fixture* f, double fallback) {
+  const auto* circle = static_cast<const b2CircleShape*>(f->GetShape());
+  const Vec2 s = o - apply(f->GetBody()->GetTransform(), circle->m_p);
+  const double b = s.dot(u);
+  const double r = circle->m_radius;
+  const double disc = r * r - (s - b * u).squaredNorm();  // r² − (distance of the line)²
+  if (disc < 0.0) return fallback;
+  const double t = -b - std::sqrt(disc);
+  return t >= 0.0 ? t : fallback;
+}
+
+// Closest hit along a ray, skipping the caster's own fixture. Reused over a scan's rays.
+class ClosestHit final : public b2RayCastCallback {
+ public:
+  explicit ClosestHit(const b2Fixture* self) : self_(self) {}
+  void reset() {
+    fixture = nullptr;
+    fraction = 1.0f;
+  }
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fr) override {
+    if (f == self_) return -1.0f;  // ignore, keep the ray as is
+    fixture = f;
+    fraction = fr;
+    return fr;  // clip the ray: only closer hits are reported from now on
+  }
+  b2Fixture* fixture = nullptr;
+  float fraction = 1.0f;
+
+ private:
+  const b2Fixture* self_;
+};
+
+// Whether a static obstacle or wall crosses a segment; agents (frozen ones too) don't block.
+class SightBlocked final : public b2RayCastCallback {
+ public:
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float) override {
+    if (tag_of(f) == Tag::Agent) return -1.0f;
+    blocked = true;
+    return 0.0f;  // done
+  }
+  bool blocked = false;
+};
+
+// Smallest gap from one agent to the fixtures in its query box, within `margin`.
+class NearbyGap final : public b2QueryCallback {
+ public:
+  NearbyGap(const b2Fixture* self, const Vec2& c, double r, double margin)
+      : self_(self), c_(c), r_(r), margin_(margin) {}
+  bool ReportFixture(b2Fixture* f) override {
+    if (f == self_) return true;
+    const double g = gap_to(c_, r_, f);
+    if (g <= margin_) best = std::min(best, g);
+    return true;
+  }
+  double best = std::numeric_limits<double>::infinity();
+
+ private:
+  const b2Fixture* self_;
+  Vec2 c_;
+  double r_, margin_;
+};
+
+class ContactCounter final : public b2ContactListener {
+ public:
+  void BeginContact(b2Contact* c) override {
+    if (c->IsTouching() &&
+        (tag_of(c->GetFixtureA()) == Tag::Agent || tag_of(c->GetFixtureB()) == Tag::Agent))
+      ++begun;
+  }
+  int begun = 0;
+};
+
+}  // namespace
+
+struct Box2dWorld::Impl {
+  struct Agent {
+    b2Body* body = nullptr;
+    b2Fixture* fixture = nullptr;
+    double range = 0.0;
+    HitKind kind = HitKind::Robot;
+    int id = 0;
+    bool frozen = false;
+  };
+
+  ContactCounter contacts;  // declared before the world, which points to it
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  std::vector<Agent> agents;
+  int rays_per_sector = 1;
+  // Unit ray directions relative to the heading, sector-major: computed once, rotated per scan.
+  std::vector<Vec2> ray_dirs;
+
+  const Agent& agent(int i) const { return agents.at(static_cast<size_t>(i)); }
+  Agent& agent(int i) { return agents.at(static_cast<size_t>(i)); }
+
+  void add_agent(const AgentSpec& spec, HitKind kind, int index);
+  void add_obstacle(const Obstacle& o, int index);
+  void add_walls(const Bounds& b);
+};
+
+void Box2dWorld::Impl::add_agent(const AgentSpec& spec, HitKind kind, int index) {
+  if (!(spec.radius > 0.0)) throw std::invalid_argument("agent radius must be positive");
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position = to_b2(spec.pose.p);
+  bd.fixedRotation = true;  // the heading is simulation state, not Box2D's angle
+  // No bullets: Box2D's time-of-impact sub-stepping between many touching dynamic bodies
+  // costs ~0.5 ms per body per step in a crowd. Agents still get it against static bodies.
+  bd.bullet = false;
+  bd.linearDamping = 0.0f;
+  bd.angularDamping = 0.0f;
+  bd.userData.pointer = encode(Tag::Agent, index);
+  b2Body* body = world.CreateBody(&bd);
+
+  b2CircleShape circle;
+  circle.m_radius = static_cast<float>(spec.radius);
+  b2FixtureDef fd;
+  fd.shape = &circle;
+  fd.density = 1.0f;
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  fd.userData.pointer = encode(Tag::Agent, index);
+  Agent a;
+  a.body = body;
+  a.fixture = body->CreateFixture(&fd);
+  a.range = spec.sensing_range;
+  a.kind = kind;
+  a.id = kind == HitKind::Evader ? 0 : spec.id;
+  agents.push_back(a);
+}
+
+void Box2dWorld::Impl::add_obstacle(const Obstacle& o, int index) {
+  // Static bodies stay at the origin with shapes in world coordinates, so ray casts and
+  // distances need no transform (no float rounding from one).
+  b2BodyDef bd;
+  bd.type = b2_staticBody;
+  bd.userData.pointer = encode(Tag::Obstacle, index);
+  b2PolygonShape poly;
+  b2CircleShape circle;
+  b2FixtureDef fd;
+  switch (o.kind) {
+    case Obstacle::Kind::Box:
+      if (!(o.size.x() > 0.0 && o.size.y() > 0.0)) throw bad_obstacle(index, "box needs a positive size");
+      poly.SetAsBox(static_cast<float>(o.size.x() / 2), static_cast<float>(o.size.y() / 2),
+                    to_b2(o.center), static_cast<float>(o.angle));
+      fd.shape = &poly;
+      break;
+    case Obstacle::Kind::Circle:
+      if (!(o.radius > 0.0)) throw bad_obstacle(index, "circle needs a positive radius");
+      circle.m_p = to_b2(o.center);
+      circle.m_radius = static_cast<float>(o.radius);
+      fd.shape = &circle;
+      break;
+    case Obstacle::Kind::Polygon: {
+      check_polygon(o.points, index);
+      b2Vec2 v[b2_maxPolygonVertices];
+      for (size_t k = 0; k < o.points.size(); ++k) v[k] = to_b2(o.points[k]);
+      poly.Set(v, static_cast<int32>(o.points.size()));
+      fd.shape = &poly;
+      break;
+    }
+  }
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  fd.userData.pointer = encode(Tag::Obstacle, index);
+  world.CreateBody(&bd)->CreateFixture(&fd);
+}
+
+void Box2dWorld::Impl::add_walls(const Bounds& b) {
+  if (!(b.xmax > b.xmin && b.ymax > b.ymin)) throw std::invalid_argument("empty bounds");
+  b2BodyDef bd;
+  bd.type = b2_staticBody;
+  bd.userData.pointer = encode(Tag::Wall, 0);
+  b2Body* body = world.CreateBody(&bd);
+  const double t = kWallThickness;
+  // Corners given directly (not SetAsBox's centre ± half extent) so each inner face is the
+  // bound's float value exactly. Bottom and top span the corners.
+  const double rect[4][4] = {{b.xmin - t, b.ymin - t, b.xmax + t, b.ymin},   // 0 bottom
+                             {b.xmax, b.ymin, b.xmax + t, b.ymax},           // 1 right
+                             {b.xmin - t, b.ymax, b.xmax + t, b.ymax + t},   // 2 top
+                             {b.xmin - t, b.ymin, b.xmin, b.ymax}};          // 3 left
+  for (int w = 0; w < 4; ++w) {
+    const double* r = rect[w];
+    const b2Vec2 v[4] = {to_b2(r[0], r[1]), to_b2(r[2], r[1]), to_b2(r[2], r[3]), to_b2(r[0], r[3])};
+    b2PolygonShape poly;
+    poly.Set(v, 4);
+    b2FixtureDef fd;
+    fd.shape = &poly;
+    fd.friction = 0.0f;
+    fd.restitution = 0.0f;
+    fd.userData.pointer = encode(Tag::Wall, w);
+    body->CreateFixture(&fd);
+  }
+}
+
+Box2dWorld::Box2dWorld(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.world.SetContactListener(&m.contacts);
+  // Velocities are zeroed after every step, so at dt = 1 a body would fall asleep after a
+  // single tick and stop resolving overlaps at Box2D's "solved" tolerance (3 × slop).
+  m.world.SetAllowSleeping(false);
+  if (spec.rays_per_sector < 1) throw std::invalid_argument("rays_per_sector must be >= 1");
+  m.rays_per_sector = spec.rays_per_sector;
+  const int k_rays = m.rays_per_sector;
+  m.ray_dirs.reserve(static_cast<size_t>(kSectors * k_rays));
+  for (int t = 0; t < kSectors; ++t)
+    for (int k = 0; k < k_rays; ++k)
+      m.ray_dirs.push_back(unit(sector_lo(t) + (k + 0.5) * kSectorWidth / k_rays));
+
+  // Creation order fixes Box2D's internal order, hence bit-identical replays.
+  m.agents.reserve(spec.robots.size() + 1);
+  for (size_t i = 0; i < spec.robots.size(); ++i)
+    m.add_agent(spec.robots[i], HitKind::Robot, static_cast<int>(i));
+  m.add_agent(spec.evader, HitKind::Evader, static_cast<int>(spec.robots.size()));
+  for (size_t i = 0; i < spec.obstacles.size(); ++i)
+    m.add_obstacle(spec.obstacles[i], static_cast<int>(i));
+  if (spec.bounds) m.add_walls(*spec.bounds);
+}
+
+Box2dWorld::~Box2dWorld() = default;
+Box2dWorld::Box2dWorld(Box2dWorld&&) noexcept = default;
+Box2dWorld& Box2dWorld::operator=(Box2dWorld&&) noexcept = default;
+
+int Box2dWorld::agent_count() const { return static_cast<int>(impl_->agents.size()); }
+
+Vec2 Box2dWorld::position(int agent) const { return to_vec(impl_->agent(agent).body->GetPosition()); }
+
+SectorScan Box2dWorld::scan(int agent, double heading) const {
+  const Impl& m = *impl_;
+  const Impl::Agent& a = m.agent(agent);
+  SectorScan out = empty_scan(a.range);
+  if (!(a.range > 0.0)) return out;
+
+  const b2Vec2 origin = a.body->GetPosition();
+  const double ox = origin.x, oy = origin.y;
+  const double ch = std::cos(heading), sh = std::sin(heading);
+  const int k_rays = m.rays_per_sector;
+  ClosestHit hit(a.fixture);
+  for (int t = 0; t < kSectors; ++t) {
+    SectorReading& r = out.sectors[static_cast<size_t>(t)];
+    for (int k = 0; k < k_rays; ++k) {
+      const Vec2& u = m.ray_dirs[static_cast<size_t>(t * k_rays + k)];
+      const double dx = ch * u.x() - sh * u.y(), dy = sh * u.x() + ch * u.y();
+      // Only a hit closer than the sector's best so far can change the reading.
+      const double len = r.hit ? r.distance : a.range;
+      const b2Vec2 end = to_b2(ox + len * dx, oy + len * dy);
+      if (end == origin) break;  // nothing can be closer (and Box2D rejects empty rays)
+      hit.reset();
+      m.world.RayCast(&hit, origin, end);
+      if (hit.fixture == nullptr) continue;
+      // Polygons: the fraction along the float ray's own length is accurate (~1e-7).
+      const double ex = end.x - ox, ey = end.y - oy;
+      double d = hit.fraction * std::sqrt(ex * ex + ey * ey);
+      if (hit.fixture->GetShape()->GetType() == b2Shape::e_circle)
+        d = ray_circle(Vec2(ox, oy), Vec2(dx, dy), hit.fixture, d);
+      d = std::min(d, a.range);
+      if (r.hit && d >= r.distance) continue;
+      r.hit = true;
+      r.distance = d;
+      const int idx = index_of(hit.fixture);
+      switch (tag_of(hit.fixture)) {
+        case Tag::Agent:
+          r.what = m.agents[static_cast<size_t>(idx)].kind;
+          r.id = m.agents[static_cast<size_t>(idx)].id;
+          break;
+        case Tag::Obstacle:
+          r.what = HitKind::Obstacle;
+          r.id = idx;
+          break;
+        case Tag::Wall:
+          r.what = HitKind::Wall;
+          r.id = idx;
+          break;
+      }
+    }
+  }
+  return out;
+}
+
+bool Box2dWorld::sees(int from, int to) const {
+  const Impl& m = *impl_;
+  const Impl::Agent& a = m.agent(from);
+  const Impl::Agent& b = m.agent(to);
+  const b2Vec2 p = a.body->GetPosition(), q = b.body->GetPosition();
+  if ((to_vec(q) - to_vec(p)).norm() > a.range) return false;
+  if (p == q) return true;  // Box2D rejects zero-length rays
+  SightBlocked cb;
+  m.world.RayCast(&cb, p, q);
+  return !cb.blocked;
+}
+
+void Box2dWorld::set_velocity(int agent, const Vec2& v) {
+  Impl::Agent& a = impl_->agent(agent);
+  if (!a.frozen) a.body->SetLinearVelocity(to_b2(v));
+}
+
+void Box2dWorld::teleport(int agent, const Vec2& p) {
+  b2Body* body = impl_->agent(agent).body;
+  body->SetTransform(to_b2(p), 0.0f);
+  body->SetAwake(true);
+}
+
+void Box2dWorld::freeze(int agent) {
+  Impl::Agent& a = impl_->agent(agent);
+  if (a.frozen) return;
+  a.frozen = true;
+  a.body->SetType(b2_staticBody);
+}
+
+void Box2dWorld::step(double dt) {
+  Impl& m = *impl_;
+  m.contacts.begun = 0;
+  m.world.Step(static_cast<float>(dt), 8, 3);
+  // Velocity-commanded agents: contact impulses must not carry over into the next tick.
+  for (auto& a : m.agents)
+    if (!a.frozen) a.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+}
+
+int Box2dWorld::contacts_begun_last_step() const { return impl_->contacts.begun; }
+
+double Box2dWorld::min_clearance() const {
+  return min_clearance_below(std::numeric_limits<double>::infinity());
+}
+
+double Box2dWorld::min_clearance_below(double bound) const {
+  const Impl& m = *impl_;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& a : m.agents) {
+    const Vec2 c = to_vec(a.body->GetPosition());
+    const double r = a.fixture->GetShape()->m_radius;
+    // Only gaps below the bound matter; never look past the sensing range.
+    const double margin = std::max(0.0, std::min(a.range, std::min(bound, best)));
+    NearbyGap cb(a.fixture, c, r, margin);
+    b2AABB box;
+    box.lowerBound = to_b2(c.x() - r - margin, c.y() - r - margin);
+    box.upperBound = to_b2(c.x() + r + margin, c.y() + r + margin);
+    m.world.QueryAABB(&cb, box);
+    best = std::min(best, cb.best);
+  }
+  return best;
+}
+
+}  // namespace hunt::physics

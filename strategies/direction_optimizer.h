@@ -1,0 +1,65 @@
+// Direction optimization (seed 000 §4.6, eqs 2–8; seed 001 eqs 1–4): the collision-free
+// turn and step that keeps D_safe from every sector's detecting border. Pure functions;
+// angles are in the robot's own frame Σ_Ri (pole = centre, axis = heading).
+#pragma once
+
+#include <vector>
+
+#include "core/motion.h"
+#include "core/sensing.h"
+#include "core/strategy.h"
+
+namespace hunt {
+
+// A closed interval of turn angles [lo, hi] (radians).
+struct Interval {
+  double lo, hi;
+};
+
+// The papers' defaults (seed 000 Table I): D_safe = r + v_max, ζ_rmax = π/2.
+constexpr double kDefaultDSafe = 0.3;
+constexpr double kDefaultZetaRmax = kPi / 2.0;
+
+// Maps an angle into (−π, π], the spec's wrap(); core's wrap_pi is [−π, π).
+double wrap_angle(double a);
+
+// θ(t): the turns θ ∈ [−ζ_rmax, ζ_rmax] whose next position (rho_a, θ) stays ≥ d_safe from
+// every point of sector t's detecting border at radius rho_t (eqs 3–6, cases 1–3).
+// Sorted ascending, disjoint; empty when the sector blocks every turn.
+std::vector<Interval> sector_feasible_set(double rho_a, double rho_t, int t, double d_safe,
+                                          double zeta_rmax);
+
+// Intersection of two sorted, disjoint interval lists (the ∩ of eq. 7).
+std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vector<Interval>& b);
+
+// Ω = ∩_t θ(t) over a scan (eq. 7). A sector with hit = false uses ρ_t = scan.range (s_max):
+// the paper's sensor reports s_max when nothing is detected.
+std::vector<Interval> feasible_rotations(const SectorScan& scan, double rho_a, double d_safe,
+                                         double zeta_rmax);
+
+// The point of Ω closest to `theta` (|θ − theta| minimal); ties → the smaller θ (A10a).
+// Ω must not be empty.
+double nearest_rotation(const std::vector<Interval>& omega, double theta);
+
+// ρ_a = min(v_max, ρ_r): the step toward an ideal position, never overshooting it (A8).
+double step_toward(double rho_r, double v_max);
+
+// Eq. 8: β = θ_min, the turn in Ω closest to wrap(θ_r), and step rho_a. ρ_r = 0 (θ_r
+// undefined) aims at θ = 0 (A10b). Ω empty → {β = −ζ_rmax, step 0, feasible = false}.
+Motion optimize_direction(const SectorScan& scan, double rho_r, double theta_r, double rho_a,
+                          double d_safe, double zeta_rmax);
+
+class DirectionOptimizer final : public MotionPlanner {
+ public:
+  explicit DirectionOptimizer(double d_safe = kDefaultDSafe, double zeta_rmax = kDefaultZetaRmax)
+      : d_safe_(d_safe), zeta_rmax_(zeta_rmax) {}
+  Motion plan(const SectorScan& scan, double rho_r, double theta_r, double rho_a) const override;
+  double d_safe() const { return d_safe_; }
+  double zeta_rmax() const { return zeta_rmax_; }
+
+ private:
+  double d_safe_;
+  double zeta_rmax_;
+};
+
+}  // namespace hunt

@@ -1,0 +1,35 @@
+#include "strategies/greedy.h"
+
+#include <utility>
+
+#include "strategies/safety_motion.h"
+
+namespace hunt {
+
+GreedyTeam::GreedyTeam(const Params& params) {
+  const auto it = params.find("tau_deg");
+  tau_ = deg2rad(it == params.end() ? 10.0 : it->second);
+}
+
+TeamDecision GreedyTeam::decide(const TeamView& view, RngStreams& rng) {
+  TeamDecision out;
+  out.team_state = view.evader ? "pursue" : "search";
+  for (const RobotObs& r : view.robots) {
+    AgentDecision d;
+    d.id = r.id;
+    if (view.evader) {
+      d.command = Command::position(*view.evader);
+      d.state = "pursue";
+      d.ideal = *view.evader;
+    } else {
+      // Eq. 1 with b1 = 0: turn the heading by ±τ and take a full step along it.
+      const double beta = random_turn(tau_, rng.robot(r.id));
+      d.command = Command::direction(unit(r.pose.heading + beta), r.max_step);
+      d.state = "search";
+    }
+    out.robots.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace hunt

@@ -1,0 +1,22 @@
+// The greedy baseline team: every robot heads straight for the evader once the team sees
+// it, and searches by eq. 1's random turn (without dispersion) until then. Ideal positions
+// and directions go through the loop's direction optimizer like every other strategy's.
+#pragma once
+
+#include "core/strategy.h"
+#include "core/world_spec.h"
+
+namespace hunt {
+
+class GreedyTeam final : public TeamStrategy {
+ public:
+  // Keys: tau_deg (eq. 1's random rotation, seed 000 Table I: 10°).
+  explicit GreedyTeam(const Params& params);
+  TeamDecision decide(const TeamView& view, RngStreams& rng) override;
+  double tau() const { return tau_; }
+
+ private:
+  double tau_;  // radians
+};
+
+}  // namespace hunt

@@ -1,0 +1,100 @@
+// The evader's safety-motion strategy (seed 000 eqs 9–11, seed 001 eqs 5–7) and the
+// papers' capture test, plus the simple evaders built on the same feasibility test.
+// Angles are in the evader's frame Σ_e (pole = centre, axis = heading) unless named world.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/motion.h"
+#include "core/rng.h"
+#include "core/sensing.h"
+#include "core/strategy.h"
+#include "core/world_spec.h"
+
+namespace hunt {
+
+// Parameters shared by the evaders (seed 000 Table I: Q = 24, L_safe = 0.39, τ = 10°).
+struct SafetyParams {
+  int Q = 24;
+  double L_safe = 0.39;
+  double tau = kPi / 18.0;  // radians
+  // From a strategy's parameter map (keys Q, L_safe, tau_deg); missing keys keep defaults.
+  static SafetyParams from(const Params& p);
+};
+
+// ζ_q = −π + 2πq/Q (eq. 9).
+double candidate_direction(int q, int Q);
+
+// Δ: the angular distance from direction zeta to sector i's interval, 0 inside it.
+double sector_angular_distance(double zeta, int i);
+
+// Eq. 10: min over sector i's arc (radius rho_i) of the distance from (V_e, zeta).
+double sector_clearance(double V_e, double rho_i, double zeta, int i);
+
+// dis(ζ) = min_i d_i(ζ) over the sensors that sense something (+∞ when none does).
+double direction_clearance(const SectorScan& scan, double V_e, double zeta);
+
+// ζ is feasible iff d_i(ζ) ≥ L_safe for every sensing sensor (eq. 10).
+bool direction_feasible(const SectorScan& scan, double V_e, double L_safe, double zeta);
+
+// Feasibility of every candidate ζ_q, q = 0..Q−1 (all true when nothing is sensed).
+std::vector<bool> feasible_directions(const SectorScan& scan, double V_e, double L_safe, int Q);
+int feasible_count(const SectorScan& scan, double V_e, double L_safe, int Q);
+// The capture test: no ζ_q of the full set ℑ is feasible.
+bool no_feasible_direction(const SectorScan& scan, double V_e, double L_safe, int Q);
+
+// Eq. 11 over precomputed values: the q in Ψ = [Q/4, 3Q/4) that is feasible and maximises
+// dis; ties → smallest |ζ_q| (A11), then the smaller ζ_q (the right turn, as A10a).
+// −1 when no direction of Ψ is feasible.
+int select_direction(const std::vector<double>& dis, const std::vector<bool>& feasible, int Q);
+
+// Eq. 1 with b1 = 0: the random turn −τ·sig, sig = −1 if u < 0.5 else +1 (so +τ, CCW,
+// with probability ½).
+double random_turn(double tau, Rng& rng);
+
+// One tick of an evader strategy, in the evader frame.
+struct EvaderStep {
+  Motion motion;
+  std::string state;
+};
+
+// The full safety-motion step: nothing sensed → random motion (A11); else eq. 11, falling
+// back to a right turn of π/2 without moving.
+EvaderStep safety_motion(const SectorScan& scan, double V_e, const SafetyParams& p, Rng& rng);
+// The random evader: a random ±τ turn and a full step if feasible, else the right turn.
+EvaderStep random_motion(const SectorScan& scan, double V_e, const SafetyParams& p, Rng& rng);
+
+// The evaders. All share the papers' capture test (Q, L_safe from their parameters, V_e =
+// view.max_step); `directions` holds the feasible candidates as world angles.
+class SafetyMotionEvader final : public EvaderStrategy {
+ public:
+  explicit SafetyMotionEvader(const Params& params) : p_(SafetyParams::from(params)) {}
+  EvaderDecision decide(const EvaderView& view, Rng& rng) override;
+  bool captured(const EvaderView& view) const override;
+
+ private:
+  SafetyParams p_;
+};
+
+class RandomEvader final : public EvaderStrategy {
+ public:
+  explicit RandomEvader(const Params& params) : p_(SafetyParams::from(params)) {}
+  EvaderDecision decide(const EvaderView& view, Rng& rng) override;
+  bool captured(const EvaderView& view) const override;
+
+ private:
+  SafetyParams p_;
+};
+
+class StaticEvader final : public EvaderStrategy {
+ public:
+  explicit StaticEvader(const Params& params) : p_(SafetyParams::from(params)) {}
+  EvaderDecision decide(const EvaderView& view, Rng& rng) override;
+  bool captured(const EvaderView& view) const override;
+
+ private:
+  SafetyParams p_;
+};
+
+}  // namespace hunt

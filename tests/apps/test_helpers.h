@@ -1,0 +1,68 @@
+// Shared helpers for end-to-end tests: run the real `hunt` binary, make temp dirs.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace hunt_test {
+
+inline std::string source_dir() { return HUNT_SOURCE_DIR; }
+inline std::string world(const std::string& name) { return source_dir() + "/worlds/" + name; }
+
+struct Proc {
+  int status = -1;
+  std::string out;  // stdout + stderr
+};
+
+// Runs `hunt ARGS` through the shell, capturing both streams.
+inline Proc run_hunt(const std::string& args) {
+  const std::string cmd = std::string(HUNT_EXE) + " " + args + " 2>&1";
+  Proc p;
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return p;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, f)) > 0) p.out.append(buf, n);
+  const int st = pclose(f);
+  p.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return p;
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline void spit(const std::filesystem::path& p, const std::string& s) {
+  std::ofstream out(p, std::ios::binary);
+  out << s;
+}
+
+// A fresh empty directory under the system temp dir, removed by the destructor.
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "hunt-test-XXXXXX").string();
+    char* d = mkdtemp(tmpl.data());
+    path_ = d ? d : "";
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& s) const { return path_ / s; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace hunt_test
