@@ -57,20 +57,36 @@ if(HUNT_BUILD_TESTS)
   enable_testing()
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)
-  # One test program per layer (tests/<layer>/*.cpp).
-  foreach(layer core physics strategies apps)
-    file(GLOB_RECURSE T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)
+  # One test program per layer (tests/<layer>/*.cpp → test_<layer>) and one per
+  # sub-directory (tests/<layer>/<family>/*.cpp → test_<layer>_<family>), so a family's
+  # tests build and run on their own.
+  function(hunt_add_test_program name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE hunt_app GTest::gtest_main GTest::gmock
+                          nlohmann_json::nlohmann_json box2d::box2d yaml-cpp)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    target_compile_definitions(${name} PRIVATE
+      HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      HUNT_EXE="$<TARGET_FILE:hunt>")
+    add_dependencies(${name} hunt)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                         DISCOVERY_TIMEOUT 60)
+  endfunction()
+  foreach(layer core physics strategies render apps)
+    file(GLOB T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)
     if(T_SRC)
-      add_executable(test_${layer} ${T_SRC})
-      target_link_libraries(test_${layer} PRIVATE hunt_app GTest::gtest_main GTest::gmock
-                            nlohmann_json::nlohmann_json box2d::box2d yaml-cpp)
-      target_compile_definitions(test_${layer} PRIVATE
-        HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-        HUNT_EXE="$<TARGET_FILE:hunt>")
-      add_dependencies(test_${layer} hunt)
-      gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                           DISCOVERY_TIMEOUT 60)
+      hunt_add_test_program(test_${layer} ${T_SRC})
     endif()
+    file(GLOB T_SUBDIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS tests/${layer}/*)
+    foreach(sub ${T_SUBDIRS})
+      if(IS_DIRECTORY ${sub})
+        get_filename_component(sub_name ${sub} NAME)
+        file(GLOB_RECURSE S_SRC CONFIGURE_DEPENDS ${sub}/*.cpp)
+        if(S_SRC)
+          hunt_add_test_program(test_${layer}_${sub_name} ${S_SRC})
+        endif()
+      endif()
+    endforeach()
   endforeach()
 endif()
 

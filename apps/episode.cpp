@@ -45,6 +45,7 @@ EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder) {
     if (a.role == Role::Robot && a.failed) r.failed_robots.push_back(a.id);
   r.collisions = s.collisions;
   r.min_clearance = s.min_clearance;
+  r.block = team->summary_block();
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

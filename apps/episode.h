@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/simulation.h"
+#include "core/strategy.h"
 #include "core/world_spec.h"
 
 namespace hunt {
@@ -20,6 +21,7 @@ struct EpisodeResult {
   int collisions = 0;
   double min_clearance = 0.0;  // +inf when nothing ever came within sensing range
   double wall_seconds = 0.0;
+  std::optional<SummaryBlock> block;  // the team strategy's own summary facts
 };
 
 struct EpisodeColumns {

@@ -34,6 +34,15 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
   j["max_steps"] = spec.max_steps;
   j["dt"] = spec.dt;
   j["world_file"] = spec.source;
+  if (r.block) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::object();
+    for (const auto& v : r.block->values) {
+      if (v.null) b[v.key] = nullptr;
+      else if (v.integer) b[v.key] = static_cast<long long>(std::llround(v.value));
+      else b[v.key] = v.value;
+    }
+    j[r.block->name] = b;
+  }
   j["team_params"] = params_json(spec.team.params);
   j["evader_params"] = params_json(spec.evader_strategy.params);
   return j.dump(2) + "\n";

@@ -327,7 +327,7 @@ void Simulation::tick(Recorder* recorder) {
 
   if (recorder) recorder->record(spec_, state_, rec);
   check_capture();
-  if (!done() && state_.tick >= spec_.max_steps) state_.outcome = Outcome::Timeout;
+  if (!done() && state_.tick >= spec_.max_steps) state_.outcome = parts_.team->on_timeout();
 }
 
 Outcome Simulation::run(Recorder* recorder) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,18 @@
 #include "core/rng.h"
 
 namespace hunt {
+
+// Facts a strategy adds to summary.json as one named block (seed 002: "ddr").
+struct SummaryValue {
+  std::string key;
+  double value = 0.0;
+  bool integer = false;  // write as an integer
+  bool null = false;     // write null (not applicable / never happened)
+};
+struct SummaryBlock {
+  std::string name;
+  std::vector<SummaryValue> values;
+};
 
 // Per-agent random streams, keyed by robot id (see core/rng.h).
 class RngStreams {
@@ -44,6 +57,11 @@ class TeamStrategy {
   }
   // Extra trace.csv columns this strategy fills (AgentDecision::extra, in order).
   virtual std::vector<std::string> extra_columns() const { return {}; }
+  // Read after the episode ends.
+  virtual std::optional<SummaryBlock> summary_block() const { return std::nullopt; }
+  // The outcome when max_steps is reached while running. A strategy whose goal is to hold a
+  // state (seed 002: L inside the band) may turn the timeout into its success.
+  virtual Outcome on_timeout() const { return Outcome::Timeout; }
 };
 
 class EvaderStrategy {

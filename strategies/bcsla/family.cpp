@@ -1,0 +1,12 @@
+// The bcsla family's strategies: catalog entries (names, parameters, the papers' defaults)
+// and factories.
+#include "strategies/registry.h"
+
+namespace hunt {
+
+StrategyFamily bcsla_family() {
+  StrategyFamily f;
+  return f;
+}
+
+}  // namespace hunt

@@ -1,0 +1,39 @@
+// Every strategy the build knows, grouped in families (one per paper, plus the engine's
+// baselines). Each family lists its strategies' catalog entries (names, parameter schemas,
+// the papers' defaults) with a factory; strategy_catalog() and make_*_strategy() read them
+// all. Adding a family is one line in registry.cpp.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/strategy.h"
+#include "core/strategy_catalog.h"
+#include "core/world_spec.h"
+
+namespace hunt {
+
+struct TeamEntry {
+  StrategyInfo info;
+  std::function<std::unique_ptr<TeamStrategy>(const WorldSpec&)> make;
+};
+
+struct EvaderEntry {
+  StrategyInfo info;
+  std::function<std::unique_ptr<EvaderStrategy>(const WorldSpec&)> make;
+};
+
+struct StrategyFamily {
+  std::vector<TeamEntry> teams;
+  std::vector<EvaderEntry> evaders;
+};
+
+StrategyFamily engine_family();  // strategies/engine_family.cpp: greedy; safety-motion, random, static
+StrategyFamily bcsla_family();   // strategies/bcsla/family.cpp: seed 000 (bcsla, bcslf, dsla, dslf)
+StrategyFamily lilcs_family();   // strategies/lilcs/family.cpp: seed 001 (lilcs)
+StrategyFamily ddr_family();     // strategies/ddr/family.cpp: seed 002 (ddr-bounded; ddr-optimal, ddr-adversary)
+
+const std::vector<StrategyFamily>& strategy_families();
+
+}  // namespace hunt
