@@ -28,6 +28,13 @@ find_package(yaml-cpp CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OSMesa has no CMake module (stack.md). Never link libGL beside it: libOSMesa exports the
+# gl* functions itself, and with both linked nothing draws.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Freetype REQUIRED)
 
 # One library per layer; each directory's sources are globbed so adding a file needs no
 # CMake edit. Dependencies run one way: core <- physics, strategies <- apps.
@@ -44,11 +51,19 @@ file(GLOB_RECURSE HUNT_STRATEGIES_SRC CONFIGURE_DEPENDS strategies/*.cpp)
 add_library(hunt_strategies STATIC ${HUNT_STRATEGIES_SRC})
 target_link_libraries(hunt_strategies PUBLIC hunt_core)
 
+# render/: the only place that includes GL. Static library with an empty-safe glob.
+file(GLOB_RECURSE HUNT_RENDER_SRC CONFIGURE_DEPENDS render/*.cpp)
+add_library(hunt_render STATIC ${HUNT_RENDER_SRC} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/empty.cpp)
+target_link_libraries(hunt_render PUBLIC hunt_core
+                      PRIVATE PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads)
+target_compile_definitions(hunt_render PRIVATE GL_GLEXT_PROTOTYPES
+                           HUNT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+
 file(GLOB_RECURSE HUNT_APP_SRC CONFIGURE_DEPENDS apps/*.cpp)
 list(FILTER HUNT_APP_SRC EXCLUDE REGEX ".*/apps/main\\.cpp$")
 add_library(hunt_app STATIC ${HUNT_APP_SRC})
-target_link_libraries(hunt_app PUBLIC hunt_core hunt_physics hunt_strategies
-                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(hunt_app PUBLIC hunt_core hunt_physics hunt_strategies hunt_render
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads yaml-cpp)
 
 add_executable(hunt apps/main.cpp)
 target_link_libraries(hunt PRIVATE hunt_app)

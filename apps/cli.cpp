@@ -1,5 +1,7 @@
 #include "apps/cli.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/batch.h"
 #include "apps/commands.h"
 #include "core/world_loader.h"
 
@@ -38,6 +41,22 @@ int hunt_main(int argc, char** argv) {
   check_cmd->add_flag("--resolved", check.resolved,
                       "Print the world as YAML with every default made explicit");
 
+  BatchOptions batch;
+  std::string shard;
+  auto* batch_cmd = app.add_subcommand(
+      "batch", "Run many episodes from a sweep file in parallel; results.csv and aggregate.csv");
+  batch_cmd->add_option("sweep", batch.sweep, "Sweep file (YAML)");
+  batch_cmd->add_option("--out", batch.out, "Output directory (default: out/<sweep name>)");
+  batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
+  batch_cmd->add_option("--shard", shard, "Run only slice I of N disjoint slices: I/N, 0 <= I < N");
+  batch_cmd->add_flag("--resume", batch.resume, "Skip the episodes already in DIR/results.csv");
+  batch_cmd->add_flag("--quiet,-q", batch.quiet, "No progress output");
+  batch_cmd->add_flag("--reproducible", batch.reproducible,
+                      "Leave wall_seconds empty so results compare byte for byte");
+  batch_cmd->add_flag("--traces", batch.traces, "Also write DIR/traces/p<point>_s<seed>/ per episode");
+  batch_cmd->add_option("--merge", batch.merge, "Combine the results of shard directories into --out")
+      ->expected(1, -1);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -48,6 +67,13 @@ int hunt_main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check);
+    if (*batch_cmd) {
+      if (!shard.empty()) parse_shard(shard, batch.shard_index, batch.shard_count);
+      if (batch.merge.empty() && batch.sweep.empty()) throw UsageError("batch: a SWEEP file (or --merge DIR...) is required");
+      if (!batch.merge.empty() && !batch.sweep.empty()) throw UsageError("batch: --merge combines directories; give no SWEEP");
+      batch.progress_tty = ::isatty(2) != 0;
+      return batch_command(batch);
+    }
   } catch (const InputError& e) {
     std::cerr << "hunt: error: " << e.what() << "\n";
     return 2;

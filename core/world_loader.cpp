@@ -1,5 +1,7 @@
 #include "core/world_loader.h"
 
+#include "core/yaml_document.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -89,101 +91,9 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 }
 
 // ---------------------------------------------------------------------------------------
-// Text checks before YAML sees the bytes
+// Text checks and YAML parsing live in core/yaml_document.cpp (shared with sweep files).
 
 namespace {
-
-struct TextPos {
-  int line = 1, col = 1;
-};
-
-TextPos position_of(const std::string& text, size_t offset) {
-  TextPos p;
-  for (size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++p.line;
-      p.col = 1;
-    } else {
-      ++p.col;
-    }
-  }
-  return p;
-}
-
-std::string hex_byte(unsigned char c) {
-  const char* digits = "0123456789abcdef";
-  return std::string("0x") + digits[c >> 4] + digits[c & 15];
-}
-
-// Length of the well-formed UTF-8 sequence at text[i] (RFC 3629: no overlongs,
-// surrogates or code points past U+10FFFF), or 0.
-size_t utf8_sequence_length(const std::string& text, size_t i) {
-  auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  size_t len;
-  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) {
-    len = 2;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    len = 3;
-    if (c == 0xE0) lo = 0xA0;
-    if (c == 0xED) hi = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    len = 4;
-    if (c == 0xF0) lo = 0x90;
-    if (c == 0xF4) hi = 0x8F;
-  } else {
-    return 0;
-  }
-  if (i + len > text.size()) return 0;
-  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (size_t k = 2; k < len; ++k)
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  return len;
-}
-
-// Rejects what is not UTF-8 text: bad sequences, NUL and other control bytes (YAML
-// allows only tab, LF and CR among them).
-void check_text(const std::string& text, const std::string& source) {
-  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
-                           (text[0] == '\xFE' && text[1] == '\xFF')))
-    throw InputError(source, 1, 1, "", "not UTF-8 text (looks like UTF-16; save it as UTF-8)");
-  for (size_t i = 0; i < text.size();) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    const size_t len = utf8_sequence_length(text, i);
-    auto fail = [&](const std::string& problem) {
-      const TextPos p = position_of(text, i);
-      throw InputError(source, p.line, p.col, "", problem);
-    };
-    if (len == 0) fail("not UTF-8 text: invalid byte " + hex_byte(c));
-    if (c == 0) fail("not text: contains a NUL byte");
-    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
-      fail("not text: control character " + hex_byte(c));
-    i += len;
-  }
-}
-
-YAML::Node parse_document(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::DeepRecursion& e) {
-    throw InputError(source, e.mark.line + 1, e.mark.column + 1, "",
-                     "not valid YAML: nesting is too deep");
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
-    const int col = e.mark.is_null() ? 1 : e.mark.column + 1;
-    throw InputError(source, line, col, "", "not valid YAML: " + e.msg);
-  }
-  if (docs.empty()) throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw InputError(source, m.is_null() ? 1 : m.line + 1, m.is_null() ? 1 : m.column + 1, "",
-                     "more than one YAML document ('---'); a world file holds exactly one");
-  }
-  return docs[0];
-}
 
 // ---------------------------------------------------------------------------------------
 // Locations: every node knows its key path and where it was written
@@ -910,8 +820,7 @@ WorldSpec load_world_text(const std::string& text, const std::string& source,
                           const StrategyCatalog& catalog) {
   const std::string name = source.empty() ? "<text>" : source;
   try {
-    check_text(text, name);
-    const YAML::Node doc = parse_document(text, name);
+    const YAML::Node doc = parse_yaml_text(text, name, "world file");
     Ctx ctx(name, catalog);
     const Val root = ctx.root(doc);
     // Before the overrides, which would otherwise be blamed for a bad file.
@@ -937,15 +846,7 @@ WorldSpec load_world_text(const std::string& text, const std::string& source,
 
 WorldSpec load_world_file(const std::string& path, const std::vector<std::string>& overrides,
                           const StrategyCatalog& catalog) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, 1, 1, "", "is a directory, not a world file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 1, 1, "", "cannot open the world file (missing or unreadable)");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(path, 1, 1, "", "cannot read the world file");
-  return load_world_text(buf.str(), path, overrides, catalog);
+  return load_world_text(read_text_file(path, "world file"), path, overrides, catalog);
 }
 
 }  // namespace hunt

@@ -4,7 +4,8 @@ set -euo pipefail
 PKGS=(g++ cmake ninja-build pkg-config
       libbox2d-dev libeigen3-dev libosmesa6-dev libpng-dev zlib1g-dev
       libgtest-dev libbenchmark-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-      libfreetype-dev fonts-dejavu-core)
+      libfreetype-dev fonts-dejavu-core
+      parallel)  # GNU parallel: sharded batches (tests and docs)
 missing=()
 for p in "${PKGS[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -1,0 +1,485 @@
+#include "apps/batch.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "apps/atomic_file.h"
+#include "apps/batch_stats.h"
+#include "apps/commands.h"
+#include "apps/episode.h"
+#include "apps/number_format.h"
+#include "apps/summary.h"
+#include "apps/trace_writer.h"
+#include "core/sweep_spec.h"
+#include "core/world_loader.h"
+#include "strategies/catalog.h"
+
+namespace hunt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+const char* kResultColumns = "seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds";
+
+std::string results_header(const SweepSpec& s) {
+  std::string h = "point";
+  for (const auto& k : s.keys()) h += "," + csv_field(k);
+  return h + "," + kResultColumns;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Splits text into complete lines (those ending in '\n'); `tail` gets a trailing partial
+// line (an interrupted write), which callers drop.
+std::vector<std::string> complete_lines(const std::string& text, size_t* complete_bytes) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  for (size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') {
+      lines.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
+  if (complete_bytes) *complete_bytes = start;
+  return lines;
+}
+
+struct Row {
+  size_t point = 0;
+  uint64_t seed = 0;
+  std::string line;
+};
+
+// Canonical order: grid point, then seed.
+void sort_rows(std::vector<Row>& rows) {
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return a.point != b.point ? a.point < b.point : a.seed < b.seed;
+  });
+}
+
+Row parse_row(const std::string& line, size_t n_keys, const std::string& where) {
+  const std::vector<std::string> f = csv_split(line);
+  const size_t want = 1 + n_keys + 7;
+  if (f.size() != want)
+    throw UsageError(where + ": a results row has " + std::to_string(f.size()) + " fields, expected " +
+                     std::to_string(want));
+  Row r;
+  try {
+    r.point = std::stoull(f[0]);
+    r.seed = std::stoull(f[1 + n_keys]);
+  } catch (const std::exception&) {
+    throw UsageError(where + ": malformed results row: " + line);
+  }
+  r.line = line;
+  return r;
+}
+
+size_t header_keys(const std::string& header) {
+  const auto f = csv_split(header);
+  return f.size() >= 8 ? f.size() - 8 : 0;
+}
+
+std::string sorted_results(const std::string& header, std::vector<Row> rows) {
+  sort_rows(rows);
+  std::string out = header + "\n";
+  for (const auto& r : rows) out += r.line + "\n";
+  return out;
+}
+
+class Progress {
+ public:
+  Progress(size_t total, bool tty, bool quiet) : total_(total), tty_(tty), quiet_(quiet) {
+    t0_ = std::chrono::steady_clock::now();
+  }
+  void done_one(bool success) {
+    done_.fetch_add(1);
+    if (success) successes_.fetch_add(1);
+  }
+  void print(bool final) {
+    if (quiet_) return;
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const size_t d = done_.load();
+    const double rate = secs > 0 ? d / secs : 0.0;
+    const double eta = rate > 0 ? (total_ - d) / rate : 0.0;
+    char buf[256];
+    if (tty_) {
+      const int width = 30;
+      const int fill = total_ ? static_cast<int>(width * d / total_) : width;
+      std::string bar(fill, '#');
+      bar += std::string(width - fill, '.');
+      std::snprintf(buf, sizeof buf, "\r[%s] %zu/%zu  %.1f ep/s  ETA %.0fs  successes %zu ", bar.c_str(),
+                    d, total_, rate, eta, successes_.load());
+      std::cerr << buf << (final ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(buf, sizeof buf, "batch: %zu/%zu episodes, %.1f ep/s, ETA %.0fs, successes %zu\n", d,
+                    total_, rate, eta, successes_.load());
+      std::cerr << buf << std::flush;
+    }
+  }
+  bool tty() const { return tty_; }
+
+ private:
+  size_t total_;
+  bool tty_, quiet_;
+  std::atomic<size_t> done_{0}, successes_{0};
+  std::chrono::steady_clock::time_point t0_;
+};
+
+// Loads the world of every grid point once; an error caused by a sweep value is reported
+// at that value in the sweep file.
+std::vector<WorldSpec> load_points(const SweepSpec& s) {
+  std::vector<WorldSpec> specs;
+  const auto keys = s.keys();
+  for (size_t p = 0; p < s.point_count(); ++p) {
+    const auto values = s.point(p);
+    std::vector<std::string> sets = s.sets;
+    for (size_t k = 0; k < keys.size(); ++k) sets.push_back(keys[k] + "=" + values[k]->text);
+    try {
+      specs.push_back(load_world_file(s.world, sets, strategy_catalog()));
+    } catch (const InputError& e) {
+      for (size_t k = 0; k < keys.size(); ++k)
+        if (e.file() == "--set " + keys[k] + "=" + values[k]->text) {
+          const bool in_zip = k < s.zip.size();
+          throw InputError(s.source, values[k]->line, values[k]->col,
+                           std::string(in_zip ? "zip." : "grid.") + keys[k], e.problem());
+        }
+      for (const auto& set : s.sets)
+        if (e.file() == "--set " + set) throw InputError(s.source, 1, 1, "set", set + ": " + e.problem());
+      throw;
+    }
+  }
+  return specs;
+}
+
+std::string result_line(const SweepSpec& s, size_t point, uint64_t seed, const EpisodeResult& r,
+                        bool reproducible) {
+  std::string l = std::to_string(point);
+  for (const auto* v : s.point(point)) l += "," + csv_field(v->text);
+  l += "," + std::to_string(seed) + "," + to_string(r.outcome) + "," + std::to_string(r.steps) + ",";
+  if (r.capture_step) l += std::to_string(*r.capture_step);
+  l += "," + std::to_string(r.collisions) + ",";
+  if (std::isfinite(r.min_clearance)) l += fmt_double(r.min_clearance);
+  l += ",";
+  if (!reproducible) l += fmt_double(r.wall_seconds);
+  return l;
+}
+
+int merge_command(const BatchOptions& o) {
+  if (o.out.empty()) throw UsageError("--merge needs --out DIR");
+  std::string header;
+  std::map<std::pair<size_t, uint64_t>, std::string> rows;
+  for (const auto& dir : o.merge) {
+    const fs::path p = fs::path(dir) / "results.csv";
+    if (!fs::exists(p)) throw UsageError("--merge " + dir + ": no results.csv there");
+    const std::vector<std::string> lines = complete_lines(read_all(p), nullptr);
+    if (lines.empty()) throw UsageError(p.string() + ": empty");
+    if (header.empty()) header = lines[0];
+    if (lines[0] != header)
+      throw UsageError(p.string() + ": its columns differ from the other shards' (a different sweep?)");
+    const size_t nk = header_keys(header);
+    for (size_t i = 1; i < lines.size(); ++i) {
+      const Row r = parse_row(lines[i], nk, p.string());
+      const auto key = std::make_pair(r.point, r.seed);
+      const auto it = rows.find(key);
+      if (it == rows.end()) rows.emplace(key, r.line);
+    }
+  }
+  std::vector<Row> all;
+  for (const auto& [k, line] : rows) all.push_back({k.first, k.second, line});
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw UsageError("--out " + o.out + ": " + ec.message());
+  const std::string results = sorted_results(header, all);
+  write_file_atomic((fs::path(o.out) / "results.csv").string(), results);
+  write_file_atomic((fs::path(o.out) / "aggregate.csv").string(), aggregate_csv(results));
+  if (!o.quiet) std::cerr << "merged " << all.size() << " episodes from " << o.merge.size() << " directories into " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
+}
+
+std::vector<std::string> csv_split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string aggregate_csv(const std::string& results_csv) {
+  const std::vector<std::string> lines = complete_lines(results_csv, nullptr);
+  if (lines.empty()) return "";
+  const std::vector<std::string> head = csv_split(lines[0]);
+  const size_t nk = header_keys(lines[0]);
+  struct Acc {
+    std::vector<std::string> keys;
+    long runs = 0, captured = 0, goal = 0, timeout = 0, escaped = 0;
+    std::vector<double> steps, wall;
+  };
+  std::map<size_t, Acc> acc;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> f = csv_split(lines[i]);
+    if (f.size() != nk + 8) continue;
+    Acc& a = acc[std::stoull(f[0])];
+    if (a.keys.empty()) a.keys.assign(f.begin() + 1, f.begin() + 1 + static_cast<long>(nk));
+    const std::string& outcome = f[nk + 2];
+    ++a.runs;
+    const bool success = outcome == "captured" || outcome == "goal_reached";
+    a.captured += outcome == "captured";
+    a.goal += outcome == "goal_reached";
+    a.timeout += outcome == "timeout";
+    a.escaped += outcome == "escaped";
+    if (success) a.steps.push_back(std::stod(f[nk + 3]));
+    if (!f[nk + 7].empty()) a.wall.push_back(std::stod(f[nk + 7]));
+  }
+  std::string out = "point";
+  for (size_t k = 0; k < nk; ++k) out += "," + csv_field(head[1 + k]);
+  out += ",runs,captured,goal_reached,timeout,escaped,capture_rate,capture_ci95_low,capture_ci95_high,"
+         "success_rate,mean_steps,median_steps,p90_steps,mean_wall_seconds\n";
+  for (const auto& [point, a] : acc) {
+    out += std::to_string(point);
+    for (const auto& k : a.keys) out += "," + csv_field(k);
+    const Interval95 ci = wilson_interval(a.captured, a.runs);
+    out += "," + std::to_string(a.runs) + "," + std::to_string(a.captured) + "," + std::to_string(a.goal) +
+           "," + std::to_string(a.timeout) + "," + std::to_string(a.escaped) + "," +
+           fmt_double(static_cast<double>(a.captured) / a.runs) + "," + fmt_double(ci.lo) + "," +
+           fmt_double(ci.hi) + "," + fmt_double(static_cast<double>(a.captured + a.goal) / a.runs) + ",";
+    if (!a.steps.empty())
+      out += fmt_double(mean_of(a.steps)) + "," + fmt_double(median_of(a.steps)) + "," +
+             fmt_double(percentile_of(a.steps, 0.9));
+    else
+      out += ",,";
+    out += ",";
+    if (!a.wall.empty()) out += fmt_double(mean_of(a.wall));
+    out += "\n";
+  }
+  return out;
+}
+
+void parse_shard(const std::string& text, int& index, int& count) {
+  const size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    size_t a = 0, b = 0;
+    index = std::stoi(text.substr(0, slash), &a);
+    count = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw UsageError("--shard " + text + ": expected I/N with integers, e.g. 0/4");
+  }
+  if (count < 1 || index < 0 || index >= count)
+    throw UsageError("--shard " + text + ": need 0 <= I < N");
+}
+
+int batch_command(const BatchOptions& o) {
+  if (!o.merge.empty()) return merge_command(o);
+  const SweepSpec sweep = load_sweep_file(o.sweep);
+  const std::vector<WorldSpec> specs = load_points(sweep);  // validates everything first
+  const fs::path out = o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out);
+  const fs::path results_path = out / "results.csv";
+  const std::string header = results_header(sweep);
+  const size_t nk = sweep.keys().size();
+
+  // Which episodes are already done (--resume), repairing a torn last row.
+  std::set<std::pair<size_t, uint64_t>> done;
+  std::error_code ec;
+  if (fs::exists(results_path, ec)) {
+    if (!o.resume)
+      throw UsageError(results_path.string() +
+                       " already exists: pass --resume to continue that sweep, or choose another --out");
+    size_t complete = 0;
+    const std::string text = read_all(results_path);
+    const std::vector<std::string> lines = complete_lines(text, &complete);
+    if (lines.empty() || lines[0] != header)
+      throw UsageError(results_path.string() + " was written by a different sweep (its columns differ)");
+    for (size_t i = 1; i < lines.size(); ++i) {
+      const Row r = parse_row(lines[i], nk, results_path.string());
+      done.insert({r.point, r.seed});
+    }
+    if (complete < text.size()) fs::resize_file(results_path, complete);  // a torn row
+  } else {
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+      throw UsageError("--out " + out.string() + ": cannot create the output directory");
+    AtomicFile f(results_path.string());
+    f.write(header + "\n");
+    f.commit();
+  }
+
+  // The episodes of this shard still to run, in canonical order.
+  struct Job {
+    size_t point;
+    uint64_t seed;
+  };
+  std::vector<Job> jobs;
+  const size_t S = sweep.seeds.size();
+  for (size_t e = 0; e < sweep.episode_count(); ++e) {
+    if (static_cast<int>(e % static_cast<size_t>(o.shard_count)) != o.shard_index) continue;
+    const Job j{e / S, sweep.seeds[e % S]};
+    if (!done.count({j.point, j.seed})) jobs.push_back(j);
+  }
+
+  const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot append to " + results_path.string());
+  std::mutex write_mu;
+  Progress progress(jobs.size(), o.progress_tty, o.quiet);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::string failure;
+
+  g_interrupted.store(false);
+  struct sigaction sa {}, old_int {}, old_term {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+
+  auto worker = [&] {
+    for (;;) {
+      if (g_interrupted.load() || failed.load()) return;
+      const size_t k = next.fetch_add(1);
+      if (k >= jobs.size()) return;
+      const Job& j = jobs[k];
+      try {
+        WorldSpec spec = specs[j.point];  // each episode has its own copy and engine
+        spec.seed = j.seed;
+        EpisodeResult r;
+        if (o.traces) {
+          const fs::path dir = out / "traces" / ("p" + std::to_string(j.point) + "_s" + std::to_string(j.seed));
+          fs::create_directories(dir);
+          const EpisodeColumns cols = episode_columns(spec);
+          AtomicFile trace((dir / "trace.csv").string());
+          TraceWriter w(trace, cols.team, cols.evader);
+          r = run_episode(spec, &w);
+          trace.commit();
+          write_file_atomic((dir / "summary.json").string(), summary_json(spec, r, !o.reproducible));
+        } else {
+          r = run_episode(spec, nullptr);
+        }
+        const std::string line = result_line(sweep, j.point, j.seed, r, o.reproducible);
+        {
+          std::lock_guard<std::mutex> lock(write_mu);
+          // One write() per row: a crash loses at most the in-flight episodes.
+          const std::string row = line + "\n";
+          if (::write(fd, row.data(), row.size()) != static_cast<ssize_t>(row.size()))
+            throw std::runtime_error("cannot write " + results_path.string());
+        }
+        progress.done_one(r.outcome == Outcome::Captured || r.outcome == Outcome::GoalReached);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(write_mu);
+        if (!failed.exchange(true)) failure = e.what();
+        return;
+      }
+    }
+  };
+
+  const int n_threads = std::max(1, o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+  const int started = std::min<int>(n_threads, static_cast<int>(std::max<size_t>(1, jobs.size())));
+  std::atomic<int> active{started};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < started; ++t)
+    threads.emplace_back([&] {
+      worker();
+      active.fetch_sub(1);
+    });
+  {
+    // Progress: redraw often on a terminal, a plain line every 10 s otherwise.
+    const auto period = progress.tty() ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
+    auto last = std::chrono::steady_clock::now();
+    while (active.load() > 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (std::chrono::steady_clock::now() - last >= period) {
+        progress.print(false);
+        last = std::chrono::steady_clock::now();
+      }
+    }
+  }
+  for (auto& th : threads) th.join();
+  ::fsync(fd);
+  ::close(fd);
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  progress.print(true);
+  if (failed.load()) throw std::runtime_error("an episode failed: " + failure);
+
+  // Canonical results.csv (sorted by grid point and seed, read back from disk: memory
+  // stays flat while the episodes run), and the aggregate of everything done so far.
+  std::vector<Row> all;
+  {
+    std::set<std::pair<size_t, uint64_t>> seen;
+    const std::vector<std::string> lines = complete_lines(read_all(results_path), nullptr);
+    for (size_t i = 1; i < lines.size(); ++i) {
+      Row r = parse_row(lines[i], nk, results_path.string());
+      if (seen.insert({r.point, r.seed}).second) all.push_back(std::move(r));
+    }
+  }
+  const std::string results = sorted_results(header, all);
+  const bool interrupted = g_interrupted.load();
+  if (!interrupted) write_file_atomic(results_path.string(), results);
+  write_file_atomic((out / "aggregate.csv").string(), aggregate_csv(results));
+  if (interrupted) {
+    std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in " << results_path.string()
+              << " — run again with --resume to finish\n";
+    return 130;
+  }
+  if (!o.quiet)
+    std::cerr << "hunt batch: " << all.size() << " episodes in " << results_path.string() << " and "
+              << (out / "aggregate.csv").string() << "\n";
+  return 0;
+}
+
+}  // namespace hunt

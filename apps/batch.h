@@ -1,0 +1,38 @@
+// `hunt batch` (interface.md §4): many episodes from a sweep file, in parallel threads,
+// resumable, shardable, with results.csv (one row per episode) and aggregate.csv (one
+// row per grid point).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hunt {
+
+struct BatchOptions {
+  std::string sweep;
+  std::string out;              // default: out/<sweep name>
+  int jobs = 0;                 // 0: all cores
+  int shard_index = 0, shard_count = 1;
+  bool resume = false;
+  bool quiet = false;
+  bool reproducible = false;    // wall_seconds left empty, so files compare byte for byte
+  bool traces = false;          // also write each episode's trace.csv + summary.json
+  std::vector<std::string> merge;  // --merge DIR...: combine shards instead of running
+  bool progress_tty = false;    // set by the caller: stderr is a terminal
+};
+
+// Parses "I/N" (0 <= I < N); throws UsageError.
+void parse_shard(const std::string& text, int& index, int& count);
+
+// Returns the exit status: 0 done, 130 interrupted (results so far kept; --resume goes on).
+int batch_command(const BatchOptions& o);
+
+// CSV helpers (exposed for tests).
+std::string csv_field(const std::string& s);
+std::vector<std::string> csv_split(const std::string& line);
+
+// Writes aggregate.csv text from results.csv text (rows in any order).
+std::string aggregate_csv(const std::string& results_csv);
+
+}  // namespace hunt

@@ -1,0 +1,243 @@
+#include "core/sweep_spec.h"
+
+#include <filesystem>
+#include <cctype>
+#include <limits>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/world_loader.h"
+#include "core/yaml_document.h"
+
+namespace hunt {
+
+namespace {
+
+struct Where {
+  int line = 1, col = 1;
+};
+
+Where where(const YAML::Node& n, Where fallback = {}) {
+  const YAML::Mark m = n.Mark();
+  if (m.is_null() || m.line < 0) return fallback;
+  return {m.line + 1, m.column + 1};
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+  [[noreturn]] void fail(Where w, const std::string& key, const std::string& problem) const {
+    throw InputError(source_, w.line, w.col, key, problem);
+  }
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+std::string flow_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+bool is_key_path(const std::string& k) {
+  if (k.empty()) return false;
+  for (char c : k)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+          c == '[' || c == ']'))
+      return false;
+  return true;
+}
+
+std::vector<SweepAxis> read_axes(const Reader& r, const YAML::Node& map, const std::string& section,
+                                 Where at) {
+  if (!map.IsMap()) r.fail(where(map, at), section, "expected a map of key path -> list of values");
+  std::vector<SweepAxis> axes;
+  for (const auto& kv : map) {
+    const Where kw = where(kv.first, at);
+    if (!kv.first.IsScalar()) r.fail(kw, section, "keys must be world key paths");
+    const std::string key = kv.first.Scalar();
+    const std::string path = section + "." + key;
+    for (const auto& a : axes)
+      if (a.key == key) r.fail(kw, path, "duplicate key");
+    if (!is_key_path(key))
+      r.fail(kw, path, "not a key path (like team.strategy, evader.pose or robots[0].pose)");
+    if (!kv.second.IsSequence() || kv.second.size() == 0)
+      r.fail(where(kv.second, kw), path, "expected a non-empty list of values");
+    SweepAxis axis;
+    axis.key = key;
+    axis.line = kw.line;
+    axis.col = kw.col;
+    for (const auto& v : kv.second) {
+      const Where vw = where(v, kw);
+      if (!v.IsDefined() || v.IsNull())
+        r.fail(vw, path, "a value is empty");
+      axis.values.push_back({flow_text(v), vw.line, vw.col});
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+uint64_t read_u64(const Reader& r, const YAML::Node& n, const std::string& key, Where at) {
+  const Where w = where(n, at);
+  if (!n.IsScalar()) r.fail(w, key, "expected a non-negative integer");
+  const std::string s = n.Scalar();
+  if (s.empty() || s.size() > 19) r.fail(w, key, "expected a non-negative integer, got '" + s + "'");
+  uint64_t v = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') r.fail(w, key, "expected a non-negative integer, got '" + s + "'");
+    v = v * 10 + static_cast<uint64_t>(c - '0');
+  }
+  return v;
+}
+
+std::vector<uint64_t> read_seeds(const Reader& r, const YAML::Node& n, Where at) {
+  const Where w = where(n, at);
+  std::vector<uint64_t> seeds;
+  if (n.IsSequence()) {
+    if (n.size() == 0) r.fail(w, "seeds", "expected at least one seed");
+    for (size_t i = 0; i < n.size(); ++i)
+      seeds.push_back(read_u64(r, n[i], "seeds[" + std::to_string(i) + "]", w));
+  } else if (n.IsMap()) {
+    uint64_t from = 1, count = 0;
+    bool have_count = false;
+    for (const auto& kv : n) {
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      const Where kw = where(kv.first, w);
+      if (k == "from") {
+        from = read_u64(r, kv.second, "seeds.from", kw);
+      } else if (k == "count") {
+        count = read_u64(r, kv.second, "seeds.count", kw);
+        have_count = true;
+      } else {
+        const std::string s = did_you_mean(k, {"from", "count"});
+        r.fail(kw, "seeds." + k,
+               "unknown key" + (s.empty() ? std::string("; expected from, count")
+                                          : "; did you mean '" + s + "'?"));
+      }
+    }
+    if (!have_count) r.fail(w, "seeds.count", "missing required key 'count'");
+    if (count == 0 || count > 10'000'000) r.fail(w, "seeds.count", "must be between 1 and 10000000");
+    if (from > std::numeric_limits<uint64_t>::max() - count) r.fail(w, "seeds", "seed range overflows");
+    for (uint64_t i = 0; i < count; ++i) seeds.push_back(from + i);
+  } else {
+    r.fail(w, "seeds", "expected {from: N, count: M} or a list of seeds");
+  }
+  for (size_t i = 0; i < seeds.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (seeds[i] == seeds[j]) r.fail(w, "seeds", "seed " + std::to_string(seeds[i]) + " is listed twice");
+  return seeds;
+}
+
+}  // namespace
+
+std::vector<std::string> SweepSpec::keys() const {
+  std::vector<std::string> k;
+  for (const auto& a : zip) k.push_back(a.key);
+  for (const auto& a : grid) k.push_back(a.key);
+  return k;
+}
+
+size_t SweepSpec::point_count() const {
+  size_t n = zip.empty() ? 1 : zip.front().values.size();
+  for (const auto& a : grid) n *= a.values.size();
+  return n;
+}
+
+std::vector<const SweepValue*> SweepSpec::point(size_t i) const {
+  std::vector<const SweepValue*> out(zip.size() + grid.size());
+  // Last grid key fastest, the zip index slowest.
+  for (size_t g = grid.size(); g-- > 0;) {
+    const size_t n = grid[g].values.size();
+    out[zip.size() + g] = &grid[g].values[i % n];
+    i /= n;
+  }
+  for (size_t z = 0; z < zip.size(); ++z) out[z] = &zip[z].values[i];
+  return out;
+}
+
+SweepSpec load_sweep_text(const std::string& text, const std::string& source,
+                          const std::string& base_dir) {
+  const Reader r(source);
+  const YAML::Node doc = parse_yaml_text(text, source, "sweep file");
+  if (!doc.IsMap()) r.fail(where(doc), "", "the top level must be a map (name, world, grid, seeds, ...)");
+  SweepSpec s;
+  s.source = source;
+  const std::vector<std::string> allowed{"name", "description", "world", "set", "grid", "zip", "seeds"};
+  bool have_seeds = false;
+  Where world_at{1, 1};
+  std::string world_rel;
+  std::vector<std::string> seen;
+  for (const auto& kv : doc) {
+    const Where kw = where(kv.first);
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    for (const auto& o : seen)
+      if (o == k) r.fail(kw, k, "duplicate key");
+    seen.push_back(k);
+    const Where vw = where(kv.second, kw);
+    if (k == "name") {
+      if (!kv.second.IsScalar() || kv.second.Scalar().empty()) r.fail(vw, k, "expected a name");
+      s.name = kv.second.Scalar();
+    } else if (k == "description") {
+      if (!kv.second.IsScalar()) r.fail(vw, k, "expected text");
+    } else if (k == "world") {
+      if (!kv.second.IsScalar() || kv.second.Scalar().empty()) r.fail(vw, k, "expected a world file path");
+      world_rel = kv.second.Scalar();
+      world_at = vw;
+    } else if (k == "set") {
+      if (!kv.second.IsSequence()) r.fail(vw, k, "expected a list of KEY=VALUE strings");
+      for (size_t i = 0; i < kv.second.size(); ++i) {
+        const YAML::Node& e = kv.second[i];
+        if (!e.IsScalar() || e.Scalar().find('=') == std::string::npos)
+          r.fail(where(e, vw), "set[" + std::to_string(i) + "]", "expected a KEY=VALUE string");
+        s.sets.push_back(e.Scalar());
+      }
+    } else if (k == "grid") {
+      s.grid = read_axes(r, kv.second, "grid", vw);
+    } else if (k == "zip") {
+      s.zip = read_axes(r, kv.second, "zip", vw);
+      for (const auto& a : s.zip)
+        if (a.values.size() != s.zip.front().values.size())
+          r.fail({a.line, a.col}, "zip." + a.key,
+                 "zip lists must have the same length (" + std::to_string(a.values.size()) +
+                     " here, " + std::to_string(s.zip.front().values.size()) + " for " +
+                     s.zip.front().key + ")");
+    } else if (k == "seeds") {
+      s.seeds = read_seeds(r, kv.second, vw);
+      have_seeds = true;
+    } else {
+      const std::string sug = did_you_mean(k, allowed);
+      r.fail(kw, k, "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, grid, zip, seeds"
+                                                 : "; did you mean '" + sug + "'?"));
+    }
+  }
+  if (s.name.empty()) r.fail({1, 1}, "name", "missing required key 'name'");
+  if (world_rel.empty()) r.fail({1, 1}, "world", "missing required key 'world'");
+  if (!have_seeds) r.fail({1, 1}, "seeds", "missing required key 'seeds'");
+  for (const auto& z : s.zip)
+    for (const auto& g : s.grid)
+      if (z.key == g.key) r.fail({g.line, g.col}, "grid." + g.key, "also swept in zip");
+  // A relative world path is taken from the sweep file's folder if it exists there, else
+  // from the current directory (sweeps/ files name worlds/… from the project root).
+  namespace fs = std::filesystem;
+  const fs::path rel(world_rel);
+  std::error_code ec;
+  if (rel.is_relative() && fs::exists(fs::path(base_dir) / rel, ec))
+    s.world = (fs::path(base_dir) / rel).lexically_normal().string();
+  else if (fs::exists(rel, ec))
+    s.world = rel.string();
+  else
+    r.fail(world_at, "world", "world file '" + world_rel + "' not found (relative paths are "
+                              "looked up beside the sweep file, then in the current directory)");
+  return s;
+}
+
+SweepSpec load_sweep_file(const std::string& path) {
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  return load_sweep_text(read_text_file(path, "sweep file"), path, base.empty() ? "." : base);
+}
+
+}  // namespace hunt

@@ -1,0 +1,46 @@
+// A sweep (interface.md §4): a base world, a grid over key paths (cartesian product) and/or
+// a zip of paired lists, and seeds. Every episode is identified by its grid point and seed.
+// Like WorldSpec, loaded once and never mutated.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hunt {
+
+struct SweepValue {
+  std::string text;      // the value as YAML flow text, ready for KEY=VALUE
+  int line = 0, col = 0; // where it is written in the sweep file (1-based)
+};
+
+struct SweepAxis {
+  std::string key;  // a world key path, e.g. team.strategy or evader.pose
+  std::vector<SweepValue> values;
+  int line = 0, col = 0;
+};
+
+struct SweepSpec {
+  std::string name;
+  std::string source;  // the sweep file
+  std::string world;   // the base world file, resolved to a usable path
+  std::vector<std::string> sets;  // base overrides applied to every episode (KEY=VALUE)
+  std::vector<SweepAxis> zip;     // paired lists, all the same length (outermost axis)
+  std::vector<SweepAxis> grid;    // cartesian product, first key slowest
+  std::vector<uint64_t> seeds;
+
+  // The key paths that identify a grid point, in column order (zip keys, then grid keys).
+  std::vector<std::string> keys() const;
+  size_t point_count() const;
+  // The values of grid point i (aligned with keys()), with their sweep-file locations.
+  std::vector<const SweepValue*> point(size_t i) const;
+  size_t episode_count() const { return point_count() * seeds.size(); }
+};
+
+// Throws InputError (file:line:column: key: problem) for every malformed sweep.
+SweepSpec load_sweep_file(const std::string& path);
+SweepSpec load_sweep_text(const std::string& text, const std::string& source,
+                          const std::string& base_dir);
+
+}  // namespace hunt

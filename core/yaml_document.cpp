@@ -1,0 +1,132 @@
+#include "core/yaml_document.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <yaml-cpp/depthguard.h>
+
+#include "core/world_loader.h"
+
+namespace hunt {
+
+namespace {
+
+
+struct TextPos {
+  int line = 1, col = 1;
+};
+
+TextPos position_of(const std::string& text, size_t offset) {
+  TextPos p;
+  for (size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++p.line;
+      p.col = 1;
+    } else {
+      ++p.col;
+    }
+  }
+  return p;
+}
+
+std::string hex_byte(unsigned char c) {
+  const char* digits = "0123456789abcdef";
+  return std::string("0x") + digits[c >> 4] + digits[c & 15];
+}
+
+// Length of the well-formed UTF-8 sequence at text[i] (RFC 3629: no overlongs,
+// surrogates or code points past U+10FFFF), or 0.
+size_t utf8_sequence_length(const std::string& text, size_t i) {
+  auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  size_t len;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    len = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    len = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    len = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + len > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (size_t k = 2; k < len; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return len;
+}
+
+// Rejects what is not UTF-8 text: bad sequences, NUL and other control bytes (YAML
+// allows only tab, LF and CR among them).
+void check_text_impl(const std::string& text, const std::string& source) {
+  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
+                           (text[0] == '\xFE' && text[1] == '\xFF')))
+    throw InputError(source, 1, 1, "", "not UTF-8 text (looks like UTF-16; save it as UTF-8)");
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const size_t len = utf8_sequence_length(text, i);
+    auto fail = [&](const std::string& problem) {
+      const TextPos p = position_of(text, i);
+      throw InputError(source, p.line, p.col, "", problem);
+    };
+    if (len == 0) fail("not UTF-8 text: invalid byte " + hex_byte(c));
+    if (c == 0) fail("not text: contains a NUL byte");
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
+      fail("not text: control character " + hex_byte(c));
+    i += len;
+  }
+}
+
+YAML::Node parse_document_impl(const std::string& text, const std::string& source,
+                               const std::string& what) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(source, e.mark.line + 1, e.mark.column + 1, "",
+                     "not valid YAML: nesting is too deep");
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+    const int col = e.mark.is_null() ? 1 : e.mark.column + 1;
+    throw InputError(source, line, col, "", "not valid YAML: " + e.msg);
+  }
+  if (docs.empty()) throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw InputError(source, m.is_null() ? 1 : m.line + 1, m.is_null() ? 1 : m.column + 1, "",
+                     "more than one YAML document ('---'); a " + what + " holds exactly one");
+  }
+  return docs[0];
+}
+
+}  // namespace
+
+void check_text(const std::string& text, const std::string& source) { check_text_impl(text, source); }
+
+YAML::Node parse_yaml_text(const std::string& text, const std::string& source,
+                           const std::string& what) {
+  check_text(text, source);
+  return parse_document_impl(text, source, what);
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 1, 1, "", "is a directory, not a " + what);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 1, 1, "", "cannot open the " + what + " (missing or unreadable)");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError(path, 1, 1, "", "cannot read the " + what);
+  return buf.str();
+}
+
+}  // namespace hunt

@@ -1,0 +1,295 @@
+// hunt batch: determinism across --jobs and shards, merge, resume after a kill, SIGINT,
+// sweep-file errors, and the aggregate statistics.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "apps/batch.h"
+#include "apps/batch_stats.h"
+#include "../test_helpers.h"
+#include "core/sweep_spec.h"
+#include "core/world_loader.h"
+
+using namespace hunt_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string sweep_text(int steps, int seeds) {
+  return "name: t\nworld: " + world("greedy_arena.yaml") + "\nset: [max_steps=" + std::to_string(steps) +
+         "]\ngrid:\n  team.params.tau_deg: [5, 20]\n  evader.strategy: [safety-motion, static]\n"
+         "seeds: {from: 1, count: " + std::to_string(seeds) + "}\n";
+}
+
+size_t rows(const fs::path& p) {
+  size_t n = 0;
+  for (char c : slurp(p)) n += c == '\n';
+  return n;
+}
+
+// Starts `hunt ARGS` in the background; returns its pid.
+pid_t spawn_hunt(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string exe = HUNT_EXE;
+    argv.push_back(exe.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+TEST(Batch, ResultsIndependentOfJobs) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(300, 4));
+  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 1 --out " + (d / "a").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 2 --out " + (d / "b").string()).status, 0);
+  EXPECT_EQ(slurp(d / "a/results.csv"), slurp(d / "b/results.csv"));
+  EXPECT_EQ(slurp(d / "a/aggregate.csv"), slurp(d / "b/aggregate.csv"));
+  EXPECT_EQ(rows(d / "a/results.csv"), 1u + 4 * 4);
+  EXPECT_EQ(rows(d / "a/aggregate.csv"), 1u + 4);
+}
+
+TEST(Batch, ShardsMergeIntoTheUnshardedRun) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(300, 5));
+  const std::string s = (d / "s.yaml").string();
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
+  for (int i = 0; i < 3; ++i)
+    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/3 --out " +
+                       (d / ("s" + std::to_string(i))).string()).status, 0);
+  // Disjoint slices that cover everything.
+  EXPECT_EQ(rows(d / "s0/results.csv") + rows(d / "s1/results.csv") + rows(d / "s2/results.csv"), 3u + 20);
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " " +
+                     (d / "s2").string() + " --quiet --out " + (d / "m").string()).status, 0);
+  EXPECT_EQ(slurp(d / "m/results.csv"), slurp(d / "full/results.csv"));
+  EXPECT_EQ(slurp(d / "m/aggregate.csv"), slurp(d / "full/aggregate.csv"));
+}
+
+TEST(Batch, GnuParallelShards) {
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0) GTEST_FAIL() << "GNU parallel is not installed (scripts/setup.sh installs it)";
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(200, 3));
+  const std::string s = (d / "s.yaml").string();
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
+  const std::string cmd = "parallel --will-cite -j 2 " + std::string(HUNT_EXE) + " batch " + s +
+                          " --quiet --reproducible --shard {}/4 --out " + (d / "shard-{}").string() +
+                          " ::: 0 1 2 3";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "shard-0").string() + " " + (d / "shard-1").string() + " " +
+                     (d / "shard-2").string() + " " + (d / "shard-3").string() + " --quiet --out " +
+                     (d / "m").string()).status, 0);
+  EXPECT_EQ(slurp(d / "m/results.csv"), slurp(d / "full/results.csv"));
+}
+
+TEST(Batch, SlurmArrayScriptRunsEachTask) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(200, 3));
+  for (int i = 0; i < 2; ++i) {
+    const std::string cmd = "HUNT=" + std::string(HUNT_EXE) + " SLURM_ARRAY_TASK_ID=" + std::to_string(i) +
+                            " SLURM_ARRAY_TASK_COUNT=2 bash " + source_dir() +
+                            "/examples/slurm/hunt-array.sbatch " + (d / "s.yaml").string() + " " +
+                            (d / "o").string() + " >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "o/shard-0").string() + " " + (d / "o/shard-1").string() +
+                     " --quiet --out " + (d / "m").string()).status, 0);
+  EXPECT_EQ(rows(d / "m/results.csv"), 1u + 12);
+}
+
+TEST(Batch, ResumeAfterKillMatchesUninterruptedRun) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(3000, 10));
+  const std::string s = (d / "s.yaml").string();
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
+  const pid_t pid = spawn_hunt({"batch", s, "--quiet", "--reproducible", "-j", "1", "--out", (d / "k").string()});
+  // Kill it hard once a few rows are written, mid-sweep.
+  for (int i = 0; i < 2000 && (!fs::exists(d / "k/results.csv") || rows(d / "k/results.csv") < 4); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  const size_t before = rows(d / "k/results.csv");
+  ASSERT_GE(before, 4u);
+  ASSERT_LT(before, 41u) << "the sweep finished before it could be killed";
+  // Simulate a torn last row as a crash mid-write could leave.
+  {
+    std::ofstream torn(d / "k/results.csv", std::ios::app);
+    torn << "3,20,static,7,time";
+  }
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string()).status, 0);
+  EXPECT_EQ(slurp(d / "k/results.csv"), slurp(d / "full/results.csv"));
+  EXPECT_EQ(slurp(d / "k/aggregate.csv"), slurp(d / "full/aggregate.csv"));
+}
+
+TEST(Batch, SigintFinishesCleanlyAndResumes) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(3000, 10));
+  const std::string s = (d / "s.yaml").string();
+  const pid_t pid = spawn_hunt({"batch", s, "--reproducible", "-j", "1", "--out", (d / "k").string()});
+  for (int i = 0; i < 2000 && (!fs::exists(d / "k/results.csv") || rows(d / "k/results.csv") < 3); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  EXPECT_TRUE(fs::exists(d / "k/aggregate.csv"));
+  const size_t kept = rows(d / "k/results.csv");
+  EXPECT_GE(kept, 3u);
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string()).status, 0);
+  EXPECT_EQ(rows(d / "k/results.csv"), 41u);
+}
+
+TEST(Batch, ExistingResultsNeedResume) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(100, 2));
+  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string();
+  ASSERT_EQ(run_hunt(cmd).status, 0);
+  const std::string before = slurp(d / "o/results.csv");
+  const Proc p = run_hunt(cmd);
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.out.find("--resume"), std::string::npos);
+  EXPECT_EQ(slurp(d / "o/results.csv"), before);
+  // Resuming a complete sweep runs nothing and changes nothing.
+  ASSERT_EQ(run_hunt(cmd + " --resume").status, 0);
+  EXPECT_EQ(rows(d / "o/results.csv"), 1u + 8);
+}
+
+TEST(Batch, ResumeRefusesAnotherSweepsResults) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(100, 2));
+  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string()).status, 0);
+  spit(d / "t.yaml", "name: t\nworld: " + world("greedy_arena.yaml") + "\ngrid: {dt: [1]}\nseeds: [1]\n");
+  const Proc p = run_hunt("batch " + (d / "t.yaml").string() + " --quiet --resume --out " + (d / "o").string());
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.out.find("different sweep"), std::string::npos) << p.out;
+}
+
+TEST(Batch, BadShardOptionIsExit2) {
+  TempDir d;
+  spit(d / "s.yaml", sweep_text(100, 2));
+  for (const char* bad : {"3/3", "-1/2", "a/b", "1", "1/0"}) {
+    const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --shard " + bad + " --out " + (d / "o").string());
+    EXPECT_EQ(p.status, 2) << bad;
+    EXPECT_FALSE(fs::exists(d / "o")) << bad;
+  }
+}
+
+// Sweep-file errors carry file:line:column and the key, like worlds, and write nothing.
+struct BadSweep {
+  const char* name;
+  std::string text;
+  std::string where;  // expected "file:line:col: key"
+};
+
+TEST(SweepErrors, EachRuleNamesTheLocation) {
+  const std::string w = world("greedy_arena.yaml");
+  const std::vector<BadSweep> cases = {
+      {"unknown key", "name: t\nworld: " + w + "\ngird: {dt: [1]}\nseeds: [1]\n", ":3:1: gird"},
+      {"did you mean", "name: t\nworld: " + w + "\nseed: [1]\n", ":3:1: seed"},
+      {"missing seeds", "name: t\nworld: " + w + "\n", ":1:1: seeds"},
+      {"missing world", "name: t\nseeds: [1]\n", ":1:1: world"},
+      {"world not found", "name: t\nworld: nowhere.yaml\nseeds: [1]\n", ":2:8: world"},
+      {"bad seeds", "name: t\nworld: " + w + "\nseeds: {from: 1, cont: 3}\n", ":3:18: seeds.cont"},
+      {"negative seed", "name: t\nworld: " + w + "\nseeds: [-4]\n", ":3:9: seeds[0]"},
+      {"empty grid list", "name: t\nworld: " + w + "\ngrid:\n  dt: []\nseeds: [1]\n", ":4:7: grid.dt"},
+      {"zip lengths", "name: t\nworld: " + w + "\nzip:\n  dt: [1, 2]\n  max_steps: [5]\nseeds: [1]\n", ":5:3: zip.max_steps"},
+      {"bad grid value", "name: t\nworld: " + w + "\ngrid:\n  team.strategy: [greedy, gredy]\nseeds: [1]\n", ":4:27: grid.team.strategy"},
+      {"bad grid key", "name: t\nworld: " + w + "\ngrid:\n  team.parms.x: [1]\nseeds: [1]\n", ":4:"},
+      {"not yaml", "name: [t\n", ":"},
+  };
+  for (const auto& c : cases) {
+    TempDir d;
+    spit(d / "s.yaml", c.text);
+    const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --out " + (d / "o").string());
+    EXPECT_EQ(p.status, 2) << c.name << "\n" << p.out;
+    EXPECT_NE(p.out.find("s.yaml" + c.where), std::string::npos) << c.name << "\n" << p.out;
+    EXPECT_FALSE(fs::exists(d / "o")) << c.name;
+  }
+}
+
+TEST(SweepSpec, GridIsTheCartesianProductAndZipPairs) {
+  const std::string w = world("greedy_arena.yaml");
+  const hunt::SweepSpec s = hunt::load_sweep_text(
+      "name: t\nworld: " + w + "\nzip:\n  dt: [1, 2]\n  max_steps: [10, 20]\ngrid:\n  team.params.tau_deg: [5, 10, 15]\nseeds: {from: 3, count: 2}\n",
+      "t.yaml", ".");
+  EXPECT_EQ(s.point_count(), 6u);
+  EXPECT_EQ(s.episode_count(), 12u);
+  EXPECT_EQ(s.keys(), (std::vector<std::string>{"dt", "max_steps", "team.params.tau_deg"}));
+  EXPECT_EQ(s.seeds, (std::vector<uint64_t>{3, 4}));
+  const auto p4 = s.point(4);  // zip index 1 (dt 2, max_steps 20), tau 10
+  EXPECT_EQ(p4[0]->text, "2");
+  EXPECT_EQ(p4[1]->text, "20");
+  EXPECT_EQ(p4[2]->text, "10");
+}
+
+TEST(Aggregate, HandMadeResults) {
+  const std::string results =
+      "point,evader.pose,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n"
+      "0,\"[4, 0, 180]\",1,captured,100,100,0,0.1,0.5\n"
+      "0,\"[4, 0, 180]\",2,captured,300,300,0,0.1,0.5\n"
+      "0,\"[4, 0, 180]\",3,timeout,4000,,0,0.1,1.5\n"
+      "0,\"[4, 0, 180]\",4,captured,200,200,0,0.1,0.5\n"
+      "1,\"[8, 0, 180]\",1,timeout,4000,,0,0.1,1\n";
+  const std::string agg = hunt::aggregate_csv(results);
+  const auto lines = [&] {
+    std::vector<std::string> v;
+    std::stringstream ss(agg);
+    for (std::string l; std::getline(ss, l);) v.push_back(l);
+    return v;
+  }();
+  ASSERT_EQ(lines.size(), 3u);
+  const auto f = hunt::csv_split(lines[1]);
+  // point,key,runs,captured,goal,timeout,escaped,rate,lo,hi,success,mean,median,p90,wall
+  EXPECT_EQ(f[1], "[4, 0, 180]");
+  EXPECT_EQ(f[2], "4");
+  EXPECT_EQ(f[3], "3");
+  EXPECT_EQ(f[5], "1");
+  EXPECT_EQ(f[7], "0.75");
+  const hunt::Interval95 ci = hunt::wilson_interval(3, 4);
+  EXPECT_NEAR(ci.lo, 0.3006418, 1e-6);  // Wilson 95% for 3/4
+  EXPECT_NEAR(ci.hi, 0.9544127, 1e-6);
+  EXPECT_NEAR(std::stod(f[8]), ci.lo, 1e-12);
+  EXPECT_EQ(f[11], "200");  // mean of 100, 300, 200
+  EXPECT_EQ(f[12], "200");  // median
+  EXPECT_EQ(f[13], "300");  // p90 by nearest rank: ceil(0.9*3) = 3rd
+  EXPECT_EQ(f[14], "0.75");
+  const auto g = hunt::csv_split(lines[2]);
+  EXPECT_EQ(g[7], "0");
+  EXPECT_EQ(g[11], "");  // no captured runs: no step statistics
+}
+
+TEST(Aggregate, StatisticsHelpers) {
+  EXPECT_DOUBLE_EQ(hunt::median_of({3, 1, 2}), 2);
+  EXPECT_DOUBLE_EQ(hunt::median_of({4, 1, 2, 3}), 2.5);
+  EXPECT_DOUBLE_EQ(hunt::percentile_of({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 0.9), 9);
+  const hunt::Interval95 zero = hunt::wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(zero.lo, 0.0);
+  EXPECT_NEAR(zero.hi, 0.2775328, 1e-6);
+  const hunt::Interval95 all = hunt::wilson_interval(10, 10);
+  EXPECT_NEAR(all.lo, 0.7224672, 1e-6);
+  EXPECT_DOUBLE_EQ(all.hi, 1.0);
+}
+
+TEST(Csv, QuotesRoundTrip) {
+  for (const std::string s : {"plain", "[4, 0, 180]", "say \"hi\"", ""}) {
+    const auto f = hunt::csv_split("a," + hunt::csv_field(s) + ",b");
+    ASSERT_EQ(f.size(), 3u);
+    EXPECT_EQ(f[1], s);
+  }
+}
