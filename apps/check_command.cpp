@@ -4,6 +4,7 @@
 #include "apps/commands.h"
 #include "apps/number_format.h"
 #include "core/world_writer.h"
+#include "strategies/catalog.h"
 
 namespace hunt {
 
@@ -77,7 +78,7 @@ std::string describe_world(const WorldSpec& w) {
 
 int check_command(const CheckOptions& c) {
   const WorldSpec spec = load_world_for_run(c.world, c.sets, "", std::nullopt);
-  std::cout << (c.resolved ? world_to_yaml(spec) : describe_world(spec));
+  std::cout << (c.resolved ? world_to_yaml(spec, &strategy_catalog()) : describe_world(spec));
   return 0;
 }
 

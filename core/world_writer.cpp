@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+
 namespace hunt {
 
 namespace {
@@ -22,15 +24,27 @@ void agent_keys(YAML::Emitter& e, const AgentSpec& a) {
   if (a.fail_at) e << YAML::Key << "fail_at" << YAML::Value << *a.fail_at;
 }
 
-void params(YAML::Emitter& e, const Params& p) {
+void params(YAML::Emitter& e, const Params& p, const StrategyInfo* info) {
   e << YAML::Key << "params" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  for (const auto& [k, v] : p) e << YAML::Key << k << YAML::Value << v;
+  for (const auto& [k, v] : p) {
+    e << YAML::Key << k << YAML::Value;
+    const ParamInfo* pi = info ? info->param(k) : nullptr;
+    if (pi && pi->type == ParamInfo::Type::Bool)
+      e << (v != 0.0);
+    else if (pi && pi->type == ParamInfo::Type::Integer && std::abs(v) < 9e15)
+      e << static_cast<long long>(v);
+    else
+      e << v;
+  }
   e << YAML::EndMap;
 }
 
 }  // namespace
 
-std::string world_to_yaml(const WorldSpec& w) {
+std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
+  const StrategyInfo* team = catalog ? catalog->find(StrategyInfo::Kind::Team, w.team.name) : nullptr;
+  const StrategyInfo* evader =
+      catalog ? catalog->find(StrategyInfo::Kind::Evader, w.evader_strategy.name) : nullptr;
   YAML::Emitter e;
   e.SetDoublePrecision(17);  // doubles must read back exactly
   e << YAML::BeginMap;
@@ -84,11 +98,11 @@ std::string world_to_yaml(const WorldSpec& w) {
   e << YAML::Key << "evader" << YAML::Value << YAML::BeginMap;
   agent_keys(e, w.evader);
   e << YAML::Key << "strategy" << YAML::Value << w.evader_strategy.name;
-  params(e, w.evader_strategy.params);
+  params(e, w.evader_strategy.params, evader);
   e << YAML::EndMap;
   e << YAML::Key << "team" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "strategy" << YAML::Value << w.team.name;
-  params(e, w.team.params);
+  params(e, w.team.params, team);
   e << YAML::EndMap;
   if (!w.events.empty()) {
     e << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;

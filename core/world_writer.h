@@ -4,10 +4,13 @@
 
 #include <string>
 
+#include "core/strategy_catalog.h"
 #include "core/world_spec.h"
 
 namespace hunt {
 
-std::string world_to_yaml(const WorldSpec& spec);
+// With the catalog, parameters are written in their declared types (true/false for
+// booleans, whole numbers for integers) so the loader reads them back unchanged.
+std::string world_to_yaml(const WorldSpec& spec, const StrategyCatalog* catalog = nullptr);
 
 }  // namespace hunt

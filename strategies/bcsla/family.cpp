@@ -1,11 +1,77 @@
 // The bcsla family's strategies: catalog entries (names, parameters, the papers' defaults)
-// and factories.
+// and factories. The four team strategies of seed 000's Simulation 2 are one
+// implementation (bcsla_team.h) with two switches.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "strategies/bcsla/bcsla_team.h"
+#include "strategies/param_schema.h"
 #include "strategies/registry.h"
 
 namespace hunt {
 
+namespace {
+
+std::vector<ParamInfo> bcsla_params() {
+  using namespace schema;
+  return {
+      tau_deg(),
+      number("r_s", 2.0, 0.0, true, kInf, false,
+             "besieging circle radius r_s (outflank; seed 000 Table I: 2.0)"),
+      number("r_c", 0.5, 0.0, true, kInf, false,
+             "shrunk (catch) circle radius r_c (seed 000 Table I: 0.5)"),
+      number("k_d", 0.75, 0.0, true, kInf, false,
+             "distance constraint: every robot within k_d(s_max - 3r) of its r_c point (Table I: "
+             "0.75)"),
+      number("k_as", 0.9, 0.0, true, 1.0, true,
+             "leader selection: the current leader's d_lm is multiplied by k_as < 1 (Table I: 0.9)"),
+      integer("n_prediction", 20, 0, 1e9,
+              "N_prediction: steps the team predicts the lost evader before searching again "
+              "(Table I: 20)"),
+      zeta_rmax_deg(),
+      d_safe(),
+      boolean("catch_exit", false,
+              "not from the paper (bcsla.md A1): leave catch for prediction when the evader is "
+              "lost; 0 = the paper's model, catch lasts until capture"),
+      number("slip_sigma", 0.0, 0.0, false, kInf, false, "engine noise model (see docs/worlds.md)"),
+      number("sense_sigma", 0.0, 0.0, false, kInf, false, "engine noise model (see docs/worlds.md)"),
+  };
+}
+
+TeamEntry team(std::string name, std::string summary, bcsla::Variant v) {
+  StrategyInfo info;
+  info.name = std::move(name);
+  info.kind = StrategyInfo::Kind::Team;
+  info.summary = std::move(summary);
+  info.min_robots = 3;  // the paper's N >= 3 at the start; later failures are handled
+  info.params = bcsla_params();
+  return {std::move(info), [v](const WorldSpec& w) -> std::unique_ptr<TeamStrategy> {
+            return std::make_unique<bcsla::BcslaTeam>(w.team.params, v);
+          }};
+}
+
+}  // namespace
+
 StrategyFamily bcsla_family() {
   StrategyFamily f;
+  f.teams.push_back(team("bcsla",
+                         "seed 000 BCSLA: dispersion search, besieging circle r_s with an adjusting "
+                         "leader, shrink to r_c when the angle and distance constraints hold",
+                         {true, true}));
+  f.teams.push_back(team("bcslf",
+                         "seed 000 baseline BCSLF: BCSLA with the leader fixed at the first "
+                         "detection (replaced only when it fails)",
+                         {true, false}));
+  f.teams.push_back(team("dsla",
+                         "seed 000 baseline DSLA: direct seizing, catch points at r_c from detection "
+                         "on, adjusting leader",
+                         {false, true}));
+  f.teams.push_back(team("dslf",
+                         "seed 000 baseline DSLF: direct seizing with the leader fixed at the first "
+                         "detection",
+                         {false, false}));
   return f;
 }
 

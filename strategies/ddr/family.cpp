@@ -1,11 +1,110 @@
-// The ddr family's strategies: catalog entries (names, parameters, the papers' defaults)
-// and factories.
+// The ddr family's strategies (seed 002): catalog entries (names, parameters, the papers'
+// defaults) and factories. ddr-bounded drives exactly one differential-drive robot; the
+// evaders are omnidirectional. Capture does not apply to any of them.
+#include "strategies/ddr/bounded.h"
+#include "strategies/ddr/evaders.h"
+#include "strategies/param_schema.h"
 #include "strategies/registry.h"
 
 namespace hunt {
 
+namespace {
+
+ParamInfo L_goal_team() {
+  return schema::number("L_goal", 1.25, 0.0, true, schema::kInf, false,
+                        "goal distance L_G (seed 002 Simulation 1: 1.25; Simulation 2: 3.0)");
+}
+
+ParamInfo L_goal_evader() {
+  return schema::number("L_goal", 0.0, 0.0, false, schema::kInf, false,
+                        "the goal distance the evader plays against; 0: the team's L_goal");
+}
+
+ParamInfo align_tol_deg() {
+  return schema::number("align_tol_deg", 1e-4, 0.0, true, 90.0, false,
+                        "delta counts as aligned (0 or 180 deg) within this, degrees (spec C4)");
+}
+
+StrategyInfo evader_info(std::string name, std::string summary, std::vector<ParamInfo> params) {
+  StrategyInfo s;
+  s.name = std::move(name);
+  s.kind = StrategyInfo::Kind::Evader;
+  s.summary = std::move(summary);
+  s.capture_applies = false;
+  s.kinematics = {Kinematics::Omni};
+  s.params = std::move(params);
+  return s;
+}
+
+}  // namespace
+
 StrategyFamily ddr_family() {
+  using namespace schema;
   StrategyFamily f;
+
+  StrategyInfo team;
+  team.name = "ddr-bounded";
+  team.kind = StrategyInfo::Kind::Team;
+  team.summary =
+      "seed 002 Theorem 1: align at constant L (u3*, eq. 16), then sub-motions of T-hat "
+      "(eq. 36) toward/away from the evader until |L - L_goal| <= stop_tolerance";
+  team.min_robots = 1;
+  team.max_robots = 1;
+  team.capture_applies = false;
+  team.kinematics = {Kinematics::Differential};
+  team.params = {
+      L_goal_team(),
+      number("epsilon", 0.2, 0.0, true, kInf, false,
+             "tolerance band half-width epsilon (seed 002 simulations: 0.20)"),
+      number("stop_tolerance", 1e-3, 0.0, false, kInf, false,
+             "end goal_reached once |L - L_goal| <= this (spec C6: 1e-3 reproduces Figs 8 "
+             "and 17; epsilon stops at the band edge)"),
+      align_tol_deg(),
+      boolean("hold", false,
+              "after the goal keep holding L with step (i) until max_steps instead of ending"),
+      boolean("remark1_clamp", true,
+              "L_B* = max(L_o*, b) + epsilon (Remark 1); false: L_o* + epsilon"),
+  };
+  f.teams.push_back({std::move(team), [](const WorldSpec& w) -> std::unique_ptr<TeamStrategy> {
+                       return std::make_unique<ddr::BoundedTeam>(w.team.params);
+                     }});
+
+  ParamInfo radial = integer("radial", 1, -1, 1,
+                             "motion while the DDR is aligned (step ii): 1 away (Simulation 1), "
+                             "-1 toward (Simulation 2), 0 against the goal (away iff L > L_goal)");
+  f.evaders.push_back(
+      {evader_info("ddr-optimal",
+                   "seed 002 evader: full speed along u2* (eq. 19) while the DDR aligns, "
+                   "radial while it moves (the paper's simulations)",
+                   {radial, L_goal_evader(), align_tol_deg()}),
+       [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
+         return std::make_unique<ddr::OptimalEvader>(w.evader_strategy.params,
+                                                     ddr::evader_L_goal(w));
+       }});
+
+  f.evaders.push_back(
+      {evader_info("ddr-adversary",
+                   "full speed along whichever of `directions` headings leaves the largest "
+                   "M(L, delta) after the tick; ties: the larger |L - L_goal|",
+                   {L_goal_evader(),
+                    integer("directions", 360, 4, 100000, "candidate headings per tick (360)"),
+                    boolean("predict", true,
+                            "extrapolate the DDR's last-tick motion (else: the DDR stands still)")}),
+       [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
+         return std::make_unique<ddr::AdversaryEvader>(w.evader_strategy.params,
+                                                       ddr::evader_L_goal(w));
+       }});
+
+  f.evaders.push_back(
+      {evader_info("ddr-random",
+                   "omnidirectional random walk: a uniform direction held for an "
+                   "exponential time of mean mean_hold seconds",
+                   {number("mean_hold", 0.5, 0.0, true, kInf, false,
+                           "mean time between direction changes, seconds (0.5)"),
+                    boolean("full_speed", true, "move at V_e (else a uniform speed in [0, V_e])")}),
+       [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
+         return std::make_unique<ddr::RandomOmniEvader>(w.evader_strategy.params);
+       }});
   return f;
 }
 

@@ -309,10 +309,10 @@ TEST(ShippedWorlds, RoundTripThroughTheWriter) {
     ++n;
     SCOPED_TRACE(e.path().string());
     const hunt::WorldSpec a = hunt::load_world_file(e.path().string(), {}, hunt::strategy_catalog());
-    const std::string text = hunt::world_to_yaml(a);
+    const std::string text = hunt::world_to_yaml(a, &hunt::strategy_catalog());
     const hunt::WorldSpec b = hunt::load_world_text(text, "resolved", {}, hunt::strategy_catalog());
     expect_same_world(a, b);
-    EXPECT_EQ(hunt::world_to_yaml(b), text);  // the writer is a fixed point
+    EXPECT_EQ(hunt::world_to_yaml(b, &hunt::strategy_catalog()), text);  // the writer is a fixed point
   }
   EXPECT_GE(n, 2u);
 }

@@ -1,0 +1,198 @@
+// End to end through hunt::run_episode (the code path of `hunt run`): Simulation 1 captures
+// with robot 4 failed, across seeds; the four variants differ the way their switches say.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "apps/episode.h"
+#include "apps/test_helpers.h"
+#include "core/simulation.h"
+
+namespace hunt {
+namespace {
+
+// What the team decided each tick, read from the loop's records.
+class StateLog final : public Recorder {
+ public:
+  struct Tick {
+    int step = 0;
+    std::string team_state;
+    int leader = 0;
+    std::set<int> failed;
+    int normal = 0;
+  };
+  void record(const WorldSpec&, const SimState& s, const TickRecord& t) override {
+    if (!t.team) return;  // step 0: no decision yet
+    Tick k;
+    k.step = s.tick;
+    k.team_state = t.team->team_state;
+    k.leader = t.team->leader;
+    for (const AgentState& a : s.agents)
+      if (a.role == Role::Robot) {
+        if (a.failed) k.failed.insert(a.id);
+        else ++k.normal;
+      }
+    ticks.push_back(k);
+  }
+  // Consecutive duplicates collapsed.
+  std::vector<std::string> sequence() const {
+    std::vector<std::string> out;
+    for (const Tick& k : ticks)
+      if (out.empty() || out.back() != k.team_state) out.push_back(k.team_state);
+    return out;
+  }
+  bool entered(const std::string& state) const {
+    return std::any_of(ticks.begin(), ticks.end(), [&](const Tick& k) { return k.team_state == state; });
+  }
+  // Leader changes where the previous leader had not failed (ticks without a leader skipped).
+  int healthy_leader_changes() const {
+    int changes = 0, last = 0;
+    for (const Tick& k : ticks) {
+      if (k.leader == 0) continue;
+      if (last != 0 && k.leader != last && !k.failed.count(last)) ++changes;
+      last = k.leader;
+    }
+    return changes;
+  }
+  std::vector<Tick> ticks;
+};
+
+WorldSpec world(const std::string& name, std::optional<uint64_t> seed,
+                const std::string& strategy = "", std::vector<std::string> sets = {}) {
+  return load_world_for_run(hunt_test::world(name), sets, strategy, seed);
+}
+
+std::optional<double> block_value(const EpisodeResult& r, const std::string& key) {
+  if (!r.block) return std::nullopt;
+  for (const SummaryValue& v : r.block->values)
+    if (v.key == key && !v.null) return v.value;
+  return std::nullopt;
+}
+
+TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithRobotFourFailedDuringThePursuit) {
+  const WorldSpec spec = world("bcsla_sim1.yaml", std::nullopt);
+  ASSERT_EQ(spec.team.name, "bcsla");
+  StateLog log;
+  const EpisodeResult r = run_episode(spec, &log);
+  ASSERT_EQ(r.outcome, Outcome::Captured);
+  EXPECT_EQ(r.failed_robots, (std::vector<int>{4}));
+  // The paper's narrative: search → surround → … → catch → captured.
+  const auto seq = log.sequence();
+  ASSERT_GE(seq.size(), 3u);
+  EXPECT_EQ(seq.front(), "search");
+  EXPECT_EQ(seq.back(), "catch");
+  const auto first_surround = std::find(seq.begin(), seq.end(), "surround");
+  ASSERT_NE(first_surround, seq.end());
+  EXPECT_LT(first_surround - seq.begin(),
+            std::find(seq.begin(), seq.end(), "catch") - seq.begin());
+  // Robot 4 fails while the team pursues (after the first sighting, before capture), and
+  // the three others go on: N 4 → 3.
+  const auto fail = std::find_if(log.ticks.begin(), log.ticks.end(),
+                                 [](const StateLog::Tick& k) { return k.failed.count(4) > 0; });
+  ASSERT_NE(fail, log.ticks.end());
+  ASSERT_NE(fail, log.ticks.begin());
+  EXPECT_NE((fail - 1)->team_state, "search");
+  EXPECT_EQ((fail - 1)->normal, 4);
+  EXPECT_EQ(fail->normal, 3);
+  EXPECT_LT(fail->step, *r.capture_step);
+  EXPECT_EQ(block_value(r, "min_normal_robots"), 3.0);
+  EXPECT_LT(*block_value(r, "first_seen_at"), fail->step);
+  EXPECT_EQ(log.ticks.back().team_state, "catch");
+  EXPECT_EQ(log.ticks.back().normal, 3);
+}
+
+TEST(BcslaEndToEnd, Sim1CapturesForAtLeastEightOfTenOtherSeeds) {
+  int captured = 0;
+  std::ostringstream why;
+  for (uint64_t seed = 101; seed <= 110; ++seed) {
+    const EpisodeResult r = run_episode(world("bcsla_sim1.yaml", seed), nullptr);
+    if (r.outcome == Outcome::Captured) ++captured;
+    else why << " seed " << seed << ": " << to_string(r.outcome);
+  }
+  EXPECT_GE(captured, 8) << why.str();
+}
+
+struct VariantRun {
+  std::string file;
+  uint64_t seed;
+  std::vector<std::string> sets;
+};
+
+std::vector<VariantRun> variant_runs() {
+  std::vector<VariantRun> runs;
+  for (uint64_t s = 1; s <= 4; ++s) runs.push_back({"bcsla_sim1.yaml", s, {}});
+  for (uint64_t s = 1; s <= 2; ++s) runs.push_back({"bcsla_sim2_env2.yaml", s, {"evader.pose=[6,0,180]"}});
+  return runs;
+}
+
+TEST(BcslaEndToEnd, FixedLeaderNeverChangesAHealthyLeader) {
+  int adjusting_changes = 0;
+  for (const VariantRun& run : variant_runs()) {
+    for (const char* s : {"bcslf", "dslf"}) {
+      StateLog log;
+      run_episode(world(run.file, run.seed, s, run.sets), &log);
+      EXPECT_EQ(log.healthy_leader_changes(), 0) << s << " " << run.file << " seed " << run.seed;
+      EXPECT_TRUE(std::any_of(log.ticks.begin(), log.ticks.end(),
+                              [](const StateLog::Tick& k) { return k.leader != 0; }));
+    }
+    StateLog log;
+    run_episode(world(run.file, run.seed, "bcsla", run.sets), &log);
+    adjusting_changes += log.healthy_leader_changes();
+  }
+  // The check can fail: on the same runs the adjusting leader does change.
+  EXPECT_GT(adjusting_changes, 0);
+}
+
+TEST(BcslaEndToEnd, DirectSeizingNeverSurrounds) {
+  int bcs_surround = 0;
+  for (const VariantRun& run : variant_runs()) {
+    for (const char* s : {"dsla", "dslf"}) {
+      StateLog log;
+      run_episode(world(run.file, run.seed, s, run.sets), &log);
+      EXPECT_FALSE(log.entered("surround")) << s << " " << run.file << " seed " << run.seed;
+      EXPECT_TRUE(log.entered("catch")) << s << " " << run.file << " seed " << run.seed;
+    }
+    for (const char* s : {"bcsla", "bcslf"}) {
+      StateLog log;
+      run_episode(world(run.file, run.seed, s, run.sets), &log);
+      bcs_surround += log.entered("surround");
+    }
+  }
+  EXPECT_GT(bcs_surround, 0);
+}
+
+TEST(BcslaEndToEnd, TraceAndSummaryFromTheCommandLine) {
+  hunt_test::TempDir tmp;
+  const auto p = hunt_test::run_hunt("run " + hunt_test::world("bcsla_sim1.yaml") + " --quiet --out " +
+                                     (tmp / "o").string());
+  ASSERT_EQ(p.status, 0) << p.out;
+  const std::string summary = hunt_test::slurp(tmp / "o" / "summary.json");
+  EXPECT_NE(summary.find("\"bcsla\""), std::string::npos);
+  EXPECT_NE(summary.find("\"min_normal_robots\": 3"), std::string::npos) << summary;
+  std::istringstream trace(hunt_test::slurp(tmp / "o" / "trace.csv"));
+  std::string line;
+  std::getline(trace, line);
+  EXPECT_EQ(line, "step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed,n_normal,slot");
+  std::set<std::string> states;
+  bool robot4_failed = false;
+  while (std::getline(trace, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    if (f[3] != "robot") continue;
+    states.insert(f[7]);
+    if (f[2] == "4" && f[7] == "failed") robot4_failed = true;
+  }
+  EXPECT_TRUE(robot4_failed);
+  EXPECT_EQ(states, (std::set<std::string>{"start", "search", "surround", "catch", "failed"}));
+}
+
+}  // namespace
+}  // namespace hunt

@@ -1,0 +1,32 @@
+name: bcsla-sim1
+description: >-
+  Seed 000, Simulation 1 (Fig. 5, robustness): four BCSLA robots start grouped in the
+  lower-left corner of a walled 20x20 arena with three obstacles; the safety-motion evader
+  starts in the upper-right corner, out of sight. The robots disperse and search; with the
+  shipped seed 7 the evader is first seen at tick 375 and the team surrounds it; robot 4
+  becomes dysfunctional at tick 420 (fail_at), in the middle of the pursuit, stops and
+  becomes a static obstacle; the three others re-adjust on a three-point circle (N 4 -> 3,
+  even -> odd), the shrink condition holds at tick 477 and the evader is captured at tick
+  513. Other seeds change the search, so the failure falls at another stage of the hunt.
+seed: 7
+max_steps: 4000
+dt: 1.0
+bounds: [-10, -10, 10, 10]
+obstacles:
+  - box:     {center: [2, 3], size: [1.0, 3.0], angle_deg: 20}
+  - circle:  {center: [-3, 4], radius: 0.8}
+  - polygon: {points: [[-1, -5], [1, -5], [0, -3.5]]}
+robot_defaults: {radius: 0.2, max_step: 0.1, sensing_range: 3.0}
+robots:
+  - {id: 1, pose: [-8, -8, 45]}
+  - {id: 2, pose: [-7, -8, 90]}
+  - {id: 3, pose: [-8, -7, 0]}
+  - {id: 4, pose: [-7, -7, 45], fail_at: 420}
+evader:
+  pose: [5, 5, 180]
+  strategy: safety-motion
+  params: {Q: 24, L_safe: 0.39}
+team:
+  strategy: bcsla
+  params: {tau_deg: 10, r_s: 2.0, r_c: 0.5, k_d: 0.75, k_as: 0.9, n_prediction: 20,
+           zeta_rmax_deg: 90, d_safe: 0.3}

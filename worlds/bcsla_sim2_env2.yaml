@@ -1,0 +1,329 @@
+name: bcsla-sim2-env2
+description: >-
+  Seed 000, Simulation 2 (Figs 6-7), environment 2, no boundary: dense clutter: 300 small obstacles (circles and boxes, radius 0.3-1.0) scattered over the 50x50 square around the start, about 15% of its area.
+  Obstacles were placed once by a seeded uniform draw with gaps of at least 0.7 (wide
+  enough for a robot) and are fixed in this file; the strip |y| < 0.9, -2 < x < 17 is kept
+  clear. Four robots start grouped around the origin facing +x; the evader starts at
+  distance d from the group's centre on the +x axis: sweep d with
+  --set evader.pose=[d,0,H] (the shipped pose is d = 6, H = 180, facing the robots;
+  scripts/bcsla_fig7.sh uses d = 3..15 and varies the heading H with the seed). There are
+  no walls, so an evader that breaks away into the open may never be caught: the run then
+  ends as a timeout at max_steps (the step cap that counts as a failure, A13).
+seed: 1
+max_steps: 4000
+dt: 1.0
+obstacles:
+  - box:    {center: [-1.27, 7.87], size: [1.07, 0.84], angle_deg: 40}
+  - circle: {center: [-17.87, -24.46], radius: 0.56}
+  - circle: {center: [-11.30, 15.52], radius: 0.78}
+  - box:    {center: [5.07, 2.91], size: [1.07, 0.42], angle_deg: 136}
+  - circle: {center: [-17.73, -3.00], radius: 0.41}
+  - circle: {center: [20.30, -22.06], radius: 0.87}
+  - box:    {center: [-21.27, 9.35], size: [0.75, 0.48], angle_deg: 52}
+  - circle: {center: [-4.77, 17.12], radius: 0.31}
+  - circle: {center: [-21.96, 20.75], radius: 0.66}
+  - box:    {center: [-20.45, 24.36], size: [1.35, 0.82], angle_deg: 155}
+  - circle: {center: [-19.37, -3.84], radius: 0.39}
+  - circle: {center: [-9.37, 6.07], radius: 0.41}
+  - box:    {center: [9.84, -22.43], size: [0.59, 0.32], angle_deg: 87}
+  - circle: {center: [15.78, -4.97], radius: 0.59}
+  - circle: {center: [-23.48, 11.32], radius: 0.98}
+  - box:    {center: [23.82, 8.18], size: [0.77, 0.62], angle_deg: 139}
+  - circle: {center: [-6.84, 9.51], radius: 0.77}
+  - circle: {center: [-19.31, -13.25], radius: 0.55}
+  - box:    {center: [0.57, 15.51], size: [0.91, 0.75], angle_deg: 49}
+  - circle: {center: [-23.59, 16.13], radius: 0.60}
+  - circle: {center: [0.95, -13.89], radius: 0.60}
+  - box:    {center: [-5.59, 13.60], size: [0.52, 0.22], angle_deg: 62}
+  - circle: {center: [2.50, -16.10], radius: 0.79}
+  - circle: {center: [-23.16, -11.17], radius: 0.54}
+  - box:    {center: [6.85, -22.40], size: [0.87, 0.33], angle_deg: 158}
+  - circle: {center: [-14.56, -10.91], radius: 0.63}
+  - circle: {center: [22.94, -0.95], radius: 0.97}
+  - box:    {center: [-16.62, 21.21], size: [0.78, 0.57], angle_deg: 116}
+  - circle: {center: [-15.54, 12.43], radius: 0.94}
+  - circle: {center: [-7.91, -12.92], radius: 0.31}
+  - box:    {center: [-23.00, 5.95], size: [1.38, 0.57], angle_deg: 4}
+  - circle: {center: [24.92, 0.18], radius: 0.32}
+  - circle: {center: [-8.88, 14.37], radius: 0.88}
+  - box:    {center: [6.97, -13.52], size: [0.94, 0.41], angle_deg: 68}
+  - circle: {center: [22.33, 19.72], radius: 0.41}
+  - circle: {center: [-10.43, 18.66], radius: 0.49}
+  - box:    {center: [10.23, -14.30], size: [0.70, 0.57], angle_deg: 125}
+  - circle: {center: [-12.25, 9.16], radius: 0.79}
+  - circle: {center: [-18.41, 19.32], radius: 0.59}
+  - box:    {center: [-12.94, -3.24], size: [1.38, 0.89], angle_deg: 87}
+  - circle: {center: [3.00, 6.24], radius: 0.94}
+  - circle: {center: [23.10, 13.02], radius: 0.59}
+  - box:    {center: [4.42, 20.05], size: [1.19, 0.50], angle_deg: 18}
+  - circle: {center: [4.01, -7.63], radius: 0.56}
+  - circle: {center: [11.79, 3.17], radius: 0.31}
+  - box:    {center: [10.51, 20.19], size: [1.20, 0.95], angle_deg: 91}
+  - circle: {center: [19.87, 20.53], radius: 0.67}
+  - circle: {center: [14.46, -6.03], radius: 0.37}
+  - box:    {center: [-7.34, -9.39], size: [1.34, 0.52], angle_deg: 42}
+  - circle: {center: [9.46, 2.08], radius: 0.74}
+  - circle: {center: [-18.76, 1.71], radius: 0.79}
+  - box:    {center: [-5.29, -12.71], size: [0.82, 0.32], angle_deg: 91}
+  - circle: {center: [-8.82, 9.26], radius: 0.40}
+  - circle: {center: [-20.47, -9.38], radius: 0.79}
+  - box:    {center: [12.98, 7.97], size: [1.34, 0.97], angle_deg: 169}
+  - circle: {center: [-6.72, -23.51], radius: 0.64}
+  - circle: {center: [-2.82, -16.03], radius: 0.77}
+  - box:    {center: [22.19, -24.61], size: [0.77, 0.61], angle_deg: 48}
+  - circle: {center: [-11.02, -14.93], radius: 0.60}
+  - circle: {center: [-13.98, 20.94], radius: 0.65}
+  - box:    {center: [9.90, -16.88], size: [0.88, 0.44], angle_deg: 76}
+  - circle: {center: [5.33, 17.14], radius: 0.47}
+  - circle: {center: [-2.02, 17.74], radius: 0.88}
+  - box:    {center: [-13.62, 1.90], size: [1.17, 0.81], angle_deg: 163}
+  - circle: {center: [23.62, 2.69], radius: 0.78}
+  - circle: {center: [-7.49, 11.61], radius: 0.53}
+  - box:    {center: [-0.00, -6.96], size: [0.72, 0.61], angle_deg: 170}
+  - circle: {center: [-12.41, -22.70], radius: 0.86}
+  - circle: {center: [-10.72, 21.81], radius: 0.72}
+  - box:    {center: [-8.95, -18.71], size: [1.05, 0.77], angle_deg: 22}
+  - circle: {center: [17.13, 5.43], radius: 0.85}
+  - circle: {center: [-4.38, 5.89], radius: 0.48}
+  - box:    {center: [-4.65, -6.02], size: [0.80, 0.56], angle_deg: 42}
+  - circle: {center: [-5.02, 15.36], radius: 0.42}
+  - circle: {center: [1.14, -22.35], radius: 0.88}
+  - box:    {center: [18.68, 16.06], size: [0.77, 0.37], angle_deg: 26}
+  - circle: {center: [11.73, -9.73], radius: 0.40}
+  - circle: {center: [18.99, -23.77], radius: 0.52}
+  - box:    {center: [-24.35, -16.45], size: [0.58, 0.24], angle_deg: 88}
+  - circle: {center: [5.34, -19.88], radius: 0.78}
+  - circle: {center: [1.81, -2.58], radius: 0.67}
+  - box:    {center: [7.57, 15.04], size: [0.92, 0.66], angle_deg: 136}
+  - circle: {center: [-5.58, -4.26], radius: 0.66}
+  - circle: {center: [16.95, -18.53], radius: 0.34}
+  - box:    {center: [-19.59, -20.79], size: [0.48, 0.21], angle_deg: 150}
+  - circle: {center: [-24.58, -12.52], radius: 0.38}
+  - circle: {center: [9.26, 5.79], radius: 0.98}
+  - box:    {center: [-3.82, 2.15], size: [0.73, 0.29], angle_deg: 45}
+  - circle: {center: [22.64, 24.34], radius: 0.84}
+  - circle: {center: [21.67, -6.89], radius: 0.51}
+  - box:    {center: [21.18, 5.01], size: [1.08, 0.53], angle_deg: 24}
+  - circle: {center: [11.55, 16.29], radius: 0.83}
+  - circle: {center: [-8.02, -5.92], radius: 0.90}
+  - box:    {center: [-13.47, -5.73], size: [1.02, 0.81], angle_deg: 4}
+  - circle: {center: [12.25, -12.39], radius: 0.59}
+  - circle: {center: [-19.88, 11.85], radius: 0.74}
+  - box:    {center: [-16.36, 2.40], size: [1.00, 0.82], angle_deg: 90}
+  - circle: {center: [-7.26, 24.88], radius: 0.53}
+  - circle: {center: [-5.01, -14.75], radius: 0.53}
+  - box:    {center: [-10.16, -8.38], size: [1.06, 0.49], angle_deg: 49}
+  - circle: {center: [-15.19, 6.90], radius: 0.75}
+  - circle: {center: [-2.08, 21.85], radius: 0.57}
+  - box:    {center: [5.81, 10.72], size: [0.77, 0.37], angle_deg: 161}
+  - circle: {center: [-9.67, -23.77], radius: 0.92}
+  - circle: {center: [20.12, -17.42], radius: 0.89}
+  - box:    {center: [-3.96, -9.29], size: [0.67, 0.45], angle_deg: 73}
+  - circle: {center: [-4.31, -22.41], radius: 0.34}
+  - circle: {center: [-18.91, 16.60], radius: 0.57}
+  - box:    {center: [-0.49, 5.06], size: [1.33, 0.76], angle_deg: 105}
+  - circle: {center: [-19.57, 5.87], radius: 0.43}
+  - circle: {center: [16.89, 16.96], radius: 0.75}
+  - box:    {center: [-3.20, -23.92], size: [0.90, 0.57], angle_deg: 135}
+  - circle: {center: [21.01, 1.10], radius: 0.69}
+  - circle: {center: [17.12, 19.82], radius: 0.68}
+  - box:    {center: [2.20, 17.35], size: [0.79, 0.29], angle_deg: 70}
+  - circle: {center: [8.86, 18.46], radius: 0.76}
+  - circle: {center: [-17.96, 5.14], radius: 0.39}
+  - box:    {center: [-10.87, 3.47], size: [1.11, 0.53], angle_deg: 162}
+  - circle: {center: [-10.73, 12.78], radius: 0.60}
+  - circle: {center: [-7.10, -20.30], radius: 0.64}
+  - box:    {center: [20.24, -10.07], size: [1.27, 0.91], angle_deg: 113}
+  - circle: {center: [22.98, -21.70], radius: 0.42}
+  - circle: {center: [24.92, 13.96], radius: 0.61}
+  - box:    {center: [-1.00, -14.81], size: [0.63, 0.45], angle_deg: 143}
+  - circle: {center: [-21.63, -20.30], radius: 0.64}
+  - circle: {center: [10.31, 24.24], radius: 0.89}
+  - box:    {center: [-1.42, -2.62], size: [0.57, 0.27], angle_deg: 123}
+  - circle: {center: [-14.92, -4.43], radius: 0.42}
+  - circle: {center: [6.21, -8.60], radius: 0.99}
+  - box:    {center: [20.68, 7.50], size: [1.06, 0.82], angle_deg: 88}
+  - circle: {center: [-8.78, 4.35], radius: 0.42}
+  - circle: {center: [-13.34, 11.52], radius: 0.64}
+  - box:    {center: [-0.22, 20.46], size: [0.56, 0.41], angle_deg: 62}
+  - circle: {center: [17.98, -11.96], radius: 0.36}
+  - circle: {center: [-16.85, -11.41], radius: 0.96}
+  - box:    {center: [-15.86, -21.88], size: [1.31, 0.83], angle_deg: 104}
+  - circle: {center: [21.07, 17.00], radius: 0.68}
+  - circle: {center: [-20.62, -16.22], radius: 0.51}
+  - box:    {center: [14.70, 20.80], size: [0.44, 0.31], angle_deg: 117}
+  - circle: {center: [-8.29, 23.01], radius: 0.41}
+  - circle: {center: [24.24, -4.69], radius: 0.96}
+  - box:    {center: [20.70, 24.93], size: [0.52, 0.19], angle_deg: 91}
+  - circle: {center: [-24.80, -20.75], radius: 0.31}
+  - circle: {center: [-20.37, 19.42], radius: 0.41}
+  - box:    {center: [16.32, -9.38], size: [0.71, 0.40], angle_deg: 13}
+  - circle: {center: [24.45, -24.71], radius: 0.62}
+  - circle: {center: [-17.82, 14.59], radius: 0.67}
+  - box:    {center: [12.52, -7.39], size: [0.89, 0.65], angle_deg: 15}
+  - circle: {center: [-18.15, -16.09], radius: 0.65}
+  - circle: {center: [-2.76, -19.33], radius: 0.34}
+  - box:    {center: [-1.32, -22.44], size: [1.14, 0.80], angle_deg: 70}
+  - circle: {center: [-21.38, 17.99], radius: 0.33}
+  - circle: {center: [13.91, 4.00], radius: 0.75}
+  - box:    {center: [2.37, -4.75], size: [1.04, 0.75], angle_deg: 108}
+  - circle: {center: [-21.38, -17.67], radius: 0.43}
+  - circle: {center: [5.99, -16.48], radius: 0.69}
+  - box:    {center: [19.08, -3.63], size: [0.64, 0.46], angle_deg: 106}
+  - circle: {center: [4.86, -4.43], radius: 0.61}
+  - circle: {center: [-16.09, 9.13], radius: 0.54}
+  - box:    {center: [14.44, -12.18], size: [1.12, 0.64], angle_deg: 116}
+  - circle: {center: [18.33, 1.80], radius: 0.68}
+  - circle: {center: [-2.65, 14.92], radius: 0.57}
+  - box:    {center: [-14.61, -0.57], size: [0.87, 0.56], angle_deg: 132}
+  - circle: {center: [13.89, 17.85], radius: 0.83}
+  - circle: {center: [-22.17, -13.92], radius: 0.49}
+  - box:    {center: [0.73, 7.36], size: [0.72, 0.40], angle_deg: 96}
+  - circle: {center: [12.70, -16.24], radius: 0.71}
+  - circle: {center: [-16.09, 15.77], radius: 0.56}
+  - box:    {center: [3.16, 15.02], size: [1.38, 0.78], angle_deg: 173}
+  - circle: {center: [-19.79, -2.26], radius: 0.52}
+  - circle: {center: [8.97, -19.14], radius: 0.51}
+  - box:    {center: [-17.94, 9.57], size: [0.64, 0.29], angle_deg: 180}
+  - circle: {center: [14.56, 12.30], radius: 0.84}
+  - circle: {center: [-11.58, -0.97], radius: 0.77}
+  - box:    {center: [19.80, 10.80], size: [0.59, 0.31], angle_deg: 4}
+  - circle: {center: [6.07, -24.47], radius: 0.70}
+  - circle: {center: [10.94, -4.29], radius: 0.70}
+  - box:    {center: [-8.77, -1.91], size: [0.72, 0.51], angle_deg: 46}
+  - circle: {center: [7.34, -2.70], radius: 0.54}
+  - circle: {center: [0.64, -18.47], radius: 0.75}
+  - box:    {center: [23.41, 5.99], size: [0.73, 0.39], angle_deg: 128}
+  - circle: {center: [-20.49, 3.67], radius: 0.45}
+  - circle: {center: [-4.65, -20.66], radius: 0.46}
+  - box:    {center: [23.13, -12.20], size: [0.52, 0.22], angle_deg: 71}
+  - circle: {center: [14.13, 22.74], radius: 0.38}
+  - circle: {center: [13.07, 20.19], radius: 0.58}
+  - box:    {center: [-14.66, -24.57], size: [0.51, 0.36], angle_deg: 99}
+  - circle: {center: [16.77, 9.19], radius: 0.84}
+  - circle: {center: [-23.86, 24.50], radius: 0.30}
+  - box:    {center: [-8.05, 0.41], size: [0.73, 0.60], angle_deg: 72}
+  - circle: {center: [24.41, 19.90], radius: 0.94}
+  - circle: {center: [-24.41, 2.96], radius: 0.34}
+  - box:    {center: [-17.11, -8.62], size: [1.17, 0.80], angle_deg: 3}
+  - circle: {center: [-23.92, -4.36], radius: 0.80}
+  - circle: {center: [4.97, -1.77], radius: 0.74}
+  - box:    {center: [-5.49, -0.06], size: [1.24, 1.03], angle_deg: 160}
+  - circle: {center: [16.67, 24.87], radius: 0.80}
+  - circle: {center: [8.45, -7.06], radius: 0.88}
+  - box:    {center: [14.69, -21.80], size: [0.86, 0.42], angle_deg: 97}
+  - circle: {center: [-13.65, 14.54], radius: 0.48}
+  - circle: {center: [-14.03, -12.85], radius: 0.34}
+  - box:    {center: [10.67, 14.40], size: [0.46, 0.23], angle_deg: 95}
+  - circle: {center: [-13.37, 23.83], radius: 0.49}
+  - circle: {center: [-5.33, -18.01], radius: 0.64}
+  - box:    {center: [24.89, 9.84], size: [0.73, 0.36], angle_deg: 7}
+  - circle: {center: [7.25, -19.50], radius: 0.38}
+  - circle: {center: [-16.39, -5.56], radius: 0.58}
+  - box:    {center: [12.09, -2.74], size: [0.67, 0.31], angle_deg: 166}
+  - circle: {center: [8.11, -24.95], radius: 0.41}
+  - circle: {center: [-9.48, -11.44], radius: 0.35}
+  - box:    {center: [-18.66, -22.57], size: [0.87, 0.41], angle_deg: 128}
+  - circle: {center: [7.34, -11.10], radius: 0.55}
+  - circle: {center: [11.14, 11.94], radius: 0.35}
+  - box:    {center: [5.63, 6.94], size: [1.15, 0.82], angle_deg: 101}
+  - circle: {center: [1.23, 11.94], radius: 0.62}
+  - circle: {center: [6.49, 9.01], radius: 0.50}
+  - box:    {center: [-6.17, 19.48], size: [0.68, 0.40], angle_deg: 173}
+  - circle: {center: [2.87, -18.52], radius: 0.35}
+  - circle: {center: [4.00, -24.54], radius: 0.32}
+  - box:    {center: [8.32, 11.12], size: [0.69, 0.26], angle_deg: 115}
+  - circle: {center: [24.19, -15.59], radius: 0.95}
+  - circle: {center: [-21.05, 22.32], radius: 0.32}
+  - box:    {center: [-13.96, 18.14], size: [0.65, 0.37], angle_deg: 64}
+  - circle: {center: [-7.33, -15.04], radius: 0.61}
+  - circle: {center: [17.45, -15.51], radius: 0.71}
+  - box:    {center: [-20.04, -7.00], size: [0.61, 0.47], angle_deg: 138}
+  - circle: {center: [3.06, 1.31], radius: 0.33}
+  - circle: {center: [-22.12, 1.42], radius: 0.83}
+  - box:    {center: [4.38, -13.36], size: [1.01, 0.64], angle_deg: 117}
+  - circle: {center: [6.67, -4.77], radius: 0.41}
+  - circle: {center: [-15.00, -14.11], radius: 0.48}
+  - box:    {center: [2.49, 22.85], size: [0.90, 0.62], angle_deg: 163}
+  - circle: {center: [22.55, -8.29], radius: 0.40}
+  - circle: {center: [17.17, 22.43], radius: 0.64}
+  - box:    {center: [13.93, -9.02], size: [0.70, 0.57], angle_deg: 79}
+  - circle: {center: [23.55, 16.86], radius: 0.40}
+  - circle: {center: [-10.64, 24.19], radius: 0.37}
+  - box:    {center: [18.91, 12.75], size: [0.81, 0.57], angle_deg: 93}
+  - circle: {center: [21.76, -14.04], radius: 0.33}
+  - circle: {center: [8.18, 23.48], radius: 0.63}
+  - box:    {center: [-11.07, -6.02], size: [0.69, 0.50], angle_deg: 13}
+  - circle: {center: [-24.81, 9.39], radius: 0.44}
+  - circle: {center: [17.03, -20.54], radius: 0.51}
+  - box:    {center: [21.28, 13.52], size: [0.63, 0.47], angle_deg: 123}
+  - circle: {center: [19.92, -6.64], radius: 0.44}
+  - circle: {center: [17.47, -2.41], radius: 0.56}
+  - box:    {center: [3.25, -21.46], size: [0.62, 0.28], angle_deg: 151}
+  - circle: {center: [-18.18, -6.24], radius: 0.42}
+  - circle: {center: [0.19, 18.70], radius: 0.54}
+  - box:    {center: [-21.71, -7.17], size: [0.63, 0.37], angle_deg: 23}
+  - circle: {center: [-10.45, 10.59], radius: 0.34}
+  - circle: {center: [9.77, -12.45], radius: 0.66}
+  - box:    {center: [-17.74, 24.92], size: [1.15, 0.63], angle_deg: 39}
+  - circle: {center: [-2.55, 11.67], radius: 0.56}
+  - circle: {center: [-2.61, -5.81], radius: 0.52}
+  - box:    {center: [-6.51, 5.18], size: [0.85, 0.37], angle_deg: 118}
+  - circle: {center: [-13.27, 5.61], radius: 0.46}
+  - circle: {center: [-9.85, -21.17], radius: 0.54}
+  - box:    {center: [-12.72, -8.23], size: [1.29, 0.86], angle_deg: 23}
+  - circle: {center: [-7.95, 16.47], radius: 0.70}
+  - circle: {center: [21.67, 11.61], radius: 0.50}
+  - box:    {center: [9.39, 16.35], size: [0.65, 0.39], angle_deg: 45}
+  - circle: {center: [-24.61, 7.41], radius: 0.44}
+  - circle: {center: [-3.56, 9.70], radius: 0.90}
+  - box:    {center: [20.83, -2.49], size: [0.55, 0.22], angle_deg: 142}
+  - circle: {center: [-12.74, -20.08], radius: 0.81}
+  - circle: {center: [15.01, -17.58], radius: 0.95}
+  - box:    {center: [11.22, 10.07], size: [1.00, 0.46], angle_deg: 128}
+  - circle: {center: [0.25, 22.45], radius: 0.77}
+  - circle: {center: [9.47, -10.51], radius: 0.58}
+  - box:    {center: [5.81, 12.91], size: [0.46, 0.30], angle_deg: 149}
+  - circle: {center: [24.32, -8.99], radius: 0.55}
+  - circle: {center: [-5.60, 22.05], radius: 0.86}
+  - box:    {center: [2.62, -12.21], size: [0.83, 0.51], angle_deg: 102}
+  - circle: {center: [17.90, -6.31], radius: 0.38}
+  - circle: {center: [-1.57, 24.16], radius: 0.74}
+  - box:    {center: [-24.55, -9.44], size: [1.05, 0.72], angle_deg: 151}
+  - circle: {center: [11.99, -24.60], radius: 0.79}
+  - circle: {center: [21.33, 22.32], radius: 0.73}
+  - box:    {center: [-24.51, 20.60], size: [0.83, 0.61], angle_deg: 46}
+  - circle: {center: [14.82, 5.99], radius: 0.38}
+  - circle: {center: [-23.74, 14.01], radius: 0.74}
+  - box:    {center: [8.52, -20.77], size: [0.53, 0.34], angle_deg: 145}
+  - circle: {center: [-23.13, -22.17], radius: 0.74}
+  - circle: {center: [18.77, -20.43], radius: 0.50}
+  - box:    {center: [-3.73, 24.00], size: [0.95, 0.46], angle_deg: 136}
+  - circle: {center: [19.74, -5.12], radius: 0.37}
+  - circle: {center: [-19.01, 21.31], radius: 0.74}
+  - box:    {center: [-14.12, -16.56], size: [0.70, 0.39], angle_deg: 1}
+  - circle: {center: [13.74, 14.73], radius: 0.94}
+  - circle: {center: [-0.52, 2.21], radius: 0.99}
+  - box:    {center: [-23.99, 18.45], size: [0.60, 0.46], angle_deg: 70}
+  - circle: {center: [23.40, -19.04], radius: 0.71}
+  - circle: {center: [-17.02, 6.22], radius: 0.31}
+  - box:    {center: [-18.10, -18.32], size: [0.60, 0.47], angle_deg: 141}
+  - circle: {center: [-3.18, -13.49], radius: 0.68}
+  - circle: {center: [-19.83, -11.31], radius: 0.35}
+  - box:    {center: [-15.55, 17.59], size: [0.43, 0.35], angle_deg: 0}
+  - circle: {center: [0.47, -24.98], radius: 0.43}
+  - circle: {center: [1.91, 20.63], radius: 0.48}
+robot_defaults: {radius: 0.2, max_step: 0.1, sensing_range: 3.0}
+robots:
+  - {id: 1, pose: [0, 0.6, 0]}
+  - {id: 2, pose: [0, -0.6, 0]}
+  - {id: 3, pose: [-0.6, 0, 0]}
+  - {id: 4, pose: [0.6, 0, 0]}
+evader:
+  pose: [6, 0, 180]
+  strategy: safety-motion
+  params: {Q: 24, L_safe: 0.39}
+team:
+  strategy: bcsla
+  params: {tau_deg: 10, r_s: 2.0, r_c: 0.5, k_d: 0.75, k_as: 0.9, n_prediction: 20,
+           zeta_rmax_deg: 90, d_safe: 0.3}

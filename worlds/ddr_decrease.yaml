@@ -1,0 +1,19 @@
+name: ddr-decrease
+description: "Seed 002, Simulation 1: the DDR reduces the distance from L = 2 to L_goal = 1.25 (epsilon 0.2) against the paper's evader (u2* while the DDR aligns, then fleeing radially)"
+seed: 1
+dt: 0.0001                # s per tick, as the reference run (spec §7); Box2D float positions degrade smaller steps
+max_steps: 100000         # 10 s
+robots:
+  # L = 2, phi = 0, theta_p = 40 deg, so delta = 40 deg; sensing_range: the paper assumes full observation
+  - {id: 1, pose: [3.0, 0.0, 40], kinematics: differential, v_max: 1.0, b: 1.0, radius: 0.2, sensing_range: 100}
+evader:
+  pose: [1.0, 0.0, 0]
+  kinematics: omni
+  v_max: 0.5
+  radius: 0.2
+  sensing_range: 100
+  strategy: ddr-optimal
+  params: {radial: 1}     # away from the DDR (u2 = phi + pi) while it moves
+team:
+  strategy: ddr-bounded
+  params: {L_goal: 1.25, epsilon: 0.2, stop_tolerance: 0.001}
