@@ -51,9 +51,9 @@ file(GLOB_RECURSE HUNT_STRATEGIES_SRC CONFIGURE_DEPENDS strategies/*.cpp)
 add_library(hunt_strategies STATIC ${HUNT_STRATEGIES_SRC})
 target_link_libraries(hunt_strategies PUBLIC hunt_core)
 
-# render/: the only place that includes GL. Static library with an empty-safe glob.
+# render/: the only place that includes GL.
 file(GLOB_RECURSE HUNT_RENDER_SRC CONFIGURE_DEPENDS render/*.cpp)
-add_library(hunt_render STATIC ${HUNT_RENDER_SRC} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/empty.cpp)
+add_library(hunt_render STATIC ${HUNT_RENDER_SRC})
 target_link_libraries(hunt_render PUBLIC hunt_core
                       PRIVATE PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads)
 target_compile_definitions(hunt_render PRIVATE GL_GLEXT_PROTOTYPES

@@ -32,6 +32,34 @@ int hunt_main(int argc, char** argv) {
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing on success");
   run_cmd->add_flag("--reproducible", run.reproducible,
                     "Write wall_seconds as null so repeated runs are byte-identical");
+  auto add_frame_options = [](CLI::App* c, FrameCliOptions& f) {
+    c->add_option("--every", f.every, "Draw every K-th step (and always the last)");
+    c->add_option("--size", f.size, "Frame size WIDTHxHEIGHT (default 800x800)");
+    c->add_option("--overlay", f.overlay,
+                  "Debug overlays: sensors,ideal,circles,leader,fan,trails,rod | all | none "
+                  "(default trails,leader)");
+    c->add_flag("--video", f.video, "Also encode DIR/frames.mp4 (needs ffmpeg on PATH)");
+  };
+  run_cmd->add_flag("--frames", run.frames.frames,
+                    "Write DIR/frames/frame_NNNNNN.png while the run goes");
+  add_frame_options(run_cmd, run.frames);
+
+  RenderOptions render;
+  auto* render_cmd = app.add_subcommand(
+      "render", "Frames of an earlier run from DIR/trace.csv and DIR/world.yaml");
+  render_cmd->add_option("dir", render.dir, "Output directory of a `hunt run`")->required();
+  render_cmd->add_option("--out", render.out, "Frames directory (default DIR/frames)");
+  render_cmd->add_flag("--quiet,-q", render.quiet, "Print nothing on success");
+  add_frame_options(render_cmd, render.frames);
+
+  FiguresOptions figures;
+  auto* figures_cmd = app.add_subcommand(
+      "figures", "Reproduce the papers' figures as DIR/ID.png, DIR/ID.svg and DIR/index.html");
+  figures_cmd->add_option("--out", figures.out, "Output directory (default out/figures)");
+  figures_cmd->add_option("--only", figures.only, "Only these figures: ID[,ID]...");
+  figures_cmd->add_flag("--list", figures.list, "Print the figure ids and captions, write nothing");
+  figures_cmd->add_option("--worlds", figures.worlds,
+                          "Directory of the shipped worlds (default: ./worlds, or beside the binary)");
 
   CheckOptions check;
   auto* check_cmd = app.add_subcommand("check", "Validate a world file and print what it describes");
@@ -65,8 +93,15 @@ int hunt_main(int argc, char** argv) {
   }
 
   try {
-    if (*run_cmd) return run_command(run);
+    if (*run_cmd) {
+      if (!run.frames.frames)
+        for (const char* o : {"--every", "--size", "--overlay", "--video"})
+          if (run_cmd->count(o) > 0) throw UsageError(std::string(o) + " needs --frames");
+      return run_command(run);
+    }
     if (*check_cmd) return check_command(check);
+    if (*render_cmd) return render_command(render);
+    if (*figures_cmd) return figures_command(figures);
     if (*batch_cmd) {
       if (!shard.empty()) parse_shard(shard, batch.shard_index, batch.shard_count);
       if (batch.merge.empty() && batch.sweep.empty()) throw UsageError("batch: a SWEEP file (or --merge DIR...) is required");

@@ -17,6 +17,15 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Frames while a run goes (`hunt run --frames`) or afterwards (`hunt render`).
+struct FrameCliOptions {
+  bool frames = false;       // hunt run: --frames
+  int every = 1;             // --every K: every K-th step (and always the last)
+  std::string size = "800x800";  // --size WxH
+  std::string overlay = "trails,leader";  // --overlay sensors,ideal,... | all | none
+  bool video = false;        // --video: DIR/frames.mp4 with ffmpeg
+};
+
 struct RunOptions {
   std::string world;
   std::optional<uint64_t> seed;
@@ -25,6 +34,21 @@ struct RunOptions {
   std::string out;
   bool quiet = false;
   bool reproducible = false;
+  FrameCliOptions frames;
+};
+
+struct RenderOptions {
+  std::string dir;           // a `hunt run` output directory (trace.csv, world.yaml)
+  std::string out;           // frames directory (default DIR/frames)
+  FrameCliOptions frames;
+  bool quiet = false;
+};
+
+struct FiguresOptions {
+  std::string out = "out/figures";
+  std::string only;          // ID[,ID]...
+  bool list = false;
+  std::string worlds;        // directory of the shipped worlds (default: found, see figures)
 };
 
 struct CheckOptions {
@@ -39,6 +63,8 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
 
 int run_command(const RunOptions& o);
 int check_command(const CheckOptions& o);
+int render_command(const RenderOptions& o);
+int figures_command(const FiguresOptions& o);
 // What `hunt check` prints.
 std::string describe_world(const WorldSpec& spec);
 

@@ -1,12 +1,16 @@
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/episode.h"
+#include "apps/frames_recorder.h"
 #include "apps/summary.h"
 #include "apps/trace_writer.h"
 #include "core/world_loader.h"
+#include "core/world_writer.h"
 #include "strategies/catalog.h"
 
 namespace hunt {
@@ -22,6 +26,14 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
 }
 
 int run_command(const RunOptions& o) {
+  // Frame options are checked before anything runs or is written (exit 2, nothing written).
+  std::optional<FrameSettings> frames;
+  if (o.frames.frames) {
+    frames = frame_settings(o.frames);
+    if (o.frames.video && !ffmpeg_available())
+      throw UsageError("--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
+                       "run without --video for the PNG frames only");
+  }
   const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
   const std::filesystem::path out = o.out.empty() ? std::filesystem::path("out") / spec.name
                                                   : std::filesystem::path(o.out);
@@ -34,11 +46,24 @@ int run_command(const RunOptions& o) {
   const EpisodeColumns cols = episode_columns(spec);
   AtomicFile trace((out / "trace.csv").string());
   TraceWriter writer(trace, cols.team, cols.evader);
-  const EpisodeResult r = run_episode(spec, &writer);
+  // Rendering is off unless --frames: then nothing of GL is created or touched.
+  std::unique_ptr<FramesRecorder> recorder;
+  if (frames)
+    recorder = std::make_unique<FramesRecorder>(spec, *frames, (out / "frames").string(), &writer);
+  const EpisodeResult r = run_episode(spec, recorder ? static_cast<Recorder*>(recorder.get()) : &writer);
+  if (recorder) recorder->finish(r.outcome);
   const std::string summary = summary_json(spec, r, !o.reproducible);
   trace.commit();
+  // The resolved world (every override and default applied): what `hunt render DIR` reads.
+  write_file_atomic((out / "world.yaml").string(), world_to_yaml(spec, &strategy_catalog()));
   write_file_atomic((out / "summary.json").string(), summary);
   if (!o.quiet) std::cout << summary;
+  if (recorder) {
+    if (o.frames.video) encode_video((out / "frames").string(), (out / "frames.mp4").string());
+    if (!o.quiet)
+      std::cerr << "hunt: " << recorder->frames() << " frames in " << (out / "frames").string()
+                << (o.frames.video ? " and " + (out / "frames.mp4").string() : std::string()) << "\n";
+  }
   return 0;
 }
 

@@ -36,6 +36,38 @@ const AgentSpec& agent_spec(const WorldSpec& spec, int index) {
 
 }  // namespace
 
+NoiseModel NoiseModel::from(const Params& team_params) {
+  NoiseModel m;
+  const auto get = [&](const char* key) {
+    const auto it = team_params.find(key);
+    const double v = it == team_params.end() ? 0.0 : it->second;
+    if (!std::isfinite(v) || v < 0.0)
+      throw std::invalid_argument(std::string("team.params.") + key + " must be finite and >= 0");
+    return v;
+  };
+  m.slip_sigma = get(kSlipKey);
+  m.sense_sigma = get(kSenseKey);
+  return m;
+}
+
+std::vector<ParamInfo> noise_param_schema() {
+  ParamInfo slip;
+  slip.name = NoiseModel::kSlipKey;
+  slip.default_value = 0.0;
+  slip.lo = 0.0;
+  slip.help =
+      "wheel slip: each wheel travels (1 + N(0, sigma)) times its commanded distance; odometry "
+      "integrates the commanded motion (engine noise, docs/worlds.md; 0 = none)";
+  ParamInfo sense;
+  sense.name = NoiseModel::kSenseKey;
+  sense.default_value = 0.0;
+  sense.lo = 0.0;
+  sense.help =
+      "perception noise: N(0, sigma^2) on each coordinate of every measured position (engine "
+      "noise, docs/worlds.md; 0 = none)";
+  return {slip, sense};
+}
+
 Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts parts)
     : spec_(spec), parts_(parts) {
   if (!parts_.physics || !parts_.team || !parts_.evader || !parts_.planner)
@@ -52,6 +84,60 @@ Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts par
   scans_.assign(n + 1, empty_scan(0.0));
   sees_evader_.assign(n, false);
   prev_position_.assign(n + 1, Vec2::Zero());
+
+  // Noise draws come from their own per-robot streams, so the decisions' streams
+  // (robot_rng, evader_rng) draw exactly what they draw without noise.
+  noise_ = NoiseModel::from(spec.team.params);
+  for (const auto& r : spec.robots) {
+    noise_rng_.emplace_back(seed, kNoiseStreamBase + static_cast<uint64_t>(r.id));
+    belief_.push_back(r.pose);
+  }
+  commanded_.assign(n + 1, Motion{0.0, 0.0, true});
+  sense_noise_.assign(n, std::vector<Vec2>(n + 1, Vec2::Zero()));
+}
+
+const Pose& Simulation::believed_pose(int i) const {
+  return noise_.slip() ? belief_[i] : state_.agents[i].pose;
+}
+
+Vec2 Simulation::perceived_world(int i, int j) const {
+  // The measurement is relative (Σ_i of the true pose, plus perception noise); the team
+  // places it in the world through what robot i believes its pose to be.
+  Vec2 rel = PolarFrame::of_pose(state_.agents[i].pose).to_local(state_.agents[j].pose.p);
+  if (noise_.sense()) rel += sense_noise_[i][j];
+  return PolarFrame::of_pose(believed_pose(i)).to_world(rel);
+}
+
+void Simulation::draw_sense_noise() {
+  const int n = static_cast<int>(spec_.robots.size());
+  const double sg = noise_.sense_sigma;
+  for (int i = 0; i < n; ++i) {
+    if (state_.agents[i].failed) continue;
+    Rng& g = noise_rng_[i];
+    for (int j = 0; j <= n; ++j) {
+      if (j == i) continue;
+      const double dx = g.normal();
+      const double dy = g.normal();
+      sense_noise_[i][j] = Vec2(sg * dx, sg * dy);
+    }
+  }
+}
+
+// Wheel slip on one commanded turn-and-step (docs/worlds.md "Noise"). A disc robot of
+// radius r drives two wheels 2r apart; each wheel's travel is scaled by (1 + σ·N(0,1)):
+//   turn in place (wheels ∓β·r):  β' = β·(1 + σ(a1 + a2)/2)
+//   step (both wheels ρ):         ρ' = ρ·(1 + σ(b1 + b2)/2),  heading drift δ = ρσ(b2 − b1)/(2r)
+// The robot moves ρ' along the chord of its arc (heading + β' + δ/2) and ends at heading
+// + β' + δ. The turn's own translation residue (β·r·σ(a2 − a1)/2, under 10⁻³) is neglected.
+Motion Simulation::slip(int i, const Motion& m, double radius, double& drift) {
+  Rng& g = noise_rng_[i];
+  const double sg = noise_.slip_sigma;
+  const double a1 = g.normal(), a2 = g.normal(), b1 = g.normal(), b2 = g.normal();
+  Motion x = m;
+  x.beta = m.beta * (1.0 + sg * 0.5 * (a1 + a2));
+  x.step = std::max(0.0, m.step * (1.0 + sg * 0.5 * (b1 + b2)));
+  drift = m.step * sg * (b2 - b1) / (2.0 * radius);
+  return x;
 }
 
 void Simulation::apply_events() {
@@ -87,6 +173,7 @@ void Simulation::sense() {
   }
   for (int i = 0; i < n; ++i)
     sees_evader_[i] = !state_.agents[i].failed && parts_.physics->sees(i, e);
+  if (noise_.sense()) draw_sense_noise();
 }
 
 TeamView Simulation::team_view() const {
@@ -103,7 +190,7 @@ TeamView Simulation::team_view() const {
     const AgentSpec& a = spec_.robots[i];
     RobotObs o;
     o.id = s.id;
-    o.pose = s.pose;
+    o.pose = believed_pose(i);  // the true pose unless slip makes odometry drift
     o.scan = scans_[i];
     o.sees_evader = sees_evader_[i];
     o.radius = a.radius;
@@ -120,9 +207,27 @@ TeamView Simulation::team_view() const {
   }
   const AgentState& ev = state_.evader();
   if (!v.evader_seen_by.empty()) {
-    v.evader = ev.pose.p;
-    v.evader_heading = ev.pose.heading;
-    v.evader_velocity = ev.velocity;
+    if (!noise_.slip() && !noise_.sense()) {
+      v.evader = ev.pose.p;
+      v.evader_heading = ev.pose.heading;
+      v.evader_velocity = ev.velocity;
+    } else {
+      // Each seeing robot's measurement, placed through its own believed pose; the team
+      // fuses them by averaging. Heading and velocity are rotated by the first seeing
+      // robot's heading error.
+      Vec2 sum = Vec2::Zero();
+      int k = 0, first = -1;
+      for (int i = 0; i < n; ++i) {
+        if (state_.agents[i].failed || !sees_evader_[i]) continue;
+        sum += perceived_world(i, n);
+        if (first < 0) first = i;
+        ++k;
+      }
+      const double off = believed_pose(first).heading - state_.agents[first].pose.heading;
+      v.evader = sum / k;
+      v.evader_heading = wrap_2pi(ev.pose.heading + off);
+      v.evader_velocity = rotate(ev.velocity, off);
+    }
   }
   v.evader_radius = spec_.evader.radius;
   v.evader_v_max = spec_.evader.kinematics == Kinematics::Step ? spec_.evader.max_step / spec_.dt
@@ -143,16 +248,22 @@ LocalView Simulation::local_view(int i) const {
   v.radius = a.radius;
   v.max_step = a.max_step;
   v.sensing_range = a.sensing_range;
-  v.last_beta = s.motion.beta;
-  v.last_step = s.motion.step;
+  // What it believes it did: the commanded motion (equal to the executed one without slip).
+  v.last_beta = commanded_[i].beta;
+  v.last_step = commanded_[i].step;
+  const bool noisy = noise_.sense();
   for (int j = 0; j < n; ++j) {
     if (j == i || !parts_.physics->sees(i, j)) continue;
     const AgentState& o = state_.agents[j];
-    v.robots.push_back({o.id, frame.to_local(o.pose.p), wrap_pi(o.pose.heading - s.pose.heading)});
+    Vec2 p = frame.to_local(o.pose.p);
+    if (noisy) p += sense_noise_[i][j];
+    v.robots.push_back({o.id, p, wrap_pi(o.pose.heading - s.pose.heading)});
   }
   if (sees_evader_[i]) {
     const AgentState& ev = state_.evader();
-    v.evader = LocalSeen{0, frame.to_local(ev.pose.p), wrap_pi(ev.pose.heading - s.pose.heading)};
+    Vec2 p = frame.to_local(ev.pose.p);
+    if (noisy) p += sense_noise_[i][n];
+    v.evader = LocalSeen{0, p, wrap_pi(ev.pose.heading - s.pose.heading)};
   }
   return v;
 }
@@ -179,9 +290,11 @@ EvaderView Simulation::evader_view() const {
 }
 
 Motion Simulation::plan_motion(int i, const Command& cmd, bool local_frame) const {
-  const AgentState& s = state_.agents[i];
   const AgentSpec& a = agent_spec(spec_, i);
-  const PolarFrame frame = PolarFrame::of_pose(s.pose);
+  // A world-frame target is brought into the robot's frame through the pose it believes.
+  const bool robot = i < static_cast<int>(spec_.robots.size());
+  const Pose& pose = robot ? believed_pose(i) : state_.agents[i].pose;
+  const PolarFrame frame = PolarFrame::of_pose(pose);
   if (cmd.kind == Command::Kind::Position) {
     const Vec2 local = local_frame ? cmd.target : frame.to_local(cmd.target);
     const double rho_r = local.norm();
@@ -190,7 +303,7 @@ Motion Simulation::plan_motion(int i, const Command& cmd, bool local_frame) cons
     return parts_.planner->plan(scans_[i], rho_r, theta_r, rho_a);
   }
   // Direction: an ideal direction of any length; the step is the requested one.
-  const Vec2 d = local_frame ? cmd.target : rotate(cmd.target, -s.pose.heading);
+  const Vec2 d = local_frame ? cmd.target : rotate(cmd.target, -pose.heading);
   const double theta_r = d.norm() > 0.0 ? angle_of(d) : 0.0;
   const double rho_a = cmd.step < 0.0 ? a.max_step : std::min(cmd.step, a.max_step);
   return parts_.planner->plan(scans_[i], rho_a, theta_r, rho_a);
@@ -202,6 +315,7 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
   const double dt = spec_.dt;
   s.u[0] = s.u[1] = s.u[2] = s.u[3] = 0.0;
   s.motion = Motion{0.0, 0.0, true};
+  commanded_[i] = s.motion;
   switch (cmd.kind) {
     case Command::Kind::Stay:
       parts_.physics->set_velocity(i, Vec2::Zero());
@@ -214,6 +328,20 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
                                std::string(to_string(a.kinematics)) + " kinematics");
       Motion m = cmd.kind == Command::Kind::Motion ? cmd.motion : plan_motion(i, cmd, local_frame);
       m.step = std::clamp(m.step, 0.0, a.max_step);
+      commanded_[i] = m;
+      if (i < static_cast<int>(spec_.robots.size()) && noise_.slip()) {
+        // Odometry integrates the command; the wheels execute it with slip.
+        Pose& b = belief_[i];
+        b.heading = wrap_2pi(b.heading + m.beta);
+        b.p += m.step * unit(b.heading);
+        double drift = 0.0;
+        const Motion x = slip(i, m, a.radius, drift);
+        const double h = s.pose.heading + x.beta;
+        s.motion = Motion{x.beta + drift, x.step, m.feasible};  // net heading change, step
+        parts_.physics->set_velocity(i, (x.step / dt) * unit(h + 0.5 * drift));
+        s.pose.heading = wrap_2pi(h + drift);
+        return;
+      }
       s.motion = m;
       s.pose.heading = wrap_2pi(s.pose.heading + m.beta);  // turn first, then move (eq. 8)
       parts_.physics->set_velocity(i, (m.step / dt) * unit(s.pose.heading));
@@ -259,6 +387,7 @@ void Simulation::start(Recorder* recorder) {
   state_.tick = 0;
   for (size_t i = 0; i < state_.agents.size(); ++i)
     state_.agents[i].pose.p = parts_.physics->position(static_cast<int>(i));
+  for (size_t i = 0; i < belief_.size(); ++i) belief_[i] = state_.agents[i].pose;
   state_.min_clearance = std::min(state_.min_clearance, parts_.physics->min_clearance());
   sense();  // so views are valid before the first tick
   if (recorder) {
@@ -321,6 +450,9 @@ void Simulation::tick(Recorder* recorder) {
     s.pose.p = parts_.physics->position(i);
     s.velocity = (s.pose.p - prev_position_[i]) / spec_.dt;
   }
+  if (noise_.slip())  // slip applies to step kinematics; other robots localise exactly
+    for (int i = 0; i < n; ++i)
+      if (spec_.robots[i].kinematics != Kinematics::Step) belief_[i] = state_.agents[i].pose;
   state_.collisions += parts_.physics->contacts_begun_last_step();
   state_.min_clearance =
       std::min(state_.min_clearance, parts_.physics->min_clearance_below(state_.min_clearance));

@@ -2,6 +2,14 @@
 //   scripted events → sense → decide (team and evader) → direction optimization →
 //   actuate → physics step → record → check capture / timeout.
 // Strategies see views (core/observation.h), never the physics engine.
+//
+// Noise (seed 001's motivation; docs/worlds.md "Noise"): optional wheel slip on the executed
+// turn-and-step and Gaussian perception noise on measured positions, both read from the
+// team's parameters `slip_sigma` and `sense_sigma` (default 0). With slip, global-frame
+// strategies see dead-reckoned *believed* poses (RobotObs::pose) and everything perceived
+// is placed in the world through them; local views are relative and only carry the
+// commanded motion as the robot's own last motion. With both sigmas 0 nothing of this
+// runs and the loop behaves exactly as without noise.
 #pragma once
 
 #include <string>
@@ -10,9 +18,28 @@
 #include "core/physics.h"
 #include "core/sim_state.h"
 #include "core/strategy.h"
+#include "core/strategy_catalog.h"
 #include "core/world_spec.h"
 
 namespace hunt {
+
+// The loop's noise model, from the team strategy's parameters (keys absent = 0).
+struct NoiseModel {
+  static constexpr const char* kSlipKey = "slip_sigma";
+  static constexpr const char* kSenseKey = "sense_sigma";
+  // Wheel slip: each of a step robot's two wheels (separation 2r) travels (1 + σ·N(0,1))
+  // times its commanded distance, independently for the turn and for the step.
+  double slip_sigma = 0.0;
+  // Perception: N(0, σ²) added to each coordinate of every measured position.
+  double sense_sigma = 0.0;
+
+  static NoiseModel from(const Params& team_params);
+  bool slip() const { return slip_sigma > 0.0; }
+  bool sense() const { return sense_sigma > 0.0; }
+};
+
+// Catalog entries for the two keys, for team strategies that expose the noise model.
+std::vector<ParamInfo> noise_param_schema();
 
 // What one tick decided, for recorders and frame sinks. Pointers are valid during the
 // record() call only. At step 0 (the initial state) there are no decisions.
@@ -56,12 +83,24 @@ class Simulation {
   LocalView local_view(int robot_index) const;
   EvaderView evader_view() const;
 
+  const NoiseModel& noise() const { return noise_; }
+  // The pose a robot's odometry believes (dead reckoning of its commanded motions); the
+  // true pose when slip_sigma is 0, since only slip makes the two differ.
+  const Pose& believed_pose(int robot_index) const;
+  // The turn and step last commanded to an agent (what it believes it executed); the
+  // executed motion is SimState::agents[i].motion.
+  const Motion& commanded_motion(int agent_index) const { return commanded_[agent_index]; }
+
  private:
   void apply_events();
   void sense();
   Motion plan_motion(int agent, const Command& cmd, bool local_frame) const;
   void actuate(int agent, const Command& cmd, bool local_frame);
   void check_capture();
+  void draw_sense_noise();
+  Motion slip(int robot, const Motion& commanded, double radius, double& drift);
+  // Where robot i's measurement of agent j puts j in the world, through i's believed pose.
+  Vec2 perceived_world(int i, int j) const;
 
   const WorldSpec& spec_;
   SimulationParts parts_;
@@ -69,6 +108,13 @@ class Simulation {
   std::vector<SectorScan> scans_;     // this tick's readings, per agent
   std::vector<bool> sees_evader_;     // per robot
   std::vector<Vec2> prev_position_;
+
+  NoiseModel noise_;
+  std::vector<Rng> noise_rng_;       // per robot: Rng(seed, kNoiseStreamBase + id)
+  std::vector<Pose> belief_;         // per robot: dead-reckoned pose (used when slip > 0)
+  std::vector<Motion> commanded_;    // per agent: the last commanded turn and step
+  // This tick's measurement noise, [robot i][agent j], in Σ_i (filled when sense > 0).
+  std::vector<std::vector<Vec2>> sense_noise_;
 };
 
 }  // namespace hunt

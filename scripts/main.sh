@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, and runs every shipped world,
-# printing each summary. (The paper figures join here once `hunt figures` exists.)
+# The main job: installs what is missing, builds, runs every shipped world (printing
+# each summary), then regenerates the reproduced paper figures into out/figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -11,4 +11,5 @@ for w in worlds/*.yaml; do
   echo "== $w"
   ./build/release/hunt run "$w" --out "out/$name"
 done
-echo "outputs in out/<world>/summary.json and out/<world>/trace.csv"
+./build/release/hunt figures --out out/figures
+echo "runs in out/<world>/ (summary.json, trace.csv); figures in out/figures/index.html"

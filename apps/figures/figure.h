@@ -1,0 +1,53 @@
+// The figure registry of `hunt figures`: each reproduced paper figure is an id, a caption and
+// a function producing a DrawList (written as ID.png through the GL backend and ID.svg through
+// the SVG backend). One file per paper (bcsla_figures.cpp, lilcs_figures.cpp,
+// ddr_figures.cpp), one function per figure; a paper's add_*() registers its figures in
+// paper order. Only implemented figures are registered (no placeholders).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/world_spec.h"
+#include "render/draw_list.h"
+
+namespace hunt::figures {
+
+struct Context {
+  std::filesystem::path worlds;  // the shipped worlds/ directory
+};
+
+struct Figure {
+  std::string id;       // e.g. "bcsla-fig3"
+  std::string caption;  // one sentence or two, shown in index.html and by --list
+  std::function<render::DrawList(const Context&)> make;
+};
+
+class Registry {
+ public:
+  void add(Figure f) { figures_.push_back(std::move(f)); }
+  const std::vector<Figure>& all() const { return figures_; }
+  const Figure* find(const std::string& id) const {
+    for (const auto& f : figures_)
+      if (f.id == id) return &f;
+    return nullptr;
+  }
+
+ private:
+  std::vector<Figure> figures_;
+};
+
+// Every implemented figure: seed 000 (bcsla-*), seed 001 (lilcs-*), seed 002 (ddr-*).
+const Registry& registry();
+
+void add_bcsla_figures(Registry& r);
+void add_lilcs_figures(Registry& r);
+void add_ddr_figures(Registry& r);
+
+// A shipped world by file name (e.g. "bcsla_sim2_env1.yaml"), loaded with the strategy
+// catalog. Throws hunt::InputError / std::runtime_error.
+WorldSpec load_shipped_world(const Context& ctx, const std::string& file);
+
+}  // namespace hunt::figures

@@ -1,0 +1,163 @@
+// `hunt figures [--out DIR] [--only ID,...] [--list] [--worlds DIR]`: every implemented figure
+// of the registry (apps/figures/) as DIR/ID.png and DIR/ID.svg from the same draw list, and
+// DIR/index.html showing every figure present in DIR with its caption.
+#include <unistd.h>
+
+#include <cctype>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "apps/atomic_file.h"
+#include "apps/commands.h"
+#include "apps/figures/figure.h"
+#include "core/world_loader.h"
+#include "render/gl_backend.h"
+#include "render/png_writer.h"
+#include "render/svg_backend.h"
+
+namespace hunt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path find_worlds(const std::string& given) {
+  if (!given.empty()) {
+    if (!fs::is_directory(given)) throw UsageError("--worlds " + given + ": not a directory");
+    return given;
+  }
+  if (const char* env = std::getenv("HUNT_WORLDS"); env && *env) return env;
+  if (fs::is_directory("worlds")) return "worlds";
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  for (int up = 0; !ec && up < 5 && !exe.empty(); ++up) {
+    exe = exe.parent_path();
+    if (fs::is_directory(exe / "worlds")) return exe / "worlds";
+  }
+  return "worlds";
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The text markup of render/text.h as HTML: x_1 → x<sub>1</sub>, x_{ab}, x^2. In captions a
+// one-character sub/superscript must end the word (so file names like bcsla_sim2_env1.yaml
+// stay as they are); a longer one takes braces.
+std::string markup_html(const std::string& s) {
+  std::string o;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const bool group = i + 1 < s.size() && s[i + 1] == '{';
+    const bool single = i + 1 < s.size() && s[i + 1] != ' ' &&
+                        ((static_cast<unsigned char>(s[i + 1]) & 0x80) || i + 2 >= s.size() ||
+                         !word_char(s[i + 2]));
+    if (c == '\\' && i + 1 < s.size()) {
+      o += html_escape(std::string(1, s[++i]));
+    } else if ((c == '_' || c == '^') && (group || single)) {
+      const char* tag = c == '_' ? "sub" : "sup";
+      std::string body;
+      if (s[i + 1] == '{') {
+        const size_t j = s.find('}', i + 2);
+        body = s.substr(i + 2, (j == std::string::npos ? s.size() : j) - (i + 2));
+        i = j == std::string::npos ? s.size() : j;
+      } else {
+        // One character (a whole UTF-8 sequence).
+        size_t j = i + 2;
+        while (j < s.size() && (static_cast<unsigned char>(s[j]) & 0xc0) == 0x80) ++j;
+        body = s.substr(i + 1, j - (i + 1));
+        i = j - 1;
+      }
+      o += std::string("<") + tag + ">" + html_escape(body) + "</" + tag + ">";
+    } else {
+      o += html_escape(std::string(1, c));
+    }
+  }
+  return o;
+}
+
+std::string index_html(const fs::path& out) {
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<title>hunt — reproduced figures</title>\n<style>\n"
+      "body{font-family:'DejaVu Sans',sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}\n"
+      "figure{margin:2.5em 0;border-top:1px solid #ddd;padding-top:1em}\n"
+      "img{max-width:100%;height:auto;border:1px solid #eee}\n"
+      "figcaption{margin-top:.5em;line-height:1.4}\ncode{font-size:1.05em}\n"
+      "</style>\n</head>\n<body>\n<h1>hunt — reproduced figures</h1>\n"
+      "<p>Written by <code>hunt figures</code>. Each figure is a PNG (OpenGL) and an SVG drawn "
+      "from the same draw list.</p>\n";
+  for (const auto& f : figures::registry().all()) {
+    if (!fs::exists(out / (f.id + ".png"))) continue;
+    h += "<figure id=\"" + f.id + "\">\n<img src=\"" + f.id + ".png\" alt=\"" + f.id + "\">\n";
+    h += "<figcaption><b>" + f.id + "</b> — " + markup_html(f.caption) + " (<a href=\"" + f.id +
+         ".svg\">SVG</a>)</figcaption>\n</figure>\n";
+  }
+  h += "</body>\n</html>\n";
+  return h;
+}
+
+}  // namespace
+
+int figures_command(const FiguresOptions& o) {
+  const auto& reg = figures::registry();
+  if (o.list) {
+    for (const auto& f : reg.all()) std::cout << f.id << "  " << f.caption << "\n";
+    return 0;
+  }
+  std::vector<const figures::Figure*> chosen;
+  if (o.only.empty()) {
+    for (const auto& f : reg.all()) chosen.push_back(&f);
+  } else {
+    std::vector<std::string> ids;
+    for (const auto& f : reg.all()) ids.push_back(f.id);
+    std::set<std::string> seen;
+    size_t i = 0;
+    while (i <= o.only.size()) {
+      size_t j = o.only.find(',', i);
+      if (j == std::string::npos) j = o.only.size();
+      const std::string id = o.only.substr(i, j - i);
+      i = j + 1;
+      if (id.empty() || !seen.insert(id).second) continue;
+      const figures::Figure* f = reg.find(id);
+      if (!f) {
+        const std::string near = did_you_mean(id, ids);
+        throw UsageError("--only: no figure '" + id + "'" +
+                         (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                         "; `hunt figures --list` names them");
+      }
+      chosen.push_back(f);
+    }
+  }
+  const fs::path out(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out))
+    throw UsageError("--out " + o.out + ": cannot create the output directory" +
+                     (ec ? ": " + ec.message() : ""));
+  const figures::Context ctx{find_worlds(o.worlds)};
+  for (const figures::Figure* f : chosen) {
+    const render::DrawList list = f->make(ctx);
+    render::Image img;
+    render::GlRenderer::instance().render(list, img);
+    render::write_png((out / (f->id + ".png")).string(), img);
+    write_file_atomic((out / (f->id + ".svg")).string(), render::to_svg(list));
+    std::cout << (out / (f->id + ".png")).string() << "  " << (out / (f->id + ".svg")).string() << "\n";
+  }
+  write_file_atomic((out / "index.html").string(), index_html(out));
+  std::cout << (out / "index.html").string() << "\n";
+  return 0;
+}
+
+}  // namespace hunt

@@ -1,0 +1,201 @@
+#include "apps/frames_recorder.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
+#include <stdexcept>
+#include <vector>
+
+#include "apps/number_format.h"
+#include "physics/box2d_world.h"
+
+extern char** environ;
+
+namespace hunt {
+
+namespace fs = std::filesystem;
+
+std::pair<int, int> parse_size(const std::string& s) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw UsageError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 800x800");
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw UsageError("--size " + s + ": width and height must be within 16..8192");
+  return {w, h};
+}
+
+FrameSettings frame_settings(const FrameCliOptions& o) {
+  FrameSettings s;
+  if (o.every < 1) throw UsageError("--every " + std::to_string(o.every) + ": must be at least 1");
+  s.every = o.every;
+  std::tie(s.width, s.height) = parse_size(o.size);
+  try {
+    s.overlays = render::parse_overlays(o.overlay);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--overlay: ") + e.what());
+  }
+  return s;
+}
+
+double trace_float(double v) { return std::strtod(fmt_float(v).c_str(), nullptr); }
+double trace_double12(double v) {
+  std::string s;
+  append_double12(s, v);
+  return std::strtod(s.c_str(), nullptr);
+}
+double trace_time(double v) { return std::strtod(fmt_double(v).c_str(), nullptr); }
+
+render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState& state,
+                                          const TickRecord& tick) {
+  render::SceneFrame f;
+  f.step = state.tick;
+  f.time = trace_time(state.tick * spec.dt);
+  f.leader = tick.team && tick.team->leader > 0 ? tick.team->leader : 0;
+  if (tick.team) f.circles = tick.team->circles;
+  if (tick.evader) f.evader_directions = tick.evader->directions;
+  const int n = static_cast<int>(spec.robots.size());
+  for (int i = 0; i <= n; ++i) {
+    const AgentState& s = state.agents[i];
+    const AgentSpec& a = i < n ? spec.robots[i] : spec.evader;
+    render::SceneAgent g;
+    g.id = s.id;
+    g.evader = i == n;
+    g.pose.p = Vec2(trace_float(s.pose.p.x()), trace_float(s.pose.p.y()));
+    g.pose.heading = deg2rad(trace_double12(rad2deg(s.pose.heading)));
+    g.radius = a.radius;
+    g.sensing_range = a.sensing_range;
+    g.kinematics = a.kinematics;
+    g.b = a.b;
+    g.failed = s.failed;
+    const AgentDecision* d = i < n && i < static_cast<int>(tick.robot.size()) ? tick.robot[i] : nullptr;
+    if (i < n) {  // the same names trace.csv writes
+      g.state = s.failed ? "failed" : d ? d->state : tick.team ? "idle" : "start";
+      if (d && d->ideal) g.ideal = Vec2(trace_double12(d->ideal->x()), trace_double12(d->ideal->y()));
+    } else {
+      g.state = tick.evader ? tick.evader->state : "start";
+    }
+    f.agents.push_back(std::move(g));
+  }
+  return f;
+}
+
+namespace {
+
+render::FrameWriterOptions writer_options(const std::string& dir) {
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) {  // stale frames of an earlier run would mix in
+    static const std::regex frame_re(R"(frame_\d{6}\.png)");
+    std::vector<fs::path> old;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (std::regex_match(e.path().filename().string(), frame_re)) old.push_back(e.path());
+    for (const auto& p : old) fs::remove(p, ec);
+  }
+  render::FrameWriterOptions o;
+  o.dir = dir;
+  // Two encoders: PNG encoding (~4-6 ms a frame) is the larger half of a frame's cost, and
+  // the drawing thread mostly waits for llvmpipe, so both cores stay busy.
+  o.workers = 2;
+  o.queue = 4;
+  o.png.level = 1;  // frames: speed first (~13% faster than level 3 for ~5% more bytes)
+  return o;
+}
+
+}  // namespace
+
+FramePipeline::FramePipeline(const WorldSpec& spec, const FrameSettings& settings,
+                             const std::string& dir)
+    : spec_(spec), settings_(settings), writer_(writer_options(dir)) {
+  scene_.width = settings.width;
+  scene_.height = settings.height;
+  scene_.overlays = settings.overlays;
+}
+
+FramePipeline::~FramePipeline() = default;
+
+void FramePipeline::draw(render::SceneFrame& f) {
+  if (settings_.overlays.sensors) {
+    if (!physics_) physics_ = std::make_unique<physics::Box2dWorld>(spec_);
+    const int n = std::min<int>(physics_->agent_count(), static_cast<int>(f.agents.size()));
+    for (int i = 0; i < n; ++i) physics_->teleport(i, f.agents[i].pose.p);
+    for (int i = 0; i < n; ++i) f.agents[i].scan = physics_->scan(i, f.agents[i].pose.heading);
+  }
+  writer_.write(render::draw_scene(spec_, f, scene_, &trails_));
+}
+
+void FramePipeline::push(render::SceneFrame frame) {
+  if (pending_) {
+    trails_.add(*pending_);
+    if (pending_->step % settings_.every == 0) draw(*pending_);
+  }
+  pending_ = std::move(frame);
+}
+
+void FramePipeline::finish(std::optional<Outcome> outcome) {
+  if (finished_) return;
+  finished_ = true;
+  if (pending_) {
+    trails_.add(*pending_);
+    pending_->outcome = outcome;
+    draw(*pending_);
+    pending_.reset();
+  }
+  writer_.finish();
+}
+
+FramesRecorder::FramesRecorder(const WorldSpec& spec, const FrameSettings& settings,
+                               const std::string& dir, Recorder* next)
+    : next_(next), pipeline_(spec, settings, dir) {}
+
+void FramesRecorder::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
+  if (next_) next_->record(spec, state, tick);
+  pipeline_.push(scene_frame_from_state(spec, state, tick));
+}
+
+bool ffmpeg_available() {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::string p = path;
+  size_t i = 0;
+  while (i <= p.size()) {
+    size_t j = p.find(':', i);
+    if (j == std::string::npos) j = p.size();
+    const std::string dir = j > i ? p.substr(i, j - i) : ".";
+    const std::string exe = dir + "/ffmpeg";
+    if (::access(exe.c_str(), X_OK) == 0 && !fs::is_directory(exe)) return true;
+    i = j + 1;
+  }
+  return false;
+}
+
+void encode_video(const std::string& frames_dir, const std::string& mp4, int fps) {
+  const fs::path out(mp4);
+  const std::string tmp =
+      (out.parent_path() / ("." + out.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+  const std::string pattern = (fs::path(frames_dir) / "frame_%06d.png").string();
+  const std::string rate = std::to_string(fps);
+  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate,
+                                   "-i", pattern, "-c:v", "libx264", "-pix_fmt", "yuv420p",
+                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", tmp};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error("cannot start ffmpeg");
+  int status = 0;
+  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("ffmpeg failed to encode " + mp4);
+  }
+  if (std::rename(tmp.c_str(), mp4.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename into " + mp4);
+  }
+}
+
+}  // namespace hunt

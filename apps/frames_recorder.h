@@ -1,0 +1,99 @@
+// Frames of a run: live (FramesRecorder, a Recorder beside the trace writer) or afterwards
+// from a saved trace (render_command.cpp). Both feed the same FramePipeline with SceneFrames
+// built from the same numbers — the live path rounds poses, headings and ideal points through
+// the very text trace.csv holds — so `hunt render DIR` redraws `hunt run --frames` exactly.
+//
+// Which steps: 0, K, 2K, ... (--every K) and always the last step, which also shows the
+// outcome. Frames are numbered consecutively (frame_000000.png, frame_000001.png, ...), ready
+// for a video encoder; the step is written in each frame's header.
+//
+// The sensors overlay needs sector readings: the pipeline keeps its own Box2D world of the
+// spec, moves the agents to the drawn poses and scans there, so both paths draw the readings
+// at the drawn pose. The circles and fan overlays come from the strategies' decisions, which
+// trace.csv does not hold: only the live path can draw them.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "apps/commands.h"
+#include "core/simulation.h"
+#include "core/world_spec.h"
+#include "render/frame_writer.h"
+#include "render/scene.h"
+
+namespace hunt {
+
+namespace physics {
+class Box2dWorld;
+}
+
+// Parsed, validated frame settings.
+struct FrameSettings {
+  int every = 1;
+  int width = 800, height = 800;
+  render::Overlays overlays;
+};
+
+// Validates the command-line strings (UsageError on a bad --every, --size or --overlay).
+FrameSettings frame_settings(const FrameCliOptions& o);
+// "WxH" → (W, H); UsageError unless both are 16..8192.
+std::pair<int, int> parse_size(const std::string& s);
+
+class FramePipeline {
+ public:
+  // Frames go to `dir` (created; earlier frame_*.png there are removed first).
+  FramePipeline(const WorldSpec& spec, const FrameSettings& settings, const std::string& dir);
+  ~FramePipeline();
+  // Every step, in order.
+  void push(render::SceneFrame frame);
+  // Draws the last pushed step (always) with the outcome; waits for the files.
+  void finish(std::optional<Outcome> outcome);
+  int frames() const { return writer_.frames(); }
+  uint64_t bytes() const { return writer_.bytes(); }
+
+ private:
+  void draw(render::SceneFrame& f);
+
+  const WorldSpec& spec_;
+  FrameSettings settings_;
+  render::SceneOptions scene_;
+  render::Trails trails_;
+  std::optional<render::SceneFrame> pending_;
+  std::unique_ptr<physics::Box2dWorld> physics_;  // sensors overlay only
+  render::FrameWriter writer_;
+  bool finished_ = false;
+};
+
+// The live path: forwards every record to `next` (the trace writer), then feeds the pipeline.
+class FramesRecorder final : public Recorder {
+ public:
+  FramesRecorder(const WorldSpec& spec, const FrameSettings& settings, const std::string& dir,
+                 Recorder* next);
+  void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override;
+  void finish(Outcome outcome) { pipeline_.finish(outcome); }
+  int frames() const { return pipeline_.frames(); }
+  uint64_t bytes() const { return pipeline_.bytes(); }
+
+ private:
+  Recorder* next_;
+  FramePipeline pipeline_;
+};
+
+// Numbers as trace.csv writes and reads them back (shared by both paths).
+double trace_float(double v);     // a position: fmt_float, parsed
+double trace_double12(double v);  // a heading in degrees or an ideal coordinate
+double trace_time(double v);      // step × dt: fmt_double, parsed
+
+// The scene frame of a live state, with the trace's rounding and state names.
+render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState& state,
+                                          const TickRecord& tick);
+
+// ffmpeg on PATH (searched like a shell does).
+bool ffmpeg_available();
+// Encodes DIR/frame_%06d.png into `mp4` (written atomically). Throws std::runtime_error.
+void encode_video(const std::string& frames_dir, const std::string& mp4, int fps = 25);
+
+}  // namespace hunt

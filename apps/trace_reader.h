@@ -1,0 +1,59 @@
+// Reads a saved trace.csv (apps/trace_writer.h) back, one step's rows at a time, without
+// loading the whole file.
+#pragma once
+
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/world_spec.h"
+#include "render/scene.h"
+
+namespace hunt {
+
+// A trace.csv that cannot be read or does not match its world (bad input: exit status 2).
+class TraceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TraceRow {
+  int step = 0;
+  double time = 0;
+  int agent = 0;
+  bool evader = false;
+  double x = 0, y = 0;
+  double heading_deg = 0;
+  std::string state;
+  int leader = 0;                 // 0: none
+  std::optional<Vec2> ideal;
+  bool failed = false;
+  std::vector<std::string> extra; // the strategy columns, as text
+};
+
+class TraceReader {
+ public:
+  // Throws TraceError when the file cannot be read or its header is not a trace's.
+  explicit TraceReader(const std::string& path);
+  // The next step's rows (one per agent, in file order); false at the end. Throws
+  // TraceError naming the line on a malformed row.
+  bool next_step(std::vector<TraceRow>& rows);
+  const std::vector<std::string>& extra_columns() const { return extra_; }
+
+ private:
+  bool read_row(TraceRow& r);
+  std::ifstream in_;
+  std::string path_;
+  std::vector<std::string> extra_;
+  std::optional<TraceRow> lookahead_;
+  long line_ = 0;
+};
+
+// One step's rows as a scene frame (radii, ranges and kinematics from the spec). Throws
+// TraceError when the rows do not match the world's agents.
+render::SceneFrame scene_frame_from_rows(const WorldSpec& spec, const std::vector<TraceRow>& rows);
+
+}  // namespace hunt

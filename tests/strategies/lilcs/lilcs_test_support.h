@@ -1,0 +1,95 @@
+// Helpers shared by the LILCS loop tests: a recording wrapper around a Local team strategy,
+// a rig that runs a world through the real loop, and trace state sequences.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/simulation.h"
+#include "core/strategy.h"
+#include "core/world_spec.h"
+#include "physics/box2d_world.h"
+#include "strategies/factory.h"
+
+namespace lilcs_test {
+
+// One decision as the strategy returned it, before the loop converts anything: in Σ_i.
+struct Logged {
+  int tick = 0;
+  int id = 0;
+  std::string state;
+  hunt::Command command;
+  hunt::Vec2 ideal = hunt::Vec2::Zero();
+  bool has_ideal = false;
+};
+
+class RecordingTeam final : public hunt::TeamStrategy {
+ public:
+  explicit RecordingTeam(std::unique_ptr<hunt::TeamStrategy> inner) : inner_(std::move(inner)) {}
+  ViewKind view_kind() const override { return inner_->view_kind(); }
+  hunt::AgentDecision decide_local(const hunt::LocalView& v, hunt::Rng& rng) override {
+    hunt::AgentDecision d = inner_->decide_local(v, rng);
+    log.push_back({v.tick, v.self, d.state, d.command, d.ideal.value_or(hunt::Vec2::Zero()),
+                   d.ideal.has_value()});
+    return d;
+  }
+  std::vector<Logged> log;
+
+ private:
+  std::unique_ptr<hunt::TeamStrategy> inner_;
+};
+
+// A world run through the real loop (Box2D, the world's evader, the direction optimizer).
+struct Rig {
+  explicit Rig(const hunt::WorldSpec& s)
+      : spec(s),
+        world(spec),
+        team(hunt::make_team_strategy(spec)),
+        evader(hunt::make_evader_strategy(spec)),
+        planner(hunt::make_motion_planner(spec)) {
+    hunt::SimulationParts p;
+    p.physics = &world;
+    p.team = &team;
+    p.evader = evader.get();
+    p.planner = planner.get();
+    sim = std::make_unique<hunt::Simulation>(spec, spec.seed, p);
+  }
+  hunt::WorldSpec spec;
+  hunt::physics::Box2dWorld world;
+  RecordingTeam team;
+  std::unique_ptr<hunt::EvaderStrategy> evader;
+  std::unique_ptr<hunt::MotionPlanner> planner;
+  std::unique_ptr<hunt::Simulation> sim;
+};
+
+// Per robot id, the run-length encoded state names of a run: {"search", 1, 12}, ...
+struct Span {
+  std::string state;
+  int from = 0, to = 0;
+};
+using Sequences = std::map<int, std::vector<Span>>;
+
+inline Sequences sequences(const std::vector<Logged>& log) {
+  Sequences s;
+  for (const Logged& l : log) {
+    auto& v = s[l.id];
+    if (!v.empty() && v.back().state == l.state && v.back().to == l.tick - 1) v.back().to = l.tick;
+    else v.push_back({l.state, l.tick, l.tick});
+  }
+  return s;
+}
+
+inline std::string describe(const Sequences& s) {
+  std::string out;
+  for (const auto& [id, spans] : s) {
+    out += "  robot " + std::to_string(id) + ":";
+    for (const Span& p : spans)
+      out += " " + p.state + "[" + std::to_string(p.from) + "-" + std::to_string(p.to) + "]";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace lilcs_test
