@@ -329,6 +329,17 @@ int batch_command(const BatchOptions& o) {
   if (!o.merge.empty()) return merge_command(o);
   const SweepSpec sweep = load_sweep_file(o.sweep);
   const std::vector<WorldSpec> specs = load_points(sweep);  // validates everything first
+  if (o.dry_run) {
+    const size_t per_shard = (sweep.episode_count() + static_cast<size_t>(o.shard_count) - 1 -
+                              static_cast<size_t>(o.shard_index)) / static_cast<size_t>(o.shard_count);
+    std::cout << "sweep " << sweep.name << " (" << sweep.source << "): OK\n  world " << sweep.world
+              << "\n  " << sweep.point_count() << " grid points x " << sweep.seeds.size() << " seeds = "
+              << sweep.episode_count() << " episodes";
+    if (o.shard_count > 1) std::cout << "; shard " << o.shard_index << "/" << o.shard_count << ": " << per_shard;
+    std::cout << "\n";
+    for (const auto& k : sweep.keys()) std::cout << "  swept: " << k << "\n";
+    return 0;
+  }
   const fs::path out = o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
   const std::string header = results_header(sweep);

@@ -18,6 +18,7 @@ struct BatchOptions {
   bool quiet = false;
   bool reproducible = false;    // wall_seconds left empty, so files compare byte for byte
   bool traces = false;          // also write each episode's trace.csv + summary.json
+  bool dry_run = false;         // validate every grid point, print the plan, write nothing
   std::vector<std::string> merge;  // --merge DIR...: combine shards instead of running
   bool progress_tty = false;    // set by the caller: stderr is a terminal
 };

@@ -81,6 +81,8 @@ int hunt_main(int argc, char** argv) {
   batch_cmd->add_flag("--quiet,-q", batch.quiet, "No progress output");
   batch_cmd->add_flag("--reproducible", batch.reproducible,
                       "Leave wall_seconds empty so results compare byte for byte");
+  batch_cmd->add_flag("--dry-run", batch.dry_run,
+                      "Validate every grid point and print the plan; run and write nothing");
   batch_cmd->add_flag("--traces", batch.traces, "Also write DIR/traces/p<point>_s<seed>/ per episode");
   batch_cmd->add_option("--merge", batch.merge, "Combine the results of shard directories into --out")
       ->expected(1, -1);

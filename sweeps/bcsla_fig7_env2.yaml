@@ -5,7 +5,7 @@ description: >-
   evader faces the robots (heading 180). A timeout at max_steps is a failure (a missing
   point in the figure). scripts/bcsla_fig7.sh runs the same experiment with the heading
   also varied by seed.
-world: worlds/bcsla_sim2_env2.yaml
+world: ../worlds/bcsla_sim2_env2.yaml
 grid:
   team.strategy: [bcsla, bcslf, dsla, dslf]
   evader.pose[0]: [3, 5, 7, 9, 11, 13, 15]

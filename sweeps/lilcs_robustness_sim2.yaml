@@ -4,7 +4,7 @@ description: >-
   median steps over 50 seeds for LILCS (local frames, no communication) and, for
   contrast, the global-frame BCSLA, without and with wheel slip. The same runs as
   scripts/lilcs_robustness.sh --seeds 50 --slip "0 0.05 0.2".
-world: worlds/lilcs_sim2.yaml
+world: ../worlds/lilcs_sim2.yaml
 grid:
   team.strategy: [lilcs, bcsla]
   team.params.slip_sigma: [0, 0.05, 0.2]

@@ -293,3 +293,18 @@ TEST(Csv, QuotesRoundTrip) {
     EXPECT_EQ(f[1], s);
   }
 }
+
+// Every shipped sweep validates (every grid point's world loads) without running.
+TEST(ShippedSweeps, EverySweepValidates) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(source_dir() + "/sweeps")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    TempDir d;
+    const Proc p = run_hunt("batch " + e.path().string() + " --dry-run --out " + (d / "o").string());
+    EXPECT_EQ(p.status, 0) << e.path() << "\n" << p.out;
+    EXPECT_NE(p.out.find("episodes"), std::string::npos) << p.out;
+    EXPECT_FALSE(fs::exists(d / "o"));
+  }
+  EXPECT_GE(n, 5u);
+}
