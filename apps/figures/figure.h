@@ -2,7 +2,7 @@
 // a function producing a DrawList (written as ID.png through the GL backend and ID.svg through
 // the SVG backend). One file per paper (bcsla_figures.cpp, lilcs_figures.cpp,
 // ddr_figures.cpp), one function per figure; a paper's add_*() registers its figures in
-// paper order. Only implemented figures are registered (no placeholders).
+// paper order. Only figures that are really drawn are registered.
 #pragma once
 
 #include <filesystem>

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/simulation.h"
 #include "strategies/bcsla/bcsla_team.h"
 #include "strategies/param_schema.h"
 #include "strategies/registry.h"
@@ -35,9 +36,14 @@ std::vector<ParamInfo> bcsla_params() {
       boolean("catch_exit", false,
               "not from the paper (bcsla.md A1): leave catch for prediction when the evader is "
               "lost; 0 = the paper's model, catch lasts until capture"),
-      number("slip_sigma", 0.0, 0.0, false, kInf, false, "engine noise model (see docs/worlds.md)"),
-      number("sense_sigma", 0.0, 0.0, false, kInf, false, "engine noise model (see docs/worlds.md)"),
   };
+}
+
+// Table I plus the engine's noise parameters (one schema, shared with LILCS).
+std::vector<ParamInfo> bcsla_params_with_noise() {
+  std::vector<ParamInfo> p = bcsla_params();
+  for (ParamInfo& n : noise_param_schema()) p.push_back(std::move(n));
+  return p;
 }
 
 TeamEntry team(std::string name, std::string summary, bcsla::Variant v) {
@@ -46,7 +52,7 @@ TeamEntry team(std::string name, std::string summary, bcsla::Variant v) {
   info.kind = StrategyInfo::Kind::Team;
   info.summary = std::move(summary);
   info.min_robots = 3;  // the paper's N >= 3 at the start; later failures are handled
-  info.params = bcsla_params();
+  info.params = bcsla_params_with_noise();
   return {std::move(info), [v](const WorldSpec& w) -> std::unique_ptr<TeamStrategy> {
             return std::make_unique<bcsla::BcslaTeam>(w.team.params, v);
           }};
