@@ -28,6 +28,7 @@
 #include "core/sweep_spec.h"
 #include "core/world_loader.h"
 #include "strategies/catalog.h"
+#include "strategies/factory.h"
 
 namespace hunt {
 
@@ -43,7 +44,29 @@ const char* kResultColumns = "seed,outcome,steps,capture_step,collisions,min_cle
 std::string results_header(const SweepSpec& s) {
   std::string h = "point";
   for (const auto& k : s.keys()) h += "," + csv_field(k);
-  return h + "," + kResultColumns;
+  h += std::string(",") + kResultColumns;
+  for (const auto& r : s.record) h += "," + r.text;
+  return h;
+}
+
+// Where the fields of a results row are: point, the swept keys, the seven fixed result
+// columns (seed … wall_seconds), then the recorded summary facts. No swept key can be named
+// wall_seconds (it is not a world key), so the last one found is the fixed column.
+struct Layout {
+  size_t keys = 0, records = 0;
+  size_t fields() const { return 1 + keys + 7 + records; }
+};
+
+Layout layout_of(const std::string& header) {
+  const auto f = csv_split(header);
+  Layout l;
+  for (size_t i = f.size(); i-- > 0;)
+    if (f[i] == "wall_seconds" && i >= 7) {
+      l.keys = i - 7;
+      l.records = f.size() - i - 1;
+      return l;
+    }
+  throw UsageError("not a results.csv header: " + header);
 }
 
 std::string read_all(const fs::path& p) {
@@ -80,9 +103,9 @@ void sort_rows(std::vector<Row>& rows) {
   });
 }
 
-Row parse_row(const std::string& line, size_t n_keys, const std::string& where) {
+Row parse_row(const std::string& line, const Layout& layout, const std::string& where) {
   const std::vector<std::string> f = csv_split(line);
-  const size_t want = 1 + n_keys + 7;
+  const size_t n_keys = layout.keys, want = layout.fields();
   if (f.size() != want)
     throw UsageError(where + ": a results row has " + std::to_string(f.size()) + " fields, expected " +
                      std::to_string(want));
@@ -95,11 +118,6 @@ Row parse_row(const std::string& line, size_t n_keys, const std::string& where) 
   }
   r.line = line;
   return r;
-}
-
-size_t header_keys(const std::string& header) {
-  const auto f = csv_split(header);
-  return f.size() >= 8 ? f.size() - 8 : 0;
 }
 
 std::string sorted_results(const std::string& header, std::vector<Row> rows) {
@@ -149,6 +167,16 @@ class Progress {
   std::chrono::steady_clock::time_point t0_;
 };
 
+// The recorded fact BLOCK.KEY of a summary block; null when absent.
+const SummaryValue* recorded_value(const std::optional<SummaryBlock>& block, const std::string& fact) {
+  if (!block) return nullptr;
+  const size_t dot = fact.find('.');
+  if (fact.compare(0, dot, block->name) != 0 || dot != block->name.size()) return nullptr;
+  for (const auto& v : block->values)
+    if (v.key == fact.substr(dot + 1)) return &v;
+  return nullptr;
+}
+
 // Loads the world of every grid point once; an error caused by a sweep value is reported
 // at that value in the sweep file.
 std::vector<WorldSpec> load_points(const SweepSpec& s) {
@@ -172,6 +200,25 @@ std::vector<WorldSpec> load_points(const SweepSpec& s) {
       throw;
     }
   }
+  // Every recorded fact must be in the summary block of every grid point's team strategy.
+  for (size_t p = 0; p < specs.size() && !s.record.empty(); ++p) {
+    const std::optional<SummaryBlock> block = make_team_strategy(specs[p])->summary_block();
+    for (size_t i = 0; i < s.record.size(); ++i) {
+      const SweepValue& rec = s.record[i];
+      if (recorded_value(block, rec.text)) continue;
+      const std::string where = "record[" + std::to_string(i) + "]";
+      const std::string team = "team strategy '" + specs[p].team.name + "'";
+      if (!block)
+        throw InputError(s.source, rec.line, rec.col, where, team + " (grid point " + std::to_string(p) +
+                                                              ") writes no summary block");
+      std::vector<std::string> names;
+      for (const auto& v : block->values) names.push_back(block->name + "." + v.key);
+      const std::string near = did_you_mean(rec.text, names);
+      throw InputError(s.source, rec.line, rec.col, where,
+                       "'" + rec.text + "' is not in the summary of " + team + " (grid point " +
+                           std::to_string(p) + ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+  }
   return specs;
 }
 
@@ -185,6 +232,11 @@ std::string result_line(const SweepSpec& s, size_t point, uint64_t seed, const E
   if (std::isfinite(r.min_clearance)) l += fmt_double(r.min_clearance);
   l += ",";
   if (!reproducible) l += fmt_double(r.wall_seconds);
+  for (const auto& rec : s.record) {
+    l += ",";
+    const SummaryValue* v = recorded_value(r.block, rec.text);
+    if (v && !v->null) l += v->integer ? std::to_string(static_cast<long long>(v->value)) : fmt_double(v->value);
+  }
   return l;
 }
 
@@ -200,9 +252,9 @@ int merge_command(const BatchOptions& o) {
     if (header.empty()) header = lines[0];
     if (lines[0] != header)
       throw UsageError(p.string() + ": its columns differ from the other shards' (a different sweep?)");
-    const size_t nk = header_keys(header);
+    const Layout lay = layout_of(header);
     for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], nk, p.string());
+      const Row r = parse_row(lines[i], lay, p.string());
       const auto key = std::make_pair(r.point, r.seed);
       const auto it = rows.find(key);
       if (it == rows.end()) rows.emplace(key, r.line);
@@ -264,7 +316,8 @@ std::string aggregate_csv(const std::string& results_csv) {
   const std::vector<std::string> lines = complete_lines(results_csv, nullptr);
   if (lines.empty()) return "";
   const std::vector<std::string> head = csv_split(lines[0]);
-  const size_t nk = header_keys(lines[0]);
+  const Layout lay = layout_of(lines[0]);
+  const size_t nk = lay.keys;
   struct Acc {
     std::vector<std::string> keys;
     long runs = 0, captured = 0, goal = 0, timeout = 0, escaped = 0;
@@ -273,7 +326,7 @@ std::string aggregate_csv(const std::string& results_csv) {
   std::map<size_t, Acc> acc;
   for (size_t i = 1; i < lines.size(); ++i) {
     const std::vector<std::string> f = csv_split(lines[i]);
-    if (f.size() != nk + 8) continue;
+    if (f.size() != lay.fields()) continue;
     Acc& a = acc[std::stoull(f[0])];
     if (a.keys.empty()) a.keys.assign(f.begin() + 1, f.begin() + 1 + static_cast<long>(nk));
     const std::string& outcome = f[nk + 2];
@@ -338,12 +391,13 @@ int batch_command(const BatchOptions& o) {
     if (o.shard_count > 1) std::cout << "; shard " << o.shard_index << "/" << o.shard_count << ": " << per_shard;
     std::cout << "\n";
     for (const auto& k : sweep.keys()) std::cout << "  swept: " << k << "\n";
+    for (const auto& r : sweep.record) std::cout << "  recorded: " << r.text << "\n";
     return 0;
   }
   const fs::path out = o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
   const std::string header = results_header(sweep);
-  const size_t nk = sweep.keys().size();
+  const Layout lay = layout_of(header);
 
   // Which episodes are already done (--resume), repairing a torn last row.
   std::set<std::pair<size_t, uint64_t>> done;
@@ -358,7 +412,7 @@ int batch_command(const BatchOptions& o) {
     if (lines.empty() || lines[0] != header)
       throw UsageError(results_path.string() + " was written by a different sweep (its columns differ)");
     for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], nk, results_path.string());
+      const Row r = parse_row(lines[i], lay, results_path.string());
       done.insert({r.point, r.seed});
     }
     if (complete < text.size()) fs::resize_file(results_path, complete);  // a torn row
@@ -474,7 +528,7 @@ int batch_command(const BatchOptions& o) {
     std::set<std::pair<size_t, uint64_t>> seen;
     const std::vector<std::string> lines = complete_lines(read_all(results_path), nullptr);
     for (size_t i = 1; i < lines.size(); ++i) {
-      Row r = parse_row(lines[i], nk, results_path.string());
+      Row r = parse_row(lines[i], lay, results_path.string());
       if (seen.insert({r.point, r.seed}).second) all.push_back(std::move(r));
     }
   }

@@ -166,7 +166,8 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
   if (!doc.IsMap()) r.fail(where(doc), "", "the top level must be a map (name, world, grid, seeds, ...)");
   SweepSpec s;
   s.source = source;
-  const std::vector<std::string> allowed{"name", "description", "world", "set", "grid", "zip", "seeds"};
+  const std::vector<std::string> allowed{"name", "description", "world", "set",
+                                         "grid", "zip", "seeds", "record"};
   bool have_seeds = false;
   Where world_at{1, 1};
   std::string world_rel;
@@ -208,9 +209,25 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
     } else if (k == "seeds") {
       s.seeds = read_seeds(r, kv.second, vw);
       have_seeds = true;
+    } else if (k == "record") {
+      if (!kv.second.IsSequence() || kv.second.size() == 0)
+        r.fail(vw, k, "expected a non-empty list of summary facts BLOCK.KEY (e.g. [ddr.max_M])");
+      for (size_t i = 0; i < kv.second.size(); ++i) {
+        const YAML::Node& e = kv.second[i];
+        const Where ew = where(e, vw);
+        const std::string at = "record[" + std::to_string(i) + "]";
+        const std::string v = e.IsScalar() ? e.Scalar() : "";
+        const size_t dot = v.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == v.size() || v.find('.', dot + 1) != std::string::npos ||
+            v.find_first_of(",\"\n ") != std::string::npos)
+          r.fail(ew, at, "expected a summary fact BLOCK.KEY, like ddr.max_M");
+        for (const auto& o : s.record)
+          if (o.text == v) r.fail(ew, at, "'" + v + "' is listed twice");
+        s.record.push_back({v, ew.line, ew.col});
+      }
     } else {
       const std::string sug = did_you_mean(k, allowed);
-      r.fail(kw, k, "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, grid, zip, seeds"
+      r.fail(kw, k, "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, grid, zip, seeds, record"
                                                  : "; did you mean '" + sug + "'?"));
     }
   }

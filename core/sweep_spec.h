@@ -29,6 +29,10 @@ struct SweepSpec {
   std::vector<SweepAxis> zip;     // paired lists, all the same length (outermost axis)
   std::vector<SweepAxis> grid;    // cartesian product, first key slowest
   std::vector<uint64_t> seeds;
+  // Summary facts added to results.csv after the fixed columns, as BLOCK.KEY (the team
+  // strategy's summary.json block, e.g. ddr.max_M); checked against every grid point's team
+  // strategy before anything runs.
+  std::vector<SweepValue> record;
 
   // The key paths that identify a grid point, in column order (zip keys, then grid keys).
   std::vector<std::string> keys() const;

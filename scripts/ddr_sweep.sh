@@ -3,6 +3,7 @@
 # M < 0, whatever the evader does (Theorem 1)?
 #
 #   scripts/ddr_sweep.sh [--runs N] [--seed S] [--dt DT] [--jobs J] [--hunt PATH] [--out DIR]
+#   scripts/ddr_sweep.sh --emit-sweep FILE [--runs N] [--seed S] [--dt DT]
 #
 # For every ρ ∈ {0.3, 0.5, 0.7} (V_p = 1, V_e = ρ) and b ∈ {0.5, 1, 2}, N random starts
 # (default 10): L_I and L_goal uniform in (L_B* + ε, L_B* + ε + 2] with Remark 1's
@@ -16,10 +17,14 @@
 # the fraction that reached the band, the fraction that ended goal_reached, the largest M
 # seen at any tick (must be < 0), the worst overshoot past L_goal (must stay below ε) and
 # how many runs left the band after entering it (must be 0). Exit status 1 if any fails.
+#
+# --emit-sweep FILE writes the same starts as a `hunt batch` sweep instead of running them
+# (sweeps/ddr_random_starts.yaml is `--emit-sweep sweeps/ddr_random_starts.yaml`): one zip
+# entry per start and evader, the summary facts above as recorded columns of results.csv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-runs=10 seed=1 dt=0.001 jobs=1 out=out/ddr_sweep hunt=""
+runs=10 seed=1 dt=0.001 jobs=1 out=out/ddr_sweep hunt="" emit=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs="$2"; shift 2 ;;
@@ -28,14 +33,15 @@ while [ $# -gt 0 ]; do
     --jobs) jobs="$2"; shift 2 ;;
     --hunt) hunt="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --emit-sweep) emit="$2"; shift 2 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     *) echo "ddr_sweep: unknown option $1" >&2; exit 2 ;;
   esac
 done
 if [ -z "$hunt" ]; then
   hunt=build/release/hunt
 fi
-[ -n "$hunt" ] && [ -x "$hunt" ] || { echo "ddr_sweep: no hunt binary (use --hunt PATH)" >&2; exit 2; }
+if [ -n "$emit" ]; then out=$(mktemp -d); trap 'rm -rf "$out"' EXIT; fi
 mkdir -p "$out/runs"
 max_steps=$(awk -v dt="$dt" 'BEGIN { printf "%d", 60.0 / dt + 0.5 }')  # 60 s of play
 
@@ -57,6 +63,39 @@ awk -v runs="$runs" -v seed="$seed" '
              rho, b, n, rho, b, LI, LG, d * 180 / pi, phi * 180 / pi, xe, ye
     }
   }' > "$out/starts.txt"
+
+if [ -n "$emit" ]; then
+  awk -v runs="$runs" -v seed="$seed" -v dt="$dt" -v max_steps="$max_steps" '
+    function pose(L, phi, d, xe, ye,   r) { r = atan2(0, -1) / 180
+      return sprintf("[%.12g, %.12g, %.12g]", xe + L * cos(phi * r), ye + L * sin(phi * r), phi + d) }
+    BEGIN { split("ddr-optimal ddr-random ddr-adversary", E, " ") }
+    { for (e = 1; e <= 3; e++) { n++
+        ev[n] = E[e]; par[n] = E[e] == "ddr-optimal" ? "{radial: 0}" : "{}"
+        rp[n] = pose($4, $7, $6, $8, $9); ep[n] = sprintf("[%.12g, %.12g, 0]", $8, $9)
+        lg[n] = sprintf("%.12g", $5); b[n] = $3; rho[n] = $2 } }
+    function col(key, a,   i) { print "  " key ":"; for (i = 1; i <= n; i++) print "    - " a[i] }
+    END {
+      print "name: ddr-random-starts"
+      print "description: >-"
+      print "  Seed 002: does ddr-bounded reach L_goal +- epsilon from every start with M < 0, whatever"
+      print "  the evader does (Theorem 1)? " runs " random starts for each rho in {0.3, 0.5, 0.7} (evader v_max,"
+      print "  V_p = 1) and b in {0.5, 1, 2}, each against ddr-optimal (radial 0: away while L > L_goal,"
+      print "  toward below), ddr-random and ddr-adversary. Written by"
+      print "  scripts/ddr_sweep.sh --emit-sweep (--runs " runs " --seed " seed " --dt " dt "); the recorded"
+      print "  facts are summary.json ddr entries: max_M must stay < 0, overshoot < epsilon, left_band 0."
+      print "world: ../worlds/ddr_decrease.yaml"
+      print "set: [dt=" dt ", max_steps=" max_steps "]"
+      print "zip:"
+      col("evader.strategy", ev); col("evader.params", par); col("evader.v_max", rho); col("robots[0].b", b)
+      col("robots[0].pose", rp); col("evader.pose", ep); col("team.params.L_goal", lg)
+      print "seeds: [1]"
+      print "record: [ddr.M_initial, ddr.max_M, ddr.band_time, ddr.L_final, ddr.submotions, ddr.overshoot, ddr.left_band, ddr.goal_time]"
+    }' "$out/starts.txt" > "$emit.tmp.$$"
+  mv "$emit.tmp.$$" "$emit"
+  echo "ddr_sweep: wrote $(( $(wc -l < "$out/starts.txt") * 3 )) episodes to $emit" >&2
+  exit 0
+fi
+[ -n "$hunt" ] && [ -x "$hunt" ] || { echo "ddr_sweep: no hunt binary (use --hunt PATH)" >&2; exit 2; }
 
 run_one() {  # id rho b LI LG delta phi xe ye evader
   local id=$1 rho=$2 b=$3 LI=$4 LG=$5 d=$6 phi=$7 xe=$8 ye=$9 ev=${10}

@@ -212,6 +212,13 @@ TEST(SweepErrors, EachRuleNamesTheLocation) {
       {"bad grid value", "name: t\nworld: " + w + "\ngrid:\n  team.strategy: [greedy, gredy]\nseeds: [1]\n", ":4:27: grid.team.strategy"},
       {"bad grid key", "name: t\nworld: " + w + "\ngrid:\n  team.parms.x: [1]\nseeds: [1]\n", ":4:"},
       {"not yaml", "name: [t\n", ":"},
+      {"record not a list", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: ddr.max_M\n", ":4:9: record"},
+      {"record not BLOCK.KEY", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [max_M]\n", ":4:10: record[0]"},
+      {"record twice", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [a.b, a.b]\n", ":4:15: record[1]"},
+      {"greedy has no block", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [ddr.max_M]\n", ":4:10: record[0]"},
+      {"no such fact", "name: t\nworld: " + world("ddr_decrease.yaml") + "\nseeds: [1]\nrecord: [ddr.max_m]\n",
+       ":4:10: record[0]: 'ddr.max_m' is not in the summary of team strategy 'ddr-bounded' (grid point 0); "
+       "did you mean 'ddr.max_M'?"},
   };
   for (const auto& c : cases) {
     TempDir d;
@@ -221,6 +228,44 @@ TEST(SweepErrors, EachRuleNamesTheLocation) {
     EXPECT_NE(p.out.find("s.yaml" + c.where), std::string::npos) << c.name << "\n" << p.out;
     EXPECT_FALSE(fs::exists(d / "o")) << c.name;
   }
+}
+
+// `record:` adds summary facts as results.csv columns; they survive resume and merge.
+TEST(Batch, RecordedSummaryFactsAreColumns) {
+  TempDir d;
+  spit(d / "s.yaml", "name: t\nworld: " + world("ddr_decrease.yaml") +
+                         "\nset: [dt=0.001, max_steps=3700]\ngrid:\n  team.params.L_goal: [1.5, 9]\n"
+                         "seeds: [1, 2]\nrecord: [ddr.max_M, ddr.submotions, ddr.goal_time]\n");
+  const std::string s = (d / "s.yaml").string();
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible -j 2 --out " + (d / "a").string()).status, 0);
+  const std::string res = slurp(d / "a/results.csv");
+  std::stringstream ss(res);
+  std::string head;
+  std::getline(ss, head);
+  EXPECT_EQ(head, "point,team.params.L_goal,seed,outcome,steps,capture_step,collisions,min_clearance,"
+                  "wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
+  int n = 0;
+  for (std::string l; std::getline(ss, l); ++n) {
+    const auto f = hunt::csv_split(l);
+    ASSERT_EQ(f.size(), 12u) << l;
+    EXPECT_LT(std::stod(f[9]), 0.0) << l;                   // Theorem 1: M < 0 throughout
+    EXPECT_EQ(f[10].find('.'), std::string::npos) << l;     // an integer fact
+    if (f[3] == "goal_reached") EXPECT_FALSE(f[11].empty()) << l;
+    else EXPECT_TRUE(f[11].empty()) << l;                   // null: never reached
+  }
+  EXPECT_EQ(n, 4);
+  EXPECT_NE(res.find(",timeout,"), std::string::npos);      // L_goal 9 is out of reach in 3.7 s
+  // The aggregate ignores recorded columns; shards merge to the same bytes.
+  EXPECT_EQ(rows(d / "a/aggregate.csv"), 3u);
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/2 --out " +
+                       (d / ("s" + std::to_string(i))).string()).status, 0);
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " --quiet --out " +
+                     (d / "m").string()).status, 0);
+  EXPECT_EQ(slurp(d / "m/results.csv"), res);
+  EXPECT_EQ(slurp(d / "m/aggregate.csv"), slurp(d / "a/aggregate.csv"));
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "a").string()).status, 0);
+  EXPECT_EQ(slurp(d / "a/results.csv"), res);
 }
 
 TEST(SweepSpec, GridIsTheCartesianProductAndZipPairs) {
