@@ -60,6 +60,14 @@ int hunt_main(int argc, char** argv) {
   figures_cmd->add_flag("--list", figures.list, "Print the figure ids and captions, write nothing");
   figures_cmd->add_option("--worlds", figures.worlds,
                           "Directory of the shipped worlds (default: ./worlds, or beside the binary)");
+  figures_cmd->add_option("--sweeps", figures.sweeps,
+                          "Directory of the shipped sweeps (default: sweeps/ beside the worlds)");
+  figures_cmd->add_option("--results", figures.results,
+                          "Sweep results for bcsla-fig7a/b, DIR/<sweep>/ (default OUT/batch; "
+                          "missing episodes are run first, resumably)");
+  figures_cmd->add_option("-j,--jobs", figures.jobs, "Threads for sweep episodes still to run (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  figures_cmd->add_flag("-q,--quiet", figures.quiet, "No sweep progress on stderr");
 
   CheckOptions check;
   auto* check_cmd = app.add_subcommand("check", "Validate a world file and print what it describes");

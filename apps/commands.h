@@ -49,6 +49,10 @@ struct FiguresOptions {
   std::string only;          // ID[,ID]...
   bool list = false;
   std::string worlds;        // directory of the shipped worlds (default: found, see figures)
+  std::string sweeps;        // directory of the shipped sweeps (default: beside worlds/)
+  std::string results;       // sweep results (default: OUT/batch)
+  int jobs = 0;              // threads for sweeps still to run (0: all cores)
+  bool quiet = false;
 };
 
 struct CheckOptions {

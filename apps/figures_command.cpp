@@ -6,6 +6,7 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "apps/atomic_file.h"
@@ -146,9 +147,25 @@ int figures_command(const FiguresOptions& o) {
   if (!fs::is_directory(out))
     throw UsageError("--out " + o.out + ": cannot create the output directory" +
                      (ec ? ": " + ec.message() : ""));
-  const figures::Context ctx{find_worlds(o.worlds)};
+  figures::Context ctx;
+  ctx.worlds = find_worlds(o.worlds);
+  fs::path worlds_dir = ctx.worlds.lexically_normal();
+  if (!worlds_dir.has_filename()) worlds_dir = worlds_dir.parent_path();  // "worlds/"
+  ctx.sweeps = o.sweeps.empty() ? worlds_dir.parent_path() / "sweeps" : fs::path(o.sweeps);
+  if (!o.sweeps.empty() && !fs::is_directory(ctx.sweeps)) throw UsageError("--sweeps " + o.sweeps + ": not a directory");
+  ctx.results = o.results.empty() ? out / "batch" : fs::path(o.results);
+  ctx.jobs = o.jobs;
+  ctx.quiet = o.quiet;
   for (const figures::Figure* f : chosen) {
-    const render::DrawList list = f->make(ctx);
+    std::optional<render::DrawList> made;
+    try {
+      made = f->make(ctx);
+    } catch (const figures::Interrupted& e) {
+      std::cerr << "hunt figures: " << f->id << ": " << e.what() << "\n";
+      write_file_atomic((out / "index.html").string(), index_html(out));
+      return 130;
+    }
+    const render::DrawList& list = *made;
     render::Image img;
     render::GlRenderer::instance().render(list, img);
     render::write_png((out / (f->id + ".png")).string(), img);

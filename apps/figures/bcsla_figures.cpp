@@ -1,12 +1,20 @@
 // Seed 000 (BCSLA) figures.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <tuple>
 
+#include "apps/batch.h"
 #include "apps/figures/figure.h"
+#include "apps/figures/figure_run.h"
 #include "core/sensing.h"
 #include "render/plot.h"
 #include "render/scene.h"
 #include "render/text.h"
+#include "strategies/bcsla/angular_matching.h"
 
 namespace hunt::figures {
 
@@ -102,6 +110,156 @@ DrawList fig3(const Context&) {
   return d;
 }
 
+// Fig. 2: leader adjustment. Five robots approach the evader from one side (anticlockwise
+// 1, 3, 2, 5, 4); angular matching AM(R_i, r_s) with robot 1 as the leader sends robots to
+// the × points — the far ones cross the group — while robot 2 (the middle one) as the leader
+// gives the + points and an orderly motion. The assignments are computed by the strategy's
+// own angular_matching.
+DrawList fig2(const Context&) {
+  const std::vector<int> ids = {1, 3, 2, 5, 4};
+  const double rho = 3.0, r_s = 2.0;
+  std::vector<bcsla::Member> team;
+  for (size_t k = 0; k < ids.size(); ++k) {
+    const double a = deg2rad(30.0 * static_cast<double>(k));
+    team.push_back({ids[k], Vec2(rho * std::cos(a), rho * std::sin(a))});
+  }
+  const Vec2 c_T = Vec2::Zero();
+  struct Panel {
+    size_t leader;
+    render::Marker mark;
+    Color color;
+    bool letters;
+  };
+  const std::vector<Panel> panels = {{0, render::Marker::Cross, Color::rgb(0xc0392b), false},
+                                     {2, render::Marker::Plus, Color::rgb(0x1f6fb4), true}};
+  DrawList d(1200, 640);
+  TextStyle title;
+  title.size = 18;
+  title.bold = true;
+  title.anchor = Anchor::Center;
+  d.text({600, 30}, "Leader adjustment: angular matching AM(R_i, r_s) with five robots", title);
+  for (size_t q = 0; q < panels.size(); ++q) {
+    const Panel& pn = panels[q];
+    const bcsla::Matching m = bcsla::angular_matching(team, pn.leader, c_T, r_s);
+    const double dlm = bcsla::max_displacement(team, m);
+    Plot p;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "ID %d as the leader (%s): largest move %.2f m", team[pn.leader].id,
+                  pn.letters ? "+" : "×", dlm);
+    p.title = buf;
+    p.xlabel = "x (m)";
+    p.ylabel = "y (m)";
+    p.equal_aspect = true;
+    p.xlim = std::make_pair(-3.8, 3.8);
+    p.ylim = std::make_pair(-3.8, 3.8);
+    p.legend = render::LegendPos::BottomLeft;
+    render::Series circle;
+    circle.label = "besieging circle r_s";
+    circle.color = Color::rgb(0x7f7f7f);
+    circle.dash = {7, 5};
+    circle.width = 1.4;
+    for (int i = 0; i <= 120; ++i)
+      circle.points.emplace_back(r_s * std::cos(2 * kPi * i / 120), r_s * std::sin(2 * kPi * i / 120));
+    p.add(circle);
+    render::Series robots;
+    robots.label = "robots";
+    robots.color = render::state_color("surround");
+    robots.width = 0;
+    robots.marker = render::Marker::Circle;
+    robots.marker_size = 9;
+    render::Series marks;
+    marks.label = pn.letters ? "+ : ideal points for leader 2" : "× : ideal points for leader 1";
+    marks.color = pn.color;
+    marks.width = 0;
+    marks.marker = pn.mark;
+    marks.marker_size = 13;
+    render::Series evader = robots;
+    evader.label = "evader T";
+    evader.color = render::kEvaderColor;
+    evader.points = {c_T};
+    for (size_t k = 0; k < team.size(); ++k) {
+      robots.points.push_back(team[k].p);
+      marks.points.push_back(m.ideal[k]);
+    }
+    p.extras.push_back([team, m, pn](DrawList& dl, const std::function<Vec2(const Vec2&)>& px) {
+      for (size_t k = 0; k < team.size(); ++k) {
+        const Vec2 a = px(team[k].p), b = px(m.ideal[k]);
+        const Vec2 u = (b - a).normalized();
+        dl.arrow(a + 7 * u, b - 8 * u, Stroke(pn.color.mix(render::colors::white, 0.25f), 1.6), 10, 8);
+      }
+      TextStyle ts;
+      ts.size = 14;
+      ts.bold = true;
+      ts.anchor = Anchor::Center;
+      ts.valign = VAlign::Middle;
+      for (size_t k = 0; k < team.size(); ++k) {
+        const Vec2 out = team[k].p.normalized();
+        dl.text(px(team[k].p + 0.32 * out), std::to_string(team[k].id), ts);
+      }
+      TextStyle ms = ts;
+      ms.color = pn.color;
+      ms.size = 13;
+      for (size_t k = 0; k < team.size(); ++k) {
+        // The paper's names: × points numbered by the robot heading there, + points a..e by n.
+        const std::string name = pn.letters ? std::string(1, static_cast<char>('a' + m.slot[k]))
+                                            : std::to_string(team[k].id);
+        dl.text(px(m.ideal[k] * 0.8), name, ms);
+      }
+    });
+    p.add(marks);
+    p.add(robots);
+    p.add(evader);
+    p.draw(d, {600.0 * static_cast<double>(q), 50, 600.0 * static_cast<double>(q + 1), 640});
+  }
+  return d;
+}
+
+// Figs. 5a–d: selected images of Simulation 1 (worlds/bcsla_sim1.yaml) — the start, the
+// evader first seen, the team re-adjusting after a robot fails, and the capture. The steps
+// come from the run itself (the summary's first_seen_at, the world's fail_at, the last step).
+enum class Sim1Moment { Start, Seen, Failed, End };
+
+int sim1_step(const FigureRun& run, Sim1Moment m) {
+  auto block_value = [&](const std::string& key) -> std::optional<int> {
+    if (!run.result.block) return std::nullopt;
+    for (const auto& v : run.result.block->values)
+      if (v.key == key && !v.null) return static_cast<int>(v.value);
+    return std::nullopt;
+  };
+  switch (m) {
+    case Sim1Moment::Start: return 0;
+    case Sim1Moment::Seen: return block_value("first_seen_at").value_or(0);
+    case Sim1Moment::Failed: {
+      int fail = run.result.steps;
+      for (const auto& r : run.spec.robots)
+        if (r.fail_at) fail = std::min(fail, *r.fail_at);
+      return std::min(run.result.steps, fail + 20);  // the others have begun to re-adjust
+    }
+    case Sim1Moment::End: return run.result.steps;
+  }
+  return 0;
+}
+
+DrawList fig5(const Context& ctx, Sim1Moment moment, const std::string& what) {
+  const FigureRun& run = shipped_run(ctx, "bcsla_sim1.yaml");
+  const int step = sim1_step(run, moment);
+  render::Trails trails;
+  const FigureStep* shown = nullptr;
+  for (const auto& s : run.steps) {
+    if (s.frame.step > step) break;
+    trails.add(s.frame);
+    shown = &s;
+  }
+  render::SceneOptions opt;
+  opt.width = opt.height = 800;
+  opt.overlays.trails = true;
+  opt.overlays.circles = true;
+  opt.overlays.ideal = moment != Sim1Moment::Start;
+  opt.overlays.leader = true;
+  opt.title = "Simulation 1: " + what;
+  return render::draw_scene(run.spec, shown->frame, opt, &trails);
+}
+
 // Figs. 6a/6b: the two boundary-free environments of Simulation 2 — the shipped worlds'
 // obstacles, the robots grouped at the origin, the evader on the +x axis and the distance d
 // that Fig. 7 varies.
@@ -176,13 +334,131 @@ DrawList environment(const Context& ctx, const std::string& file, const std::str
   return render::plot_figure(p, 760, 760);
 }
 
+// One grid point of a Fig. 7 sweep's aggregate.csv.
+struct Fig7Point {
+  double d = 0;
+  long runs = 0, captured = 0;
+  double mean_steps = std::numeric_limits<double>::quiet_NaN();  // NaN: nothing captured
+  double rate = 0, lo = 0, hi = 0;                               // capture rate, Wilson 95%
+};
+
+// aggregate.csv → approach → points by d (the evader's x; the robots start at the origin).
+std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw std::runtime_error(csv.string() + ": cannot be read");
+  const std::vector<std::string> head = csv_split(line);
+  auto col = [&](const std::string& name) {
+    for (size_t i = 0; i < head.size(); ++i)
+      if (head[i] == name) return i;
+    throw std::runtime_error(csv.string() + ": no column '" + name + "' (not a Fig. 7 sweep?)");
+  };
+  const size_t c_team = col("team.strategy"), c_d = col("evader.pose[0]"), c_runs = col("runs"),
+               c_cap = col("captured"), c_mean = col("mean_steps"), c_rate = col("capture_rate"),
+               c_lo = col("capture_ci95_low"), c_hi = col("capture_ci95_high");
+  std::map<std::string, std::vector<Fig7Point>> out;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = csv_split(line);
+    if (f.size() != head.size()) throw std::runtime_error(csv.string() + ": malformed row: " + line);
+    Fig7Point p;
+    p.d = std::stod(f[c_d]);
+    p.runs = std::stol(f[c_runs]);
+    p.captured = std::stol(f[c_cap]);
+    if (!f[c_mean].empty()) p.mean_steps = std::stod(f[c_mean]);
+    p.rate = std::stod(f[c_rate]);
+    p.lo = std::stod(f[c_lo]);
+    p.hi = std::stod(f[c_hi]);
+    out[f[c_team]].push_back(p);
+  }
+  for (auto& [team, pts] : out)
+    std::sort(pts.begin(), pts.end(), [](const Fig7Point& a, const Fig7Point& b) { return a.d < b.d; });
+  return out;
+}
+
+// Figs. 7a/7b: steps to capture against the initial distance d for the four approaches
+// (mean over the captured runs; no point where an approach captured nothing), with the
+// capture rate and its Wilson 95% interval below, from the sweep's results.
+DrawList fig7(const Context& ctx, const std::string& stem, const std::string& env) {
+  const auto data = read_fig7(sweep_aggregate(ctx, stem));
+  const std::vector<std::pair<std::string, std::string>> approaches = {
+      {"bcsla", "BCSLA"}, {"bcslf", "BCSLF"}, {"dsla", "DSLA"}, {"dslf", "DSLF"}};
+  const std::vector<render::Marker> markers = {render::Marker::Circle, render::Marker::Square,
+                                               render::Marker::Triangle, render::Marker::Diamond};
+  double dmin = 1e300, dmax = -1e300, smax = 0;
+  long runs = 0;
+  for (const auto& [team, pts] : data)
+    for (const auto& p : pts) {
+      dmin = std::min(dmin, p.d), dmax = std::max(dmax, p.d), runs = std::max(runs, p.runs);
+      if (!std::isnan(p.mean_steps)) smax = std::max(smax, p.mean_steps);
+    }
+  if (data.empty()) throw std::runtime_error(stem + ": the sweep has no results");
+  const double pad = std::max(0.5, 0.06 * (dmax - dmin));
+  Plot steps, rate;
+  steps.title = "Fig. 7(" + std::string(stem.back() == '1' ? "a" : "b") + "): " + env +
+                " — steps to capture vs d (" + std::to_string(runs) + " seeds per point)";
+  steps.ylabel = "steps to capture (mean of captured runs)";
+  steps.xlim = rate.xlim = std::make_pair(dmin - pad, dmax + pad);
+  steps.ylim = std::make_pair(0.0, smax > 0 ? smax * 1.4 : 1.0);  // room for the legend
+  steps.legend = render::LegendPos::TopLeft;
+  rate.xlabel = "initial distance d (m)";
+  rate.ylabel = "capture rate (95% CI)";
+  rate.ylim = std::make_pair(-0.02, 1.05);
+  rate.legend = render::LegendPos::None;
+  for (size_t i = 0; i < approaches.size(); ++i) {
+    const auto it = data.find(approaches[i].first);
+    if (it == data.end()) continue;
+    render::Series s;
+    s.label = approaches[i].second;
+    s.color = render::series_color(static_cast<int>(i));
+    s.marker = markers[i];
+    s.width = 2.0;
+    render::Series r = s;
+    r.label.clear();
+    const double dx = (static_cast<double>(i) - 1.5) * 0.12;  // side by side at each d
+    for (const auto& p : it->second) {
+      s.points.emplace_back(p.d, p.mean_steps);  // NaN: a missing point, the line breaks
+      r.points.emplace_back(p.d + dx, p.rate);
+    }
+    steps.add(s);
+    rate.add(r);
+    rate.extras.push_back([pts = it->second, dx, c = s.color](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+      for (const auto& p : pts) {
+        const Vec2 a = px({p.d + dx, p.lo}), b = px({p.d + dx, p.hi});
+        d.line(a, b, Stroke(c, 1.4));
+        d.line(a - Vec2(4, 0), a + Vec2(4, 0), Stroke(c, 1.4));
+        d.line(b - Vec2(4, 0), b + Vec2(4, 0), Stroke(c, 1.4));
+      }
+    });
+  }
+  DrawList d(900, 900);
+  steps.draw(d, {0, 0, 900, 560});
+  rate.draw(d, {0, 560, 900, 900});
+  return d;
+}
+
 }  // namespace
 
 void add_bcsla_figures(Registry& r) {
+  r.add({"bcsla-fig2",
+         "Seed 000, Fig. 2: leader adjustment — five robots approach the evader T from one side; "
+         "with ID 1 as the leader, angular matching sends them to the × points and the far robots "
+         "cross the group; with ID 2 (the middle robot) as the leader they take the + points a…e "
+         "in order and every move is shorter.",
+         fig2});
   r.add({"bcsla-fig3",
          "Seed 000, Fig. 3: the range sensor S_{range} — nine 40° sectors S_0…S_8 around the robot, "
          "numbered anticlockwise from the reverse of its heading; S_4 faces forward.",
          fig3});
+  const std::vector<std::tuple<std::string, Sim1Moment, std::string, std::string>> fig5s = {
+      {"a", Sim1Moment::Start, "initial positions", "the four robots start grouped in the lower-left corner, the evader T in the upper right"},
+      {"b", Sim1Moment::Seen, "T is seen, the pursuit begins", "the first step a robot sees T: the team leaves the dispersion search and surrounds T on the besieging circle r_s around the chosen leader"},
+      {"c", Sim1Moment::Failed, "robot 4 fails, the others re-adjust", "20 steps after robot 4 becomes dysfunctional and stops (greyed, now an obstacle): the three others re-adjust on a three-point circle (N 4 → 3)"},
+      {"d", Sim1Moment::End, "the circle shrinks, T is captured", "the last step: the shrink condition held, the circle shrank to r_c and T has no feasible direction left"}};
+  for (const auto& [letter, moment, what, caption] : fig5s)
+    r.add({"bcsla-fig5" + letter,
+           "Seed 000, Fig. 5(" + letter + "): Simulation 1 (worlds/bcsla_sim1.yaml) — " + caption +
+               ". Trails, ideal positions, the leader's ring and the strategy's circles are drawn.",
+           [moment = moment, what = what](const Context& c) { return fig5(c, moment, what); }});
   r.add({"bcsla-fig6a",
          "Seed 000, Fig. 6(a): Simulation 2, environment 1 (worlds/bcsla_sim2_env1.yaml) — no "
          "boundary, sparse clutter; four robots grouped at the origin and the evader at distance d "
@@ -196,6 +472,15 @@ void add_bcsla_figures(Registry& r) {
          [](const Context& c) {
            return environment(c, "bcsla_sim2_env2.yaml", "Simulation 2, environment 2: dense clutter");
          }});
+  r.add({"bcsla-fig7a",
+         "Seed 000, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
+         "for BCSLA, BCSLF, DSLA and DSLF (mean over the captured runs of sweeps/bcsla_fig7_env1.yaml; "
+         "a missing point: that approach captured in none of the runs), and below, each approach's "
+         "capture rate with its Wilson 95% interval.",
+         [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); }});
+  r.add({"bcsla-fig7b",
+         "Seed 000, Fig. 7(b): the same for environment 2 (dense clutter, sweeps/bcsla_fig7_env2.yaml).",
+         [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); }});
 }
 
 }  // namespace hunt::figures

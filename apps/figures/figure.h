@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,16 @@
 namespace hunt::figures {
 
 struct Context {
-  std::filesystem::path worlds;  // the shipped worlds/ directory
+  std::filesystem::path worlds;   // the shipped worlds/ directory
+  std::filesystem::path sweeps;   // the shipped sweeps/ directory (bcsla-fig7a/b)
+  std::filesystem::path results;  // where sweep results live: RESULTS/<sweep file stem>/
+  int jobs = 0;                   // threads for a sweep that must be run (0: all cores)
+  bool quiet = false;             // no batch progress on stderr
+};
+
+// A figure could not be made because the user interrupted the sweep it needs (exit 130).
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct Figure {
@@ -49,5 +59,11 @@ void add_ddr_figures(Registry& r);
 // A shipped world by file name (e.g. "bcsla_sim2_env1.yaml"), loaded with the strategy
 // catalog. Throws hunt::InputError / std::runtime_error.
 WorldSpec load_shipped_world(const Context& ctx, const std::string& file);
+
+// The aggregate.csv of a shipped sweep (sweeps/STEM.yaml) in ctx.results/STEM/. Episodes
+// missing there are run first (`hunt batch --resume`: a complete result costs nothing, an
+// interrupted one continues). Throws Interrupted on Ctrl-C, InputError / UsageError for a
+// bad sweep or a results directory written by another sweep.
+std::filesystem::path sweep_aggregate(const Context& ctx, const std::string& stem);
 
 }  // namespace hunt::figures

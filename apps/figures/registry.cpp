@@ -1,5 +1,8 @@
 #include "apps/figures/figure.h"
 
+#include <unistd.h>
+
+#include "apps/batch.h"
 #include "core/world_loader.h"
 #include "strategies/catalog.h"
 
@@ -18,6 +21,19 @@ const Registry& registry() {
 
 WorldSpec load_shipped_world(const Context& ctx, const std::string& file) {
   return load_world_file((ctx.worlds / file).string(), {}, strategy_catalog());
+}
+
+std::filesystem::path sweep_aggregate(const Context& ctx, const std::string& stem) {
+  BatchOptions o;
+  o.sweep = (ctx.sweeps / (stem + ".yaml")).string();
+  o.out = (ctx.results / stem).string();
+  o.jobs = ctx.jobs;
+  o.resume = true;
+  o.quiet = ctx.quiet;
+  o.progress_tty = ::isatty(2) != 0;
+  if (batch_command(o) == 130)
+    throw Interrupted("interrupted while running " + o.sweep + "; run again to continue it");
+  return ctx.results / stem / "aggregate.csv";
 }
 
 }  // namespace hunt::figures

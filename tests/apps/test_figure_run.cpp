@@ -47,7 +47,8 @@ TEST(FigureRun, EveryKKeepsMultiplesAndTheLastStep) {
 }
 
 TEST(FigureRun, ShippedRunsAreCachedPerWorldAndOverrides) {
-  const figures::Context ctx{std::filesystem::path(source_dir()) / "worlds"};
+  figures::Context ctx;
+  ctx.worlds = std::filesystem::path(source_dir()) / "worlds";
   const auto& a = figures::shipped_run(ctx, "bcsla_sim1.yaml");
   const auto& b = figures::shipped_run(ctx, "bcsla_sim1.yaml");
   const auto& c = figures::shipped_run(ctx, "bcsla_sim1.yaml", {"seed=8"});

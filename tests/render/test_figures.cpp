@@ -2,8 +2,11 @@
 // draw list; --list names exactly the registry; the index page shows them with captions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <set>
 
+#include "apps/batch.h"
 #include "apps/figures/figure.h"
 #include "render/png_writer.h"
 #include "render/svg_backend.h"
@@ -14,7 +17,43 @@ using namespace render_test;
 namespace fs = std::filesystem;
 
 namespace {
-hunt::figures::Context ctx() { return {fs::path(source_dir()) / "worlds"}; }
+
+// bcsla-fig7a/b read sweep results; the tests give them small sweeps of the same shape
+// (the four approaches × two distances, two seeds), run once into a shared results folder.
+const TempDir& fixture() {
+  static const TempDir d = [] {
+    TempDir t;
+    fs::create_directories(t / "sweeps");
+    for (int e = 1; e <= 2; ++e)
+      spit(t / ("sweeps/bcsla_fig7_env" + std::to_string(e) + ".yaml"),
+           "name: fig7-test-env" + std::to_string(e) + "\nworld: " + world("bcsla_sim2_env" + std::to_string(e) + ".yaml") +
+               "\nset: [max_steps=600]\ngrid:\n  team.strategy: [bcsla, bcslf, dsla, dslf]\n"
+               "  evader.pose[0]: [3, 7]\nseeds: [1, 2]\n");
+    return t;
+  }();
+  return d;
+}
+
+hunt::figures::Context ctx() {
+  hunt::figures::Context c;
+  c.worlds = fs::path(source_dir()) / "worlds";
+  c.sweeps = fixture() / "sweeps";
+  c.results = fixture() / "results";
+  c.quiet = true;
+  return c;
+}
+
+bool has_text(const hunt::render::DrawList& list, const std::string& text) {
+  for (const auto& item : list.items())
+    if (const auto* t = std::get_if<hunt::render::TextItem>(&item); t && t->text == text) return true;
+  return false;
+}
+
+std::string figure_args() {
+  return " --worlds " + (fs::path(source_dir()) / "worlds").string() + " --sweeps " + (fixture() / "sweeps").string() +
+         " --results " + (fixture() / "results").string() + " -q";
+}
+
 }  // namespace
 
 TEST(Figures, ListNamesExactlyTheImplementedFigures) {
@@ -34,8 +73,7 @@ TEST(Figures, EveryIdGivesAValidPngAndSvg) {
   for (const auto& f : hunt::figures::registry().all()) {
     SCOPED_TRACE(f.id);
     TempDir d;
-    const Proc p = run_hunt("figures --only " + f.id + " --out " + d.path().string() +
-                            " --worlds " + (fs::path(source_dir()) / "worlds").string());
+    const Proc p = run_hunt("figures --only " + f.id + " --out " + d.path().string() + figure_args());
     ASSERT_EQ(p.status, 0) << p.out;
     const hunt::render::DrawList list = f.make(ctx());
     const hunt::render::Image img = hunt::render::read_png((d / (f.id + ".png")).string());
@@ -55,7 +93,7 @@ TEST(Figures, EveryIdGivesAValidPngAndSvg) {
 
 TEST(Figures, IndexShowsEveryFigureWithItsCaption) {
   TempDir d;
-  const Proc p = run_hunt("figures --out " + d.path().string() + " --worlds " + source_dir() + "/worlds");
+  const Proc p = run_hunt("figures --out " + d.path().string() + figure_args());
   ASSERT_EQ(p.status, 0) << p.out;
   const std::string html = slurp(d / "index.html");
   for (const auto& f : hunt::figures::registry().all()) {
@@ -71,4 +109,42 @@ TEST(Figures, UnknownIdIsExit2WithASuggestion) {
   const Proc p = run_hunt("figures --only bcsla-fig33 --out " + d.path().string());
   EXPECT_EQ(p.status, 2);
   EXPECT_NE(p.out.find("did you mean 'bcsla-fig3'"), std::string::npos) << p.out;
+}
+
+// Fig. 7 plots the sweep's aggregate: the mean steps of captured runs per approach and d, no
+// point where an approach captured nothing, and the capture rates; a complete result is not
+// run again.
+TEST(Figures, Fig7PlotsTheSweepAggregate) {
+  const hunt::figures::Context c = ctx();
+  const fs::path agg = hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1");
+  const std::string results = slurp(c.results / "bcsla_fig7_env1/results.csv");
+  ASSERT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 4 * 2 * 2);
+  EXPECT_EQ(hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1"), agg);
+  EXPECT_EQ(slurp(c.results / "bcsla_fig7_env1/results.csv"), results);  // nothing re-run
+  // Every point's mean_steps is a label-free number in the aggregate; count the captured ones.
+  std::ifstream in(agg);
+  std::string line;
+  std::getline(in, line);
+  int with_steps = 0, without = 0;
+  while (std::getline(in, line)) {
+    const auto f = hunt::csv_split(line);
+    (f[13].empty() ? without : with_steps)++;
+  }
+  EXPECT_EQ(with_steps + without, 8);
+  const hunt::render::DrawList list = hunt::figures::registry().find("bcsla-fig7a")->make(c);
+  EXPECT_GT(list.size(), 0u);
+  // The legend names the four approaches.
+  for (const char* name : {"BCSLA", "BCSLF", "DSLA", "DSLF"}) EXPECT_TRUE(has_text(list, name)) << name;
+}
+
+TEST(Figures, Fig7WithABadSweepIsExit2) {
+  TempDir d;
+  fs::create_directories(d / "sweeps");
+  spit(d / "sweeps/bcsla_fig7_env1.yaml", "name: x\nworld: " + world("bcsla_sim2_env1.yaml") +
+                                              "\ngrid:\n  team.strategy: [bcsla, bcsls]\nseeds: [1]\n");
+  const Proc p = run_hunt("figures --only bcsla-fig7a --out " + (d / "o").string() + " --sweeps " +
+                          (d / "sweeps").string() + " -q");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_NE(p.out.find("bcsla_fig7_env1.yaml:4:26: grid.team.strategy"), std::string::npos) << p.out;
+  EXPECT_FALSE(fs::exists(d / "o/bcsla-fig7a.png"));
 }
