@@ -1,5 +1,6 @@
 // Runs the benchmarks, then prints hunt's overhead over the bare Box2D loop as ratios
-// (BM_HuntTick/N ÷ BM_BareBox2dTick/N, and BM_PhysicsTick/N ÷ BM_BareBox2dTick/N).
+// (BM_HuntTick/N ÷ BM_BareBox2dTick/N, and BM_PhysicsTick/N ÷ BM_BareBox2dTick/N), and the
+// batch speed-up of --jobs 2 over --jobs 1 (BM_Fig7Batch).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -18,6 +19,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
+    const auto j1 = times_.find("BM_Fig7Batch/1/iterations:1/real_time"),
+               j2 = times_.find("BM_Fig7Batch/2/iterations:1/real_time");
+    if (j1 != times_.end() && j2 != times_.end())
+      std::printf("speed-up hunt batch --jobs 2 over --jobs 1 (Fig. 7 slice) = %.2f\n", j1->second / j2->second);
     for (const char* n : {"5", "50", "500"}) {
       const auto bare = times_.find(std::string("BM_BareBox2dTick/") + n);
       if (bare == times_.end()) continue;

@@ -69,9 +69,18 @@ TEST(Figures, ListNamesExactlyTheImplementedFigures) {
   for (const char* id : {"bcsla-fig3", "ddr-fig2"}) EXPECT_TRUE(ids.count(id)) << id;
 }
 
-TEST(Figures, EveryIdGivesAValidPngAndSvg) {
-  for (const auto& f : hunt::figures::registry().all()) {
-    SCOPED_TRACE(f.id);
+// One test per registered id (ctest runs them in parallel): `hunt figures --only ID`.
+class EveryFigure : public ::testing::TestWithParam<std::string> {};
+
+std::vector<std::string> figure_ids() {
+  std::vector<std::string> ids;
+  for (const auto& f : hunt::figures::registry().all()) ids.push_back(f.id);
+  return ids;
+}
+
+TEST_P(EveryFigure, GivesAValidPngAndSvg) {
+  {
+    const hunt::figures::Figure& f = *hunt::figures::registry().find(GetParam());
     TempDir d;
     const Proc p = run_hunt("figures --only " + f.id + " --out " + d.path().string() + figure_args());
     ASSERT_EQ(p.status, 0) << p.out;
@@ -90,6 +99,14 @@ TEST(Figures, EveryIdGivesAValidPngAndSvg) {
     EXPECT_NE(html.find("src=\"" + f.id + ".png\""), std::string::npos);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Figures, EveryFigure, ::testing::ValuesIn(figure_ids()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
 
 TEST(Figures, IndexShowsEveryFigureWithItsCaption) {
   TempDir d;
