@@ -66,7 +66,17 @@ TEST(Figures, ListNamesExactlyTheImplementedFigures) {
   std::set<std::string> ids;
   for (const auto& f : hunt::figures::registry().all()) ids.insert(f.id);
   EXPECT_EQ(listed, ids);
-  for (const char* id : {"bcsla-fig3", "ddr-fig2"}) EXPECT_TRUE(ids.count(id)) << id;
+  // The issue's figure ids, exactly, in paper order. (The issue says "40 figures"; its list
+  // names 39: 10 of seed 000, 8 of seed 001 and 21 of seed 002.)
+  std::vector<std::string> want = {"bcsla-fig2", "bcsla-fig3", "bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c",
+                                   "bcsla-fig5d", "bcsla-fig6a", "bcsla-fig6b", "bcsla-fig7a", "bcsla-fig7b",
+                                   "lilcs-fig1", "lilcs-fig2", "lilcs-fig3", "lilcs-fig4a", "lilcs-fig4b",
+                                   "lilcs-fig4c", "lilcs-fig4d", "lilcs-fig5", "ddr-fig2", "ddr-fig3", "ddr-fig4"};
+  for (int n = 8; n <= 25; ++n) want.push_back("ddr-fig" + std::to_string(n));
+  ASSERT_EQ(want.size(), 39u);
+  std::vector<std::string> in_order;
+  for (const auto& f : hunt::figures::registry().all()) in_order.push_back(f.id);
+  EXPECT_EQ(in_order, want);
 }
 
 // One test per registered id (ctest runs them in parallel): `hunt figures --only ID`.
