@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 void BM_Fig7Batch(benchmark::State& state) {
   const int jobs = static_cast<int>(state.range(0));
-  const int shards = 20;  // 1/20 of 560 episodes: 28 episodes
+  const int shards = 4;  // 1/4 of 560 episodes: 140 episodes
   size_t episodes = 0;
   for (auto _ : state) {
     state.PauseTiming();
