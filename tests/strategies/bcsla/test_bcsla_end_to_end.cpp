@@ -108,6 +108,29 @@ TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithRobotFourFailedDuringThePursuit) 
   EXPECT_EQ(log.ticks.back().normal, 3);
 }
 
+// Below three normal robots (robot 3 fails too, 10 steps after robot 4) the paper's
+// besieging circle is undefined; the two left seize directly (catch points at r_c, no
+// shrink test), never surround again, and still capture T.
+TEST(BcslaEndToEnd, Sim1WithTwoFailuresSeizesDirectlyWithTheLastTwo) {
+  const WorldSpec spec = world("bcsla_sim1.yaml", std::nullopt, "", {"robots[2].fail_at=430"});
+  StateLog log;
+  const EpisodeResult r = run_episode(spec, &log);
+  EXPECT_EQ(r.failed_robots, (std::vector<int>{3, 4}));
+  EXPECT_EQ(block_value(r, "min_normal_robots"), 2.0);
+  EXPECT_EQ(block_value(r, "below_three_at"), 430.0);
+  bool after = false;
+  for (const StateLog::Tick& k : log.ticks) {
+    if (k.step < 430) continue;
+    EXPECT_EQ(k.normal, 2) << k.step;
+    EXPECT_NE(k.team_state, "surround") << k.step;
+    after = after || k.team_state == "catch";
+  }
+  EXPECT_TRUE(after);
+  ASSERT_EQ(r.outcome, Outcome::Captured);
+  EXPECT_GT(*r.capture_step, 430);
+  EXPECT_EQ(log.ticks.back().team_state, "catch");
+}
+
 TEST(BcslaEndToEnd, Sim1CapturesForAtLeastEightOfTenOtherSeeds) {
   int captured = 0;
   std::ostringstream why;
