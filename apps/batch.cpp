@@ -538,7 +538,7 @@ int batch_command(const BatchOptions& o) {
   write_file_atomic((out / "aggregate.csv").string(), aggregate_csv(results));
   if (interrupted) {
     std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in " << results_path.string()
-              << " — run again with --resume to finish\n";
+              << " — " << o.resume_hint << "\n";
     return 130;
   }
   if (!o.quiet)

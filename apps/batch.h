@@ -21,6 +21,7 @@ struct BatchOptions {
   bool dry_run = false;         // validate every grid point, print the plan, write nothing
   std::vector<std::string> merge;  // --merge DIR...: combine shards instead of running
   bool progress_tty = false;    // set by the caller: stderr is a terminal
+  std::string resume_hint = "run again with --resume to finish";  // said when interrupted
 };
 
 // Parses "I/N" (0 <= I < N); throws UsageError.

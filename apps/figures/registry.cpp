@@ -31,8 +31,9 @@ std::filesystem::path sweep_aggregate(const Context& ctx, const std::string& ste
   o.resume = true;
   o.quiet = ctx.quiet;
   o.progress_tty = ::isatty(2) != 0;
+  o.resume_hint = "`hunt figures` goes on from there when run again";
   if (batch_command(o) == 130)
-    throw Interrupted("interrupted while running " + o.sweep + "; run again to continue it");
+    throw Interrupted("interrupted while running the episodes of " + o.sweep);
   return ctx.results / stem / "aggregate.csv";
 }
 
