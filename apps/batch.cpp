@@ -363,6 +363,8 @@ std::string aggregate_csv(const std::string& results_csv) {
   return out;
 }
 
+void validate_sweep_file(const std::string& path) { (void)load_points(load_sweep_file(path)); }
+
 void parse_shard(const std::string& text, int& index, int& count) {
   const size_t slash = text.find('/');
   try {

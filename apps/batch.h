@@ -27,6 +27,10 @@ struct BatchOptions {
 // Parses "I/N" (0 <= I < N); throws UsageError.
 void parse_shard(const std::string& text, int& index, int& count);
 
+// Loads and validates every grid point's world of a sweep file (what `--dry-run` checks);
+// throws InputError at the offending place in the sweep file.
+void validate_sweep_file(const std::string& path);
+
 // Returns the exit status: 0 done, 130 interrupted (results so far kept; --resume goes on).
 int batch_command(const BatchOptions& o);
 

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "apps/atomic_file.h"
+#include "apps/batch.h"
 #include "apps/commands.h"
 #include "apps/figures/figure.h"
 #include "core/world_loader.h"
@@ -142,11 +143,6 @@ int figures_command(const FiguresOptions& o) {
     }
   }
   const fs::path out(o.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (!fs::is_directory(out))
-    throw UsageError("--out " + o.out + ": cannot create the output directory" +
-                     (ec ? ": " + ec.message() : ""));
   figures::Context ctx;
   ctx.worlds = find_worlds(o.worlds);
   fs::path worlds_dir = ctx.worlds.lexically_normal();
@@ -156,6 +152,15 @@ int figures_command(const FiguresOptions& o) {
   ctx.results = o.results.empty() ? out / "batch" : fs::path(o.results);
   ctx.jobs = o.jobs;
   ctx.quiet = o.quiet;
+  // Bad input is reported before anything is written: every sweep a chosen figure plots
+  // must load, with every grid point's world.
+  for (const figures::Figure* f : chosen)
+    for (const auto& stem : f->sweeps) validate_sweep_file((ctx.sweeps / (stem + ".yaml")).string());
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out))
+    throw UsageError("--out " + o.out + ": cannot create the output directory" +
+                     (ec ? ": " + ec.message() : ""));
   for (const figures::Figure* f : chosen) {
     std::optional<render::DrawList> made;
     try {

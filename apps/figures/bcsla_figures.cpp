@@ -477,10 +477,12 @@ void add_bcsla_figures(Registry& r) {
          "for BCSLA, BCSLF, DSLA and DSLF (mean over the captured runs of sweeps/bcsla_fig7_env1.yaml; "
          "a missing point: that approach captured in none of the runs), and below, each approach's "
          "capture rate with its Wilson 95% interval.",
-         [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); }});
+         [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
+         {"bcsla_fig7_env1"}});
   r.add({"bcsla-fig7b",
          "Seed 000, Fig. 7(b): the same for environment 2 (dense clutter, sweeps/bcsla_fig7_env2.yaml).",
-         [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); }});
+         [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); },
+         {"bcsla_fig7_env2"}});
 }
 
 }  // namespace hunt::figures

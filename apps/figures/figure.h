@@ -33,6 +33,7 @@ struct Figure {
   std::string id;       // e.g. "bcsla-fig3"
   std::string caption;  // one sentence or two, shown in index.html and by --list
   std::function<render::DrawList(const Context&)> make;
+  std::vector<std::string> sweeps = {};  // stems of the shipped sweeps it plots (checked first)
 };
 
 class Registry {

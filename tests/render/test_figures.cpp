@@ -180,7 +180,25 @@ TEST(Figures, Fig7WithABadSweepIsExit2) {
                           (d / "sweeps").string() + " -q");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("bcsla_fig7_env1.yaml:4:26: grid.team.strategy"), std::string::npos) << p.out;
-  EXPECT_FALSE(fs::exists(d / "o/bcsla-fig7a.png"));
+  EXPECT_FALSE(fs::exists(d / "o"));  // nothing written, not even the output directory
+}
+
+TEST(Figures, BadFolderOptionsAreExit2AndWriteNothing) {
+  TempDir d;
+  fs::create_directories(d / "empty");
+  const std::string out = " --out " + (d / "o").string() + " -q";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"figures --only bcsla-fig7a --sweeps " + (d / "empty").string(), "bcsla_fig7_env1.yaml:1:1: cannot open the sweep file"},
+      {"figures --only bcsla-fig7b --sweeps " + (d / "none").string(), "--sweeps " + (d / "none").string() + ": not a directory"},
+      {"figures --worlds " + (d / "none").string(), "--worlds " + (d / "none").string() + ": not a directory"},
+      {"figures --only bcsla-fig3 -j -1", "-j"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Proc p = run_hunt(args + out);
+    EXPECT_EQ(p.status, 2) << args << "\n" << p.out;
+    EXPECT_NE(p.out.find(message), std::string::npos) << args << "\n" << p.out;
+    EXPECT_FALSE(fs::exists(d / "o")) << args;
+  }
 }
 
 // Ctrl-C while `hunt figures` runs a Fig. 7 sweep: exit 130, no figure written, the finished
