@@ -64,6 +64,16 @@ int render_command(const RenderOptions& o) {
   if (summary.is_object() && summary.contains("outcome") && summary["outcome"].is_string())
     outcome = outcome_from(summary["outcome"].get<std::string>());
 
+  // A malformed trace is found before anything is written, and before the pipeline clears
+  // the frames of an earlier render: the whole file is read once first.
+  try {
+    TraceReader check((dir / "trace.csv").string());
+    std::vector<TraceRow> rows;
+    while (check.next_step(rows)) (void)scene_frame_from_rows(spec, rows);
+  } catch (const TraceError& e) {
+    throw UsageError(e.what());
+  }
+
   const fs::path frames_dir = o.out.empty() ? dir / "frames" : fs::path(o.out);
   FramePipeline pipeline(spec, settings, frames_dir.string());
   try {

@@ -124,6 +124,28 @@ TEST(Frames, BadOptionsAreExit2AndWriteNothing) {
   EXPECT_EQ(run_hunt("render " + (d / "nothing").string()).status, 2);
 }
 
+// A trace that breaks part-way is bad input: exit 2 naming the line, and the frames of an
+// earlier render are neither removed nor joined by new ones.
+TEST(Frames, RenderOfABrokenTraceWritesNothing) {
+  TempDir d;
+  const std::string x = (d / "x").string();
+  ASSERT_EQ(run_hunt("run " + kArena + " --set max_steps=60 --frames --every 20 --quiet --out " + x).status, 0);
+  const auto before = frames_in(d / "x/frames");
+  ASSERT_EQ(before.size(), 4u);  // 0, 20, 40, 60
+  std::string trace = slurp(d / "x/trace.csv");
+  size_t at = 0;
+  for (int line = 1; line < 150; ++line) at = trace.find('\n', at) + 1;
+  trace.insert(at, "garbage,row\n");  // line 150
+  spit(d / "x/trace.csv", trace);
+  const Proc p = run_hunt("render " + x + " --every 5");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_NE(p.out.find("trace.csv:150:"), std::string::npos) << p.out;
+  EXPECT_EQ(frames_in(d / "x/frames"), before);
+  const Proc q = run_hunt("render " + x + " --every 5 --out " + (d / "y").string());
+  EXPECT_EQ(q.status, 2);
+  EXPECT_FALSE(fs::exists(d / "y"));
+}
+
 TEST(Frames, VideoNeedsFfmpeg) {
   TempDir d;
   if (hunt::ffmpeg_available()) {
