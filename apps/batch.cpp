@@ -363,7 +363,17 @@ std::string aggregate_csv(const std::string& results_csv) {
   return out;
 }
 
-void validate_sweep_file(const std::string& path) { (void)load_points(load_sweep_file(path)); }
+void validate_sweep_file(const std::string& path, const std::string& out) {
+  const SweepSpec sweep = load_sweep_file(path);
+  (void)load_points(sweep);
+  if (out.empty()) return;
+  const fs::path results = fs::path(out) / "results.csv";
+  std::error_code ec;
+  if (!fs::exists(results, ec)) return;
+  const std::vector<std::string> lines = complete_lines(read_all(results), nullptr);
+  if (lines.empty() || lines[0] != results_header(sweep))
+    throw UsageError(results.string() + " was written by a different sweep (its columns differ)");
+}
 
 void parse_shard(const std::string& text, int& index, int& count) {
   const size_t slash = text.find('/');

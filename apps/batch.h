@@ -28,8 +28,10 @@ struct BatchOptions {
 void parse_shard(const std::string& text, int& index, int& count);
 
 // Loads and validates every grid point's world of a sweep file (what `--dry-run` checks);
-// throws InputError at the offending place in the sweep file.
-void validate_sweep_file(const std::string& path);
+// throws InputError at the offending place in the sweep file. With `out`, also checks that
+// an existing OUT/results.csv was written by this sweep (so `--resume` can go on), else
+// UsageError.
+void validate_sweep_file(const std::string& path, const std::string& out = "");
 
 // Returns the exit status: 0 done, 130 interrupted (results so far kept; --resume goes on).
 int batch_command(const BatchOptions& o);

@@ -153,9 +153,10 @@ int figures_command(const FiguresOptions& o) {
   ctx.jobs = o.jobs;
   ctx.quiet = o.quiet;
   // Bad input is reported before anything is written: every sweep a chosen figure plots
-  // must load, with every grid point's world.
+  // must load, with every grid point's world, and results already there must be its own.
   for (const figures::Figure* f : chosen)
-    for (const auto& stem : f->sweeps) validate_sweep_file((ctx.sweeps / (stem + ".yaml")).string());
+    for (const auto& stem : f->sweeps)
+      validate_sweep_file((ctx.sweeps / (stem + ".yaml")).string(), (ctx.results / stem).string());
   std::error_code ec;
   fs::create_directories(out, ec);
   if (!fs::is_directory(out))

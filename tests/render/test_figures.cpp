@@ -192,7 +192,11 @@ TEST(Figures, BadFolderOptionsAreExit2AndWriteNothing) {
       {"figures --only bcsla-fig7b --sweeps " + (d / "none").string(), "--sweeps " + (d / "none").string() + ": not a directory"},
       {"figures --worlds " + (d / "none").string(), "--worlds " + (d / "none").string() + ": not a directory"},
       {"figures --only bcsla-fig3 -j -1", "-j"},
+      {"figures --only bcsla-fig3,bcsla-fig7a --results " + (d / "other").string(),
+       "other/bcsla_fig7_env1/results.csv was written by a different sweep"},
   };
+  fs::create_directories(d / "other/bcsla_fig7_env1");
+  spit(d / "other/bcsla_fig7_env1/results.csv", "point,dt,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n");
   for (const auto& [args, message] : cases) {
     const Proc p = run_hunt(args + out);
     EXPECT_EQ(p.status, 2) << args << "\n" << p.out;
