@@ -1,14 +1,19 @@
 // Shared helpers for end-to-end tests: run the real `hunt` binary, make temp dirs.
 #pragma once
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace hunt_test {
 
@@ -44,6 +49,42 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline void spit(const std::filesystem::path& p, const std::string& s) {
   std::ofstream out(p, std::ios::binary);
   out << s;
+}
+
+// Starts `hunt ARGS` in the background, its output discarded; returns its pid (for kill and
+// waitpid).
+inline pid_t spawn_hunt(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::string exe = HUNT_EXE;
+    std::vector<std::string> copy = args;
+    std::vector<char*> argv{exe.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Lines in a file (0 when it does not exist yet).
+inline size_t line_count(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  size_t n = 0;
+  for (char c; in.get(c);) n += c == '\n';
+  return n;
+}
+
+// Waits (up to ~20 s) until a file has at least n lines; false if it never does.
+inline bool wait_for_lines(const std::filesystem::path& p, size_t n) {
+  for (int i = 0; i < 4000; ++i) {
+    if (line_count(p) >= n) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
 }
 
 // A fresh empty directory under the system temp dir, removed by the destructor.

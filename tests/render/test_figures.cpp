@@ -2,14 +2,10 @@
 // draw list; --list names exactly the registry; the index page shows them with captions.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
-#include <thread>
 #include <fstream>
 #include <set>
 
@@ -214,35 +210,22 @@ TEST(Figures, Fig7InterruptedKeepsTheEpisodesAndGoesOn) {
                                               "\nset: [max_steps=2000]\ngrid:\n  team.strategy: [bcsla, dslf]\n"
                                               "  evader.pose[0]: [5, 9]\nseeds: {from: 1, count: 6}\n");
   const std::string out = (d / "o").string(), results = (d / "o/batch/bcsla_fig7_env1/results.csv").string();
-  const std::string exe = HUNT_EXE;
   const std::string sweeps = (d / "sweeps").string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execl(exe.c_str(), exe.c_str(), "figures", "--only", "bcsla-fig7a", "--out", out.c_str(), "--sweeps",
-          sweeps.c_str(), "-j", "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  auto rows = [&] {
-    const std::string t = fs::exists(results) ? slurp(results) : "";
-    return static_cast<size_t>(std::count(t.begin(), t.end(), '\n'));
-  };
-  for (int i = 0; i < 4000 && rows() < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const pid_t pid = spawn_hunt({"figures", "--only", "bcsla-fig7a", "--out", out, "--sweeps", sweeps, "-j", "1"});
+  wait_for_lines(results, 3);
   kill(pid, SIGINT);
   int st = 0;
   waitpid(pid, &st, 0);
   ASSERT_TRUE(WIFEXITED(st));
   ASSERT_EQ(WEXITSTATUS(st), 130);
   EXPECT_FALSE(fs::exists(d / "o/bcsla-fig7a.png"));
-  const size_t kept = rows();
+  const size_t kept = line_count(results);
   ASSERT_GE(kept, 3u);
   ASSERT_LT(kept, 25u);  // interrupted before the end
   const std::string before = slurp(results);
   const Proc p = run_hunt("figures --only bcsla-fig7a --out " + out + " --sweeps " + sweeps + " -q");
   ASSERT_EQ(p.status, 0) << p.out;
-  EXPECT_EQ(rows(), 25u);
+  EXPECT_EQ(line_count(results), 25u);
   EXPECT_TRUE(fs::exists(d / "o/bcsla-fig7a.png"));
   // The kept rows are still there (the canonical rewrite sorts them; each is unchanged).
   const std::string after = slurp(results);

@@ -3,11 +3,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <thread>
 
 #include "apps/batch.h"
 #include "apps/batch_stats.h"
@@ -26,31 +21,6 @@ std::string sweep_text(int steps, int seeds) {
          "seeds: {from: 1, count: " + std::to_string(seeds) + "}\n";
 }
 
-size_t rows(const fs::path& p) {
-  size_t n = 0;
-  for (char c : slurp(p)) n += c == '\n';
-  return n;
-}
-
-// Starts `hunt ARGS` in the background; returns its pid.
-pid_t spawn_hunt(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::string exe = HUNT_EXE;
-    argv.push_back(exe.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 }  // namespace
 
 TEST(Batch, ResultsIndependentOfJobs) {
@@ -60,8 +30,8 @@ TEST(Batch, ResultsIndependentOfJobs) {
   ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 2 --out " + (d / "b").string()).status, 0);
   EXPECT_EQ(slurp(d / "a/results.csv"), slurp(d / "b/results.csv"));
   EXPECT_EQ(slurp(d / "a/aggregate.csv"), slurp(d / "b/aggregate.csv"));
-  EXPECT_EQ(rows(d / "a/results.csv"), 1u + 4 * 4);
-  EXPECT_EQ(rows(d / "a/aggregate.csv"), 1u + 4);
+  EXPECT_EQ(line_count(d / "a/results.csv"), 1u + 4 * 4);
+  EXPECT_EQ(line_count(d / "a/aggregate.csv"), 1u + 4);
 }
 
 TEST(Batch, ShardsMergeIntoTheUnshardedRun) {
@@ -73,7 +43,7 @@ TEST(Batch, ShardsMergeIntoTheUnshardedRun) {
     ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/3 --out " +
                        (d / ("s" + std::to_string(i))).string()).status, 0);
   // Disjoint slices that cover everything.
-  EXPECT_EQ(rows(d / "s0/results.csv") + rows(d / "s1/results.csv") + rows(d / "s2/results.csv"), 3u + 20);
+  EXPECT_EQ(line_count(d / "s0/results.csv") + line_count(d / "s1/results.csv") + line_count(d / "s2/results.csv"), 3u + 20);
   ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " " +
                      (d / "s2").string() + " --quiet --out " + (d / "m").string()).status, 0);
   EXPECT_EQ(slurp(d / "m/results.csv"), slurp(d / "full/results.csv"));
@@ -108,7 +78,7 @@ TEST(Batch, SlurmArrayScriptRunsEachTask) {
   }
   ASSERT_EQ(run_hunt("batch --merge " + (d / "o/shard-0").string() + " " + (d / "o/shard-1").string() +
                      " --quiet --out " + (d / "m").string()).status, 0);
-  EXPECT_EQ(rows(d / "m/results.csv"), 1u + 12);
+  EXPECT_EQ(line_count(d / "m/results.csv"), 1u + 12);
 }
 
 TEST(Batch, ResumeAfterKillMatchesUninterruptedRun) {
@@ -118,12 +88,11 @@ TEST(Batch, ResumeAfterKillMatchesUninterruptedRun) {
   ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
   const pid_t pid = spawn_hunt({"batch", s, "--quiet", "--reproducible", "-j", "1", "--out", (d / "k").string()});
   // Kill it hard once a few rows are written, mid-sweep.
-  for (int i = 0; i < 2000 && (!fs::exists(d / "k/results.csv") || rows(d / "k/results.csv") < 4); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_for_lines(d / "k/results.csv", 4);
   kill(pid, SIGKILL);
   int st = 0;
   waitpid(pid, &st, 0);
-  const size_t before = rows(d / "k/results.csv");
+  const size_t before = line_count(d / "k/results.csv");
   ASSERT_GE(before, 4u);
   ASSERT_LT(before, 41u) << "the sweep finished before it could be killed";
   // Simulate a torn last row as a crash mid-write could leave.
@@ -141,18 +110,17 @@ TEST(Batch, SigintFinishesCleanlyAndResumes) {
   spit(d / "s.yaml", sweep_text(3000, 10));
   const std::string s = (d / "s.yaml").string();
   const pid_t pid = spawn_hunt({"batch", s, "--reproducible", "-j", "1", "--out", (d / "k").string()});
-  for (int i = 0; i < 2000 && (!fs::exists(d / "k/results.csv") || rows(d / "k/results.csv") < 3); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_for_lines(d / "k/results.csv", 3);
   kill(pid, SIGINT);
   int st = 0;
   waitpid(pid, &st, 0);
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 130);
   EXPECT_TRUE(fs::exists(d / "k/aggregate.csv"));
-  const size_t kept = rows(d / "k/results.csv");
+  const size_t kept = line_count(d / "k/results.csv");
   EXPECT_GE(kept, 3u);
   ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string()).status, 0);
-  EXPECT_EQ(rows(d / "k/results.csv"), 41u);
+  EXPECT_EQ(line_count(d / "k/results.csv"), 41u);
 }
 
 TEST(Batch, ExistingResultsNeedResume) {
@@ -167,7 +135,7 @@ TEST(Batch, ExistingResultsNeedResume) {
   EXPECT_EQ(slurp(d / "o/results.csv"), before);
   // Resuming a complete sweep runs nothing and changes nothing.
   ASSERT_EQ(run_hunt(cmd + " --resume").status, 0);
-  EXPECT_EQ(rows(d / "o/results.csv"), 1u + 8);
+  EXPECT_EQ(line_count(d / "o/results.csv"), 1u + 8);
 }
 
 TEST(Batch, ResumeRefusesAnotherSweepsResults) {
@@ -256,7 +224,7 @@ TEST(Batch, RecordedSummaryFactsAreColumns) {
   EXPECT_EQ(n, 4);
   EXPECT_NE(res.find(",timeout,"), std::string::npos);      // L_goal 9 is out of reach in 3.7 s
   // The aggregate ignores recorded columns; shards merge to the same bytes.
-  EXPECT_EQ(rows(d / "a/aggregate.csv"), 3u);
+  EXPECT_EQ(line_count(d / "a/aggregate.csv"), 3u);
   for (int i = 0; i < 2; ++i)
     ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/2 --out " +
                        (d / ("s" + std::to_string(i))).string()).status, 0);
