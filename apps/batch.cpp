@@ -90,6 +90,12 @@ std::vector<std::string> complete_lines(const std::string& text, size_t* complet
   return lines;
 }
 
+// An existing results.csv (its complete lines) may only be resumed by the sweep that wrote it.
+void require_header(const std::vector<std::string>& lines, const std::string& header, const fs::path& path) {
+  if (lines.empty() || lines[0] != header)
+    throw UsageError(path.string() + " was written by a different sweep (its columns differ)");
+}
+
 struct Row {
   size_t point = 0;
   uint64_t seed = 0;
@@ -172,9 +178,7 @@ const SummaryValue* recorded_value(const std::optional<SummaryBlock>& block, con
   if (!block) return nullptr;
   const size_t dot = fact.find('.');
   if (fact.compare(0, dot, block->name) != 0 || dot != block->name.size()) return nullptr;
-  for (const auto& v : block->values)
-    if (v.key == fact.substr(dot + 1)) return &v;
-  return nullptr;
+  return block->find(fact.substr(dot + 1));
 }
 
 // Loads the world of every grid point once; an error caused by a sweep value is reported
@@ -235,7 +239,7 @@ std::string result_line(const SweepSpec& s, size_t point, uint64_t seed, const E
   for (const auto& rec : s.record) {
     l += ",";
     const SummaryValue* v = recorded_value(r.block, rec.text);
-    if (v && !v->null) l += v->integer ? std::to_string(static_cast<long long>(v->value)) : fmt_double(v->value);
+    if (v && !v->null) l += v->integer ? std::to_string(std::llround(v->value)) : fmt_double(v->value);  // as summary.json
   }
   return l;
 }
@@ -366,13 +370,10 @@ std::string aggregate_csv(const std::string& results_csv) {
 void validate_sweep_file(const std::string& path, const std::string& out) {
   const SweepSpec sweep = load_sweep_file(path);
   (void)load_points(sweep);
-  if (out.empty()) return;
   const fs::path results = fs::path(out) / "results.csv";
   std::error_code ec;
-  if (!fs::exists(results, ec)) return;
-  const std::vector<std::string> lines = complete_lines(read_all(results), nullptr);
-  if (lines.empty() || lines[0] != results_header(sweep))
-    throw UsageError(results.string() + " was written by a different sweep (its columns differ)");
+  if (!out.empty() && fs::exists(results, ec))
+    require_header(complete_lines(read_all(results), nullptr), results_header(sweep), results);
 }
 
 void parse_shard(const std::string& text, int& index, int& count) {
@@ -421,8 +422,7 @@ int batch_command(const BatchOptions& o) {
     size_t complete = 0;
     const std::string text = read_all(results_path);
     const std::vector<std::string> lines = complete_lines(text, &complete);
-    if (lines.empty() || lines[0] != header)
-      throw UsageError(results_path.string() + " was written by a different sweep (its columns differ)");
+    require_header(lines, header, results_path);
     for (size_t i = 1; i < lines.size(); ++i) {
       const Row r = parse_row(lines[i], lay, results_path.string());
       done.insert({r.point, r.seed});

@@ -22,6 +22,12 @@ struct EpisodeResult {
   double min_clearance = 0.0;  // +inf when nothing ever came within sensing range
   double wall_seconds = 0.0;
   std::optional<SummaryBlock> block;  // the team strategy's own summary facts
+
+  // A fact of `block` by key; nullopt when there is no block, no such key, or it is null.
+  std::optional<double> fact(const std::string& key) const {
+    const SummaryValue* v = block ? block->find(key) : nullptr;
+    return v && !v->null ? std::optional<double>(v->value) : std::nullopt;
+  }
 };
 
 struct EpisodeColumns {

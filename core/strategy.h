@@ -23,6 +23,12 @@ struct SummaryValue {
 struct SummaryBlock {
   std::string name;
   std::vector<SummaryValue> values;
+  // The value named `key`, or null when the block has none.
+  const SummaryValue* find(const std::string& key) const {
+    for (const auto& v : values)
+      if (v.key == key) return &v;
+    return nullptr;
+  }
 };
 
 // Per-agent random streams, keyed by robot id (see core/rng.h).

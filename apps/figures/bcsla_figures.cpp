@@ -220,15 +220,9 @@ DrawList fig2(const Context&) {
 enum class Sim1Moment { Start, Seen, Failed, End };
 
 int sim1_step(const FigureRun& run, Sim1Moment m) {
-  auto block_value = [&](const std::string& key) -> std::optional<int> {
-    if (!run.result.block) return std::nullopt;
-    for (const auto& v : run.result.block->values)
-      if (v.key == key && !v.null) return static_cast<int>(v.value);
-    return std::nullopt;
-  };
   switch (m) {
     case Sim1Moment::Start: return 0;
-    case Sim1Moment::Seen: return block_value("first_seen_at").value_or(0);
+    case Sim1Moment::Seen: return static_cast<int>(run.result.fact("first_seen_at").value_or(0));
     case Sim1Moment::Failed: {
       int fail = run.result.steps;
       for (const auto& r : run.spec.robots)

@@ -399,9 +399,7 @@ Sim load_sim(const Context& ctx, const SimInfo& info) {
   s.k = bounds_of(s.run->spec);
   s.params = ddr::BoundedParams::from(s.run->spec.team.params);
   s.L_B = ddr::L_B_star(s.k, s.params.epsilon, s.params.remark1_clamp);
-  if (s.run->result.block)
-    for (const auto& v : s.run->result.block->values)
-      if (v.key == "align_time" && !v.null) s.t_align = v.value;
+  s.t_align = s.run->result.fact("align_time");
   s.t_end = s.run->steps.empty() ? 0.0 : s.run->steps.back().frame.time;
   s.title = "Simulation " + std::to_string(info.number) + " (L_G = " + fmt(s.params.L_goal, 2) + " m)";
   s.evader = static_cast<int>(s.run->spec.robots.size());

@@ -21,7 +21,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // record shows whether it is the last).
 class CaptureRecorder final : public Recorder {
  public:
-  CaptureRecorder(FigureRun& run, int every) : run_(run), every_(every) {}
+  CaptureRecorder(FigureRun& run, size_t team_columns, int every)
+      : team_columns_(team_columns), run_(run), every_(every) {}
 
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override {
     if (pending_ && (pending_->frame.step % every_ == 0)) run_.steps.push_back(std::move(*pending_));
@@ -45,9 +46,8 @@ class CaptureRecorder final : public Recorder {
     pending_.reset();
   }
 
-  size_t team_columns_ = 0;
-
  private:
+  size_t team_columns_;  // run_.columns: the team's first, then the evader's
   FigureRun& run_;
   int every_;
   std::optional<FigureStep> pending_;
@@ -82,8 +82,7 @@ FigureRun run_for_figure(const WorldSpec& spec, int every) {
   const EpisodeColumns cols = episode_columns(spec);
   run.columns = cols.team;
   run.columns.insert(run.columns.end(), cols.evader.begin(), cols.evader.end());
-  CaptureRecorder rec(run, std::max(1, every));
-  rec.team_columns_ = cols.team.size();
+  CaptureRecorder rec(run, cols.team.size(), std::max(1, every));
   run.result = run_episode(run.spec, &rec);
   rec.finish();
   if (!run.steps.empty()) run.steps.back().frame.outcome = run.result.outcome;

@@ -31,10 +31,9 @@ bool has_text_starting(const hunt::render::DrawList& list, const std::string& pr
 }
 
 int block_int(const hunt::figures::FigureRun& run, const std::string& key) {
-  for (const auto& v : run.result.block->values)
-    if (v.key == key && !v.null) return static_cast<int>(v.value);
-  ADD_FAILURE() << "no " << key;
-  return -1;
+  const std::optional<double> v = run.result.fact(key);
+  if (!v) ADD_FAILURE() << "no " << key;
+  return v ? static_cast<int>(*v) : -1;
 }
 
 hunt::render::DrawList make(const std::string& id) {

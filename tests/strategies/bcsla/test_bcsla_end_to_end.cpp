@@ -69,13 +69,6 @@ WorldSpec world(const std::string& name, std::optional<uint64_t> seed,
   return load_world_for_run(hunt_test::world(name), sets, strategy, seed);
 }
 
-std::optional<double> block_value(const EpisodeResult& r, const std::string& key) {
-  if (!r.block) return std::nullopt;
-  for (const SummaryValue& v : r.block->values)
-    if (v.key == key && !v.null) return v.value;
-  return std::nullopt;
-}
-
 TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithRobotFourFailedDuringThePursuit) {
   const WorldSpec spec = world("bcsla_sim1.yaml", std::nullopt);
   ASSERT_EQ(spec.team.name, "bcsla");
@@ -102,8 +95,8 @@ TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithRobotFourFailedDuringThePursuit) 
   EXPECT_EQ((fail - 1)->normal, 4);
   EXPECT_EQ(fail->normal, 3);
   EXPECT_LT(fail->step, *r.capture_step);
-  EXPECT_EQ(block_value(r, "min_normal_robots"), 3.0);
-  EXPECT_LT(*block_value(r, "first_seen_at"), fail->step);
+  EXPECT_EQ(r.fact("min_normal_robots"), 3.0);
+  EXPECT_LT(*r.fact("first_seen_at"), fail->step);
   EXPECT_EQ(log.ticks.back().team_state, "catch");
   EXPECT_EQ(log.ticks.back().normal, 3);
 }
@@ -116,8 +109,8 @@ TEST(BcslaEndToEnd, Sim1WithTwoFailuresSeizesDirectlyWithTheLastTwo) {
   StateLog log;
   const EpisodeResult r = run_episode(spec, &log);
   EXPECT_EQ(r.failed_robots, (std::vector<int>{3, 4}));
-  EXPECT_EQ(block_value(r, "min_normal_robots"), 2.0);
-  EXPECT_EQ(block_value(r, "below_three_at"), 430.0);
+  EXPECT_EQ(r.fact("min_normal_robots"), 2.0);
+  EXPECT_EQ(r.fact("below_three_at"), 430.0);
   bool after = false;
   for (const StateLog::Tick& k : log.ticks) {
     if (k.step < 430) continue;

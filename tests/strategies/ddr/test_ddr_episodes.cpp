@@ -54,10 +54,9 @@ struct Episode {
   EpisodeResult result;
   std::vector<Row> rows;
   double get(const std::string& key) const {
-    for (const auto& v : result.block->values)
-      if (v.key == key) return v.null ? std::nan("") : v.value;
-    ADD_FAILURE() << "no key " << key;
-    return std::nan("");
+    const SummaryValue* v = result.block ? result.block->find(key) : nullptr;
+    if (!v) ADD_FAILURE() << "no key " << key;
+    return v && !v->null ? v->value : std::nan("");
   }
 };
 
