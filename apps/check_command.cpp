@@ -35,7 +35,11 @@ std::string describe_world(const WorldSpec& w) {
   o << "world " << w.name << " (" << w.source << "): OK\n";
   if (!w.description.empty()) o << "  " << w.description << "\n";
   o << "  seed " << w.seed << ", max_steps " << w.max_steps << ", dt " << num(w.dt)
-    << ", " << w.rays_per_sector << " rays per sensor sector\n";
+    << ", sensor "
+    << (w.sensor_model == SensorModel::Exact
+            ? std::string("exact (nearest surface point per sector)")
+            : "rays (" + std::to_string(w.rays_per_sector) + " per sector)")
+    << "\n";
   if (w.bounds)
     o << "  bounds [" << num(w.bounds->xmin) << ", " << num(w.bounds->ymin) << "] – ["
       << num(w.bounds->xmax) << ", " << num(w.bounds->ymax) << "] (walls)\n";

@@ -29,20 +29,27 @@ Vec2 velocity(int agent, long tick) {
   return 0.1 * hunt::unit(hunt::kTwoPi * static_cast<double>(tick % 10) / 10.0);
 }
 
+// model 0: the exact sensor; model 1: 5 rays per sector (45 rays), the sampled one.
+hunt::WorldSpec grid_world_with(int n, int model) {
+  hunt::WorldSpec s = grid_world(n);
+  s.sensor_model = model == 0 ? hunt::SensorModel::Exact : hunt::SensorModel::Rays;
+  return s;
+}
+
 void BM_Scan(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const hunt::physics::Box2dWorld w(grid_world(n));
+  const hunt::physics::Box2dWorld w(grid_world_with(n, static_cast<int>(state.range(1))));
   const int agent = n / 2;  // on the middle row
   for (auto _ : state) {
     hunt::SectorScan s = w.scan(agent, 0.3);
     benchmark::DoNotOptimize(s);
   }
 }
-BENCHMARK(BM_Scan)->Arg(5)->Arg(50)->Arg(500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Scan)->ArgNames({"n", "rays"})->ArgsProduct({{5, 50, 500}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 void BM_PhysicsTick(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  hunt::physics::Box2dWorld w(grid_world(n));
+  hunt::physics::Box2dWorld w(grid_world_with(n, static_cast<int>(state.range(1))));
   long tick = 0;
   for (auto _ : state) {
     for (int i = 0; i < n; ++i) w.set_velocity(i, velocity(i, tick));
@@ -54,7 +61,7 @@ void BM_PhysicsTick(benchmark::State& state) {
     ++tick;
   }
 }
-BENCHMARK(BM_PhysicsTick)->Arg(5)->Arg(50)->Arg(500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsTick)->ArgNames({"n", "rays"})->ArgsProduct({{5, 50, 500, 2000}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 // ---- The bare reference: a plain b2World with the same bodies. ---------------------------
 
@@ -158,5 +165,20 @@ void BM_BareBox2dTick(benchmark::State& state) {
   benchmark::DoNotOptimize(sum);
 }
 BENCHMARK(BM_BareBox2dTick)->Arg(5)->Arg(50)->Arg(500)->Unit(benchmark::kMicrosecond);
+
+// The bare step alone (velocities and Step, no rays): what a whole hunt tick is held to.
+void BM_BareBox2dStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  BareWorld bw;
+  build_bare(grid_world(n), bw);
+  long tick = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < n; ++i) bw.agents[static_cast<size_t>(i)]->SetLinearVelocity(to_b2(velocity(i, tick)));
+    bw.world.Step(1.0f, 8, 3);
+    ++tick;
+  }
+  state.counters["agents"] = n;
+}
+BENCHMARK(BM_BareBox2dStep)->Arg(5)->Arg(50)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

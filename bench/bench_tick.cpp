@@ -59,7 +59,7 @@ void BM_HuntTickSearch(benchmark::State& state) {
   for (auto _ : state) sim.tick(nullptr);
   state.counters["agents"] = n;
 }
-BENCHMARK(BM_HuntTickSearch)->Arg(5)->Arg(50)->Arg(500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HuntTickSearch)->Arg(5)->Arg(50)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
 // A real hunt: greedy robots converge on the safety-motion evader they see, so the scene
 // gets crowded around it (more ray hits, more blocked directions) as the bench runs.
@@ -76,7 +76,7 @@ void BM_HuntTick(benchmark::State& state) {
   for (auto _ : state) sim.tick(nullptr);
   state.counters["agents"] = n;
 }
-BENCHMARK(BM_HuntTick)->Arg(5)->Arg(50)->Arg(500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HuntTick)->Arg(5)->Arg(50)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
 hunt::SectorScan cluttered_scan() {
   hunt::SectorScan s = hunt::empty_scan(3.0);

@@ -3,6 +3,8 @@
 // world-file order, then the evader last.
 #pragma once
 
+#include <vector>
+
 #include "core/geometry.h"
 #include "core/sensing.h"
 
@@ -12,15 +14,24 @@ class Physics {
  public:
   virtual ~Physics() = default;
   virtual int agent_count() const = 0;
+  // Where the agent is, in double: its commanded motion integrated exactly, unless a
+  // contact made the engine move it otherwise during the last step.
   virtual Vec2 position(int agent) const = 0;
   // Sector readings of `agent` for a given heading (the heading lives in SimState).
   virtual SectorScan scan(int agent, double heading) const = 0;
+  // One tick's perception of `agent`: its sector readings and the agents it sees (indices,
+  // ascending; see sees()). With `only_evader` just the evader (the last agent) is tested
+  // for sight, which is all a global-frame team needs of its robots. One broad-phase query
+  // serves both, so the cost follows what is within range, not the number of agents.
+  virtual void sense(int agent, double heading, bool only_evader, SectorScan& scan,
+                     std::vector<int>& visible) const = 0;
   // Range and line of sight: `to` within `from`'s sensing range (centre distance) and no
   // static obstacle or wall on the segment between the centres.
   virtual bool sees(int from, int to) const = 0;
   // The velocity (length per second) the agent will have during the next step.
   virtual void set_velocity(int agent, const Vec2& v) = 0;
-  // Moves an agent instantly (scripted teleport). Contacts are resolved by the next step.
+  // Moves an agent instantly (scripted teleport, or placing a body from saved state).
+  // Contacts are resolved by the next step.
   virtual void teleport(int agent, const Vec2& p) = 0;
   // A failed robot stops for good and becomes a static obstacle.
   virtual void freeze(int agent) = 0;

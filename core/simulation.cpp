@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace hunt {
 
@@ -10,15 +11,16 @@ namespace {
 
 class StreamsById final : public RngStreams {
  public:
-  StreamsById(const WorldSpec& spec, std::vector<Rng>& rngs) : spec_(spec), rngs_(rngs) {}
+  StreamsById(const std::unordered_map<int, int>& index, std::vector<Rng>& rngs)
+      : index_(index), rngs_(rngs) {}
   Rng& robot(int id) override {
-    for (size_t i = 0; i < spec_.robots.size(); ++i)
-      if (spec_.robots[i].id == id) return rngs_[i];
-    throw std::out_of_range("no random stream for robot id " + std::to_string(id));
+    const auto it = index_.find(id);
+    if (it == index_.end()) throw std::out_of_range("no random stream for robot id " + std::to_string(id));
+    return rngs_[static_cast<size_t>(it->second)];
   }
 
  private:
-  const WorldSpec& spec_;
+  const std::unordered_map<int, int>& index_;
   std::vector<Rng>& rngs_;
 };
 
@@ -81,7 +83,9 @@ Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts par
   }
   state_.agents.push_back(initial_state(spec.evader));
   state_.evader_rng = Rng(seed, kEvaderStream);
+  for (int i = 0; i < n; ++i) robot_index_.emplace(spec.robots[i].id, i);
   scans_.assign(n + 1, empty_scan(0.0));
+  visible_.assign(n + 1, {});
   sees_evader_.assign(n, false);
   prev_position_.assign(n + 1, Vec2::Zero());
 
@@ -167,12 +171,20 @@ void Simulation::apply_events() {
 void Simulation::sense() {
   const int n = static_cast<int>(spec_.robots.size());
   const int e = n;
+  // Who a robot sees matters for local strategies and for teams that ask; otherwise only
+  // its sighting of the evader does. The evader's view lists the robots it sees.
+  const bool robots_see_all = parts_.needs_robot_visibility ||
+                              parts_.team->view_kind() == TeamStrategy::ViewKind::Local;
   for (int i = 0; i <= n; ++i) {
-    if (i < n && state_.agents[i].failed) continue;
-    scans_[i] = parts_.physics->scan(i, state_.agents[i].pose.heading);
+    if (i < n && state_.agents[i].failed) {
+      sees_evader_[i] = false;
+      visible_[i].clear();
+      continue;
+    }
+    parts_.physics->sense(i, state_.agents[i].pose.heading, i < n && !robots_see_all, scans_[i],
+                          visible_[i]);
+    if (i < n) sees_evader_[i] = !visible_[i].empty() && visible_[i].back() == e;
   }
-  for (int i = 0; i < n; ++i)
-    sees_evader_[i] = !state_.agents[i].failed && parts_.physics->sees(i, e);
   if (noise_.sense()) draw_sense_noise();
 }
 
@@ -200,8 +212,8 @@ TeamView Simulation::team_view() const {
     o.v_max = a.v_max;
     o.b = a.b;
     if (parts_.needs_robot_visibility)
-      for (int j = 0; j < n; ++j)
-        if (j != i && parts_.physics->sees(i, j)) o.sees_robots.push_back(state_.agents[j].id);
+      for (int j : visible_[i])
+        if (j < n) o.sees_robots.push_back(state_.agents[j].id);
     if (o.sees_evader) v.evader_seen_by.push_back(s.id);
     v.robots.push_back(std::move(o));
   }
@@ -252,8 +264,8 @@ LocalView Simulation::local_view(int i) const {
   v.last_beta = commanded_[i].beta;
   v.last_step = commanded_[i].step;
   const bool noisy = noise_.sense();
-  for (int j = 0; j < n; ++j) {
-    if (j == i || !parts_.physics->sees(i, j)) continue;
+  for (int j : visible_[i]) {
+    if (j >= n) continue;
     const AgentState& o = state_.agents[j];
     Vec2 p = frame.to_local(o.pose.p);
     if (noisy) p += sense_noise_[i][j];
@@ -281,8 +293,7 @@ EvaderView Simulation::evader_view() const {
   v.sensing_range = spec_.evader.sensing_range;
   v.kinematics = spec_.evader.kinematics;
   v.v_max = spec_.evader.v_max;
-  for (int j = 0; j < n; ++j) {
-    if (!parts_.physics->sees(n, j)) continue;
+  for (int j : visible_[n]) {
     const AgentSpec& a = spec_.robots[j];
     v.robots.push_back({a.id, state_.agents[j].pose, a.radius, a.v_max, a.b, a.kinematics});
   }
@@ -376,7 +387,7 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
 void Simulation::check_capture() {
   if (!parts_.capture_applies || done()) return;
   const int e = state_.evader_index();
-  scans_[e] = parts_.physics->scan(e, state_.agents[e].pose.heading);
+  parts_.physics->sense(e, state_.agents[e].pose.heading, false, scans_[e], visible_[e]);
   if (parts_.evader->captured(evader_view())) {
     state_.outcome = Outcome::Captured;
     state_.capture_step = state_.tick;
@@ -416,7 +427,7 @@ void Simulation::tick(Recorder* recorder) {
       team.robots.push_back(std::move(d));
     }
   } else {
-    StreamsById streams(spec_, state_.robot_rng);
+    StreamsById streams(robot_index_, state_.robot_rng);
     team = parts_.team->decide(team_view(), streams);
   }
   if (team.end != Outcome::Running) {  // the strategy ends the episode before moving
@@ -430,9 +441,10 @@ void Simulation::tick(Recorder* recorder) {
   rec.team = &team;
   rec.evader = &evader;
   rec.robot.assign(n, nullptr);
-  for (const auto& d : team.robots)
-    for (int i = 0; i < n; ++i)
-      if (state_.agents[i].id == d.id && !state_.agents[i].failed) rec.robot[i] = &d;
+  for (const auto& d : team.robots) {
+    const auto it = robot_index_.find(d.id);
+    if (it != robot_index_.end() && !state_.agents[it->second].failed) rec.robot[it->second] = &d;
+  }
   for (int i = 0; i <= n; ++i) prev_position_[i] = state_.agents[i].pose.p;
   for (int i = 0; i < n; ++i) {
     if (state_.agents[i].failed || !rec.robot[i]) {

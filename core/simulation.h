@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/physics.h"
@@ -105,7 +106,9 @@ class Simulation {
   const WorldSpec& spec_;
   SimulationParts parts_;
   SimState state_;
+  std::unordered_map<int, int> robot_index_;  // robot id -> index in spec.robots
   std::vector<SectorScan> scans_;     // this tick's readings, per agent
+  std::vector<std::vector<int>> visible_;  // this tick's sight, per agent: agent indices
   std::vector<bool> sees_evader_;     // per robot
   std::vector<Vec2> prev_position_;
 

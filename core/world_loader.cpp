@@ -416,6 +416,13 @@ Kinematics read_kinematics(const Ctx& ctx, const Val& v) {
   ctx.fail(v, unknown_problem(s, names, "kinematics", ""));
 }
 
+SensorModel read_sensor_model(const Ctx& ctx, const Val& v) {
+  const std::string s = read_string(ctx, v);
+  if (s == "exact") return SensorModel::Exact;
+  if (s == "rays") return SensorModel::Rays;
+  ctx.fail(v, unknown_problem(s, {"exact", "rays"}, "sensor model", ""));
+}
+
 // ---------------------------------------------------------------------------------------
 // Strategies and their parameters
 
@@ -741,8 +748,14 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   if (const Val* v = top.find("max_steps")) w.max_steps = read_int(ctx, *v, 1, INT_MAX);
   if (const Val* v = top.find("dt")) w.dt = read_positive(ctx, *v);
   if (const Val* v = top.find_section("sensor")) {
-    const MapReader m(ctx, *v, {"rays"});
-    if (const Val* r = m.find("rays")) w.rays_per_sector = read_int(ctx, *r, 1, 64);
+    const MapReader m(ctx, *v, {"model", "rays"});
+    if (const Val* mv = m.find("model")) w.sensor_model = read_sensor_model(ctx, *mv);
+    if (const Val* r = m.find("rays")) {
+      // Rays only mean something for the sampled model; never ignore them silently.
+      if (w.sensor_model != SensorModel::Rays)
+        ctx.fail(*r, "rays applies to 'model: rays' only (the sensor model here is exact)");
+      w.rays_per_sector = read_int(ctx, *r, 1, 64);
+    }
   }
   if (const Val* v = top.find_section("bounds")) w.bounds = read_bounds(ctx, *v);
   if (const Val* v = top.find_section("obstacles"))

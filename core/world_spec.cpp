@@ -14,3 +14,7 @@ const char* to_string(Kinematics k) {
 }
 
 }  // namespace hunt
+
+namespace hunt {
+const char* to_string(SensorModel m) { return m == SensorModel::Exact ? "exact" : "rays"; }
+}  // namespace hunt

@@ -74,6 +74,12 @@ struct Event {
   int robot = 0;                 // Fail: robot id
 };
 
+// How a sector reading is computed (docs/worlds.md "Sensor"). Exact: the true minimum
+// distance to any surface point inside the 40° sector (the papers' sensor). Rays: the
+// nearest hit of K rays spread evenly over the sector (kept to show the sensitivity).
+enum class SensorModel { Exact, Rays };
+const char* to_string(SensorModel m);
+
 struct WorldSpec {
   std::string name;
   std::string description;
@@ -81,7 +87,8 @@ struct WorldSpec {
   uint64_t seed = 1;
   int max_steps = 4000;
   double dt = 1.0;
-  int rays_per_sector = 5;  // `sensor: {rays: K}`: rays cast per 40° sector
+  SensorModel sensor_model = SensorModel::Exact;  // `sensor: {model: exact | rays}`
+  int rays_per_sector = 5;  // `sensor: {model: rays, rays: K}`: rays cast per 40° sector
   std::optional<Bounds> bounds;
   std::vector<Obstacle> obstacles;
   std::vector<AgentSpec> robots;  // in file order

@@ -53,8 +53,10 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
   e << YAML::Key << "seed" << YAML::Value << w.seed;
   e << YAML::Key << "max_steps" << YAML::Value << w.max_steps;
   e << YAML::Key << "dt" << YAML::Value << w.dt;
-  e << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "rays"
-    << YAML::Value << w.rays_per_sector << YAML::EndMap;
+  e << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "model"
+    << YAML::Value << to_string(w.sensor_model);
+  if (w.sensor_model == SensorModel::Rays) e << YAML::Key << "rays" << YAML::Value << w.rays_per_sector;
+  e << YAML::EndMap;
   if (w.bounds)
     e << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << w.bounds->xmin
       << w.bounds->ymin << w.bounds->xmax << w.bounds->ymax << YAML::EndSeq;

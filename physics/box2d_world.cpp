@@ -3,12 +3,17 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "core/convex_polygon.h"
+#include "physics/sector_geometry.h"
 
 namespace hunt::physics {
 namespace {
@@ -60,39 +65,6 @@ void check_polygon(const std::vector<Vec2>& pts, int i) {
   if (!(area2 > 0.0)) throw bad_obstacle(i, "polygon has no area");
 }
 
-// Signed distance from p to a convex polygon's boundary (negative inside), in double.
-double signed_distance(const Vec2& p, const b2PolygonShape& poly, const b2Transform& xf) {
-  Vec2 v[b2_maxPolygonVertices];
-  const int n = poly.m_count;
-  for (int k = 0; k < n; ++k) v[k] = apply(xf, poly.m_vertices[k]);
-  double inside = -std::numeric_limits<double>::infinity();  // max over edges of the line distance
-  double outside = std::numeric_limits<double>::infinity();  // min over edges of the segment distance
-  bool out = false;
-  for (int k = 0; k < n; ++k) {
-    const Vec2& a = v[k];
-    const Vec2 e = v[(k + 1) % n] - a;
-    const double len = e.norm();
-    const Vec2 w = p - a;
-    const double line = cross(e, w) / -len;  // CCW polygon: outward normal is (e.y, -e.x)
-    inside = std::max(inside, line);
-    if (line > 0.0) out = true;
-    const double t = std::clamp(w.dot(e) / (len * len), 0.0, 1.0);
-    outside = std::min(outside, (w - t * e).norm());
-  }
-  return out ? outside : inside;
-}
-
-// Surface gap between a circle (centre c, radius r) and a fixture's shape.
-double gap_to(const Vec2& c, double r, b2Fixture* f) {
-  const b2Transform& xf = f->GetBody()->GetTransform();
-  const b2Shape* s = f->GetShape();
-  if (s->GetType() == b2Shape::e_circle) {
-    const auto* circle = static_cast<const b2CircleShape*>(s);
-    return (apply(xf, circle->m_p) - c).norm() - r - circle->m_radius;
-  }
-  return signed_distance(c, *static_cast<const b2PolygonShape*>(s), xf) - r;
-}
-
 // Distance along the unit ray (o, u) to a circle fixture's surface. Box2D's float ray–circle
 // test loses digits to cancellation (errors up to ~1e-4 at a 3.0 range near grazing), so the
 // hit it found is redone in double; `fallback` (Box2D's own) when double says it just misses.
@@ -139,24 +111,29 @@ class SightBlocked final : public b2RayCastCallback {
   bool blocked = false;
 };
 
-// Smallest gap from one agent to the fixtures in its query box, within `margin`.
-class NearbyGap final : public b2QueryCallback {
+// Every fixture whose (fat) AABB overlaps a query box, except the caller's own.
+class Collect final : public b2QueryCallback {
  public:
-  NearbyGap(const b2Fixture* self, const Vec2& c, double r, double margin)
-      : self_(self), c_(c), r_(r), margin_(margin) {}
+  Collect(const b2Fixture* self, std::vector<b2Fixture*>& out) : self_(self), out_(out) {}
   bool ReportFixture(b2Fixture* f) override {
-    if (f == self_) return true;
-    const double g = gap_to(c_, r_, f);
-    if (g <= margin_) best = std::min(best, g);
+    if (f != self_) out_.push_back(f);
     return true;
   }
-  double best = std::numeric_limits<double>::infinity();
 
  private:
   const b2Fixture* self_;
-  Vec2 c_;
-  double r_, margin_;
+  std::vector<b2Fixture*>& out_;
 };
+
+b2AABB box_around(const Vec2& c, double half) {
+  b2AABB box;
+  box.lowerBound = to_b2(c.x() - half, c.y() - half);
+  box.upperBound = to_b2(c.x() + half, c.y() + half);
+  return box;
+}
+
+// Order of hit kinds for equal distances, so a reading never depends on tree order.
+int kind_rank(HitKind k) { return static_cast<int>(k); }
 
 class ContactCounter final : public b2ContactListener {
  public:
@@ -175,14 +152,29 @@ struct Box2dWorld::Impl {
     b2Body* body = nullptr;
     b2Fixture* fixture = nullptr;
     double range = 0.0;
+    double radius = 0.0;
     HitKind kind = HitKind::Robot;
     int id = 0;
     bool frozen = false;
+    Vec2 pos = Vec2::Zero();  // the authoritative position, in double
+    Vec2 vel = Vec2::Zero();  // commanded for the next step
+  };
+  // What one broad-phase candidate is, with its shape in double.
+  struct Candidate {
+    Tag tag;
+    int index;
   };
 
   ContactCounter contacts;  // declared before the world, which points to it
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<Agent> agents;
+  std::vector<SensedShape> obstacles;  // by obstacle index, in double from the spec
+  std::vector<SensedShape> walls;      // by wall id
+  std::optional<Bounds> bounds;
+  // Wall w's inner face as the half-plane {x : n·x >= c} it occupies.
+  std::array<Vec2, 4> wall_normal{Vec2(0, -1), Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0)};
+  std::array<double, 4> wall_offset{};
+  SensorModel model = SensorModel::Exact;
   int rays_per_sector = 1;
   // Unit ray directions relative to the heading, sector-major: computed once, rotated per scan.
   std::vector<Vec2> ray_dirs;
@@ -193,6 +185,32 @@ struct Box2dWorld::Impl {
   void add_agent(const AgentSpec& spec, HitKind kind, int index);
   void add_obstacle(const Obstacle& o, int index);
   void add_walls(const Bounds& b);
+
+  const SensedShape& static_shape(Tag tag, int index) const {
+    return tag == Tag::Wall ? walls[static_cast<size_t>(index)] : obstacles[static_cast<size_t>(index)];
+  }
+  // The fixtures whose AABBs overlap the square of half-width `half` around c.
+  void query(const b2Fixture* self, const Vec2& c, double half, std::vector<b2Fixture*>& out) const {
+    out.clear();
+    Collect cb(self, out);
+    world.QueryAABB(&cb, box_around(c, half));
+  }
+  // Whether a static obstacle or wall among `cands` meets the segment a–b.
+  bool blocked(const Vec2& a, const Vec2& b, const std::vector<b2Fixture*>& cands) const {
+    for (b2Fixture* f : cands) {
+      const Tag t = tag_of(f);
+      if (t != Tag::Agent && segment_meets(a, b, static_shape(t, index_of(f)))) return true;
+    }
+    return false;
+  }
+  void exact_scan(const Agent& a, double heading, const std::vector<b2Fixture*>& cands,
+                  SectorScan& out) const;
+  void ray_scan(const Agent& a, double heading, SectorScan& out) const;
+  void place(Agent& a, const Vec2& p) {
+    a.pos = p;
+    const b2Vec2 f = to_b2(p);
+    if (!(a.body->GetPosition() == f)) a.body->SetTransform(f, 0.0f);
+  }
 };
 
 void Box2dWorld::Impl::add_agent(const AgentSpec& spec, HitKind kind, int index) {
@@ -221,8 +239,10 @@ void Box2dWorld::Impl::add_agent(const AgentSpec& spec, HitKind kind, int index)
   a.body = body;
   a.fixture = body->CreateFixture(&fd);
   a.range = spec.sensing_range;
+  a.radius = spec.radius;
   a.kind = kind;
   a.id = kind == HitKind::Evader ? 0 : spec.id;
+  a.pos = spec.pose.p;
   agents.push_back(a);
 }
 
@@ -241,12 +261,15 @@ void Box2dWorld::Impl::add_obstacle(const Obstacle& o, int index) {
       poly.SetAsBox(static_cast<float>(o.size.x() / 2), static_cast<float>(o.size.y() / 2),
                     to_b2(o.center), static_cast<float>(o.angle));
       fd.shape = &poly;
+      obstacles.push_back(SensedShape::polygon(
+          o.points.size() == 4 ? o.points : box_corners(o.center, o.size, o.angle)));
       break;
     case Obstacle::Kind::Circle:
       if (!(o.radius > 0.0)) throw bad_obstacle(index, "circle needs a positive radius");
       circle.m_p = to_b2(o.center);
       circle.m_radius = static_cast<float>(o.radius);
       fd.shape = &circle;
+      obstacles.push_back(SensedShape::circle(o.center, o.radius));
       break;
     case Obstacle::Kind::Polygon: {
       check_polygon(o.points, index);
@@ -254,6 +277,7 @@ void Box2dWorld::Impl::add_obstacle(const Obstacle& o, int index) {
       for (size_t k = 0; k < o.points.size(); ++k) v[k] = to_b2(o.points[k]);
       poly.Set(v, static_cast<int32>(o.points.size()));
       fd.shape = &poly;
+      obstacles.push_back(SensedShape::polygon(o.points));
       break;
     }
   }
@@ -265,6 +289,8 @@ void Box2dWorld::Impl::add_obstacle(const Obstacle& o, int index) {
 
 void Box2dWorld::Impl::add_walls(const Bounds& b) {
   if (!(b.xmax > b.xmin && b.ymax > b.ymin)) throw std::invalid_argument("empty bounds");
+  bounds = b;
+  wall_offset = {-b.ymin, b.xmax, b.ymax, -b.xmin};
   b2BodyDef bd;
   bd.type = b2_staticBody;
   bd.userData.pointer = encode(Tag::Wall, 0);
@@ -287,6 +313,101 @@ void Box2dWorld::Impl::add_walls(const Bounds& b) {
     fd.restitution = 0.0f;
     fd.userData.pointer = encode(Tag::Wall, w);
     body->CreateFixture(&fd);
+    // The sensor sees the wall's inner face at the bound itself, in double.
+    walls.push_back(SensedShape::polygon(
+        {Vec2(r[0], r[1]), Vec2(r[2], r[1]), Vec2(r[2], r[3]), Vec2(r[0], r[3])}));
+  }
+}
+
+void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
+                                  const std::vector<b2Fixture*>& cands, SectorScan& out) const {
+  const SectorBorders borders = sector_borders(heading);
+  // Inside the arena a wall is the half-plane beyond its inner face: whatever of the half-
+  // plane lies past the wall box's ends is farther than the neighbouring wall.
+  const bool inside = bounds && a.pos.x() > bounds->xmin && a.pos.x() < bounds->xmax &&
+                      a.pos.y() > bounds->ymin && a.pos.y() < bounds->ymax;
+  ShapeReadings r;
+  for (b2Fixture* f : cands) {
+    const Tag tag = tag_of(f);
+    const int idx = index_of(f);
+    HitKind kind;
+    int id;
+    if (tag == Tag::Agent) {
+      const Agent& o = agents[static_cast<size_t>(idx)];
+      SensedShape disc;
+      disc.center = o.pos;
+      disc.radius = o.radius;
+      sector_distances(a.pos, borders, a.range, disc, r);
+      kind = o.kind;
+      id = o.id;
+    } else if (tag == Tag::Wall && inside) {
+      half_plane_distances(a.pos, borders, a.range, wall_normal[static_cast<size_t>(idx)],
+                           wall_offset[static_cast<size_t>(idx)], r);
+      kind = HitKind::Wall;
+      id = idx;
+    } else {
+      sector_distances(a.pos, borders, a.range, static_shape(tag, idx), r);
+      kind = tag == Tag::Wall ? HitKind::Wall : HitKind::Obstacle;
+      id = idx;
+    }
+    for (int q = 0; q < r.count; ++q) {
+      const double d = r.d[static_cast<size_t>(q)];
+      SectorReading& s = out.sectors[static_cast<size_t>(r.sector[static_cast<size_t>(q)])];
+      const bool better = !s.hit || d < s.distance ||
+                          (d == s.distance && (kind_rank(kind) < kind_rank(s.what) ||
+                                               (kind == s.what && id < s.id)));
+      if (!better) continue;
+      s.hit = true;
+      s.distance = d;
+      s.what = kind;
+      s.id = id;
+    }
+  }
+}
+
+void Box2dWorld::Impl::ray_scan(const Agent& a, double heading, SectorScan& out) const {
+  const b2Vec2 origin = a.body->GetPosition();
+  const double ox = origin.x, oy = origin.y;
+  const double ch = std::cos(heading), sh = std::sin(heading);
+  const int k_rays = rays_per_sector;
+  ClosestHit hit(a.fixture);
+  for (int t = 0; t < kSectors; ++t) {
+    SectorReading& r = out.sectors[static_cast<size_t>(t)];
+    for (int k = 0; k < k_rays; ++k) {
+      const Vec2& u = ray_dirs[static_cast<size_t>(t * k_rays + k)];
+      const double dx = ch * u.x() - sh * u.y(), dy = sh * u.x() + ch * u.y();
+      // Only a hit closer than the sector's best so far can change the reading.
+      const double len = r.hit ? r.distance : a.range;
+      const b2Vec2 end = to_b2(ox + len * dx, oy + len * dy);
+      if (end == origin) break;  // nothing can be closer (and Box2D rejects empty rays)
+      hit.reset();
+      world.RayCast(&hit, origin, end);
+      if (hit.fixture == nullptr) continue;
+      // Polygons: the fraction along the float ray's own length is accurate (~1e-7).
+      const double ex = end.x - ox, ey = end.y - oy;
+      double d = hit.fraction * std::sqrt(ex * ex + ey * ey);
+      if (hit.fixture->GetShape()->GetType() == b2Shape::e_circle)
+        d = ray_circle(Vec2(ox, oy), Vec2(dx, dy), hit.fixture, d);
+      d = std::min(d, a.range);
+      if (r.hit && d >= r.distance) continue;
+      r.hit = true;
+      r.distance = d;
+      const int idx = index_of(hit.fixture);
+      switch (tag_of(hit.fixture)) {
+        case Tag::Agent:
+          r.what = agents[static_cast<size_t>(idx)].kind;
+          r.id = agents[static_cast<size_t>(idx)].id;
+          break;
+        case Tag::Obstacle:
+          r.what = HitKind::Obstacle;
+          r.id = idx;
+          break;
+        case Tag::Wall:
+          r.what = HitKind::Wall;
+          r.id = idx;
+          break;
+      }
+    }
   }
 }
 
@@ -297,6 +418,7 @@ Box2dWorld::Box2dWorld(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) 
   // single tick and stop resolving overlaps at Box2D's "solved" tolerance (3 × slop).
   m.world.SetAllowSleeping(false);
   if (spec.rays_per_sector < 1) throw std::invalid_argument("rays_per_sector must be >= 1");
+  m.model = spec.sensor_model;
   m.rays_per_sector = spec.rays_per_sector;
   const int k_rays = m.rays_per_sector;
   m.ray_dirs.reserve(static_cast<size_t>(kSectors * k_rays));
@@ -320,87 +442,76 @@ Box2dWorld& Box2dWorld::operator=(Box2dWorld&&) noexcept = default;
 
 int Box2dWorld::agent_count() const { return static_cast<int>(impl_->agents.size()); }
 
-Vec2 Box2dWorld::position(int agent) const { return to_vec(impl_->agent(agent).body->GetPosition()); }
+Vec2 Box2dWorld::position(int agent) const { return impl_->agent(agent).pos; }
 
 SectorScan Box2dWorld::scan(int agent, double heading) const {
+  SectorScan out;
+  std::vector<int> visible;
+  sense(agent, heading, true, out, visible);
+  return out;
+}
+
+void Box2dWorld::sense(int agent, double heading, bool only_evader, SectorScan& scan,
+                       std::vector<int>& visible) const {
   const Impl& m = *impl_;
   const Impl::Agent& a = m.agent(agent);
-  SectorScan out = empty_scan(a.range);
-  if (!(a.range > 0.0)) return out;
+  scan = empty_scan(a.range);
+  visible.clear();
+  if (!(a.range > 0.0)) return;
+  // One broad-phase query over the sensing disc: the candidates for the readings and for
+  // sight. A body reaching into the disc overlaps its bounding square; a segment from the
+  // centre to an agent in range lies inside the disc, so whatever blocks it is here too.
+  thread_local std::vector<b2Fixture*> cands;
+  m.query(a.fixture, a.pos, a.range, cands);
+  if (m.model == SensorModel::Exact) m.exact_scan(a, heading, cands, scan);
+  else m.ray_scan(a, heading, scan);
 
-  const b2Vec2 origin = a.body->GetPosition();
-  const double ox = origin.x, oy = origin.y;
-  const double ch = std::cos(heading), sh = std::sin(heading);
-  const int k_rays = m.rays_per_sector;
-  ClosestHit hit(a.fixture);
-  for (int t = 0; t < kSectors; ++t) {
-    SectorReading& r = out.sectors[static_cast<size_t>(t)];
-    for (int k = 0; k < k_rays; ++k) {
-      const Vec2& u = m.ray_dirs[static_cast<size_t>(t * k_rays + k)];
-      const double dx = ch * u.x() - sh * u.y(), dy = sh * u.x() + ch * u.y();
-      // Only a hit closer than the sector's best so far can change the reading.
-      const double len = r.hit ? r.distance : a.range;
-      const b2Vec2 end = to_b2(ox + len * dx, oy + len * dy);
-      if (end == origin) break;  // nothing can be closer (and Box2D rejects empty rays)
-      hit.reset();
-      m.world.RayCast(&hit, origin, end);
-      if (hit.fixture == nullptr) continue;
-      // Polygons: the fraction along the float ray's own length is accurate (~1e-7).
-      const double ex = end.x - ox, ey = end.y - oy;
-      double d = hit.fraction * std::sqrt(ex * ex + ey * ey);
-      if (hit.fixture->GetShape()->GetType() == b2Shape::e_circle)
-        d = ray_circle(Vec2(ox, oy), Vec2(dx, dy), hit.fixture, d);
-      d = std::min(d, a.range);
-      if (r.hit && d >= r.distance) continue;
-      r.hit = true;
-      r.distance = d;
-      const int idx = index_of(hit.fixture);
-      switch (tag_of(hit.fixture)) {
-        case Tag::Agent:
-          r.what = m.agents[static_cast<size_t>(idx)].kind;
-          r.id = m.agents[static_cast<size_t>(idx)].id;
-          break;
-        case Tag::Obstacle:
-          r.what = HitKind::Obstacle;
-          r.id = idx;
-          break;
-        case Tag::Wall:
-          r.what = HitKind::Wall;
-          r.id = idx;
-          break;
-      }
-    }
+  const int evader = static_cast<int>(m.agents.size()) - 1;
+  for (b2Fixture* f : cands) {
+    if (tag_of(f) != Tag::Agent) continue;
+    const int j = index_of(f);
+    if (only_evader && j != evader) continue;
+    const Vec2& q = m.agents[static_cast<size_t>(j)].pos;
+    if ((q - a.pos).norm() > a.range) continue;
+    if (!m.blocked(a.pos, q, cands)) visible.push_back(j);
   }
-  return out;
+  std::sort(visible.begin(), visible.end());
 }
 
 bool Box2dWorld::sees(int from, int to) const {
   const Impl& m = *impl_;
   const Impl::Agent& a = m.agent(from);
   const Impl::Agent& b = m.agent(to);
-  const b2Vec2 p = a.body->GetPosition(), q = b.body->GetPosition();
-  if ((to_vec(q) - to_vec(p)).norm() > a.range) return false;
-  if (p == q) return true;  // Box2D rejects zero-length rays
-  SightBlocked cb;
-  m.world.RayCast(&cb, p, q);
-  return !cb.blocked;
+  const Vec2 d = b.pos - a.pos;
+  if (d.norm() > a.range) return false;
+  thread_local std::vector<b2Fixture*> cands;
+  cands.clear();
+  Collect cb(a.fixture, cands);
+  b2AABB box;
+  box.lowerBound = to_b2(std::min(a.pos.x(), b.pos.x()), std::min(a.pos.y(), b.pos.y()));
+  box.upperBound = to_b2(std::max(a.pos.x(), b.pos.x()), std::max(a.pos.y(), b.pos.y()));
+  m.world.QueryAABB(&cb, box);
+  return !m.blocked(a.pos, b.pos, cands);
 }
 
 void Box2dWorld::set_velocity(int agent, const Vec2& v) {
   Impl::Agent& a = impl_->agent(agent);
-  if (!a.frozen) a.body->SetLinearVelocity(to_b2(v));
+  if (a.frozen) return;
+  a.vel = v;
+  a.body->SetLinearVelocity(to_b2(v));
 }
 
 void Box2dWorld::teleport(int agent, const Vec2& p) {
-  b2Body* body = impl_->agent(agent).body;
-  body->SetTransform(to_b2(p), 0.0f);
-  body->SetAwake(true);
+  Impl::Agent& a = impl_->agent(agent);
+  impl_->place(a, p);
+  a.body->SetAwake(true);
 }
 
 void Box2dWorld::freeze(int agent) {
   Impl::Agent& a = impl_->agent(agent);
   if (a.frozen) return;
   a.frozen = true;
+  a.vel = Vec2::Zero();
   a.body->SetType(b2_staticBody);
 }
 
@@ -408,9 +519,19 @@ void Box2dWorld::step(double dt) {
   Impl& m = *impl_;
   m.contacts.begun = 0;
   m.world.Step(static_cast<float>(dt), 8, 3);
-  // Velocity-commanded agents: contact impulses must not carry over into the next tick.
-  for (auto& a : m.agents)
-    if (!a.frozen) a.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  // The agents are kinematic (every paper): a free agent ends exactly where its commanded
+  // velocity takes it, integrated in double. Only where Box2D resolved a contact (a touching
+  // contact, or its 2-unit translation clamp) does its float answer stand.
+  for (auto& a : m.agents) {
+    if (a.frozen) continue;
+    bool free = (a.vel * dt).norm() <= b2_maxTranslation;
+    for (b2ContactEdge* e = a.body->GetContactList(); free && e; e = e->next)
+      if (e->contact->IsTouching() && e->contact->IsEnabled()) free = false;
+    m.place(a, free ? Vec2(a.pos + a.vel * dt) : to_vec(a.body->GetPosition()));
+    // Velocity-commanded agents: contact impulses must not carry over into the next tick.
+    a.vel = Vec2::Zero();
+    a.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  }
 }
 
 int Box2dWorld::contacts_begun_last_step() const { return impl_->contacts.begun; }
@@ -422,17 +543,22 @@ double Box2dWorld::min_clearance() const {
 double Box2dWorld::min_clearance_below(double bound) const {
   const Impl& m = *impl_;
   double best = std::numeric_limits<double>::infinity();
+  thread_local std::vector<b2Fixture*> cands;
   for (const auto& a : m.agents) {
-    const Vec2 c = to_vec(a.body->GetPosition());
-    const double r = a.fixture->GetShape()->m_radius;
     // Only gaps below the bound matter; never look past the sensing range.
     const double margin = std::max(0.0, std::min(a.range, std::min(bound, best)));
-    NearbyGap cb(a.fixture, c, r, margin);
-    b2AABB box;
-    box.lowerBound = to_b2(c.x() - r - margin, c.y() - r - margin);
-    box.upperBound = to_b2(c.x() + r + margin, c.y() + r + margin);
-    m.world.QueryAABB(&cb, box);
-    best = std::min(best, cb.best);
+    m.query(a.fixture, a.pos, a.radius + margin, cands);
+    for (b2Fixture* f : cands) {
+      const Tag tag = tag_of(f);
+      double g;
+      if (tag == Tag::Agent) {
+        const auto& o = m.agents[static_cast<size_t>(index_of(f))];
+        g = (o.pos - a.pos).norm() - a.radius - o.radius;
+      } else {
+        g = signed_distance(a.pos, m.static_shape(tag, index_of(f))) - a.radius;
+      }
+      if (g <= margin) best = std::min(best, g);
+    }
   }
   return best;
 }

@@ -1,17 +1,24 @@
-// hunt::Physics on Box2D 2.4 (float). Box2D only moves agent centres; headings live in the
-// simulation state. No Box2D type appears here (pimpl), so only physics/*.cpp include Box2D.
+// hunt::Physics on Box2D 2.4 (float) with the agents' state in double. No Box2D type
+// appears here (pimpl), so only physics/*.cpp include Box2D.
 //
 // Conventions:
 // - Agents: robots in spec.robots order, then the evader (index spec.robots.size()).
 // - Walls (when spec.bounds is set): four static boxes outside the rectangle, inner faces on
 //   the bounds; ids 0 = bottom (y = ymin), 1 = right (x = xmax), 2 = top (y = ymax),
 //   3 = left (x = xmin).
-// - Readings (bcsla.md A7): centre of the sensing agent to the nearest surface point hit by
-//   any of the sector's K rays (so never closer than the exact sector minimum). Box2D finds
-//   the hit; a circle's distance is then recomputed in double along the exact ray (Box2D's
-//   float circle test is off by up to ~1e-4 near grazing). Rays see polygons themselves, not
-//   their 0.01 contact skin. Error against double geometry on the same (float) positions:
-//   <= ~1e-6 at range 3. A body containing the sensing agent's centre is not seen.
+// - State: every agent's position is kept in double and integrated exactly from its
+//   commanded velocity (the papers' agents are kinematic). Box2D's bodies are placed there
+//   each tick and serve the broad phase and contacts; only an agent that Box2D had to push
+//   (a touching contact, or its 2-unit-per-step clamp) takes Box2D's float position.
+// - Readings, `sensor: {model: exact}` (the default; seed 000 §4.6): for each 40° sector the
+//   exact distance from the agent's centre to the nearest surface point of another agent, an
+//   obstacle or a wall inside the sector and within range, in double
+//   (physics/sector_geometry.h). Candidates come from one AABB query over the sensing disc.
+//   `sensor: {model: rays, rays: K}`: the nearest hit of K Box2D rays per sector (never
+//   closer than the exact reading; a circle hit is redone in double along the ray).
+//   Polygons are seen themselves, not their 0.01 contact skin.
+// - Sight: `to` within range (centre distance) and no obstacle or wall meeting the segment
+//   between the centres, tested in double on the same query's candidates.
 // - Contacts (Box2D 2.4, dt = 1, no bullets): resting or pushing contacts settle at about
 //   −0.005 between circles and +0.005 from a polygon (skin minus slop). Against static bodies
 //   time of impact bounds a transient overlap by ~0.016 (3.25 × b2_linearSlop). Two dynamic
@@ -19,8 +26,8 @@
 //   overlap by up to their closing displacement (≤ 0.2 at 0.1 per tick each); the overlap is
 //   pushed out over the following steps.
 //
-// Const queries (scan, sees, min_clearance, position) keep no shared scratch state, so they
-// may run concurrently on one world while nothing mutates it.
+// Const queries (scan, sense, sees, min_clearance, position) keep only thread-local scratch,
+// so they may run concurrently on one world while nothing mutates it.
 #pragma once
 
 #include <memory>
@@ -46,20 +53,21 @@ class Box2dWorld final : public hunt::Physics {
   int agent_count() const override;
   Vec2 position(int agent) const override;
   SectorScan scan(int agent, double heading) const override;
+  void sense(int agent, double heading, bool only_evader, SectorScan& scan,
+             std::vector<int>& visible) const override;
   bool sees(int from, int to) const override;
   // Ignored for a frozen agent.
   void set_velocity(int agent, const Vec2& v) override;
   void teleport(int agent, const Vec2& p) override;
   // Contacts the frozen robot is in are re-created (and counted as begun) on the next step.
   void freeze(int agent) override;
-  // One Box2D step (8 velocity, 3 position iterations), then every agent's velocity is zeroed.
-  // Box2D clamps a body's motion to 2 length units per step.
+  // One Box2D step (8 velocity, 3 position iterations); free agents then move exactly in
+  // double (see State above), and every agent's velocity is zeroed.
   void step(double dt) override;
   int contacts_begun_last_step() const override;
-  // Pairs are looked for within each agent's sensing range. Exact in double on Box2D's float
-  // state: circle–circle analytically, circle–polygon as the signed distance of the centre to
-  // the polygon itself (not its skin) minus the radius, so an overlap reads minus its
-  // penetration depth for every shape.
+  // Pairs are looked for within each agent's sensing range. Exact in double: circle–circle
+  // analytically, circle–polygon as the signed distance of the centre to the polygon itself
+  // (not its skin) minus the radius, so an overlap reads minus its penetration depth.
   double min_clearance() const override;
   double min_clearance_below(double bound) const override;
 

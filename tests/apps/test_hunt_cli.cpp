@@ -257,6 +257,7 @@ void expect_same_world(const hunt::WorldSpec& a, const hunt::WorldSpec& b) {
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.max_steps, b.max_steps);
   EXPECT_EQ(a.dt, b.dt);
+  EXPECT_EQ(a.sensor_model, b.sensor_model);
   EXPECT_EQ(a.rays_per_sector, b.rays_per_sector);
   ASSERT_EQ(a.bounds.has_value(), b.bounds.has_value());
   if (a.bounds) {

@@ -170,10 +170,11 @@ TEST(Noise, SlipMakesTheBeliefDriftFromTheTruth) {
       if (c.step > 0 && std::abs(x.step - c.step) > 1e-9) ++differ;
       const double e = (b.p - r.sim->state().agents[i].pose.p).norm();
       if (t == 50) err_early += e / spec.robots.size();
-      if (t == 600) err_late += e / spec.robots.size();
+      if (r.sim->done()) err_late += e / spec.robots.size();  // the last tick, capture or not
     }
   }
-  ASSERT_EQ(r.sim->state().tick, 600);
+  // Long enough for drift to build up (the run ends by capture or at max_steps = 600).
+  ASSERT_GE(r.sim->state().tick, 300);
   EXPECT_GT(differ, 1000);           // executed steps differ from the commanded ones
   EXPECT_GT(err_late, 0.1);          // the odometry drifts...
   EXPECT_GT(err_late, 2 * err_early);  // ...and the drift grows

@@ -171,7 +171,7 @@ TEST(Views, TeamViewSharesTheEvaderOnlyWhenSeen) {
 TEST(Views, LocalViewIsInTheRobotsOwnFrame) {
   const WorldSpec spec = load(
       "name: l\nmax_steps: 3\nrobots:\n  - {id: 1, pose: [1, 1, 90]}\n  - {id: 2, pose: [1, 3, 0]}\n"
-      "evader: {pose: [0, 1, 0], strategy: static}\nteam: {strategy: greedy}\n");
+      "evader: {pose: [0, 1, 0], strategy: static}\nteam: {strategy: lilcs}\n");
   Rig r = make_run(spec);
   r.sim->start(nullptr);
   // sense() runs inside tick(); build the view after one tick of a static world.

@@ -296,6 +296,7 @@ TEST(WorldLoader, MinimalWorldGetsThePapersDefaults) {
   EXPECT_EQ(w.seed, 1u);
   EXPECT_EQ(w.max_steps, 4000);
   EXPECT_EQ(w.dt, 1.0);
+  EXPECT_EQ(w.sensor_model, SensorModel::Exact);  // the papers' sensor unless asked
   EXPECT_EQ(w.rays_per_sector, 5);
   EXPECT_TRUE(w.obstacles.empty());
   EXPECT_TRUE(w.events.empty());
@@ -317,7 +318,7 @@ TEST(WorldLoader, RobotDefaultsApplyToRobotsAndEvaderUnlessOverridden) {
       "         {id: 3, pose: [2, 0, 0], kinematics: step}]\n"
       "evader: {pose: [5, 0, 0], sensing_range: 4, strategy: ddr-optimal}\n"
       "team: {strategy: greedy}\n"
-      "sensor: {rays: 9}\n");
+      "sensor: {rays: 9, model: rays}\n");
   EXPECT_EQ(w.robots[0].radius, 0.25);
   EXPECT_EQ(w.robots[1].radius, 0.3);
   EXPECT_EQ(w.robots[1].max_step, 0.2);
@@ -325,6 +326,7 @@ TEST(WorldLoader, RobotDefaultsApplyToRobotsAndEvaderUnlessOverridden) {
   EXPECT_EQ(w.evader.sensing_range, 4);
   EXPECT_EQ(w.evader.kinematics, Kinematics::Omni);
   EXPECT_EQ(w.evader.v_max, 2);
+  EXPECT_EQ(w.sensor_model, SensorModel::Rays);
   EXPECT_EQ(w.rays_per_sector, 9);
   EXPECT_EQ(w.robots[0].id, 7);  // file order is kept
 }
@@ -488,7 +490,7 @@ TEST(WorldLoaderKeys, UnknownNestedKeyWithSuggestion) {
 
 TEST(WorldLoaderKeys, UnknownKeyWithoutSuggestionListsTheKeys) {
   expect_error(kBase + "sensor: {zzz: 3}\n", 8, 10, "sensor.zzz",
-               "unknown key 'zzz' (expected one of: rays)");
+               "unknown key 'zzz' (expected one of: model, rays)");
 }
 
 TEST(WorldLoaderKeys, NonScalarKey) {
@@ -571,7 +573,11 @@ TEST(WorldLoaderTypes, MaxStepsMustBePositiveInteger) {
 }
 
 TEST(WorldLoaderTypes, SensorRaysRange) {
-  expect_error(kBase + "sensor: {rays: 65}\n", 8, 16, "sensor.rays", "must be in [1, 64], got 65");
+  expect_error(kBase + "sensor: {model: rays, rays: 65}\n", 8, 29, "sensor.rays", "must be in [1, 64], got 65");
+  // Rays are never silently ignored by the exact model.
+  expect_error(kBase + "sensor: {rays: 9}\n", 8, 16, "sensor.rays", "applies to 'model: rays' only");
+  expect_error(kBase + "sensor: {model: exact, rays: 9}\n", 8, 30, "sensor.rays", "applies to 'model: rays' only");
+  expect_error(kBase + "sensor: {model: rayz}\n", 8, 17, "sensor.model", "did you mean 'rays'?");
 }
 
 TEST(WorldLoaderTypes, NameMustBeANonEmptyString) {
@@ -853,8 +859,9 @@ TEST(WorldLoaderOverrides, ListIndexAndDegrees) {
 }
 
 TEST(WorldLoaderOverrides, CreatesMissingMaps) {
-  const WorldSpec w = load(kBase, {"team.params.tau_deg=3", "sensor.rays=7"});
+  const WorldSpec w = load(kBase, {"team.params.tau_deg=3", "sensor.model=rays", "sensor.rays=7"});
   EXPECT_EQ(w.team.params.at("tau_deg"), 3);
+  EXPECT_EQ(w.sensor_model, SensorModel::Rays);
   EXPECT_EQ(w.rays_per_sector, 7);
 }
 

@@ -62,10 +62,13 @@ Obstacle polygon(std::vector<Vec2> pts) {
   return o;
 }
 
-// A world with the evader parked far from everything unless placed.
+// A world with the evader parked far from everything unless placed. These tests pin the
+// sampled sensor (`model: rays`); the exact one is tested in test_sector_geometry.cpp and
+// test_exact_sensor.cpp.
 WorldSpec world(std::vector<AgentSpec> robots, int rays = 5,
                 std::optional<Bounds> bounds = std::nullopt) {
   WorldSpec s;
+  s.sensor_model = SensorModel::Rays;
   s.rays_per_sector = rays;
   s.bounds = bounds;
   s.robots = std::move(robots);

@@ -69,14 +69,19 @@ WorldSpec world(const std::string& name, std::optional<uint64_t> seed,
   return load_world_for_run(hunt_test::world(name), sets, strategy, seed);
 }
 
-TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithRobotFourFailedDuringThePursuit) {
+// The shipped seed with the exact sensor: robot 4 fails at tick 420 while the team is still
+// searching (the paper narrates the failure during the pursuit; with the 5-ray sensor this
+// seed found T at 375 and so told that story, with the exact one it finds T at 1149). The
+// three others find T and surround it, lose it (predict, then search again), find it again,
+// shrink to catch at 1835 and capture it at 2049: N 4 → 3.
+TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithThreeAfterRobotFourFailsInTheSearch) {
   const WorldSpec spec = world("bcsla_sim1.yaml", std::nullopt);
   ASSERT_EQ(spec.team.name, "bcsla");
+  ASSERT_EQ(spec.sensor_model, SensorModel::Exact);
   StateLog log;
   const EpisodeResult r = run_episode(spec, &log);
   ASSERT_EQ(r.outcome, Outcome::Captured);
   EXPECT_EQ(r.failed_robots, (std::vector<int>{4}));
-  // The paper's narrative: search → surround → … → catch → captured.
   const auto seq = log.sequence();
   ASSERT_GE(seq.size(), 3u);
   EXPECT_EQ(seq.front(), "search");
@@ -85,18 +90,20 @@ TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithRobotFourFailedDuringThePursuit) 
   ASSERT_NE(first_surround, seq.end());
   EXPECT_LT(first_surround - seq.begin(),
             std::find(seq.begin(), seq.end(), "catch") - seq.begin());
-  // Robot 4 fails while the team pursues (after the first sighting, before capture), and
-  // the three others go on: N 4 → 3.
   const auto fail = std::find_if(log.ticks.begin(), log.ticks.end(),
                                  [](const StateLog::Tick& k) { return k.failed.count(4) > 0; });
   ASSERT_NE(fail, log.ticks.end());
   ASSERT_NE(fail, log.ticks.begin());
-  EXPECT_NE((fail - 1)->team_state, "search");
+  EXPECT_EQ(fail->step, 420);
+  EXPECT_EQ((fail - 1)->team_state, "search");
   EXPECT_EQ((fail - 1)->normal, 4);
   EXPECT_EQ(fail->normal, 3);
-  EXPECT_LT(fail->step, *r.capture_step);
   EXPECT_EQ(r.fact("min_normal_robots"), 3.0);
-  EXPECT_LT(*r.fact("first_seen_at"), fail->step);
+  EXPECT_EQ(r.fact("first_seen_at"), 1149.0);
+  EXPECT_EQ(r.fact("first_catch_at"), 1835.0);
+  EXPECT_EQ(r.fact("predict_entries"), 1.0);
+  EXPECT_EQ(r.fact("search_returns"), 1.0);
+  EXPECT_EQ(*r.capture_step, 2049);
   EXPECT_EQ(log.ticks.back().team_state, "catch");
   EXPECT_EQ(log.ticks.back().normal, 3);
 }
@@ -207,7 +214,7 @@ TEST(BcslaEndToEnd, TraceAndSummaryFromTheCommandLine) {
     if (f[2] == "4" && f[7] == "failed") robot4_failed = true;
   }
   EXPECT_TRUE(robot4_failed);
-  EXPECT_EQ(states, (std::set<std::string>{"start", "search", "surround", "catch", "failed"}));
+  EXPECT_EQ(states, (std::set<std::string>{"start", "search", "surround", "predict", "catch", "failed"}));
 }
 
 }  // namespace

@@ -101,6 +101,22 @@ FirstAlign first_alignment(const Episode& r) {
   return a;
 }
 
+// Theorem 1's step (ii) after the first alignment: no tick aligns again (the paper's u4 = 0
+// once aligned). With positions in float, δ used to drift past the alignment tolerance every
+// 2–3 sub-motions and a one-tick re-alignment fired.
+void expect_aligned_once(const Episode& r) {
+  EXPECT_EQ(r.get("align_time_total"), r.get("align_time"));
+  const FirstAlign a = first_alignment(r);
+  int after = 0;
+  for (size_t k = static_cast<size_t>(a.ticks); k < r.rows.size(); ++k) {
+    const Row& row = r.rows[k];
+    ASSERT_NE(row.state, "align") << "re-alignment at step " << row.step;
+    ASSERT_EQ(row.x[kU4], 0.0) << "u4 != 0 at step " << row.step << " (" << row.state << ")";
+    ++after;
+  }
+  EXPECT_GT(after, 1000);
+}
+
 }  // namespace
 
 // --- the paper's simulations against the spec's reference run ----------------------------
@@ -125,6 +141,7 @@ TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
   EXPECT_EQ(r.get("hypotheses_unclamped"), 1);  // ...only with L_o* unclamped
   EXPECT_NEAR(r.get("T_star"), 0.1, 1e-15);
   expect_rhombus_and_negative_M(r);
+  expect_aligned_once(r);
 
   // Alignment at constant L, with the trends of Figs 12–15 and the reference's ranges.
   const FirstAlign a = first_alignment(r);
@@ -171,6 +188,7 @@ TEST(DdrSimulation2, ReachesTheBandAndMatchesTheReferenceRun) {
   EXPECT_EQ(r.get("overshoot"), 0.0);
   EXPECT_EQ(r.get("hypotheses"), 1);
   expect_rhombus_and_negative_M(r);
+  expect_aligned_once(r);
   const FirstAlign a = first_alignment(r);
   EXPECT_LT(a.L_max - a.L_min, 2e-4);
   // C8: the DDR moves away (u3 = +V_p at δ = 0) while the evader approaches (u2 = φ).

@@ -68,7 +68,7 @@ TEST(EndToEnd, Sim1RobotThreeLosesTheEvaderAndFindsItByPrediction) {
   const Episode r = run(shipped("lilcs_sim1.yaml"));
   SCOPED_TRACE(describe(r.seq));
   ASSERT_EQ(r.outcome, Outcome::Captured);
-  EXPECT_EQ(r.steps, 84);
+  EXPECT_EQ(r.steps, 86);
   // Initially only robot 4 does not see the evader.
   EXPECT_EQ(names(r.seq.at(1)), "pursue");
   EXPECT_EQ(names(r.seq.at(2)), "pursue");
@@ -86,26 +86,35 @@ TEST(EndToEnd, Sim2RobotOneChasesAloneAfterRobotTwoFails) {
   const Episode r = run(shipped("lilcs_sim2.yaml"));
   SCOPED_TRACE(describe(r.seq));
   ASSERT_EQ(r.outcome, Outcome::Captured);
-  EXPECT_EQ(r.steps, 299);
-  EXPECT_EQ(names(r.seq.at(1)), "pursue catch");
+  EXPECT_EQ(r.steps, 555);
+  // Robot 1 loses T once (predicts 65–74 and finds it again) and chases it alone for most
+  // of the run; with the 5-ray sensor it caught T with robot 3 at 299.
+  EXPECT_EQ(names(r.seq.at(1)), "pursue predict pursue catch");
+  EXPECT_EQ(span(r.seq.at(1), 1).from, 65);
+  EXPECT_EQ(span(r.seq.at(1), 2).from, 75);
   EXPECT_EQ(names(r.seq.at(2)), "pursue");
   EXPECT_EQ(span(r.seq.at(2), 0).to, 37);  // dysfunctional from tick 38: no more decisions
   EXPECT_TRUE(r.final_state.agents[1].failed);
   EXPECT_EQ(names(r.seq.at(3)), "search pursue catch");
-  EXPECT_EQ(span(r.seq.at(3), 1).from, 138);  // robot 1 alone from 38 to 137
+  EXPECT_EQ(span(r.seq.at(3), 1).from, 523);  // robot 1 alone from 38 to 522
   // The two working robots capture it, far from the failed one.
   EXPECT_LT(distance(r.final_state, 0), 1.0);
   EXPECT_LT(distance(r.final_state, 2), 1.0);
   EXPECT_GT(distance(r.final_state, 1), 5.0);
 }
 
+// The shipped seed with the exact sensor tells a different story after the teleport than
+// the paper (and than the 5-ray sensor, where robot 3 re-sighted T first at 75 and all
+// three caught it at 126): robots 2 and 3 predict in vain and search; robot 1, searching
+// since the start, finds T at 87 and holds it alone; robot 2 comes back at 508 and the two
+// capture it at 522. Robot 3 never sees T again.
 TEST(EndToEnd, Sim3TeleportedEvaderIsLostPredictedInVainAndFoundAgain) {
   const Episode r = run(shipped("lilcs_sim3.yaml"));
   SCOPED_TRACE(describe(r.seq));
   ASSERT_EQ(r.outcome, Outcome::Captured);
-  EXPECT_EQ(r.steps, 126);
+  EXPECT_EQ(r.steps, 522);
   // Only robot 3 sees the evader at first; robot 2 finds it at tick 11.
-  EXPECT_EQ(names(r.seq.at(3)), "pursue predict search pursue catch");
+  EXPECT_EQ(names(r.seq.at(3)), "pursue predict search");
   EXPECT_EQ(names(r.seq.at(2)), "search pursue predict search pursue catch");
   EXPECT_EQ(names(r.seq.at(1)), "search pursue catch");
   EXPECT_EQ(span(r.seq.at(2), 1).from, 11);
@@ -117,14 +126,10 @@ TEST(EndToEnd, Sim3TeleportedEvaderIsLostPredictedInVainAndFoundAgain) {
     EXPECT_EQ(span(s, p).to, 70) << id;
     EXPECT_EQ(span(s, p + 1).state, "search") << id;
   }
-  // Robot 3 re-sights it first, then robots 1 and 2 in turn.
-  const int r3 = span(r.seq.at(3), 3).from, r1 = span(r.seq.at(1), 1).from,
-            r2 = span(r.seq.at(2), 4).from;
-  EXPECT_EQ(r3, 75);
-  EXPECT_EQ(r1, 77);
-  EXPECT_EQ(r2, 99);
-  // All three take part in the capture.
-  for (int i = 0; i < 3; ++i) EXPECT_LT(distance(r.final_state, i), 1.3) << i;
+  EXPECT_EQ(span(r.seq.at(1), 1).from, 87);   // robot 1 finds it
+  EXPECT_EQ(span(r.seq.at(2), 4).from, 508);  // robot 2 again
+  // Robots 1 and 2 make the capture.
+  for (int i : {0, 1}) EXPECT_LT(distance(r.final_state, i), 1.3) << i;
 }
 
 TEST(EndToEnd, Sim1CapturesInMostOtherSeeds) { expect_robust("lilcs_sim1.yaml"); }
