@@ -32,6 +32,10 @@ int hunt_main(int argc, char** argv) {
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing on success");
   run_cmd->add_flag("--reproducible", run.reproducible,
                     "Write wall_seconds as null so repeated runs are byte-identical");
+  run_cmd->add_flag("--trace-sensors", run.trace_sensors,
+                    "Append s0..s8 to every trace.csv row: the nine sector readings of that agent "
+                    "at that row's positions (centre to the nearest surface; the sensing range "
+                    "when nothing is seen), as `hunt probe --step K` prints them");
   auto add_frame_options = [](CLI::App* c, FrameCliOptions& f) {
     c->add_option("--every", f.every, "Draw every K-th step (and always the last)");
     c->add_option("--size", f.size, "Frame size WIDTHxHEIGHT (default 800x800)");
@@ -77,6 +81,26 @@ int hunt_main(int argc, char** argv) {
   check_cmd->add_flag("--resolved", check.resolved,
                       "Print the world as YAML with every default made explicit");
 
+  ProbeOptions probe;
+  auto* probe_cmd = app.add_subcommand(
+      "probe", "Print every agent's nine sector readings at one step as CSV (writes nothing)");
+  probe_cmd->add_option("world", probe.world, "World file (YAML)")->required();
+  probe_cmd->add_option("--seed", probe.seed, "RNG seed (overrides the world's `seed`)");
+  probe_cmd->add_option("--strategy", probe.strategy, "Team strategy (overrides team.strategy)");
+  probe_cmd->add_option("--set", probe.sets, "Override a key: --set robots[0].pose=[0,0,90] (repeatable)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  probe_cmd->add_option("--step", probe.step,
+                        "Readings after K ticks of the world's strategies (default 0: the initial "
+                        "state; an episode that ends first gives its last step, with a note on stderr)");
+  probe_cmd->footer(
+      "Output (stdout), one row per agent, the robots by ascending id, then the evader:\n"
+      "  agent,s0..s8,h0..h8,x,y,heading_deg,sees_evader\n"
+      "s0..s8: distance from the agent's centre to the nearest surface seen in each 40-degree\n"
+      "sector (sector 0 starts at the reverse of the heading, anticlockwise, so sector 4 is\n"
+      "centred on the heading); the sensing range when nothing is within it.\n"
+      "h0..h8: what was seen: robot:ID, evader, obstacle:INDEX, wall:INDEX, or empty.\n"
+      "sees_evader: 1/0 for robots (range and line of sight), empty for the evader.\n");
+
   BatchOptions batch;
   std::string shard;
   auto* batch_cmd = app.add_subcommand(
@@ -110,6 +134,7 @@ int hunt_main(int argc, char** argv) {
       return run_command(run);
     }
     if (*check_cmd) return check_command(check);
+    if (*probe_cmd) return probe_command(probe, std::cout, std::cerr);
     if (*render_cmd) return render_command(render);
     if (*figures_cmd) return figures_command(figures);
     if (*batch_cmd) {

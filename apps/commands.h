@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -34,7 +35,17 @@ struct RunOptions {
   std::string out;
   bool quiet = false;
   bool reproducible = false;
+  bool trace_sensors = false;  // --trace-sensors: s0..s8 on every trace.csv row
   FrameCliOptions frames;
+};
+
+// `hunt probe WORLD`: the nine sector readings of every agent at one step, as CSV on stdout.
+struct ProbeOptions {
+  std::string world;
+  std::optional<uint64_t> seed;
+  std::string strategy;
+  std::vector<std::string> sets;
+  int step = 0;  // --step K: after K ticks (0: the initial state)
 };
 
 struct RenderOptions {
@@ -67,6 +78,8 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
 
 int run_command(const RunOptions& o);
 int check_command(const CheckOptions& o);
+// Prints the probe CSV to `out` (notes, such as an episode ending before --step, to `err`).
+int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err);
 int render_command(const RenderOptions& o);
 int figures_command(const FiguresOptions& o);
 // What `hunt check` prints.

@@ -16,39 +16,56 @@ EpisodeColumns episode_columns(const WorldSpec& spec) {
   return c;
 }
 
-EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder) {
-  const auto t0 = std::chrono::steady_clock::now();
-  physics::Box2dWorld world(spec);
-  std::unique_ptr<TeamStrategy> team = make_team_strategy(spec);
-  std::unique_ptr<EvaderStrategy> evader = make_evader_strategy(spec);
-  std::unique_ptr<MotionPlanner> planner = make_motion_planner(spec);
+struct LiveEpisode::Parts {
+  explicit Parts(const WorldSpec& spec)
+      : world(spec),
+        team(make_team_strategy(spec)),
+        evader(make_evader_strategy(spec)),
+        planner(make_motion_planner(spec)) {}
+  physics::Box2dWorld world;
+  std::unique_ptr<TeamStrategy> team;
+  std::unique_ptr<EvaderStrategy> evader;
+  std::unique_ptr<MotionPlanner> planner;
+};
+
+LiveEpisode::LiveEpisode(const WorldSpec& spec)
+    : spec_(spec), t0_(std::chrono::steady_clock::now()), parts_(std::make_unique<Parts>(spec)) {
   const StrategyInfo* info = strategy_catalog().find(StrategyInfo::Kind::Team, spec.team.name);
-
   SimulationParts parts;
-  parts.physics = &world;
-  parts.team = team.get();
-  parts.evader = evader.get();
-  parts.planner = planner.get();
+  parts.physics = &parts_->world;
+  parts.team = parts_->team.get();
+  parts.evader = parts_->evader.get();
+  parts.planner = parts_->planner.get();
   parts.capture_applies = info ? info->capture_applies : true;
-  parts.needs_robot_visibility = team->needs_robot_visibility();
+  parts.needs_robot_visibility = parts_->team->needs_robot_visibility();
+  sim_ = std::make_unique<Simulation>(spec, spec.seed, parts);
+}
 
-  Simulation sim(spec, spec.seed, parts);
-  sim.run(recorder);
-  const SimState& s = sim.state();
+LiveEpisode::~LiveEpisode() = default;
 
+const Physics& LiveEpisode::physics() const { return parts_->world; }
+
+EpisodeResult LiveEpisode::result() const {
+  const SimState& s = sim_->state();
   EpisodeResult r;
   r.outcome = s.outcome;
   r.steps = s.tick;
   r.capture_step = s.capture_step;
-  r.robots = static_cast<int>(spec.robots.size());
+  r.robots = static_cast<int>(spec_.robots.size());
   for (const auto& a : s.agents)
     if (a.role == Role::Robot && a.failed) r.failed_robots.push_back(a.id);
   r.collisions = s.collisions;
   r.min_clearance = s.min_clearance;
-  r.block = team->summary_block();
+  r.block = parts_->team->summary_block();
   r.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   return r;
+}
+
+EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder) {
+  LiveEpisode e(spec);
+  e.simulation().run(recorder);
+  return e.result();
 }
 
 }  // namespace hunt

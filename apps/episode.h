@@ -2,6 +2,8 @@
 // loop, and reports what summary.json says. Batch runs call the same function.
 #pragma once
 
+#include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,5 +41,31 @@ EpisodeColumns episode_columns(const WorldSpec& spec);
 
 // Runs spec with spec.seed. `recorder` may be null.
 EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder);
+
+// One episode's physics world, strategies and simulation, for callers that step it
+// themselves (`hunt probe`) or read its physics while it runs (`hunt run --trace-sensors`).
+// run_episode(spec, r) is LiveEpisode(spec), simulation().run(r), result().
+class LiveEpisode {
+ public:
+  // `spec` must outlive the episode. The wall clock starts here.
+  explicit LiveEpisode(const WorldSpec& spec);
+  ~LiveEpisode();
+  LiveEpisode(const LiveEpisode&) = delete;
+  LiveEpisode& operator=(const LiveEpisode&) = delete;
+
+  Simulation& simulation() { return *sim_; }
+  const Simulation& simulation() const { return *sim_; }
+  // The live physics world: agents indexed like SimState::agents.
+  const Physics& physics() const;
+  // What summary.json reports of the simulation so far.
+  EpisodeResult result() const;
+
+ private:
+  struct Parts;
+  const WorldSpec& spec_;
+  std::chrono::steady_clock::time_point t0_;
+  std::unique_ptr<Parts> parts_;
+  std::unique_ptr<Simulation> sim_;
+};
 
 }  // namespace hunt

@@ -45,12 +45,16 @@ int run_command(const RunOptions& o) {
 
   const EpisodeColumns cols = episode_columns(spec);
   AtomicFile trace((out / "trace.csv").string());
-  TraceWriter writer(trace, cols.team, cols.evader);
+  TraceWriter writer(trace, cols.team, cols.evader, o.trace_sensors);
   // Rendering is off unless --frames: then nothing of GL is created or touched.
   std::unique_ptr<FramesRecorder> recorder;
   if (frames)
     recorder = std::make_unique<FramesRecorder>(spec, *frames, (out / "frames").string(), &writer);
-  const EpisodeResult r = run_episode(spec, recorder ? static_cast<Recorder*>(recorder.get()) : &writer);
+  LiveEpisode episode(spec);
+  // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
+  if (o.trace_sensors) writer.set_physics(&episode.physics());
+  episode.simulation().run(recorder ? static_cast<Recorder*>(recorder.get()) : &writer);
+  const EpisodeResult r = episode.result();
   if (recorder) recorder->finish(r.outcome);
   const std::string summary = summary_json(spec, r, !o.reproducible);
   trace.commit();

@@ -46,7 +46,15 @@ TraceReader::TraceReader(const std::string& path) : in_(path), path_(path) {
   bool ok = cols.size() >= kFixed;
   for (size_t i = 0; ok && i < kFixed; ++i) ok = cols[i] == kColumns[i];
   if (!ok) throw TraceError(path + ": not a hunt trace.csv (unexpected header)");
-  extra_.assign(cols.begin() + kFixed, cols.end());
+  columns_ = cols.size();
+  size_t extra_end = cols.size();
+  if (cols.size() >= kFixed + kSectors) {
+    sensors_ = true;
+    for (int t = 0; sensors_ && t < kSectors; ++t)
+      sensors_ = cols[cols.size() - kSectors + t] == "s" + std::to_string(t);
+    if (sensors_) extra_end -= kSectors;
+  }
+  extra_.assign(cols.begin() + kFixed, cols.begin() + static_cast<long>(extra_end));
 }
 
 bool TraceReader::read_row(TraceRow& r) {
@@ -59,6 +67,9 @@ bool TraceReader::read_row(TraceRow& r) {
   split(line, c);
   const std::string where = path_ + ":" + std::to_string(line_) + ": ";
   if (c.size() < kFixed) throw TraceError(where + "too few columns");
+  if (c.size() != columns_)
+    throw TraceError(where + std::to_string(c.size()) + " columns, the header has " +
+                     std::to_string(columns_));
   bool ok = true;
   r.step = static_cast<int>(number(c[0], ok));
   r.time = number(c[1], ok);
@@ -80,7 +91,22 @@ bool TraceReader::read_row(TraceRow& r) {
     r.ideal = Vec2(ix, iy);
   }
   r.failed = c[11] == "1";
-  r.extra.assign(c.begin() + kFixed, c.end());
+  const size_t extra_end = sensors_ ? c.size() - kSectors : c.size();
+  r.extra.assign(c.begin() + kFixed, c.begin() + static_cast<long>(extra_end));
+  r.sensors.reset();
+  if (sensors_) {
+    size_t empty = 0;
+    for (int t = 0; t < kSectors; ++t) empty += c[extra_end + t].empty();
+    if (empty != static_cast<size_t>(kSectors)) {  // all nine empty: no readings on this row
+      std::array<double, kSectors> s{};
+      for (int t = 0; t < kSectors; ++t) {
+        bool sok = true;
+        s[t] = number(c[extra_end + t], sok);
+        if (!sok || !(s[t] >= 0.0)) ok = false;
+      }
+      r.sensors = s;
+    }
+  }
   if (!ok) throw TraceError(where + "malformed row");
   return true;
 }

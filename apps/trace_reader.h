@@ -1,7 +1,10 @@
 // Reads a saved trace.csv (apps/trace_writer.h) back, one step's rows at a time, without
-// loading the whole file.
+// loading the whole file. Every row must have as many columns as the header; a header that
+// ends with s0..s8 (`hunt run --trace-sensors`) has sensor columns, each a non-negative number
+// (or all nine empty).
 #pragma once
 
+#include <array>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -9,6 +12,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/sensing.h"
 #include "core/world_spec.h"
 #include "render/scene.h"
 
@@ -32,6 +36,8 @@ struct TraceRow {
   std::optional<Vec2> ideal;
   bool failed = false;
   std::vector<std::string> extra; // the strategy columns, as text
+  // s0..s8 (`hunt run --trace-sensors`) when the trace has them and the row fills them.
+  std::optional<std::array<double, kSectors>> sensors;
 };
 
 class TraceReader {
@@ -41,13 +47,18 @@ class TraceReader {
   // The next step's rows (one per agent, in file order); false at the end. Throws
   // TraceError naming the line on a malformed row.
   bool next_step(std::vector<TraceRow>& rows);
+  // The strategies' columns (the sensor columns s0..s8 are not among them).
   const std::vector<std::string>& extra_columns() const { return extra_; }
+  // The header ends with s0..s8.
+  bool has_sensors() const { return sensors_; }
 
  private:
   bool read_row(TraceRow& r);
   std::ifstream in_;
   std::string path_;
   std::vector<std::string> extra_;
+  size_t columns_ = 0;
+  bool sensors_ = false;
   std::optional<TraceRow> lookahead_;
   long line_ = 0;
 };

@@ -1,20 +1,34 @@
 #include "apps/trace_writer.h"
 
+#include <stdexcept>
+
 #include "apps/number_format.h"
 
 namespace hunt {
 
+std::vector<std::string> sensor_columns() {
+  std::vector<std::string> c;
+  for (int t = 0; t < kSectors; ++t) c.push_back("s" + std::to_string(t));
+  return c;
+}
+
 TraceWriter::TraceWriter(AtomicFile& file, std::vector<std::string> team_columns,
-                         std::vector<std::string> evader_columns)
-    : file_(file), team_columns_(std::move(team_columns)), evader_columns_(std::move(evader_columns)) {
+                         std::vector<std::string> evader_columns, bool sensors)
+    : file_(file),
+      team_columns_(std::move(team_columns)),
+      evader_columns_(std::move(evader_columns)),
+      sensors_(sensors) {
   std::string h = "step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed";
   for (const auto& c : team_columns_) h += "," + c;
   for (const auto& c : evader_columns_) h += "," + c;
+  if (sensors_)
+    for (const auto& c : sensor_columns()) h += "," + c;
   h += "\n";
   file_.write(h);
 }
 
 void TraceWriter::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
+  if (sensors_ && !physics_) throw std::logic_error("TraceWriter: sensor columns without a physics world");
   const int n = static_cast<int>(spec.robots.size());
   const std::string leader = tick.team && tick.team->leader > 0 ? std::to_string(tick.team->leader) : "";
   const std::string step = std::to_string(state.tick);
@@ -62,6 +76,13 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
     for (size_t c = 0; c < evader_columns_.size(); ++c) {
       line_ += ',';
       if (!robot && tick.evader && c < tick.evader->extra.size()) append_double(line_, tick.evader->extra[c]);
+    }
+    if (sensors_) {
+      const SectorScan scan = physics_->scan(i, s.pose.heading);
+      for (const SectorReading& r : scan.sectors) {
+        line_ += ',';
+        append_double(line_, r.distance);
+      }
     }
     line_ += '\n';
     file_.write(line_);
