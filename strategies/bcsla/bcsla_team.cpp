@@ -160,6 +160,8 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
     out.circles.push_back({*centre, p_.r_s, "r_s"});
     out.circles.push_back({*centre, p_.r_c, "r_c"});
   }
+  // Search: one id index per tick, so each robot's nearest seen robot costs what it sees.
+  const IdIndex ids = state_ == GroupState::Search ? robot_index(view.robots) : IdIndex();
   for (std::size_t k = 0; k < view.robots.size(); ++k) {
     const RobotObs& r = view.robots[k];
     AgentDecision d;
@@ -168,7 +170,7 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
     if (state_ == GroupState::Search) {
       // Eq. 1: an ideal direction with the full step; the trace's ideal is p + v_max·dir.
       const Vec2 dir = dispersion_direction(r.pose.p, r.pose.heading,
-                                            nearest_seen_robot(r, view.robots), p_.tau,
+                                            nearest_seen_robot(r, view.robots, ids), p_.tau,
                                             rng.robot(r.id));
       d.command = Command::direction(dir, r.max_step);
       d.ideal = r.pose.p + r.max_step * dir;

@@ -1,7 +1,5 @@
 #include "strategies/bcsla/dispersion_search.h"
 
-#include <algorithm>
-
 #include "strategies/safety_motion.h"
 
 namespace hunt::bcsla {
@@ -15,20 +13,32 @@ Vec2 dispersion_direction(const Vec2& p_c, double heading, const std::optional<V
   return unit(heading + random_turn(tau, rng));  // eq. 1, b1 = 0: Rot(−τ·sig_ρ)[x_d, y_d]
 }
 
-std::optional<Vec2> nearest_seen_robot(const RobotObs& self, const std::vector<RobotObs>& normal) {
-  std::optional<Vec2> best;
+IdIndex robot_index(const std::vector<RobotObs>& robots) {
+  return IdIndex(robots, [](const RobotObs& r) { return r.id; });
+}
+
+std::optional<Vec2> nearest_seen_robot(const RobotObs& self, const std::vector<RobotObs>& normal,
+                                       const IdIndex& index) {
+  // Only the seen ids are walked; the winner is the smallest (distance, position in
+  // `normal`), which is what a scan of `normal` in order keeping the first minimum gives.
+  std::optional<std::size_t> best;
   double best_d = 0.0;
-  for (const RobotObs& o : normal) {
-    if (o.id == self.id) continue;
-    if (std::find(self.sees_robots.begin(), self.sees_robots.end(), o.id) == self.sees_robots.end())
-      continue;
-    const double d = (o.pose.p - self.pose.p).norm();
-    if (!best || d < best_d) {
-      best = o.pose.p;
+  for (const int id : self.sees_robots) {
+    if (id == self.id) continue;
+    const std::optional<std::size_t> k = index.find(id);
+    if (!k) continue;  // not a normal robot (failed: it sends nothing)
+    const double d = (normal[*k].pose.p - self.pose.p).norm();
+    if (!best || d < best_d || (d == best_d && *k < *best)) {
+      best = k;
       best_d = d;
     }
   }
-  return best;
+  if (!best) return std::nullopt;
+  return normal[*best].pose.p;
+}
+
+std::optional<Vec2> nearest_seen_robot(const RobotObs& self, const std::vector<RobotObs>& normal) {
+  return nearest_seen_robot(self, normal, robot_index(normal));
 }
 
 }  // namespace hunt::bcsla

@@ -8,6 +8,7 @@
 
 #include "core/observation.h"
 #include "core/rng.h"
+#include "strategies/bcsla/id_index.h"
 
 namespace hunt::bcsla {
 
@@ -20,7 +21,15 @@ Vec2 dispersion_direction(const Vec2& p_c, double heading, const std::optional<V
 // p_near: the nearest normal robot that `self` sees (RobotObs::sees_robots), with its
 // communicated position; none when it sees no normal robot (b1 = 0). A failed robot sends
 // nothing, so it drops out of this set too; direction optimization still avoids it as an
-// obstacle.
+// obstacle. Of equally near ones, the first in `normal` order wins.
+// `index` maps ids to positions in `normal` (built once per tick): the cost is
+// O(|self.sees_robots|), so a tick's search is O(N) over the team, not O(N²).
+std::optional<Vec2> nearest_seen_robot(const RobotObs& self, const std::vector<RobotObs>& normal,
+                                       const IdIndex& index);
+// The same, building the index itself (O(N) per call: for a single query).
 std::optional<Vec2> nearest_seen_robot(const RobotObs& self, const std::vector<RobotObs>& normal);
+
+// The id index of a listing of robots.
+IdIndex robot_index(const std::vector<RobotObs>& robots);
 
 }  // namespace hunt::bcsla

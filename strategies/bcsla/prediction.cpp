@@ -1,15 +1,22 @@
 #include "strategies/bcsla/prediction.h"
 
-#include <algorithm>
+#include "strategies/bcsla/id_index.h"
 
 namespace hunt::bcsla {
 
 std::optional<std::size_t> reference_robot(const std::vector<RobotObs>& robots,
                                            const std::vector<int>& seen_by, const Vec2& p_T) {
+  // sees[k]: robots[k]'s id is in seen_by (robot ids are unique in a view).
+  std::vector<char> sees(robots.size(), 0);
+  if (!seen_by.empty()) {
+    const IdIndex index(robots, [](const RobotObs& r) { return r.id; });
+    for (const int id : seen_by)
+      if (const auto k = index.find(id)) sees[*k] = 1;
+  }
   std::optional<std::size_t> best;
   double best_d = 0.0;
   for (std::size_t k = 0; k < robots.size(); ++k) {
-    if (std::find(seen_by.begin(), seen_by.end(), robots[k].id) == seen_by.end()) continue;
+    if (!sees[k]) continue;
     const double d = (robots[k].pose.p - p_T).norm();
     if (!best || d < best_d) {
       best = k;

@@ -13,6 +13,7 @@ namespace hunt::bcsla {
 
 // A6: the reference robot is the nearest normal robot that sees the evader (ties: the
 // first in `robots`, i.e. world-file order). Index into `robots`; none if nobody sees it.
+// O(N + |seen_by|): the seen ids are marked through one id index, not searched per robot.
 std::optional<std::size_t> reference_robot(const std::vector<RobotObs>& robots,
                                            const std::vector<int>& seen_by, const Vec2& p_T);
 

@@ -63,6 +63,7 @@ CatchJudgement judge_catch(const Neighbourhood& n, double x_near) {
     j.reason = CatchJudgement::Reason::TooFew;
     return j;
   }
+  // Every robot of Π tried as the base: O(n_π²) for this robot, over what it sees only.
   for (size_t b = 0; b < group.size(); ++b) {
     if (rear_quadrants_covered(base_angles(group, n.evader, b))) {
       j.may_catch = true;
