@@ -2,12 +2,13 @@ name: bcsla-sim1
 description: >-
   Seed 000, Simulation 1 (Fig. 5, robustness): four BCSLA robots start grouped in the
   lower-left corner of a walled 20x20 arena with three obstacles; the safety-motion evader
-  starts in the upper-right corner, out of sight. The robots disperse and search; with the
-  shipped seed 7 the evader is first seen at tick 375 and the team surrounds it; robot 4
-  becomes dysfunctional at tick 420 (fail_at), in the middle of the pursuit, stops and
-  becomes a static obstacle; the three others re-adjust on a three-point circle (N 4 -> 3,
-  even -> odd), the shrink condition holds at tick 477 and the evader is captured at tick
-  513. Other seeds change the search, so the failure falls at another stage of the hunt.
+  starts in the upper-right corner, out of sight. The robots disperse and search; robot 4
+  becomes dysfunctional at tick 420 (fail_at), stops and becomes a static obstacle. The
+  paper narrates this failure in the middle of the pursuit; with the shipped seed 7 and
+  the exact sensor the team is still searching at tick 420: the three others find the
+  evader at tick 1149, surround it, lose it once (predict, then search), find it again,
+  shrink to catch from tick 1835 and capture it at tick 2049. Other seeds change the
+  search, so the failure falls at another stage of the hunt.
 seed: 7
 max_steps: 4000
 dt: 1.0

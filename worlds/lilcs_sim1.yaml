@@ -6,7 +6,7 @@ description: >-
   at (-0.6, -1.2) at tick 8 (ts1): it predicts (ticks 8-17), carrying the remembered
   evader through its own motion, and finds it again at tick 18 (predict -> pursue). Robot 4
   has found it at tick 11, so from tick 18 on all four robots pursue. The evader is
-  captured at tick 84 (seed 1).
+  captured at tick 86 (seed 1).
 seed: 1
 max_steps: 3000
 bounds: [-8, -8, 8, 8]

@@ -2,9 +2,10 @@ name: lilcs-sim2
 description: >-
   Seed 001, Simulation 2 (Fig. 3), robustness: three LILCS robots. Robots 1 and 2 see the
   evader and pursue from tick 1; robot 3 starts 6.7 away and searches. Robot 2 becomes
-  dysfunctional at tick 38 and stays for good at P1 = (-0.32, 0.21); robot 1 chases the
-  evader alone (ticks 38-137) until robot 3 finds it at tick 138. Robots 1 and 3 close in
-  (catch from ticks 288 and 290) and capture it at tick 299 (seed 1), far from P1.
+  dysfunctional at tick 38 and stays for good at P1 = (-0.33, 0.20); robot 1 chases the
+  evader alone, loses it once (predict, ticks 65-74) and finds it again, and catches from
+  tick 415; robot 3 finds it only at tick 523, and the two capture it at tick 555 (seed 1),
+  far from P1.
 seed: 1
 max_steps: 3000
 bounds: [-8, -8, 8, 8]

@@ -4,9 +4,10 @@ description: >-
   3 sees the evader (pursue from tick 1); robot 2 finds it at tick 11 and the two
   cooperate (ticks 11-50). At tick 51 the evader is moved by hand to (3, -2), out of every
   robot's sight: robots 2 and 3 predict in vain for step_predict = 20 ticks (51-70) and
-  return to search at tick 71. Robot 3 sees the evader again at tick 75, then robot 1
-  (still searching since the start) finds it at tick 77 and robot 2 at tick 99; all three
-  catch from tick 123 and capture it at tick 126 (seed 1).
+  return to search at tick 71. With seed 1 and the exact sensor robot 1 (searching since
+  the start) finds it at tick 87 and chases it alone (catch from tick 233); robot 2 finds
+  it again at tick 508 and the two capture it at tick 522; robot 3 never sees it again
+  (5.2 away at the capture). The paper has all three robots re-find the evader.
 seed: 1
 max_steps: 3000
 bounds: [-8, -8, 8, 8]
