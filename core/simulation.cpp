@@ -97,7 +97,7 @@ Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts par
     belief_.push_back(r.pose);
   }
   commanded_.assign(n + 1, Motion{0.0, 0.0, true});
-  sense_noise_.assign(n, std::vector<Vec2>(n + 1, Vec2::Zero()));
+  sense_noise_.assign(n, {});
 }
 
 const Pose& Simulation::believed_pose(int i) const {
@@ -108,21 +108,30 @@ Vec2 Simulation::perceived_world(int i, int j) const {
   // The measurement is relative (Σ_i of the true pose, plus perception noise); the team
   // places it in the world through what robot i believes its pose to be.
   Vec2 rel = PolarFrame::of_pose(state_.agents[i].pose).to_local(state_.agents[j].pose.p);
-  if (noise_.sense()) rel += sense_noise_[i][j];
+  if (noise_.sense()) rel += sense_noise(i, j);
   return PolarFrame::of_pose(believed_pose(i)).to_world(rel);
 }
 
+Vec2 Simulation::sense_noise(int i, int j) const {
+  const std::vector<int>& seen = visible_[i];
+  const auto it = std::lower_bound(seen.begin(), seen.end(), j);
+  if (it == seen.end() || *it != j) return Vec2::Zero();  // not measured this tick
+  return sense_noise_[i][static_cast<size_t>(it - seen.begin())];
+}
+
+// One draw per measurement actually made: robot i measures what it sees this tick, in
+// ascending agent order, so the cost follows what is in sight, not N².
 void Simulation::draw_sense_noise() {
   const int n = static_cast<int>(spec_.robots.size());
   const double sg = noise_.sense_sigma;
   for (int i = 0; i < n; ++i) {
+    sense_noise_[i].clear();
     if (state_.agents[i].failed) continue;
     Rng& g = noise_rng_[i];
-    for (int j = 0; j <= n; ++j) {
-      if (j == i) continue;
+    for (size_t k = 0; k < visible_[i].size(); ++k) {
       const double dx = g.normal();
       const double dy = g.normal();
-      sense_noise_[i][j] = Vec2(sg * dx, sg * dy);
+      sense_noise_[i].emplace_back(sg * dx, sg * dy);
     }
   }
 }
@@ -190,9 +199,24 @@ void Simulation::sense() {
 
 TeamView Simulation::team_view() const {
   TeamView v;
+  fill_team_view(v);
+  return v;
+}
+
+void Simulation::fill_team_view(TeamView& v) const {
+  // Refilled in place each tick, so a large team's view reuses its buffers.
   v.tick = state_.tick + 1;
   v.dt = spec_.dt;
+  v.failed.clear();
+  v.evader_seen_by.clear();
+  v.evader.reset();
+  v.evader_heading = 0.0;
+  v.evader_velocity = Vec2::Zero();
   const int n = static_cast<int>(spec_.robots.size());
+  size_t count = 0;
+  for (int i = 0; i < n; ++i) count += state_.agents[i].failed ? 0 : 1;
+  v.robots.resize(count);
+  size_t at = 0;
   for (int i = 0; i < n; ++i) {
     const AgentState& s = state_.agents[i];
     if (s.failed) {
@@ -200,7 +224,8 @@ TeamView Simulation::team_view() const {
       continue;
     }
     const AgentSpec& a = spec_.robots[i];
-    RobotObs o;
+    RobotObs& o = v.robots[at++];
+    o.sees_robots.clear();
     o.id = s.id;
     o.pose = believed_pose(i);  // the true pose unless slip makes odometry drift
     o.scan = scans_[i];
@@ -215,7 +240,6 @@ TeamView Simulation::team_view() const {
       for (int j : visible_[i])
         if (j < n) o.sees_robots.push_back(state_.agents[j].id);
     if (o.sees_evader) v.evader_seen_by.push_back(s.id);
-    v.robots.push_back(std::move(o));
   }
   const AgentState& ev = state_.evader();
   if (!v.evader_seen_by.empty()) {
@@ -244,7 +268,7 @@ TeamView Simulation::team_view() const {
   v.evader_radius = spec_.evader.radius;
   v.evader_v_max = spec_.evader.kinematics == Kinematics::Step ? spec_.evader.max_step / spec_.dt
                                                                : spec_.evader.v_max;
-  return v;
+
 }
 
 LocalView Simulation::local_view(int i) const {
@@ -264,17 +288,18 @@ LocalView Simulation::local_view(int i) const {
   v.last_beta = commanded_[i].beta;
   v.last_step = commanded_[i].step;
   const bool noisy = noise_.sense();
-  for (int j : visible_[i]) {
+  for (size_t k = 0; k < visible_[i].size(); ++k) {
+    const int j = visible_[i][k];
     if (j >= n) continue;
     const AgentState& o = state_.agents[j];
     Vec2 p = frame.to_local(o.pose.p);
-    if (noisy) p += sense_noise_[i][j];
+    if (noisy) p += sense_noise_[i][k];
     v.robots.push_back({o.id, p, wrap_pi(o.pose.heading - s.pose.heading)});
   }
   if (sees_evader_[i]) {
     const AgentState& ev = state_.evader();
     Vec2 p = frame.to_local(ev.pose.p);
-    if (noisy) p += sense_noise_[i][n];
+    if (noisy) p += sense_noise(i, n);
     v.evader = LocalSeen{0, p, wrap_pi(ev.pose.heading - s.pose.heading)};
   }
   return v;
@@ -428,7 +453,8 @@ void Simulation::tick(Recorder* recorder) {
     }
   } else {
     StreamsById streams(robot_index_, state_.robot_rng);
-    team = parts_.team->decide(team_view(), streams);
+    fill_team_view(team_view_);
+    team = parts_.team->decide(team_view_, streams);
   }
   if (team.end != Outcome::Running) {  // the strategy ends the episode before moving
     state_.outcome = team.end;

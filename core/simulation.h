@@ -94,12 +94,15 @@ class Simulation {
 
  private:
   void apply_events();
+  void fill_team_view(TeamView& v) const;
   void sense();
   Motion plan_motion(int agent, const Command& cmd, bool local_frame) const;
   void actuate(int agent, const Command& cmd, bool local_frame);
   void check_capture();
   void draw_sense_noise();
   Motion slip(int robot, const Motion& commanded, double radius, double& drift);
+  // This tick's perception noise on robot i's measurement of agent j (zero if unseen).
+  Vec2 sense_noise(int i, int j) const;
   // Where robot i's measurement of agent j puts j in the world, through i's believed pose.
   Vec2 perceived_world(int i, int j) const;
 
@@ -107,6 +110,7 @@ class Simulation {
   SimulationParts parts_;
   SimState state_;
   std::unordered_map<int, int> robot_index_;  // robot id -> index in spec.robots
+  TeamView team_view_;                // the view handed to a global team, reused per tick
   std::vector<SectorScan> scans_;     // this tick's readings, per agent
   std::vector<std::vector<int>> visible_;  // this tick's sight, per agent: agent indices
   std::vector<bool> sees_evader_;     // per robot
@@ -116,7 +120,8 @@ class Simulation {
   std::vector<Rng> noise_rng_;       // per robot: Rng(seed, kNoiseStreamBase + id)
   std::vector<Pose> belief_;         // per robot: dead-reckoned pose (used when slip > 0)
   std::vector<Motion> commanded_;    // per agent: the last commanded turn and step
-  // This tick's measurement noise, [robot i][agent j], in Σ_i (filled when sense > 0).
+  // This tick's measurement noise in Σ_i, [robot i][k] for the k-th agent in visible_[i]
+  // (filled when sense > 0).
   std::vector<std::vector<Vec2>> sense_noise_;
 };
 
