@@ -326,8 +326,33 @@ void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
   // plane lies past the wall box's ends is farther than the neighbouring wall.
   const bool inside = bounds && a.pos.x() > bounds->xmin && a.pos.x() < bounds->xmax &&
                       a.pos.y() > bounds->ymin && a.pos.y() < bounds->ymax;
-  ShapeReadings r;
+  // Nearest first, roughly: candidates whose lower bound on distance lies within half the
+  // range are read first; the rest are skipped once every sector already reads closer
+  // than their bound (strictly, so ties keep the kind/id rule). Readings are exactly those
+  // of reading every candidate.
+  struct Cand {
+    b2Fixture* f;
+    double lb;
+  };
+  thread_local std::vector<Cand> order;
+  order.clear();
   for (b2Fixture* f : cands) {
+    const Tag tag = tag_of(f);
+    const int idx = index_of(f);
+    double lb;
+    if (tag == Tag::Agent) {
+      const Agent& o = agents[static_cast<size_t>(idx)];
+      lb = (o.pos - a.pos).norm() - o.radius;
+    } else if (tag == Tag::Wall && inside) {
+      lb = wall_offset[static_cast<size_t>(idx)] - wall_normal[static_cast<size_t>(idx)].dot(a.pos);
+    } else {
+      const SensedShape& sh = static_shape(tag, idx);
+      lb = (sh.center - a.pos).norm() - sh.radius;
+    }
+    if (lb <= a.range) order.push_back({f, lb});
+  }
+  ShapeReadings r;
+  const auto read = [&](b2Fixture* f) {
     const Tag tag = tag_of(f);
     const int idx = index_of(f);
     HitKind kind;
@@ -362,6 +387,17 @@ void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
       s.what = kind;
       s.id = id;
     }
+  };
+  const double near = 0.5 * a.range;
+  for (const Cand& c : order)
+    if (c.lb < near) read(c.f);
+  double worst = 0.0;  // the farthest sector reading so far (the range where none)
+  for (const SectorReading& s : out.sectors) worst = std::max(worst, s.hit ? s.distance : a.range);
+  for (const Cand& c : order) {
+    if (c.lb < near || c.lb > worst) continue;
+    read(c.f);
+    worst = 0.0;
+    for (const SectorReading& s : out.sectors) worst = std::max(worst, s.hit ? s.distance : a.range);
   }
 }
 
