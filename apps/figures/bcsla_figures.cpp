@@ -5,11 +5,11 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
-#include <tuple>
 
 #include "apps/batch.h"
 #include "apps/figures/figure.h"
 #include "apps/figures/figure_run.h"
+#include "apps/figures/run_story.h"
 #include "core/sensing.h"
 #include "render/plot.h"
 #include "render/scene.h"
@@ -214,33 +214,171 @@ DrawList fig2(const Context&) {
   return d;
 }
 
-// Figs. 5a–d: selected images of Simulation 1 (worlds/bcsla_sim1.yaml) — the start, the
-// evader first seen, the team re-adjusting after a robot fails, and the capture. The steps
-// come from the run itself (the summary's first_seen_at, the world's fail_at, the last step).
-enum class Sim1Moment { Start, Seen, Failed, End };
+// Figs. 5a–d: selected images of Simulation 1 (worlds/bcsla_sim1.yaml). The paper shows the
+// start, the evader first seen, the team re-adjusting after robot 4 fails during the pursuit,
+// and the capture. Here the moments come from the run itself — the start, 20 steps after the
+// first failure, the first sighting (the summary's first_seen_at) and the last step — in step
+// order, whatever order the run has them in; the captions tell what the run does there.
+enum class Sim1Moment { Start, Failed, Seen, Catch, Middle, End };
 
-int sim1_step(const FigureRun& run, Sim1Moment m) {
-  switch (m) {
-    case Sim1Moment::Start: return 0;
-    case Sim1Moment::Seen: return static_cast<int>(run.result.fact("first_seen_at").value_or(0));
-    case Sim1Moment::Failed: {
-      int fail = run.result.steps;
-      for (const auto& r : run.spec.robots)
-        if (r.fail_at) fail = std::min(fail, *r.fail_at);
-      return std::min(run.result.steps, fail + 20);  // the others have begun to re-adjust
-    }
-    case Sim1Moment::End: return run.result.steps;
+struct Sim1Panel {
+  Sim1Moment moment;
+  int step;
+};
+
+const FigureRun& sim1_run(const Context& ctx) { return shipped_run(ctx, "bcsla_sim1.yaml"); }
+
+std::vector<Sim1Panel> sim1_panels(const FigureRun& run) {
+  const int last = last_recorded_step(run);
+  std::vector<Sim1Panel> p = {{Sim1Moment::Start, 0}};
+  if (const auto f = first_failure(run)) p.push_back({Sim1Moment::Failed, std::min(last, f->second + 20)});
+  if (const auto seen = run.result.fact("first_seen_at")) p.push_back({Sim1Moment::Seen, static_cast<int>(*seen)});
+  p.push_back({Sim1Moment::End, last});
+  // Four panels: the first catch, else steps halfway between the others, when moments are missing.
+  if (p.size() < 4)
+    if (const auto c = run.result.fact("first_catch_at")) p.push_back({Sim1Moment::Catch, static_cast<int>(*c)});
+  std::stable_sort(p.begin(), p.end(), [](const Sim1Panel& a, const Sim1Panel& b) { return a.step < b.step; });
+  while (p.size() < 4) {
+    size_t gap = 0;
+    for (size_t i = 1; i < p.size(); ++i)
+      if (p[i].step - p[i - 1].step > p[gap + 1].step - p[gap].step) gap = i - 1;
+    p.insert(p.begin() + static_cast<long>(gap) + 1, {Sim1Moment::Middle, (p[gap].step + p[gap + 1].step) / 2});
   }
-  return 0;
+  p.resize(4);
+  return p;
 }
 
-DrawList fig5(const Context& ctx, Sim1Moment moment, const std::string& what) {
-  const FigureRun& run = shipped_run(ctx, "bcsla_sim1.yaml");
-  const int step = sim1_step(run, moment);
+// "lower left", "upper right", "centre", ...: where a point lies in the arena, by thirds.
+std::string place(const Vec2& q, const Bounds& b) {
+  auto third = [](double v, double lo, double hi) {
+    const double f = (v - lo) / std::max(1e-9, hi - lo);
+    return f < 1.0 / 3 ? 0 : f > 2.0 / 3 ? 2 : 1;
+  };
+  const int x = third(q.x(), b.xmin, b.xmax), y = third(q.y(), b.ymin, b.ymax);
+  const char* const ys[] = {"lower", "middle", "upper"};
+  const char* const xs[] = {"left", "centre", "right"};
+  if (x == 1 && y == 1) return "centre";
+  if (y == 1) return std::string("middle ") + xs[x];
+  if (x == 1) return std::string(ys[y]) + " middle";
+  return std::string(ys[y]) + " " + xs[x];
+}
+
+// The robots not failed at `step` (indices).
+std::vector<int> working_at(const FigureRun& run, int step) {
+  std::vector<int> out;
+  const auto& f = run.at_step(step).frame;
+  for (size_t i = 0; i < run.spec.robots.size(); ++i)
+    if (!f.agents.at(i).failed) out.push_back(static_cast<int>(i));
+  return out;
+}
+
+// The failed robot and step of the Failed panel, and whether the others were on T then.
+struct Sim1Failure {
+  int robot = 0, id = 0, step = 0;
+  bool pursuit = false;  // a working robot was surrounding or catching at the failure
+};
+
+Sim1Failure sim1_failure(const FigureRun& run) {
+  Sim1Failure f;
+  const auto ff = first_failure(run);
+  if (!ff) return f;
+  f.robot = ff->first;
+  f.id = run.spec.robots[ff->first].id;
+  f.step = ff->second;
+  const auto& fr = run.at_step(f.step).frame;
+  for (int i : working_at(run, f.step)) f.pursuit = f.pursuit || on_target(fr.agents[i].state);
+  return f;
+}
+
+// The panel's title above the scene.
+std::string sim1_title(const FigureRun& run, const Sim1Panel& p) {
+  switch (p.moment) {
+    case Sim1Moment::Start: return "initial positions";
+    case Sim1Moment::Failed: {
+      const Sim1Failure f = sim1_failure(run);
+      return "robot " + std::to_string(f.id) + " has failed" +
+             (f.pursuit ? ", the others re-adjust" : ", the team still searches");
+    }
+    case Sim1Moment::Seen: return "T is seen for the first time";
+    case Sim1Moment::Catch: return "the circle shrinks to r_c";
+    case Sim1Moment::Middle: return "the hunt";
+    case Sim1Moment::End: return run.result.capture_step ? "T is captured" : "the run ends";
+  }
+  return "";
+}
+
+// The caption after "Seed 000, Fig. 5(x): ", from the run.
+std::string sim1_caption(const FigureRun& run, size_t index) {
+  const auto panels = sim1_panels(run);
+  const Sim1Panel& p = panels.at(index);
+  const int prev = index > 0 ? panels[index - 1].step : 0;
+  const int n = static_cast<int>(run.spec.robots.size());
+  std::string c = "Simulation 1 (worlds/bcsla_sim1.yaml) at step " + std::to_string(p.step) + " — ";
+  const std::optional<double> seen = run.result.fact("first_seen_at");
+  switch (p.moment) {
+    case Sim1Moment::Start: {
+      Vec2 centre = Vec2::Zero();
+      for (const auto& r : run.spec.robots) centre += r.pose.p;
+      centre /= static_cast<double>(std::max(1, n));
+      double spread = 0;
+      for (const auto& r : run.spec.robots) spread = std::max(spread, (r.pose.p - centre).norm());
+      c += "the start: the " + number_word(n) + " robots start " + (spread < 2.0 ? "grouped" : "spread out");
+      if (run.spec.bounds)
+        c += " in the " + place(centre, *run.spec.bounds) + " of the arena, the evader T in the " +
+             place(run.spec.evader.pose.p, *run.spec.bounds);
+      c += "; then " + story(run, 1, 1) + " (the dispersion search)";
+      break;
+    }
+    case Sim1Moment::Failed: {
+      const Sim1Failure f = sim1_failure(run);
+      std::vector<int> others;
+      for (int i : working_at(run, f.step)) others.push_back(i);
+      c += "robot " + std::to_string(f.id) + " fails at step " + std::to_string(f.step) +
+           " and stops where it is (grey, an obstacle to the others from then on)";
+      if (f.pursuit) {
+        c += ", during the pursuit: " + story(run, prev + 1, p.step, others) + " — the others re-adjust on a " +
+             number_word(static_cast<int>(others.size())) + "-point circle (N " + std::to_string(n) + " → " +
+             std::to_string(others.size()) + ")";
+      } else {
+        c += " while the team is still searching: " + states_at(run, f.step, others);
+        c += seen ? "; T is first seen only at step " + std::to_string(static_cast<int>(*seen))
+                  : "; T is never seen in this run";
+        c += ". The paper narrates this failure during the pursuit, the others re-adjusting on a " +
+             number_word(n - 1) + "-point circle; in this run it comes before any robot has seen T";
+      }
+      break;
+    }
+    case Sim1Moment::Seen: {
+      c += "T is seen for the first time (first_seen_at): " + story(run, prev + 1, p.step, working_at(run, prev));
+      const auto& f = run.at_step(p.step).frame;
+      bool surround = false;
+      for (int i : working_at(run, p.step)) surround = surround || f.agents[i].state == "surround";
+      if (surround)
+        c += "; the team leaves the dispersion search for the besieging circle r_s around T (× the ideal positions on it)" +
+             (f.leader ? ", robot " + std::to_string(f.leader) + " its leader (gold ring)" : std::string());
+      break;
+    }
+    case Sim1Moment::Catch:
+    case Sim1Moment::Middle:
+      c += story(run, prev + 1, p.step, working_at(run, prev));
+      break;
+    case Sim1Moment::End: {
+      const std::string s = story(run, prev + 1, p.step, working_at(run, prev));
+      c += (s.empty() ? "" : s + "; ") + ending_text(run);
+      if (run.result.capture_step) c += ": the circle has shrunk to r_c and T has no feasible direction left";
+      break;
+    }
+  }
+  return c + ". Trails, ideal positions, the leader's ring and the strategy's circles are drawn.";
+}
+
+DrawList fig5(const Context& ctx, size_t index) {
+  const FigureRun& run = sim1_run(ctx);
+  const Sim1Panel p = sim1_panels(run).at(index);
   render::Trails trails;
   const FigureStep* shown = nullptr;
   for (const auto& s : run.steps) {
-    if (s.frame.step > step) break;
+    if (s.frame.step > p.step) break;
     trails.add(s.frame);
     shown = &s;
   }
@@ -248,9 +386,9 @@ DrawList fig5(const Context& ctx, Sim1Moment moment, const std::string& what) {
   opt.width = opt.height = 800;
   opt.overlays.trails = true;
   opt.overlays.circles = true;
-  opt.overlays.ideal = moment != Sim1Moment::Start;
+  opt.overlays.ideal = p.moment != Sim1Moment::Start;
   opt.overlays.leader = true;
-  opt.title = "Simulation 1: " + what;
+  opt.title = "Simulation 1 (" + std::string(1, static_cast<char>('a' + index)) + "): " + sim1_title(run, p);
   return render::draw_scene(run.spec, shown->frame, opt, &trails);
 }
 
@@ -443,16 +581,12 @@ void add_bcsla_figures(Registry& r) {
          "Seed 000, Fig. 3: the range sensor S_{range} — nine 40° sectors S_0…S_8 around the robot, "
          "numbered anticlockwise from the reverse of its heading; S_4 faces forward.",
          fig3});
-  const std::vector<std::tuple<std::string, Sim1Moment, std::string, std::string>> fig5s = {
-      {"a", Sim1Moment::Start, "initial positions", "the four robots start grouped in the lower-left corner, the evader T in the upper right"},
-      {"b", Sim1Moment::Seen, "T is seen, the pursuit begins", "the first step a robot sees T: the team leaves the dispersion search and surrounds T on the besieging circle r_s around the chosen leader"},
-      {"c", Sim1Moment::Failed, "robot 4 fails, the others re-adjust", "20 steps after robot 4 becomes dysfunctional and stops (greyed, now an obstacle): the three others re-adjust on a three-point circle (N 4 → 3)"},
-      {"d", Sim1Moment::End, "the circle shrinks, T is captured", "the last step: the shrink condition held, the circle shrank to r_c and T has no feasible direction left"}};
-  for (const auto& [letter, moment, what, caption] : fig5s)
+  for (size_t i = 0; i < 4; ++i) {
+    const std::string letter(1, static_cast<char>('a' + i));
     r.add({"bcsla-fig5" + letter,
-           "Seed 000, Fig. 5(" + letter + "): Simulation 1 (worlds/bcsla_sim1.yaml) — " + caption +
-               ". Trails, ideal positions, the leader's ring and the strategy's circles are drawn.",
-           [moment = moment, what = what](const Context& c) { return fig5(c, moment, what); }});
+           {"Seed 000, Fig. 5(" + letter + "): ", [i](const Context& c) { return sim1_caption(sim1_run(c), i); }},
+           [i](const Context& c) { return fig5(c, i); }});
+  }
   r.add({"bcsla-fig6a",
          "Seed 000, Fig. 6(a): Simulation 2, environment 1 (worlds/bcsla_sim2_env1.yaml) — no "
          "boundary, sparse clutter; four robots grouped at the origin and the evader at distance d "

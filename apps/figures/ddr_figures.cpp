@@ -6,7 +6,8 @@
 // worlds/ddr_increase.yaml), in the paper's order: the (L, δ) trajectory, the Euclidean
 // trajectories, then L, u1, u2, u3, u4, φ', δ over time. Every formula comes from
 // strategies/ddr/analysis.h; the runs are the shipped worlds, each run once per process at
-// full resolution (kEvery = 1) and thinned for drawing so that one-tick events survive.
+// full resolution (kEvery = 1) and thinned for drawing so that one-tick events survive. The
+// captions of Figs 8–25 are written from the runs (the alignment time, the controls after it).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -83,8 +84,9 @@ DrawList fig2(const Context&) {
 // Shared pieces.
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Every tick is kept: the runs are ~40k ticks, and a one-tick re-alignment between
-// sub-motions (u3 = u3*, u4 saturated) would fall between the samples of any coarser grid.
+// Every tick is kept: the runs are ~40k ticks, and a one-tick event (the first tick of step
+// (ii), a re-alignment between sub-motions should the DDR ever need one) would fall between
+// the samples of any coarser grid.
 constexpr int kEvery = 1;
 
 const Color kInk = Color::rgb(0x222222);
@@ -649,8 +651,9 @@ void finish_time_plot(Plot& p, const Sim& s, bool legend_right, std::optional<do
 }
 
 
-// Ticks after the first step (i) where the DDR re-aligned (state "align" again): single ticks
-// where Box2D's float positions let δ creep past the alignment tolerance.
+// Ticks after the first step (i) where the DDR re-aligned (state "align" again). The shipped
+// runs have none (u4 = 0 from the alignment to the goal, as in the paper); should a change of
+// the engine bring them back, the u3 and u4 plots say how many.
 std::vector<double> realign_times(const Sim& s) {
   std::vector<double> t;
   if (!s.t_align) return t;
@@ -731,9 +734,12 @@ DrawList time_u3(const Context& ctx, const SimInfo& info) {
   p.refs.push_back({false, s.k.V_p, "±V_p^{max} = ±" + fmt(s.k.V_p, 1) + " m/s", Stroke(kBound, 1.4, {6, 4})});
   p.refs.push_back({false, -s.k.V_p, "", Stroke(kBound, 1.4, {6, 4})});
   p.refs.push_back({false, 0.0, "", Stroke(Color::rgb(0x999999), 1.0)});
-  p.add(line(info.number == 1 ? "u_3(t): u_3^* (eq. 16) in step (i), −V_p^{max} (backwards) in step (ii)"
-                              : "u_3(t): u_3^* (eq. 16) in step (i), +V_p^{max} in step (ii)",
-             u3, kDdr, 2.0));
+  // Step (ii)'s speed as the run has it (its last tick; the caption says whether every tick).
+  const auto after = column(s, "u3", s.robot);
+  const double v = after.empty() ? 0.0 : after.back().y();
+  const std::string tail = std::abs(std::abs(v) - s.k.V_p) < 1e-12 ? (v < 0 ? "−V_p^{max} (backwards)" : "+V_p^{max}")
+                                                                    : fmt(v, 2) + " m/s";
+  p.add(line("u_3(t): u_3^* (eq. 16) in step (i), " + tail + " in step (ii)", u3, kDdr, 2.0));
   finish_time_plot(p, s, true);
   note_realignments(p, s, info.number == 1 ? -0.25 : 0.25);
   return render::plot_figure(p, kTimeW, kTimeH);
@@ -785,6 +791,151 @@ DrawList time_delta(const Context& ctx, const SimInfo& info) {
   return render::plot_figure(p, kTimeW, kTimeH);
 }
 
+// ---------------------------------------------------------------------------------------
+// Captions of Figs 8–25, written from the runs.
+
+// The values of a column after the first step (i) (the ticks of step (ii)), as (t, value).
+std::vector<Vec2> after_alignment(const Sim& s, const std::string& name, int agent) {
+  std::vector<Vec2> out;
+  const double t0 = s.t_align.value_or(0.0) + 0.5 * s.run->spec.dt;
+  for (const auto& q : column(s, name, agent))
+    if (q.x() > t0) out.push_back(q);
+  return out;
+}
+
+// "t = 2.5791 s": a time to the tick (0.1 ms), as the plots label it.
+std::string seconds(double t) { return "t = " + fmt(t, 4) + " s"; }
+
+// "Simulation 1 (L = 2 → L_G = 1.25 m)".
+std::string sim_text(const Sim& s) {
+  const auto L = column(s, "L", s.robot);
+  return "Simulation " + std::to_string(s.info.number) + " (L = " + (L.empty() ? std::string("?") : num(L.front().y())) +
+         " → L_G = " + num(s.params.L_goal) + " m)";
+}
+
+std::string align_text(const Sim& s) {
+  return s.t_align ? " (until " + seconds(*s.t_align) + ")" : std::string();
+}
+
+std::string cap_L_delta(const Sim& s) {
+  const auto path = L_delta_path(s);
+  std::string c = "the trajectory in (L, δ)";
+  if (!path.empty())
+    c += " from (" + num(path.front().x()) + ", " + fmt(path.front().y(), 0) + "°) to (" + num(path.back().x()) + ", " +
+         fmt(path.back().y(), 0) + "°)";
+  return c + " over the sign regions of M, with the thick M = 0 curve, L_B (thick dashed) and L_G ± ε.";
+}
+
+std::string cap_xy(const Sim& s) {
+  const auto u3 = after_alignment(s, "u3", s.robot);
+  const auto L = column(s, "L", s.robot);
+  std::string c = "the players' trajectories in the plane, sub-sampled every 0.2 s: the DDR's heading θ_p, the OA's "
+                  "direction u_2 and the rod; the DDR aligns";
+  if (!u3.empty() && !L.empty()) {
+    const bool back = u3.back().y() < 0, closer = L.back().y() < L.front().y();
+    c += ", then " + std::string(back ? "backs" : "drives forward") + (closer ? " toward" : " away from") + " the OA (L from " +
+         num(L.front().y()) + " to " + num(L.back().y()) + " m)";
+  }
+  return c + ".";
+}
+
+std::string cap_L(const Sim& s) {
+  const auto L = column(s, "L", s.robot);
+  if (L.empty()) return "L(t).";
+  double drift = 0;
+  for (const auto& q : L)
+    if (!s.t_align || q.x() <= *s.t_align) drift = std::max(drift, std::abs(q.y() - L.front().y()));
+  std::string c = "L(t): " + std::string(drift < 1e-3 ? "constant" : "within " + num(drift) + " m of its start") +
+                  " while the DDR aligns" + align_text(s) + ", then " +
+                  (L.back().y() < L.front().y() ? "decreasing" : "increasing") + " to L_G";
+  if (const auto n = s.run->result.fact("submotions")) c += " in " + std::to_string(static_cast<int>(*n)) + " sub-motions";
+  return c + " (L = " + num(L.back().y()) + " m at " + seconds(L.back().x()) + ").";
+}
+
+std::string cap_u1(const Sim& s) {
+  const auto u1 = column(s, "oa_u1", s.evader);
+  double lo = 1e300, hi = -1e300;
+  for (const auto& q : u1) lo = std::min(lo, q.y()), hi = std::max(hi, q.y());
+  if (u1.empty()) return "the evader's speed u_1(t).";
+  if (lo == hi && lo == s.k.V_e) return "the evader's speed u_1(t), always V_e^{max}.";
+  return "the evader's speed u_1(t), between " + num(lo) + " and " + num(hi) + " m/s (V_e^{max} = " + num(s.k.V_e) + " m/s).";
+}
+
+std::string cap_u2(const Sim& s) {
+  // After the alignment: u2 against the rod's direction φ (both in degrees in the trace).
+  const auto u2 = after_alignment(s, "oa_u2", s.evader), phi = after_alignment(s, "phi", s.robot);
+  double away = 0, toward = 0;
+  for (size_t i = 0; i < std::min(u2.size(), phi.size()); ++i) {
+    away = std::max(away, std::abs(rad2deg(wrap_pi(deg2rad(u2[i].y() - phi[i].y() - 180.0)))));
+    toward = std::max(toward, std::abs(rad2deg(wrap_pi(deg2rad(u2[i].y() - phi[i].y())))));
+  }
+  std::string c = "the evader's direction u_2(t): u_2^* (eq. 19) while the DDR aligns" + align_text(s);
+  if (u2.empty()) return c + ".";
+  if (away < 1.0) return c + ", then φ + π (directly away from the DDR).";
+  if (toward < 1.0) return c + ", then φ (directly toward the DDR).";
+  return c + ", then within " + num(std::min(away, toward)) + "° of " + (away < toward ? "φ + π." : "φ.");
+}
+
+std::string realign_text(const Sim& s) {
+  const size_t n = realign_times(s).size();
+  return n == 0 ? std::string()
+                : "; " + std::to_string(n) + " one-tick re-alignment" + (n == 1 ? "" : "s") + " between sub-motions";
+}
+
+std::string cap_u3(const Sim& s) {
+  const auto u3 = after_alignment(s, "u3", s.robot);
+  std::string c = "the DDR's speed u_3(t): u_3^* (eq. 16) while aligning" + align_text(s);
+  if (u3.empty()) return c + ".";
+  const double v = u3.back().y();
+  size_t other = 0;
+  for (const auto& q : u3) other += q.y() != v;
+  const std::string bound = std::abs(std::abs(v) - s.k.V_p) < 1e-12 ? std::string(v < 0 ? "−V_p^{max} (backwards)" : "+V_p^{max}")
+                                                                     : num(v) + " m/s";
+  c += ", then " + bound;
+  c += other == 0 ? " at every tick to the goal (" + seconds(u3.back().x()) + ")"
+                  : " (" + std::to_string(other) + " ticks of step (ii) differ)";
+  return c + realign_text(s) + ".";
+}
+
+std::string cap_u4(const Sim& s) {
+  const auto u4 = after_alignment(s, "u4", s.robot);
+  std::string c = "the DDR's turn rate u_4(t) against the bound (V_p − |u_3|)/b of eq. 14";
+  if (u4.empty()) return c + ".";
+  size_t nonzero = 0;
+  for (const auto& q : u4) nonzero += q.y() != 0.0;
+  if (nonzero == 0 && realign_times(s).empty())
+    return c + "; exactly 0 from the end of the alignment" + (s.t_align ? " (" + seconds(*s.t_align) + ")" : std::string()) +
+           " to the goal (" + seconds(u4.back().x()) + "), as in the paper: the DDR never re-aligns.";
+  return c + "; 0 once parallel, apart from " + std::to_string(nonzero) + " ticks of step (ii)" + realign_text(s) + ".";
+}
+
+std::string cap_phi_dot(const Sim& s) {
+  const auto pd = after_alignment(s, "phi_dot", s.robot);
+  std::string c = std::string("the rod rate φ'(t)") + (s.info.number == 2 ? " (the paper's caption; its text says φ)" : "") +
+                  ": eq. 17 while aligning" + align_text(s);
+  if (pd.size() < 2) return c + ".";
+  double m = 0;
+  for (size_t i = 1; i < pd.size(); ++i) m = std::max(m, std::abs(pd[i].y()));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1e", m);
+  std::string e = buf;  // "1.5e-05" -> "1.5·10^{-5}"
+  const size_t x = e.find('e');
+  if (x != std::string::npos) e = e.substr(0, x) + "·10^{" + std::to_string(std::stoi(e.substr(x + 1))) + "}";
+  return c + ", " + fmt(pd.front().y(), 3) + " rad/s at the first tick of step (ii), then |φ'| ≤ " + e +
+         " rad/s on the straight sub-motions.";
+}
+
+std::string cap_delta(const Sim& s) {
+  const auto d = column(s, "delta", s.robot), L = column(s, "L", s.robot);
+  if (d.empty()) return "δ(t).";
+  size_t above = 0;
+  for (size_t i = 0; i < std::min(d.size(), L.size()); ++i)
+    above += std::abs(d[i].y()) >= rad2deg(ddr::delta_star_closed(L[i].y(), s.k));
+  return "δ(t) from " + fmt(d.front().y(), 0) + "° to " + fmt(d.back().y(), 3) + "°, " +
+         (above == 0 ? std::string("below") : "at " + std::to_string(above) + " ticks not below") +
+         " the M = 0 boundary δ^*(L(t)).";
+}
+
 template <DrawList (*F)(const Context&, const SimInfo&), const SimInfo& S>
 DrawList sim_fig(const Context& ctx) {
   return F(ctx, S);
@@ -809,51 +960,32 @@ void add_ddr_figures(Registry& r) {
          fig4});
   struct Entry {
     DrawList (*make)(const Context&);
-    const char* what;
+    std::string (*caption)(const Sim&);
   };
   const auto add_sim = [&r](const SimInfo& info, const Entry (&entries)[9]) {
-    const std::string sim = "Simulation " + std::to_string(info.number) +
-                            (info.number == 1 ? " (L = 2 → L_G = 1.25 m)" : " (L = 2 → L_G = 3.0 m)");
     for (int i = 0; i < 9; ++i)
       r.add({"ddr-fig" + std::to_string(info.first_fig + i),
-             "Seed 002, Fig. " + std::to_string(info.first_fig + i) + ": " + sim + ", " + entries[i].what,
+             {"Seed 002, Fig. " + std::to_string(info.first_fig + i) + ": ",
+              [info, cap = entries[i].caption](const Context& c) {
+                const Sim s = load_sim(c, info);
+                return sim_text(s) + ", " + cap(s);
+              }},
              entries[i].make});
   };
   const Entry sim1[9] = {
-      {sim_fig<trajectory_L_delta, kSim1>,
-       "the trajectory in (L, δ) from (2, 40°) to (1.25, 0°) over the sign regions of M, with the "
-       "thick M = 0 curve, L_B (thick dashed) and L_G ± ε."},
-      {sim_fig<trajectories_xy, kSim1>,
-       "the players' trajectories in the plane, sub-sampled every 0.2 s: the DDR's heading θ_p, the "
-       "OA's direction u_2 and the rod; the DDR aligns, then backs toward the fleeing OA."},
-      {sim_fig<time_L, kSim1>, "L(t): constant while the DDR aligns, then decreasing to L_G in sub-motions."},
-      {sim_fig<time_u1, kSim1>, "the evader's speed u_1(t), always V_e^{max}."},
-      {sim_fig<time_u2, kSim1>, "the evader's direction u_2(t): u_2^* (eq. 19) while the DDR aligns, then φ + π."},
-      {sim_fig<time_u3, kSim1>, "the DDR's speed u_3(t): u_3^* (eq. 16) while aligning, then −V_p^{max} (backwards); the spikes are "
-       "one-tick re-alignments between sub-motions."},
-      {sim_fig<time_u4, kSim1>, "the DDR's turn rate u_4(t) against the bound (V_p − |u_3|)/b of eq. 14; 0 once parallel, "
-       "apart from one-tick re-alignments between sub-motions."},
-      {sim_fig<time_phi_dot, kSim1>, "the rod rate φ'(t): eq. 17 while aligning, 0 on the straight sub-motions."},
-      {sim_fig<time_delta, kSim1>, "δ(t) from 40° to 0, below the M = 0 boundary δ^*(L(t))."},
+      {sim_fig<trajectory_L_delta, kSim1>, cap_L_delta}, {sim_fig<trajectories_xy, kSim1>, cap_xy},
+      {sim_fig<time_L, kSim1>, cap_L},                   {sim_fig<time_u1, kSim1>, cap_u1},
+      {sim_fig<time_u2, kSim1>, cap_u2},                 {sim_fig<time_u3, kSim1>, cap_u3},
+      {sim_fig<time_u4, kSim1>, cap_u4},                 {sim_fig<time_phi_dot, kSim1>, cap_phi_dot},
+      {sim_fig<time_delta, kSim1>, cap_delta},
   };
   add_sim(kSim1, sim1);
   const Entry sim2[9] = {
-      {sim_fig<trajectory_L_delta, kSim2>,
-       "the trajectory in (L, δ) from (2, 40°) to (3.0, 0°) over the sign regions of M, with the "
-       "thick M = 0 curve, L_B (thick dashed) and L_G ± ε."},
-      {sim_fig<trajectories_xy, kSim2>,
-       "the players' trajectories in the plane, sub-sampled every 0.2 s: the DDR aligns, then moves "
-       "away while the OA approaches."},
-      {sim_fig<time_L, kSim2>, "L(t): constant while the DDR aligns, then increasing to L_G in sub-motions."},
-      {sim_fig<time_u1, kSim2>, "the evader's speed u_1(t), always V_e^{max}."},
-      {sim_fig<time_u2, kSim2>, "the evader's direction u_2(t): u_2^* (eq. 19) while the DDR aligns, then φ."},
-      {sim_fig<time_u3, kSim2>, "the DDR's speed u_3(t): u_3^* (eq. 16) while aligning, then +V_p^{max}; the spikes are one-tick "
-       "re-alignments between sub-motions."},
-      {sim_fig<time_u4, kSim2>, "the DDR's turn rate u_4(t) against the bound (V_p − |u_3|)/b of eq. 14; 0 once parallel, "
-       "apart from one-tick re-alignments between sub-motions."},
-      {sim_fig<time_phi_dot, kSim2>,
-       "the rod rate φ'(t) (the paper's caption; its text says φ): eq. 17 while aligning, then 0."},
-      {sim_fig<time_delta, kSim2>, "δ(t) from 40° to 0, below the M = 0 boundary δ^*(L(t))."},
+      {sim_fig<trajectory_L_delta, kSim2>, cap_L_delta}, {sim_fig<trajectories_xy, kSim2>, cap_xy},
+      {sim_fig<time_L, kSim2>, cap_L},                   {sim_fig<time_u1, kSim2>, cap_u1},
+      {sim_fig<time_u2, kSim2>, cap_u2},                 {sim_fig<time_u3, kSim2>, cap_u3},
+      {sim_fig<time_u4, kSim2>, cap_u4},                 {sim_fig<time_phi_dot, kSim2>, cap_phi_dot},
+      {sim_fig<time_delta, kSim2>, cap_delta},
   };
   add_sim(kSim2, sim2);
 }

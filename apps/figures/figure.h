@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,16 +30,47 @@ struct Interrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The context figures were last made with (Figure::make records it), or, before any was
+// made, the default one: the worlds found as `hunt figures` finds them ($HUNT_WORLDS,
+// ./worlds, a worlds/ directory above the binary).
+Context caption_context();
+
+// A figure's caption: fixed text, or a fixed head ("Seed 001, Fig. 4(a): ") followed by text
+// written from the shipped runs the figure draws, so that every step number and every claim
+// about what happens is the run's and cannot go stale when the engine changes. The written
+// part is made from caption_context(): `hunt figures` makes its figures before it writes
+// index.html, so the captions there describe the very runs drawn; `--list` (nothing made)
+// uses the default worlds. When the run cannot be made the head says so instead.
+class Caption {
+ public:
+  using Writer = std::function<std::string(const Context&)>;
+  Caption(const char* text) : head_(text) {}
+  Caption(std::string text) : head_(std::move(text)) {}
+  Caption(std::string head, Writer body) : head_(std::move(head)), body_(std::move(body)) {}
+
+  std::string text(const Context& ctx) const;
+  operator std::string() const { return text(caption_context()); }
+  bool written_from_runs() const { return static_cast<bool>(body_); }
+  const std::string& head() const { return head_; }
+
+ private:
+  std::string head_;
+  Writer body_;
+};
+
+std::ostream& operator<<(std::ostream& os, const Caption& c);
+
 struct Figure {
-  std::string id;       // e.g. "bcsla-fig3"
-  std::string caption;  // one sentence or two, shown in index.html and by --list
+  std::string id;   // e.g. "bcsla-fig3"
+  Caption caption;  // one sentence or a few, shown in index.html and by --list
   std::function<render::DrawList(const Context&)> make;
   std::vector<std::string> sweeps = {};  // stems of the shipped sweeps it plots (checked first)
 };
 
 class Registry {
  public:
-  void add(Figure f) { figures_.push_back(std::move(f)); }
+  // Registers f; its make() records the context it is called with (caption_context()).
+  void add(Figure f);
   const std::vector<Figure>& all() const { return figures_; }
   const Figure* find(const std::string& id) const {
     for (const auto& f : figures_)

@@ -9,6 +9,9 @@
 //                before the evader is moved by hand, the moment after, and the capture;
 //   lilcs-fig5   m_state of each robot in Simulation 3.
 //
+// Every caption, and every title that tells what happens, is written from the run (see
+// run_story.h), so the step numbers and the story are the run's own.
+//
 // The state plots draw m_state 1 search, 2 pursue, 3 catch, 4 predict (and a "failed" level
 // below them when a robot of the run fails) as a step line, each state's stretches over-drawn
 // in that state's scene colour. Step 0 is the initial pose, before any decision, so the lines
@@ -24,6 +27,7 @@
 
 #include "apps/figures/figure.h"
 #include "apps/figures/figure_run.h"
+#include "apps/figures/run_story.h"
 #include "render/plot.h"
 #include "render/scene.h"
 #include "render/text.h"
@@ -579,8 +583,14 @@ DrawList fig3(const Context& ctx) {
       const Color c = robot_color(i);
       d.polygon({q + Vec2(0, -7), q + Vec2(7, 0), q + Vec2(0, 7), q + Vec2(-7, 0)}, c, Stroke(kInk, 1.2));
       fs.color = c.mix(render::colors::black, 0.3f);
-      halo_text(d, q + Vec2(-10, 0), "robot " + std::to_string(spec.robots[i].id) + " finds T (step " +
-                                         std::to_string(first_seen[i]->first) + ")", fs);
+      const std::string label = "robot " + std::to_string(spec.robots[i].id) + " finds T (step " +
+                                std::to_string(first_seen[i]->first) + ")";
+      // Left of the diamond, or right of it when it would leave the plot on the left.
+      const double left = px({b.xmin - 0.4, 0}).x();
+      TextStyle ls2 = fs;
+      Vec2 at = q + Vec2(-10, 0);
+      if (q.x() - 10 - render::default_font().measure(label, fs) < left + 4) ls2.anchor = Anchor::Left, at = q + Vec2(10, 0);
+      halo_text(d, at, label, ls2);
     }
     for (int i = 0; i < n; ++i) {
       if (!failed[i]) continue;
@@ -619,8 +629,14 @@ Vec2 away_from_robots(const render::SceneFrame& f) {
 // frame in the main view showing the magnified area.
 void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st, const render::View& view, double k) {
   const render::SceneAgent& e = st.frame.agents.back();
+  // The evader and the robots at the capture: those catching it or within 2 m of it (a robot
+  // searching far away is left out of the magnified box).
+  auto at_capture = [&](const render::SceneAgent& a) {
+    return a.evader || (!a.failed && (a.state == "catch" || (a.pose.p - e.pose.p).norm() < 2.0));
+  };
   double half = 0.6;
-  for (const auto& a : st.frame.agents) half = std::max(half, (a.pose.p - e.pose.p).cwiseAbs().maxCoeff() + 0.7);
+  for (const auto& a : st.frame.agents)
+    if (at_capture(a)) half = std::max(half, (a.pose.p - e.pose.p).cwiseAbs().maxCoeff() + 0.7);
   const Rect vp = view.viewport();
   const double side = std::round(250 * k);
   const Rect box{vp.x1 - side - 12 * k, vp.y0 + 12 * k, vp.x1 - 12 * k, vp.y0 + 12 * k + side};
@@ -635,6 +651,7 @@ void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st, cons
   d.push_clip(box.inset(1));
   const int from = st.frame.step - 15;
   for (size_t i = 0; i < st.frame.agents.size(); ++i) {
+    if (!at_capture(st.frame.agents[i])) continue;
     std::vector<Vec2> path;
     for (const auto& s : run.steps)
       if (s.frame.step >= from && s.frame.step <= st.frame.step) path.push_back(zoom.to_px(s.frame.agents[i].pose.p));
@@ -643,6 +660,7 @@ void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st, cons
   }
   const Color ink = kInk;
   for (const auto& a : st.frame.agents) {
+    if (!at_capture(a)) continue;
     const Vec2 p = zoom.to_px(a.pose.p);
     const double r = zoom.len(a.radius);
     const Color fill = a.evader ? render::kEvaderColor : a.failed ? render::kFailedColor : render::state_color(a.state);
@@ -683,15 +701,27 @@ struct Snapshot {
   std::string title;
 };
 
-// (a) the start, (b) the last step before the evader is moved by hand, (c) the step it is
-// moved at, (d) the capture (the run's last step).
-Snapshot fig4_snapshot(const FigureRun& run, char panel) {
+// The panels' steps: (a) the start, (b) the last step before the evader is moved by hand,
+// (c) the step it is moved at, (d) the capture (the run's last step).
+int fig4_step(const FigureRun& run, char panel) {
   const int tp = teleport_step(run.spec).value_or(last_step(run) / 2);
   switch (panel) {
-    case 'a': return {0, "Simulation 3 (a): initial environment"};
-    case 'b': return {tp - 1, "Simulation 3 (b): robots 2 and 3 cooperate"};
-    case 'c': return {tp, "Simulation 3 (c): T moved by hand, robots 2 and 3 predict"};
-    default: return {last_step(run), "Simulation 3 (d): the evader is captured"};
+    case 'a': return 0;
+    case 'b': return tp - 1;
+    case 'c': return tp;
+    default: return last_step(run);
+  }
+}
+
+Snapshot fig4_snapshot(const FigureRun& run, char panel) {
+  const int step = fig4_step(run, panel);
+  switch (panel) {
+    case 'a': return {step, "Simulation 3 (a): initial environment"};
+    case 'b': return {step, "Simulation 3 (b): " + states_in_brief(run, step)};
+    case 'c': return {step, "Simulation 3 (c): T moved, " + states_in_brief(run, step)};
+    default:
+      return {step, std::string("Simulation 3 (d): ") +
+                        (run.result.capture_step ? "the evader is captured" : "the end of the run")};
   }
 }
 
@@ -742,54 +772,276 @@ DrawList fig4(const Context& ctx, char panel) {
   return d;
 }
 
+// ---- captions, written from the runs ----
+
+std::string capitalized(std::string s) {
+  if (!s.empty() && s[0] >= 'a' && s[0] <= 'z') s[0] = static_cast<char>(s[0] - 'a' + 'A');
+  return s;
+}
+
+// "3", "−2", "0.45": a world value as the figures print it (a true minus sign).
+std::string num_text(double v) {
+  std::string s = fmt("%.3g", v);
+  if (!s.empty() && s[0] == '-') s = "\u2212" + s.substr(1);
+  return s;
+}
+
+// Whether the segment a–b passes through an obstacle: "the pillar" (the world's only circle
+// obstacle), "a pillar" or "an obstacle"; empty when the line is clear.
+std::string obstacle_between(const WorldSpec& spec, const Vec2& a, const Vec2& b) {
+  int circles = 0;
+  for (const auto& o : spec.obstacles) circles += o.kind == Obstacle::Kind::Circle;
+  auto cross = [](const Vec2& u, const Vec2& w) { return u.x() * w.y() - u.y() * w.x(); };
+  for (const auto& o : spec.obstacles) {
+    if (o.kind == Obstacle::Kind::Circle) {
+      const Vec2 d = b - a;
+      const double t = std::clamp((o.center - a).dot(d) / std::max(1e-12, d.squaredNorm()), 0.0, 1.0);
+      if ((a + t * d - o.center).norm() < o.radius) return circles == 1 ? "the pillar" : "a pillar";
+    } else {
+      for (size_t i = 0; i < o.points.size(); ++i) {
+        const Vec2 p = o.points[i], q = o.points[(i + 1) % o.points.size()];
+        const double d1 = cross(b - a, p - a), d2 = cross(b - a, q - a), d3 = cross(q - p, a - p), d4 = cross(q - p, b - p);
+        if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return "an obstacle";
+      }
+    }
+  }
+  return "";
+}
+
+// ts_1: the first time a robot that has the evader loses it (its first predict span after
+// pursue or catch): (robot index, step).
+std::optional<std::pair<int, int>> first_loss(const FigureRun& run) {
+  std::optional<std::pair<int, int>> best;
+  const auto spans = state_spans(run);
+  for (size_t i = 0; i < spans.size(); ++i)
+    for (size_t k = 1; k < spans[i].size(); ++k)
+      if (spans[i][k].state == "predict" && on_target(spans[i][k - 1].state)) {
+        if (!best || spans[i][k].from < best->second) best = std::make_pair(static_cast<int>(i), spans[i][k].from);
+        break;
+      }
+  return best;
+}
+
+// The step from which every robot has the evader (pursue or catch) until the end, if any.
+std::optional<int> all_on_target_from(const FigureRun& run) {
+  int from = 0;
+  for (const auto& sp : state_spans(run)) {
+    if (sp.empty() || !on_target(sp.back().state)) return std::nullopt;
+    size_t k = sp.size() - 1;
+    while (k > 0 && on_target(sp[k - 1].state) && sp[k - 1].to + 1 == sp[k].from) --k;
+    from = std::max(from, sp[k].from);
+  }
+  return from;
+}
+
+// "T is captured at step N, robots 1 and 2 catching" (or how the run ends).
+std::string ending_with_catchers(const FigureRun& run) {
+  std::string s = ending_text(run);
+  if (run.result.capture_step) {
+    const auto c = robots_in(run, "catch", *run.result.capture_step);
+    if (!c.empty()) s += ", " + robots_text(c) + (c.size() > 1 ? " catching" : " catching it");
+  }
+  return s;
+}
+
+std::string no_failure_text(const FigureRun& run) {
+  return first_failure(run) ? std::string() : " No robot fails in this simulation.";
+}
+
+std::string fig1_caption(const Context& ctx) {
+  const FigureRun& run = shipped_run(ctx, "lilcs_sim1.yaml");
+  const WorldSpec& spec = run.spec;
+  std::string c = "initial environment of Simulation 1 (worlds/lilcs_sim1.yaml) at step 0 — ";
+  if (spec.bounds)
+    c += "a " + num_text(spec.bounds->xmax - spec.bounds->xmin) + " × " + num_text(spec.bounds->ymax - spec.bounds->ymin) +
+         " walled arena";
+  else
+    c += "an open plane";
+  int circles = 0;
+  for (const auto& o : spec.obstacles) circles += o.kind == Obstacle::Kind::Circle;
+  const int others = static_cast<int>(spec.obstacles.size()) - circles;
+  std::vector<std::string> things;
+  if (circles) things.push_back(number_word(circles) + (circles == 1 ? " pillar" : " pillars"));
+  if (others) things.push_back(number_word(others) + (others == 1 ? " other obstacle" : " other obstacles"));
+  if (!things.empty()) c += " with " + join_and(things);
+  std::vector<std::string> ids;
+  for (const auto& r : spec.robots) ids.push_back(std::to_string(r.id));
+  c += ", robots of ID " + join_and(ids) + " and the evader T";
+  const double range = spec.robots.front().sensing_range;
+  c += "; the dashed ring is the sensing range S_{max} = " + num_text(range) + " around T: ";
+  std::vector<std::string> far;
+  for (const auto& r : spec.robots) {
+    const double d = (r.pose.p - spec.evader.pose.p).norm();
+    if (d > r.sensing_range) far.push_back("the robot of ID " + std::to_string(r.id) + " (" + fmt("%.1f", d) + " from T)");
+  }
+  if (far.empty()) c += "every robot is within it";
+  else c += (far.size() == spec.robots.size() ? "" : "only ") + join_and(far) + (far.size() == 1 ? " is" : " are") + " out of it";
+  return c + ". Then " + story(run, 1, 1) + ".";
+}
+
+std::string fig2_caption(const Context& ctx) {
+  const FigureRun& run = shipped_run(ctx, "lilcs_sim1.yaml");
+  const int last = last_step(run);
+  std::string c = "state variations of each robot in Simulation 1 (worlds/lilcs_sim1.yaml) — m_state (1 search, 2 pursue, "
+                  "3 catch, 4 predict) against the time step, from the first decision (step 1) to ";
+  c += run.result.capture_step ? "the capture at step " + std::to_string(*run.result.capture_step)
+                               : "the end at step " + std::to_string(last);
+  c += ". " + capitalized(story(run, 1, last)) + ".";
+  if (const auto loss = first_loss(run)) {
+    const auto [i, step] = *loss;
+    c += " ts_1 = " + std::to_string(step) + " marks where robot " + std::to_string(run.spec.robots[i].id) +
+         " first loses the evader";
+    std::string behind;
+    for (int k : {step - 1, step}) {
+      const auto& f = run.at_step(std::max(0, k)).frame;
+      if (behind.empty()) behind = obstacle_between(run.spec, f.agents[i].pose.p, f.agents.back().pose.p);
+    }
+    c += behind.empty() ? "." : ", hidden behind " + behind + ".";
+  }
+  if (const auto all = all_on_target_from(run); all && *all > 1 && *all < last) {
+    bool pursuing = true;  // every robot pursues (none catches) from there on
+    for (const auto& sp : state_spans(run))
+      for (const auto& x : sp)
+        if (x.to >= *all && x.state != "pursue") pursuing = false;
+    c += " From step " + std::to_string(*all) + " on all " + number_word(static_cast<int>(run.spec.robots.size())) +
+         " robots " + (pursuing ? "pursue T" : "pursue or catch T") + " until the end.";
+  }
+  return c + no_failure_text(run);
+}
+
+std::string fig3_caption(const Context& ctx) {
+  const FigureRun& run = shipped_run(ctx, "lilcs_sim2.yaml");
+  const WorldSpec& spec = run.spec;
+  std::vector<std::string> s_names, ids;
+  for (const auto& r : spec.robots) s_names.push_back("S_" + std::to_string(r.id)), ids.push_back(std::to_string(r.id));
+  s_names.push_back("S_T");
+  std::string c = "trajectories of the robots and the evader in Simulation 2 (worlds/lilcs_sim2.yaml). " +
+                  join_and(s_names) + " are the initial positions of the robots of ID " + join_and(ids) +
+                  " and of the evader";
+  if (const auto f = first_failure(run))
+    c += "; P_1 is where the robot of ID " + std::to_string(spec.robots[f->first].id) +
+         " becomes dysfunctional (step " + std::to_string(f->second) + ") and stops";
+  StoryOptions o;
+  o.failed_where = " at P_1";
+  c += ". " + capitalized(story(run, 1, last_step(run), o)) + ". " + capitalized(ending_with_catchers(run)) +
+       (run.result.capture_step ? " (filled circles: the positions at the capture)." : ".");
+  return c;
+}
+
+// The last step the Fig. 4(c) caption tells: the end of the predictions begun at the hand
+// move, plus the step after (where they end up).
+int fig4c_told_until(const FigureRun& run, int tp) {
+  int until = tp;
+  for (const auto& sp : state_spans(run))
+    if (const StateSpan* s = span_at(sp, tp); s && s->state == "predict") until = std::max(until, s->to + 1);
+  return std::min(until, last_step(run));
+}
+
+std::string fig4_caption(const Context& ctx, char panel) {
+  const FigureRun& run = shipped_run(ctx, "lilcs_sim3.yaml");
+  const WorldSpec& spec = run.spec;
+  const int step = fig4_step(run, panel);
+  const std::optional<int> tp = teleport_step(spec);
+  const std::optional<Vec2> to = teleport_position(spec);
+  std::string c = "Simulation 3 (worlds/lilcs_sim3.yaml)";
+  switch (panel) {
+    case 'a': {
+      c += ", the initial environment at step 0 — ";
+      std::vector<int> seers;
+      const auto spans = state_spans(run);
+      for (size_t i = 0; i < spans.size(); ++i)
+        if (const StateSpan* sp = span_at(spans[i], 1); sp && on_target(sp->state)) seers.push_back(spec.robots[i].id);
+      if (seers.empty()) c += "no robot sees the evader T";
+      else c += (seers.size() == 1 ? "only " : "") + robots_text(seers) + (seers.size() == 1 ? " sees" : " see") + " the evader T";
+      c += ": " + story(run, 1, 1);
+      break;
+    }
+    case 'b': {
+      c += " at step " + std::to_string(step) + (tp ? ", the last step before T is moved by hand" : "") + " — " +
+           states_at(run, step);
+      if (!robots_in(run, "pursue", step).empty() || !robots_in(run, "catch", step).empty())
+        c += "; × marks the ideal positions of the robots that have T";
+      if (tp && to)
+        c += "; the dashed ring marks (" + num_text(to->x()) + ", " + num_text(to->y()) + "), where T is put at step " +
+             std::to_string(*tp);
+      break;
+    }
+    case 'c': {
+      c += " at step " + std::to_string(step) + " — ";
+      if (!tp) {
+        c += states_at(run, step);
+        break;
+      }
+      std::vector<int> seeing;
+      for (const std::string st : {"pursue", "catch"})
+        for (int id : robots_in(run, st, step)) seeing.push_back(id);
+      std::sort(seeing.begin(), seeing.end());
+      c += "T has been moved by hand (dashed arrow)" +
+           (seeing.empty() ? std::string(" out of every robot's sight")
+                           : ", " + robots_text(seeing) + (seeing.size() == 1 ? " still has it" : " still have it"));
+      std::vector<int> predicting;
+      bool in_vain = true;
+      const auto spans = state_spans(run);
+      for (size_t i = 0; i < spans.size(); ++i)
+        if (const StateSpan* sp = span_at(spans[i], step); sp && sp->state == "predict") {
+          predicting.push_back(static_cast<int>(i));
+          const StateSpan* next = span_at(spans[i], sp->to + 1);
+          in_vain = in_vain && next && next->state == "search";
+        }
+      if (!predicting.empty()) {
+        StoryOptions o;
+        o.ongoing = false;
+        o.to_the_end = false;
+        c += "; " + std::string(in_vain ? "the prediction is in vain: " : "") +
+             story(run, step, fig4c_told_until(run, step), predicting, o) + " (× marks where each predicts T)";
+      }
+      const std::string rest = states_at(run, step, [&] {
+        std::vector<int> others;
+        for (size_t i = 0; i < spec.robots.size(); ++i)
+          if (std::find(predicting.begin(), predicting.end(), static_cast<int>(i)) == predicting.end())
+            others.push_back(static_cast<int>(i));
+        return others;
+      }());
+      if (!rest.empty()) c += "; " + rest;
+      break;
+    }
+    default: {
+      const int from = tp ? fig4c_told_until(run, *tp) + 1 : 1;
+      c += " at step " + std::to_string(step) + ", " +
+           (run.result.capture_step ? std::string("the capture (ringed)") : std::string("the end of the run")) + " — ";
+      const std::string s = story(run, from, step);
+      if (!s.empty()) c += (tp ? "after the hand move: " : "") + s + "; ";
+      c += ending_with_catchers(run) + ". Trails show every path since step 0";
+      break;
+    }
+  }
+  return c + ".";
+}
+
+std::string fig5_caption(const Context& ctx) {
+  const FigureRun& run = shipped_run(ctx, "lilcs_sim3.yaml");
+  const int last = last_step(run);
+  std::string c = "state variations of each robot in Simulation 3 (worlds/lilcs_sim3.yaml) — m_state against the time step. ";
+  if (const auto tp = teleport_step(run.spec)) {
+    c += "Until the hand move: " + story(run, 1, *tp - 1) + ". T is moved by hand at step " + std::to_string(*tp) +
+         ": " + story(run, *tp, last) + ". ";
+  } else {
+    c += capitalized(story(run, 1, last)) + ". ";
+  }
+  return c + capitalized(ending_with_catchers(run)) + "." + no_failure_text(run);
+}
+
 }  // namespace
 
 void add_lilcs_figures(Registry& r) {
-  r.add({"lilcs-fig1",
-         "Seed 001, Fig. 1: initial environment of Simulation 1 (worlds/lilcs_sim1.yaml) at step 0 — "
-         "a 16 × 16 walled arena with one pillar, robots of ID 1–4 and the evader T; the dashed ring "
-         "is the sensing range S_{max} = 3 around T: only the robot of ID 4 (4.4 from T) does not see it.",
-         fig1});
-  r.add({"lilcs-fig2",
-         "Seed 001, Fig. 2: state variations of each robot in Simulation 1 — m_state (1 search, "
-         "2 pursue, 3 catch, 4 predict) against the time step, from the first decision (step 1) to "
-         "the capture at step 84. Robot 4 searches until step 10; robot 3 loses the evader behind "
-         "the pillar at ts_1 = 8, predicts and finds it again at step 18; from then on all four "
-         "pursue. No robot fails in this simulation.",
-         fig2});
-  r.add({"lilcs-fig3",
-         "Seed 001, Fig. 3: trajectories of the robots and the evader in Simulation 2 "
-         "(worlds/lilcs_sim2.yaml). S_1, S_2, S_3 and S_T are the initial positions of the robots of "
-         "ID 1, 2, 3 and of the evader; the robot of ID 2 becomes dysfunctional at step 38 and stops "
-         "at P_1; robot 1 chases the evader alone until robot 3 finds it (step 138), and the two "
-         "capture it at step 299 (filled circles).",
-         fig3});
-  r.add({"lilcs-fig4a",
-         "Seed 001, Fig. 4(a): Simulation 3 (worlds/lilcs_sim3.yaml), the initial environment at "
-         "step 0 — only the robot of ID 3 sees the evader T.",
-         [](const Context& c) { return fig4(c, 'a'); }});
-  r.add({"lilcs-fig4b",
-         "Seed 001, Fig. 4(b): Simulation 3 at step 50, the positions the robots have reached when T "
-         "is moved — robot 2 found T at step 11 and cooperates with robot 3 (pursue, × their ideal "
-         "positions), robot 1 still searches; the dashed ring marks (3, −2), where T is put at step 51.",
-         [](const Context& c) { return fig4(c, 'b'); }});
-  r.add({"lilcs-fig4c",
-         "Seed 001, Fig. 4(c): Simulation 3 at step 51 — T has been moved by hand (dashed arrow) out "
-         "of every robot's sight; robots 2 and 3 lose it and predict (× their predicted evader), "
-         "in vain: they return to search at step 71.",
-         [](const Context& c) { return fig4(c, 'c'); }});
-  r.add({"lilcs-fig4d",
-         "Seed 001, Fig. 4(d): Simulation 3 at step 126, the capture (ringed) — robot 3 found T "
-         "again at step 75, robot 1 at step 77 and robot 2 at step 99; all three catch from step 123. "
-         "Trails show every path since step 0.",
-         [](const Context& c) { return fig4(c, 'd'); }});
-  r.add({"lilcs-fig5",
-         "Seed 001, Fig. 5: state variations of each robot in Simulation 3 — m_state against the "
-         "time step. T is moved by hand at step 51: robots 2 and 3 predict for step_predict = 20 "
-         "steps (51–70) and return to search; robot 3 pursues again from step 75, robot 1 from 77, "
-         "robot 2 from 99, and all three catch from step 123 until the capture at step 126. No robot "
-         "fails in this simulation.",
-         [](const Context& c) { return fig5(c); }});
+  r.add({"lilcs-fig1", {"Seed 001, Fig. 1: ", fig1_caption}, fig1});
+  r.add({"lilcs-fig2", {"Seed 001, Fig. 2: ", fig2_caption}, fig2});
+  r.add({"lilcs-fig3", {"Seed 001, Fig. 3: ", fig3_caption}, fig3});
+  for (const char panel : {'a', 'b', 'c', 'd'})
+    r.add({"lilcs-fig4" + std::string(1, panel),
+           {"Seed 001, Fig. 4(" + std::string(1, panel) + "): ", [panel](const Context& c) { return fig4_caption(c, panel); }},
+           [panel](const Context& c) { return fig4(c, panel); }});
+  r.add({"lilcs-fig5", {"Seed 001, Fig. 5: ", fig5_caption}, [](const Context& c) { return fig5(c); }});
 }
 
 }  // namespace hunt::figures

@@ -2,11 +2,72 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+#include <mutex>
+#include <optional>
+
 #include "apps/batch.h"
 #include "core/world_loader.h"
 #include "strategies/catalog.h"
 
 namespace hunt::figures {
+
+namespace {
+
+std::mutex context_mu;
+std::optional<Context> made_with;  // the context of the latest Figure::make call
+
+void remember(const Context& ctx) {
+  std::lock_guard<std::mutex> lock(context_mu);
+  made_with = ctx;
+}
+
+// The worlds directory as `hunt figures` looks for it without --worlds.
+std::filesystem::path default_worlds() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("HUNT_WORLDS"); env && *env) return env;
+  if (fs::is_directory("worlds")) return "worlds";
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  for (int up = 0; !ec && up < 5 && !exe.empty(); ++up) {
+    exe = exe.parent_path();
+    if (fs::is_directory(exe / "worlds")) return exe / "worlds";
+  }
+  return "worlds";
+}
+
+}  // namespace
+
+Context caption_context() {
+  {
+    std::lock_guard<std::mutex> lock(context_mu);
+    if (made_with) return *made_with;
+  }
+  Context c;
+  c.worlds = default_worlds();
+  c.sweeps = c.worlds.parent_path() / "sweeps";
+  c.quiet = true;
+  return c;
+}
+
+std::string Caption::text(const Context& ctx) const {
+  if (!body_) return head_;
+  try {
+    return head_ + body_(ctx);
+  } catch (const std::exception& e) {
+    return head_ + "(this caption is written from the shipped run, which could not be made: " + e.what() + ")";
+  }
+}
+
+std::ostream& operator<<(std::ostream& os, const Caption& c) { return os << static_cast<std::string>(c); }
+
+void Registry::add(Figure f) {
+  f.make = [make = std::move(f.make)](const Context& ctx) {
+    remember(ctx);
+    return make(ctx);
+  };
+  figures_.push_back(std::move(f));
+}
 
 const Registry& registry() {
   static const Registry r = [] {

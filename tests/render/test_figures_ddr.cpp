@@ -217,7 +217,7 @@ TEST(DdrFigures, RegisteredInThePapersOrderAfterFig2) {
   EXPECT_EQ(ids, want);
   for (const auto& f : figures::registry().all())
     if (f.id.rfind("ddr-fig", 0) == 0) {
-      EXPECT_NE(f.caption.find("Fig. " + f.id.substr(7) + ":"), std::string::npos) << f.id;
+      EXPECT_NE(f.caption.text(ctx()).find("Fig. " + f.id.substr(7) + ":"), std::string::npos) << f.id;
     }
 }
 
@@ -380,40 +380,72 @@ TEST(DdrFigures, TimeSeriesAreTheRunsColumnsWithTheirExtremes) {
   EXPECT_NEAR(L.back().y(), 1.25, 0.2);
 }
 
-// Between sub-motions the DDR re-aligns for single ticks (state "align" after the first step
-// (i)); those ticks (u3 = u3*, u4 at its bound) are drawn, not lost to sub-sampling.
-TEST(DdrFigures, OneTickRealignmentsAreDrawn) {
+// After the first step (i) the DDR never re-aligns: u4 is exactly 0 from the end of the
+// alignment to the goal, in the run and in Figs 14 and 23, where every drawn vertex after the
+// alignment lies on the u4 = 0 line (pixel for pixel). The thinning for drawing still keeps
+// every tick's extremes: no tick's u4 lies outside what is drawn within a pixel and a half of
+// its time. No re-alignment note is drawn.
+TEST(DdrFigures, U4IsZeroFromTheFirstAlignmentToTheGoal) {
   for (int sim : {1, 2}) {
     SCOPED_TRACE("Simulation " + std::to_string(sim));
     const auto& r = run_of(sim);
-    double t_align = -1;
-    for (const auto& st : r.steps)
-      if (st.frame.step > 0 && st.frame.agents[0].state != "align") {
-        t_align = st.frame.time;
-        break;
-      }
-    ASSERT_GT(t_align, 0);
-    std::vector<Vec2> ticks;  // (t, u4) of the re-alignment ticks
+    const auto t_align = r.result.fact("align_time");
+    ASSERT_TRUE(t_align);
     const int c4 = r.column("u4");
-    for (const auto& st : r.steps)
-      if (st.frame.time > t_align + 1e-3 && st.frame.agents[0].state == "align")
-        ticks.emplace_back(st.frame.time, st.extra[0][c4]);
-    ASSERT_GE(ticks.size(), 1u);
+    size_t after = 0;
+    for (const auto& st : r.steps) {
+      if (st.frame.step == 0) continue;
+      if (st.frame.time <= *t_align + 0.5 * r.spec.dt) {
+        EXPECT_EQ(st.frame.agents[0].state, "align") << st.frame.step;
+        continue;
+      }
+      ++after;
+      EXPECT_NE(st.frame.agents[0].state, "align") << st.frame.step;
+      if (st.extra[0][c4] != 0.0) ADD_FAILURE() << "u4 = " << st.extra[0][c4] << " at step " << st.frame.step;
+    }
+    ASSERT_GT(after, 10000u);  // step (ii) lasts thousands of ticks, to the goal
+    EXPECT_EQ(r.result.outcome, Outcome::GoalReached);
+
     const DrawList d = make(fig_id(sim == 1 ? 14 : 23));
     const Axes a = axes_of(d);
-    const auto u4 = curve(d, a, "u_4(t)");
-    for (const auto& t : ticks) {
-      const bool drawn = std::any_of(u4.begin(), u4.end(), [&](const Vec2& q) {
-        return std::abs(q.x() - t.x()) <= a.px_x(1.5) && std::abs(q.y() - t.y()) <= a.px_y(1.5);
-      });
-      EXPECT_TRUE(drawn) << "t = " << t.x() << ", u4 = " << t.y();
-      EXPECT_GT(std::abs(t.y()), 0.3);  // a real spike, not u4 = 0
+    const auto c = legend_color(d, "u_4(t)");
+    ASSERT_TRUE(c.has_value());
+    const render::PolylineItem* u4 = nullptr;
+    for (const auto* l : polylines(d, *c))
+      if (!u4 || l->pts.size() > u4->pts.size()) u4 = l;
+    ASSERT_NE(u4, nullptr);
+    // The u4 = 0 reference line: the one horizontal grey line.
+    std::optional<double> zero_y;
+    for (const auto* l : polylines(d, render::Color::rgb(0x999999)))
+      if (l->pts.size() == 2 && l->pts[0].y() == l->pts[1].y()) zero_y = l->pts[0].y();
+    ASSERT_TRUE(zero_y);
+    EXPECT_NEAR(a.to_data({0, *zero_y}).y(), 0.0, a.px_y(0.5));
+    size_t on_zero = 0;
+    for (const auto& p : u4->pts) {
+      if (a.to_data(p).x() <= *t_align + a.px_x(1.0)) continue;
+      EXPECT_EQ(p.y(), *zero_y) << "t = " << a.to_data(p).x() << ", u4 = " << a.to_data(p).y();
+      ++on_zero;
     }
-    const std::string note = std::to_string(ticks.size()) + " one-tick re-alignments (0.1 ms each)";
-    bool noted = false;
+    EXPECT_GE(on_zero, 100u);
+    EXPECT_NEAR(a.to_data(u4->pts.back()).x(), r.steps.back().frame.time, a.px_x(1.0));
+    // Every tick within what is drawn around its time.
+    std::vector<Vec2> drawn;
+    for (const auto& p : u4->pts) drawn.push_back(a.to_data(p));
+    std::sort(drawn.begin(), drawn.end(), [](const Vec2& p, const Vec2& q) { return p.x() < q.x(); });
+    const double tt = a.px_x(1.5), tv = a.px_y(1.0);
+    size_t outside = 0;
+    for (const auto& q : run_column(r, "u4", 0)) {
+      auto it = std::lower_bound(drawn.begin(), drawn.end(), q.x() - tt, [](const Vec2& p, double t) { return p.x() < t; });
+      double lo = 1e300, hi = -1e300;
+      for (; it != drawn.end() && it->x() <= q.x() + tt; ++it) lo = std::min(lo, it->y()), hi = std::max(hi, it->y());
+      if ((q.y() < lo - tv || q.y() > hi + tv) && ++outside <= 3)
+        ADD_FAILURE() << "tick t = " << q.x() << ", u4 = " << q.y() << " outside the drawn [" << lo << ", " << hi << "]";
+    }
+    EXPECT_EQ(outside, 0u);
     for (const auto& it : d.items())
-      if (const auto* t = std::get_if<render::TextItem>(&it)) noted = noted || t->text == note;
-    EXPECT_TRUE(noted) << note;
+      if (const auto* t = std::get_if<render::TextItem>(&it)) {
+        EXPECT_EQ(t->text.find("re-alignment"), std::string::npos) << t->text;
+      }
   }
 }
 

@@ -38,6 +38,9 @@ const figures::Figure& figure(const std::string& id) {
   return *f;
 }
 
+// A figure's caption, written from the runs of the test's worlds.
+std::string caption(const std::string& id) { return figure(id).caption.text(ctx()); }
+
 // The text items a reader sees: the white halo copies behind a label are left out.
 std::vector<TextItem> texts(const DrawList& d) {
   std::vector<TextItem> out;
@@ -210,7 +213,8 @@ TEST(LilcsFigures, RegisteredInPaperOrderWithSeed001Captions) {
   for (const auto& id : want) {
     const std::string fig = id.substr(std::string("lilcs-fig").size());
     const std::string head = "Seed 001, Fig. " + (fig.size() == 2 ? fig.substr(0, 1) + "(" + fig.substr(1) + ")" : fig) + ":";
-    EXPECT_EQ(figure(id).caption.rfind(head, 0), 0u) << id << ": " << figure(id).caption;
+    EXPECT_EQ(figure(id).caption.head().rfind(head, 0), 0u) << id << ": " << caption(id);
+    EXPECT_EQ(caption(id).rfind(head, 0), 0u) << id << ": " << caption(id);
   }
 }
 
@@ -250,10 +254,20 @@ TEST(LilcsFigures, Fig2MarksTs1WhereRobot3LosesTheEvader) {
   ASSERT_GT(ts1, 0) << "robot 3 never goes from pursue to predict";
   const DrawList d = figure("lilcs-fig2").make(ctx());
   EXPECT_EQ(texts_equal(d, "ts_1 = " + std::to_string(ts1) + ": evader lost").size(), 1u);
-  EXPECT_NE(figure("lilcs-fig2").caption.find("ts_1 = " + std::to_string(ts1)), std::string::npos);
+  EXPECT_NE(caption("lilcs-fig2").find("ts_1 = " + std::to_string(ts1)), std::string::npos);
   ASSERT_TRUE(run.result.capture_step);
-  EXPECT_NE(figure("lilcs-fig2").caption.find("capture at step " + std::to_string(*run.result.capture_step)),
-            std::string::npos);
+  EXPECT_NE(caption("lilcs-fig2").find("capture at step " + std::to_string(*run.result.capture_step)), std::string::npos);
+  // Where robot 3 finds the evader again, by prediction (predict -> pursue).
+  int again = -1;
+  for (size_t s = 1; s < run.steps.size() && again < 0; ++s)
+    if (run.steps[s].frame.step > ts1 && run.steps[s - 1].extra[2][c] == 4 && run.steps[s].extra[2][c] == 2)
+      again = run.steps[s].frame.step;
+  ASSERT_GT(again, ts1);
+  EXPECT_EQ(texts_equal(d, "step " + std::to_string(again) + ": found again by prediction").size(), 1u);
+  EXPECT_NE(caption("lilcs-fig2").find("loses T at step " + std::to_string(ts1) + " and predicts until step " +
+                                        std::to_string(again - 1) + ", then finds T again at step " + std::to_string(again)),
+            std::string::npos)
+      << caption("lilcs-fig2");
 }
 
 TEST(LilcsFigures, Fig3LabelsTheStartPointsAndP1WhereTheyAre) {
@@ -292,8 +306,20 @@ TEST(LilcsFigures, Fig3LabelsTheStartPointsAndP1WhereTheyAre) {
   // The capture is far from P_1 and the caption names its step.
   ASSERT_TRUE(run.result.capture_step);
   EXPECT_GT((run.steps.back().frame.agents.back().pose.p - p1).norm(), 3.0);
-  EXPECT_NE(figure("lilcs-fig3").caption.find("step " + std::to_string(*run.result.capture_step)), std::string::npos);
-  EXPECT_NE(figure("lilcs-fig3").caption.find("step " + std::to_string(fail)), std::string::npos);
+  EXPECT_NE(caption("lilcs-fig3").find("T is captured at step " + std::to_string(*run.result.capture_step)), std::string::npos);
+  EXPECT_NE(caption("lilcs-fig3").find("robot 2 pursues T from step 1, then fails at step " + std::to_string(fail) + " and stops at P_1"),
+            std::string::npos)
+      << caption("lilcs-fig3");
+  // Robot 3 starts searching; the step where it first sees T is labelled and in the caption.
+  int found = -1;
+  for (const auto& s : run.steps)
+    if (s.frame.step > 0 && s.frame.agents[2].state != "search") {
+      found = s.frame.step;
+      break;
+    }
+  ASSERT_GT(found, 1);
+  EXPECT_EQ(texts_equal(d, "robot 3 finds T (step " + std::to_string(found) + ")").size(), 1u);
+  EXPECT_NE(caption("lilcs-fig3").find("finds T at step " + std::to_string(found)), std::string::npos);
 }
 
 TEST(LilcsFigures, Fig4SnapshotsAreAtTheCaptionedStepsInOrderAroundTheTeleport) {
@@ -310,7 +336,7 @@ TEST(LilcsFigures, Fig4SnapshotsAreAtTheCaptionedStepsInOrderAroundTheTeleport) 
     lists.push_back(figure(id).make(ctx()));
     const std::optional<int> s = header_step(lists.back());
     ASSERT_TRUE(s);
-    EXPECT_EQ(caption_step(figure(id).caption), *s) << figure(id).caption;
+    EXPECT_EQ(caption_step(caption(id)), *s) << caption(id);
     steps.push_back(*s);
     // The snapshot shows the run at that step: the evader is drawn where it was.
     const figures::FigureStep& st = run.at_step(*s);
@@ -350,7 +376,9 @@ TEST(LilcsFigures, Fig4SnapshotsAreAtTheCaptionedStepsInOrderAroundTheTeleport) 
     }
 }
 
-TEST(LilcsFigures, Fig4cShowsRobots2And3PredictingAfterTheTeleport) {
+// (c): the robots that had T predict; the caption says whether anyone still sees T and
+// whether the prediction finds it, as the run has it; the title names the states.
+TEST(LilcsFigures, Fig4cShowsTheRobotsPredictingAfterTheTeleport) {
   const figures::FigureRun& run = figures::shipped_run(ctx(), "lilcs_sim3.yaml");
   const DrawList d = figure("lilcs-fig4c").make(ctx());
   const std::optional<int> s = header_step(d);
@@ -360,6 +388,50 @@ TEST(LilcsFigures, Fig4cShowsRobots2And3PredictingAfterTheTeleport) {
   EXPECT_EQ(f.agents[0].state, "search");
   EXPECT_EQ(f.agents[1].state, "predict");
   EXPECT_EQ(f.agents[2].state, "predict");
-  const std::string c = figure("lilcs-fig4c").caption;
-  EXPECT_NE(c.find("predict"), std::string::npos);
+  const std::string c = caption("lilcs-fig4c");
+  EXPECT_NE(c.find("out of every robot's sight"), std::string::npos) << c;
+  // Robots 2 and 3 predict until the same step and then search again: in vain.
+  int end2 = -1, end3 = -1;
+  for (const auto& st : run.steps) {
+    if (st.frame.step <= *s) continue;
+    if (end2 < 0 && st.frame.agents[1].state != "predict") end2 = st.frame.step;
+    if (end3 < 0 && st.frame.agents[2].state != "predict") end3 = st.frame.step;
+  }
+  ASSERT_EQ(end2, end3);
+  EXPECT_EQ(run.at_step(end2).frame.agents[1].state, "search");
+  EXPECT_EQ(run.at_step(end2).frame.agents[2].state, "search");
+  EXPECT_NE(c.find("the prediction is in vain: robots 2 and 3 lose T at step " + std::to_string(*s) +
+                   " and predict until step " + std::to_string(end2 - 1) + ", then return to search at step " +
+                   std::to_string(end2)),
+            std::string::npos)
+      << c;
+  EXPECT_EQ(texts_equal(d, "Simulation 3 (c): T moved, robots 2 and 3 predict and robot 1 searches").size(), 1u);
+}
+
+// (d): the capture; the caption names the robots catching at the capture, and a robot that
+// never has T again after the hand move says so.
+TEST(LilcsFigures, Fig4dTellsWhoCatchesAndWhoNeverSeesTAgain) {
+  const figures::FigureRun& run = figures::shipped_run(ctx(), "lilcs_sim3.yaml");
+  ASSERT_TRUE(run.result.capture_step);
+  const int cap = *run.result.capture_step, tp = 51;
+  const std::string c = caption("lilcs-fig4d");
+  std::vector<std::string> catching;
+  for (size_t i = 0; i < run.spec.robots.size(); ++i) {
+    const int id = run.spec.robots[i].id;
+    if (run.at_step(cap).frame.agents[i].state == "catch") catching.push_back(std::to_string(id));
+    bool again = false;
+    for (const auto& st : run.steps)
+      if (st.frame.step > tp) again = again || st.frame.agents[i].state == "pursue" || st.frame.agents[i].state == "catch";
+    size_t at = c.find("robot " + std::to_string(id) + " ");
+    if (at == std::string::npos) at = c.find("robot " + std::to_string(id) + ",");
+    const size_t never = c.find("never sees T again", at == std::string::npos ? 0 : at);
+    const size_t next = c.find("; ", at == std::string::npos ? 0 : at);
+    EXPECT_NE(at, std::string::npos) << id << ": " << c;
+    EXPECT_EQ(!again, never != std::string::npos && never < next) << id << ": " << c;
+  }
+  ASSERT_EQ(catching.size(), 2u);
+  EXPECT_NE(c.find("T is captured at step " + std::to_string(cap) + ", robots " + catching[0] + " and " + catching[1] +
+                   " catching"),
+            std::string::npos)
+      << c;
 }
