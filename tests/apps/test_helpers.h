@@ -25,9 +25,8 @@ struct Proc {
   std::string out;  // stdout + stderr
 };
 
-// Runs `hunt ARGS` through the shell, capturing both streams.
-inline Proc run_hunt(const std::string& args) {
-  const std::string cmd = std::string(HUNT_EXE) + " " + args + " 2>&1";
+// Runs a shell command line, capturing its stdout (and whatever it redirects there).
+inline Proc run_command(const std::string& cmd) {
   Proc p;
   FILE* f = popen(cmd.c_str(), "r");
   if (!f) return p;
@@ -37,6 +36,11 @@ inline Proc run_hunt(const std::string& args) {
   const int st = pclose(f);
   p.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return p;
+}
+
+// Runs `hunt ARGS` through the shell, capturing both streams.
+inline Proc run_hunt(const std::string& args) {
+  return run_command(std::string(HUNT_EXE) + " " + args + " 2>&1");
 }
 
 inline std::string slurp(const std::filesystem::path& p) {

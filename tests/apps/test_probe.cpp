@@ -23,17 +23,8 @@ struct Split {
 Split run_split(const std::string& args) {
   TempDir tmp;
   const fs::path err = tmp / "stderr";
-  const std::string cmd = std::string(HUNT_EXE) + " " + args + " 2>" + err.string();
-  Split p;
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return p;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, f)) > 0) p.out.append(buf, n);
-  const int st = pclose(f);
-  p.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  p.err = slurp(err);
-  return p;
+  const Proc q = run_command(std::string(HUNT_EXE) + " " + args + " 2>" + err.string());
+  return {q.status, q.out, slurp(err)};
 }
 
 std::vector<std::string> split(const std::string& line, char sep = ',') {

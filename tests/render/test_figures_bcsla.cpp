@@ -7,6 +7,7 @@
 
 #include "apps/figures/figure.h"
 #include "apps/figures/figure_run.h"
+#include "figure_test_helpers.h"
 #include "render_test_helpers.h"
 
 using namespace hunt_test;
@@ -14,11 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-hunt::figures::Context ctx() {
-  hunt::figures::Context c;
-  c.worlds = fs::path(source_dir()) / "worlds";
-  return c;
-}
+hunt::figures::Context ctx() { return figure_context(); }
 
 std::vector<std::string> texts(const hunt::render::DrawList& list) {
   std::vector<std::string> out;

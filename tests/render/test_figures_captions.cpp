@@ -14,6 +14,7 @@
 
 #include "apps/figures/figure.h"
 #include "apps/figures/figure_run.h"
+#include "figure_test_helpers.h"
 #include "render_test_helpers.h"
 
 using namespace hunt;
@@ -22,17 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-figures::Context ctx() {
-  figures::Context c;
-  c.worlds = fs::path(source_dir()) / "worlds";
-  return c;
-}
+hunt::figures::Context ctx() { return figure_context(); }
 
-const figures::Figure& figure(const std::string& id) {
-  const figures::Figure* f = figures::registry().find(id);
-  if (!f) throw std::runtime_error("no figure " + id);
-  return *f;
-}
+const hunt::figures::Figure& figure(const std::string& id) { return figure_by_id(id); }
 
 // The steps a caption of `run` may name, computed here from the frames and the summary: 0,
 // the last step, the first and last step of every stretch of one state of every robot, the

@@ -15,6 +15,7 @@
 #include "apps/figures/figure.h"
 #include "apps/figures/figure_run.h"
 #include "render/svg_backend.h"
+#include "figure_test_helpers.h"
 #include "render_test_helpers.h"
 #include "strategies/ddr/analysis.h"
 #include "strategies/ddr/bounded.h"
@@ -26,11 +27,7 @@ using render::DrawList;
 
 namespace {
 
-figures::Context ctx() {
-  figures::Context c;
-  c.worlds = fs::path(source_dir()) / "worlds";
-  return c;
-}
+hunt::figures::Context ctx() { return figure_context(); }
 
 DrawList make(const std::string& id) {
   const figures::Figure* f = figures::registry().find(id);

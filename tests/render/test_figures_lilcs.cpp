@@ -17,6 +17,7 @@
 #include "apps/figures/figure_run.h"
 #include "apps/trace_reader.h"
 #include "render/scene.h"
+#include "figure_test_helpers.h"
 #include "render_test_helpers.h"
 
 using namespace hunt;
@@ -26,17 +27,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-figures::Context ctx() {
-  figures::Context c;
-  c.worlds = fs::path(source_dir()) / "worlds";
-  return c;
-}
+hunt::figures::Context ctx() { return figure_context(); }
 
-const figures::Figure& figure(const std::string& id) {
-  const figures::Figure* f = figures::registry().find(id);
-  if (!f) throw std::runtime_error("no figure " + id);
-  return *f;
-}
+const hunt::figures::Figure& figure(const std::string& id) { return figure_by_id(id); }
 
 // A figure's caption, written from the runs of the test's worlds.
 std::string caption(const std::string& id) { return figure(id).caption.text(ctx()); }
