@@ -111,16 +111,22 @@ class SightBlocked final : public b2RayCastCallback {
   bool blocked = false;
 };
 
-// Every fixture whose (fat) AABB overlaps a query box, except the caller's own.
-class Collect final : public b2QueryCallback {
+// Every fixture whose (fat) AABB overlaps a query box, except the caller's own. Walks
+// Box2D's broad-phase tree through its template query (what b2World::QueryAABB does, in the
+// same order, without a virtual call per fixture): sensing queries it every tick per agent.
+class Collect {
  public:
-  Collect(const b2Fixture* self, std::vector<b2Fixture*>& out) : self_(self), out_(out) {}
-  bool ReportFixture(b2Fixture* f) override {
+  Collect(const b2BroadPhase& bp, const b2Fixture* self, std::vector<b2Fixture*>& out)
+      : bp_(bp), self_(self), out_(out) {}
+  bool QueryCallback(int32 proxy_id) {
+    b2Fixture* f = static_cast<const b2FixtureProxy*>(bp_.GetUserData(proxy_id))->fixture;
     if (f != self_) out_.push_back(f);
     return true;
   }
+  void query(const b2AABB& box) { bp_.Query(this, box); }
 
  private:
+  const b2BroadPhase& bp_;
   const b2Fixture* self_;
   std::vector<b2Fixture*>& out_;
 };
@@ -192,8 +198,7 @@ struct Box2dWorld::Impl {
   // The fixtures whose AABBs overlap the square of half-width `half` around c.
   void query(const b2Fixture* self, const Vec2& c, double half, std::vector<b2Fixture*>& out) const {
     out.clear();
-    Collect cb(self, out);
-    world.QueryAABB(&cb, box_around(c, half));
+    Collect(world.GetContactManager().m_broadPhase, self, out).query(box_around(c, half));
   }
   // Whether a static obstacle or wall among `cands` meets the segment a–b.
   bool blocked(const Vec2& a, const Vec2& b, const std::vector<b2Fixture*>& cands) const {
@@ -522,11 +527,11 @@ bool Box2dWorld::sees(int from, int to) const {
   if (d.norm() > a.range) return false;
   thread_local std::vector<b2Fixture*> cands;
   cands.clear();
-  Collect cb(a.fixture, cands);
+  Collect cb(m.world.GetContactManager().m_broadPhase, a.fixture, cands);
   b2AABB box;
   box.lowerBound = to_b2(std::min(a.pos.x(), b.pos.x()), std::min(a.pos.y(), b.pos.y()));
   box.upperBound = to_b2(std::max(a.pos.x(), b.pos.x()), std::max(a.pos.y(), b.pos.y()));
-  m.world.QueryAABB(&cb, box);
+  cb.query(box);
   return !m.blocked(a.pos, b.pos, cands);
 }
 

@@ -8,13 +8,9 @@
 #include "core/motion.h"
 #include "core/sensing.h"
 #include "core/strategy.h"
+#include "strategies/interval_set.h"
 
 namespace hunt {
-
-// A closed interval of turn angles [lo, hi] (radians).
-struct Interval {
-  double lo, hi;
-};
 
 // The papers' defaults (seed 000 Table I): D_safe = r + v_max, ζ_rmax = π/2.
 constexpr double kDefaultDSafe = 0.3;
@@ -29,6 +25,11 @@ double wrap_angle(double a);
 std::vector<Interval> sector_feasible_set(double rho_a, double rho_t, int t, double d_safe,
                                           double zeta_rmax);
 
+// The same into `out`; returns false in case 1 (every turn allowed, `out` left empty), so
+// eq. 7 can skip the sector: ∩ with [−ζ_rmax, ζ_rmax] leaves Ω as it is.
+bool sector_feasible_set(double rho_a, double rho_t, int t, double d_safe, double zeta_rmax,
+                         IntervalSet& out);
+
 // Intersection of two sorted, disjoint interval lists (the ∩ of eq. 7).
 std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vector<Interval>& b);
 
@@ -36,10 +37,14 @@ std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vecto
 // the paper's sensor reports s_max when nothing is detected.
 std::vector<Interval> feasible_rotations(const SectorScan& scan, double rho_a, double d_safe,
                                          double zeta_rmax);
+// The same into `omega`, allocation-free.
+void feasible_rotations(const SectorScan& scan, double rho_a, double d_safe, double zeta_rmax,
+                        IntervalSet& omega);
 
 // The point of Ω closest to `theta` (|θ − theta| minimal); ties → the smaller θ (A10a).
 // Ω must not be empty.
 double nearest_rotation(const std::vector<Interval>& omega, double theta);
+double nearest_rotation(const IntervalSet& omega, double theta);
 
 // ρ_a = min(v_max, ρ_r): the step toward an ideal position, never overshooting it (A8).
 double step_toward(double rho_r, double v_max);
