@@ -13,11 +13,17 @@
 // candidate's matching, so this is inherent; candidates whose partial d_lm already loses
 // are dropped early, which makes the usual (jittered) case far cheaper.
 //
+// BM_ScaleBcslaSearchDense: the search with the arena grown with N so that the density is
+// that of 1000 robots in 120 × 120 at every N. In the fixed arena each robot has ten times
+// more neighbours in range at N = 1000 than at 100; here it has the same, so the per-robot
+// cost isolates what depends on N itself (tree depth, caches) from what depends on crowding.
+//
 // Both run a fixed number of ticks from the same start, so two builds run the same ticks
 // (the simulation is deterministic) and their times compare directly. The time column is
 // per tick; the `per_robot` counter is that divided by N.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -44,26 +50,26 @@ void fill_defaults(hunt::StrategySpec& s, hunt::StrategyInfo::Kind kind) {
 }
 
 // N robots at uniformly random, well-separated positions (a fixed seed: every run and build
-// gets the same layout); the evader at (20, 20). With `seen`, robot 1 stands 2.5 from it (in
+// gets the same layout); the evader at (half/3, half/3). With `seen`, robot 1 stands 2.5 from it (in
 // range 3, nothing in between) and the others keep clear; without, every robot keeps clear.
-hunt::WorldSpec scale_world(int n, bool seen) {
+hunt::WorldSpec scale_world(int n, bool seen, double half = kHalf) {
   hunt::WorldSpec w;
   w.name = "bench_scale";
   w.max_steps = 1 << 30;
-  w.bounds = hunt::Bounds{-kHalf, -kHalf, kHalf, kHalf};
+  w.bounds = hunt::Bounds{-half, -half, half, half};
   w.team.name = "bcsla";
   w.evader_strategy.name = "safety-motion";
   fill_defaults(w.team, hunt::StrategyInfo::Kind::Team);
   fill_defaults(w.evader_strategy, hunt::StrategyInfo::Kind::Evader);
   w.evader.id = 0;
   w.evader.role = hunt::Role::Evader;
-  w.evader.pose.p = Vec2(20.0, 20.0);
+  w.evader.pose.p = Vec2(half / 3.0, half / 3.0);  // (20, 20) in the 120 × 120 arena
 
   hunt::Rng rng(7, 0);
   std::vector<Vec2> placed;
   if (seen) placed.push_back(w.evader.pose.p + Vec2(-2.5, 0.0));
   while (static_cast<int>(placed.size()) < n) {
-    const Vec2 p(rng.uniform(-kHalf + 1.0, kHalf - 1.0), rng.uniform(-kHalf + 1.0, kHalf - 1.0));
+    const Vec2 p(rng.uniform(-half + 1.0, half - 1.0), rng.uniform(-half + 1.0, half - 1.0));
     if ((p - w.evader.pose.p).norm() < kClearEvader) continue;
     bool ok = true;
     for (const Vec2& q : placed) ok = ok && (p - q).norm() >= kMinGap;
@@ -88,9 +94,11 @@ void per_robot_counters(benchmark::State& state, int n) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void run_ticks(benchmark::State& state, bool seen) {
+void run_ticks(benchmark::State& state, bool seen, bool dense) {
   const int n = static_cast<int>(state.range(0));
-  const hunt::WorldSpec spec = scale_world(n, seen);
+  // Dense: 1000 robots per 120², whatever N.
+  const double half = dense ? kHalf * std::sqrt(n / 1000.0) : kHalf;
+  const hunt::WorldSpec spec = scale_world(n, seen, half);
   hunt::physics::Box2dWorld world(spec);
   auto team = hunt::make_team_strategy(spec);
   auto evader = hunt::make_evader_strategy(spec);
@@ -113,15 +121,17 @@ void run_ticks(benchmark::State& state, bool seen) {
 const bool kRegistered = [] {
   const struct {
     const char* name;
-    bool seen;
-  } variants[] = {{"BM_ScaleBcslaSearch", false}, {"BM_ScaleBcslaSurround", true}};
+    bool seen, dense;
+  } variants[] = {{"BM_ScaleBcslaSearch", false, false},
+                  {"BM_ScaleBcslaSurround", true, false},
+                  {"BM_ScaleBcslaSearchDense", false, true}};
   const struct {
     int n;
     int ticks;
   } sizes[] = {{100, 400}, {300, 150}, {1000, 40}};
   for (const auto& v : variants)
     for (const auto& s : sizes)
-      benchmark::RegisterBenchmark(v.name, [seen = v.seen](benchmark::State& st) { run_ticks(st, seen); })
+      benchmark::RegisterBenchmark(v.name, [v](benchmark::State& st) { run_ticks(st, v.seen, v.dense); })
           ->Arg(s.n)
           ->Iterations(s.ticks)
           ->Unit(benchmark::kMillisecond);
