@@ -202,9 +202,9 @@ bool aligned(double delta, double L, double V_e, double dt, double tol) {
 }
 
 double align_turn_rate(double delta, double phi_dot, double u3s, double dt, double V_p,
-                       double b) {
+                       double b, double f) {
   // δ' = u4 − φ'; the target is e → 0 within one tick: u4 = φ' − e/dt, then eq. 14 at u3*.
-  const double w = max_turn_rate(u3s, V_p, b);
+  const double w = f * max_turn_rate(u3s, V_p, b);
   return std::clamp(phi_dot - alignment_error(delta) / dt, -w, w);
 }
 

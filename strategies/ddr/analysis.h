@@ -128,9 +128,10 @@ bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon,
 bool aligned(double delta, double L, double V_e, double dt, double tol);
 
 
-// u4 = clip(φ' − e/dt, ±(V_p − |u3*|)/b), e = alignment_error(δ): the largest feasible
-// turn toward alignment that does not overshoot within one tick. `phi_dot` is eq. 17's φ'.
+// u4 = clip(φ' − e/dt, ±f·(V_p − |u3*|)/b), e = alignment_error(δ): the largest turn toward
+// alignment within f (0 < f ≤ 1) of eq. 14's bound that does not overshoot within one
+// tick. `phi_dot` is eq. 17's φ'. The paper does not give its turn law; f = 1 is the fastest.
 double align_turn_rate(double delta, double phi_dot, double u3s, double dt, double V_p,
-                       double b);
+                       double b, double f = 1.0);
 
 }  // namespace hunt::ddr

@@ -30,6 +30,7 @@ BoundedParams BoundedParams::from(const Params& p) {
   b.align_tol = deg2rad(get(p, "align_tol_deg", rad2deg(b.align_tol)));
   b.hold = get(p, "hold", b.hold ? 1.0 : 0.0) != 0.0;
   b.remark1_clamp = get(p, "remark1_clamp", b.remark1_clamp ? 1.0 : 0.0) != 0.0;
+  b.turn_rate = get(p, "turn_rate", b.turn_rate);
   return b;
 }
 
@@ -145,8 +146,10 @@ TeamDecision BoundedTeam::decide(const TeamView& view, RngStreams& rng) {
       return d;
     }
     u3 = u3s;
-    u4 = align_turn_rate(delta, phi_dot_star(L, phi, th, u1, u2), u3s, view.dt, k_.V_p, k_.b);
+    u4 = align_turn_rate(delta, phi_dot_star(L, phi, th, u1, u2), u3s, view.dt, k_.V_p, k_.b,
+                         p_.turn_rate);
     if (phase_ == Phase::Align) ++align_ticks_;
+    if (phase_ == Phase::Align && !align_time_) u2_align_end_ = rad2deg(u2);
     a.state = phase_ == Phase::Align ? "align" : "hold";
   }
   const Controls c = clamp_to_rhombus(u3, u4, k_.V_p, k_.b);  // eq. 14 (a no-op here)
@@ -183,6 +186,7 @@ std::optional<SummaryBlock> BoundedTeam::summary_block() const {
       opt("L_o_eff", started(L_o_eff(k_))),
       integer("submotions", submotions_),
       opt("align_time", align_time_),
+      opt("u2_align_end_deg", align_time_ ? u2_align_end_ : std::nullopt),  // Fig. 12's end
       // more facts
       num("stop_tolerance", p_.stop_tolerance),
       opt("L_initial", started(L_initial_)),

@@ -57,6 +57,7 @@ struct BoundedParams {
   double align_tol = deg2rad(1e-4);
   bool hold = false;             // keep holding L after the goal until max_steps
   bool remark1_clamp = true;     // L_B* from max(L_o*, b) (Remark 1) or from L_o*
+  double turn_rate = 1.0;        // step (i) turns at most this fraction of eq. 14's bound
   static BoundedParams from(const Params& p);
 };
 
@@ -88,6 +89,7 @@ class BoundedTeam final : public TeamStrategy {
   int submotions_ = 0;
   int align_ticks_ = 0;
   std::optional<double> align_time_, band_time_, goal_time_, L_band_entry_;
+  std::optional<double> u2_align_end_;  // the evader's u2 on the last tick of the first step (i)
   double max_band_excursion_ = 0.0;  // max |L − L_G| after the band was first entered
   bool left_band_ = false;
   bool goal_ = false;

@@ -64,6 +64,9 @@ StrategyFamily ddr_family() {
               "after the goal keep holding L with step (i) until max_steps instead of ending"),
       boolean("remark1_clamp", true,
               "L_B* = max(L_o*, b) + epsilon (Remark 1); false: L_o* + epsilon"),
+      number("turn_rate", 1.0, 0.0, true, 1.0, false,
+             "step (i) turns at most this fraction of eq. 14's bound (V_p - |u3*|)/b; the paper "
+             "gives no turn law, 1 turns as fast as the robot can"),
   };
   f.teams.push_back({std::move(team), [](const WorldSpec& w) -> std::unique_ptr<TeamStrategy> {
                        return std::make_unique<ddr::BoundedTeam>(w.team.params);

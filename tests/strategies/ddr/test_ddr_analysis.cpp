@@ -271,6 +271,10 @@ TEST(DdrRhombus, AlignTurnRateDoesNotOvershootWithinATick) {
   // Saturated, it turns at the rhombus edge toward alignment.
   EXPECT_DOUBLE_EQ(align_turn_rate(rad(40), -0.271082, -0.626899, 1e-4, 1.0, 1.0), -0.373101);
   EXPECT_DOUBLE_EQ(align_turn_rate(rad(-40), 0.0, 0.5, 1e-4, 1.0, 1.0), 0.5);
+  // A turn_rate fraction f scales the saturation only: f·(V_p − |u3*|)/b.
+  EXPECT_DOUBLE_EQ(align_turn_rate(rad(-40), 0.0, 0.5, 1e-4, 1.0, 1.0, 0.5), 0.25);
+  EXPECT_DOUBLE_EQ(align_turn_rate(rad(40), 0.0, -0.2, 1e-4, 1.0, 2.0, 0.75), -0.3);
+  EXPECT_DOUBLE_EQ(align_turn_rate(e, pd, 0.2, dt, 1.0, 1.0, 0.5), u4);  // unsaturated: as before
 }
 
 TEST(DdrRodKinematics, U3StarHoldsTheDistanceAndEq17IsTheRodRate) {

@@ -172,6 +172,28 @@ TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
     }
   }
   EXPECT_GT(moving, 14000);  // 1.5 s of sub-motions at dt = 1e-4
+  EXPECT_EQ(r.get("u2_align_end_deg"), last.x[kU2]);  // Fig. 12's end value, as a fact
+}
+
+// Fig. 12's "u2 close to π/2": a slower turn law (a fraction of eq. 14's bound) ends the
+// alignment at a smaller u2 (0.78 gives 92.1°, 0.75 gives 75.0°) but takes longer (6.2 s at
+// 0.75 against the reference's 2.58 s at 1); at 0.7 and below the DDR cannot hold L and
+// the evader escapes before any alignment.
+TEST(DdrSimulation1, TurnRateFractionBoundsTheAlignmentTurn) {
+  const Episode r = run("ddr_decrease.yaml", {"team.params.turn_rate=0.75"});
+  EXPECT_EQ(r.result.outcome, Outcome::GoalReached);
+  const double Vp = r.spec.robots[0].v_max, b = r.spec.robots[0].b;
+  const FirstAlign a = first_alignment(r);
+  ASSERT_GT(a.ticks, 1000);
+  for (int k = 0; k < a.ticks; ++k) {
+    const Row& row = r.rows[static_cast<size_t>(k)];
+    ASSERT_LE(std::abs(row.x[kU4]), 0.75 * (Vp - std::abs(row.x[kU3])) / b + 1e-12) << "step " << row.step;
+  }
+  EXPECT_NEAR(r.get("align_time"), 6.2105, 1e-3);
+  EXPECT_NEAR(r.get("u2_align_end_deg"), 75.017, 0.01);
+  const Episode slow = run("ddr_decrease.yaml", {"team.params.turn_rate=0.6"});
+  EXPECT_EQ(slow.result.outcome, Outcome::Escaped);
+  EXPECT_TRUE(std::isnan(slow.get("u2_align_end_deg")));  // never aligned: no end value
 }
 
 TEST(DdrSimulation2, ReachesTheBandAndMatchesTheReferenceRun) {
