@@ -65,6 +65,31 @@ add_library(hunt_app STATIC ${HUNT_APP_SRC})
 target_link_libraries(hunt_app PUBLIC hunt_core hunt_physics hunt_strategies hunt_render
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads yaml-cpp)
 
+# `hunt view`: the page's script, style and templates (apps/view/) compiled in as string
+# literals (cmake/embed_assets.cmake writes view_assets.h), and zlib for its compressed steps.
+set(HUNT_VIEW_ASSETS kRunHtml=apps/view/run.html kBatchHtml=apps/view/batch.html
+    kViewCss=apps/view/view.css kRunJs=apps/view/run.js kBatchJs=apps/view/batch.js)
+set(HUNT_VIEW_INPUTS "")
+set(HUNT_VIEW_DEPENDS "")
+foreach(a ${HUNT_VIEW_ASSETS})
+  string(REGEX REPLACE "^[^=]*=" "" f "${a}")
+  string(REGEX REPLACE "=.*$" "" n "${a}")
+  list(APPEND HUNT_VIEW_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  if(HUNT_VIEW_INPUTS)
+    string(APPEND HUNT_VIEW_INPUTS "|")
+  endif()
+  string(APPEND HUNT_VIEW_INPUTS "${n}=${CMAKE_CURRENT_SOURCE_DIR}/${f}")
+endforeach()
+set(HUNT_VIEW_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/view_assets.h)
+add_custom_command(OUTPUT ${HUNT_VIEW_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HUNT_VIEW_HEADER} "-DINPUTS=${HUNT_VIEW_INPUTS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_assets.cmake
+  DEPENDS ${HUNT_VIEW_DEPENDS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_assets.cmake
+  COMMENT "Embedding apps/view/ into view_assets.h" VERBATIM)
+target_sources(hunt_app PRIVATE ${HUNT_VIEW_HEADER})
+target_include_directories(hunt_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(hunt_app PRIVATE ZLIB::ZLIB)
+
 add_executable(hunt apps/main.cpp)
 target_link_libraries(hunt PRIVATE hunt_app)
 
@@ -87,6 +112,15 @@ if(HUNT_BUILD_TESTS)
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                          DISCOVERY_TIMEOUT 60)
   endfunction()
+  # `hunt view` in a real browser: headless Chromium driven by puppeteer-core (installed by
+  # scripts/setup.sh into tests/browser/node_modules). Exit 77 (skipped) when either is missing.
+  find_program(HUNT_NODE node)
+  if(HUNT_NODE)
+    add_test(NAME browser_view
+             COMMAND ${HUNT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/view_test.mjs
+                     --hunt $<TARGET_FILE:hunt> --source ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(browser_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
   foreach(layer core physics strategies render apps)
     file(GLOB T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)
     if(T_SRC)

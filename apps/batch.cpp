@@ -23,8 +23,10 @@
 #include "apps/commands.h"
 #include "apps/episode.h"
 #include "apps/number_format.h"
+#include "apps/point_aggregate.h"
 #include "apps/summary.h"
 #include "apps/trace_writer.h"
+#include "apps/trajectory_fingerprint.h"
 #include "core/sweep_spec.h"
 #include "core/world_loader.h"
 #include "strategies/catalog.h"
@@ -39,33 +41,42 @@ namespace {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
-const char* kResultColumns = "seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds";
+const char* kResultColumns =
+    "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,wall_seconds";
 
-std::string results_header(const SweepSpec& s) {
+// `drawn`: the keys of the values randomize draws (random:KEY columns), in column order.
+std::string results_header(const SweepSpec& s, const std::vector<std::string>& drawn) {
   std::string h = "point";
   for (const auto& k : s.keys()) h += "," + csv_field(k);
+  for (const auto& k : drawn) h += "," + csv_field("random:" + k);
   h += std::string(",") + kResultColumns;
   for (const auto& r : s.record) h += "," + r.text;
   return h;
 }
 
-// Where the fields of a results row are: point, the swept keys, the seven fixed result
-// columns (seed … wall_seconds), then the recorded summary facts. No swept key can be named
-// wall_seconds (it is not a world key), so the last one found is the fixed column.
+// Where the fields of a results row are: point, the swept keys, the drawn values
+// (random:KEY), the eight fixed result columns (seed … fingerprint, wall_seconds), then the
+// recorded summary facts. No swept key can be named wall_seconds (it is not a world key), so
+// the last one found is the fixed column, and none contains ':', so random: columns are
+// told apart. Files from before the fingerprint column have seven fixed columns (so --merge
+// still reads them).
 struct Layout {
-  size_t keys = 0, records = 0;
-  size_t fields() const { return 1 + keys + 7 + records; }
+  size_t keys = 0, drawn = 0, fixed = 8, records = 0;
+  size_t seed() const { return 1 + keys + drawn; }
+  size_t fields() const { return 1 + keys + drawn + fixed + records; }
 };
 
 Layout layout_of(const std::string& header) {
   const auto f = csv_split(header);
   Layout l;
-  for (size_t i = f.size(); i-- > 0;)
-    if (f[i] == "wall_seconds" && i >= 7) {
-      l.keys = i - 7;
-      l.records = f.size() - i - 1;
-      return l;
-    }
+  for (size_t i = f.size(); i-- > 0;) {
+    if (f[i] != "wall_seconds") continue;
+    l.fixed = i > 0 && f[i - 1] == "fingerprint" ? 8 : 7;
+    if (i < l.fixed) continue;
+    for (size_t k = 1; k + l.fixed <= i; ++k) ++(f[k].rfind("random:", 0) == 0 ? l.drawn : l.keys);
+    l.records = f.size() - i - 1;
+    return l;
+  }
   throw UsageError("not a results.csv header: " + header);
 }
 
@@ -93,7 +104,10 @@ std::vector<std::string> complete_lines(const std::string& text, size_t* complet
 // An existing results.csv (its complete lines) may only be resumed by the sweep that wrote it.
 void require_header(const std::vector<std::string>& lines, const std::string& header, const fs::path& path) {
   if (lines.empty() || lines[0] != header)
-    throw UsageError(path.string() + " was written by a different sweep (its columns differ)");
+    throw UsageError(path.string() + " was written by a different sweep (its columns differ" +
+                     (!lines.empty() && lines[0].find(",fingerprint,") == std::string::npos
+                          ? "; it has no fingerprint column: an older hunt wrote it)"
+                          : ")"));
 }
 
 struct Row {
@@ -111,14 +125,14 @@ void sort_rows(std::vector<Row>& rows) {
 
 Row parse_row(const std::string& line, const Layout& layout, const std::string& where) {
   const std::vector<std::string> f = csv_split(line);
-  const size_t n_keys = layout.keys, want = layout.fields();
+  const size_t want = layout.fields();
   if (f.size() != want)
     throw UsageError(where + ": a results row has " + std::to_string(f.size()) + " fields, expected " +
                      std::to_string(want));
   Row r;
   try {
     r.point = std::stoull(f[0]);
-    r.seed = std::stoull(f[1 + n_keys]);
+    r.seed = std::stoull(f[layout.seed()]);
   } catch (const std::exception&) {
     throw UsageError(where + ": malformed results row: " + line);
   }
@@ -183,15 +197,15 @@ const SummaryValue* recorded_value(const std::optional<SummaryBlock>& block, con
 
 // Loads the world of every grid point once; an error caused by a sweep value is reported
 // at that value in the sweep file.
-std::vector<WorldSpec> load_points(const SweepSpec& s) {
-  std::vector<WorldSpec> specs;
+std::vector<WorldTemplate> load_points(const SweepSpec& s) {
+  std::vector<WorldTemplate> specs;
   const auto keys = s.keys();
   for (size_t p = 0; p < s.point_count(); ++p) {
     const auto values = s.point(p);
     std::vector<std::string> sets = s.sets;
     for (size_t k = 0; k < keys.size(); ++k) sets.push_back(keys[k] + "=" + values[k]->text);
     try {
-      specs.push_back(load_world_file(s.world, sets, strategy_catalog()));
+      specs.push_back(WorldTemplate::from_file(s.world, sets, strategy_catalog(), s.randomize));
     } catch (const InputError& e) {
       for (size_t k = 0; k < keys.size(); ++k)
         if (e.file() == "--set " + keys[k] + "=" + values[k]->text) {
@@ -206,12 +220,12 @@ std::vector<WorldSpec> load_points(const SweepSpec& s) {
   }
   // Every recorded fact must be in the summary block of every grid point's team strategy.
   for (size_t p = 0; p < specs.size() && !s.record.empty(); ++p) {
-    const std::optional<SummaryBlock> block = make_team_strategy(specs[p])->summary_block();
+    const std::optional<SummaryBlock> block = make_team_strategy(specs[p].base())->summary_block();
     for (size_t i = 0; i < s.record.size(); ++i) {
       const SweepValue& rec = s.record[i];
       if (recorded_value(block, rec.text)) continue;
       const std::string where = "record[" + std::to_string(i) + "]";
-      const std::string team = "team strategy '" + specs[p].team.name + "'";
+      const std::string team = "team strategy '" + specs[p].base().team.name + "'";
       if (!block)
         throw InputError(s.source, rec.line, rec.col, where, team + " (grid point " + std::to_string(p) +
                                                               ") writes no summary block");
@@ -226,14 +240,55 @@ std::vector<WorldSpec> load_points(const SweepSpec& s) {
   return specs;
 }
 
-std::string result_line(const SweepSpec& s, size_t point, uint64_t seed, const EpisodeResult& r,
+// Draws the world of every (grid point, seed) once, so that a draw making an invalid world
+// is found before anything runs. Returns the keys of the drawn values in column order (as
+// they first appear over the grid points; the keys do not depend on the seed).
+std::vector<std::string> check_draws(const SweepSpec& s, const std::vector<WorldTemplate>& points) {
+  std::vector<std::string> keys;
+  std::set<std::string> seen;
+  for (size_t p = 0; p < points.size(); ++p) {
+    if (!points[p].randomized()) continue;
+    for (const uint64_t seed : s.seeds) {
+      WorldSpec w;
+      try {
+        w = points[p].draw(seed);
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.line(), e.column(), e.key(),
+                         e.problem() + " (grid point " + std::to_string(p) + ")");
+      }
+      for (const auto& v : w.drawn)
+        if (seen.insert(v.key).second) keys.push_back(v.key);
+    }
+  }
+  return keys;
+}
+
+// The world an episode runs: its grid point's, drawn for its seed.
+WorldSpec episode_world(const WorldTemplate& point, uint64_t seed) {
+  WorldSpec spec = point.randomized() ? point.draw(seed) : point.base();
+  spec.seed = seed;
+  return spec;
+}
+
+std::string result_line(const SweepSpec& s, const std::vector<std::string>& drawn, size_t point,
+                        uint64_t seed, const WorldSpec& spec, const EpisodeResult& r,
                         bool reproducible) {
   std::string l = std::to_string(point);
   for (const auto* v : s.point(point)) l += "," + csv_field(v->text);
+  for (const auto& k : drawn) {
+    l += ",";
+    for (const auto& v : spec.drawn)
+      if (v.key == k) {
+        l += v.numeric ? fmt_double(v.value) : csv_field(v.text);
+        break;
+      }
+  }
   l += "," + std::to_string(seed) + "," + to_string(r.outcome) + "," + std::to_string(r.steps) + ",";
   if (r.capture_step) l += std::to_string(*r.capture_step);
   l += "," + std::to_string(r.collisions) + ",";
   if (std::isfinite(r.min_clearance)) l += fmt_double(r.min_clearance);
+  l += ",";
+  if (r.fingerprint) l += fingerprint_hex(*r.fingerprint);
   l += ",";
   if (!reproducible) l += fmt_double(r.wall_seconds);
   for (const auto& rec : s.record) {
@@ -317,63 +372,18 @@ std::vector<std::string> csv_split(const std::string& line) {
 }
 
 std::string aggregate_csv(const std::string& results_csv) {
-  const std::vector<std::string> lines = complete_lines(results_csv, nullptr);
-  if (lines.empty()) return "";
-  const std::vector<std::string> head = csv_split(lines[0]);
-  const Layout lay = layout_of(lines[0]);
-  const size_t nk = lay.keys;
-  struct Acc {
-    std::vector<std::string> keys;
-    long runs = 0, captured = 0, goal = 0, timeout = 0, escaped = 0;
-    std::vector<double> steps, wall;
-  };
-  std::map<size_t, Acc> acc;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> f = csv_split(lines[i]);
-    if (f.size() != lay.fields()) continue;
-    Acc& a = acc[std::stoull(f[0])];
-    if (a.keys.empty()) a.keys.assign(f.begin() + 1, f.begin() + 1 + static_cast<long>(nk));
-    const std::string& outcome = f[nk + 2];
-    ++a.runs;
-    const bool success = outcome == "captured" || outcome == "goal_reached";
-    a.captured += outcome == "captured";
-    a.goal += outcome == "goal_reached";
-    a.timeout += outcome == "timeout";
-    a.escaped += outcome == "escaped";
-    if (success) a.steps.push_back(std::stod(f[nk + 3]));
-    if (!f[nk + 7].empty()) a.wall.push_back(std::stod(f[nk + 7]));
-  }
-  std::string out = "point";
-  for (size_t k = 0; k < nk; ++k) out += "," + csv_field(head[1 + k]);
-  out += ",runs,captured,goal_reached,timeout,escaped,capture_rate,capture_ci95_low,capture_ci95_high,"
-         "success_rate,mean_steps,median_steps,p90_steps,mean_wall_seconds\n";
-  for (const auto& [point, a] : acc) {
-    out += std::to_string(point);
-    for (const auto& k : a.keys) out += "," + csv_field(k);
-    const Interval95 ci = wilson_interval(a.captured, a.runs);
-    out += "," + std::to_string(a.runs) + "," + std::to_string(a.captured) + "," + std::to_string(a.goal) +
-           "," + std::to_string(a.timeout) + "," + std::to_string(a.escaped) + "," +
-           fmt_double(static_cast<double>(a.captured) / a.runs) + "," + fmt_double(ci.lo) + "," +
-           fmt_double(ci.hi) + "," + fmt_double(static_cast<double>(a.captured + a.goal) / a.runs) + ",";
-    if (!a.steps.empty())
-      out += fmt_double(mean_of(a.steps)) + "," + fmt_double(median_of(a.steps)) + "," +
-             fmt_double(percentile_of(a.steps, 0.9));
-    else
-      out += ",,";
-    out += ",";
-    if (!a.wall.empty()) out += fmt_double(mean_of(a.wall));
-    out += "\n";
-  }
-  return out;
+  if (complete_lines(results_csv, nullptr).empty()) return "";
+  const ResultsTable table = read_results_table(results_csv, "results.csv");
+  return aggregate_table_csv(table, aggregate_points(table));
 }
 
 void validate_sweep_file(const std::string& path, const std::string& out) {
   const SweepSpec sweep = load_sweep_file(path);
-  (void)load_points(sweep);
+  const std::vector<std::string> drawn = check_draws(sweep, load_points(sweep));
   const fs::path results = fs::path(out) / "results.csv";
   std::error_code ec;
   if (!out.empty() && fs::exists(results, ec))
-    require_header(complete_lines(read_all(results), nullptr), results_header(sweep), results);
+    require_header(complete_lines(read_all(results), nullptr), results_header(sweep, drawn), results);
 }
 
 void parse_shard(const std::string& text, int& index, int& count) {
@@ -394,7 +404,8 @@ void parse_shard(const std::string& text, int& index, int& count) {
 int batch_command(const BatchOptions& o) {
   if (!o.merge.empty()) return merge_command(o);
   const SweepSpec sweep = load_sweep_file(o.sweep);
-  const std::vector<WorldSpec> specs = load_points(sweep);  // validates everything first
+  const std::vector<WorldTemplate> specs = load_points(sweep);  // validates everything first
+  const std::vector<std::string> drawn = check_draws(sweep, specs);   // every drawn world too
   if (o.dry_run) {
     const size_t per_shard = (sweep.episode_count() + static_cast<size_t>(o.shard_count) - 1 -
                               static_cast<size_t>(o.shard_index)) / static_cast<size_t>(o.shard_count);
@@ -405,11 +416,17 @@ int batch_command(const BatchOptions& o) {
     std::cout << "\n";
     for (const auto& k : sweep.keys()) std::cout << "  swept: " << k << "\n";
     for (const auto& r : sweep.record) std::cout << "  recorded: " << r.text << "\n";
+    if (!specs.empty())
+      for (const auto& e : specs.front().entries())
+        std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location() << ")\n";
+    if (!drawn.empty())
+      std::cout << "  " << drawn.size() << " drawn value" << (drawn.size() == 1 ? "" : "s")
+                << " per episode (random:... columns)\n";
     return 0;
   }
   const fs::path out = o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
-  const std::string header = results_header(sweep);
+  const std::string header = results_header(sweep, drawn);
   const Layout lay = layout_of(header);
 
   // Which episodes are already done (--resume), repairing a torn last row.
@@ -472,8 +489,9 @@ int batch_command(const BatchOptions& o) {
       if (k >= jobs.size()) return;
       const Job& j = jobs[k];
       try {
-        WorldSpec spec = specs[j.point];  // each episode has its own copy and engine
-        spec.seed = j.seed;
+        // Each episode has its own copy and engine; its trajectory's fingerprint comes with r
+        // (run_episode records it in front of the trace writer).
+        const WorldSpec spec = episode_world(specs[j.point], j.seed);
         EpisodeResult r;
         if (o.traces) {
           const fs::path dir = out / "traces" / ("p" + std::to_string(j.point) + "_s" + std::to_string(j.seed));
@@ -487,7 +505,7 @@ int batch_command(const BatchOptions& o) {
         } else {
           r = run_episode(spec, nullptr);
         }
-        const std::string line = result_line(sweep, j.point, j.seed, r, o.reproducible);
+        const std::string line = result_line(sweep, drawn, j.point, j.seed, spec, r, o.reproducible);
         {
           std::lock_guard<std::mutex> lock(write_mu);
           // One write() per row: a crash loses at most the in-flight episodes.
@@ -548,6 +566,8 @@ int batch_command(const BatchOptions& o) {
   const bool interrupted = g_interrupted.load();
   if (!interrupted) write_file_atomic(results_path.string(), results);
   write_file_atomic((out / "aggregate.csv").string(), aggregate_csv(results));
+  // Not silenced by --quiet: a warning about the results, not progress.
+  for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (interrupted) {
     std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in " << results_path.string()
               << " — " << o.resume_hint << "\n";

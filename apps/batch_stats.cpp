@@ -14,7 +14,8 @@ Interval95 wilson_interval(long k, long n) {
   const double denom = 1.0 + z * z / nn;
   const double center = (p + z * z / (2.0 * nn)) / denom;
   const double half = z * std::sqrt(p * (1.0 - p) / nn + z * z / (4.0 * nn * nn)) / denom;
-  return {std::max(0.0, center - half), std::min(1.0, center + half)};
+  // At k = 0 (k = n) the bound is 0 (1) exactly; computed, it is off by rounding (5.6e-17).
+  return {k == 0 ? 0.0 : std::max(0.0, center - half), k == n ? 1.0 : std::min(1.0, center + half)};
 }
 
 double mean_of(const std::vector<double>& v) {

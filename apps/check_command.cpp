@@ -3,6 +3,7 @@
 
 #include "apps/commands.h"
 #include "apps/number_format.h"
+#include "core/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 
@@ -69,6 +70,10 @@ std::string describe_world(const WorldSpec& w) {
   for (const auto& r : w.robots) o << "    robot " << r.id << ": " << agent(r) << "\n";
   o << "  evader: " << w.evader_strategy.name << "; " << params(w.evader_strategy.params) << "\n";
   o << "    " << agent(w.evader) << "\n";
+  if (!w.randomize.empty()) {
+    o << "  randomize: " << w.randomize.size() << " (drawn per seed by hunt run and hunt batch)\n";
+    for (const auto& r : w.randomize) o << "    " << r.key << ": " << r.text << "\n";
+  }
   o << "  events: " << w.events.size() << "\n";
   for (const auto& e : w.events) {
     o << "    tick " << e.at << ": ";
@@ -81,7 +86,11 @@ std::string describe_world(const WorldSpec& w) {
 }
 
 int check_command(const CheckOptions& c) {
-  const WorldSpec spec = load_world_for_run(c.world, c.sets, "", std::nullopt);
+  // The world as written: its randomize entries are listed, not drawn; the world of its own
+  // seed is drawn once, so that an entry that makes an invalid world is reported here too.
+  const WorldTemplate world = WorldTemplate::from_file(c.world, c.sets, strategy_catalog());
+  if (world.randomized()) (void)world.draw(world.base().seed);
+  const WorldSpec& spec = world.base();
   std::cout << (c.resolved ? world_to_yaml(spec, &strategy_catalog()) : describe_world(spec));
   return 0;
 }

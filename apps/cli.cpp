@@ -45,7 +45,7 @@ int hunt_main(int argc, char** argv) {
     c->add_flag("--video", f.video, "Also encode DIR/frames.mp4 (needs ffmpeg on PATH)");
   };
   run_cmd->add_flag("--frames", run.frames.frames,
-                    "Write DIR/frames/frame_NNNNNN.png while the run goes");
+                    "Write DIR/frames/frame_NNNNNN.png (NNNNNN: the step) while the run goes");
   add_frame_options(run_cmd, run.frames);
 
   RenderOptions render;
@@ -119,6 +119,53 @@ int hunt_main(int argc, char** argv) {
   batch_cmd->add_option("--merge", batch.merge, "Combine the results of shard directories into --out")
       ->expected(1, -1);
 
+  StatsOptions stats;
+  auto* stats_cmd = app.add_subcommand(
+      "stats", "Censoring-aware and paired statistics of a batch: rewrites DIR/aggregate.csv from "
+               "DIR/results.csv; --paired writes DIR/paired.csv");
+  stats_cmd->add_option("dir", stats.dir, "Output directory of a `hunt batch` (or of --merge)")->required();
+  stats_cmd->add_option("--paired", stats.paired,
+                        "KEY=A,B: match the episodes of A and B on seed at every combination of the "
+                        "other swept keys, e.g. team.strategy=bcsla,dsla");
+  stats_cmd->add_option("--table", stats.table, "Also print the tables on stdout: md (Markdown)")
+      ->check(CLI::IsMember({"md"}));
+  stats_cmd->add_flag("--quiet,-q", stats.quiet, "No closing note (collapse warnings are still printed)");
+  stats_cmd->footer(
+      "Per grid point, n = runs (its episodes, one per seed); a success is captured or goal_reached,\n"
+      "every other outcome is censored at its steps (the run ended without a success by then).\n"
+      "  distinct             different results.csv fingerprints among the n runs (empty without\n"
+      "                       that column); fewer than n is warned about on stderr\n"
+      "  km_median_steps      Kaplan-Meier median time to success over all n runs: the first step\n"
+      "                       where the estimated chance of no success yet is <= 0.5; empty if never\n"
+      "  km_median_ci95_*     its 95% interval (Brookmeyer-Crowley; Greenwood variance, log-log\n"
+      "                       scale); an empty bound is not reached within the data\n"
+      "  rmst_steps           restricted mean steps: the mean over all n runs, a censored run counted\n"
+      "                       at its steps (at most max_steps)\n"
+      "paired.csv, per combination of the other keys, n = pairs (seeds run with both A and B):\n"
+      "  both_captured        pairs where both succeeded; median_diff_steps, a_faster, b_faster and\n"
+      "                       ties are over these\n"
+      "  sign_p               exact two-sided sign test of a_faster against b_faster, ties dropped\n"
+      "                       (n = a_faster + b_faster)\n"
+      "  a_only, b_only       pairs where only A (only B) succeeded\n"
+      "  mcnemar_p            exact McNemar test: two-sided binomial test of a_only against b_only\n"
+      "                       (n = a_only + b_only, the discordant pairs)\n"
+      "A p-value is 1 when there is nothing to test.\n");
+
+  ViewOptions view;
+  auto* view_cmd = app.add_subcommand(
+      "view", "Write DIR/view.html: a self-contained page to step through a run in a browser "
+              "(or, on a batch directory, its aggregate table and plots, and its episodes' pages)");
+  view_cmd->add_option("dir", view.dir, "Output directory of a `hunt run` (or of a `hunt batch`)")->required();
+  view_cmd->add_option("--out", view.out, "The page (default DIR/view.html)");
+  view_cmd->add_option("--size", view.size, "Scene size WIDTHxHEIGHT in px (default 800x800)");
+  view_cmd->add_option("--overlay", view.overlay,
+                       "Overlays the page can toggle: trails,leader,ideal,sensors,rod | all | none "
+                       "(default: all five, trails and leader on at first)");
+  view_cmd->add_option("--every", view.every,
+                       "Keep every K-th step and the last (default: every step, or fewer past 10000 steps)");
+  view_cmd->add_flag("--no-episodes", view.no_episodes, "Batch: write only the batch page");
+  view_cmd->add_flag("--quiet,-q", view.quiet, "Print nothing on success");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -137,6 +184,8 @@ int hunt_main(int argc, char** argv) {
     if (*probe_cmd) return probe_command(probe, std::cout, std::cerr);
     if (*render_cmd) return render_command(render);
     if (*figures_cmd) return figures_command(figures);
+    if (*view_cmd) return view_command(view, std::cout, std::cerr);
+    if (*stats_cmd) return stats_command(stats, std::cout, std::cerr);
     if (*batch_cmd) {
       if (!shard.empty()) parse_shard(shard, batch.shard_index, batch.shard_count);
       if (batch.merge.empty() && batch.sweep.empty()) throw UsageError("batch: a SWEEP file (or --merge DIR...) is required");

@@ -72,6 +72,25 @@ struct CheckOptions {
   bool resolved = false;
 };
 
+// `hunt stats DIR`: aggregate.csv rewritten from DIR/results.csv, paired.csv, Markdown tables.
+struct StatsOptions {
+  std::string dir;
+  std::string paired;  // --paired KEY=A,B
+  std::string table;   // --table md: the tables on stdout
+  bool quiet = false;
+};
+
+// `hunt view DIR`: DIR/view.html, a self-contained page of a run or of a batch.
+struct ViewOptions {
+  std::string dir;
+  std::string out;               // the page (default DIR/view.html)
+  std::string size = "800x800";  // --size WxH of the scene
+  std::string overlay;           // --overlay LIST (default: every overlay a trace can redraw)
+  int every = 0;                 // --every K: keep every K-th step (0: all, or fewer for long runs)
+  bool no_episodes = false;      // batch: only the batch page, not the episodes' pages
+  bool quiet = false;
+};
+
 // Loads a world with the strategy catalog, --set overrides, --strategy and --seed.
 WorldSpec load_world_for_run(const std::string& path, const std::vector<std::string>& sets,
                              const std::string& strategy, std::optional<uint64_t> seed);
@@ -82,6 +101,10 @@ int check_command(const CheckOptions& o);
 int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err);
 int render_command(const RenderOptions& o);
 int figures_command(const FiguresOptions& o);
+// Tables to `out`; collapse warnings and the closing note to `err`.
+int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err);
+// The page's path and size to `out`; warnings and notes to `err`.
+int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err);
 // What `hunt check` prints.
 std::string describe_world(const WorldSpec& spec);
 

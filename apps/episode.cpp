@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "apps/trajectory_fingerprint.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
 #include "strategies/factory.h"
@@ -64,8 +65,11 @@ EpisodeResult LiveEpisode::result() const {
 
 EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder) {
   LiveEpisode e(spec);
-  e.simulation().run(recorder);
-  return e.result();
+  TrajectoryFingerprint fingerprint(recorder);
+  e.simulation().run(&fingerprint);
+  EpisodeResult r = e.result();
+  r.fingerprint = fingerprint.finish(r);
+  return r;
 }
 
 }  // namespace hunt

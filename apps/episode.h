@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@ struct EpisodeResult {
   double min_clearance = 0.0;  // +inf when nothing ever came within sensing range
   double wall_seconds = 0.0;
   std::optional<SummaryBlock> block;  // the team strategy's own summary facts
+  std::optional<uint64_t> fingerprint;  // of the trajectory (apps/trajectory_fingerprint.h)
 
   // A fact of `block` by key; nullopt when there is no block, no such key, or it is null.
   std::optional<double> fact(const std::string& key) const {
@@ -39,7 +41,8 @@ struct EpisodeColumns {
 // The extra trace columns the world's strategies add.
 EpisodeColumns episode_columns(const WorldSpec& spec);
 
-// Runs spec with spec.seed. `recorder` may be null.
+// Runs spec with spec.seed. `recorder` may be null. The result carries the trajectory's
+// fingerprint (a TrajectoryFingerprint records in front of `recorder`).
 EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder);
 
 // One episode's physics world, strategies and simulation, for callers that step it

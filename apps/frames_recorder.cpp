@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
@@ -86,10 +87,10 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
 
 namespace {
 
-render::FrameWriterOptions writer_options(const std::string& dir) {
+render::FrameWriterOptions writer_options(const std::string& dir, int max_steps) {
   std::error_code ec;
   if (fs::is_directory(dir, ec)) {  // stale frames of an earlier run would mix in
-    static const std::regex frame_re(R"(frame_\d{6}\.png)");
+    static const std::regex frame_re(R"(frame_\d{6,}\.png)");
     std::vector<fs::path> old;
     for (const auto& e : fs::directory_iterator(dir, ec))
       if (std::regex_match(e.path().filename().string(), frame_re)) old.push_back(e.path());
@@ -97,6 +98,9 @@ render::FrameWriterOptions writer_options(const std::string& dir) {
   }
   render::FrameWriterOptions o;
   o.dir = dir;
+  // Named by step with at least six digits, more when max_steps needs them, so that name
+  // order is step order.
+  o.digits = std::max(6, static_cast<int>(std::to_string(std::max(0, max_steps)).size()));
   // Two encoders: PNG encoding (~4-6 ms a frame) is the larger half of a frame's cost, and
   // the drawing thread mostly waits for llvmpipe, so both cores stay busy.
   o.workers = 2;
@@ -109,7 +113,7 @@ render::FrameWriterOptions writer_options(const std::string& dir) {
 
 FramePipeline::FramePipeline(const WorldSpec& spec, const FrameSettings& settings,
                              const std::string& dir)
-    : spec_(spec), settings_(settings), writer_(writer_options(dir)) {
+    : spec_(spec), settings_(settings), writer_(writer_options(dir, spec.max_steps)) {
   scene_.width = settings.width;
   scene_.height = settings.height;
   scene_.overlays = settings.overlays;
@@ -124,7 +128,7 @@ void FramePipeline::draw(render::SceneFrame& f) {
     for (int i = 0; i < n; ++i) physics_->teleport(i, f.agents[i].pose.p);
     for (int i = 0; i < n; ++i) f.agents[i].scan = physics_->scan(i, f.agents[i].pose.heading);
   }
-  writer_.write(render::draw_scene(spec_, f, scene_, &trails_));
+  writer_.write(render::draw_scene(spec_, f, scene_, &trails_), f.step);  // frame_<step>.png
 }
 
 void FramePipeline::push(render::SceneFrame frame) {
@@ -176,10 +180,12 @@ void encode_video(const std::string& frames_dir, const std::string& mp4, int fps
   const fs::path out(mp4);
   const std::string tmp =
       (out.parent_path() / ("." + out.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
-  const std::string pattern = (fs::path(frames_dir) / "frame_%06d.png").string();
+  // Frames are named by step (frame_000400.png is step 400), so with --every K the numbers
+  // have gaps: a glob takes them in name order, which is step order.
+  const std::string pattern = (fs::path(frames_dir) / "frame_*.png").string();
   const std::string rate = std::to_string(fps);
   std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate,
-                                   "-i", pattern, "-c:v", "libx264", "-pix_fmt", "yuv420p",
+                                   "-pattern_type", "glob", "-i", pattern, "-c:v", "libx264", "-pix_fmt", "yuv420p",
                                    "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", tmp};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

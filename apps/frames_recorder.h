@@ -4,8 +4,9 @@
 // the very text trace.csv holds — so `hunt render DIR` redraws `hunt run --frames` exactly.
 //
 // Which steps: 0, K, 2K, ... (--every K) and always the last step, which also shows the
-// outcome. Frames are numbered consecutively (frame_000000.png, frame_000001.png, ...), ready
-// for a video encoder; the step is written in each frame's header.
+// outcome. Frames are named by their step (frame_000400.png is step 400; with --every 100 the
+// files are frame_000000.png, frame_000100.png, ...), so a frame is found from a step and a
+// video encoder takes them with a glob in name order; the step is also in each frame's header.
 //
 // The sensors overlay needs sector readings: the pipeline keeps its own Box2D world of the
 // spec, moves the agents to the drawn poses and scans there, so both paths draw the readings
@@ -93,7 +94,8 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
 
 // ffmpeg on PATH (searched like a shell does).
 bool ffmpeg_available();
-// Encodes DIR/frame_%06d.png into `mp4` (written atomically). Throws std::runtime_error.
+// Encodes DIR/frame_*.png, in name (= step) order, into `mp4` (written atomically). Throws
+// std::runtime_error.
 void encode_video(const std::string& frames_dir, const std::string& mp4, int fps = 25);
 
 }  // namespace hunt

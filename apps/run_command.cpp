@@ -9,6 +9,7 @@
 #include "apps/frames_recorder.h"
 #include "apps/summary.h"
 #include "apps/trace_writer.h"
+#include "apps/trajectory_fingerprint.h"
 #include "core/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
@@ -20,7 +21,11 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
   std::vector<std::string> overrides = sets;
   // --strategy is an override like any other, so it gets the same validation.
   if (!strategy.empty()) overrides.push_back("team.strategy=" + strategy);
-  WorldSpec spec = load_world_file(path, overrides, strategy_catalog());
+  const WorldTemplate world = WorldTemplate::from_file(path, overrides, strategy_catalog());
+  // A world with randomize entries is drawn for the run's seed: `hunt run` and `hunt probe`
+  // at one seed see the same episode as `hunt batch` does.
+  if (world.randomized()) return world.draw(seed ? *seed : world.base().seed);
+  WorldSpec spec = world.base();
   if (seed) spec.seed = *seed;
   return spec;
 }
@@ -53,12 +58,15 @@ int run_command(const RunOptions& o) {
   LiveEpisode episode(spec);
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
   if (o.trace_sensors) writer.set_physics(&episode.physics());
-  episode.simulation().run(recorder ? static_cast<Recorder*>(recorder.get()) : &writer);
-  const EpisodeResult r = episode.result();
+  TrajectoryFingerprint fingerprint(recorder ? static_cast<Recorder*>(recorder.get()) : &writer);
+  episode.simulation().run(&fingerprint);
+  EpisodeResult r = episode.result();
+  r.fingerprint = fingerprint.finish(r);
   if (recorder) recorder->finish(r.outcome);
   const std::string summary = summary_json(spec, r, !o.reproducible);
   trace.commit();
-  // The resolved world (every override and default applied): what `hunt render DIR` reads.
+  // The resolved world (every override, default and draw applied, no randomize block): what
+  // `hunt render DIR` reads, and a world that runs this episode again.
   write_file_atomic((out / "world.yaml").string(), world_to_yaml(spec, &strategy_catalog()));
   write_file_atomic((out / "summary.json").string(), summary);
   if (!o.quiet) std::cout << summary;

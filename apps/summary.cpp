@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "apps/trajectory_fingerprint.h"
+
 namespace hunt {
 
 namespace {
@@ -19,6 +21,15 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
   j["strategy"] = spec.team.name;
   j["evader_strategy"] = spec.evader_strategy.name;
   j["seed"] = spec.seed;
+  // What randomize drew for this seed, as written into the world (world.yaml holds it).
+  if (!spec.drawn.empty()) {
+    nlohmann::ordered_json d = nlohmann::ordered_json::object();
+    for (const auto& v : spec.drawn) {
+      if (v.numeric) d[v.key] = v.value;
+      else d[v.key] = v.text;
+    }
+    j["random"] = d;
+  }
   j["outcome"] = to_string(r.outcome);
   j["captured"] = r.outcome == Outcome::Captured;
   j["steps"] = r.steps;
@@ -29,6 +40,7 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
   j["collisions"] = r.collisions;
   if (std::isfinite(r.min_clearance)) j["min_clearance"] = r.min_clearance;
   else j["min_clearance"] = nullptr;  // nothing ever came within sensing range
+  if (r.fingerprint) j["fingerprint"] = fingerprint_hex(*r.fingerprint);
   if (with_timing) j["wall_seconds"] = r.wall_seconds;
   else j["wall_seconds"] = nullptr;
   j["max_steps"] = spec.max_steps;

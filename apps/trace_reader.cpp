@@ -47,6 +47,7 @@ TraceReader::TraceReader(const std::string& path) : in_(path), path_(path) {
   for (size_t i = 0; ok && i < kFixed; ++i) ok = cols[i] == kColumns[i];
   if (!ok) throw TraceError(path + ": not a hunt trace.csv (unexpected header)");
   columns_ = cols.size();
+  header_ = cols;
   size_t extra_end = cols.size();
   if (cols.size() >= kFixed + kSectors) {
     sensors_ = true;
@@ -91,6 +92,7 @@ bool TraceReader::read_row(TraceRow& r) {
     r.ideal = Vec2(ix, iy);
   }
   r.failed = c[11] == "1";
+  r.line = line;
   const size_t extra_end = sensors_ ? c.size() - kSectors : c.size();
   r.extra.assign(c.begin() + kFixed, c.begin() + static_cast<long>(extra_end));
   r.sensors.reset();

@@ -38,6 +38,7 @@ struct TraceRow {
   std::vector<std::string> extra; // the strategy columns, as text
   // s0..s8 (`hunt run --trace-sensors`) when the trace has them and the row fills them.
   std::optional<std::array<double, kSectors>> sensors;
+  std::string line;               // the row as the file has it (without the line end)
 };
 
 class TraceReader {
@@ -51,12 +52,15 @@ class TraceReader {
   const std::vector<std::string>& extra_columns() const { return extra_; }
   // The header ends with s0..s8.
   bool has_sensors() const { return sensors_; }
+  // Every column name of the header, in order.
+  const std::vector<std::string>& columns() const { return header_; }
 
  private:
   bool read_row(TraceRow& r);
   std::ifstream in_;
   std::string path_;
   std::vector<std::string> extra_;
+  std::vector<std::string> header_;
   size_t columns_ = 0;
   bool sensors_ = false;
   std::optional<TraceRow> lookahead_;

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/randomize_reader.h"
 #include "core/world_loader.h"
 #include "core/yaml_document.h"
 
@@ -166,8 +167,8 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
   if (!doc.IsMap()) r.fail(where(doc), "", "the top level must be a map (name, world, grid, seeds, ...)");
   SweepSpec s;
   s.source = source;
-  const std::vector<std::string> allowed{"name", "description", "world", "set",
-                                         "grid", "zip", "seeds", "record"};
+  const std::vector<std::string> allowed{"name", "description", "world", "set",   "grid",
+                                         "zip",  "seeds",       "record", "randomize"};
   bool have_seeds = false;
   Where world_at{1, 1};
   std::string world_rel;
@@ -209,6 +210,8 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
     } else if (k == "seeds") {
       s.seeds = read_seeds(r, kv.second, vw);
       have_seeds = true;
+    } else if (k == "randomize") {
+      s.randomize = read_randomize_block(kv.second, source, kw.line, kw.col);
     } else if (k == "record") {
       if (!kv.second.IsSequence() || kv.second.size() == 0)
         r.fail(vw, k, "expected a non-empty list of summary facts BLOCK.KEY (e.g. [ddr.max_M])");
@@ -227,7 +230,7 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
       }
     } else {
       const std::string sug = did_you_mean(k, allowed);
-      r.fail(kw, k, "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, grid, zip, seeds, record"
+      r.fail(kw, k, "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, grid, zip, seeds, record, randomize"
                                                  : "; did you mean '" + sug + "'?"));
     }
   }
@@ -237,6 +240,19 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
   for (const auto& z : s.zip)
     for (const auto& g : s.grid)
       if (z.key == g.key) r.fail({g.line, g.col}, "grid." + g.key, "also swept in zip");
+  // A drawn value is not a grid coordinate: a draw would hide what is swept (a jitter of a
+  // key that holds a swept one adds to it and is fine).
+  for (const auto& e : s.randomize)
+    for (const auto* axes : {&s.zip, &s.grid})
+      for (const auto& a : *axes) {
+        const std::string section = axes == &s.zip ? "zip" : "grid";
+        const std::string at = " (" + std::to_string(a.line) + ":" + std::to_string(a.col) + ")";
+        const KeyRelation rel = key_relation(e.key, a.key);
+        if (rel == KeyRelation::Same)
+          r.fail({e.line, e.col}, e.where(), "also swept in " + section + at + ": a key is either swept or drawn");
+        if (rel == KeyRelation::SecondInside && e.dist != Distribution::Jitter)
+          r.fail({e.line, e.col}, e.where(), "would replace the swept key " + section + "." + a.key + at);
+      }
   // A relative world path is taken from the sweep file's folder if it exists there, else
   // from the current directory (sweeps/ files name worlds/… from the project root).
   namespace fs = std::filesystem;

@@ -1,5 +1,5 @@
 // A sweep (interface.md §4): a base world, a grid over key paths (cartesian product) and/or
-// a zip of paired lists, and seeds. Every episode is identified by its grid point and seed.
+// a zip of paired lists, seeds, and free conditions drawn per seed (randomize). Every episode is identified by its grid point and seed.
 // Like WorldSpec, loaded once and never mutated.
 #pragma once
 
@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/randomize.h"
 
 namespace hunt {
 
@@ -33,6 +35,9 @@ struct SweepSpec {
   // strategy's summary.json block, e.g. ddr.max_M); checked against every grid point's team
   // strategy before anything runs.
   std::vector<SweepValue> record;
+  // Free conditions drawn per episode from its seed (after the world file's own randomize
+  // entries; one with the same key replaces the world's). Never a swept key.
+  std::vector<RandomizeEntry> randomize;
 
   // The key paths that identify a grid point, in column order (zip keys, then grid keys).
   std::vector<std::string> keys() const;

@@ -3,6 +3,8 @@
 // physically impossible input with file:line:column and the key path.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +36,40 @@ WorldSpec load_world_file(const std::string& path, const std::vector<std::string
 WorldSpec load_world_text(const std::string& text, const std::string& source,
                           const std::vector<std::string>& overrides,
                           const StrategyCatalog& catalog);
+
+// A world file with its overrides applied, read and validated once, from which the world of
+// any seed is drawn (its `randomize:` block, and a sweep's). Copies share the read tree;
+// draw() may be called from several threads.
+class WorldTemplate {
+ public:
+  // `extra`: a sweep's randomize entries, drawn after the world's own; one with the same key
+  // as a world entry replaces it. Throws InputError like load_world_file, and at an entry
+  // that cannot apply to this world ([*] over something that is not a list, a jitter whose
+  // arity differs from its value's, an overlap with the world's entries) or at an override
+  // that a draw would replace.
+  static WorldTemplate from_file(const std::string& path, const std::vector<std::string>& overrides,
+                                 const StrategyCatalog& catalog,
+                                 const std::vector<RandomizeEntry>& extra = {});
+  static WorldTemplate from_text(const std::string& text, const std::string& source,
+                                 const std::vector<std::string>& overrides,
+                                 const StrategyCatalog& catalog,
+                                 const std::vector<RandomizeEntry>& extra = {});
+
+  // The world before any draw (its `randomize` is the world file's block).
+  const WorldSpec& base() const;
+  // What draw() draws, in order: the world's entries not replaced, then the extra ones.
+  const std::vector<RandomizeEntry>& entries() const;
+  bool randomized() const { return !entries().empty(); }
+  // The world of `seed`: every entry drawn after the overrides (a jitter adds to the value
+  // there), spec.seed = seed, spec.drawn = the values in entry order, spec.randomize empty.
+  // A drawn world that fails validation is an InputError at the responsible entry, naming
+  // the seed and the reason.
+  WorldSpec draw(uint64_t seed) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
 
 // The closest candidate by edit distance, or "" when none is close enough to suggest.
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);

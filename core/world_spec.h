@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/randomize.h"
 
 namespace hunt {
 
@@ -96,6 +97,10 @@ struct WorldSpec {
   StrategySpec team;
   StrategySpec evader_strategy;
   std::vector<Event> events;      // sorted by `at`, stable
+  // The world file's `randomize:` block, still to be drawn (WorldTemplate::draw); empty in a
+  // drawn world, which lists what was drawn for its seed in `drawn` instead.
+  std::vector<RandomizeEntry> randomize;
+  std::vector<DrawnValue> drawn;
 
   const AgentSpec* robot_by_id(int id) const {
     for (const auto& r : robots)

@@ -8,13 +8,28 @@ namespace hunt {
 
 namespace {
 
+// Degrees that read back to exactly these radians: rad2deg alone misses by an ulp for about
+// one angle in twenty, and a heading off by an ulp is another episode.
+double exact_deg(double rad) {
+  const double d = rad2deg(rad);
+  if (deg2rad(d) == rad) return d;
+  double up = d, down = d;
+  for (int i = 0; i < 8; ++i) {
+    up = std::nextafter(up, HUGE_VAL);
+    down = std::nextafter(down, -HUGE_VAL);
+    if (deg2rad(up) == rad) return up;
+    if (deg2rad(down) == rad) return down;
+  }
+  return d;
+}
+
 void xy(YAML::Emitter& e, const Vec2& p) {
   e << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << YAML::EndSeq;
 }
 
 void agent_keys(YAML::Emitter& e, const AgentSpec& a) {
   e << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginSeq << a.pose.p.x()
-    << a.pose.p.y() << rad2deg(a.pose.heading) << YAML::EndSeq;
+    << a.pose.p.y() << exact_deg(a.pose.heading) << YAML::EndSeq;
   e << YAML::Key << "radius" << YAML::Value << a.radius;
   e << YAML::Key << "max_step" << YAML::Value << a.max_step;
   e << YAML::Key << "sensing_range" << YAML::Value << a.sensing_range;
@@ -71,7 +86,7 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
           xy(e, o.center);
           e << YAML::Key << "size" << YAML::Value;
           xy(e, o.size);
-          e << YAML::Key << "angle_deg" << YAML::Value << rad2deg(o.angle) << YAML::EndMap;
+          e << YAML::Key << "angle_deg" << YAML::Value << exact_deg(o.angle) << YAML::EndMap;
           break;
         case Obstacle::Kind::Circle:
           e << YAML::Key << "circle" << YAML::Value << YAML::BeginMap << YAML::Key << "center"
@@ -119,6 +134,13 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
       e << YAML::EndMap;
     }
     e << YAML::EndSeq;
+  }
+  // Still to be drawn (a drawn world has none: what was drawn is in its values above).
+  if (!w.randomize.empty()) {
+    e << YAML::Key << "randomize" << YAML::Value << YAML::BeginMap;
+    for (const auto& r : w.randomize)
+      e << YAML::Key << r.key << YAML::Value << YAML::Flow << YAML::Load(r.text);
+    e << YAML::EndMap;
   }
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

@@ -21,8 +21,10 @@ bool is_name_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
 }
 
-// KEY := name ('[' digits ']')* ('.' name ('[' digits ']')*)*
-std::vector<PathStep> parse_key(const std::string& key, const std::string& origin) {
+// KEY := name ('[' digits ']')* ('.' name ('[' digits ']')*)*, with '[*]' as an index when
+// `wildcard`.
+std::vector<PathStep> parse_key(const std::string& key, const std::string& origin,
+                                bool wildcard = false) {
   auto fail = [&](size_t at, const std::string& problem) {
     throw InputError(origin, 1, static_cast<int>(at) + 1, key, problem);
   };
@@ -36,14 +38,20 @@ std::vector<PathStep> parse_key(const std::string& key, const std::string& origi
         fail(i, std::string("unexpected character '") + key[i] + "' in key path");
       fail(i, "expected a key name (letters, digits, '_' or '-')");
     }
-    steps.push_back({false, key.substr(start, i - start), 0, static_cast<int>(start) + 1});
+    steps.push_back({false, false, key.substr(start, i - start), 0, static_cast<int>(start) + 1});
     while (i < key.size() && key[i] == '[') {
       const size_t open = i++;
+      if (wildcard && i < key.size() && key[i] == '*') {
+        if (i + 1 == key.size() || key[i + 1] != ']') fail(i + 1, "expected ']' after '[*'");
+        steps.push_back({true, true, "", 0, static_cast<int>(open) + 1});
+        i += 2;
+        continue;
+      }
       const size_t digits = i;
       while (i < key.size() && std::isdigit(static_cast<unsigned char>(key[i]))) ++i;
       if (i == digits) fail(i, "expected a list index (digits) after '['");
       if (i == key.size() || key[i] != ']') fail(i, "expected ']' after the list index");
-      PathStep step{true, "", 0, static_cast<int>(open) + 1};
+      PathStep step{true, false, "", 0, static_cast<int>(open) + 1};
       const auto res = std::from_chars(key.data() + digits, key.data() + i, step.index);
       if (res.ec != std::errc()) fail(digits, "list index is too large");
       steps.push_back(step);
@@ -58,7 +66,7 @@ std::vector<PathStep> parse_key(const std::string& key, const std::string& origi
 std::string canonical_path(const std::vector<PathStep>& steps) {
   std::string path;
   for (const auto& s : steps)
-    path = s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
+    path = s.any ? path + "[*]" : s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
   return path;
 }
 
@@ -76,6 +84,14 @@ bool has_key(const YAML::Node& map, const std::string& key) {
 }
 
 }  // namespace
+
+std::vector<PathStep> parse_key_path(const std::string& key, const std::string& origin,
+                                     bool wildcard) {
+  if (key.empty()) throw InputError(origin, 1, 1, "", "expected a key path");
+  return parse_key(key, origin, wildcard);
+}
+
+std::string key_path_text(const std::vector<PathStep>& steps) { return canonical_path(steps); }
 
 Override parse_override(const std::string& text) {
   Override ov;
@@ -101,11 +117,11 @@ Override parse_override(const std::string& text) {
   return ov;
 }
 
-void apply_override(YAML::Node root, Override& ov) {
+void apply_override(YAML::Node root, Override& ov) { apply_override_from(root, ov, 0, ""); }
+
+void apply_override_from(YAML::Node cur, Override& ov, size_t from, std::string path) {
   const std::string origin = ov.origin();
-  YAML::Node cur = root;
-  std::string path;
-  for (size_t i = 0; i < ov.steps.size(); ++i) {
+  for (size_t i = from; i < ov.steps.size(); ++i) {
     const PathStep& step = ov.steps[i];
     const bool last = i + 1 == ov.steps.size();
     const std::string here = path.empty() ? "the top level" : "'" + path + "'";

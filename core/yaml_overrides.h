@@ -15,6 +15,7 @@ namespace hunt {
 // One step of a key path: a map key, or a list index.
 struct PathStep {
   bool is_index = false;
+  bool any = false;  // `[*]`: every element of the list (randomize keys only)
   std::string key;
   size_t index = 0;
   int column = 1;  // 1-based column of the step in the override text
@@ -42,9 +43,18 @@ std::string key_path_index(const std::string& parent, size_t index);
 // Parses "KEY=VALUE"; throws InputError naming the override on a malformed key or value.
 Override parse_override(const std::string& text);
 
+// Parses a key path alone; `[*]` is accepted only with `wildcard`. Errors name `origin`,
+// line 1 and the column in `key`.
+std::vector<PathStep> parse_key_path(const std::string& key, const std::string& origin,
+                                     bool wildcard);
+// The canonical spelling of steps ("robots[0].pose", "robots[*].pose").
+std::string key_path_text(const std::vector<PathStep>& steps);
+
 // Writes ov.value at ov.path in `root` (a map), creating missing intermediate maps
 // (a null value counts as missing) and recording them in ov.created. A list index past
 // the end, or a step through a scalar or a list by name, throws InputError.
 void apply_override(YAML::Node root, Override& ov);
+// The same from step `from` on, with `cur` the node at `path` (the first `from` steps).
+void apply_override_from(YAML::Node cur, Override& ov, size_t from, std::string path);
 
 }  // namespace hunt

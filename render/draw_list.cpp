@@ -123,7 +123,21 @@ void DrawList::fill_path(std::vector<std::vector<Vec2>> rings, const Color& fill
 }
 
 void DrawList::append(const DrawList& other) {
+  const size_t base = items_.size();
+  for (const Mark& m : other.marks_) marks_.push_back({base + m.from, m.layer, m.agent});
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+}
+
+void DrawList::mark(std::string layer, int agent) {
+  if (!marks_.empty() && marks_.back().from == items_.size()) marks_.pop_back();  // empty range
+  marks_.push_back({items_.size(), std::move(layer), agent});
+}
+
+DrawList::Mark DrawList::mark_of(size_t i) const {
+  auto it = std::upper_bound(marks_.begin(), marks_.end(), i,
+                             [](size_t v, const Mark& m) { return v < m.from; });
+  if (it == marks_.begin()) return {};
+  return *std::prev(it);
 }
 
 std::vector<std::vector<Vec2>> dash_polyline(const std::vector<Vec2>& pts,

@@ -177,13 +177,29 @@ class DrawList {
   void push_clip(const Rect& r) { items_.push_back(ClipPush{r}); }
   void pop_clip() { items_.push_back(ClipPop{}); }
 
-  // Appends another list's items (its size and background are ignored).
+  // Appends another list's items (its size and background are ignored) and its marks.
   void append(const DrawList& other);
+
+  // Labels for what the items are, for a consumer that shows parts of a picture separately
+  // (`hunt view` redraws the agents each step but the walls once, and toggles overlays). The
+  // items appended after mark(layer, agent) belong to that layer (and agent index, -1 for
+  // none) until the next mark; items before the first mark have layer "". The drawing
+  // backends ignore marks, so marking never changes a picture.
+  struct Mark {
+    size_t from = 0;     // index of the first item of the range
+    std::string layer;
+    int agent = -1;
+  };
+  void mark(std::string layer, int agent = -1);
+  const std::vector<Mark>& marks() const { return marks_; }
+  // The mark covering item i (a default Mark when none does).
+  Mark mark_of(size_t i) const;
 
  private:
   int width_ = 0, height_ = 0;
   Color background_ = colors::white;
   std::vector<Item> items_;
+  std::vector<Mark> marks_;  // ascending `from`
 };
 
 // Splits a polyline into its dashes (SVG semantics: the pattern starts at the first point and

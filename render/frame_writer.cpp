@@ -43,7 +43,7 @@ void FrameWriter::rethrow() {
   }
 }
 
-void FrameWriter::write(const DrawList& list) {
+void FrameWriter::write(const DrawList& list, int number) {
   Image img;
   {
     std::unique_lock<std::mutex> lock(mu_);
@@ -59,7 +59,8 @@ void FrameWriter::write(const DrawList& list) {
     for (int i = 0; i < opt_.workers; ++i) threads_.emplace_back([this] { work(); });
   can_push_.wait(lock, [&] { return static_cast<int>(jobs_.size()) < opt_.queue || error_; });
   rethrow();
-  jobs_.push_back(Job{next_++, std::move(img)});
+  jobs_.push_back(Job{number, std::move(img)});
+  ++next_;
   can_pop_.notify_one();
 }
 

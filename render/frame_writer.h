@@ -36,13 +36,16 @@ class FrameWriter {
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
-  // Renders `list` now and queues its PNG as the next frame. Throws the first error a worker
-  // met (and RenderError from GL).
-  void write(const DrawList& list);
+  // Renders `list` now and queues its PNG as frame `number` (the file PREFIX + `number` with
+  // `digits` digits: the pipelines of runs number frames by their step). Throws the first
+  // error a worker met (and RenderError from GL).
+  void write(const DrawList& list, int number);
+  // The same as frame number frames(): frames numbered one after another from 0.
+  void write(const DrawList& list) { write(list, next_); }
   // Waits until every queued frame is on disk; rethrows the first error.
   void finish();
 
-  int frames() const { return next_; }
+  int frames() const { return next_; }  // frames written so far
   uint64_t bytes() const;  // PNG bytes written so far
   std::string path_for(int index) const;
   const FrameWriterOptions& options() const { return opt_; }

@@ -204,6 +204,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
   const Color ink = Color::rgb(0x222222);
 
   // ---- world area ----
+  d.mark("static");  // what depends on the view only: frame, grid, walls, obstacles
   d.rect({std::floor(vp.x0) + 0.5, std::floor(vp.y0) + 0.5, std::floor(vp.x1) + 0.5, std::floor(vp.y1) + 0.5},
          std::nullopt, Stroke(Color::rgb(0xd0d0d0), 1.0));
   d.push_clip(vp);
@@ -253,12 +254,14 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
       std::vector<Vec2> pts = simplify_polyline(px, 0.4);
       const SceneAgent& a = frame.agents[i];
       const Color c = a.evader ? kEvaderColor.with_alpha(0.55f) : Color::rgb(0x3c4b5c, 0.45f);
+      d.mark("trails", static_cast<int>(i));
       d.polyline(std::move(pts), Stroke(c, std::max(1.0, 1.4 * k)));
     }
   }
   if (ov.sensors) {
     for (const auto& a : frame.agents) {
       if (!a.scan || a.failed) continue;
+      d.mark("sensors", static_cast<int>(&a - frame.agents.data()));
       const Vec2 c = view.to_px(a.pose.p);
       const double range_px = view.len(a.scan->range);
       for (int t = 0; t < kSectors; ++t) {
@@ -287,6 +290,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     }
   }
   if (ov.circles) {
+    d.mark("circles");
     for (const auto& ci : frame.circles) {
       const Vec2 c = view.to_px(ci.center);
       const double r = view.len(ci.radius);
@@ -303,6 +307,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
   }
   if (ov.fan && !frame.agents.empty() && frame.agents.back().evader) {
     const SceneAgent& e = frame.agents.back();
+    d.mark("fan", static_cast<int>(frame.agents.size()) - 1);
     const Vec2 c = view.to_px(e.pose.p);
     const double r0 = rpx(e), r1 = r0 + std::max(view.len(3 * e.radius), 22 * k);
     for (double dir : frame.evader_directions) {
@@ -313,6 +318,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
   if (ov.ideal) {
     for (const auto& a : frame.agents) {
       if (!a.ideal || a.evader || a.failed) continue;
+      d.mark("ideal", static_cast<int>(&a - frame.agents.data()));
       const Vec2 p = view.to_px(a.pose.p), q = view.to_px(*a.ideal);
       const Color c = darker(agent_color(a), 0.2f);
       d.line(p, q, Stroke(c.with_alpha(0.85f), 1.2 * k, {4 * k, 3 * k}));
@@ -325,6 +331,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     const SceneAgent* ev = !frame.agents.empty() && frame.agents.back().evader ? &frame.agents.back() : nullptr;
     for (const auto& a : frame.agents) {
       if (a.evader || a.kinematics != Kinematics::Differential) continue;
+      d.mark("rod", static_cast<int>(&a - frame.agents.data()));
       const Vec2 p = view.to_px(a.pose.p);
       const Color rc = Color::rgb(0x6a3d9a);
       if (ev) {
@@ -357,6 +364,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
 
   // ---- agents ----
   for (const auto& a : frame.agents) {
+    d.mark("agent", static_cast<int>(&a - frame.agents.data()));
     const Vec2 c = view.to_px(a.pose.p);
     const double r = rpx(a);
     const Color fill = agent_color(a);
@@ -374,12 +382,16 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
       ts.valign = VAlign::Bottom;
       d.text(c + Vec2(r * 0.75 + 1.5 * k, -r * 0.75 - 1 * k), std::to_string(a.id), ts);
     }
-    if (ov.leader && !a.evader && a.id == frame.leader && frame.leader > 0)
+    if (ov.leader && !a.evader && a.id == frame.leader && frame.leader > 0) {
+      d.mark("leader", static_cast<int>(&a - frame.agents.data()));
       d.stroke_circle(c, r + 4 * k, Stroke(Color::rgb(0xe6a800), 2.5 * k));
+    }
   }
+  d.mark("static");
   d.pop_clip();
 
   // ---- header ----
+  d.mark("header");
   if (opt.header) {
     TextStyle ts;
     ts.size = 15 * k;
@@ -396,6 +408,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     d.text({opt.width - 8 * k, y}, right, ts);
   }
   // ---- legend ----
+  d.mark("legend");
   if (opt.legend) {
     struct Entry {
       Color fill;

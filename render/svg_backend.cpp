@@ -119,99 +119,112 @@ std::string wedge_path(const WedgeItem& w) {
 
 }  // namespace
 
-std::string to_svg(const DrawList& list) {
+std::string svg_element(const Item& item, const std::string& attrs) {
   std::string o;
-  o.reserve(4096 + list.size() * 96);
-  const std::string W = std::to_string(list.width()), H = std::to_string(list.height());
-  o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  if (const auto* c = std::get_if<CircleItem>(&item)) {
+    o += "<circle" + attrs + " cx=\"" + svg_num(c->c.x()) + "\" cy=\"" + svg_num(c->c.y()) + "\" r=\"" +
+         svg_num(c->r) + "\"";
+    paint(o, "fill", c->fill);
+    stroke_attrs(o, c->stroke, c->stroke_width);
+    o += "/>\n";
+  } else if (const auto* pg = std::get_if<PolygonItem>(&item)) {
+    o += "<polygon" + attrs;
+    points(o, pg->pts);
+    paint(o, "fill", pg->fill);
+    stroke_attrs(o, pg->stroke, pg->stroke_width);
+    o += "/>\n";
+  } else if (const auto* pl = std::get_if<PolylineItem>(&item)) {
+    o += "<polyline" + attrs;
+    points(o, pl->pts);
+    o += " fill=\"none\"";
+    stroke_attrs(o, pl->stroke.color, pl->stroke.width);
+    o += " stroke-linecap=\"round\" stroke-linejoin=\"round\"";
+    if (!pl->stroke.dash.empty()) {
+      o += " stroke-dasharray=\"";
+      for (size_t i = 0; i < pl->stroke.dash.size(); ++i) {
+        if (i) o += ' ';
+        o += svg_num(pl->stroke.dash[i]);
+      }
+      o += '"';
+    }
+    o += "/>\n";
+  } else if (const auto* w = std::get_if<WedgeItem>(&item)) {
+    o += "<path" + attrs + " d=\"" + wedge_path(*w) + "\"";
+    if (w->r_inner > 0 && w->a1 - w->a0 >= kTwoPi - 1e-9) o += " fill-rule=\"evenodd\"";
+    paint(o, "fill", w->fill);
+    stroke_attrs(o, w->stroke, w->stroke_width);
+    o += "/>\n";
+  } else if (const auto* t = std::get_if<TextItem>(&item)) {
+    const Font& font = default_font();
+    const TextStyle& s = t->style;
+    const double dy = font.valign_offset(s.valign, s.size);
+    o += "<text" + attrs + " xml:space=\"preserve\" x=\"" + svg_num(t->pos.x()) + "\" y=\"" +
+         svg_num(t->pos.y() + dy) + "\" font-size=\"" + svg_num(s.size) + "\"";
+    if (s.anchor == Anchor::Center) o += " text-anchor=\"middle\"";
+    if (s.anchor == Anchor::Right) o += " text-anchor=\"end\"";
+    if (s.bold) o += " font-weight=\"bold\"";
+    paint(o, "fill", s.color);
+    if (std::abs(s.rotation) > 1e-9)
+      o += " transform=\"rotate(" + svg_num(-rad2deg(s.rotation)) + " " + svg_num(t->pos.x()) + " " +
+           svg_num(t->pos.y()) + ")\"";
+    o += ">";
+    const auto runs = parse_markup(t->text, s.markup);
+    if (runs.size() == 1 && runs[0].scale == 1.0 && runs[0].shift == 0.0) {
+      o += escape(runs[0].utf8);
+    } else {
+      double shift = 0;  // current baseline shift, px
+      for (const TextRun& r : runs) {
+        const double target = std::round(r.shift * s.size);
+        o += "<tspan";
+        if (r.scale != 1.0) o += " font-size=\"" + svg_num(s.size * r.scale) + "\"";
+        if (target != shift) o += " dy=\"" + svg_num(target - shift) + "\"";
+        o += ">" + escape(r.utf8) + "</tspan>";
+        shift = target;
+      }
+    }
+    o += "</text>\n";
+  } else if (const auto* p = std::get_if<PathItem>(&item)) {
+    o += "<path" + attrs + " d=\"";
+    for (const auto& ring : p->rings) {
+      for (size_t i = 0; i < ring.size(); ++i)
+        o += (i ? "L" : "M") + svg_num(ring[i].x()) + " " + svg_num(ring[i].y());
+      o += "Z";
+    }
+    o += "\" fill-rule=\"evenodd\"";
+    paint(o, "fill", p->fill);
+    o += "/>\n";
+  }
+  return o;
+}
+
+std::string svg_clip_def(const Rect& r, const std::string& id) {
+  const double x0 = std::round(r.x0), y0 = std::round(r.y0), x1 = std::round(r.x1), y1 = std::round(r.y1);
+  return "<clipPath id=\"" + id + "\"><rect x=\"" + svg_num(x0) + "\" y=\"" + svg_num(y0) +
+         "\" width=\"" + svg_num(std::max(0.0, x1 - x0)) + "\" height=\"" +
+         svg_num(std::max(0.0, y1 - y0)) + "\"/></clipPath>\n";
+}
+
+std::string svg_open(int width, int height, const Color& background) {
+  std::string o;
+  const std::string W = std::to_string(width), H = std::to_string(height);
   o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + W + "\" height=\"" + H +
        "\" viewBox=\"0 0 " + W + " " + H + "\" font-family=\"DejaVu Sans, sans-serif\">\n";
   o += "<rect x=\"0\" y=\"0\" width=\"" + W + "\" height=\"" + H + "\"";
-  paint(o, "fill", list.background());
+  paint(o, "fill", background);
   o += "/>\n";
+  return o;
+}
+
+std::string to_svg(const DrawList& list) {
+  std::string o;
+  o.reserve(4096 + list.size() * 96);
+  o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  o += svg_open(list.width(), list.height(), list.background());
   int clip_id = 0, open_groups = 0;
-  Font* font = nullptr;
   for (const Item& item : list.items()) {
-    if (const auto* c = std::get_if<CircleItem>(&item)) {
-      o += "<circle cx=\"" + svg_num(c->c.x()) + "\" cy=\"" + svg_num(c->c.y()) + "\" r=\"" +
-           svg_num(c->r) + "\"";
-      paint(o, "fill", c->fill);
-      stroke_attrs(o, c->stroke, c->stroke_width);
-      o += "/>\n";
-    } else if (const auto* pg = std::get_if<PolygonItem>(&item)) {
-      o += "<polygon";
-      points(o, pg->pts);
-      paint(o, "fill", pg->fill);
-      stroke_attrs(o, pg->stroke, pg->stroke_width);
-      o += "/>\n";
-    } else if (const auto* pl = std::get_if<PolylineItem>(&item)) {
-      o += "<polyline";
-      points(o, pl->pts);
-      o += " fill=\"none\"";
-      stroke_attrs(o, pl->stroke.color, pl->stroke.width);
-      o += " stroke-linecap=\"round\" stroke-linejoin=\"round\"";
-      if (!pl->stroke.dash.empty()) {
-        o += " stroke-dasharray=\"";
-        for (size_t i = 0; i < pl->stroke.dash.size(); ++i) {
-          if (i) o += ' ';
-          o += svg_num(pl->stroke.dash[i]);
-        }
-        o += '"';
-      }
-      o += "/>\n";
-    } else if (const auto* w = std::get_if<WedgeItem>(&item)) {
-      o += "<path d=\"" + wedge_path(*w) + "\"";
-      if (w->r_inner > 0 && w->a1 - w->a0 >= kTwoPi - 1e-9) o += " fill-rule=\"evenodd\"";
-      paint(o, "fill", w->fill);
-      stroke_attrs(o, w->stroke, w->stroke_width);
-      o += "/>\n";
-    } else if (const auto* t = std::get_if<TextItem>(&item)) {
-      if (!font) font = &default_font();
-      const TextStyle& s = t->style;
-      const double dy = font->valign_offset(s.valign, s.size);
-      o += "<text xml:space=\"preserve\" x=\"" + svg_num(t->pos.x()) + "\" y=\"" + svg_num(t->pos.y() + dy) +
-           "\" font-size=\"" + svg_num(s.size) + "\"";
-      if (s.anchor == Anchor::Center) o += " text-anchor=\"middle\"";
-      if (s.anchor == Anchor::Right) o += " text-anchor=\"end\"";
-      if (s.bold) o += " font-weight=\"bold\"";
-      paint(o, "fill", s.color);
-      if (std::abs(s.rotation) > 1e-9)
-        o += " transform=\"rotate(" + svg_num(-rad2deg(s.rotation)) + " " + svg_num(t->pos.x()) +
-             " " + svg_num(t->pos.y()) + ")\"";
-      o += ">";
-      const auto runs = parse_markup(t->text, s.markup);
-      if (runs.size() == 1 && runs[0].scale == 1.0 && runs[0].shift == 0.0) {
-        o += escape(runs[0].utf8);
-      } else {
-        double shift = 0;  // current baseline shift, px
-        for (const TextRun& r : runs) {
-          const double target = std::round(r.shift * s.size);
-          o += "<tspan";
-          if (r.scale != 1.0) o += " font-size=\"" + svg_num(s.size * r.scale) + "\"";
-          if (target != shift) o += " dy=\"" + svg_num(target - shift) + "\"";
-          o += ">" + escape(r.utf8) + "</tspan>";
-          shift = target;
-        }
-      }
-      o += "</text>\n";
-    } else if (const auto* p = std::get_if<PathItem>(&item)) {
-      o += "<path d=\"";
-      for (const auto& ring : p->rings) {
-        for (size_t i = 0; i < ring.size(); ++i)
-          o += (i ? "L" : "M") + svg_num(ring[i].x()) + " " + svg_num(ring[i].y());
-        o += "Z";
-      }
-      o += "\" fill-rule=\"evenodd\"";
-      paint(o, "fill", p->fill);
-      o += "/>\n";
-    } else if (const auto* cp = std::get_if<ClipPush>(&item)) {
-      const Rect& r = cp->rect;
-      const double x0 = std::round(r.x0), y0 = std::round(r.y0), x1 = std::round(r.x1),
-                   y1 = std::round(r.y1);
+    if (const auto* cp = std::get_if<ClipPush>(&item)) {
       const std::string id = "c" + std::to_string(++clip_id);
-      o += "<clipPath id=\"" + id + "\"><rect x=\"" + svg_num(x0) + "\" y=\"" + svg_num(y0) +
-           "\" width=\"" + svg_num(std::max(0.0, x1 - x0)) + "\" height=\"" +
-           svg_num(std::max(0.0, y1 - y0)) + "\"/></clipPath>\n";
+      o += svg_clip_def(cp->rect, id);
       o += "<g clip-path=\"url(#" + id + ")\">\n";
       ++open_groups;
     } else if (std::holds_alternative<ClipPop>(item)) {
@@ -219,6 +232,8 @@ std::string to_svg(const DrawList& list) {
         o += "</g>\n";
         --open_groups;
       }
+    } else {
+      o += svg_element(item);
     }
   }
   while (open_groups-- > 0) o += "</g>\n";

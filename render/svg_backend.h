@@ -18,6 +18,14 @@ namespace hunt::render {
 
 std::string to_svg(const DrawList& list);
 
+// The pieces to_svg is made of, for pages that assemble a picture from parts (`hunt view`):
+// one drawn item as its element (clip items give ""), `attrs` (e.g. ` class="x"`, with its
+// leading space) put right after the tag name; a clip rectangle as a <clipPath> with that id;
+// the opening <svg ...> tag with the background rectangle (close with "</svg>\n").
+std::string svg_element(const Item& item, const std::string& attrs = "");
+std::string svg_clip_def(const Rect& r, const std::string& id);
+std::string svg_open(int width, int height, const Color& background);
+
 // Fixed number formatting used throughout the SVG ("12.5", "3", "-0.25").
 std::string svg_num(double v);
 

@@ -1,12 +1,16 @@
 name: bcsla-fig7-env1
 description: >-
   Seed 000 Fig. 7(a): steps to capture against the initial distance d for the four
-  approaches in Simulation 2's environment 1. d is the evader's x (evader.pose[0]); the
-  evader faces the robots (heading 180). A timeout at max_steps is a failure (a missing
-  point in the figure). scripts/bcsla_fig7.sh runs the same experiment with the heading
-  also varied by seed.
+  approaches in Simulation 2's environment 1. d is the evader's x (evader.pose[0]). The
+  paper leaves the evader's initial heading free, so each seed draws it uniformly in
+  [0, 360) (randomize: the same heading for every approach and d at one seed, so the
+  approaches are compared on the same starts). A timeout at max_steps is a failure (a
+  missing point in the figure). scripts/bcsla_fig7.sh runs the same experiment with the
+  heading set from the seed instead.
 world: ../worlds/bcsla_sim2_env1.yaml
 grid:
   team.strategy: [bcsla, bcslf, dsla, dslf]
   evader.pose[0]: [3, 5, 7, 9, 11, 13, 15]
+randomize:
+  evader.pose[2]: {uniform: [0, 360]}
 seeds: {from: 1, count: 20}

@@ -470,9 +470,16 @@ DrawList environment(const Context& ctx, const std::string& file, const std::str
 struct Fig7Point {
   double d = 0;
   long runs = 0, captured = 0;
-  double mean_steps = std::numeric_limits<double>::quiet_NaN();  // NaN: nothing captured
-  double rate = 0, lo = 0, hi = 0;                               // capture rate, Wilson 95%
+  // Kaplan–Meier median steps to capture (timeouts censored) and its 95% interval; NaN
+  // where the curve or the band does not come down to 1/2 within the runs.
+  double km = std::numeric_limits<double>::quiet_NaN();
+  double km_lo = std::numeric_limits<double>::quiet_NaN(), km_hi = km_lo;
+  double rate = 0, lo = 0, hi = 0;  // capture rate, Wilson 95%
 };
+
+double number_or_nan(const std::string& f) {
+  return f.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(f);
+}
 
 // aggregate.csv → approach → points by d (the evader's x; the robots start at the origin).
 std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::path& csv) {
@@ -486,8 +493,9 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
     throw std::runtime_error(csv.string() + ": no column '" + name + "' (not a Fig. 7 sweep?)");
   };
   const size_t c_team = col("team.strategy"), c_d = col("evader.pose[0]"), c_runs = col("runs"),
-               c_cap = col("captured"), c_mean = col("mean_steps"), c_rate = col("capture_rate"),
-               c_lo = col("capture_ci95_low"), c_hi = col("capture_ci95_high");
+               c_cap = col("captured"), c_km = col("km_median_steps"),
+               c_km_lo = col("km_median_ci95_low"), c_km_hi = col("km_median_ci95_high"),
+               c_rate = col("capture_rate"), c_lo = col("capture_ci95_low"), c_hi = col("capture_ci95_high");
   std::map<std::string, std::vector<Fig7Point>> out;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = csv_split(line);
@@ -496,7 +504,9 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
     p.d = std::stod(f[c_d]);
     p.runs = std::stol(f[c_runs]);
     p.captured = std::stol(f[c_cap]);
-    if (!f[c_mean].empty()) p.mean_steps = std::stod(f[c_mean]);
+    p.km = number_or_nan(f[c_km]);
+    p.km_lo = number_or_nan(f[c_km_lo]);
+    p.km_hi = number_or_nan(f[c_km_hi]);
     p.rate = std::stod(f[c_rate]);
     p.lo = std::stod(f[c_lo]);
     p.hi = std::stod(f[c_hi]);
@@ -507,9 +517,25 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
   return out;
 }
 
-// Figs. 7a/7b: steps to capture against the initial distance d for the four approaches
-// (mean over the captured runs; no point where an approach captured nothing), with the
-// capture rate and its Wilson 95% interval below, from the sweep's results.
+// An error bar at x from a to b (pixels); an open end (the interval not closed within the
+// runs) is drawn as an arrowhead at the top of the axes instead of a cap.
+void error_bar(DrawList& d, const Vec2& a, const Vec2& b, bool open_top, const Color& c) {
+  const Stroke st(c, 1.4);
+  d.line(a, b, st);
+  d.line(a - Vec2(4, 0), a + Vec2(4, 0), st);
+  if (open_top) {
+    d.line(b, b + Vec2(-4, 6), st);
+    d.line(b, b + Vec2(4, 6), st);
+  } else {
+    d.line(b - Vec2(4, 0), b + Vec2(4, 0), st);
+  }
+}
+
+// Figs. 7a/7b: the paper's quantity, steps to capture against the initial distance d, for
+// the four approaches, with failures kept: the Kaplan–Meier median (a timeout is censored at
+// its steps) with its 95% interval, and captures/runs written at every point (at the foot of
+// the axes where the median is not reached); below, the capture rate with its Wilson 95%
+// interval. All from the sweep's aggregate.csv.
 DrawList fig7(const Context& ctx, const std::string& stem, const std::string& env) {
   const auto data = read_fig7(sweep_aggregate(ctx, stem));
   const std::vector<std::pair<std::string, std::string>> approaches = {
@@ -521,16 +547,18 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
   for (const auto& [team, pts] : data)
     for (const auto& p : pts) {
       dmin = std::min(dmin, p.d), dmax = std::max(dmax, p.d), runs = std::max(runs, p.runs);
-      if (!std::isnan(p.mean_steps)) smax = std::max(smax, p.mean_steps);
+      for (double v : {p.km, p.km_hi})
+        if (!std::isnan(v)) smax = std::max(smax, v);
     }
   if (data.empty()) throw std::runtime_error(stem + ": the sweep has no results");
   const double pad = std::max(0.5, 0.06 * (dmax - dmin));
+  const double top = smax > 0 ? smax * 1.35 : 1.0;  // room for the legend
   Plot steps, rate;
   steps.title = "Fig. 7(" + std::string(stem.back() == '1' ? "a" : "b") + "): " + env +
-                " — steps to capture vs d (" + std::to_string(runs) + " seeds per point)";
-  steps.ylabel = "steps to capture (mean of captured runs)";
+                " — steps to capture vs d (n = " + std::to_string(runs) + " seeds per point)";
+  steps.ylabel = "steps to capture (Kaplan–Meier median, 95% CI)";
   steps.xlim = rate.xlim = std::make_pair(dmin - pad, dmax + pad);
-  steps.ylim = std::make_pair(0.0, smax > 0 ? smax * 1.4 : 1.0);  // room for the legend
+  steps.ylim = std::make_pair(0.0, top);
   steps.legend = render::LegendPos::TopLeft;
   rate.xlabel = "initial distance d (m)";
   rate.ylabel = "capture rate (95% CI)";
@@ -548,18 +576,33 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
     r.label.clear();
     const double dx = (static_cast<double>(i) - 1.5) * 0.12;  // side by side at each d
     for (const auto& p : it->second) {
-      s.points.emplace_back(p.d, p.mean_steps);  // NaN: a missing point, the line breaks
+      s.points.emplace_back(p.d + dx, p.km);  // NaN: median not reached, the line breaks
       r.points.emplace_back(p.d + dx, p.rate);
     }
     steps.add(s);
     rate.add(r);
-    rate.extras.push_back([pts = it->second, dx, c = s.color](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+    steps.extras.push_back([pts = it->second, dx, i, top, c = s.color](
+                               DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+      TextStyle ts;
+      ts.size = 10;
+      ts.color = c;
+      ts.anchor = Anchor::Center;
+      ts.markup = false;
       for (const auto& p : pts) {
-        const Vec2 a = px({p.d + dx, p.lo}), b = px({p.d + dx, p.hi});
-        d.line(a, b, Stroke(c, 1.4));
-        d.line(a - Vec2(4, 0), a + Vec2(4, 0), Stroke(c, 1.4));
-        d.line(b - Vec2(4, 0), b + Vec2(4, 0), Stroke(c, 1.4));
+        const std::string cn = std::to_string(p.captured) + "/" + std::to_string(p.runs);
+        if (std::isnan(p.km)) {  // fewer than half captured: say so at the foot, staggered
+          d.text(px({p.d + dx, 0.0}) + Vec2(0, -6.0 - 11.0 * static_cast<double>(i)), cn, ts);
+          continue;
+        }
+        const bool open = std::isnan(p.km_hi);
+        const Vec2 a = px({p.d + dx, std::isnan(p.km_lo) ? p.km : p.km_lo});
+        const Vec2 b = px({p.d + dx, open ? top : p.km_hi});
+        error_bar(d, a, b, open, c);
+        d.text(px({p.d + dx, p.km}) + Vec2(0, 16), cn, ts);
       }
+    });
+    rate.extras.push_back([pts = it->second, dx, c = s.color](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+      for (const auto& p : pts) error_bar(d, px({p.d + dx, p.lo}), px({p.d + dx, p.hi}), false, c);
     });
   }
   DrawList d(900, 900);
@@ -602,9 +645,12 @@ void add_bcsla_figures(Registry& r) {
          }});
   r.add({"bcsla-fig7a",
          "Seed 000, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
-         "for BCSLA, BCSLF, DSLA and DSLF (mean over the captured runs of sweeps/bcsla_fig7_env1.yaml; "
-         "a missing point: that approach captured in none of the runs), and below, each approach's "
-         "capture rate with its Wilson 95% interval.",
+         "for BCSLA, BCSLF, DSLA and DSLF, from sweeps/bcsla_fig7_env1.yaml (the evader's initial "
+         "heading drawn per seed): the Kaplan–Meier median steps to capture, a timeout counted as "
+         "censored at max_steps, with its 95% interval (an arrow: the interval stays open within the "
+         "runs); captures/runs written at every point, at the foot of the axes where fewer than half "
+         "capture and the median is not reached. Below, each approach's capture rate with its "
+         "Wilson 95% interval.",
          [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
          {"bcsla_fig7_env1"}});
   r.add({"bcsla-fig7b",

@@ -141,9 +141,9 @@ TEST(Figures, UnknownIdIsExit2WithASuggestion) {
   EXPECT_NE(p.out.find("did you mean 'bcsla-fig3'"), std::string::npos) << p.out;
 }
 
-// Fig. 7 plots the sweep's aggregate: the mean steps of captured runs per approach and d, no
-// point where an approach captured nothing, and the capture rates; a complete result is not
-// run again.
+// Fig. 7 plots the sweep's aggregate: the Kaplan–Meier median steps per approach and d with
+// captures/runs written at every point (failures visible, not dropped), and the capture
+// rates; a complete result is not run again.
 TEST(Figures, Fig7PlotsTheSweepAggregate) {
   const hunt::figures::Context c = ctx();
   const fs::path agg = hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1");
@@ -151,18 +151,27 @@ TEST(Figures, Fig7PlotsTheSweepAggregate) {
   ASSERT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 4 * 2 * 2);
   EXPECT_EQ(hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1"), agg);
   EXPECT_EQ(slurp(c.results / "bcsla_fig7_env1/results.csv"), results);  // nothing re-run
-  // Every point's mean_steps is a label-free number in the aggregate; count the captured ones.
   std::ifstream in(agg);
   std::string line;
   std::getline(in, line);
-  int with_steps = 0, without = 0;
+  const auto head = hunt::csv_split(line);
+  const auto col = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  ASSERT_LT(col("km_median_steps"), head.size());
+  std::vector<std::string> counts;  // "captured/runs" of every point
   while (std::getline(in, line)) {
     const auto f = hunt::csv_split(line);
-    (f[13].empty() ? without : with_steps)++;
+    counts.push_back(f[col("captured")] + "/" + f[col("runs")]);
   }
-  EXPECT_EQ(with_steps + without, 8);
+  EXPECT_EQ(counts.size(), 8u);
   const hunt::render::DrawList list = hunt::figures::registry().find("bcsla-fig7a")->make(c);
   EXPECT_GT(list.size(), 0u);
+  size_t labels = 0;  // every point says its captures and n, plotted or not
+  for (const auto& item : list.items())
+    if (const auto* t = std::get_if<hunt::render::TextItem>(&item))
+      labels += std::count(counts.begin(), counts.end(), t->text) > 0;
+  EXPECT_EQ(labels, counts.size());
   // The legend names the four approaches.
   for (const char* name : {"BCSLA", "BCSLF", "DSLA", "DSLF"}) EXPECT_TRUE(has_text(list, name)) << name;
 }

@@ -62,10 +62,12 @@ TEST(Frames, RunWritesEveryKthStepAndTheLast) {
                           (d / "x").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const auto f = frames_in(d / "x/frames");
-  // Steps 0, 7, 14, 21, 28 and the last one, 30.
+  // Steps 0, 7, 14, 21, 28 and the last one, 30, each named by its step.
   ASSERT_EQ(f.size(), 6u);
-  EXPECT_EQ(f.front().filename(), "frame_000000.png");
-  EXPECT_EQ(f.back().filename(), "frame_000005.png");
+  std::vector<std::string> names;
+  for (const auto& p : f) names.push_back(p.filename().string());
+  EXPECT_EQ(names, (std::vector<std::string>{"frame_000000.png", "frame_000007.png", "frame_000014.png",
+                                             "frame_000021.png", "frame_000028.png", "frame_000030.png"}));
   const hunt::render::Image img = hunt::render::read_png(f.back().string());
   EXPECT_EQ(img.width, 800);
   EXPECT_EQ(img.height, 800);
@@ -94,7 +96,9 @@ TEST(Frames, RenderRedrawsTheSameFramesFromTheSavedRun) {
   const auto live = frames_in(d / "x/frames"), replay = frames_in(d / "again");
   ASSERT_EQ(live.size(), 8u);  // 0, 9, ..., 54 and 60
   ASSERT_EQ(replay.size(), live.size());
+  EXPECT_EQ(live.back().filename(), "frame_000060.png");
   for (size_t i = 0; i < live.size(); ++i) {
+    EXPECT_EQ(replay[i].filename(), live[i].filename());  // `hunt render` names frames by step too
     const auto x = hunt::render::read_png(live[i].string()), y = hunt::render::read_png(replay[i].string());
     ASSERT_EQ(x.width, y.width);
     EXPECT_EQ(count_differing(x, y, 0), 0u) << live[i].filename();
@@ -102,7 +106,9 @@ TEST(Frames, RenderRedrawsTheSameFramesFromTheSavedRun) {
   // Rendering again into the run's own frames directory replaces its frames.
   const Proc c = run_hunt("render " + (d / "x").string() + " --every 30 --quiet");
   ASSERT_EQ(c.status, 0) << c.out;
-  EXPECT_EQ(frames_in(d / "x/frames").size(), 3u);  // 0, 30, 60
+  const auto again = frames_in(d / "x/frames");
+  ASSERT_EQ(again.size(), 3u);  // 0, 30, 60
+  EXPECT_EQ(again[1].filename(), "frame_000030.png");
 }
 
 TEST(Frames, BadOptionsAreExit2AndWriteNothing) {

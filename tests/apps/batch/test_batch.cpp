@@ -211,15 +211,16 @@ TEST(Batch, RecordedSummaryFactsAreColumns) {
   std::string head;
   std::getline(ss, head);
   EXPECT_EQ(head, "point,team.params.L_goal,seed,outcome,steps,capture_step,collisions,min_clearance,"
-                  "wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
+                  "fingerprint,wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
   int n = 0;
   for (std::string l; std::getline(ss, l); ++n) {
     const auto f = hunt::csv_split(l);
-    ASSERT_EQ(f.size(), 12u) << l;
-    EXPECT_LT(std::stod(f[9]), 0.0) << l;                   // Theorem 1: M < 0 throughout
-    EXPECT_EQ(f[10].find('.'), std::string::npos) << l;     // an integer fact
-    if (f[3] == "goal_reached") EXPECT_FALSE(f[11].empty()) << l;
-    else EXPECT_TRUE(f[11].empty()) << l;                   // null: never reached
+    ASSERT_EQ(f.size(), 13u) << l;
+    EXPECT_EQ(f[8].size(), 16u) << l;                       // the trajectory fingerprint
+    EXPECT_LT(std::stod(f[10]), 0.0) << l;                  // Theorem 1: M < 0 throughout
+    EXPECT_EQ(f[11].find('.'), std::string::npos) << l;     // an integer fact
+    if (f[3] == "goal_reached") EXPECT_FALSE(f[12].empty()) << l;
+    else EXPECT_TRUE(f[12].empty()) << l;                   // null: never reached
   }
   EXPECT_EQ(n, 4);
   EXPECT_NE(res.find(",timeout,"), std::string::npos);      // L_goal 9 is out of reach in 3.7 s
@@ -268,7 +269,8 @@ TEST(Aggregate, HandMadeResults) {
   }();
   ASSERT_EQ(lines.size(), 3u);
   const auto f = hunt::csv_split(lines[1]);
-  // point,key,runs,captured,goal,timeout,escaped,rate,lo,hi,success,mean,median,p90,wall
+  // point,key,runs,captured,goal,timeout,escaped,rate,lo,hi,success,mean,median,p90,wall,
+  // distinct,km_median,km_lo,km_hi,rmst
   EXPECT_EQ(f[1], "[4, 0, 180]");
   EXPECT_EQ(f[2], "4");
   EXPECT_EQ(f[3], "3");
@@ -282,9 +284,21 @@ TEST(Aggregate, HandMadeResults) {
   EXPECT_EQ(f[12], "200");  // median
   EXPECT_EQ(f[13], "300");  // p90 by nearest rank: ceil(0.9*3) = 3rd
   EXPECT_EQ(f[14], "0.75");
+  // Then distinct, km_median_steps, its CI low/high, rmst_steps. Kaplan–Meier over 100, 200,
+  // 300 and 4000 censored: S 0.75, 0.5 → median 200; lower band 0.128 at 100 → 100; upper band
+  // 0.845 at 200, 0.665 at 300, then only censoring → empty. RMST = 4600/4. No fingerprint
+  // column: distinct empty.
+  ASSERT_EQ(f.size(), 20u);
+  EXPECT_EQ(f[15], "");
+  EXPECT_EQ(f[16], "200");
+  EXPECT_EQ(f[17], "100");
+  EXPECT_EQ(f[18], "");
+  EXPECT_EQ(f[19], "1150");
   const auto g = hunt::csv_split(lines[2]);
   EXPECT_EQ(g[7], "0");
   EXPECT_EQ(g[11], "");  // no captured runs: no step statistics
+  EXPECT_EQ(g[16], "");  // nor a Kaplan–Meier median
+  EXPECT_EQ(g[19], "4000");
 }
 
 TEST(Aggregate, StatisticsHelpers) {
@@ -297,6 +311,11 @@ TEST(Aggregate, StatisticsHelpers) {
   const hunt::Interval95 all = hunt::wilson_interval(10, 10);
   EXPECT_NEAR(all.lo, 0.7224672, 1e-6);
   EXPECT_DOUBLE_EQ(all.hi, 1.0);
+  // Exact at the ends for every n (computed, 0/3 gave 5.55e-17 and 10/10 0.9999999999999999).
+  for (long n = 1; n <= 200; ++n) {
+    ASSERT_EQ(hunt::wilson_interval(0, n).lo, 0.0) << n;
+    ASSERT_EQ(hunt::wilson_interval(n, n).hi, 1.0) << n;
+  }
 }
 
 TEST(Csv, QuotesRoundTrip) {

@@ -1,0 +1,28 @@
+// One episode judged against a narrative: run_episode with a RunLogRecorder chained beside
+// the caller's recorder, then the narrative's verdict and summary block. What `hunt run` and
+// `hunt batch` need once a world names its narrative (apps/narratives.h).
+#pragma once
+
+#include <string>
+
+#include "apps/episode.h"
+#include "apps/narratives.h"
+#include "apps/run_log.h"
+
+namespace hunt {
+
+struct NarratedEpisode {
+  EpisodeResult result;
+  RunLog log;
+  NarrativeResult narrative;
+  SummaryBlock block;  // `narrative`
+};
+
+// Runs `spec` (its seed) with `next` (may be null) recording too, and judges the run against
+// the narrative `name` (std::invalid_argument when unknown).
+NarratedEpisode run_narrated_episode(const WorldSpec& spec, const std::string& name, Recorder* next);
+
+// The verdict on a finished run: `log` from RunLogRecorder::finish, `result` the episode's.
+NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog log, EpisodeResult result);
+
+}  // namespace hunt

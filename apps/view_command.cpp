@@ -1,0 +1,121 @@
+// `hunt view DIR`: DIR/view.html, a page to debug a run (or browse a batch) in a browser. See
+// apps/view_page.h and docs/viewer.md.
+#include <filesystem>
+#include <iostream>
+
+#include "apps/atomic_file.h"
+#include "apps/commands.h"
+#include "apps/frames_recorder.h"
+#include "apps/view_batch.h"
+#include "apps/view_page.h"
+#include "core/world_loader.h"
+
+namespace hunt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string megabytes(size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MB", bytes / 1e6);
+  return buf;
+}
+
+// Every overlay a saved run can redraw (circles and fan need the strategies' decisions).
+const char* const kReplayable = "trails,leader,ideal,sensors,rod";
+
+ViewSettings view_settings(const ViewOptions& o, std::ostream& err) {
+  ViewSettings s;
+  std::tie(s.width, s.height) = parse_size(o.size);
+  if (o.every < 0) throw UsageError("--every " + std::to_string(o.every) + ": must be at least 1 (or 0: automatic)");
+  s.every = o.every;
+  try {
+    if (o.overlay.empty()) {
+      s.overlays = render::parse_overlays(kReplayable);
+      s.shown_auto = true;
+    } else {
+      s.overlays = render::parse_overlays(o.overlay);
+      s.shown = s.overlays;
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--overlay: ") + e.what());
+  }
+  if ((s.overlays.circles || s.overlays.fan) && !o.quiet)
+    err << "hunt: note: the circles and fan overlays come from the strategies' decisions, which "
+           "trace.csv does not hold; the page leaves them out\n";
+  return s;
+}
+
+}  // namespace
+
+int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
+  const fs::path dir(o.dir);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw UsageError(o.dir + ": no such directory (expected the output directory of `hunt run` or `hunt batch`)");
+  const bool batch = fs::is_regular_file(dir / "results.csv") || fs::is_regular_file(dir / "aggregate.csv");
+  if (!batch && !fs::is_regular_file(dir / "trace.csv"))
+    throw UsageError(o.dir + ": neither a run directory (trace.csv, from `hunt run`) nor a batch directory "
+                             "(results.csv and aggregate.csv, from `hunt batch`)");
+  const ViewSettings settings = view_settings(o, err);
+  const fs::path page = o.out.empty() ? dir / "view.html" : fs::path(o.out);
+
+  if (!batch) {
+    const RunDir run = load_run_dir(dir);
+    if (!o.quiet)
+      for (const auto& n : run.notes) err << "hunt: warning: " << n << "\n";
+    RunPageStats st;
+    const std::string html = run_page_html(run, settings, &st);
+    write_file_atomic(page.string(), html);
+    if (!o.quiet)
+      out << "hunt: " << page.string() << " (" << st.kept << " of " << st.steps << " steps"
+          << (st.every > 1 ? ", every " + std::to_string(st.every) + "th" : std::string()) << ", "
+          << megabytes(st.bytes) << ")\n";
+    return 0;
+  }
+
+  // A batch: its page, and the pages of the episodes whose traces it kept.
+  BatchPageStats bs;
+  const std::string html = batch_page_html(dir, &bs);
+  int made = 0, failed = 0;
+  if (!o.no_episodes) {
+    const std::vector<BatchEpisode> eps = batch_episodes(dir);
+    // A world file named relative to where the batch ran: tried as named, then from the batch
+    // directory and the directories above it.
+    std::vector<fs::path> search;
+    for (fs::path p = fs::absolute(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {
+      search.push_back(p);
+      if (p == p.root_path() || search.size() > 6) break;
+    }
+    bool noted = false;
+    for (const auto& e : eps) {
+      try {
+        const RunDir run = load_run_dir(e.dir, e.sets, e.seed, search);
+        if (!run.notes.empty() && !noted && !o.quiet) {
+          err << "hunt: note: the episodes' directories have no world.yaml; each is drawn with the world "
+                 "summary.json names and its grid point's keys (the sweep's own `set:` is not known), e.g. "
+              << run.notes.front() << "\n";
+          noted = true;
+        }
+        ViewSettings es = settings;
+        RunPageStats st;
+        write_file_atomic((e.dir / "view.html").string(), run_page_html(run, es, &st));
+        ++made;
+        if (!o.quiet) err << "hunt: " << (e.dir / "view.html").string() << " (" << megabytes(st.bytes) << ")\n";
+      } catch (const std::exception& ex) {
+        ++failed;
+        err << "hunt: warning: no page for " << e.dir.string() << ": " << ex.what() << "\n";
+      }
+    }
+  }
+  write_file_atomic(page.string(), html);
+  if (!o.quiet) {
+    out << "hunt: " << page.string() << " (" << bs.points << " grid points, " << megabytes(html.size()) << ")";
+    if (made || failed) out << "; " << made << " episode pages" << (failed ? ", " + std::to_string(failed) + " failed" : "");
+    out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace hunt
