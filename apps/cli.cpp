@@ -129,6 +129,8 @@ int hunt_main(int argc, char** argv) {
                         "other swept keys, e.g. team.strategy=bcsla,dsla");
   stats_cmd->add_option("--table", stats.table, "Also print the tables on stdout: md (Markdown)")
       ->check(CLI::IsMember({"md"}));
+  stats_cmd->add_flag("--facts", stats.facts,
+                      "With --table: also each recorded fact's mean per grid point (over the runs that have it)");
   stats_cmd->add_flag("--quiet,-q", stats.quiet, "No closing note (collapse warnings are still printed)");
   stats_cmd->footer(
       "Per grid point, n = runs (its episodes, one per seed); a success is captured or goal_reached,\n"

@@ -77,6 +77,7 @@ struct StatsOptions {
   std::string dir;
   std::string paired;  // --paired KEY=A,B
   std::string table;   // --table md: the tables on stdout
+  bool facts = false;  // --facts: the tables also give each recorded fact's mean
   bool quiet = false;
 };
 

@@ -37,6 +37,9 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
       t.key_names.push_back(head[i]);
     }
   t.has_fingerprint = fingerprint.has_value();
+  std::vector<size_t> facts;
+  for (size_t i = wall + 1; i < head.size(); ++i)
+    if (i != fingerprint) facts.push_back(i), t.fact_names.push_back(head[i]);
   for (size_t l = 1; l < lines.size(); ++l) {
     const std::vector<std::string> f = csv_split(lines[l]);
     if (f.size() != head.size()) continue;
@@ -49,6 +52,7 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
       if (used != f[seed].size()) throw std::invalid_argument(f[seed]);
       e.steps = std::stod(f[steps]);
       if (!f[wall].empty()) e.wall_seconds = std::stod(f[wall]);
+      for (size_t i : facts) e.facts.push_back(f[i].empty() ? std::nullopt : std::optional<double>(std::stod(f[i])));
     } catch (const std::exception&) {
       throw UsageError(where + ": malformed results row: " + lines[l]);
     }

@@ -18,11 +18,14 @@ struct ResultsTable {
     double steps = 0.0;
     std::optional<double> wall_seconds;  // empty with --reproducible
     std::string fingerprint;             // "" when results.csv has no fingerprint column
+    std::vector<std::optional<double>> facts;  // as fact_names; empty cell → nullopt
   };
   // The swept keys: the columns after `point` up to the first `seed`, without those named
   // random:… (per-episode draws, different in every row, not grid coordinates).
   std::vector<std::string> key_names;
   bool has_fingerprint = false;
+  // The recorded summary facts (the sweep's `record:`), the columns after wall_seconds.
+  std::vector<std::string> fact_names;
   std::vector<Episode> episodes;  // by grid point, then seed
 };
 

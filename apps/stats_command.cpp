@@ -59,31 +59,55 @@ std::string head(const std::vector<std::string>& keys, const std::vector<std::st
 
 std::string or_dash(const std::optional<double>& v) { return v ? fmt_double(*v) : "-"; }
 
-std::string aggregate_markdown(const ResultsTable& t, const std::vector<PointAggregate>& points) {
+// The mean of recorded fact `k` over a point's episodes that have it, "(m of n)" when some
+// do not; "-" when none does.
+std::string fact_mean(const ResultsTable& t, size_t point, size_t k) {
+  double sum = 0.0;
+  long have = 0, runs = 0;
+  for (const auto& e : t.episodes) {
+    if (e.point != point) continue;
+    ++runs;
+    if (e.facts[k]) sum += *e.facts[k], ++have;
+  }
+  if (have == 0) return "-";
+  const std::string m = significant(sum / static_cast<double>(have), 4);
+  return have == runs ? m : m + " (" + std::to_string(have) + " of " + std::to_string(runs) + ")";
+}
+
+std::string aggregate_markdown(const ResultsTable& t, const std::vector<PointAggregate>& points, bool facts) {
   const bool no_keys = t.key_names.empty();
-  std::string out = "## Grid points\n\n";
-  out += head(no_keys ? std::vector<std::string>{"point"} : t.key_names,
-              {"n", "captured", "capture rate [95% CI]", "KM median steps [95% CI]", "RMST steps", "distinct"});
+  // A success is a capture in a hunt, goal_reached for a goal-seeking team (DDR).
+  bool goal = false;
+  for (const auto& a : points) goal = goal || a.goal > 0;
+  const std::string what = goal ? "goal reached" : "captured";
+  std::vector<std::string> numbers = {"n", what, std::string(goal ? "goal" : "capture") + " rate [95% CI]", "KM median steps [95% CI]", "RMST steps",
+                                      "distinct"};
+  if (facts)
+    for (const auto& f : t.fact_names) numbers.push_back("mean " + f);
+  std::string out = head(no_keys ? std::vector<std::string>{"point"} : t.key_names, numbers);
   for (const auto& a : points) {
     std::vector<std::string> c = no_keys ? std::vector<std::string>{std::to_string(a.point)} : a.keys;
-    const Interval95 ci = wilson_interval(a.captured, a.runs);
+    const long wins = a.captured + a.goal;
+    const Interval95 ci = wilson_interval(wins, a.runs);
     const KmMedian km = km_median(a.timed);
     c.push_back(std::to_string(a.runs));
-    c.push_back(std::to_string(a.captured));
-    c.push_back(decimals(static_cast<double>(a.captured) / a.runs, 3) + " [" + decimals(ci.lo, 3) + ", " +
+    c.push_back(std::to_string(wins));
+    c.push_back(decimals(static_cast<double>(wins) / a.runs, 3) + " [" + decimals(ci.lo, 3) + ", " +
                 decimals(ci.hi, 3) + "]");
     c.push_back(km.median || km.lo || km.hi
                     ? or_dash(km.median) + " [" + or_dash(km.lo) + ", " + or_dash(km.hi) + "]"
                     : "-");
     c.push_back(decimals(restricted_mean_steps(a.timed), 1));
     c.push_back(a.distinct ? std::to_string(*a.distinct) : "-");
+    if (facts)
+      for (size_t k = 0; k < t.fact_names.size(); ++k) c.push_back(fact_mean(t, a.point, k));
     out += row(c);
   }
   return out;
 }
 
 std::string paired_markdown(const PairedComparison& p) {
-  std::string out = "## Paired on seed: " + p.spec.key + " = " + p.spec.a + " (A) vs " + p.spec.b + " (B)\n\n";
+  std::string out = "Paired on seed: " + p.spec.key + " = " + p.spec.a + " (A) against " + p.spec.b + " (B).\n\n";
   out += head(p.key_names, {"pairs", "both succeeded", "median A-B steps", "A faster", "B faster", "ties",
                             "sign p", "A only", "B only", "McNemar p"});
   for (const auto& r : p.rows) {
@@ -119,7 +143,7 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   write_file_atomic((dir / "aggregate.csv").string(), aggregate_table_csv(table, points));
   if (paired) write_file_atomic((dir / "paired.csv").string(), paired_csv(*paired));
   if (o.table == "md") {
-    out << aggregate_markdown(table, points);
+    out << aggregate_markdown(table, points, o.facts);
     if (paired) out << "\n" << paired_markdown(*paired);
   }
   for (const auto& w : collapse_warnings(table, points)) err << "hunt stats: " << w << "\n";

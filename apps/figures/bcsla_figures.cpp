@@ -574,7 +574,7 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
     s.width = 2.0;
     render::Series r = s;
     r.label.clear();
-    const double dx = (static_cast<double>(i) - 1.5) * 0.12;  // side by side at each d
+    const double dx = (static_cast<double>(i) - 1.5) * 0.2;  // side by side at each d
     for (const auto& p : it->second) {
       s.points.emplace_back(p.d + dx, p.km);  // NaN: median not reached, the line breaks
       r.points.emplace_back(p.d + dx, p.rate);
@@ -598,7 +598,8 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
         const Vec2 a = px({p.d + dx, std::isnan(p.km_lo) ? p.km : p.km_lo});
         const Vec2 b = px({p.d + dx, open ? top : p.km_hi});
         error_bar(d, a, b, open, c);
-        d.text(px({p.d + dx, p.km}) + Vec2(0, 16), cn, ts);
+        // Above the marker for BCSLA and DSLA, below for the F variants, so neighbours part.
+        d.text(px({p.d + dx, p.km}) + Vec2(0, i % 2 == 0 ? -9.0 : 17.0), cn, ts);
       }
     });
     rate.extras.push_back([pts = it->second, dx, c = s.color](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {

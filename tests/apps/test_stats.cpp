@@ -359,20 +359,26 @@ TEST(StatsCommand, MarkdownTables) {
   std::ostringstream out, err;
   ASSERT_EQ(hunt::stats_command(o, out, err), 0);
   EXPECT_EQ(out.str(),
-            "## Grid points\n\n"
             "| team.strategy | evader.pose[0] | n | captured | capture rate [95% CI] | KM median steps [95% CI] | "
             "RMST steps | distinct |\n"
             "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n"
             "| bcsla | 3 | 5 | 4 | 0.8 [0.376, 0.964] | 120 [90, -] | 302 | 5 |\n"
             "| dsla | 3 | 4 | 2 | 0.5 [0.15, 0.85] | 200 [150, -] | 587.5 | 1 |\n"
             "\n"
-            "## Paired on seed: team.strategy = bcsla (A) vs dsla (B)\n\n"
+            "Paired on seed: team.strategy = bcsla (A) against dsla (B).\n\n"
             "| evader.pose[0] | pairs | both succeeded | median A-B steps | A faster | B faster | ties | sign p | "
             "A only | B only | McNemar p |\n"
             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
             "| 3 | 4 | 2 | -25 | 1 | 0 | 1 | 1 | 1 | 0 | 1 |\n");
   EXPECT_NE(err.str().find("hunt stats: team.strategy=dsla, evader.pose[0]=3: 4 seeds gave 1 distinct episode\n"),
             std::string::npos) << err.str();
+  // --facts: each recorded fact's mean per point (bcsla.first_seen_at is 7 in every row).
+  o.facts = true;
+  std::ostringstream facts_out, facts_err;
+  ASSERT_EQ(hunt::stats_command(o, facts_out, facts_err), 0);
+  EXPECT_NE(facts_out.str().find("| distinct | mean bcsla.first_seen_at |\n"), std::string::npos) << facts_out.str();
+  EXPECT_NE(facts_out.str().find("| 302 | 5 | 7 |\n"), std::string::npos) << facts_out.str();
+  o.facts = false;
   // The p-values in the table: 3 significant digits.
   spit(d / "results.csv", paired_results());
   std::ostringstream out2, err2;
@@ -391,7 +397,7 @@ TEST(StatsCli, EndToEnd) {
   ASSERT_EQ(a.status, 0) << a.err;
   const Split b = run_split(args);
   EXPECT_EQ(a.out, b.out);
-  EXPECT_NE(a.out.find("## Paired on seed: team.strategy = bcsla (A) vs dsla (B)"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("Paired on seed: team.strategy = bcsla (A) against dsla (B)."), std::string::npos) << a.out;
   EXPECT_EQ(slurp(d / "aggregate.csv"), hunt::aggregate_csv(paired_results()));
   EXPECT_NE(slurp(d / "paired.csv").find("5,20,13,-100,9,1,3,0.021484375,6,1,0.125\n"), std::string::npos);
   EXPECT_NE(a.err.find("hunt stats: team.strategy=dslf, evader.pose[0]=5: 3 seeds gave 1 distinct episode\n"),
