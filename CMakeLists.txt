@@ -113,13 +113,24 @@ if(HUNT_BUILD_TESTS)
                          DISCOVERY_TIMEOUT 60)
   endfunction()
   # `hunt view` in a real browser: headless Chromium driven by puppeteer-core (installed by
-  # scripts/setup.sh into tests/browser/node_modules). Exit 77 (skipped) when either is missing.
+  # scripts/setup.sh into tests/browser/node_modules). A missing one fails the test (it is
+  # never skipped: the setup installs them).
   find_program(HUNT_NODE node)
   if(HUNT_NODE)
     add_test(NAME browser_view
              COMMAND ${HUNT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/view_test.mjs
                      --hunt $<TARGET_FILE:hunt> --source ${CMAKE_CURRENT_SOURCE_DIR})
-    set_tests_properties(browser_view PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    set_tests_properties(browser_view PROPERTIES TIMEOUT 300)
+  else()
+    add_test(NAME browser_view COMMAND sh -c "echo 'browser_view: no node on PATH (run scripts/setup.sh)'; exit 1")
+  endif()
+  # The docs' tables are `hunt stats --table md` of fresh runs of the shipped sweeps
+  # (scripts/docs_tables.sh); a difference fails. Release only: it runs some 4000 episodes.
+  if(NOT HUNT_SANITIZE)
+    add_test(NAME docs_tables
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs_tables.sh --check
+                     --hunt $<TARGET_FILE:hunt> --jobs 2)
+    set_tests_properties(docs_tables PROPERTIES TIMEOUT 1200)
   endif()
   foreach(layer core physics strategies render apps)
     file(GLOB T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)

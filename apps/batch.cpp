@@ -22,6 +22,8 @@
 #include "apps/batch_stats.h"
 #include "apps/commands.h"
 #include "apps/episode.h"
+#include "apps/narrated_episode.h"
+#include "apps/narratives.h"
 #include "apps/number_format.h"
 #include "apps/point_aggregate.h"
 #include "apps/summary.h"
@@ -187,13 +189,22 @@ class Progress {
   std::chrono::steady_clock::time_point t0_;
 };
 
-// The recorded fact BLOCK.KEY of a summary block; null when absent.
-const SummaryValue* recorded_value(const std::optional<SummaryBlock>& block, const std::string& fact) {
+// The fact BLOCK.KEY of a summary block; null when absent or the block is another.
+const SummaryValue* block_value(const std::optional<SummaryBlock>& block, const std::string& fact) {
   if (!block) return nullptr;
   const size_t dot = fact.find('.');
   if (fact.compare(0, dot, block->name) != 0 || dot != block->name.size()) return nullptr;
   return block->find(fact.substr(dot + 1));
 }
+
+// A recorded fact: the team strategy's block, else the narrative's (narrative.KEY).
+const SummaryValue* recorded_value(const std::optional<SummaryBlock>& team, const std::optional<SummaryBlock>& narrative,
+                                   const std::string& fact) {
+  if (const SummaryValue* v = block_value(team, fact)) return v;
+  return block_value(narrative, fact);
+}
+
+const std::string kNarrativePrefix = "narrative.";
 
 // Loads the world of every grid point once; an error caused by a sweep value is reported
 // at that value in the sweep file.
@@ -206,6 +217,7 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
     for (size_t k = 0; k < keys.size(); ++k) sets.push_back(keys[k] + "=" + values[k]->text);
     try {
       specs.push_back(WorldTemplate::from_file(s.world, sets, strategy_catalog(), s.randomize));
+      check_world_narrative(specs.back().base());  // (a sweep value may name it)
     } catch (const InputError& e) {
       for (size_t k = 0; k < keys.size(); ++k)
         if (e.file() == "--set " + keys[k] + "=" + values[k]->text) {
@@ -218,14 +230,32 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
       throw;
     }
   }
-  // Every recorded fact must be in the summary block of every grid point's team strategy.
+  // Every recorded fact must be in the summary block of every grid point's team strategy,
+  // or (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
   for (size_t p = 0; p < specs.size() && !s.record.empty(); ++p) {
-    const std::optional<SummaryBlock> block = make_team_strategy(specs[p].base())->summary_block();
+    const WorldSpec& base = specs[p].base();
+    const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
+    std::optional<SummaryBlock> narrative;
+    if (!base.narrative.empty()) narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
     for (size_t i = 0; i < s.record.size(); ++i) {
       const SweepValue& rec = s.record[i];
-      if (recorded_value(block, rec.text)) continue;
+      if (recorded_value(block, narrative, rec.text)) continue;
       const std::string where = "record[" + std::to_string(i) + "]";
-      const std::string team = "team strategy '" + specs[p].base().team.name + "'";
+      const std::string team = "team strategy '" + base.team.name + "'";
+      if (rec.text.rfind(kNarrativePrefix, 0) == 0) {
+        if (!narrative)
+          throw InputError(s.source, rec.line, rec.col, where,
+                           "'" + rec.text + "' is a narrative fact, and the world (grid point " + std::to_string(p) +
+                               ") names no narrative: set `narrative: NAME` in " + s.world);
+        std::vector<std::string> names;
+        for (const auto& v : narrative->values) names.push_back(kNarrativePrefix + v.key);
+        const std::string near = did_you_mean(rec.text, names);
+        std::string known;
+        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+        throw InputError(s.source, rec.line, rec.col, where,
+                         "'" + rec.text + "' is not in the narrative block" +
+                             (near.empty() ? " (it has: " + known + ")" : "; did you mean '" + near + "'?"));
+      }
       if (!block)
         throw InputError(s.source, rec.line, rec.col, where, team + " (grid point " + std::to_string(p) +
                                                               ") writes no summary block");
@@ -255,6 +285,12 @@ std::vector<std::string> check_draws(const SweepSpec& s, const std::vector<World
       } catch (const InputError& e) {
         throw InputError(e.file(), e.line(), e.column(), e.key(),
                          e.problem() + " (grid point " + std::to_string(p) + ")");
+      }
+      try {
+        check_world_narrative(w);  // a draw could name it, or take away what it names
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.line(), e.column(), e.key(),
+                         e.problem() + " (grid point " + std::to_string(p) + ", seed " + std::to_string(seed) + ")");
       }
       for (const auto& v : w.drawn)
         if (seen.insert(v.key).second) keys.push_back(v.key);
@@ -293,7 +329,7 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
   if (!reproducible) l += fmt_double(r.wall_seconds);
   for (const auto& rec : s.record) {
     l += ",";
-    const SummaryValue* v = recorded_value(r.block, rec.text);
+    const SummaryValue* v = recorded_value(r.block, r.narrative, rec.text);
     if (v && !v->null) l += v->integer ? std::to_string(std::llround(v->value)) : fmt_double(v->value);  // as summary.json
   }
   return l;
@@ -327,6 +363,8 @@ int merge_command(const BatchOptions& o) {
   const std::string results = sorted_results(header, all);
   write_file_atomic((fs::path(o.out) / "results.csv").string(), results);
   write_file_atomic((fs::path(o.out) / "aggregate.csv").string(), aggregate_csv(results));
+  // As at the end of a batch, and not silenced by --quiet either.
+  for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (!o.quiet) std::cerr << "merged " << all.size() << " episodes from " << o.merge.size() << " directories into " << o.out << "\n";
   return 0;
 }

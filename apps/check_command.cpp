@@ -2,6 +2,8 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/narrated_episode.h"
+#include "apps/narratives.h"
 #include "apps/number_format.h"
 #include "core/world_loader.h"
 #include "core/world_writer.h"
@@ -35,6 +37,11 @@ std::string describe_world(const WorldSpec& w) {
   std::ostringstream o;
   o << "world " << w.name << " (" << w.source << "): OK\n";
   if (!w.description.empty()) o << "  " << w.description << "\n";
+  if (!w.narrative.empty()) {
+    const Narrative* n = find_narrative(w.narrative);
+    o << "  narrative " << w.narrative << (n ? " (" + n->source + ")" : std::string())
+      << ": every run is judged against it (summary.json `narrative`)\n";
+  }
   o << "  seed " << w.seed << ", max_steps " << w.max_steps << ", dt " << num(w.dt)
     << ", sensor "
     << (w.sensor_model == SensorModel::Exact
@@ -89,8 +96,9 @@ int check_command(const CheckOptions& c) {
   // The world as written: its randomize entries are listed, not drawn; the world of its own
   // seed is drawn once, so that an entry that makes an invalid world is reported here too.
   const WorldTemplate world = WorldTemplate::from_file(c.world, c.sets, strategy_catalog());
-  if (world.randomized()) (void)world.draw(world.base().seed);
   const WorldSpec& spec = world.base();
+  check_world_narrative(spec);
+  if (world.randomized()) check_world_narrative(world.draw(world.base().seed));
   std::cout << (c.resolved ? world_to_yaml(spec, &strategy_catalog()) : describe_world(spec));
   return 0;
 }

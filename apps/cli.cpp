@@ -127,8 +127,10 @@ int hunt_main(int argc, char** argv) {
   stats_cmd->add_option("--paired", stats.paired,
                         "KEY=A,B: match the episodes of A and B on seed at every combination of the "
                         "other swept keys, e.g. team.strategy=bcsla,dsla");
-  stats_cmd->add_option("--table", stats.table, "Also print the tables on stdout: md (Markdown)")
-      ->check(CLI::IsMember({"md"}));
+  stats_cmd->add_option("--table", stats.table,
+                        "Also print the tables on stdout as Markdown: md (the grid points, then the paired "
+                        "table with --paired) or md-paired (the paired table only)")
+      ->check(CLI::IsMember({"md", "md-paired"}));
   stats_cmd->add_flag("--facts", stats.facts,
                       "With --table: also each recorded fact's mean per grid point (over the runs that have it)");
   stats_cmd->add_flag("--quiet,-q", stats.quiet, "No closing note (collapse warnings are still printed)");

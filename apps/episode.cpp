@@ -2,7 +2,11 @@
 
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 
+#include "apps/chain_recorder.h"
+#include "apps/narratives.h"
+#include "apps/run_log.h"
 #include "apps/trajectory_fingerprint.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
@@ -27,6 +31,9 @@ struct LiveEpisode::Parts {
   std::unique_ptr<TeamStrategy> team;
   std::unique_ptr<EvaderStrategy> evader;
   std::unique_ptr<MotionPlanner> planner;
+  // The world's narrative: the log beside the caller's recorder (LiveEpisode::recorder).
+  std::unique_ptr<RunLogRecorder> log;
+  std::unique_ptr<ChainRecorder> chain;
 };
 
 LiveEpisode::LiveEpisode(const WorldSpec& spec)
@@ -46,6 +53,15 @@ LiveEpisode::~LiveEpisode() = default;
 
 const Physics& LiveEpisode::physics() const { return parts_->world; }
 
+Recorder* LiveEpisode::recorder(Recorder* next) {
+  if (spec_.narrative.empty()) return next;
+  if (!find_narrative(spec_.narrative))
+    throw std::invalid_argument("unknown narrative '" + spec_.narrative + "'");
+  parts_->log = std::make_unique<RunLogRecorder>();
+  parts_->chain = std::make_unique<ChainRecorder>(next, parts_->log.get());
+  return parts_->chain.get();
+}
+
 EpisodeResult LiveEpisode::result() const {
   const SimState& s = sim_->state();
   EpisodeResult r;
@@ -58,6 +74,12 @@ EpisodeResult LiveEpisode::result() const {
   r.collisions = s.collisions;
   r.min_clearance = s.min_clearance;
   r.block = parts_->team->summary_block();
+  if (parts_->log) {
+    const RunLog log = parts_->log->finish(r.outcome, r.capture_step);
+    const NarrativeResult verdict = judge_narrative(spec_.narrative, log, spec_, r.block ? &*r.block : nullptr);
+    r.narrative = narrative_block(log, verdict);
+    r.narrative_why = verdict.why;
+  }
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   return r;
@@ -65,7 +87,7 @@ EpisodeResult LiveEpisode::result() const {
 
 EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder) {
   LiveEpisode e(spec);
-  TrajectoryFingerprint fingerprint(recorder);
+  TrajectoryFingerprint fingerprint(e.recorder(recorder));
   e.simulation().run(&fingerprint);
   EpisodeResult r = e.result();
   r.fingerprint = fingerprint.finish(r);

@@ -26,6 +26,12 @@ struct EpisodeResult {
   double wall_seconds = 0.0;
   std::optional<SummaryBlock> block;  // the team strategy's own summary facts
   std::optional<uint64_t> fingerprint;  // of the trajectory (apps/trajectory_fingerprint.h)
+  // The world's narrative (WorldSpec::narrative) judged on this run: summary.json's
+  // `narrative` block (apps/narratives.h: happened 0/1 and the capture geometry) and its
+  // `why`, the sequence as it happened or the first condition that failed. None when the
+  // world names no narrative, or the run did not record through LiveEpisode::recorder().
+  std::optional<SummaryBlock> narrative;
+  std::string narrative_why;
 
   // A fact of `block` by key; nullopt when there is no block, no such key, or it is null.
   std::optional<double> fact(const std::string& key) const {
@@ -42,12 +48,13 @@ struct EpisodeColumns {
 EpisodeColumns episode_columns(const WorldSpec& spec);
 
 // Runs spec with spec.seed. `recorder` may be null. The result carries the trajectory's
-// fingerprint (a TrajectoryFingerprint records in front of `recorder`).
+// fingerprint (a TrajectoryFingerprint records in front of `recorder`) and, when the world
+// names a narrative, the verdict on it.
 EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder);
 
 // One episode's physics world, strategies and simulation, for callers that step it
 // themselves (`hunt probe`) or read its physics while it runs (`hunt run --trace-sensors`).
-// run_episode(spec, r) is LiveEpisode(spec), simulation().run(r), result().
+// run_episode(spec, r) is LiveEpisode(spec), simulation().run(recorder(r)), result().
 class LiveEpisode {
  public:
   // `spec` must outlive the episode. The wall clock starts here.
@@ -60,7 +67,14 @@ class LiveEpisode {
   const Simulation& simulation() const { return *sim_; }
   // The live physics world: agents indexed like SimState::agents.
   const Physics& physics() const;
-  // What summary.json reports of the simulation so far.
+  // The recorder to run the simulation with: `next` (may be null), with the log that judges
+  // the world's narrative chained after it when the world names one, else `next` itself.
+  // Call it once, before the first tick; it lives as long as the episode. Throws
+  // std::invalid_argument for a narrative name that is not known (check_world_narrative
+  // reports it where it is written).
+  Recorder* recorder(Recorder* next);
+  // What summary.json reports of the simulation so far; the narrative verdict when the
+  // simulation recorded through recorder().
   EpisodeResult result() const;
 
  private:

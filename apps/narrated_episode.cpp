@@ -4,8 +4,27 @@
 #include <utility>
 
 #include "apps/chain_recorder.h"
+#include "core/world_loader.h"
 
 namespace hunt {
+
+void check_world_narrative(const WorldSpec& spec) {
+  if (spec.narrative.empty()) return;
+  const KeyLocation& at = spec.narrative_at;
+  const Narrative* n = find_narrative(spec.narrative);
+  if (!n) {
+    const std::vector<std::string> names = narrative_names();
+    std::string known;
+    for (const std::string& k : names) known += (known.empty() ? "" : ", ") + k;
+    const std::string near = did_you_mean(spec.narrative, names);
+    throw InputError(at.file, at.line, at.col, "narrative",
+                     "unknown narrative '" + spec.narrative + "'" +
+                         (near.empty() ? "" : ", did you mean '" + near + "'?") + " (known: " + known + ")");
+  }
+  if (const std::string lack = n->fits(spec); !lack.empty())
+    throw InputError(at.file, at.line, at.col, "narrative",
+                     "narrative '" + n->name + "' (" + n->source + ") does not fit this world: " + lack);
+}
 
 NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog log, EpisodeResult result) {
   NarratedEpisode e;

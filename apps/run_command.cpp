@@ -7,6 +7,7 @@
 #include "apps/commands.h"
 #include "apps/episode.h"
 #include "apps/frames_recorder.h"
+#include "apps/narrated_episode.h"
 #include "apps/summary.h"
 #include "apps/trace_writer.h"
 #include "apps/trajectory_fingerprint.h"
@@ -24,9 +25,10 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
   const WorldTemplate world = WorldTemplate::from_file(path, overrides, strategy_catalog());
   // A world with randomize entries is drawn for the run's seed: `hunt run` and `hunt probe`
   // at one seed see the same episode as `hunt batch` does.
-  if (world.randomized()) return world.draw(seed ? *seed : world.base().seed);
-  WorldSpec spec = world.base();
-  if (seed) spec.seed = *seed;
+  WorldSpec spec = world.randomized() ? world.draw(seed ? *seed : world.base().seed) : world.base();
+  if (!world.randomized() && seed) spec.seed = *seed;
+  // The world's `narrative:` names one the apps know and it fits, before anything runs.
+  check_world_narrative(spec);
   return spec;
 }
 
@@ -58,7 +60,7 @@ int run_command(const RunOptions& o) {
   LiveEpisode episode(spec);
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
   if (o.trace_sensors) writer.set_physics(&episode.physics());
-  TrajectoryFingerprint fingerprint(recorder ? static_cast<Recorder*>(recorder.get()) : &writer);
+  TrajectoryFingerprint fingerprint(episode.recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &writer));
   episode.simulation().run(&fingerprint);
   EpisodeResult r = episode.result();
   r.fingerprint = fingerprint.finish(r);

@@ -125,7 +125,9 @@ std::string paired_markdown(const PairedComparison& p) {
 }  // namespace
 
 int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
-  if (!o.table.empty() && o.table != "md") throw UsageError("--table " + o.table + ": the only table format is md");
+  if (!o.table.empty() && o.table != "md" && o.table != "md-paired")
+    throw UsageError("--table " + o.table + ": the table formats are md and md-paired");
+  if (o.table == "md-paired" && o.paired.empty()) throw UsageError("--table md-paired needs --paired KEY=A,B");
   const fs::path dir(o.dir), results = dir / "results.csv";
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw UsageError(o.dir + ": no such directory");
@@ -145,6 +147,8 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   if (o.table == "md") {
     out << aggregate_markdown(table, points, o.facts);
     if (paired) out << "\n" << paired_markdown(*paired);
+  } else if (o.table == "md-paired") {
+    out << paired_markdown(*paired);
   }
   for (const auto& w : collapse_warnings(table, points)) err << "hunt stats: " << w << "\n";
   if (!o.quiet)

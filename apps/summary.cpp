@@ -13,6 +13,15 @@ nlohmann::ordered_json params_json(const Params& p) {
   for (const auto& [k, v] : p) j[k] = v;
   return j;
 }
+
+// A summary block's facts into `j`: null, whole numbers for integer facts, else numbers.
+void put_facts(nlohmann::ordered_json& j, const SummaryBlock& block) {
+  for (const auto& v : block.values) {
+    if (v.null) j[v.key] = nullptr;
+    else if (v.integer) j[v.key] = static_cast<long long>(std::llround(v.value));
+    else j[v.key] = v.value;
+  }
+}
 }  // namespace
 
 std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool with_timing) {
@@ -48,12 +57,16 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
   j["world_file"] = spec.source;
   if (r.block) {
     nlohmann::ordered_json b = nlohmann::ordered_json::object();
-    for (const auto& v : r.block->values) {
-      if (v.null) b[v.key] = nullptr;
-      else if (v.integer) b[v.key] = static_cast<long long>(std::llround(v.value));
-      else b[v.key] = v.value;
-    }
+    put_facts(b, *r.block);
     j[r.block->name] = b;
+  }
+  // The world's narrative judged on this run (apps/narratives.h): its facts, then why.
+  if (r.narrative) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::object();
+    b["name"] = spec.narrative;
+    put_facts(b, *r.narrative);
+    b["why"] = r.narrative_why;
+    j[r.narrative->name] = b;
   }
   j["team_params"] = params_json(spec.team.params);
   j["evader_params"] = params_json(spec.evader_strategy.params);

@@ -5,7 +5,8 @@
 // The run page draws every kept step with render::draw_scene, the very draw list the PNG
 // frames are made of, and turns it into SVG with the SVG backend's elements. The draw list's
 // marks (render/draw_list.h) split it into parts: the static part (frame, grid, walls,
-// obstacles) is stored once and again only when the view moves; each step stores the agents
+// obstacles) is stored once per view (a view that follows the agents at nearly every step
+// stores it with the steps instead, when it changes); each step stores the agents
 // and overlays (one <g> per agent and overlay, so the page can toggle overlays and pick
 // agents), the header and, when it changes, the legend. Trails, which grow with the run, are
 // the last step's trail polylines, stored once; each step stores how much of each is drawn.

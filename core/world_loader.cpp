@@ -163,11 +163,15 @@ class Ctx {
 
   [[noreturn]] void fail(const Loc& loc, const std::string& key,
                          const std::string& problem) const {
-    const std::string& file = loc.ov < 0 ? source_ : overrides_[loc.ov].origin();
-    throw InputError(file, loc.line, loc.col, key, problem);
+    throw InputError(file_of(loc), loc.line, loc.col, key, problem);
   }
   [[noreturn]] void fail(const Val& v, const std::string& problem) const {
     fail(v.loc, v.path, problem);
+  }
+
+  // The file a location is in: the world file, or the `--set` argument that wrote it.
+  std::string file_of(const Loc& loc) const {
+    return loc.ov < 0 ? source_ : overrides_[loc.ov].origin();
   }
 
   Val root(const YAML::Node& node) const {
@@ -768,14 +772,20 @@ Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
 
 WorldSpec convert(const Ctx& ctx, const Val& root) {
   const MapReader top(ctx, root,
-                      {"name", "description", "seed", "max_steps", "dt", "sensor", "bounds",
-                       "obstacles", "robot_defaults", "robots", "evader", "team", "events",
-                       "randomize"});
+                      {"name", "description", "narrative", "seed", "max_steps", "dt", "sensor",
+                       "bounds", "obstacles", "robot_defaults", "robots", "evader", "team",
+                       "events", "randomize"});
   WorldSpec w;
   const Val& name = top.require("name");
   w.name = read_string(ctx, name);
   if (w.name.empty()) ctx.fail(name, "must not be empty");
   if (const Val* v = top.find("description")) w.description = read_string(ctx, *v);
+  // The name is the apps' to check (core knows no narratives); here only its form.
+  if (const Val* v = top.find("narrative")) {
+    w.narrative = read_string(ctx, *v);
+    if (w.narrative.empty()) ctx.fail(*v, "must not be empty (a narrative's name; leave the key out for none)");
+    w.narrative_at = {ctx.file_of(v->loc), v->loc.line, v->loc.col};
+  }
   if (const Val* v = top.find("seed")) w.seed = read_seed(ctx, *v);
   if (const Val* v = top.find("max_steps")) w.max_steps = read_int(ctx, *v, 1, INT_MAX);
   if (const Val* v = top.find("dt")) w.dt = read_positive(ctx, *v);

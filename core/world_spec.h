@@ -81,10 +81,22 @@ struct Event {
 enum class SensorModel { Exact, Rays };
 const char* to_string(SensorModel m);
 
+// Where a value was written: the world file (or the `--set KEY=VALUE` argument that wrote
+// it) and a 1-based line and column; line 0 when unknown (a world built in code).
+struct KeyLocation {
+  std::string file;
+  int line = 0, col = 0;
+};
+
 struct WorldSpec {
   std::string name;
   std::string description;
   std::string source;       // path of the world file it came from ("" if built in code)
+  // `narrative: NAME`: the paper's narrated run this world stands for (apps/narratives.h).
+  // The loader only checks that it is a non-empty string; the apps check the name and that
+  // the world fits it, and judge every run against it. "" when the world names none.
+  std::string narrative;
+  KeyLocation narrative_at;  // where the name is written, for those checks' errors
   uint64_t seed = 1;
   int max_steps = 4000;
   double dt = 1.0;

@@ -65,6 +65,7 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << w.name;
   e << YAML::Key << "description" << YAML::Value << w.description;
+  if (!w.narrative.empty()) e << YAML::Key << "narrative" << YAML::Value << w.narrative;
   e << YAML::Key << "seed" << YAML::Value << w.seed;
   e << YAML::Key << "max_steps" << YAML::Value << w.max_steps;
   e << YAML::Key << "dt" << YAML::Value << w.dt;

@@ -70,7 +70,9 @@ for f in "${docs[@]}"; do
     if [[ "$line" =~ $open_re ]]; then
       sweep="${BASH_REMATCH[1]}"
       read -r -a args <<<"${BASH_REMATCH[3]:-}"
-      "$hunt" stats "$runs/$(basename "$sweep" .yaml)" "${args[@]}" --table md >>"$out"
+      table=(--table md)
+      [[ " ${args[*]} " == *" --table "* ]] && table=()  # the block chose its own table
+      "$hunt" stats "$runs/$(basename "$sweep" .yaml)" "${args[@]}" "${table[@]}" -q >>"$out"
       inside=1
     fi
   done <"$f"

@@ -4,9 +4,8 @@ description: >-
   approaches in Simulation 2's environment 2. d is the evader's x (evader.pose[0]). The
   paper leaves the evader's initial heading free, so each seed draws it uniformly in
   [0, 360) (randomize: the same heading for every approach and d at one seed, so the
-  approaches are compared on the same starts). A timeout at max_steps is a failure (a
-  missing point in the figure). scripts/bcsla_fig7.sh runs the same experiment with the
-  heading set from the seed instead.
+  approaches are compared on the same starts). A timeout at max_steps is censored there
+  (the Kaplan-Meier median of the figure counts it; it is no missing point).
 world: ../worlds/bcsla_sim2_env2.yaml
 grid:
   team.strategy: [bcsla, bcslf, dsla, dslf]

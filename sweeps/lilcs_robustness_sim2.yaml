@@ -5,8 +5,7 @@ description: >-
   contrast, the global-frame BCSLA, without and with wheel slip. The positions are the
   paper's layout; what it leaves free is drawn per seed (randomize): the evader's initial
   heading, uniform in [0, 360), and each robot's initial heading, within 10 degrees of the
-  world's. Both approaches and every slip see the same draws at one seed. The same grid as
-  scripts/lilcs_robustness.sh --seeds 50 --slip "0 0.05 0.2", which does not draw them.
+  world's. Both approaches and every slip see the same draws at one seed.
 world: ../worlds/lilcs_sim2.yaml
 grid:
   team.strategy: [lilcs, bcsla]

@@ -9,6 +9,8 @@ description: >-
   evader at tick 1149, surround it, lose it once (predict, then search), find it again,
   shrink to catch from tick 1835 and capture it at tick 2049. Other seeds change the
   search, so the failure falls at another stage of the hunt.
+# every run is judged against Fig. 5's story (summary.json narrative); seed 7 does not tell it
+narrative: bcsla-sim1
 seed: 7
 max_steps: 4000
 dt: 1.0

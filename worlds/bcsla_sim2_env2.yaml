@@ -1,12 +1,12 @@
 name: bcsla-sim2-env2
 description: >-
-  Seed 000, Simulation 2 (Figs 6-7), environment 2, no boundary: dense clutter: 300 small obstacles (circles and boxes, radius 0.3-1.0) scattered over the 50x50 square around the start, about 15% of its area.
+  Seed 000, Simulation 2 (Figs 6-7), environment 2, no boundary: dense clutter: 300 small obstacles (circles and boxes, radius 0.3-1.0) scattered over the 50x50 square around the start, about 12% of its area.
   Obstacles were placed once by a seeded uniform draw with gaps of at least 0.7 (wide
   enough for a robot) and are fixed in this file; the strip |y| < 0.9, -2 < x < 17 is kept
   clear. Four robots start grouped around the origin facing +x; the evader starts at
   distance d from the group's centre on the +x axis: sweep d with
   --set evader.pose=[d,0,H] (the shipped pose is d = 6, H = 180, facing the robots;
-  scripts/bcsla_fig7.sh uses d = 3..15 and varies the heading H with the seed). There are
+  sweeps/bcsla_fig7_env2.yaml uses d = 3..15 and draws H per seed). There are
   no walls, so an evader that breaks away into the open may never be caught: the run then
   ends as a timeout at max_steps (the step cap that counts as a failure, A13).
 seed: 1

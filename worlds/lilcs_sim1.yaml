@@ -7,6 +7,8 @@ description: >-
   evader through its own motion, and finds it again at tick 18 (predict -> pursue). Robot 4
   has found it at tick 11, so from tick 18 on all four robots pursue. The evader is
   captured at tick 86 (seed 1).
+# every run is judged against Figs 1-2's story (summary.json narrative); seed 1 tells it
+narrative: lilcs-sim1
 seed: 1
 max_steps: 3000
 bounds: [-8, -8, 8, 8]

@@ -6,6 +6,8 @@ description: >-
   evader alone, loses it once (predict, ticks 65-74) and finds it again, and catches from
   tick 415; robot 3 finds it only at tick 523, and the two capture it at tick 555 (seed 1),
   far from P1.
+# every run is judged against Fig. 3's story (summary.json narrative); seed 1 tells it
+narrative: lilcs-sim2
 seed: 1
 max_steps: 3000
 bounds: [-8, -8, 8, 8]

@@ -8,6 +8,8 @@ description: >-
   the start) finds it at tick 87 and chases it alone (catch from tick 233); robot 2 finds
   it again at tick 508 and the two capture it at tick 522; robot 3 never sees it again
   (5.2 away at the capture). The paper has all three robots re-find the evader.
+# every run is judged against Figs 4-5's story (summary.json narrative); seed 1 does not tell it
+narrative: lilcs-sim3
 seed: 1
 max_steps: 3000
 bounds: [-8, -8, 8, 8]

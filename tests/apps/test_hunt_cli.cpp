@@ -254,6 +254,7 @@ void expect_same_world(const hunt::WorldSpec& a, const hunt::WorldSpec& b) {
   const double tol = 1e-12;
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.description, b.description);
+  EXPECT_EQ(a.narrative, b.narrative);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.max_steps, b.max_steps);
   EXPECT_EQ(a.dt, b.dt);

@@ -379,6 +379,13 @@ TEST(StatsCommand, MarkdownTables) {
   EXPECT_NE(facts_out.str().find("| distinct | mean bcsla.first_seen_at |\n"), std::string::npos) << facts_out.str();
   EXPECT_NE(facts_out.str().find("| 302 | 5 | 7 |\n"), std::string::npos) << facts_out.str();
   o.facts = false;
+  // md-paired: the paired table alone.
+  o.table = "md-paired";
+  std::ostringstream paired_out, paired_err;
+  ASSERT_EQ(hunt::stats_command(o, paired_out, paired_err), 0);
+  EXPECT_EQ(paired_out.str().rfind("Paired on seed: team.strategy = bcsla (A) against dsla (B).\n\n", 0), 0u)
+      << paired_out.str();
+  o.table = "md";
   // The p-values in the table: 3 significant digits.
   spit(d / "results.csv", paired_results());
   std::ostringstream out2, err2;

@@ -8,8 +8,8 @@
 // the keys move the scene; a click on a robot shows its trace row and sector readings (and a
 // run without --trace-sensors says it has none); overlays toggle; the DDR time plots are
 // there; the batch page lists every grid point, sorts, and links episode pages that load.
-// Exit status 0 when every check passes, 1 when one fails, 77 (ctest: skipped) when Chromium
-// or puppeteer-core is not installed (scripts/setup.sh installs both).
+// Exit status 0 when every check passes, 1 when one fails or when Chromium or puppeteer-core
+// is not installed (scripts/setup.sh installs both).
 import {execFileSync} from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -31,12 +31,12 @@ let puppeteer;
 try {
   puppeteer = (await import('puppeteer-core')).default;
 } catch (e) {
-  console.log(`SKIP: puppeteer-core is not installed in ${here}/node_modules (run scripts/setup.sh): ${e.message}`);
-  process.exit(77);
+  console.log(`FAIL: puppeteer-core is not installed in ${here}/node_modules (run scripts/setup.sh): ${e.message}`);
+  process.exit(1);
 }
 if (!fs.existsSync(chromium)) {
-  console.log(`SKIP: no Chromium at ${chromium} (apt-get install chromium, or scripts/setup.sh)`);
-  process.exit(77);
+  console.log(`FAIL: no Chromium at ${chromium} (apt-get install chromium, or scripts/setup.sh)`);
+  process.exit(1);
 }
 if (!fs.existsSync(hunt)) {
   console.error(`no hunt binary at ${hunt}`);

@@ -1,0 +1,13 @@
+name: bcsla-fig7-env1-rays5
+description: >-
+  The sensitivity of Fig. 7(a) to the sensor model: sweeps/bcsla_fig7_env1.yaml (the same
+  worlds, approaches, d, seeds and heading draws) with the sampled sensor, the nearest of 5
+  rays per 40-degree sector, instead of the exact sector distance.
+world: ../worlds/bcsla_sim2_env1.yaml
+set: [sensor.model=rays, sensor.rays=5]
+grid:
+  team.strategy: [bcsla, bcslf, dsla, dslf]
+  evader.pose[0]: [3, 5, 7, 9, 11, 13, 15]
+randomize:
+  evader.pose[2]: {uniform: [0, 360]}
+seeds: {from: 1, count: 20}
