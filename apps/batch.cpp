@@ -31,6 +31,7 @@
 #include "apps/trajectory_fingerprint.h"
 #include "core/sweep_spec.h"
 #include "core/world_loader.h"
+#include "core/world_writer.h"
 #include "strategies/catalog.h"
 #include "strategies/factory.h"
 
@@ -540,6 +541,9 @@ int batch_command(const BatchOptions& o) {
           r = run_episode(spec, &w);
           trace.commit();
           write_file_atomic((dir / "summary.json").string(), summary_json(spec, r, !o.reproducible));
+          // The episode's own world (set:, grid values and draws applied), as `hunt run`
+          // writes it: `hunt view` and a re-run need nothing else.
+          write_file_atomic((dir / "world.yaml").string(), world_to_yaml(spec, &strategy_catalog()));
         } else {
           r = run_episode(spec, nullptr);
         }

@@ -122,6 +122,13 @@ TEST(RandomizeBatch, RecordedValuesAreTheWorldThatRan) {
     const auto r0 = hunt::csv_split(trace[1]), ev = hunt::csv_split(trace[5]);
     EXPECT_FLOAT_EQ(std::stof(r0[4]), static_cast<float>(w.robots[0].pose.p.x())) << dir;
     EXPECT_NEAR(std::stod(ev[6]), std::stod(f[2]), 1e-9) << dir;
+    // The episode's world.yaml (set:, grid values and draws applied) re-runs it exactly.
+    const fs::path again = d / ("again_" + dir);
+    const Proc run = run_hunt("run " + (d / "o/traces" / dir / "world.yaml").string() + " --seed " + f[11] +
+                              " --quiet --reproducible --out " + again.string());
+    ASSERT_EQ(run.status, 0) << run.out;
+    EXPECT_EQ(nlohmann::json::parse(slurp(again / "summary.json"))["fingerprint"], j["fingerprint"]) << dir;
+    EXPECT_EQ(slurp(again / "trace.csv"), slurp(d / "o/traces" / dir / "trace.csv")) << dir;
   }
 }
 
