@@ -20,6 +20,7 @@
 
 #include "apps/atomic_file.h"
 #include "apps/batch_stats.h"
+#include "apps/capture_block.h"
 #include "apps/commands.h"
 #include "apps/episode.h"
 #include "apps/narrated_episode.h"
@@ -198,14 +199,26 @@ const SummaryValue* block_value(const std::optional<SummaryBlock>& block, const 
   return block->find(fact.substr(dot + 1));
 }
 
-// A recorded fact: the team strategy's block, else the narrative's (narrative.KEY).
-const SummaryValue* recorded_value(const std::optional<SummaryBlock>& team, const std::optional<SummaryBlock>& narrative,
-                                   const std::string& fact) {
+// A recorded fact: the team strategy's block, else the capture block's (capture.KEY), else
+// the narrative's (narrative.KEY).
+const SummaryValue* recorded_value(const std::optional<SummaryBlock>& team, const std::optional<SummaryBlock>& capture,
+                                   const std::optional<SummaryBlock>& narrative, const std::string& fact) {
   if (const SummaryValue* v = block_value(team, fact)) return v;
+  if (const SummaryValue* v = block_value(capture, fact)) return v;
   return block_value(narrative, fact);
 }
 
 const std::string kNarrativePrefix = "narrative.";
+const std::string kCapturePrefix = "capture.";
+
+// "" when `fact` is one of `names`; else " (it has: …)" or "; did you mean '…'?".
+std::string known_or_near(const std::string& fact, const std::vector<std::string>& names) {
+  const std::string near = did_you_mean(fact, names);
+  if (!near.empty()) return "; did you mean '" + near + "'?";
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  return " (it has: " + known + ")";
+}
 
 // Loads the world of every grid point once; an error caused by a sweep value is reported
 // at that value in the sweep file.
@@ -232,17 +245,29 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
     }
   }
   // Every recorded fact must be in the summary block of every grid point's team strategy,
-  // or (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
+  // or (capture.KEY) in the capture block of a grid point whose world hunts, or
+  // (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
   for (size_t p = 0; p < specs.size() && !s.record.empty(); ++p) {
     const WorldSpec& base = specs[p].base();
     const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
-    std::optional<SummaryBlock> narrative;
+    std::optional<SummaryBlock> capture, narrative;
+    if (world_hunts(base)) capture = capture_block(CaptureFacts{});                          // its keys
     if (!base.narrative.empty()) narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
     for (size_t i = 0; i < s.record.size(); ++i) {
       const SweepValue& rec = s.record[i];
-      if (recorded_value(block, narrative, rec.text)) continue;
+      if (recorded_value(block, capture, narrative, rec.text)) continue;
       const std::string where = "record[" + std::to_string(i) + "]";
       const std::string team = "team strategy '" + base.team.name + "'";
+      if (rec.text.rfind(kCapturePrefix, 0) == 0) {
+        if (!capture)
+          throw InputError(s.source, rec.line, rec.col, where,
+                           "'" + rec.text + "' is a capture fact, and the " + team + " (grid point " +
+                               std::to_string(p) + ") does not hunt: capture does not apply to it");
+        std::vector<std::string> names;
+        for (const auto& v : capture->values) names.push_back(kCapturePrefix + v.key);
+        throw InputError(s.source, rec.line, rec.col, where,
+                         "'" + rec.text + "' is not in the capture block" + known_or_near(rec.text, names));
+      }
       if (rec.text.rfind(kNarrativePrefix, 0) == 0) {
         if (!narrative)
           throw InputError(s.source, rec.line, rec.col, where,
@@ -250,12 +275,8 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
                                ") names no narrative: set `narrative: NAME` in " + s.world);
         std::vector<std::string> names;
         for (const auto& v : narrative->values) names.push_back(kNarrativePrefix + v.key);
-        const std::string near = did_you_mean(rec.text, names);
-        std::string known;
-        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
         throw InputError(s.source, rec.line, rec.col, where,
-                         "'" + rec.text + "' is not in the narrative block" +
-                             (near.empty() ? " (it has: " + known + ")" : "; did you mean '" + near + "'?"));
+                         "'" + rec.text + "' is not in the narrative block" + known_or_near(rec.text, names));
       }
       if (!block)
         throw InputError(s.source, rec.line, rec.col, where, team + " (grid point " + std::to_string(p) +
@@ -330,7 +351,7 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
   if (!reproducible) l += fmt_double(r.wall_seconds);
   for (const auto& rec : s.record) {
     l += ",";
-    const SummaryValue* v = recorded_value(r.block, r.narrative, rec.text);
+    const SummaryValue* v = recorded_value(r.block, r.capture, r.narrative, rec.text);
     if (v && !v->null) l += v->integer ? std::to_string(std::llround(v->value)) : fmt_double(v->value);  // as summary.json
   }
   return l;

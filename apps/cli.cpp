@@ -132,7 +132,12 @@ int hunt_main(int argc, char** argv) {
                         "table with --paired) or md-paired (the paired table only)")
       ->check(CLI::IsMember({"md", "md-paired"}));
   stats_cmd->add_flag("--facts", stats.facts,
-                      "With --table: also each recorded fact's mean per grid point (over the runs that have it)");
+                      "With --table: also each recorded fact's mean per row (over the runs that have it)");
+  stats_cmd->add_flag("--facts-max", stats.facts_max, "With --table: also each recorded fact's maximum per row");
+  stats_cmd->add_option("--by", stats.by,
+                        "With --table: one row per combination of these swept keys (comma-separated), pooling "
+                        "every grid point that agrees on them (n = all their runs); aggregate.csv stays per point")
+      ->delimiter(',');
   stats_cmd->add_flag("--quiet,-q", stats.quiet, "No closing note (collapse warnings are still printed)");
   stats_cmd->footer(
       "Per grid point, n = runs (its episodes, one per seed); a success is captured or goal_reached,\n"

@@ -77,7 +77,9 @@ struct StatsOptions {
   std::string dir;
   std::string paired;  // --paired KEY=A,B
   std::string table;   // --table md: the tables on stdout
-  bool facts = false;  // --facts: the tables also give each recorded fact's mean
+  bool facts = false;      // --facts: the Markdown table also gives each recorded fact's mean
+  bool facts_max = false;  // --facts-max: ... and its maximum
+  std::vector<std::string> by;  // --by K1,K2: Markdown rows pool the points that agree on these keys
   bool quiet = false;
 };
 

@@ -4,12 +4,12 @@
 #include <memory>
 #include <stdexcept>
 
+#include "apps/capture_block.h"
 #include "apps/chain_recorder.h"
 #include "apps/narratives.h"
 #include "apps/run_log.h"
 #include "apps/trajectory_fingerprint.h"
 #include "physics/box2d_world.h"
-#include "strategies/catalog.h"
 #include "strategies/factory.h"
 
 namespace hunt {
@@ -38,13 +38,12 @@ struct LiveEpisode::Parts {
 
 LiveEpisode::LiveEpisode(const WorldSpec& spec)
     : spec_(spec), t0_(std::chrono::steady_clock::now()), parts_(std::make_unique<Parts>(spec)) {
-  const StrategyInfo* info = strategy_catalog().find(StrategyInfo::Kind::Team, spec.team.name);
   SimulationParts parts;
   parts.physics = &parts_->world;
   parts.team = parts_->team.get();
   parts.evader = parts_->evader.get();
   parts.planner = parts_->planner.get();
-  parts.capture_applies = info ? info->capture_applies : true;
+  parts.capture_applies = world_hunts(spec);
   parts.needs_robot_visibility = parts_->team->needs_robot_visibility();
   sim_ = std::make_unique<Simulation>(spec, spec.seed, parts);
 }
@@ -74,6 +73,7 @@ EpisodeResult LiveEpisode::result() const {
   r.collisions = s.collisions;
   r.min_clearance = s.min_clearance;
   r.block = parts_->team->summary_block();
+  if (world_hunts(spec_)) r.capture = capture_block(episode_capture_facts(spec_, s, parts_->world));
   if (parts_->log) {
     const RunLog log = parts_->log->finish(r.outcome, r.capture_step);
     const NarrativeResult verdict = judge_narrative(spec_.narrative, log, spec_, r.block ? &*r.block : nullptr);

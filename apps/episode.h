@@ -25,6 +25,10 @@ struct EpisodeResult {
   double min_clearance = 0.0;  // +inf when nothing ever came within sensing range
   double wall_seconds = 0.0;
   std::optional<SummaryBlock> block;  // the team strategy's own summary facts
+  // summary.json's `capture` block (apps/capture_block.h): who makes the capture, at the
+  // capture step (null facts when not captured). Every hunting world has it; none when
+  // capture does not apply to the team (seed 002's goal-seeking DDR).
+  std::optional<SummaryBlock> capture;
   std::optional<uint64_t> fingerprint;  // of the trajectory (apps/trajectory_fingerprint.h)
   // The world's narrative (WorldSpec::narrative) judged on this run: summary.json's
   // `narrative` block (apps/narratives.h: happened 0/1 and the capture geometry) and its
@@ -73,8 +77,9 @@ class LiveEpisode {
   // std::invalid_argument for a narrative name that is not known (check_world_narrative
   // reports it where it is written).
   Recorder* recorder(Recorder* next);
-  // What summary.json reports of the simulation so far; the narrative verdict when the
-  // simulation recorded through recorder().
+  // What summary.json reports of the simulation so far: the capture block of a hunting
+  // world (from the state and physics as they are now: the capture step once captured),
+  // and the narrative verdict when the simulation recorded through recorder().
   EpisodeResult result() const;
 
  private:

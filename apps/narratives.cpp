@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "apps/capture_block.h"
+
 namespace hunt {
 
 namespace {
@@ -410,22 +412,18 @@ SummaryBlock narrative_block(const RunLog& log, const NarrativeResult& result) {
   happened.value = result.happened ? 1.0 : 0.0;
   happened.integer = true;
   b.values.push_back(happened);
-  std::optional<double> dmin, dmax, wall, obstacle;
+  // The same numbers as summary.json's `capture` block (apps/capture_block.h).
+  CaptureFacts f;
   if (log.outcome == Outcome::Captured && log.final_geometry) {
     const CaptureGeometry& g = *log.final_geometry;
-    for (size_t i = 0; i < g.robot_distance.size() && i < log.robots.size(); ++i) {
-      if (log.failed(static_cast<int>(i), g.step)) continue;  // a stopped robot does not capture
-      const double d = g.robot_distance[i];
-      dmin = dmin ? std::min(*dmin, d) : d;
-      dmax = dmax ? std::max(*dmax, d) : d;
-    }
-    wall = g.wall_clearance;
-    obstacle = g.obstacle_clearance;
+    std::vector<bool> failed;
+    for (size_t i = 0; i < log.robots.size(); ++i) failed.push_back(log.failed(static_cast<int>(i), g.step));
+    f = capture_facts(g, failed, nullptr);
   }
-  b.values.push_back(number("capture_robot_min_distance", dmin));
-  b.values.push_back(number("capture_robot_max_distance", dmax));
-  b.values.push_back(number("evader_wall_clearance", wall));
-  b.values.push_back(number("evader_obstacle_clearance", obstacle));
+  b.values.push_back(number("capture_robot_min_distance", f.robot_min_distance));
+  b.values.push_back(number("capture_robot_max_distance", f.robot_max_distance));
+  b.values.push_back(number("evader_wall_clearance", f.evader_wall_clearance));
+  b.values.push_back(number("evader_obstacle_clearance", f.evader_obstacle_clearance));
   return b;
 }
 

@@ -61,7 +61,8 @@ NarrativeResult judge_narrative(const std::string& name, const RunLog& log, cons
 // centre, over the robots not failed at the capture), `evader_wall_clearance`,
 // `evader_obstacle_clearance` (surface gaps, see CaptureGeometry). Geometry facts are null
 // when the evader is not captured, and the clearances when the world has no walls / no
-// obstacles.
+// obstacles. They come from capture_facts (apps/capture_block.h), so they equal the
+// `capture` block's robot_min_distance, robot_max_distance and clearances.
 SummaryBlock narrative_block(const RunLog& log, const NarrativeResult& result);
 
 }  // namespace hunt

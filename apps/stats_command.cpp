@@ -1,7 +1,11 @@
 // `hunt stats DIR`: recomputes aggregate.csv from DIR/results.csv (so results from older
 // runs or merged shards get the censoring-aware columns), optionally compares two values of
 // a swept key seed by seed (paired.csv), and prints the tables as Markdown.
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
+#include <set>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -59,48 +63,90 @@ std::string head(const std::vector<std::string>& keys, const std::vector<std::st
 
 std::string or_dash(const std::optional<double>& v) { return v ? fmt_double(*v) : "-"; }
 
-// The mean of recorded fact `k` over a point's episodes that have it, "(m of n)" when some
-// do not; "-" when none does.
-std::string fact_mean(const ResultsTable& t, size_t point, size_t k) {
-  double sum = 0.0;
-  long have = 0, runs = 0;
-  for (const auto& e : t.episodes) {
-    if (e.point != point) continue;
-    ++runs;
-    if (e.facts[k]) sum += *e.facts[k], ++have;
+// A row of the Markdown table: the episodes of one grid point, or with --by of every point
+// that agrees on the chosen keys.
+struct Group {
+  std::vector<std::string> keys;
+  std::vector<const ResultsTable::Episode*> episodes;
+};
+
+std::vector<Group> groups_of(const ResultsTable& t, const std::vector<std::string>& by) {
+  std::vector<size_t> at;  // the key columns that name a group
+  for (const auto& k : by) {
+    const auto it = std::find(t.key_names.begin(), t.key_names.end(), k);
+    if (it == t.key_names.end()) throw UsageError("--by " + k + ": not a swept key of this batch");
+    at.push_back(static_cast<size_t>(it - t.key_names.begin()));
   }
-  if (have == 0) return "-";
-  const std::string m = significant(sum / static_cast<double>(have), 4);
-  return have == runs ? m : m + " (" + std::to_string(have) + " of " + std::to_string(runs) + ")";
+  std::vector<Group> out;
+  std::map<std::vector<std::string>, size_t> index;
+  for (const auto& e : t.episodes) {
+    std::vector<std::string> key;
+    if (by.empty()) key = t.key_names.empty() ? std::vector<std::string>{std::to_string(e.point)} : e.keys;
+    else
+      for (size_t a : at) key.push_back(e.keys[a]);
+    // Without --by a point is its own group (its keys may repeat in a zip); with it, first seen first.
+    const std::vector<std::string> id = by.empty() ? std::vector<std::string>{std::to_string(e.point)} : key;
+    const auto [it, fresh] = index.emplace(id, out.size());
+    if (fresh) out.push_back({key, {}});
+    out[it->second].episodes.push_back(&e);
+  }
+  return out;
 }
 
-std::string aggregate_markdown(const ResultsTable& t, const std::vector<PointAggregate>& points, bool facts) {
-  const bool no_keys = t.key_names.empty();
+// A recorded fact over a group's episodes that have it: the mean or the maximum, "(m of n)"
+// when some do not; "-" when none does.
+std::string fact_cell(const Group& g, size_t k, bool max) {
+  double sum = 0.0, hi = -std::numeric_limits<double>::infinity();
+  long have = 0;
+  for (const auto* e : g.episodes)
+    if (e->facts[k]) sum += *e->facts[k], hi = std::max(hi, *e->facts[k]), ++have;
+  if (have == 0) return "-";
+  const std::string m = significant(max ? hi : sum / static_cast<double>(have), 4);
+  const long n = static_cast<long>(g.episodes.size());
+  return have == n ? m : m + " (" + std::to_string(have) + " of " + std::to_string(n) + ")";
+}
+
+std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
+  const std::vector<Group> groups = groups_of(t, o.by);
   // A success is a capture in a hunt, goal_reached for a goal-seeking team (DDR).
   bool goal = false;
-  for (const auto& a : points) goal = goal || a.goal > 0;
+  for (const auto& e : t.episodes) goal = goal || e.outcome == "goal_reached";
   const std::string what = goal ? "goal reached" : "captured";
-  std::vector<std::string> numbers = {"n", what, std::string(goal ? "goal" : "capture") + " rate [95% CI]", "KM median steps [95% CI]", "RMST steps",
-                                      "distinct"};
-  if (facts)
-    for (const auto& f : t.fact_names) numbers.push_back("mean " + f);
-  std::string out = head(no_keys ? std::vector<std::string>{"point"} : t.key_names, numbers);
-  for (const auto& a : points) {
-    std::vector<std::string> c = no_keys ? std::vector<std::string>{std::to_string(a.point)} : a.keys;
-    const long wins = a.captured + a.goal;
-    const Interval95 ci = wilson_interval(wins, a.runs);
-    const KmMedian km = km_median(a.timed);
-    c.push_back(std::to_string(a.runs));
+  std::vector<std::string> numbers = {"n", what, std::string(goal ? "goal" : "capture") + " rate [95% CI]",
+                                      "KM median steps [95% CI]", "RMST steps", "distinct"};
+  for (const auto& f : t.fact_names) {
+    if (o.facts) numbers.push_back("mean " + f);
+    if (o.facts_max) numbers.push_back("max " + f);
+  }
+  const std::vector<std::string> key_head =
+      !o.by.empty() ? o.by : t.key_names.empty() ? std::vector<std::string>{"point"} : t.key_names;
+  std::string out = head(key_head, numbers);
+  for (const auto& g : groups) {
+    std::vector<std::string> c = g.keys;
+    std::vector<TimedRun> timed;
+    std::set<std::string> prints;
+    long wins = 0;
+    for (const auto* e : g.episodes) {
+      const bool ok = is_success(e->outcome);
+      wins += ok;
+      timed.push_back({e->steps, ok});
+      prints.insert(e->fingerprint);
+    }
+    const long n = static_cast<long>(g.episodes.size());
+    const Interval95 ci = wilson_interval(wins, n);
+    const KmMedian km = km_median(timed);
+    c.push_back(std::to_string(n));
     c.push_back(std::to_string(wins));
-    c.push_back(decimals(static_cast<double>(wins) / a.runs, 3) + " [" + decimals(ci.lo, 3) + ", " +
-                decimals(ci.hi, 3) + "]");
-    c.push_back(km.median || km.lo || km.hi
-                    ? or_dash(km.median) + " [" + or_dash(km.lo) + ", " + or_dash(km.hi) + "]"
-                    : "-");
-    c.push_back(decimals(restricted_mean_steps(a.timed), 1));
-    c.push_back(a.distinct ? std::to_string(*a.distinct) : "-");
-    if (facts)
-      for (size_t k = 0; k < t.fact_names.size(); ++k) c.push_back(fact_mean(t, a.point, k));
+    c.push_back(decimals(static_cast<double>(wins) / n, 3) + " [" + decimals(ci.lo, 3) + ", " + decimals(ci.hi, 3) +
+                "]");
+    c.push_back(km.median || km.lo || km.hi ? or_dash(km.median) + " [" + or_dash(km.lo) + ", " + or_dash(km.hi) + "]"
+                                            : "-");
+    c.push_back(decimals(restricted_mean_steps(timed), 1));
+    c.push_back(t.has_fingerprint ? std::to_string(prints.size()) : "-");
+    for (size_t k = 0; k < t.fact_names.size(); ++k) {
+      if (o.facts) c.push_back(fact_cell(g, k, false));
+      if (o.facts_max) c.push_back(fact_cell(g, k, true));
+    }
     out += row(c);
   }
   return out;
@@ -145,7 +191,7 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   write_file_atomic((dir / "aggregate.csv").string(), aggregate_table_csv(table, points));
   if (paired) write_file_atomic((dir / "paired.csv").string(), paired_csv(*paired));
   if (o.table == "md") {
-    out << aggregate_markdown(table, points, o.facts);
+    out << aggregate_markdown(table, o);
     if (paired) out << "\n" << paired_markdown(*paired);
   } else if (o.table == "md-paired") {
     out << paired_markdown(*paired);

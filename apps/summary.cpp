@@ -60,6 +60,12 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
     put_facts(b, *r.block);
     j[r.block->name] = b;
   }
+  // Who makes the capture (apps/capture_block.h): every hunting world, null facts unless captured.
+  if (r.capture) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::object();
+    put_facts(b, *r.capture);
+    j[r.capture->name] = b;
+  }
   // The world's narrative judged on this run (apps/narratives.h): its facts, then why.
   if (r.narrative) {
     nlohmann::ordered_json b = nlohmann::ordered_json::object();

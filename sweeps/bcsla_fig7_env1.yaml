@@ -13,3 +13,4 @@ grid:
 randomize:
   evader.pose[2]: {uniform: [0, 360]}
 seeds: {from: 1, count: 20}
+record: [capture.robot_min_distance, capture.robot_max_distance, capture.evader_wall_clearance, capture.evader_obstacle_clearance]

@@ -378,7 +378,23 @@ TEST(StatsCommand, MarkdownTables) {
   ASSERT_EQ(hunt::stats_command(o, facts_out, facts_err), 0);
   EXPECT_NE(facts_out.str().find("| distinct | mean bcsla.first_seen_at |\n"), std::string::npos) << facts_out.str();
   EXPECT_NE(facts_out.str().find("| 302 | 5 | 7 |\n"), std::string::npos) << facts_out.str();
+  // --facts-max, and --by pooling points: d is 3 in both points, so --by evader.pose[0] is one
+  // row of all 9 runs (6 captured; 9 distinct fingerprints among a..f: 6).
   o.facts = false;
+  o.facts_max = true;
+  o.by = {"evader.pose[0]"};
+  o.paired.clear();
+  std::ostringstream by_out, by_err;
+  ASSERT_EQ(hunt::stats_command(o, by_out, by_err), 0);
+  EXPECT_NE(by_out.str().find("| evader.pose[0] | n | captured |"), std::string::npos) << by_out.str();
+  EXPECT_NE(by_out.str().find("| 3 | 9 | 6 | 0.667 ["), std::string::npos) << by_out.str();
+  EXPECT_NE(by_out.str().find("| 6 | 7 |\n"), std::string::npos) << by_out.str();  // distinct, max fact
+  o.by = {"no.such.key"};
+  std::ostringstream bad_out, bad_err;
+  EXPECT_THROW(hunt::stats_command(o, bad_out, bad_err), hunt::UsageError);
+  o.by.clear();
+  o.facts_max = false;
+  o.paired = "team.strategy=bcsla,dsla";
   // md-paired: the paired table alone.
   o.table = "md-paired";
   std::ostringstream paired_out, paired_err;
