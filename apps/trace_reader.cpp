@@ -1,7 +1,10 @@
 #include "apps/trace_reader.h"
 
-#include <cstdlib>
+#include <charconv>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace hunt {
 
@@ -22,16 +25,49 @@ void split(const std::string& line, std::vector<std::string>& out) {
   }
 }
 
-double number(const std::string& s, bool& ok) {
-  if (s.empty()) {
-    ok = false;
-    return 0;
+// Every number a trace holds is a float-representable finite value (the writer writes
+// doubles of positions Box2D keeps in float): anything else is a damaged file.
+constexpr double kMaxTraceValue = std::numeric_limits<float>::max();
+
+// A cell of a row, parsed: errors name the file:line and the column.
+class Cells {
+ public:
+  Cells(const std::vector<std::string>& c, const std::vector<std::string>& header, std::string where)
+      : c_(c), header_(header), where_(std::move(where)) {}
+
+  [[noreturn]] void fail(size_t i, const std::string& problem) const {
+    throw TraceError(where_ + "column '" + header_[i] + "': " + problem);
   }
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size()) ok = false;
-  return v;
-}
+  double number(size_t i) const {
+    const std::string& t = c_[i];
+    const std::string s = t.size() <= 40 ? t : t.substr(0, 37) + "...";  // for the messages
+    if (s.empty()) fail(i, "empty, expected a number");
+    double v = 0;
+    const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (res.ec == std::errc::result_out_of_range)
+      fail(i, "'" + s + "' is out of the float range");
+    if (res.ec != std::errc() || res.ptr != t.data() + t.size())
+      fail(i, "'" + s + "' is not a number");
+    if (!std::isfinite(v)) fail(i, "'" + s + "' is not finite");
+    if (std::abs(v) > kMaxTraceValue) fail(i, "'" + s + "' is out of the float range");
+    return v;
+  }
+
+  // A whole number in [lo, hi], range-checked before the conversion to int.
+  int integer(size_t i, int lo, int hi) const {
+    const double v = number(i);
+    if (v != std::floor(v)) fail(i, "'" + c_[i].substr(0, 40) + "' is not a whole number");
+    if (v < lo || v > hi)
+      fail(i, "'" + c_[i].substr(0, 40) + "' is out of range [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
+    return static_cast<int>(v);
+  }
+
+ private:
+  const std::vector<std::string>& c_;
+  const std::vector<std::string>& header_;
+  std::string where_;
+};
 
 }  // namespace
 
@@ -71,26 +107,25 @@ bool TraceReader::read_row(TraceRow& r) {
   if (c.size() != columns_)
     throw TraceError(where + std::to_string(c.size()) + " columns, the header has " +
                      std::to_string(columns_));
-  bool ok = true;
-  r.step = static_cast<int>(number(c[0], ok));
-  r.time = number(c[1], ok);
-  r.agent = static_cast<int>(number(c[2], ok));
+  const Cells cells(c, header_, where);
+  r.step = cells.integer(0, 0, std::numeric_limits<int>::max());
+  // Rows come in steps, each step's rows together, steps increasing.
+  if (r.step < last_step_)
+    cells.fail(0, "step " + std::to_string(r.step) + " after step " + std::to_string(last_step_) +
+                      " (steps must increase)");
+  last_step_ = r.step;
+  r.time = cells.number(1);
+  r.agent = cells.integer(2, 0, std::numeric_limits<int>::max());
   r.evader = c[3] == "evader";
-  if (!r.evader && c[3] != "robot") ok = false;
-  r.x = number(c[4], ok);
-  r.y = number(c[5], ok);
-  r.heading_deg = number(c[6], ok);
+  if (!r.evader && c[3] != "robot") cells.fail(3, "'" + c[3].substr(0, 40) + "', expected robot or evader");
+  r.x = cells.number(4);
+  r.y = cells.number(5);
+  r.heading_deg = cells.number(6);
   r.state = c[7];
-  bool lok = true;
-  r.leader = c[8].empty() ? 0 : static_cast<int>(number(c[8], lok));
-  ok = ok && lok;
+  r.leader = c[8].empty() ? 0 : cells.integer(8, 0, std::numeric_limits<int>::max());
   r.ideal.reset();
-  if (!c[9].empty() || !c[10].empty()) {
-    bool iok = true;
-    const double ix = number(c[9], iok), iy = number(c[10], iok);
-    if (!iok) ok = false;
-    r.ideal = Vec2(ix, iy);
-  }
+  if (!c[9].empty() || !c[10].empty()) r.ideal = Vec2(cells.number(9), cells.number(10));
+  if (c[11] != "0" && c[11] != "1") cells.fail(11, "'" + c[11].substr(0, 40) + "', expected 0 or 1");
   r.failed = c[11] == "1";
   r.line = line;
   const size_t extra_end = sensors_ ? c.size() - kSectors : c.size();
@@ -102,14 +137,12 @@ bool TraceReader::read_row(TraceRow& r) {
     if (empty != static_cast<size_t>(kSectors)) {  // all nine empty: no readings on this row
       std::array<double, kSectors> s{};
       for (int t = 0; t < kSectors; ++t) {
-        bool sok = true;
-        s[t] = number(c[extra_end + t], sok);
-        if (!sok || !(s[t] >= 0.0)) ok = false;
+        s[t] = cells.number(extra_end + t);
+        if (!(s[t] >= 0.0)) cells.fail(extra_end + t, "a sensor reading must be >= 0");
       }
       r.sensors = s;
     }
   }
-  if (!ok) throw TraceError(where + "malformed row");
   return true;
 }
 

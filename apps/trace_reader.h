@@ -1,7 +1,8 @@
 // Reads a saved trace.csv (apps/trace_writer.h) back, one step's rows at a time, without
 // loading the whole file. Every row must have as many columns as the header; a header that
 // ends with s0..s8 (`hunt run --trace-sensors`) has sensor columns, each a non-negative number
-// (or all nine empty).
+// (or all nine empty). Every number must be finite and float-representable, integers in
+// range, steps increasing; a TraceError names file:line and the column otherwise.
 #pragma once
 
 #include <array>
@@ -65,6 +66,7 @@ class TraceReader {
   bool sensors_ = false;
   std::optional<TraceRow> lookahead_;
   long line_ = 0;
+  int last_step_ = 0;  // the step of the row read last
 };
 
 // One step's rows as a scene frame (radii, ranges and kinematics from the spec). Throws

@@ -17,7 +17,16 @@ std::vector<Vec2> counter_clockwise(std::vector<Vec2> pts) {
   return pts;
 }
 
-PolygonDefect find_polygon_defect(const std::vector<Vec2>& pts, double weld_distance) {
+std::vector<Vec2> rounded_to_float(const std::vector<Vec2>& pts) {
+  std::vector<Vec2> out;
+  for (const auto& p : pts)
+    out.emplace_back(static_cast<double>(static_cast<float>(p.x())),
+                     static_cast<double>(static_cast<float>(p.y())));
+  return out;
+}
+
+PolygonDefect find_polygon_defect(const std::vector<Vec2>& pts, double weld_distance,
+                                  double line_tolerance) {
   const int n = static_cast<int>(pts.size());
   for (int j = 1; j < n; ++j)
     for (int i = 0; i < j; ++i)
@@ -28,7 +37,7 @@ PolygonDefect find_polygon_defect(const std::vector<Vec2>& pts, double weld_dist
   // collinearity counts, whatever the polygon's scale.
   double extent = 1.0;
   for (const auto& p : pts) extent = std::max({extent, std::abs(p.x()), std::abs(p.y())});
-  const double line_tol = 1e-9 * extent;
+  const double line_tol = line_tolerance >= 0.0 ? line_tolerance : 1e-9 * extent;
 
   // Seen from every edge, all other vertices of a strictly convex polygon lie strictly
   // on the inner side. Checking all pairs (n <= 8) also rejects stars and bow-ties,

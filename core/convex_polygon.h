@@ -24,8 +24,14 @@ struct PolygonDefect {
 // winding: duplicate points (closer than weld_distance), a vertex on the line of an
 // edge, or a vertex on the wrong side of an edge (non-convex or self-intersecting).
 // Needs at least 3 points.
+// line_tolerance: how far off an edge's line a vertex must be; < 0 means a relative 1e-9 of
+// the polygon's extent (only exact collinearity).
 PolygonDefect find_polygon_defect(const std::vector<Vec2>& pts,
-                                  double weld_distance = kPolygonWeldDistance);
+                                  double weld_distance = kPolygonWeldDistance,
+                                  double line_tolerance = -1.0);
+
+// The points as Box2D receives them: each coordinate rounded to float32.
+std::vector<Vec2> rounded_to_float(const std::vector<Vec2>& pts);
 
 // Positive for counter-clockwise winding.
 double signed_area(const std::vector<Vec2>& pts);

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/engine_limits.h"
 #include "core/randomize_reader.h"
 #include "core/rng.h"
 #include "core/world_loader.h"
@@ -254,6 +255,12 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block,
         }
         break;
     }
+    // Drawing does arithmetic on the arguments (hi - lo, mean + sigma * z): keep it finite.
+    for (const double a : e.args)
+      if (std::abs(a) > limits::kMaxParamMagnitude)
+        r.fail(aw, akey, "arguments must be at most " + randomize_number_text(limits::kMaxParamMagnitude) +
+                             " in magnitude (engine limit kMaxParamMagnitude), got " +
+                             randomize_number_text(a));
     e.text = randomize_flow_text(d);
     out.push_back(std::move(e));
   }

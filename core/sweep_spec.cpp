@@ -1,11 +1,14 @@
 #include "core/sweep_spec.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <cctype>
 #include <limits>
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/engine_limits.h"
 #include "core/randomize_reader.h"
 #include "core/world_loader.h"
 #include "core/yaml_document.h"
@@ -100,6 +103,9 @@ std::vector<uint64_t> read_seeds(const Reader& r, const YAML::Node& n, Where at)
   std::vector<uint64_t> seeds;
   if (n.IsSequence()) {
     if (n.size() == 0) r.fail(w, "seeds", "expected at least one seed");
+    if (n.size() > limits::kMaxSeeds)
+      r.fail(w, "seeds", std::to_string(n.size()) + " seeds, more than " +
+                             std::to_string(limits::kMaxSeeds) + " (engine limit kMaxSeeds)");
     for (size_t i = 0; i < n.size(); ++i)
       seeds.push_back(read_u64(r, n[i], "seeds[" + std::to_string(i) + "]", w));
   } else if (n.IsMap()) {
@@ -121,16 +127,60 @@ std::vector<uint64_t> read_seeds(const Reader& r, const YAML::Node& n, Where at)
       }
     }
     if (!have_count) r.fail(w, "seeds.count", "missing required key 'count'");
-    if (count == 0 || count > 10'000'000) r.fail(w, "seeds.count", "must be between 1 and 10000000");
+    if (count == 0 || count > limits::kMaxSeeds)
+      r.fail(w, "seeds.count", "must be between 1 and " + std::to_string(limits::kMaxSeeds) +
+                                   " (engine limit kMaxSeeds), got " + std::to_string(count));
     if (from > std::numeric_limits<uint64_t>::max() - count) r.fail(w, "seeds", "seed range overflows");
     for (uint64_t i = 0; i < count; ++i) seeds.push_back(from + i);
   } else {
     r.fail(w, "seeds", "expected {from: N, count: M} or a list of seeds");
   }
-  for (size_t i = 0; i < seeds.size(); ++i)
-    for (size_t j = 0; j < i; ++j)
-      if (seeds[i] == seeds[j]) r.fail(w, "seeds", "seed " + std::to_string(seeds[i]) + " is listed twice");
+  // Sorted copy: linear-logarithmic, where comparing every pair took hours for 1e7 seeds.
+  std::vector<uint64_t> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end());
+  const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end()) r.fail(w, "seeds", "seed " + std::to_string(*dup) + " is listed twice");
   return seeds;
+}
+
+// A whole number as decimal digits: exact up to 2^64 and beyond for the products of axis
+// lengths that long double (64-bit mantissa) holds exactly, like 256^8 = 2^64.
+std::string decimal(long double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0Lf", x);
+  return buf;
+}
+
+// The number of grid points and of episodes, counted from the axes' lengths before any
+// point is built; the product stops at the first factor past the limit, so it cannot
+// overflow (each factor and the limit are far below 2^64 / 2^32).
+void check_size(const Reader& r, const SweepSpec& s, Where seeds_at) {
+  static_assert(limits::kMaxGridPoints < (uint64_t{1} << 32) && limits::kMaxInputBytes < (uint64_t{1} << 32));
+  static_assert(limits::kMaxSeeds < (uint64_t{1} << 32));
+  uint64_t points = 1;
+  std::vector<const SweepAxis*> axes;
+  if (!s.zip.empty()) axes.push_back(&s.zip.front());  // zip lists share one length
+  for (const auto& a : s.grid) axes.push_back(&a);
+  for (const SweepAxis* a : axes) {
+    // points <= kMaxGridPoints < 2^32 and an axis read from a file of kMaxInputBytes has
+    // fewer values than that: no overflow.
+    points *= a->values.size();
+    if (points > limits::kMaxGridPoints) {
+      long double all = 1;
+      for (const SweepAxis* b : axes) all *= static_cast<long double>(b->values.size());
+      const std::string key = (!s.zip.empty() && a == &s.zip.front() ? "zip." : "grid.") + a->key;
+      r.fail({a->line, a->col}, key,
+             "the grid has " + decimal(all) + " points, more than " +
+                 std::to_string(limits::kMaxGridPoints) + " (engine limit kMaxGridPoints)");
+    }
+  }
+  // points <= 1e6 and seeds <= 1e6: the product fits 64 bits.
+  const uint64_t episodes = points * s.seeds.size();
+  if (episodes > limits::kMaxEpisodes)
+    r.fail(seeds_at, "seeds", std::to_string(points) + " grid points x " +
+                                  std::to_string(s.seeds.size()) + " seeds = " +
+                                  std::to_string(episodes) + " episodes, more than " +
+                                  std::to_string(limits::kMaxEpisodes) + " (engine limit kMaxEpisodes)");
 }
 
 }  // namespace
@@ -170,7 +220,7 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
   const std::vector<std::string> allowed{"name", "description", "world", "set",   "grid",
                                          "zip",  "seeds",       "record", "randomize"};
   bool have_seeds = false;
-  Where world_at{1, 1};
+  Where world_at{1, 1}, seeds_at{1, 1};
   std::string world_rel;
   std::vector<std::string> seen;
   for (const auto& kv : doc) {
@@ -183,6 +233,7 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
     if (k == "name") {
       if (!kv.second.IsScalar() || kv.second.Scalar().empty()) r.fail(vw, k, "expected a name");
       s.name = kv.second.Scalar();
+      if (const std::string problem = name_problem(s.name); !problem.empty()) r.fail(vw, k, problem);
     } else if (k == "description") {
       if (!kv.second.IsScalar()) r.fail(vw, k, "expected text");
     } else if (k == "world") {
@@ -209,6 +260,7 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
                      s.zip.front().key + ")");
     } else if (k == "seeds") {
       s.seeds = read_seeds(r, kv.second, vw);
+      seeds_at = vw;
       have_seeds = true;
     } else if (k == "randomize") {
       s.randomize = read_randomize_block(kv.second, source, kw.line, kw.col);
@@ -237,6 +289,7 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
   if (s.name.empty()) r.fail({1, 1}, "name", "missing required key 'name'");
   if (world_rel.empty()) r.fail({1, 1}, "world", "missing required key 'world'");
   if (!have_seeds) r.fail({1, 1}, "seeds", "missing required key 'seeds'");
+  check_size(r, s, seeds_at);
   for (const auto& z : s.zip)
     for (const auto& g : s.grid)
       if (z.key == g.key) r.fail({g.line, g.col}, "grid." + g.key, "also swept in zip");

@@ -18,6 +18,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/convex_polygon.h"
+#include "core/engine_limits.h"
+#include "core/simulation.h"
 #include "core/randomize_reader.h"
 #include "core/yaml_overrides.h"
 
@@ -381,6 +383,36 @@ double read_positive(const Ctx& ctx, const Val& v) {
   return x;
 }
 
+// A number in [lo, hi], the range of the engine limit named `limit` (core/engine_limits.h).
+double read_limited(const Ctx& ctx, const Val& v, double lo, double hi, const std::string& limit) {
+  const double x = read_number(ctx, v);
+  if (!(x >= lo && x <= hi))
+    ctx.fail(v, "must be in [" + fmt(lo) + ", " + fmt(hi) + "] (engine limit " + limit + "), got " +
+                    v.node.Scalar());
+  return x;
+}
+
+double read_coordinate(const Ctx& ctx, const Val& v) {
+  return read_limited(ctx, v, -limits::kMaxCoordinate, limits::kMaxCoordinate, "kMaxCoordinate");
+}
+
+// A radius, side or half wheel base: > 0, then within [kMinSize, kMaxLength].
+double read_size(const Ctx& ctx, const Val& v) {
+  read_positive(ctx, v);
+  if (read_number(ctx, v) < limits::kMinSize)
+    ctx.fail(v, "must be at least " + fmt(limits::kMinSize) + " (engine limit kMinSize, Box2D's "
+                "contact skin), got " + v.node.Scalar());
+  return read_limited(ctx, v, limits::kMinSize, limits::kMaxLength, "kMaxLength");
+}
+
+// An angle in degrees, bounded, converted to radians.
+double read_angle_deg(const Ctx& ctx, const Val& v) {
+  const double rad = deg2rad(read_limited(ctx, v, -limits::kMaxAngleDeg, limits::kMaxAngleDeg,
+                                          "kMaxAngleDeg"));
+  if (!std::isfinite(rad)) ctx.fail(v, "is not finite in radians");
+  return rad;
+}
+
 int read_int(const Ctx& ctx, const Val& v, int lo, int hi) {
   const double x = read_number(ctx, v);
   if (x != std::floor(x)) ctx.fail(v, "expected a whole number, got " + v.node.Scalar());
@@ -421,6 +453,15 @@ std::vector<Val> read_list(const Ctx& ctx, const Val& v, const std::string& of) 
   return out;
 }
 
+// A list of at most `most` items (the engine limit `limit`), checked before any is read.
+std::vector<Val> read_list_at_most(const Ctx& ctx, const Val& v, const std::string& of, size_t most,
+                                   const std::string& limit) {
+  if (v.node.IsSequence() && v.node.size() > most)
+    ctx.fail(v, std::to_string(v.node.size()) + " " + of + ", more than " + std::to_string(most) +
+                    " (engine limit " + limit + ")");
+  return read_list(ctx, v, of);
+}
+
 // Exactly n numbers written as a list; `shape` spells them for the message ("[x, y]").
 std::vector<double> read_numbers(const Ctx& ctx, const Val& v, size_t n,
                                  const std::string& shape) {
@@ -432,14 +473,18 @@ std::vector<double> read_numbers(const Ctx& ctx, const Val& v, size_t n,
   return out;
 }
 
+// A position: both coordinates within kMaxCoordinate.
 Vec2 read_vec2(const Ctx& ctx, const Val& v) {
-  const auto xs = read_numbers(ctx, v, 2, "[x, y]");
-  return {xs[0], xs[1]};
+  read_numbers(ctx, v, 2, "[x, y]");
+  return {read_coordinate(ctx, ctx.element(v, 0, v.node[0])),
+          read_coordinate(ctx, ctx.element(v, 1, v.node[1]))};
 }
 
 Pose read_pose(const Ctx& ctx, const Val& v) {
-  const auto xs = read_numbers(ctx, v, 3, "[x, y, heading_deg]");
-  return {Vec2(xs[0], xs[1]), deg2rad(xs[2])};
+  read_numbers(ctx, v, 3, "[x, y, heading_deg]");
+  return {Vec2(read_coordinate(ctx, ctx.element(v, 0, v.node[0])),
+               read_coordinate(ctx, ctx.element(v, 1, v.node[1]))),
+          read_angle_deg(ctx, ctx.element(v, 2, v.node[2]))};
 }
 
 Kinematics read_kinematics(const Ctx& ctx, const Val& v) {
@@ -483,7 +528,24 @@ double read_param(const Ctx& ctx, const Val& v, const ParamInfo& p) {
     ctx.fail(v, "expected a whole number, got " + s);
   const bool below = p.lo_open ? !(x > p.lo) : !(x >= p.lo);
   const bool above = p.hi_open ? !(x < p.hi) : !(x <= p.hi);
-  if (below || above) ctx.fail(v, "must be " + range_text(p) + ", got " + s);
+  if (below || above) {
+    // A strategy whose range stops at an engine limit (Q at kMaxDirections) says so.
+    const bool at_limit = above && p.type == ParamInfo::Type::Integer && p.hi == limits::kMaxDirections;
+    ctx.fail(v, "must be " + range_text(p) + (at_limit ? " (engine limit kMaxDirections)" : "") +
+                    ", got " + s);
+  }
+  // The engine's limits on top of the strategy's own range.
+  if (p.name == NoiseModel::kSlipKey && x > limits::kMaxSlipSigma)
+    ctx.fail(v, "must be at most " + fmt(limits::kMaxSlipSigma) +
+                    " (engine limit kMaxSlipSigma: wheel travel 1 + N(0, sigma)), got " + s);
+  if (p.name == NoiseModel::kSenseKey && x > limits::kMaxSenseSigma)
+    ctx.fail(v, "must be at most " + fmt(limits::kMaxSenseSigma) + " (engine limit kMaxSenseSigma), got " + s);
+  if (p.type == ParamInfo::Type::Integer && std::abs(x) > limits::kMaxIntegerParam)
+    ctx.fail(v, "must be at most " + fmt(limits::kMaxIntegerParam) +
+                    " in magnitude (engine limit kMaxIntegerParam), got " + s);
+  if (std::abs(x) > limits::kMaxParamMagnitude)
+    ctx.fail(v, "must be at most " + fmt(limits::kMaxParamMagnitude) +
+                    " in magnitude (engine limit kMaxParamMagnitude), got " + s);
   if (p.multiple_of > 0.0) {
     const double q = x / p.multiple_of;
     if (std::abs(q - std::round(q)) > 1e-9)
@@ -496,6 +558,7 @@ struct StrategyRead {
   StrategySpec spec;
   const StrategyInfo* info = nullptr;
   Val name_val;
+  std::map<std::string, Val> param_vals;  // where each parameter the file sets is written
 };
 
 // `strategy` and `params` of a map (team, or the evader's).
@@ -515,7 +578,10 @@ StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kin
     const MapReader pm(ctx, *pv, names, "parameter",
                        " of " + kind_name + " strategy '" + r.spec.name + "'");
     for (const auto& e : pm.entries())
+    {
       r.spec.params[e.key] = read_param(ctx, e.val, *r.info->param(e.key));
+      r.param_vals.emplace(e.key, e.val);
+    }
   }
   return r;
 }
@@ -533,16 +599,23 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 // Reads the physical keys present in `m` over `a` (which holds the defaults).
 void read_physical(const Ctx& ctx, const MapReader& m, AgentSpec& a) {
-  if (const Val* v = m.find("radius")) a.radius = read_positive(ctx, *v);
-  if (const Val* v = m.find("max_step")) a.max_step = read_positive(ctx, *v);
-  if (const Val* v = m.find("sensing_range")) a.sensing_range = read_positive(ctx, *v);
+  if (const Val* v = m.find("radius")) a.radius = read_size(ctx, *v);
+  if (const Val* v = m.find("max_step")) {
+    read_positive(ctx, *v);
+    a.max_step = read_limited(ctx, *v, 0.0, limits::kMaxStepLength, "kMaxStepLength, Box2D's b2_maxTranslation");
+  }
+  if (const Val* v = m.find("sensing_range")) {
+    read_positive(ctx, *v);
+    a.sensing_range = read_limited(ctx, *v, 0.0, limits::kMaxLength, "kMaxLength");
+  }
   if (const Val* v = m.find("kinematics")) a.kinematics = read_kinematics(ctx, *v);
   if (const Val* v = m.find("v_max")) a.v_max = read_positive(ctx, *v);
-  if (const Val* v = m.find("b")) a.b = read_positive(ctx, *v);
+  if (const Val* v = m.find("b")) a.b = read_size(ctx, *v);
 }
 
-// The bounds that make sense only for a resolved agent (defaults included).
-void check_kinematics_needs(const Ctx& ctx, const MapReader& m, const AgentSpec& a) {
+// The bounds that make sense only for a resolved agent (defaults included); dt is the
+// world's, for the distance v_max covers in one tick.
+void check_kinematics_needs(const Ctx& ctx, const MapReader& m, const AgentSpec& a, double dt) {
   const std::string k = to_string(a.kinematics);
   if (a.kinematics != Kinematics::Step && !(a.v_max > 0.0))
     ctx.fail(m.self().loc, key_path_join(m.self().path, "v_max"),
@@ -551,6 +624,15 @@ void check_kinematics_needs(const Ctx& ctx, const MapReader& m, const AgentSpec&
     ctx.fail(m.self().loc, key_path_join(m.self().path, "b"),
              "kinematics 'differential' needs b > 0, half the wheel base (here or in "
              "robot_defaults)");
+  if (a.kinematics != Kinematics::Step && a.v_max * dt > limits::kMaxStepLength) {
+    const Val* v = m.find("v_max");
+    const std::string problem =
+        "v_max " + fmt(a.v_max) + " x dt " + fmt(dt) + " = " + fmt(a.v_max * dt) +
+        " per tick, over " + fmt(limits::kMaxStepLength) +
+        " (engine limit kMaxStepLength, Box2D's b2_maxTranslation)";
+    if (v) ctx.fail(*v, problem);
+    ctx.fail(m.self().loc, key_path_join(m.self().path, "v_max"), problem);
+  }
 }
 
 // Where an agent was written, for the checks that come after reading.
@@ -562,7 +644,7 @@ struct AgentSource {
   std::string name;  // "robot 3" or "the evader"
 };
 
-AgentSpec read_robot(const Ctx& ctx, const Val& v, const AgentSpec& defaults,
+AgentSpec read_robot(const Ctx& ctx, const Val& v, const AgentSpec& defaults, double dt,
                      AgentSource& src) {
   const MapReader m(ctx, v, with({"id", "pose", "fail_at"}, kPhysicalKeys));
   AgentSpec a = defaults;
@@ -576,7 +658,7 @@ AgentSpec read_robot(const Ctx& ctx, const Val& v, const AgentSpec& defaults,
   a.pose = read_pose(ctx, src.pose);
   read_physical(ctx, m, a);
   if (const Val* f = m.find("fail_at")) a.fail_at = read_int(ctx, *f, 1, INT_MAX);
-  check_kinematics_needs(ctx, m, a);
+  check_kinematics_needs(ctx, m, a, dt);
   src.map = v;
   if (const Val* k = m.find("kinematics")) src.kinematics = *k;
   src.name = "robot " + std::to_string(a.id);
@@ -593,9 +675,9 @@ Obstacle read_box(const Ctx& ctx, const Val& v) {
   o.center = read_vec2(ctx, m.require("center"));
   const Val& size = m.require("size");
   read_numbers(ctx, size, 2, "[width, height]");
-  o.size = {read_positive(ctx, ctx.element(size, 0, size.node[0])),
-            read_positive(ctx, ctx.element(size, 1, size.node[1]))};
-  if (const Val* a = m.find("angle_deg")) o.angle = deg2rad(read_number(ctx, *a));
+  o.size = {read_size(ctx, ctx.element(size, 0, size.node[0])),
+            read_size(ctx, ctx.element(size, 1, size.node[1]))};
+  if (const Val* a = m.find("angle_deg")) o.angle = read_angle_deg(ctx, *a);
   o.points = box_corners(o.center, o.size, o.angle);
   return o;
 }
@@ -605,7 +687,7 @@ Obstacle read_circle(const Ctx& ctx, const Val& v) {
   Obstacle o;
   o.kind = Obstacle::Kind::Circle;
   o.center = read_vec2(ctx, m.require("center"));
-  o.radius = read_positive(ctx, m.require("radius"));
+  o.radius = read_size(ctx, m.require("radius"));
   return o;
 }
 
@@ -618,19 +700,34 @@ Obstacle read_polygon(const Ctx& ctx, const Val& v) {
                      std::to_string(items.size()));
   std::vector<Vec2> pts;
   for (const auto& item : items) pts.push_back(read_vec2(ctx, item));
-  const PolygonDefect d = find_polygon_defect(pts);
+  PolygonDefect d = find_polygon_defect(pts);
+  // Then as Box2D will see it: float32 vertices, its slop-based tolerances.
+  const bool as_float = d.kind == PolygonDefect::Kind::None;
+  const std::vector<Vec2> as_box2d = rounded_to_float(pts);
+  double diameter = 0.0;
+  for (const auto& a : as_box2d)
+    for (const auto& b : as_box2d) diameter = std::max(diameter, (a - b).norm());
+  const double min_offset =
+      std::max(limits::kPolygonMinOffset, limits::kPolygonRelativeOffset * diameter);
+  if (as_float) d = find_polygon_defect(as_box2d, limits::kPolygonMinEdge, min_offset);
+  const std::string in_float =
+      as_float ? " once its vertices are rounded to float32 as Box2D gets them (engine limit " +
+                     std::string(d.kind == PolygonDefect::Kind::Duplicate
+                                     ? "kPolygonMinEdge " + fmt(limits::kPolygonMinEdge)
+                                     : "kPolygonMinOffset: at least " + fmt(min_offset) + " off") + ")"
+               : "";
   const std::string at = "points[" + std::to_string(d.vertex) + "]";
   const std::string edge = "points[" + std::to_string(d.other) + "]-points[" +
                            std::to_string((d.other + 1) % pts.size()) + "]";
   switch (d.kind) {
     case PolygonDefect::Kind::Duplicate:
       ctx.fail(items[d.vertex], "duplicate point: closer than " + fmt(kPolygonWeldDistance) +
-                                    " to points[" + std::to_string(d.other) + "]");
+                                    " to points[" + std::to_string(d.other) + "]" + in_float);
     case PolygonDefect::Kind::Collinear:
       ctx.fail(pv, "degenerate polygon: " + at + " lies on the line of edge " + edge +
-                       " (the polygon must be strictly convex)");
+                       " (the polygon must be strictly convex)" + in_float);
     case PolygonDefect::Kind::NotConvex:
-      ctx.fail(pv, "not a convex polygon: " + at + " lies outside edge " + edge);
+      ctx.fail(pv, "not a convex polygon: " + at + " lies outside edge " + edge + in_float);
     case PolygonDefect::Kind::None:
       break;
   }
@@ -675,7 +772,9 @@ std::string bounds_text(const Bounds& b) {
 }
 
 Bounds read_bounds(const Ctx& ctx, const Val& v) {
-  const auto xs = read_numbers(ctx, v, 4, "[xmin, ymin, xmax, ymax]");
+  read_numbers(ctx, v, 4, "[xmin, ymin, xmax, ymax]");
+  double xs[4];
+  for (size_t i = 0; i < 4; ++i) xs[i] = read_coordinate(ctx, ctx.element(v, i, v.node[i]));
   const Bounds b{xs[0], xs[1], xs[2], xs[3]};
   if (!(b.xmin < b.xmax)) ctx.fail(v, "xmin must be < xmax, got " + bounds_text(b));
   if (!(b.ymin < b.ymax)) ctx.fail(v, "ymin must be < ymax, got " + bounds_text(b));
@@ -734,6 +833,30 @@ void check_team_fits(const Ctx& ctx, const StrategyRead& team, const Val& robots
   }
 }
 
+// A team that holds its distance to the evader in a band [L_goal - epsilon, L_goal + epsilon]
+// (ddr-bounded) must sense the evader anywhere in that band, or it loses sight of it there.
+void check_goal_in_range(const Ctx& ctx, const StrategyRead& team, const WorldSpec& w,
+                         const std::vector<AgentSource>& srcs) {
+  const auto goal = team.spec.params.find("L_goal");
+  const auto eps = team.spec.params.find("epsilon");
+  if (goal == team.spec.params.end() || eps == team.spec.params.end()) return;
+  const double outer = goal->second + eps->second;
+  for (size_t i = 0; i < w.robots.size(); ++i) {
+    const AgentSpec& a = w.robots[i];
+    if (!(outer > a.sensing_range)) continue;
+    const std::string problem =
+        "the goal band's outer edge L_goal + epsilon = " + fmt(goal->second) + " + " +
+        fmt(eps->second) + " = " + fmt(outer) + " is beyond " + srcs[i].name +
+        "'s sensing_range " + fmt(a.sensing_range) +
+        ": it could not see the evader there (raise sensing_range or lower L_goal)";
+    const auto at = team.param_vals.find("L_goal");
+    if (at != team.param_vals.end()) ctx.fail(at->second, problem);
+    const auto at_eps = team.param_vals.find("epsilon");
+    if (at_eps != team.param_vals.end()) ctx.fail(at_eps->second, problem);
+    ctx.fail(srcs[i].map.loc, key_path_join(srcs[i].map.path, "sensing_range"), problem);
+  }
+}
+
 Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
   const MapReader m(ctx, v, {"at", "teleport_evader", "fail"});
   Event e;
@@ -761,6 +884,14 @@ Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
       if (disc_overlaps_obstacle(e.position, r, w.obstacles[k]))
         ctx.fail(*tp, "teleport target overlaps obstacles[" + std::to_string(k) + "] (" +
                           obstacle_kind(w.obstacles[k]) + ")");
+    // Robots are known only where they start; a target on a start is onto a robot.
+    for (const auto& robot : w.robots) {
+      const double d = (e.position - robot.pose.p).norm();
+      if (d < r + robot.radius)
+        ctx.fail(*tp, "teleport target overlaps robot " + std::to_string(robot.id) +
+                          " (at its initial pose): centres " + fmt(d) + " apart, radii sum to " +
+                          fmt(r + robot.radius));
+    }
   } else {
     e.kind = Event::Kind::Fail;
     e.robot = read_int(ctx, *fl, INT_MIN, INT_MAX);
@@ -778,7 +909,7 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   WorldSpec w;
   const Val& name = top.require("name");
   w.name = read_string(ctx, name);
-  if (w.name.empty()) ctx.fail(name, "must not be empty");
+  if (const std::string problem = name_problem(w.name); !problem.empty()) ctx.fail(name, problem);
   if (const Val* v = top.find("description")) w.description = read_string(ctx, *v);
   // The name is the apps' to check (core knows no narratives); here only its form.
   if (const Val* v = top.find("narrative")) {
@@ -787,8 +918,16 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
     w.narrative_at = {ctx.file_of(v->loc), v->loc.line, v->loc.col};
   }
   if (const Val* v = top.find("seed")) w.seed = read_seed(ctx, *v);
-  if (const Val* v = top.find("max_steps")) w.max_steps = read_int(ctx, *v, 1, INT_MAX);
-  if (const Val* v = top.find("dt")) w.dt = read_positive(ctx, *v);
+  if (const Val* v = top.find("max_steps")) {
+    w.max_steps = read_int(ctx, *v, 1, INT_MAX);
+    if (w.max_steps > limits::kMaxSteps)
+      ctx.fail(*v, "must be at most " + std::to_string(limits::kMaxSteps) +
+                       " (engine limit kMaxSteps), got " + v->node.Scalar());
+  }
+  if (const Val* v = top.find("dt")) {
+    read_positive(ctx, *v);
+    w.dt = read_limited(ctx, *v, limits::kMinDt, limits::kMaxDt, "kMinDt..kMaxDt");
+  }
   if (const Val* v = top.find_section("sensor")) {
     const MapReader m(ctx, *v, {"model", "rays"});
     if (const Val* mv = m.find("model")) w.sensor_model = read_sensor_model(ctx, *mv);
@@ -796,12 +935,12 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
       // Rays only mean something for the sampled model; never ignore them silently.
       if (w.sensor_model != SensorModel::Rays)
         ctx.fail(*r, "rays applies to 'model: rays' only (the sensor model here is exact)");
-      w.rays_per_sector = read_int(ctx, *r, 1, 64);
+      w.rays_per_sector = read_int(ctx, *r, 1, limits::kMaxRays);
     }
   }
   if (const Val* v = top.find_section("bounds")) w.bounds = read_bounds(ctx, *v);
   if (const Val* v = top.find_section("obstacles"))
-    for (const Val& item : read_list(ctx, *v, "obstacles"))
+    for (const Val& item : read_list_at_most(ctx, *v, "obstacles", limits::kMaxObstacles, "kMaxObstacles"))
       w.obstacles.push_back(read_obstacle(ctx, item));
 
   AgentSpec defaults;
@@ -811,11 +950,12 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   }
 
   const Val& robots_val = top.require("robots");
-  const std::vector<Val> robot_vals = read_list(ctx, robots_val, "robots");
+  const std::vector<Val> robot_vals =
+      read_list_at_most(ctx, robots_val, "robots", limits::kMaxRobots, "kMaxRobots");
   if (robot_vals.empty()) ctx.fail(robots_val, "the team needs at least one robot");
   std::vector<AgentSource> srcs(robot_vals.size());
   for (size_t i = 0; i < robot_vals.size(); ++i) {
-    w.robots.push_back(read_robot(ctx, robot_vals[i], defaults, srcs[i]));
+    w.robots.push_back(read_robot(ctx, robot_vals[i], defaults, w.dt, srcs[i]));
     for (size_t j = 0; j < i; ++j)
       if (w.robots[j].id == w.robots[i].id)
         ctx.fail(srcs[i].id, "duplicate robot id " + std::to_string(w.robots[i].id) +
@@ -833,7 +973,7 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   evader_src.name = "the evader";
   w.evader.pose = read_pose(ctx, evader_src.pose);
   read_physical(ctx, ev, w.evader);
-  check_kinematics_needs(ctx, ev, w.evader);
+  check_kinematics_needs(ctx, ev, w.evader, w.dt);
   if (const Val* k = ev.find("kinematics")) evader_src.kinematics = *k;
   const StrategyRead evader_strategy = read_strategy(ctx, ev, StrategyInfo::Kind::Evader);
   w.evader_strategy = evader_strategy.spec;
@@ -854,13 +994,15 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
     ctx.fail(ev.self().loc, "evader.kinematics", problem);
   }
 
+  check_goal_in_range(ctx, team_strategy, w, srcs);
+
   std::vector<AgentSpec> agents = w.robots;
   agents.push_back(w.evader);
   srcs.push_back(evader_src);
   check_placement(ctx, w, agents, srcs);
 
   if (const Val* v = top.find_section("events")) {
-    for (const Val& item : read_list(ctx, *v, "events"))
+    for (const Val& item : read_list_at_most(ctx, *v, "events", limits::kMaxEvents, "kMaxEvents"))
       w.events.push_back(read_event(ctx, item, w));
   }
   std::stable_sort(w.events.begin(), w.events.end(),

@@ -81,6 +81,11 @@ struct Event {
 enum class SensorModel { Exact, Rays };
 const char* to_string(SensorModel m);
 
+// Why `name` cannot name a world or a sweep, or "" when it can: a name is one component of
+// the output path, so it is non-empty, at most limits::kMaxNameBytes bytes, not "." or "..",
+// and has no '/', '\\', control character or NUL.
+std::string name_problem(const std::string& name);
+
 // Where a value was written: the world file (or the `--set KEY=VALUE` argument that wrote
 // it) and a 1-based line and column; line 0 when unknown (a world built in code).
 struct KeyLocation {

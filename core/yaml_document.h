@@ -14,7 +14,8 @@ void check_text(const std::string& text, const std::string& source);
 // check_text, then parse exactly one document; `what` names the kind of file in messages.
 YAML::Node parse_yaml_text(const std::string& text, const std::string& source,
                            const std::string& what);
-// The whole file; InputError (1:1) when it is missing, a directory or unreadable.
+// The whole file; InputError (1:1) when it is missing, unreadable, not a regular file
+// (directory, FIFO, device) or over limits::kMaxInputBytes. Never blocks on a FIFO.
 std::string read_text_file(const std::string& path, const std::string& what);
 
 }  // namespace hunt

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "core/engine_limits.h"
+
 namespace hunt::schema {
 
 ParamInfo number(std::string name, double def, double lo, bool lo_open, double hi, bool hi_open,
@@ -46,7 +48,7 @@ ParamInfo zeta_rmax_deg() {
 }
 
 ParamInfo q_param() {
-  ParamInfo p = integer("Q", 24, 4, kInf,
+  ParamInfo p = integer("Q", 24, 4, limits::kMaxDirections,
                         "number of candidate escape directions, a multiple of 4 (eq. 9; seed 000 "
                         "Table I: 24)");
   p.multiple_of = 4;

@@ -1,0 +1,274 @@
+// End to end through the `hunt` binary: worlds that used to make Box2D abort, hang the
+// reader or run silent nonsense now exit 2 at their line:column, naming the engine limit,
+// and write nothing; so do bad names, unbounded sweeps and damaged traces.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "test_helpers.h"
+
+namespace {
+
+using ::testing::HasSubstr;
+using namespace hunt_test;
+namespace fs = std::filesystem;
+
+// A guard, not a timing assertion: a hang shows as exit 124 instead of a stuck suite.
+Proc hunt_guarded(const std::string& args) {
+  return run_command("timeout 120 " + std::string(HUNT_EXE) + " " + args + " 2>&1");
+}
+
+const char* const kWorld =
+    "name: hostile\n"                                  // 1
+    "bounds: [-10, -10, 10, 10]\n"                     // 2
+    "obstacles:\n"                                     // 3
+    "  - box: {center: [5, 5], size: [1, 1]}\n"        // 4
+    "robots:\n"                                        // 5
+    "  - {id: 1, pose: [-5, -5, 0]}\n"                 // 6
+    "  - {id: 2, pose: [-5, 5, 0]}\n"                  // 7
+    "evader:\n"                                        // 8
+    "  pose: [0, 0, 0]\n"                              // 9
+    "  strategy: safety-motion\n"                      // 10
+    "team:\n"                                          // 11
+    "  strategy: greedy\n";                            // 12
+
+std::string replace_line(int line, const std::string& text) {
+  std::string out, base = kWorld;
+  int n = 1;
+  for (size_t i = 0; i < base.size();) {
+    const size_t j = base.find('\n', i);
+    out += (n++ == line ? text : base.substr(i, j - i)) + "\n";
+    i = j + 1;
+  }
+  return out;
+}
+
+struct CrashWorld {
+  const char* what;
+  int line;
+  const char* text;
+  const char* marker;  // where the refused value starts (its first occurrence in the world)
+  const char* limit;
+};
+
+class HostileCli : public ::testing::TestWithParam<CrashWorld> {};
+
+TEST_P(HostileCli, CheckAndRunExit2AtTheKeyNamingTheLimit) {
+  const CrashWorld& c = GetParam();
+  TempDir d;
+  const fs::path w = d / "w.yaml";
+  const std::string text = replace_line(c.line, c.text);
+  spit(w, text);
+  const size_t at = text.find(c.marker);
+  const size_t line_start = text.rfind('\n', at) + 1;  // npos + 1 = 0 on the first line
+  const std::string where = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) +
+                            ":" + std::to_string(at - line_start + 1);
+  const Proc check = hunt_guarded("check " + w.string());
+  EXPECT_EQ(check.status, 2) << c.what << "\n" << check.out;
+  EXPECT_THAT(check.out, HasSubstr(w.string() + ":" + where + ":")) << c.what;
+  EXPECT_THAT(check.out, HasSubstr(c.limit)) << c.what;
+  const Proc run = hunt_guarded("run " + w.string() + " --quiet --out " + (d / "o").string());
+  EXPECT_EQ(run.status, 2) << c.what << "\n" << run.out;
+  EXPECT_FALSE(fs::exists(d / "o")) << c.what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Box2dAborts, HostileCli,
+    ::testing::Values(
+        CrashWorld{"sliver polygon", 4, "  - polygon: {points: [[-2, -4], [0, -4], [-1, -3.9999999]]}",
+                   "[[-2", "kPolygonMinOffset"},
+        CrashWorld{"bounds 1e8", 2, "bounds: [-1e8, -1e8, 1e8, 1e8]", "-1e8", "kMaxCoordinate"},
+        CrashWorld{"max_step 1e39", 6, "  - {id: 1, pose: [-5, -5, 0], max_step: 1e39}", "1e39",
+                   "kMaxStepLength"},
+        CrashWorld{"dt 1e38", 12, "  strategy: greedy\ndt: 1e38", "1e38", "kMaxDt"},
+        CrashWorld{"box angle 1e308", 4, "  - box: {center: [5, 5], size: [1, 1], angle_deg: 1e308}",
+                   "1e308", "kMaxAngleDeg"},
+        CrashWorld{"pose 1e39", 9, "  pose: [1e39, 0, 0]", "1e39", "kMaxCoordinate"},
+        CrashWorld{"slip_sigma 1e300", 12, "  strategy: lilcs\n  params: {slip_sigma: 1e300}", "1e300",
+                   "kMaxSlipSigma"},
+        CrashWorld{"sensing_range 1e39", 6, "  - {id: 1, pose: [-5, -5, 0], sensing_range: 1e39}",
+                   "1e39", "kMaxLength"},
+        CrashWorld{"Q 4e9", 10, "  strategy: safety-motion\n  params: {Q: 4e9}", "4e9", "kMaxDirections"},
+        CrashWorld{"Q 1e9", 10, "  strategy: safety-motion\n  params: {Q: 1e9}", "1e9", "kMaxDirections"},
+        CrashWorld{"NUL in the name", 1, "name: \"a\\0b\"", "\"a", "control characters or NUL"},
+        CrashWorld{"teleport onto a robot", 12,
+                   "  strategy: greedy\nevents:\n  - {at: 5, teleport_evader: [-5, 5]}", "[-5, 5]}",
+                   "overlaps robot 2"}));
+
+TEST(HostileCliSets, SetValuesAreLimitedAtTheirArgument) {
+  const Proc p = run_hunt("check " + world("greedy_open.yaml") + " --set 'robots[0].pose=[1e39, 0, 0]'");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("--set robots[0].pose=[1e39, 0, 0]:1:"));
+  EXPECT_THAT(p.out, HasSubstr("kMaxCoordinate"));
+}
+
+TEST(HostileCliSets, UnreachableDdrGoalIsRefusedWithTheReason) {
+  // L_goal 4 + epsilon 0.2 beyond a sensing range of 3: used to run 778 steps and end
+  // "escaped" with lost_sight.
+  TempDir d;
+  const Proc p = run_hunt("run " + world("ddr_decrease.yaml") +
+                          " --set team.params.L_goal=4 --set 'robots[0].sensing_range=3' --quiet --out " +
+                          (d / "o").string());
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("team.params.L_goal"));
+  EXPECT_THAT(p.out, HasSubstr("L_goal + epsilon = 4 + 0.2 = 4.2 is beyond robot 1's sensing_range 3"));
+  EXPECT_FALSE(fs::exists(d / "o"));
+}
+
+TEST(HostileCliSets, NamesThatAreNotOnePathComponentAreRefused) {
+  for (const std::string name : {"..", ".", "../../x", "/abs", "a/b"}) {
+    TempDir d;
+    const Proc p = run_hunt("run " + world("greedy_arena.yaml") + " --set 'name=" + name +
+                            "' --set max_steps=5 --quiet --out " + (d / "o").string());
+    EXPECT_EQ(p.status, 2) << name << "\n" << p.out;
+    EXPECT_THAT(p.out, HasSubstr("--set name=" + name + ":1:6: name:")) << name;
+    EXPECT_FALSE(fs::exists(d / "o")) << name;
+  }
+}
+
+TEST(HostileCliFiles, DevZeroIsRefused) {
+  const Proc p = hunt_guarded("check /dev/zero");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("not a regular file"));
+}
+
+TEST(HostileCliFiles, FifoIsRefusedWithoutBlocking) {
+  TempDir d;
+  const fs::path fifo = d / "w.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Proc p = hunt_guarded("check " + fifo.string());
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("not a regular file"));
+  const Proc b = hunt_guarded("batch " + fifo.string() + " --dry-run");
+  EXPECT_EQ(b.status, 2) << b.out;
+}
+
+TEST(HostileCliSweeps, HugeSeedCountAndGridAreRefusedBeforeAnyWork) {
+  TempDir d;
+  const fs::path s = d / "s.yaml";
+  spit(s, "name: s\nworld: " + world("greedy_open.yaml") + "\nseeds: {from: 1, count: 10000000}\n");
+  Proc p = hunt_guarded("batch " + s.string() + " --dry-run");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("kMaxSeeds"));
+  std::string values = "[";
+  for (int i = 0; i < 1000; ++i) values += (i ? ", " : "") + std::to_string(i + 1);
+  values += "]";
+  // 1000^3 = 10^9 points: refused from the axes' lengths, not by building them.
+  spit(s, "name: s\nworld: " + world("greedy_open.yaml") + "\ngrid:\n  max_steps: " + values +
+              "\n  seed: " + values + "\n  robots[0].max_step: " + values + "\nseeds: [1]\n");
+  p = hunt_guarded("batch " + s.string() + " --dry-run");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("1000000000 points"));
+  EXPECT_THAT(p.out, HasSubstr("kMaxGridPoints"));
+}
+
+TEST(HostileCliSweeps, OneHostileGridValueIsRefusedBeforeAnyEpisode) {
+  TempDir d;
+  const fs::path s = d / "s.yaml";
+  spit(s, "name: s\nworld: " + world("greedy_open.yaml") +
+              "\ngrid:\n  robots[0].max_step: [0.1, 1e39]\nseeds: [1]\n");
+  const Proc p = hunt_guarded("batch " + s.string() + " --dry-run");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("kMaxStepLength"));
+}
+
+TEST(HostileCliSweeps, SweepNameMustBeOnePathComponent) {
+  TempDir d;
+  const fs::path s = d / "s.yaml";
+  spit(s, "name: ../../x\nworld: " + world("greedy_open.yaml") + "\nseeds: [1]\n");
+  const Proc p = hunt_guarded("batch " + s.string() + " --dry-run");
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr(s.string() + ":1:7: name:"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Damaged traces
+
+class DamagedTrace : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Proc p = run_hunt("run " + world("greedy_arena.yaml") +
+                            " --set max_steps=3 --trace-sensors --quiet --out " + (d_ / "r").string());
+    ASSERT_EQ(p.status, 0) << p.out;
+    trace_ = slurp(d_ / "r/trace.csv");
+  }
+  // The trace with row `row` (0 = the first data row), column `col` (-1: the last) replaced
+  // by `value`.
+  void damage(int row, int col, const std::string& value) {
+    std::string out;
+    int n = -1;
+    for (size_t i = 0; i < trace_.size();) {
+      const size_t j = trace_.find('\n', i);
+      std::string line = trace_.substr(i, j - i);
+      if (n == row) {
+        size_t a = 0;
+        if (col < 0) a = line.rfind(',') + 1;  // the last column
+        for (int c = 0; c < col; ++c) a = line.find(',', a) + 1;
+        const size_t b = line.find(',', a);
+        line = line.substr(0, a) + value + (b == std::string::npos ? "" : line.substr(b));
+      }
+      out += line + "\n";
+      ++n;
+      i = j + 1;
+    }
+    spit(d_ / "r/trace.csv", out);
+  }
+  Proc render() {
+    return hunt_guarded("render " + (d_ / "r").string() + " --overlay sensors --out " + (d_ / "f").string());
+  }
+  TempDir d_;
+  std::string trace_;
+};
+
+TEST_F(DamagedTrace, IntactTraceRenders) { EXPECT_EQ(render().status, 0) << render().out; }
+
+TEST_F(DamagedTrace, NanIsRefusedAtItsLineAndColumn) {
+  damage(1, 4, "nan");
+  const Proc p = render();
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("trace.csv:3: column 'x': 'nan' is not finite"));
+}
+
+TEST_F(DamagedTrace, ValueOutsideFloatRangeIsRefused) {
+  damage(0, 5, "1e39");
+  const Proc p = render();
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("trace.csv:2: column 'y': '1e39' is out of the float range"));
+}
+
+TEST_F(DamagedTrace, StepOutOfIntRangeIsRefusedBeforeConversion) {
+  damage(0, 0, "1e12");
+  const Proc p = render();
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("trace.csv:2: column 'step': '1e12' is out of range"));
+}
+
+TEST_F(DamagedTrace, AgentOutOfIntRangeIsRefused) {
+  damage(0, 2, "3e9");
+  const Proc p = render();
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("column 'agent': '3e9' is out of range"));
+}
+
+TEST_F(DamagedTrace, DecreasingStepIsRefused) {
+  // The greedy arena has 4 robots and the evader: rows 0-4 are step 0, 5-9 step 1, 10-14
+  // step 2; row 10 (line 12) goes back to step 0.
+  damage(10, 0, "0");
+  const Proc p = render();
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("trace.csv:12: column 'step': step 0 after step 1 (steps must increase)"));
+}
+
+TEST_F(DamagedTrace, SensorNanIsRefused) {
+  damage(0, -1, "nan");
+  const Proc p = render();
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("trace.csv:2: column 's8': 'nan' is not finite"));
+}
+
+}  // namespace
