@@ -13,6 +13,9 @@
 #include "apps/batch.h"
 #include "apps/commands.h"
 #include "apps/figures/figure.h"
+#include "apps/output_lock.h"
+#include "apps/output_path.h"
+#include "apps/temp_names.h"
 #include "core/world_loader.h"
 #include "render/gl_backend.h"
 #include "render/png_writer.h"
@@ -162,6 +165,8 @@ int figures_command(const FiguresOptions& o) {
   if (!fs::is_directory(out))
     throw UsageError("--out " + o.out + ": cannot create the output directory" +
                      (ec ? ": " + ec.message() : ""));
+  const OutputLock lock = OutputLock::acquire(out.string());  // one `hunt figures` per --out
+  remove_stale_temps(lock);
   for (const figures::Figure* f : chosen) {
     std::optional<render::DrawList> made;
     try {
@@ -174,8 +179,12 @@ int figures_command(const FiguresOptions& o) {
     const render::DrawList& list = *made;
     render::Image img;
     render::GlRenderer::instance().render(list, img);
-    render::write_png((out / (f->id + ".png")).string(), img);
-    write_file_atomic((out / (f->id + ".svg")).string(), render::to_svg(list));
+    // Through AtomicFile: a temporary made with O_EXCL, never a planted symlink followed.
+    const std::vector<uint8_t> png = render::encode_png(img);
+    AtomicFile png_file(output_child(out, f->id + ".png", "figure id").string());
+    png_file.write(reinterpret_cast<const char*>(png.data()), png.size());
+    png_file.commit();
+    write_file_atomic(output_child(out, f->id + ".svg", "figure id").string(), render::to_svg(list));
     std::cout << (out / (f->id + ".png")).string() << "  " << (out / (f->id + ".svg")).string() << "\n";
   }
   write_file_atomic((out / "index.html").string(), index_html(out));

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
@@ -21,13 +23,27 @@ namespace hunt {
 namespace fs = std::filesystem;
 
 std::pair<int, int> parse_size(const std::string& s) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw UsageError("--size " + s + ": expected WIDTHxHEIGHT, e.g. 800x800");
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw UsageError("--size " + s + ": width and height must be within 16..8192");
-  return {w, h};
+  // from_chars, not sscanf("%d"): an out-of-range width (4294967312) is refused, never
+  // wrapped into a small one.
+  const std::string usage = "--size " + s + ": expected WIDTHxHEIGHT, e.g. 800x800";
+  const size_t x = s.find_first_of("xX");
+  if (x == std::string::npos || x == 0 || x + 1 >= s.size()) throw UsageError(usage);
+  auto number = [&](const char* b, const char* e) {
+    long long v = 0;
+    if (b == e || !std::isdigit(static_cast<unsigned char>(*b))) throw UsageError(usage);
+    const auto r = std::from_chars(b, e, v);
+    if (r.ec == std::errc::result_out_of_range)
+      throw UsageError("--size " + s + ": width and height must be within " + std::to_string(kMinFrameSide) +
+                       ".." + std::to_string(kMaxFrameSide));
+    if (r.ec != std::errc() || r.ptr != e) throw UsageError(usage);
+    return v;
+  };
+  const long long w = number(s.data(), s.data() + x);
+  const long long h = number(s.data() + x + 1, s.data() + s.size());
+  if (w < kMinFrameSide || h < kMinFrameSide || w > kMaxFrameSide || h > kMaxFrameSide)
+    throw UsageError("--size " + s + ": width and height must be within " + std::to_string(kMinFrameSide) +
+                     ".." + std::to_string(kMaxFrameSide));
+  return {static_cast<int>(w), static_cast<int>(h)};
 }
 
 FrameSettings frame_settings(const FrameCliOptions& o) {
@@ -90,7 +106,7 @@ namespace {
 render::FrameWriterOptions writer_options(const std::string& dir, int max_steps) {
   std::error_code ec;
   if (fs::is_directory(dir, ec)) {  // stale frames of an earlier run would mix in
-    static const std::regex frame_re(R"(frame_\d{6,}\.png)");
+    static const std::regex frame_re(kFrameFileRegex);
     std::vector<fs::path> old;
     for (const auto& e : fs::directory_iterator(dir, ec))
       if (std::regex_match(e.path().filename().string(), frame_re)) old.push_back(e.path());
@@ -176,17 +192,17 @@ bool ffmpeg_available() {
   return false;
 }
 
-void encode_video(const std::string& frames_dir, const std::string& mp4, int fps) {
-  const fs::path out(mp4);
-  const std::string tmp =
-      (out.parent_path() / ("." + out.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+void encode_video(const std::string& frames_dir, AtomicFile& mp4, int fps) {
+  // ffmpeg writes the temporary AtomicFile created (O_EXCL, so no planted symlink is followed);
+  // the caller renames it into place with the outputs it belongs with.
+  mp4.finish();
   // Frames are named by step (frame_000400.png is step 400), so with --every K the numbers
   // have gaps: a glob takes them in name order, which is step order.
   const std::string pattern = (fs::path(frames_dir) / "frame_*.png").string();
   const std::string rate = std::to_string(fps);
   std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate,
                                    "-pattern_type", "glob", "-i", pattern, "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", tmp};
+                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", mp4.temp_path()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -194,14 +210,14 @@ void encode_video(const std::string& frames_dir, const std::string& mp4, int fps
   if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0)
     throw std::runtime_error("cannot start ffmpeg");
   int status = 0;
-  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("ffmpeg failed to encode " + mp4);
-  }
-  if (std::rename(tmp.c_str(), mp4.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename into " + mp4);
-  }
+  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("ffmpeg failed to encode " + mp4.path());
+}
+
+void encode_video(const std::string& frames_dir, const std::string& mp4, int fps) {
+  AtomicFile f(mp4);
+  encode_video(frames_dir, f, fps);
+  f.commit();
 }
 
 }  // namespace hunt

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "core/simulation.h"
 #include "core/world_spec.h"
@@ -31,6 +32,10 @@ namespace physics {
 class Box2dWorld;
 }
 
+// The names frames are written under (frame_<step>.png): what an earlier render's frames
+// directory holds, and what a new render replaces.
+inline constexpr const char* kFrameFileRegex = R"(frame_\d{6,}\.png)";
+
 // Parsed, validated frame settings.
 struct FrameSettings {
   int every = 1;
@@ -40,7 +45,10 @@ struct FrameSettings {
 
 // Validates the command-line strings (UsageError on a bad --every, --size or --overlay).
 FrameSettings frame_settings(const FrameCliOptions& o);
-// "WxH" → (W, H); UsageError unless both are 16..8192.
+// The frame sizes --size accepts (each side, in pixels). At 8192x8192 one RGBA frame is 256 MiB,
+// and the pipeline holds several at once (the encoder queue): larger would only exhaust memory.
+constexpr int kMinFrameSide = 16, kMaxFrameSide = 8192;
+// "WxH" → (W, H); UsageError unless both are decimal integers within 16..8192.
 std::pair<int, int> parse_size(const std::string& s);
 
 class FramePipeline {
@@ -94,8 +102,10 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
 
 // ffmpeg on PATH (searched like a shell does).
 bool ffmpeg_available();
-// Encodes DIR/frame_*.png, in name (= step) order, into `mp4` (written atomically). Throws
-// std::runtime_error.
+// Encodes DIR/frame_*.png, in name (= step) order, into `mp4`'s temporary file; the caller
+// commits it (with the outputs it goes with). Throws std::runtime_error.
+void encode_video(const std::string& frames_dir, AtomicFile& mp4, int fps = 25);
+// The same, committed at once.
 void encode_video(const std::string& frames_dir, const std::string& mp4, int fps = 25);
 
 }  // namespace hunt

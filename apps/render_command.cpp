@@ -5,10 +5,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
+#include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/frames_recorder.h"
+#include "apps/output_lock.h"
+#include "apps/staged_dir.h"
+#include "apps/temp_names.h"
 #include "apps/trace_reader.h"
 #include "core/world_loader.h"
 #include "strategies/catalog.h"
@@ -74,8 +79,25 @@ int render_command(const RenderOptions& o) {
     throw UsageError(e.what());
   }
 
-  const fs::path frames_dir = o.out.empty() ? dir / "frames" : fs::path(o.out);
-  FramePipeline pipeline(spec, settings, frames_dir.string());
+  fs::path frames_dir = o.out.empty() ? dir / "frames" : fs::path(o.out);
+  // "f/" is f; "." and ".." are named by their absolute path (their parent holds the staging).
+  if (frames_dir.filename() == "." || frames_dir.filename() == ".." || frames_dir.filename().empty())
+    frames_dir = fs::absolute(frames_dir).lexically_normal();
+  if (frames_dir.filename().empty() && frames_dir != frames_dir.root_path()) frames_dir = frames_dir.parent_path();
+  // The frames' parent holds the staging directory and frames.mp4; it is locked, so a run or
+  // another render writing there is refused (the default: DIR itself).
+  fs::path parent = frames_dir.parent_path();
+  if (parent.empty()) parent = ".";
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent))
+    throw UsageError("--out " + o.out + ": cannot create " + parent.string() + (ec ? ": " + ec.message() : ""));
+  const OutputLock lock = OutputLock::acquire(parent.string());
+  remove_stale_temps(lock);
+
+  // Drawn into a staging directory: the earlier frames stay until the new ones are all there.
+  StagedDir stage(frames_dir.string());
+  FramePipeline pipeline(spec, settings, stage.path());
   try {
     TraceReader reader((dir / "trace.csv").string());
     std::vector<TraceRow> rows;
@@ -84,11 +106,13 @@ int render_command(const RenderOptions& o) {
     throw UsageError(e.what());
   }
   pipeline.finish(outcome);
+  std::unique_ptr<AtomicFile> video;
   if (o.frames.video) {
-    fs::path fd = frames_dir;
-    if (fd.filename().empty()) fd = fd.parent_path();
-    encode_video(fd.string(), (fd.parent_path() / (fd.filename().string() + ".mp4")).string());
+    video = std::make_unique<AtomicFile>((parent / (frames_dir.filename().string() + ".mp4")).string());
+    encode_video(stage.path(), *video);
   }
+  stage.commit(kFrameFileRegex);
+  if (video) video->commit();
   if (!o.quiet)
     std::cout << "hunt: " << pipeline.frames() << " frames in " << frames_dir.string() << "\n";
   return 0;

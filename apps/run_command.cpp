@@ -8,7 +8,12 @@
 #include "apps/episode.h"
 #include "apps/frames_recorder.h"
 #include "apps/narrated_episode.h"
+#include "apps/output_lock.h"
+#include "apps/output_path.h"
+#include "apps/staged_dir.h"
 #include "apps/summary.h"
+#include "apps/temp_names.h"
+#include "apps/trace_budget.h"
 #include "apps/trace_writer.h"
 #include "apps/trajectory_fingerprint.h"
 #include "core/world_loader.h"
@@ -42,21 +47,36 @@ int run_command(const RunOptions& o) {
                        "run without --video for the PNG frames only");
   }
   const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
-  const std::filesystem::path out = o.out.empty() ? std::filesystem::path("out") / spec.name
-                                                  : std::filesystem::path(o.out);
+  const std::filesystem::path out =
+      o.out.empty() ? output_child("out", spec.name, "the world's name") : std::filesystem::path(o.out);
+  // The trace's size is bounded before anything is made: a run whose trace cannot fit is
+  // refused (the free space of the directory, or of its nearest existing parent).
+  const EpisodeColumns cols = episode_columns(spec);
+  const uint64_t trace_limit = check_trace_fits(
+      trace_size_bound(spec, cols.team.size(), cols.evader.size(), o.trace_sensors),
+      free_bytes(out.string()), out.string());
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec || !std::filesystem::is_directory(out))
     throw UsageError("--out " + out.string() + ": cannot create the output directory" +
                      (ec ? ": " + ec.message() : ""));
+  // One writer at a time: a second `hunt run` into this directory is refused (exit 2). Under the
+  // lock, temporaries left by a killed run are removed.
+  const OutputLock lock = OutputLock::acquire(out.string());
+  remove_stale_temps(lock);
 
-  const EpisodeColumns cols = episode_columns(spec);
-  AtomicFile trace((out / "trace.csv").string());
+  AtomicFile trace(output_child(out, "trace.csv", "output").string());
   TraceWriter writer(trace, cols.team, cols.evader, o.trace_sensors);
-  // Rendering is off unless --frames: then nothing of GL is created or touched.
+  writer.set_byte_limit(trace_limit);
+  // Rendering is off unless --frames: then nothing of GL is created or touched. The frames are
+  // drawn into a staging directory and replace the earlier ones only with the other outputs.
+  const std::filesystem::path frames_dir = output_child(out, "frames", "output");
+  std::unique_ptr<StagedDir> frames_stage;
   std::unique_ptr<FramesRecorder> recorder;
-  if (frames)
-    recorder = std::make_unique<FramesRecorder>(spec, *frames, (out / "frames").string(), &writer);
+  if (frames) {
+    frames_stage = std::make_unique<StagedDir>(frames_dir.string());
+    recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(), &writer);
+  }
   LiveEpisode episode(spec);
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
   if (o.trace_sensors) writer.set_physics(&episode.physics());
@@ -66,18 +86,34 @@ int run_command(const RunOptions& o) {
   r.fingerprint = fingerprint.finish(r);
   if (recorder) recorder->finish(r.outcome);
   const std::string summary = summary_json(spec, r, !o.reproducible);
-  trace.commit();
+
+  // Every output is written whole first; only then are they renamed into place, so a failure
+  // anywhere before leaves the earlier summary, world, trace and frames together as they were.
   // The resolved world (every override, default and draw applied, no randomize block): what
   // `hunt render DIR` reads, and a world that runs this episode again.
-  write_file_atomic((out / "world.yaml").string(), world_to_yaml(spec, &strategy_catalog()));
-  write_file_atomic((out / "summary.json").string(), summary);
-  if (!o.quiet) std::cout << summary;
-  if (recorder) {
-    if (o.frames.video) encode_video((out / "frames").string(), (out / "frames.mp4").string());
-    if (!o.quiet)
-      std::cerr << "hunt: " << recorder->frames() << " frames in " << (out / "frames").string()
-                << (o.frames.video ? " and " + (out / "frames.mp4").string() : std::string()) << "\n";
+  AtomicFile world(output_child(out, "world.yaml", "output").string());
+  world.write(world_to_yaml(spec, &strategy_catalog()));
+  AtomicFile summary_file(output_child(out, "summary.json", "output").string());
+  summary_file.write(summary);
+  std::unique_ptr<AtomicFile> video;
+  if (recorder && o.frames.video) {
+    video = std::make_unique<AtomicFile>(output_child(out, "frames.mp4", "output").string());
+    encode_video(frames_stage->path(), *video);
   }
+  trace.finish();
+  world.finish();
+  summary_file.finish();
+  // summary.json last: a directory with a new summary has the new trace and world beside it.
+  if (frames_stage) frames_stage->commit(kFrameFileRegex);
+  if (video) video->commit();
+  trace.commit();
+  world.commit();
+  summary_file.commit();
+
+  if (!o.quiet) std::cout << summary;
+  if (recorder && !o.quiet)
+    std::cerr << "hunt: " << recorder->frames() << " frames in " << frames_dir.string()
+              << (o.frames.video ? " and " + (out / "frames.mp4").string() : std::string()) << "\n";
   return 0;
 }
 

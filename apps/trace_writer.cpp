@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "apps/commands.h"
 #include "apps/number_format.h"
 
 namespace hunt {
@@ -85,6 +86,9 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
       }
     }
     line_ += '\n';
+    if (file_.bytes() + line_.size() > limit_)
+      throw UsageError(file_.path() + ": the trace reached its limit of " + std::to_string(limit_) +
+                       " bytes (the free space when the run began, at most the cap); the run was stopped");
     file_.write(line_);
   }
 }

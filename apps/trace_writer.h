@@ -10,6 +10,7 @@
 // exactly what it always was.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ class TraceWriter final : public Recorder {
               std::vector<std::string> evader_columns, bool sensors = false);
   // The physics world the sensor columns are scanned in (must outlive the recording).
   void set_physics(const Physics* physics) { physics_ = physics; }
+  // The most bytes the file may reach (apps/trace_budget.h): a row past it throws UsageError
+  // instead of filling the disk, should rows be wider than their bound (a long state name).
+  void set_byte_limit(uint64_t limit) { limit_ = limit; }
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override;
 
  private:
@@ -37,6 +41,7 @@ class TraceWriter final : public Recorder {
   std::vector<std::string> team_columns_, evader_columns_;
   bool sensors_ = false;
   const Physics* physics_ = nullptr;
+  uint64_t limit_ = UINT64_MAX;
   std::string line_;
 };
 

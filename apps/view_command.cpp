@@ -2,10 +2,13 @@
 // apps/view_page.h and docs/viewer.md.
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/frames_recorder.h"
+#include "apps/output_lock.h"
+#include "apps/temp_names.h"
 #include "apps/view_batch.h"
 #include "apps/view_page.h"
 #include "core/world_loader.h"
@@ -60,6 +63,14 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
                              "(results.csv and aggregate.csv, from `hunt batch`)");
   const ViewSettings settings = view_settings(o, err);
   const fs::path page = o.out.empty() ? dir / "view.html" : fs::path(o.out);
+  // The directories written into are locked (a run or batch still writing DIR is refused):
+  // the page's, and for a batch DIR itself, where the episodes' pages go.
+  fs::path page_dir = page.parent_path();
+  if (page_dir.empty()) page_dir = ".";
+  std::vector<OutputLock> locks;
+  locks.push_back(OutputLock::acquire(page_dir.string()));
+  if (batch && !o.no_episodes && !fs::equivalent(page_dir, dir, ec)) locks.push_back(OutputLock::acquire(dir.string()));
+  for (const OutputLock& l : locks) remove_stale_temps(l);
 
   if (!batch) {
     const RunDir run = load_run_dir(dir);
