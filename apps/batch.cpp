@@ -26,8 +26,10 @@
 #include "apps/narrated_episode.h"
 #include "apps/narratives.h"
 #include "apps/number_format.h"
+#include "apps/output_lock.h"
 #include "apps/point_aggregate.h"
 #include "apps/summary.h"
+#include "apps/sweep_identity.h"
 #include "apps/trace_writer.h"
 #include "apps/trajectory_fingerprint.h"
 #include "core/sweep_spec.h"
@@ -42,8 +44,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A first SIGINT stops handing out episodes and lets the running ones finish; a second
+// one, or SIGTERM (a scheduler's or `kill`'s "stop now"), also abandons the running ones at
+// their next tick. Lock-free atomics, so safe to set in a signal handler.
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+std::atomic<bool> g_abandon{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void on_signal(int sig) {
+  if (sig == SIGTERM || g_interrupted.load()) g_abandon.store(true);
+  g_interrupted.store(true);
+}
 
 const char* kResultColumns =
     "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,wall_seconds";
@@ -357,36 +367,86 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
   return l;
 }
 
+// What an incomplete shard set lacks: the shard indices no directory holds (when all have
+// one shard count), the shards that stopped short, and the episode count.
+std::string missing_shards(const std::vector<SweepIdentity>& ids, const std::vector<size_t>& rows_per_dir,
+                           const std::vector<std::string>& dirs, size_t merged) {
+  std::string m;
+  const int n = ids.front().shard_count;
+  bool one_count = true;
+  for (const auto& id : ids) one_count = one_count && id.shard_count == n;
+  if (one_count) {
+    std::set<int> present;
+    for (const auto& id : ids) present.insert(id.shard_index);
+    std::string absent;
+    for (int i = 0; i < n; ++i)
+      if (!present.count(i)) absent += (absent.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(n);
+    if (!absent.empty()) m += "no directory holds shard " + absent + "; ";
+  }
+  for (size_t d = 0; d < ids.size(); ++d)
+    if (rows_per_dir[d] < ids[d].shard_episodes())
+      m += dirs[d] + " (shard " + ids[d].shard() + ") has " + std::to_string(rows_per_dir[d]) + " of its " +
+           std::to_string(ids[d].shard_episodes()) + " episodes (--resume it); ";
+  return m + std::to_string(merged) + " of the sweep's " + std::to_string(ids.front().episodes) + " episodes";
+}
+
 int merge_command(const BatchOptions& o) {
   if (o.out.empty()) throw UsageError("--merge needs --out DIR");
   std::string header;
   std::map<std::pair<size_t, uint64_t>, std::string> rows;
+  std::vector<SweepIdentity> ids;
+  std::vector<size_t> rows_per_dir;
   for (const auto& dir : o.merge) {
     const fs::path p = fs::path(dir) / "results.csv";
     if (!fs::exists(p)) throw UsageError("--merge " + dir + ": no results.csv there");
+    // Only shards of one sweep combine: the same fingerprint in every sweep.json.
+    if (!fs::exists(fs::path(dir) / "sweep.json"))
+      throw UsageError("--merge " + dir + ": no sweep.json beside its results.csv (a hunt from before sweep "
+                       "fingerprints wrote it), so it cannot be checked to be of the same sweep");
+    ids.push_back(read_sweep_json(fs::path(dir) / "sweep.json"));
+    if (ids.back().fingerprint != ids.front().fingerprint)
+      throw UsageError("--merge: " + o.merge.front() + " and " + dir + " hold results of different sweeps: " +
+                       identity_difference(ids.front(), ids.back()) + " (fingerprints " + ids.front().fingerprint +
+                       " and " + ids.back().fingerprint + ")");
     const std::vector<std::string> lines = complete_lines(read_all(p), nullptr);
     if (lines.empty()) throw UsageError(p.string() + ": empty");
     if (header.empty()) header = lines[0];
     if (lines[0] != header)
       throw UsageError(p.string() + ": its columns differ from the other shards' (a different sweep?)");
     const Layout lay = layout_of(header);
+    std::set<std::pair<size_t, uint64_t>> own;
     for (size_t i = 1; i < lines.size(); ++i) {
       const Row r = parse_row(lines[i], lay, p.string());
       const auto key = std::make_pair(r.point, r.seed);
+      own.insert(key);
       const auto it = rows.find(key);
       if (it == rows.end()) rows.emplace(key, r.line);
     }
+    rows_per_dir.push_back(own.size());
   }
+  const bool partial = rows.size() < ids.front().episodes;
+  if (partial && !o.allow_partial)
+    throw UsageError("--merge: an incomplete set of shards: " + missing_shards(ids, rows_per_dir, o.merge, rows.size()) +
+                     "; pass --allow-partial to merge what is there");
   std::vector<Row> all;
   for (const auto& [k, line] : rows) all.push_back({k.first, k.second, line});
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out " + o.out + ": " + ec.message());
+  const OutputLock lock = OutputLock::acquire(o.out);  // no batch or other merge writes there meanwhile
   const std::string results = sorted_results(header, all);
+  // The merged directory is the whole sweep (shard 0/1): `--resume` finishes a partial one.
+  SweepIdentity merged = ids.front();
+  merged.shard_index = 0;
+  merged.shard_count = 1;
+  write_file_atomic((fs::path(o.out) / "sweep.json").string(), sweep_json(merged));
   write_file_atomic((fs::path(o.out) / "results.csv").string(), results);
   write_file_atomic((fs::path(o.out) / "aggregate.csv").string(), aggregate_csv(results));
   // As at the end of a batch, and not silenced by --quiet either.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
+  if (partial)
+    std::cerr << "hunt batch: merged a partial set: " << missing_shards(ids, rows_per_dir, o.merge, rows.size())
+              << " (`hunt batch SWEEP --resume --out " << o.out << "` runs the rest)\n";
   if (!o.quiet) std::cerr << "merged " << all.size() << " episodes from " << o.merge.size() << " directories into " << o.out << "\n";
   return 0;
 }
@@ -439,11 +499,15 @@ std::string aggregate_csv(const std::string& results_csv) {
 
 void validate_sweep_file(const std::string& path, const std::string& out) {
   const SweepSpec sweep = load_sweep_file(path);
-  const std::vector<std::string> drawn = check_draws(sweep, load_points(sweep));
+  const std::vector<WorldTemplate> points = load_points(sweep);
+  const std::vector<std::string> drawn = check_draws(sweep, points);
   const fs::path results = fs::path(out) / "results.csv";
   std::error_code ec;
-  if (!out.empty() && fs::exists(results, ec))
-    require_header(complete_lines(read_all(results), nullptr), results_header(sweep, drawn), results);
+  if (!out.empty() && fs::exists(results, ec)) {
+    const std::string header = results_header(sweep, drawn);
+    require_header(complete_lines(read_all(results), nullptr), header, results);
+    require_same_sweep(out, sweep_identity(sweep, points, header, 0, 1));
+  }
 }
 
 void parse_shard(const std::string& text, int& index, int& count) {
@@ -488,10 +552,18 @@ int batch_command(const BatchOptions& o) {
   const fs::path results_path = out / "results.csv";
   const std::string header = results_header(sweep, drawn);
   const Layout lay = layout_of(header);
+  const SweepIdentity identity = sweep_identity(sweep, specs, header, o.shard_index, o.shard_count);
+
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out))
+    throw UsageError("--out " + out.string() + ": cannot create the output directory");
+  // One writer per directory, taken before looking at what is there: a second run or shard
+  // into it is refused (exit 2) rather than interleaving its rows with this one's.
+  const OutputLock lock = OutputLock::acquire(out.string());
 
   // Which episodes are already done (--resume), repairing a torn last row.
   std::set<std::pair<size_t, uint64_t>> done;
-  std::error_code ec;
   if (fs::exists(results_path, ec)) {
     if (!o.resume)
       throw UsageError(results_path.string() +
@@ -499,16 +571,16 @@ int batch_command(const BatchOptions& o) {
     size_t complete = 0;
     const std::string text = read_all(results_path);
     const std::vector<std::string> lines = complete_lines(text, &complete);
-    require_header(lines, header, results_path);
+    require_header(lines, header, results_path);  // the columns first: an older file says so
+    require_same_sweep(out, identity);            // then only this sweep's own rows go on
     for (size_t i = 1; i < lines.size(); ++i) {
       const Row r = parse_row(lines[i], lay, results_path.string());
       done.insert({r.point, r.seed});
     }
     if (complete < text.size()) fs::resize_file(results_path, complete);  // a torn row
   } else {
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out))
-      throw UsageError("--out " + out.string() + ": cannot create the output directory");
+    // The identity first: a results.csv never exists without the sweep.json that names it.
+    write_file_atomic((out / "sweep.json").string(), sweep_json(identity));
     AtomicFile f(results_path.string());
     f.write(header + "\n");
     f.commit();
@@ -536,8 +608,9 @@ int batch_command(const BatchOptions& o) {
   std::string failure;
 
   g_interrupted.store(false);
+  g_abandon.store(false);
   struct sigaction sa {}, old_int {}, old_term {};
-  sa.sa_handler = on_sigint;
+  sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
@@ -559,14 +632,16 @@ int batch_command(const BatchOptions& o) {
           const EpisodeColumns cols = episode_columns(spec);
           AtomicFile trace((dir / "trace.csv").string());
           TraceWriter w(trace, cols.team, cols.evader);
-          r = run_episode(spec, &w);
+          r = run_episode(spec, &w, &g_abandon);
+          if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
           trace.commit();
           write_file_atomic((dir / "summary.json").string(), summary_json(spec, r, !o.reproducible));
           // The episode's own world (set:, grid values and draws applied), as `hunt run`
           // writes it: `hunt view` and a re-run need nothing else.
           write_file_atomic((dir / "world.yaml").string(), world_to_yaml(spec, &strategy_catalog()));
         } else {
-          r = run_episode(spec, nullptr);
+          r = run_episode(spec, nullptr, &g_abandon);
+          if (r.outcome == Outcome::Running) return;  // abandoned: no row
         }
         const std::string line = result_line(sweep, drawn, j.point, j.seed, spec, r, o.reproducible);
         {

@@ -20,6 +20,7 @@ struct BatchOptions {
   bool traces = false;          // also write each episode's trace.csv + summary.json
   bool dry_run = false;         // validate every grid point, print the plan, write nothing
   std::vector<std::string> merge;  // --merge DIR...: combine shards instead of running
+  bool allow_partial = false;   // --merge of an incomplete shard set (else exit status 2)
   bool progress_tty = false;    // set by the caller: stderr is a terminal
   std::string resume_hint = "run again with --resume to finish";  // said when interrupted
 };
@@ -29,11 +30,13 @@ void parse_shard(const std::string& text, int& index, int& count);
 
 // Loads and validates every grid point's world of a sweep file (what `--dry-run` checks);
 // throws InputError at the offending place in the sweep file. With `out`, also checks that
-// an existing OUT/results.csv was written by this sweep (so `--resume` can go on), else
-// UsageError.
+// an existing OUT/results.csv was written by this sweep (OUT/sweep.json holds its
+// fingerprint, apps/sweep_identity.h), so `--resume` can go on, else UsageError.
 void validate_sweep_file(const std::string& path, const std::string& out = "");
 
 // Returns the exit status: 0 done, 130 interrupted (results so far kept; --resume goes on).
+// A first SIGINT lets the running episodes finish; a second one, or SIGTERM, abandons them
+// at their next tick (their rows are not written).
 int batch_command(const BatchOptions& o);
 
 // CSV helpers (exposed for tests).

@@ -85,10 +85,14 @@ EpisodeResult LiveEpisode::result() const {
   return r;
 }
 
-EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder) {
+EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder, const std::atomic<bool>* cancel) {
   LiveEpisode e(spec);
   TrajectoryFingerprint fingerprint(e.recorder(recorder));
-  e.simulation().run(&fingerprint);
+  if (e.simulation().run(&fingerprint, cancel) == Outcome::Running) {
+    EpisodeResult abandoned;  // nothing of an unfinished episode is reported
+    abandoned.steps = e.simulation().state().tick;
+    return abandoned;
+  }
   EpisodeResult r = e.result();
   r.fingerprint = fingerprint.finish(r);
   return r;

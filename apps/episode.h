@@ -2,6 +2,7 @@
 // loop, and reports what summary.json says. Batch runs call the same function.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -53,8 +54,10 @@ EpisodeColumns episode_columns(const WorldSpec& spec);
 
 // Runs spec with spec.seed. `recorder` may be null. The result carries the trajectory's
 // fingerprint (a TrajectoryFingerprint records in front of `recorder`) and, when the world
-// names a narrative, the verdict on it.
-EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder);
+// names a narrative, the verdict on it. When `cancel` is set while it runs, it stops at
+// the next tick and the result's outcome is Running (an abandoned episode, to be dropped).
+EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder,
+                          const std::atomic<bool>* cancel = nullptr);
 
 // One episode's physics world, strategies and simulation, for callers that step it
 // themselves (`hunt probe`) or read its physics while it runs (`hunt run --trace-sensors`).

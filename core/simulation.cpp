@@ -500,9 +500,9 @@ void Simulation::tick(Recorder* recorder) {
   if (!done() && state_.tick >= spec_.max_steps) state_.outcome = parts_.team->on_timeout();
 }
 
-Outcome Simulation::run(Recorder* recorder) {
+Outcome Simulation::run(Recorder* recorder, const std::atomic<bool>* cancel) {
   start(recorder);
-  while (!done()) tick(recorder);
+  while (!done() && !(cancel && cancel->load(std::memory_order_relaxed))) tick(recorder);
   return state_.outcome;
 }
 

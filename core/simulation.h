@@ -12,6 +12,7 @@
 // runs and the loop behaves exactly as without noise.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -76,8 +77,10 @@ class Simulation {
   void start(Recorder* recorder);
   // One tick; no-op when done.
   void tick(Recorder* recorder);
-  // start() then tick() until done; returns the outcome.
-  Outcome run(Recorder* recorder);
+  // start() then tick() until done; returns the outcome. With `cancel`, it is read once
+  // before each tick and the loop stops when it is set (a batch abandoning its episodes on a
+  // second Ctrl-C): the outcome is then Running and the episode unfinished.
+  Outcome run(Recorder* recorder, const std::atomic<bool>* cancel = nullptr);
 
   // Views as the strategies receive them (exposed for tests).
   TeamView team_view() const;

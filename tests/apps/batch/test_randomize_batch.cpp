@@ -177,9 +177,10 @@ TEST(RandomizeBatch, ResumeAndShardsKeepTheDrawnColumns) {
   TempDir d;
   const std::string full = run_sweep(d, sweep_text(), "full");
   const std::string s = (d / "s.yaml").string();
-  // A sweep stopped after two episodes, with a torn third row.
+  // A sweep stopped after two episodes, with a torn third row (and the sweep.json it wrote).
   const auto lines = lines_of(full);
   fs::create_directories(d / "k");
+  fs::copy_file(d / "full/sweep.json", d / "k/sweep.json");
   spit(d / "k/results.csv", lines[0] + "\n" + lines[1] + "\n" + lines[4] + "\n" + lines[2].substr(0, 40));
   ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string()).status, 0);
   EXPECT_EQ(slurp(d / "k/results.csv"), full);
