@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cctype>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +18,23 @@
 
 namespace hunt {
 
+namespace {
+
+// --seed: a decimal integer 0..2^64-1. CLI11 alone would read "-1" as 2^64-1 (a silently
+// different seed); anything but digits that fit is refused (exit 2).
+const CLI::Validator kSeedValidator(
+    [](std::string& s) -> std::string {
+      uint64_t v = 0;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (s.empty() || !std::isdigit(static_cast<unsigned char>(s[0])) || r.ec != std::errc() ||
+          r.ptr != s.data() + s.size())
+        return "seed " + s + ": expected a whole number from 0 to 18446744073709551615";
+      return {};
+    },
+    "SEED");
+
+}  // namespace
+
 int hunt_main(int argc, char** argv) {
   CLI::App app{"hunt — cooperative multi-robot hunting and pursuit–evasion simulator"};
   app.require_subcommand(1);
@@ -23,7 +43,7 @@ int hunt_main(int argc, char** argv) {
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run one episode; writes DIR/summary.json and DIR/trace.csv");
   run_cmd->add_option("world", run.world, "World file (YAML)")->required();
-  run_cmd->add_option("--seed", run.seed, "RNG seed (overrides the world's `seed`)");
+  run_cmd->add_option("--seed", run.seed, "RNG seed (overrides the world's `seed`)")->check(kSeedValidator);
   run_cmd->add_option("--strategy", run.strategy, "Team strategy (overrides team.strategy)");
   run_cmd->add_option("--set", run.sets, "Override a key: --set team.params.r_s=2.5 (repeatable)")
       ->take_last()
@@ -85,7 +105,7 @@ int hunt_main(int argc, char** argv) {
   auto* probe_cmd = app.add_subcommand(
       "probe", "Print every agent's nine sector readings at one step as CSV (writes nothing)");
   probe_cmd->add_option("world", probe.world, "World file (YAML)")->required();
-  probe_cmd->add_option("--seed", probe.seed, "RNG seed (overrides the world's `seed`)");
+  probe_cmd->add_option("--seed", probe.seed, "RNG seed (overrides the world's `seed`)")->check(kSeedValidator);
   probe_cmd->add_option("--strategy", probe.strategy, "Team strategy (overrides team.strategy)");
   probe_cmd->add_option("--set", probe.sets, "Override a key: --set robots[0].pose=[0,0,90] (repeatable)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -118,6 +138,7 @@ int hunt_main(int argc, char** argv) {
   batch_cmd->add_flag("--traces", batch.traces, "Also write DIR/traces/p<point>_s<seed>/ per episode");
   batch_cmd->add_option("--merge", batch.merge, "Combine the results of shard directories into --out")
       ->expected(1, -1);
+  batch_cmd->add_flag("--allow-partial", batch.allow_partial, "--merge: combine an incomplete set of shards");
 
   StatsOptions stats;
   auto* stats_cmd = app.add_subcommand(
@@ -129,11 +150,14 @@ int hunt_main(int argc, char** argv) {
                         "other swept keys, e.g. team.strategy=bcsla,dsla");
   stats_cmd->add_option("--table", stats.table,
                         "Also print the tables on stdout as Markdown: md (the grid points, then the paired "
-                        "table with --paired) or md-paired (the paired table only)")
-      ->check(CLI::IsMember({"md", "md-paired"}));
+                        "table with --paired), md-paired (the paired table only) or md-facts (a row per "
+                        "recorded fact, a column per grid point or --by group: its mean over the runs)")
+      ->check(CLI::IsMember({"md", "md-paired", "md-facts"}));
   stats_cmd->add_flag("--facts", stats.facts,
                       "With --table: also each recorded fact's mean per row (over the runs that have it)");
   stats_cmd->add_flag("--facts-max", stats.facts_max, "With --table: also each recorded fact's maximum per row");
+  stats_cmd->add_option("--digits", stats.digits, "Significant digits of the facts in the tables (default 4)")
+      ->check(CLI::Range(1, 17));
   stats_cmd->add_option("--by", stats.by,
                         "With --table: one row per combination of these swept keys (comma-separated), pooling "
                         "every grid point that agrees on them (n = all their runs); aggregate.csv stays per point")

@@ -80,6 +80,7 @@ struct StatsOptions {
   bool facts = false;      // --facts: the Markdown table also gives each recorded fact's mean
   bool facts_max = false;  // --facts-max: ... and its maximum
   std::vector<std::string> by;  // --by K1,K2: Markdown rows pool the points that agree on these keys
+  int digits = 4;               // --digits: significant digits of the facts in the Markdown tables
   bool quiet = false;
 };
 

@@ -95,13 +95,13 @@ std::vector<Group> groups_of(const ResultsTable& t, const std::vector<std::strin
 
 // A recorded fact over a group's episodes that have it: the mean or the maximum, "(m of n)"
 // when some do not; "-" when none does.
-std::string fact_cell(const Group& g, size_t k, bool max) {
+std::string fact_cell(const Group& g, size_t k, bool max, int digits) {
   double sum = 0.0, hi = -std::numeric_limits<double>::infinity();
   long have = 0;
   for (const auto* e : g.episodes)
     if (e->facts[k]) sum += *e->facts[k], hi = std::max(hi, *e->facts[k]), ++have;
   if (have == 0) return "-";
-  const std::string m = significant(max ? hi : sum / static_cast<double>(have), 4);
+  const std::string m = significant(max ? hi : sum / static_cast<double>(have), digits);
   const long n = static_cast<long>(g.episodes.size());
   return have == n ? m : m + " (" + std::to_string(have) + " of " + std::to_string(n) + ")";
 }
@@ -144,11 +144,47 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
     c.push_back(decimals(restricted_mean_steps(timed), 1));
     c.push_back(t.has_fingerprint ? std::to_string(prints.size()) : "-");
     for (size_t k = 0; k < t.fact_names.size(); ++k) {
-      if (o.facts) c.push_back(fact_cell(g, k, false));
-      if (o.facts_max) c.push_back(fact_cell(g, k, true));
+      if (o.facts) c.push_back(fact_cell(g, k, false, o.digits));
+      if (o.facts_max) c.push_back(fact_cell(g, k, true, o.digits));
     }
     out += row(c);
   }
+  return out;
+}
+
+// The recorded facts turned on their side: a row per fact, a column per row of the md table
+// (a grid point, or a --by group), for sweeps with few points and many facts.
+std::string facts_markdown(const ResultsTable& t, const StatsOptions& o) {
+  const std::vector<Group> groups = groups_of(t, o.by);
+  const std::vector<std::string>& names = !o.by.empty() ? o.by : t.key_names;
+  std::vector<std::string> columns;
+  for (const auto& g : groups) {
+    std::string label;
+    for (size_t i = 0; i < g.keys.size(); ++i)
+      label += (i ? ", " : "") + (names.empty() ? "point " : names[i] + " = ") + g.keys[i];
+    columns.push_back(label);
+  }
+  bool goal = false;
+  for (const auto& e : t.episodes) goal = goal || e.outcome == "goal_reached";
+  std::string out = head({"fact"}, columns);
+  std::vector<std::string> n{"n"}, wins{goal ? "goal reached" : "captured"}, distinct{"distinct"};
+  for (const auto& g : groups) {
+    std::set<std::string> prints;
+    long w = 0;
+    for (const auto* e : g.episodes) w += is_success(e->outcome), prints.insert(e->fingerprint);
+    n.push_back(std::to_string(g.episodes.size()));
+    wins.push_back(std::to_string(w));
+    distinct.push_back(t.has_fingerprint ? std::to_string(prints.size()) : "-");
+  }
+  out += row(n) + row(wins) + row(distinct);
+  const bool both = o.facts && o.facts_max;
+  for (size_t k = 0; k < t.fact_names.size(); ++k)
+    for (const bool max : {false, true}) {
+      if (max ? !o.facts_max : (!o.facts && o.facts_max)) continue;
+      std::vector<std::string> c{both ? (max ? "max " : "mean ") + t.fact_names[k] : t.fact_names[k]};
+      for (const auto& g : groups) c.push_back(fact_cell(g, k, max, o.digits));
+      out += row(c);
+    }
   return out;
 }
 
@@ -171,8 +207,9 @@ std::string paired_markdown(const PairedComparison& p) {
 }  // namespace
 
 int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
-  if (!o.table.empty() && o.table != "md" && o.table != "md-paired")
-    throw UsageError("--table " + o.table + ": the table formats are md and md-paired");
+  if (!o.table.empty() && o.table != "md" && o.table != "md-paired" && o.table != "md-facts")
+    throw UsageError("--table " + o.table + ": the table formats are md, md-paired and md-facts");
+  if (o.digits < 1 || o.digits > 17) throw UsageError("--digits " + std::to_string(o.digits) + ": from 1 to 17");
   if (o.table == "md-paired" && o.paired.empty()) throw UsageError("--table md-paired needs --paired KEY=A,B");
   const fs::path dir(o.dir), results = dir / "results.csv";
   std::error_code ec;
@@ -183,6 +220,8 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   text << in.rdbuf();
   if (!in) throw UsageError(results.string() + ": cannot be read");
   const ResultsTable table = read_results_table(text.str(), results.string());
+  if (o.table == "md-facts" && table.fact_names.empty())
+    throw UsageError("--table md-facts: " + results.string() + " records no facts (see the sweep's record:)");
   const std::vector<PointAggregate> points = aggregate_points(table);
   // Everything is checked before anything is written.
   std::optional<PairedComparison> paired;
@@ -195,6 +234,8 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
     if (paired) out << "\n" << paired_markdown(*paired);
   } else if (o.table == "md-paired") {
     out << paired_markdown(*paired);
+  } else if (o.table == "md-facts") {
+    out << facts_markdown(table, o);
   }
   for (const auto& w : collapse_warnings(table, points)) err << "hunt stats: " << w << "\n";
   if (!o.quiet)

@@ -149,15 +149,26 @@ TeamDecision BoundedTeam::decide(const TeamView& view, RngStreams& rng) {
     u4 = align_turn_rate(delta, phi_dot_star(L, phi, th, u1, u2), u3s, view.dt, k_.V_p, k_.b,
                          p_.turn_rate);
     if (phase_ == Phase::Align) ++align_ticks_;
-    if (phase_ == Phase::Align && !align_time_) u2_align_end_ = rad2deg(u2);
     a.state = phase_ == Phase::Align ? "align" : "hold";
   }
   const Controls c = clamp_to_rhombus(u3, u4, k_.V_p, k_.b);  // eq. 14 (a no-op here)
+  const double rod = rod_rate(L, phi, th, u1, u2, c.u3);
+  if (phase_ == Phase::Align && !align_time_) {
+    // The first step (i), tick by tick: what Figs 12-15 plot while the DDR aligns.
+    if (!first_align_.ticks++) first_align_.start = {rad2deg(u2), c.u3, c.u4, rod};
+    first_align_.end = {rad2deg(u2), c.u3, c.u4, rod};
+    first_align_.L_min = std::min(first_align_.L_min, L);
+    first_align_.L_max = std::max(first_align_.L_max, L);
+  }
   a.command = Command::controls(c.u3, c.u4);
-  a.extra = {L,    rad2deg(delta), rad2deg(phi), m, u1, rad2deg(u2), c.u3, c.u4,
-             rod_rate(L, phi, th, u1, u2, c.u3)};
+  a.extra = {L, rad2deg(delta), rad2deg(phi), m, u1, rad2deg(u2), c.u3, c.u4, rod};
   d.robots.push_back(std::move(a));
   return d;
+}
+
+std::optional<double> BoundedTeam::first_align(double AlignSample::*field, bool start) const {
+  if (!align_time_) return std::nullopt;  // the first alignment never ended
+  return (start ? first_align_.start : first_align_.end).*field;
 }
 
 Outcome BoundedTeam::on_timeout() const {
@@ -186,7 +197,19 @@ std::optional<SummaryBlock> BoundedTeam::summary_block() const {
       opt("L_o_eff", started(L_o_eff(k_))),
       integer("submotions", submotions_),
       opt("align_time", align_time_),
-      opt("u2_align_end_deg", align_time_ ? u2_align_end_ : std::nullopt),  // Fig. 12's end
+      // The first alignment's first and last tick (Figs 12-15) and the L it held.
+      opt("u2_align_start_deg", first_align(&AlignSample::u2_deg, true)),
+      opt("u2_align_end_deg", first_align(&AlignSample::u2_deg, false)),  // Fig. 12's end
+      opt("u3_align_start", first_align(&AlignSample::u3, true)),
+      opt("u3_align_end", first_align(&AlignSample::u3, false)),
+      opt("u4_align_start", first_align(&AlignSample::u4, true)),
+      opt("u4_align_end", first_align(&AlignSample::u4, false)),
+      opt("phi_dot_align_start", first_align(&AlignSample::phi_dot, true)),
+      opt("phi_dot_align_end", first_align(&AlignSample::phi_dot, false)),
+      opt("L_align_min", align_time_ ? std::optional<double>(first_align_.L_min) : std::nullopt),
+      opt("L_align_max", align_time_ ? std::optional<double>(first_align_.L_max) : std::nullopt),
+      opt("L_align_spread",
+          align_time_ ? std::optional<double>(first_align_.L_max - first_align_.L_min) : std::nullopt),
       // more facts
       num("stop_tolerance", p_.stop_tolerance),
       opt("L_initial", started(L_initial_)),
@@ -202,6 +225,8 @@ std::optional<SummaryBlock> BoundedTeam::summary_block() const {
       num("max_band_excursion", max_band_excursion_),
       num("overshoot", overshoot_),
       num("align_time_total", align_ticks_ * dt_),
+      // Ticks of step (i) after the first alignment: a sub-motion that ended misaligned.
+      integer("realign_ticks", align_ticks_ - first_align_.ticks),
       integer("tracking_lost", tracking_lost_ ? 1 : 0),
       integer("lost_sight", lost_sight_ ? 1 : 0),
   };

@@ -89,7 +89,16 @@ class BoundedTeam final : public TeamStrategy {
   int submotions_ = 0;
   int align_ticks_ = 0;
   std::optional<double> align_time_, band_time_, goal_time_, L_band_entry_;
-  std::optional<double> u2_align_end_;  // the evader's u2 on the last tick of the first step (i)
+  // The first step (i): its first and last tick's controls, and the range of L it held.
+  struct AlignSample {
+    double u2_deg = 0.0, u3 = 0.0, u4 = 0.0, phi_dot = 0.0;
+  };
+  struct FirstAlignment {
+    int ticks = 0;
+    AlignSample start, end;
+    double L_min = 1e300, L_max = -1e300;
+  } first_align_;
+  std::optional<double> first_align(double AlignSample::*field, bool start) const;
   double max_band_excursion_ = 0.0;  // max |L − L_G| after the band was first entered
   bool left_band_ = false;
   bool goal_ = false;

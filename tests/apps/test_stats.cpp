@@ -410,6 +410,61 @@ TEST(StatsCommand, MarkdownTables) {
       << out2.str();
 }
 
+// md-facts: a row per fact, a column per point. Two facts, one of them missing in two of
+// bcsla's runs: ddr.x means (1 + 2 + 4) / 3 = 2.333... over the three that have it, shown
+// to --digits significant digits with "(3 of 5)"; ddr.y is 0.125 everywhere.
+TEST(StatsCommand, FactsTableTurnsTheFactsIntoRows) {
+  TempDir d;
+  std::string s =
+      "point,team.strategy,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds,fingerprint,"
+      "ddr.x,ddr.y\n";
+  const std::vector<std::string> rows = {
+      "0,bcsla,1,goal_reached,10,,0,1,0,a,1,0.125", "0,bcsla,2,goal_reached,11,,0,1,0,b,2,0.125",
+      "0,bcsla,3,timeout,50,,0,1,0,c,,0.125",        "0,bcsla,4,goal_reached,12,,0,1,0,d,4,0.125",
+      "0,bcsla,5,escaped,7,,0,1,0,e,,0.125",         "1,dsla,1,goal_reached,9,,0,1,0,f,8,0.125"};
+  for (const auto& r : rows) s += r + "\n";
+  spit(d / "results.csv", s);
+  hunt::StatsOptions o;
+  o.dir = d.path().string();
+  o.table = "md-facts";
+  o.digits = 3;
+  std::ostringstream out, err;
+  ASSERT_EQ(hunt::stats_command(o, out, err), 0);
+  EXPECT_EQ(out.str(),
+            "| fact | team.strategy = bcsla | team.strategy = dsla |\n"
+            "| --- | ---: | ---: |\n"
+            "| n | 5 | 1 |\n"
+            "| goal reached | 3 | 1 |\n"
+            "| distinct | 5 | 1 |\n"
+            "| ddr.x | 2.33 (3 of 5) | 8 |\n"
+            "| ddr.y | 0.125 | 0.125 |\n");
+  // Both statistics: each fact twice, named.
+  o.facts = o.facts_max = true;
+  std::ostringstream both, both_err;
+  ASSERT_EQ(hunt::stats_command(o, both, both_err), 0);
+  EXPECT_NE(both.str().find("| mean ddr.x | 2.33 (3 of 5) | 8 |\n| max ddr.x | 4 (3 of 5) | 8 |\n"),
+            std::string::npos) << both.str();
+  // --digits out of range, and a table of facts from results that record none: exit 2, nothing written.
+  o.digits = 0;
+  std::ostringstream e1, e1_err;
+  EXPECT_THROW(hunt::stats_command(o, e1, e1_err), hunt::UsageError);
+  o.digits = 4;
+  fs::remove(d / "aggregate.csv");
+  std::string no_facts;  // small_results() without its fact column
+  std::istringstream lines(small_results());
+  for (std::string line; std::getline(lines, line);)
+    no_facts += line.substr(0, line.rfind(',')) + "\n";
+  spit(d / "results.csv", no_facts);
+  o.table = "md";
+  std::ostringstream fine, fine_err;
+  ASSERT_EQ(hunt::stats_command(o, fine, fine_err), 0);  // the results themselves are good
+  fs::remove(d / "aggregate.csv");
+  o.table = "md-facts";
+  std::ostringstream e2, e2_err;
+  EXPECT_THROW(hunt::stats_command(o, e2, e2_err), hunt::UsageError);
+  EXPECT_FALSE(fs::exists(d / "aggregate.csv"));
+}
+
 // Through the binary: exit 0, the same stdout twice, aggregate.csv exactly what `hunt batch`
 // writes for these results, paired.csv, the warning on stderr.
 TEST(StatsCli, EndToEnd) {

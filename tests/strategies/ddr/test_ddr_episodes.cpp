@@ -173,11 +173,25 @@ TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
   }
   EXPECT_GT(moving, 14000);  // 1.5 s of sub-motions at dt = 1e-4
   EXPECT_EQ(r.get("u2_align_end_deg"), last.x[kU2]);  // Fig. 12's end value, as a fact
+  // The first alignment's facts are its first and last trace rows, and the range of L in them.
+  EXPECT_EQ(r.get("u2_align_start_deg"), first.x[kU2]);
+  EXPECT_EQ(r.get("u3_align_start"), first.x[kU3]);
+  EXPECT_EQ(r.get("u3_align_end"), last.x[kU3]);
+  EXPECT_EQ(r.get("u4_align_start"), first.x[kU4]);
+  EXPECT_EQ(r.get("u4_align_end"), last.x[kU4]);
+  EXPECT_EQ(r.get("phi_dot_align_start"), first.x[kPhiDot]);
+  EXPECT_EQ(r.get("phi_dot_align_end"), last.x[kPhiDot]);
+  EXPECT_EQ(r.get("L_align_min"), a.L_min);
+  EXPECT_EQ(r.get("L_align_max"), a.L_max);
+  EXPECT_EQ(r.get("L_align_spread"), a.L_max - a.L_min);
+  EXPECT_EQ(r.get("realign_ticks"), 0.0);  // no step (i) after the first alignment
+  // u4 ends at its bound −(V_p − |u3*|)/b (C4 saturates to the last tick).
+  EXPECT_NEAR(last.x[kU4], -(r.spec.robots[0].v_max - std::abs(last.x[kU3])) / r.spec.robots[0].b, 1e-12);
 }
 
 // Fig. 12's "u2 close to π/2": a slower turn law (a fraction of eq. 14's bound) ends the
 // alignment at a smaller u2 (0.78 gives 92.1°, 0.75 gives 75.0°) but takes longer (6.2 s at
-// 0.75 against the reference's 2.58 s at 1); at 0.7 and below the DDR cannot hold L and
+// 0.75 against 2.58 s at 1); at 0.7 and below the DDR cannot hold L and
 // the evader escapes before any alignment.
 TEST(DdrSimulation1, TurnRateFractionBoundsTheAlignmentTurn) {
   const Episode r = run("ddr_decrease.yaml", {"team.params.turn_rate=0.75"});
@@ -371,8 +385,9 @@ TEST(DdrOutcomes, MaxStepsOutsideTheBandIsATimeout) {
 }
 
 TEST(DdrOutcomes, LosingSightIsAnEscape) {
-  const Episode r = run("ddr_increase.yaml",
-                    {"robots[0].sensing_range=3.2", "team.params.L_goal=3.5"});
+  // An obstacle between the DDR and the evader hides it (a goal band beyond the sensing
+  // range is refused at load, so sight is lost this way).
+  const Episode r = run("ddr_increase.yaml", {"obstacles=[{circle: {center: [2, 0], radius: 0.3}}]"});
   EXPECT_EQ(r.result.outcome, Outcome::Escaped);
   EXPECT_EQ(r.get("lost_sight"), 1);
 }
