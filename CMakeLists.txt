@@ -13,13 +13,17 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 option(HUNT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HUNT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUNT_BUILD_BENCH "Build the Google Benchmark programs (bench/)" ON)
+option(HUNT_BUILD_FUZZ "Build the libFuzzer targets (fuzz/; needs clang: preset `fuzz`)" OFF)
 
 # -ffp-contract=off: fused multiply-adds would change results between machines
 # (stack.md); never -march=native, for the same reason.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -O1 keeps the sanitizer run several times faster than -O0 with usable stacks;
+# float-cast-overflow is not part of -fsanitize=undefined and catches float->int overflow.
 if(HUNT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -64,6 +68,10 @@ list(FILTER HUNT_APP_SRC EXCLUDE REGEX ".*/apps/main\\.cpp$")
 add_library(hunt_app STATIC ${HUNT_APP_SRC})
 target_link_libraries(hunt_app PUBLIC hunt_core hunt_physics hunt_strategies hunt_render
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads yaml-cpp)
+# A batch's sweep fingerprint includes the version (apps/sweep_identity.cpp); set on that one
+# file so a version bump recompiles only it.
+set_source_files_properties(apps/sweep_identity.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "HUNT_VERSION=\"${PROJECT_VERSION}\"")
 
 # `hunt view`: the page's script, style and templates (apps/view/) compiled in as string
 # literals (cmake/embed_assets.cmake writes view_assets.h), and zlib for its compressed steps.
@@ -109,9 +117,23 @@ if(HUNT_BUILD_TESTS)
       HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       HUNT_EXE="$<TARGET_FILE:hunt>")
     add_dependencies(${name} hunt)
-    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                         DISCOVERY_TIMEOUT 60)
+    if(HUNT_SANITIZE)
+      # Under the sanitizers a process start is costly and the figure tests share the runs
+      # they draw within one process, so each program runs as a few gtest shards instead
+      # of a process per test (a failure still prints the failing test's output).
+      foreach(shard RANGE 0 ${HUNT_SANITIZE_SHARDS_LAST})
+        add_test(NAME ${name}.shard${shard} COMMAND ${name} --gtest_brief=1
+                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+        math(EXPR shards "${HUNT_SANITIZE_SHARDS_LAST} + 1")
+        set_tests_properties(${name}.shard${shard} PROPERTIES TIMEOUT 1500
+          ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}")
+      endforeach()
+    else()
+      gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           DISCOVERY_TIMEOUT 60)
+    endif()
   endfunction()
+  set(HUNT_SANITIZE_SHARDS_LAST 1)  # two shards per test program
   # `hunt view` in a real browser: headless Chromium driven by puppeteer-core (installed by
   # scripts/setup.sh into tests/browser/node_modules). A missing one fails the test (it is
   # never skipped: the setup installs them).
@@ -160,4 +182,8 @@ if(HUNT_BUILD_BENCH)
       target_compile_definitions(hunt_bench PRIVATE HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     endif()
   endif()
+endif()
+
+if(HUNT_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

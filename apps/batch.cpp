@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -605,7 +606,7 @@ int batch_command(const BatchOptions& o) {
   Progress progress(jobs.size(), o.progress_tty, o.quiet);
   std::atomic<size_t> next{0};
   std::atomic<bool> failed{false};
-  std::string failure;
+  std::exception_ptr failure;
 
   g_interrupted.store(false);
   g_abandon.store(false);
@@ -654,7 +655,7 @@ int batch_command(const BatchOptions& o) {
         progress.done_one(r.outcome == Outcome::Captured || r.outcome == Outcome::GoalReached);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(write_mu);
-        if (!failed.exchange(true)) failure = e.what();
+        if (!failed.exchange(true)) failure = std::current_exception();
         return;
       }
     }
@@ -687,7 +688,16 @@ int batch_command(const BatchOptions& o) {
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
   progress.print(true);
-  if (failed.load()) throw std::runtime_error("an episode failed: " + failure);
+  if (failed.load()) {
+    // A world only the run can find bad (a teleport onto a robot) stays exit 2 and located.
+    try {
+      std::rethrow_exception(failure);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("an episode failed: ") + e.what());
+    }
+  }
 
   // Canonical results.csv (sorted by grid point and seed, read back from disk: memory
   // stays flat while the episodes run), and the aggregate of everything done so far.

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
@@ -37,6 +38,34 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
   return spec;
 }
 
+namespace {
+
+// The missing directories on the way to `dir` (deepest first), removed on destruction unless
+// keep() was called; a directory that is not empty (someone else wrote there) stays.
+class MadeDirs {
+ public:
+  explicit MadeDirs(const std::filesystem::path& dir) {
+    std::error_code ec;
+    for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+      made_.push_back(p);
+      if (p == p.parent_path()) break;
+    }
+  }
+  MadeDirs(const MadeDirs&) = delete;
+  MadeDirs& operator=(const MadeDirs&) = delete;
+  ~MadeDirs() {
+    std::error_code ec;
+    for (const auto& p : made_)
+      if (!std::filesystem::remove(p, ec)) break;
+  }
+  void keep() { made_.clear(); }
+
+ private:
+  std::vector<std::filesystem::path> made_;
+};
+
+}  // namespace
+
 int run_command(const RunOptions& o) {
   // Frame options are checked before anything runs or is written (exit 2, nothing written).
   std::optional<FrameSettings> frames;
@@ -55,6 +84,9 @@ int run_command(const RunOptions& o) {
   const uint64_t trace_limit = check_trace_fits(
       trace_size_bound(spec, cols.team.size(), cols.evader.size(), o.trace_sensors),
       free_bytes(out.string()), out.string());
+  // The directories this run makes are taken away again if it fails before its outputs are
+  // in place (a world only the run finds bad, say), so that a refused run leaves nothing.
+  MadeDirs made(out);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec || !std::filesystem::is_directory(out))
@@ -109,6 +141,7 @@ int run_command(const RunOptions& o) {
   trace.commit();
   world.commit();
   summary_file.commit();
+  made.keep();
 
   if (!o.quiet) std::cout << summary;
   if (recorder && !o.quiet)

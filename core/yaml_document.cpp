@@ -6,9 +6,13 @@
 
 #include <cerrno>
 #include <cstdint>
+#include <optional>
+#include <sstream>
 #include <vector>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "core/engine_limits.h"
 #include "core/world_loader.h"
@@ -89,11 +93,57 @@ void check_text_impl(const std::string& text, const std::string& source) {
   }
 }
 
+// Records where each document of a stream starts (its first event), so that a stream can be
+// walked one document at a time without YAML::LoadAll.
+class DocumentStart : public YAML::EventHandler {
+ public:
+  std::optional<YAML::Mark> mark;
+  void OnDocumentStart(const YAML::Mark& m) override { note(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { note(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& m) {
+    if (!mark) mark = m;
+  }
+};
+
+[[noreturn]] void fail_at(const std::string& source, const YAML::Mark& m, const std::string& problem) {
+  throw InputError(source, m.is_null() ? 1 : m.line + 1, m.is_null() ? 1 : m.column + 1, "", problem);
+}
+
 YAML::Node parse_document_impl(const std::string& text, const std::string& source,
                                const std::string& what) {
-  std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(text);
+    // Not YAML::LoadAll: yaml-cpp 0.7 (Debian 12) loops forever, allocating, on a stream
+    // whose next token starts no node (a stray ',' say): each call returns an empty
+    // document without consuming it. So walk the documents here, at most three (one is all a
+    // file may hold), and stop where a document starts where the previous one did.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    std::vector<YAML::Mark> starts;  // each document's first event, at most three
+    for (int k = 0; k < 3; ++k) {
+      DocumentStart d;
+      if (!parser.HandleNextDocument(d)) break;
+      const YAML::Mark m = d.mark.value_or(YAML::Mark::null_mark());
+      if (!starts.empty() && m.pos == starts.back().pos)
+        fail_at(source, m, "not valid YAML: this token starts no YAML node");
+      starts.push_back(m);
+    }
+    if (starts.empty()) throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
+    if (starts.size() > 1)
+      fail_at(source, starts[1], "more than one YAML document ('---'); a " + what + " holds exactly one");
+    return YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(source, e.mark.line + 1, e.mark.column + 1, "",
                      "not valid YAML: nesting is too deep");
@@ -102,13 +152,6 @@ YAML::Node parse_document_impl(const std::string& text, const std::string& sourc
     const int col = e.mark.is_null() ? 1 : e.mark.column + 1;
     throw InputError(source, line, col, "", "not valid YAML: " + e.msg);
   }
-  if (docs.empty()) throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw InputError(source, m.is_null() ? 1 : m.line + 1, m.is_null() ? 1 : m.column + 1, "",
-                     "more than one YAML document ('---'); a " + what + " holds exactly one");
-  }
-  return docs[0];
 }
 
 }  // namespace

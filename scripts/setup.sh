@@ -9,6 +9,8 @@ PKGS=(g++ cmake ninja-build pkg-config
       libgtest-dev libbenchmark-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
       libfreetype-dev fonts-dejavu-core
       parallel   # GNU parallel: sharded batches (tests and docs)
+      clang-14 libclang-rt-14-dev  # libFuzzer + sanitizer runtimes: scripts/fuzz.sh (fuzz/)
+      munge slurmctld slurmd slurm-client  # a one-node Slurm: tests/cluster/slurm_test.sh
       chromium)  # headless browser: the `hunt view` page tests (tests/browser/)
 missing=()
 for p in "${PKGS[@]}"; do

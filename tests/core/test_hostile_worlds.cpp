@@ -384,5 +384,27 @@ TEST(BoundedReading, DirectoryIsRefused) {
   }
 }
 
+// yaml-cpp 0.7's LoadAll never returns on a stream whose next token starts no node (found by
+// fuzz/world_loader_fuzz.cpp and fuzz/sweep_parser_fuzz.cpp): these are refused, located.
+TEST(HostileWorlds, TokensThatStartNoNodeAreInvalidYamlNotAHang) {
+  struct Text {
+    std::string text;
+    int line, col;
+    std::string message;
+  };
+  for (const Text& t : {Text{",", 1, 1, "this token starts no YAML node"},
+                        Text{",[", 1, 1, "this token starts no YAML node"},
+                        Text{"---\n,", 2, 1, "this token starts no YAML node"},
+                        Text{"a: 1\n---\nb: 2\n", 2, 1, "more than one YAML document"}}) {
+    const Refusal r = load(t.text);
+    ASSERT_TRUE(r.refused) << t.text;
+    EXPECT_EQ(r.line, t.line) << t.text;
+    EXPECT_EQ(r.col, t.col) << t.text;
+    EXPECT_NE(r.message.find(t.message), std::string::npos) << r.message;
+  }
+  // One document with a comment and an explicit start still loads.
+  EXPECT_FALSE(load("# a world\n---\n" + with_line(1, "name: hostile")).refused);
+}
+
 }  // namespace
 }  // namespace hunt

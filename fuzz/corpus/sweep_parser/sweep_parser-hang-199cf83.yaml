@@ -1,0 +1,1 @@
+!nasa;au,robot,;na
