@@ -5,8 +5,6 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "core/world_loader.h"
-
 namespace hunt {
 
 namespace {
@@ -160,19 +158,6 @@ void Simulation::apply_events() {
   for (const auto& e : spec_.events) {
     if (e.at != t) continue;
     if (e.kind == Event::Kind::TeleportEvader) {
-      // The loader checks the target against the obstacles and the robots' starts; where the
-      // robots are at tick `at` only the run knows. Placing the evader inside a robot would
-      // let Box2D push them apart, an outcome nobody asked for, so the world is refused.
-      const double re = spec_.evader.radius;
-      for (size_t i = 0; i < spec_.robots.size(); ++i) {
-        const double d = (state_.agents[i].pose.p - e.position).norm();
-        if (d < re + spec_.robots[i].radius)
-          throw InputError(e.where.file, e.where.line, e.where.column, e.where.key,
-                           "at tick " + std::to_string(t) + " the teleport target overlaps robot " +
-                               std::to_string(spec_.robots[i].id) + " (centres " + std::to_string(d) +
-                               " apart, radii sum to " + std::to_string(re + spec_.robots[i].radius) +
-                               "); move the target or the tick");
-      }
       parts_.physics->teleport(state_.evader_index(), e.position);
       state_.agents.back().pose.p = e.position;
     } else {

@@ -876,7 +876,6 @@ Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
   if (tp) {
     e.kind = Event::Kind::TeleportEvader;
     e.position = read_vec2(ctx, *tp);
-    e.where = {ctx.file_of(tp->loc), tp->path, tp->loc.line, tp->loc.col};
     const double r = w.evader.radius;
     if (w.bounds && !w.bounds->contains(e.position, r))
       ctx.fail(*tp, "teleport target is outside the bounds " + bounds_text(*w.bounds) +

@@ -67,19 +67,12 @@ struct StrategySpec {
   Params params;  // complete after loading: defaults merged with the file's values
 };
 
-// Where a value was written (file:line:col and key), for what only the run can check.
-struct SourceRef {
-  std::string file, key;
-  int line = 0, column = 0;
-};
-
 struct Event {
   enum class Kind { TeleportEvader, Fail };
   int at = 0;           // tick, applied before that tick's decisions
   Kind kind = Kind::Fail;
   Vec2 position = Vec2::Zero();  // TeleportEvader
   int robot = 0;                 // Fail: robot id
-  SourceRef where;               // the action's value in the world file
 };
 
 // How a sector reading is computed (docs/worlds.md "Sensor"). Exact: the true minimum

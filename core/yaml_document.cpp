@@ -93,12 +93,12 @@ void check_text_impl(const std::string& text, const std::string& source) {
   }
 }
 
-// Records where each document of a stream starts (its first event), so that a stream can be
+// Records where each document of a stream starts (its first node), so that a stream can be
 // walked one document at a time without YAML::LoadAll.
 class DocumentStart : public YAML::EventHandler {
  public:
   std::optional<YAML::Mark> mark;
-  void OnDocumentStart(const YAML::Mark& m) override { note(m); }
+  void OnDocumentStart(const YAML::Mark&) override {}  // the '---', not the document's node
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }

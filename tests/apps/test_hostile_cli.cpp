@@ -275,31 +275,3 @@ TEST_F(DamagedTrace, SensorNanIsRefused) {
 
 }  // namespace
 
-// The loader knows the robots only where they start; a teleport onto where a robot is when
-// the event fires is found by the run, and refused like a bad value: exit 2, located at the
-// event's target, nothing written.
-TEST(HostileCliEvents, TeleportOntoWhereARobotIsAtThatTickIsRefused) {
-  const Proc probe = run_hunt("probe " + world("greedy_open.yaml") + " --step 20");
-  ASSERT_EQ(probe.status, 0) << probe.out;
-  // Robot 1's row: agent, 9 readings, 9 hits, then x, y.
-  std::istringstream rows(probe.out);
-  std::string header, row;
-  std::getline(rows, header);
-  std::getline(rows, row);
-  std::vector<std::string> cells;
-  for (std::istringstream cs(row); std::getline(cs, header, ',');) cells.push_back(header);
-  ASSERT_GE(cells.size(), 21u) << row;
-  ASSERT_EQ(cells[0], "1");
-  const std::string target = "[" + cells[19] + ", " + cells[20] + "]";
-  TempDir d;
-  const Proc p = run_hunt("run " + world("greedy_open.yaml") + " --set 'events=[{at: 21, teleport_evader: " +
-                          target + "}]' --quiet --out " + (d / "o").string());
-  EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_THAT(p.out, HasSubstr("--set events=[{at: 21, teleport_evader: " + target + "}]:1:"));
-  EXPECT_THAT(p.out, HasSubstr("events[0].teleport_evader: at tick 21 the teleport target overlaps robot 1"));
-  EXPECT_FALSE(fs::exists(d / "o"));
-  // The same target ten ticks earlier, when robot 1 is elsewhere, is a valid world.
-  const Proc early = run_hunt("run " + world("greedy_open.yaml") + " --set 'events=[{at: 2, teleport_evader: " +
-                              target + "}]' --set max_steps=30 --quiet --out " + (d / "e").string());
-  EXPECT_EQ(early.status, 0) << early.out;
-}

@@ -395,7 +395,7 @@ TEST(HostileWorlds, TokensThatStartNoNodeAreInvalidYamlNotAHang) {
   for (const Text& t : {Text{",", 1, 1, "this token starts no YAML node"},
                         Text{",[", 1, 1, "this token starts no YAML node"},
                         Text{"---\n,", 2, 1, "this token starts no YAML node"},
-                        Text{"a: 1\n---\nb: 2\n", 2, 1, "more than one YAML document"}}) {
+                        Text{"a: 1\n---\nb: 2\n", 3, 1, "more than one YAML document"}}) {
     const Refusal r = load(t.text);
     ASSERT_TRUE(r.refused) << t.text;
     EXPECT_EQ(r.line, t.line) << t.text;
