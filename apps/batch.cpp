@@ -615,6 +615,18 @@ int batch_command(const BatchOptions& o) {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
+  // Kept until the command returns, and for good once interrupted (the process then exits
+  // 130): a further Ctrl-C while results.csv and aggregate.csv are written, or on the way
+  // out, must not kill it by the signal half way through them.
+  struct RestoreSignals {
+    const struct sigaction &int_, &term_;
+    bool active = true;
+    ~RestoreSignals() {
+      if (!active) return;
+      sigaction(SIGINT, &int_, nullptr);
+      sigaction(SIGTERM, &term_, nullptr);
+    }
+  } restore_signals{old_int, old_term};
 
   auto worker = [&] {
     for (;;) {
@@ -685,8 +697,6 @@ int batch_command(const BatchOptions& o) {
   for (auto& th : threads) th.join();
   ::fsync(fd);
   ::close(fd);
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
   progress.print(true);
   if (failed.load()) {
     // A world only the run can find bad (a teleport onto a robot) stays exit 2 and located.
@@ -717,6 +727,7 @@ int batch_command(const BatchOptions& o) {
   // Not silenced by --quiet: a warning about the results, not progress.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (interrupted) {
+    restore_signals.active = false;
     std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in " << results_path.string()
               << " — " << o.resume_hint << "\n";
     return 130;
