@@ -16,7 +16,7 @@ option(HUNT_BUILD_BENCH "Build the Google Benchmark programs (bench/)" ON)
 option(HUNT_BUILD_FUZZ "Build the libFuzzer targets (fuzz/; needs clang: preset `fuzz`)" OFF)
 
 # -ffp-contract=off: fused multiply-adds would change results between machines
-# (stack.md); never -march=native, for the same reason.
+# (the same seed must give the same bytes everywhere); never -march=native, for the same reason.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 # -O1 keeps the sanitizer run several times faster than -O0 with usable stacks;
 # float-cast-overflow is not part of -fsanitize=undefined and catches float->int overflow.
@@ -33,7 +33,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-# OSMesa has no CMake module (stack.md). Never link libGL beside it: libOSMesa exports the
+# OSMesa has no CMake module, so pkg-config finds it. Never link libGL beside it: libOSMesa exports the
 # gl* functions itself, and with both linked nothing draws.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)

@@ -1,4 +1,4 @@
-// `hunt batch` (interface.md §4): many episodes from a sweep file, in parallel threads,
+// `hunt batch` (docs/batch.md): many episodes from a sweep file, in parallel threads,
 // resumable, shardable, with results.csv (one row per episode) and aggregate.csv (one
 // row per grid point).
 #pragma once
