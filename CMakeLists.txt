@@ -14,6 +14,7 @@ option(HUNT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(HUNT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUNT_BUILD_BENCH "Build the Google Benchmark programs (bench/)" ON)
 option(HUNT_BUILD_FUZZ "Build the libFuzzer targets (fuzz/; needs clang: preset `fuzz`)" OFF)
+option(HUNT_PCH "Precompile the Standard Library and Eigen headers (a clean build takes half as long)" ON)
 
 # -ffp-contract=off: fused multiply-adds would change results between machines
 # (the same seed must give the same bytes everywhere); never -march=native, for the same reason.
@@ -44,7 +45,9 @@ find_package(Freetype REQUIRED)
 # CMake edit. Dependencies run one way: core <- physics, strategies <- apps.
 file(GLOB_RECURSE HUNT_CORE_SRC CONFIGURE_DEPENDS core/*.cpp)
 add_library(hunt_core STATIC ${HUNT_CORE_SRC})
-target_include_directories(hunt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# include/hunt/: the public vocabulary (views, commands, strategy interfaces, the world) that
+# strategies outside this tree build against; the layers' own headers are found from the root.
+target_include_directories(hunt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hunt_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 
 file(GLOB_RECURSE HUNT_PHYSICS_SRC CONFIGURE_DEPENDS physics/*.cpp)
@@ -98,6 +101,17 @@ target_sources(hunt_app PRIVATE ${HUNT_VIEW_HEADER})
 target_include_directories(hunt_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(hunt_app PRIVATE ZLIB::ZLIB)
 
+# Nearly every file includes Eigen (include/hunt/geometry.h) and the same Standard Library headers; parsing
+# them once per layer instead of once per file is most of a clean build's time (CI builds twice).
+set(HUNT_PCH_HEADERS <Eigen/Core> <algorithm> <cmath> <cstdint> <filesystem> <fstream> <functional>
+    <map> <memory> <optional> <regex> <set> <sstream> <stdexcept> <string> <unordered_map> <vector>)
+if(HUNT_PCH)
+  target_precompile_headers(hunt_core PRIVATE ${HUNT_PCH_HEADERS})
+  foreach(t hunt_physics hunt_strategies hunt_render hunt_app)
+    target_precompile_headers(${t} REUSE_FROM hunt_core)
+  endforeach()
+endif()
+
 add_executable(hunt apps/main.cpp)
 target_link_libraries(hunt PRIVATE hunt_app)
 
@@ -117,6 +131,14 @@ if(HUNT_BUILD_TESTS)
       HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       HUNT_EXE="$<TARGET_FILE:hunt>")
     add_dependencies(${name} hunt)
+    if(HUNT_PCH)
+      # Test programs share one precompiled GoogleTest + library set (the first one builds it).
+      if(TARGET test_core AND NOT name STREQUAL "test_core")
+        target_precompile_headers(${name} REUSE_FROM test_core)
+      else()
+        target_precompile_headers(${name} PRIVATE ${HUNT_PCH_HEADERS} <gtest/gtest.h> <gmock/gmock.h>)
+      endif()
+    endif()
     if(HUNT_SANITIZE)
       # Under the sanitizers a process start is costly and the figure tests share the runs
       # they draw within one process, so each program runs as a few gtest shards instead

@@ -34,7 +34,7 @@
 #include "apps/trace_writer.h"
 #include "apps/trajectory_fingerprint.h"
 #include "core/sweep_spec.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 #include "strategies/factory.h"

@@ -24,10 +24,10 @@
 
 #include "apps/run_log.h"
 #include "core/physics.h"
-#include "core/sensing.h"
-#include "core/sim_state.h"
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/sensing.h"
+#include "hunt/sim_state.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

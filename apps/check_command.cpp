@@ -5,7 +5,7 @@
 #include "apps/narrated_episode.h"
 #include "apps/narratives.h"
 #include "apps/number_format.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 

@@ -14,7 +14,7 @@
 
 #include "apps/batch.h"
 #include "apps/commands.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 namespace hunt {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -16,7 +16,7 @@
 #include "apps/output_lock.h"
 #include "apps/output_path.h"
 #include "apps/temp_names.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "render/gl_backend.h"
 #include "render/png_writer.h"
 #include "render/svg_backend.h"

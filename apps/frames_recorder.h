@@ -22,7 +22,7 @@
 #include "apps/atomic_file.h"
 #include "apps/commands.h"
 #include "core/simulation.h"
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 #include "render/frame_writer.h"
 #include "render/scene.h"
 

@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "apps/chain_recorder.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 namespace hunt {
 

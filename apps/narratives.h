@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "apps/run_log.h"
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -8,7 +8,7 @@
 #include "apps/commands.h"
 #include "apps/number_format.h"
 #include "apps/paired_tests.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 namespace hunt {
 

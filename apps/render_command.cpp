@@ -15,7 +15,7 @@
 #include "apps/staged_dir.h"
 #include "apps/temp_names.h"
 #include "apps/trace_reader.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
 namespace hunt {

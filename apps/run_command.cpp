@@ -17,7 +17,7 @@
 #include "apps/trace_budget.h"
 #include "apps/trace_writer.h"
 #include "apps/trajectory_fingerprint.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 

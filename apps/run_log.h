@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 #include "core/simulation.h"
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "apps/episode.h"
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/sweep_spec.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 namespace hunt {
 

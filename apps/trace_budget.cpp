@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "apps/commands.h"
-#include "core/sensing.h"
+#include "hunt/sensing.h"
 
 namespace hunt {
 

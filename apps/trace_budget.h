@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

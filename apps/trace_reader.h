@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/sensing.h"
-#include "core/world_spec.h"
+#include "hunt/geometry.h"
+#include "hunt/sensing.h"
+#include "hunt/world_spec.h"
 #include "render/scene.h"
 
 namespace hunt {

@@ -11,7 +11,7 @@
 #include "apps/temp_names.h"
 #include "apps/view_batch.h"
 #include "apps/view_page.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 namespace hunt {
 

@@ -25,7 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 #include "render/scene.h"
 
 namespace hunt {

@@ -14,7 +14,7 @@
 #include "apps/trace_reader.h"
 #include "apps/view_assets.h"
 #include "apps/view_page.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
 #include "render/plot.h"
 #include "render/svg_backend.h"

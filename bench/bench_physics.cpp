@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/sensing.h"
-#include "core/world_spec.h"
+#include "hunt/sensing.h"
+#include "hunt/world_spec.h"
 #include "physics/box2d_world.h"
 #include "bench/grid_world.h"
 

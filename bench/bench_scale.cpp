@@ -29,7 +29,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/rng.h"
+#include "hunt/rng.h"
 #include "core/simulation.h"
 #include "physics/box2d_world.h"
 #include "strategies/bcsla/leader_selection.h"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 
 namespace hunt_bench {
 

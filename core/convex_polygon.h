@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt {
 

@@ -1,4 +1,4 @@
-#include "core/decision.h"
+#include "hunt/decision.h"
 
 namespace hunt {
 

@@ -1,4 +1,4 @@
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt {
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/sensing.h"
+#include "hunt/geometry.h"
+#include "hunt/sensing.h"
 
 namespace hunt {
 

@@ -1,4 +1,4 @@
-#include "core/randomize.h"
+#include "hunt/randomize.h"
 
 #include <algorithm>
 #include <charconv>
@@ -6,8 +6,8 @@
 
 #include "core/engine_limits.h"
 #include "core/randomize_reader.h"
-#include "core/rng.h"
-#include "core/world_loader.h"
+#include "hunt/rng.h"
+#include "hunt/world_loader.h"
 #include "core/yaml_overrides.h"
 
 namespace hunt {

@@ -7,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/randomize.h"
+#include "hunt/randomize.h"
 
 namespace hunt {
 

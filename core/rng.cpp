@@ -1,4 +1,4 @@
-#include "core/rng.h"
+#include "hunt/rng.h"
 
 #include <cmath>
 

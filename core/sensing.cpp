@@ -1,4 +1,4 @@
-#include "core/sensing.h"
+#include "hunt/sensing.h"
 
 namespace hunt {
 

@@ -1,7 +1,7 @@
 // The simulation loop over small interfaces. Per tick:
 //   scripted events → sense → decide (team and evader) → direction optimization →
 //   actuate → physics step → record → check capture / timeout.
-// Strategies see views (core/observation.h), never the physics engine.
+// Strategies see views (include/hunt/observation.h), never the physics engine.
 //
 // Noise (seed 001's motivation; docs/worlds.md "Noise"): optional wheel slip on the executed
 // turn-and-step and Gaussian perception noise on measured positions, both read from the
@@ -18,10 +18,11 @@
 #include <vector>
 
 #include "core/physics.h"
-#include "core/sim_state.h"
-#include "core/strategy.h"
-#include "core/strategy_catalog.h"
-#include "core/world_spec.h"
+#include "hunt/recorder.h"
+#include "hunt/sim_state.h"
+#include "hunt/strategy.h"
+#include "hunt/strategy_catalog.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 
@@ -42,20 +43,6 @@ struct NoiseModel {
 
 // Catalog entries for the two keys, for team strategies that expose the noise model.
 std::vector<ParamInfo> noise_param_schema();
-
-// What one tick decided, for recorders and frame sinks. Pointers are valid during the
-// record() call only. At step 0 (the initial state) there are no decisions.
-struct TickRecord {
-  const TeamDecision* team = nullptr;
-  const EvaderDecision* evader = nullptr;
-  std::vector<const AgentDecision*> robot;  // indexed like SimState::agents (robots); null if none
-};
-
-class Recorder {
- public:
-  virtual ~Recorder() = default;
-  virtual void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) = 0;
-};
 
 struct SimulationParts {
   Physics* physics = nullptr;

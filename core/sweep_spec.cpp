@@ -10,7 +10,7 @@
 
 #include "core/engine_limits.h"
 #include "core/randomize_reader.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/yaml_document.h"
 
 namespace hunt {

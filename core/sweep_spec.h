@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/randomize.h"
+#include "hunt/randomize.h"
 
 namespace hunt {
 

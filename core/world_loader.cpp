@@ -1,4 +1,4 @@
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 #include "core/yaml_document.h"
 

@@ -1,4 +1,4 @@
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 
 #include "core/engine_limits.h"
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/strategy_catalog.h"
-#include "core/world_spec.h"
+#include "hunt/strategy_catalog.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

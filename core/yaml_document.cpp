@@ -15,7 +15,7 @@
 #include <yaml-cpp/parser.h>
 
 #include "core/engine_limits.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 namespace hunt {
 

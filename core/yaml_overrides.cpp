@@ -3,7 +3,7 @@
 #include <cctype>
 #include <charconv>
 
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 namespace hunt {
 

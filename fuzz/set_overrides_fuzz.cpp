@@ -1,7 +1,7 @@
 // `--set KEY=VALUE` on a valid shipped world: the first byte picks the world, each further
 // line is one override (as the command line passes them). The result is a loaded world, drawn
 // for a seed when it has a randomize block, or an InputError.
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "apps/narrated_episode.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"

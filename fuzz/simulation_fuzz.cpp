@@ -12,7 +12,7 @@
 #include "apps/summary.h"
 #include "apps/trace_writer.h"
 #include "apps/trajectory_fingerprint.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"

@@ -3,7 +3,7 @@
 // `hunt batch` takes it before running: its first grid point's world with the sweep's sets,
 // the point's values and its randomize entries, drawn for the first seed.
 #include "core/sweep_spec.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"
 

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "apps/trace_reader.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"
 

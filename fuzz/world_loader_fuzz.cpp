@@ -1,6 +1,6 @@
 // The world loader on arbitrary YAML text: a loaded world (then drawn for its seed and its
 // narrative checked, as `hunt run` does before running) or an InputError naming where.
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "apps/narrated_episode.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"

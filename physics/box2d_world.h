@@ -33,7 +33,7 @@
 #include <memory>
 
 #include "core/physics.h"
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 
 namespace hunt::physics {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/sensing.h"
+#include "hunt/sensing.h"
 
 namespace hunt::physics {
 namespace {

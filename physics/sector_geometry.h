@@ -15,7 +15,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt::physics {
 

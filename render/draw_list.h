@@ -21,7 +21,7 @@
 #include <variant>
 #include <vector>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt::render {
 

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "core/decision.h"
-#include "core/sensing.h"
-#include "core/world_spec.h"
+#include "hunt/decision.h"
+#include "hunt/sensing.h"
+#include "hunt/world_spec.h"
 #include "render/draw_list.h"
 
 namespace hunt::render {

@@ -2,7 +2,7 @@
 // (what the world loader validates files against).
 #pragma once
 
-#include "core/strategy_catalog.h"
+#include "hunt/strategy_catalog.h"
 
 namespace hunt {
 

@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "core/motion.h"
-#include "core/sensing.h"
-#include "core/strategy.h"
+#include "hunt/motion.h"
+#include "hunt/sensing.h"
+#include "hunt/strategy.h"
 #include "strategies/interval_set.h"
 
 namespace hunt {

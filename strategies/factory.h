@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

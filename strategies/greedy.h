@@ -3,8 +3,8 @@
 // and directions go through the loop's direction optimizer like every other strategy's.
 #pragma once
 
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-#include "core/strategy_catalog.h"
+#include "hunt/strategy_catalog.h"
 
 namespace hunt::schema {
 

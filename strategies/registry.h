@@ -8,9 +8,9 @@
 #include <memory>
 #include <vector>
 
-#include "core/strategy.h"
-#include "core/strategy_catalog.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/strategy_catalog.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "core/motion.h"
-#include "core/rng.h"
-#include "core/sensing.h"
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/motion.h"
+#include "hunt/rng.h"
+#include "hunt/sensing.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -10,7 +10,7 @@
 #include "apps/figures/figure.h"
 #include "apps/figures/figure_run.h"
 #include "apps/figures/run_story.h"
-#include "core/sensing.h"
+#include "hunt/sensing.h"
 #include "render/plot.h"
 #include "render/scene.h"
 #include "render/text.h"

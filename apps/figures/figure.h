@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/world_spec.h"
+#include "hunt/world_spec.h"
 #include "render/draw_list.h"
 
 namespace hunt::figures {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "apps/frames_recorder.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
 namespace hunt::figures {

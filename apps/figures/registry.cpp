@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "apps/batch.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
 namespace hunt::figures {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt::bcsla {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/observation.h"
-#include "core/rng.h"
+#include "hunt/observation.h"
+#include "hunt/rng.h"
 #include "strategies/bcsla/id_index.h"
 
 namespace hunt::bcsla {

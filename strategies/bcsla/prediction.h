@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/observation.h"
+#include "hunt/observation.h"
 
 namespace hunt::bcsla {
 

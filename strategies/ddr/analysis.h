@@ -11,7 +11,7 @@
 
 #include <optional>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt::ddr {
 

@@ -44,8 +44,8 @@
 #include <string>
 #include <vector>
 
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 #include "strategies/ddr/analysis.h"
 
 namespace hunt::ddr {

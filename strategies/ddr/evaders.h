@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 
 namespace hunt::ddr {
 

@@ -16,7 +16,7 @@
 
 #include <vector>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 #include "strategies/lilcs/neighbourhood.h"
 
 namespace hunt::lilcs {

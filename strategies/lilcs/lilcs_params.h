@@ -2,8 +2,8 @@
 // B1) and the distances derived from them and from the robot's own radius and range.
 #pragma once
 
-#include "core/geometry.h"
-#include "core/world_spec.h"
+#include "hunt/geometry.h"
+#include "hunt/world_spec.h"
 
 namespace hunt::lilcs {
 

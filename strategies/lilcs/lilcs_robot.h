@@ -1,7 +1,7 @@
 // One LILCS robot (seed 001 §II): its own state machine over what it alone perceives.
 //
 // Structural locality: decide() receives a LocalView — its own scan and the robots and
-// evader it sees, in its own polar frame Σ_i (core/observation.h holds no world coordinate)
+// evader it sees, in its own polar frame Σ_i (include/hunt/observation.h holds no world coordinate)
 // — and its own random stream (the coin of the search turn, which carries no information).
 // The object is built from numbers only (LilcsParams) and keeps nothing but what it derived
 // from its own past views, carried through its own motion. It returns a command in Σ_i.
@@ -18,9 +18,9 @@
 #include <optional>
 #include <string>
 
-#include "core/decision.h"
-#include "core/observation.h"
-#include "core/rng.h"
+#include "hunt/decision.h"
+#include "hunt/observation.h"
+#include "hunt/rng.h"
 #include "strategies/lilcs/catch_condition.h"
 #include "strategies/lilcs/lilcs_params.h"
 #include "strategies/lilcs/local_prediction.h"

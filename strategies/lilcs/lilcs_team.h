@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 #include "strategies/lilcs/lilcs_params.h"
 #include "strategies/lilcs/lilcs_robot.h"
 

@@ -10,7 +10,7 @@
 // u is fixed at the last sighting (B9); the expected direction is toward Ê(k).
 #pragma once
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt::lilcs {
 

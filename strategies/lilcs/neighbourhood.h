@@ -9,8 +9,8 @@
 
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/observation.h"
+#include "hunt/geometry.h"
+#include "hunt/observation.h"
 
 namespace hunt::lilcs {
 

@@ -10,7 +10,7 @@
 // its own side of R_min and two robots spread apart instead of crossing.
 #pragma once
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 #include "strategies/lilcs/lilcs_params.h"
 #include "strategies/lilcs/neighbourhood.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "apps/figures/figure_run.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 #include "test_helpers.h"
 

@@ -245,7 +245,7 @@ TEST(ShippedWorlds, EveryWorldLoadsAndChecks) {
   EXPECT_GE(n, 2u);
 }
 
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 

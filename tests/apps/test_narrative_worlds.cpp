@@ -14,7 +14,7 @@
 #include "apps/episode.h"
 #include "apps/narrated_episode.h"
 #include "apps/summary.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 #include "test_helpers.h"

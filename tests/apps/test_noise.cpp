@@ -12,7 +12,7 @@
 #include "apps/episode.h"
 #include "apps/trace_writer.h"
 #include "core/simulation.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
 #include "strategies/factory.h"

@@ -8,7 +8,7 @@
 #include "apps/commands.h"
 #include "apps/episode.h"
 #include "core/simulation.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
 #include "strategies/factory.h"

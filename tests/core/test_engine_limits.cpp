@@ -9,7 +9,7 @@
 
 #include "core/engine_limits.h"
 #include "core/sweep_spec.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
 namespace hunt {

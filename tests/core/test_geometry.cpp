@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "core/geometry.h"
-#include "core/rng.h"
+#include "hunt/geometry.h"
+#include "hunt/rng.h"
 
 using namespace hunt;
 

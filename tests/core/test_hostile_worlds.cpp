@@ -18,7 +18,7 @@
 
 #include "core/convex_polygon.h"
 #include "core/engine_limits.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/yaml_document.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "core/randomize.h"
-#include "core/rng.h"
+#include "hunt/randomize.h"
+#include "hunt/rng.h"
 #include "core/sweep_spec.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 

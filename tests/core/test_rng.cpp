@@ -4,7 +4,7 @@
 #include <set>
 #include <vector>
 
-#include "core/rng.h"
+#include "hunt/rng.h"
 
 using namespace hunt;
 

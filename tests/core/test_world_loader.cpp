@@ -1,6 +1,6 @@
 // World-file loader: the format of interface.md §1, every bad-input rule (one test per
 // rule, asserting file:line:column and the key path), overrides and did_you_mean.
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/rng.h"
+#include "hunt/rng.h"
 
 namespace hunt::physics {
 namespace {

@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "core/convex_polygon.h"
-#include "core/rng.h"
+#include "hunt/rng.h"
 
 namespace hunt::physics {
 namespace {

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sensing.h"
+#include "hunt/sensing.h"
 
 namespace hunt::physics {
 namespace {

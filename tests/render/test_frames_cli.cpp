@@ -8,7 +8,7 @@
 
 #include "apps/commands.h"
 #include "apps/frames_recorder.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "render/gl_context.h"
 #include "render/png_writer.h"
 #include "render_test_helpers.h"

@@ -2,7 +2,7 @@
 // state, failed robots grey, overlays add what they should.
 #include <gtest/gtest.h>
 
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "render/gl_backend.h"
 #include "render/scene.h"
 #include "render/svg_backend.h"

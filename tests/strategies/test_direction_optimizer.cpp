@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/sensing.h"
+#include "hunt/geometry.h"
+#include "hunt/sensing.h"
 
 namespace hunt {
 namespace {

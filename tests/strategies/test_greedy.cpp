@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/rng.h"
+#include "hunt/geometry.h"
+#include "hunt/rng.h"
 #include "strategies/catalog.h"
 #include "strategies/direction_optimizer.h"
 #include "strategies/factory.h"

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/rng.h"
-#include "core/sensing.h"
+#include "hunt/geometry.h"
+#include "hunt/rng.h"
+#include "hunt/sensing.h"
 #include "strategies/catalog.h"
 #include "strategies/factory.h"
 

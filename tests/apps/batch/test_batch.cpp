@@ -8,7 +8,7 @@
 #include "apps/batch_stats.h"
 #include "../test_helpers.h"
 #include "core/sweep_spec.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

@@ -12,7 +12,7 @@
 #include "apps/batch.h"
 #include "../test_helpers.h"
 #include "core/sweep_spec.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
 using namespace hunt_test;

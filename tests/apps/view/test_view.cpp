@@ -13,7 +13,7 @@
 #include "../test_helpers.h"
 #include "apps/trace_reader.h"
 #include "apps/view_page.h"
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
 #include "render/scene.h"
 #include "render/svg_backend.h"

@@ -5,10 +5,10 @@
 #include <map>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/observation.h"
-#include "core/rng.h"
-#include "core/strategy.h"
+#include "hunt/geometry.h"
+#include "hunt/observation.h"
+#include "hunt/rng.h"
+#include "hunt/strategy.h"
 #include "strategies/bcsla/angular_matching.h"
 
 namespace hunt::bcsla::test {

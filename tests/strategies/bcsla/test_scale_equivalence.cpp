@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "bcsla_test_helpers.h"
-#include "core/rng.h"
+#include "hunt/rng.h"
 #include "strategies/bcsla/dispersion_search.h"
 #include "strategies/bcsla/leader_selection.h"
 #include "strategies/bcsla/prediction.h"

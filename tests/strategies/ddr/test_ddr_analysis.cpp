@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/rng.h"
+#include "hunt/rng.h"
 #include "strategies/ddr/analysis.h"
 
 using namespace hunt;

@@ -13,7 +13,7 @@
 #include "apps/commands.h"
 #include "apps/episode.h"
 #include "apps/test_helpers.h"
-#include "core/rng.h"
+#include "hunt/rng.h"
 #include "strategies/catalog.h"
 #include "strategies/ddr/analysis.h"
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/simulation.h"
-#include "core/strategy.h"
-#include "core/world_spec.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 #include "physics/box2d_world.h"
 #include "strategies/factory.h"
 

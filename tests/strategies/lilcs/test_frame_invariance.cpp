@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "core/world_loader.h"
+#include "hunt/world_loader.h"
 #include "lilcs_test_support.h"
 #include "strategies/catalog.h"
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "core/observation.h"
-#include "core/rng.h"
+#include "hunt/observation.h"
+#include "hunt/rng.h"
 #include "strategies/lilcs/lilcs_robot.h"
 #include "strategies/lilcs/local_prediction.h"
 

@@ -5,8 +5,8 @@
 
 #include <type_traits>
 
-#include "core/observation.h"
-#include "core/rng.h"
+#include "hunt/observation.h"
+#include "hunt/rng.h"
 #include "strategies/lilcs/lilcs_robot.h"
 #include "strategies/lilcs/lilcs_team.h"
 

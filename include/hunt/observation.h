@@ -5,9 +5,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/sensing.h"
-#include "core/world_spec.h"
+#include "hunt/geometry.h"
+#include "hunt/sensing.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/strategy_catalog.h"
-#include "core/world_spec.h"
+#include "hunt/strategy_catalog.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

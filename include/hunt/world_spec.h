@@ -1,7 +1,7 @@
 // The immutable description of one scenario (like MuJoCo's mjModel): arena, obstacles,
 // agents, strategies with their parameters, scripted events and limits. Loaded once from
-// a world file (core/world_loader.h), never mutated by a run; the evolving state lives in
-// core/sim_state.h.
+// a world file (include/hunt/world_loader.h), never mutated by a run; the evolving state lives in
+// include/hunt/sim_state.h.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/randomize.h"
+#include "hunt/geometry.h"
+#include "hunt/randomize.h"
 
 namespace hunt {
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "core/geometry.h"
+#include "hunt/geometry.h"
 
 namespace hunt {
 

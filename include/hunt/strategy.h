@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/decision.h"
-#include "core/observation.h"
-#include "core/rng.h"
+#include "hunt/decision.h"
+#include "hunt/observation.h"
+#include "hunt/rng.h"
 
 namespace hunt {
 
@@ -31,7 +31,7 @@ struct SummaryBlock {
   }
 };
 
-// Per-agent random streams, keyed by robot id (see core/rng.h).
+// Per-agent random streams, keyed by robot id (see include/hunt/rng.h).
 class RngStreams {
  public:
   virtual ~RngStreams() = default;

@@ -6,11 +6,11 @@
 #include <optional>
 #include <vector>
 
-#include "core/decision.h"
-#include "core/geometry.h"
-#include "core/motion.h"
-#include "core/rng.h"
-#include "core/world_spec.h"
+#include "hunt/decision.h"
+#include "hunt/geometry.h"
+#include "hunt/motion.h"
+#include "hunt/rng.h"
+#include "hunt/world_spec.h"
 
 namespace hunt {
 

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/motion.h"
+#include "hunt/geometry.h"
+#include "hunt/motion.h"
 
 namespace hunt {
 
