@@ -9,12 +9,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+# The engine layers are compiled into the shared libhunt_sim (below), so everything is position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 
 option(HUNT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HUNT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUNT_BUILD_BENCH "Build the Google Benchmark programs (bench/)" ON)
 option(HUNT_BUILD_FUZZ "Build the libFuzzer targets (fuzz/; needs clang: preset `fuzz`)" OFF)
-option(HUNT_PCH "Precompile the Standard Library and Eigen headers (a clean build takes half as long)" ON)
+option(HUNT_BUILD_PYTHON "Build the Python module `hunt` (python/; pybind11, Debian's /usr/bin/python3)" ON)
+# Precompiled headers speed a clean build (CI's) but defeat ccache, which then misses on
+# every file: off by default when ccache is the compiler launcher.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(HUNT_PCH_DEFAULT OFF)
+else()
+  set(HUNT_PCH_DEFAULT ON)
+endif()
+option(HUNT_PCH "Precompile the Standard Library and Eigen headers (a clean build takes a fifth less)"
+       ${HUNT_PCH_DEFAULT})
 
 # -ffp-contract=off: fused multiply-adds would change results between machines
 # (the same seed must give the same bytes everywhere); never -march=native, for the same reason.
@@ -42,7 +54,7 @@ find_package(ZLIB REQUIRED)
 find_package(Freetype REQUIRED)
 
 # One library per layer; each directory's sources are globbed so adding a file needs no
-# CMake edit. Dependencies run one way: core <- physics, strategies <- apps.
+# CMake edit. Dependencies run one way: core <- physics, strategies, render <- sim <- apps.
 file(GLOB_RECURSE HUNT_CORE_SRC CONFIGURE_DEPENDS core/*.cpp)
 add_library(hunt_core STATIC ${HUNT_CORE_SRC})
 # include/hunt/: the public vocabulary (views, commands, strategy interfaces, the world) that
@@ -66,10 +78,30 @@ target_link_libraries(hunt_render PUBLIC hunt_core
 target_compile_definitions(hunt_render PRIVATE GL_GLEXT_PROTOTYPES
                            HUNT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 
+# sim/: the library layer (include/hunt/episode.h, registry.h, world.h). One shared library that carries
+# the engine layers' objects, so Box2D, yaml-cpp and GL stay inside it: a project that links hunt::sim
+# needs Eigen (public: include/hunt/geometry.h) and nothing else. Every layer above links it, never
+# the static layers beside it, so there is one copy of the engine (and of the strategy registry).
+file(GLOB_RECURSE HUNT_SIM_SRC CONFIGURE_DEPENDS sim/*.cpp)
+add_library(hunt_sim SHARED ${HUNT_SIM_SRC}
+            $<TARGET_OBJECTS:hunt_core> $<TARGET_OBJECTS:hunt_physics>
+            $<TARGET_OBJECTS:hunt_strategies> $<TARGET_OBJECTS:hunt_render>)
+add_library(hunt::sim ALIAS hunt_sim)
+set_target_properties(hunt_sim PROPERTIES EXPORT_NAME sim VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(hunt_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The static layers only for their usage requirements and private dependencies: their objects are
+# already in the library, so nothing of the archives is linked a second time.
+target_link_libraries(hunt_sim PUBLIC Eigen3::Eigen
+                      PRIVATE hunt_core hunt_physics hunt_strategies hunt_render
+                              nlohmann_json::nlohmann_json Threads::Threads)
+
 file(GLOB_RECURSE HUNT_APP_SRC CONFIGURE_DEPENDS apps/*.cpp)
 list(FILTER HUNT_APP_SRC EXCLUDE REGEX ".*/apps/main\\.cpp$")
 add_library(hunt_app STATIC ${HUNT_APP_SRC})
-target_link_libraries(hunt_app PUBLIC hunt_core hunt_physics hunt_strategies hunt_render
+target_link_libraries(hunt_app PUBLIC hunt_sim
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads yaml-cpp)
 # A batch's sweep fingerprint includes the version (apps/sweep_identity.cpp); set on that one
 # file so a version bump recompiles only it.
@@ -107,13 +139,31 @@ set(HUNT_PCH_HEADERS <Eigen/Core> <algorithm> <cmath> <cstdint> <filesystem> <fs
     <map> <memory> <optional> <regex> <set> <sstream> <stdexcept> <string> <unordered_map> <vector>)
 if(HUNT_PCH)
   target_precompile_headers(hunt_core PRIVATE ${HUNT_PCH_HEADERS})
-  foreach(t hunt_physics hunt_strategies hunt_render hunt_app)
+  foreach(t hunt_physics hunt_strategies hunt_render hunt_sim hunt_app)
     target_precompile_headers(${t} REUSE_FROM hunt_core)
   endforeach()
 endif()
 
 add_executable(hunt apps/main.cpp)
 target_link_libraries(hunt PRIVATE hunt_app)
+set_target_properties(hunt PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# `cmake --install BUILD --prefix P`: include/hunt/*.h, libhunt_sim, the hunt binary and
+# lib/cmake/hunt/hunt-config.cmake, so that another project does find_package(hunt CONFIG REQUIRED)
+# and links hunt::sim (examples/custom_strategy/, tests/install/install_test.sh).
+install(DIRECTORY include/hunt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(TARGETS hunt_sim EXPORT hunt-targets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hunt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT hunt-targets NAMESPACE hunt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hunt)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/hunt-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hunt-config.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hunt)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hunt-config-version.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hunt-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/hunt-config-version.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hunt)
 
 if(HUNT_BUILD_TESTS)
   enable_testing()
@@ -176,7 +226,7 @@ if(HUNT_BUILD_TESTS)
                      --hunt $<TARGET_FILE:hunt> --jobs 2)
     set_tests_properties(docs_tables PROPERTIES TIMEOUT 1200)
   endif()
-  foreach(layer core physics strategies render apps)
+  foreach(layer core physics strategies render sim apps)
     file(GLOB T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)
     if(T_SRC)
       hunt_add_test_program(test_${layer} ${T_SRC})
@@ -208,4 +258,8 @@ endif()
 
 if(HUNT_BUILD_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+if(HUNT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -2,9 +2,9 @@
 #include <sstream>
 
 #include "apps/commands.h"
-#include "apps/narrated_episode.h"
-#include "apps/narratives.h"
-#include "apps/number_format.h"
+#include "sim/narrated_episode.h"
+#include "sim/narratives.h"
+#include "sim/number_format.h"
 #include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"

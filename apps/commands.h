@@ -9,14 +9,9 @@
 #include <vector>
 
 #include "hunt/world_spec.h"
+#include "sim/usage_error.h"  // UsageError
 
 namespace hunt {
-
-// A bad option or an unusable output location (exit status 2).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Frames while a run goes (`hunt run --frames`) or afterwards (`hunt render`).
 struct FrameCliOptions {

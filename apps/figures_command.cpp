@@ -9,13 +9,13 @@
 #include <optional>
 #include <set>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/batch.h"
 #include "apps/commands.h"
 #include "apps/figures/figure.h"
-#include "apps/output_lock.h"
-#include "apps/output_path.h"
-#include "apps/temp_names.h"
+#include "sim/output_lock.h"
+#include "sim/output_path.h"
+#include "sim/temp_names.h"
 #include "hunt/world_loader.h"
 #include "render/gl_backend.h"
 #include "render/png_writer.h"

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "apps/number_format.h"
+#include "sim/number_format.h"
 #include "physics/box2d_world.h"
 
 extern char** environ;

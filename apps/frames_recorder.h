@@ -19,7 +19,7 @@
 #include <optional>
 #include <string>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/commands.h"
 #include "core/simulation.h"
 #include "hunt/world_spec.h"

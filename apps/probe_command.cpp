@@ -1,5 +1,5 @@
 // `hunt probe WORLD [--step K]`: what every agent's range sensor reads at one step, as CSV on
-// stdout; nothing is written. The episode runs as in `hunt run` (a LiveEpisode: the world's
+// stdout; nothing is written. The episode runs as in `hunt run` (a hunt::Episode: the world's
 // strategies, seed and overrides) for K ticks, then each agent is scanned on the live physics
 // world at its heading: the distances `hunt run --trace-sensors` writes as s0..s8 for step K.
 //
@@ -18,8 +18,9 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "apps/episode.h"
-#include "apps/number_format.h"
+#include "sim/episode.h"
+#include "sim/episode_parts.h"
+#include "sim/number_format.h"
 
 namespace hunt {
 
@@ -43,11 +44,9 @@ int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err) {
   if (o.step < 0) throw UsageError("--step " + std::to_string(o.step) + ": must be 0 or more");
   const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
 
-  LiveEpisode episode(spec);
-  Simulation& sim = episode.simulation();
-  sim.start(nullptr);
-  while (sim.state().tick < o.step && !sim.done()) sim.tick(nullptr);
-  const SimState& state = sim.state();
+  Episode episode(spec);
+  episode.step(o.step);
+  const SimState& state = episode.state();
   if (state.tick < o.step)
     err << "hunt: note: the episode ended (" << to_string(state.outcome) << ") at step "
         << state.tick << ", before --step " << o.step << "; these are the readings at step "
@@ -64,7 +63,7 @@ int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err) {
   for (int t = 0; t < kSectors; ++t) csv += ",s" + std::to_string(t);
   for (int t = 0; t < kSectors; ++t) csv += ",h" + std::to_string(t);
   csv += ",x,y,heading_deg,sees_evader\n";
-  const Physics& physics = episode.physics();
+  const Physics& physics = episode.parts().world;
   for (const int i : order) {
     const AgentState& a = state.agents[i];
     const bool robot = i < n;

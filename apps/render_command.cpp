@@ -8,12 +8,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/frames_recorder.h"
-#include "apps/output_lock.h"
+#include "sim/output_lock.h"
 #include "apps/staged_dir.h"
-#include "apps/temp_names.h"
+#include "sim/temp_names.h"
 #include "apps/trace_reader.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"

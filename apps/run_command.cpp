@@ -4,19 +4,21 @@
 #include <optional>
 #include <vector>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/commands.h"
-#include "apps/episode.h"
+#include "sim/episode.h"
+#include "sim/episode_parts.h"
+#include "sim/made_dirs.h"
 #include "apps/frames_recorder.h"
-#include "apps/narrated_episode.h"
-#include "apps/output_lock.h"
-#include "apps/output_path.h"
+#include "sim/narrated_episode.h"
+#include "sim/output_lock.h"
+#include "sim/output_path.h"
 #include "apps/staged_dir.h"
-#include "apps/summary.h"
-#include "apps/temp_names.h"
-#include "apps/trace_budget.h"
-#include "apps/trace_writer.h"
-#include "apps/trajectory_fingerprint.h"
+#include "sim/summary.h"
+#include "sim/temp_names.h"
+#include "sim/trace_budget.h"
+#include "sim/trace_writer.h"
+#include "sim/trajectory_fingerprint.h"
 #include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
@@ -37,34 +39,6 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
   check_world_narrative(spec);
   return spec;
 }
-
-namespace {
-
-// The missing directories on the way to `dir` (deepest first), removed on destruction unless
-// keep() was called; a directory that is not empty (someone else wrote there) stays.
-class MadeDirs {
- public:
-  explicit MadeDirs(const std::filesystem::path& dir) {
-    std::error_code ec;
-    for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
-      made_.push_back(p);
-      if (p == p.parent_path()) break;
-    }
-  }
-  MadeDirs(const MadeDirs&) = delete;
-  MadeDirs& operator=(const MadeDirs&) = delete;
-  ~MadeDirs() {
-    std::error_code ec;
-    for (const auto& p : made_)
-      if (!std::filesystem::remove(p, ec)) break;
-  }
-  void keep() { made_.clear(); }
-
- private:
-  std::vector<std::filesystem::path> made_;
-};
-
-}  // namespace
 
 int run_command(const RunOptions& o) {
   // Frame options are checked before anything runs or is written (exit 2, nothing written).
@@ -109,13 +83,12 @@ int run_command(const RunOptions& o) {
     frames_stage = std::make_unique<StagedDir>(frames_dir.string());
     recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(), &writer);
   }
-  LiveEpisode episode(spec);
+  Episode episode(spec);
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
-  if (o.trace_sensors) writer.set_physics(&episode.physics());
-  TrajectoryFingerprint fingerprint(episode.recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &writer));
-  episode.simulation().run(&fingerprint);
-  EpisodeResult r = episode.result();
-  r.fingerprint = fingerprint.finish(r);
+  if (o.trace_sensors) writer.set_physics(&episode.parts().world);
+  episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &writer);
+  episode.run();
+  const EpisodeResult r = episode.result();
   if (recorder) recorder->finish(r.outcome);
   const std::string summary = summary_json(spec, r, !o.reproducible);
 

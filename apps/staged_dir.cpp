@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "apps/temp_names.h"
+#include "sim/temp_names.h"
 
 namespace hunt {
 

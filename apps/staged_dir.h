@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "apps/signal_cleanup.h"
+#include "sim/signal_cleanup.h"
 
 namespace hunt {
 

@@ -13,10 +13,10 @@
 #include <ostream>
 #include <sstream>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/batch_stats.h"
 #include "apps/commands.h"
-#include "apps/number_format.h"
+#include "sim/number_format.h"
 #include "apps/paired_comparison.h"
 #include "apps/point_aggregate.h"
 

@@ -4,11 +4,11 @@
 #include <iostream>
 #include <vector>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/frames_recorder.h"
-#include "apps/output_lock.h"
-#include "apps/temp_names.h"
+#include "sim/output_lock.h"
+#include "sim/temp_names.h"
 #include "apps/view_batch.h"
 #include "apps/view_page.h"
 #include "hunt/world_loader.h"

@@ -15,7 +15,7 @@
 
 #include <sys/resource.h>
 
-#include "apps/episode.h"
+#include "sim/episode.h"
 #include "apps/frames_recorder.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"

@@ -31,6 +31,8 @@
 
 #include "hunt/rng.h"
 #include "core/simulation.h"
+#include "hunt/episode.h"
+#include "sim/episode_parts.h"
 #include "physics/box2d_world.h"
 #include "strategies/bcsla/leader_selection.h"
 #include "strategies/catalog.h"
@@ -94,23 +96,32 @@ void per_robot_counters(benchmark::State& state, int n) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The team, except that the episode never ends in capture: steady ticks, not an episode's end.
+class NoCapture final : public hunt::TeamStrategy {
+ public:
+  explicit NoCapture(std::unique_ptr<hunt::TeamStrategy> inner) : inner_(std::move(inner)) {}
+  ViewKind view_kind() const override { return inner_->view_kind(); }
+  bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
+  bool capture_applies() const override { return false; }
+  hunt::TeamDecision decide(const hunt::TeamView& v, hunt::RngStreams& rng) override { return inner_->decide(v, rng); }
+
+ private:
+  std::unique_ptr<hunt::TeamStrategy> inner_;
+};
+
+// An episode of spec at seed 1 with that team.
+std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec) {
+  spec.seed = 1;
+  return std::make_unique<hunt::Episode>(spec, std::make_unique<NoCapture>(hunt::make_team_strategy(spec)));
+}
+
 void run_ticks(benchmark::State& state, bool seen, bool dense) {
   const int n = static_cast<int>(state.range(0));
   // Dense: 1000 robots per 120², whatever N.
   const double half = dense ? kHalf * std::sqrt(n / 1000.0) : kHalf;
   const hunt::WorldSpec spec = scale_world(n, seen, half);
-  hunt::physics::Box2dWorld world(spec);
-  auto team = hunt::make_team_strategy(spec);
-  auto evader = hunt::make_evader_strategy(spec);
-  auto planner = hunt::make_motion_planner(spec);
-  hunt::SimulationParts parts;
-  parts.physics = &world;
-  parts.team = team.get();
-  parts.evader = evader.get();
-  parts.planner = planner.get();
-  parts.capture_applies = false;  // steady ticks, not an episode's end
-  parts.needs_robot_visibility = team->needs_robot_visibility();
-  hunt::Simulation sim(spec, 1, parts);
+  const auto episode = steady_episode(spec);
+  hunt::Simulation& sim = *episode->parts().sim;
   sim.start(nullptr);
   for (auto _ : state) sim.tick(nullptr);
   per_robot_counters(state, n);
@@ -159,18 +170,8 @@ void BM_ScaleBcslaDecide(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const bool seen = state.range(1) != 0;
   const hunt::WorldSpec spec = scale_world(n, seen);
-  hunt::physics::Box2dWorld world(spec);
-  auto team = hunt::make_team_strategy(spec);
-  auto evader = hunt::make_evader_strategy(spec);
-  auto planner = hunt::make_motion_planner(spec);
-  hunt::SimulationParts parts;
-  parts.physics = &world;
-  parts.team = team.get();
-  parts.evader = evader.get();
-  parts.planner = planner.get();
-  parts.capture_applies = false;
-  parts.needs_robot_visibility = team->needs_robot_visibility();
-  hunt::Simulation sim(spec, 1, parts);
+  const auto episode = steady_episode(spec);
+  hunt::Simulation& sim = *episode->parts().sim;
   sim.start(nullptr);
   const hunt::TeamView view = sim.team_view();
   auto decider = hunt::make_team_strategy(spec);

@@ -7,6 +7,8 @@
 
 #include "bench/grid_world.h"
 #include "core/simulation.h"
+#include "hunt/episode.h"
+#include "sim/episode_parts.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
 #include "strategies/direction_optimizer.h"
@@ -46,15 +48,32 @@ class SearchOnly final : public hunt::TeamStrategy {
   }
 };
 
+// The team, except that the episode never ends in capture: the benches measure steady ticks,
+// not an episode's end.
+class NoCapture final : public hunt::TeamStrategy {
+ public:
+  explicit NoCapture(std::unique_ptr<hunt::TeamStrategy> inner) : inner_(std::move(inner)) {}
+  ViewKind view_kind() const override { return inner_->view_kind(); }
+  bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
+  bool capture_applies() const override { return false; }
+  hunt::TeamDecision decide(const hunt::TeamView& v, hunt::RngStreams& rng) override { return inner_->decide(v, rng); }
+
+ private:
+  std::unique_ptr<hunt::TeamStrategy> inner_;
+};
+
+// An episode of spec at seed 1 with `team` (capture off); its simulation is ticked directly.
+std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec, std::unique_ptr<hunt::TeamStrategy> team) {
+  spec.seed = 1;
+  return std::make_unique<hunt::Episode>(spec, std::make_unique<NoCapture>(std::move(team)));
+}
+
 void BM_HuntTickSearch(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   hunt::WorldSpec spec = hunt_world(n);
   spec.evader_strategy.name = "static";
-  hunt::physics::Box2dWorld world(spec);
-  SearchOnly team;
-  auto evader = hunt::make_evader_strategy(spec);
-  auto planner = hunt::make_motion_planner(spec);
-  hunt::Simulation sim(spec, 1, {&world, &team, evader.get(), planner.get(), false, false});
+  const auto episode = steady_episode(spec, std::make_unique<SearchOnly>());
+  hunt::Simulation& sim = *episode->parts().sim;
   sim.start(nullptr);
   for (auto _ : state) sim.tick(nullptr);
   state.counters["agents"] = n;
@@ -66,12 +85,8 @@ BENCHMARK(BM_HuntTickSearch)->Arg(5)->Arg(50)->Arg(500)->Arg(2000)->Unit(benchma
 void BM_HuntTick(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const hunt::WorldSpec spec = hunt_world(n);
-  hunt::physics::Box2dWorld world(spec);
-  auto team = hunt::make_team_strategy(spec);
-  auto evader = hunt::make_evader_strategy(spec);
-  auto planner = hunt::make_motion_planner(spec);
-  // Capture off: the bench measures steady ticks, not an episode's end.
-  hunt::Simulation sim(spec, 1, {&world, team.get(), evader.get(), planner.get(), false, false});
+  const auto episode = steady_episode(spec, hunt::make_team_strategy(spec));
+  hunt::Simulation& sim = *episode->parts().sim;
   sim.start(nullptr);
   for (auto _ : state) sim.tick(nullptr);
   state.counters["agents"] = n;

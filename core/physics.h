@@ -3,6 +3,7 @@
 // world-file order, then the evader last.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "hunt/geometry.h"
@@ -10,9 +11,23 @@
 
 namespace hunt {
 
+// Everything of a physics world that evolves (bodies, velocities, frozen agents, contact
+// bookkeeping), as one engine keeps it; only that engine reads it.
+class PhysicsSnapshot {
+ public:
+  virtual ~PhysicsSnapshot() = default;
+};
+
 class Physics {
  public:
   virtual ~Physics() = default;
+  // The world as it is now, to put back with restore(). Immutable, so one snapshot may be
+  // restored any number of times, into this world or another built from the same spec.
+  virtual std::shared_ptr<const PhysicsSnapshot> snapshot() const = 0;
+  // Puts the world back exactly as it was at snapshot(): later steps compute what they
+  // computed then. Throws std::invalid_argument for another engine's snapshot or one of a
+  // world with another number of agents.
+  virtual void restore(const PhysicsSnapshot& s) = 0;
   virtual int agent_count() const = 0;
   // Where the agent is, in double: its commanded motion integrated exactly, unless a
   // contact made the engine move it otherwise during the last step.

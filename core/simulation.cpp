@@ -29,6 +29,7 @@ AgentState initial_state(const AgentSpec& a) {
   s.id = a.id;
   s.role = a.role;
   s.pose = a.pose;
+  s.belief = a.pose;
   return s;
 }
 
@@ -77,6 +78,11 @@ Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts par
   const int n = static_cast<int>(spec.robots.size());
   if (parts_.physics->agent_count() != n + 1)
     throw std::invalid_argument("Simulation: physics world does not match the spec");
+  // Who a robot sees matters for local strategies and for teams that ask (it costs a ray
+  // cast per pair in range); otherwise only its sighting of the evader does.
+  team_sight_ = parts_.team->needs_robot_visibility();
+  robots_see_all_ = team_sight_ || parts_.team->view_kind() == TeamStrategy::ViewKind::Local;
+  capture_applies_ = parts_.team->capture_applies();
   for (const auto& r : spec.robots) {
     state_.agents.push_back(initial_state(r));
     state_.robot_rng.emplace_back(seed, static_cast<uint64_t>(r.id));
@@ -84,24 +90,35 @@ Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts par
   state_.agents.push_back(initial_state(spec.evader));
   state_.evader_rng = Rng(seed, kEvaderStream);
   for (int i = 0; i < n; ++i) robot_index_.emplace(spec.robots[i].id, i);
-  scans_.assign(n + 1, empty_scan(0.0));
-  visible_.assign(n + 1, {});
-  sees_evader_.assign(n, false);
+  state_.perception.assign(n + 1, Perception{empty_scan(0.0), {}, false, {}});
   prev_position_.assign(n + 1, Vec2::Zero());
 
   // Noise draws come from their own per-robot streams, so the decisions' streams
   // (robot_rng, evader_rng) draw exactly what they draw without noise.
   noise_ = NoiseModel::from(spec.team.params);
-  for (const auto& r : spec.robots) {
-    noise_rng_.emplace_back(seed, kNoiseStreamBase + static_cast<uint64_t>(r.id));
-    belief_.push_back(r.pose);
-  }
-  commanded_.assign(n + 1, Motion{0.0, 0.0, true});
-  sense_noise_.assign(n, {});
+  for (const auto& r : spec.robots)
+    state_.noise_rng.emplace_back(seed, kNoiseStreamBase + static_cast<uint64_t>(r.id));
+}
+
+void Simulation::restore(const SimState& s) {
+  const size_t n = spec_.robots.size();
+  const auto bad = [](const std::string& why) {
+    return std::invalid_argument("Simulation::restore: the state " + why);
+  };
+  if (s.agents.size() != n + 1 || s.perception.size() != n + 1)
+    throw bad("has " + std::to_string(s.agents.size()) + " agents, the world " + std::to_string(n + 1));
+  if (s.robot_rng.size() != n || s.noise_rng.size() != n) throw bad("has another number of random streams");
+  for (size_t i = 0; i < n; ++i)
+    if (s.agents[i].id != spec_.robots[i].id || s.agents[i].role != Role::Robot)
+      throw bad("has robot id " + std::to_string(s.agents[i].id) + " where the world has " +
+                std::to_string(spec_.robots[i].id));
+  if (s.agents[n].role != Role::Evader) throw bad("has no evader last");
+  state_ = s;
 }
 
 const Pose& Simulation::believed_pose(int i) const {
-  return noise_.slip() ? belief_[i] : state_.agents[i].pose;
+  const AgentState& a = state_.agents[i];
+  return noise_.slip() ? a.belief : a.pose;
 }
 
 Vec2 Simulation::perceived_world(int i, int j) const {
@@ -113,10 +130,11 @@ Vec2 Simulation::perceived_world(int i, int j) const {
 }
 
 Vec2 Simulation::sense_noise(int i, int j) const {
-  const std::vector<int>& seen = visible_[i];
+  const Perception& p = state_.perception[i];
+  const std::vector<int>& seen = p.visible;
   const auto it = std::lower_bound(seen.begin(), seen.end(), j);
   if (it == seen.end() || *it != j) return Vec2::Zero();  // not measured this tick
-  return sense_noise_[i][static_cast<size_t>(it - seen.begin())];
+  return p.sense_noise[static_cast<size_t>(it - seen.begin())];
 }
 
 // One draw per measurement actually made: robot i measures what it sees this tick, in
@@ -125,13 +143,14 @@ void Simulation::draw_sense_noise() {
   const int n = static_cast<int>(spec_.robots.size());
   const double sg = noise_.sense_sigma;
   for (int i = 0; i < n; ++i) {
-    sense_noise_[i].clear();
+    Perception& p = state_.perception[i];
+    p.sense_noise.clear();
     if (state_.agents[i].failed) continue;
-    Rng& g = noise_rng_[i];
-    for (size_t k = 0; k < visible_[i].size(); ++k) {
+    Rng& g = state_.noise_rng[i];
+    for (size_t k = 0; k < p.visible.size(); ++k) {
       const double dx = g.normal();
       const double dy = g.normal();
-      sense_noise_[i].emplace_back(sg * dx, sg * dy);
+      p.sense_noise.emplace_back(sg * dx, sg * dy);
     }
   }
 }
@@ -143,7 +162,7 @@ void Simulation::draw_sense_noise() {
 // The robot moves ρ' along the chord of its arc (heading + β' + δ/2) and ends at heading
 // + β' + δ. The turn's own translation residue (β·r·σ(a2 − a1)/2, under 10⁻³) is neglected.
 Motion Simulation::slip(int i, const Motion& m, double radius, double& drift) {
-  Rng& g = noise_rng_[i];
+  Rng& g = state_.noise_rng[i];
   const double sg = noise_.slip_sigma;
   const double a1 = g.normal(), a2 = g.normal(), b1 = g.normal(), b2 = g.normal();
   Motion x = m;
@@ -180,19 +199,17 @@ void Simulation::apply_events() {
 void Simulation::sense() {
   const int n = static_cast<int>(spec_.robots.size());
   const int e = n;
-  // Who a robot sees matters for local strategies and for teams that ask; otherwise only
-  // its sighting of the evader does. The evader's view lists the robots it sees.
-  const bool robots_see_all = parts_.needs_robot_visibility ||
-                              parts_.team->view_kind() == TeamStrategy::ViewKind::Local;
+  // The evader's view lists the robots it sees.
   for (int i = 0; i <= n; ++i) {
+    Perception& p = state_.perception[i];
     if (i < n && state_.agents[i].failed) {
-      sees_evader_[i] = false;
-      visible_[i].clear();
+      p.sees_evader = false;
+      p.visible.clear();
       continue;
     }
-    parts_.physics->sense(i, state_.agents[i].pose.heading, i < n && !robots_see_all, scans_[i],
-                          visible_[i]);
-    if (i < n) sees_evader_[i] = !visible_[i].empty() && visible_[i].back() == e;
+    parts_.physics->sense(i, state_.agents[i].pose.heading, i < n && !robots_see_all_, p.scan,
+                          p.visible);
+    if (i < n) p.sees_evader = !p.visible.empty() && p.visible.back() == e;
   }
   if (noise_.sense()) draw_sense_noise();
 }
@@ -228,16 +245,17 @@ void Simulation::fill_team_view(TeamView& v) const {
     o.sees_robots.clear();
     o.id = s.id;
     o.pose = believed_pose(i);  // the true pose unless slip makes odometry drift
-    o.scan = scans_[i];
-    o.sees_evader = sees_evader_[i];
+    const Perception& seen = state_.perception[i];
+    o.scan = seen.scan;
+    o.sees_evader = seen.sees_evader;
     o.radius = a.radius;
     o.max_step = a.max_step;
     o.sensing_range = a.sensing_range;
     o.kinematics = a.kinematics;
     o.v_max = a.v_max;
     o.b = a.b;
-    if (parts_.needs_robot_visibility)
-      for (int j : visible_[i])
+    if (team_sight_)
+      for (int j : seen.visible)
         if (j < n) o.sees_robots.push_back(state_.agents[j].id);
     if (o.sees_evader) v.evader_seen_by.push_back(s.id);
   }
@@ -254,7 +272,7 @@ void Simulation::fill_team_view(TeamView& v) const {
       Vec2 sum = Vec2::Zero();
       int k = 0, first = -1;
       for (int i = 0; i < n; ++i) {
-        if (state_.agents[i].failed || !sees_evader_[i]) continue;
+        if (state_.agents[i].failed || !state_.perception[i].sees_evader) continue;
         sum += perceived_world(i, n);
         if (first < 0) first = i;
         ++k;
@@ -276,27 +294,28 @@ LocalView Simulation::local_view(int i) const {
   const AgentState& s = state_.agents[i];
   const AgentSpec& a = spec_.robots[i];
   const PolarFrame frame = PolarFrame::of_pose(s.pose);
+  const Perception& seen = state_.perception[i];
   LocalView v;
   v.tick = state_.tick + 1;
   v.dt = spec_.dt;
   v.self = s.id;
-  v.scan = scans_[i];
+  v.scan = seen.scan;
   v.radius = a.radius;
   v.max_step = a.max_step;
   v.sensing_range = a.sensing_range;
   // What it believes it did: the commanded motion (equal to the executed one without slip).
-  v.last_beta = commanded_[i].beta;
-  v.last_step = commanded_[i].step;
+  v.last_beta = s.commanded.beta;
+  v.last_step = s.commanded.step;
   const bool noisy = noise_.sense();
-  for (size_t k = 0; k < visible_[i].size(); ++k) {
-    const int j = visible_[i][k];
+  for (size_t k = 0; k < seen.visible.size(); ++k) {
+    const int j = seen.visible[k];
     if (j >= n) continue;
     const AgentState& o = state_.agents[j];
     Vec2 p = frame.to_local(o.pose.p);
-    if (noisy) p += sense_noise_[i][k];
+    if (noisy) p += seen.sense_noise[k];
     v.robots.push_back({o.id, p, wrap_pi(o.pose.heading - s.pose.heading)});
   }
-  if (sees_evader_[i]) {
+  if (seen.sees_evader) {
     const AgentState& ev = state_.evader();
     Vec2 p = frame.to_local(ev.pose.p);
     if (noisy) p += sense_noise(i, n);
@@ -312,13 +331,13 @@ EvaderView Simulation::evader_view() const {
   v.tick = state_.tick + 1;
   v.dt = spec_.dt;
   v.pose = ev.pose;
-  v.scan = scans_[n];
+  v.scan = state_.perception[n].scan;
   v.radius = spec_.evader.radius;
   v.max_step = spec_.evader.max_step;
   v.sensing_range = spec_.evader.sensing_range;
   v.kinematics = spec_.evader.kinematics;
   v.v_max = spec_.evader.v_max;
-  for (int j : visible_[n]) {
+  for (int j : state_.perception[n].visible) {
     const AgentSpec& a = spec_.robots[j];
     v.robots.push_back({a.id, state_.agents[j].pose, a.radius, a.v_max, a.b, a.kinematics});
   }
@@ -336,13 +355,13 @@ Motion Simulation::plan_motion(int i, const Command& cmd, bool local_frame) cons
     const double rho_r = local.norm();
     const double theta_r = rho_r > 0.0 ? angle_of(local) : 0.0;
     const double rho_a = std::min(a.max_step, rho_r);  // seed 000 A8: no overshoot
-    return parts_.planner->plan(scans_[i], rho_r, theta_r, rho_a);
+    return parts_.planner->plan(state_.perception[i].scan, rho_r, theta_r, rho_a);
   }
   // Direction: an ideal direction of any length; the step is the requested one.
   const Vec2 d = local_frame ? cmd.target : rotate(cmd.target, -pose.heading);
   const double theta_r = d.norm() > 0.0 ? angle_of(d) : 0.0;
   const double rho_a = cmd.step < 0.0 ? a.max_step : std::min(cmd.step, a.max_step);
-  return parts_.planner->plan(scans_[i], rho_a, theta_r, rho_a);
+  return parts_.planner->plan(state_.perception[i].scan, rho_a, theta_r, rho_a);
 }
 
 void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
@@ -351,7 +370,7 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
   const double dt = spec_.dt;
   s.u[0] = s.u[1] = s.u[2] = s.u[3] = 0.0;
   s.motion = Motion{0.0, 0.0, true};
-  commanded_[i] = s.motion;
+  s.commanded = s.motion;
   switch (cmd.kind) {
     case Command::Kind::Stay:
       parts_.physics->set_velocity(i, Vec2::Zero());
@@ -364,10 +383,10 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
                                std::string(to_string(a.kinematics)) + " kinematics");
       Motion m = cmd.kind == Command::Kind::Motion ? cmd.motion : plan_motion(i, cmd, local_frame);
       m.step = std::clamp(m.step, 0.0, a.max_step);
-      commanded_[i] = m;
+      s.commanded = m;
       if (i < static_cast<int>(spec_.robots.size()) && noise_.slip()) {
         // Odometry integrates the command; the wheels execute it with slip.
-        Pose& b = belief_[i];
+        Pose& b = s.belief;
         b.heading = wrap_2pi(b.heading + m.beta);
         b.p += m.step * unit(b.heading);
         double drift = 0.0;
@@ -410,9 +429,10 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
 }
 
 void Simulation::check_capture() {
-  if (!parts_.capture_applies || done()) return;
+  if (!capture_applies_ || done()) return;
   const int e = state_.evader_index();
-  parts_.physics->sense(e, state_.agents[e].pose.heading, false, scans_[e], visible_[e]);
+  Perception& p = state_.perception[e];
+  parts_.physics->sense(e, state_.agents[e].pose.heading, false, p.scan, p.visible);
   if (parts_.evader->captured(evader_view())) {
     state_.outcome = Outcome::Captured;
     state_.capture_step = state_.tick;
@@ -423,7 +443,7 @@ void Simulation::start(Recorder* recorder) {
   state_.tick = 0;
   for (size_t i = 0; i < state_.agents.size(); ++i)
     state_.agents[i].pose.p = parts_.physics->position(static_cast<int>(i));
-  for (size_t i = 0; i < belief_.size(); ++i) belief_[i] = state_.agents[i].pose;
+  for (size_t i = 0; i < spec_.robots.size(); ++i) state_.agents[i].belief = state_.agents[i].pose;
   state_.min_clearance = std::min(state_.min_clearance, parts_.physics->min_clearance());
   sense();  // so views are valid before the first tick
   if (recorder) {
@@ -490,7 +510,7 @@ void Simulation::tick(Recorder* recorder) {
   }
   if (noise_.slip())  // slip applies to step kinematics; other robots localise exactly
     for (int i = 0; i < n; ++i)
-      if (spec_.robots[i].kinematics != Kinematics::Step) belief_[i] = state_.agents[i].pose;
+      if (spec_.robots[i].kinematics != Kinematics::Step) state_.agents[i].belief = state_.agents[i].pose;
   state_.collisions += parts_.physics->contacts_begun_last_step();
   state_.min_clearance =
       std::min(state_.min_clearance, parts_.physics->min_clearance_below(state_.min_clearance));

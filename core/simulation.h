@@ -44,13 +44,14 @@ struct NoiseModel {
 // Catalog entries for the two keys, for team strategies that expose the noise model.
 std::vector<ParamInfo> noise_param_schema();
 
+// What the loop runs over. What the loop needs of the team (whether its robots' mutual
+// sight is sensed, whether capture applies) it asks the team strategy itself, once, when
+// the simulation is built.
 struct SimulationParts {
   Physics* physics = nullptr;
   TeamStrategy* team = nullptr;
   EvaderStrategy* evader = nullptr;
   const MotionPlanner* planner = nullptr;
-  bool capture_applies = true;      // hunting worlds end with capture
-  bool needs_robot_visibility = false;  // fill RobotObs::sees_robots (costs ray casts)
 };
 
 class Simulation {
@@ -58,6 +59,8 @@ class Simulation {
   // `spec` and the parts must outlive the simulation.
   Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts parts);
 
+  // Everything of the loop that evolves; a copy of it, with the physics world's and the
+  // strategies' own snapshots, is a complete snapshot of the episode (restore()).
   const SimState& state() const { return state_; }
   bool done() const { return state_.outcome != Outcome::Running; }
   // Records the initial state (step 0) and checks capture there.
@@ -68,6 +71,16 @@ class Simulation {
   // before each tick and the loop stops when it is set (a batch abandoning its episodes on a
   // second Ctrl-C): the outcome is then Running and the episode unfinished.
   Outcome run(Recorder* recorder, const std::atomic<bool>* cancel = nullptr);
+  // Puts back a state() of a simulation of the same spec (and seed). The parts must be in
+  // the matching state too (the physics world restored from its snapshot taken with this
+  // state, the strategies cloned then): the next tick() then computes exactly what the
+  // original's did. Throws std::invalid_argument when `s` does not fit the spec (other
+  // agents, other stream or perception counts).
+  void restore(const SimState& s);
+
+  // What the loop asked the team strategy when it was built.
+  bool capture_applies() const { return capture_applies_; }
+  bool senses_robot_visibility() const { return robots_see_all_; }
 
   // Views as the strategies receive them (exposed for tests).
   TeamView team_view() const;
@@ -80,7 +93,7 @@ class Simulation {
   const Pose& believed_pose(int robot_index) const;
   // The turn and step last commanded to an agent (what it believes it executed); the
   // executed motion is SimState::agents[i].motion.
-  const Motion& commanded_motion(int agent_index) const { return commanded_[agent_index]; }
+  const Motion& commanded_motion(int agent_index) const { return state_.agents[agent_index].commanded; }
 
  private:
   void apply_events();
@@ -96,23 +109,20 @@ class Simulation {
   // Where robot i's measurement of agent j puts j in the world, through i's believed pose.
   Vec2 perceived_world(int i, int j) const;
 
+  // Fixed when built: the spec, the parts and what they need.
   const WorldSpec& spec_;
   SimulationParts parts_;
-  SimState state_;
-  std::unordered_map<int, int> robot_index_;  // robot id -> index in spec.robots
-  TeamView team_view_;                // the view handed to a global team, reused per tick
-  std::vector<SectorScan> scans_;     // this tick's readings, per agent
-  std::vector<std::vector<int>> visible_;  // this tick's sight, per agent: agent indices
-  std::vector<bool> sees_evader_;     // per robot
-  std::vector<Vec2> prev_position_;
-
   NoiseModel noise_;
-  std::vector<Rng> noise_rng_;       // per robot: Rng(seed, kNoiseStreamBase + id)
-  std::vector<Pose> belief_;         // per robot: dead-reckoned pose (used when slip > 0)
-  std::vector<Motion> commanded_;    // per agent: the last commanded turn and step
-  // This tick's measurement noise in Σ_i, [robot i][k] for the k-th agent in visible_[i]
-  // (filled when sense > 0).
-  std::vector<std::vector<Vec2>> sense_noise_;
+  bool robots_see_all_ = false;   // sense who sees which robot (local teams and teams that ask)
+  bool team_sight_ = false;       // fill RobotObs::sees_robots (the team reads it)
+  bool capture_applies_ = true;   // test the evader's capture condition
+  std::unordered_map<int, int> robot_index_;  // robot id -> index in spec.robots
+
+  SimState state_;
+
+  // Scratch, rewritten in full each tick before it is read (so never part of a snapshot):
+  TeamView team_view_;                // the view handed to a global team, buffers reused
+  std::vector<Vec2> prev_position_;   // positions at the start of the tick
 };
 
 }  // namespace hunt

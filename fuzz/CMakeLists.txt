@@ -10,7 +10,7 @@ endif()
 set(HUNT_FUZZ_SANITIZERS address,undefined,float-cast-overflow)
 set(HUNT_FUZZ_FLAGS -fsanitize=fuzzer-no-link,${HUNT_FUZZ_SANITIZERS} -fno-sanitize-recover=all
                     -fno-omit-frame-pointer -g)
-foreach(lib hunt_core hunt_physics hunt_strategies hunt_render hunt_app)
+foreach(lib hunt_core hunt_physics hunt_strategies hunt_render hunt_sim hunt_app)
   target_compile_options(${lib} PRIVATE ${HUNT_FUZZ_FLAGS})
   # Whatever links an instrumented library (the fuzz targets, and `hunt` itself if it is built
   # here) needs the sanitizer runtimes.

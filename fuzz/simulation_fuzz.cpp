@@ -6,12 +6,12 @@
 // a scratch file on tmpfs that is never committed (AtomicFile removes it).
 #include <algorithm>
 
-#include "apps/atomic_file.h"
-#include "apps/episode.h"
-#include "apps/narrated_episode.h"
-#include "apps/summary.h"
-#include "apps/trace_writer.h"
-#include "apps/trajectory_fingerprint.h"
+#include "sim/atomic_file.h"
+#include "sim/episode.h"
+#include "sim/narrated_episode.h"
+#include "sim/summary.h"
+#include "sim/trace_writer.h"
+#include "sim/trajectory_fingerprint.h"
 #include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "fuzz/fuzz_support.h"

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <optional>
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "core/convex_polygon.h"
+#include "physics/mutation_log.h"
 #include "physics/sector_geometry.h"
 
 namespace hunt::physics {
@@ -154,6 +156,11 @@ class ContactCounter final : public b2ContactListener {
 }  // namespace
 
 struct Box2dWorld::Impl {
+  // Built from `spec`; every mutating call after that is in `log`.
+  explicit Impl(std::shared_ptr<const WorldSpec> spec);
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
   struct Agent {
     b2Body* body = nullptr;
     b2Fixture* fixture = nullptr;
@@ -171,6 +178,9 @@ struct Box2dWorld::Impl {
     int index;
   };
 
+  std::shared_ptr<const WorldSpec> spec;
+  MutationLog log;
+  bool logging = true;  // false after disable_snapshots()
   ContactCounter contacts;  // declared before the world, which points to it
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<Agent> agents;
@@ -208,6 +218,13 @@ struct Box2dWorld::Impl {
     }
     return false;
   }
+  // The mutations, unlogged (Box2dWorld's methods log them; a replay must not).
+  void set_velocity(int agent, const Vec2& v);
+  void teleport(int agent, const Vec2& p);
+  void freeze(int agent);
+  void step(double dt);
+  void apply(const Mutation& m);
+
   void exact_scan(const Agent& a, double heading, const std::vector<b2Fixture*>& cands,
                   SectorScan& out) const;
   void ray_scan(const Agent& a, double heading, SectorScan& out) const;
@@ -452,8 +469,9 @@ void Box2dWorld::Impl::ray_scan(const Agent& a, double heading, SectorScan& out)
   }
 }
 
-Box2dWorld::Box2dWorld(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
+Box2dWorld::Impl::Impl(std::shared_ptr<const WorldSpec> built_from) : spec(std::move(built_from)) {
+  Impl& m = *this;
+  const WorldSpec& spec = *this->spec;
   m.world.SetContactListener(&m.contacts);
   // Velocities are zeroed after every step, so at dt = 1 a body would fall asleep after a
   // single tick and stop resolving overlaps at Box2D's "solved" tolerance (3 × slop).
@@ -476,6 +494,9 @@ Box2dWorld::Box2dWorld(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) 
     m.add_obstacle(spec.obstacles[i], static_cast<int>(i));
   if (spec.bounds) m.add_walls(*spec.bounds);
 }
+
+Box2dWorld::Box2dWorld(const WorldSpec& spec)
+    : impl_(std::make_unique<Impl>(std::make_shared<const WorldSpec>(spec))) {}
 
 Box2dWorld::~Box2dWorld() = default;
 Box2dWorld::Box2dWorld(Box2dWorld&&) noexcept = default;
@@ -535,29 +556,36 @@ bool Box2dWorld::sees(int from, int to) const {
   return !m.blocked(a.pos, b.pos, cands);
 }
 
-void Box2dWorld::set_velocity(int agent, const Vec2& v) {
-  Impl::Agent& a = impl_->agent(agent);
+namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+bool same_bits(float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }
+
+}  // namespace
+
+void Box2dWorld::Impl::set_velocity(int agent, const Vec2& v) {
+  Agent& a = this->agent(agent);
   if (a.frozen) return;
   a.vel = v;
   a.body->SetLinearVelocity(to_b2(v));
 }
 
-void Box2dWorld::teleport(int agent, const Vec2& p) {
-  Impl::Agent& a = impl_->agent(agent);
-  impl_->place(a, p);
+void Box2dWorld::Impl::teleport(int agent, const Vec2& p) {
+  Agent& a = this->agent(agent);
+  place(a, p);
   a.body->SetAwake(true);
 }
 
-void Box2dWorld::freeze(int agent) {
-  Impl::Agent& a = impl_->agent(agent);
+void Box2dWorld::Impl::freeze(int agent) {
+  Agent& a = this->agent(agent);
   if (a.frozen) return;
   a.frozen = true;
   a.vel = Vec2::Zero();
   a.body->SetType(b2_staticBody);
 }
 
-void Box2dWorld::step(double dt) {
-  Impl& m = *impl_;
+void Box2dWorld::Impl::step(double dt) {
+  Impl& m = *this;
   m.contacts.begun = 0;
   m.world.Step(static_cast<float>(dt), 8, 3);
   // The agents are kinematic (every paper): a free agent ends exactly where its commanded
@@ -573,6 +601,81 @@ void Box2dWorld::step(double dt) {
     a.vel = Vec2::Zero();
     a.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   }
+}
+
+void Box2dWorld::Impl::apply(const Mutation& m) {
+  switch (m.kind) {
+    case Mutation::Kind::Velocity: set_velocity(m.agent, Vec2(m.x, m.y)); return;
+    case Mutation::Kind::Teleport: teleport(m.agent, Vec2(m.x, m.y)); return;
+    case Mutation::Kind::Freeze: freeze(m.agent); return;
+    case Mutation::Kind::Step: step(m.x); return;
+  }
+}
+
+void Box2dWorld::set_velocity(int agent, const Vec2& v) {
+  Impl& m = *impl_;
+  const Impl::Agent& a = m.agent(agent);
+  if (a.frozen) return;
+  // Setting zero on a body at rest with the very same bits changes nothing (Box2D only
+  // wakes a body for a non-zero velocity): most agents at rest, most ticks, are not logged.
+  const b2Vec2 now = a.body->GetLinearVelocity();
+  const bool no_op = same_bits(v.x(), 0.0) && same_bits(v.y(), 0.0) && same_bits(a.vel.x(), 0.0) &&
+                     same_bits(a.vel.y(), 0.0) && same_bits(now.x, 0.0f) && same_bits(now.y, 0.0f);
+  if (m.logging && !no_op) m.log.push({Mutation::Kind::Velocity, agent, v.x(), v.y()});
+  m.set_velocity(agent, v);
+}
+
+void Box2dWorld::teleport(int agent, const Vec2& p) {
+  impl_->agent(agent);  // out of range throws before anything is logged
+  if (impl_->logging) impl_->log.push({Mutation::Kind::Teleport, agent, p.x(), p.y()});
+  impl_->teleport(agent, p);
+}
+
+void Box2dWorld::freeze(int agent) {
+  impl_->agent(agent);
+  if (impl_->logging) impl_->log.push({Mutation::Kind::Freeze, agent, 0.0, 0.0});
+  impl_->freeze(agent);
+}
+
+void Box2dWorld::step(double dt) {
+  if (impl_->logging) impl_->log.push({Mutation::Kind::Step, 0, dt, 0.0});
+  impl_->step(dt);
+}
+
+namespace {
+
+struct Box2dSnapshot final : PhysicsSnapshot {
+  std::shared_ptr<const WorldSpec> spec;
+  MutationLog log;
+};
+
+}  // namespace
+
+std::shared_ptr<const PhysicsSnapshot> Box2dWorld::snapshot() const {
+  if (!impl_->logging)
+    throw std::logic_error("Box2dWorld::snapshot: snapshots were disabled for this world");
+  auto s = std::make_shared<Box2dSnapshot>();
+  s->spec = impl_->spec;
+  s->log = impl_->log;
+  return s;
+}
+
+void Box2dWorld::disable_snapshots() {
+  impl_->logging = false;
+  impl_->log = MutationLog();
+}
+
+void Box2dWorld::restore(const PhysicsSnapshot& snapshot) {
+  const auto* s = dynamic_cast<const Box2dSnapshot*>(&snapshot);
+  if (!s) throw std::invalid_argument("Box2dWorld::restore: not a snapshot of a Box2dWorld");
+  const size_t agents = s->spec->robots.size() + 1;
+  if (agents != impl_->agents.size())
+    throw std::invalid_argument("Box2dWorld::restore: the snapshot's world has " + std::to_string(agents) +
+                                " agents, this one " + std::to_string(impl_->agents.size()));
+  auto fresh = std::make_unique<Impl>(s->spec);
+  s->log.for_each([&](const Mutation& m) { fresh->apply(m); });
+  fresh->log = s->log;
+  impl_ = std::move(fresh);  // a restored world keeps its log again, whatever this one did
 }
 
 int Box2dWorld::contacts_begun_last_step() const { return impl_->contacts.begun; }

@@ -28,6 +28,13 @@
 //
 // Const queries (scan, sense, sees, min_clearance, position) keep only thread-local scratch,
 // so they may run concurrently on one world while nothing mutates it.
+//
+// Snapshots: Box2D cannot copy a world, and what its next step computes depends on more
+// than the bodies' positions (contact impulses, the broad-phase tree), so the world keeps
+// the spec it was built from and a log of every mutating call (physics/mutation_log.h; a
+// velocity set to zero on a body already at rest is left out, as it changes nothing). A
+// snapshot is both; restore() builds the world again from that spec and replays the log,
+// which costs about as much as the original steps did.
 #pragma once
 
 #include <memory>
@@ -70,6 +77,15 @@ class Box2dWorld final : public hunt::Physics {
   // (not its skin) minus the radius, so an overlap reads minus its penetration depth.
   double min_clearance() const override;
   double min_clearance_below(double bound) const override;
+  // Throws std::logic_error after disable_snapshots().
+  std::shared_ptr<const PhysicsSnapshot> snapshot() const override;
+  // Rebuilds from the snapshot's spec and replays its calls. Throws std::invalid_argument
+  // for a snapshot that is not a Box2dWorld's or has another number of agents.
+  void restore(const PhysicsSnapshot& s) override;
+  // Drops the call log and keeps none from now on: for a run nobody will snapshot (a batch's
+  // episode), which saves its memory and the time to write it (a fifth of a tick in a small
+  // world).
+  void disable_snapshots();
 
  private:
   struct Impl;

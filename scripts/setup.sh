@@ -11,7 +11,8 @@ PKGS=(g++ cmake ninja-build pkg-config
       parallel   # GNU parallel: sharded batches (tests and docs)
       clang-14 libclang-rt-14-dev  # libFuzzer + sanitizer runtimes: scripts/fuzz.sh (fuzz/)
       munge slurmctld slurmd slurm-client  # a one-node Slurm: tests/cluster/slurm_test.sh
-      chromium)  # headless browser: the `hunt view` page tests (tests/browser/)
+      chromium  # headless browser: the `hunt view` page tests (tests/browser/)
+      pybind11-dev python3-dev python3-numpy python3-pytest)  # the Python module (python/, tests/python/)
 missing=()
 for p in "${PKGS[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

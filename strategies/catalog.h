@@ -1,5 +1,6 @@
-// The strategies this build knows, with their parameter schemas and the papers' defaults
-// (what the world loader validates files against).
+// The strategies this build knows and those registered at run time (include/hunt/registry.h),
+// with their parameter schemas and the papers' defaults (what the world loader validates files
+// against).
 #pragma once
 
 #include "hunt/strategy_catalog.h"

@@ -59,6 +59,9 @@ class DirectionOptimizer final : public MotionPlanner {
   explicit DirectionOptimizer(double d_safe = kDefaultDSafe, double zeta_rmax = kDefaultZetaRmax)
       : d_safe_(d_safe), zeta_rmax_(zeta_rmax) {}
   Motion plan(const SectorScan& scan, double rho_r, double theta_r, double rho_a) const override;
+  std::unique_ptr<MotionPlanner> clone() const override {
+    return std::make_unique<DirectionOptimizer>(*this);
+  }
   double d_safe() const { return d_safe_; }
   double zeta_rmax() const { return zeta_rmax_; }
 

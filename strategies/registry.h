@@ -1,7 +1,8 @@
 // Every strategy the build knows, grouped in families (one per paper, plus the engine's
-// baselines). Each family lists its strategies' catalog entries (names, parameter schemas,
-// the papers' defaults) with a factory; strategy_catalog() and make_*_strategy() read them
-// all. Adding a family is one line in registry.cpp.
+// baselines), and those registered at run time (include/hunt/registry.h) as one more family,
+// last. Each family lists its strategies' catalog entries (names, parameter schemas, the
+// papers' defaults) with a factory; strategy_catalog() and make_*_strategy() read them all.
+// Adding a built-in family is one line in registry.cpp.
 #pragma once
 
 #include <functional>
@@ -34,6 +35,9 @@ StrategyFamily bcsla_family();   // strategies/bcsla/family.cpp: seed 000 (bcsla
 StrategyFamily lilcs_family();   // strategies/lilcs/family.cpp: seed 001 (lilcs)
 StrategyFamily ddr_family();     // strategies/ddr/family.cpp: seed 002 (ddr-bounded; ddr-optimal, ddr-adversary)
 
+// The built-in families, then the one registered at run time.
 const std::vector<StrategyFamily>& strategy_families();
+// Their catalog entries, in the same order (what strategy_catalog() returns).
+const StrategyCatalog& registered_catalog();
 
 }  // namespace hunt

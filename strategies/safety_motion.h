@@ -72,6 +72,7 @@ class SafetyMotionEvader final : public EvaderStrategy {
   explicit SafetyMotionEvader(const Params& params) : p_(SafetyParams::from(params)) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
+  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<SafetyMotionEvader>(*this); }
 
  private:
   SafetyParams p_;
@@ -82,6 +83,7 @@ class RandomEvader final : public EvaderStrategy {
   explicit RandomEvader(const Params& params) : p_(SafetyParams::from(params)) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
+  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<RandomEvader>(*this); }
 
  private:
   SafetyParams p_;
@@ -92,6 +94,7 @@ class StaticEvader final : public EvaderStrategy {
   explicit StaticEvader(const Params& params) : p_(SafetyParams::from(params)) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
+  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<StaticEvader>(*this); }
 
  private:
   SafetyParams p_;

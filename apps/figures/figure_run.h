@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/episode.h"
+#include "sim/episode.h"
 #include "apps/figures/figure.h"
 #include "render/scene.h"
 

@@ -1,5 +1,8 @@
-// The evolving state of one episode (like MuJoCo's mjData): everything that changes
-// during a run lives here; the WorldSpec it was built from never changes.
+// The evolving state of one episode (like MuJoCo's mjData): everything of the loop that
+// changes during a run lives here, so a copy of it is a complete snapshot of the loop; the
+// WorldSpec it was built from never changes. (The physics world's bodies and contacts and
+// the strategies' memories are snapshotted by their owners: Physics::snapshot(),
+// TeamStrategy::clone().)
 #pragma once
 
 #include <limits>
@@ -10,6 +13,7 @@
 #include "hunt/geometry.h"
 #include "hunt/motion.h"
 #include "hunt/rng.h"
+#include "hunt/sensing.h"
 #include "hunt/world_spec.h"
 
 namespace hunt {
@@ -22,6 +26,22 @@ struct AgentState {
   Vec2 velocity = Vec2::Zero();  // displacement over the last tick / dt
   Motion motion;                 // the turn and step executed in the last tick (Step kinematics)
   double u[4] = {0, 0, 0, 0};    // last controls u1..u4 (seed 002 eq. 1)
+  // The turn and step last commanded (what the agent believes it executed; equal to
+  // `motion` without wheel slip).
+  Motion commanded;
+  // Robots: the pose odometry believes (dead reckoning of the commanded motions). The loop
+  // keeps it up to date only under wheel slip; otherwise the true pose stands for it.
+  Pose belief;
+};
+
+// What an agent perceived when the loop last sensed (the start of the tick, and the
+// evader again at the capture test): what its views are made of.
+struct Perception {
+  SectorScan scan;
+  std::vector<int> visible;  // agent indices it sees, ascending
+  bool sees_evader = false;  // robots only
+  // Perception noise on each measurement, one per `visible` entry (sense_sigma > 0 only).
+  std::vector<Vec2> sense_noise;
 };
 
 struct SimState {
@@ -33,6 +53,8 @@ struct SimState {
   double min_clearance = std::numeric_limits<double>::infinity();
   std::vector<Rng> robot_rng;       // one stream per robot, keyed by its id
   Rng evader_rng;
+  std::vector<Rng> noise_rng;       // per robot: Rng(seed, kNoiseStreamBase + id)
+  std::vector<Perception> perception;  // per agent, indexed like `agents`
 
   int evader_index() const { return static_cast<int>(agents.size()) - 1; }
   const AgentState& evader() const { return agents.back(); }

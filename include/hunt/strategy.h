@@ -48,6 +48,9 @@ class TeamStrategy {
   // True when the strategy reads RobotObs::sees_robots (it costs a ray cast per pair in
   // range, so the loop fills it only on request).
   virtual bool needs_robot_visibility() const { return false; }
+  // Whether the episode can end in capture: the loop tests the evader's capture condition
+  // only for a team that hunts. Seed 002's DDR drives a distance to a goal instead.
+  virtual bool capture_applies() const { return true; }
   // ViewKind::Team: called once per tick.
   virtual TeamDecision decide(const TeamView& view, RngStreams& rng) {
     (void)view;
@@ -68,6 +71,11 @@ class TeamStrategy {
   // The outcome when max_steps is reached while running. A strategy whose goal is to hold a
   // state (seed 002: L inside the band) may turn the timeout into its success.
   virtual Outcome on_timeout() const { return Outcome::Timeout; }
+  // An independent copy with the same memory, so a snapshot of the episode can carry on
+  // from this point (Episode::snapshot()). A strategy that holds pointers into itself must
+  // copy what they point to. The default, null, says the strategy cannot be copied: a
+  // snapshot of an episode it runs is then refused.
+  virtual std::unique_ptr<TeamStrategy> clone() const { return nullptr; }
 };
 
 class EvaderStrategy {
@@ -79,6 +87,8 @@ class EvaderStrategy {
   // does not apply (seed 002) return false.
   virtual bool captured(const EvaderView& view) const = 0;
   virtual std::vector<std::string> extra_columns() const { return {}; }
+  // As TeamStrategy::clone(): a copy with the same memory, or null when it cannot be copied.
+  virtual std::unique_ptr<EvaderStrategy> clone() const { return nullptr; }
 };
 
 // Direction optimization (seed 000 §4.6): turns an ideal position, given in the robot's
@@ -88,6 +98,8 @@ class MotionPlanner {
  public:
   virtual ~MotionPlanner() = default;
   virtual Motion plan(const SectorScan& scan, double rho_r, double theta_r, double rho_a) const = 0;
+  // As TeamStrategy::clone() (a planner with no memory copies its parameters).
+  virtual std::unique_ptr<MotionPlanner> clone() const { return nullptr; }
 };
 
 }  // namespace hunt

@@ -57,6 +57,7 @@ class BcslaTeam final : public TeamStrategy {
   // first_seen_at, first_surround_at, first_catch_at, surround_entries, catch_entries,
   // predict_entries, search_returns, catch_unseen_steps}.
   std::optional<SummaryBlock> summary_block() const override;
+  std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<BcslaTeam>(*this); }
 
   // For tests: the group state and leader after the last decide().
   GroupState state() const { return state_; }

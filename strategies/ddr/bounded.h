@@ -68,6 +68,9 @@ class BoundedTeam final : public TeamStrategy {
   std::vector<std::string> extra_columns() const override;
   std::optional<SummaryBlock> summary_block() const override;
   Outcome on_timeout() const override;
+  // The DDR drives L into a band around L_goal; nothing is captured.
+  bool capture_applies() const override { return false; }
+  std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<BoundedTeam>(*this); }
 
   const BoundedParams& params() const { return p_; }
 

@@ -39,6 +39,7 @@ class OptimalEvader final : public EvaderStrategy {
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView&) const override { return false; }
   std::vector<std::string> extra_columns() const override { return {"oa_u1", "oa_u2"}; }
+  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<OptimalEvader>(*this); }
 
  private:
   int radial_ = 1;
@@ -54,6 +55,7 @@ class AdversaryEvader final : public EvaderStrategy {
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView&) const override { return false; }
   std::vector<std::string> extra_columns() const override { return {"oa_u1", "oa_u2", "M_pred"}; }
+  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<AdversaryEvader>(*this); }
 
  private:
   int directions_ = 360;
@@ -69,6 +71,7 @@ class RandomOmniEvader final : public EvaderStrategy {
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView&) const override { return false; }
   std::vector<std::string> extra_columns() const override { return {"oa_u1", "oa_u2"}; }
+  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<RandomOmniEvader>(*this); }
 
  private:
   double mean_hold_ = 0.5;

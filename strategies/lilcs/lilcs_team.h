@@ -31,6 +31,7 @@ class LilcsTeam final : public TeamStrategy {
   // summary.json "lilcs": prediction entries / recoveries / expiries and catch judgements,
   // summed over the robots.
   std::optional<SummaryBlock> summary_block() const override;
+  std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<LilcsTeam>(*this); }
 
   const LilcsParams& params() const { return p_; }
   // The robot object of an id, or null before its first decision.

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "apps/capture_block.h"
+#include "sim/capture_block.h"
 #include "apps/commands.h"
-#include "apps/episode.h"
-#include "apps/summary.h"
+#include "sim/episode.h"
+#include "sim/summary.h"
 #include "test_helpers.h"
 
 using namespace hunt;

@@ -3,11 +3,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/commands.h"
-#include "apps/episode.h"
-#include "apps/summary.h"
-#include "apps/trace_writer.h"
+#include "sim/episode.h"
+#include "sim/summary.h"
+#include "sim/trace_writer.h"
 #include "test_helpers.h"
 
 using namespace hunt_test;

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/simulation.h"
+#include "hunt/episode.h"
+#include "hunt/registry.h"
 #include "physics/box2d_world.h"
 #include "strategies/direction_optimizer.h"
 
@@ -67,16 +69,30 @@ struct Result {
   double u3, u4, u1, u2;
 };
 
+// The evader above, by name (its controls from the world's evader params u1, u2).
+const char* omni_evader() {
+  static const char* name = [] {
+    StrategyInfo info;
+    info.name = "test-kinematics-omni";
+    info.kinematics = {Kinematics::Omni};
+    register_evader_strategy(info, [](const WorldSpec& w) {
+      return std::make_unique<OmniEvader>(w.evader_strategy.params.at("u1"), w.evader_strategy.params.at("u2"));
+    });
+    return "test-kinematics-omni";
+  }();
+  return name;
+}
+
 Result drive(double dt, double T, double u3, double u4, double u1, double u2) {
   const int steps = static_cast<int>(std::lround(T / dt));
-  const WorldSpec w = ddr_world(dt, steps);
-  physics::Box2dWorld world(w);
-  FixedControls team(u3, u4);
-  OmniEvader ev(u1, u2);
-  DirectionOptimizer planner(0.3, kPi / 2);
-  Simulation sim(w, 1, {&world, &team, &ev, &planner, false, false});
-  sim.run(nullptr);
-  const auto& s = sim.state();
+  WorldSpec w = ddr_world(dt, steps);
+  w.seed = 1;
+  w.evader_strategy.name = omni_evader();
+  w.evader_strategy.params = {{"u1", u1}, {"u2", u2}};
+  // The direction optimizer of a team without d_safe / zeta_rmax_deg: 0.3 and 90°.
+  Episode episode(w, std::make_unique<FixedControls>(u3, u4));
+  episode.run();
+  const auto& s = episode.state();
   return {s.agents[0].pose, s.evader().pose, s.agents[0].u[2], s.agents[0].u[3], s.evader().u[0],
           s.evader().u[1]};
 }

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "apps/episode.h"
-#include "apps/narrated_episode.h"
-#include "apps/summary.h"
+#include "sim/episode.h"
+#include "sim/narrated_episode.h"
+#include "sim/summary.h"
 #include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"

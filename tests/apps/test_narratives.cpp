@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "apps/chain_recorder.h"
+#include "sim/chain_recorder.h"
 #include "apps/commands.h"
-#include "apps/narrated_episode.h"
-#include "apps/narratives.h"
-#include "apps/run_log.h"
+#include "sim/narrated_episode.h"
+#include "sim/narratives.h"
+#include "sim/run_log.h"
 #include "test_helpers.h"
 
 using namespace hunt;

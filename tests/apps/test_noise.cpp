@@ -7,10 +7,11 @@
 #include <memory>
 #include <string>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/commands.h"
-#include "apps/episode.h"
-#include "apps/trace_writer.h"
+#include "sim/episode.h"
+#include "sim/episode_parts.h"
+#include "sim/trace_writer.h"
 #include "core/simulation.h"
 #include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
@@ -24,22 +25,11 @@ namespace {
 
 struct Rig {
   explicit Rig(const WorldSpec& s, std::unique_ptr<TeamStrategy> t = nullptr)
-      : spec(s), world(spec), team(t ? std::move(t) : make_team_strategy(spec)),
-        evader(make_evader_strategy(spec)), planner(make_motion_planner(spec)) {
-    SimulationParts p;
-    p.physics = &world;
-    p.team = team.get();
-    p.evader = evader.get();
-    p.planner = planner.get();
-    p.needs_robot_visibility = team->needs_robot_visibility();
-    sim = std::make_unique<Simulation>(spec, spec.seed, p);
-  }
-  WorldSpec spec;
-  physics::Box2dWorld world;
-  std::unique_ptr<TeamStrategy> team;
-  std::unique_ptr<EvaderStrategy> evader;
-  std::unique_ptr<MotionPlanner> planner;
-  std::unique_ptr<Simulation> sim;
+      : episode(t ? std::make_unique<Episode>(s, std::move(t)) : std::make_unique<Episode>(s)),
+        spec(episode->spec()), sim(episode->parts().sim.get()) {}
+  std::unique_ptr<Episode> episode;
+  const WorldSpec& spec;
+  Simulation* sim;
 };
 
 WorldSpec load(const std::string& yaml) {

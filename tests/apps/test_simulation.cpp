@@ -6,7 +6,8 @@
 #include <iostream>
 
 #include "apps/commands.h"
-#include "apps/episode.h"
+#include "sim/episode.h"
+#include "sim/episode_parts.h"
 #include "core/simulation.h"
 #include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
@@ -35,23 +36,32 @@ std::string ring_world(int n, double R, const std::string& evader_strategy, int 
   return s;
 }
 
+// A team that never ends the episode in capture (so a crowd keeps jostling to max_steps).
+class NoCapture final : public TeamStrategy {
+ public:
+  explicit NoCapture(std::unique_ptr<TeamStrategy> inner) : inner_(std::move(inner)) {}
+  ViewKind view_kind() const override { return inner_->view_kind(); }
+  bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
+  bool capture_applies() const override { return false; }
+  TeamDecision decide(const TeamView& v, RngStreams& rng) override { return inner_->decide(v, rng); }
+  AgentDecision decide_local(const LocalView& v, Rng& rng) override { return inner_->decide_local(v, rng); }
+
+ private:
+  std::unique_ptr<TeamStrategy> inner_;
+};
+
 struct Rig {
-  std::unique_ptr<physics::Box2dWorld> world;
-  std::unique_ptr<TeamStrategy> team;
-  std::unique_ptr<EvaderStrategy> evader;
-  std::unique_ptr<MotionPlanner> planner;
-  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<Episode> episode;
+  Simulation* sim = nullptr;
+  const EvaderStrategy* evader = nullptr;
 };
 
 Rig make_run(const WorldSpec& spec, bool capture_applies = true) {
   Rig r;
-  r.world = std::make_unique<physics::Box2dWorld>(spec);
-  r.team = make_team_strategy(spec);
-  r.evader = make_evader_strategy(spec);
-  r.planner = make_motion_planner(spec);
-  SimulationParts p{r.world.get(), r.team.get(), r.evader.get(), r.planner.get(), capture_applies,
-                    false};
-  r.sim = std::make_unique<Simulation>(spec, spec.seed, p);
+  r.episode = capture_applies ? std::make_unique<Episode>(spec)
+                              : std::make_unique<Episode>(spec, std::make_unique<NoCapture>(make_team_strategy(spec)));
+  r.sim = r.episode->parts().sim.get();
+  r.evader = r.episode->parts().evader.get();
   return r;
 }
 

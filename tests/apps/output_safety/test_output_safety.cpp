@@ -13,16 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "apps/atomic_file.h"
+#include "sim/atomic_file.h"
 #include "apps/commands.h"
-#include "apps/episode.h"
+#include "sim/episode.h"
 #include "apps/frames_recorder.h"
-#include "apps/output_lock.h"
-#include "apps/output_path.h"
+#include "sim/output_lock.h"
+#include "sim/output_path.h"
 #include "apps/staged_dir.h"
-#include "apps/temp_names.h"
-#include "apps/trace_budget.h"
-#include "apps/trace_writer.h"
+#include "sim/temp_names.h"
+#include "sim/trace_budget.h"
+#include "sim/trace_writer.h"
 #include "apps/test_helpers.h"
 
 namespace fs = std::filesystem;

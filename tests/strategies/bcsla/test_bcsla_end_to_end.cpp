@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "apps/episode.h"
+#include "sim/episode.h"
 #include "apps/test_helpers.h"
 #include "core/simulation.h"
 

@@ -10,7 +10,7 @@
 #include "core/simulation.h"
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
-#include "physics/box2d_world.h"
+#include "sim/episode.h"
 #include "strategies/factory.h"
 
 namespace lilcs_test {
@@ -42,26 +42,15 @@ class RecordingTeam final : public hunt::TeamStrategy {
 };
 
 // A world run through the real loop (Box2D, the world's evader, the direction optimizer).
+// (hunt::LiveEpisode, not hunt::Episode: test files that use this keep a type named Episode.)
 struct Rig {
   explicit Rig(const hunt::WorldSpec& s)
-      : spec(s),
-        world(spec),
-        team(hunt::make_team_strategy(spec)),
-        evader(hunt::make_evader_strategy(spec)),
-        planner(hunt::make_motion_planner(spec)) {
-    hunt::SimulationParts p;
-    p.physics = &world;
-    p.team = &team;
-    p.evader = evader.get();
-    p.planner = planner.get();
-    sim = std::make_unique<hunt::Simulation>(spec, spec.seed, p);
-  }
-  hunt::WorldSpec spec;
-  hunt::physics::Box2dWorld world;
-  RecordingTeam team;
-  std::unique_ptr<hunt::EvaderStrategy> evader;
-  std::unique_ptr<hunt::MotionPlanner> planner;
-  std::unique_ptr<hunt::Simulation> sim;
+      : episode(s, std::make_unique<RecordingTeam>(hunt::make_team_strategy(s))),
+        team(static_cast<RecordingTeam&>(episode.team())),
+        sim(&episode.simulation()) {}
+  hunt::LiveEpisode episode;
+  RecordingTeam& team;
+  hunt::Simulation* sim;
 };
 
 // Per robot id, the run-length encoded state names of a run: {"search", 1, 12}, ...

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "apps/episode.h"
+#include "sim/episode.h"
 #include "lilcs_test_support.h"
 #include "apps/test_helpers.h"
 

@@ -1,0 +1,12 @@
+# A strategy of your own against an installed hunt: configure with
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=/where/hunt/is/installed
+cmake_minimum_required(VERSION 3.25)
+project(custom_strategy LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(hunt CONFIG REQUIRED)
+
+add_executable(custom main.cpp)
+target_link_libraries(custom PRIVATE hunt::sim)

@@ -1,0 +1,74 @@
+// One episode of a world, stepped or run to the end: the engine's physics world, the world's
+// strategies (or a team of the caller's) and the simulation loop, wired as `hunt run` wires them.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "hunt/episode_result.h"
+#include "hunt/recorder.h"
+#include "hunt/sensing.h"
+#include "hunt/sim_state.h"
+#include "hunt/strategy.h"
+#include "hunt/world_spec.h"
+
+namespace hunt {
+
+struct EpisodeSnapshot;  // everything that evolves in an episode; opaque
+struct EpisodeParts;     // the engine's objects behind an episode (in-tree tools only)
+
+class Episode {
+ public:
+  // The world's own strategies, seed spec.seed. The episode keeps its own copy of spec; the
+  // wall clock (EpisodeResult::wall_seconds) starts here. Throws std::invalid_argument for a
+  // strategy or narrative name nothing knows (load_world has already refused those).
+  explicit Episode(const WorldSpec& spec);
+  // `team` drives the robots instead of spec.team's strategy (whose name need not be
+  // registered); its parameters are still spec.team.params.
+  Episode(const WorldSpec& spec, std::unique_ptr<TeamStrategy> team);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  // Gets every record (step 0, then each tick). Before the first step; may be null; it must
+  // outlive the episode's steps.
+  void set_recorder(Recorder* r);
+  // n ticks (fewer when the episode ends); the first call records step 0 first (so step(0)
+  // on a fresh episode only records it). A no-op once done.
+  void step(int n = 1);
+  // Steps until done, or until *cancel is set (read before each tick): then the outcome is
+  // still Running.
+  Outcome run(const std::atomic<bool>* cancel = nullptr);
+  bool done() const;
+  Outcome outcome() const;
+  // Robots in world-file order, then the evader.
+  const SimState& state() const;
+  // The agent's nine sector readings now, at its current heading (agent indexed like state()).
+  SectorScan scan(int agent) const;
+  // What summary.json reports of the episode so far (the fingerprint once it is done).
+  EpisodeResult result() const;
+  // summary.json's text, byte-equal to `hunt run`'s (with_timing = false: `hunt run
+  // --reproducible`, "wall_seconds": null).
+  std::string summary_json(bool with_timing) const;
+  // A copy of everything that evolves; restore() puts this episode (or another of the same
+  // world) back there, and it continues byte-identically.
+  std::shared_ptr<const EpisodeSnapshot> snapshot() const;
+  void restore(const EpisodeSnapshot& s);
+  const WorldSpec& spec() const;
+
+  // The physics world, strategies and loop behind the episode (sim/episode_parts.h).
+  EpisodeParts& parts() { return *parts_; }
+  const EpisodeParts& parts() const { return *parts_; }
+
+ private:
+  std::unique_ptr<EpisodeParts> parts_;
+};
+
+// Runs spec with spec.seed and writes summary.json, trace.csv and world.yaml into `dir` as
+// `hunt run --out dir` does: the directories made as needed, under the directory's lock, each
+// file complete before any replaces the earlier one. Throws UsageError (a std::runtime_error)
+// for an unusable directory or a trace that would not fit.
+void write_run(const WorldSpec& spec, const std::string& dir, bool with_timing);
+
+}  // namespace hunt

@@ -1,0 +1,176 @@
+#include "python/src/simulation.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+
+#include "python/src/python_team.h"
+#include "python/src/render_frame.h"
+#include "python/src/summary_dict.h"
+
+namespace py = pybind11;
+
+namespace hunt::python {
+
+void LastTick::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
+  const size_t n = spec.robots.size();
+  // The team's facts without its robots' decisions (those are copied once, below); assigning
+  // into the kept copies reuses their storage, so a step loop allocates little.
+  if (tick.team) {
+    if (!team) team.emplace();
+    team->team_state = tick.team->team_state;
+    team->leader = tick.team->leader;
+    team->circles = tick.team->circles;
+    team->end = tick.team->end;
+  } else {
+    team.reset();
+  }
+  if (tick.evader) evader = *tick.evader; else evader.reset();
+  robot.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (i < tick.robot.size() && tick.robot[i]) robot[i] = *tick.robot[i];
+    else robot[i].reset();
+  }
+  if (paths_.size() < state.agents.size()) paths_.resize(state.agents.size());
+  for (size_t i = 0; i < state.agents.size(); ++i) paths_[i].push_back(state.agents[i].pose.p);
+}
+
+TickRecord LastTick::view() const {
+  TickRecord t;
+  t.team = team ? &*team : nullptr;
+  t.evader = evader ? &*evader : nullptr;
+  for (const auto& r : robot) t.robot.push_back(r ? &*r : nullptr);
+  return t;
+}
+
+Outcome run_interruptibly(Episode& e) {
+  while (!e.done()) {
+    e.step(256);
+    if (PyErr_CheckSignals() != 0) throw pybind11::error_already_set();
+  }
+  return e.outcome();
+}
+
+std::vector<std::string> state_names(const WorldSpec& spec, const SimState& s, const TickRecord& t) {
+  const size_t n = spec.robots.size();
+  std::vector<std::string> out;
+  out.reserve(n + 1);
+  for (size_t i = 0; i < n; ++i) {
+    const AgentDecision* d = i < t.robot.size() ? t.robot[i] : nullptr;
+    out.push_back(s.agents[i].failed ? "failed" : d ? d->state : t.team ? "idle" : "start");
+  }
+  out.push_back(t.evader ? t.evader->state : "start");
+  return out;
+}
+
+PySimulation::PySimulation(const WorldHandle& world, std::optional<uint64_t> seed, pybind11::object team)
+    : spec_(world.spec_for(seed)) {
+  if (team.is_none())
+    episode_ = std::make_unique<Episode>(*spec_);
+  else
+    episode_ = std::make_unique<Episode>(*spec_, std::make_unique<PythonTeam>(team, "python"));
+  episode_->set_recorder(&last_);
+}
+
+PySnapshot PySimulation::snapshot() const {
+  return PySnapshot{episode_->snapshot(), last_, episode_->state().tick};
+}
+
+void PySimulation::restore(const PySnapshot& s) {
+  episode_->restore(*s.episode);
+  last_ = s.last;
+}
+
+namespace {
+
+py::array_t<double> positions(const SimState& s) {
+  const auto n = static_cast<py::ssize_t>(s.agents.size());
+  py::array_t<double> a({n, py::ssize_t{2}});
+  auto r = a.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    r(i, 0) = s.agents[i].pose.p.x();
+    r(i, 1) = s.agents[i].pose.p.y();
+  }
+  return a;
+}
+
+py::array_t<double> headings(const SimState& s) {
+  const auto n = static_cast<py::ssize_t>(s.agents.size());
+  py::array_t<double> a(n);
+  auto r = a.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < n; ++i) r(i) = s.agents[i].pose.heading;
+  return a;
+}
+
+py::list scan_list(const SectorScan& scan) {
+  py::list out;
+  for (const SectorReading& r : scan.sectors) {
+    py::dict d;
+    d["hit"] = r.hit;
+    d["distance"] = r.distance;
+    d["what"] = to_string(r.what);
+    d["id"] = r.id;
+    out.append(std::move(d));
+  }
+  return out;
+}
+
+int agent_index(const PySimulation& s, int i) {
+  const int n = static_cast<int>(s.episode().state().agents.size());
+  if (i < 0) i += n;
+  if (i < 0 || i >= n) throw py::index_error("agent index out of range (" + std::to_string(n) + " agents)");
+  return i;
+}
+
+}  // namespace
+
+void bind_simulation(pybind11::module_& m) {
+  py::class_<PySnapshot>(m, "Snapshot",
+                         "Everything of an episode that evolves, to continue from later (Simulation.restore).")
+      .def_property_readonly("tick", [](const PySnapshot& s) { return s.tick; });
+
+  py::class_<PySimulation>(m, "Simulation", "One episode, stepped from Python.")
+      .def(py::init<const WorldHandle&, std::optional<uint64_t>, py::object>(), py::arg("world"),
+           py::arg("seed") = py::none(), py::arg("team") = py::none())
+      .def(py::init([](const std::string& path, std::optional<uint64_t> seed, py::object team) {
+             return std::make_unique<PySimulation>(WorldHandle::load(path, {}), seed, std::move(team));
+           }), py::arg("world"), py::arg("seed") = py::none(), py::arg("team") = py::none(),
+           "The same from a world file's path (no overrides)")
+      .def("step", [](PySimulation& s, int n) {
+             if (n < 0) throw py::value_error("n must be >= 0");
+             s.episode().step(n);
+           }, py::arg("n") = 1, "Advances n ticks (the first call records step 0 first); no-op once done.")
+      .def("run", [](PySimulation& s) { return std::string(to_string(run_interruptibly(s.episode()))); },
+           "Steps until the episode ends; returns the outcome.")
+      .def_property_readonly("done", [](const PySimulation& s) { return s.episode().done(); })
+      .def_property_readonly("outcome", [](const PySimulation& s) { return std::string(to_string(s.episode().outcome())); })
+      .def_property_readonly("tick", [](const PySimulation& s) { return s.episode().state().tick; })
+      .def_property_readonly("ids", [](const PySimulation& s) {
+             std::vector<int> ids;
+             for (const auto& a : s.episode().state().agents) ids.push_back(a.id);
+             return ids;
+           }, "agent ids: robots in file order, then the evader (0)")
+      .def("positions", [](const PySimulation& s) { return positions(s.episode().state()); },
+           "float64 (n+1)×2: robots in file order, then the evader")
+      .def("headings", [](const PySimulation& s) { return headings(s.episode().state()); },
+           "float64 (n+1): radians")
+      .def("states", [](const PySimulation& s) {
+             return state_names(s.spec(), s.episode().state(), s.last().view());
+           }, "the state names of the last tick (robots, then the evader), as trace.csv writes them")
+      .def("scan", [](const PySimulation& s, int i) { return scan_list(s.episode().scan(agent_index(s, i))); },
+           py::arg("i"), "agent i's nine sector readings now: dicts of hit, distance, what, id")
+      .def("summary", [](const PySimulation& s) { return summary_dict(s.episode().summary_json(false)); },
+           "summary.json's content so far (wall_seconds None)")
+      .def("summary_json", [](const PySimulation& s, bool with_timing) { return s.episode().summary_json(with_timing); },
+           py::arg("with_timing") = false, "summary.json's text, byte-equal to `hunt run --reproducible`'s")
+      .def("snapshot", &PySimulation::snapshot)
+      .def("restore", &PySimulation::restore, py::arg("snapshot"),
+           "Continues from the snapshot (taken from this simulation or another of the same world)")
+      .def("render", [](const PySimulation& s, std::pair<int, int> size, const std::vector<std::string>& overlays) {
+             return render_frame(s.spec(), s.episode(), &s.last(), size.first, size.second, overlays);
+           }, py::arg("size") = std::pair<int, int>{800, 800}, py::arg("overlays") = std::vector<std::string>{},
+           "the scene now as an H×W×3 uint8 array");
+}
+
+}  // namespace hunt::python

@@ -1,0 +1,82 @@
+#include "sim/summary.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "sim/trajectory_fingerprint.h"
+
+namespace hunt {
+
+namespace {
+nlohmann::ordered_json params_json(const Params& p) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : p) j[k] = v;
+  return j;
+}
+
+// A summary block's facts into `j`: null, whole numbers for integer facts, else numbers.
+void put_facts(nlohmann::ordered_json& j, const SummaryBlock& block) {
+  for (const auto& v : block.values) {
+    if (v.null) j[v.key] = nullptr;
+    else if (v.integer) j[v.key] = static_cast<long long>(std::llround(v.value));
+    else j[v.key] = v.value;
+  }
+}
+}  // namespace
+
+std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool with_timing) {
+  nlohmann::ordered_json j;
+  j["world"] = spec.name;
+  j["strategy"] = spec.team.name;
+  j["evader_strategy"] = spec.evader_strategy.name;
+  j["seed"] = spec.seed;
+  // What randomize drew for this seed, as written into the world (world.yaml holds it).
+  if (!spec.drawn.empty()) {
+    nlohmann::ordered_json d = nlohmann::ordered_json::object();
+    for (const auto& v : spec.drawn) {
+      if (v.numeric) d[v.key] = v.value;
+      else d[v.key] = v.text;
+    }
+    j["random"] = d;
+  }
+  j["outcome"] = to_string(r.outcome);
+  j["captured"] = r.outcome == Outcome::Captured;
+  j["steps"] = r.steps;
+  if (r.capture_step) j["capture_step"] = *r.capture_step;
+  else j["capture_step"] = nullptr;
+  j["robots"] = r.robots;
+  j["failed_robots"] = r.failed_robots;
+  j["collisions"] = r.collisions;
+  if (std::isfinite(r.min_clearance)) j["min_clearance"] = r.min_clearance;
+  else j["min_clearance"] = nullptr;  // nothing ever came within sensing range
+  if (r.fingerprint) j["fingerprint"] = fingerprint_hex(*r.fingerprint);
+  if (with_timing) j["wall_seconds"] = r.wall_seconds;
+  else j["wall_seconds"] = nullptr;
+  j["max_steps"] = spec.max_steps;
+  j["dt"] = spec.dt;
+  j["world_file"] = spec.source;
+  if (r.block) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::object();
+    put_facts(b, *r.block);
+    j[r.block->name] = b;
+  }
+  // Who makes the capture (sim/capture_block.h): every hunting world, null facts unless captured.
+  if (r.capture) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::object();
+    put_facts(b, *r.capture);
+    j[r.capture->name] = b;
+  }
+  // The world's narrative judged on this run (sim/narratives.h): its facts, then why.
+  if (r.narrative) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::object();
+    b["name"] = spec.narrative;
+    put_facts(b, *r.narrative);
+    b["why"] = r.narrative_why;
+    j[r.narrative->name] = b;
+  }
+  j["team_params"] = params_json(spec.team.params);
+  j["evader_params"] = params_json(spec.evader_strategy.params);
+  return j.dump(2) + "\n";
+}
+
+}  // namespace hunt
