@@ -31,6 +31,7 @@
 #include "apps/point_aggregate.h"
 #include "apps/summary.h"
 #include "apps/sweep_identity.h"
+#include "apps/temp_names.h"
 #include "apps/trace_writer.h"
 #include "apps/trajectory_fingerprint.h"
 #include "core/sweep_spec.h"
@@ -57,7 +58,7 @@ extern "C" void on_signal(int sig) {
 }
 
 const char* kResultColumns =
-    "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,wall_seconds";
+    "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,wall_seconds";
 
 // `drawn`: the keys of the values randomize draws (random:KEY columns), in column order.
 std::string results_header(const SweepSpec& s, const std::vector<std::string>& drawn) {
@@ -70,15 +71,19 @@ std::string results_header(const SweepSpec& s, const std::vector<std::string>& d
 }
 
 // Where the fields of a results row are: point, the swept keys, the drawn values
-// (random:KEY), the eight fixed result columns (seed … fingerprint, wall_seconds), then the
-// recorded summary facts. No swept key can be named wall_seconds (it is not a world key), so
-// the last one found is the fixed column, and none contains ':', so random: columns are
-// told apart. Files from before the fingerprint column have seven fixed columns (so --merge
-// still reads them).
+// (random:KEY), the nine fixed result columns (seed … fingerprint, sweep_fingerprint,
+// wall_seconds), then the recorded summary facts. No swept key can be named wall_seconds (it
+// is not a world key), so the last one found is the fixed column, and none contains ':', so
+// random: columns are told apart. Files of older hunts have eight fixed columns (no
+// sweep_fingerprint) or seven (no fingerprint either): their rows are read, never trusted
+// to belong to a sweep.
 struct Layout {
-  size_t keys = 0, drawn = 0, fixed = 8, records = 0;
+  size_t keys = 0, drawn = 0, fixed = 9, records = 0;
   size_t seed() const { return 1 + keys + drawn; }
   size_t fields() const { return 1 + keys + drawn + fixed + records; }
+  // The row's sweep fingerprint (every row carries the identity of the sweep that ran it).
+  bool has_sweep() const { return fixed == 9; }
+  size_t sweep() const { return seed() + 7; }
 };
 
 Layout layout_of(const std::string& header) {
@@ -86,7 +91,9 @@ Layout layout_of(const std::string& header) {
   Layout l;
   for (size_t i = f.size(); i-- > 0;) {
     if (f[i] != "wall_seconds") continue;
-    l.fixed = i > 0 && f[i - 1] == "fingerprint" ? 8 : 7;
+    l.fixed = i > 1 && f[i - 1] == "sweep_fingerprint" && f[i - 2] == "fingerprint" ? 9
+              : i > 0 && f[i - 1] == "fingerprint"                                ? 8
+                                                                                  : 7;
     if (i < l.fixed) continue;
     for (size_t k = 1; k + l.fixed <= i; ++k) ++(f[k].rfind("random:", 0) == 0 ? l.drawn : l.keys);
     l.records = f.size() - i - 1;
@@ -138,7 +145,11 @@ void sort_rows(std::vector<Row>& rows) {
   });
 }
 
-Row parse_row(const std::string& line, const Layout& layout, const std::string& where) {
+// `sweep`: the fingerprint the row must carry ("" = any). A row of another sweep (a
+// results.csv put beside another sweep's sweep.json, or rows appended by hand) is refused
+// rather than counted with this one's.
+Row parse_row(const std::string& line, const Layout& layout, const std::string& where,
+              const std::string& sweep) {
   const std::vector<std::string> f = csv_split(line);
   const size_t want = layout.fields();
   if (f.size() != want)
@@ -151,6 +162,10 @@ Row parse_row(const std::string& line, const Layout& layout, const std::string& 
   } catch (const std::exception&) {
     throw UsageError(where + ": malformed results row: " + line);
   }
+  if (!sweep.empty() && layout.has_sweep() && f[layout.sweep()] != sweep)
+    throw UsageError(where + ": the row of grid point " + f[0] + ", seed " + f[layout.seed()] +
+                     " was run by another sweep (sweep_fingerprint " + f[layout.sweep()] + ", not " + sweep +
+                     "): results of different experiments are never mixed");
   r.line = line;
   return r;
 }
@@ -341,7 +356,7 @@ WorldSpec episode_world(const WorldTemplate& point, uint64_t seed) {
 
 std::string result_line(const SweepSpec& s, const std::vector<std::string>& drawn, size_t point,
                         uint64_t seed, const WorldSpec& spec, const EpisodeResult& r,
-                        bool reproducible) {
+                        const std::string& sweep_fingerprint, bool reproducible) {
   std::string l = std::to_string(point);
   for (const auto* v : s.point(point)) l += "," + csv_field(v->text);
   for (const auto& k : drawn) {
@@ -358,7 +373,7 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
   if (std::isfinite(r.min_clearance)) l += fmt_double(r.min_clearance);
   l += ",";
   if (r.fingerprint) l += fingerprint_hex(*r.fingerprint);
-  l += ",";
+  l += "," + sweep_fingerprint + ",";
   if (!reproducible) l += fmt_double(r.wall_seconds);
   for (const auto& rec : s.record) {
     l += ",";
@@ -417,7 +432,7 @@ int merge_command(const BatchOptions& o) {
     const Layout lay = layout_of(header);
     std::set<std::pair<size_t, uint64_t>> own;
     for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], lay, p.string());
+      const Row r = parse_row(lines[i], lay, p.string(), ids.back().fingerprint);
       const auto key = std::make_pair(r.point, r.seed);
       own.insert(key);
       const auto it = rows.find(key);
@@ -435,6 +450,7 @@ int merge_command(const BatchOptions& o) {
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out " + o.out + ": " + ec.message());
   const OutputLock lock = OutputLock::acquire(o.out);  // no batch or other merge writes there meanwhile
+  remove_stale_temps(lock);  // what a merge killed before its rename left
   const std::string results = sorted_results(header, all);
   // The merged directory is the whole sweep (shard 0/1): `--resume` finishes a partial one.
   SweepIdentity merged = ids.front();
@@ -506,8 +522,12 @@ void validate_sweep_file(const std::string& path, const std::string& out) {
   std::error_code ec;
   if (!out.empty() && fs::exists(results, ec)) {
     const std::string header = results_header(sweep, drawn);
-    require_header(complete_lines(read_all(results), nullptr), header, results);
-    require_same_sweep(out, sweep_identity(sweep, points, header, 0, 1));
+    const std::vector<std::string> lines = complete_lines(read_all(results), nullptr);
+    require_header(lines, header, results);
+    const SweepIdentity id = sweep_identity(sweep, points, header, 0, 1);
+    require_same_sweep(out, id);
+    const Layout lay = layout_of(header);
+    for (size_t i = 1; i < lines.size(); ++i) parse_row(lines[i], lay, results.string(), id.fingerprint);
   }
 }
 
@@ -562,6 +582,8 @@ int batch_command(const BatchOptions& o) {
   // One writer per directory, taken before looking at what is there: a second run or shard
   // into it is refused (exit 2) rather than interleaving its rows with this one's.
   const OutputLock lock = OutputLock::acquire(out.string());
+  // Temporaries a killed batch left, here and in traces/*/ (their processes are gone: we hold the lock).
+  remove_stale_temps(lock, /*recursive=*/true);
 
   // Which episodes are already done (--resume), repairing a torn last row.
   std::set<std::pair<size_t, uint64_t>> done;
@@ -575,7 +597,7 @@ int batch_command(const BatchOptions& o) {
     require_header(lines, header, results_path);  // the columns first: an older file says so
     require_same_sweep(out, identity);            // then only this sweep's own rows go on
     for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], lay, results_path.string());
+      const Row r = parse_row(lines[i], lay, results_path.string(), identity.fingerprint);
       done.insert({r.point, r.seed});
     }
     if (complete < text.size()) fs::resize_file(results_path, complete);  // a torn row
@@ -656,7 +678,7 @@ int batch_command(const BatchOptions& o) {
           r = run_episode(spec, nullptr, &g_abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no row
         }
-        const std::string line = result_line(sweep, drawn, j.point, j.seed, spec, r, o.reproducible);
+        const std::string line = result_line(sweep, drawn, j.point, j.seed, spec, r, identity.fingerprint, o.reproducible);
         {
           std::lock_guard<std::mutex> lock(write_mu);
           // One write() per row: a crash loses at most the in-flight episodes.
@@ -716,7 +738,7 @@ int batch_command(const BatchOptions& o) {
     std::set<std::pair<size_t, uint64_t>> seen;
     const std::vector<std::string> lines = complete_lines(read_all(results_path), nullptr);
     for (size_t i = 1; i < lines.size(); ++i) {
-      Row r = parse_row(lines[i], lay, results_path.string());
+      Row r = parse_row(lines[i], lay, results_path.string(), identity.fingerprint);
       if (seen.insert({r.point, r.seed}).second) all.push_back(std::move(r));
     }
   }

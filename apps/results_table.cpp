@@ -29,6 +29,7 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
   };
   const size_t outcome = *col("outcome", true), steps = *col("steps", true), wall = *col("wall_seconds", true);
   const std::optional<size_t> fingerprint = col("fingerprint", false);
+  const std::optional<size_t> sweep_fingerprint = col("sweep_fingerprint", false);
   std::vector<size_t> keys;
   ResultsTable t;
   for (size_t i = 1; i < seed; ++i)
@@ -59,6 +60,15 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
     for (size_t k : keys) e.keys.push_back(f[k]);
     e.outcome = f[outcome];
     if (fingerprint) e.fingerprint = f[*fingerprint];
+    // One file, one experiment: rows of two sweeps (files concatenated or appended by hand)
+    // would be summarised as if they were one sample.
+    if (sweep_fingerprint) {
+      if (t.sweep_fingerprint.empty()) t.sweep_fingerprint = f[*sweep_fingerprint];
+      if (f[*sweep_fingerprint] != t.sweep_fingerprint)
+        throw UsageError(where + ": rows of more than one sweep (sweep_fingerprint " + t.sweep_fingerprint +
+                         " and " + f[*sweep_fingerprint] + " at line " + std::to_string(l + 1) +
+                         "): results of different experiments are never summarised together");
+    }
     t.episodes.push_back(std::move(e));
   }
   std::stable_sort(t.episodes.begin(), t.episodes.end(), [](const auto& a, const auto& b) {

@@ -24,6 +24,9 @@ struct ResultsTable {
   // random:… (per-episode draws, different in every row, not grid coordinates).
   std::vector<std::string> key_names;
   bool has_fingerprint = false;
+  // The sweep every row was run by (results.csv's sweep_fingerprint column; "" in files of
+  // older hunts). A file whose rows name two sweeps is refused.
+  std::string sweep_fingerprint;
   // The recorded summary facts (the sweep's `record:`), the columns after wall_seconds.
   std::vector<std::string> fact_names;
   std::vector<Episode> episodes;  // by grid point, then seed
@@ -31,7 +34,8 @@ struct ResultsTable {
 
 // Parses results.csv text. A row whose field count differs from the header's (a torn last
 // row) is skipped, as is an unterminated last line. Throws UsageError naming `where` for a
-// header without point/seed/outcome/steps/wall_seconds or an unreadable number.
+// header without point/seed/outcome/steps/wall_seconds, an unreadable number, or rows of
+// more than one sweep.
 ResultsTable read_results_table(const std::string& csv, const std::string& where);
 
 // Success ends an episode early: captured, or goal_reached for goal-seeking teams.

@@ -1,6 +1,8 @@
 #include "render/png_writer.h"
 
+#include <fcntl.h>
 #include <png.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -111,22 +113,46 @@ std::vector<uint8_t> encode_png(const Image& img, const PngOptions& opt) {
   return out;
 }
 
+namespace {
+
+// Read once, before main, while the process has one thread: umask() sets it to read it, and
+// frames are written from several threads.
+const mode_t g_umask = [] {
+  const mode_t m = ::umask(022);
+  ::umask(m);
+  return m;
+}();
+
+}  // namespace
+
 void write_file_replace(const std::string& path, const void* data, size_t size) {
   const std::filesystem::path p(path);
-  const std::string tmp =
-      (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot create " + tmp + ": " + std::strerror(errno));
-  const bool ok = std::fwrite(data, 1, size, f) == size;
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(e));
+  // DIR/.NAME.tmp.PID.XXXXXX, the hidden name every hunt output is prepared under (so the
+  // next command that locks DIR removes one a killed process left); mkostemp creates it with
+  // O_EXCL, so a name planted in advance, or a symlink to another file, is never written.
+  std::string templ =
+      (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(::getpid()) + ".XXXXXX")).string();
+  const int fd = ::mkostemp(templ.data(), O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot create a file beside " + path + ": " + std::strerror(errno));
+  const std::string tmp = templ;
+  ::fchmod(fd, 0666 & ~g_umask);  // mkostemp made it 0600; give it the mode creat() would
+  const char* bytes = static_cast<const char*>(data);
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, bytes + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<size_t>(n);
+  }
+  const int write_errno = errno;
+  const bool closed = ::close(fd) == 0;
+  if (done != size || !closed) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(done != size ? write_errno : errno));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int e = errno;
-    std::remove(tmp.c_str());
+    ::unlink(tmp.c_str());
     throw std::runtime_error("cannot rename into " + path + ": " + std::strerror(e));
   }
 }

@@ -211,16 +211,17 @@ TEST(Batch, RecordedSummaryFactsAreColumns) {
   std::string head;
   std::getline(ss, head);
   EXPECT_EQ(head, "point,team.params.L_goal,seed,outcome,steps,capture_step,collisions,min_clearance,"
-                  "fingerprint,wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
+                  "fingerprint,sweep_fingerprint,wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
   int n = 0;
   for (std::string l; std::getline(ss, l); ++n) {
     const auto f = hunt::csv_split(l);
-    ASSERT_EQ(f.size(), 13u) << l;
+    ASSERT_EQ(f.size(), 14u) << l;
     EXPECT_EQ(f[8].size(), 16u) << l;                       // the trajectory fingerprint
-    EXPECT_LT(std::stod(f[10]), 0.0) << l;                  // Theorem 1: M < 0 throughout
-    EXPECT_EQ(f[11].find('.'), std::string::npos) << l;     // an integer fact
-    if (f[3] == "goal_reached") EXPECT_FALSE(f[12].empty()) << l;
-    else EXPECT_TRUE(f[12].empty()) << l;                   // null: never reached
+    EXPECT_EQ(f[9].size(), 16u) << l;                       // the sweep's fingerprint
+    EXPECT_LT(std::stod(f[11]), 0.0) << l;                  // Theorem 1: M < 0 throughout
+    EXPECT_EQ(f[12].find('.'), std::string::npos) << l;     // an integer fact
+    if (f[3] == "goal_reached") EXPECT_FALSE(f[13].empty()) << l;
+    else EXPECT_TRUE(f[13].empty()) << l;                   // null: never reached
   }
   EXPECT_EQ(n, 4);
   EXPECT_NE(res.find(",timeout,"), std::string::npos);      // L_goal 9 is out of reach in 3.7 s

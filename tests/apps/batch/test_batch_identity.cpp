@@ -245,3 +245,53 @@ TEST(BatchIdentity, SecondWriterIntoOneDirectoryIsRefused) {
   EXPECT_NE(p.out.find((d / "o").string()), std::string::npos) << p.out;
   EXPECT_EQ(line_count(d / "o/results.csv"), 1u);  // the first one's header, no row of either
 }
+
+// Every results row names the sweep that ran it (sweep_fingerprint), so rows of another
+// experiment are refused even where a sweep.json would let them through: results.csv
+// files swapped between directories, or rows appended from another sweep's file.
+TEST(BatchIdentity, RowsOfAnotherSweepAreRefusedWhereverTheyTurnUp) {
+  TempDir d;
+  spit(d / "a.yaml", sweep_text("20"));
+  spit(d / "b.yaml", sweep_text("25"));  // the same columns, another grid value
+  const std::string a = (d / "a.yaml").string(), b = (d / "b.yaml").string();
+  ASSERT_EQ(run_hunt("batch " + a + " --quiet --reproducible --out " + (d / "A").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + b + " --quiet --reproducible --out " + (d / "B").string()).status, 0);
+  const std::string sweep_b = slurp(d / "B/sweep.json");
+  const std::string fp_b = sweep_b.substr(sweep_b.find("\"fingerprint\": \"") + 16, 16);
+  const std::string rows_a = slurp(d / "A/results.csv");
+  ASSERT_NE(rows_a.find(",sweep_fingerprint,"), std::string::npos);
+  ASSERT_EQ(rows_a.find(fp_b), std::string::npos);  // A's rows carry A's fingerprint
+  // B's directory with A's results in it: --resume of B refuses, naming both fingerprints.
+  fs::create_directories(d / "X");
+  spit(d / "X/sweep.json", sweep_b);
+  spit(d / "X/results.csv", rows_a);
+  const Snapshot before = snapshot(d / "X");
+  {
+    const Proc p = run_hunt("batch " + b + " --quiet --reproducible --resume --out " + (d / "X").string());
+    EXPECT_EQ(p.status, 2) << p.out;
+    EXPECT_NE(p.out.find("another sweep"), std::string::npos) << p.out;
+    EXPECT_NE(p.out.find(fp_b), std::string::npos) << p.out;
+    EXPECT_EQ(slurp(d / "X/results.csv"), before.results);
+    EXPECT_EQ(slurp(d / "X/sweep.json"), before.sweep);
+  }
+  // The same directory as one shard of a merge: refused, nothing written.
+  {
+    const Proc p = run_hunt("batch --merge " + (d / "X").string() + " --allow-partial --quiet --out " +
+                            (d / "m").string());
+    EXPECT_EQ(p.status, 2) << p.out;
+    EXPECT_NE(p.out.find("another sweep"), std::string::npos) << p.out;
+    EXPECT_FALSE(fs::exists(d / "m/results.csv"));
+  }
+  // Rows of two sweeps in one file: hunt stats will not summarise them as one sample.
+  std::string mixed = slurp(d / "B/results.csv");
+  mixed += rows_a.substr(rows_a.find('\n') + 1);
+  fs::create_directories(d / "M");
+  spit(d / "M/results.csv", mixed);
+  {
+    const Proc p = run_hunt("stats " + (d / "M").string());
+    EXPECT_EQ(p.status, 2) << p.out;
+    EXPECT_NE(p.out.find("more than one sweep"), std::string::npos) << p.out;
+  }
+  // Each file on its own is fine.
+  EXPECT_EQ(run_hunt("stats " + (d / "A").string()).status, 0);
+}

@@ -511,3 +511,23 @@ TEST(OutputSafety, StaleTempsInSubdirectoriesAreRemovedWhenAsked) {
   EXPECT_FALSE(fs::exists(d / "traces/p0_s1" / stale));
   EXPECT_TRUE(fs::is_directory(d / "traces/p0_s1"));
 }
+
+TEST(OutputSafety, BatchRemovesTheTempsOfAKilledBatchHereAndInItsTraces) {
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  wait_status(dead);
+  TempDir d;
+  spit(d / "s.yaml", "name: t\nworld: " + world("greedy_arena.yaml") +
+                         "\nset: [max_steps=40]\ngrid: {team.params.tau_deg: [5]}\nseeds: [1, 2]\n");
+  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --traces --out " + (d / "o").string();
+  ASSERT_EQ(run_hunt(cmd).status, 0);
+  // What a batch killed with SIGKILL mid-write leaves: a results.csv temp and a trace temp.
+  const std::string tag = ".tmp." + std::to_string(dead) + ".abcdef";
+  spit(d / "o" / (".results.csv" + tag), "x");
+  spit(d / "o/traces/p0_s1" / (".trace.csv" + tag), "x");
+  const Proc p = run_hunt(cmd + " --resume");
+  ASSERT_EQ(p.status, 0) << p.out;
+  EXPECT_FALSE(fs::exists(d / "o" / (".results.csv" + tag)));
+  EXPECT_FALSE(fs::exists(d / "o/traces/p0_s1" / (".trace.csv" + tag)));
+  EXPECT_TRUE(fs::exists(d / "o/traces/p0_s1/trace.csv"));
+}
