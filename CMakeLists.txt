@@ -14,7 +14,15 @@ option(HUNT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(HUNT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUNT_BUILD_BENCH "Build the Google Benchmark programs (bench/)" ON)
 option(HUNT_BUILD_FUZZ "Build the libFuzzer targets (fuzz/; needs clang: preset `fuzz`)" OFF)
-option(HUNT_PCH "Precompile the Standard Library and Eigen headers (a clean build takes half as long)" ON)
+# Precompiled headers speed a clean build (CI's) but defeat ccache, which then misses on
+# every file: off by default when ccache is the compiler launcher.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(HUNT_PCH_DEFAULT OFF)
+else()
+  set(HUNT_PCH_DEFAULT ON)
+endif()
+option(HUNT_PCH "Precompile the Standard Library and Eigen headers (a clean build takes a fifth less)"
+       ${HUNT_PCH_DEFAULT})
 
 # -ffp-contract=off: fused multiply-adds would change results between machines
 # (the same seed must give the same bytes everywhere); never -march=native, for the same reason.
@@ -143,11 +151,20 @@ if(HUNT_BUILD_TESTS)
       # Under the sanitizers a process start is costly and the figure tests share the runs
       # they draw within one process, so each program runs as a few gtest shards instead
       # of a process per test (a failure still prints the failing test's output).
-      foreach(shard RANGE 0 ${HUNT_SANITIZE_SHARDS_LAST})
+      # The long programs get more shards and a COST (seconds a shard takes, measured), so
+      # ctest starts them first and both jobs stay busy to the end, even on a fresh tree
+      # with no timings of its own yet.
+      set(shards 2)
+      set(cost 5)
+      if(DEFINED HUNT_SANITIZE_SHARDS_${name})
+        list(GET HUNT_SANITIZE_SHARDS_${name} 0 shards)
+        list(GET HUNT_SANITIZE_SHARDS_${name} 1 cost)
+      endif()
+      math(EXPR last "${shards} - 1")
+      foreach(shard RANGE 0 ${last})
         add_test(NAME ${name}.shard${shard} COMMAND ${name} --gtest_brief=1
                  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-        math(EXPR shards "${HUNT_SANITIZE_SHARDS_LAST} + 1")
-        set_tests_properties(${name}.shard${shard} PROPERTIES TIMEOUT 1500
+        set_tests_properties(${name}.shard${shard} PROPERTIES TIMEOUT 1500 COST ${cost}
           ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}")
       endforeach()
     else()
@@ -155,7 +172,12 @@ if(HUNT_BUILD_TESTS)
                            DISCOVERY_TIMEOUT 60)
     endif()
   endfunction()
-  set(HUNT_SANITIZE_SHARDS_LAST 1)  # two shards per test program
+  # Under the sanitizers: shards and seconds per shard of the long programs (others: 2, 5).
+  set(HUNT_SANITIZE_SHARDS_test_render 6 25)
+  set(HUNT_SANITIZE_SHARDS_test_apps_batch 4 20)
+  set(HUNT_SANITIZE_SHARDS_test_apps 4 17)
+  set(HUNT_SANITIZE_SHARDS_test_apps_output_safety 2 12)
+  set(HUNT_SANITIZE_SHARDS_test_strategies_bcsla 2 8)
   # `hunt view` in a real browser: headless Chromium driven by puppeteer-core (installed by
   # scripts/setup.sh into tests/browser/node_modules). A missing one fails the test (it is
   # never skipped: the setup installs them).
@@ -164,7 +186,7 @@ if(HUNT_BUILD_TESTS)
     add_test(NAME browser_view
              COMMAND ${HUNT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/view_test.mjs
                      --hunt $<TARGET_FILE:hunt> --source ${CMAKE_CURRENT_SOURCE_DIR})
-    set_tests_properties(browser_view PROPERTIES TIMEOUT 300)
+    set_tests_properties(browser_view PROPERTIES TIMEOUT 300 COST 30)
   else()
     add_test(NAME browser_view COMMAND sh -c "echo 'browser_view: no node on PATH (run scripts/setup.sh)'; exit 1")
   endif()

@@ -2,8 +2,13 @@
 # Builds the libFuzzer targets (fuzz/, configure preset `fuzz`: clang, ASan + UBSan with
 # float-cast-overflow) if needed and runs each for SECONDS (default 60), one after another.
 #
-#   scripts/fuzz.sh [SECONDS] [TARGET...]     TARGET: world_loader, set_overrides,
-#                                             sweep_parser, trace_reader, simulation
+#   scripts/fuzz.sh [--build DIR] [SECONDS] [TARGET...]
+#                                   TARGET: world_loader, set_overrides, sweep_parser,
+#                                   trace_reader, simulation
+#
+# --build DIR uses the targets of another configured tree that has them (the `debug` preset
+# builds them beside the sanitizer tests, so the test script compiles the project once for
+# both), building them there if needed; default: build/fuzz with the `fuzz` preset.
 #
 # Each target starts from its seed corpus (fuzz/corpus/<target>/, plus worlds/ or sweeps/)
 # and keeps what it learns in build/fuzz/corpus/<target>/; an input that crashes, aborts,
@@ -12,19 +17,33 @@
 # log beside it. Prints per target the executions and findings; exits 1 on any finding.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+usage() { echo "usage: scripts/fuzz.sh [--build DIR] [SECONDS] [TARGET...]" >&2; exit 2; }
+B=build/fuzz
+own_tree=1
+if [ "${1:-}" = "--build" ]; then
+  [ -n "${2:-}" ] || usage
+  B="${2%/}"
+  own_tree=0
+  shift 2
+fi
 SECONDS_EACH="${1:-60}"
 shift || true
-case "$SECONDS_EACH" in '' | *[!0-9]*) echo "usage: scripts/fuzz.sh [SECONDS] [TARGET...]" >&2; exit 2 ;; esac
+case "$SECONDS_EACH" in '' | *[!0-9]*) usage ;; esac
 TIMEOUT="${HUNT_FUZZ_TIMEOUT:-10}"
-B=build/fuzz
 
-launcher=()
-if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-mkdir -p "$B"
-if [ ! -f "$B/build.ninja" ]; then
-  cmake --preset fuzz "${launcher[@]}" >"$B/configure.log" 2>&1 || { cat "$B/configure.log"; exit 2; }
+if [ "$own_tree" -eq 1 ]; then
+  launcher=()
+  if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+  mkdir -p "$B"
+  if [ ! -f "$B/build.ninja" ]; then
+    cmake --preset fuzz "${launcher[@]}" >"$B/configure.log" 2>&1 || { cat "$B/configure.log"; exit 2; }
+  fi
+elif [ ! -f "$B/build.ninja" ]; then
+  echo "fuzz: $B is not a configured build tree (cmake --preset debug)" >&2
+  exit 2
 fi
-nice cmake --build "$B" --target hunt_fuzz -j "$(nproc)" >"$B/build.log" 2>&1 || { tail -n 40 "$B/build.log"; exit 2; }
+mkdir -p "$B"
+nice cmake --build "$B" --target hunt_fuzz -j "$(nproc)" >"$B/fuzz-build.log" 2>&1 || { tail -n 40 "$B/fuzz-build.log"; exit 2; }
 
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then targets=(world_loader set_overrides sweep_parser trace_reader simulation); fi

@@ -7,13 +7,16 @@ cd "$(dirname "$0")/.."
 ./scripts/build.sh release
 ctest --preset release
 # Beyond ctest: the Slurm example on a real one-node cluster (root: it starts the daemons),
-# GNU parallel with a killed and rerun shard, and every fuzz target for a few seconds
-# (scripts/fuzz.sh; longer runs: scripts/fuzz.sh 600).
+# and GNU parallel with a killed and rerun shard.
 if [ "$(id -u)" -eq 0 ]; then bash tests/cluster/slurm_test.sh --hunt build/release/hunt
 else sudo bash tests/cluster/slurm_test.sh --hunt build/release/hunt; fi
 bash tests/cluster/parallel_test.sh --hunt build/release/hunt
-./scripts/fuzz.sh 5
 if [ "${1:-}" = "--sanitize" ]; then
+  # One clang tree for the sanitizer suite and the libFuzzer targets: every fuzz target runs
+  # for a few seconds from its corpus (longer runs: scripts/fuzz.sh 600).
   ./scripts/build.sh debug
+  ./scripts/fuzz.sh --build build/debug 5
   ctest --preset debug
+else
+  ./scripts/fuzz.sh 5
 fi
