@@ -70,6 +70,12 @@ EpisodeResult LiveEpisode::result() const {
   r.robots = static_cast<int>(spec_.robots.size());
   for (const auto& a : s.agents)
     if (a.role == Role::Robot && a.failed) r.failed_robots.push_back(a.id);
+  for (size_t k = 0; k < spec_.events.size(); ++k) {
+    const Event& e = spec_.events[k];
+    if (e.kind != Event::Kind::TeleportEvader) continue;
+    const int at = k < s.event_applied_at.size() ? s.event_applied_at[k] : 0;
+    r.teleports.push_back({e.at, e.position, at > 0 ? std::optional<int>(at) : std::nullopt});
+  }
   r.collisions = s.collisions;
   r.min_clearance = s.min_clearance;
   r.block = parts_->team->summary_block();

@@ -22,6 +22,14 @@ struct EpisodeResult {
   std::optional<int> capture_step;
   int robots = 0;
   std::vector<int> failed_robots;
+  // Each scripted teleport (world order): its tick, target and the tick it happened, later
+  // when a robot stood on the target (nullopt: never within the run, or overtaken by a later one).
+  struct Teleport {
+    int at = 0;
+    Vec2 target = Vec2::Zero();
+    std::optional<int> applied_at;
+  };
+  std::vector<Teleport> teleports;
   int collisions = 0;
   double min_clearance = 0.0;  // +inf when nothing ever came within sensing range
   double wall_seconds = 0.0;

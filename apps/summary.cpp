@@ -46,6 +46,19 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
   else j["capture_step"] = nullptr;
   j["robots"] = r.robots;
   j["failed_robots"] = r.failed_robots;
+  // Scripted teleports and when they happened (a robot on the target delays one).
+  if (!r.teleports.empty()) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const auto& t : r.teleports) {
+      nlohmann::ordered_json e = nlohmann::ordered_json::object();
+      e["at"] = t.at;
+      e["target"] = {t.target.x(), t.target.y()};
+      if (t.applied_at) e["applied_at"] = *t.applied_at;
+      else e["applied_at"] = nullptr;
+      list.push_back(e);
+    }
+    j["teleports"] = list;
+  }
   j["collisions"] = r.collisions;
   if (std::isfinite(r.min_clearance)) j["min_clearance"] = r.min_clearance;
   else j["min_clearance"] = nullptr;  // nothing ever came within sensing range

@@ -82,6 +82,7 @@ Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts par
     state_.robot_rng.emplace_back(seed, static_cast<uint64_t>(r.id));
   }
   state_.agents.push_back(initial_state(spec.evader));
+  state_.event_applied_at.assign(spec.events.size(), 0);
   state_.evader_rng = Rng(seed, kEvaderStream);
   for (int i = 0; i < n; ++i) robot_index_.emplace(spec.robots[i].id, i);
   scans_.assign(n + 1, empty_scan(0.0));
@@ -153,13 +154,27 @@ Motion Simulation::slip(int i, const Motion& m, double radius, double& drift) {
   return x;
 }
 
+bool Simulation::evader_fits_at(const Vec2& p) const {
+  for (size_t i = 0; i < spec_.robots.size(); ++i)
+    if ((state_.agents[i].pose.p - p).norm() < spec_.robots[i].radius + spec_.evader.radius) return false;
+  return true;
+}
+
 void Simulation::apply_events() {
   const int t = state_.tick + 1;
-  for (const auto& e : spec_.events) {
-    if (e.at != t) continue;
+  for (size_t k = 0; k < spec_.events.size(); ++k) {
+    const Event& e = spec_.events[k];
+    if (state_.event_applied_at[k] != 0 || e.at > t) continue;
     if (e.kind == Event::Kind::TeleportEvader) {
+      // A hand cannot put the evader where a robot is: the teleport waits until the
+      // target disc is free of every robot (the loader refuses targets on obstacles, walls
+      // and starting poses; only the robots move). summary.json says when it happened.
+      if (!evader_fits_at(e.position)) continue;
       parts_.physics->teleport(state_.evader_index(), e.position);
       state_.agents.back().pose.p = e.position;
+      for (size_t j = 0; j < k; ++j)  // an earlier one still waiting is overtaken, not applied after
+        if (spec_.events[j].kind == Event::Kind::TeleportEvader && state_.event_applied_at[j] == 0)
+          state_.event_applied_at[j] = -1;
     } else {
       for (size_t i = 0; i < spec_.robots.size(); ++i)
         if (spec_.robots[i].id == e.robot && !state_.agents[i].failed) {
@@ -167,6 +182,7 @@ void Simulation::apply_events() {
           parts_.physics->freeze(static_cast<int>(i));
         }
     }
+    state_.event_applied_at[k] = t;
   }
   for (size_t i = 0; i < spec_.robots.size(); ++i) {
     const auto& f = spec_.robots[i].fail_at;

@@ -84,6 +84,8 @@ class Simulation {
 
  private:
   void apply_events();
+  // No robot's disc overlaps the evader's at p (where a scripted teleport would put it).
+  bool evader_fits_at(const Vec2& p) const;
   void fill_team_view(TeamView& v) const;
   void sense();
   Motion plan_motion(int agent, const Command& cmd, bool local_frame) const;

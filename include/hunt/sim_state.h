@@ -31,6 +31,10 @@ struct SimState {
   std::optional<int> capture_step;
   int collisions = 0;               // contacts Box2D reported (agent–agent, agent–obstacle)
   double min_clearance = std::numeric_limits<double>::infinity();
+  // Per scripted event (WorldSpec::events, in their order): the tick it was applied, 0 while
+  // it waits (a teleport onto a robot waits until the spot is free), -1 when a later
+  // teleport came first and replaced it.
+  std::vector<int> event_applied_at;
   std::vector<Rng> robot_rng;       // one stream per robot, keyed by its id
   Rng evader_rng;
 
