@@ -193,11 +193,20 @@ if(HUNT_BUILD_TESTS)
       # Under the sanitizers a process start is costly and the figure tests share the runs
       # they draw within one process, so each program runs as a few gtest shards instead
       # of a process per test (a failure still prints the failing test's output).
-      foreach(shard RANGE 0 ${HUNT_SANITIZE_SHARDS_LAST})
+      # The long programs get more shards and a COST (seconds a shard takes, measured), so
+      # ctest starts them first and both jobs stay busy to the end, even on a fresh tree
+      # with no timings of its own yet.
+      set(shards 2)
+      set(cost 5)
+      if(DEFINED HUNT_SANITIZE_SHARDS_${name})
+        list(GET HUNT_SANITIZE_SHARDS_${name} 0 shards)
+        list(GET HUNT_SANITIZE_SHARDS_${name} 1 cost)
+      endif()
+      math(EXPR last "${shards} - 1")
+      foreach(shard RANGE 0 ${last})
         add_test(NAME ${name}.shard${shard} COMMAND ${name} --gtest_brief=1
                  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-        math(EXPR shards "${HUNT_SANITIZE_SHARDS_LAST} + 1")
-        set_tests_properties(${name}.shard${shard} PROPERTIES TIMEOUT 1500
+        set_tests_properties(${name}.shard${shard} PROPERTIES TIMEOUT 1500 COST ${cost}
           ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}")
       endforeach()
     else()
@@ -205,7 +214,12 @@ if(HUNT_BUILD_TESTS)
                            DISCOVERY_TIMEOUT 60)
     endif()
   endfunction()
-  set(HUNT_SANITIZE_SHARDS_LAST 1)  # two shards per test program
+  # Under the sanitizers: shards and seconds per shard of the long programs (others: 2, 5).
+  set(HUNT_SANITIZE_SHARDS_test_render 6 25)
+  set(HUNT_SANITIZE_SHARDS_test_apps_batch 4 20)
+  set(HUNT_SANITIZE_SHARDS_test_apps 4 17)
+  set(HUNT_SANITIZE_SHARDS_test_apps_output_safety 2 12)
+  set(HUNT_SANITIZE_SHARDS_test_strategies_bcsla 2 8)
   # `hunt view` in a real browser: headless Chromium driven by puppeteer-core (installed by
   # scripts/setup.sh into tests/browser/node_modules). A missing one fails the test (it is
   # never skipped: the setup installs them).
@@ -214,7 +228,7 @@ if(HUNT_BUILD_TESTS)
     add_test(NAME browser_view
              COMMAND ${HUNT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/view_test.mjs
                      --hunt $<TARGET_FILE:hunt> --source ${CMAKE_CURRENT_SOURCE_DIR})
-    set_tests_properties(browser_view PROPERTIES TIMEOUT 300)
+    set_tests_properties(browser_view PROPERTIES TIMEOUT 300 COST 30)
   else()
     add_test(NAME browser_view COMMAND sh -c "echo 'browser_view: no node on PATH (run scripts/setup.sh)'; exit 1")
   endif()

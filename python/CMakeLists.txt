@@ -57,11 +57,20 @@ if(HUNT_BUILD_TESTS)
   if(HUNT_SANITIZE)
     # The interpreter is not instrumented: the sanitizer runtimes are preloaded so they come
     # first, and leak checking is off (what the interpreter keeps at exit is not ours to judge).
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                    OUTPUT_VARIABLE HUNT_ASAN_RT OUTPUT_STRIP_TRAILING_WHITESPACE)
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
-                    OUTPUT_VARIABLE HUNT_UBSAN_RT OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND HUNT_PY_TEST_ENV "LD_PRELOAD=${HUNT_ASAN_RT}:${HUNT_UBSAN_RT}" ASAN_OPTIONS=detect_leaks=0)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      # clang's shared ASan runtime carries UBSan's handlers (and the coverage callbacks of
+      # the fuzz-instrumented libraries) too.
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                      OUTPUT_VARIABLE HUNT_ASAN_RT OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(HUNT_SANITIZER_PRELOAD "${HUNT_ASAN_RT}")
+    else()
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                      OUTPUT_VARIABLE HUNT_ASAN_RT OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                      OUTPUT_VARIABLE HUNT_UBSAN_RT OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(HUNT_SANITIZER_PRELOAD "${HUNT_ASAN_RT}:${HUNT_UBSAN_RT}")
+    endif()
+    list(APPEND HUNT_PY_TEST_ENV "LD_PRELOAD=${HUNT_SANITIZER_PRELOAD}" ASAN_OPTIONS=detect_leaks=0)
   endif()
   set_tests_properties(python_module PROPERTIES TIMEOUT 900 ENVIRONMENT "${HUNT_PY_TEST_ENV}")
 endif()

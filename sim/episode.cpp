@@ -106,10 +106,16 @@ EpisodeResult episode_result(const EpisodeParts& p) {
   r.robots = static_cast<int>(p.spec.robots.size());
   for (const auto& a : s.agents)
     if (a.role == Role::Robot && a.failed) r.failed_robots.push_back(a.id);
+  for (size_t k = 0; k < p.spec.events.size(); ++k) {
+    const Event& e = p.spec.events[k];
+    if (e.kind != Event::Kind::TeleportEvader) continue;
+    const int at = k < s.event_applied_at.size() ? s.event_applied_at[k] : 0;
+    r.teleports.push_back({e.at, e.position, at > 0 ? std::optional<int>(at) : std::nullopt});
+  }
   r.collisions = s.collisions;
   r.min_clearance = s.min_clearance;
   r.block = p.team->summary_block();
-  if (world_hunts(p.spec)) r.capture = capture_block(episode_capture_facts(p.spec, s, p.world));
+  if (p.sim->capture_applies()) r.capture = capture_block(episode_capture_facts(p.spec, s, p.world));
   if (p.log && p.fingerprint) {  // the log saw the run only if it recorded through front()
     const RunLog log = p.log->finish(r.outcome, r.capture_step);
     const NarrativeResult verdict = judge_narrative(p.spec.narrative, log, p.spec, r.block ? &*r.block : nullptr);
