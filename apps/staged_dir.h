@@ -1,7 +1,7 @@
 // A directory of outputs (frames) built under a hidden name beside its target and switched
 // in only when whole: an interrupted or failing render leaves the earlier frames as they were.
 //
-// The staging directory is DIR/.NAME.staging.PID.XXXXXX (mkdtemp; apps/temp_names.h), removed
+// The staging directory is DIR/.NAME.staging.PID.XXXXXX (mkdtemp; sim/temp_names.h), removed
 // by the destructor unless committed, by the SIGINT/SIGTERM handler while it lives, and by the
 // next run into DIR after a SIGKILL.
 #pragma once

@@ -1,4 +1,4 @@
-// Reads a saved trace.csv (apps/trace_writer.h) back, one step's rows at a time, without
+// Reads a saved trace.csv (sim/trace_writer.h) back, one step's rows at a time, without
 // loading the whole file. Every row must have as many columns as the header; a header that
 // ends with s0..s8 (`hunt run --trace-sensors`) has sensor columns, each a non-negative number
 // (or all nine empty). Every number must be finite and float-representable, integers in

@@ -1,5 +1,5 @@
 // A short episode of any world the loader accepts, through the code `hunt run` uses
-// (apps/episode.h: LiveEpisode, its recorders, the trace writer with sensor columns, the
+// (sim/episode.h: LiveEpisode, its recorders, the trace writer with sensor columns, the
 // fingerprint, summary.json and the resolved world.yaml), capped at kMaxTicks ticks. The
 // loader must reject whatever the physics cannot run: a world it accepts that aborts or
 // trips a sanitizer in Box2D, the strategies or the writers is a finding. The trace goes to

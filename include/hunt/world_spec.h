@@ -97,7 +97,7 @@ struct WorldSpec {
   std::string name;
   std::string description;
   std::string source;       // path of the world file it came from ("" if built in code)
-  // `narrative: NAME`: the paper's narrated run this world stands for (apps/narratives.h).
+  // `narrative: NAME`: the paper's narrated run this world stands for (sim/narratives.h).
   // The loader only checks that it is a non-empty string; the apps check the name and that
   // the world fits it, and judge every run against it. "" when the world names none.
   std::string narrative;

@@ -1,4 +1,4 @@
-// summary.json's `capture` block (apps/capture_block.h): who makes the capture, for every
+// summary.json's `capture` block (sim/capture_block.h): who makes the capture, for every
 // episode of a hunting world whether or not it names a narrative — the shipped bcsla_sim1
 // run gives the numbers docs/results-bcsla.md states, every fact is null without a capture,
 // the goal-seeking DDR team has no block, the narrative block's capture facts are the same

@@ -1,4 +1,4 @@
-// A world's `narrative: NAME` key (apps/narratives.h): kept by the loader with where it is
+// A world's `narrative: NAME` key (sim/narratives.h): kept by the loader with where it is
 // written, checked by the apps wherever a world is loaded to run (unknown names and worlds
 // lacking what the narrative names are errors at the key), written back by world.yaml, and
 // judged on every run into EpisodeResult and summary.json's `narrative` object.

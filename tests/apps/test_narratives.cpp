@@ -1,4 +1,4 @@
-// Narrative predicates (apps/narratives.h) over run logs (apps/run_log.h): the shipped
+// Narrative predicates (sim/narratives.h) over run logs (sim/run_log.h): the shipped
 // worlds and seeds give the verdicts the results docs state, hand-built logs make every
 // condition of every narrative fail on its own, and the capture geometry is checked on a
 // case with a known answer.

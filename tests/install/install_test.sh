@@ -84,6 +84,25 @@ set -e
 grep -q "$work/bad.yaml:[0-9]*:[0-9]*:" "$work/bad.log" || { cat "$work/bad.log"; fail "no file:line:col in the error"; }
 [ ! -e "$work/bad_out" ] || fail "a refused world left $work/bad_out"
 
+# The README's smallest project (its ```cmake and ```cpp blocks under "As a C++ library"),
+# built as written and run on a shipped world.
+first=$work/first
+mkdir -p "$first"
+awk -v dir="$first" '
+  /^## As a C\+\+ library/ { on = 1; next }
+  /^## / { on = 0 }
+  on && /^```cmake$/ { out = dir "/CMakeLists.txt"; next }
+  on && /^```cpp$/ { out = dir "/first.cpp"; next }
+  on && /^```$/ { out = ""; next }
+  out != "" { print > out }
+' "$src/README.md"
+[ -s "$first/CMakeLists.txt" ] && [ -s "$first/first.cpp" ] || fail "no cmake and cpp blocks in the README's C++ section"
+cmake -S "$first" -B "$first/build" "${generator[@]}" -DCMAKE_PREFIX_PATH="$prefix" >"$work/first.log" 2>&1 ||
+  { cat "$work/first.log"; fail "configuring the README's project failed"; }
+cmake --build "$first/build" >>"$work/first.log" 2>&1 || { cat "$work/first.log"; fail "building the README's project failed"; }
+"$first/build/first" "$src/worlds/bcsla_sim1.yaml" >"$work/first.out" 2>&1 || { cat "$work/first.out"; fail "the README's program failed"; }
+grep -qE '^captured at tick [0-9]+$' "$work/first.out" || { cat "$work/first.out"; fail "the README's program printed: $(cat "$work/first.out")"; }
+
 # The installed binary runs from the prefix (its RPATH finds libhunt_sim).
 "$prefix/bin/hunt" run "$src/worlds/greedy_open.yaml" --set max_steps=20 --quiet --out "$work/cli" ||
   fail "the installed hunt does not run"
