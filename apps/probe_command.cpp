@@ -45,6 +45,7 @@ int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err) {
   const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
 
   Episode episode(spec);
+  episode.parts().world.disable_snapshots();
   episode.step(o.step);
   const SimState& state = episode.state();
   if (state.tick < o.step)

@@ -84,6 +84,7 @@ int run_command(const RunOptions& o) {
     recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(), &writer);
   }
   Episode episode(spec);
+  episode.parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
   if (o.trace_sensors) writer.set_physics(&episode.parts().world);
   episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &writer);

@@ -7,6 +7,7 @@
 #include "hunt/registry.h"
 #include "sim/atomic_file.h"
 #include "sim/episode.h"
+#include "sim/episode_parts.h"
 #include "sim/made_dirs.h"
 #include "sim/output_lock.h"
 #include "sim/output_path.h"
@@ -35,6 +36,7 @@ void write_run(const WorldSpec& spec, const std::string& dir, bool with_timing) 
   TraceWriter writer(trace, cols.team, cols.evader, false);
   writer.set_byte_limit(trace_limit);
   Episode episode(spec);
+  episode.parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
   episode.set_recorder(&writer);
   episode.run();
 

@@ -1,4 +1,4 @@
-// Loads a world file (YAML, interface.md §1) into an immutable WorldSpec, applying
+// Loads a world file (YAML; docs/worlds.md) into an immutable WorldSpec, applying
 // `--set KEY=VALUE` overrides, filling the papers' defaults and rejecting every bad or
 // physically impossible input with file:line:column and the key path, including values
 // outside the engine's limits (core/engine_limits.h: what Box2D's float32 holds, bounded work).

@@ -5,6 +5,11 @@ import pathlib
 
 import pytest
 
+# Under the sanitizers ctest preloads the ASan runtime into this (uninstrumented) interpreter;
+# the `hunt` binaries the tests start carry their own, and a second one makes them exit 1.
+# A child interpreter that loads the module needs it back (SANITIZER_PRELOAD).
+SANITIZER_PRELOAD = os.environ.pop("LD_PRELOAD", None)
+
 SOURCE_DIR = pathlib.Path(os.environ.get("HUNT_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 HUNT_EXE = os.environ.get("HUNT_EXE", "")
 
