@@ -1,4 +1,4 @@
-// The `hunt` command line (interface.md §2). Exit status: 0 success (a timeout is a
+// The `hunt` command line. Exit status: 0 success (a timeout is a
 // result), 2 bad input or options (nothing written), 1 internal failure.
 #pragma once
 

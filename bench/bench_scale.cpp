@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "hunt/rng.h"
+#include "bench/no_capture_team.h"
 #include "core/simulation.h"
 #include "hunt/episode.h"
 #include "sim/episode_parts.h"
@@ -95,19 +96,6 @@ void per_robot_counters(benchmark::State& state, int n) {
       benchmark::Counter(static_cast<double>(state.iterations()) * n,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-
-// The team, except that the episode never ends in capture: steady ticks, not an episode's end.
-class NoCapture final : public hunt::TeamStrategy {
- public:
-  explicit NoCapture(std::unique_ptr<hunt::TeamStrategy> inner) : inner_(std::move(inner)) {}
-  ViewKind view_kind() const override { return inner_->view_kind(); }
-  bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
-  bool capture_applies() const override { return false; }
-  hunt::TeamDecision decide(const hunt::TeamView& v, hunt::RngStreams& rng) override { return inner_->decide(v, rng); }
-
- private:
-  std::unique_ptr<hunt::TeamStrategy> inner_;
-};
 
 // An episode of spec at seed 1 with that team.
 std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec) {

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bench/grid_world.h"
+#include "bench/no_capture_team.h"
 #include "core/simulation.h"
 #include "hunt/episode.h"
 #include "sim/episode_parts.h"
@@ -46,20 +47,6 @@ class SearchOnly final : public hunt::TeamStrategy {
     }
     return d;
   }
-};
-
-// The team, except that the episode never ends in capture: the benches measure steady ticks,
-// not an episode's end.
-class NoCapture final : public hunt::TeamStrategy {
- public:
-  explicit NoCapture(std::unique_ptr<hunt::TeamStrategy> inner) : inner_(std::move(inner)) {}
-  ViewKind view_kind() const override { return inner_->view_kind(); }
-  bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
-  bool capture_applies() const override { return false; }
-  hunt::TeamDecision decide(const hunt::TeamView& v, hunt::RngStreams& rng) override { return inner_->decide(v, rng); }
-
- private:
-  std::unique_ptr<hunt::TeamStrategy> inner_;
 };
 
 // An episode of spec at seed 1 with `team` (capture off); its simulation is ticked directly.

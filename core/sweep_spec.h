@@ -1,4 +1,4 @@
-// A sweep (interface.md §4): a base world, a grid over key paths (cartesian product) and/or
+// A sweep: a base world, a grid over key paths (cartesian product) and/or
 // a zip of paired lists, seeds, and free conditions drawn per seed (randomize). Every episode is identified by its grid point and seed.
 // Like WorldSpec, loaded once and never mutated.
 #pragma once

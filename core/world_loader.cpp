@@ -526,9 +526,8 @@ double read_param(const Ctx& ctx, const Val& v, const ParamInfo& p) {
   const std::string& s = v.node.Scalar();
   if (p.type == ParamInfo::Type::Integer && x != std::floor(x))
     ctx.fail(v, "expected a whole number, got " + s);
-  const bool below = p.lo_open ? !(x > p.lo) : !(x >= p.lo);
-  const bool above = p.hi_open ? !(x < p.hi) : !(x <= p.hi);
-  if (below || above) {
+  const bool above = p.above(x);
+  if (p.below(x) || above) {
     // A strategy whose range stops at an engine limit (Q at kMaxDirections) says so.
     const bool at_limit = above && p.type == ParamInfo::Type::Integer && p.hi == limits::kMaxDirections;
     ctx.fail(v, "must be " + range_text(p) + (at_limit ? " (engine limit kMaxDirections)" : "") +

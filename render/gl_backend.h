@@ -1,6 +1,6 @@
 // Backend 1: a DrawList rasterised with OpenGL (OSMesa's llvmpipe) into an RGBA image.
 //
-// Anti-aliasing is analytic, in the fragment shader, not MSAA (stack.md: ~1.5 ms for a typical
+// Anti-aliasing is analytic, in the fragment shader, not MSAA (measured: ~1.5 ms for a typical
 // 800×800 scene against ~7 ms with 4× MSAA): every primitive is one instanced quad carrying its
 // signed-distance parameters — circles, capsule line segments, sector wedges, convex polygons
 // (edge distances), glyphs (coverage from the FreeType atlas) — and the shader turns the

@@ -15,7 +15,7 @@ std::atomic<int> g_contexts{0};
 class OsMesaContext final : public GlContext {
  public:
   OsMesaContext() {
-    // stack.md: OSMESA_RGBA (OSMESA_RGB draws wrong or black without an error); core 3.3
+    // OSMESA_RGBA (OSMESA_RGB draws wrong or black without an error); core 3.3
     // gives 4.5 core on llvmpipe. No depth/stencil here: the backend's FBO has its own.
     const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,   0,

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/temp_file.h"
+
 namespace hunt::render {
 
 namespace {
@@ -113,29 +115,14 @@ std::vector<uint8_t> encode_png(const Image& img, const PngOptions& opt) {
   return out;
 }
 
-namespace {
-
-// Read once, before main, while the process has one thread: umask() sets it to read it, and
-// frames are written from several threads.
-const mode_t g_umask = [] {
-  const mode_t m = ::umask(022);
-  ::umask(m);
-  return m;
-}();
-
-}  // namespace
-
 void write_file_replace(const std::string& path, const void* data, size_t size) {
-  const std::filesystem::path p(path);
-  // DIR/.NAME.tmp.PID.XXXXXX, the hidden name every hunt output is prepared under (so the
-  // next command that locks DIR removes one a killed process left); mkostemp creates it with
+  // The hidden name every hunt output is prepared under (core/temp_file.h): created with
   // O_EXCL, so a name planted in advance, or a symlink to another file, is never written.
-  std::string templ =
-      (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(::getpid()) + ".XXXXXX")).string();
+  std::string templ = temp_template(path, "tmp");
   const int fd = ::mkostemp(templ.data(), O_CLOEXEC);
   if (fd < 0) throw std::runtime_error("cannot create a file beside " + path + ": " + std::strerror(errno));
   const std::string tmp = templ;
-  ::fchmod(fd, 0666 & ~g_umask);  // mkostemp made it 0600; give it the mode creat() would
+  ::fchmod(fd, 0666 & ~process_umask());  // mkostemp made it 0600; give it the mode creat() would
   const char* bytes = static_cast<const char*>(data);
   size_t done = 0;
   while (done < size) {

@@ -117,7 +117,7 @@ EpisodeResult episode_result(const EpisodeParts& p) {
   r.block = p.team->summary_block();
   if (p.sim->capture_applies()) r.capture = capture_block(episode_capture_facts(p.spec, s, p.world));
   if (p.log && p.fingerprint) {  // the log saw the run only if it recorded through front()
-    const RunLog log = p.log->finish(r.outcome, r.capture_step);
+    const RunLog log = p.log->finish(p.spec, r.outcome, r.capture_step);
     const NarrativeResult verdict = judge_narrative(p.spec.narrative, log, p.spec, r.block ? &*r.block : nullptr);
     r.narrative = narrative_block(log, verdict);
     r.narrative_why = verdict.why;

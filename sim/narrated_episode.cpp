@@ -40,9 +40,7 @@ NarratedEpisode run_narrated_episode(const WorldSpec& spec, const std::string& n
   RunLogRecorder log;
   ChainRecorder chain(next, &log);
   EpisodeResult r = run_episode(spec, &chain);
-  // The log saw the episode's own copy of the world, gone with the episode: point it at ours.
-  log.rebind(spec);
-  RunLog l = log.finish(r.outcome, r.capture_step);
+  RunLog l = log.finish(spec, r.outcome, r.capture_step);
   return narrate(spec, name, std::move(l), std::move(r));
 }
 

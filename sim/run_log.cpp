@@ -77,7 +77,6 @@ CaptureGeometry capture_geometry(const WorldSpec& spec, int step, const std::vec
 }
 
 void RunLogRecorder::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
-  spec_ = &spec;
   const size_t n = spec.robots.size();
   if (log_.robots.empty()) {
     log_.robots.resize(n);
@@ -98,12 +97,12 @@ void RunLogRecorder::record(const WorldSpec& spec, const SimState& state, const 
   log_.last_step = step;
 }
 
-RunLog RunLogRecorder::finish(Outcome outcome, std::optional<int> capture_step) const {
+RunLog RunLogRecorder::finish(const WorldSpec& spec, Outcome outcome, std::optional<int> capture_step) const {
   RunLog log = log_;
   log.outcome = outcome;
   log.capture_step = capture_step;
-  if (spec_ && log.last_step >= 0)
-    log.final_geometry = capture_geometry(*spec_, log.last_step, robot_positions_, evader_position_);
+  if (log.last_step >= 0)
+    log.final_geometry = capture_geometry(spec, log.last_step, robot_positions_, evader_position_);
   return log;
 }
 

@@ -70,20 +70,16 @@ CaptureGeometry capture_geometry(const WorldSpec& spec, int step, const std::vec
 
 // Builds a RunLog while the loop runs. The loop sets the outcome only after the last
 // record (and a strategy may end the episode before recording, seed 002's goal), so the
-// caller supplies it to finish() from the episode's result.
+// caller supplies it to finish() from the episode's result, with the world: the log keeps
+// no pointer to the spec it was recorded with (an Episode's own copy ends with it).
 class RunLogRecorder final : public Recorder {
  public:
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override;
-  // The log so far, with the outcome and the geometry at the last recorded step.
-  RunLog finish(Outcome outcome, std::optional<int> capture_step) const;
-  // A copy carried into another episode of the same world (a restored snapshot) reads that
-  // episode's spec from now on.
-  void rebind(const WorldSpec& spec) {
-    if (spec_) spec_ = &spec;
-  }
+  // The log so far, with the outcome and the geometry at the last recorded step in `spec`'s
+  // world (the one recorded).
+  RunLog finish(const WorldSpec& spec, Outcome outcome, std::optional<int> capture_step) const;
 
  private:
-  const WorldSpec* spec_ = nullptr;
   RunLog log_;
   std::vector<Vec2> robot_positions_;  // at the last recorded step
   Vec2 evader_position_ = Vec2::Zero();

@@ -15,24 +15,6 @@ namespace hunt {
 
 namespace fs = std::filesystem;
 
-namespace {
-// Read once, before main, while the process has one thread (umask() sets it to read it).
-const mode_t g_umask = [] {
-  const mode_t m = ::umask(022);
-  ::umask(m);
-  return m;
-}();
-}  // namespace
-
-mode_t process_umask() { return g_umask; }
-
-std::string temp_template(const std::string& target, const char* tag) {
-  fs::path p(target);
-  if (p.filename().empty()) p = p.parent_path();  // "frames/" is the directory frames
-  const std::string name = "." + p.filename().string() + "." + tag + "." + std::to_string(::getpid()) + ".XXXXXX";
-  return (p.parent_path() / name).string();
-}
-
 std::optional<pid_t> temp_owner(const std::string& filename) {
   // The random part is optional: earlier versions named temporaries .NAME.tmp.PID.
   static const std::regex re(R"(\..+\.(tmp|staging)\.([0-9]{1,9})(\.[A-Za-z0-9]{6})?)");

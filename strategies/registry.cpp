@@ -51,8 +51,7 @@ Registry& registry() {
 bool default_in_range(const ParamInfo& p) {
   const double x = p.default_value;
   if (!std::isfinite(x)) return false;
-  if (p.lo_open ? !(x > p.lo) : !(x >= p.lo)) return false;
-  if (p.hi_open ? !(x < p.hi) : !(x <= p.hi)) return false;
+  if (p.below(x) || p.above(x)) return false;
   if (p.type == ParamInfo::Type::Integer && x != std::floor(x)) return false;
   if (p.type == ParamInfo::Type::Bool && x != 0.0 && x != 1.0) return false;
   return true;

@@ -20,8 +20,8 @@ const char* to_string(HitKind k);
 
 struct SectorReading {
   bool hit = false;
-  // Centre of the sensing agent to the nearest surface point seen in the sector
-  // (bcsla.md A7); equals the sensing range when nothing is detected.
+  // Centre of the sensing agent to the nearest surface point seen in the sector; equals the
+  // sensing range when nothing is detected.
   double distance = 0.0;
   HitKind what = HitKind::None;
   int id = -1;  // robot id (Robot), 0 (Evader), obstacle index (Obstacle), wall index (Wall)

@@ -22,6 +22,10 @@ struct ParamInfo {
   bool hi_open = false;
   double multiple_of = 0.0;  // > 0: the value must be a whole multiple of this (Q: 4)
   std::string help;
+
+  // x lies below or above the range (NaN lies outside both ways).
+  bool below(double x) const { return lo_open ? !(x > lo) : !(x >= lo); }
+  bool above(double x) const { return hi_open ? !(x < hi) : !(x <= hi); }
 };
 
 struct StrategyInfo {

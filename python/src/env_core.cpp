@@ -8,6 +8,7 @@
 
 #include "hunt/geometry.h"
 #include "python/src/render_frame.h"
+#include "python/src/state_arrays.h"
 
 namespace py = pybind11;
 
@@ -131,17 +132,7 @@ void bind_env(pybind11::module_& m) {
              if (!e.started()) throw py::value_error("ParallelEnv: reset() before render()");
              return render_frame(e.spec(), e.episode(), nullptr, size.first, size.second, overlays);
            }, py::arg("size") = std::pair<int, int>{800, 800}, py::arg("overlays") = std::vector<std::string>{})
-      .def("positions", [](const EnvCore& e) {
-             const SimState& s = e.episode().state();
-             const auto n = static_cast<py::ssize_t>(s.agents.size());
-             py::array_t<double> a({n, py::ssize_t{2}});
-             auto r = a.mutable_unchecked<2>();
-             for (py::ssize_t i = 0; i < n; ++i) {
-               r(i, 0) = s.agents[i].pose.p.x();
-               r(i, 1) = s.agents[i].pose.p.y();
-             }
-             return a;
-           })
+      .def("positions", [](const EnvCore& e) { return positions_array(e.episode().state()); })
       .def("headings", [](const EnvCore& e) {
              std::vector<double> h;
              for (const auto& a : e.episode().state().agents) h.push_back(a.pose.heading);

@@ -7,6 +7,7 @@
 
 #include "python/src/python_team.h"
 #include "python/src/render_frame.h"
+#include "python/src/state_arrays.h"
 #include "python/src/summary_dict.h"
 
 namespace py = pybind11;
@@ -84,25 +85,6 @@ void PySimulation::restore(const PySnapshot& s) {
 
 namespace {
 
-py::array_t<double> positions(const SimState& s) {
-  const auto n = static_cast<py::ssize_t>(s.agents.size());
-  py::array_t<double> a({n, py::ssize_t{2}});
-  auto r = a.mutable_unchecked<2>();
-  for (py::ssize_t i = 0; i < n; ++i) {
-    r(i, 0) = s.agents[i].pose.p.x();
-    r(i, 1) = s.agents[i].pose.p.y();
-  }
-  return a;
-}
-
-py::array_t<double> headings(const SimState& s) {
-  const auto n = static_cast<py::ssize_t>(s.agents.size());
-  py::array_t<double> a(n);
-  auto r = a.mutable_unchecked<1>();
-  for (py::ssize_t i = 0; i < n; ++i) r(i) = s.agents[i].pose.heading;
-  return a;
-}
-
 py::list scan_list(const SectorScan& scan) {
   py::list out;
   for (const SectorReading& r : scan.sectors) {
@@ -151,9 +133,9 @@ void bind_simulation(pybind11::module_& m) {
              for (const auto& a : s.episode().state().agents) ids.push_back(a.id);
              return ids;
            }, "agent ids: robots in file order, then the evader (0)")
-      .def("positions", [](const PySimulation& s) { return positions(s.episode().state()); },
+      .def("positions", [](const PySimulation& s) { return positions_array(s.episode().state()); },
            "float64 (n+1)×2: robots in file order, then the evader")
-      .def("headings", [](const PySimulation& s) { return headings(s.episode().state()); },
+      .def("headings", [](const PySimulation& s) { return headings_array(s.episode().state()); },
            "float64 (n+1): radians")
       .def("states", [](const PySimulation& s) {
              return state_names(s.spec(), s.episode().state(), s.last().view());

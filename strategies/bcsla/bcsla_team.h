@@ -1,6 +1,6 @@
 // The BCSLA team (seed 000) and its three baselines as one implementation with two
-// switches (bcsla.md §11, A12): besiege first or not (BCS / DS), adjust the leader or not
-// (LA / LF). Per step (bcsla.md §3): the normal-robot set is the view's robots (failed ones
+// switches: besiege first or not (BCS / DS), adjust the leader or not
+// (LA / LF). Per step: the normal-robot set is the view's robots (failed ones
 // send nothing and drop out of every set); the evader position, seen or supposed, feeds
 // leader selection; the events drive σ; the new state's strategy gives every robot an
 // ideal position or direction, which the loop passes through direction optimization.
@@ -18,7 +18,7 @@
 
 namespace hunt::bcsla {
 
-// Table I's leader-adjusting, search and predict parameters (bcsla.md §2).
+// Table I's leader-adjusting, search and predict parameters.
 struct BcslaParams {
   double tau = kPi / 18.0;  // τ, eq. 1 (radians; the key is tau_deg)
   double r_s = 2.0;         // besieging radius (§4.2)

@@ -34,7 +34,7 @@ std::vector<ParamInfo> bcsla_params() {
       zeta_rmax_deg(),
       d_safe(),
       boolean("catch_exit", false,
-              "not from the paper (bcsla.md A1): leave catch for prediction when the evader is "
+              "not from the paper: leave catch for prediction when the evader is "
               "lost; 0 = the paper's model, catch lasts until capture"),
   };
 }

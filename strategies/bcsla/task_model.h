@@ -1,4 +1,4 @@
-// The task model M = (E_s, E_c, Q_st, σ) of seed 000 §3 (bcsla.md §3): four group states,
+// The task model M = (E_s, E_c, Q_st, σ) of seed 000 §3: four group states,
 // the events esc1..esc6 evaluated once per step, and the paper's transition map σ.
 #pragma once
 
@@ -23,7 +23,7 @@ struct Events {
 // Builds E' in state q. `shrink` is §6 for the current leader (only read with a sighting).
 // `k` is the prediction counter of q4 for this step: reset to 0 on entering q4 and
 // incremented at each later unseen step; esc6 fires when it reaches N_prediction, so q4
-// lasts N_prediction steps at most (bcsla.md §3: q4 stays while unseen and k < N_prediction).
+// lasts N_prediction steps at most (q4 stays while unseen and k < N_prediction).
 Events make_events(GroupState q, bool seen, bool shrink, int k, int n_prediction);
 
 // σ(q_s, E') = q_p, exactly the paper's transitions; every other pair is a self-loop:

@@ -1,6 +1,6 @@
 // Seed 002: a differential-drive robot (DDR) tracking an omnidirectional agent (OA) at a
 // bounded variable distance. The paper's analysis as plain functions, each with its
-// equation number. Conventions (spec ddr.md §1):
+// equation number. Conventions:
 //   φ      the rod angle, from the OA to the DDR (eq. 15)
 //   θ_p    the DDR heading (direction of forward motion, u3 > 0)
 //   δ      θ_p − φ (eq. 25); δ = 0: the heading points away from the OA

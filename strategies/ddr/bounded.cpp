@@ -187,7 +187,7 @@ std::optional<SummaryBlock> BoundedTeam::summary_block() const {
       started_ && theorem1_hypotheses(L_initial_, delta_initial_, p_.L_goal, p_.epsilon, k_, false);
   auto started = [&](double v) { return started_ ? std::optional<double>(v) : std::nullopt; };
   b.values = {
-      // interface.md §3
+      // summary.json's "ddr" block (docs/results-ddr.md)
       opt("L_final", started(L_last_)),
       num("L_goal", p_.L_goal),
       num("epsilon", p_.epsilon),

@@ -1,6 +1,6 @@
 // The lilcs family's strategies: catalog entries (names, parameters, the papers' defaults)
 // and factories. Seed 001's Table I is missing from the OCR; the defaults are the values
-// lilcs.md §2 proposes inside the ranges the text states (B1).
+// docs/lilcs.md gives, inside the ranges the paper's text states.
 #include <memory>
 #include <utility>
 #include <vector>

@@ -1,5 +1,5 @@
-// LILCS parameters (seed 001 Table I, whose values the OCR lost: lilcs.md §2 proposes them,
-// B1) and the distances derived from them and from the robot's own radius and range.
+// LILCS parameters (seed 001 Table I, whose values the OCR lost: docs/lilcs.md gives the
+// values used) and the distances derived from them and from the robot's own radius and range.
 #pragma once
 
 #include "hunt/geometry.h"
@@ -21,7 +21,7 @@ struct LilcsParams {
   static LilcsParams from(const Params& p);
 };
 
-// The lengths a robot derives from the parameters and its own S_max and r (lilcs.md §2):
+// The lengths a robot derives from the parameters and its own S_max and r:
 // everything here is a distance, so it lives in no frame at all.
 struct Zones {
   double x_far = 1.75;

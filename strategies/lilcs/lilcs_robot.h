@@ -7,7 +7,7 @@
 // from its own past views, carried through its own motion. It returns a command in Σ_i.
 // There is no channel to another robot's object: no message, no shared state, no global frame.
 //
-// States (m_state): 1 search, 2 pursue, 3 catch, 4 predict. Per tick (lilcs.md §3):
+// States (m_state): 1 search, 2 pursue, 3 catch, 4 predict. Per tick:
 //   evader not seen:  pursue/catch → predict (k = 1);  predict: k++, k > step_predict → search;
 //                     search stays search
 //   evader seen:      catch held while fewer than step_catch catch ticks have passed (no

@@ -1,5 +1,5 @@
 // What one robot R_i knows of the hunt in its own frame Σ_i: the evader E and the set Γ_i of
-// the neighbours that, from its point of view, also see the evader (lilcs.md §5, B4).
+// the neighbours that, from its point of view, also see the evader.
 //
 // Every function of the LILCS geometry (neighbourhood, catch_condition, pursue,
 // catch_motion) takes plain points in one common frame and is covariant: rotating and

@@ -512,7 +512,7 @@ TEST(RunLogRecorder, SpansFailureAndFinalGeometry) {
     s.agents[2].pose.p = Vec2(9.5, 0);
     rec.record(spec, s, tick);
   }
-  const RunLog log = rec.finish(Outcome::Captured, 5);
+  const RunLog log = rec.finish(spec, Outcome::Captured, 5);
   EXPECT_EQ(log.last_step, 5);
   ASSERT_EQ(log.robots.size(), 2u);
   const auto& sp = log.robots[0].spans;
@@ -537,7 +537,7 @@ TEST(RunLogRecorder, SpansFailureAndFinalGeometry) {
   EXPECT_DOUBLE_EQ(fact(b, "evader_wall_clearance").value, 0.3);
   EXPECT_DOUBLE_EQ(fact(b, "evader_obstacle_clearance").value, 1.3);
   // Not captured: every geometry fact null.
-  const SummaryBlock t = narrative_block(rec.finish(Outcome::Timeout, std::nullopt), NarrativeResult{});
+  const SummaryBlock t = narrative_block(rec.finish(spec, Outcome::Timeout, std::nullopt), NarrativeResult{});
   EXPECT_EQ(fact(t, "happened").value, 0.0);
   for (const char* k : {"capture_robot_min_distance", "capture_robot_max_distance", "evader_wall_clearance",
                         "evader_obstacle_clearance"})

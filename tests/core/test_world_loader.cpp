@@ -1,4 +1,4 @@
-// World-file loader: the format of interface.md §1, every bad-input rule (one test per
+// World-file loader: the format of docs/worlds.md, every bad-input rule (one test per
 // rule, asserting file:line:column and the key path), overrides and did_you_mean.
 #include "hunt/world_loader.h"
 

@@ -1,4 +1,4 @@
-// The evader's safety-motion strategy and capture test (seed 000 eqs 9–11; bcsla.md §10).
+// The evader's safety-motion strategy and capture test (seed 000 eqs 9–11).
 #include "strategies/safety_motion.h"
 
 #include <gtest/gtest.h>
@@ -28,7 +28,7 @@ constexpr double kLsafe = 0.39;
 constexpr int kQ = 24;
 
 // Exact nearest distance from the origin to the disc (c, r) inside sector t's wedge
-// (bcsla.md A7: centre to nearest surface point in the sector); nullopt if they do not meet.
+// (centre to nearest surface point in the sector); nullopt if they do not meet.
 std::optional<double> disc_in_wedge(const Vec2& c, double r, int t) {
   const double lo = sector_lo(t), hi = sector_hi(t);
   double rel = std::fmod(std::atan2(c.y(), c.x()) - lo, kTwoPi);
@@ -160,7 +160,7 @@ TEST(SafetyMotion, FourRobotsAtTheBesiegingRadiusDoNotCapture) {
   }
 }
 
-// bcsla.md §13: the largest R at which n evenly spaced robots capture for every rotation.
+// The largest R at which n evenly spaced robots capture for every rotation.
 TEST(SafetyMotion, CaptureRadiusTableOfTheSpec) {
   struct Row {
     int n;

@@ -1,4 +1,4 @@
-// AM(R_i, r_sc) on hand-made configurations with known answers (bcsla.md §5).
+// AM(R_i, r_sc) on hand-made configurations with known answers.
 #include "strategies/bcsla/angular_matching.h"
 
 #include <gtest/gtest.h>

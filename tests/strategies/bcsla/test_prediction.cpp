@@ -1,4 +1,4 @@
-// Predict (bcsla.md §8, A6) and dispersion search (eq. 1) as pure functions.
+// Predict and dispersion search (eq. 1) as pure functions.
 #include "strategies/bcsla/prediction.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The shrink conditions (bcsla.md §6): the angle constraint for even and odd N, and the
+// The shrink conditions: the angle constraint for even and odd N, and the
 // distance constraint k_d(s_max − 3r) at its threshold.
 #include "strategies/bcsla/shrink_condition.h"
 
@@ -28,7 +28,7 @@ std::vector<Member> even_ring(int n, double first, double rho, const Vec2& c) {
 }
 
 TEST(AngleConstraint, IdealConfigurationsHoldForThreeToSix) {
-  // bcsla.md A4's check: γ = {0,120,240}, {45,135,225,315}, {0,72,...}, {30,...,330}.
+  // The angle constraint's cases: γ = {0,120,240}, {45,135,225,315}, {0,72,...}, {30,...,330}.
   const Vec2 c(2.0, -1.0);
   for (int n = 3; n <= 6; ++n)
     for (double first : {0.0, 17.0, 200.0})
@@ -111,7 +111,7 @@ TEST(DistanceConstraint, StrictlyBelowTheThreshold) {
 }
 
 TEST(DistanceConstraint, ARobotOnTheBesiegingCircleMayLagAbout59Degrees) {
-  // bcsla.md §6: 2² + 0.5² − 2·2·0.5·cos α = 1.8² at α = 59.7°.
+  // The distance constraint: 2² + 0.5² − 2·2·0.5·cos α = 1.8² at α = 59.7°.
   const double t = distance_threshold(0.75, 3.0, 0.2);
   EXPECT_TRUE(distance_constraint(ring({1, 2, 3}, {0, 120 + 59.0, 240}, {0.5, 2.0, 0.5}), 0,
                                   Vec2::Zero(), 0.5, t));

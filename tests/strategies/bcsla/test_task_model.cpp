@@ -1,4 +1,4 @@
-// The task model M (bcsla.md §3): every transition of σ, from driven sequences of events.
+// The task model M: every transition of σ, from driven sequences of events.
 #include "strategies/bcsla/task_model.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The per-robot state machine (lilcs.md §3) and the Local adapter: search / pursue / catch /
+// The per-robot state machine and the Local adapter: search / pursue / catch /
 // predict transitions, step_catch, commands in the robot's own frame, and the structural
 // locality of the decision interface.
 #include <gtest/gtest.h>
