@@ -1,4 +1,4 @@
-// The BCSLA team (seed 000) at scale: a whole tick at N = 100, 300, 1000 robots in a
+// The BCSLA team at scale: a whole tick at N = 100, 300, 1000 robots in a
 // 120 × 120 walled arena, the team's decision alone at N = 100, 1000, and leader
 // selection (§7) alone at N = 10, 100, 1000.
 //

@@ -34,7 +34,7 @@ hunt::WorldSpec hunt_world(int n) {
   return w;
 }
 
-// The team's search phase only (seed 000 eq. 1 random ±τ turns through direction
+// The team's search phase only (bcsla eq. 1 random ±τ turns through direction
 // optimization): the robots stay spread like the bare loop's grid, so the ratio to
 // BM_BareBox2dTick isolates hunt's own overhead from the cost of a crowded scene.
 class SearchOnly final : public hunt::TeamStrategy {

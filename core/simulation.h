@@ -3,7 +3,7 @@
 //   actuate → physics step → record → check capture / timeout.
 // Strategies see views (include/hunt/observation.h), never the physics engine.
 //
-// Noise (seed 001's motivation; docs/worlds.md "Noise"): optional wheel slip on the executed
+// Noise (the LILCS paper's motivation; docs/worlds.md "Noise"): optional wheel slip on the executed
 // turn-and-step and Gaussian perception noise on measured positions, both read from the
 // team's parameters `slip_sigma` and `sense_sigma` (default 0). With slip, global-frame
 // strategies see dead-reckoned *believed* poses (RobotObs::pose) and everything perceived

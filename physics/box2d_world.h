@@ -10,7 +10,7 @@
 //   commanded velocity (the papers' agents are kinematic). Box2D's bodies are placed there
 //   each tick and serve the broad phase and contacts; only an agent that Box2D had to push
 //   (a touching contact, or its 2-unit-per-step clamp) takes Box2D's float position.
-// - Readings, `sensor: {model: exact}` (the default; seed 000 §4.6): for each 40° sector the
+// - Readings, `sensor: {model: exact}` (the default; bcsla §4.6): for each 40° sector the
 //   exact distance from the agent's centre to the nearest surface point of another agent, an
 //   obstacle or a wall inside the sector and within range, in double
 //   (physics/sector_geometry.h). Candidates come from one AABB query over the sensing disc.

@@ -1,5 +1,5 @@
-// Exact sector distances in double, with no Box2D (the papers' range sensor, seed 000 §4.6,
-// seed 001 §II-E): for a sensing agent at the origin and one convex shape, the distance to
+// Exact sector distances in double, with no Box2D (the papers' range sensor, bcsla §4.6,
+// lilcs §II-E): for a sensing agent at the origin and one convex shape, the distance to
 // the nearest point of the shape that lies inside a 40° wedge. Box2dWorld feeds it the
 // candidates Box2D's broad phase finds; tests compare it with dense ray sampling.
 //

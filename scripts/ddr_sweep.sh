@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Writes seed 002's random-start sweep (sweeps/ddr_random_starts.yaml): does ddr-bounded
+# Writes the DDR paper's random-start sweep (sweeps/ddr_random_starts.yaml): does ddr-bounded
 # reach the band from every start with M < 0, whatever the evader does (Theorem 1)?
 #
 #   scripts/ddr_sweep.sh --emit-sweep FILE [--runs N] [--seed S] [--dt DT]
@@ -64,7 +64,7 @@ if [ -n "$emit" ]; then
     END {
       print "name: ddr-random-starts"
       print "description: >-"
-      print "  Seed 002: does ddr-bounded reach L_goal +- epsilon from every start with M < 0, whatever"
+      print "  ddr: does ddr-bounded reach L_goal +- epsilon from every start with M < 0, whatever"
       print "  the evader does (Theorem 1)? " runs " random starts for each rho in {0.3, 0.5, 0.7} (evader v_max,"
       print "  V_p = 1) and b in {0.5, 1, 2}, each against ddr-optimal (radial 0: away while L > L_goal,"
       print "  toward below), ddr-random and ddr-adversary. Written by"

@@ -1,5 +1,5 @@
 // "Who makes the capture": summary.json's `capture` block, written for every episode of a
-// hunting world (one whose team strategy ends with capture; not seed 002's goal-seeking
+// hunting world (one whose team strategy ends with capture; not the DDR paper's goal-seeking
 // team), whether or not the world names a narrative. The facts are of the capture step —
 // the episode's final state when the evader is captured — and are computed once, when the
 // episode is finished (LiveEpisode::result), from run_log's geometry (capture_geometry), so

@@ -18,10 +18,10 @@ bool in(const std::string& s, StateSet set) {
   return std::any_of(set.begin(), set.end(), [&](const char* x) { return s == x; });
 }
 
-// LILCS: the robot has the evader (seed 001 §II: pursue, or catch once near).
+// LILCS: the robot has the evader (lilcs §II: pursue, or catch once near).
 bool on_evader(const std::string& s) { return s == "pursue" || s == "catch"; }
 
-// BCSLA: the team besieges the evader (seed 000 §4.2: surround on r_s, catch on r_c).
+// BCSLA: the team besieges the evader (bcsla §4.2: surround on r_s, catch on r_c).
 bool besieging(const std::string& s) { return s == "surround" || s == "catch"; }
 bool catching(const std::string& s) { return s == "catch"; }
 
@@ -100,7 +100,7 @@ std::vector<int> indices(const RunLog& log, std::initializer_list<int> ids) {
   return out;
 }
 
-// ---- seed 000, Simulation 1 (Fig. 5): robustness ----------------------------------------
+// ---- bcsla, Simulation 1 (Fig. 5): robustness ----------------------------------------
 // The paper: the robots search, find the evader and besiege it; robot 4 becomes
 // dysfunctional during the pursuit; the other three re-adjust their besieging points,
 // shrink (catch) and capture the evader.
@@ -168,7 +168,7 @@ NarrativeResult judge_bcsla_sim1(const RunLog& log, const WorldSpec&, const Summ
   return yes(seq);
 }
 
-// ---- seed 001, Simulation 1 (Figs 1–2) ---------------------------------------------------
+// ---- lilcs, Simulation 1 (Figs 1–2) ---------------------------------------------------
 // The paper: initially robot 4 does not see the evader while 1–3 pursue; at ts1 robot 3
 // loses it behind the obstacle and predicts, then sees it again; then all four pursue; the
 // evader is captured.
@@ -217,7 +217,7 @@ NarrativeResult judge_lilcs_sim1(const RunLog& log, const WorldSpec&, const Summ
   return yes(seq);
 }
 
-// ---- seed 001, Simulation 2 (Fig. 3): robustness -----------------------------------------
+// ---- lilcs, Simulation 2 (Fig. 3): robustness -----------------------------------------
 // The paper: robot 2 becomes dysfunctional at P1; robot 1 chases the evader alone; robot 3
 // finds it and joins; robots 1 and 3 capture it.
 std::string fits_lilcs_sim2(const WorldSpec& spec) { return missing_robots(spec, {1, 2, 3}); }
@@ -257,7 +257,7 @@ NarrativeResult judge_lilcs_sim2(const RunLog& log, const WorldSpec&, const Summ
   return yes(seq);
 }
 
-// ---- seed 001, Simulation 3 (Figs 4–5): adaptability ---------------------------------------
+// ---- lilcs, Simulation 3 (Figs 4–5): adaptability ---------------------------------------
 // The paper: the evader is moved by hand; the robots that had it lose it and predict; then
 // all three find it again and capture it together.
 const Event* teleport_event(const WorldSpec& spec) {
@@ -312,7 +312,7 @@ NarrativeResult judge_lilcs_sim3(const RunLog& log, const WorldSpec& spec, const
   return yes(seq);
 }
 
-// ---- seed 002, Simulations 1 and 2 ---------------------------------------------------------
+// ---- ddr, Simulations 1 and 2 ---------------------------------------------------------
 // The paper: the DDR aligns once (step (i), Figs 12–15: u4 stays 0 after it), then reaches
 // the band by straight sub-motions (step (ii)) only — toward the evader in Simulation 1
 // (L 2 → 1.25), away from it in Simulation 2 (L 2 → 3) — and stops at the goal.
@@ -375,12 +375,12 @@ SummaryValue number(const std::string& key, std::optional<double> v) {
 
 const std::vector<Narrative>& narratives() {
   static const std::vector<Narrative> all = {
-      {"bcsla-sim1", "seed 000, Simulation 1 (Fig. 5)", fits_bcsla_sim1, judge_bcsla_sim1},
-      {"lilcs-sim1", "seed 001, Simulation 1 (Figs 1-2)", fits_lilcs_sim1, judge_lilcs_sim1},
-      {"lilcs-sim2", "seed 001, Simulation 2 (Fig. 3)", fits_lilcs_sim2, judge_lilcs_sim2},
-      {"lilcs-sim3", "seed 001, Simulation 3 (Figs 4-5)", fits_lilcs_sim3, judge_lilcs_sim3},
-      {"ddr-sim1", "seed 002, Simulation 1", fits_ddr, judge_ddr_sim1},
-      {"ddr-sim2", "seed 002, Simulation 2", fits_ddr, judge_ddr_sim2},
+      {"bcsla-sim1", "bcsla, Simulation 1 (Fig. 5)", fits_bcsla_sim1, judge_bcsla_sim1},
+      {"lilcs-sim1", "lilcs, Simulation 1 (Figs 1-2)", fits_lilcs_sim1, judge_lilcs_sim1},
+      {"lilcs-sim2", "lilcs, Simulation 2 (Fig. 3)", fits_lilcs_sim2, judge_lilcs_sim2},
+      {"lilcs-sim3", "lilcs, Simulation 3 (Figs 4-5)", fits_lilcs_sim3, judge_lilcs_sim3},
+      {"ddr-sim1", "ddr, Simulation 1", fits_ddr, judge_ddr_sim1},
+      {"ddr-sim2", "ddr, Simulation 2", fits_ddr, judge_ddr_sim2},
   };
   return all;
 }

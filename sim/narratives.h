@@ -5,17 +5,17 @@
 // or not (`why` the first condition that failed).
 //
 // Names (for a world key `narrative: NAME`):
-//   bcsla-sim1  seed 000 Simulation 1 (Fig. 5): search → surround → robot 4 fails during the
+//   bcsla-sim1  bcsla Simulation 1 (Fig. 5): search → surround → robot 4 fails during the
 //               pursuit → the others keep besieging → catch → captured.
-//   lilcs-sim1  seed 001 Simulation 1 (Figs 1–2): robot 4 searches while 1–3 pursue; robot 3
+//   lilcs-sim1  lilcs Simulation 1 (Figs 1–2): robot 4 searches while 1–3 pursue; robot 3
 //               loses the evader (predict) and pursues again; then all four pursue; captured.
-//   lilcs-sim2  seed 001 Simulation 2 (Fig. 3): robot 2 fails; robot 1 chases alone; robot 3
+//   lilcs-sim2  lilcs Simulation 2 (Fig. 3): robot 2 fails; robot 1 chases alone; robot 3
 //               joins; robots 1 and 3 on the evader at the capture.
-//   lilcs-sim3  seed 001 Simulation 3 (Figs 4–5): the teleport makes every robot that had
+//   lilcs-sim3  lilcs Simulation 3 (Figs 4–5): the teleport makes every robot that had
 //               the evader lose it; all three find it again and are on it at the capture.
-//   ddr-sim1    seed 002 Simulation 1: one alignment (step (i)), then approach sub-motions
+//   ddr-sim1    ddr Simulation 1: one alignment (step (i)), then approach sub-motions
 //               only, goal reached.
-//   ddr-sim2    seed 002 Simulation 2: the same with retreat sub-motions.
+//   ddr-sim2    ddr Simulation 2: the same with retreat sub-motions.
 // State names are trace.csv's.
 #pragma once
 
@@ -42,7 +42,7 @@ struct Narrative {
   // "" when `spec` has what the narrative names (its robots, a teleport event); otherwise
   // what is missing. For validating a world's `narrative:` key.
   std::string (*fits)(const WorldSpec& spec);
-  // `team_block` is the team strategy's summary block (seed 002's `ddr`), or null.
+  // `team_block` is the team strategy's summary block (the DDR paper's `ddr`), or null.
   NarrativeResult (*judge)(const RunLog& log, const WorldSpec& spec, const SummaryBlock* team_block);
 };
 

@@ -69,7 +69,7 @@ CaptureGeometry capture_geometry(const WorldSpec& spec, int step, const std::vec
                                  const Vec2& evader);
 
 // Builds a RunLog while the loop runs. The loop sets the outcome only after the last
-// record (and a strategy may end the episode before recording, seed 002's goal), so the
+// record (and a strategy may end the episode before recording, the DDR paper's goal), so the
 // caller supplies it to finish() from the episode's result, with the world: the log keeps
 // no pointer to the spec it was recorded with (an Episode's own copy ends with it).
 class RunLogRecorder final : public Recorder {

@@ -1,4 +1,4 @@
-// Direction optimization (seed 000 §4.6, eqs 2–8; seed 001 eqs 1–4): the collision-free
+// Direction optimization (bcsla §4.6, eqs 2–8; lilcs eqs 1–4): the collision-free
 // turn and step that keeps D_safe from every sector's detecting border. Pure functions;
 // angles are in the robot's own frame Σ_Ri (pole = centre, axis = heading).
 #pragma once
@@ -12,7 +12,7 @@
 
 namespace hunt {
 
-// The papers' defaults (seed 000 Table I): D_safe = r + v_max, ζ_rmax = π/2.
+// The papers' defaults (bcsla Table I): D_safe = r + v_max, ζ_rmax = π/2.
 constexpr double kDefaultDSafe = 0.3;
 constexpr double kDefaultZetaRmax = kPi / 2.0;
 

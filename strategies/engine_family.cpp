@@ -43,7 +43,7 @@ StrategyFamily engine_family() {
 
   f.evaders.push_back(evader<SafetyMotionEvader>(evader_info(
       "safety-motion",
-      "seed 000 safety-motion: flee along the front candidate with the most clearance (eqs 9-11)",
+      "bcsla safety-motion: flee along the front candidate with the most clearance (eqs 9-11)",
       {q_param(), l_safe(), tau_deg()})));
   f.evaders.push_back(evader<RandomEvader>(evader_info(
       "random", "random +-tau turn and a full step each tick when it keeps L_safe, else turn right",

@@ -10,7 +10,7 @@ namespace hunt {
 
 class GreedyTeam final : public TeamStrategy {
  public:
-  // Keys: tau_deg (eq. 1's random rotation, seed 000 Table I: 10°).
+  // Keys: tau_deg (eq. 1's random rotation, bcsla Table I: 10°).
   explicit GreedyTeam(const Params& params);
   TeamDecision decide(const TeamView& view, RngStreams& rng) override;
   std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<GreedyTeam>(*this); }

@@ -34,22 +34,22 @@ ParamInfo boolean(std::string name, bool def, std::string help) {
 
 ParamInfo tau_deg() {
   return number("tau_deg", 10.0, 0.0, false, 180.0, false,
-                "random rotation angle of the search step, degrees (eq. 1; seed 000 Table I: 10)");
+                "random rotation angle of the search step, degrees (eq. 1; bcsla Table I: 10)");
 }
 
 ParamInfo d_safe() {
   return number("d_safe", 0.3, 0.0, true, kInf, false,
-                "direction-optimization safety distance D_safe (eq. 2; seed 000 Table I: 0.3)");
+                "direction-optimization safety distance D_safe (eq. 2; bcsla Table I: 0.3)");
 }
 
 ParamInfo zeta_rmax_deg() {
   return number("zeta_rmax_deg", 90.0, 0.0, true, 180.0, false,
-                "maximum turn per step, degrees (eq. 6; seed 000 Table I: 90)");
+                "maximum turn per step, degrees (eq. 6; bcsla Table I: 90)");
 }
 
 ParamInfo q_param() {
   ParamInfo p = integer("Q", 24, 4, limits::kMaxDirections,
-                        "number of candidate escape directions, a multiple of 4 (eq. 9; seed 000 "
+                        "number of candidate escape directions, a multiple of 4 (eq. 9; bcsla "
                         "Table I: 24)");
   p.multiple_of = 4;
   return p;
@@ -57,7 +57,7 @@ ParamInfo q_param() {
 
 ParamInfo l_safe() {
   return number("L_safe", 0.39, 0.0, true, kInf, false,
-                "evader safety distance to every sensed border (eq. 10; seed 000 Table I: 0.39)");
+                "evader safety distance to every sensed border (eq. 10; bcsla Table I: 0.39)");
 }
 
 }  // namespace hunt::schema

@@ -15,7 +15,7 @@ ParamInfo number(std::string name, double def, double lo, bool lo_open, double h
 ParamInfo integer(std::string name, double def, double lo, double hi, std::string help);
 ParamInfo boolean(std::string name, bool def, std::string help);
 
-// Parameters several strategies share, with the papers' defaults (seed 000 Table I).
+// Parameters several strategies share, with the papers' defaults (bcsla Table I).
 ParamInfo tau_deg();        // search turn, degrees (10)
 ParamInfo d_safe();         // direction-optimization safety distance (0.3)
 ParamInfo zeta_rmax_deg();  // maximum turn per step, degrees (90)

@@ -1,4 +1,4 @@
-// The evader's safety-motion strategy (seed 000 eqs 9–11, seed 001 eqs 5–7) and the
+// The evader's safety-motion strategy (bcsla eqs 9–11, lilcs eqs 5–7) and the
 // papers' capture test, plus the simple evaders built on the same feasibility test.
 // Angles are in the evader's frame Σ_e (pole = centre, axis = heading) unless named world.
 #pragma once
@@ -14,7 +14,7 @@
 
 namespace hunt {
 
-// Parameters shared by the evaders (seed 000 Table I: Q = 24, L_safe = 0.39, τ = 10°).
+// Parameters shared by the evaders (bcsla Table I: Q = 24, L_safe = 0.39, τ = 10°).
 struct SafetyParams {
   int Q = 24;
   double L_safe = 0.39;

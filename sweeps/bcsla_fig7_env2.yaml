@@ -1,6 +1,6 @@
 name: bcsla-fig7-env2
 description: >-
-  Seed 000 Fig. 7(b): steps to capture against the initial distance d for the four
+  bcsla Fig. 7(b): steps to capture against the initial distance d for the four
   approaches in Simulation 2's environment 2. d is the evader's x (evader.pose[0]). The
   paper leaves the evader's initial heading free, so each seed draws it uniformly in
   [0, 360) (randomize: the same heading for every approach and d at one seed, so the

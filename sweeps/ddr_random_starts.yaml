@@ -1,6 +1,6 @@
 name: ddr-random-starts
 description: >-
-  Seed 002: does ddr-bounded reach L_goal +- epsilon from every start with M < 0, whatever
+  ddr: does ddr-bounded reach L_goal +- epsilon from every start with M < 0, whatever
   the evader does (Theorem 1)? 10 random starts for each rho in {0.3, 0.5, 0.7} (evader v_max,
   V_p = 1) and b in {0.5, 1, 2}, each against ddr-optimal (radial 0: away while L > L_goal,
   toward below), ddr-random and ddr-adversary. Written by

@@ -1,6 +1,6 @@
 name: ddr-sim2
 description: >-
-  Seed 002, Simulation 2 (worlds/ddr_increase.yaml) at three time steps: the world's
+  DDR paper, Simulation 2 (worlds/ddr_increase.yaml) at three time steps: the world's
   dt = 1e-4 s and, to show what is left of the time grid, 2e-5 s and 1e-3 s (max_steps
   covers the ~4.1 s of play at each). Records the quantities results-ddr.md tabulates. The
   evader (ddr-optimal) and the DDR draw nothing from the seed: one seed per point.

@@ -1,6 +1,6 @@
 name: ddr-turn-rate
 description: >-
-  Seed 002 Fig. 12: the paper has the evader's u2 end the alignment (step i) "close to
+  ddr Fig. 12: the paper has the evader's u2 end the alignment (step i) "close to
   pi/2"; with ddr-bounded turning at eq. 14's full bound it ends at 123.9 degrees. The paper
   gives no turn law, so this sweeps the fraction of the bound the alignment may use
   (team.params.turn_rate) in Simulation 1 (worlds/ddr_decrease.yaml) and records the u2 at

@@ -1,6 +1,6 @@
 name: lilcs-robustness-sim1
 description: >-
-  Seed 001 robustness table (docs/results-lilcs.md), world lilcs_sim1: capture rate and
+  lilcs robustness table (docs/results-lilcs.md), world lilcs_sim1: capture rate and
   median steps over 50 seeds for LILCS (local frames, no communication) and, for
   contrast, the global-frame BCSLA, without and with wheel slip. The positions are the
   paper's layout; what it leaves free is drawn per seed (randomize): the evader's initial

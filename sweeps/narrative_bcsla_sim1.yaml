@@ -1,6 +1,6 @@
 name: narrative-bcsla-sim1
 description: >-
-  Seed 000 Simulation 1 (Fig. 5): how often does a run tell the paper's story (search,
+  bcsla Simulation 1 (Fig. 5): how often does a run tell the paper's story (search,
   surround at the first sighting, robot 4 failing mid-pursuit while the others besiege, the
   others besieging and shrinking to catch, capture)? The world bcsla_sim1 as shipped
   (narrative: bcsla-sim1) at seeds 1-50; nothing is drawn (no randomize), so what varies

@@ -1,6 +1,6 @@
 name: narrative-lilcs-sim1
 description: >-
-  Seed 001 Simulation 1 (Figs 1-2): how often does a run tell the paper's story (robot 4
+  lilcs Simulation 1 (Figs 1-2): how often does a run tell the paper's story (robot 4
   searches while robots 1-3 pursue, robot 3 loses the evader behind the pillar and pursues
   again, then all four pursue, capture)? The world lilcs_sim1 as shipped (narrative:
   lilcs-sim1) at seeds 1-50; nothing is drawn (no randomize), so what varies per seed is the

@@ -1,6 +1,6 @@
 name: narrative-lilcs-sim2
 description: >-
-  Seed 001 Simulation 2 (Fig. 3): how often does a run tell the paper's story (robot 2
+  lilcs Simulation 2 (Fig. 3): how often does a run tell the paper's story (robot 2
   fails, robot 1 chases the evader alone, robot 3 finds it and joins, robots 1 and 3 on the
   evader at the capture)? The world lilcs_sim2 as shipped (narrative: lilcs-sim2) at seeds
   1-50; nothing is drawn (no randomize), so what varies per seed is the strategies' own

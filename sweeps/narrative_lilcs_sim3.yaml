@@ -1,6 +1,6 @@
 name: narrative-lilcs-sim3
 description: >-
-  Seed 001 Simulation 3 (Figs 4-5): how often does a run tell the paper's story (the evader
+  lilcs Simulation 3 (Figs 4-5): how often does a run tell the paper's story (the evader
   moved by hand at tick 51 is lost by every robot that had it, all three robots find it
   again, all on it at the capture)? The world lilcs_sim3 as shipped (narrative: lilcs-sim3)
   at seeds 1-50; nothing is drawn (no randomize), so what varies per seed is the

@@ -1,6 +1,6 @@
 name: bcsla-sim1
 description: >-
-  Seed 000, Simulation 1 (Fig. 5, robustness): four BCSLA robots start grouped in the
+  BCSLA paper, Simulation 1 (Fig. 5, robustness): four BCSLA robots start grouped in the
   lower-left corner of a walled 20x20 arena with three obstacles; the safety-motion evader
   starts in the upper-right corner, out of sight. The robots disperse and search; robot 4
   becomes dysfunctional at tick 420 (fail_at), stops and becomes a static obstacle. The

@@ -1,6 +1,6 @@
 name: bcsla-sim2-env2
 description: >-
-  Seed 000, Simulation 2 (Figs 6-7), environment 2, no boundary: dense clutter: 300 small obstacles (circles and boxes, radius 0.3-1.0) scattered over the 50x50 square around the start, about 12% of its area.
+  BCSLA paper, Simulation 2 (Figs 6-7), environment 2, no boundary: dense clutter: 300 small obstacles (circles and boxes, radius 0.3-1.0) scattered over the 50x50 square around the start, about 12% of its area.
   Obstacles were placed once by a seeded uniform draw with gaps of at least 0.7 (wide
   enough for a robot) and are fixed in this file; the strip |y| < 0.9, -2 < x < 17 is kept
   clear. Four robots start grouped around the origin facing +x; the evader starts at

@@ -1,5 +1,5 @@
 name: ddr-decrease
-description: "Seed 002, Simulation 1: the DDR reduces the distance from L = 2 to L_goal = 1.25 (epsilon 0.2) against the paper's evader (u2* while the DDR aligns, then fleeing radially)"
+description: "DDR paper, Simulation 1: the DDR reduces the distance from L = 2 to L_goal = 1.25 (epsilon 0.2) against the paper's evader (u2* while the DDR aligns, then fleeing radially)"
 # the run is judged against Simulation 1's story (summary.json narrative); it tells it, whatever the seed
 narrative: ddr-sim1
 seed: 1

@@ -1,5 +1,5 @@
 name: ddr-increase
-description: "Seed 002, Simulation 2: the DDR increases the distance from L = 2 to L_goal = 3.0 (epsilon 0.2) against the paper's evader (u2* while the DDR aligns, then approaching radially)"
+description: "DDR paper, Simulation 2: the DDR increases the distance from L = 2 to L_goal = 3.0 (epsilon 0.2) against the paper's evader (u2* while the DDR aligns, then approaching radially)"
 # the run is judged against Simulation 2's story (summary.json narrative); it tells it, whatever the seed
 narrative: ddr-sim2
 seed: 1

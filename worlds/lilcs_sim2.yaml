@@ -1,6 +1,6 @@
 name: lilcs-sim2
 description: >-
-  Seed 001, Simulation 2 (Fig. 3), robustness: three LILCS robots. Robots 1 and 2 see the
+  LILCS paper, Simulation 2 (Fig. 3), robustness: three LILCS robots. Robots 1 and 2 see the
   evader and pursue from tick 1; robot 3 starts 6.7 away and searches. Robot 2 becomes
   dysfunctional at tick 38 and stays for good at P1 = (-0.33, 0.20); robot 1 chases the
   evader alone, loses it once (predict, ticks 65-74) and finds it again, and catches from

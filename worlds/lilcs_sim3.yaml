@@ -1,6 +1,6 @@
 name: lilcs-sim3
 description: >-
-  Seed 001, Simulation 3 (Fig. 4-5), adaptability: three LILCS robots. At first only robot
+  LILCS paper, Simulation 3 (Fig. 4-5), adaptability: three LILCS robots. At first only robot
   3 sees the evader (pursue from tick 1); robot 2 finds it at tick 11 and the two
   cooperate (ticks 11-50). At tick 51 the evader is moved by hand to (3, -2), out of every
   robot's sight: robots 2 and 3 predict in vain for step_predict = 20 ticks (51-70) and

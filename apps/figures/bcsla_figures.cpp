@@ -1,4 +1,4 @@
-// Seed 000 (BCSLA) figures.
+// BCSLA figures.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -307,7 +307,7 @@ std::string sim1_title(const FigureRun& run, const Sim1Panel& p) {
   return "";
 }
 
-// The caption after "Seed 000, Fig. 5(x): ", from the run.
+// The caption after "BCSLA paper, Fig. 5(x): ", from the run.
 std::string sim1_caption(const FigureRun& run, size_t index) {
   const auto panels = sim1_panels(run);
   const Sim1Panel& p = panels.at(index);
@@ -616,36 +616,36 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
 
 void add_bcsla_figures(Registry& r) {
   r.add({"bcsla-fig2",
-         "Seed 000, Fig. 2: leader adjustment — five robots approach the evader T from one side; "
+         "BCSLA paper, Fig. 2: leader adjustment — five robots approach the evader T from one side; "
          "with ID 1 as the leader, angular matching sends them to the × points and the far robots "
          "cross the group; with ID 2 (the middle robot) as the leader they take the + points a…e "
          "in order and every move is shorter.",
          fig2});
   r.add({"bcsla-fig3",
-         "Seed 000, Fig. 3: the range sensor S_{range} — nine 40° sectors S_0…S_8 around the robot, "
+         "BCSLA paper, Fig. 3: the range sensor S_{range} — nine 40° sectors S_0…S_8 around the robot, "
          "numbered anticlockwise from the reverse of its heading; S_4 faces forward.",
          fig3});
   for (size_t i = 0; i < 4; ++i) {
     const std::string letter(1, static_cast<char>('a' + i));
     r.add({"bcsla-fig5" + letter,
-           {"Seed 000, Fig. 5(" + letter + "): ", [i](const Context& c) { return sim1_caption(sim1_run(c), i); }},
+           {"BCSLA paper, Fig. 5(" + letter + "): ", [i](const Context& c) { return sim1_caption(sim1_run(c), i); }},
            [i](const Context& c) { return fig5(c, i); }});
   }
   r.add({"bcsla-fig6a",
-         "Seed 000, Fig. 6(a): Simulation 2, environment 1 (worlds/bcsla_sim2_env1.yaml) — no "
+         "BCSLA paper, Fig. 6(a): Simulation 2, environment 1 (worlds/bcsla_sim2_env1.yaml) — no "
          "boundary, sparse clutter; four robots grouped at the origin and the evader at distance d "
          "on the +x axis (Fig. 7a varies d).",
          [](const Context& c) {
            return environment(c, "bcsla_sim2_env1.yaml", "Simulation 2, environment 1: sparse clutter");
          }});
   r.add({"bcsla-fig6b",
-         "Seed 000, Fig. 6(b): Simulation 2, environment 2 (worlds/bcsla_sim2_env2.yaml) — no "
+         "BCSLA paper, Fig. 6(b): Simulation 2, environment 2 (worlds/bcsla_sim2_env2.yaml) — no "
          "boundary, dense clutter; the same start, the evader at distance d (Fig. 7b varies d).",
          [](const Context& c) {
            return environment(c, "bcsla_sim2_env2.yaml", "Simulation 2, environment 2: dense clutter");
          }});
   r.add({"bcsla-fig7a",
-         "Seed 000, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
+         "BCSLA paper, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
          "for BCSLA, BCSLF, DSLA and DSLF, from sweeps/bcsla_fig7_env1.yaml (the evader's initial "
          "heading drawn per seed): the Kaplan–Meier median steps to capture, a timeout counted as "
          "censored at max_steps, with its 95% interval (an arrow: the interval stays open within the "
@@ -655,7 +655,7 @@ void add_bcsla_figures(Registry& r) {
          [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
          {"bcsla_fig7_env1"}});
   r.add({"bcsla-fig7b",
-         "Seed 000, Fig. 7(b): the same for environment 2 (dense clutter, sweeps/bcsla_fig7_env2.yaml).",
+         "BCSLA paper, Fig. 7(b): the same for environment 2 (dense clutter, sweeps/bcsla_fig7_env2.yaml).",
          [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); },
          {"bcsla_fig7_env2"}});
 }

@@ -1,6 +1,6 @@
-// Seed 002 (differential-drive tracking) figures.
+// ddr (differential-drive tracking) figures.
 //
-// Figs 3–4: the sign of M(L, δ) (eq. 28 for every δ, spec C2) with its zero curves δ*(L)
+// Figs 3–4: the sign of M(L, δ) (eq. 28 for every δ) with its zero curves δ*(L)
 // (Lemma 1) and the reference values L_o* (eq. 32), Remark 1's L_o = b and δ*_∞ = acos ρ
 // (eq. 35). Figs 8–16 (Simulation 1, worlds/ddr_decrease.yaml) and 17–25 (Simulation 2,
 // worlds/ddr_increase.yaml), in the paper's order: the (L, δ) trajectory, the Euclidean
@@ -945,17 +945,17 @@ DrawList sim_fig(const Context& ctx) {
 
 void add_ddr_figures(Registry& r) {
   r.add({"ddr-fig2",
-         "Seed 002, Fig. 2: the DDR's control space (eq. 14), |u_4| ≤ (V_p − |u_3|)/b — a rhombus "
+         "DDR paper, Fig. 2: the DDR's control space (eq. 14), |u_4| ≤ (V_p − |u_3|)/b — a rhombus "
          "with vertices (±V_p, 0) and (0, ±V_p/b), here for V_p = 1 m/s and b = 1 m.",
          fig2});
   r.add({"ddr-fig3",
-         "Seed 002, Fig. 3: the sign of M(L, δ) (eq. 28 with |sin δ|, |cos δ|) for δ ∈ [−π, π]: "
+         "DDR paper, Fig. 3: the sign of M(L, δ) (eq. 28 with |sin δ|, |cos δ|) for δ ∈ [−π, π]: "
          "shaded M > 0 (the OA can break constant-distance tracking) and M < 0 (the DDR tracks), "
          "the thick curves M = 0 (±δ^*(L), ±(π − δ^*(L))), L_o^* (eq. 32), Remark 1's L_o = b and "
          "the asymptotes acos ρ (eq. 35); V_p = 1 m/s, V_e = 0.5 m/s, b = 1 m.",
          fig3});
   r.add({"ddr-fig4",
-         "Seed 002, Fig. 4: detail of Fig. 3 for δ ∈ [0, π/2]: M > 0 above the curve δ^*(L), M < 0 "
+         "DDR paper, Fig. 4: detail of Fig. 3 for δ ∈ [0, π/2]: M > 0 above the curve δ^*(L), M < 0 "
          "below it; δ^*(L_o^*) = 0 and δ^*(L) → acos ρ; the simulations' start (2, 40°) is marked.",
          fig4});
   struct Entry {
@@ -965,7 +965,7 @@ void add_ddr_figures(Registry& r) {
   const auto add_sim = [&r](const SimInfo& info, const Entry (&entries)[9]) {
     for (int i = 0; i < 9; ++i)
       r.add({"ddr-fig" + std::to_string(info.first_fig + i),
-             {"Seed 002, Fig. " + std::to_string(info.first_fig + i) + ": ",
+             {"DDR paper, Fig. " + std::to_string(info.first_fig + i) + ": ",
               [info, cap = entries[i].caption](const Context& c) {
                 const Sim s = load_sim(c, info);
                 return sim_text(s) + ", " + cap(s);

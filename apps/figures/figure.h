@@ -35,7 +35,7 @@ struct Interrupted : std::runtime_error {
 // ./worlds, a worlds/ directory above the binary).
 Context caption_context();
 
-// A figure's caption: fixed text, or a fixed head ("Seed 001, Fig. 4(a): ") followed by text
+// A figure's caption: fixed text, or a fixed head ("LILCS paper, Fig. 4(a): ") followed by text
 // written from the shipped runs the figure draws, so that every step number and every claim
 // about what happens is the run's and cannot go stale when the engine changes. The written
 // part is made from caption_context(): `hunt figures` makes its figures before it writes
@@ -82,7 +82,7 @@ class Registry {
   std::vector<Figure> figures_;
 };
 
-// Every implemented figure: seed 000 (bcsla-*), seed 001 (lilcs-*), seed 002 (ddr-*).
+// Every implemented figure: bcsla (bcsla-*), lilcs (lilcs-*), ddr (ddr-*).
 const Registry& registry();
 
 void add_bcsla_figures(Registry& r);

@@ -1,4 +1,4 @@
-// Seed 001 (LILCS) figures: the three simulations of the paper's Section IV, each drawn from
+// LILCS figures: the three simulations of the paper's Section IV, each drawn from
 // one in-process run of its shipped world (figure_run.h, seed 1):
 //
 //   lilcs-fig1   the initial environment of Simulation 1 (worlds/lilcs_sim1.yaml);
@@ -1034,14 +1034,14 @@ std::string fig5_caption(const Context& ctx) {
 }  // namespace
 
 void add_lilcs_figures(Registry& r) {
-  r.add({"lilcs-fig1", {"Seed 001, Fig. 1: ", fig1_caption}, fig1});
-  r.add({"lilcs-fig2", {"Seed 001, Fig. 2: ", fig2_caption}, fig2});
-  r.add({"lilcs-fig3", {"Seed 001, Fig. 3: ", fig3_caption}, fig3});
+  r.add({"lilcs-fig1", {"LILCS paper, Fig. 1: ", fig1_caption}, fig1});
+  r.add({"lilcs-fig2", {"LILCS paper, Fig. 2: ", fig2_caption}, fig2});
+  r.add({"lilcs-fig3", {"LILCS paper, Fig. 3: ", fig3_caption}, fig3});
   for (const char panel : {'a', 'b', 'c', 'd'})
     r.add({"lilcs-fig4" + std::string(1, panel),
-           {"Seed 001, Fig. 4(" + std::string(1, panel) + "): ", [panel](const Context& c) { return fig4_caption(c, panel); }},
+           {"LILCS paper, Fig. 4(" + std::string(1, panel) + "): ", [panel](const Context& c) { return fig4_caption(c, panel); }},
            [panel](const Context& c) { return fig4(c, panel); }});
-  r.add({"lilcs-fig5", {"Seed 001, Fig. 5: ", fig5_caption}, [](const Context& c) { return fig5(c); }});
+  r.add({"lilcs-fig5", {"LILCS paper, Fig. 5: ", fig5_caption}, [](const Context& c) { return fig5(c); }});
 }
 
 }  // namespace hunt::figures

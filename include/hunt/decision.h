@@ -79,7 +79,7 @@ struct TeamDecision {
   std::string team_state;             // group state (BCSLA); "" when per-robot
   int leader = 0;                     // 0: none
   std::vector<DebugCircle> circles;
-  // A strategy may end the episode (seed 002: goal_reached / escaped).
+  // A strategy may end the episode (ddr: goal_reached / escaped).
   Outcome end = Outcome::Running;
 };
 

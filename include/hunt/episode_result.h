@@ -31,7 +31,7 @@ struct EpisodeResult {
   std::optional<SummaryBlock> block;  // the team strategy's own summary facts
   // summary.json's `capture` block: who makes the capture, at the capture step (null facts
   // when not captured). Every hunting world has it; none when capture does not apply to the
-  // team (seed 002's goal-seeking DDR).
+  // team (the DDR paper's goal-seeking DDR).
   std::optional<SummaryBlock> capture;
   // A 64-bit hash of the whole trajectory (every recorded pose, state and the outcome): two
   // episodes with the same fingerprint almost surely ran identically. Set once the episode is done.

@@ -8,7 +8,7 @@ namespace hunt {
 struct Motion {
   double beta = 0.0;
   double step = 0.0;
-  bool feasible = true;  // false: the fallback turn of seed 000 eq. 8 (or the evader's right turn)
+  bool feasible = true;  // false: the fallback turn of bcsla eq. 8 (or the evader's right turn)
 };
 
 }  // namespace hunt

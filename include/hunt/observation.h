@@ -26,7 +26,7 @@ struct RobotObs {
   std::vector<int> sees_robots;  // ids of the robots (normal or failed) it sees
 };
 
-// Shared team knowledge with a global frame (seed 000's communication model):
+// Shared team knowledge with a global frame (the BCSLA paper's communication model):
 // every normal robot's pose and scan, the evader position as soon as any normal robot
 // sees it, and who has failed. Failed robots send nothing, so they are absent from
 // `robots` and listed only by id.
@@ -46,7 +46,7 @@ struct TeamView {
 };
 
 // What one robot perceives in its own local polar frame Σ_i (pole = its centre, axis =
-// its heading) — seed 001. This type holds no world coordinate at all, so a strategy
+// its heading) — lilcs. This type holds no world coordinate at all, so a strategy
 // that receives only it cannot use a global frame.
 struct LocalSeen {
   int id = 0;            // recognised identity (robots); 0 for the evader
@@ -69,7 +69,7 @@ struct LocalView {
 };
 
 // What the evader knows: its own pose and scan, and the robots it sees (world frame;
-// seed 002's evader strategies need the pursuer's pose).
+// the DDR paper's evader strategies need the pursuer's pose).
 struct EvaderView {
   int tick = 0;
   double dt = 1.0;

@@ -1,5 +1,5 @@
 // The range sensor S_range of the papers: nine sectors of 40°, sector 0 starting at the
-// reverse of the heading, numbered anticlockwise (seed 000 §4.6, seed 001 §II-E).
+// reverse of the heading, numbered anticlockwise (bcsla §4.6, lilcs §II-E).
 #pragma once
 
 #include <array>

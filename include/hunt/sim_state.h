@@ -25,7 +25,7 @@ struct AgentState {
   bool failed = false;
   Vec2 velocity = Vec2::Zero();  // displacement over the last tick / dt
   Motion motion;                 // the turn and step executed in the last tick (Step kinematics)
-  double u[4] = {0, 0, 0, 0};    // last controls u1..u4 (seed 002 eq. 1)
+  double u[4] = {0, 0, 0, 0};    // last controls u1..u4 (ddr eq. 1)
   // The turn and step last commanded (what the agent believes it executed; equal to
   // `motion` without wheel slip).
   Motion commanded;

@@ -13,7 +13,7 @@
 
 namespace hunt {
 
-// Facts a strategy adds to summary.json as one named block (seed 002: "ddr").
+// Facts a strategy adds to summary.json as one named block (ddr: "ddr").
 struct SummaryValue {
   std::string key;
   double value = 0.0;
@@ -49,7 +49,7 @@ class TeamStrategy {
   // range, so the loop fills it only on request).
   virtual bool needs_robot_visibility() const { return false; }
   // Whether the episode can end in capture: the loop tests the evader's capture condition
-  // only for a team that hunts. Seed 002's DDR drives a distance to a goal instead.
+  // only for a team that hunts. The DDR paper's robot drives a distance to a goal instead.
   virtual bool capture_applies() const { return true; }
   // ViewKind::Team: called once per tick.
   virtual TeamDecision decide(const TeamView& view, RngStreams& rng) {
@@ -69,7 +69,7 @@ class TeamStrategy {
   // Read after the episode ends.
   virtual std::optional<SummaryBlock> summary_block() const { return std::nullopt; }
   // The outcome when max_steps is reached while running. A strategy whose goal is to hold a
-  // state (seed 002: L inside the band) may turn the timeout into its success.
+  // state (ddr: L inside the band) may turn the timeout into its success.
   virtual Outcome on_timeout() const { return Outcome::Timeout; }
   // An independent copy with the same memory, so a snapshot of the episode can carry on
   // from this point (Episode::snapshot()). A strategy that holds pointers into itself must
@@ -83,15 +83,15 @@ class EvaderStrategy {
   virtual ~EvaderStrategy() = default;
   virtual EvaderDecision decide(const EvaderView& view, Rng& rng) = 0;
   // The papers' capture condition: the safety-motion strategy finds no feasible
-  // direction among all Q candidates (seed 000 eq. 10). Strategies for which capture
-  // does not apply (seed 002) return false.
+  // direction among all Q candidates (bcsla eq. 10). Strategies for which capture
+  // does not apply (the DDR paper) return false.
   virtual bool captured(const EvaderView& view) const = 0;
   virtual std::vector<std::string> extra_columns() const { return {}; }
   // As TeamStrategy::clone(): a copy with the same memory, or null when it cannot be copied.
   virtual std::unique_ptr<EvaderStrategy> clone() const { return nullptr; }
 };
 
-// Direction optimization (seed 000 §4.6): turns an ideal position, given in the robot's
+// Direction optimization (bcsla §4.6): turns an ideal position, given in the robot's
 // own polar coordinates (rho_r, theta_r), into a feasible turn and step of length at most
 // rho_a that keeps D_safe from every sector's detecting border.
 class MotionPlanner {

@@ -35,7 +35,7 @@ struct StrategyInfo {
   std::string summary;
   int min_robots = 1;
   int max_robots = std::numeric_limits<int>::max();
-  // Hunting strategies (seeds 000/001) end with capture; seed 002's do not.
+  // Hunting strategies (bcsla/lilcs) end with capture; the DDR paper's do not.
   bool capture_applies = true;
   // Kinematics the agents driven by this strategy must have.
   std::vector<Kinematics> kinematics{Kinematics::Step};

@@ -18,8 +18,8 @@ namespace hunt {
 enum class Role { Robot, Evader };
 enum class Kinematics { Step, Omni, Differential };
 // Step: the hunting papers' agent, which turns by β and moves at most max_step per tick.
-// Omni: seed 002's evader, velocity (u1, u2) with u1 <= v_max.
-// Differential: seed 002's DDR, controls (u3, u4) inside the rhombus of eq. 14.
+// Omni: the DDR paper's evader, velocity (u1, u2) with u1 <= v_max.
+// Differential: the DDR paper's robot, controls (u3, u4) inside the rhombus of eq. 14.
 
 const char* to_string(Role r);
 const char* to_string(Kinematics k);

@@ -1,4 +1,4 @@
-// Angular matching AM(R_i, r_sc) (seed 000 §4.2.1): every normal robot's ideal
+// Angular matching AM(R_i, r_sc) (bcsla §4.2.1): every normal robot's ideal
 // position on a circle of radius r_sc around the evader centre C_T, robot R_i being the
 // leader. r_sc stands for r_s (outflank, §4.3) or r_c (catch, §4.4).
 #pragma once

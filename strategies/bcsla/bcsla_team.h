@@ -1,4 +1,4 @@
-// The BCSLA team (seed 000) and its three baselines as one implementation with two
+// The BCSLA team and its three baselines as one implementation with two
 // switches: besiege first or not (BCS / DS), adjust the leader or not
 // (LA / LF). Per step: the normal-robot set is the view's robots (failed ones
 // send nothing and drop out of every set); the evader position, seen or supposed, feeds

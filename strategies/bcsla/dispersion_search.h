@@ -1,4 +1,4 @@
-// The dispersion-search strategy of state q1 (seed 000 §4.1, eq. 1): a robot
+// The dispersion-search strategy of state q1 (bcsla §4.1, eq. 1): a robot
 // that sees other robots moves away from the nearest one, otherwise it turns randomly by
 // ±τ. The result is an ideal direction for direction optimization, with the full step.
 #pragma once

@@ -1,5 +1,5 @@
 // The bcsla family's strategies: catalog entries (names, parameters, the papers' defaults)
-// and factories. The four team strategies of seed 000's Simulation 2 are one
+// and factories. The four team strategies of the BCSLA paper's Simulation 2 are one
 // implementation (bcsla_team.h) with two switches.
 #include <memory>
 #include <string>
@@ -20,9 +20,9 @@ std::vector<ParamInfo> bcsla_params() {
   return {
       tau_deg(),
       number("r_s", 2.0, 0.0, true, kInf, false,
-             "besieging circle radius r_s (outflank; seed 000 Table I: 2.0)"),
+             "besieging circle radius r_s (outflank; bcsla Table I: 2.0)"),
       number("r_c", 0.5, 0.0, true, kInf, false,
-             "shrunk (catch) circle radius r_c (seed 000 Table I: 0.5)"),
+             "shrunk (catch) circle radius r_c (bcsla Table I: 0.5)"),
       number("k_d", 0.75, 0.0, true, kInf, false,
              "distance constraint: every robot within k_d(s_max - 3r) of its r_c point (Table I: "
              "0.75)"),
@@ -63,19 +63,19 @@ TeamEntry team(std::string name, std::string summary, bcsla::Variant v) {
 StrategyFamily bcsla_family() {
   StrategyFamily f;
   f.teams.push_back(team("bcsla",
-                         "seed 000 BCSLA: dispersion search, besieging circle r_s with an adjusting "
+                         "BCSLA: dispersion search, besieging circle r_s with an adjusting "
                          "leader, shrink to r_c when the angle and distance constraints hold",
                          {true, true}));
   f.teams.push_back(team("bcslf",
-                         "seed 000 baseline BCSLF: BCSLA with the leader fixed at the first "
+                         "bcsla baseline BCSLF: BCSLA with the leader fixed at the first "
                          "detection (replaced only when it fails)",
                          {true, false}));
   f.teams.push_back(team("dsla",
-                         "seed 000 baseline DSLA: direct seizing, catch points at r_c from detection "
+                         "bcsla baseline DSLA: direct seizing, catch points at r_c from detection "
                          "on, adjusting leader",
                          {false, true}));
   f.teams.push_back(team("dslf",
-                         "seed 000 baseline DSLF: direct seizing with the leader fixed at the first "
+                         "bcsla baseline DSLF: direct seizing with the leader fixed at the first "
                          "detection",
                          {false, false}));
   return f;

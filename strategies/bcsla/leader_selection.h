@@ -1,4 +1,4 @@
-// Leader selection (seed 000 §4.2.3, step4_1..step4_3): candidates that split
+// Leader selection (bcsla §4.2.3, step4_1..step4_3): candidates that split
 // the other robots into two nearly equal groups, scored by d_lm with the k_as bonus for
 // the current leader.
 #pragma once

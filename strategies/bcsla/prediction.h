@@ -1,4 +1,4 @@
-// The predict strategy of state q4 (seed 000 §4.5): while the evader is
+// The predict strategy of state q4 (bcsla §4.5): while the evader is
 // seen the team records its position P_T^rec and the position P_ref of a reference robot;
 // once it is lost the evader is supposed to flee directly away from the reference robot at
 // the robot's maximum step.

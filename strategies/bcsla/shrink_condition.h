@@ -1,4 +1,4 @@
-// The conditions for the besieging circle to shrink (seed 000 §4.2.2): the
+// The conditions for the besieging circle to shrink (bcsla §4.2.2): the
 // evader has entered the besieging circle iff the angle constraint and the distance
 // constraint hold together, both evaluated for the current leader R_i.
 #pragma once

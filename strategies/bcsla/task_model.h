@@ -1,4 +1,4 @@
-// The task model M = (E_s, E_c, Q_st, σ) of seed 000 §3: four group states,
+// The task model M = (E_s, E_c, Q_st, σ) of bcsla §3: four group states,
 // the events esc1..esc6 evaluated once per step, and the paper's transition map σ.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Seed 002: a differential-drive robot (DDR) tracking an omnidirectional agent (OA) at a
+// ddr: a differential-drive robot (DDR) tracking an omnidirectional agent (OA) at a
 // bounded variable distance. The paper's analysis as plain functions, each with its
 // equation number. Conventions:
 //   φ      the rod angle, from the OA to the DDR (eq. 15)

@@ -1,4 +1,4 @@
-// The pursuer strategy `ddr-bounded` (seed 002, Theorem 1): a differential-drive robot
+// The pursuer strategy `ddr-bounded` (ddr, Theorem 1): a differential-drive robot
 // drives the distance L to an omnidirectional evader into [L_goal − ε, L_goal + ε].
 //
 // Repeat, from the state observed at the start of each tick:

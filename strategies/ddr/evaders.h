@@ -1,4 +1,4 @@
-// Seed 002's omnidirectional evaders (kinematics: omni, controls (u1, u2)). Each reads the
+// the DDR paper's omnidirectional evaders (kinematics: omni, controls (u1, u2)). Each reads the
 // first robot it sees as the DDR (pose, v_max, b) and stays put when it sees none. Capture
 // does not apply (captured() is false). Trace columns (evader rows): oa_u1, oa_u2 — the
 // controls commanded this tick (oa_u2 in degrees).

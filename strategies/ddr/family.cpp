@@ -1,4 +1,4 @@
-// The ddr family's strategies (seed 002): catalog entries (names, parameters, the papers'
+// The ddr family's strategies: catalog entries (names, parameters, the papers'
 // defaults) and factories. ddr-bounded drives exactly one differential-drive robot; the
 // evaders are omnidirectional. Capture does not apply to any of them.
 #include "strategies/ddr/bounded.h"
@@ -12,7 +12,7 @@ namespace {
 
 ParamInfo L_goal_team() {
   return schema::number("L_goal", 1.25, 0.0, true, schema::kInf, false,
-                        "goal distance L_G (seed 002 Simulation 1: 1.25; Simulation 2: 3.0)");
+                        "goal distance L_G (ddr Simulation 1: 1.25; Simulation 2: 3.0)");
 }
 
 ParamInfo L_goal_evader() {
@@ -46,7 +46,7 @@ StrategyFamily ddr_family() {
   team.name = "ddr-bounded";
   team.kind = StrategyInfo::Kind::Team;
   team.summary =
-      "seed 002 Theorem 1: align at constant L (u3*, eq. 16), then sub-motions of T-hat "
+      "ddr Theorem 1: align at constant L (u3*, eq. 16), then sub-motions of T-hat "
       "(eq. 36) toward/away from the evader until |L - L_goal| <= stop_tolerance";
   team.min_robots = 1;
   team.max_robots = 1;
@@ -55,7 +55,7 @@ StrategyFamily ddr_family() {
   team.params = {
       L_goal_team(),
       number("epsilon", 0.2, 0.0, true, kInf, false,
-             "tolerance band half-width epsilon (seed 002 simulations: 0.20)"),
+             "tolerance band half-width epsilon (ddr simulations: 0.20)"),
       number("stop_tolerance", 1e-3, 0.0, false, kInf, false,
              "end goal_reached once |L - L_goal| <= this (spec C6: 1e-3 reproduces Figs 8 "
              "and 17; epsilon stops at the band edge)"),
@@ -77,7 +77,7 @@ StrategyFamily ddr_family() {
                              "-1 toward (Simulation 2), 0 against the goal (away iff L > L_goal)");
   f.evaders.push_back(
       {evader_info("ddr-optimal",
-                   "seed 002 evader: full speed along u2* (eq. 19) while the DDR aligns, "
+                   "ddr evader: full speed along u2* (eq. 19) while the DDR aligns, "
                    "radial while it moves (the paper's simulations)",
                    {radial, L_goal_evader(), align_tol_deg()}),
        [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {

@@ -1,4 +1,4 @@
-// The catch judgement of seed 001 §II-B, Steps 1–4: may R_i catch the evader
+// The catch judgement of lilcs §II-B, Steps 1–4: may R_i catch the evader
 // now? Evaluated only within x_near of the evader.
 //
 //   Step 1  N_Γi ≤ 1                      → true ("it has to catch")

@@ -1,4 +1,4 @@
-// The catch state's ideal position (seed 001 §II-C), with r_c = k3·r:
+// The catch state's ideal position (lilcs §II-C), with r_c = k3·r:
 //   N_Γi = 0  "moves toward the evader directly":           P* = E
 //   N_Γi = 1  "considers another robot", at r_c from E:      pursue Steps 1–4 with d_ie = r_c (B8a)
 //   N_Γi ≥ 2  (n_Πi > 2 and the angle condition held):        P* = E + r_c·(R_i − E)/d_ce

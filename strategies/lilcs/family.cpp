@@ -1,5 +1,5 @@
 // The lilcs family's strategies: catalog entries (names, parameters, the papers' defaults)
-// and factories. Seed 001's Table I is missing from the OCR; the defaults are the values
+// and factories. The LILCS paper's Table I is missing from the OCR; the defaults are the values
 // docs/lilcs.md gives, inside the ranges the paper's text states.
 #include <memory>
 #include <utility>
@@ -48,7 +48,7 @@ StrategyFamily lilcs_family() {
   info.name = "lilcs";
   info.kind = StrategyInfo::Kind::Team;
   info.summary =
-      "seed 001 LILCS: every robot decides alone in its own local frame, no communication; "
+      "LILCS: every robot decides alone in its own local frame, no communication; "
       "search / pursue (zones, cooperation angle) / catch / predict";
   info.min_robots = 1;  // Simulation 2 ends with two working robots
   info.params = lilcs_params();

@@ -1,4 +1,4 @@
-// LILCS parameters (seed 001 Table I, whose values the OCR lost: docs/lilcs.md gives the
+// LILCS parameters (lilcs Table I, whose values the OCR lost: docs/lilcs.md gives the
 // values used) and the distances derived from them and from the robot's own radius and range.
 #pragma once
 

@@ -1,4 +1,4 @@
-// One LILCS robot (seed 001 §II): its own state machine over what it alone perceives.
+// One LILCS robot (lilcs §II): its own state machine over what it alone perceives.
 //
 // Structural locality: decide() receives a LocalView — its own scan and the robots and
 // evader it sees, in its own polar frame Σ_i (include/hunt/observation.h holds no world coordinate)

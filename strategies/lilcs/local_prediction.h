@@ -1,4 +1,4 @@
-// Predicting a lost evader in the robot's own frame (seed 001 §II-D).
+// Predicting a lost evader in the robot's own frame (lilcs §II-D).
 //
 // The robot has no global frame, so a remembered point must follow the frame: after its own
 // turn β and step ρ (turn first, then move along the new heading) a point p of the previous

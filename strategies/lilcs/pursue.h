@@ -1,4 +1,4 @@
-// The pursue decision of seed 001 §II-B when the catch condition fails:
+// The pursue decision of lilcs §II-B when the catch condition fails:
 //
 //   Step 1  Γ_i = ∅ → Step 4; else R_min = argmin_{R_j ∈ Γ_i} ∠(R_i, E, R_j), the angle ϕ_min
 //   Step 2  ς = 2π/3 if N_Γi ≤ 2, else 2π/(N_Γi + 1);  ϕ_min < ς → Step 3, else Step 4

@@ -168,7 +168,7 @@ TEST(CaptureBlock, ObstacleClearanceIsNullWithoutObstacles) {
   EXPECT_FALSE(fact(r.capture, "evader_blocked_by_walls").null);
 }
 
-// Seed 002's goal-seeking team: capture does not apply, so no block and no summary object.
+// the DDR paper's goal-seeking team: capture does not apply, so no block and no summary object.
 TEST(CaptureBlock, AbsentForTheGoalSeekingDdrTeam) {
   const WorldSpec spec = shipped("ddr_decrease.yaml");
   EXPECT_FALSE(world_hunts(spec));

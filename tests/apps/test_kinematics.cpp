@@ -1,4 +1,4 @@
-// Per-agent kinematics in the loop: differential drive (seed 002 eq. 1) with controls
+// Per-agent kinematics in the loop: differential drive (ddr eq. 1) with controls
 // clamped to the rhombus of eq. 14, omnidirectional agents, and convergence in dt.
 #include <gtest/gtest.h>
 

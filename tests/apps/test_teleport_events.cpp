@@ -1,4 +1,4 @@
-// Scripted teleports (the evader moved by hand, seed 001 Simulation 3): a hand cannot put the
+// Scripted teleports (the evader moved by hand, lilcs Simulation 3): a hand cannot put the
 // evader where a robot stands, so a teleport whose target is covered waits until the spot is
 // free, a later teleport overtakes one still waiting, and summary.json says when each happened.
 #include <gtest/gtest.h>

@@ -152,7 +152,7 @@ class TempFile {
 // Valid worlds
 
 const std::string kExample = R"(name: bcsla-sim1                 # required; used in outputs
-description: "Seed 000, simulation 1: four robots, robot 4 fails"
+description: "BCSLA paper, simulation 1: four robots, robot 4 fails"
 seed: 7                          # default RNG seed; --seed overrides
 max_steps: 4000                  # the run ends as a timeout after this many ticks
 dt: 1.0                          # seconds per tick (hunting papers: one tick = one step)
@@ -200,7 +200,7 @@ void expect_near(const Vec2& a, double x, double y) {
 TEST(WorldLoader, InterfaceExampleLoadsWithEveryValue) {
   const WorldSpec w = load(kExample);
   EXPECT_EQ(w.name, "bcsla-sim1");
-  EXPECT_EQ(w.description, "Seed 000, simulation 1: four robots, robot 4 fails");
+  EXPECT_EQ(w.description, "BCSLA paper, simulation 1: four robots, robot 4 fails");
   EXPECT_EQ(w.source, "w.yaml");
   EXPECT_EQ(w.seed, 7u);
   EXPECT_EQ(w.max_steps, 4000);

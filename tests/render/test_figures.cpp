@@ -70,7 +70,7 @@ TEST(Figures, ListNamesExactlyTheImplementedFigures) {
   for (const auto& f : hunt::figures::registry().all()) ids.insert(f.id);
   EXPECT_EQ(listed, ids);
   // The issue's figure ids, exactly, in paper order. (The issue says "40 figures"; its list
-  // names 39: 10 of seed 000, 8 of seed 001 and 21 of seed 002.)
+  // names 39: 10 of bcsla, 8 of lilcs and 21 of ddr.)
   std::vector<std::string> want = {"bcsla-fig2", "bcsla-fig3", "bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c",
                                    "bcsla-fig5d", "bcsla-fig6a", "bcsla-fig6b", "bcsla-fig7a", "bcsla-fig7b",
                                    "lilcs-fig1", "lilcs-fig2", "lilcs-fig3", "lilcs-fig4a", "lilcs-fig4b",

@@ -1,4 +1,4 @@
-// Seed 000 figures: Fig. 2 draws the strategy's own angular matching, Figs. 5a–d are the
+// bcsla figures: Fig. 2 draws the strategy's own angular matching, Figs. 5a–d are the
 // moments of Simulation 1 the captions name, taken from the run (not fixed step numbers), in
 // step order, with captions that tell what the run does there.
 #include <gtest/gtest.h>

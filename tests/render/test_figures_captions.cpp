@@ -1,5 +1,5 @@
 // The captions of the figures of runs are written from the runs: every number a caption of
-// seed 000's Fig. 5 or of seed 001 states is a fact of its run (a step where a robot's state
+// the BCSLA paper's Fig. 5 or of lilcs states is a fact of its run (a step where a robot's state
 // changes, the capture, a failure, the teleport, a summary fact, the step the figure shows) or
 // of its world (robot ids, the arena, the teleport point, a distance at the start) — none is
 // left from an older run. The DDR captions state the runs' alignment time and controls.
@@ -78,11 +78,11 @@ std::vector<int> step_numbers(const std::string& c) {
   return out;
 }
 
-// Every number of a caption, as written: "8", "4.4", "−2". The head ("Seed 001, Fig. 4(a):"),
+// Every number of a caption, as written: "8", "4.4", "−2". The head ("LILCS paper, Fig. 4(a):"),
 // world file names and markup names with an index (ts_1, S_{max}, P_1) are not numbers of
 // the run.
 std::vector<std::string> all_numbers(std::string c) {
-  c = std::regex_replace(c, std::regex("^Seed [0-9]+, Fig\\. [0-9]+(\\([a-d]\\))?: "), "");
+  c = std::regex_replace(c, std::regex("^[A-Z]+ paper, Fig\\. [0-9]+(\\([a-d]\\))?: "), "");
   c = std::regex_replace(c, std::regex("worlds/[A-Za-z0-9_]+\\.yaml"), "");
   c = std::regex_replace(c, std::regex("[A-Za-z]+_(\\{[^}]*\\}|[A-Za-z0-9]+)"), "");
   static const std::regex num("(−|-)?[0-9]+(\\.[0-9]+)?");
@@ -170,7 +170,7 @@ TEST(FigureCaptions, CaptionsFollowTheContextFiguresAreMadeWith) {
   figures::Context none;
   none.worlds = "/nonexistent-worlds";
   const std::string broken = f.caption.text(none);
-  EXPECT_EQ(broken.rfind("Seed 001, Fig. 4(d): (this caption is written from the shipped run", 0), 0u) << broken;
+  EXPECT_EQ(broken.rfind("LILCS paper, Fig. 4(d): (this caption is written from the shipped run", 0), 0u) << broken;
 }
 
 // The DDR's u3 and u4 captions: the run's alignment time, and what the controls do after it.

@@ -1,4 +1,4 @@
-// Seed 002's figures (ddr-fig3 … ddr-fig25) read back from their draw lists: the axes are
+// the DDR paper's figures (ddr-fig3 … ddr-fig25) read back from their draw lists: the axes are
 // recovered from the tick labels the figure itself prints, the curves are found by the colour
 // their legend entry shows, and what they draw is compared with strategies/ddr/analysis.h and
 // with the shipped runs' trace columns (the in-process run of apps/figures/figure_run.h).

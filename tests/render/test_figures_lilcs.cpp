@@ -1,4 +1,4 @@
-// The seed 001 (LILCS) figures read back from their draw lists: the state plots of Figs. 2
+// The LILCS figures read back from their draw lists: the state plots of Figs. 2
 // and 5 are the m_state column of `hunt run`'s trace.csv, robot by robot and step by step;
 // Fig. 3 labels S_1, S_2, S_3, S_T and P_1 where those points are; the Fig. 4 snapshots are at
 // the steps their captions name, in order, with the teleport between (b) and (c); Fig. 1 is
@@ -205,7 +205,7 @@ TEST(LilcsFigures, RegisteredInPaperOrderWithSeed001Captions) {
   EXPECT_EQ(ids, want);
   for (const auto& id : want) {
     const std::string fig = id.substr(std::string("lilcs-fig").size());
-    const std::string head = "Seed 001, Fig. " + (fig.size() == 2 ? fig.substr(0, 1) + "(" + fig.substr(1) + ")" : fig) + ":";
+    const std::string head = "LILCS paper, Fig. " + (fig.size() == 2 ? fig.substr(0, 1) + "(" + fig.substr(1) + ")" : fig) + ":";
     EXPECT_EQ(figure(id).caption.head().rfind(head, 0), 0u) << id << ": " << caption(id);
     EXPECT_EQ(caption(id).rfind(head, 0), 0u) << id << ": " << caption(id);
   }

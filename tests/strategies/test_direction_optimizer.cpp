@@ -1,4 +1,4 @@
-// Direction optimization (seed 000 §4.6, eqs 2–8).
+// Direction optimization (bcsla §4.6, eqs 2–8).
 #include "strategies/direction_optimizer.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The evader's safety-motion strategy and capture test (seed 000 eqs 9–11).
+// The evader's safety-motion strategy and capture test (bcsla eqs 9–11).
 #include "strategies/safety_motion.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 name: lilcs-robustness-sim2
 description: >-
-  Seed 001 robustness dab-e (docs/results-lilcs.md), wname: ddr-sim1
+  lilcs robustness dab-e (docs/results-lilcs.md), wname: ddr-sim1
 description
     - 2.86798227926
     - 2.67845579922

@@ -1,6 +1,6 @@
 name: lilcs-sim1
 description: >-
-  Seed 001, Simulation 1 (Fig. 1-2): four LILCS robots, no communication, each in its own
+  LILCS paper, Simulation 1 (Fig. 1-2): four LILCS robots, no communication, each in its own
   local frame. At the start robots 1, 2 and 3 see the evader and pursue; robot 4, 4.4 away,
   does not and searches (ticks 1-10). Robot 3 loses sight of the evader behind the pillar
   at (-0.6, -1.2) at tick 8 (ts1): it predicts (ticks 8-17), carrying the remembered

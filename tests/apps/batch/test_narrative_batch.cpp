@@ -103,7 +103,7 @@ TEST(NarrativeBatch, ShippedNarrativeSweepsRecordTheVerdict) {
   }
 }
 
-// seed 002 is deterministic: every seed is one episode, and a batch says so at the end;
+// ddr is deterministic: every seed is one episode, and a batch says so at the end;
 // merging its shards says it too (not silenced by --quiet either).
 TEST(NarrativeBatch, MergePrintsTheCollapseWarningsOfABatch) {
   TempDir d;

@@ -1,4 +1,4 @@
-// The team strategy through hand-made views: the per-step order of seed 000 §3, the two
+// The team strategy through hand-made views: the per-step order of bcsla §3, the two
 // switches, prediction, failures and N < 3.
 #include "strategies/bcsla/bcsla_team.h"
 

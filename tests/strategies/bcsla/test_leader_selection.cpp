@@ -31,7 +31,7 @@ std::vector<Member> split(int n_left, int n_right) {
 }
 
 TEST(LeaderCandidates, TheSpecTableForThreeToSix) {
-  // Seed 000 §4.2.3: N=3 → (1,1); N=4 → (1,2), (2,1); N=5 → (2,2); N=6 → (2,3), (3,2).
+  // bcsla §4.2.3: N=3 → (1,1); N=4 → (1,2), (2,1); N=5 → (2,2); N=6 → (2,3), (3,2).
   const std::set<std::pair<int, int>> allowed[7] = {
       {}, {}, {}, {{1, 1}}, {{1, 2}, {2, 1}}, {{2, 2}}, {{2, 3}, {3, 2}}};
   for (int n = 3; n <= 6; ++n)

@@ -1,4 +1,4 @@
-// Seed 002's analysis (strategies/ddr/analysis.h): every worked number of the paper's examples
+// the DDR paper's analysis (strategies/ddr/analysis.h): every worked number of the paper's examples
 // to its printed precision, Lemma 1's properties over random ρ and b, the closed forms
 // against their definitions (δ* by bisection, g by eq. 22 at u2*), u2* against brute force,
 // and the control rhombus of eq. 14.

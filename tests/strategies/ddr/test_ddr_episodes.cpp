@@ -1,4 +1,4 @@
-// Seed 002 end to end: the shipped worlds through hunt::load_world_for_run and
+// ddr end to end: the shipped worlds through hunt::load_world_for_run and
 // hunt::run_episode (the code path of `hunt run`), compared with the spec's reference run
 //; ddr-adversary and ddr-random from random M < 0 starts; the M ≥ 0, hold,
 // timeout and lost-sight outcomes; the summary block and trace columns.

@@ -1,4 +1,4 @@
-// The catch judgement (seed 001 §II-B Steps 1–4): true and false cases for
+// The catch judgement (lilcs §II-B Steps 1–4): true and false cases for
 // n_Π = 2, 3, 4 in the even and odd forms, Γ membership (B4) and "there exists a base" (B5).
 #include <gtest/gtest.h>
 

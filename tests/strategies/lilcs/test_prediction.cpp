@@ -1,4 +1,4 @@
-// Predict (seed 001 §II-D): a remembered point follows the robot's own
+// Predict (lilcs §II-D): a remembered point follows the robot's own
 // turn-and-step, and the supposed evader Ê(k) = E_rec + k·v·u is carried correctly through
 // several of them. Checked against the same motion done in a world frame the robot never sees.
 #include <gtest/gtest.h>

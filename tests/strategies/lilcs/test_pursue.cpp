@@ -1,4 +1,4 @@
-// Pursue (seed 001 §II-B): zone distances, the cooperation angle ς, the rotated
+// Pursue (lilcs §II-B): zone distances, the cooperation angle ς, the rotated
 // ideal positions and the rotation sign (B6), which spreads two robots apart; catch ideal
 // positions (§II-C, B8).
 #include <gtest/gtest.h>
