@@ -239,6 +239,13 @@ if(HUNT_BUILD_TESTS)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs_tables.sh --check
                      --hunt $<TARGET_FILE:hunt> --jobs 2)
     set_tests_properties(docs_tables PROPERTIES TIMEOUT 1200)
+    # Every yaml and sh example of README.md and docs/*.md runs as written (tests/docs/), and
+    # the checker itself fails on broken examples.
+    add_test(NAME docs_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/docs_examples.py
+             --build ${CMAKE_CURRENT_BINARY_DIR} --jobs 2)
+    add_test(NAME docs_examples_checker COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/docs_examples.py
+             --self-test --build ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(docs_examples PROPERTIES TIMEOUT 300 COST 40)
   endif()
   foreach(layer core physics strategies render sim apps)
     file(GLOB T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)

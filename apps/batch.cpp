@@ -26,8 +26,9 @@
 #include "sim/episode.h"
 #include "sim/narrated_episode.h"
 #include "sim/narratives.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 #include "sim/output_lock.h"
+#include "sim/output_path.h"
 #include "apps/point_aggregate.h"
 #include "sim/summary.h"
 #include "apps/sweep_identity.h"
@@ -273,14 +274,28 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
   // Every recorded fact must be in the summary block of every grid point's team strategy,
   // or (capture.KEY) in the capture block of a grid point whose world hunts, or
   // (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
+  // An optional fact (BLOCK.KEY?) is checked only at the grid points that write BLOCK, and
+  // must apply to one at least (a misspelt BLOCK would otherwise be an empty column).
+  std::vector<bool> applied(s.record.size(), false);
+  std::set<std::string> blocks;  // what the grid points write, for the message
   for (size_t p = 0; p < specs.size() && !s.record.empty(); ++p) {
     const WorldSpec& base = specs[p].base();
     const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
     std::optional<SummaryBlock> capture, narrative;
     if (world_hunts(base)) capture = capture_block(CaptureFacts{});                          // its keys
     if (!base.narrative.empty()) narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
+    if (block) blocks.insert(block->name);
+    if (capture) blocks.insert(capture->name);
+    if (narrative) blocks.insert(narrative->name);
     for (size_t i = 0; i < s.record.size(); ++i) {
-      const SweepValue& rec = s.record[i];
+      const RecordedFact& rec = s.record[i];
+      if (rec.optional) {
+        const std::string wanted = rec.text.substr(0, rec.text.find('.'));
+        const bool writes = (block && block->name == wanted) || (capture && capture->name == wanted) ||
+                            (narrative && narrative->name == wanted);
+        if (!writes) continue;  // an empty column at this point
+        applied[i] = true;
+      }
       if (recorded_value(block, capture, narrative, rec.text)) continue;
       const std::string where = "record[" + std::to_string(i) + "]";
       const std::string team = "team strategy '" + base.team.name + "'";
@@ -314,6 +329,16 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
                        "'" + rec.text + "' is not in the summary of " + team + " (grid point " +
                            std::to_string(p) + ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
     }
+  }
+  for (size_t i = 0; i < s.record.size(); ++i) {
+    const RecordedFact& rec = s.record[i];
+    if (!rec.optional || applied[i]) continue;
+    std::string written;
+    for (const auto& b : blocks) written += (written.empty() ? "" : ", ") + b;
+    throw InputError(s.source, rec.line, rec.col, "record[" + std::to_string(i) + "]",
+                     "'" + rec.text + "?': no grid point writes a '" + rec.text.substr(0, rec.text.find('.')) +
+                         "' block, so the column would be empty everywhere (" +
+                         (written.empty() ? std::string("they write none") : "they write: " + written) + ")");
   }
   return specs;
 }
@@ -531,6 +556,14 @@ void validate_sweep_file(const std::string& path, const std::string& out) {
   }
 }
 
+fs::path sweep_results_dir(const fs::path& parent, const SweepSpec& sweep) {
+  return output_child(parent, sweep.name, "the sweep's name");
+}
+
+fs::path sweep_results_dir(const fs::path& parent, const std::string& sweep_file) {
+  return sweep_results_dir(parent, load_sweep_file(sweep_file));
+}
+
 void parse_shard(const std::string& text, int& index, int& count) {
   const size_t slash = text.find('/');
   try {
@@ -560,7 +593,9 @@ int batch_command(const BatchOptions& o) {
     if (o.shard_count > 1) std::cout << "; shard " << o.shard_index << "/" << o.shard_count << ": " << per_shard;
     std::cout << "\n";
     for (const auto& k : sweep.keys()) std::cout << "  swept: " << k << "\n";
-    for (const auto& r : sweep.record) std::cout << "  recorded: " << r.text << "\n";
+    for (const auto& r : sweep.record)
+      std::cout << "  recorded: " << r.text << (r.optional ? " (empty where the grid point does not write it)" : "")
+                << "\n";
     if (!specs.empty())
       for (const auto& e : specs.front().entries())
         std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location() << ")\n";
@@ -569,7 +604,7 @@ int batch_command(const BatchOptions& o) {
                 << " per episode (random:... columns)\n";
     return 0;
   }
-  const fs::path out = o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out);
+  const fs::path out = o.out.empty() ? sweep_results_dir("out", sweep) : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
   const std::string header = results_header(sweep, drawn);
   const Layout lay = layout_of(header);

@@ -4,10 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace hunt {
+
+struct SweepSpec;
 
 struct BatchOptions {
   std::string sweep;
@@ -24,6 +27,13 @@ struct BatchOptions {
   bool progress_tty = false;    // set by the caller: stderr is a terminal
   std::string resume_hint = "run again with --resume to finish";  // said when interrupted
 };
+
+// PARENT/<the sweep's name:>, the one folder convention of a sweep's results: `hunt batch
+// SWEEP` writes there with PARENT = out (without --out), and `hunt figures` reads a shipped
+// sweep's results there with PARENT = --results. Loads the sweep file for its name (throws
+// InputError like load_sweep_file).
+std::filesystem::path sweep_results_dir(const std::filesystem::path& parent, const std::string& sweep_file);
+std::filesystem::path sweep_results_dir(const std::filesystem::path& parent, const SweepSpec& sweep);
 
 // Parses "I/N" (0 <= I < N); throws UsageError.
 void parse_shard(const std::string& text, int& index, int& count);

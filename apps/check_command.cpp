@@ -4,21 +4,25 @@
 #include "apps/commands.h"
 #include "sim/narrated_episode.h"
 #include "sim/narratives.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 #include "hunt/world_loader.h"
 #include "core/world_writer.h"
 #include "strategies/catalog.h"
 
 namespace hunt {
 
+std::string degrees_text(double rad) { return fmt_degrees(rad); }
+
 namespace {
 std::string num(double v) { return fmt_double(v); }
 std::string pose(const Pose& p) {
-  return "(" + num(p.p.x()) + ", " + num(p.p.y()) + ") heading " + num(rad2deg(p.heading)) + "°";
+  return "(" + num(p.p.x()) + ", " + num(p.p.y()) + ") heading " + degrees_text(p.heading) + "°";
 }
-std::string params(const Params& ps) {
+// As its catalog entry declares it: catch_exit=false, Q=24.
+std::string params(const Params& ps, StrategyInfo::Kind kind, const std::string& name) {
+  const StrategyInfo* info = strategy_catalog().find(kind, name);
   std::string s;
-  for (const auto& [k, v] : ps) s += (s.empty() ? "" : ", ") + k + "=" + num(v);
+  for (const auto& [k, v] : ps) s += (s.empty() ? "" : ", ") + k + "=" + param_text(v, info ? info->param(k) : nullptr);
   return s.empty() ? "(none)" : s;
 }
 std::string agent(const AgentSpec& a) {
@@ -60,7 +64,7 @@ std::string describe_world(const WorldSpec& w) {
     switch (b.kind) {
       case Obstacle::Kind::Box:
         o << "box at (" << num(b.center.x()) << ", " << num(b.center.y()) << ") size "
-          << num(b.size.x()) << "×" << num(b.size.y()) << " angle " << num(rad2deg(b.angle)) << "°";
+          << num(b.size.x()) << "×" << num(b.size.y()) << " angle " << degrees_text(b.angle) << "°";
         break;
       case Obstacle::Kind::Circle:
         o << "circle at (" << num(b.center.x()) << ", " << num(b.center.y()) << ") radius "
@@ -73,9 +77,9 @@ std::string describe_world(const WorldSpec& w) {
     o << "\n";
   }
   o << "  team: " << w.team.name << " with " << w.robots.size() << " robots; "
-    << params(w.team.params) << "\n";
+    << params(w.team.params, StrategyInfo::Kind::Team, w.team.name) << "\n";
   for (const auto& r : w.robots) o << "    robot " << r.id << ": " << agent(r) << "\n";
-  o << "  evader: " << w.evader_strategy.name << "; " << params(w.evader_strategy.params) << "\n";
+  o << "  evader: " << w.evader_strategy.name << "; " << params(w.evader_strategy.params, StrategyInfo::Kind::Evader, w.evader_strategy.name) << "\n";
   o << "    " << agent(w.evader) << "\n";
   if (!w.randomize.empty()) {
     o << "  randomize: " << w.randomize.size() << " (drawn per seed by hunt run and hunt batch)\n";
@@ -93,9 +97,18 @@ std::string describe_world(const WorldSpec& w) {
 }
 
 int check_command(const CheckOptions& c) {
+  // --seed: the world `hunt run` runs at that seed (drawn for it), so that `--resolved` prints
+  // what that run writes as DIR/world.yaml.
+  if (c.seed) {
+    const WorldSpec spec = load_world_for_run(c.world, c.sets, c.strategy, c.seed);
+    std::cout << (c.resolved ? world_to_yaml(spec, &strategy_catalog()) : describe_world(spec));
+    return 0;
+  }
   // The world as written: its randomize entries are listed, not drawn; the world of its own
   // seed is drawn once, so that an entry that makes an invalid world is reported here too.
-  const WorldTemplate world = WorldTemplate::from_file(c.world, c.sets, strategy_catalog());
+  std::vector<std::string> sets = c.sets;
+  if (!c.strategy.empty()) sets.push_back("team.strategy=" + c.strategy);  // as load_world_for_run
+  const WorldTemplate world = WorldTemplate::from_file(c.world, sets, strategy_catalog());
   const WorldSpec& spec = world.base();
   check_world_narrative(spec);
   if (world.randomized()) check_world_narrative(world.draw(world.base().seed));

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "apps/batch.h"
 #include "apps/commands.h"
 #include "hunt/world_loader.h"
+#include "render/text.h"
 
 namespace hunt {
 
@@ -32,6 +34,45 @@ const CLI::Validator kSeedValidator(
       return {};
     },
     "SEED");
+
+// Every environment variable hunt reads (grep getenv), with the subcommands that read it:
+// listed in `hunt --help` and in the --help of each of those subcommands.
+struct EnvVar {
+  std::string name, what;
+  std::vector<std::string> commands;
+};
+
+const std::vector<EnvVar>& env_vars() {
+  static const std::vector<EnvVar> vars = {
+      {"HUNT_WORLDS", "the shipped worlds' directory when --worlds is not given (tried before ./worlds)", {"figures"}},
+      {"HUNT_FONT_DIR",
+       std::string("the directory of DejaVuSans.ttf, the font of text in pictures (default ") +
+           render::builtin_font_dir() + ")",
+       {"run", "render", "view", "figures"}},
+      {"HUNT_RENDER_STATS", "when set, print each OpenGL render's instance and draw counts per primitive kind on stderr",
+       {"run", "render", "figures"}},
+      {"PATH", "where --video looks for ffmpeg", {"run", "render"}},
+  };
+  return vars;
+}
+
+// "Environment:" and one line per variable `command` reads (every variable for "").
+std::string env_footer(const std::string& command) {
+  std::string f;
+  for (const auto& v : env_vars()) {
+    const bool reads = command.empty() || std::find(v.commands.begin(), v.commands.end(), command) != v.commands.end();
+    if (!reads) continue;
+    std::string line = "  " + v.name;
+    line += std::string(line.size() < 21 ? 21 - line.size() : 1, ' ') + v.what;
+    if (command.empty()) {
+      line += " (read by ";
+      for (size_t i = 0; i < v.commands.size(); ++i) line += (i ? ", " : "") + v.commands[i];
+      line += ")";
+    }
+    f += line + "\n";
+  }
+  return f.empty() ? f : "Environment:\n" + f;
+}
 
 }  // namespace
 
@@ -87,8 +128,9 @@ int hunt_main(int argc, char** argv) {
   figures_cmd->add_option("--sweeps", figures.sweeps,
                           "Directory of the shipped sweeps (default: sweeps/ beside the worlds)");
   figures_cmd->add_option("--results", figures.results,
-                          "Sweep results for bcsla-fig7a/b, DIR/<sweep>/ (default OUT/batch; "
-                          "missing episodes are run first, resumably)");
+                          "Sweep results for bcsla-fig7a/b, DIR/<sweep name>/ as `hunt batch SWEEP --out "
+                          "DIR/<sweep name>` writes them (default OUT/batch); missing episodes are run "
+                          "there first, resumably, saying so on stderr");
   figures_cmd->add_option("-j,--jobs", figures.jobs, "Threads for sweep episodes still to run (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   figures_cmd->add_flag("-q,--quiet", figures.quiet, "No sweep progress on stderr");
@@ -96,6 +138,11 @@ int hunt_main(int argc, char** argv) {
   CheckOptions check;
   auto* check_cmd = app.add_subcommand("check", "Validate a world file and print what it describes");
   check_cmd->add_option("world", check.world, "World file (YAML)")->required();
+  check_cmd->add_option("--seed", check.seed,
+                        "The world of this seed, its randomize entries drawn, as `hunt run --seed` runs it "
+                        "(without: the world as written, its entries listed)")
+      ->check(kSeedValidator);
+  check_cmd->add_option("--strategy", check.strategy, "Team strategy (overrides team.strategy)");
   check_cmd->add_option("--set", check.sets, "Override a key (repeatable)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   check_cmd->add_flag("--resolved", check.resolved,
@@ -198,6 +245,11 @@ int hunt_main(int argc, char** argv) {
                        "Keep every K-th step and the last (default: every step, or fewer past 10000 steps)");
   view_cmd->add_flag("--no-episodes", view.no_episodes, "Batch: write only the batch page");
   view_cmd->add_flag("--quiet,-q", view.quiet, "Print nothing on success");
+
+  app.footer(env_footer(""));
+  for (CLI::App* c : app.get_subcommands({}))
+    if (const std::string f = env_footer(c->get_name()); !f.empty())
+      c->footer(c->get_footer().empty() ? f : c->get_footer() + "\n" + f);
 
   try {
     app.parse(argc, argv);

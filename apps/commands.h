@@ -63,6 +63,8 @@ struct FiguresOptions {
 
 struct CheckOptions {
   std::string world;
+  std::optional<uint64_t> seed;  // --seed: the world of that seed, drawn as `hunt run --seed` draws it
+  std::string strategy;          // --strategy: team.strategy, as `hunt run --strategy`
   std::vector<std::string> sets;
   bool resolved = false;
 };
@@ -106,5 +108,8 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err);
 int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err);
 // What `hunt check` prints.
 std::string describe_world(const WorldSpec& spec);
+// An angle in radians as degrees for people: the conversion's last-bit noise rounded off (12
+// significant digits), then the shortest text of that (0.5235987755982988 rad gives "30").
+std::string degrees_text(double rad);
 
 }  // namespace hunt

@@ -12,6 +12,7 @@
 #include "sim/atomic_file.h"
 #include "apps/batch.h"
 #include "apps/commands.h"
+#include "render/text.h"
 #include "apps/figures/figure.h"
 #include "sim/output_lock.h"
 #include "sim/output_path.h"
@@ -158,8 +159,11 @@ int figures_command(const FiguresOptions& o) {
   // Bad input is reported before anything is written: every sweep a chosen figure plots
   // must load, with every grid point's world, and results already there must be its own.
   for (const figures::Figure* f : chosen)
-    for (const auto& stem : f->sweeps)
-      validate_sweep_file((ctx.sweeps / (stem + ".yaml")).string(), (ctx.results / stem).string());
+    for (const auto& stem : f->sweeps) {
+      const std::string file = (ctx.sweeps / (stem + ".yaml")).string();
+      validate_sweep_file(file, sweep_results_dir(ctx.results, file).string());
+    }
+  render::default_font();  // a missing font: exit 2 before anything is written
   std::error_code ec;
   fs::create_directories(out, ec);
   if (!fs::is_directory(out))

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/number_format.h"
+#include "core/number_format.h"
 #include "physics/box2d_world.h"
 
 extern char** environ;

@@ -6,7 +6,7 @@
 #include "apps/batch.h"
 #include "apps/batch_stats.h"
 #include "apps/commands.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 #include "apps/paired_tests.h"
 #include "hunt/world_loader.h"
 

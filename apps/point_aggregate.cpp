@@ -5,7 +5,7 @@
 
 #include "apps/batch.h"
 #include "apps/batch_stats.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 namespace hunt {
 

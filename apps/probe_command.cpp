@@ -8,7 +8,8 @@
 // h0..h8, what that surface is: `robot:ID`, `evader`, `obstacle:INDEX` (world-file order),
 // `wall:INDEX` (0 bottom, 1 right, 2 top, 3 left), or empty; x, y, heading_deg; sees_evader,
 // for robots 1 when the evader is within range and in line of sight, else 0 (empty on the
-// evader's row). Numbers are the shortest text that reads back to the same double. Rows: the
+// evader's row). Numbers are the shortest text that reads back to the same double, heading_deg
+// that of the degrees rounded to 12 significant digits (the conversion's noise). Rows: the
 // robots by ascending id, then the evader. A failed robot is a frozen body: its row is what
 // it would sense from where it stopped.
 #include <algorithm>
@@ -20,7 +21,7 @@
 #include "apps/commands.h"
 #include "sim/episode.h"
 #include "sim/episode_parts.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 namespace hunt {
 
@@ -76,7 +77,7 @@ int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err) {
     }
     for (const SectorReading& r : scan.sectors) csv += "," + hit_text(r);
     csv += "," + fmt_double(a.pose.p.x()) + "," + fmt_double(a.pose.p.y()) + "," +
-           fmt_double(rad2deg(a.pose.heading)) + ",";
+           fmt_degrees(a.pose.heading) + ",";
     if (robot) csv += physics.sees(i, n) ? '1' : '0';
     csv += '\n';
   }

@@ -10,6 +10,7 @@
 
 #include "sim/atomic_file.h"
 #include "apps/commands.h"
+#include "render/text.h"
 #include "apps/frames_recorder.h"
 #include "sim/output_lock.h"
 #include "apps/staged_dir.h"
@@ -38,6 +39,7 @@ int render_command(const RenderOptions& o) {
   if (!fs::is_regular_file(dir / "trace.csv"))
     throw UsageError(o.dir + ": no trace.csv here (expected the output directory of `hunt run`)");
   const FrameSettings settings = frame_settings(o.frames);
+  render::default_font();  // a missing font: exit 2 before anything is written
   if (o.frames.video && !ffmpeg_available())
     throw UsageError("--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
                      "run without --video for the PNG frames only");

@@ -6,6 +6,7 @@
 
 #include "sim/atomic_file.h"
 #include "apps/commands.h"
+#include "render/text.h"
 #include "sim/episode.h"
 #include "sim/episode_parts.h"
 #include "sim/made_dirs.h"
@@ -45,6 +46,7 @@ int run_command(const RunOptions& o) {
   std::optional<FrameSettings> frames;
   if (o.frames.frames) {
     frames = frame_settings(o.frames);
+    render::default_font();  // a missing font: exit 2 before anything is written
     if (o.frames.video && !ffmpeg_available())
       throw UsageError("--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
                        "run without --video for the PNG frames only");

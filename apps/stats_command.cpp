@@ -6,8 +6,6 @@
 #include <limits>
 #include <map>
 #include <set>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -16,7 +14,7 @@
 #include "sim/atomic_file.h"
 #include "apps/batch_stats.h"
 #include "apps/commands.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 #include "apps/paired_comparison.h"
 #include "apps/point_aggregate.h"
 
@@ -32,11 +30,7 @@ std::string decimals(double v, int places) {
   return fmt_double(std::round(v * scale) / scale);
 }
 
-std::string significant(double v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return fmt_double(std::strtod(buf, nullptr));
-}
+std::string significant(double v, int digits) { return fmt_significant(v, digits); }
 
 std::string cell(const std::string& s) {
   std::string out;

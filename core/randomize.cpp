@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/engine_limits.h"
+#include "core/number_format.h"
 #include "core/randomize_reader.h"
 #include "hunt/rng.h"
 #include "hunt/world_loader.h"
@@ -82,12 +83,7 @@ KeyRelation key_relation(const std::string& a, const std::string& b) {
   return x.size() > y.size() ? KeyRelation::FirstInside : KeyRelation::SecondInside;
 }
 
-std::string randomize_number_text(double v) {
-  if (v == 0.0) v = 0.0;  // no "-0"
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string randomize_number_text(double v) { return fmt_double(v); }
 
 // ---------------------------------------------------------------------------------------
 // Reading a block

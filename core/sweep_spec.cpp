@@ -85,6 +85,35 @@ std::vector<SweepAxis> read_axes(const Reader& r, const YAML::Node& map, const s
   return axes;
 }
 
+// The sweep's YAML. The YAML reader takes every '?' in a [flow, list] for a key indicator, so
+// `record: [bcsla.first_seen_at?]` is not YAML to it: said so at that '?', with the two
+// spellings it reads.
+YAML::Node parse_sweep_yaml(const std::string& text, const std::string& source) {
+  try {
+    return parse_yaml_text(text, source, "sweep file");
+  } catch (const InputError& e) {
+    size_t at = 0;  // the start of the error's line
+    for (int line = 1; line < e.line(); ++line) {
+      at = text.find('\n', at);
+      if (at == std::string::npos) throw;
+      ++at;
+    }
+    const size_t c = at + static_cast<size_t>(e.column()) - 1;
+    if (e.column() < 1 || c >= text.size() || text[c] != '?') throw;
+    throw InputError(e.file(), e.line(), e.column(), e.key(),
+                     e.problem() + ": a '?' in a [flow, list] needs quotes, as in record: [\"bcsla.first_seen_at?\"], "
+                                   "or list the facts one a line (- bcsla.first_seen_at?)");
+  }
+}
+
+// `set: [seed=5]` (spaces around the key allowed, as --set takes them).
+bool is_seed_set(const std::string& kv) {
+  std::string key = kv.substr(0, kv.find('='));
+  key.erase(0, key.find_first_not_of(" \t"));
+  key.erase(key.find_last_not_of(" \t") + 1);
+  return key == "seed";
+}
+
 uint64_t read_u64(const Reader& r, const YAML::Node& n, const std::string& key, Where at) {
   const Where w = where(n, at);
   if (!n.IsScalar()) r.fail(w, key, "expected a non-negative integer");
@@ -213,7 +242,7 @@ std::vector<const SweepValue*> SweepSpec::point(size_t i) const {
 SweepSpec load_sweep_text(const std::string& text, const std::string& source,
                           const std::string& base_dir) {
   const Reader r(source);
-  const YAML::Node doc = parse_yaml_text(text, source, "sweep file");
+  const YAML::Node doc = parse_sweep_yaml(text, source);
   if (!doc.IsMap()) r.fail(where(doc), "", "the top level must be a map (name, world, grid, seeds, ...)");
   SweepSpec s;
   s.source = source;
@@ -223,6 +252,7 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
   Where world_at{1, 1}, seeds_at{1, 1};
   std::string world_rel;
   std::vector<std::string> seen;
+  std::vector<Where> set_at;  // where each `set` entry is written
   for (const auto& kv : doc) {
     const Where kw = where(kv.first);
     const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
@@ -247,6 +277,7 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
         if (!e.IsScalar() || e.Scalar().find('=') == std::string::npos)
           r.fail(where(e, vw), "set[" + std::to_string(i) + "]", "expected a KEY=VALUE string");
         s.sets.push_back(e.Scalar());
+        set_at.push_back(where(e, vw));
       }
     } else if (k == "grid") {
       s.grid = read_axes(r, kv.second, "grid", vw);
@@ -271,14 +302,20 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
         const YAML::Node& e = kv.second[i];
         const Where ew = where(e, vw);
         const std::string at = "record[" + std::to_string(i) + "]";
-        const std::string v = e.IsScalar() ? e.Scalar() : "";
+        std::string v = e.IsScalar() ? e.Scalar() : "";
+        const bool optional = !v.empty() && v.back() == '?';
+        if (optional) v.pop_back();
         const size_t dot = v.find('.');
         if (dot == std::string::npos || dot == 0 || dot + 1 == v.size() || v.find('.', dot + 1) != std::string::npos ||
-            v.find_first_of(",\"\n ") != std::string::npos)
-          r.fail(ew, at, "expected a summary fact BLOCK.KEY, like ddr.max_M");
+            v.find_first_of(",\"\n ?") != std::string::npos)
+          r.fail(ew, at, "expected a summary fact BLOCK.KEY, like ddr.max_M (BLOCK.KEY? when only some "
+                         "grid points write BLOCK)");
         for (const auto& o : s.record)
           if (o.text == v) r.fail(ew, at, "'" + v + "' is listed twice");
-        s.record.push_back({v, ew.line, ew.col});
+        RecordedFact fact;
+        static_cast<SweepValue&>(fact) = {v, ew.line, ew.col};
+        fact.optional = optional;
+        s.record.push_back(std::move(fact));
       }
     } else {
       const std::string sug = did_you_mean(k, allowed);
@@ -286,6 +323,19 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
                                                  : "; did you mean '" + sug + "'?"));
     }
   }
+  // Every grid point runs every seed of `seeds:`, which set each episode's seed: a swept or
+  // set `seed` would be overridden by them (and be a second seed column in results.csv).
+  const std::string seeds_hint =
+      "an episode's seed comes from `seeds:`" +
+      (have_seeds ? " (" + std::to_string(seeds_at.line) + ":" + std::to_string(seeds_at.col) + ")"
+                  : std::string()) +
+      ", run at every grid point: list the seeds there, e.g. seeds: [1, 5, 9] or {from: 1, count: 20}";
+  for (const auto* axes : {&s.zip, &s.grid})
+    for (const auto& a : *axes)
+      if (a.key == "seed" || a.key == "seeds")
+        r.fail({a.line, a.col}, (axes == &s.zip ? "zip." : "grid.") + a.key, "not a key to sweep: " + seeds_hint);
+  for (size_t i = 0; i < s.sets.size(); ++i)
+    if (is_seed_set(s.sets[i])) r.fail(set_at[i], "set[" + std::to_string(i) + "]", "seed cannot be set: " + seeds_hint);
   if (s.name.empty()) r.fail({1, 1}, "name", "missing required key 'name'");
   if (world_rel.empty()) r.fail({1, 1}, "world", "missing required key 'world'");
   if (!have_seeds) r.fail({1, 1}, "seeds", "missing required key 'seeds'");

@@ -17,6 +17,13 @@ struct SweepValue {
   int line = 0, col = 0; // where it is written in the sweep file (1-based)
 };
 
+// A summary fact recorded as a results.csv column. `optional` (written with a trailing `?`,
+// `bcsla.first_seen_at?`): the column is empty at the grid points whose world does not
+// write the fact's block; it is still checked where the block is written.
+struct RecordedFact : SweepValue {
+  bool optional = false;
+};
+
 struct SweepAxis {
   std::string key;  // a world key path, e.g. team.strategy or evader.pose
   std::vector<SweepValue> values;
@@ -32,9 +39,9 @@ struct SweepSpec {
   std::vector<SweepAxis> grid;    // cartesian product, first key slowest
   std::vector<uint64_t> seeds;
   // Summary facts added to results.csv after the fixed columns, as BLOCK.KEY (the team
-  // strategy's summary.json block, e.g. ddr.max_M); checked against every grid point's team
-  // strategy before anything runs.
-  std::vector<SweepValue> record;
+  // strategy's summary.json block, e.g. ddr.max_M; `text` is without an optional's `?`);
+  // checked against every grid point's team strategy before anything runs.
+  std::vector<RecordedFact> record;
   // Free conditions drawn per episode from its seed (after the world file's own randomize
   // entries; one with the same key replaces the world's). Never a swept key.
   std::vector<RandomizeEntry> randomize;

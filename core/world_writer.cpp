@@ -2,55 +2,37 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
+#include "core/number_format.h"
 
 namespace hunt {
 
 namespace {
 
-// Degrees that read back to exactly these radians: rad2deg alone misses by an ulp for about
-// one angle in twenty, and a heading off by an ulp is another episode.
-double exact_deg(double rad) {
-  const double d = rad2deg(rad);
-  if (deg2rad(d) == rad) return d;
-  double up = d, down = d;
-  for (int i = 0; i < 8; ++i) {
-    up = std::nextafter(up, HUGE_VAL);
-    down = std::nextafter(down, -HUGE_VAL);
-    if (deg2rad(up) == rad) return up;
-    if (deg2rad(down) == rad) return down;
-  }
-  return d;
-}
+// Numbers go to the emitter as their text: yaml-cpp writes a double with a fixed number of
+// digits (0.20000000000000001 at the 17 it needs to be exact), exact_double as briefly as reads
+// back the same. The text is a plain scalar, so the file reads `0.2`.
+std::string num(double v) { return exact_double(v); }
 
 void xy(YAML::Emitter& e, const Vec2& p) {
-  e << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << YAML::EndSeq;
+  e << YAML::Flow << YAML::BeginSeq << num(p.x()) << num(p.y()) << YAML::EndSeq;
 }
 
 void agent_keys(YAML::Emitter& e, const AgentSpec& a) {
-  e << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginSeq << a.pose.p.x()
-    << a.pose.p.y() << exact_deg(a.pose.heading) << YAML::EndSeq;
-  e << YAML::Key << "radius" << YAML::Value << a.radius;
-  e << YAML::Key << "max_step" << YAML::Value << a.max_step;
-  e << YAML::Key << "sensing_range" << YAML::Value << a.sensing_range;
+  e << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(a.pose.p.x())
+    << num(a.pose.p.y()) << exact_degrees(a.pose.heading) << YAML::EndSeq;
+  e << YAML::Key << "radius" << YAML::Value << num(a.radius);
+  e << YAML::Key << "max_step" << YAML::Value << num(a.max_step);
+  e << YAML::Key << "sensing_range" << YAML::Value << num(a.sensing_range);
   e << YAML::Key << "kinematics" << YAML::Value << to_string(a.kinematics);
-  if (a.kinematics != Kinematics::Step) e << YAML::Key << "v_max" << YAML::Value << a.v_max;
-  if (a.kinematics == Kinematics::Differential) e << YAML::Key << "b" << YAML::Value << a.b;
+  if (a.kinematics != Kinematics::Step) e << YAML::Key << "v_max" << YAML::Value << num(a.v_max);
+  if (a.kinematics == Kinematics::Differential) e << YAML::Key << "b" << YAML::Value << num(a.b);
   if (a.fail_at) e << YAML::Key << "fail_at" << YAML::Value << *a.fail_at;
 }
 
 void params(YAML::Emitter& e, const Params& p, const StrategyInfo* info) {
   e << YAML::Key << "params" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  for (const auto& [k, v] : p) {
-    e << YAML::Key << k << YAML::Value;
-    const ParamInfo* pi = info ? info->param(k) : nullptr;
-    if (pi && pi->type == ParamInfo::Type::Bool)
-      e << (v != 0.0);
-    else if (pi && pi->type == ParamInfo::Type::Integer && std::abs(v) < 9e15)
-      e << static_cast<long long>(v);
-    else
-      e << v;
-  }
+  for (const auto& [k, v] : p)
+    e << YAML::Key << k << YAML::Value << param_text(v, info ? info->param(k) : nullptr);
   e << YAML::EndMap;
 }
 
@@ -61,21 +43,20 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
   const StrategyInfo* evader =
       catalog ? catalog->find(StrategyInfo::Kind::Evader, w.evader_strategy.name) : nullptr;
   YAML::Emitter e;
-  e.SetDoublePrecision(17);  // doubles must read back exactly
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << w.name;
   e << YAML::Key << "description" << YAML::Value << w.description;
   if (!w.narrative.empty()) e << YAML::Key << "narrative" << YAML::Value << w.narrative;
   e << YAML::Key << "seed" << YAML::Value << w.seed;
   e << YAML::Key << "max_steps" << YAML::Value << w.max_steps;
-  e << YAML::Key << "dt" << YAML::Value << w.dt;
+  e << YAML::Key << "dt" << YAML::Value << num(w.dt);
   e << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "model"
     << YAML::Value << to_string(w.sensor_model);
   if (w.sensor_model == SensorModel::Rays) e << YAML::Key << "rays" << YAML::Value << w.rays_per_sector;
   e << YAML::EndMap;
   if (w.bounds)
-    e << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << w.bounds->xmin
-      << w.bounds->ymin << w.bounds->xmax << w.bounds->ymax << YAML::EndSeq;
+    e << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(w.bounds->xmin)
+      << num(w.bounds->ymin) << num(w.bounds->xmax) << num(w.bounds->ymax) << YAML::EndSeq;
   if (!w.obstacles.empty()) {
     e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
     for (const auto& o : w.obstacles) {
@@ -87,13 +68,13 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
           xy(e, o.center);
           e << YAML::Key << "size" << YAML::Value;
           xy(e, o.size);
-          e << YAML::Key << "angle_deg" << YAML::Value << exact_deg(o.angle) << YAML::EndMap;
+          e << YAML::Key << "angle_deg" << YAML::Value << exact_degrees(o.angle) << YAML::EndMap;
           break;
         case Obstacle::Kind::Circle:
           e << YAML::Key << "circle" << YAML::Value << YAML::BeginMap << YAML::Key << "center"
             << YAML::Value;
           xy(e, o.center);
-          e << YAML::Key << "radius" << YAML::Value << o.radius << YAML::EndMap;
+          e << YAML::Key << "radius" << YAML::Value << num(o.radius) << YAML::EndMap;
           break;
         case Obstacle::Kind::Polygon:
           e << YAML::Key << "polygon" << YAML::Value << YAML::BeginMap << YAML::Key << "points"

@@ -136,6 +136,9 @@ const char* const kFragmentBody[] = {
 )",
 };
 constexpr int kTypes = 7;
+// The instance types by the draw-list items they draw ($HUNT_RENDER_STATS): a path's cover
+// quad, circles, polyline segments, wedges, polygons, text glyphs, axis-aligned rectangles.
+constexpr const char* kTypeNames[kTypes] = {"path", "circle", "polyline", "wedge", "polygon", "text", "rect"};
 
 const char* kPathVertex = R"(#version 330 core
 layout(location = 0) in vec2 a_pos;
@@ -645,7 +648,8 @@ struct GlRenderer::Impl {
       int draws = 0;
       for (const Op& o : ops) draws += o.kind != Op::Clip;
       std::fprintf(stderr, "render %dx%d: %zu instances, %d draws;", w, h, inst.size(), draws);
-      for (int t = 0; t < kTypes; ++t) std::fprintf(stderr, " t%d %d/%.0fkpx", t, count[t], area[t] / 1000);
+      for (int t = 0; t < kTypes; ++t)
+        std::fprintf(stderr, " %s=%d (%.0f kpx)", kTypeNames[t], count[t], area[t] / 1000);
       std::fprintf(stderr, "\n");
     }
 

@@ -1,5 +1,7 @@
 #include "render/text.h"
 
+#include "hunt/world_loader.h"  // InputError
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_TRUETYPE_TABLES_H
@@ -153,8 +155,10 @@ Font::Font(const std::string& dir) : impl_(std::make_unique<Impl>()) {
         impl_->face[1] = nullptr;
         break;
       }
-      throw std::runtime_error("FreeType: cannot load the font " + path +
-                               " (install fonts-dejavu-core)");
+      // A bad input, not an internal failure (exit 2): the place to look and what to set.
+      throw InputError(path, 0, 0, "", "cannot load the font: set $HUNT_FONT_DIR to a directory holding " +
+                                           std::string(files[0]) + " (the build's default " + HUNT_FONT_DIR +
+                                           " comes with Debian's fonts-dejavu-core)");
     }
   }
   FT_Face f0 = impl_->face[0];
@@ -266,11 +270,15 @@ double Font::measure(const std::string& utf8, const TextStyle& style) {
   return layout(utf8, style).width;
 }
 
+std::string font_dir() {
+  const char* env = std::getenv("HUNT_FONT_DIR");
+  return env && *env ? env : HUNT_FONT_DIR;
+}
+
+const char* builtin_font_dir() { return HUNT_FONT_DIR; }
+
 Font& default_font() {
-  static Font font([] {
-    const char* env = std::getenv("HUNT_FONT_DIR");
-    return std::string(env && *env ? env : HUNT_FONT_DIR);
-  }());
+  static Font font(font_dir());
   return font;
 }
 

@@ -60,7 +60,9 @@ struct GlyphAtlas {
 
 class Font {
  public:
-  // Loads DejaVuSans.ttf and DejaVuSans-Bold.ttf from `dir`. Throws std::runtime_error.
+  // Loads DejaVuSans.ttf and DejaVuSans-Bold.ttf (optional) from `dir`. A missing font is
+  // hunt::InputError (exit status 2) naming the file and $HUNT_FONT_DIR; a FreeType that
+  // cannot start, std::runtime_error.
   explicit Font(const std::string& dir);
   ~Font();
   Font(const Font&) = delete;
@@ -88,8 +90,12 @@ class Font {
   double cap_height_ = 0.729, descender_ = 0.236;
 };
 
-// The process-wide font, loaded on first use from HUNT_FONT_DIR (or $HUNT_FONT_DIR at run
-// time when set).
+// The process-wide font, loaded on first use from font_dir(). Throws like Font(dir), and
+// again on the next call (commands call it before they write anything, to fail early).
 Font& default_font();
+// $HUNT_FONT_DIR when set and not empty, else builtin_font_dir().
+std::string font_dir();
+// The font directory fixed at compile time (HUNT_FONT_DIR).
+const char* builtin_font_dir();
 
 }  // namespace hunt::render

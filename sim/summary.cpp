@@ -3,15 +3,55 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/number_format.h"
+#include "hunt/registry.h"
 #include "sim/trajectory_fingerprint.h"
 
 namespace hunt {
 
 namespace {
-nlohmann::ordered_json params_json(const Params& p) {
+// Parameters as the strategy's catalog entry declares them (true/false, whole numbers), so
+// summary.json says `"catch_exit": false` where the world says `catch_exit: false`.
+nlohmann::ordered_json params_json(const Params& p, StrategyInfo::Kind kind, const std::string& strategy) {
+  const StrategyInfo* info = strategy_catalog().find(kind, strategy);
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const auto& [k, v] : p) j[k] = v;
+  for (const auto& [k, v] : p) {
+    switch (param_form(v, info ? info->param(k) : nullptr)) {
+      case ParamForm::Bool: j[k] = v != 0.0; break;
+      case ParamForm::Integer: j[k] = static_cast<long long>(v); break;
+      case ParamForm::Number: j[k] = v; break;
+    }
+  }
   return j;
+}
+
+// nlohmann's dump(2), but every double in its shortest round-trip text (fmt_double: 0.3, 2,
+// 1e-300), as in the CSV files; nlohmann writes 2.0 and may spend a digit more than needed.
+// Strings, keys and layout are nlohmann's own.
+void dump(const nlohmann::ordered_json& j, int depth, std::string& out) {
+  const std::string in(2 * (depth + 1), ' ');
+  if (j.is_object() && !j.empty()) {
+    out += "{\n";
+    bool first = true;
+    for (const auto& [k, v] : j.items()) {
+      out += first ? "" : ",\n";
+      first = false;
+      out += in + nlohmann::ordered_json(k).dump() + ": ";
+      dump(v, depth + 1, out);
+    }
+    out += "\n" + std::string(2 * depth, ' ') + "}";
+  } else if (j.is_array() && !j.empty()) {
+    out += "[\n";
+    for (size_t i = 0; i < j.size(); ++i) {
+      out += (i ? ",\n" : "") + in;
+      dump(j[i], depth + 1, out);
+    }
+    out += "\n" + std::string(2 * depth, ' ') + "]";
+  } else if (j.is_number_float() && std::isfinite(j.get<double>())) {
+    append_double(out, j.get<double>());
+  } else {
+    out += j.dump();  // null, booleans, integers, strings, {}, []; a non-finite number as null
+  }
 }
 
 // A summary block's facts into `j`: null, whole numbers for integer facts, else numbers.
@@ -87,9 +127,12 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
     b["why"] = r.narrative_why;
     j[r.narrative->name] = b;
   }
-  j["team_params"] = params_json(spec.team.params);
-  j["evader_params"] = params_json(spec.evader_strategy.params);
-  return j.dump(2) + "\n";
+  j["team_params"] = params_json(spec.team.params, StrategyInfo::Kind::Team, spec.team.name);
+  j["evader_params"] =
+      params_json(spec.evader_strategy.params, StrategyInfo::Kind::Evader, spec.evader_strategy.name);
+  std::string out;
+  dump(j, 0, out);
+  return out + "\n";
 }
 
 }  // namespace hunt

@@ -35,7 +35,7 @@ std::string human(uint64_t b) {
 
 TraceBound trace_size_bound(const WorldSpec& spec, size_t team_columns, size_t evader_columns,
                             bool sensors) {
-  // The widest text of each column (sim/number_format.h): shortest round-trip doubles are at
+  // The widest text of each column (core/number_format.h): shortest round-trip doubles are at
   // most 24 characters ("-2.2250738585072014e-308"), floats 15, twelve-digit doubles 19.
   constexpr uint64_t kDouble = 24, kFloat = 15, kDouble12 = 19, kInt = 11;
   const uint64_t step = std::to_string(std::max(0, spec.max_steps)).size();

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "sim/usage_error.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 namespace hunt {
 

@@ -20,7 +20,7 @@ namespace hunt::figures {
 struct Context {
   std::filesystem::path worlds;   // the shipped worlds/ directory
   std::filesystem::path sweeps;   // the shipped sweeps/ directory (bcsla-fig7a/b)
-  std::filesystem::path results;  // where sweep results live: RESULTS/<sweep file stem>/
+  std::filesystem::path results;  // where sweep results live: RESULTS/<sweep name>/ (apps/batch.h)
   int jobs = 0;                   // threads for a sweep that must be run (0: all cores)
   bool quiet = false;             // no batch progress on stderr
 };
@@ -93,10 +93,15 @@ void add_ddr_figures(Registry& r);
 // catalog. Throws hunt::InputError / std::runtime_error.
 WorldSpec load_shipped_world(const Context& ctx, const std::string& file);
 
-// The aggregate.csv of a shipped sweep (sweeps/STEM.yaml) in ctx.results/STEM/. Episodes
-// missing there are run first (`hunt batch --resume`: a complete result costs nothing, an
-// interrupted one continues). Throws Interrupted on Ctrl-C, InputError / UsageError for a
+// The aggregate.csv of a shipped sweep (sweeps/STEM.yaml) in ctx.results/<its name>/
+// (sweep_results_dir). Episodes missing there are run first (`hunt batch --resume`: a complete
+// result costs nothing, an interrupted one continues), saying so on stderr
+// (missing_results_note). Throws Interrupted on Ctrl-C, InputError / UsageError for a
 // bad sweep or a results directory written by another sweep.
 std::filesystem::path sweep_aggregate(const Context& ctx, const std::string& stem);
+// What sweep_aggregate would run for sweeps/STEM.yaml, as one sentence ("" when its results
+// are complete): no results.csv in the sweep's folder (and a folder named STEM that has one),
+// or how many episodes one lacks.
+std::string missing_results_note(const Context& ctx, const std::string& stem);
 
 }  // namespace hunt::figures

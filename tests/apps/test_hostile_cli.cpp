@@ -162,7 +162,7 @@ TEST(HostileCliSweeps, HugeSeedCountAndGridAreRefusedBeforeAnyWork) {
   values += "]";
   // 1000^3 = 10^9 points: refused from the axes' lengths, not by building them.
   spit(s, "name: s\nworld: " + world("greedy_open.yaml") + "\ngrid:\n  max_steps: " + values +
-              "\n  seed: " + values + "\n  robots[0].max_step: " + values + "\nseeds: [1]\n");
+              "\n  evader.max_step: " + values + "\n  robots[0].max_step: " + values + "\nseeds: [1]\n");
   p = hunt_guarded("batch " + s.string() + " --dry-run");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr("1000000000 points"));

@@ -109,7 +109,7 @@ TEST(TeleportEvents, SummaryJsonSaysWhenEachTeleportHappened) {
   EXPECT_EQ(r.teleports[0].at, 51);
   EXPECT_EQ(r.teleports[0].applied_at, std::optional<int>(51));  // seed 1: the target is free
   const std::string json = summary_json(spec, r, false);
-  EXPECT_NE(json.find("\"teleports\": [\n    {\n      \"at\": 51,\n      \"target\": [\n        3.0,\n        -2.0\n"
+  EXPECT_NE(json.find("\"teleports\": [\n    {\n      \"at\": 51,\n      \"target\": [\n        3,\n        -2\n"
                       "      ],\n      \"applied_at\": 51"),
             std::string::npos)
       << json;

@@ -147,10 +147,10 @@ TEST(Figures, UnknownIdIsExit2WithASuggestion) {
 TEST(Figures, Fig7PlotsTheSweepAggregate) {
   const hunt::figures::Context c = ctx();
   const fs::path agg = hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1");
-  const std::string results = slurp(c.results / "bcsla_fig7_env1/results.csv");
+  const std::string results = slurp(c.results / "fig7-test-env1/results.csv");  // the folder of its name
   ASSERT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 4 * 2 * 2);
   EXPECT_EQ(hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1"), agg);
-  EXPECT_EQ(slurp(c.results / "bcsla_fig7_env1/results.csv"), results);  // nothing re-run
+  EXPECT_EQ(slurp(c.results / "fig7-test-env1/results.csv"), results);  // nothing re-run
   std::ifstream in(agg);
   std::string line;
   std::getline(in, line);
@@ -198,10 +198,10 @@ TEST(Figures, BadFolderOptionsAreExit2AndWriteNothing) {
       {"figures --worlds " + (d / "none").string(), "--worlds " + (d / "none").string() + ": not a directory"},
       {"figures --only bcsla-fig3 -j -1", "-j"},
       {"figures --only bcsla-fig3,bcsla-fig7a --results " + (d / "other").string(),
-       "other/bcsla_fig7_env1/results.csv was written by a different sweep"},
+       "other/bcsla-fig7-env1/results.csv was written by a different sweep"},
   };
-  fs::create_directories(d / "other/bcsla_fig7_env1");
-  spit(d / "other/bcsla_fig7_env1/results.csv", "point,dt,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n");
+  fs::create_directories(d / "other/bcsla-fig7-env1");
+  spit(d / "other/bcsla-fig7-env1/results.csv", "point,dt,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n");
   for (const auto& [args, message] : cases) {
     const Proc p = run_hunt(args + out);
     EXPECT_EQ(p.status, 2) << args << "\n" << p.out;
@@ -218,7 +218,7 @@ TEST(Figures, Fig7InterruptedKeepsTheEpisodesAndGoesOn) {
   spit(d / "sweeps/bcsla_fig7_env1.yaml", "name: x\nworld: " + world("bcsla_sim2_env1.yaml") +
                                               "\nset: [max_steps=2000]\ngrid:\n  team.strategy: [bcsla, dslf]\n"
                                               "  evader.pose[0]: [5, 9]\nseeds: {from: 1, count: 6}\n");
-  const std::string out = (d / "o").string(), results = (d / "o/batch/bcsla_fig7_env1/results.csv").string();
+  const std::string out = (d / "o").string(), results = (d / "o/batch/x/results.csv").string();
   const std::string sweeps = (d / "sweeps").string();
   const pid_t pid = spawn_hunt({"figures", "--only", "bcsla-fig7a", "--out", out, "--sweeps", sweeps, "-j", "1"});
   wait_for_lines(results, 3);

@@ -11,7 +11,7 @@
 #include "apps/test_helpers.h"
 #include "hunt/hunt.h"
 #include "sim/episode.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 #include "sim/output_lock.h"
 #include "sim/usage_error.h"
 #include "sim/summary.h"

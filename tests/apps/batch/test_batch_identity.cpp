@@ -150,7 +150,7 @@ TEST(BatchIdentity, FiguresRefuseAnotherSweepsResults) {
   fs::create_directories(d / "sweeps");
   const fs::path sweep = d / "sweeps/bcsla_fig7_env1.yaml";
   spit(sweep, sweep_text());
-  const fs::path results = d / "res/bcsla_fig7_env1";
+  const fs::path results = d / "res/t";  // the folder of the sweep's name
   ASSERT_EQ(run_hunt("batch " + sweep.string() + " --quiet --out " + results.string()).status, 0);
   const Snapshot before = snapshot(results);
   spit(sweep, sweep_text("20", 5));  // the experiment changed since its results were written
