@@ -100,7 +100,7 @@ void per_robot_counters(benchmark::State& state, int n) {
 // An episode of spec at seed 1 with that team.
 std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec) {
   spec.seed = 1;
-  return std::make_unique<hunt::Episode>(spec, std::make_unique<NoCapture>(hunt::make_team_strategy(spec)));
+  return std::make_unique<hunt::Episode>(spec, without_capture(hunt::make_team_strategy(spec)));
 }
 
 void run_ticks(benchmark::State& state, bool seen, bool dense) {
@@ -162,10 +162,11 @@ void BM_ScaleBcslaDecide(benchmark::State& state) {
   hunt::Simulation& sim = *episode->parts().sim;
   sim.start(nullptr);
   const hunt::TeamView view = sim.team_view();
-  auto decider = hunt::make_team_strategy(spec);
+  auto team = hunt::make_team_strategy(spec);
+  auto& decider = dynamic_cast<hunt::TeamStrategy&>(*team);  // bcsla: a global team
   Streams rng;
   for (auto _ : state) {
-    hunt::TeamDecision d = decider->decide(view, rng);
+    hunt::TeamDecision d = decider.decide(view, rng);
     benchmark::DoNotOptimize(d);
   }
   per_robot_counters(state, n);

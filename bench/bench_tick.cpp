@@ -50,9 +50,9 @@ class SearchOnly final : public hunt::TeamStrategy {
 };
 
 // An episode of spec at seed 1 with `team` (capture off); its simulation is ticked directly.
-std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec, std::unique_ptr<hunt::TeamStrategy> team) {
+std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec, std::unique_ptr<hunt::Team> team) {
   spec.seed = 1;
-  return std::make_unique<hunt::Episode>(spec, std::make_unique<NoCapture>(std::move(team)));
+  return std::make_unique<hunt::Episode>(spec, without_capture(std::move(team)));
 }
 
 void BM_HuntTickSearch(benchmark::State& state) {

@@ -80,8 +80,12 @@ Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts par
     throw std::invalid_argument("Simulation: physics world does not match the spec");
   // Who a robot sees matters for local strategies and for teams that ask (it costs a ray
   // cast per pair in range); otherwise only its sighting of the evader does.
+  global_team_ = dynamic_cast<TeamStrategy*>(parts_.team);
+  local_team_ = dynamic_cast<LocalTeam*>(parts_.team);
+  if (!global_team_ == !local_team_)
+    throw std::invalid_argument("Simulation: the team must be a TeamStrategy or a LocalTeam");
   team_sight_ = parts_.team->needs_robot_visibility();
-  robots_see_all_ = team_sight_ || parts_.team->view_kind() == TeamStrategy::ViewKind::Local;
+  robots_see_all_ = team_sight_ || local_team_;
   capture_applies_ = parts_.team->capture_applies();
   for (const auto& r : spec.robots) {
     state_.agents.push_back(initial_state(r));
@@ -384,7 +388,7 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
   AgentState& s = state_.agents[i];
   const AgentSpec& a = agent_spec(spec_, i);
   const double dt = spec_.dt;
-  s.u[0] = s.u[1] = s.u[2] = s.u[3] = 0.0;
+  s.controls[0] = s.controls[1] = 0.0;
   s.motion = Motion{0.0, 0.0, true};
   s.commanded = s.motion;
   switch (cmd.kind) {
@@ -424,16 +428,16 @@ void Simulation::actuate(int i, const Command& cmd, bool local_frame) {
         const double u3 = std::clamp(cmd.c1, -a.v_max, a.v_max);
         const double w = (a.v_max - std::abs(u3)) / a.b;
         const double u4 = std::clamp(cmd.c2, -w, w);
-        s.u[2] = u3;
-        s.u[3] = u4;
+        s.controls[0] = u3;
+        s.controls[1] = u4;
         // Explicit Euler on eq. 1: the position moves along the heading at the tick's start.
         parts_.physics->set_velocity(i, u3 * unit(s.pose.heading));
         s.pose.heading = wrap_2pi(s.pose.heading + u4 * dt);
       } else if (a.kinematics == Kinematics::Omni) {
         const double u1 = std::clamp(cmd.c1, 0.0, a.v_max);
         const double u2 = wrap_2pi(cmd.c2);
-        s.u[0] = u1;
-        s.u[1] = u2;
+        s.controls[0] = u1;
+        s.controls[1] = u2;
         parts_.physics->set_velocity(i, u1 * unit(u2));
         if (u1 > 0.0) s.pose.heading = u2;
       } else {
@@ -477,20 +481,21 @@ void Simulation::tick(Recorder* recorder) {
   sense();
 
   const int n = static_cast<int>(spec_.robots.size());
-  const bool local = parts_.team->view_kind() == TeamStrategy::ViewKind::Local;
+  const bool local = local_team_ != nullptr;
   TeamDecision team;
   if (local) {
     for (int i = 0; i < n; ++i) {
       if (state_.agents[i].failed) continue;
-      AgentDecision d = parts_.team->decide_local(local_view(i), state_.robot_rng[i]);
-      d.id = state_.agents[i].id;
+      const int id = state_.agents[i].id;
+      AgentDecision d = local_team_->controller(id).decide(local_view(i), state_.robot_rng[i]);
+      d.id = id;
       if (d.ideal) d.ideal = PolarFrame::of_pose(state_.agents[i].pose).to_world(*d.ideal);
       team.robots.push_back(std::move(d));
     }
   } else {
     StreamsById streams(robot_index_, state_.robot_rng);
     fill_team_view(team_view_);
-    team = parts_.team->decide(team_view_, streams);
+    team = global_team_->decide(team_view_, streams);
   }
   if (team.end != Outcome::Running) {  // the strategy ends the episode before moving
     state_.outcome = team.end;

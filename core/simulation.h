@@ -49,7 +49,7 @@ std::vector<ParamInfo> noise_param_schema();
 // the simulation is built.
 struct SimulationParts {
   Physics* physics = nullptr;
-  TeamStrategy* team = nullptr;
+  Team* team = nullptr;  // a TeamStrategy or a LocalTeam
   EvaderStrategy* evader = nullptr;
   const MotionPlanner* planner = nullptr;
 };
@@ -115,6 +115,8 @@ class Simulation {
   const WorldSpec& spec_;
   SimulationParts parts_;
   NoiseModel noise_;
+  TeamStrategy* global_team_ = nullptr;  // exactly one of these two is the team
+  LocalTeam* local_team_ = nullptr;
   bool robots_see_all_ = false;   // sense who sees which robot (local teams and teams that ask)
   bool team_sight_ = false;       // fill RobotObs::sees_robots (the team reads it)
   bool capture_applies_ = true;   // test the evader's capture condition

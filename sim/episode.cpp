@@ -20,7 +20,7 @@ EpisodeColumns episode_columns(const WorldSpec& spec) {
   return c;
 }
 
-EpisodeParts::EpisodeParts(const WorldSpec& s, std::unique_ptr<TeamStrategy> t)
+EpisodeParts::EpisodeParts(const WorldSpec& s, std::unique_ptr<Team> t)
     : spec(s),
       t0(std::chrono::steady_clock::now()),
       world(spec),
@@ -54,7 +54,7 @@ Recorder* EpisodeParts::front() {
 
 Episode::Episode(const WorldSpec& spec) : parts_(std::make_unique<EpisodeParts>(spec, nullptr)) {}
 
-Episode::Episode(const WorldSpec& spec, std::unique_ptr<TeamStrategy> team) {
+Episode::Episode(const WorldSpec& spec, std::unique_ptr<Team> team) {
   if (!team) throw std::invalid_argument("Episode: the team strategy is null");
   parts_ = std::make_unique<EpisodeParts>(spec, std::move(team));
 }
@@ -135,13 +135,13 @@ std::string Episode::summary_json(bool with_timing) const {
 
 const WorldSpec& Episode::spec() const { return parts_->spec; }
 
-LiveEpisode::LiveEpisode(const WorldSpec& spec, std::unique_ptr<TeamStrategy> team)
+LiveEpisode::LiveEpisode(const WorldSpec& spec, std::unique_ptr<Team> team)
     : parts_(std::make_unique<EpisodeParts>(spec, std::move(team))) {}
 LiveEpisode::~LiveEpisode() = default;
 Simulation& LiveEpisode::simulation() { return *parts_->sim; }
 const Simulation& LiveEpisode::simulation() const { return *parts_->sim; }
 const Physics& LiveEpisode::physics() const { return parts_->world; }
-TeamStrategy& LiveEpisode::team() { return *parts_->team; }
+Team& LiveEpisode::team() { return *parts_->team; }
 EpisodeResult LiveEpisode::result() const { return episode_result(*parts_); }
 
 Recorder* LiveEpisode::recorder(Recorder* next) {

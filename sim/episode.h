@@ -38,7 +38,7 @@ struct EpisodeParts;  // sim/episode_parts.h
 class LiveEpisode {
  public:
   // `team` null: the strategy spec.team names.
-  explicit LiveEpisode(const WorldSpec& spec, std::unique_ptr<TeamStrategy> team = nullptr);
+  explicit LiveEpisode(const WorldSpec& spec, std::unique_ptr<Team> team = nullptr);
   ~LiveEpisode();
   LiveEpisode(const LiveEpisode&) = delete;
   LiveEpisode& operator=(const LiveEpisode&) = delete;
@@ -51,7 +51,7 @@ class LiveEpisode {
   // around `next` (may be null). Call it once, before the first tick.
   Recorder* recorder(Recorder* next);
   // The team strategy driving the robots.
-  TeamStrategy& team();
+  Team& team();
   // What summary.json reports of the simulation so far (as Episode::result).
   EpisodeResult result() const;
 

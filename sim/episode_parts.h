@@ -20,7 +20,7 @@ namespace hunt {
 struct EpisodeParts {
   // `team` null: the strategy spec.team names. Everything below refers to `spec`, so it is
   // kept here; the wall clock starts with the parts.
-  EpisodeParts(const WorldSpec& spec, std::unique_ptr<TeamStrategy> team);
+  EpisodeParts(const WorldSpec& spec, std::unique_ptr<Team> team);
   EpisodeParts(const EpisodeParts&) = delete;
   EpisodeParts& operator=(const EpisodeParts&) = delete;
 
@@ -31,7 +31,7 @@ struct EpisodeParts {
   const WorldSpec spec;
   std::chrono::steady_clock::time_point t0;
   physics::Box2dWorld world;
-  std::unique_ptr<TeamStrategy> team;
+  std::unique_ptr<Team> team;
   std::unique_ptr<EvaderStrategy> evader;
   std::unique_ptr<MotionPlanner> planner;
   // The world's narrative: a log of the run judged at the end (null when the world names none).

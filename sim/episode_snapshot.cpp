@@ -19,7 +19,7 @@ struct EpisodeSnapshot {
   std::shared_ptr<const std::string> world;  // world_to_yaml of the spec
   SimState state;
   std::shared_ptr<const PhysicsSnapshot> physics;
-  std::unique_ptr<TeamStrategy> team;
+  std::unique_ptr<Team> team;
   std::unique_ptr<EvaderStrategy> evader;
   std::unique_ptr<MotionPlanner> planner;
   bool started = false;
@@ -66,7 +66,7 @@ void Episode::restore(const EpisodeSnapshot& s) {
     throw std::invalid_argument("Episode::restore: the snapshot is of another world (or seed)");
   // Everything that can throw comes before the first change, so a refused restore leaves
   // the episode as it was.
-  std::unique_ptr<TeamStrategy> team = s.team->clone();
+  std::unique_ptr<Team> team = s.team->clone();
   std::unique_ptr<EvaderStrategy> evader = s.evader->clone();
   std::unique_ptr<MotionPlanner> planner = s.planner->clone();
   auto sim = std::make_unique<Simulation>(

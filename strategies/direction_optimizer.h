@@ -15,6 +15,7 @@ namespace hunt {
 // The papers' defaults (bcsla Table I): D_safe = r + v_max, ζ_rmax = π/2.
 constexpr double kDefaultDSafe = 0.3;
 constexpr double kDefaultZetaRmax = kPi / 2.0;
+constexpr double kDefaultZetaRmaxDeg = 90.0;  // the file's unit: zeta_rmax_deg
 
 // Maps an angle into (−π, π], the spec's wrap(); core's wrap_pi is [−π, π).
 double wrap_angle(double a);

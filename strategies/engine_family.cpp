@@ -37,7 +37,7 @@ StrategyFamily engine_family() {
       "baseline: every robot heads straight for the evader once seen, random search (eq. 1) before";
   greedy.min_robots = 1;
   greedy.params = {tau_deg(), d_safe(), zeta_rmax_deg()};
-  f.teams.push_back({std::move(greedy), [](const WorldSpec& w) -> std::unique_ptr<TeamStrategy> {
+  f.teams.push_back({std::move(greedy), [](const WorldSpec& w) -> std::unique_ptr<Team> {
                        return std::make_unique<GreedyTeam>(w.team.params);
                      }});
 

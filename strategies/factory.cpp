@@ -15,7 +15,7 @@ double param_or(const Params& p, const char* key, double fallback) {
 }
 }  // namespace
 
-std::unique_ptr<TeamStrategy> make_team_strategy(const WorldSpec& spec) {
+std::unique_ptr<Team> make_team_strategy(const WorldSpec& spec) {
   for (const auto& f : strategy_families())
     for (const auto& t : f.teams)
       if (t.info.name == spec.team.name) return t.make(spec);
@@ -32,7 +32,7 @@ std::unique_ptr<EvaderStrategy> make_evader_strategy(const WorldSpec& spec) {
 std::unique_ptr<MotionPlanner> make_motion_planner(const WorldSpec& spec) {
   const double d_safe = param_or(spec.team.params, "d_safe", kDefaultDSafe);
   const double zeta_rmax =
-      deg2rad(param_or(spec.team.params, "zeta_rmax_deg", rad2deg(kDefaultZetaRmax)));
+      deg2rad(param_or(spec.team.params, "zeta_rmax_deg", kDefaultZetaRmaxDeg));
   return std::make_unique<DirectionOptimizer>(d_safe, zeta_rmax);
 }
 

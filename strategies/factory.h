@@ -10,7 +10,7 @@
 namespace hunt {
 
 // Throw std::invalid_argument for a name the table does not know.
-std::unique_ptr<TeamStrategy> make_team_strategy(const WorldSpec& spec);
+std::unique_ptr<Team> make_team_strategy(const WorldSpec& spec);
 std::unique_ptr<EvaderStrategy> make_evader_strategy(const WorldSpec& spec);
 // The direction optimizer with team.params d_safe and zeta_rmax_deg, or the papers'
 // defaults (0.3, 90°) when the team strategy has no such parameters.

@@ -2,13 +2,14 @@
 
 #include <utility>
 
+#include "strategies/param_schema.h"
 #include "strategies/safety_motion.h"
 
 namespace hunt {
 
 GreedyTeam::GreedyTeam(const Params& params) {
   const auto it = params.find("tau_deg");
-  tau_ = deg2rad(it == params.end() ? 10.0 : it->second);
+  tau_ = deg2rad(it == params.end() ? schema::kDefaultTauDeg : it->second);
 }
 
 TeamDecision GreedyTeam::decide(const TeamView& view, RngStreams& rng) {

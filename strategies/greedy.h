@@ -13,7 +13,7 @@ class GreedyTeam final : public TeamStrategy {
   // Keys: tau_deg (eq. 1's random rotation, bcsla Table I: 10°).
   explicit GreedyTeam(const Params& params);
   TeamDecision decide(const TeamView& view, RngStreams& rng) override;
-  std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<GreedyTeam>(*this); }
+  std::unique_ptr<Team> clone() const override { return std::make_unique<GreedyTeam>(*this); }
   double tau() const { return tau_; }
 
  private:

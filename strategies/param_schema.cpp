@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "core/engine_limits.h"
+#include "strategies/direction_optimizer.h"
 
 namespace hunt::schema {
 
@@ -32,23 +33,33 @@ ParamInfo boolean(std::string name, bool def, std::string help) {
   return p;
 }
 
+ParamInfo number(std::string name, double lo, bool lo_open, double hi, bool hi_open, std::string help) {
+  return number(std::move(name), 0.0, lo, lo_open, hi, hi_open, std::move(help));
+}
+
+ParamInfo integer(std::string name, double lo, double hi, std::string help) {
+  return integer(std::move(name), 0.0, lo, hi, std::move(help));
+}
+
+ParamInfo boolean(std::string name, std::string help) { return boolean(std::move(name), false, std::move(help)); }
+
 ParamInfo tau_deg() {
-  return number("tau_deg", 10.0, 0.0, false, 180.0, false,
+  return number("tau_deg", kDefaultTauDeg, 0.0, false, 180.0, false,
                 "random rotation angle of the search step, degrees (eq. 1; bcsla Table I: 10)");
 }
 
 ParamInfo d_safe() {
-  return number("d_safe", 0.3, 0.0, true, kInf, false,
+  return number("d_safe", kDefaultDSafe, 0.0, true, kInf, false,
                 "direction-optimization safety distance D_safe (eq. 2; bcsla Table I: 0.3)");
 }
 
 ParamInfo zeta_rmax_deg() {
-  return number("zeta_rmax_deg", 90.0, 0.0, true, 180.0, false,
+  return number("zeta_rmax_deg", kDefaultZetaRmaxDeg, 0.0, true, 180.0, false,
                 "maximum turn per step, degrees (eq. 6; bcsla Table I: 90)");
 }
 
 ParamInfo q_param() {
-  ParamInfo p = integer("Q", 24, 4, limits::kMaxDirections,
+  ParamInfo p = integer("Q", kDefaultQ, 4, limits::kMaxDirections,
                         "number of candidate escape directions, a multiple of 4 (eq. 9; bcsla "
                         "Table I: 24)");
   p.multiple_of = 4;
@@ -56,7 +67,7 @@ ParamInfo q_param() {
 }
 
 ParamInfo l_safe() {
-  return number("L_safe", 0.39, 0.0, true, kInf, false,
+  return number("L_safe", kDefaultLSafe, 0.0, true, kInf, false,
                 "evader safety distance to every sensed border (eq. 10; bcsla Table I: 0.39)");
 }
 

@@ -17,7 +17,7 @@ namespace hunt {
 
 struct TeamEntry {
   StrategyInfo info;
-  std::function<std::unique_ptr<TeamStrategy>(const WorldSpec&)> make;
+  std::function<std::unique_ptr<Team>(const WorldSpec&)> make;
 };
 
 struct EvaderEntry {

@@ -42,7 +42,7 @@ SafetyParams SafetyParams::from(const Params& params) {
   SafetyParams p;
   p.Q = static_cast<int>(std::lround(param_or(params, "Q", p.Q)));
   p.L_safe = param_or(params, "L_safe", p.L_safe);
-  p.tau = deg2rad(param_or(params, "tau_deg", rad2deg(p.tau)));
+  p.tau_deg = param_or(params, "tau_deg", p.tau_deg);
   return p;
 }
 
@@ -130,7 +130,7 @@ EvaderStep safety_motion(const SectorScan& scan, double V_e, const SafetyParams&
 }
 
 EvaderStep random_motion(const SectorScan& scan, double V_e, const SafetyParams& p, Rng& rng) {
-  const double beta = random_turn(p.tau, rng);
+  const double beta = random_turn(p.tau(), rng);
   if (direction_feasible(scan, V_e, p.L_safe, beta)) return {{beta, V_e, true}, "random"};
   return {{kRightTurn, 0.0, false}, "turn"};
 }

@@ -11,14 +11,16 @@
 #include "hunt/sensing.h"
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
+#include "strategies/param_schema.h"
 
 namespace hunt {
 
 // Parameters shared by the evaders (bcsla Table I: Q = 24, L_safe = 0.39, τ = 10°).
 struct SafetyParams {
-  int Q = 24;
-  double L_safe = 0.39;
-  double tau = kPi / 18.0;  // radians
+  int Q = schema::kDefaultQ;
+  double L_safe = schema::kDefaultLSafe;
+  double tau_deg = schema::kDefaultTauDeg;
+  double tau() const { return deg2rad(tau_deg); }
   // From a strategy's parameter map (keys Q, L_safe, tau_deg); missing keys keep defaults.
   static SafetyParams from(const Params& p);
 };

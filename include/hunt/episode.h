@@ -26,7 +26,7 @@ class Episode {
   explicit Episode(const WorldSpec& spec);
   // `team` drives the robots instead of spec.team's strategy (whose name need not be
   // registered); its parameters are still spec.team.params.
-  Episode(const WorldSpec& spec, std::unique_ptr<TeamStrategy> team);
+  Episode(const WorldSpec& spec, std::unique_ptr<Team> team);
   ~Episode();
   Episode(const Episode&) = delete;
   Episode& operator=(const Episode&) = delete;

@@ -13,7 +13,7 @@
 
 namespace hunt {
 
-using TeamFactory = std::function<std::unique_ptr<TeamStrategy>(const WorldSpec&)>;
+using TeamFactory = std::function<std::unique_ptr<Team>(const WorldSpec&)>;
 using EvaderFactory = std::function<std::unique_ptr<EvaderStrategy>(const WorldSpec&)>;
 
 // info.kind is set to Team (Evader). Throws std::invalid_argument for an empty or taken name

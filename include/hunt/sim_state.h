@@ -2,7 +2,7 @@
 // changes during a run lives here, so a copy of it is a complete snapshot of the loop; the
 // WorldSpec it was built from never changes. (The physics world's bodies and contacts and
 // the strategies' memories are snapshotted by their owners: Physics::snapshot(),
-// TeamStrategy::clone().)
+// Team::clone().)
 #pragma once
 
 #include <limits>
@@ -25,7 +25,10 @@ struct AgentState {
   bool failed = false;
   Vec2 velocity = Vec2::Zero();  // displacement over the last tick / dt
   Motion motion;                 // the turn and step executed in the last tick (Step kinematics)
-  double u[4] = {0, 0, 0, 0};    // last controls u1..u4 (ddr eq. 1)
+  // The kinematic controls applied in the last tick, after clamping to the agent's limits
+  // (Command::controls): differential drive (forward speed, turn rate), omni (speed,
+  // direction); zero for turn-and-step agents.
+  double controls[2] = {0, 0};
   // The turn and step last commanded (what the agent believes it executed; equal to
   // `motion` without wheel slip).
   Motion commanded;

@@ -45,7 +45,7 @@ void register_python_team(const std::string& name, pybind11::object factory, con
   }
   pybind11::dict factories = m.attr("_team_factories");
   if (factories.contains(name)) throw pybind11::value_error("team strategy '" + name + "' is already registered");
-  register_team_strategy(info, [name](const WorldSpec& spec) -> std::unique_ptr<TeamStrategy> {
+  register_team_strategy(info, [name](const WorldSpec& spec) -> std::unique_ptr<Team> {
     pybind11::gil_scoped_acquire gil;
     pybind11::dict f = pybind11::module_::import("hunt._hunt").attr("_team_factories");
     pybind11::object strategy = f[pybind11::str(name)](WorldHandle::of(spec));

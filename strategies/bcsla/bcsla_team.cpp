@@ -9,25 +9,27 @@
 
 namespace hunt::bcsla {
 
-namespace {
 
-double param_or(const Params& p, const char* key, double fallback) {
-  const auto it = p.find(key);
-  return it == p.end() ? fallback : it->second;
-}
-
-}  // namespace
-
-BcslaParams BcslaParams::from(const Params& p) {
-  BcslaParams b;
-  b.tau = deg2rad(param_or(p, "tau_deg", rad2deg(b.tau)));
-  b.r_s = param_or(p, "r_s", b.r_s);
-  b.r_c = param_or(p, "r_c", b.r_c);
-  b.k_d = param_or(p, "k_d", b.k_d);
-  b.k_as = param_or(p, "k_as", b.k_as);
-  b.n_prediction = static_cast<int>(param_or(p, "n_prediction", b.n_prediction));
-  b.catch_exit = param_or(p, "catch_exit", b.catch_exit ? 1.0 : 0.0) != 0.0;
-  return b;
+const schema::ParamTable<BcslaParams>& BcslaParams::table() {
+  using namespace schema;
+  using P = BcslaParams;
+  static const ParamTable<P> t = {
+      field(&P::tau_deg, number("tau_deg", 0.0, false, 180.0, false,
+                                "random rotation angle of the search step, degrees (eq. 1; bcsla Table I: 10)")),
+      field(&P::r_s, number("r_s", 0.0, true, kInf, false, "besieging circle radius r_s (outflank; bcsla Table I: 2.0)")),
+      field(&P::r_c, number("r_c", 0.0, true, kInf, false, "shrunk (catch) circle radius r_c (bcsla Table I: 0.5)")),
+      field(&P::k_d, number("k_d", 0.0, true, kInf, false,
+                            "distance constraint: every robot within k_d(s_max - 3r) of its r_c point (Table I: 0.75)")),
+      field(&P::k_as, number("k_as", 0.0, true, 1.0, true,
+                             "leader selection: the current leader's d_lm is multiplied by k_as < 1 (Table I: 0.9)")),
+      field(&P::n_prediction,
+            integer("n_prediction", 0, 1e9,
+                    "N_prediction: steps the team predicts the lost evader before searching again (Table I: 20)")),
+      field(&P::catch_exit, boolean("catch_exit",
+                                    "not from the paper: leave catch for prediction when the evader is "
+                                    "lost; 0 = the paper's model, catch lasts until capture")),
+  };
+  return t;
 }
 
 BcslaTeam::BcslaTeam(const Params& params, Variant variant)
@@ -170,7 +172,7 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
     if (state_ == GroupState::Search) {
       // Eq. 1: an ideal direction with the full step; the trace's ideal is p + v_max·dir.
       const Vec2 dir = dispersion_direction(r.pose.p, r.pose.heading,
-                                            nearest_seen_robot(r, view.robots, ids), p_.tau,
+                                            nearest_seen_robot(r, view.robots, ids), p_.tau(),
                                             rng.robot(r.id));
       d.command = Command::direction(dir, r.max_step);
       d.ideal = r.pose.p + r.max_step * dir;

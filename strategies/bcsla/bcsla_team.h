@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hunt/strategy.h"
+#include "strategies/param_fields.h"
 #include "hunt/world_spec.h"
 #include "strategies/bcsla/angular_matching.h"
 #include "strategies/bcsla/prediction.h"
@@ -20,15 +21,18 @@ namespace hunt::bcsla {
 
 // Table I's leader-adjusting, search and predict parameters.
 struct BcslaParams {
-  double tau = kPi / 18.0;  // τ, eq. 1 (radians; the key is tau_deg)
+  double tau_deg = schema::kDefaultTauDeg;  // τ, eq. 1, degrees (bcsla Table I)
   double r_s = 2.0;         // besieging radius (§4.2)
   double r_c = 0.5;         // shrunk (catch) radius (§4.2)
   double k_d = 0.75;        // distance-constraint factor, threshold k_d(s_max − 3r) (step3_3)
   double k_as = 0.9;        // current-leader bonus, < 1 (step4_2)
   int n_prediction = 20;    // N_prediction, steps allowed in q4 (§4.5)
   bool catch_exit = false;  // A1's optional extension (not the paper): q3 {esc1} → q4
-  // From a strategy's parameter map; missing keys keep the defaults.
-  static BcslaParams from(const Params& p);
+  double tau() const { return deg2rad(tau_deg); }
+  // The parameter table (catalog entries, these members' defaults); from() reads a
+  // strategy's parameter map through it, missing keys keeping the defaults.
+  static const schema::ParamTable<BcslaParams>& table();
+  static BcslaParams from(const Params& p) { return schema::from_params(table(), p); }
 };
 
 // The two switches (A12).
@@ -57,7 +61,7 @@ class BcslaTeam final : public TeamStrategy {
   // first_seen_at, first_surround_at, first_catch_at, surround_entries, catch_entries,
   // predict_entries, search_returns, catch_unseen_steps}.
   std::optional<SummaryBlock> summary_block() const override;
-  std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<BcslaTeam>(*this); }
+  std::unique_ptr<Team> clone() const override { return std::make_unique<BcslaTeam>(*this); }
 
   // For tests: the group state and leader after the last decide().
   GroupState state() const { return state_; }

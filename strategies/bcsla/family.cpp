@@ -15,28 +15,13 @@ namespace hunt {
 
 namespace {
 
+// Table I (the team's own table) with the direction optimizer's two parameters before the
+// extension switch, as `hunt strategies` lists them.
 std::vector<ParamInfo> bcsla_params() {
-  using namespace schema;
-  return {
-      tau_deg(),
-      number("r_s", 2.0, 0.0, true, kInf, false,
-             "besieging circle radius r_s (outflank; bcsla Table I: 2.0)"),
-      number("r_c", 0.5, 0.0, true, kInf, false,
-             "shrunk (catch) circle radius r_c (bcsla Table I: 0.5)"),
-      number("k_d", 0.75, 0.0, true, kInf, false,
-             "distance constraint: every robot within k_d(s_max - 3r) of its r_c point (Table I: "
-             "0.75)"),
-      number("k_as", 0.9, 0.0, true, 1.0, true,
-             "leader selection: the current leader's d_lm is multiplied by k_as < 1 (Table I: 0.9)"),
-      integer("n_prediction", 20, 0, 1e9,
-              "N_prediction: steps the team predicts the lost evader before searching again "
-              "(Table I: 20)"),
-      zeta_rmax_deg(),
-      d_safe(),
-      boolean("catch_exit", false,
-              "not from the paper: leave catch for prediction when the evader is "
-              "lost; 0 = the paper's model, catch lasts until capture"),
-  };
+  std::vector<ParamInfo> p = schema::schema_of(bcsla::BcslaParams::table());
+  const auto at = p.end() - 1;  // catch_exit
+  p.insert(at, {schema::zeta_rmax_deg(), schema::d_safe()});
+  return p;
 }
 
 // Table I plus the engine's noise parameters (one schema, shared with LILCS).
@@ -53,7 +38,7 @@ TeamEntry team(std::string name, std::string summary, bcsla::Variant v) {
   info.summary = std::move(summary);
   info.min_robots = 3;  // the paper's N >= 3 at the start; later failures are handled
   info.params = bcsla_params_with_noise();
-  return {std::move(info), [v](const WorldSpec& w) -> std::unique_ptr<TeamStrategy> {
+  return {std::move(info), [v](const WorldSpec& w) -> std::unique_ptr<Team> {
             return std::make_unique<bcsla::BcslaTeam>(w.team.params, v);
           }};
 }

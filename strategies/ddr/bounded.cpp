@@ -7,11 +7,6 @@ namespace hunt::ddr {
 
 namespace {
 
-double get(const Params& p, const char* key, double fallback) {
-  const auto it = p.find(key);
-  return it == p.end() ? fallback : it->second;
-}
-
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 SummaryValue num(std::string key, double v) { return {std::move(key), v, false, false}; }
@@ -22,16 +17,30 @@ SummaryValue opt(std::string key, const std::optional<double>& v) {
 
 }  // namespace
 
-BoundedParams BoundedParams::from(const Params& p) {
-  BoundedParams b;
-  b.L_goal = get(p, "L_goal", b.L_goal);
-  b.epsilon = get(p, "epsilon", b.epsilon);
-  b.stop_tolerance = get(p, "stop_tolerance", b.stop_tolerance);
-  b.align_tol = deg2rad(get(p, "align_tol_deg", rad2deg(b.align_tol)));
-  b.hold = get(p, "hold", b.hold ? 1.0 : 0.0) != 0.0;
-  b.remark1_clamp = get(p, "remark1_clamp", b.remark1_clamp ? 1.0 : 0.0) != 0.0;
-  b.turn_rate = get(p, "turn_rate", b.turn_rate);
-  return b;
+const schema::ParamTable<BoundedParams>& BoundedParams::table() {
+  using namespace schema;
+  using P = BoundedParams;
+  static const ParamTable<P> t = {
+      field(&P::L_goal, number("L_goal", 0.0, true, kInf, false,
+                               "goal distance L_G (ddr Simulation 1: 1.25; Simulation 2: 3.0)")),
+      field(&P::epsilon, number("epsilon", 0.0, true, kInf, false,
+                                "tolerance band half-width epsilon (ddr simulations: 0.20)")),
+      field(&P::stop_tolerance, number("stop_tolerance", 0.0, false, kInf, false,
+                                       "end goal_reached once |L - L_goal| <= this (1e-3 reproduces Figs 8 "
+                                       "and 17; epsilon stops at the band edge)")),
+      field(&P::align_tol_deg, align_tol_deg_param()),
+      field(&P::hold, boolean("hold", "after the goal keep holding L with step (i) until max_steps instead of ending")),
+      field(&P::remark1_clamp, boolean("remark1_clamp", "L_B* = max(L_o*, b) + epsilon (Remark 1); false: L_o* + epsilon")),
+      field(&P::turn_rate, number("turn_rate", 0.0, true, 1.0, false,
+                                  "step (i) turns at most this fraction of eq. 14's bound (V_p - |u3*|)/b; the paper "
+                                  "gives no turn law, 1 turns as fast as the robot can")),
+  };
+  return t;
+}
+
+ParamInfo align_tol_deg_param() {
+  return schema::number("align_tol_deg", BoundedParams{}.align_tol_deg, 0.0, true, 90.0, false,
+                        "delta counts as aligned (0 or 180 deg) within this, degrees");
 }
 
 std::vector<std::string> BoundedTeam::extra_columns() const {
@@ -110,7 +119,7 @@ TeamDecision BoundedTeam::decide(const TeamView& view, RngStreams& rng) {
     }
     phase_ = Phase::Hold;  // Remark 2: step (i) only from now on
   }
-  if (phase_ == Phase::Align && aligned(delta, L, k_.V_e, view.dt, p_.align_tol)) {
+  if (phase_ == Phase::Align && aligned(delta, L, k_.V_e, view.dt, p_.align_tol())) {
     // Step (ii): a new sub-motion from L_C = L (frozen, Remark 2).
     if (!align_time_) align_time_ = t;
     // Whole ticks at full speed: T̂ rounded to the nearest tick, at least one.

@@ -47,19 +47,27 @@
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
 #include "strategies/ddr/analysis.h"
+#include "strategies/param_fields.h"
 
 namespace hunt::ddr {
 
 struct BoundedParams {
   double L_goal = 1.25;          // paper Sim 1 (Sim 2: 3.0)
   double epsilon = 0.2;          // paper: 0.20 m
-  double stop_tolerance = 1e-3;  // spec C6 (reproduces Figs 8 and 17); = ε: the literal band
-  double align_tol = deg2rad(1e-4);
+  double stop_tolerance = 1e-3;  // reproduces Figs 8 and 17; = ε: the literal band
+  double align_tol_deg = 1e-4;   // |δ| from 0 or 180° that counts as aligned, degrees
   bool hold = false;             // keep holding L after the goal until max_steps
   bool remark1_clamp = true;     // L_B* from max(L_o*, b) (Remark 1) or from L_o*
   double turn_rate = 1.0;        // step (i) turns at most this fraction of eq. 14's bound
-  static BoundedParams from(const Params& p);
+  double align_tol() const { return deg2rad(align_tol_deg); }
+  // The parameter table (catalog entries, these members' defaults); from() reads the team's
+  // parameter map through it.
+  static const schema::ParamTable<BoundedParams>& table();
+  static BoundedParams from(const Params& p) { return schema::from_params(table(), p); }
 };
+
+// align_tol_deg's catalog entry (the team's and the ddr-optimal evader's), default included.
+ParamInfo align_tol_deg_param();
 
 class BoundedTeam final : public TeamStrategy {
  public:
@@ -70,7 +78,7 @@ class BoundedTeam final : public TeamStrategy {
   Outcome on_timeout() const override;
   // The DDR drives L into a band around L_goal; nothing is captured.
   bool capture_applies() const override { return false; }
-  std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<BoundedTeam>(*this); }
+  std::unique_ptr<Team> clone() const override { return std::make_unique<BoundedTeam>(*this); }
 
   const BoundedParams& params() const { return p_; }
 

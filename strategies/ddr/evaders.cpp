@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "strategies/ddr/analysis.h"
+#include "strategies/ddr/bounded.h"
 
 namespace hunt::ddr {
 
@@ -40,7 +41,7 @@ double evader_L_goal(const WorldSpec& w) {
 OptimalEvader::OptimalEvader(const Params& params, double L_goal)
     : radial_(static_cast<int>(std::lround(get(params, "radial", 1.0)))),
       L_goal_(L_goal),
-      align_tol_(deg2rad(get(params, "align_tol_deg", 1e-4))) {}
+      align_tol_(deg2rad(get(params, "align_tol_deg", BoundedParams{}.align_tol_deg))) {}
 
 EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
   (void)rng;

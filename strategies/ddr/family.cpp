@@ -10,19 +10,9 @@ namespace hunt {
 
 namespace {
 
-ParamInfo L_goal_team() {
-  return schema::number("L_goal", 1.25, 0.0, true, schema::kInf, false,
-                        "goal distance L_G (ddr Simulation 1: 1.25; Simulation 2: 3.0)");
-}
-
 ParamInfo L_goal_evader() {
   return schema::number("L_goal", 0.0, 0.0, false, schema::kInf, false,
                         "the goal distance the evader plays against; 0: the team's L_goal");
-}
-
-ParamInfo align_tol_deg() {
-  return schema::number("align_tol_deg", 1e-4, 0.0, true, 90.0, false,
-                        "delta counts as aligned (0 or 180 deg) within this, degrees (spec C4)");
 }
 
 StrategyInfo evader_info(std::string name, std::string summary, std::vector<ParamInfo> params) {
@@ -52,23 +42,8 @@ StrategyFamily ddr_family() {
   team.max_robots = 1;
   team.capture_applies = false;
   team.kinematics = {Kinematics::Differential};
-  team.params = {
-      L_goal_team(),
-      number("epsilon", 0.2, 0.0, true, kInf, false,
-             "tolerance band half-width epsilon (ddr simulations: 0.20)"),
-      number("stop_tolerance", 1e-3, 0.0, false, kInf, false,
-             "end goal_reached once |L - L_goal| <= this (spec C6: 1e-3 reproduces Figs 8 "
-             "and 17; epsilon stops at the band edge)"),
-      align_tol_deg(),
-      boolean("hold", false,
-              "after the goal keep holding L with step (i) until max_steps instead of ending"),
-      boolean("remark1_clamp", true,
-              "L_B* = max(L_o*, b) + epsilon (Remark 1); false: L_o* + epsilon"),
-      number("turn_rate", 1.0, 0.0, true, 1.0, false,
-             "step (i) turns at most this fraction of eq. 14's bound (V_p - |u3*|)/b; the paper "
-             "gives no turn law, 1 turns as fast as the robot can"),
-  };
-  f.teams.push_back({std::move(team), [](const WorldSpec& w) -> std::unique_ptr<TeamStrategy> {
+  team.params = schema_of(ddr::BoundedParams::table());
+  f.teams.push_back({std::move(team), [](const WorldSpec& w) -> std::unique_ptr<Team> {
                        return std::make_unique<ddr::BoundedTeam>(w.team.params);
                      }});
 
@@ -79,7 +54,7 @@ StrategyFamily ddr_family() {
       {evader_info("ddr-optimal",
                    "ddr evader: full speed along u2* (eq. 19) while the DDR aligns, "
                    "radial while it moves (the paper's simulations)",
-                   {radial, L_goal_evader(), align_tol_deg()}),
+                   {radial, L_goal_evader(), ddr::align_tol_deg_param()}),
        [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
          return std::make_unique<ddr::OptimalEvader>(w.evader_strategy.params,
                                                      ddr::evader_L_goal(w));

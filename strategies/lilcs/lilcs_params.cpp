@@ -1,23 +1,27 @@
 #include "strategies/lilcs/lilcs_params.h"
 
-#include <cmath>
-
 namespace hunt::lilcs {
 
-LilcsParams LilcsParams::from(const Params& p) {
-  LilcsParams out;
-  const auto get = [&](const char* key, double fallback) {
-    const auto it = p.find(key);
-    return it == p.end() ? fallback : it->second;
+const schema::ParamTable<LilcsParams>& LilcsParams::table() {
+  using namespace schema;
+  using P = LilcsParams;
+  static const ParamTable<P> t = {
+      field(&P::alpha_s_deg, number("alpha_s_deg", 0.0, true, 45.0, false,
+                                    "search turn angle alpha_s, degrees, in (0, 45] (sec. II-A; proposed 10 = BCSLA tau)")),
+      field(&P::k1, number("k1", 0.0, false, kInf, false,
+                           "x_far = S_max - k1 r, x_far in (S/2, 2S/3) => k1 in (5, 7.5) (proposed 6.25: x_far 1.75)")),
+      field(&P::k2, number("k2", 0.0, false, kInf, false,
+                           "x_near = S_max - k2 r, x_near in (S/3, S/2) => k2 in (7.5, 10) (proposed 8.75: "
+                           "x_near 1.25)")),
+      field(&P::delta, number("delta", 0.0, false, kInf, false,
+                              "margin Delta: pursue waits at x_near - 2 Delta inside x_far (proposed 0.1)")),
+      field(&P::k3, number("k3", 0.0, true, kInf, false, "catch radius r_c = k3 r < x_near - 2 Delta (proposed 2.5: r_c 0.5)")),
+      field(&P::step_catch, integer("step_catch", 1, 1e9,
+                                    "ticks a catch decision lasts without re-judging the catch condition (proposed 10)")),
+      field(&P::step_predict, integer("step_predict", 0, 1e9,
+                                      "prediction horizon: ticks of predict before searching again (proposed 20)")),
   };
-  out.alpha_s = deg2rad(get("alpha_s_deg", rad2deg(out.alpha_s)));
-  out.k1 = get("k1", out.k1);
-  out.k2 = get("k2", out.k2);
-  out.delta = get("delta", out.delta);
-  out.k3 = get("k3", out.k3);
-  out.step_catch = static_cast<int>(std::lround(get("step_catch", out.step_catch)));
-  out.step_predict = static_cast<int>(std::lround(get("step_predict", out.step_predict)));
-  return out;
+  return t;
 }
 
 Zones Zones::of(const LilcsParams& p, double sensing_range, double radius) {

@@ -4,11 +4,12 @@
 
 #include "hunt/geometry.h"
 #include "hunt/world_spec.h"
+#include "strategies/param_fields.h"
 
 namespace hunt::lilcs {
 
 struct LilcsParams {
-  double alpha_s = kPi / 18.0;  // search turn α_s ∈ (0, π/4] (radians; file: alpha_s_deg = 10)
+  double alpha_s_deg = 10.0;    // search turn α_s ∈ (0, 45°], degrees (= the BCSLA paper's τ)
   double k1 = 6.25;             // x_far = S_max − k1·r   (x_far ∈ (S/2, 2S/3))
   double k2 = 8.75;             // x_near = S_max − k2·r  (x_near ∈ (S/3, S/2))
   double delta = 0.1;           // Δ, the margin of d_ie = x_near − 2Δ (B7)
@@ -16,9 +17,11 @@ struct LilcsParams {
   int step_catch = 10;          // ticks in catch without re-judging (B2, B8b)
   int step_predict = 20;        // prediction horizon (B9)
 
-  // From the team's parameter map (keys alpha_s_deg, k1, k2, delta, k3, step_catch,
-  // step_predict); missing keys keep the defaults above.
-  static LilcsParams from(const Params& p);
+  double alpha_s() const { return deg2rad(alpha_s_deg); }
+  // The parameter table (catalog entries, these members' defaults); from() reads the team's
+  // parameter map through it, missing keys keeping the defaults above.
+  static const schema::ParamTable<LilcsParams>& table();
+  static LilcsParams from(const Params& p) { return schema::from_params(table(), p); }
 };
 
 // The lengths a robot derives from the parameters and its own S_max and r:

@@ -41,7 +41,7 @@ RobotDecision LilcsRobot::decide(const LocalView& view, Rng& rng) {
 RobotDecision LilcsRobot::search(const LocalView& view, Rng& rng) const {
   RobotDecision d;
   d.state = State::Search;
-  const double beta = random_turn(p_.alpha_s, rng);
+  const double beta = random_turn(p_.alpha_s(), rng);
   d.command = Command::direction(unit(beta), view.max_step);
   return d;
 }

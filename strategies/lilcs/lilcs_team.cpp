@@ -1,13 +1,11 @@
 #include "strategies/lilcs/lilcs_team.h"
 
-#include <stdexcept>
 #include <utility>
 
 namespace hunt::lilcs {
 
-AgentDecision LilcsTeam::decide_local(const LocalView& view, Rng& rng) {
-  auto it = robots_.try_emplace(view.self, p_).first;
-  RobotDecision r = it->second.decide(view, rng);
+AgentDecision LilcsController::decide(const LocalView& view, Rng& rng) {
+  RobotDecision r = robot_.decide(view, rng);
   AgentDecision d;
   d.id = view.self;
   d.command = std::move(r.command);
@@ -18,8 +16,8 @@ AgentDecision LilcsTeam::decide_local(const LocalView& view, Rng& rng) {
   return d;
 }
 
-TeamDecision LilcsTeam::decide(const TeamView&, RngStreams&) {
-  throw std::logic_error("lilcs decides per robot from local views only (ViewKind::Local)");
+std::unique_ptr<RobotController> LilcsTeam::make_controller(int) const {
+  return std::make_unique<LilcsController>(p_);
 }
 
 std::vector<std::string> LilcsTeam::extra_columns() const {
@@ -28,11 +26,12 @@ std::vector<std::string> LilcsTeam::extra_columns() const {
 
 std::optional<SummaryBlock> LilcsTeam::summary_block() const {
   RobotStats sum;
-  for (const auto& [id, r] : robots_) {
-    sum.predict_entries += r.stats().predict_entries;
-    sum.predict_recoveries += r.stats().predict_recoveries;
-    sum.predict_expiries += r.stats().predict_expiries;
-    sum.catch_judgements += r.stats().catch_judgements;
+  for (const auto& [id, c] : controllers()) {
+    const RobotStats& s = static_cast<const LilcsController*>(c)->robot().stats();
+    sum.predict_entries += s.predict_entries;
+    sum.predict_recoveries += s.predict_recoveries;
+    sum.predict_expiries += s.predict_expiries;
+    sum.catch_judgements += s.catch_judgements;
   }
   SummaryBlock b;
   b.name = "lilcs";
@@ -44,8 +43,8 @@ std::optional<SummaryBlock> LilcsTeam::summary_block() const {
 }
 
 const LilcsRobot* LilcsTeam::robot(int id) const {
-  const auto it = robots_.find(id);
-  return it == robots_.end() ? nullptr : &it->second;
+  const RobotController* c = find_controller(id);
+  return c ? &static_cast<const LilcsController*>(c)->robot() : nullptr;
 }
 
 }  // namespace hunt::lilcs

@@ -93,8 +93,8 @@ Result drive(double dt, double T, double u3, double u4, double u1, double u2) {
   Episode episode(w, std::make_unique<FixedControls>(u3, u4));
   episode.run();
   const auto& s = episode.state();
-  return {s.agents[0].pose, s.evader().pose, s.agents[0].u[2], s.agents[0].u[3], s.evader().u[0],
-          s.evader().u[1]};
+  return {s.agents[0].pose, s.evader().pose, s.agents[0].controls[0], s.agents[0].controls[1],
+          s.evader().controls[0], s.evader().controls[1]};
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ using namespace hunt;
 namespace {
 
 struct Rig {
-  explicit Rig(const WorldSpec& s, std::unique_ptr<TeamStrategy> t = nullptr)
+  explicit Rig(const WorldSpec& s, std::unique_ptr<Team> t = nullptr)
       : episode(t ? std::make_unique<Episode>(s, std::move(t)) : std::make_unique<Episode>(s)),
         spec(episode->spec()), sim(episode->parts().sim.get()) {}
   std::unique_ptr<Episode> episode;
@@ -285,14 +285,17 @@ TEST(Noise, SlipLeavesTheDecisionStreamsAlone) {
 TEST(Noise, PerceptionNoiseHasTheRequestedSpread) {
   // A static evader watched by two still robots (a team that never moves): the measured
   // positions scatter around the truth with σ per coordinate.
-  class Still final : public TeamStrategy {
+  class StillRobot final : public RobotController {
    public:
-    ViewKind view_kind() const override { return ViewKind::Local; }
-    AgentDecision decide_local(const LocalView& v, Rng&) override {
+    AgentDecision decide(const LocalView& v, Rng&) override {
       AgentDecision d;
       d.id = v.self;
       return d;
     }
+  };
+  class Still final : public LocalTeam {
+   public:
+    std::unique_ptr<RobotController> make_controller(int) const override { return std::make_unique<StillRobot>(); }
   };
   WorldSpec spec = load(
       "name: still\nseed: 5\nmax_steps: 2000\nrobots:\n  - {id: 1, pose: [-1.5, 0, 30]}\n"

@@ -39,15 +39,13 @@ std::string ring_world(int n, double R, const std::string& evader_strategy, int 
 // A team that never ends the episode in capture (so a crowd keeps jostling to max_steps).
 class NoCapture final : public TeamStrategy {
  public:
-  explicit NoCapture(std::unique_ptr<TeamStrategy> inner) : inner_(std::move(inner)) {}
-  ViewKind view_kind() const override { return inner_->view_kind(); }
+  explicit NoCapture(std::unique_ptr<Team> inner) : inner_(dynamic_cast<TeamStrategy*>(inner.release())) {}
   bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
   bool capture_applies() const override { return false; }
   TeamDecision decide(const TeamView& v, RngStreams& rng) override { return inner_->decide(v, rng); }
-  AgentDecision decide_local(const LocalView& v, Rng& rng) override { return inner_->decide_local(v, rng); }
 
  private:
-  std::unique_ptr<TeamStrategy> inner_;
+  std::unique_ptr<TeamStrategy> inner_;  // the tests give it global teams only
 };
 
 struct Rig {

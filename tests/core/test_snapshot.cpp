@@ -46,7 +46,7 @@ class Digest final : public Recorder {
       o << " | " << a.id << ' ' << bits(a.pose.p.x()) << ' ' << bits(a.pose.p.y()) << ' '
         << bits(a.pose.heading) << ' ' << a.failed << ' ' << bits(a.velocity.x()) << ' '
         << bits(a.velocity.y()) << ' ' << bits(a.motion.beta) << ' ' << bits(a.motion.step) << ' '
-        << bits(a.u[2]) << ' ' << bits(a.u[3]) << ' ' << bits(a.belief.p.x()) << ' '
+        << bits(a.controls[0]) << ' ' << bits(a.controls[1]) << ' ' << bits(a.belief.p.x()) << ' '
         << bits(a.belief.heading);
     if (t.team) o << " team " << t.team->team_state << ' ' << t.team->leader;
     for (const AgentDecision* d : t.robot) {
@@ -64,7 +64,7 @@ class Digest final : public Recorder {
 };
 
 // The team's summary facts and the outcome, as text.
-std::string ending(const Simulation& sim, const TeamStrategy& team) {
+std::string ending(const Simulation& sim, const Team& team) {
   std::ostringstream o;
   const SimState& s = sim.state();
   o << to_string(s.outcome) << ' ' << s.tick << ' ' << (s.capture_step ? *s.capture_step : -1) << ' '
@@ -76,7 +76,7 @@ std::string ending(const Simulation& sim, const TeamStrategy& team) {
 
 // One episode's parts, wired as an Episode wires them.
 struct Rig {
-  explicit Rig(const WorldSpec& s, std::unique_ptr<TeamStrategy> t = nullptr)
+  explicit Rig(const WorldSpec& s, std::unique_ptr<Team> t = nullptr)
       : spec(s), world(std::make_unique<physics::Box2dWorld>(spec)), team(t ? std::move(t) : make_team_strategy(spec)),
         evader(make_evader_strategy(spec)), planner(make_motion_planner(spec)) {
     wire();
@@ -85,7 +85,7 @@ struct Rig {
 
   const WorldSpec& spec;
   std::unique_ptr<physics::Box2dWorld> world;
-  std::unique_ptr<TeamStrategy> team;
+  std::unique_ptr<Team> team;
   std::unique_ptr<EvaderStrategy> evader;
   std::unique_ptr<MotionPlanner> planner;
   std::unique_ptr<Simulation> sim;
@@ -94,7 +94,7 @@ struct Rig {
 struct Snapshot {
   SimState state;
   std::shared_ptr<const PhysicsSnapshot> physics;
-  std::unique_ptr<TeamStrategy> team;
+  std::unique_ptr<Team> team;
   std::unique_ptr<EvaderStrategy> evader;
   std::unique_ptr<MotionPlanner> planner;
 };
@@ -127,7 +127,7 @@ WorldSpec shipped(const std::string& name, std::vector<std::string> overrides) {
 
 // Runs `spec` to tick k (or its end, if sooner), snapshots, runs on; then restores the
 // snapshot into a fresh rig and into the finished one. All three continuations must agree.
-void expect_restores_exactly(const WorldSpec& spec, int k, const TeamStrategy* team = nullptr) {
+void expect_restores_exactly(const WorldSpec& spec, int k, const Team* team = nullptr) {
   Rig a(spec, team ? team->clone() : nullptr);
   a.sim->start(nullptr);
   while (!a.sim->done() && a.sim->state().tick < k) a.sim->tick(nullptr);
@@ -201,7 +201,7 @@ class Pushers final : public TeamStrategy {
     return d;
   }
   bool capture_applies() const override { return false; }
-  std::unique_ptr<TeamStrategy> clone() const override { return std::make_unique<Pushers>(*this); }
+  std::unique_ptr<Team> clone() const override { return std::make_unique<Pushers>(*this); }
 };
 
 // Twelve robots pressing on a static evader in a cluttered arena: the snapshot falls while

@@ -22,7 +22,7 @@ class ChaseTeam final : public hunt::TeamStrategy {
     }
     return d;
   }
-  std::unique_ptr<hunt::TeamStrategy> clone() const override { return std::make_unique<ChaseTeam>(*this); }
+  std::unique_ptr<hunt::Team> clone() const override { return std::make_unique<ChaseTeam>(*this); }
 };
 
 }  // namespace sim_test

@@ -25,20 +25,33 @@ struct Logged {
   bool has_ideal = false;
 };
 
-class RecordingTeam final : public hunt::TeamStrategy {
+// A local team that logs what the wrapped team's controllers decide.
+class RecordingTeam final : public hunt::LocalTeam {
  public:
-  explicit RecordingTeam(std::unique_ptr<hunt::TeamStrategy> inner) : inner_(std::move(inner)) {}
-  ViewKind view_kind() const override { return inner_->view_kind(); }
-  hunt::AgentDecision decide_local(const hunt::LocalView& v, hunt::Rng& rng) override {
-    hunt::AgentDecision d = inner_->decide_local(v, rng);
-    log.push_back({v.tick, v.self, d.state, d.command, d.ideal.value_or(hunt::Vec2::Zero()),
-                   d.ideal.has_value()});
-    return d;
+  explicit RecordingTeam(std::unique_ptr<hunt::Team> inner)
+      : inner_(dynamic_cast<hunt::LocalTeam*>(inner.release())) {}
+  std::unique_ptr<hunt::RobotController> make_controller(int id) const override {
+    return std::make_unique<LoggingController>(inner_->make_controller(id), log);
   }
-  std::vector<Logged> log;
+  mutable std::vector<Logged> log;
 
  private:
-  std::unique_ptr<hunt::TeamStrategy> inner_;
+  class LoggingController final : public hunt::RobotController {
+   public:
+    LoggingController(std::unique_ptr<hunt::RobotController> inner, std::vector<Logged>& log)
+        : inner_(std::move(inner)), log_(log) {}
+    hunt::AgentDecision decide(const hunt::LocalView& v, hunt::Rng& rng) override {
+      hunt::AgentDecision d = inner_->decide(v, rng);
+      log_.push_back({v.tick, v.self, d.state, d.command, d.ideal.value_or(hunt::Vec2::Zero()),
+                      d.ideal.has_value()});
+      return d;
+    }
+
+   private:
+    std::unique_ptr<hunt::RobotController> inner_;
+    std::vector<Logged>& log_;
+  };
+  std::unique_ptr<hunt::LocalTeam> inner_;
 };
 
 // A world run through the real loop (Box2D, the world's evader, the direction optimizer).

@@ -46,7 +46,7 @@ TEST(Zones, ParametersComeFromTheMap) {
   EXPECT_NEAR(z.x_far, 1.8, 1e-12);
   EXPECT_NEAR(z.x_near, 1.2, 1e-12);
   EXPECT_NEAR(z.r_c, 0.6, 1e-12);
-  EXPECT_NEAR(p.alpha_s, deg2rad(20.0), 1e-15);
+  EXPECT_NEAR(p.alpha_s(), deg2rad(20.0), 1e-15);
   EXPECT_EQ(p.step_catch, 7);
   EXPECT_EQ(p.step_predict, 5);
   // A robot derives its zones from its own range and radius.

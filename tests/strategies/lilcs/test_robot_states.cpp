@@ -118,16 +118,16 @@ TEST(RobotStates, EnclosedGroupCatches) {
 }
 
 TEST(RobotStates, RobotsAreIndependentInTheTeam) {
-  // The adapter keeps one object per id: robot 2's history does not change robot 1's answer.
+  // One controller per id: robot 2's history does not change robot 1's answer.
   LilcsTeam team({});
   LilcsTeam alone({});
   Rng a(5, 1), b(5, 1), c(5, 2);
   LocalView v1 = with_evader(1, Vec2(2.0, 0.5));
   LocalView v2 = with_evader(1, Vec2(1.0, 0.0));
   v2.self = 2;
-  const AgentDecision d1 = team.decide_local(v1, a);
-  team.decide_local(v2, c);
-  const AgentDecision e1 = alone.decide_local(v1, b);
+  const AgentDecision d1 = team.controller(1).decide(v1, a);
+  team.controller(2).decide(v2, c);
+  const AgentDecision e1 = alone.controller(1).decide(v1, b);
   EXPECT_EQ(d1.state, e1.state);
   EXPECT_EQ(d1.command.target, e1.command.target);
   ASSERT_NE(team.robot(2), nullptr);
@@ -139,12 +139,18 @@ TEST(RobotStates, RobotsAreIndependentInTheTeam) {
   EXPECT_EQ(d1.extra[0], 2.0);  // m_state
 }
 
-TEST(RobotStates, TeamRefusesAGlobalView) {
+TEST(RobotStates, TeamIsLocalAndHasOneControllerPerRobot) {
   LilcsTeam team({});
-  EXPECT_EQ(team.view_kind(), TeamStrategy::ViewKind::Local);
-  struct NoStreams final : RngStreams {
-    Rng r;
-    Rng& robot(int) override { return r; }
-  } streams;
-  EXPECT_THROW(team.decide(TeamView{}, streams), std::logic_error);
+  const Team& base = team;
+  EXPECT_EQ(dynamic_cast<const TeamStrategy*>(&base), nullptr);  // no global decide() at all
+  EXPECT_EQ(team.robot(3), nullptr);
+  RobotController& a = team.controller(3);
+  EXPECT_EQ(&team.controller(3), &a);
+  EXPECT_NE(&team.controller(1), &a);
+  ASSERT_NE(team.robot(3), nullptr);
+  EXPECT_NE(team.robot(1), team.robot(3));
+  const auto all = team.controllers();
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].first, 1);
+  EXPECT_EQ(all[1].first, 3);
 }
