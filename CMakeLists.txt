@@ -240,6 +240,12 @@ if(HUNT_BUILD_TESTS)
                      --hunt $<TARGET_FILE:hunt> --jobs 2)
     set_tests_properties(docs_tables PROPERTIES TIMEOUT 1200)
   endif()
+  # Every decision label the sources and docs cite is defined in docs/decisions.md, and no
+  # comment cites the restated specifications; the _checker run proves each rule can fail.
+  add_test(NAME decision_labels COMMAND /usr/bin/python3
+           ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/test_decision_labels.py --root ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME decision_labels_checker COMMAND /usr/bin/python3
+           ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/test_decision_labels.py --self-test)
   foreach(layer core physics strategies render sim apps)
     file(GLOB T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)
     if(T_SRC)

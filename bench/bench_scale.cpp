@@ -1,6 +1,6 @@
 // The BCSLA team at scale: a whole tick at N = 100, 300, 1000 robots in a
 // 120 × 120 walled arena, the team's decision alone at N = 100, 1000, and leader
-// selection (§7) alone at N = 10, 100, 1000.
+// selection (bcsla §4.2.3) alone at N = 10, 100, 1000.
 //
 // BM_ScaleBcslaSearch: the evader starts out of every robot's sight, so the team is in
 // dispersion search (q1, eq. 1) for the whole bench — the strategy's work is per robot over
@@ -9,7 +9,7 @@
 // surrounds it (q2) and leader selection runs every tick. The part of that which is
 // quadratic in N is select_leader's d_lm, an angular matching scored for every candidate
 // (most robots are candidates on a besieging circle): O(N) per candidate, O(N²) per tick in
-// the worst case (BM_LeaderSelect/exact_ring:1). The paper's §7 evaluates every
+// the worst case (BM_LeaderSelect/exact_ring:1). The paper's §4.2.3 evaluates every
 // candidate's matching, so this is inherent; candidates whose partial d_lm already loses
 // are dropped early, which makes the usual (jittered) case far cheaper.
 //
@@ -176,12 +176,12 @@ BENCHMARK(BM_ScaleBcslaDecide)
     ->ArgNames({"robots", "seen"})
     ->Unit(benchmark::kMicrosecond);
 
-// §7 alone, N robots around the evader, r_s = 2. Jittered: evenly on a circle of radius
+// §4.2.3 alone, N robots around the evader, r_s = 2. Jittered: evenly on a circle of radius
 // ≈ 2.2 with small deterministic angle and radius jitter (every robot a candidate, as on a
 // besieging circle); a candidate is dropped as soon as its partial d_lm loses, so most
 // matchings stop early. Exact ring: evenly on r_s itself, so every candidate's d_lm is 0
 // up to rounding, nothing is dropped and all N matchings run to the end — the O(N²) worst
-// case of §7.
+// case of §4.2.3.
 void BM_LeaderSelect(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const bool exact = state.range(1) != 0;

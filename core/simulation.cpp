@@ -374,7 +374,7 @@ Motion Simulation::plan_motion(int i, const Command& cmd, bool local_frame) cons
     const Vec2 local = local_frame ? cmd.target : frame.to_local(cmd.target);
     const double rho_r = local.norm();
     const double theta_r = rho_r > 0.0 ? angle_of(local) : 0.0;
-    const double rho_a = std::min(a.max_step, rho_r);  // bcsla A8: no overshoot
+    const double rho_a = std::min(a.max_step, rho_r);  // docs/decisions.md A8: no overshoot
     return parts_.planner->plan(state_.perception[i].scan, rho_r, theta_r, rho_a);
   }
   // Direction: an ideal direction of any length; the step is the requested one.

@@ -1,3 +1,4 @@
+// Labels such as (A9) are the decisions listed in docs/decisions.md.
 #include "strategies/direction_optimizer.h"
 
 #include <algorithm>

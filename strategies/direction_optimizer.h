@@ -1,6 +1,7 @@
 // Direction optimization (bcsla §4.6, eqs 2–8; lilcs eqs 1–4): the collision-free
 // turn and step that keeps D_safe from every sector's detecting border. Pure functions;
 // angles are in the robot's own frame Σ_Ri (pole = centre, axis = heading).
+// Labels such as (A10a) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <vector>
@@ -17,7 +18,7 @@ constexpr double kDefaultDSafe = 0.3;
 constexpr double kDefaultZetaRmax = kPi / 2.0;
 constexpr double kDefaultZetaRmaxDeg = 90.0;  // the file's unit: zeta_rmax_deg
 
-// Maps an angle into (−π, π], the spec's wrap(); core's wrap_pi is [−π, π).
+// Maps an angle into (−π, π], where θ_r and β live; core's wrap_pi is [−π, π).
 double wrap_angle(double a);
 
 // θ(t): the turns θ ∈ [−ζ_rmax, ζ_rmax] whose next position (rho_a, θ) stays ≥ d_safe from

@@ -1,3 +1,4 @@
+// Labels such as (A11) are the decisions listed in docs/decisions.md.
 #include "strategies/safety_motion.h"
 
 #include <algorithm>
@@ -34,7 +35,7 @@ EvaderDecision to_decision(const EvaderStep& step, const EvaderView& view, const
   return d;
 }
 
-constexpr double kRightTurn = -kPi / 2.0;  // "turn right π/2 without moving" (§10.5)
+constexpr double kRightTurn = -kPi / 2.0;  // "turn right π/2 without moving" (bcsla §5, eq. 11)
 
 }  // namespace
 

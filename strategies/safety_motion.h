@@ -1,6 +1,7 @@
 // The evader's safety-motion strategy (bcsla eqs 9–11, lilcs eqs 5–7) and the
 // papers' capture test, plus the simple evaders built on the same feasibility test.
 // Angles are in the evader's frame Σ_e (pole = centre, axis = heading) unless named world.
+// Labels such as (A11) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <string>

@@ -8,7 +8,7 @@ description: >-
   --set evader.pose=[d,0,H] (the shipped pose is d = 6, H = 180, facing the robots;
   sweeps/bcsla_fig7_env1.yaml uses d = 3..15 and draws H per seed). There are
   no walls, so an evader that breaks away into the open may never be caught: the run then
-  ends as a timeout at max_steps (the step cap that counts as a failure, A13).
+  ends as a timeout at max_steps (the step cap that counts as a failure, A13 in docs/decisions.md).
 seed: 1
 max_steps: 4000
 dt: 1.0

@@ -1,6 +1,7 @@
 // Angular matching AM(R_i, r_sc) (bcsla §4.2.1): every normal robot's ideal
 // position on a circle of radius r_sc around the evader centre C_T, robot R_i being the
 // leader. r_sc stands for r_s (outflank, §4.3) or r_c (catch, §4.4).
+// Labels such as (A3) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <cstddef>

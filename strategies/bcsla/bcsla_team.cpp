@@ -1,3 +1,4 @@
+// Labels such as (A6) are the decisions listed in docs/decisions.md.
 #include "strategies/bcsla/bcsla_team.h"
 
 #include <algorithm>
@@ -94,7 +95,7 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
     }
   }
 
-  // Step 3: leader selection (§7). The radius is r_s where the targets are on r_s (A5a),
+  // Step 3: leader selection (§4.2.3). The radius is r_s where the targets are on r_s (A5a),
   // r_c in q3 and for direct seizing.
   if (centre) {
     const double r_sel = direct || state_ == GroupState::Catch ? p_.r_c : p_.r_s;
@@ -157,7 +158,7 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
   out.leader = state_ == GroupState::Search ? 0 : leader_;
   Matching m;
   if (state_ != GroupState::Search) {
-    const double r_sc = state_ == GroupState::Catch ? p_.r_c : p_.r_s;  // §8
+    const double r_sc = state_ == GroupState::Catch ? p_.r_c : p_.r_s;  // §4.3–§4.5
     m = angular_matching(team, *index_of(team, leader_), *centre, r_sc);
     out.circles.push_back({*centre, p_.r_s, "r_s"});
     out.circles.push_back({*centre, p_.r_c, "r_c"});

@@ -4,6 +4,7 @@
 // send nothing and drop out of every set); the evader position, seen or supposed, feeds
 // leader selection; the events drive σ; the new state's strategy gives every robot an
 // ideal position or direction, which the loop passes through direction optimization.
+// Labels such as (A1) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <optional>
@@ -37,13 +38,13 @@ struct BcslaParams {
 
 // The two switches (A12).
 struct Variant {
-  // true (BCS): outflank on r_s (q2) and shrink to r_c only when §6 holds.
+  // true (BCS): outflank on r_s (q2) and shrink to r_c only when §4.2.2 holds.
   // false (DS, direct seizing): catch points AM(R_s, r_c) from detection on, no shrink test
   // (esc3 always holds, so σ goes q1 → q3 and q4 → q3; q2 is never entered).
   bool besiege = true;
-  // true (LA): §7 runs every step the evader position is known — except in q3 for BCS,
+  // true (LA): §4.2.3 runs every step the evader position is known — except in q3 for BCS,
   // where the paper fixes the leader; DS has no other pursuit state, so DSLA adjusts in q3.
-  // false (LF): the leader is chosen once by §7 at the first detection and replaced only
+  // false (LF): the leader is chosen once by §4.2.3 at the first detection and replaced only
   // when it fails (it is kept across a return to search).
   bool adjust_leader = true;
 };

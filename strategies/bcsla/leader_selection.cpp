@@ -1,3 +1,4 @@
+// Labels such as (A3) are the decisions listed in docs/decisions.md.
 #include "strategies/bcsla/leader_selection.h"
 
 #include <algorithm>

@@ -1,6 +1,7 @@
 // Leader selection (bcsla §4.2.3, step4_1..step4_3): candidates that split
 // the other robots into two nearly equal groups, scored by d_lm with the k_as bonus for
 // the current leader.
+// Labels such as (A5c) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <cstddef>
@@ -76,7 +77,7 @@ struct LeaderChoice {
 // k_as·d_lm) wins, ties (within kTieResolution) by lowest id (A5d). No candidate: the current leader stays; when
 // there is none (A5b, A5c), the minimum d_lm over every normal robot wins. `team` must not
 // be empty. Cost: O(N log N) for the candidates, then d_lm (O(N)) per candidate — O(N²) per
-// call when most robots are candidates, as on a besieging circle; the paper (§7) scores
+// call when most robots are candidates, as on a besieging circle; the paper (§4.2.3) scores
 // every candidate's matching. A candidate is dropped as soon as its partial d_lm already
 // loses, which changes no result.
 LeaderChoice select_leader(const std::vector<Member>& team, const Vec2& c_T, double r_sc,

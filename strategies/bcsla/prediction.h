@@ -2,6 +2,7 @@
 // seen the team records its position P_T^rec and the position P_ref of a reference robot;
 // once it is lost the evader is supposed to flee directly away from the reference robot at
 // the robot's maximum step.
+// Labels such as (A6) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <optional>

@@ -18,7 +18,7 @@ bool angle_constraint(const std::vector<Member>& team, std::size_t leader, const
         best_angle = a;
       }
     }
-    const Vec2 bisector = u_i + (team[best].p - c_T).normalized();  // A4
+    const Vec2 bisector = u_i + (team[best].p - c_T).normalized();  // docs/decisions.md A4
     // Opposite rays (only possible for N = 2) have no interior bisector: keep Σ_ci.
     if (bisector.norm() > 1e-12) axis = angle_of(bisector);
   }

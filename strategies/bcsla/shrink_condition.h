@@ -1,6 +1,7 @@
 // The conditions for the besieging circle to shrink (bcsla §4.2.2): the
 // evader has entered the besieging circle iff the angle constraint and the distance
 // constraint hold together, both evaluated for the current leader R_i.
+// Labels such as (A4) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <cstddef>

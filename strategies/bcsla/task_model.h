@@ -1,5 +1,6 @@
 // The task model M = (E_s, E_c, Q_st, σ) of bcsla §3: four group states,
 // the events esc1..esc6 evaluated once per step, and the paper's transition map σ.
+// Labels such as (A1) are the decisions listed in docs/decisions.md.
 #pragma once
 
 namespace hunt::bcsla {
@@ -20,7 +21,7 @@ struct Events {
   bool esc6 = false;  // q4: not seen within N_prediction steps
 };
 
-// Builds E' in state q. `shrink` is §6 for the current leader (only read with a sighting).
+// Builds E' in state q. `shrink` is §4.2.2 for the current leader (only read with a sighting).
 // `k` is the prediction counter of q4 for this step: reset to 0 on entering q4 and
 // incremented at each later unseen step; esc6 fires when it reaches N_prediction, so q4
 // lasts N_prediction steps at most (q4 stays while unseen and k < N_prediction).

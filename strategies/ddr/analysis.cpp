@@ -1,3 +1,4 @@
+// Labels such as (C1) are the decisions listed in docs/decisions.md.
 #include "strategies/ddr/analysis.h"
 
 #include <algorithm>
@@ -83,7 +84,7 @@ double evader_objective(double L, double phi, double theta_p, double u1, double 
 }
 
 double u2_star(double L, double phi, double theta_p, double b) {
-  // Eq. 19, atan2 form (spec C1). The branch is chosen by δ normalised to [0, 2π).
+  // Eq. 19, atan2 form (C1). The branch is chosen by δ normalised to [0, 2π).
   const double r = b / L;
   const double delta = wrap_2pi(theta_p - phi);
   double psi;
@@ -104,7 +105,7 @@ double g_eq22(double L, double phi, double theta_p, double b) {
 }
 
 double g_closed(double L, double delta, double b) {
-  // Eq. 27 with |sin δ| (spec §2: valid in every quadrant).
+  // Eq. 27 with |sin δ|: valid in every quadrant (C2).
   const double r = b / L;
   return std::sqrt(1.0 + 2.0 * r * std::abs(std::sin(delta)) + r * r);
 }
@@ -112,7 +113,7 @@ double g_closed(double L, double delta, double b) {
 // --- eqs 23–35, Remark 1 -----------------------------------------------------------------
 
 double M(double L, double delta, const Bounds& k) {
-  // Eq. 28 (sign of eq. 26), all quadrants (spec C2).
+  // Eq. 28 (sign of eq. 26), all quadrants (C2).
   return k.V_e * g_closed(L, delta, k.b) - k.V_p * std::abs(std::cos(delta));
 }
 
@@ -182,7 +183,7 @@ double T_hat(double T_star_value, double L_C, double L_G, double V_p) {
 }
 
 double step_ii_speed(double L_C, double L_G, double delta, double V_p) {
-  // Spec C3: the velocity component toward the OA is sgn(L_C − L_G)·V_p; the heading
+  // C3: the velocity component toward the OA is sgn(L_C − L_G)·V_p; the heading
   // points away from the OA at δ = 0 (cos δ > 0) and toward it at δ = π.
   const double facing_away = std::cos(delta) >= 0.0 ? 1.0 : -1.0;
   return -sgn(L_C - L_G) * facing_away * V_p;
@@ -195,7 +196,7 @@ bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon,
          epsilon > 0.0;
 }
 
-// --- spec C4 -----------------------------------------------------------------------------
+// --- C4: step (i) -----------------------------------------------------------------------
 
 bool aligned(double delta, double L, double V_e, double dt, double tol) {
   return std::abs(alignment_error(delta)) <= tol + 2.0 * V_e * dt / L;

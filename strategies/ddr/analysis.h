@@ -7,6 +7,7 @@
 //   (u1, u2) the OA's speed and direction; (u3, u4) the DDR's speed and turn rate
 //   V_p, V_e the speed bounds, ρ = V_e / V_p < 1 (eq. 33); b half the wheel base; R = 1.
 // Angles in radians, CCW positive. Nothing here keeps state.
+// Labels such as (C1) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <optional>
@@ -65,31 +66,31 @@ double max_heading_rate(double u3s, double V_p, double b);
 // the OA maximises.
 double evader_objective(double L, double phi, double theta_p, double u1, double u2,
                         const Bounds& k);
-// Eq. 19 with atan2 (spec C1): δ ∈ [0, π]: ψ4; δ ∈ (π, 2π): ψ3. This is the fleeing
+// Eq. 19 with atan2 (C1): δ ∈ [0, π]: ψ4; δ ∈ (π, 2π): ψ3. This is the fleeing
 // branch (cos(u2* − φ) ≤ 0: the OA moves away from the DDR); u2* + π is equally optimal.
 // Returned in [0, 2π).
 double u2_star(double L, double phi, double theta_p, double b);
 // Eq. 22: g = −cos(φ − u2*) ∓ (b/L) sin(θ_p − u2*) (− for δ ∈ [0, π], + for (π, 2π)).
 double g_eq22(double L, double phi, double theta_p, double b);
-// Eq. 27, extended to all quadrants (spec §2): g = sqrt(1 + (2b/L)|sin δ| + (b/L)²).
+// Eq. 27, extended to all quadrants (C2): g = sqrt(1 + (2b/L)|sin δ| + (b/L)²).
 double g_closed(double L, double delta, double b);
 
 // ---------------------------------------------------------------------------------------
 // The manifold M (eqs 23–28) and Lemma 1 (eqs 29–35), Remark 1.
 
-// Eq. 28 for any δ (spec C2): M = V_e sqrt(1 + (2b/L)|sin δ| + (b/L)²) − V_p |cos δ|.
+// Eq. 28 for any δ (C2): M = V_e sqrt(1 + (2b/L)|sin δ| + (b/L)²) − V_p |cos δ|.
 // M < 0: the DDR controls (it can hold L and align); M > 0: the OA can break tracking.
 double M(double L, double delta, const Bounds& k);
-// Spec C2: δ folded onto the paper's quadrant, atan2(|sin δ|, |cos δ|) ∈ [0, π/2].
+// C2: δ folded onto the paper's quadrant, atan2(|sin δ|, |cos δ|) ∈ [0, π/2].
 double fold_delta(double delta);
-// The signed angle from the nearest alignment (δ ≡ 0 or δ ≡ π, spec C2) to δ, in
+// The signed angle from the nearest alignment (δ ≡ 0 or δ ≡ π, C2) to δ, in
 // (−π/2, π/2]: the heading error step (i) drives to zero.
 double alignment_error(double delta);
 // Eq. 32: L_o* = ρb / sqrt(1 − ρ²) = V_e b / sqrt(V_p² − V_e²) (+∞ when ρ ≥ 1).
 double L_o_star(const Bounds& k);
 // Remark 1: L_o* clamped to the robot, max(L_o*, b).
 double L_o_eff(const Bounds& k);
-// Lemma 1, closed form (spec §4): sin δ*(L) = sqrt((1 − ρ²)(1 − ρ²k²)) − ρ²k, k = b/L.
+// Lemma 1 in closed form (C9): sin δ*(L) = sqrt((1 − ρ²)(1 − ρ²k²)) − ρ²k, k = b/L.
 // δ*(L) ∈ [0, acos ρ) for L ≥ L_o*; NaN for L < L_o* (no M = 0 in [0, π/2]: M > 0 there).
 double delta_star_closed(double L, const Bounds& k);
 // The same boundary by bisection of M(L, ·) on [0, π/2] (M is increasing in δ there).
@@ -100,7 +101,7 @@ double delta_star_limit(const Bounds& k);
 // ---------------------------------------------------------------------------------------
 // Theorem 1: the sub-motion times (eq. 36).
 
-// L_B* = L_o + ε, where L_o is L_o_eff (Remark 1, the spec's choice) or L_o*.
+// L_B* = L_o + ε, where L_o is L_o_eff (Remark 1's clamp, the default: C5) or L_o*.
 double L_B_star(const Bounds& k, double epsilon, bool remark1_clamp = true);
 // Eq. 36: T* = min(ε / (2V_p), L_B* sin δ*(L_B*) / V_e).
 double T_star(const Bounds& k, double epsilon, bool remark1_clamp = true);
@@ -108,17 +109,17 @@ double T_star(const Bounds& k, double epsilon, bool remark1_clamp = true);
 double T_star_geometric(const Bounds& k, double epsilon, bool remark1_clamp = true);
 // Theorem 1 step (ii): T̂ = min(T*, |L_C − L_G| / (2V_p)).
 double T_hat(double T_star_value, double L_C, double L_G, double V_p);
-// Spec C3: the step (ii) speed u3. V points toward the OA when L_C > L_G and away when
+// C3: the step (ii) speed u3. V points toward the OA when L_C > L_G and away when
 // L_C < L_G; at δ = 0 the heading points away from the OA, so u3 = −sgn(L_C − L_G)·V_p,
 // and at δ = π, u3 = +sgn(L_C − L_G)·V_p. `delta` picks the nearest alignment.
 double step_ii_speed(double L_C, double L_G, double delta, double V_p);
 // Theorem 1's hypotheses: M(L_I, δ_I) < 0, L_I and L_G > L_B* + ε, L_G − ε ≥ 0.
-// (Spec C5: with Remark 1's clamp the paper's Simulation 1 does not satisfy them.)
+// (C5: with Remark 1's clamp the paper's Simulation 1 does not satisfy them.)
 bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon,
                          const Bounds& k, bool remark1_clamp = true);
 
 // ---------------------------------------------------------------------------------------
-// Step (i)'s turn law (spec C4) and its end.
+// Step (i)'s turn law (C4) and its end.
 
 // "δ(L_C) = 0" on a time grid: |alignment_error(δ)| ≤ tol + 2 V_e dt / L. The DDR sees the
 // evader's velocity one tick late, and within a tick the evader can move V_e dt in any

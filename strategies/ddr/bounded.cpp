@@ -1,3 +1,4 @@
+// Labels such as (C4) are the decisions listed in docs/decisions.md.
 #include "strategies/ddr/bounded.h"
 
 #include <algorithm>
@@ -67,7 +68,7 @@ TeamDecision BoundedTeam::decide(const TeamView& view, RngStreams& rng) {
     return d;
   }
 
-  // The rod (eq. 15) and the evader's controls as observed over the last tick (spec C4).
+  // The rod (eq. 15) and the evader's controls as observed over the last tick (C4).
   const Vec2 xe = *view.evader;
   const Vec2 xp = r.pose.p;
   const double th = r.pose.heading;
@@ -141,7 +142,7 @@ TeamDecision BoundedTeam::decide(const TeamView& view, RngStreams& rng) {
     --move_ticks_left_;
     a.state = move_sign_ > 0.0 ? "approach" : "retreat";
   } else {
-    // Step (i): hold L with u3* (eq. 16) and turn toward alignment (spec C4).
+    // Step (i): hold L with u3* (eq. 16) and turn toward alignment (C4).
     double u3s = u3_star(phi, th, u1, u2);
     if (view.tick <= 1 && !(std::abs(u3s) <= k_.V_p)) {
       // M ≥ 0 at the start: the assumed optimal evader would already break the bound, but

@@ -4,12 +4,12 @@
 // Repeat, from the state observed at the start of each tick:
 //   step (i)  (continuous) while δ is not aligned (δ ≢ 0, π within align_tol_deg): hold L
 //             with u3 = u3* (eq. 16, from the evader's velocity observed over the last
-//             tick, spec C4) and turn with u4 = clip(φ' − e/dt, ±(V_p − |u3*|)/b).
+//             tick, C4) and turn with u4 = clip(φ' − e/dt, ±(V_p − |u3*|)/b).
 //   step (ii) (discrete) once aligned: a sub-motion of T̂ = min(T*, |L_C − L_G|/(2V_p))
 //             (eq. 36) straight toward the evader if L_C > L_G, away if L_C < L_G, at full
-//             speed with u4 = 0 (sign of u3 per spec C3). L_C is frozen for the sub-motion
+//             speed with u4 = 0 (sign of u3 per C3). L_C is frozen for the sub-motion
 //             (Remark 2): it is never interrupted.
-// The loop keeps going inside the band (spec C6) until |L − L_goal| ≤ stop_tolerance, where
+// The loop keeps going inside the band (C6) until |L − L_goal| ≤ stop_tolerance, where
 // the episode ends `goal_reached` — or, with `hold`, the DDR holds L with step (i) only
 // (Remark 2) until max_steps, which is then `goal_reached` if L has stayed in the band.
 // `escaped` when step (i) needs |u3*| > V_p (constant-distance tracking is broken: only
@@ -38,6 +38,7 @@
 //    the start of the tick; u1, u2 the evader controls observed (last tick); u3, u4 the
 //    controls applied this tick; phi_dot the rod rate they predict. delta, phi, u2 in
 //    degrees; u4, phi_dot in rad/s (rates).
+// Labels such as (C4) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <optional>

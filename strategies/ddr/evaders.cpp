@@ -65,7 +65,7 @@ EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
   prev_p_ = ddr.pose.p;
   prev_heading_ = ddr.pose.heading;
   if (aligned(delta, L, V_e, view.dt, align_tol_) || straight) {
-    // The DDR is aligned: it is in step (ii). Move along the rod (spec §6).
+    // The DDR is aligned: it is in step (ii). Move along the rod (ddr §5).
     const bool away = radial_ > 0 || (radial_ == 0 && L > L_goal_);
     return away ? controls(V_e, phi + kPi, "flee") : controls(V_e, phi, "approach");
   }

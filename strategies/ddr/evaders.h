@@ -3,8 +3,8 @@
 // does not apply (captured() is false). Trace columns (evader rows): oa_u1, oa_u2 — the
 // controls commanded this tick (oa_u2 in degrees).
 //
-//  ddr-optimal   the paper's OA (spec §6): u1 = V_e always; u2* of eq. 19 (the fleeing
-//                atan2 branch, spec C1) while the DDR aligns (step i), and a radial motion
+//  ddr-optimal   the paper's OA (ddr §5): u1 = V_e always; u2* of eq. 19 (the fleeing
+//                atan2 branch, C1) while the DDR aligns (step i), and a radial motion
 //                while it is in step (ii) — aligned (|alignment error| ≤ align_tol_deg, the
 //                DDR's own test) or driving straight (its heading unchanged over the last
 //                tick while it moved) — as in the paper's simulations: `radial` =
@@ -19,6 +19,7 @@
 //
 // L_goal for ddr-optimal (radial = 0) and ddr-adversary: the evader's own `L_goal` param,
 // or when it is 0 (the default) the team's `L_goal` (the adversary is told the goal).
+// Labels such as (C1) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <optional>

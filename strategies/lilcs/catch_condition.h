@@ -12,6 +12,7 @@
 //
 // B5: the paper says R_base is "randomly chosen" (Step 2) but "there exists" (Step 4); every
 // base is tried, deterministically.
+// Labels such as (B5) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <vector>

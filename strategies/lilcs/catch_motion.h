@@ -4,6 +4,7 @@
 //   N_Γi ≥ 2  (n_Πi > 2 and the angle condition held):        P* = E + r_c·(R_i − E)/d_ce
 // The case follows the robot's current N_Γi each tick, also while step_catch holds the
 // decision without re-judging the condition (B8b).
+// Labels such as (B8a) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include "strategies/lilcs/lilcs_params.h"

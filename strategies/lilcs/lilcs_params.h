@@ -1,5 +1,6 @@
 // LILCS parameters (lilcs Table I, whose values the OCR lost: docs/lilcs.md gives the
 // values used) and the distances derived from them and from the robot's own radius and range.
+// Labels such as (B7) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include "hunt/geometry.h"

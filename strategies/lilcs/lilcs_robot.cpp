@@ -1,3 +1,4 @@
+// Labels such as (B2) are the decisions listed in docs/decisions.md.
 #include "strategies/lilcs/lilcs_robot.h"
 
 #include "strategies/lilcs/catch_motion.h"

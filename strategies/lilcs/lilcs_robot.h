@@ -13,6 +13,7 @@
 //   evader seen:      catch held while fewer than step_catch catch ticks have passed (no
 //                     re-judging, B2/B8b); otherwise the catch judgement → catch or pursue.
 //                     This also covers search → pursue on sighting and predict → pursue/catch.
+// Labels such as (B2) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <optional>

@@ -8,6 +8,7 @@
 // directly away from R_i, u = E_rec/|E_rec|, at the robot's own maximum step v:
 //     Ê(k) = E_rec + k·v·u, carried through every frame update since.
 // u is fixed at the last sighting (B9); the expected direction is toward Ê(k).
+// Labels such as (B9) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include "hunt/geometry.h"

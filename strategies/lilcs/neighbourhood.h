@@ -5,6 +5,7 @@
 // catch_motion) takes plain points in one common frame and is covariant: rotating and
 // translating all its inputs rotates and translates its output. The robot calls them with
 // Σ_i coordinates, in which R_i itself is the origin.
+// Labels such as (B4) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include <vector>

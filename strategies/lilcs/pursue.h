@@ -8,6 +8,7 @@
 // with d_ie = x_far beyond x_far and x_near − 2Δ inside (Zones::approach_distance, B7).
 // B6, the rotation sign: s = sign(cross(R_min − E, R_i − E)), +1 on 0, so R_i is pushed to
 // its own side of R_min and two robots spread apart instead of crossing.
+// Labels such as (B7) are the decisions listed in docs/decisions.md.
 #pragma once
 
 #include "hunt/geometry.h"

@@ -1,4 +1,5 @@
 // Direction optimization (bcsla §4.6, eqs 2–8).
+// Labels such as (A10a) are the decisions listed in docs/decisions.md.
 #include "strategies/direction_optimizer.h"
 
 #include <gtest/gtest.h>

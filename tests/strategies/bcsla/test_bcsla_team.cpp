@@ -1,5 +1,6 @@
 // The team strategy through hand-made views: the per-step order of bcsla §3, the two
 // switches, prediction, failures and N < 3.
+// Labels such as (A1) are the decisions listed in docs/decisions.md.
 #include "strategies/bcsla/bcsla_team.h"
 
 #include <gtest/gtest.h>

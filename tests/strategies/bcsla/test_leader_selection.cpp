@@ -1,5 +1,6 @@
 // Leader selection: candidates for N = 3..6, d_lm, the k_as hysteresis, a
 // failed leader replaced, the fallbacks of A5.
+// Labels such as (A5) are the decisions listed in docs/decisions.md.
 #include "strategies/bcsla/leader_selection.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,10 @@
-// The per-tick fast paths (no O(N²) work where §7 does not need it) give exactly what the
+// The per-tick fast paths (no O(N²) work where §4.2.3 does not need it) give exactly what the
 // all-pairs code gave: PolarIndex's side counts, candidates and d_lm against side_counts /
 // is_candidate / d_lm, select_leader against the scoring loop it replaced, and the id-index
 // lookups of dispersion search and the reference robot against their linear scans — on
 // random teams of 1..200 robots, degenerate ones included (robots at identical angles,
 // exactly opposite, one ulp apart, on the ±π cut, the centre on a robot, signed zeros).
+// Labels such as (A3) are the decisions listed in docs/decisions.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>

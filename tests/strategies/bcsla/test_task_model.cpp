@@ -1,4 +1,5 @@
 // The task model M: every transition of σ, from driven sequences of events.
+// Labels such as (A1) are the decisions listed in docs/decisions.md.
 #include "strategies/bcsla/task_model.h"
 
 #include <gtest/gtest.h>

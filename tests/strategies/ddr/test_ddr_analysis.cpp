@@ -24,7 +24,7 @@ const double kTh0 = deg2rad(40.0);
 
 }  // namespace
 
-// --- spec §7, row by row -----------------------------------------------------------------
+// --- the worked numbers of docs/decisions.md, row by row ------------------------------
 
 TEST(DdrWorkedNumbers, CriticalDistanceAndRemark1) {
   EXPECT_NEAR(L_o_star(kPaper), 0.577350, 5e-7);  // eq. 32
@@ -41,7 +41,7 @@ TEST(DdrWorkedNumbers, DeltaStarTable) {
   for (const auto& r : rows) {
     EXPECT_NEAR(deg(delta_star_closed(r.L, kPaper)), r.delta_deg, 5e-5) << "L = " << r.L;
     EXPECT_NEAR(deg(delta_star_bisect(r.L, kPaper)), r.delta_deg, 5e-5) << "L = " << r.L;
-    // The two agree far beyond the printed digits (spec: < 1e-6°).
+    // The two agree far beyond the printed digits (< 1e-6°).
     EXPECT_LT(std::abs(deg(delta_star_closed(r.L, kPaper) - delta_star_bisect(r.L, kPaper))), 1e-6);
   }
   EXPECT_NEAR(std::sin(delta_star_closed(1.0, kPaper)), 0.5, 1e-15);  // exact at L = b
@@ -64,14 +64,14 @@ TEST(DdrWorkedNumbers, ControlsAtTheStart) {
   EXPECT_NEAR(u3s, -0.626899, 5e-7);  // eq. 16
   EXPECT_NEAR(phi_dot_star(kL0, kPhi0, kTh0, kPaper.V_e, u2), -0.271082, 5e-7);  // eq. 17
   EXPECT_NEAR(max_heading_rate(u3s, kPaper.V_p, kPaper.b), 0.373101, 5e-7);    // eq. 18
-  // Spec §2's cross-check: |φ'| − max|θ_p'| = M/(b|cos δ|) = −0.10202 both ways.
+  // The cross-check of C2: |φ'| − max|θ_p'| = M/(b|cos δ|) = −0.10202 both ways.
   const double obj = evader_objective(kL0, kPhi0, kTh0, kPaper.V_e, u2, kPaper);
   EXPECT_NEAR(obj, -0.10202, 5e-6);
   EXPECT_NEAR(obj, M(kL0, kTh0 - kPhi0, kPaper) / (kPaper.b * std::cos(kTh0)), 1e-12);
 }
 
 TEST(DdrWorkedNumbers, SubMotionTimes) {
-  // With Lo_eff = 1 (Remark 1, the spec's choice).
+  // With Lo_eff = 1 (Remark 1's clamp, the default: C5).
   EXPECT_NEAR(L_B_star(kPaper, 0.2), 1.2, 1e-15);
   EXPECT_NEAR(deg(delta_star_closed(1.2, kPaper)), 35.3757, 5e-5);
   EXPECT_NEAR(T_star_geometric(kPaper, 0.2), 1.38944, 5e-6);

@@ -1,6 +1,6 @@
 // ddr end to end: the shipped worlds through hunt::load_world_for_run and
-// hunt::run_episode (the code path of `hunt run`), compared with the spec's reference run
-//; ddr-adversary and ddr-random from random M < 0 starts; the M ≥ 0, hold,
+// hunt::run_episode (the code path of `hunt run`), compared with the reference run of
+// docs/decisions.md; ddr-adversary and ddr-random from random M < 0 starts; the M ≥ 0, hold,
 // timeout and lost-sight outcomes; the summary block and trace columns.
 #include <gtest/gtest.h>
 
@@ -119,7 +119,7 @@ void expect_aligned_once(const Episode& r) {
 
 }  // namespace
 
-// --- the paper's simulations against the spec's reference run ----------------------------
+// --- the paper's simulations against the reference run (docs/decisions.md) ---------------
 
 TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
   const Episode r = run("ddr_decrease.yaml");

@@ -1,5 +1,6 @@
 // The catch judgement (lilcs §II-B Steps 1–4): true and false cases for
 // n_Π = 2, 3, 4 in the even and odd forms, Γ membership (B4) and "there exists a base" (B5).
+// Labels such as (B4) are the decisions listed in docs/decisions.md.
 #include <gtest/gtest.h>
 
 #include <vector>

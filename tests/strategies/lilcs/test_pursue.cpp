@@ -1,6 +1,7 @@
 // Pursue (lilcs §II-B): zone distances, the cooperation angle ς, the rotated
 // ideal positions and the rotation sign (B6), which spreads two robots apart; catch ideal
 // positions (§II-C, B8).
+// Labels such as (B6) are the decisions listed in docs/decisions.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
