@@ -128,6 +128,12 @@ std::vector<TextRun> parse_markup(const std::string& utf8, bool markup) {
 struct Font::Impl {
   FT_Library lib = nullptr;
   FT_Face face[2] = {nullptr, nullptr};  // regular, bold
+  // Here rather than in ~Font, so a constructor that throws (a missing font) frees them too.
+  ~Impl() {
+    for (FT_Face f : face)
+      if (f) FT_Done_Face(f);
+    if (lib) FT_Done_FreeType(lib);
+  }
   struct Glyph {
     int w = 0, h = 0, u = 0, v = 0;
     int left = 0, top = 0;
@@ -169,11 +175,7 @@ Font::Font(const std::string& dir) : impl_(std::make_unique<Impl>()) {
   atlas_.pixels.assign(static_cast<size_t>(atlas_.width) * atlas_.height, 0);
 }
 
-Font::~Font() {
-  for (FT_Face f : impl_->face)
-    if (f) FT_Done_Face(f);
-  if (impl_->lib) FT_Done_FreeType(impl_->lib);
-}
+Font::~Font() = default;
 
 bool Font::has_glyph(char32_t c) const { return FT_Get_Char_Index(impl_->face[0], c) != 0; }
 

@@ -30,18 +30,61 @@ EvaderDecision blind() {
 
 }  // namespace
 
+namespace {
+
+ParamInfo L_goal_evader() {
+  return schema::number("L_goal", 0.0, false, schema::kInf, false,
+                        "the goal distance the evader plays against; 0: the team's L_goal");
+}
+
+}  // namespace
+
+const schema::ParamTable<OptimalParams>& OptimalParams::table() {
+  using namespace schema;
+  using P = OptimalParams;
+  static const ParamTable<P> t = {
+      field(&P::radial, integer("radial", -1, 1,
+                                "motion while the DDR is aligned (step ii): 1 away (Simulation 1), "
+                                "-1 toward (Simulation 2), 0 against the goal (away iff L > L_goal)")),
+      field(&P::L_goal, L_goal_evader()),
+      field(&P::align_tol_deg, align_tol_deg_param()),
+  };
+  return t;
+}
+
+const schema::ParamTable<AdversaryParams>& AdversaryParams::table() {
+  using namespace schema;
+  using P = AdversaryParams;
+  static const ParamTable<P> t = {
+      field(&P::L_goal, L_goal_evader()),
+      field(&P::directions, integer("directions", 4, 100000, "candidate headings per tick (360)")),
+      field(&P::predict, boolean("predict", "extrapolate the DDR's last-tick motion (else: the DDR stands still)")),
+  };
+  return t;
+}
+
+const schema::ParamTable<RandomOmniParams>& RandomOmniParams::table() {
+  using namespace schema;
+  using P = RandomOmniParams;
+  static const ParamTable<P> t = {
+      field(&P::mean_hold, number("mean_hold", 0.0, true, kInf, false, "mean time between direction changes, seconds (0.5)")),
+      field(&P::full_speed, boolean("full_speed", "move at V_e (else a uniform speed in [0, V_e])")),
+  };
+  return t;
+}
+
 double evader_L_goal(const WorldSpec& w) {
-  const double own = get(w.evader_strategy.params, "L_goal", 0.0);
+  const double own = get(w.evader_strategy.params, "L_goal", 0.0);  // 0: not given
   if (own > 0.0) return own;
-  return get(w.team.params, "L_goal", 1.25);
+  return BoundedParams::from(w.team.params).L_goal;
 }
 
 // --- ddr-optimal ---------------------------------------------------------------------------
 
 OptimalEvader::OptimalEvader(const Params& params, double L_goal)
-    : radial_(static_cast<int>(std::lround(get(params, "radial", 1.0)))),
+    : radial_(OptimalParams::from(params).radial),
       L_goal_(L_goal),
-      align_tol_(deg2rad(get(params, "align_tol_deg", BoundedParams{}.align_tol_deg))) {}
+      align_tol_(deg2rad(OptimalParams::from(params).align_tol_deg)) {}
 
 EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
   (void)rng;
@@ -75,8 +118,8 @@ EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
 // --- ddr-adversary -------------------------------------------------------------------------
 
 AdversaryEvader::AdversaryEvader(const Params& params, double L_goal)
-    : directions_(static_cast<int>(std::lround(get(params, "directions", 360.0)))),
-      predict_(get(params, "predict", 1.0) != 0.0),
+    : directions_(AdversaryParams::from(params).directions),
+      predict_(AdversaryParams::from(params).predict),
       L_goal_(L_goal) {}
 
 EvaderDecision AdversaryEvader::decide(const EvaderView& view, Rng& rng) {
@@ -122,7 +165,7 @@ EvaderDecision AdversaryEvader::decide(const EvaderView& view, Rng& rng) {
 // --- ddr-random ----------------------------------------------------------------------------
 
 RandomOmniEvader::RandomOmniEvader(const Params& params)
-    : mean_hold_(get(params, "mean_hold", 0.5)), full_speed_(get(params, "full_speed", 1.0) != 0.0) {}
+    : mean_hold_(RandomOmniParams::from(params).mean_hold), full_speed_(RandomOmniParams::from(params).full_speed) {}
 
 EvaderDecision RandomOmniEvader::decide(const EvaderView& view, Rng& rng) {
   if (left_ <= 0.0) {

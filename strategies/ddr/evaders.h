@@ -28,8 +28,33 @@
 
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
+#include "strategies/ddr/bounded.h"
+#include "strategies/param_fields.h"
 
 namespace hunt::ddr {
+
+// Each evader's parameters: the members' initializers are the defaults, and the tables give
+// both the catalog entries and from() (strategies/param_fields.h). L_goal 0: the team's.
+struct OptimalParams {
+  int radial = 1;
+  double L_goal = 0.0;
+  double align_tol_deg = BoundedParams{}.align_tol_deg;
+  static const schema::ParamTable<OptimalParams>& table();
+  static OptimalParams from(const Params& p) { return schema::from_params(table(), p); }
+};
+struct AdversaryParams {
+  double L_goal = 0.0;
+  int directions = 360;
+  bool predict = true;
+  static const schema::ParamTable<AdversaryParams>& table();
+  static AdversaryParams from(const Params& p) { return schema::from_params(table(), p); }
+};
+struct RandomOmniParams {
+  double mean_hold = 0.5;
+  bool full_speed = true;
+  static const schema::ParamTable<RandomOmniParams>& table();
+  static RandomOmniParams from(const Params& p) { return schema::from_params(table(), p); }
+};
 
 // The L_goal an evader plays against: its own param when > 0, else the team's, else 1.25.
 double evader_L_goal(const WorldSpec& w);

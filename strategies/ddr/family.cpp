@@ -10,11 +10,6 @@ namespace hunt {
 
 namespace {
 
-ParamInfo L_goal_evader() {
-  return schema::number("L_goal", 0.0, 0.0, false, schema::kInf, false,
-                        "the goal distance the evader plays against; 0: the team's L_goal");
-}
-
 StrategyInfo evader_info(std::string name, std::string summary, std::vector<ParamInfo> params) {
   StrategyInfo s;
   s.name = std::move(name);
@@ -47,14 +42,11 @@ StrategyFamily ddr_family() {
                        return std::make_unique<ddr::BoundedTeam>(w.team.params);
                      }});
 
-  ParamInfo radial = integer("radial", 1, -1, 1,
-                             "motion while the DDR is aligned (step ii): 1 away (Simulation 1), "
-                             "-1 toward (Simulation 2), 0 against the goal (away iff L > L_goal)");
   f.evaders.push_back(
       {evader_info("ddr-optimal",
                    "ddr evader: full speed along u2* (eq. 19) while the DDR aligns, "
                    "radial while it moves (the paper's simulations)",
-                   {radial, L_goal_evader(), ddr::align_tol_deg_param()}),
+                   schema_of(ddr::OptimalParams::table())),
        [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
          return std::make_unique<ddr::OptimalEvader>(w.evader_strategy.params,
                                                      ddr::evader_L_goal(w));
@@ -64,10 +56,7 @@ StrategyFamily ddr_family() {
       {evader_info("ddr-adversary",
                    "full speed along whichever of `directions` headings leaves the largest "
                    "M(L, delta) after the tick; ties: the larger |L - L_goal|",
-                   {L_goal_evader(),
-                    integer("directions", 360, 4, 100000, "candidate headings per tick (360)"),
-                    boolean("predict", true,
-                            "extrapolate the DDR's last-tick motion (else: the DDR stands still)")}),
+                   schema_of(ddr::AdversaryParams::table())),
        [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
          return std::make_unique<ddr::AdversaryEvader>(w.evader_strategy.params,
                                                        ddr::evader_L_goal(w));
@@ -77,9 +66,7 @@ StrategyFamily ddr_family() {
       {evader_info("ddr-random",
                    "omnidirectional random walk: a uniform direction held for an "
                    "exponential time of mean mean_hold seconds",
-                   {number("mean_hold", 0.5, 0.0, true, kInf, false,
-                           "mean time between direction changes, seconds (0.5)"),
-                    boolean("full_speed", true, "move at V_e (else a uniform speed in [0, V_e])")}),
+                   schema_of(ddr::RandomOmniParams::table())),
        [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
          return std::make_unique<ddr::RandomOmniEvader>(w.evader_strategy.params);
        }});

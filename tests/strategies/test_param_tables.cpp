@@ -8,6 +8,7 @@
 
 #include "strategies/bcsla/bcsla_team.h"
 #include "strategies/ddr/bounded.h"
+#include "strategies/ddr/evaders.h"
 #include "strategies/lilcs/lilcs_params.h"
 #include "strategies/param_fields.h"
 
@@ -50,6 +51,12 @@ void expect_wired(const hunt::schema::ParamTable<P>& table) {
 TEST(ParamTables, BcslaEntriesSetTheirOwnMembers) { expect_wired(hunt::bcsla::BcslaParams::table()); }
 TEST(ParamTables, LilcsEntriesSetTheirOwnMembers) { expect_wired(hunt::lilcs::LilcsParams::table()); }
 TEST(ParamTables, DdrBoundedEntriesSetTheirOwnMembers) { expect_wired(hunt::ddr::BoundedParams::table()); }
+
+TEST(ParamTables, DdrEvaderEntriesSetTheirOwnMembers) {
+  expect_wired(hunt::ddr::OptimalParams::table());
+  expect_wired(hunt::ddr::AdversaryParams::table());
+  expect_wired(hunt::ddr::RandomOmniParams::table());
+}
 
 TEST(ParamTables, AnglesStayInTheFilesDegrees) {
   // The struct keeps degrees, so the default reads back exactly and radians come from one
