@@ -195,7 +195,7 @@ def check_block(ctx, block):
 
 def check_docs(ctx, docs, jobs=2, log=print):
     """Runs the examples of the docs; returns (failures, skipped, ran), each a list of text."""
-    failures, skipped, todo = [], [], []
+    failures, skipped, pending = [], [], []
     for doc in docs:
         try:
             name = os.path.relpath(doc, ctx.source) if str(doc).startswith(str(ctx.source)) else str(doc)
@@ -209,10 +209,10 @@ def check_docs(ctx, docs, jobs=2, log=print):
             if b.marker("skip"):
                 skipped.append(f"{b.where()}: {b.marker('skip')[0][0]}")
             else:
-                todo.append(b)
+                pending.append(b)
     ran = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        for b, (problem, secs) in zip(todo, pool.map(lambda b: check_block(ctx, b), todo)):
+        for b, (problem, secs) in zip(pending, pool.map(lambda b: check_block(ctx, b), pending)):
             how = "synopsis" if b.marker("synopsis") else b.lang
             if b.marker("excerpt-of"):
                 how += " excerpt"
