@@ -82,9 +82,11 @@ double evader_L_goal(const WorldSpec& w) {
 // --- ddr-optimal ---------------------------------------------------------------------------
 
 OptimalEvader::OptimalEvader(const Params& params, double L_goal)
-    : radial_(OptimalParams::from(params).radial),
-      L_goal_(L_goal),
-      align_tol_(deg2rad(OptimalParams::from(params).align_tol_deg)) {}
+    : L_goal_(L_goal) {
+  const OptimalParams p = OptimalParams::from(params);
+  radial_ = p.radial;
+  align_tol_ = deg2rad(p.align_tol_deg);
+}
 
 EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
   (void)rng;
@@ -118,9 +120,11 @@ EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
 // --- ddr-adversary -------------------------------------------------------------------------
 
 AdversaryEvader::AdversaryEvader(const Params& params, double L_goal)
-    : directions_(AdversaryParams::from(params).directions),
-      predict_(AdversaryParams::from(params).predict),
-      L_goal_(L_goal) {}
+    : L_goal_(L_goal) {
+  const AdversaryParams p = AdversaryParams::from(params);
+  directions_ = p.directions;
+  predict_ = p.predict;
+}
 
 EvaderDecision AdversaryEvader::decide(const EvaderView& view, Rng& rng) {
   (void)rng;
@@ -165,7 +169,11 @@ EvaderDecision AdversaryEvader::decide(const EvaderView& view, Rng& rng) {
 // --- ddr-random ----------------------------------------------------------------------------
 
 RandomOmniEvader::RandomOmniEvader(const Params& params)
-    : mean_hold_(RandomOmniParams::from(params).mean_hold), full_speed_(RandomOmniParams::from(params).full_speed) {}
+{
+  const RandomOmniParams p = RandomOmniParams::from(params);
+  mean_hold_ = p.mean_hold;
+  full_speed_ = p.full_speed;
+}
 
 EvaderDecision RandomOmniEvader::decide(const EvaderView& view, Rng& rng) {
   if (left_ <= 0.0) {
