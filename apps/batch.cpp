@@ -15,10 +15,12 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
 
+#include "core/byte_budget.h"
 #include "sim/atomic_file.h"
 #include "apps/batch_stats.h"
 #include "sim/capture_block.h"
@@ -33,6 +35,7 @@
 #include "sim/summary.h"
 #include "apps/sweep_identity.h"
 #include "sim/temp_names.h"
+#include "sim/trace_budget.h"
 #include "sim/trace_writer.h"
 #include "sim/trajectory_fingerprint.h"
 #include "core/sweep_spec.h"
@@ -657,6 +660,11 @@ int batch_command(const BatchOptions& o) {
     if (!done.count({j.point, j.seed})) jobs.push_back(j);
   }
 
+  // --traces: the episodes' traces, summaries and worlds together may take the free space
+  // of DIR when the batch starts, or --max-bytes (results.csv's rows are not counted).
+  std::optional<ByteBudget> budget;
+  if (o.traces) budget.emplace(output_budget(out.string(), o.max_bytes));
+
   const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error("cannot append to " + results_path.string());
   std::mutex write_mu;
@@ -698,17 +706,26 @@ int batch_command(const BatchOptions& o) {
         EpisodeResult r;
         if (o.traces) {
           const fs::path dir = out / "traces" / ("p" + std::to_string(j.point) + "_s" + std::to_string(j.seed));
-          fs::create_directories(dir);
           const EpisodeColumns cols = episode_columns(spec);
+          // One trace at most the cap of a run's (sim/trace_budget.h), and all within the budget.
+          const uint64_t limit = check_trace_fits(
+              trace_size_bound(spec, cols.team.size(), cols.evader.size(), false), budget->limit(),
+              out.string(), kMaxTraceBytes, o.max_bytes && *o.max_bytes == budget->limit());
+          fs::create_directories(dir);
           AtomicFile trace((dir / "trace.csv").string());
           TraceWriter w(trace, cols.team, cols.evader);
+          w.set_byte_limit(limit);
+          w.set_budget(&*budget);
           r = run_episode(spec, &w, &g_abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
-          trace.commit();
-          write_file_atomic((dir / "summary.json").string(), summary_json(spec, r, !o.reproducible));
+          const std::string summary = summary_json(spec, r, !o.reproducible);
           // The episode's own world (set:, grid values and draws applied), as `hunt run`
           // writes it: `hunt view` and a re-run need nothing else.
-          write_file_atomic((dir / "world.yaml").string(), world_to_yaml(spec, &strategy_catalog()));
+          const std::string world = world_to_yaml(spec, &strategy_catalog());
+          budget->take(summary.size() + world.size(), (dir / "summary.json").string() + " and world.yaml");
+          trace.commit();
+          write_file_atomic((dir / "summary.json").string(), summary);
+          write_file_atomic((dir / "world.yaml").string(), world);
         } else {
           r = run_episode(spec, nullptr, &g_abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no row
@@ -761,6 +778,12 @@ int batch_command(const BatchOptions& o) {
       std::rethrow_exception(failure);
     } catch (const InputError&) {
       throw;
+    } catch (const OutputBudgetError& e) {  // exit 2: the rows written stay, --resume goes on
+      throw OutputBudgetError(std::string(e.what()) + "; the episodes done are in " + results_path.string() +
+                              ": " + o.resume_hint);
+    } catch (const UsageError& e) {  // a trace that cannot fit (sim/trace_budget.h)
+      throw UsageError(std::string(e.what()) + "; the episodes done are in " + results_path.string() + ": " +
+                       o.resume_hint);
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("an episode failed: ") + e.what());
     }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct BatchOptions {
   bool quiet = false;
   bool reproducible = false;    // wall_seconds left empty, so files compare byte for byte
   bool traces = false;          // also write each episode's trace.csv + summary.json
+  std::optional<uint64_t> max_bytes;  // --max-bytes: the traces' budget when below the free space
   bool dry_run = false;         // validate every grid point, print the plan, write nothing
   std::vector<std::string> merge;  // --merge DIR...: combine shards instead of running
   bool allow_partial = false;   // --merge of an incomplete shard set (else exit status 2)

@@ -15,6 +15,7 @@
 
 #include "apps/batch.h"
 #include "apps/commands.h"
+#include "core/byte_budget.h"
 #include "hunt/world_loader.h"
 #include "render/text.h"
 
@@ -34,6 +35,23 @@ const CLI::Validator kSeedValidator(
       return {};
     },
     "SEED");
+
+// --max-bytes SIZE (core/byte_budget.h): bytes with an optional K, M, G or T; stored in `to`.
+CLI::Option* add_max_bytes(CLI::App* c, std::optional<uint64_t>& to, const std::string& what) {
+  return c->add_option_function<std::string>(
+              "--max-bytes",
+              [&to](const std::string& s) {
+                try {
+                  to = parse_byte_size(s);
+                } catch (const std::invalid_argument& e) {
+                  throw CLI::ValidationError(e.what());
+                }
+              },
+              "At most SIZE bytes for " + what +
+                  " together (K, M, G, T: powers of 1024; default and at most: the output directory's free "
+                  "space); a write past it stops the command, exit 2, the earlier outputs kept")
+      ->type_name("SIZE");
+}
 
 // Every environment variable hunt reads (grep getenv), with the subcommands that read it:
 // listed in `hunt --help` and in the --help of each of those subcommands.
@@ -105,6 +123,7 @@ int hunt_main(int argc, char** argv) {
                   "(default trails,leader)");
     c->add_flag("--video", f.video, "Also encode DIR/frames.mp4 (needs ffmpeg on PATH)");
   };
+  add_max_bytes(run_cmd, run.max_bytes, "this run's trace.csv, frames, video, world.yaml and summary.json");
   run_cmd->add_flag("--frames", run.frames.frames,
                     "Write DIR/frames/frame_NNNNNN.png (NNNNNN: the step) while the run goes");
   add_frame_options(run_cmd, run.frames);
@@ -116,6 +135,7 @@ int hunt_main(int argc, char** argv) {
   render_cmd->add_option("--out", render.out, "Frames directory (default DIR/frames)");
   render_cmd->add_flag("--quiet,-q", render.quiet, "Print nothing on success");
   add_frame_options(render_cmd, render.frames);
+  add_max_bytes(render_cmd, render.max_bytes, "the frames and the video");
 
   FiguresOptions figures;
   auto* figures_cmd = app.add_subcommand(
@@ -183,6 +203,7 @@ int hunt_main(int argc, char** argv) {
   batch_cmd->add_flag("--dry-run", batch.dry_run,
                       "Validate every grid point and print the plan; run and write nothing");
   batch_cmd->add_flag("--traces", batch.traces, "Also write DIR/traces/p<point>_s<seed>/ per episode");
+  add_max_bytes(batch_cmd, batch.max_bytes, "the episodes' traces (--traces)");
   batch_cmd->add_option("--merge", batch.merge, "Combine the results of shard directories into --out")
       ->expected(1, -1);
   batch_cmd->add_flag("--allow-partial", batch.allow_partial, "--merge: combine an incomplete set of shards");
@@ -275,6 +296,7 @@ int hunt_main(int argc, char** argv) {
       if (!shard.empty()) parse_shard(shard, batch.shard_index, batch.shard_count);
       if (batch.merge.empty() && batch.sweep.empty()) throw UsageError("batch: a SWEEP file (or --merge DIR...) is required");
       if (!batch.merge.empty() && !batch.sweep.empty()) throw UsageError("batch: --merge combines directories; give no SWEEP");
+      if (batch.max_bytes && !batch.traces) throw UsageError("batch: --max-bytes needs --traces (it bounds the traces)");
       batch.progress_tty = ::isatty(2) != 0;
       return batch_command(batch);
     }
@@ -282,6 +304,9 @@ int hunt_main(int argc, char** argv) {
     std::cerr << "hunt: error: " << e.what() << "\n";
     return 2;
   } catch (const UsageError& e) {
+    std::cerr << "hunt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const OutputBudgetError& e) {
     std::cerr << "hunt: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

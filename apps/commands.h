@@ -32,6 +32,7 @@ struct RunOptions {
   bool reproducible = false;
   bool trace_sensors = false;  // --trace-sensors: s0..s8 on every trace.csv row
   FrameCliOptions frames;
+  std::optional<uint64_t> max_bytes;  // --max-bytes: the outputs' budget when below the free space
 };
 
 // `hunt probe WORLD`: the nine sector readings of every agent at one step, as CSV on stdout.
@@ -48,6 +49,7 @@ struct RenderOptions {
   std::string out;           // frames directory (default DIR/frames)
   FrameCliOptions frames;
   bool quiet = false;
+  std::optional<uint64_t> max_bytes;  // --max-bytes
 };
 
 struct FiguresOptions {

@@ -59,6 +59,22 @@ FrameSettings frame_settings(const FrameCliOptions& o) {
   return s;
 }
 
+uint64_t frame_count(int last_step, int every) {
+  const uint64_t last = static_cast<uint64_t>(std::max(0, last_step));
+  const uint64_t k = static_cast<uint64_t>(std::max(1, every));
+  return last / k + 1 + (last % k != 0 ? 1 : 0);  // 0, K, 2K, ... and the last step
+}
+
+void check_frame_count(int last_step, int every) {
+  const uint64_t n = frame_count(last_step, every);
+  if (n <= static_cast<uint64_t>(kMaxFrames)) return;
+  // With K > last / (kMaxFrames - 1), last / K ≤ kMaxFrames - 2, so at most kMaxFrames frames.
+  const uint64_t k = static_cast<uint64_t>(std::max(0, last_step)) / (kMaxFrames - 1) + 1;
+  throw UsageError("--every " + std::to_string(every) + ": " + std::to_string(n) + " frames of steps 0.." +
+                   std::to_string(last_step) + ", more than the " + std::to_string(kMaxFrames) +
+                   " a run or render may write; use --every " + std::to_string(k) + " or more");
+}
+
 double trace_float(double v) { return std::strtod(fmt_float(v).c_str(), nullptr); }
 double trace_double12(double v) {
   std::string s;
@@ -103,7 +119,7 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
 
 namespace {
 
-render::FrameWriterOptions writer_options(const std::string& dir, int max_steps) {
+render::FrameWriterOptions writer_options(const std::string& dir, int max_steps, ByteBudget* budget) {
   std::error_code ec;
   if (fs::is_directory(dir, ec)) {  // stale frames of an earlier run would mix in
     static const std::regex frame_re(kFrameFileRegex);
@@ -121,6 +137,7 @@ render::FrameWriterOptions writer_options(const std::string& dir, int max_steps)
   // the drawing thread mostly waits for llvmpipe, so both cores stay busy.
   o.workers = 2;
   o.queue = 4;
+  o.budget = budget;
   o.png.level = 1;  // frames: speed first (~13% faster than level 3 for ~5% more bytes)
   return o;
 }
@@ -128,8 +145,8 @@ render::FrameWriterOptions writer_options(const std::string& dir, int max_steps)
 }  // namespace
 
 FramePipeline::FramePipeline(const WorldSpec& spec, const FrameSettings& settings,
-                             const std::string& dir)
-    : spec_(spec), settings_(settings), writer_(writer_options(dir, spec.max_steps)) {
+                             const std::string& dir, ByteBudget* budget)
+    : spec_(spec), settings_(settings), writer_(writer_options(dir, spec.max_steps, budget)) {
   scene_.width = settings.width;
   scene_.height = settings.height;
   scene_.overlays = settings.overlays;
@@ -168,8 +185,8 @@ void FramePipeline::finish(std::optional<Outcome> outcome) {
 }
 
 FramesRecorder::FramesRecorder(const WorldSpec& spec, const FrameSettings& settings,
-                               const std::string& dir, Recorder* next)
-    : next_(next), pipeline_(spec, settings, dir) {}
+                               const std::string& dir, Recorder* next, ByteBudget* budget)
+    : next_(next), pipeline_(spec, settings, dir, budget) {}
 
 void FramesRecorder::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
   if (next_) next_->record(spec, state, tick);
@@ -192,7 +209,7 @@ bool ffmpeg_available() {
   return false;
 }
 
-void encode_video(const std::string& frames_dir, AtomicFile& mp4, int fps) {
+void encode_video(const std::string& frames_dir, AtomicFile& mp4, ByteBudget* budget, int fps) {
   // ffmpeg writes the temporary AtomicFile created (O_EXCL, so no planted symlink is followed);
   // the caller renames it into place with the outputs it belongs with.
   mp4.finish();
@@ -200,9 +217,20 @@ void encode_video(const std::string& frames_dir, AtomicFile& mp4, int fps) {
   // have gaps: a glob takes them in name order, which is step order.
   const std::string pattern = (fs::path(frames_dir) / "frame_*.png").string();
   const std::string rate = std::to_string(fps);
+  const std::string name = fs::path(mp4.path()).filename().string();
+  // ffmpeg's -fs stops writing once the file has passed it, by up to a chunk: it is given what is
+  // left less a margin, and a video that reaches that much did not fit.
+  uint64_t limit = UINT64_MAX;
+  if (budget) {
+    const uint64_t left = budget->left();
+    if (left < 2) budget->refuse(2, name);  // nothing left: refused before ffmpeg starts
+    limit = left - std::min<uint64_t>(left / 2, uint64_t{1} << 20);
+  }
   std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate,
                                    "-pattern_type", "glob", "-i", pattern, "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", mp4.temp_path()};
+                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4"};
+  if (budget) args.insert(args.end(), {"-fs", std::to_string(limit)});
+  args.push_back(mp4.temp_path());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -210,13 +238,23 @@ void encode_video(const std::string& frames_dir, AtomicFile& mp4, int fps) {
   if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0)
     throw std::runtime_error("cannot start ffmpeg");
   int status = 0;
-  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  const bool waited = ::waitpid(pid, &status, 0) >= 0;
+  if (budget) {
+    std::error_code ec;
+    const uintmax_t size = fs::file_size(mp4.temp_path(), ec);
+    // At the limit ffmpeg cut the video short (or failed for it): it did not fit.
+    if (!ec && size >= limit)
+      budget->refuse(size, name + " (ffmpeg stopped at the limit: -fs " + std::to_string(limit) +
+                               ", what was left less a margin for ffmpeg's overshoot)");
+    if (!ec) budget->take(size, name);
+  }
+  if (!waited || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("ffmpeg failed to encode " + mp4.path());
 }
 
 void encode_video(const std::string& frames_dir, const std::string& mp4, int fps) {
   AtomicFile f(mp4);
-  encode_video(frames_dir, f, fps);
+  encode_video(frames_dir, f, nullptr, fps);
   f.commit();
 }
 

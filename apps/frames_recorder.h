@@ -21,6 +21,7 @@
 
 #include "sim/atomic_file.h"
 #include "apps/commands.h"
+#include "core/byte_budget.h"
 #include "core/simulation.h"
 #include "hunt/world_spec.h"
 #include "render/frame_writer.h"
@@ -45,6 +46,14 @@ struct FrameSettings {
 
 // Validates the command-line strings (UsageError on a bad --every, --size or --overlay).
 FrameSettings frame_settings(const FrameCliOptions& o);
+// The most frames one run or render may write: a directory of more files is no longer a
+// movie anyone steps through, and each frame is a file (--every K thins them out).
+constexpr int kMaxFrames = 100000;
+// The frames of steps 0..last_step with --every K: 0, K, 2K, ... and the last step.
+uint64_t frame_count(int last_step, int every);
+// UsageError (before anything is drawn or written) when frame_count passes kMaxFrames,
+// naming the count, the limit and the --every that fits.
+void check_frame_count(int last_step, int every);
 // The frame sizes --size accepts (each side, in pixels). At 8192x8192 one RGBA frame is 256 MiB,
 // and the pipeline holds several at once (the encoder queue): larger would only exhaust memory.
 constexpr int kMinFrameSide = 16, kMaxFrameSide = 8192;
@@ -53,8 +62,10 @@ std::pair<int, int> parse_size(const std::string& s);
 
 class FramePipeline {
  public:
-  // Frames go to `dir` (created; earlier frame_*.png there are removed first).
-  FramePipeline(const WorldSpec& spec, const FrameSettings& settings, const std::string& dir);
+  // Frames go to `dir` (created; earlier frame_*.png there are removed first). Each PNG is
+  // charged to `budget` when given (core/byte_budget.h).
+  FramePipeline(const WorldSpec& spec, const FrameSettings& settings, const std::string& dir,
+                ByteBudget* budget = nullptr);
   ~FramePipeline();
   // Every step, in order.
   void push(render::SceneFrame frame);
@@ -80,7 +91,7 @@ class FramePipeline {
 class FramesRecorder final : public Recorder {
  public:
   FramesRecorder(const WorldSpec& spec, const FrameSettings& settings, const std::string& dir,
-                 Recorder* next);
+                 Recorder* next, ByteBudget* budget = nullptr);
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override;
   void finish(Outcome outcome) { pipeline_.finish(outcome); }
   int frames() const { return pipeline_.frames(); }
@@ -103,8 +114,11 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
 // ffmpeg on PATH (searched like a shell does).
 bool ffmpeg_available();
 // Encodes DIR/frame_*.png, in name (= step) order, into `mp4`'s temporary file; the caller
-// commits it (with the outputs it goes with). Throws std::runtime_error.
-void encode_video(const std::string& frames_dir, AtomicFile& mp4, int fps = 25);
+// commits it (with the outputs it goes with). Throws std::runtime_error; with a `budget`,
+// ffmpeg is held to what is left of it (-fs) and a video that reaches that is
+// OutputBudgetError.
+void encode_video(const std::string& frames_dir, AtomicFile& mp4, ByteBudget* budget = nullptr,
+                  int fps = 25);
 // The same, committed at once.
 void encode_video(const std::string& frames_dir, const std::string& mp4, int fps = 25);
 

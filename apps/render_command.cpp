@@ -12,6 +12,7 @@
 #include "apps/commands.h"
 #include "render/text.h"
 #include "apps/frames_recorder.h"
+#include "sim/trace_budget.h"
 #include "sim/output_lock.h"
 #include "apps/staged_dir.h"
 #include "sim/temp_names.h"
@@ -73,13 +74,15 @@ int render_command(const RenderOptions& o) {
 
   // A malformed trace is found before anything is written, and before the pipeline clears
   // the frames of an earlier render: the whole file is read once first.
+  int last_step = 0;
   try {
     TraceReader check((dir / "trace.csv").string());
     std::vector<TraceRow> rows;
-    while (check.next_step(rows)) (void)scene_frame_from_rows(spec, rows);
+    while (check.next_step(rows)) last_step = scene_frame_from_rows(spec, rows).step;
   } catch (const TraceError& e) {
     throw UsageError(e.what());
   }
+  check_frame_count(last_step, settings.every);
 
   fs::path frames_dir = o.out.empty() ? dir / "frames" : fs::path(o.out);
   // "f/" is f; "." and ".." are named by their absolute path (their parent holds the staging).
@@ -98,8 +101,10 @@ int render_command(const RenderOptions& o) {
   remove_stale_temps(lock);
 
   // Drawn into a staging directory: the earlier frames stay until the new ones are all there.
+  // The frames and the video may take the free space there, or --max-bytes.
+  ByteBudget budget = output_budget(parent.string(), o.max_bytes);
   StagedDir stage(frames_dir.string());
-  FramePipeline pipeline(spec, settings, stage.path());
+  FramePipeline pipeline(spec, settings, stage.path(), &budget);
   try {
     TraceReader reader((dir / "trace.csv").string());
     std::vector<TraceRow> rows;
@@ -111,7 +116,7 @@ int render_command(const RenderOptions& o) {
   std::unique_ptr<AtomicFile> video;
   if (o.frames.video) {
     video = std::make_unique<AtomicFile>((parent / (frames_dir.filename().string() + ".mp4")).string());
-    encode_video(stage.path(), *video);
+    encode_video(stage.path(), *video, &budget);
   }
   stage.commit(kFrameFileRegex);
   if (video) video->commit();

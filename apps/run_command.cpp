@@ -54,12 +54,15 @@ int run_command(const RunOptions& o) {
   const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
   const std::filesystem::path out =
       o.out.empty() ? output_child("out", spec.name, "the world's name") : std::filesystem::path(o.out);
-  // The trace's size is bounded before anything is made: a run whose trace cannot fit is
-  // refused (the free space of the directory, or of its nearest existing parent).
+  // The outputs together may take the free space of the directory (or of its nearest existing
+  // parent) or --max-bytes; the trace's size is bounded before anything is made, and a run
+  // whose trace cannot fit is refused. So is a run of more frames than a directory should hold.
+  if (frames) check_frame_count(spec.max_steps, frames->every);
+  ByteBudget budget = output_budget(out.string(), o.max_bytes);
   const EpisodeColumns cols = episode_columns(spec);
   const uint64_t trace_limit = check_trace_fits(
-      trace_size_bound(spec, cols.team.size(), cols.evader.size(), o.trace_sensors),
-      free_bytes(out.string()), out.string());
+      trace_size_bound(spec, cols.team.size(), cols.evader.size(), o.trace_sensors), budget.limit(),
+      out.string(), kMaxTraceBytes, o.max_bytes && *o.max_bytes == budget.limit());
   // The directories this run makes are taken away again if it fails before its outputs are
   // in place (a world only the run finds bad, say), so that a refused run leaves nothing.
   MadeDirs made(out);
@@ -76,6 +79,7 @@ int run_command(const RunOptions& o) {
   AtomicFile trace(output_child(out, "trace.csv", "output").string());
   TraceWriter writer(trace, cols.team, cols.evader, o.trace_sensors);
   writer.set_byte_limit(trace_limit);
+  writer.set_budget(&budget);
   // Rendering is off unless --frames: then nothing of GL is created or touched. The frames are
   // drawn into a staging directory and replace the earlier ones only with the other outputs.
   const std::filesystem::path frames_dir = output_child(out, "frames", "output");
@@ -83,7 +87,7 @@ int run_command(const RunOptions& o) {
   std::unique_ptr<FramesRecorder> recorder;
   if (frames) {
     frames_stage = std::make_unique<StagedDir>(frames_dir.string());
-    recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(), &writer);
+    recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(), &writer, &budget);
   }
   Episode episode(spec);
   episode.parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
@@ -100,13 +104,16 @@ int run_command(const RunOptions& o) {
   // The resolved world (every override, default and draw applied, no randomize block): what
   // `hunt render DIR` reads, and a world that runs this episode again.
   AtomicFile world(output_child(out, "world.yaml", "output").string());
-  world.write(world_to_yaml(spec, &strategy_catalog()));
+  const std::string world_text = world_to_yaml(spec, &strategy_catalog());
+  budget.take(world_text.size(), world.path());
+  world.write(world_text);
   AtomicFile summary_file(output_child(out, "summary.json", "output").string());
+  budget.take(summary.size(), summary_file.path());
   summary_file.write(summary);
   std::unique_ptr<AtomicFile> video;
   if (recorder && o.frames.video) {
     video = std::make_unique<AtomicFile>(output_child(out, "frames.mp4", "output").string());
-    encode_video(frames_stage->path(), *video);
+    encode_video(frames_stage->path(), *video, &budget);
   }
   trace.finish();
   world.finish();

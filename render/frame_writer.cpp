@@ -80,7 +80,9 @@ void FrameWriter::work() {
     std::exception_ptr err;
     try {
       const std::vector<uint8_t> png = encode_png(job.image, opt_.png);
-      write_file_replace(path_for(job.index), png.data(), png.size());
+      const std::string path = path_for(job.index);
+      if (opt_.budget) opt_.budget->take(png.size(), std::filesystem::path(path).filename().string());
+      write_file_replace(path, png.data(), png.size());
       n = png.size();
     } catch (...) {
       err = std::current_exception();

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/byte_budget.h"
 #include "render/draw_list.h"
 #include "render/image.h"
 #include "render/png_writer.h"
@@ -27,6 +28,9 @@ struct FrameWriterOptions {
   int queue = 4;                 // frames read back and waiting for an encoder
   int workers = 1;               // encoding threads (≥ 1)
   PngOptions png;
+  // Each PNG is charged to it before it is written (the command's output budget); a frame that
+  // does not fit is not written, and the OutputBudgetError is thrown by the next write/finish.
+  ByteBudget* budget = nullptr;
 };
 
 class FrameWriter {

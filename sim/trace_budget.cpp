@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/byte_budget.h"
 #include "sim/usage_error.h"
 #include "hunt/sensing.h"
 
@@ -22,13 +23,6 @@ uint64_t sat_mul(uint64_t a, uint64_t b) {
 uint64_t sat_add(uint64_t a, uint64_t b) {
   uint64_t r = 0;
   return __builtin_add_overflow(a, b, &r) ? std::numeric_limits<uint64_t>::max() : r;
-}
-
-std::string human(uint64_t b) {
-  char buf[64];
-  if (b == std::numeric_limits<uint64_t>::max()) return "more than 16 EiB";
-  std::snprintf(buf, sizeof buf, "%.1f MB (%llu bytes)", b / 1e6, static_cast<unsigned long long>(b));
-  return buf;
 }
 
 }  // namespace
@@ -62,16 +56,26 @@ uint64_t free_bytes(const std::string& dir) {
   return sat_mul(v.f_bavail, v.f_frsize);
 }
 
-uint64_t check_trace_fits(const TraceBound& bound, uint64_t free, const std::string& dir, uint64_t cap) {
-  const std::string what = "trace.csv of this run could take up to " + human(bound.bytes) + " (" +
+uint64_t check_trace_fits(const TraceBound& bound, uint64_t free, const std::string& dir, uint64_t cap,
+                          bool free_is_max_bytes) {
+  const std::string what = "trace.csv of this run could take up to " + human_bytes(bound.bytes) + " (" +
                            std::to_string(bound.rows) + " rows: max_steps + 1 steps × agents)";
   if (bound.bytes > cap)
-    throw UsageError(what + ", more than the " + human(cap) +
+    throw UsageError(what + ", more than the " + human_bytes(cap) +
                      " a run's trace may take; lower max_steps (or use `hunt batch`, which writes no trace)");
   if (bound.bytes > free)
-    throw UsageError(what + ", more than the " + human(free) + " free in " + dir +
-                     "; free some space, lower max_steps or choose another --out");
+    throw UsageError(what + ", more than the " + human_bytes(free) +
+                     (free_is_max_bytes ? " --max-bytes allows" : " free in " + dir) +
+                     "; " + (free_is_max_bytes ? "raise --max-bytes" : "free some space") +
+                     ", lower max_steps or choose another --out");
   return std::min(cap, free);
+}
+
+ByteBudget output_budget(const std::string& dir, std::optional<uint64_t> max_bytes) {
+  const uint64_t free = free_bytes(dir);
+  if (max_bytes && *max_bytes < free)
+    return ByteBudget(*max_bytes, dir, "--max-bytes " + std::to_string(*max_bytes));
+  return ByteBudget(free, dir, "its free space when the command began");
 }
 
 }  // namespace hunt

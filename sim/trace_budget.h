@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include "core/byte_budget.h"
 #include "hunt/world_spec.h"
 
 namespace hunt {
@@ -29,7 +31,11 @@ TraceBound trace_size_bound(const WorldSpec& spec, size_t team_columns, size_t e
 uint64_t free_bytes(const std::string& dir);
 // The bytes the trace may take: the smaller of the free space and the cap. Throws UsageError,
 // naming the bound, the free space and the cap, unless `bound` fits in it.
+// `free_is_max_bytes`: `free` is --max-bytes, lower than the free space (for the message).
 uint64_t check_trace_fits(const TraceBound& bound, uint64_t free, const std::string& dir,
-                          uint64_t cap = kMaxTraceBytes);
+                          uint64_t cap = kMaxTraceBytes, bool free_is_max_bytes = false);
+// The budget all outputs of one command in `dir` share (core/byte_budget.h): the free space of
+// `dir` now, or `max_bytes` (--max-bytes) when that is lower.
+ByteBudget output_budget(const std::string& dir, std::optional<uint64_t> max_bytes);
 
 }  // namespace hunt

@@ -28,6 +28,11 @@ TraceWriter::TraceWriter(AtomicFile& file, std::vector<std::string> team_columns
   file_.write(h);
 }
 
+void TraceWriter::set_budget(ByteBudget* budget) {
+  budget_ = budget;
+  if (budget_) budget_->take(file_.bytes(), file_.path());
+}
+
 void TraceWriter::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
   if (sensors_ && !physics_) throw std::logic_error("TraceWriter: sensor columns without a physics world");
   const int n = static_cast<int>(spec.robots.size());
@@ -89,6 +94,7 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
     if (file_.bytes() + line_.size() > limit_)
       throw UsageError(file_.path() + ": the trace reached its limit of " + std::to_string(limit_) +
                        " bytes (the free space when the run began, at most the cap); the run was stopped");
+    if (budget_) budget_->take(line_.size(), file_.path());
     file_.write(line_);
   }
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_budget.h"
 #include "sim/atomic_file.h"
 #include "core/simulation.h"
 
@@ -34,6 +35,9 @@ class TraceWriter final : public Recorder {
   // The most bytes the file may reach (sim/trace_budget.h): a row past it throws UsageError
   // instead of filling the disk, should rows be wider than their bound (a long state name).
   void set_byte_limit(uint64_t limit) { limit_ = limit; }
+  // The budget the command's outputs share (core/byte_budget.h): every row is charged to it
+  // before it is written, the header when this is called.
+  void set_budget(ByteBudget* budget);
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override;
 
  private:
@@ -42,6 +46,7 @@ class TraceWriter final : public Recorder {
   bool sensors_ = false;
   const Physics* physics_ = nullptr;
   uint64_t limit_ = UINT64_MAX;
+  ByteBudget* budget_ = nullptr;
   std::string line_;
 };
 

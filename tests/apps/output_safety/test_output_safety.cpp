@@ -24,101 +24,11 @@
 #include "sim/trace_budget.h"
 #include "sim/trace_writer.h"
 #include "apps/test_helpers.h"
+#include "apps/output_safety/output_safety_helpers.h"
 
 namespace fs = std::filesystem;
 using namespace hunt_test;
 
-namespace {
-
-const std::string kArena = world("greedy_arena.yaml");
-// Robots that barely move: the episode runs to max_steps, long enough to be signalled mid-run.
-const std::vector<std::string> kLong = {"--set", "max_steps=1000000", "--set", "robot_defaults.max_step=0.000001"};
-
-// Every regular file under `dir` (relative path → contents).
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().filename() != ".hunt.lock")
-      m[fs::relative(e.path(), dir).string()] = slurp(e.path());
-  return m;
-}
-
-// Names in `dir` (not recursive) that are temporaries or staging directories.
-std::vector<std::string> temporaries(const fs::path& dir) {
-  std::vector<std::string> v;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.find(".tmp.") != std::string::npos || n.find(".staging.") != std::string::npos) v.push_back(n);
-  }
-  return v;
-}
-
-bool has_trace_temp(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().filename().string().rfind(".trace.csv.tmp", 0) == 0) return true;
-  return false;
-}
-
-// Waits (bounded: never a timing assertion, only a stop for a process that never gets there)
-// until `ready()` or the child ended.
-template <class F>
-bool wait_until(pid_t pid, F ready) {
-  for (int i = 0; i < 6000; ++i) {
-    if (ready()) return true;
-    int st = 0;
-    if (::waitpid(pid, &st, WNOHANG) == pid) return ready();
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
-
-int wait_status(pid_t pid) {
-  int st = 0;
-  ::waitpid(pid, &st, 0);
-  return st;
-}
-
-// `hunt ARGS` in a child that first runs `before(pid)` (with its own pid, which exec keeps)
-// Returns the exit status (-1 unless it exited).
-template <class F>
-int run_hunt_in_child(const std::vector<std::string>& args, F before) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    before(::getpid());
-    std::string exe = HUNT_EXE;
-    std::vector<std::string> copy = args;
-    std::vector<char*> argv{exe.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  const int st = wait_status(pid);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-// An earlier run's complete output set in DIR (a different seed from what the tests run next).
-void earlier_run(const fs::path& dir, const std::string& extra = "") {
-  const Proc p = run_hunt("run " + kArena + " --out " + q(dir) + " --seed 1 --set max_steps=300 -q --reproducible " + extra);
-  ASSERT_EQ(p.status, 0) << p.out;
-}
-
-// A directory with an `ffmpeg` that fails, for PATH: a failure after every other output is made.
-fs::path failing_ffmpeg(const TempDir& d) {
-  const fs::path bin = d / "bin";
-  fs::create_directories(bin);
-  spit(bin / "ffmpeg", "#!/bin/sh\necho 'ffmpeg: simulated failure' >&2\nexit 1\n");
-  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
-  return bin;
-}
-
-}  // namespace
 
 // --- temporaries ------------------------------------------------------------------------------
 
