@@ -55,11 +55,13 @@ inline void spit(const std::filesystem::path& p, const std::string& s) {
   out << s;
 }
 
-// Starts `hunt ARGS` in the background, its output discarded; returns its pid (for kill and
-// waitpid).
-inline pid_t spawn_hunt(const std::vector<std::string>& args) {
+// Starts `hunt ARGS` in the background, its output discarded, after the child has run
+// `before(its pid)` (which exec keeps); returns its pid (for kill and waitpid).
+template <class F>
+inline pid_t spawn_hunt_after(const std::vector<std::string>& args, F before) {
   const pid_t pid = fork();
   if (pid == 0) {
+    before(::getpid());
     std::string exe = HUNT_EXE;
     std::vector<std::string> copy = args;
     std::vector<char*> argv{exe.data()};
@@ -72,6 +74,10 @@ inline pid_t spawn_hunt(const std::vector<std::string>& args) {
     _exit(127);
   }
   return pid;
+}
+
+inline pid_t spawn_hunt(const std::vector<std::string>& args) {
+  return spawn_hunt_after(args, [](pid_t) {});
 }
 
 // Lines in a file (0 when it does not exist yet).

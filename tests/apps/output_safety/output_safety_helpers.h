@@ -72,21 +72,7 @@ inline int wait_status(pid_t pid) {
 // Returns the exit status (-1 unless it exited).
 template <class F>
 inline int run_hunt_in_child(const std::vector<std::string>& args, F before) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    before(::getpid());
-    std::string exe = HUNT_EXE;
-    std::vector<std::string> copy = args;
-    std::vector<char*> argv{exe.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  const int st = wait_status(pid);
+  const int st = wait_status(spawn_hunt_after(args, before));
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
@@ -96,6 +82,12 @@ inline std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 inline void earlier_run(const fs::path& dir, const std::string& extra = "") {
   const Proc p = run_hunt("run " + kArena + " --out " + q(dir) + " --seed 1 --set max_steps=300 -q --reproducible " + extra);
   ASSERT_EQ(p.status, 0) << p.out;
+}
+
+// The same, with frames drawn afterwards by `hunt render --every 100`.
+inline void earlier_rendered_run(const fs::path& dir) {
+  earlier_run(dir);
+  ASSERT_EQ(run_hunt("render " + q(dir) + " --every 100 -q").status, 0);
 }
 
 // A directory with an `ffmpeg` running `script` (sh), for PATH.

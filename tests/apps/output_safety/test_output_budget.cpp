@@ -59,8 +59,7 @@ TEST(OutputBudget, ATraceThatCannotFitMaxBytesIsRefusedBeforeAnythingIsMade) {
 TEST(OutputBudget, RenderPastMaxBytesLeavesTheEarlierFrames) {
   TempDir d;
   const fs::path out = d / "run";
-  earlier_run(out);
-  ASSERT_EQ(run_hunt("render " + q(out) + " --every 100 -q").status, 0);
+  earlier_rendered_run(out);
   const auto before = snapshot(out);
   const Proc p = run_hunt("render " + q(out) + " --every 1 --max-bytes 1M -q");
   EXPECT_EQ(p.status, 2) << p.out;

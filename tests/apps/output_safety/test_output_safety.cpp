@@ -197,8 +197,7 @@ TEST(OutputSafety, FailureAfterTheTraceLeavesTheEarlierSetWholeAndConsistent) {
 TEST(OutputSafety, FailingRenderLeavesTheEarlierFramesUntouched) {
   TempDir d;
   const fs::path out = d / "run";
-  earlier_run(out);
-  ASSERT_EQ(run_hunt("render " + q(out) + " --every 100 -q").status, 0);
+  earlier_rendered_run(out);
   const auto before = snapshot(out);
   const fs::path bin = failing_ffmpeg(d);
   const Proc p = run_command("PATH=" + q(bin) + ":\"$PATH\" " + HUNT_EXE + " render " + q(out) +
