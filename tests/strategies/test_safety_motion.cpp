@@ -160,8 +160,9 @@ TEST(SafetyMotion, FourRobotsAtTheBesiegingRadiusDoNotCapture) {
   }
 }
 
-// The largest R at which n evenly spaced robots capture for every rotation.
-TEST(SafetyMotion, CaptureRadiusTableOfTheSpec) {
+// The largest R at which n evenly spaced robots capture for every rotation: at r_max they do,
+// 0.005 beyond they do not (L_safe 0.39, Q 24, the evader's step 0.1).
+TEST(SafetyMotion, LargestCapturingRingRadiusForOneToFourRobots) {
   struct Row {
     int n;
     double r_max;

@@ -219,9 +219,11 @@ TEST(ScaleEquivalence, PolarIndexEqualsTheAllPairsLeaderSelection) {
     const double r_sc = pick(rng, {2.0, 0.5, 0.0});
     // Every candidate's d_lm on small teams, a sample on large ones (select_leader below
     // compares all of them through its result anyway).
-    for (std::size_t c = 0; c < s.team.size(); ++c)
-      if (n <= 60 || rng.uniform01() < 0.2)
+    for (std::size_t c = 0; c < s.team.size(); ++c) {
+      if (n <= 60 || rng.uniform01() < 0.2) {
         ASSERT_EQ(polar.d_lm(c, r_sc), d_lm(s.team, c, s.c, r_sc)) << "trial " << trial << " c " << c;
+      }
+    }
 
     const double k_as = pick(rng, {0.9, 1.0, 0.5});
     const int some = s.team[static_cast<std::size_t>(rng.uniform01() * n)].id;
