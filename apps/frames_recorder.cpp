@@ -81,7 +81,7 @@ double trace_double12(double v) {
   append_double12(s, v);
   return std::strtod(s.c_str(), nullptr);
 }
-double trace_time(double v) { return std::strtod(fmt_double(v).c_str(), nullptr); }
+double trace_time(double v) { return std::strtod(fmt_double12(v).c_str(), nullptr); }
 
 render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState& state,
                                           const TickRecord& tick) {

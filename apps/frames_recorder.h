@@ -105,7 +105,7 @@ class FramesRecorder final : public Recorder {
 // Numbers as trace.csv writes and reads them back (shared by both paths).
 double trace_float(double v);     // a position: fmt_float, parsed
 double trace_double12(double v);  // a heading in degrees or an ideal coordinate
-double trace_time(double v);      // step × dt: fmt_double, parsed
+double trace_time(double v);      // step × dt: fmt_double12, parsed
 
 // The scene frame of a live state, with the trace's rounding and state names.
 render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState& state,

@@ -38,7 +38,8 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
   const int n = static_cast<int>(spec.robots.size());
   const std::string leader = tick.team && tick.team->leader > 0 ? std::to_string(tick.team->leader) : "";
   const std::string step = std::to_string(state.tick);
-  const std::string time = fmt_double(state.tick * spec.dt);
+  // step × dt to twelve digits: 0.3, not the 0.30000000000000004 that 3 × 0.1 is in binary.
+  const std::string time = fmt_double12(state.tick * spec.dt);
   for (int i = 0; i <= n; ++i) {
     const AgentState& s = state.agents[i];
     const bool robot = i < n;

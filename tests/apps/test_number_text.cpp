@@ -90,6 +90,15 @@ TEST(NumberText, RunOutputsReadAsTheWorldWasWritten) {
   EXPECT_TRUE(has(summary, "\"catch_exit\": true,")) << summary;
   EXPECT_TRUE(has(summary, "\"n_prediction\": 20,")) << summary;
   EXPECT_FALSE(has(summary, "0000000")) << summary;
+  // trace.csv's time is step × dt without binary noise: 3 × 0.2 is 0.6000000000000001 as a double.
+  const std::string trace = slurp(d / "a/trace.csv");
+  EXPECT_TRUE(has(trace, "\n3,0.6,")) << trace.substr(0, 2000);
+  EXPECT_TRUE(has(trace, "\n7,1.4,")) << trace.substr(0, 2000);
+  for (size_t at = trace.find('\n'); at + 1 < trace.size(); at = trace.find('\n', at + 1)) {
+    const std::vector<std::string> cells = hunt::csv_split(trace.substr(at + 1, trace.find('\n', at + 1) - at - 1));
+    ASSERT_GE(cells.size(), 2u);
+    EXPECT_FALSE(has(cells[1], "0000000") || has(cells[1], "9999999")) << cells[0] << "," << cells[1];
+  }
   // world.yaml reproduces the run, byte for byte.
   const Proc again = run_hunt("run " + (d / "a/world.yaml").string() + " --reproducible --quiet --out " +
                               (d / "b").string());
