@@ -7,6 +7,7 @@
 #include "sim/atomic_file.h"
 #include "apps/commands.h"
 #include "apps/frames_recorder.h"
+#include "render/text.h"
 #include "sim/output_lock.h"
 #include "sim/temp_names.h"
 #include "apps/view_batch.h"
@@ -62,6 +63,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
     throw UsageError(o.dir + ": neither a run directory (trace.csv, from `hunt run`) nor a batch directory "
                              "(results.csv and aggregate.csv, from `hunt batch`)");
   const ViewSettings settings = view_settings(o, err);
+  render::default_font();  // the plots' text is measured with it: a missing font is exit 2 before any work
   const fs::path page = o.out.empty() ? dir / "view.html" : fs::path(o.out);
   // The directories written into are locked (a run or batch still writing DIR is refused):
   // the page's, and for a batch DIR itself, where the episodes' pages go.

@@ -55,9 +55,13 @@ TEST(CliEnvironment, EveryVariableReadIsInTheHelp) {
 TEST(CliEnvironment, MissingFontIsExit2NamingTheVariable) {
   TempDir d;
   const std::string env = "HUNT_FONT_DIR=" + (d / "none").string() + " ";
+  // A run to view (made with the font found).
+  ASSERT_EQ(run_hunt("run " + world("greedy_arena.yaml") + " --set max_steps=5 --quiet --out " + (d / "done").string()).status, 0);
   const std::vector<std::pair<std::string, fs::path>> cases = {
       {"figures --only bcsla-fig3 --out " + (d / "fig").string(), d / "fig"},
       {"run " + world("greedy_arena.yaml") + " --set max_steps=5 --frames --quiet --out " + (d / "run").string(), d / "run"},
+      {"render " + (d / "done").string() + " --quiet", d / "done/frames"},
+      {"view " + (d / "done").string() + " --out " + (d / "page/view.html").string(), d / "page"},
   };
   for (const auto& [args, out] : cases) {
     const Proc p = run_command(env + HUNT_EXE + " " + args + " 2>&1");
