@@ -96,10 +96,13 @@ TraceReader::TraceReader(const std::string& path) : in_(path), path_(path) {
 
 bool TraceReader::read_row(TraceRow& r) {
   std::string line;
-  if (!std::getline(in_, line)) return false;
-  ++line_;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line.empty()) return read_row(r);
+  // Blank lines are skipped, in a loop: however many there are (a recursion per line overflowed
+  // the stack, found by fuzz/trace_reader_fuzz.cpp).
+  do {
+    if (!std::getline(in_, line)) return false;
+    ++line_;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+  } while (line.empty());
   std::vector<std::string> c;
   split(line, c);
   const std::string where = path_ + ":" + std::to_string(line_) + ": ";

@@ -266,6 +266,20 @@ TEST_F(DamagedTrace, DecreasingStepIsRefused) {
   EXPECT_THAT(p.out, HasSubstr("trace.csv:12: column 'step': step 0 after step 1 (steps must increase)"));
 }
 
+TEST_F(DamagedTrace, AMillionBlankLinesAreSkippedAndCounted) {
+  // Blank lines are skipped; a reader that recursed once per blank line overflowed the stack.
+  const size_t header_end = trace_.find('\n') + 1;
+  const std::string blanks(1000000, '\n');
+  spit(d_ / "r/trace.csv", trace_.substr(0, header_end) + blanks + trace_.substr(header_end));
+  const Proc ok = render();
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  trace_ = slurp(d_ / "r/trace.csv");
+  damage(1000000, 4, "nan");  // the first data row, after the blank "rows"
+  const Proc p = render();
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr("trace.csv:1000002: column 'x': 'nan' is not finite"));
+}
+
 TEST_F(DamagedTrace, SensorNanIsRefused) {
   damage(0, -1, "nan");
   const Proc p = render();
