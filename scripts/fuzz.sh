@@ -15,6 +15,14 @@
 # trips a sanitizer, throws anything but the project's input error, or runs longer than
 # HUNT_FUZZ_TIMEOUT seconds (default 10) is written to build/fuzz/findings/<target>/ with the
 # log beside it. Prints per target the executions and findings; exits 1 on any finding.
+#
+# The timeout is wall-clock and the targets run niced: beside a build or a test run at normal
+# priority a target can starve past it on an input that takes 0.4 s alone. Re-run such an input
+# (`build/fuzz/fuzz/hunt_fuzz_<target> FILE`) before calling it a hang, or raise the timeout.
+# Long runs (10^6 executions) go faster with cheaper ASan bookkeeping, at the cost of
+# allocation stacks in reports (re-run a finding with the defaults to get them):
+#   ASAN_OPTIONS=detect_leaks=1:leak_check_at_exit=0:malloc_context_size=0:quarantine_size_mb=8:max_malloc_fill_size=0
+# (1.33x on set_overrides, whose inputs each parse a whole shipped world).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 usage() { echo "usage: scripts/fuzz.sh [--build DIR] [SECONDS] [TARGET...]" >&2; exit 2; }
