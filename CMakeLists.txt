@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
-# The engine layers are compiled into the shared libhunt_sim (below), so everything is position independent.
+# The layers are shared libraries (below), and the static ones are linked into the Python module:
+# everything is position independent.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(GNUInstallDirs)
 
@@ -53,65 +54,79 @@ find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Freetype REQUIRED)
 
-# One library per layer; each directory's sources are globbed so adding a file needs no
-# CMake edit. Dependencies run one way: core <- physics, strategies, render <- sim <- apps.
-file(GLOB_RECURSE HUNT_CORE_SRC CONFIGURE_DEPENDS core/*.cpp)
-add_library(hunt_core STATIC ${HUNT_CORE_SRC})
-# include/hunt/: the public vocabulary (views, commands, strategy interfaces, the world) that
-# strategies outside this tree build against; the layers' own headers are found from the root.
-target_include_directories(hunt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hunt_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+# One library per layer, dependencies running one way (docs/architecture.md):
+#   engine (engine/ physics/ strategies/) <- io/ <- recording/ <- experiments/
+#   output/ (beside the engine)                  <- render/ <- viewer/, figures/ <- apps/
+# The libraries a program outside this tree links (hunt::engine, hunt::io, hunt::output,
+# hunt::recording, hunt::experiments, hunt::render) are shared, so each has one copy of its state
+# (the strategy registry lives in the engine); viewer/, figures/ and apps/ are static parts of the
+# command line. Each directory's sources are globbed, so adding a file needs no CMake edit.
+function(hunt_layer name type)
+  set(srcs "")
+  foreach(dir ${ARGN})
+    file(GLOB_RECURSE d CONFIGURE_DEPENDS ${dir}/*.cpp)
+    list(APPEND srcs ${d})
+  endforeach()
+  list(FILTER srcs EXCLUDE REGEX ".*/apps/main\\.cpp$")
+  add_library(${name} ${type} ${srcs})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  if(type STREQUAL "SHARED")
+    string(REGEX REPLACE "^hunt_" "" export_name "${name}")
+    add_library(hunt::${export_name} ALIAS ${name})
+    # Installed side by side, each finds the layers below it next to itself.
+    set_target_properties(${name} PROPERTIES EXPORT_NAME ${export_name} VERSION ${PROJECT_VERSION}
+                          SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                          INSTALL_RPATH "$ORIGIN")
+  endif()
+endfunction()
 
-file(GLOB_RECURSE HUNT_PHYSICS_SRC CONFIGURE_DEPENDS physics/*.cpp)
-add_library(hunt_physics STATIC ${HUNT_PHYSICS_SRC})
-target_link_libraries(hunt_physics PUBLIC hunt_core PRIVATE box2d::box2d)
+# The engine: the loop, state, sensing, episodes, Box2D (physics/, the only place that includes
+# it) and the strategies. Headless: no YAML, no GL, no PNG or fonts (tests/engine checks its
+# dynamic dependencies).
+hunt_layer(hunt_engine SHARED engine physics strategies)
+# Private dependencies stay inside the shared layers: a program that links them needs Eigen only.
+target_link_libraries(hunt_engine PUBLIC Eigen3::Eigen
+                      PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
 
-file(GLOB_RECURSE HUNT_STRATEGIES_SRC CONFIGURE_DEPENDS strategies/*.cpp)
-add_library(hunt_strategies STATIC ${HUNT_STRATEGIES_SRC})
-target_link_libraries(hunt_strategies PUBLIC hunt_core)
+# The output discipline: atomic files, locks, hidden temporary names, staged directories, budgets.
+hunt_layer(hunt_output SHARED output)
+target_link_libraries(hunt_output PRIVATE Threads::Threads)
 
-# render/: the only place that includes GL.
-file(GLOB_RECURSE HUNT_RENDER_SRC CONFIGURE_DEPENDS render/*.cpp)
-add_library(hunt_render STATIC ${HUNT_RENDER_SRC})
-target_link_libraries(hunt_render PUBLIC hunt_core
-                      PRIVATE PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads)
+# World and sweep files: YAML in, a checked WorldSpec / SweepSpec out, and back to YAML.
+hunt_layer(hunt_io SHARED io)
+target_link_libraries(hunt_io PUBLIC hunt_engine PRIVATE yaml-cpp)
+
+# A run's files: trace.csv (written and read back), summary.json, world.yaml, the frame model.
+hunt_layer(hunt_recording SHARED recording)
+target_link_libraries(hunt_recording PUBLIC hunt_engine hunt_io hunt_output)
+
+# Sweeps: the batch engine, results.csv, sweep identity, aggregate statistics (KM, RMST, paired).
+hunt_layer(hunt_experiments SHARED experiments)
+target_link_libraries(hunt_experiments PUBLIC hunt_recording
+                      PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+# A batch's sweep fingerprint includes the version (experiments/sweep_identity.cpp); set on that
+# one file so a version bump recompiles only it.
+set_source_files_properties(experiments/sweep_identity.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "HUNT_VERSION=\"${PROJECT_VERSION}\"")
+
+# render/: the only place that includes GL: draw lists, the OSMesa and SVG backends, text, scenes,
+# plots, frames of a run.
+hunt_layer(hunt_render SHARED render)
+target_link_libraries(hunt_render PUBLIC hunt_recording
+                      PRIVATE PkgConfig::OSMESA PNG::PNG
+                              ZLIB::ZLIB Freetype::Freetype Threads::Threads)
 target_compile_definitions(hunt_render PRIVATE GL_GLEXT_PROTOTYPES
                            HUNT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 
-# sim/: the library layer (include/hunt/episode.h, registry.h, world.h). One shared library that carries
-# the engine layers' objects, so Box2D, yaml-cpp and GL stay inside it: a project that links hunt::sim
-# needs Eigen (public: include/hunt/geometry.h) and nothing else. Every layer above links it, never
-# the static layers beside it, so there is one copy of the engine (and of the strategy registry).
-file(GLOB_RECURSE HUNT_SIM_SRC CONFIGURE_DEPENDS sim/*.cpp)
-add_library(hunt_sim SHARED ${HUNT_SIM_SRC}
-            $<TARGET_OBJECTS:hunt_core> $<TARGET_OBJECTS:hunt_physics>
-            $<TARGET_OBJECTS:hunt_strategies> $<TARGET_OBJECTS:hunt_render>)
-add_library(hunt::sim ALIAS hunt_sim)
-set_target_properties(hunt_sim PROPERTIES EXPORT_NAME sim VERSION ${PROJECT_VERSION}
-                      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_include_directories(hunt_sim PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# The static layers only for their usage requirements and private dependencies: their objects are
-# already in the library, so nothing of the archives is linked a second time.
-target_link_libraries(hunt_sim PUBLIC Eigen3::Eigen
-                      PRIVATE hunt_core hunt_physics hunt_strategies hunt_render
-                              nlohmann_json::nlohmann_json Threads::Threads)
-
-file(GLOB_RECURSE HUNT_APP_SRC CONFIGURE_DEPENDS apps/*.cpp)
-list(FILTER HUNT_APP_SRC EXCLUDE REGEX ".*/apps/main\\.cpp$")
-add_library(hunt_app STATIC ${HUNT_APP_SRC})
-target_link_libraries(hunt_app PUBLIC hunt_sim
-                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads yaml-cpp)
-# A batch's sweep fingerprint includes the version (apps/sweep_identity.cpp); set on that one
-# file so a version bump recompiles only it.
-set_source_files_properties(apps/sweep_identity.cpp PROPERTIES
-                            COMPILE_DEFINITIONS "HUNT_VERSION=\"${PROJECT_VERSION}\"")
-
-# `hunt view`: the page's script, style and templates (apps/view/) compiled in as string
-# literals (cmake/embed_assets.cmake writes view_assets.h), and zlib for its compressed steps.
-set(HUNT_VIEW_ASSETS kRunHtml=apps/view/run.html kBatchHtml=apps/view/batch.html
-    kViewCss=apps/view/view.css kRunJs=apps/view/run.js kBatchJs=apps/view/batch.js)
+# `hunt view`: the page builder, with the page's script, style and templates (viewer/assets/)
+# compiled in as string literals (cmake/embed_assets.cmake writes view_assets.h), and zlib for
+# its compressed steps.
+hunt_layer(hunt_viewer STATIC viewer)
+target_link_libraries(hunt_viewer PUBLIC hunt_render PRIVATE ZLIB::ZLIB)
+set(HUNT_VIEW_ASSETS kRunHtml=viewer/assets/run.html kBatchHtml=viewer/assets/batch.html
+    kViewCss=viewer/assets/view.css kRunJs=viewer/assets/run.js kBatchJs=viewer/assets/batch.js)
 set(HUNT_VIEW_INPUTS "")
 set(HUNT_VIEW_DEPENDS "")
 foreach(a ${HUNT_VIEW_ASSETS})
@@ -123,36 +138,56 @@ foreach(a ${HUNT_VIEW_ASSETS})
   endif()
   string(APPEND HUNT_VIEW_INPUTS "${n}=${CMAKE_CURRENT_SOURCE_DIR}/${f}")
 endforeach()
-set(HUNT_VIEW_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/view_assets.h)
+set(HUNT_VIEW_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer/view_assets.h)
 add_custom_command(OUTPUT ${HUNT_VIEW_HEADER}
   COMMAND ${CMAKE_COMMAND} -DOUT=${HUNT_VIEW_HEADER} "-DINPUTS=${HUNT_VIEW_INPUTS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_assets.cmake
   DEPENDS ${HUNT_VIEW_DEPENDS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_assets.cmake
-  COMMENT "Embedding apps/view/ into view_assets.h" VERBATIM)
-target_sources(hunt_app PRIVATE ${HUNT_VIEW_HEADER})
-target_include_directories(hunt_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hunt_app PRIVATE ZLIB::ZLIB)
+  COMMENT "Embedding viewer/assets/ into view_assets.h" VERBATIM)
+target_sources(hunt_viewer PRIVATE ${HUNT_VIEW_HEADER})
+target_include_directories(hunt_viewer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The reproduced paper figures (`hunt figures`).
+hunt_layer(hunt_figures STATIC figures)
+target_link_libraries(hunt_figures PUBLIC hunt_render hunt_experiments)
+
+# apps/: the command line only (option parsing, dispatch, the *_command glue).
+hunt_layer(hunt_cli STATIC apps)
+target_link_libraries(hunt_cli PUBLIC hunt_viewer hunt_figures hunt_experiments
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+
+# hunt::hunt: every headless layer at once (what a program using the public headers links; frames
+# and figures need hunt::render besides).
+add_library(hunt_all INTERFACE)
+target_link_libraries(hunt_all INTERFACE hunt_engine hunt_output hunt_io hunt_recording hunt_experiments)
+set_target_properties(hunt_all PROPERTIES EXPORT_NAME hunt)
+add_library(hunt::hunt ALIAS hunt_all)
 
 # Nearly every file includes Eigen (include/hunt/geometry.h) and the same Standard Library headers; parsing
 # them once per layer instead of once per file is most of a clean build's time (CI builds twice).
 set(HUNT_PCH_HEADERS <Eigen/Core> <algorithm> <cmath> <cstdint> <filesystem> <fstream> <functional>
     <map> <memory> <optional> <regex> <set> <sstream> <stdexcept> <string> <unordered_map> <vector>)
+set(HUNT_LAYERS hunt_engine hunt_output hunt_io hunt_recording hunt_experiments hunt_render
+    hunt_viewer hunt_figures hunt_cli)
 if(HUNT_PCH)
-  target_precompile_headers(hunt_core PRIVATE ${HUNT_PCH_HEADERS})
-  foreach(t hunt_physics hunt_strategies hunt_render hunt_sim hunt_app)
-    target_precompile_headers(${t} REUSE_FROM hunt_core)
+  target_precompile_headers(hunt_engine PRIVATE ${HUNT_PCH_HEADERS})
+  foreach(t ${HUNT_LAYERS})
+    if(NOT t STREQUAL "hunt_engine")
+      target_precompile_headers(${t} REUSE_FROM hunt_engine)
+    endif()
   endforeach()
 endif()
 
 add_executable(hunt apps/main.cpp)
-target_link_libraries(hunt PRIVATE hunt_app)
+target_link_libraries(hunt PRIVATE hunt_cli)
 set_target_properties(hunt PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# `cmake --install BUILD --prefix P`: include/hunt/*.h, libhunt_sim, the hunt binary and
+# `cmake --install BUILD --prefix P`: include/hunt/*.h, the layers' shared libraries, the hunt binary and
 # lib/cmake/hunt/hunt-config.cmake, so that another project does find_package(hunt CONFIG REQUIRED)
-# and links hunt::sim (examples/custom_strategy/, tests/install/install_test.sh).
+# and links hunt::hunt (examples/custom_strategy/, tests/install/install_test.sh).
 install(DIRECTORY include/hunt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(TARGETS hunt_sim EXPORT hunt-targets
+install(TARGETS hunt_engine hunt_output hunt_io hunt_recording hunt_experiments hunt_render hunt_all
+        EXPORT hunt-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS hunt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -174,7 +209,7 @@ if(HUNT_BUILD_TESTS)
   # tests build and run on their own.
   function(hunt_add_test_program name)
     add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE hunt_app GTest::gtest_main GTest::gmock
+    target_link_libraries(${name} PRIVATE hunt_cli GTest::gtest_main GTest::gmock
                           nlohmann_json::nlohmann_json box2d::box2d yaml-cpp)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE
@@ -215,9 +250,10 @@ if(HUNT_BUILD_TESTS)
     endif()
   endfunction()
   # Under the sanitizers: shards and seconds per shard of the long programs (others: 2, 5).
-  set(HUNT_SANITIZE_SHARDS_test_render 6 25)
+  set(HUNT_SANITIZE_SHARDS_test_figures 6 25)
   set(HUNT_SANITIZE_SHARDS_test_apps_batch 4 20)
-  set(HUNT_SANITIZE_SHARDS_test_apps 4 17)
+  set(HUNT_SANITIZE_SHARDS_test_apps 3 15)
+  set(HUNT_SANITIZE_SHARDS_test_engine 3 10)
   set(HUNT_SANITIZE_SHARDS_test_apps_output_safety 2 12)
   set(HUNT_SANITIZE_SHARDS_test_strategies_bcsla 2 8)
   # `hunt view` in a real browser: headless Chromium driven by puppeteer-core (installed by
@@ -253,7 +289,7 @@ if(HUNT_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/test_decision_labels.py --root ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME decision_labels_checker COMMAND /usr/bin/python3
            ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/test_decision_labels.py --self-test)
-  foreach(layer core physics strategies render sim apps)
+  foreach(layer engine physics strategies io output recording experiments render viewer figures apps)
     file(GLOB T_SRC CONFIGURE_DEPENDS tests/${layer}/*.cpp)
     if(T_SRC)
       hunt_add_test_program(test_${layer} ${T_SRC})
@@ -277,7 +313,7 @@ if(HUNT_BUILD_BENCH)
     file(GLOB HUNT_BENCH_SRC CONFIGURE_DEPENDS bench/*.cpp)
     if(HUNT_BENCH_SRC)
       add_executable(hunt_bench ${HUNT_BENCH_SRC})
-      target_link_libraries(hunt_bench PRIVATE hunt_app box2d::box2d benchmark::benchmark)
+      target_link_libraries(hunt_bench PRIVATE hunt_experiments hunt_render box2d::box2d benchmark::benchmark)
       target_compile_definitions(hunt_bench PRIVATE HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     endif()
   endif()

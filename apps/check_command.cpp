@@ -2,11 +2,11 @@
 #include <sstream>
 
 #include "apps/commands.h"
-#include "sim/narrated_episode.h"
-#include "sim/narratives.h"
-#include "core/number_format.h"
+#include "engine/narrated_episode.h"
+#include "engine/narratives.h"
+#include "engine/number_format.h"
 #include "hunt/world_loader.h"
-#include "core/world_writer.h"
+#include "io/world_writer.h"
 #include "strategies/catalog.h"
 
 namespace hunt {

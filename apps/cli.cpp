@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "apps/batch.h"
+#include "experiments/batch.h"
 #include "apps/commands.h"
-#include "core/byte_budget.h"
+#include "output/byte_budget.h"
 #include "hunt/world_loader.h"
 #include "render/text.h"
 
@@ -36,7 +36,7 @@ const CLI::Validator kSeedValidator(
     },
     "SEED");
 
-// --max-bytes SIZE (core/byte_budget.h): bytes with an optional K, M, G or T; stored in `to`.
+// --max-bytes SIZE (output/byte_budget.h): bytes with an optional K, M, G or T; stored in `to`.
 CLI::Option* add_max_bytes(CLI::App* c, std::optional<uint64_t>& to, const std::string& what) {
   return c->add_option_function<std::string>(
               "--max-bytes",

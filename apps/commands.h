@@ -9,18 +9,10 @@
 #include <vector>
 
 #include "hunt/world_spec.h"
-#include "sim/usage_error.h"  // UsageError
+#include "hunt/errors.h"
+#include "render/frame_options.h"
 
 namespace hunt {
-
-// Frames while a run goes (`hunt run --frames`) or afterwards (`hunt render`).
-struct FrameCliOptions {
-  bool frames = false;       // hunt run: --frames
-  int every = 1;             // --every K: every K-th step (and always the last)
-  std::string size = "800x800";  // --size WxH
-  std::string overlay = "trails,leader";  // --overlay sensors,ideal,... | all | none
-  bool video = false;        // --video: DIR/frames.mp4 with ffmpeg
-};
 
 struct RunOptions {
   std::string world;

@@ -1,5 +1,5 @@
 // `hunt figures [--out DIR] [--only ID,...] [--list] [--worlds DIR]`: every implemented figure
-// of the registry (apps/figures/) as DIR/ID.png and DIR/ID.svg from the same draw list, and
+// of the registry (figures/) as DIR/ID.png and DIR/ID.svg from the same draw list, and
 // DIR/index.html showing every figure present in DIR with its caption.
 #include <unistd.h>
 
@@ -9,14 +9,15 @@
 #include <optional>
 #include <set>
 
-#include "sim/atomic_file.h"
-#include "apps/batch.h"
+#include "output/atomic_file.h"
+#include "engine/did_you_mean.h"
+#include "experiments/batch.h"
 #include "apps/commands.h"
 #include "render/text.h"
-#include "apps/figures/figure.h"
-#include "sim/output_lock.h"
-#include "sim/output_path.h"
-#include "sim/temp_names.h"
+#include "figures/figure.h"
+#include "output/output_lock.h"
+#include "output/output_path.h"
+#include "output/temp_names.h"
 #include "hunt/world_loader.h"
 #include "render/gl_backend.h"
 #include "render/png_writer.h"

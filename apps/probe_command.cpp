@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "sim/episode.h"
-#include "sim/episode_parts.h"
-#include "core/number_format.h"
+#include "engine/run_episode.h"
+#include "engine/episode_parts.h"
+#include "engine/number_format.h"
 
 namespace hunt {
 

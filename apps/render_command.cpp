@@ -8,15 +8,15 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "sim/atomic_file.h"
+#include "output/atomic_file.h"
 #include "apps/commands.h"
 #include "render/text.h"
-#include "apps/frames_recorder.h"
-#include "sim/trace_budget.h"
-#include "sim/output_lock.h"
-#include "apps/staged_dir.h"
-#include "sim/temp_names.h"
-#include "apps/trace_reader.h"
+#include "render/frames_recorder.h"
+#include "recording/trace_budget.h"
+#include "output/output_lock.h"
+#include "output/staged_dir.h"
+#include "output/temp_names.h"
+#include "recording/trace_reader.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 

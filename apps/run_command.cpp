@@ -4,18 +4,18 @@
 #include <optional>
 #include <vector>
 
-#include "sim/atomic_file.h"
+#include "output/atomic_file.h"
 #include "apps/commands.h"
 #include "render/text.h"
-#include "sim/episode.h"
-#include "sim/episode_parts.h"
-#include "apps/frames_recorder.h"
-#include "sim/narrated_episode.h"
-#include "sim/output_path.h"
-#include "sim/run_outputs.h"
-#include "apps/staged_dir.h"
-#include "sim/summary.h"
-#include "sim/trajectory_fingerprint.h"
+#include "engine/run_episode.h"
+#include "engine/episode_parts.h"
+#include "render/frames_recorder.h"
+#include "engine/narrated_episode.h"
+#include "output/output_path.h"
+#include "recording/run_outputs.h"
+#include "output/staged_dir.h"
+#include "engine/summary.h"
+#include "engine/trajectory_fingerprint.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
@@ -51,7 +51,7 @@ int run_command(const RunOptions& o) {
       o.out.empty() ? output_child("out", spec.name, "the world's name") : std::filesystem::path(o.out);
   // The outputs together may take the free space of the directory (or of its nearest existing
   // parent) or --max-bytes, and a run whose trace cannot fit is refused before anything is made
-  // (sim/run_outputs.h). So is a run of more frames than a directory should hold.
+  // (recording/run_outputs.h). So is a run of more frames than a directory should hold.
   if (frames) check_frame_count(spec.max_steps, frames->every);
   RunOutputs outputs(spec, out, o.trace_sensors, o.max_bytes);
   // Rendering is off unless --frames: then nothing of GL is created or touched. The frames are

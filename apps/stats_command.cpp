@@ -11,12 +11,12 @@
 #include <ostream>
 #include <sstream>
 
-#include "sim/atomic_file.h"
-#include "apps/batch_stats.h"
+#include "output/atomic_file.h"
+#include "experiments/batch_stats.h"
 #include "apps/commands.h"
-#include "core/number_format.h"
-#include "apps/paired_comparison.h"
-#include "apps/point_aggregate.h"
+#include "engine/number_format.h"
+#include "experiments/paired_comparison.h"
+#include "experiments/point_aggregate.h"
 
 namespace hunt {
 

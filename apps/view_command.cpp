@@ -1,17 +1,17 @@
 // `hunt view DIR`: DIR/view.html, a page to debug a run (or browse a batch) in a browser. See
-// apps/view_page.h and docs/viewer.md.
+// viewer/view_page.h and docs/viewer.md.
 #include <filesystem>
 #include <iostream>
 #include <vector>
 
-#include "sim/atomic_file.h"
+#include "output/atomic_file.h"
 #include "apps/commands.h"
-#include "apps/frames_recorder.h"
+#include "render/frames_recorder.h"
 #include "render/text.h"
-#include "sim/output_lock.h"
-#include "sim/temp_names.h"
-#include "apps/view_batch.h"
-#include "apps/view_page.h"
+#include "output/output_lock.h"
+#include "output/temp_names.h"
+#include "viewer/view_batch.h"
+#include "viewer/view_page.h"
 #include "hunt/world_loader.h"
 
 namespace hunt {

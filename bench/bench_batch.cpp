@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "apps/batch.h"
+#include "experiments/batch.h"
 
 namespace {
 

@@ -15,8 +15,8 @@
 
 #include <sys/resource.h>
 
-#include "sim/episode.h"
-#include "apps/frames_recorder.h"
+#include "engine/run_episode.h"
+#include "render/frames_recorder.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
 #include "render/frame_writer.h"

@@ -31,9 +31,9 @@
 
 #include "hunt/rng.h"
 #include "bench/no_capture_team.h"
-#include "core/simulation.h"
+#include "engine/simulation.h"
 #include "hunt/episode.h"
-#include "sim/episode_parts.h"
+#include "engine/episode_parts.h"
 #include "physics/box2d_world.h"
 #include "strategies/bcsla/leader_selection.h"
 #include "strategies/catalog.h"

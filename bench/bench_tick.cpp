@@ -7,9 +7,9 @@
 
 #include "bench/grid_world.h"
 #include "bench/no_capture_team.h"
-#include "core/simulation.h"
+#include "engine/simulation.h"
 #include "hunt/episode.h"
-#include "sim/episode_parts.h"
+#include "engine/episode_parts.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
 #include "strategies/direction_optimizer.h"

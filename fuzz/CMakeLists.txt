@@ -10,7 +10,7 @@ endif()
 set(HUNT_FUZZ_SANITIZERS address,undefined,float-cast-overflow)
 set(HUNT_FUZZ_FLAGS -fsanitize=fuzzer-no-link,${HUNT_FUZZ_SANITIZERS} -fno-sanitize-recover=all
                     -fno-omit-frame-pointer -g)
-foreach(lib hunt_core hunt_physics hunt_strategies hunt_render hunt_sim hunt_app)
+foreach(lib ${HUNT_LAYERS})
   target_compile_options(${lib} PRIVATE ${HUNT_FUZZ_FLAGS})
   # Whatever links an instrumented library (the fuzz targets, and `hunt` itself if it is built
   # here) needs the sanitizer runtimes.
@@ -27,7 +27,7 @@ foreach(src ${HUNT_FUZZ_SRC})
   add_executable(hunt_fuzz_${name} ${src})
   target_compile_options(hunt_fuzz_${name} PRIVATE ${HUNT_FUZZ_FLAGS})
   target_link_options(hunt_fuzz_${name} PRIVATE -fsanitize=fuzzer,${HUNT_FUZZ_SANITIZERS})
-  target_link_libraries(hunt_fuzz_${name} PRIVATE hunt_app)
+  target_link_libraries(hunt_fuzz_${name} PRIVATE hunt_experiments hunt_render)
   target_compile_definitions(hunt_fuzz_${name} PRIVATE HUNT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(hunt_fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
   list(APPEND HUNT_FUZZ_TARGETS hunt_fuzz_${name})

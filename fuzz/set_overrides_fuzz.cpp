@@ -2,7 +2,7 @@
 // line is one override (as the command line passes them). The result is a loaded world, drawn
 // for a seed when it has a randomize block, or an InputError.
 #include "hunt/world_loader.h"
-#include "sim/narrated_episode.h"
+#include "engine/narrated_episode.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"
 

@@ -1,19 +1,19 @@
 // A short episode of any world the loader accepts, through the code `hunt run` uses
-// (sim/episode.h: LiveEpisode, its recorders, the trace writer with sensor columns, the
+// (engine/run_episode.h: LiveEpisode, its recorders, the trace writer with sensor columns, the
 // fingerprint, summary.json and the resolved world.yaml), capped at kMaxTicks ticks. The
 // loader must reject whatever the physics cannot run: a world it accepts that aborts or
 // trips a sanitizer in Box2D, the strategies or the writers is a finding. The trace goes to
 // a scratch file on tmpfs that is never committed (AtomicFile removes it).
 #include <algorithm>
 
-#include "sim/atomic_file.h"
-#include "sim/episode.h"
-#include "sim/narrated_episode.h"
-#include "sim/summary.h"
-#include "sim/trace_writer.h"
-#include "sim/trajectory_fingerprint.h"
+#include "output/atomic_file.h"
+#include "engine/run_episode.h"
+#include "engine/narrated_episode.h"
+#include "engine/summary.h"
+#include "recording/trace_writer.h"
+#include "engine/trajectory_fingerprint.h"
 #include "hunt/world_loader.h"
-#include "core/world_writer.h"
+#include "io/world_writer.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"
 

@@ -3,7 +3,7 @@
 // TraceError naming the line.
 #include <fstream>
 
-#include "apps/trace_reader.h"
+#include "recording/trace_reader.h"
 #include "hunt/world_loader.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"

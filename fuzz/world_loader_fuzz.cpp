@@ -1,7 +1,7 @@
 // The world loader on arbitrary YAML text: a loaded world (then drawn for its seed and its
 // narrative checked, as `hunt run` does before running) or an InputError naming where.
 #include "hunt/world_loader.h"
-#include "sim/narrated_episode.h"
+#include "engine/narrated_episode.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/convex_polygon.h"
+#include "engine/convex_polygon.h"
 #include "physics/mutation_log.h"
 #include "physics/sector_geometry.h"
 

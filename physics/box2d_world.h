@@ -39,7 +39,7 @@
 
 #include <memory>
 
-#include "core/physics.h"
+#include "engine/physics.h"
 #include "hunt/world_spec.h"
 
 namespace hunt::physics {

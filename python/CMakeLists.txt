@@ -19,9 +19,9 @@ file(GLOB HUNT_PY_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no link-time optimisation (it would compile the module's code differently from
 # the `hunt` binary's, and it doubles the link time).
 pybind11_add_module(_hunt MODULE NO_EXTRAS ${HUNT_PY_SRC})
-# hunt_app: `hunt.batch` runs `hunt batch`'s own code in-process, so that strategies
-# registered from Python are known to the sweep's episodes.
-target_link_libraries(_hunt PRIVATE hunt_app)
+# hunt_experiments: `hunt.batch` runs `hunt batch`'s own code in-process, so that strategies
+# registered from Python are known to the sweep's episodes; hunt_render for Simulation.render().
+target_link_libraries(_hunt PRIVATE hunt_experiments hunt_render)
 set_target_properties(_hunt PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hunt
   CXX_VISIBILITY_PRESET hidden)
@@ -38,7 +38,7 @@ foreach(f ${HUNT_PY_FILES})
 endforeach()
 add_custom_target(hunt_python ALL DEPENDS _hunt ${HUNT_PY_COPIES})
 
-# Installed, the module finds libhunt_sim relative to itself.
+# Installed, the module finds the libraries relative to itself.
 file(RELATIVE_PATH HUNT_PY_TO_LIB /${HUNT_PYTHON_INSTALL_DIR}/hunt /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(_hunt PROPERTIES INSTALL_RPATH "$ORIGIN/${HUNT_PY_TO_LIB}")
 install(TARGETS _hunt LIBRARY DESTINATION ${HUNT_PYTHON_INSTALL_DIR}/hunt)

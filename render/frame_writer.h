@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/byte_budget.h"
+#include "output/byte_budget.h"
 #include "render/draw_list.h"
 #include "render/image.h"
 #include "render/png_writer.h"

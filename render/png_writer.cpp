@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/temp_file.h"
+#include "output/temp_file.h"
 
 namespace hunt::render {
 
@@ -116,7 +116,7 @@ std::vector<uint8_t> encode_png(const Image& img, const PngOptions& opt) {
 }
 
 void write_file_replace(const std::string& path, const void* data, size_t size) {
-  // The hidden name every hunt output is prepared under (core/temp_file.h): created with
+  // The hidden name every hunt output is prepared under (output/temp_file.h): created with
   // O_EXCL, so a name planted in advance, or a symlink to another file, is never written.
   std::string templ = temp_template(path, "tmp");
   const int fd = ::mkostemp(templ.data(), O_CLOEXEC);

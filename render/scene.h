@@ -19,6 +19,7 @@
 #include "hunt/decision.h"
 #include "hunt/sensing.h"
 #include "hunt/world_spec.h"
+#include "recording/scene_frame.h"
 #include "render/draw_list.h"
 
 namespace hunt::render {
@@ -39,30 +40,9 @@ struct Overlays {
 Overlays parse_overlays(const std::string& list);
 std::string overlay_names();  // "sensors,ideal,circles,leader,fan,trails,rod"
 
-struct SceneAgent {
-  int id = 0;
-  bool evader = false;
-  Pose pose;
-  double radius = 0.2;
-  double sensing_range = 3.0;
-  Kinematics kinematics = Kinematics::Step;
-  double b = 0.0;
-  bool failed = false;
-  std::string state;
-  std::optional<Vec2> ideal;
-  std::optional<SectorScan> scan;  // for the sensors overlay (readings at this pose)
-};
-
-struct SceneFrame {
-  int step = 0;
-  double time = 0.0;
-  std::vector<SceneAgent> agents;  // robots in world-file order, then the evader last
-  int leader = 0;                  // 0: none
-  std::vector<DebugCircle> circles;
-  std::vector<double> evader_directions;  // world-frame angles
-  // Set on the last frame of a run (the outcome is decided after the last record).
-  std::optional<Outcome> outcome;
-};
+// The frame model lives with the recordings it is read from (recording/scene_frame.h).
+using hunt::SceneAgent;
+using hunt::SceneFrame;
 
 // A SceneFrame's agents from a spec, at their initial poses (a starting point for builders
 // and tests).

@@ -1,6 +1,6 @@
 #include "render/text.h"
 
-#include "hunt/world_loader.h"  // InputError
+#include "hunt/errors.h"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "core/engine_limits.h"
+#include "hunt/limits.h"
 #include "strategies/direction_optimizer.h"
 
 namespace hunt::schema {

@@ -9,4 +9,4 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(hunt CONFIG REQUIRED)
 
 add_executable(custom main.cpp)
-target_link_libraries(custom PRIVATE hunt::sim)
+target_link_libraries(custom PRIVATE hunt::hunt)

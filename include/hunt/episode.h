@@ -57,7 +57,7 @@ class Episode {
   void restore(const EpisodeSnapshot& s);
   const WorldSpec& spec() const;
 
-  // The physics world, strategies and loop behind the episode (sim/episode_parts.h).
+  // The physics world, strategies and loop behind the episode (engine/episode_parts.h).
   EpisodeParts& parts() { return *parts_; }
   const EpisodeParts& parts() const { return *parts_; }
 

@@ -31,6 +31,8 @@ inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y()
 struct Pose {
   Vec2 p = Vec2::Zero();
   double heading = 0.0;  // radians, CCW from +x; also the moving direction
+
+  bool operator==(const Pose& o) const { return p == o.p && heading == o.heading; }
 };
 
 // A polar frame: pole plus the direction of its polar axis (both in the parent frame).

@@ -28,6 +28,8 @@ struct RandomizeEntry {
   // How errors name it: randomize.KEY.
   std::string where() const { return "randomize." + key; }
   std::string location() const;  // FILE:LINE:COL
+
+  bool operator==(const RandomizeEntry&) const = default;
 };
 
 // One value drawn for an episode, as written into its world.
@@ -36,6 +38,8 @@ struct DrawnValue {
   bool numeric = true;   // false for a choice of a non-number (then only `text` holds it)
   double value = 0.0;    // the number written into the world (a jitter: base + offset)
   std::string text;      // the value as YAML flow text
+
+  bool operator==(const DrawnValue&) const = default;
 };
 
 // The RNG stream of one concrete key. Its top byte ('R') is used by no simulation stream

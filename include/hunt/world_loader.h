@@ -1,7 +1,7 @@
 // Loads a world file (YAML; docs/worlds.md) into an immutable WorldSpec, applying
 // `--set KEY=VALUE` overrides, filling the papers' defaults and rejecting every bad or
 // physically impossible input with file:line:column and the key path, including values
-// outside the engine's limits (core/engine_limits.h: what Box2D's float32 holds, bounded work).
+// outside the engine's limits (include/hunt/limits.h: what Box2D's float32 holds, bounded work).
 #pragma once
 
 #include <cstdint>
@@ -10,25 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "hunt/errors.h"
 #include "hunt/strategy_catalog.h"
 #include "hunt/world_spec.h"
 
 namespace hunt {
-
-// A bad input. what() is the full message: "FILE:LINE:COL: KEY.PATH: problem".
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string file, int line, int column, std::string key, std::string problem);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }      // 1-based; 0 when unknown
-  int column() const { return column_; }  // 1-based; 0 when unknown
-  const std::string& key() const { return key_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string file_, key_, problem_;
-  int line_, column_;
-};
 
 // overrides: "KEY=VALUE" strings as given to --set (VALUE is parsed as YAML).
 WorldSpec load_world_file(const std::string& path, const std::vector<std::string>& overrides,
@@ -71,8 +57,5 @@ class WorldTemplate {
   struct Impl;
   std::shared_ptr<Impl> impl_;
 };
-
-// The closest candidate by edit distance, or "" when none is close enough to suggest.
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace hunt

@@ -35,6 +35,8 @@ struct AgentSpec {
   double v_max = 0.0;       // Omni / Differential: speed bound (length / second)
   double b = 0.0;           // Differential: half the wheel base
   std::optional<int> fail_at;  // tick at which the robot becomes dysfunctional
+
+  bool operator==(const AgentSpec&) const = default;
 };
 
 struct Obstacle {
@@ -48,6 +50,8 @@ struct Obstacle {
   double angle = 0.0;
   double radius = 0.0;
   std::vector<Vec2> points;  // counter-clockwise after loading
+
+  bool operator==(const Obstacle&) const = default;
 };
 
 struct Bounds {
@@ -56,6 +60,7 @@ struct Bounds {
     return p.x() - margin >= xmin && p.x() + margin <= xmax && p.y() - margin >= ymin &&
            p.y() + margin <= ymax;
   }
+  bool operator==(const Bounds&) const = default;
 };
 
 // Parameters are numbers (booleans are stored as 0/1, integers as whole doubles);
@@ -65,6 +70,8 @@ using Params = std::map<std::string, double>;
 struct StrategySpec {
   std::string name;
   Params params;  // complete after loading: defaults merged with the file's values
+
+  bool operator==(const StrategySpec&) const = default;
 };
 
 struct Event {
@@ -73,6 +80,8 @@ struct Event {
   Kind kind = Kind::Fail;
   Vec2 position = Vec2::Zero();  // TeleportEvader
   int robot = 0;                 // Fail: robot id
+
+  bool operator==(const Event&) const = default;
 };
 
 // How a sector reading is computed (docs/worlds.md "Sensor"). Exact: the true minimum
@@ -91,13 +100,15 @@ std::string name_problem(const std::string& name);
 struct KeyLocation {
   std::string file;
   int line = 0, col = 0;
+
+  bool operator==(const KeyLocation&) const = default;
 };
 
 struct WorldSpec {
   std::string name;
   std::string description;
   std::string source;       // path of the world file it came from ("" if built in code)
-  // `narrative: NAME`: the paper's narrated run this world stands for (sim/narratives.h).
+  // `narrative: NAME`: the paper's narrated run this world stands for (engine/narratives.h).
   // The loader only checks that it is a non-empty string; the apps check the name and that
   // the world fits it, and judge every run against it. "" when the world names none.
   std::string narrative;
@@ -118,6 +129,9 @@ struct WorldSpec {
   // drawn world, which lists what was drawn for its seed in `drawn` instead.
   std::vector<RandomizeEntry> randomize;
   std::vector<DrawnValue> drawn;
+
+  // Every field equal: the same world (a snapshot fits only an episode of the same world).
+  bool operator==(const WorldSpec&) const = default;
 
   const AgentSpec* robot_by_id(int id) const {
     for (const auto& r : robots)

@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "apps/batch.h"
+#include "experiments/batch.h"
 #include "hunt/episode.h"
 #include "hunt/registry.h"
 #include "hunt/world_loader.h"
@@ -16,7 +16,7 @@
 #include "python/src/simulation.h"
 #include "python/src/summary_dict.h"
 #include "python/src/world_handle.h"
-#include "sim/usage_error.h"
+#include "hunt/errors.h"
 
 namespace py = pybind11;
 

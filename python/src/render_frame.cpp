@@ -3,7 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "apps/frames_recorder.h"
+#include "render/frames_recorder.h"
 #include "python/src/simulation.h"
 #include "render/gl_backend.h"
 #include "render/scene.h"

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/simulation.h"
+#include "engine/simulation.h"
 #include "strategies/bcsla/bcsla_team.h"
 #include "strategies/param_schema.h"
 #include "strategies/registry.h"

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/simulation.h"
+#include "engine/simulation.h"
 #include "strategies/lilcs/lilcs_team.h"
 #include "strategies/param_schema.h"
 #include "strategies/registry.h"

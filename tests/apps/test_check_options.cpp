@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "apps/commands.h"
-#include "apps/test_helpers.h"
+#include "test_helpers.h"
 #include "hunt/geometry.h"
 
 using namespace hunt_test;

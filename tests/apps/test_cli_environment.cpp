@@ -6,7 +6,7 @@
 #include <regex>
 #include <set>
 
-#include "apps/test_helpers.h"
+#include "test_helpers.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

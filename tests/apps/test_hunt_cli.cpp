@@ -3,11 +3,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/atomic_file.h"
+#include "output/atomic_file.h"
 #include "apps/commands.h"
-#include "sim/episode.h"
-#include "sim/summary.h"
-#include "sim/trace_writer.h"
+#include "engine/run_episode.h"
+#include "engine/summary.h"
+#include "recording/trace_writer.h"
 #include "test_helpers.h"
 
 using namespace hunt_test;
@@ -246,7 +246,7 @@ TEST(ShippedWorlds, EveryWorldLoadsAndChecks) {
 }
 
 #include "hunt/world_loader.h"
-#include "core/world_writer.h"
+#include "io/world_writer.h"
 #include "strategies/catalog.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// A world's `narrative: NAME` key (sim/narratives.h): kept by the loader with where it is
+// A world's `narrative: NAME` key (engine/narratives.h): kept by the loader with where it is
 // written, checked by the apps wherever a world is loaded to run (unknown names and worlds
 // lacking what the narrative names are errors at the key), written back by world.yaml, and
 // judged on every run into EpisodeResult and summary.json's `narrative` object.
@@ -11,11 +11,11 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "sim/episode.h"
-#include "sim/narrated_episode.h"
-#include "sim/summary.h"
+#include "engine/run_episode.h"
+#include "engine/narrated_episode.h"
+#include "engine/summary.h"
 #include "hunt/world_loader.h"
-#include "core/world_writer.h"
+#include "io/world_writer.h"
 #include "strategies/catalog.h"
 #include "test_helpers.h"
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "apps/batch.h"
-#include "apps/point_aggregate.h"
-#include "apps/results_table.h"
+#include "experiments/batch.h"
+#include "experiments/point_aggregate.h"
+#include "experiments/results_table.h"
 #include "test_helpers.h"
 
 using namespace hunt_test;

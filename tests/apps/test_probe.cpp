@@ -6,7 +6,7 @@
 #include <cmath>
 #include <map>
 
-#include "apps/trace_reader.h"
+#include "recording/trace_reader.h"
 #include "test_helpers.h"
 
 using namespace hunt_test;

@@ -5,13 +5,13 @@
 
 #include <sstream>
 
-#include "apps/batch.h"
+#include "experiments/batch.h"
 #include "apps/commands.h"
-#include "apps/paired_comparison.h"
-#include "apps/paired_tests.h"
-#include "apps/point_aggregate.h"
-#include "apps/results_table.h"
-#include "apps/survival_stats.h"
+#include "experiments/paired_comparison.h"
+#include "experiments/paired_tests.h"
+#include "experiments/point_aggregate.h"
+#include "experiments/results_table.h"
+#include "experiments/survival_stats.h"
 #include "test_helpers.h"
 
 using namespace hunt_test;

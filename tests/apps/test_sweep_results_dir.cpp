@@ -3,8 +3,8 @@
 // (or not all there), figures says so before it runs them.
 #include <gtest/gtest.h>
 
-#include "apps/batch.h"
-#include "apps/test_helpers.h"
+#include "experiments/batch.h"
+#include "test_helpers.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tests/install/install_test.sh BUILD_DIR: installs BUILD_DIR into a temporary prefix and uses it
-# as an outside project would: every installed header compiles on its own against hunt::sim and
+# as an outside project would: every installed header compiles on its own against hunt::hunt and
 # includes no private dependency; examples/custom_strategy configures with only
 # CMAKE_PREFIX_PATH=PREFIX, builds, runs, and writes summary.json and trace.csv; the installed
 # `hunt` runs. BUILD_DIR must be built (everything it installs). Exits non-zero at the first failure.
@@ -27,20 +27,24 @@ cmake --install "$build" --prefix "$prefix" >"$work/install.log" || { cat "$work
 for f in include/hunt/hunt.h include/hunt/episode.h lib/cmake/hunt/hunt-config.cmake bin/hunt; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
-ls "$prefix"/lib*/libhunt_sim.so* >/dev/null 2>&1 || fail "libhunt_sim.so not installed"
+for lib in engine output io recording experiments render; do
+  ls "$prefix"/lib*/libhunt_$lib.so* >/dev/null 2>&1 || fail "libhunt_$lib.so not installed"
+done
 
-# The link interface names Eigen and nothing else of the engine's dependencies.
-targets=$(cat "$prefix"/lib*/cmake/hunt/hunt-targets*.cmake)
-for dep in box2d yaml-cpp OSMesa CLI11 nlohmann hunt_core hunt_physics hunt_strategies hunt_render; do
+# The link interface names Eigen and nothing else of the engine's dependencies (the libraries'
+# own private dependencies may be listed as IMPORTED_LINK_DEPENDENT_LIBRARIES, which only tells
+# the linker where to look: a project without them builds, as the example below shows).
+targets=$(grep -h 'INTERFACE_LINK_LIBRARIES\|INTERFACE_INCLUDE' "$prefix"/lib*/cmake/hunt/hunt-targets*.cmake)
+for dep in box2d yaml-cpp OSMesa CLI11 nlohmann hunt_viewer hunt_figures hunt_cli; do
   if grep -q "$dep" <<<"$targets"; then fail "the exported targets name $dep"; fi
 done
 
 # No installed header includes a private dependency or an in-tree header.
-bad=$(grep -nE '^\s*#\s*include\s*[<"](yaml-cpp|box2d|GL/|CLI/|nlohmann|core/|physics/|strategies/|render/|sim/|apps/)' \
+bad=$(grep -nE '^\s*#\s*include\s*[<"](yaml-cpp|box2d|GL/|CLI/|nlohmann|engine/|io/|output/|recording/|experiments/|physics/|strategies/|render/|viewer/|figures/|apps/)' \
         "$prefix"/include/hunt/*.h || true)
 [ -z "$bad" ] || fail "installed headers include private headers:"$'\n'"$bad"
 
-# Each installed header compiles alone, through hunt::sim's usage requirements only.
+# Each installed header compiles alone, through hunt::hunt's usage requirements only.
 hdr=$work/headers
 mkdir -p "$hdr"
 {
@@ -49,7 +53,7 @@ mkdir -p "$hdr"
   echo 'set(CMAKE_CXX_STANDARD 20)'
   echo 'find_package(hunt CONFIG REQUIRED)'
   echo 'add_library(headers OBJECT)'
-  echo 'target_link_libraries(headers PRIVATE hunt::sim)'
+  echo 'target_link_libraries(headers PRIVATE hunt::hunt)'
 } >"$hdr/CMakeLists.txt"
 for h in "$prefix"/include/hunt/*.h; do
   n=$(basename "$h" .h)
@@ -103,7 +107,7 @@ cmake --build "$first/build" >>"$work/first.log" 2>&1 || { cat "$work/first.log"
 "$first/build/first" "$src/worlds/bcsla_sim1.yaml" >"$work/first.out" 2>&1 || { cat "$work/first.out"; fail "the README's program failed"; }
 grep -qE '^captured at tick [0-9]+$' "$work/first.out" || { cat "$work/first.out"; fail "the README's program printed: $(cat "$work/first.out")"; }
 
-# The installed binary runs from the prefix (its RPATH finds libhunt_sim).
+# The installed binary runs from the prefix (its RPATH finds the libraries).
 "$prefix/bin/hunt" run "$src/worlds/greedy_open.yaml" --set max_steps=20 --quiet --out "$work/cli" ||
   fail "the installed hunt does not run"
 [ -s "$work/cli/summary.json" ] || fail "the installed hunt wrote no summary.json"

@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "core/convex_polygon.h"
+#include "engine/convex_polygon.h"
 #include "hunt/rng.h"
 
 namespace hunt::physics {

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "apps/test_helpers.h"
+#include "test_helpers.h"
 #include "render/image.h"
 #include "render/png_writer.h"
 

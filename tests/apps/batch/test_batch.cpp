@@ -4,10 +4,10 @@
 #include <signal.h>
 #include <sys/wait.h>
 
-#include "apps/batch.h"
-#include "apps/batch_stats.h"
-#include "../test_helpers.h"
-#include "core/sweep_spec.h"
+#include "experiments/batch.h"
+#include "experiments/batch_stats.h"
+#include "test_helpers.h"
+#include "io/sweep_spec.h"
 #include "hunt/world_loader.h"
 
 using namespace hunt_test;

@@ -1,11 +1,11 @@
-// Which sweep a batch directory holds (DIR/sweep.json, apps/sweep_identity.h): `--resume`
+// Which sweep a batch directory holds (DIR/sweep.json, experiments/sweep_identity.h): `--resume`
 // and `hunt figures` refuse another sweep's results, `--merge` refuses shards of different
 // sweeps and an incomplete shard set, and one directory has one writer at a time.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 
-#include "../test_helpers.h"
+#include "test_helpers.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 #include <signal.h>
 #include <sys/wait.h>
 
-#include "../test_helpers.h"
-#include "apps/batch.h"
+#include "test_helpers.h"
+#include "experiments/batch.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

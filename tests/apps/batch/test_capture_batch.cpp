@@ -1,4 +1,4 @@
-// hunt batch and the `capture` block (sim/capture_block.h): `record:` takes capture.*
+// hunt batch and the `capture` block (engine/capture_block.h): `record:` takes capture.*
 // facts for a hunting world whether or not it names a narrative, the columns hold each
 // episode's summary.json facts (empty without a capture), a goal-seeking DDR world or an
 // unknown key is a located error, and the shipped Fig. 7 sweeps record them.
@@ -8,9 +8,9 @@
 
 #include <sstream>
 
-#include "apps/batch.h"
-#include "../test_helpers.h"
-#include "core/sweep_spec.h"
+#include "experiments/batch.h"
+#include "test_helpers.h"
+#include "io/sweep_spec.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

@@ -8,9 +8,9 @@
 
 #include <sstream>
 
-#include "apps/batch.h"
-#include "../test_helpers.h"
-#include "core/sweep_spec.h"
+#include "experiments/batch.h"
+#include "test_helpers.h"
+#include "io/sweep_spec.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

@@ -9,9 +9,9 @@
 #include <map>
 #include <set>
 
-#include "apps/batch.h"
-#include "../test_helpers.h"
-#include "core/sweep_spec.h"
+#include "experiments/batch.h"
+#include "test_helpers.h"
+#include "io/sweep_spec.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 

@@ -4,8 +4,8 @@
 
 #include <sstream>
 
-#include "apps/batch.h"
-#include "apps/test_helpers.h"
+#include "experiments/batch.h"
+#include "test_helpers.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;
@@ -76,7 +76,7 @@ TEST(RecordOptional, DryRunSaysWhichFactsMayBeEmpty) {
       << p.out;
 }
 
-// The command line's view of the rule core/sweep_spec.cpp enforces: exit 2, located, nothing
+// The command line's view of the rule io/sweep_spec.cpp enforces: exit 2, located, nothing
 // written, and results.csv never gets a second seed column.
 TEST(SweepSeeds, SweptSeedIsExit2AndWritesNothing) {
   TempDir d;

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "apps/test_helpers.h"
+#include "test_helpers.h"
 
 namespace hunt_test {
 

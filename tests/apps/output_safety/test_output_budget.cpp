@@ -1,4 +1,4 @@
-// The output budget (core/byte_budget.h, docs/output-safety.md): what one command writes
+// The output budget (output/byte_budget.h, docs/output-safety.md): what one command writes
 // together — trace, frames, video, world and summary; every trace of a `hunt batch --traces` —
 // stays within the output directory's free space or --max-bytes. A write past it stops the
 // command with exit 2 before it happens, and the earlier outputs are left whole; a run of more
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "apps/frames_recorder.h"
-#include "apps/test_helpers.h"
+#include "render/frames_recorder.h"
+#include "test_helpers.h"
 #include "apps/output_safety/output_safety_helpers.h"
 
 namespace fs = std::filesystem;

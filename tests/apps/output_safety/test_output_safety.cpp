@@ -13,17 +13,17 @@
 #include <string>
 #include <vector>
 
-#include "sim/atomic_file.h"
+#include "output/atomic_file.h"
 #include "apps/commands.h"
-#include "sim/episode.h"
-#include "apps/frames_recorder.h"
-#include "sim/output_lock.h"
-#include "sim/output_path.h"
-#include "apps/staged_dir.h"
-#include "sim/temp_names.h"
-#include "sim/trace_budget.h"
-#include "sim/trace_writer.h"
-#include "apps/test_helpers.h"
+#include "engine/run_episode.h"
+#include "render/frames_recorder.h"
+#include "output/output_lock.h"
+#include "output/output_path.h"
+#include "output/staged_dir.h"
+#include "output/temp_names.h"
+#include "recording/trace_budget.h"
+#include "recording/trace_writer.h"
+#include "test_helpers.h"
 #include "apps/output_safety/output_safety_helpers.h"
 
 namespace fs = std::filesystem;

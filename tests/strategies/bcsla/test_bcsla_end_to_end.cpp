@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "sim/episode.h"
-#include "apps/test_helpers.h"
-#include "core/simulation.h"
+#include "engine/run_episode.h"
+#include "test_helpers.h"
+#include "engine/simulation.h"
 
 namespace hunt {
 namespace {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "sim/episode.h"
-#include "apps/test_helpers.h"
+#include "engine/run_episode.h"
+#include "test_helpers.h"
 #include "hunt/rng.h"
 #include "strategies/catalog.h"
 #include "strategies/ddr/analysis.h"

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "core/simulation.h"
+#include "engine/simulation.h"
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
-#include "sim/episode.h"
+#include "engine/run_episode.h"
 #include "strategies/factory.h"
 
 namespace lilcs_test {

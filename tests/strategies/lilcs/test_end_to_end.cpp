@@ -7,9 +7,9 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "sim/episode.h"
+#include "engine/run_episode.h"
 #include "lilcs_test_support.h"
-#include "apps/test_helpers.h"
+#include "test_helpers.h"
 
 using namespace hunt;
 using lilcs_test::describe;

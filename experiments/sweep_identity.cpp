@@ -1,0 +1,182 @@
+#include "experiments/sweep_identity.h"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hunt/errors.h"
+#include "io/world_writer.h"
+#include "strategies/catalog.h"
+
+#ifndef HUNT_VERSION
+#error "HUNT_VERSION is set by CMakeLists.txt from project(hunt VERSION ...)"
+#endif
+
+namespace hunt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// FNV-1a over bytes (not words): the same value on every machine, whatever its byte order.
+class Fnv1a {
+ public:
+  void bytes(const std::string& s) {
+    for (const unsigned char c : s) {
+      h_ ^= c;
+      h_ *= 0x100000001b3ULL;
+    }
+  }
+  // Length-prefixed, so that "ab" + "c" and "a" + "bc" differ.
+  void field(const std::string& s) {
+    bytes(std::to_string(s.size()) + ":");
+    bytes(s);
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
+    return buf;
+  }
+
+ private:
+  uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+
+void add_axes(Fnv1a& h, const char* what, const std::vector<SweepAxis>& axes) {
+  h.field(what);
+  for (const auto& a : axes) {
+    h.field(a.key);
+    for (const auto& v : a.values) h.field(v.text);
+  }
+}
+
+// How each part's difference is said.
+std::string part_difference(const std::string& part, const SweepIdentity& now) {
+  if (part == "seeds") return "the seeds differ";
+  if (part == "grid") return "the grid or zip (keys or values) differs";
+  if (part == "set") return "`set:` differs";
+  if (part == "randomize") return "the randomize entries (the sweep's or the world's) differ";
+  if (part == "record") return "`record:` differs";
+  if (part == "world")
+    return "the resolved world of a grid point differs (" + (now.world.empty() ? "the world file" : now.world) +
+           ", or a file it names, changed)";
+  if (part == "columns") return "the results columns differ";
+  return "'" + part + "' differs";
+}
+
+}  // namespace
+
+size_t SweepIdentity::shard_episodes() const {
+  const auto n = static_cast<size_t>(shard_count), i = static_cast<size_t>(shard_index);
+  return episodes > i ? (episodes - i + n - 1) / n : 0;
+}
+
+SweepIdentity sweep_identity(const SweepSpec& s, const std::vector<WorldTemplate>& points,
+                             const std::string& header, int shard_index, int shard_count) {
+  SweepIdentity id;
+  id.version = HUNT_VERSION;
+  id.sweep = s.source;
+  id.world = s.world;
+  id.episodes = s.episode_count();
+  id.shard_index = shard_index;
+  id.shard_count = shard_count;
+  Fnv1a seeds, grid, set, randomize, record, world, columns;
+  for (const uint64_t seed : s.seeds) seeds.field(std::to_string(seed));
+  add_axes(grid, "zip", s.zip);
+  add_axes(grid, "grid", s.grid);
+  for (const auto& v : s.sets) set.field(v);
+  for (const auto& r : s.record) record.field(r.text);
+  columns.field(header);
+  for (const WorldTemplate& p : points) {
+    // What an episode of the point runs, minus the seed (the sweep's seeds replace it).
+    WorldSpec w = p.base();
+    w.seed = 0;
+    world.field(world_to_yaml(w, &strategy_catalog()));
+    randomize.field("point");
+    for (const auto& e : p.entries()) {
+      randomize.field(e.key);
+      randomize.field(e.text);
+    }
+  }
+  id.parts = {{"seeds", seeds.hex()},         {"grid", grid.hex()},     {"set", set.hex()},
+              {"randomize", randomize.hex()}, {"record", record.hex()}, {"world", world.hex()},
+              {"columns", columns.hex()}};
+  Fnv1a all;
+  all.field("hunt " + id.version);
+  for (const auto& [name, hash] : id.parts) all.field(name + "=" + hash);
+  id.fingerprint = all.hex();
+  return id;
+}
+
+std::string sweep_json(const SweepIdentity& id) {
+  nlohmann::ordered_json j;
+  j["fingerprint"] = id.fingerprint;
+  j["hunt_version"] = id.version;
+  j["sweep"] = id.sweep;
+  j["world"] = id.world;
+  nlohmann::ordered_json parts;
+  for (const auto& [name, hash] : id.parts) parts[name] = hash;
+  j["parts"] = parts;
+  j["episodes"] = id.episodes;
+  j["shard"] = id.shard();
+  j["shard_episodes"] = id.shard_episodes();
+  return j.dump(2) + "\n";
+}
+
+SweepIdentity read_sweep_json(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw UsageError(file.string() + ": cannot be read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  SweepIdentity id;
+  try {
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(ss.str());  // parts in file order
+    id.fingerprint = j.at("fingerprint").get<std::string>();
+    id.version = j.at("hunt_version").get<std::string>();
+    id.sweep = j.value("sweep", "");
+    id.world = j.value("world", "");
+    for (const auto& [name, hash] : j.at("parts").items()) id.parts.emplace_back(name, hash.get<std::string>());
+    id.episodes = j.at("episodes").get<size_t>();
+    const std::string shard = j.at("shard").get<std::string>();
+    const size_t slash = shard.find('/');
+    if (slash == std::string::npos) throw std::invalid_argument("shard");
+    id.shard_index = std::stoi(shard.substr(0, slash));
+    id.shard_count = std::stoi(shard.substr(slash + 1));
+    if (id.shard_count < 1 || id.shard_index < 0 || id.shard_index >= id.shard_count)
+      throw std::invalid_argument("shard");
+  } catch (const std::exception& e) {
+    throw UsageError(file.string() + ": not a sweep.json written by hunt batch (" + e.what() + ")");
+  }
+  return id;
+}
+
+std::string identity_difference(const SweepIdentity& old_id, const SweepIdentity& new_id) {
+  if (old_id.fingerprint == new_id.fingerprint) return "";
+  if (old_id.version != new_id.version)
+    return "hunt's version differs (" + old_id.version + " vs " + new_id.version + ")";
+  for (const auto& [name, hash] : new_id.parts)
+    for (const auto& [old_name, old_hash] : old_id.parts)
+      if (old_name == name && old_hash != hash) return part_difference(name, new_id);
+  return "the sweep differs";
+}
+
+void require_same_sweep(const fs::path& dir, const SweepIdentity& now) {
+  const fs::path file = dir / "sweep.json";
+  const std::string what_to_do = "; delete " + dir.string() + " or write elsewhere (--out)";
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw UsageError((dir / "results.csv").string() +
+                     " was written by a different sweep, or by a hunt from before sweep fingerprints: there is "
+                     "no sweep.json beside it to tell" + what_to_do);
+  const SweepIdentity old_id = read_sweep_json(file);
+  if (old_id.fingerprint != now.fingerprint)
+    throw UsageError(dir.string() + " holds the results of a different sweep: " +
+                     identity_difference(old_id, now) + " (fingerprint " + old_id.fingerprint + " there, " +
+                     now.fingerprint + " for " + now.sweep + ")" + what_to_do);
+  if (old_id.shard_index != now.shard_index || old_id.shard_count != now.shard_count)
+    throw UsageError(dir.string() + " holds shard " + old_id.shard() + " of this sweep, and this run is shard " +
+                     now.shard() + what_to_do);
+}
+
+}  // namespace hunt

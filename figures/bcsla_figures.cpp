@@ -1,0 +1,663 @@
+// BCSLA figures.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "experiments/batch.h"
+#include "figures/figure.h"
+#include "figures/figure_run.h"
+#include "figures/run_story.h"
+#include "hunt/sensing.h"
+#include "render/plot.h"
+#include "render/scene.h"
+#include "render/text.h"
+#include "strategies/bcsla/angular_matching.h"
+
+namespace hunt::figures {
+
+using render::Anchor;
+using render::Color;
+using render::DrawList;
+using render::Plot;
+using render::Stroke;
+using render::TextStyle;
+using render::VAlign;
+
+namespace {
+
+Vec2 on(const Vec2& c, double r, double a) { return {c.x() + r * std::cos(a), c.y() - r * std::sin(a)}; }
+
+// An arc (anticlockwise from a0 to a1) ending in an arrow head.
+void arc_arrow(DrawList& d, const Vec2& c, double r, double a0, double a1, const Stroke& s) {
+  std::vector<Vec2> pts;
+  const int n = 48;
+  for (int i = 0; i <= n; ++i) pts.push_back(on(c, r, a0 + (a1 - a0) * i / n));
+  const Vec2 tip = pts.back(), prev = pts[n - 3];
+  pts.resize(n - 2);
+  d.polyline(pts, s);
+  d.arrow(prev, tip, s, 12, 9);
+}
+
+// Fig. 3: the range sensor S_range — nine 40° sectors S_0..S_8 around the robot, numbered
+// anticlockwise from the reverse of the heading (S_4 faces forward).
+DrawList fig3(const Context&) {
+  DrawList d(720, 720);
+  const Vec2 c(360, 385);
+  const double R = 255, rr = 40, heading = kPi / 2;
+  const Color ink = Color::rgb(0x222222);
+  TextStyle title;
+  title.size = 20;
+  title.bold = true;
+  title.anchor = Anchor::Center;
+  title.valign = VAlign::Middle;
+  d.text({360, 34}, "Range sensor S_{range}: nine 40° sectors", title);
+
+  for (int t = 0; t < kSectors; ++t) {
+    const double a0 = heading + sector_lo(t), a1 = heading + sector_hi(t);
+    const Color fill = t == 4 ? Color::rgb(0xfdd9b5) : t % 2 ? Color::rgb(0xc6dbef) : Color::rgb(0xdeebf7);
+    d.wedge(c, rr + 6, R, a0, a1, fill, Stroke(Color::rgb(0x4f6d8f), 1.4));
+    TextStyle ts;
+    ts.size = 21;
+    ts.bold = true;
+    ts.anchor = Anchor::Center;
+    ts.valign = VAlign::Middle;
+    ts.color = ink;
+    d.text(on(c, 0.76 * R, (a0 + a1) / 2), "S_" + std::to_string(t), ts);
+  }
+  // 40° of the front sector.
+  const double f0 = heading + sector_lo(4), f1 = heading + sector_hi(4);
+  std::vector<Vec2> arc;
+  for (int i = 0; i <= 24; ++i) arc.push_back(on(c, 0.5 * R, f0 + (f1 - f0) * i / 24));
+  d.polyline(arc, Stroke(ink, 1.6));
+  TextStyle small;
+  small.size = 15;
+  small.anchor = Anchor::Center;
+  small.valign = VAlign::Middle;
+  small.color = ink;
+  d.text(on(c, 0.5 * R + 4, heading + 0.47), "40°", small);
+
+  // The reverse of the heading, where S_0 starts, and the numbering direction.
+  const double back = heading + kPi;
+  d.line(c, on(c, R + 40, back), Stroke(ink, 1.4, {7, 5}));
+  TextStyle lab = small;
+  lab.anchor = Anchor::Left;
+  lab.size = 14;
+  d.text(on(c, R + 28, back) + Vec2(10, 4), "reverse of the heading (−π): S_0 starts here", lab);
+  arc_arrow(d, c, R + 20, back + 0.12, back + 1.25, Stroke(Color::rgb(0xc0392b), 2.2));
+  TextStyle red = small;
+  red.color = Color::rgb(0xc0392b);
+  red.anchor = Anchor::Left;
+  d.text(on(c, R + 30, back + 1.0) + Vec2(6, 0), "anticlockwise", red);
+  // The sensing range, along the border of S_1 and S_2.
+  const double ar = heading + sector_hi(1) - 0.06;
+  d.arrow(on(c, 0.5 * (rr + R), ar), on(c, R, ar), Stroke(ink, 1.4), 10, 8);
+  d.arrow(on(c, 0.5 * (rr + R), ar), on(c, rr + 6, ar), Stroke(ink, 1.4), 10, 8);
+  d.text(on(c, R + 10, ar), "s_{max}", lab);
+
+  // The robot with its heading.
+  d.circle(c, rr, Color::rgb(0xff7f0e), Stroke(ink, 2.0));
+  d.arrow(c, on(c, rr + 56, heading), Stroke(ink, 3.0), 16, 13);
+  TextStyle hs = small;
+  hs.anchor = Anchor::Left;
+  d.text(on(c, rr + 50, heading) + Vec2(10, 0), "heading", hs);
+  TextStyle id = small;
+  id.bold = true;
+  id.size = 16;
+  d.text(c + Vec2(0, 14), "R_i", id);
+  return d;
+}
+
+// Fig. 2: leader adjustment. Five robots approach the evader from one side (anticlockwise
+// 1, 3, 2, 5, 4); angular matching AM(R_i, r_s) with robot 1 as the leader sends robots to
+// the × points — the far ones cross the group — while robot 2 (the middle one) as the leader
+// gives the + points and an orderly motion. The assignments are computed by the strategy's
+// own angular_matching.
+DrawList fig2(const Context&) {
+  const std::vector<int> ids = {1, 3, 2, 5, 4};
+  const double rho = 3.0, r_s = 2.0;
+  std::vector<bcsla::Member> team;
+  for (size_t k = 0; k < ids.size(); ++k) {
+    const double a = deg2rad(30.0 * static_cast<double>(k));
+    team.push_back({ids[k], Vec2(rho * std::cos(a), rho * std::sin(a))});
+  }
+  const Vec2 c_T = Vec2::Zero();
+  struct Panel {
+    size_t leader;
+    render::Marker mark;
+    Color color;
+    bool letters;
+  };
+  const std::vector<Panel> panels = {{0, render::Marker::Cross, Color::rgb(0xc0392b), false},
+                                     {2, render::Marker::Plus, Color::rgb(0x1f6fb4), true}};
+  DrawList d(1200, 640);
+  TextStyle title;
+  title.size = 18;
+  title.bold = true;
+  title.anchor = Anchor::Center;
+  d.text({600, 30}, "Leader adjustment: angular matching AM(R_i, r_s) with five robots", title);
+  for (size_t q = 0; q < panels.size(); ++q) {
+    const Panel& pn = panels[q];
+    const bcsla::Matching m = bcsla::angular_matching(team, pn.leader, c_T, r_s);
+    const double dlm = bcsla::max_displacement(team, m);
+    Plot p;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "ID %d as the leader (%s): largest move %.2f m", team[pn.leader].id,
+                  pn.letters ? "+" : "×", dlm);
+    p.title = buf;
+    p.xlabel = "x (m)";
+    p.ylabel = "y (m)";
+    p.equal_aspect = true;
+    p.xlim = std::make_pair(-3.8, 3.8);
+    p.ylim = std::make_pair(-3.8, 3.8);
+    p.legend = render::LegendPos::BottomLeft;
+    render::Series circle;
+    circle.label = "besieging circle r_s";
+    circle.color = Color::rgb(0x7f7f7f);
+    circle.dash = {7, 5};
+    circle.width = 1.4;
+    for (int i = 0; i <= 120; ++i)
+      circle.points.emplace_back(r_s * std::cos(2 * kPi * i / 120), r_s * std::sin(2 * kPi * i / 120));
+    p.add(circle);
+    render::Series robots;
+    robots.label = "robots";
+    robots.color = render::state_color("surround");
+    robots.width = 0;
+    robots.marker = render::Marker::Circle;
+    robots.marker_size = 9;
+    render::Series marks;
+    marks.label = pn.letters ? "+ : ideal points for leader 2" : "× : ideal points for leader 1";
+    marks.color = pn.color;
+    marks.width = 0;
+    marks.marker = pn.mark;
+    marks.marker_size = 13;
+    render::Series evader = robots;
+    evader.label = "evader T";
+    evader.color = render::kEvaderColor;
+    evader.points = {c_T};
+    for (size_t k = 0; k < team.size(); ++k) {
+      robots.points.push_back(team[k].p);
+      marks.points.push_back(m.ideal[k]);
+    }
+    p.extras.push_back([team, m, pn](DrawList& dl, const std::function<Vec2(const Vec2&)>& px) {
+      for (size_t k = 0; k < team.size(); ++k) {
+        const Vec2 a = px(team[k].p), b = px(m.ideal[k]);
+        const Vec2 u = (b - a).normalized();
+        dl.arrow(a + 7 * u, b - 8 * u, Stroke(pn.color.mix(render::colors::white, 0.25f), 1.6), 10, 8);
+      }
+      TextStyle ts;
+      ts.size = 14;
+      ts.bold = true;
+      ts.anchor = Anchor::Center;
+      ts.valign = VAlign::Middle;
+      for (size_t k = 0; k < team.size(); ++k) {
+        const Vec2 out = team[k].p.normalized();
+        dl.text(px(team[k].p + 0.32 * out), std::to_string(team[k].id), ts);
+      }
+      TextStyle ms = ts;
+      ms.color = pn.color;
+      ms.size = 13;
+      for (size_t k = 0; k < team.size(); ++k) {
+        // The paper's names: × points numbered by the robot heading there, + points a..e by n.
+        const std::string name = pn.letters ? std::string(1, static_cast<char>('a' + m.slot[k]))
+                                            : std::to_string(team[k].id);
+        dl.text(px(m.ideal[k] * 0.8), name, ms);
+      }
+    });
+    p.add(marks);
+    p.add(robots);
+    p.add(evader);
+    p.draw(d, {600.0 * static_cast<double>(q), 50, 600.0 * static_cast<double>(q + 1), 640});
+  }
+  return d;
+}
+
+// Figs. 5a–d: selected images of Simulation 1 (worlds/bcsla_sim1.yaml). The paper shows the
+// start, the evader first seen, the team re-adjusting after robot 4 fails during the pursuit,
+// and the capture. Here the moments come from the run itself — the start, 20 steps after the
+// first failure, the first sighting (the summary's first_seen_at) and the last step — in step
+// order, whatever order the run has them in; the captions tell what the run does there.
+enum class Sim1Moment { Start, Failed, Seen, Catch, Middle, End };
+
+struct Sim1Panel {
+  Sim1Moment moment;
+  int step;
+};
+
+const FigureRun& sim1_run(const Context& ctx) { return shipped_run(ctx, "bcsla_sim1.yaml"); }
+
+std::vector<Sim1Panel> sim1_panels(const FigureRun& run) {
+  const int last = last_recorded_step(run);
+  std::vector<Sim1Panel> p = {{Sim1Moment::Start, 0}};
+  if (const auto f = first_failure(run)) p.push_back({Sim1Moment::Failed, std::min(last, f->second + 20)});
+  if (const auto seen = run.result.fact("first_seen_at")) p.push_back({Sim1Moment::Seen, static_cast<int>(*seen)});
+  p.push_back({Sim1Moment::End, last});
+  // Four panels: the first catch, else steps halfway between the others, when moments are missing.
+  if (p.size() < 4)
+    if (const auto c = run.result.fact("first_catch_at")) p.push_back({Sim1Moment::Catch, static_cast<int>(*c)});
+  std::stable_sort(p.begin(), p.end(), [](const Sim1Panel& a, const Sim1Panel& b) { return a.step < b.step; });
+  while (p.size() < 4) {
+    size_t gap = 0;
+    for (size_t i = 1; i < p.size(); ++i)
+      if (p[i].step - p[i - 1].step > p[gap + 1].step - p[gap].step) gap = i - 1;
+    p.insert(p.begin() + static_cast<long>(gap) + 1, {Sim1Moment::Middle, (p[gap].step + p[gap + 1].step) / 2});
+  }
+  p.resize(4);
+  return p;
+}
+
+// "lower left", "upper right", "centre", ...: where a point lies in the arena, by thirds.
+std::string place(const Vec2& q, const Bounds& b) {
+  auto third = [](double v, double lo, double hi) {
+    const double f = (v - lo) / std::max(1e-9, hi - lo);
+    return f < 1.0 / 3 ? 0 : f > 2.0 / 3 ? 2 : 1;
+  };
+  const int x = third(q.x(), b.xmin, b.xmax), y = third(q.y(), b.ymin, b.ymax);
+  const char* const ys[] = {"lower", "middle", "upper"};
+  const char* const xs[] = {"left", "centre", "right"};
+  if (x == 1 && y == 1) return "centre";
+  if (y == 1) return std::string("middle ") + xs[x];
+  if (x == 1) return std::string(ys[y]) + " middle";
+  return std::string(ys[y]) + " " + xs[x];
+}
+
+// The robots not failed at `step` (indices).
+std::vector<int> working_at(const FigureRun& run, int step) {
+  std::vector<int> out;
+  const auto& f = run.at_step(step).frame;
+  for (size_t i = 0; i < run.spec.robots.size(); ++i)
+    if (!f.agents.at(i).failed) out.push_back(static_cast<int>(i));
+  return out;
+}
+
+// The failed robot and step of the Failed panel, and whether the others were on T then.
+struct Sim1Failure {
+  int robot = 0, id = 0, step = 0;
+  bool pursuit = false;  // a working robot was surrounding or catching at the failure
+};
+
+Sim1Failure sim1_failure(const FigureRun& run) {
+  Sim1Failure f;
+  const auto ff = first_failure(run);
+  if (!ff) return f;
+  f.robot = ff->first;
+  f.id = run.spec.robots[ff->first].id;
+  f.step = ff->second;
+  const auto& fr = run.at_step(f.step).frame;
+  for (int i : working_at(run, f.step)) f.pursuit = f.pursuit || on_target(fr.agents[i].state);
+  return f;
+}
+
+// The panel's title above the scene.
+std::string sim1_title(const FigureRun& run, const Sim1Panel& p) {
+  switch (p.moment) {
+    case Sim1Moment::Start: return "initial positions";
+    case Sim1Moment::Failed: {
+      const Sim1Failure f = sim1_failure(run);
+      return "robot " + std::to_string(f.id) + " has failed" +
+             (f.pursuit ? ", the others re-adjust" : ", the team still searches");
+    }
+    case Sim1Moment::Seen: return "T is seen for the first time";
+    case Sim1Moment::Catch: return "the circle shrinks to r_c";
+    case Sim1Moment::Middle: return "the hunt";
+    case Sim1Moment::End: return run.result.capture_step ? "T is captured" : "the run ends";
+  }
+  return "";
+}
+
+// The caption after "BCSLA paper, Fig. 5(x): ", from the run.
+std::string sim1_caption(const FigureRun& run, size_t index) {
+  const auto panels = sim1_panels(run);
+  const Sim1Panel& p = panels.at(index);
+  const int prev = index > 0 ? panels[index - 1].step : 0;
+  const int n = static_cast<int>(run.spec.robots.size());
+  std::string c = "Simulation 1 (worlds/bcsla_sim1.yaml) at step " + std::to_string(p.step) + " — ";
+  const std::optional<double> seen = run.result.fact("first_seen_at");
+  switch (p.moment) {
+    case Sim1Moment::Start: {
+      Vec2 centre = Vec2::Zero();
+      for (const auto& r : run.spec.robots) centre += r.pose.p;
+      centre /= static_cast<double>(std::max(1, n));
+      double spread = 0;
+      for (const auto& r : run.spec.robots) spread = std::max(spread, (r.pose.p - centre).norm());
+      c += "the start: the " + number_word(n) + " robots start " + (spread < 2.0 ? "grouped" : "spread out");
+      if (run.spec.bounds)
+        c += " in the " + place(centre, *run.spec.bounds) + " of the arena, the evader T in the " +
+             place(run.spec.evader.pose.p, *run.spec.bounds);
+      c += "; then " + story(run, 1, 1) + " (the dispersion search)";
+      break;
+    }
+    case Sim1Moment::Failed: {
+      const Sim1Failure f = sim1_failure(run);
+      std::vector<int> others;
+      for (int i : working_at(run, f.step)) others.push_back(i);
+      c += "robot " + std::to_string(f.id) + " fails at step " + std::to_string(f.step) +
+           " and stops where it is (grey, an obstacle to the others from then on)";
+      if (f.pursuit) {
+        c += ", during the pursuit: " + story(run, prev + 1, p.step, others) + " — the others re-adjust on a " +
+             number_word(static_cast<int>(others.size())) + "-point circle (N " + std::to_string(n) + " → " +
+             std::to_string(others.size()) + ")";
+      } else {
+        c += " while the team is still searching: " + states_at(run, f.step, others);
+        c += seen ? "; T is first seen only at step " + std::to_string(static_cast<int>(*seen))
+                  : "; T is never seen in this run";
+        c += ". The paper narrates this failure during the pursuit, the others re-adjusting on a " +
+             number_word(n - 1) + "-point circle; in this run it comes before any robot has seen T";
+      }
+      break;
+    }
+    case Sim1Moment::Seen: {
+      c += "T is seen for the first time (first_seen_at): " + story(run, prev + 1, p.step, working_at(run, prev));
+      const auto& f = run.at_step(p.step).frame;
+      bool surround = false;
+      for (int i : working_at(run, p.step)) surround = surround || f.agents[i].state == "surround";
+      if (surround)
+        c += "; the team leaves the dispersion search for the besieging circle r_s around T (× the ideal positions on it)" +
+             (f.leader ? ", robot " + std::to_string(f.leader) + " its leader (gold ring)" : std::string());
+      break;
+    }
+    case Sim1Moment::Catch:
+    case Sim1Moment::Middle:
+      c += story(run, prev + 1, p.step, working_at(run, prev));
+      break;
+    case Sim1Moment::End: {
+      const std::string s = story(run, prev + 1, p.step, working_at(run, prev));
+      c += (s.empty() ? "" : s + "; ") + ending_text(run);
+      if (run.result.capture_step) c += ": the circle has shrunk to r_c and T has no feasible direction left";
+      break;
+    }
+  }
+  return c + ". Trails, ideal positions, the leader's ring and the strategy's circles are drawn.";
+}
+
+DrawList fig5(const Context& ctx, size_t index) {
+  const FigureRun& run = sim1_run(ctx);
+  const Sim1Panel p = sim1_panels(run).at(index);
+  render::Trails trails;
+  const FigureStep* shown = nullptr;
+  for (const auto& s : run.steps) {
+    if (s.frame.step > p.step) break;
+    trails.add(s.frame);
+    shown = &s;
+  }
+  render::SceneOptions opt;
+  opt.width = opt.height = 800;
+  opt.overlays.trails = true;
+  opt.overlays.circles = true;
+  opt.overlays.ideal = p.moment != Sim1Moment::Start;
+  opt.overlays.leader = true;
+  opt.title = "Simulation 1 (" + std::string(1, static_cast<char>('a' + index)) + "): " + sim1_title(run, p);
+  return render::draw_scene(run.spec, shown->frame, opt, &trails);
+}
+
+// Figs. 6a/6b: the two boundary-free environments of Simulation 2 — the shipped worlds'
+// obstacles, the robots grouped at the origin, the evader on the +x axis and the distance d
+// that Fig. 7 varies.
+DrawList environment(const Context& ctx, const std::string& file, const std::string& title) {
+  const WorldSpec spec = load_shipped_world(ctx, file);
+  Plot p;
+  p.title = title;
+  p.xlabel = "x (m)";
+  p.ylabel = "y (m)";
+  p.equal_aspect = true;
+  p.grid = false;
+  double lo = -26, hi = 26;
+  for (const auto& o : spec.obstacles) {
+    for (const auto& q : o.points) lo = std::min({lo, q.x() - 1, q.y() - 1}), hi = std::max({hi, q.x() + 1, q.y() + 1});
+    if (o.kind == Obstacle::Kind::Circle)
+      lo = std::min({lo, o.center.x() - o.radius - 1, o.center.y() - o.radius - 1}),
+      hi = std::max({hi, o.center.x() + o.radius + 1, o.center.y() + o.radius + 1});
+  }
+  p.xlim = std::make_pair(lo, hi);
+  p.ylim = std::make_pair(lo, hi);
+  p.legend = render::LegendPos::TopRight;
+  const Color robot = render::state_color("search"), obstacle = render::kObstacleColor;
+  render::Series rs;
+  rs.label = "robots (start)";
+  rs.color = robot;
+  rs.width = 0;
+  rs.marker = render::Marker::Circle;
+  p.add(rs);
+  render::Series es = rs;
+  es.label = "evader (start, d = 6)";
+  es.color = render::kEvaderColor;
+  p.add(es);
+  render::Series os = rs;
+  os.label = std::to_string(spec.obstacles.size()) + " obstacles";
+  os.color = obstacle;
+  os.marker = render::Marker::Square;
+  p.add(os);
+  Vec2 centre = Vec2::Zero();
+  for (const auto& a : spec.robots) centre += a.pose.p;
+  centre /= static_cast<double>(std::max<size_t>(1, spec.robots.size()));
+  p.extras.push_back([spec, centre, robot, obstacle](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+    const double s = (px({1, 0}) - px({0, 0})).norm();  // pixels per metre
+    const Stroke edge(obstacle.mix(render::colors::black, 0.4f), 0.8);
+    for (const auto& o : spec.obstacles) {
+      if (o.kind == Obstacle::Kind::Circle) {
+        d.circle(px(o.center), o.radius * s, obstacle, edge);
+      } else {
+        std::vector<Vec2> pts;
+        for (const auto& q : o.points) pts.push_back(px(q));
+        d.polygon(std::move(pts), obstacle, edge);
+      }
+    }
+    const Stroke ink(Color::rgb(0x222222), 0.8);
+    for (const auto& a : spec.robots) d.circle(px(a.pose.p), std::max(2.5, a.radius * s), robot, ink);
+    d.circle(px(spec.evader.pose.p), std::max(2.5, spec.evader.radius * s), render::kEvaderColor, ink);
+    // d: from the group's centre to the evader, drawn just below the axis.
+    const Vec2 a = px(centre), b = px(spec.evader.pose.p);
+    const Vec2 off(0, 14);
+    const Stroke dim(Color::rgb(0x222222), 1.3);
+    d.line(a + Vec2(0, 6), a + off + Vec2(0, 5), dim);
+    d.line(b + Vec2(0, 6), b + off + Vec2(0, 5), dim);
+    const Vec2 m = (a + b) / 2 + off;
+    d.arrow(m, a + off, dim, 7, 6);
+    d.arrow(m, b + off, dim, 7, 6);
+    TextStyle ts;
+    ts.size = 14;
+    ts.bold = true;
+    ts.anchor = Anchor::Center;
+    ts.valign = VAlign::Top;
+    d.text(m + Vec2(0, 4), "d", ts);
+  });
+  return render::plot_figure(p, 760, 760);
+}
+
+// One grid point of a Fig. 7 sweep's aggregate.csv.
+struct Fig7Point {
+  double d = 0;
+  long runs = 0, captured = 0;
+  // Kaplan–Meier median steps to capture (timeouts censored) and its 95% interval; NaN
+  // where the curve or the band does not come down to 1/2 within the runs.
+  double km = std::numeric_limits<double>::quiet_NaN();
+  double km_lo = std::numeric_limits<double>::quiet_NaN(), km_hi = km_lo;
+  double rate = 0, lo = 0, hi = 0;  // capture rate, Wilson 95%
+};
+
+double number_or_nan(const std::string& f) {
+  return f.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(f);
+}
+
+// aggregate.csv → approach → points by d (the evader's x; the robots start at the origin).
+std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw std::runtime_error(csv.string() + ": cannot be read");
+  const std::vector<std::string> head = csv_split(line);
+  auto col = [&](const std::string& name) {
+    for (size_t i = 0; i < head.size(); ++i)
+      if (head[i] == name) return i;
+    throw std::runtime_error(csv.string() + ": no column '" + name + "' (not a Fig. 7 sweep?)");
+  };
+  const size_t c_team = col("team.strategy"), c_d = col("evader.pose[0]"), c_runs = col("runs"),
+               c_cap = col("captured"), c_km = col("km_median_steps"),
+               c_km_lo = col("km_median_ci95_low"), c_km_hi = col("km_median_ci95_high"),
+               c_rate = col("capture_rate"), c_lo = col("capture_ci95_low"), c_hi = col("capture_ci95_high");
+  std::map<std::string, std::vector<Fig7Point>> out;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = csv_split(line);
+    if (f.size() != head.size()) throw std::runtime_error(csv.string() + ": malformed row: " + line);
+    Fig7Point p;
+    p.d = std::stod(f[c_d]);
+    p.runs = std::stol(f[c_runs]);
+    p.captured = std::stol(f[c_cap]);
+    p.km = number_or_nan(f[c_km]);
+    p.km_lo = number_or_nan(f[c_km_lo]);
+    p.km_hi = number_or_nan(f[c_km_hi]);
+    p.rate = std::stod(f[c_rate]);
+    p.lo = std::stod(f[c_lo]);
+    p.hi = std::stod(f[c_hi]);
+    out[f[c_team]].push_back(p);
+  }
+  for (auto& [team, pts] : out)
+    std::sort(pts.begin(), pts.end(), [](const Fig7Point& a, const Fig7Point& b) { return a.d < b.d; });
+  return out;
+}
+
+// An error bar at x from a to b (pixels); an open end (the interval not closed within the
+// runs) is drawn as an arrowhead at the top of the axes instead of a cap.
+void error_bar(DrawList& d, const Vec2& a, const Vec2& b, bool open_top, const Color& c) {
+  const Stroke st(c, 1.4);
+  d.line(a, b, st);
+  d.line(a - Vec2(4, 0), a + Vec2(4, 0), st);
+  if (open_top) {
+    d.line(b, b + Vec2(-4, 6), st);
+    d.line(b, b + Vec2(4, 6), st);
+  } else {
+    d.line(b - Vec2(4, 0), b + Vec2(4, 0), st);
+  }
+}
+
+// Figs. 7a/7b: the paper's quantity, steps to capture against the initial distance d, for
+// the four approaches, with failures kept: the Kaplan–Meier median (a timeout is censored at
+// its steps) with its 95% interval, and captures/runs written at every point (at the foot of
+// the axes where the median is not reached); below, the capture rate with its Wilson 95%
+// interval. All from the sweep's aggregate.csv.
+DrawList fig7(const Context& ctx, const std::string& stem, const std::string& env) {
+  const auto data = read_fig7(sweep_aggregate(ctx, stem));
+  const std::vector<std::pair<std::string, std::string>> approaches = {
+      {"bcsla", "BCSLA"}, {"bcslf", "BCSLF"}, {"dsla", "DSLA"}, {"dslf", "DSLF"}};
+  const std::vector<render::Marker> markers = {render::Marker::Circle, render::Marker::Square,
+                                               render::Marker::Triangle, render::Marker::Diamond};
+  double dmin = 1e300, dmax = -1e300, smax = 0;
+  long runs = 0;
+  for (const auto& [team, pts] : data)
+    for (const auto& p : pts) {
+      dmin = std::min(dmin, p.d), dmax = std::max(dmax, p.d), runs = std::max(runs, p.runs);
+      for (double v : {p.km, p.km_hi})
+        if (!std::isnan(v)) smax = std::max(smax, v);
+    }
+  if (data.empty()) throw std::runtime_error(stem + ": the sweep has no results");
+  const double pad = std::max(0.5, 0.06 * (dmax - dmin));
+  const double top = smax > 0 ? smax * 1.35 : 1.0;  // room for the legend
+  Plot steps, rate;
+  steps.title = "Fig. 7(" + std::string(stem.back() == '1' ? "a" : "b") + "): " + env +
+                " — steps to capture vs d (n = " + std::to_string(runs) + " seeds per point)";
+  steps.ylabel = "steps to capture (Kaplan–Meier median, 95% CI)";
+  steps.xlim = rate.xlim = std::make_pair(dmin - pad, dmax + pad);
+  steps.ylim = std::make_pair(0.0, top);
+  steps.legend = render::LegendPos::TopLeft;
+  rate.xlabel = "initial distance d (m)";
+  rate.ylabel = "capture rate (95% CI)";
+  rate.ylim = std::make_pair(-0.02, 1.05);
+  rate.legend = render::LegendPos::None;
+  for (size_t i = 0; i < approaches.size(); ++i) {
+    const auto it = data.find(approaches[i].first);
+    if (it == data.end()) continue;
+    render::Series s;
+    s.label = approaches[i].second;
+    s.color = render::series_color(static_cast<int>(i));
+    s.marker = markers[i];
+    s.width = 2.0;
+    render::Series r = s;
+    r.label.clear();
+    const double dx = (static_cast<double>(i) - 1.5) * 0.2;  // side by side at each d
+    for (const auto& p : it->second) {
+      s.points.emplace_back(p.d + dx, p.km);  // NaN: median not reached, the line breaks
+      r.points.emplace_back(p.d + dx, p.rate);
+    }
+    steps.add(s);
+    rate.add(r);
+    steps.extras.push_back([pts = it->second, dx, i, top, c = s.color](
+                               DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+      TextStyle ts;
+      ts.size = 10;
+      ts.color = c;
+      ts.anchor = Anchor::Center;
+      ts.markup = false;
+      for (const auto& p : pts) {
+        const std::string cn = std::to_string(p.captured) + "/" + std::to_string(p.runs);
+        if (std::isnan(p.km)) {  // fewer than half captured: say so at the foot, staggered
+          d.text(px({p.d + dx, 0.0}) + Vec2(0, -6.0 - 11.0 * static_cast<double>(i)), cn, ts);
+          continue;
+        }
+        const bool open = std::isnan(p.km_hi);
+        const Vec2 a = px({p.d + dx, std::isnan(p.km_lo) ? p.km : p.km_lo});
+        const Vec2 b = px({p.d + dx, open ? top : p.km_hi});
+        error_bar(d, a, b, open, c);
+        // Above the marker for BCSLA and DSLA, below for the F variants, so neighbours part.
+        d.text(px({p.d + dx, p.km}) + Vec2(0, i % 2 == 0 ? -9.0 : 17.0), cn, ts);
+      }
+    });
+    rate.extras.push_back([pts = it->second, dx, c = s.color](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+      for (const auto& p : pts) error_bar(d, px({p.d + dx, p.lo}), px({p.d + dx, p.hi}), false, c);
+    });
+  }
+  DrawList d(900, 900);
+  steps.draw(d, {0, 0, 900, 560});
+  rate.draw(d, {0, 560, 900, 900});
+  return d;
+}
+
+}  // namespace
+
+void add_bcsla_figures(Registry& r) {
+  r.add({"bcsla-fig2",
+         "BCSLA paper, Fig. 2: leader adjustment — five robots approach the evader T from one side; "
+         "with ID 1 as the leader, angular matching sends them to the × points and the far robots "
+         "cross the group; with ID 2 (the middle robot) as the leader they take the + points a…e "
+         "in order and every move is shorter.",
+         fig2});
+  r.add({"bcsla-fig3",
+         "BCSLA paper, Fig. 3: the range sensor S_{range} — nine 40° sectors S_0…S_8 around the robot, "
+         "numbered anticlockwise from the reverse of its heading; S_4 faces forward.",
+         fig3});
+  for (size_t i = 0; i < 4; ++i) {
+    const std::string letter(1, static_cast<char>('a' + i));
+    r.add({"bcsla-fig5" + letter,
+           {"BCSLA paper, Fig. 5(" + letter + "): ", [i](const Context& c) { return sim1_caption(sim1_run(c), i); }},
+           [i](const Context& c) { return fig5(c, i); }});
+  }
+  r.add({"bcsla-fig6a",
+         "BCSLA paper, Fig. 6(a): Simulation 2, environment 1 (worlds/bcsla_sim2_env1.yaml) — no "
+         "boundary, sparse clutter; four robots grouped at the origin and the evader at distance d "
+         "on the +x axis (Fig. 7a varies d).",
+         [](const Context& c) {
+           return environment(c, "bcsla_sim2_env1.yaml", "Simulation 2, environment 1: sparse clutter");
+         }});
+  r.add({"bcsla-fig6b",
+         "BCSLA paper, Fig. 6(b): Simulation 2, environment 2 (worlds/bcsla_sim2_env2.yaml) — no "
+         "boundary, dense clutter; the same start, the evader at distance d (Fig. 7b varies d).",
+         [](const Context& c) {
+           return environment(c, "bcsla_sim2_env2.yaml", "Simulation 2, environment 2: dense clutter");
+         }});
+  r.add({"bcsla-fig7a",
+         "BCSLA paper, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
+         "for BCSLA, BCSLF, DSLA and DSLF, from sweeps/bcsla_fig7_env1.yaml (the evader's initial "
+         "heading drawn per seed): the Kaplan–Meier median steps to capture, a timeout counted as "
+         "censored at max_steps, with its 95% interval (an arrow: the interval stays open within the "
+         "runs); captures/runs written at every point, at the foot of the axes where fewer than half "
+         "capture and the median is not reached. Below, each approach's capture rate with its "
+         "Wilson 95% interval.",
+         [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
+         {"bcsla_fig7_env1"}});
+  r.add({"bcsla-fig7b",
+         "BCSLA paper, Fig. 7(b): the same for environment 2 (dense clutter, sweeps/bcsla_fig7_env2.yaml).",
+         [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); },
+         {"bcsla_fig7_env2"}});
+}
+
+}  // namespace hunt::figures

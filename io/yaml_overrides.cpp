@@ -1,0 +1,97 @@
+#include "io/yaml_overrides.h"
+
+#include <cctype>
+#include <charconv>
+
+#include "hunt/errors.h"
+
+namespace hunt {
+
+namespace {
+
+const char* kind_name(const YAML::Node& n) {
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  if (n.IsScalar()) return "a single value";
+  return "nothing";
+}
+
+bool has_key(const YAML::Node& map, const std::string& key) {
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return true;
+  return false;
+}
+
+}  // namespace
+
+Override parse_override(const std::string& text) {
+  Override ov;
+  ov.text = text;
+  const std::string origin = ov.origin();
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw InputError(origin, 1, 1, text, "expected KEY=VALUE (e.g. team.params.r_s=2.5)");
+  const std::string key = text.substr(0, eq);
+  if (key.empty()) throw InputError(origin, 1, 1, "", "expected a key path before '='");
+  ov.steps = parse_key_path(key, origin, false);
+  ov.path = key_path_text(ov.steps);
+  ov.value_column = static_cast<int>(eq) + 2;
+  try {
+    ov.value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+    const int col = e.mark.is_null() ? ov.value_column
+                    : e.mark.line == 0 ? ov.value_column + e.mark.column
+                                       : e.mark.column + 1;
+    throw InputError(origin, line, col, ov.path, "VALUE is not valid YAML: " + e.msg);
+  }
+  return ov;
+}
+
+void apply_override(YAML::Node root, Override& ov) { apply_override_from(root, ov, 0, ""); }
+
+void apply_override_from(YAML::Node cur, Override& ov, size_t from, std::string path) {
+  const std::string origin = ov.origin();
+  for (size_t i = from; i < ov.steps.size(); ++i) {
+    const PathStep& step = ov.steps[i];
+    const bool last = i + 1 == ov.steps.size();
+    const std::string here = path.empty() ? "the top level" : "'" + path + "'";
+    if (step.is_index) {
+      const std::string next_path = key_path_index(path, step.index);
+      if (!cur.IsSequence())
+        throw InputError(origin, 1, step.column, next_path,
+                         here + " is " + kind_name(cur) + ", not a list");
+      if (step.index >= cur.size())
+        throw InputError(origin, 1, step.column, next_path,
+                         "index past the end: " + here + " has " + std::to_string(cur.size()) +
+                             " element" + (cur.size() == 1 ? "" : "s"));
+      if (last) {
+        cur[step.index] = ov.value;
+      } else {
+        YAML::Node next = cur[step.index];
+        cur.reset(next);
+      }
+      path = next_path;
+      continue;
+    }
+    const std::string next_path = key_path_join(path, step.key);
+    // A key with no value (`params:`) is an empty map waiting to be filled.
+    if (cur.IsNull()) cur = YAML::Node(YAML::NodeType::Map);
+    if (!cur.IsMap())
+      throw InputError(origin, 1, step.column, next_path,
+                       here + " is " + kind_name(cur) + ", not a map");
+    bool existed = has_key(cur, step.key);
+    if (last) {
+      cur[step.key] = ov.value;
+    } else {
+      if (!existed) cur[step.key] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[step.key];
+      if (next.IsNull()) existed = false;  // filled as a map by the next step
+      cur.reset(next);
+    }
+    if (!existed) ov.created.emplace_back(next_path, step.column);
+    path = next_path;
+  }
+}
+
+}  // namespace hunt

@@ -1,0 +1,69 @@
+#include "recording/run_outputs.h"
+
+#include "io/world_writer.h"
+#include "output/output_path.h"
+#include "output/temp_names.h"
+#include "recording/trace_budget.h"
+#include "hunt/errors.h"
+#include "strategies/catalog.h"
+
+namespace hunt {
+
+namespace {
+
+// The directory made (MadeDirs has noted what was missing), locked, and cleared of the
+// temporaries a killed run left (their processes are gone: we hold the lock).
+OutputLock make_and_lock(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw UsageError(dir.string() + ": cannot create the output directory" +
+                     (ec ? ": " + ec.message() : ""));
+  OutputLock lock = OutputLock::acquire(dir.string());
+  remove_stale_temps(lock);
+  return lock;
+}
+
+}  // namespace
+
+RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
+                       std::optional<uint64_t> max_bytes)
+    : dir_(dir),
+      budget_(output_budget(dir.string(), max_bytes)),
+      cols_(episode_columns(spec)),
+      // The trace's size is bounded before anything is made (recording/trace_budget.h).
+      trace_limit_(check_trace_fits(trace_size_bound(spec, cols_.team.size(), cols_.evader.size(), trace_sensors),
+                                    budget_.limit(), dir.string(), kMaxTraceBytes,
+                                    max_bytes && *max_bytes == budget_.limit())),
+      made_(dir),
+      lock_(make_and_lock(dir)),
+      trace_file_(output_child(dir, "trace.csv", "output").string()),
+      writer_(trace_file_, cols_.team, cols_.evader, trace_sensors) {
+  writer_.set_byte_limit(trace_limit_);
+  writer_.set_budget(&budget_);
+}
+
+void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) {
+  // The resolved world (every override, default and draw applied, no randomize block): what
+  // `hunt render DIR` reads, and a world that runs this episode again.
+  const std::string world = world_to_yaml(spec, &strategy_catalog());
+  world_.emplace(output_child(dir_, "world.yaml", "output").string());
+  budget_.take(world.size(), world_->path());
+  world_->write(world);
+  summary_.emplace(output_child(dir_, "summary.json", "output").string());
+  budget_.take(summary_json.size(), summary_->path());
+  summary_->write(summary_json);
+  trace_file_.finish();
+  world_->finish();
+  summary_->finish();
+}
+
+void RunOutputs::commit() {
+  // summary.json last: a directory with a new summary has the new trace and world beside it.
+  trace_file_.commit();
+  world_->commit();
+  summary_->commit();
+  made_.keep();
+}
+
+}  // namespace hunt

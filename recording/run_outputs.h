@@ -1,0 +1,53 @@
+// The outputs of one run in a directory (trace.csv, world.yaml, summary.json), as `hunt run`
+// and hunt::write_run make them: checked before anything exists (the trace's bound against the
+// budget), the missing directories made and taken away again on failure, the directory locked
+// (a second writer is refused) and cleared of a killed run's temporaries, every file written
+// whole before any replaces the earlier one, summary.json last. What else a run writes (frames,
+// the video) goes between finish() and commit(), charged to the same budget.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "output/byte_budget.h"
+#include "hunt/world_spec.h"
+#include "output/atomic_file.h"
+#include "engine/run_episode.h"
+#include "output/made_dirs.h"
+#include "output/output_lock.h"
+#include "recording/trace_writer.h"
+
+namespace hunt {
+
+class RunOutputs {
+ public:
+  // Throws UsageError (nothing made) for an unusable directory or a trace that cannot fit.
+  RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
+             std::optional<uint64_t> max_bytes);
+  RunOutputs(const RunOutputs&) = delete;
+  RunOutputs& operator=(const RunOutputs&) = delete;
+
+  TraceWriter& trace() { return writer_; }
+  ByteBudget& budget() { return budget_; }
+  const std::filesystem::path& dir() const { return dir_; }
+
+  // world.yaml (the resolved world) and summary.json, written aside, then every file flushed.
+  void finish(const WorldSpec& spec, const std::string& summary_json);
+  // Renames them into place, summary.json last, and keeps the directories made.
+  void commit();
+
+ private:
+  std::filesystem::path dir_;
+  ByteBudget budget_;
+  EpisodeColumns cols_;
+  uint64_t trace_limit_;
+  MadeDirs made_;
+  OutputLock lock_;
+  AtomicFile trace_file_;
+  TraceWriter writer_;
+  std::optional<AtomicFile> world_, summary_;
+};
+
+}  // namespace hunt
