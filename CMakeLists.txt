@@ -283,6 +283,9 @@ if(HUNT_BUILD_TESTS)
              --self-test --build ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(docs_examples PROPERTIES TIMEOUT 300 COST 40)
   endif()
+  # The main job's set-up installs none of the test rig (scripts/setup.sh's two lists, against
+  # the apt cache's dependency closure).
+  add_test(NAME setup_split COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/setup/setup_split_test.sh)
   # Every decision label the sources and docs cite is defined in docs/decisions.md, and no
   # comment cites the restated specifications; the _checker run proves each rule can fail.
   add_test(NAME decision_labels COMMAND /usr/bin/python3

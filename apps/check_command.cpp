@@ -22,7 +22,8 @@ std::string pose(const Pose& p) {
 std::string params(const Params& ps, StrategyInfo::Kind kind, const std::string& name) {
   const StrategyInfo* info = strategy_catalog().find(kind, name);
   std::string s;
-  for (const auto& [k, v] : ps) s += (s.empty() ? "" : ", ") + k + "=" + param_text(v, info ? info->param(k) : nullptr);
+  for (const auto& [k, v] : ps)
+    s += (s.empty() ? "" : ", ") + k + "=" + param_text(v, info ? info->param(k) : nullptr);
   return s.empty() ? "(none)" : s;
 }
 std::string agent(const AgentSpec& a) {
@@ -46,8 +47,7 @@ std::string describe_world(const WorldSpec& w) {
     o << "  narrative " << w.narrative << (n ? " (" + n->source + ")" : std::string())
       << ": every run is judged against it (summary.json `narrative`)\n";
   }
-  o << "  seed " << w.seed << ", max_steps " << w.max_steps << ", dt " << num(w.dt)
-    << ", sensor "
+  o << "  seed " << w.seed << ", max_steps " << w.max_steps << ", dt " << num(w.dt) << ", sensor "
     << (w.sensor_model == SensorModel::Exact
             ? std::string("exact (nearest surface point per sector)")
             : "rays (" + std::to_string(w.rays_per_sector) + " per sector)")
@@ -79,7 +79,8 @@ std::string describe_world(const WorldSpec& w) {
   o << "  team: " << w.team.name << " with " << w.robots.size() << " robots; "
     << params(w.team.params, StrategyInfo::Kind::Team, w.team.name) << "\n";
   for (const auto& r : w.robots) o << "    robot " << r.id << ": " << agent(r) << "\n";
-  o << "  evader: " << w.evader_strategy.name << "; " << params(w.evader_strategy.params, StrategyInfo::Kind::Evader, w.evader_strategy.name) << "\n";
+  o << "  evader: " << w.evader_strategy.name << "; "
+    << params(w.evader_strategy.params, StrategyInfo::Kind::Evader, w.evader_strategy.name) << "\n";
   o << "    " << agent(w.evader) << "\n";
   if (!w.randomize.empty()) {
     o << "  randomize: " << w.randomize.size() << " (drawn per seed by hunt run and hunt batch)\n";
@@ -89,7 +90,8 @@ std::string describe_world(const WorldSpec& w) {
   for (const auto& e : w.events) {
     o << "    tick " << e.at << ": ";
     if (e.kind == Event::Kind::TeleportEvader)
-      o << "teleport the evader to (" << num(e.position.x()) << ", " << num(e.position.y()) << ")\n";
+      o << "teleport the evader to (" << num(e.position.x()) << ", " << num(e.position.y())
+        << ")\n";
     else
       o << "robot " << e.robot << " fails\n";
   }

@@ -38,18 +38,20 @@ const CLI::Validator kSeedValidator(
 
 // --max-bytes SIZE (output/byte_budget.h): bytes with an optional K, M, G or T; stored in `to`.
 CLI::Option* add_max_bytes(CLI::App* c, std::optional<uint64_t>& to, const std::string& what) {
-  return c->add_option_function<std::string>(
-              "--max-bytes",
-              [&to](const std::string& s) {
-                try {
-                  to = parse_byte_size(s);
-                } catch (const std::invalid_argument& e) {
-                  throw CLI::ValidationError(e.what());
-                }
-              },
-              "At most SIZE bytes for " + what +
-                  " together (K, M, G, T: powers of 1024; default and at most: the output directory's free "
-                  "space); a write past it stops the command, exit 2, the earlier outputs kept")
+  return c
+      ->add_option_function<std::string>(
+          "--max-bytes",
+          [&to](const std::string& s) {
+            try {
+              to = parse_byte_size(s);
+            } catch (const std::invalid_argument& e) {
+              throw CLI::ValidationError(e.what());
+            }
+          },
+          "At most SIZE bytes for " + what +
+              " together (K, M, G, T: powers of 1024; default and at most: the output directory's "
+              "free "
+              "space); a write past it stops the command, exit 2, the earlier outputs kept")
       ->type_name("SIZE");
 }
 
@@ -62,12 +64,15 @@ struct EnvVar {
 
 const std::vector<EnvVar>& env_vars() {
   static const std::vector<EnvVar> vars = {
-      {"HUNT_WORLDS", "the shipped worlds' directory when --worlds is not given (tried before ./worlds)", {"figures"}},
+      {"HUNT_WORLDS",
+       "the shipped worlds' directory when --worlds is not given (tried before ./worlds)",
+       {"figures"}},
       {"HUNT_FONT_DIR",
        std::string("the directory of DejaVuSans.ttf, the font of text in pictures (default ") +
            render::builtin_font_dir() + ")",
        {"run", "render", "view", "figures"}},
-      {"HUNT_RENDER_STATS", "when set, print each OpenGL render's instance and draw counts per primitive kind on stderr",
+      {"HUNT_RENDER_STATS",
+       "when set, print each OpenGL render's instance and draw counts per primitive kind on stderr",
        {"run", "render", "figures"}},
       {"PATH", "where --video looks for ffmpeg", {"run", "render"}},
   };
@@ -78,7 +83,8 @@ const std::vector<EnvVar>& env_vars() {
 std::string env_footer(const std::string& command) {
   std::string f;
   for (const auto& v : env_vars()) {
-    const bool reads = command.empty() || std::find(v.commands.begin(), v.commands.end(), command) != v.commands.end();
+    const bool reads = command.empty() ||
+                       std::find(v.commands.begin(), v.commands.end(), command) != v.commands.end();
     if (!reads) continue;
     std::string line = "  " + v.name;
     line += std::string(line.size() < 21 ? 21 - line.size() : 1, ' ') + v.what;
@@ -100,9 +106,11 @@ int hunt_main(int argc, char** argv) {
   app.set_version_flag("--version", "hunt 0.1.0");
 
   RunOptions run;
-  auto* run_cmd = app.add_subcommand("run", "Run one episode; writes DIR/summary.json and DIR/trace.csv");
+  auto* run_cmd =
+      app.add_subcommand("run", "Run one episode; writes DIR/summary.json and DIR/trace.csv");
   run_cmd->add_option("world", run.world, "World file (YAML)")->required();
-  run_cmd->add_option("--seed", run.seed, "RNG seed (overrides the world's `seed`)")->check(kSeedValidator);
+  run_cmd->add_option("--seed", run.seed, "RNG seed (overrides the world's `seed`)")
+      ->check(kSeedValidator);
   run_cmd->add_option("--strategy", run.strategy, "Team strategy (overrides team.strategy)");
   run_cmd->add_option("--set", run.sets, "Override a key: --set team.params.r_s=2.5 (repeatable)")
       ->take_last()
@@ -123,7 +131,8 @@ int hunt_main(int argc, char** argv) {
                   "(default trails,leader)");
     c->add_flag("--video", f.video, "Also encode DIR/frames.mp4 (needs ffmpeg on PATH)");
   };
-  add_max_bytes(run_cmd, run.max_bytes, "this run's trace.csv, frames, video, world.yaml and summary.json");
+  add_max_bytes(run_cmd, run.max_bytes,
+                "this run's trace.csv, frames, video, world.yaml and summary.json");
   run_cmd->add_flag("--frames", run.frames.frames,
                     "Write DIR/frames/frame_NNNNNN.png (NNNNNN: the step) while the run goes");
   add_frame_options(run_cmd, run.frames);
@@ -143,24 +152,31 @@ int hunt_main(int argc, char** argv) {
   figures_cmd->add_option("--out", figures.out, "Output directory (default out/figures)");
   figures_cmd->add_option("--only", figures.only, "Only these figures: ID[,ID]...");
   figures_cmd->add_flag("--list", figures.list, "Print the figure ids and captions, write nothing");
-  figures_cmd->add_option("--worlds", figures.worlds,
-                          "Directory of the shipped worlds (default: ./worlds, or beside the binary)");
+  figures_cmd->add_option(
+      "--worlds", figures.worlds,
+      "Directory of the shipped worlds (default: ./worlds, or beside the binary)");
   figures_cmd->add_option("--sweeps", figures.sweeps,
                           "Directory of the shipped sweeps (default: sweeps/ beside the worlds)");
-  figures_cmd->add_option("--results", figures.results,
-                          "Sweep results for bcsla-fig7a/b, DIR/<sweep name>/ as `hunt batch SWEEP --out "
-                          "DIR/<sweep name>` writes them (default OUT/batch); missing episodes are run "
-                          "there first, resumably, saying so on stderr");
-  figures_cmd->add_option("-j,--jobs", figures.jobs, "Threads for sweep episodes still to run (default: all cores)")
+  figures_cmd->add_option(
+      "--results", figures.results,
+      "Sweep results for bcsla-fig7a/b, DIR/<sweep name>/ as `hunt batch SWEEP --out "
+      "DIR/<sweep name>` writes them (default OUT/batch); missing episodes are run "
+      "there first, resumably, saying so on stderr");
+  figures_cmd
+      ->add_option("-j,--jobs", figures.jobs,
+                   "Threads for sweep episodes still to run (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   figures_cmd->add_flag("-q,--quiet", figures.quiet, "No sweep progress on stderr");
 
   CheckOptions check;
-  auto* check_cmd = app.add_subcommand("check", "Validate a world file and print what it describes");
+  auto* check_cmd =
+      app.add_subcommand("check", "Validate a world file and print what it describes");
   check_cmd->add_option("world", check.world, "World file (YAML)")->required();
-  check_cmd->add_option("--seed", check.seed,
-                        "The world of this seed, its randomize entries drawn, as `hunt run --seed` runs it "
-                        "(without: the world as written, its entries listed)")
+  check_cmd
+      ->add_option(
+          "--seed", check.seed,
+          "The world of this seed, its randomize entries drawn, as `hunt run --seed` runs it "
+          "(without: the world as written, its entries listed)")
       ->check(kSeedValidator);
   check_cmd->add_option("--strategy", check.strategy, "Team strategy (overrides team.strategy)");
   check_cmd->add_option("--set", check.sets, "Override a key (repeatable)")
@@ -172,13 +188,17 @@ int hunt_main(int argc, char** argv) {
   auto* probe_cmd = app.add_subcommand(
       "probe", "Print every agent's nine sector readings at one step as CSV (writes nothing)");
   probe_cmd->add_option("world", probe.world, "World file (YAML)")->required();
-  probe_cmd->add_option("--seed", probe.seed, "RNG seed (overrides the world's `seed`)")->check(kSeedValidator);
+  probe_cmd->add_option("--seed", probe.seed, "RNG seed (overrides the world's `seed`)")
+      ->check(kSeedValidator);
   probe_cmd->add_option("--strategy", probe.strategy, "Team strategy (overrides team.strategy)");
-  probe_cmd->add_option("--set", probe.sets, "Override a key: --set robots[0].pose=[0,0,90] (repeatable)")
+  probe_cmd
+      ->add_option("--set", probe.sets,
+                   "Override a key: --set robots[0].pose=[0,0,90] (repeatable)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  probe_cmd->add_option("--step", probe.step,
-                        "Readings after K ticks of the world's strategies (default 0: the initial "
-                        "state; an episode that ends first gives its last step, with a note on stderr)");
+  probe_cmd->add_option(
+      "--step", probe.step,
+      "Readings after K ticks of the world's strategies (default 0: the initial "
+      "state; an episode that ends first gives its last step, with a note on stderr)");
   probe_cmd->footer(
       "Output (stdout), one row per agent, the robots by ascending id, then the evader:\n"
       "  agent,s0..s8,h0..h8,x,y,heading_deg,sees_evader\n"
@@ -194,7 +214,8 @@ int hunt_main(int argc, char** argv) {
       "batch", "Run many episodes from a sweep file in parallel; results.csv and aggregate.csv");
   batch_cmd->add_option("sweep", batch.sweep, "Sweep file (YAML)");
   batch_cmd->add_option("--out", batch.out, "Output directory (default: out/<sweep name>)");
-  batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
+  batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
   batch_cmd->add_option("--shard", shard, "Run only slice I of N disjoint slices: I/N, 0 <= I < N");
   batch_cmd->add_flag("--resume", batch.resume, "Skip the episodes already in DIR/results.csv");
   batch_cmd->add_flag("--quiet,-q", batch.quiet, "No progress output");
@@ -202,68 +223,93 @@ int hunt_main(int argc, char** argv) {
                       "Leave wall_seconds empty so results compare byte for byte");
   batch_cmd->add_flag("--dry-run", batch.dry_run,
                       "Validate every grid point and print the plan; run and write nothing");
-  batch_cmd->add_flag("--traces", batch.traces, "Also write DIR/traces/p<point>_s<seed>/ per episode");
+  batch_cmd->add_flag("--traces", batch.traces,
+                      "Also write DIR/traces/p<point>_s<seed>/ per episode");
   add_max_bytes(batch_cmd, batch.max_bytes, "the episodes' traces (--traces)");
-  batch_cmd->add_option("--merge", batch.merge, "Combine the results of shard directories into --out")
+  batch_cmd
+      ->add_option("--merge", batch.merge, "Combine the results of shard directories into --out")
       ->expected(1, -1);
-  batch_cmd->add_flag("--allow-partial", batch.allow_partial, "--merge: combine an incomplete set of shards");
+  batch_cmd->add_flag("--allow-partial", batch.allow_partial,
+                      "--merge: combine an incomplete set of shards");
 
   StatsOptions stats;
   auto* stats_cmd = app.add_subcommand(
-      "stats", "Censoring-aware and paired statistics of a batch: rewrites DIR/aggregate.csv from "
-               "DIR/results.csv; --paired writes DIR/paired.csv");
-  stats_cmd->add_option("dir", stats.dir, "Output directory of a `hunt batch` (or of --merge)")->required();
-  stats_cmd->add_option("--paired", stats.paired,
-                        "KEY=A,B: match the episodes of A and B on seed at every combination of the "
-                        "other swept keys, e.g. team.strategy=bcsla,dsla");
-  stats_cmd->add_option("--table", stats.table,
-                        "Also print the tables on stdout as Markdown: md (the grid points, then the paired "
-                        "table with --paired), md-paired (the paired table only) or md-facts (a row per "
-                        "recorded fact, a column per grid point or --by group: its mean over the runs)")
+      "stats",
+      "Censoring-aware and paired statistics of a batch: rewrites DIR/aggregate.csv from "
+      "DIR/results.csv; --paired writes DIR/paired.csv");
+  stats_cmd->add_option("dir", stats.dir, "Output directory of a `hunt batch` (or of --merge)")
+      ->required();
+  stats_cmd->add_option(
+      "--paired", stats.paired,
+      "KEY=A,B: match the episodes of A and B on seed at every combination of the "
+      "other swept keys, e.g. team.strategy=bcsla,dsla");
+  stats_cmd
+      ->add_option(
+          "--table", stats.table,
+          "Also print the tables on stdout as Markdown: md (the grid points, then the paired "
+          "table with --paired), md-paired (the paired table only) or md-facts (a row per "
+          "recorded fact, a column per grid point or --by group: its mean over the runs)")
       ->check(CLI::IsMember({"md", "md-paired", "md-facts"}));
-  stats_cmd->add_flag("--facts", stats.facts,
-                      "With --table: also each recorded fact's mean per row (over the runs that have it)");
-  stats_cmd->add_flag("--facts-max", stats.facts_max, "With --table: also each recorded fact's maximum per row");
-  stats_cmd->add_option("--digits", stats.digits, "Significant digits of the facts in the tables (default 4)")
+  stats_cmd->add_flag(
+      "--facts", stats.facts,
+      "With --table: also each recorded fact's mean per row (over the runs that have it)");
+  stats_cmd->add_flag("--facts-max", stats.facts_max,
+                      "With --table: also each recorded fact's maximum per row");
+  stats_cmd
+      ->add_option("--digits", stats.digits,
+                   "Significant digits of the facts in the tables (default 4)")
       ->check(CLI::Range(1, 17));
-  stats_cmd->add_option("--by", stats.by,
-                        "With --table: one row per combination of these swept keys (comma-separated), pooling "
-                        "every grid point that agrees on them (n = all their runs); aggregate.csv stays per point")
+  stats_cmd
+      ->add_option(
+          "--by", stats.by,
+          "With --table: one row per combination of these swept keys (comma-separated), pooling "
+          "every grid point that agrees on them (n = all their runs); aggregate.csv stays per "
+          "point")
       ->delimiter(',');
-  stats_cmd->add_flag("--quiet,-q", stats.quiet, "No closing note (collapse warnings are still printed)");
+  stats_cmd->add_flag("--quiet,-q", stats.quiet,
+                      "No closing note (collapse warnings are still printed)");
   stats_cmd->footer(
-      "Per grid point, n = runs (its episodes, one per seed); a success is captured or goal_reached,\n"
+      "Per grid point, n = runs (its episodes, one per seed); a success is captured or "
+      "goal_reached,\n"
       "every other outcome is censored at its steps (the run ended without a success by then).\n"
       "  distinct             different results.csv fingerprints among the n runs (empty without\n"
       "                       that column); fewer than n is warned about on stderr\n"
       "  km_median_steps      Kaplan-Meier median time to success over all n runs: the first step\n"
-      "                       where the estimated chance of no success yet is <= 0.5; empty if never\n"
+      "                       where the estimated chance of no success yet is <= 0.5; empty if "
+      "never\n"
       "  km_median_ci95_*     its 95% interval (Brookmeyer-Crowley; Greenwood variance, log-log\n"
       "                       scale); an empty bound is not reached within the data\n"
-      "  rmst_steps           restricted mean steps: the mean over all n runs, a censored run counted\n"
+      "  rmst_steps           restricted mean steps: the mean over all n runs, a censored run "
+      "counted\n"
       "                       at its steps (at most max_steps)\n"
       "paired.csv, per combination of the other keys, n = pairs (seeds run with both A and B):\n"
-      "  both_captured        pairs where both succeeded; median_diff_steps, a_faster, b_faster and\n"
+      "  both_captured        pairs where both succeeded; median_diff_steps, a_faster, b_faster "
+      "and\n"
       "                       ties are over these\n"
-      "  sign_p               exact two-sided sign test of a_faster against b_faster, ties dropped\n"
+      "  sign_p               exact two-sided sign test of a_faster against b_faster, ties "
+      "dropped\n"
       "                       (n = a_faster + b_faster)\n"
       "  a_only, b_only       pairs where only A (only B) succeeded\n"
-      "  mcnemar_p            exact McNemar test: two-sided binomial test of a_only against b_only\n"
+      "  mcnemar_p            exact McNemar test: two-sided binomial test of a_only against "
+      "b_only\n"
       "                       (n = a_only + b_only, the discordant pairs)\n"
       "A p-value is 1 when there is nothing to test.\n");
 
   ViewOptions view;
   auto* view_cmd = app.add_subcommand(
-      "view", "Write DIR/view.html: a self-contained page to step through a run in a browser "
-              "(or, on a batch directory, its aggregate table and plots, and its episodes' pages)");
-  view_cmd->add_option("dir", view.dir, "Output directory of a `hunt run` (or of a `hunt batch`)")->required();
+      "view",
+      "Write DIR/view.html: a self-contained page to step through a run in a browser "
+      "(or, on a batch directory, its aggregate table and plots, and its episodes' pages)");
+  view_cmd->add_option("dir", view.dir, "Output directory of a `hunt run` (or of a `hunt batch`)")
+      ->required();
   view_cmd->add_option("--out", view.out, "The page (default DIR/view.html)");
   view_cmd->add_option("--size", view.size, "Scene size WIDTHxHEIGHT in px (default 800x800)");
   view_cmd->add_option("--overlay", view.overlay,
                        "Overlays the page can toggle: trails,leader,ideal,sensors,rod | all | none "
                        "(default: all five, trails and leader on at first)");
-  view_cmd->add_option("--every", view.every,
-                       "Keep every K-th step and the last (default: every step, or fewer past 10000 steps)");
+  view_cmd->add_option(
+      "--every", view.every,
+      "Keep every K-th step and the last (default: every step, or fewer past 10000 steps)");
   view_cmd->add_flag("--no-episodes", view.no_episodes, "Batch: write only the batch page");
   view_cmd->add_flag("--quiet,-q", view.quiet, "Print nothing on success");
 
@@ -294,9 +340,12 @@ int hunt_main(int argc, char** argv) {
     if (*stats_cmd) return stats_command(stats, std::cout, std::cerr);
     if (*batch_cmd) {
       if (!shard.empty()) parse_shard(shard, batch.shard_index, batch.shard_count);
-      if (batch.merge.empty() && batch.sweep.empty()) throw UsageError("batch: a SWEEP file (or --merge DIR...) is required");
-      if (!batch.merge.empty() && !batch.sweep.empty()) throw UsageError("batch: --merge combines directories; give no SWEEP");
-      if (batch.max_bytes && !batch.traces) throw UsageError("batch: --max-bytes needs --traces (it bounds the traces)");
+      if (batch.merge.empty() && batch.sweep.empty())
+        throw UsageError("batch: a SWEEP file (or --merge DIR...) is required");
+      if (!batch.merge.empty() && !batch.sweep.empty())
+        throw UsageError("batch: --merge combines directories; give no SWEEP");
+      if (batch.max_bytes && !batch.traces)
+        throw UsageError("batch: --max-bytes needs --traces (it bounds the traces)");
       batch.progress_tty = ::isatty(2) != 0;
       return batch_command(batch);
     }

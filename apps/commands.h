@@ -37,8 +37,8 @@ struct ProbeOptions {
 };
 
 struct RenderOptions {
-  std::string dir;           // a `hunt run` output directory (trace.csv, world.yaml)
-  std::string out;           // frames directory (default DIR/frames)
+  std::string dir;  // a `hunt run` output directory (trace.csv, world.yaml)
+  std::string out;  // frames directory (default DIR/frames)
   FrameCliOptions frames;
   bool quiet = false;
   std::optional<uint64_t> max_bytes;  // --max-bytes
@@ -46,19 +46,20 @@ struct RenderOptions {
 
 struct FiguresOptions {
   std::string out = "out/figures";
-  std::string only;          // ID[,ID]...
+  std::string only;  // ID[,ID]...
   bool list = false;
-  std::string worlds;        // directory of the shipped worlds (default: found, see figures)
-  std::string sweeps;        // directory of the shipped sweeps (default: beside worlds/)
-  std::string results;       // sweep results (default: OUT/batch)
-  int jobs = 0;              // threads for sweeps still to run (0: all cores)
+  std::string worlds;   // directory of the shipped worlds (default: found, see figures)
+  std::string sweeps;   // directory of the shipped sweeps (default: beside worlds/)
+  std::string results;  // sweep results (default: OUT/batch)
+  int jobs = 0;         // threads for sweeps still to run (0: all cores)
   bool quiet = false;
 };
 
 struct CheckOptions {
   std::string world;
-  std::optional<uint64_t> seed;  // --seed: the world of that seed, drawn as `hunt run --seed` draws it
-  std::string strategy;          // --strategy: team.strategy, as `hunt run --strategy`
+  std::optional<uint64_t>
+      seed;              // --seed: the world of that seed, drawn as `hunt run --seed` draws it
+  std::string strategy;  // --strategy: team.strategy, as `hunt run --strategy`
   std::vector<std::string> sets;
   bool resolved = false;
 };
@@ -66,12 +67,13 @@ struct CheckOptions {
 // `hunt stats DIR`: aggregate.csv rewritten from DIR/results.csv, paired.csv, Markdown tables.
 struct StatsOptions {
   std::string dir;
-  std::string paired;  // --paired KEY=A,B
-  std::string table;   // --table md: the tables on stdout
+  std::string paired;      // --paired KEY=A,B
+  std::string table;       // --table md: the tables on stdout
   bool facts = false;      // --facts: the Markdown table also gives each recorded fact's mean
   bool facts_max = false;  // --facts-max: ... and its maximum
-  std::vector<std::string> by;  // --by K1,K2: Markdown rows pool the points that agree on these keys
-  int digits = 4;               // --digits: significant digits of the facts in the Markdown tables
+  std::vector<std::string>
+      by;          // --by K1,K2: Markdown rows pool the points that agree on these keys
+  int digits = 4;  // --digits: significant digits of the facts in the Markdown tables
   bool quiet = false;
 };
 

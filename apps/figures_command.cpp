@@ -48,11 +48,16 @@ fs::path find_worlds(const std::string& given) {
 std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
+    if (c == '&')
+      o += "&amp;";
+    else if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
   }
   return o;
 }
@@ -98,7 +103,8 @@ std::string index_html(const fs::path& out) {
   std::string h =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<title>hunt — reproduced figures</title>\n<style>\n"
-      "body{font-family:'DejaVu Sans',sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}\n"
+      "body{font-family:'DejaVu Sans',sans-serif;max-width:1100px;margin:2em auto;padding:0 "
+      "1em;color:#222}\n"
       "figure{margin:2.5em 0;border-top:1px solid #ddd;padding-top:1em}\n"
       "img{max-width:100%;height:auto;border:1px solid #eee}\n"
       "figcaption{margin-top:.5em;line-height:1.4}\ncode{font-size:1.05em}\n"
@@ -153,7 +159,8 @@ int figures_command(const FiguresOptions& o) {
   fs::path worlds_dir = ctx.worlds.lexically_normal();
   if (!worlds_dir.has_filename()) worlds_dir = worlds_dir.parent_path();  // "worlds/"
   ctx.sweeps = o.sweeps.empty() ? worlds_dir.parent_path() / "sweeps" : fs::path(o.sweeps);
-  if (!o.sweeps.empty() && !fs::is_directory(ctx.sweeps)) throw UsageError("--sweeps " + o.sweeps + ": not a directory");
+  if (!o.sweeps.empty() && !fs::is_directory(ctx.sweeps))
+    throw UsageError("--sweeps " + o.sweeps + ": not a directory");
   ctx.results = o.results.empty() ? out / "batch" : fs::path(o.results);
   ctx.jobs = o.jobs;
   ctx.quiet = o.quiet;
@@ -189,8 +196,10 @@ int figures_command(const FiguresOptions& o) {
     AtomicFile png_file(output_child(out, f->id + ".png", "figure id").string());
     png_file.write(reinterpret_cast<const char*>(png.data()), png.size());
     png_file.commit();
-    write_file_atomic(output_child(out, f->id + ".svg", "figure id").string(), render::to_svg(list));
-    std::cout << (out / (f->id + ".png")).string() << "  " << (out / (f->id + ".svg")).string() << "\n";
+    write_file_atomic(output_child(out, f->id + ".svg", "figure id").string(),
+                      render::to_svg(list));
+    std::cout << (out / (f->id + ".png")).string() << "  " << (out / (f->id + ".svg")).string()
+              << "\n";
   }
   write_file_atomic((out / "index.html").string(), index_html(out));
   std::cout << (out / "index.html").string() << "\n";

@@ -30,11 +30,16 @@ namespace {
 std::string hit_text(const SectorReading& r) {
   if (!r.hit) return "";
   switch (r.what) {
-    case HitKind::Robot: return "robot:" + std::to_string(r.id);
-    case HitKind::Evader: return "evader";
-    case HitKind::Obstacle: return "obstacle:" + std::to_string(r.id);
-    case HitKind::Wall: return "wall:" + std::to_string(r.id);
-    case HitKind::None: break;
+    case HitKind::Robot:
+      return "robot:" + std::to_string(r.id);
+    case HitKind::Evader:
+      return "evader";
+    case HitKind::Obstacle:
+      return "obstacle:" + std::to_string(r.id);
+    case HitKind::Wall:
+      return "wall:" + std::to_string(r.id);
+    case HitKind::None:
+      break;
   }
   return "";
 }

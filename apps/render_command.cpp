@@ -42,8 +42,9 @@ int render_command(const RenderOptions& o) {
   const FrameSettings settings = frame_settings(o.frames);
   render::default_font();  // a missing font: exit 2 before anything is written
   if (o.frames.video && !ffmpeg_available())
-    throw UsageError("--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
-                     "run without --video for the PNG frames only");
+    throw UsageError(
+        "--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
+        "run without --video for the PNG frames only");
 
   nlohmann::json summary;
   if (std::ifstream in(dir / "summary.json"); in) {
@@ -56,7 +57,8 @@ int render_command(const RenderOptions& o) {
   WorldSpec spec;
   if (fs::is_regular_file(dir / "world.yaml")) {
     spec = load_world_file((dir / "world.yaml").string(), {}, strategy_catalog());
-  } else if (summary.is_object() && summary.contains("world_file") && summary["world_file"].is_string()) {
+  } else if (summary.is_object() && summary.contains("world_file") &&
+             summary["world_file"].is_string()) {
     std::cerr << "hunt: warning: " << o.dir << " has no world.yaml; using "
               << summary["world_file"].get<std::string>()
               << " (overrides given to that run with --set are not known)\n";
@@ -86,9 +88,11 @@ int render_command(const RenderOptions& o) {
 
   fs::path frames_dir = o.out.empty() ? dir / "frames" : fs::path(o.out);
   // "f/" is f; "." and ".." are named by their absolute path (their parent holds the staging).
-  if (frames_dir.filename() == "." || frames_dir.filename() == ".." || frames_dir.filename().empty())
+  if (frames_dir.filename() == "." || frames_dir.filename() == ".." ||
+      frames_dir.filename().empty())
     frames_dir = fs::absolute(frames_dir).lexically_normal();
-  if (frames_dir.filename().empty() && frames_dir != frames_dir.root_path()) frames_dir = frames_dir.parent_path();
+  if (frames_dir.filename().empty() && frames_dir != frames_dir.root_path())
+    frames_dir = frames_dir.parent_path();
   // The frames' parent holds the staging directory and frames.mp4; it is locked, so a run or
   // another render writing there is refused (the default: DIR itself).
   fs::path parent = frames_dir.parent_path();
@@ -96,7 +100,8 @@ int render_command(const RenderOptions& o) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec || !fs::is_directory(parent))
-    throw UsageError("--out " + o.out + ": cannot create " + parent.string() + (ec ? ": " + ec.message() : ""));
+    throw UsageError("--out " + o.out + ": cannot create " + parent.string() +
+                     (ec ? ": " + ec.message() : ""));
   const OutputLock lock = OutputLock::acquire(parent.string());
   remove_stale_temps(lock);
 
@@ -115,7 +120,8 @@ int render_command(const RenderOptions& o) {
   pipeline.finish(outcome);
   std::unique_ptr<AtomicFile> video;
   if (o.frames.video) {
-    video = std::make_unique<AtomicFile>((parent / (frames_dir.filename().string() + ".mp4")).string());
+    video =
+        std::make_unique<AtomicFile>((parent / (frames_dir.filename().string() + ".mp4")).string());
     encode_video(stage.path(), *video, &budget);
   }
   stage.commit(kFrameFileRegex);

@@ -43,12 +43,14 @@ int run_command(const RunOptions& o) {
     frames = frame_settings(o.frames);
     render::default_font();  // a missing font: exit 2 before anything is written
     if (o.frames.video && !ffmpeg_available())
-      throw UsageError("--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
-                       "run without --video for the PNG frames only");
+      throw UsageError(
+          "--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
+          "run without --video for the PNG frames only");
   }
   const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
-  const std::filesystem::path out =
-      o.out.empty() ? output_child("out", spec.name, "the world's name") : std::filesystem::path(o.out);
+  const std::filesystem::path out = o.out.empty()
+                                        ? output_child("out", spec.name, "the world's name")
+                                        : std::filesystem::path(o.out);
   // The outputs together may take the free space of the directory (or of its nearest existing
   // parent) or --max-bytes, and a run whose trace cannot fit is refused before anything is made
   // (recording/run_outputs.h). So is a run of more frames than a directory should hold.
@@ -61,8 +63,8 @@ int run_command(const RunOptions& o) {
   std::unique_ptr<FramesRecorder> recorder;
   if (frames) {
     frames_stage = std::make_unique<StagedDir>(frames_dir.string());
-    recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(), &outputs.trace(),
-                                                &outputs.budget());
+    recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(),
+                                                &outputs.trace(), &outputs.budget());
   }
   Episode episode(spec);
   episode.parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs

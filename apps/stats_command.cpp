@@ -75,11 +75,14 @@ std::vector<Group> groups_of(const ResultsTable& t, const std::vector<std::strin
   std::map<std::vector<std::string>, size_t> index;
   for (const auto& e : t.episodes) {
     std::vector<std::string> key;
-    if (by.empty()) key = t.key_names.empty() ? std::vector<std::string>{std::to_string(e.point)} : e.keys;
+    if (by.empty())
+      key = t.key_names.empty() ? std::vector<std::string>{std::to_string(e.point)} : e.keys;
     else
       for (size_t a : at) key.push_back(e.keys[a]);
-    // Without --by a point is its own group (its keys may repeat in a zip); with it, first seen first.
-    const std::vector<std::string> id = by.empty() ? std::vector<std::string>{std::to_string(e.point)} : key;
+    // Without --by a point is its own group (its keys may repeat in a zip); with it, first seen
+    // first.
+    const std::vector<std::string> id =
+        by.empty() ? std::vector<std::string>{std::to_string(e.point)} : key;
     const auto [it, fresh] = index.emplace(id, out.size());
     if (fresh) out.push_back({key, {}});
     out[it->second].episodes.push_back(&e);
@@ -106,14 +109,20 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
   bool goal = false;
   for (const auto& e : t.episodes) goal = goal || e.outcome == "goal_reached";
   const std::string what = goal ? "goal reached" : "captured";
-  std::vector<std::string> numbers = {"n", what, std::string(goal ? "goal" : "capture") + " rate [95% CI]",
-                                      "KM median steps [95% CI]", "RMST steps", "distinct"};
+  std::vector<std::string> numbers = {"n",
+                                      what,
+                                      std::string(goal ? "goal" : "capture") + " rate [95% CI]",
+                                      "KM median steps [95% CI]",
+                                      "RMST steps",
+                                      "distinct"};
   for (const auto& f : t.fact_names) {
     if (o.facts) numbers.push_back("mean " + f);
     if (o.facts_max) numbers.push_back("max " + f);
   }
-  const std::vector<std::string> key_head =
-      !o.by.empty() ? o.by : t.key_names.empty() ? std::vector<std::string>{"point"} : t.key_names;
+  const std::vector<std::string> key_head = !o.by.empty() ? o.by
+                                            : t.key_names.empty()
+                                                ? std::vector<std::string>{"point"}
+                                                : t.key_names;
   std::string out = head(key_head, numbers);
   for (const auto& g : groups) {
     std::vector<std::string> c = g.keys;
@@ -131,10 +140,11 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
     const KmMedian km = km_median(timed);
     c.push_back(std::to_string(n));
     c.push_back(std::to_string(wins));
-    c.push_back(decimals(static_cast<double>(wins) / n, 3) + " [" + decimals(ci.lo, 3) + ", " + decimals(ci.hi, 3) +
-                "]");
-    c.push_back(km.median || km.lo || km.hi ? or_dash(km.median) + " [" + or_dash(km.lo) + ", " + or_dash(km.hi) + "]"
-                                            : "-");
+    c.push_back(decimals(static_cast<double>(wins) / n, 3) + " [" + decimals(ci.lo, 3) + ", " +
+                decimals(ci.hi, 3) + "]");
+    c.push_back(km.median || km.lo || km.hi
+                    ? or_dash(km.median) + " [" + or_dash(km.lo) + ", " + or_dash(km.hi) + "]"
+                    : "-");
     c.push_back(decimals(restricted_mean_steps(timed), 1));
     c.push_back(t.has_fingerprint ? std::to_string(prints.size()) : "-");
     for (size_t k = 0; k < t.fact_names.size(); ++k) {
@@ -175,7 +185,8 @@ std::string facts_markdown(const ResultsTable& t, const StatsOptions& o) {
   for (size_t k = 0; k < t.fact_names.size(); ++k)
     for (const bool max : {false, true}) {
       if (max ? !o.facts_max : (!o.facts && o.facts_max)) continue;
-      std::vector<std::string> c{both ? (max ? "max " : "mean ") + t.fact_names[k] : t.fact_names[k]};
+      std::vector<std::string> c{both ? (max ? "max " : "mean ") + t.fact_names[k]
+                                      : t.fact_names[k]};
       for (const auto& g : groups) c.push_back(fact_cell(g, k, max, o.digits));
       out += row(c);
     }
@@ -183,15 +194,17 @@ std::string facts_markdown(const ResultsTable& t, const StatsOptions& o) {
 }
 
 std::string paired_markdown(const PairedComparison& p) {
-  std::string out = "Paired on seed: " + p.spec.key + " = " + p.spec.a + " (A) against " + p.spec.b + " (B).\n\n";
-  out += head(p.key_names, {"pairs", "both succeeded", "median A-B steps", "A faster", "B faster", "ties",
-                            "sign p", "A only", "B only", "McNemar p"});
+  std::string out =
+      "Paired on seed: " + p.spec.key + " = " + p.spec.a + " (A) against " + p.spec.b + " (B).\n\n";
+  out += head(p.key_names, {"pairs", "both succeeded", "median A-B steps", "A faster", "B faster",
+                            "ties", "sign p", "A only", "B only", "McNemar p"});
   for (const auto& r : p.rows) {
     std::vector<std::string> c = r.keys;
     for (const std::string& s :
-         {std::to_string(r.pairs), std::to_string(r.both), or_dash(r.median_diff), std::to_string(r.a_faster),
-          std::to_string(r.b_faster), std::to_string(r.ties), significant(r.sign_p, 3),
-          std::to_string(r.a_only), std::to_string(r.b_only), significant(r.mcnemar_p, 3)})
+         {std::to_string(r.pairs), std::to_string(r.both), or_dash(r.median_diff),
+          std::to_string(r.a_faster), std::to_string(r.b_faster), std::to_string(r.ties),
+          significant(r.sign_p, 3), std::to_string(r.a_only), std::to_string(r.b_only),
+          significant(r.mcnemar_p, 3)})
       c.push_back(s);
     out += row(c);
   }
@@ -203,19 +216,23 @@ std::string paired_markdown(const PairedComparison& p) {
 int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   if (!o.table.empty() && o.table != "md" && o.table != "md-paired" && o.table != "md-facts")
     throw UsageError("--table " + o.table + ": the table formats are md, md-paired and md-facts");
-  if (o.digits < 1 || o.digits > 17) throw UsageError("--digits " + std::to_string(o.digits) + ": from 1 to 17");
-  if (o.table == "md-paired" && o.paired.empty()) throw UsageError("--table md-paired needs --paired KEY=A,B");
+  if (o.digits < 1 || o.digits > 17)
+    throw UsageError("--digits " + std::to_string(o.digits) + ": from 1 to 17");
+  if (o.table == "md-paired" && o.paired.empty())
+    throw UsageError("--table md-paired needs --paired KEY=A,B");
   const fs::path dir(o.dir), results = dir / "results.csv";
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw UsageError(o.dir + ": no such directory");
-  if (!fs::is_regular_file(results, ec)) throw UsageError(o.dir + ": no results.csv there (a `hunt batch` output directory?)");
+  if (!fs::is_regular_file(results, ec))
+    throw UsageError(o.dir + ": no results.csv there (a `hunt batch` output directory?)");
   std::ifstream in(results, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) throw UsageError(results.string() + ": cannot be read");
   const ResultsTable table = read_results_table(text.str(), results.string());
   if (o.table == "md-facts" && table.fact_names.empty())
-    throw UsageError("--table md-facts: " + results.string() + " records no facts (see the sweep's record:)");
+    throw UsageError("--table md-facts: " + results.string() +
+                     " records no facts (see the sweep's record:)");
   const std::vector<PointAggregate> points = aggregate_points(table);
   // Everything is checked before anything is written.
   std::optional<PairedComparison> paired;
@@ -233,8 +250,9 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   }
   for (const auto& w : collapse_warnings(table, points)) err << "hunt stats: " << w << "\n";
   if (!o.quiet)
-    err << "hunt stats: " << points.size() << " grid points, " << table.episodes.size() << " episodes: "
-        << (dir / "aggregate.csv").string() << (paired ? " and " + (dir / "paired.csv").string() : "") << "\n";
+    err << "hunt stats: " << points.size() << " grid points, " << table.episodes.size()
+        << " episodes: " << (dir / "aggregate.csv").string()
+        << (paired ? " and " + (dir / "paired.csv").string() : "") << "\n";
   return 0;
 }
 

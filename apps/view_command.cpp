@@ -32,7 +32,9 @@ const char* const kReplayable = "trails,leader,ideal,sensors,rod";
 ViewSettings view_settings(const ViewOptions& o, std::ostream& err) {
   ViewSettings s;
   std::tie(s.width, s.height) = parse_size(o.size);
-  if (o.every < 0) throw UsageError("--every " + std::to_string(o.every) + ": must be at least 1 (or 0: automatic)");
+  if (o.every < 0)
+    throw UsageError("--every " + std::to_string(o.every) +
+                     ": must be at least 1 (or 0: automatic)");
   s.every = o.every;
   try {
     if (o.overlay.empty()) {
@@ -57,13 +59,18 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
   const fs::path dir(o.dir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw UsageError(o.dir + ": no such directory (expected the output directory of `hunt run` or `hunt batch`)");
-  const bool batch = fs::is_regular_file(dir / "results.csv") || fs::is_regular_file(dir / "aggregate.csv");
+    throw UsageError(
+        o.dir +
+        ": no such directory (expected the output directory of `hunt run` or `hunt batch`)");
+  const bool batch =
+      fs::is_regular_file(dir / "results.csv") || fs::is_regular_file(dir / "aggregate.csv");
   if (!batch && !fs::is_regular_file(dir / "trace.csv"))
-    throw UsageError(o.dir + ": neither a run directory (trace.csv, from `hunt run`) nor a batch directory "
-                             "(results.csv and aggregate.csv, from `hunt batch`)");
+    throw UsageError(o.dir +
+                     ": neither a run directory (trace.csv, from `hunt run`) nor a batch directory "
+                     "(results.csv and aggregate.csv, from `hunt batch`)");
   const ViewSettings settings = view_settings(o, err);
-  render::default_font();  // the plots' text is measured with it: a missing font is exit 2 before any work
+  render::default_font();  // the plots' text is measured with it: a missing font is exit 2 before
+                           // any work
   const fs::path page = o.out.empty() ? dir / "view.html" : fs::path(o.out);
   // The directories written into are locked (a run or batch still writing DIR is refused):
   // the page's, and for a batch DIR itself, where the episodes' pages go.
@@ -71,7 +78,8 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
   if (page_dir.empty()) page_dir = ".";
   std::vector<OutputLock> locks;
   locks.push_back(OutputLock::acquire(page_dir.string()));
-  if (batch && !o.no_episodes && !fs::equivalent(page_dir, dir, ec)) locks.push_back(OutputLock::acquire(dir.string()));
+  if (batch && !o.no_episodes && !fs::equivalent(page_dir, dir, ec))
+    locks.push_back(OutputLock::acquire(dir.string()));
   for (const OutputLock& l : locks) remove_stale_temps(l);
 
   if (!batch) {
@@ -106,8 +114,10 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
       try {
         const RunDir run = load_run_dir(e.dir, e.sets, e.seed, search);
         if (!run.notes.empty() && !noted && !o.quiet) {
-          err << "hunt: note: the episodes' directories have no world.yaml; each is drawn with the world "
-                 "summary.json names and its grid point's keys (the sweep's own `set:` is not known), e.g. "
+          err << "hunt: note: the episodes' directories have no world.yaml; each is drawn with the "
+                 "world "
+                 "summary.json names and its grid point's keys (the sweep's own `set:` is not "
+                 "known), e.g. "
               << run.notes.front() << "\n";
           noted = true;
         }
@@ -115,7 +125,8 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
         RunPageStats st;
         write_file_atomic((e.dir / "view.html").string(), run_page_html(run, es, &st));
         ++made;
-        if (!o.quiet) err << "hunt: " << (e.dir / "view.html").string() << " (" << megabytes(st.bytes) << ")\n";
+        if (!o.quiet)
+          err << "hunt: " << (e.dir / "view.html").string() << " (" << megabytes(st.bytes) << ")\n";
       } catch (const std::exception& ex) {
         ++failed;
         err << "hunt: warning: no page for " << e.dir.string() << ": " << ex.what() << "\n";
@@ -124,8 +135,11 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
   }
   write_file_atomic(page.string(), html);
   if (!o.quiet) {
-    out << "hunt: " << page.string() << " (" << bs.points << " grid points, " << megabytes(html.size()) << ")";
-    if (made || failed) out << "; " << made << " episode pages" << (failed ? ", " + std::to_string(failed) + " failed" : "");
+    out << "hunt: " << page.string() << " (" << bs.points << " grid points, "
+        << megabytes(html.size()) << ")";
+    if (made || failed)
+      out << "; " << made << " episode pages"
+          << (failed ? ", " + std::to_string(failed) + " failed" : "");
     out << "\n";
   }
   return 0;

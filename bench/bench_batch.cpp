@@ -18,7 +18,8 @@ void BM_Fig7Batch(benchmark::State& state) {
   size_t episodes = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    const fs::path out = fs::temp_directory_path() / ("hunt-bench-batch-" + std::to_string(::getpid()));
+    const fs::path out =
+        fs::temp_directory_path() / ("hunt-bench-batch-" + std::to_string(::getpid()));
     fs::remove_all(out);
     hunt::BatchOptions o;
     o.sweep = std::string(HUNT_SOURCE_DIR) + "/sweeps/bcsla_fig7_env2.yaml";
@@ -35,7 +36,8 @@ void BM_Fig7Batch(benchmark::State& state) {
     fs::remove_all(out);
     state.ResumeTiming();
   }
-  state.counters["episodes_per_s"] = benchmark::Counter(static_cast<double>(episodes), benchmark::Counter::kIsRate);
+  state.counters["episodes_per_s"] =
+      benchmark::Counter(static_cast<double>(episodes), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Fig7Batch)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 

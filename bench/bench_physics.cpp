@@ -45,7 +45,10 @@ void BM_Scan(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
   }
 }
-BENCHMARK(BM_Scan)->ArgNames({"n", "rays"})->ArgsProduct({{5, 50, 500}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Scan)
+    ->ArgNames({"n", "rays"})
+    ->ArgsProduct({{5, 50, 500}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_PhysicsTick(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -61,7 +64,10 @@ void BM_PhysicsTick(benchmark::State& state) {
     ++tick;
   }
 }
-BENCHMARK(BM_PhysicsTick)->ArgNames({"n", "rays"})->ArgsProduct({{5, 50, 500, 2000}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsTick)
+    ->ArgNames({"n", "rays"})
+    ->ArgsProduct({{5, 50, 500, 2000}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 // ---- The bare reference: a plain b2World with the same bodies. ---------------------------
 
@@ -120,7 +126,8 @@ void build_bare(const hunt::WorldSpec& s, BareWorld& bw) {
   }
   const hunt::Bounds& b = *s.bounds;
   const float w = static_cast<float>(b.xmax - b.xmin), h = static_cast<float>(b.ymax - b.ymin);
-  const float cx = static_cast<float>(b.xmin + b.xmax) / 2, cy = static_cast<float>(b.ymin + b.ymax) / 2;
+  const float cx = static_cast<float>(b.xmin + b.xmax) / 2,
+              cy = static_cast<float>(b.ymin + b.ymax) / 2;
   b2PolygonShape wall;
   wall.SetAsBox(w / 2 + 1.0f, 0.5f, b2Vec2(cx, static_cast<float>(b.ymin) - 0.5f), 0.0f);
   statics->CreateFixture(&wall, 0.0f);
@@ -144,7 +151,8 @@ void BM_BareBox2dTick(benchmark::State& state) {
   long tick = 0;
   float sum = 0.0f;
   for (auto _ : state) {
-    for (int i = 0; i < n; ++i) bw.agents[static_cast<size_t>(i)]->SetLinearVelocity(to_b2(velocity(i, tick)));
+    for (int i = 0; i < n; ++i)
+      bw.agents[static_cast<size_t>(i)]->SetLinearVelocity(to_b2(velocity(i, tick)));
     bw.world.Step(1.0f, 8, 3);
     for (int i = 0; i < n; ++i) {
       b2Body* body = bw.agents[static_cast<size_t>(i)];
@@ -173,7 +181,8 @@ void BM_BareBox2dStep(benchmark::State& state) {
   build_bare(grid_world(n), bw);
   long tick = 0;
   for (auto _ : state) {
-    for (int i = 0; i < n; ++i) bw.agents[static_cast<size_t>(i)]->SetLinearVelocity(to_b2(velocity(i, tick)));
+    for (int i = 0; i < n; ++i)
+      bw.agents[static_cast<size_t>(i)]->SetLinearVelocity(to_b2(velocity(i, tick)));
     bw.world.Step(1.0f, 8, 3);
     ++tick;
   }

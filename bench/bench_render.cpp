@@ -107,7 +107,8 @@ struct Sim1Scene {
     for (int s = 0; s < 600; ++s) {
       render::SceneFrame g = frame;
       for (size_t i = 0; i < g.agents.size(); ++i)
-        g.agents[i].pose.p += Vec2(std::cos(0.02 * s + i), std::sin(0.017 * s * (i + 1))) * (600 - s) / 60.0;
+        g.agents[i].pose.p +=
+            Vec2(std::cos(0.02 * s + i), std::sin(0.017 * s * (i + 1))) * (600 - s) / 60.0;
       trails.add(g);
     }
   }
@@ -129,13 +130,15 @@ WorldSpec sim1_episode() {
   w.evader_strategy.name = "safety-motion";
   for (auto* s : {&w.team, &w.evader_strategy}) {
     const auto kind = s == &w.team ? StrategyInfo::Kind::Team : StrategyInfo::Kind::Evader;
-    for (const auto& p : strategy_catalog().find(kind, s->name)->params) s->params.emplace(p.name, p.default_value);
+    for (const auto& p : strategy_catalog().find(kind, s->name)->params)
+      s->params.emplace(p.name, p.default_value);
   }
   return w;
 }
 
 std::string temp_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("hunt-bench-" + tag + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("hunt-bench-" + tag + "-" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d.string();
 }
@@ -164,13 +167,20 @@ void BM_SceneFrames(benchmark::State& state) {
     frames += wr.frames();
   }
   state.SetItemsProcessed(frames);
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
   state.counters["bytes_per_frame"] = static_cast<double>(bytes) / std::max<int64_t>(1, frames);
   state.counters["items_in_list"] = static_cast<double>(scene.draw().size());
   fs::remove_all(dir);
 }
-BENCHMARK(BM_SceneFrames)->ArgNames({"w", "h", "workers"})
-    ->Args({800, 800, 1})->Args({800, 800, 2})->Args({1920, 1080, 1})->Args({1920, 1080, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SceneFrames)
+    ->ArgNames({"w", "h", "workers"})
+    ->Args({800, 800, 1})
+    ->Args({800, 800, 2})
+    ->Args({1920, 1080, 1})
+    ->Args({1920, 1080, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // A whole `hunt run --frames --every 1 --overlay all` of the Simulation-1-like world (greedy
 // team; every step a frame): simulation + scene + draw + read back + encode + write, as the
@@ -201,14 +211,20 @@ void BM_RunFrames(benchmark::State& state) {
     bytes += rec.bytes();
   }
   state.SetItemsProcessed(frames);
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
   state.counters["bytes_per_frame"] = static_cast<double>(bytes) / std::max<int64_t>(1, frames);
   state.counters["cpu_ms_per_frame"] = 1000 * cpu / std::max<int64_t>(1, frames);
   fs::remove_all(dir);
 }
-BENCHMARK(BM_RunFrames)->ArgNames({"w", "h", "all"})
-    ->Args({800, 800, 1})->Args({1920, 1080, 1})->Args({800, 800, 0})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_RunFrames)
+    ->ArgNames({"w", "h", "all"})
+    ->Args({800, 800, 1})
+    ->Args({1920, 1080, 1})
+    ->Args({800, 800, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // Draw + read back only (no encoding): what the drawing thread costs per frame.
 void BM_SceneDrawReadback(benchmark::State& state) {
@@ -221,7 +237,11 @@ void BM_SceneDrawReadback(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["cpu_ms_per_frame"] = 1000 * (process_cpu_seconds() - c0) / state.iterations();
 }
-BENCHMARK(BM_SceneDrawReadback)->Args({800, 800})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SceneDrawReadback)
+    ->Args({800, 800})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // PNG encoding alone of the scene's image (zlib level, strategy 0 default / 3 RLE).
 void BM_EncodePng(benchmark::State& state) {
@@ -235,7 +255,13 @@ void BM_EncodePng(benchmark::State& state) {
   for (auto _ : state) bytes = render::encode_png(img, o).size();
   state.counters["bytes"] = static_cast<double>(bytes);
 }
-BENCHMARK(BM_EncodePng)->Args({1, 0})->Args({3, 0})->Args({1, 3})->Args({3, 3})->Args({6, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodePng)
+    ->Args({1, 0})
+    ->Args({3, 0})
+    ->Args({1, 3})
+    ->Args({3, 3})
+    ->Args({6, 0})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_BareGlLoop(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
@@ -248,16 +274,22 @@ void BM_BareGlLoop(benchmark::State& state) {
     auto& r = render::GlRenderer::instance();
     r.bare_frame(w, h, 300, img);
     const auto png = render::encode_png(img);
-    render::write_file_replace(dir + "/bare_" + std::to_string(frames % 8) + ".png", png.data(), png.size());
+    render::write_file_replace(dir + "/bare_" + std::to_string(frames % 8) + ".png", png.data(),
+                               png.size());
     bytes += png.size();
     ++frames;
   }
   state.SetItemsProcessed(frames);
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
   state.counters["bytes_per_frame"] = static_cast<double>(bytes) / std::max<int64_t>(1, frames);
   fs::remove_all(dir);
 }
-BENCHMARK(BM_BareGlLoop)->Args({800, 800})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BareGlLoop)
+    ->Args({800, 800})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Both loops back to back in one process (the machines drift: compare side by side).
 void BM_RenderOverhead(benchmark::State& state) {
@@ -295,6 +327,11 @@ void BM_RenderOverhead(benchmark::State& state) {
   state.counters["bare_over_scene_time"] = scene_s / bare_s;
   fs::remove_all(dir);
 }
-BENCHMARK(BM_RenderOverhead)->Args({800, 800})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_RenderOverhead)
+    ->Args({800, 800})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 }  // namespace

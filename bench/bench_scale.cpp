@@ -43,8 +43,8 @@ namespace {
 
 using hunt::Vec2;
 
-constexpr double kHalf = 60.0;     // the arena is [−60, 60]²
-constexpr double kMinGap = 0.6;    // centre distance between robots at the start
+constexpr double kHalf = 60.0;        // the arena is [−60, 60]²
+constexpr double kMinGap = 0.6;       // centre distance between robots at the start
 constexpr double kClearEvader = 8.0;  // no robot this close to the evader (range is 3)
 
 void fill_defaults(hunt::StrategySpec& s, hunt::StrategyInfo::Kind kind) {
@@ -53,8 +53,8 @@ void fill_defaults(hunt::StrategySpec& s, hunt::StrategyInfo::Kind kind) {
 }
 
 // N robots at uniformly random, well-separated positions (a fixed seed: every run and build
-// gets the same layout); the evader at (half/3, half/3). With `seen`, robot 1 stands 2.5 from it (in
-// range 3, nothing in between) and the others keep clear; without, every robot keeps clear.
+// gets the same layout); the evader at (half/3, half/3). With `seen`, robot 1 stands 2.5 from it
+// (in range 3, nothing in between) and the others keep clear; without, every robot keeps clear.
 hunt::WorldSpec scale_world(int n, bool seen, double half = kHalf) {
   hunt::WorldSpec w;
   w.name = "bench_scale";
@@ -130,7 +130,8 @@ const bool kRegistered = [] {
   } sizes[] = {{100, 400}, {300, 150}, {1000, 40}};
   for (const auto& v : variants)
     for (const auto& s : sizes)
-      benchmark::RegisterBenchmark(v.name, [v](benchmark::State& st) { run_ticks(st, v.seen, v.dense); })
+      benchmark::RegisterBenchmark(v.name,
+                                   [v](benchmark::State& st) { run_ticks(st, v.seen, v.dense); })
           ->Arg(s.n)
           ->Iterations(s.ticks)
           ->Unit(benchmark::kMillisecond);
@@ -142,7 +143,8 @@ class Streams final : public hunt::RngStreams {
  public:
   hunt::Rng& robot(int id) override {
     auto it = streams_.find(id);
-    if (it == streams_.end()) it = streams_.emplace(id, hunt::Rng(1, static_cast<uint64_t>(id))).first;
+    if (it == streams_.end())
+      it = streams_.emplace(id, hunt::Rng(1, static_cast<uint64_t>(id))).first;
     return it->second;
   }
 

@@ -50,7 +50,8 @@ class SearchOnly final : public hunt::TeamStrategy {
 };
 
 // An episode of spec at seed 1 with `team` (capture off); its simulation is ticked directly.
-std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec, std::unique_ptr<hunt::Team> team) {
+std::unique_ptr<hunt::Episode> steady_episode(hunt::WorldSpec spec,
+                                              std::unique_ptr<hunt::Team> team) {
   spec.seed = 1;
   return std::make_unique<hunt::Episode>(spec, without_capture(std::move(team)));
 }

@@ -15,7 +15,9 @@ constexpr int kRays = 5;
 constexpr double kRadius = 0.2;
 constexpr double kRange = 3.0;
 
-inline int grid_cols(int n) { return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))); }
+inline int grid_cols(int n) {
+  return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+}
 
 // N agents (N − 1 robots, the evader last) on a square grid, obstacles in the gaps between
 // grid points, walls one spacing beyond the outer rows.

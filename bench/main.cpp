@@ -22,7 +22,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     const auto j1 = times_.find("BM_Fig7Batch/1/iterations:1/real_time"),
                j2 = times_.find("BM_Fig7Batch/2/iterations:1/real_time");
     if (j1 != times_.end() && j2 != times_.end())
-      std::printf("speed-up hunt batch --jobs 2 over --jobs 1 (Fig. 7 slice) = %.2f\n", j1->second / j2->second);
+      std::printf("speed-up hunt batch --jobs 2 over --jobs 1 (Fig. 7 slice) = %.2f\n",
+                  j1->second / j2->second);
     for (const char* n : {"5", "50", "500"}) {
       const auto bare = times_.find(std::string("BM_BareBox2dTick/") + n);
       if (bare == times_.end()) continue;

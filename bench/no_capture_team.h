@@ -14,7 +14,9 @@ class NoCaptureGlobal final : public hunt::TeamStrategy {
   explicit NoCaptureGlobal(std::unique_ptr<hunt::TeamStrategy> inner) : inner_(std::move(inner)) {}
   bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
   bool capture_applies() const override { return false; }
-  hunt::TeamDecision decide(const hunt::TeamView& v, hunt::RngStreams& rng) override { return inner_->decide(v, rng); }
+  hunt::TeamDecision decide(const hunt::TeamView& v, hunt::RngStreams& rng) override {
+    return inner_->decide(v, rng);
+  }
 
  private:
   std::unique_ptr<hunt::TeamStrategy> inner_;
@@ -25,7 +27,9 @@ class NoCaptureLocal final : public hunt::LocalTeam {
   explicit NoCaptureLocal(std::unique_ptr<hunt::LocalTeam> inner) : inner_(std::move(inner)) {}
   bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
   bool capture_applies() const override { return false; }
-  std::unique_ptr<hunt::RobotController> make_controller(int id) const override { return inner_->make_controller(id); }
+  std::unique_ptr<hunt::RobotController> make_controller(int id) const override {
+    return inner_->make_controller(id);
+  }
 
  private:
   std::unique_ptr<hunt::LocalTeam> inner_;

@@ -51,7 +51,8 @@ CaptureFacts capture_facts(const CaptureGeometry& g, const std::vector<bool>& fa
   return f;
 }
 
-CaptureFacts episode_capture_facts(const WorldSpec& spec, const SimState& state, const Physics& physics) {
+CaptureFacts episode_capture_facts(const WorldSpec& spec, const SimState& state,
+                                   const Physics& physics) {
   if (state.outcome != Outcome::Captured) return {};
   const size_t n = spec.robots.size();
   std::vector<Vec2> robots;

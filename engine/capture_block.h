@@ -52,7 +52,8 @@ CaptureFacts capture_facts(const CaptureGeometry& g, const std::vector<bool>& fa
 
 // The facts of a finished episode: its final state and the physics world it ran in (for the
 // evader's scan). All null unless state.outcome is Captured.
-CaptureFacts episode_capture_facts(const WorldSpec& spec, const SimState& state, const Physics& physics);
+CaptureFacts episode_capture_facts(const WorldSpec& spec, const SimState& state,
+                                   const Physics& physics);
 
 // The `capture` summary block: every key above, in that order, null where the fact is.
 // capture_block(CaptureFacts{}) lists the keys (for checking a sweep's `record:`).

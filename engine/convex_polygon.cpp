@@ -30,8 +30,7 @@ PolygonDefect find_polygon_defect(const std::vector<Vec2>& pts, double weld_dist
   const int n = static_cast<int>(pts.size());
   for (int j = 1; j < n; ++j)
     for (int i = 0; i < j; ++i)
-      if ((pts[j] - pts[i]).norm() < weld_distance)
-        return {PolygonDefect::Kind::Duplicate, j, i};
+      if ((pts[j] - pts[i]).norm() < weld_distance) return {PolygonDefect::Kind::Duplicate, j, i};
 
   // A vertex "on" an edge's line: relative tolerance, so only numerically exact
   // collinearity counts, whatever the polygon's scale.

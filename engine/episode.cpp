@@ -79,7 +79,8 @@ void Episode::step(int n) {
 Outcome Episode::run(const std::atomic<bool>* cancel) {
   EpisodeParts& p = *parts_;
   if (!p.started) step(0);
-  while (!p.sim->done() && !(cancel && cancel->load(std::memory_order_relaxed))) p.sim->tick(p.front());
+  while (!p.sim->done() && !(cancel && cancel->load(std::memory_order_relaxed)))
+    p.sim->tick(p.front());
   return p.sim->state().outcome;
 }
 
@@ -115,10 +116,12 @@ EpisodeResult episode_result(const EpisodeParts& p) {
   r.collisions = s.collisions;
   r.min_clearance = s.min_clearance;
   r.block = p.team->summary_block();
-  if (p.sim->capture_applies()) r.capture = capture_block(episode_capture_facts(p.spec, s, p.world));
+  if (p.sim->capture_applies())
+    r.capture = capture_block(episode_capture_facts(p.spec, s, p.world));
   if (p.log && p.fingerprint) {  // the log saw the run only if it recorded through front()
     const RunLog log = p.log->finish(p.spec, r.outcome, r.capture_step);
-    const NarrativeResult verdict = judge_narrative(p.spec.narrative, log, p.spec, r.block ? &*r.block : nullptr);
+    const NarrativeResult verdict =
+        judge_narrative(p.spec.narrative, log, p.spec, r.block ? &*r.block : nullptr);
     r.narrative = narrative_block(log, verdict);
     r.narrative_why = verdict.why;
   }
@@ -150,7 +153,8 @@ Recorder* LiveEpisode::recorder(Recorder* next) {
   return parts_->front();
 }
 
-EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder, const std::atomic<bool>* cancel) {
+EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder,
+                          const std::atomic<bool>* cancel) {
   Episode e(spec);
   e.parts().world.disable_snapshots();  // nobody can snapshot this one: save the call log
   e.set_recorder(recorder);

@@ -36,10 +36,10 @@ struct EpisodeParts {
   std::unique_ptr<MotionPlanner> planner;
   // The world's narrative: a log of the run judged at the end (null when the world names none).
   std::unique_ptr<RunLogRecorder> log;
-  Recorder* user = nullptr;  // Episode::set_recorder
+  Recorder* user = nullptr;                            // Episode::set_recorder
   std::unique_ptr<ChainRecorder> chain;                // user, then log
   std::unique_ptr<TrajectoryFingerprint> fingerprint;  // in front of chain
-  bool started = false;  // step 0 recorded
+  bool started = false;                                // step 0 recorded
   std::unique_ptr<Simulation> sim;
   // A shared copy of spec, made by the first snapshot or restore (engine/episode_snapshot.cpp):
   // a snapshot fits only an episode of the same world, and snapshots of one episode share it.

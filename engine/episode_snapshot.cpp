@@ -85,7 +85,8 @@ void Episode::restore(const EpisodeSnapshot& s) {
   p.sim = std::move(sim);
   p.started = s.started;
   if (s.fingerprint) p.front();  // builds the fingerprint in front of the caller's recorder
-  if (p.fingerprint) p.fingerprint->resume(s.fingerprint.value_or(TrajectoryFingerprint().running()));
+  if (p.fingerprint)
+    p.fingerprint->resume(s.fingerprint.value_or(TrajectoryFingerprint().running()));
   if (p.log) *p.log = s.log.value_or(RunLogRecorder());
 }
 

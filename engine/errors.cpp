@@ -15,8 +15,7 @@ std::string format_input_error(const std::string& file, int line, int column,
 
 }  // namespace
 
-InputError::InputError(std::string file, int line, int column, std::string key,
-                       std::string problem)
+InputError::InputError(std::string file, int line, int column, std::string key, std::string problem)
     : std::runtime_error(format_input_error(file, line, column, key, problem)),
       file_(std::move(file)),
       key_(std::move(key)),

@@ -66,7 +66,9 @@ std::vector<PathStep> parse_key(const std::string& key, const std::string& origi
 std::string canonical_path(const std::vector<PathStep>& steps) {
   std::string path;
   for (const auto& s : steps)
-    path = s.any ? path + "[*]" : s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
+    path = s.any        ? path + "[*]"
+           : s.is_index ? key_path_index(path, s.index)
+                        : key_path_join(path, s.key);
   return path;
 }
 

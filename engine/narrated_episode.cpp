@@ -20,14 +20,17 @@ void check_world_narrative(const WorldSpec& spec) {
     const std::string near = did_you_mean(spec.narrative, names);
     throw InputError(at.file, at.line, at.col, "narrative",
                      "unknown narrative '" + spec.narrative + "'" +
-                         (near.empty() ? "" : ", did you mean '" + near + "'?") + " (known: " + known + ")");
+                         (near.empty() ? "" : ", did you mean '" + near + "'?") +
+                         " (known: " + known + ")");
   }
   if (const std::string lack = n->fits(spec); !lack.empty())
-    throw InputError(at.file, at.line, at.col, "narrative",
-                     "narrative '" + n->name + "' (" + n->source + ") does not fit this world: " + lack);
+    throw InputError(
+        at.file, at.line, at.col, "narrative",
+        "narrative '" + n->name + "' (" + n->source + ") does not fit this world: " + lack);
 }
 
-NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog log, EpisodeResult result) {
+NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog log,
+                        EpisodeResult result) {
   NarratedEpisode e;
   e.result = std::move(result);
   e.log = std::move(log);
@@ -36,8 +39,10 @@ NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog l
   return e;
 }
 
-NarratedEpisode run_narrated_episode(const WorldSpec& spec, const std::string& name, Recorder* next) {
-  if (!find_narrative(name)) throw std::invalid_argument("unknown narrative '" + name + "'");  // before the run
+NarratedEpisode run_narrated_episode(const WorldSpec& spec, const std::string& name,
+                                     Recorder* next) {
+  if (!find_narrative(name))
+    throw std::invalid_argument("unknown narrative '" + name + "'");  // before the run
   RunLogRecorder log;
   ChainRecorder chain(next, &log);
   EpisodeResult r = run_episode(spec, &chain);

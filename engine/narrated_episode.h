@@ -20,7 +20,8 @@ struct NarratedEpisode {
 
 // Runs `spec` (its seed) with `next` (may be null) recording too, and judges the run against
 // the narrative `name` (std::invalid_argument when unknown).
-NarratedEpisode run_narrated_episode(const WorldSpec& spec, const std::string& name, Recorder* next);
+NarratedEpisode run_narrated_episode(const WorldSpec& spec, const std::string& name,
+                                     Recorder* next);
 
 // A world's `narrative:` key, checked wherever a world is loaded for running (hunt run,
 // batch, check, probe): nothing when the world names none; InputError at the key
@@ -29,6 +30,7 @@ NarratedEpisode run_narrated_episode(const WorldSpec& spec, const std::string& n
 void check_world_narrative(const WorldSpec& spec);
 
 // The verdict on a finished run: `log` from RunLogRecorder::finish, `result` the episode's.
-NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog log, EpisodeResult result);
+NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog log,
+                        EpisodeResult result);
 
 }  // namespace hunt

@@ -49,9 +49,12 @@ std::string states_text(const RunLog& log, const std::vector<int>& idx, int step
   std::vector<std::pair<std::string, std::vector<int>>> groups;
   for (int i : idx) {
     const std::string& st = log.state(i, step);
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == st; });
-    if (it == groups.end()) groups.push_back({st, {log.robots[i].id}});
-    else it->second.push_back(log.robots[i].id);
+    auto it =
+        std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == st; });
+    if (it == groups.end())
+      groups.push_back({st, {log.robots[i].id}});
+    else
+      it->second.push_back(log.robots[i].id);
   }
   std::vector<std::string> parts;
   for (const auto& [st, ids] : groups) parts.push_back(robots_text(ids) + " in " + st);
@@ -75,10 +78,13 @@ std::vector<int> normal_at(const RunLog& log, int step, int skip = -1) {
 }
 
 NarrativeResult no(std::string why) { return {false, std::move(why)}; }
-NarrativeResult yes(const std::vector<std::string>& sequence) { return {true, join(sequence, " → ")}; }
+NarrativeResult yes(const std::vector<std::string>& sequence) {
+  return {true, join(sequence, " → ")};
+}
 
 std::string outcome_text(const RunLog& log) {
-  return std::string("the run ends at ") + step_text(log.last_step) + " with outcome " + to_string(log.outcome);
+  return std::string("the run ends at ") + step_text(log.last_step) + " with outcome " +
+         to_string(log.outcome);
 }
 
 // "" when every id is a robot of `spec`, else which are missing.
@@ -119,8 +125,8 @@ NarrativeResult judge_bcsla_sim1(const RunLog& log, const WorldSpec&, const Summ
   // 1. Every robot starts in search (q1).
   for (int i = 0; i < static_cast<int>(log.robots.size()); ++i)
     if (log.state(i, 1) != "search")
-      return no("at step 1 robot " + std::to_string(log.robots[i].id) + " is in " + log.state(i, 1) +
-                ", not search");
+      return no("at step 1 robot " + std::to_string(log.robots[i].id) + " is in " +
+                log.state(i, 1) + ", not search");
   seq.push_back("search from step 1");
   // 2. The first sighting turns the team to surround (besiege first).
   const auto seen = first_step(log, 1, [&](int t) {
@@ -131,39 +137,49 @@ NarrativeResult judge_bcsla_sim1(const RunLog& log, const WorldSpec&, const Summ
   if (!seen) return no("the evader is never seen (search until " + step_text(log.last_step) + ")");
   for (int i : normal_at(log, *seen))
     if (log.state(i, *seen) != "surround")
-      return no("at the first sighting (" + step_text(*seen) + ") robot " + std::to_string(log.robots[i].id) +
-                " is in " + log.state(i, *seen) + ", not surround");
+      return no("at the first sighting (" + step_text(*seen) + ") robot " +
+                std::to_string(log.robots[i].id) + " is in " + log.state(i, *seen) +
+                ", not surround");
   seq.push_back("surround at " + step_text(*seen) + " (first sighting)");
   // 3. Robot 4 fails while the others have the evader (or predict it): seen before.
   const std::optional<int>& fail = log.robots[f].failed_at;
   if (!fail)
     return no(log.outcome == Outcome::Captured && log.capture_step
-                  ? "the evader is captured at " + step_text(*log.capture_step) + ", before robot 4 fails"
+                  ? "the evader is captured at " + step_text(*log.capture_step) +
+                        ", before robot 4 fails"
                   : "robot 4 never fails (" + outcome_text(log) + ")");
   const std::vector<int> others = normal_at(log, *fail, f);
-  if (others.empty()) return no("no other robot is normal when robot 4 fails at " + step_text(*fail));
+  if (others.empty())
+    return no("no other robot is normal when robot 4 fails at " + step_text(*fail));
   for (int i : others)
     if (!in(log.state(i, *fail), {"surround", "predict", "catch"}))
-      return no("robot 4 fails at " + step_text(*fail) + " while " + states_text(log, others, *fail));
-  seq.push_back("robot 4 fails at " + step_text(*fail) + " (" + states_text(log, others, *fail) + ")");
+      return no("robot 4 fails at " + step_text(*fail) + " while " +
+                states_text(log, others, *fail));
+  seq.push_back("robot 4 fails at " + step_text(*fail) + " (" + states_text(log, others, *fail) +
+                ")");
   // 4. The others keep besieging after the failure.
   // Every robot but 4 not failed at t (at least one) is in a state `ok` accepts.
   const auto all_in = [&log, f](bool (*ok)(const std::string&)) {
     return [&log, f, ok](int t) {
       const std::vector<int> o = normal_at(log, t, f);
-      return !o.empty() && std::all_of(o.begin(), o.end(), [&](int i) { return ok(log.state(i, t)); });
+      return !o.empty() &&
+             std::all_of(o.begin(), o.end(), [&](int i) { return ok(log.state(i, t)); });
     };
   };
   const auto besiege = first_step(log, *fail + 1, all_in(besieging));
   if (!besiege)
-    return no("after robot 4 fails at " + step_text(*fail) + " the others never surround or catch the evader");
-  seq.push_back(states_text(log, normal_at(log, *besiege, f), *besiege) + " at " + step_text(*besiege));
+    return no("after robot 4 fails at " + step_text(*fail) +
+              " the others never surround or catch the evader");
+  seq.push_back(states_text(log, normal_at(log, *besiege, f), *besiege) + " at " +
+                step_text(*besiege));
   // 5. They shrink to catch.
   const auto caught = first_step(log, *besiege, all_in(catching));
-  if (!caught) return no("after robot 4 fails the others never all reach catch (" + outcome_text(log) + ")");
+  if (!caught)
+    return no("after robot 4 fails the others never all reach catch (" + outcome_text(log) + ")");
   seq.push_back("catch at " + step_text(*caught));
   // 6. Captured — after the failure, since the steps above come after it.
-  if (log.outcome != Outcome::Captured || !log.capture_step) return no(outcome_text(log) + ", not captured");
+  if (log.outcome != Outcome::Captured || !log.capture_step)
+    return no(outcome_text(log) + ", not captured");
   seq.push_back("captured at " + step_text(*log.capture_step));
   return yes(seq);
 }
@@ -180,10 +196,12 @@ NarrativeResult judge_lilcs_sim1(const RunLog& log, const WorldSpec&, const Summ
   if (log.last_step < 1) return no("the run ends before step 1");
   std::vector<std::string> seq;
   // 1. At step 1 robot 4 searches, robots 1–3 pursue.
-  if (log.state(r[3], 1) != "search") return no("at step 1 robot 4 is in " + log.state(r[3], 1) + ", not search");
+  if (log.state(r[3], 1) != "search")
+    return no("at step 1 robot 4 is in " + log.state(r[3], 1) + ", not search");
   for (int k = 0; k < 3; ++k)
     if (log.state(r[k], 1) != "pursue")
-      return no("at step 1 robot " + std::to_string(k + 1) + " is in " + log.state(r[k], 1) + ", not pursue");
+      return no("at step 1 robot " + std::to_string(k + 1) + " is in " + log.state(r[k], 1) +
+                ", not pursue");
   seq.push_back("robot 4 searches and robots 1, 2 and 3 pursue at step 1");
   // 2. Robot 3 loses the evader (pursue → predict), then pursues again (predict → pursue).
   const auto& spans = log.robots[r[2]].spans;
@@ -197,9 +215,10 @@ NarrativeResult judge_lilcs_sim1(const RunLog& log, const WorldSpec&, const Summ
     }
   }
   if (!lost) return no("robot 3 never loses the evader (no pursue → predict)");
-  if (!back) return no("robot 3 loses the evader at " + step_text(*lost) + " and never pursues it again");
-  seq.push_back("robot 3 loses the evader at " + step_text(*lost) + " (predict) and pursues again at " +
-                step_text(*back));
+  if (!back)
+    return no("robot 3 loses the evader at " + step_text(*lost) + " and never pursues it again");
+  seq.push_back("robot 3 loses the evader at " + step_text(*lost) +
+                " (predict) and pursues again at " + step_text(*back));
   // 3. From then on, at some step all four pursue or catch.
   const auto all_on = first_step(log, *back, [&](int t) {
     return std::all_of(r.begin(), r.end(), [&](int i) { return on_evader(log.state(i, t)); });
@@ -207,12 +226,14 @@ NarrativeResult judge_lilcs_sim1(const RunLog& log, const WorldSpec&, const Summ
   if (!all_on) {
     for (int k = 0; k < 4; ++k)
       if (!first_step(log, *back, [&](int t) { return on_evader(log.state(r[k], t)); }))
-        return no("robot " + std::to_string(k + 1) + " never pursues or catches from " + step_text(*back) + " on");
+        return no("robot " + std::to_string(k + 1) + " never pursues or catches from " +
+                  step_text(*back) + " on");
     return no("from " + step_text(*back) + " on the four robots never pursue or catch together");
   }
   seq.push_back("all four pursue or catch at " + step_text(*all_on));
   // 4. Captured.
-  if (log.outcome != Outcome::Captured || !log.capture_step) return no(outcome_text(log) + ", not captured");
+  if (log.outcome != Outcome::Captured || !log.capture_step)
+    return no(outcome_text(log) + ", not captured");
   seq.push_back("captured at " + step_text(*log.capture_step));
   return yes(seq);
 }
@@ -230,7 +251,8 @@ NarrativeResult judge_lilcs_sim2(const RunLog& log, const WorldSpec&, const Summ
   const std::optional<int>& fail = log.robots[r[1]].failed_at;
   if (!fail)
     return no(log.outcome == Outcome::Captured && log.capture_step
-                  ? "the evader is captured at " + step_text(*log.capture_step) + ", before robot 2 fails"
+                  ? "the evader is captured at " + step_text(*log.capture_step) +
+                        ", before robot 2 fails"
                   : "robot 2 never fails (" + outcome_text(log) + ")");
   seq.push_back("robot 2 fails at " + step_text(*fail));
   // 2. The lone chase: robot 1 on the evader, robot 3 not (yet).
@@ -238,16 +260,21 @@ NarrativeResult judge_lilcs_sim2(const RunLog& log, const WorldSpec&, const Summ
     return !log.failed(r[0], t) && on_evader(log.state(r[0], t)) && !on_evader(log.state(r[2], t));
   });
   if (!lone)
-    return no("after robot 2 fails at " + step_text(*fail) + " robot 1 never chases the evader without robot 3");
-  seq.push_back("robot 1 chases alone from " + step_text(*lone) + " (robot 3 in " + log.state(r[2], *lone) + ")");
+    return no("after robot 2 fails at " + step_text(*fail) +
+              " robot 1 never chases the evader without robot 3");
+  seq.push_back("robot 1 chases alone from " + step_text(*lone) + " (robot 3 in " +
+                log.state(r[2], *lone) + ")");
   // 3. Robot 3 finds the evader and joins.
-  const auto join_step = first_step(log, *lone + 1, [&](int t) { return on_evader(log.state(r[2], t)); });
+  const auto join_step =
+      first_step(log, *lone + 1, [&](int t) { return on_evader(log.state(r[2], t)); });
   if (!join_step)
-    return no("robot 3 never finds the evader after robot 1's lone chase from " + step_text(*lone) + " (" +
-              outcome_text(log) + ")");
-  seq.push_back("robot 3 joins at " + step_text(*join_step) + " (" + log.state(r[2], *join_step) + ")");
+    return no("robot 3 never finds the evader after robot 1's lone chase from " + step_text(*lone) +
+              " (" + outcome_text(log) + ")");
+  seq.push_back("robot 3 joins at " + step_text(*join_step) + " (" + log.state(r[2], *join_step) +
+                ")");
   // 4. Captured, with robots 1 and 3 on the evader.
-  if (log.outcome != Outcome::Captured || !log.capture_step) return no(outcome_text(log) + ", not captured");
+  if (log.outcome != Outcome::Captured || !log.capture_step)
+    return no(outcome_text(log) + ", not captured");
   const int c = *log.capture_step;
   for (int k : {0, 2})
     if (!on_evader(log.state(r[k], c)))
@@ -275,18 +302,20 @@ NarrativeResult judge_lilcs_sim3(const RunLog& log, const WorldSpec& spec, const
   const Event* ev = teleport_event(spec);
   if (!ev) return no("the world has no teleport_evader event");
   const int at = ev->at;
-  if (at < 1 || at > log.last_step) return no("the run does not record both sides of the teleport at " + step_text(at));
+  if (at < 1 || at > log.last_step)
+    return no("the run does not record both sides of the teleport at " + step_text(at));
   std::vector<std::string> seq;
   const int n = static_cast<int>(log.robots.size());
   // 1. Every robot that had the evader just before loses it at the teleport.
   std::vector<int> holders;
   for (int i = 0; i < n; ++i)
     if (on_evader(log.state(i, at - 1))) holders.push_back(i);
-  if (holders.empty()) return no("no robot has the evader at " + step_text(at - 1) + ", before the teleport");
+  if (holders.empty())
+    return no("no robot has the evader at " + step_text(at - 1) + ", before the teleport");
   for (int i : holders)
     if (!in(log.state(i, at), {"predict", "search"}))
-      return no("robot " + std::to_string(log.robots[i].id) + " is still in " + log.state(i, at) + " at " +
-                step_text(at) + ", after the teleport");
+      return no("robot " + std::to_string(log.robots[i].id) + " is still in " + log.state(i, at) +
+                " at " + step_text(at) + ", after the teleport");
   seq.push_back("teleport at " + step_text(at) + ": " + states_text(log, holders, at));
   // 2. Afterwards every robot finds it (again).
   std::vector<std::string> found;
@@ -294,18 +323,19 @@ NarrativeResult judge_lilcs_sim3(const RunLog& log, const WorldSpec& spec, const
     const auto t = first_step(log, at + 1, [&](int s) { return on_evader(log.state(i, s)); });
     const bool had = std::find(holders.begin(), holders.end(), i) != holders.end();
     if (!t)
-      return no("robot " + std::to_string(log.robots[i].id) + " never finds the evader" + (had ? " again" : "") +
-                " after the teleport at " + step_text(at));
+      return no("robot " + std::to_string(log.robots[i].id) + " never finds the evader" +
+                (had ? " again" : "") + " after the teleport at " + step_text(at));
     found.push_back(std::to_string(log.robots[i].id) + " at " + std::to_string(*t));
   }
   seq.push_back("found again by robots " + join(found, ", "));
   // 3. Captured with every robot on the evader.
-  if (log.outcome != Outcome::Captured || !log.capture_step) return no(outcome_text(log) + ", not captured");
+  if (log.outcome != Outcome::Captured || !log.capture_step)
+    return no(outcome_text(log) + ", not captured");
   const int c = *log.capture_step;
   for (int i = 0; i < n; ++i)
     if (!on_evader(log.state(i, c)))
-      return no("at the capture (" + step_text(c) + ") robot " + std::to_string(log.robots[i].id) + " is in " +
-                log.state(i, c) + ", not pursue or catch");
+      return no("at the capture (" + step_text(c) + ") robot " + std::to_string(log.robots[i].id) +
+                " is in " + log.state(i, c) + ", not pursue or catch");
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   seq.push_back("captured at " + step_text(c) + " (" + states_text(log, all, c) + ")");
@@ -316,9 +346,12 @@ NarrativeResult judge_lilcs_sim3(const RunLog& log, const WorldSpec& spec, const
 // The paper: the DDR aligns once (step (i), Figs 12–15: u4 stays 0 after it), then reaches
 // the band by straight sub-motions (step (ii)) only — toward the evader in Simulation 1
 // (L 2 → 1.25), away from it in Simulation 2 (L 2 → 3) — and stops at the goal.
-std::string fits_ddr(const WorldSpec& spec) { return spec.robots.empty() ? "the world has no robot" : ""; }
+std::string fits_ddr(const WorldSpec& spec) {
+  return spec.robots.empty() ? "the world has no robot" : "";
+}
 
-NarrativeResult judge_ddr(const RunLog& log, const WorldSpec& spec, const SummaryBlock* block, const char* motion) {
+NarrativeResult judge_ddr(const RunLog& log, const WorldSpec& spec, const SummaryBlock* block,
+                          const char* motion) {
   if (log.robots.empty()) return no("the run has no robot");
   std::vector<std::string> seq;
   for (const RobotRun& rr : log.robots) {
@@ -332,11 +365,13 @@ NarrativeResult judge_ddr(const RunLog& log, const WorldSpec& spec, const Summar
     if (k + 1 == rr.spans.size()) return no(who + " never starts a sub-motion after the alignment");
     for (size_t j = k + 1; j < rr.spans.size(); ++j) {
       const LogSpan& sp = rr.spans[j];
-      if (sp.state == "align") return no(who + " aligns again at " + step_text(sp.from) + " (a second step (i))");
+      if (sp.state == "align")
+        return no(who + " aligns again at " + step_text(sp.from) + " (a second step (i))");
       if (sp.state != motion)
         return no(who + " is in " + sp.state + " at " + step_text(sp.from) + ", not " + motion);
     }
-    seq.push_back(who + " aligns at steps " + std::to_string(align.from) + "-" + std::to_string(align.to));
+    seq.push_back(who + " aligns at steps " + std::to_string(align.from) + "-" +
+                  std::to_string(align.to));
     seq.push_back(std::string(motion) + " at steps " + std::to_string(rr.spans[k + 1].from) + "-" +
                   std::to_string(rr.spans.back().to));
   }
@@ -346,20 +381,24 @@ NarrativeResult judge_ddr(const RunLog& log, const WorldSpec& spec, const Summar
   if (!sub || sub->null || sub->value < 1) return no("the ddr block counts no sub-motion");
   const SummaryValue* first = block->find("align_time");
   const SummaryValue* total = block->find("align_time_total");
-  if (!first || first->null || !total || total->null) return no("the ddr block has no alignment time");
+  if (!first || first->null || !total || total->null)
+    return no("the ddr block has no alignment time");
   if (std::abs(total->value - first->value) > 0.5 * spec.dt)
     return no("align_time_total " + std::to_string(total->value) + " s exceeds align_time " +
               std::to_string(first->value) + " s: step (i) ran again");
-  seq.back() += " (" + std::to_string(static_cast<long long>(std::llround(sub->value))) + " sub-motions)";
+  seq.back() +=
+      " (" + std::to_string(static_cast<long long>(std::llround(sub->value))) + " sub-motions)";
   if (log.outcome != Outcome::GoalReached) return no(outcome_text(log) + ", not goal_reached");
   seq.push_back("goal_reached at " + step_text(log.last_step));
   return yes(seq);
 }
 
-NarrativeResult judge_ddr_sim1(const RunLog& log, const WorldSpec& spec, const SummaryBlock* block) {
+NarrativeResult judge_ddr_sim1(const RunLog& log, const WorldSpec& spec,
+                               const SummaryBlock* block) {
   return judge_ddr(log, spec, block, "approach");
 }
-NarrativeResult judge_ddr_sim2(const RunLog& log, const WorldSpec& spec, const SummaryBlock* block) {
+NarrativeResult judge_ddr_sim2(const RunLog& log, const WorldSpec& spec,
+                               const SummaryBlock* block) {
   return judge_ddr(log, spec, block, "retreat");
 }
 
@@ -400,7 +439,9 @@ std::vector<std::string> narrative_names() {
 NarrativeResult judge_narrative(const std::string& name, const RunLog& log, const WorldSpec& spec,
                                 const SummaryBlock* team_block) {
   const Narrative* n = find_narrative(name);
-  if (!n) throw std::invalid_argument("unknown narrative '" + name + "' (known: " + join(narrative_names(), ", ") + ")");
+  if (!n)
+    throw std::invalid_argument("unknown narrative '" + name +
+                                "' (known: " + join(narrative_names(), ", ") + ")");
   return n->judge(log, spec, team_block);
 }
 
@@ -417,7 +458,8 @@ SummaryBlock narrative_block(const RunLog& log, const NarrativeResult& result) {
   if (log.outcome == Outcome::Captured && log.final_geometry) {
     const CaptureGeometry& g = *log.final_geometry;
     std::vector<bool> failed;
-    for (size_t i = 0; i < log.robots.size(); ++i) failed.push_back(log.failed(static_cast<int>(i), g.step));
+    for (size_t i = 0; i < log.robots.size(); ++i)
+      failed.push_back(log.failed(static_cast<int>(i), g.step));
     f = capture_facts(g, failed, nullptr);
   }
   b.values.push_back(number("capture_robot_min_distance", f.robot_min_distance));

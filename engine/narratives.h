@@ -43,7 +43,8 @@ struct Narrative {
   // what is missing. For validating a world's `narrative:` key.
   std::string (*fits)(const WorldSpec& spec);
   // `team_block` is the team strategy's summary block (the DDR paper's `ddr`), or null.
-  NarrativeResult (*judge)(const RunLog& log, const WorldSpec& spec, const SummaryBlock* team_block);
+  NarrativeResult (*judge)(const RunLog& log, const WorldSpec& spec,
+                           const SummaryBlock* team_block);
 };
 
 // Every narrative, in the order above.

@@ -34,7 +34,8 @@ void append_shortest(std::string& out, T v, int sci_from) {
     const char* e = std::find(buf, r.ptr, 'e') + 1;
     int exp = 0;
     std::from_chars(*e == '+' ? e + 1 : e, r.ptr, exp);
-    if (exp >= -4 && exp < sci_from) r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+    if (exp >= -4 && exp < sci_from)
+      r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
   }
   out.append(buf, r.ptr);
 }
@@ -62,7 +63,9 @@ void append_double12(std::string& out, double v) { append_double(out, round_sign
 
 std::string fmt_double12(double v) { return fmt_double(round_significant(v, 12)); }
 
-std::string fmt_significant(double v, int digits) { return fmt_double(round_significant(v, digits)); }
+std::string fmt_significant(double v, int digits) {
+  return fmt_double(round_significant(v, digits));
+}
 
 std::string fmt_degrees(double rad) { return fmt_double12(rad2deg(rad)); }
 

@@ -13,10 +13,14 @@ namespace hunt {
 
 const char* to_string(Distribution d) {
   switch (d) {
-    case Distribution::Uniform: return "uniform";
-    case Distribution::Normal: return "normal";
-    case Distribution::Choice: return "choice";
-    case Distribution::Jitter: return "jitter";
+    case Distribution::Uniform:
+      return "uniform";
+    case Distribution::Normal:
+      return "normal";
+    case Distribution::Choice:
+      return "choice";
+    case Distribution::Jitter:
+      return "jitter";
   }
   return "?";
 }

@@ -57,8 +57,9 @@ double wall_clearance(const Bounds& b, const Vec2& p, double r) {
 double obstacle_clearance(const Obstacle& o, const Vec2& p, double r) {
   if (o.kind == Obstacle::Kind::Circle) return (p - o.center).norm() - o.radius - r;
   // Boxes carry their corners in `points` after loading; a hand-built box may not.
-  const std::vector<Vec2> pts =
-      o.kind == Obstacle::Kind::Box && o.points.empty() ? box_corners(o.center, o.size, o.angle) : o.points;
+  const std::vector<Vec2> pts = o.kind == Obstacle::Kind::Box && o.points.empty()
+                                    ? box_corners(o.center, o.size, o.angle)
+                                    : o.points;
   return signed_polygon_distance(counter_clockwise(pts), p) - r;
 }
 
@@ -89,15 +90,18 @@ void RunLogRecorder::record(const WorldSpec& spec, const SimState& state, const 
     std::string st = robot_state(state, tick, i);
     if (state.agents[i].failed && !r.failed_at) r.failed_at = step;
     // Steps are recorded consecutively, so a span grows while the state holds.
-    if (!r.spans.empty() && r.spans.back().state == st && r.spans.back().to + 1 == step) r.spans.back().to = step;
-    else r.spans.push_back({std::move(st), step, step});
+    if (!r.spans.empty() && r.spans.back().state == st && r.spans.back().to + 1 == step)
+      r.spans.back().to = step;
+    else
+      r.spans.push_back({std::move(st), step, step});
     robot_positions_[i] = state.agents[i].pose.p;
   }
   evader_position_ = state.evader().pose.p;
   log_.last_step = step;
 }
 
-RunLog RunLogRecorder::finish(const WorldSpec& spec, Outcome outcome, std::optional<int> capture_step) const {
+RunLog RunLogRecorder::finish(const WorldSpec& spec, Outcome outcome,
+                              std::optional<int> capture_step) const {
   RunLog log = log_;
   log.outcome = outcome;
   log.capture_step = capture_step;

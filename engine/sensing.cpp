@@ -4,11 +4,16 @@ namespace hunt {
 
 const char* to_string(HitKind k) {
   switch (k) {
-    case HitKind::None: return "none";
-    case HitKind::Robot: return "robot";
-    case HitKind::Evader: return "evader";
-    case HitKind::Obstacle: return "obstacle";
-    case HitKind::Wall: return "wall";
+    case HitKind::None:
+      return "none";
+    case HitKind::Robot:
+      return "robot";
+    case HitKind::Evader:
+      return "evader";
+    case HitKind::Obstacle:
+      return "obstacle";
+    case HitKind::Wall:
+      return "wall";
   }
   return "?";
 }

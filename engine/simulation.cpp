@@ -15,7 +15,8 @@ class StreamsById final : public RngStreams {
       : index_(index), rngs_(rngs) {}
   Rng& robot(int id) override {
     const auto it = index_.find(id);
-    if (it == index_.end()) throw std::out_of_range("no random stream for robot id " + std::to_string(id));
+    if (it == index_.end())
+      throw std::out_of_range("no random stream for robot id " + std::to_string(id));
     return rngs_[static_cast<size_t>(it->second)];
   }
 
@@ -111,8 +112,10 @@ void Simulation::restore(const SimState& s) {
     return std::invalid_argument("Simulation::restore: the state " + why);
   };
   if (s.agents.size() != n + 1 || s.perception.size() != n + 1)
-    throw bad("has " + std::to_string(s.agents.size()) + " agents, the world " + std::to_string(n + 1));
-  if (s.robot_rng.size() != n || s.noise_rng.size() != n) throw bad("has another number of random streams");
+    throw bad("has " + std::to_string(s.agents.size()) + " agents, the world " +
+              std::to_string(n + 1));
+  if (s.robot_rng.size() != n || s.noise_rng.size() != n)
+    throw bad("has another number of random streams");
   for (size_t i = 0; i < n; ++i)
     if (s.agents[i].id != spec_.robots[i].id || s.agents[i].role != Role::Robot)
       throw bad("has robot id " + std::to_string(s.agents[i].id) + " where the world has " +
@@ -179,7 +182,8 @@ Motion Simulation::slip(int i, const Motion& m, double radius, double& drift) {
 
 bool Simulation::evader_fits_at(const Vec2& p) const {
   for (size_t i = 0; i < spec_.robots.size(); ++i)
-    if ((state_.agents[i].pose.p - p).norm() < spec_.robots[i].radius + spec_.evader.radius) return false;
+    if ((state_.agents[i].pose.p - p).norm() < spec_.robots[i].radius + spec_.evader.radius)
+      return false;
   return true;
 }
 
@@ -195,7 +199,8 @@ void Simulation::apply_events() {
       if (!evader_fits_at(e.position)) continue;
       parts_.physics->teleport(state_.evader_index(), e.position);
       state_.agents.back().pose.p = e.position;
-      for (size_t j = 0; j < k; ++j)  // an earlier one still waiting is overtaken, not applied after
+      // An earlier one still waiting is overtaken, not applied after.
+      for (size_t j = 0; j < k; ++j)
         if (spec_.events[j].kind == Event::Kind::TeleportEvader && state_.event_applied_at[j] == 0)
           state_.event_applied_at[j] = -1;
     } else {
@@ -306,7 +311,6 @@ void Simulation::fill_team_view(TeamView& v) const {
   v.evader_radius = spec_.evader.radius;
   v.evader_v_max = spec_.evader.kinematics == Kinematics::Step ? spec_.evader.max_step / spec_.dt
                                                                : spec_.evader.v_max;
-
 }
 
 LocalView Simulation::local_view(int i) const {
@@ -531,7 +535,8 @@ void Simulation::tick(Recorder* recorder) {
   }
   if (noise_.slip())  // slip applies to step kinematics; other robots localise exactly
     for (int i = 0; i < n; ++i)
-      if (spec_.robots[i].kinematics != Kinematics::Step) state_.agents[i].belief = state_.agents[i].pose;
+      if (spec_.robots[i].kinematics != Kinematics::Step)
+        state_.agents[i].belief = state_.agents[i].pose;
   state_.collisions += parts_.physics->contacts_begun_last_step();
   state_.min_clearance =
       std::min(state_.min_clearance, parts_.physics->min_clearance_below(state_.min_clearance));

@@ -93,7 +93,9 @@ class Simulation {
   const Pose& believed_pose(int robot_index) const;
   // The turn and step last commanded to an agent (what it believes it executed); the
   // executed motion is SimState::agents[i].motion.
-  const Motion& commanded_motion(int agent_index) const { return state_.agents[agent_index].commanded; }
+  const Motion& commanded_motion(int agent_index) const {
+    return state_.agents[agent_index].commanded;
+  }
 
  private:
   void apply_events();
@@ -117,16 +119,16 @@ class Simulation {
   NoiseModel noise_;
   TeamStrategy* global_team_ = nullptr;  // exactly one of these two is the team
   LocalTeam* local_team_ = nullptr;
-  bool robots_see_all_ = false;   // sense who sees which robot (local teams and teams that ask)
-  bool team_sight_ = false;       // fill RobotObs::sees_robots (the team reads it)
-  bool capture_applies_ = true;   // test the evader's capture condition
+  bool robots_see_all_ = false;  // sense who sees which robot (local teams and teams that ask)
+  bool team_sight_ = false;      // fill RobotObs::sees_robots (the team reads it)
+  bool capture_applies_ = true;  // test the evader's capture condition
   std::unordered_map<int, int> robot_index_;  // robot id -> index in spec.robots
 
   SimState state_;
 
   // Scratch, rewritten in full each tick before it is read (so never part of a snapshot):
-  TeamView team_view_;                // the view handed to a global team, buffers reused
-  std::vector<Vec2> prev_position_;   // positions at the start of the tick
+  TeamView team_view_;               // the view handed to a global team, buffers reused
+  std::vector<Vec2> prev_position_;  // positions at the start of the tick
 };
 
 }  // namespace hunt

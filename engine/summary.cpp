@@ -12,14 +12,21 @@ namespace hunt {
 namespace {
 // Parameters as the strategy's catalog entry declares them (true/false, whole numbers), so
 // summary.json says `"catch_exit": false` where the world says `catch_exit: false`.
-nlohmann::ordered_json params_json(const Params& p, StrategyInfo::Kind kind, const std::string& strategy) {
+nlohmann::ordered_json params_json(const Params& p, StrategyInfo::Kind kind,
+                                   const std::string& strategy) {
   const StrategyInfo* info = strategy_catalog().find(kind, strategy);
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [k, v] : p) {
     switch (param_form(v, info ? info->param(k) : nullptr)) {
-      case ParamForm::Bool: j[k] = v != 0.0; break;
-      case ParamForm::Integer: j[k] = static_cast<long long>(v); break;
-      case ParamForm::Number: j[k] = v; break;
+      case ParamForm::Bool:
+        j[k] = v != 0.0;
+        break;
+      case ParamForm::Integer:
+        j[k] = static_cast<long long>(v);
+        break;
+      case ParamForm::Number:
+        j[k] = v;
+        break;
     }
   }
   return j;
@@ -57,9 +64,12 @@ void dump(const nlohmann::ordered_json& j, int depth, std::string& out) {
 // A summary block's facts into `j`: null, whole numbers for integer facts, else numbers.
 void put_facts(nlohmann::ordered_json& j, const SummaryBlock& block) {
   for (const auto& v : block.values) {
-    if (v.null) j[v.key] = nullptr;
-    else if (v.integer) j[v.key] = static_cast<long long>(std::llround(v.value));
-    else j[v.key] = v.value;
+    if (v.null)
+      j[v.key] = nullptr;
+    else if (v.integer)
+      j[v.key] = static_cast<long long>(std::llround(v.value));
+    else
+      j[v.key] = v.value;
   }
 }
 }  // namespace
@@ -74,16 +84,20 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
   if (!spec.drawn.empty()) {
     nlohmann::ordered_json d = nlohmann::ordered_json::object();
     for (const auto& v : spec.drawn) {
-      if (v.numeric) d[v.key] = v.value;
-      else d[v.key] = v.text;
+      if (v.numeric)
+        d[v.key] = v.value;
+      else
+        d[v.key] = v.text;
     }
     j["random"] = d;
   }
   j["outcome"] = to_string(r.outcome);
   j["captured"] = r.outcome == Outcome::Captured;
   j["steps"] = r.steps;
-  if (r.capture_step) j["capture_step"] = *r.capture_step;
-  else j["capture_step"] = nullptr;
+  if (r.capture_step)
+    j["capture_step"] = *r.capture_step;
+  else
+    j["capture_step"] = nullptr;
   j["robots"] = r.robots;
   j["failed_robots"] = r.failed_robots;
   // Scripted teleports and when they happened (a robot on the target delays one).
@@ -93,18 +107,24 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
       nlohmann::ordered_json e = nlohmann::ordered_json::object();
       e["at"] = t.at;
       e["target"] = {t.target.x(), t.target.y()};
-      if (t.applied_at) e["applied_at"] = *t.applied_at;
-      else e["applied_at"] = nullptr;
+      if (t.applied_at)
+        e["applied_at"] = *t.applied_at;
+      else
+        e["applied_at"] = nullptr;
       list.push_back(e);
     }
     j["teleports"] = list;
   }
   j["collisions"] = r.collisions;
-  if (std::isfinite(r.min_clearance)) j["min_clearance"] = r.min_clearance;
-  else j["min_clearance"] = nullptr;  // nothing ever came within sensing range
+  if (std::isfinite(r.min_clearance))
+    j["min_clearance"] = r.min_clearance;
+  else
+    j["min_clearance"] = nullptr;  // nothing ever came within sensing range
   if (r.fingerprint) j["fingerprint"] = fingerprint_hex(*r.fingerprint);
-  if (with_timing) j["wall_seconds"] = r.wall_seconds;
-  else j["wall_seconds"] = nullptr;
+  if (with_timing)
+    j["wall_seconds"] = r.wall_seconds;
+  else
+    j["wall_seconds"] = nullptr;
   j["max_steps"] = spec.max_steps;
   j["dt"] = spec.dt;
   j["world_file"] = spec.source;
@@ -113,7 +133,8 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
     put_facts(b, *r.block);
     j[r.block->name] = b;
   }
-  // Who makes the capture (engine/capture_block.h): every hunting world, null facts unless captured.
+  // Who makes the capture (engine/capture_block.h): every hunting world, null facts unless
+  // captured.
   if (r.capture) {
     nlohmann::ordered_json b = nlohmann::ordered_json::object();
     put_facts(b, *r.capture);
@@ -128,8 +149,8 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
     j[r.narrative->name] = b;
   }
   j["team_params"] = params_json(spec.team.params, StrategyInfo::Kind::Team, spec.team.name);
-  j["evader_params"] =
-      params_json(spec.evader_strategy.params, StrategyInfo::Kind::Evader, spec.evader_strategy.name);
+  j["evader_params"] = params_json(spec.evader_strategy.params, StrategyInfo::Kind::Evader,
+                                   spec.evader_strategy.name);
   std::string out;
   dump(j, 0, out);
   return out + "\n";

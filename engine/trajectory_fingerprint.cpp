@@ -37,7 +37,8 @@ inline void mix_string(uint64_t& h, const std::string& s) {
 
 }  // namespace
 
-void TrajectoryFingerprint::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
+void TrajectoryFingerprint::record(const WorldSpec& spec, const SimState& state,
+                                   const TickRecord& tick) {
   const size_t n = spec.robots.size();
   mix_u64(h_, static_cast<uint64_t>(state.tick));
   for (size_t i = 0; i < state.agents.size(); ++i) {
@@ -51,9 +52,12 @@ void TrajectoryFingerprint::record(const WorldSpec& spec, const SimState& state,
     const std::string* name = &kStart;
     if (i < n) {
       const AgentDecision* d = i < tick.robot.size() ? tick.robot[i] : nullptr;
-      if (s.failed) name = &kFailed;
-      else if (d) name = &d->state;
-      else if (tick.team) name = &kIdle;
+      if (s.failed)
+        name = &kFailed;
+      else if (d)
+        name = &d->state;
+      else if (tick.team)
+        name = &kIdle;
     } else if (tick.evader) {
       name = &tick.evader->state;
     }

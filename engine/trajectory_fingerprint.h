@@ -1,9 +1,9 @@
 // A 64-bit fingerprint of an episode's trajectory: a hash in the manner of FNV-1a (over
 // 64-bit words) of the exact bits of every agent's position and heading, its failed flag and
-// its state name (as trace.csv writes it) at every recorded tick, closed with the outcome. Two episodes with the same fingerprint
-// almost surely ran identically, so replicates that only repeat one deterministic episode
-// can be counted (results.csv `fingerprint`). It records as a Recorder and passes every
-// tick on to `next`, so it chains in front of a trace writer.
+// its state name (as trace.csv writes it) at every recorded tick, closed with the outcome. Two
+// episodes with the same fingerprint almost surely ran identically, so replicates that only repeat
+// one deterministic episode can be counted (results.csv `fingerprint`). It records as a Recorder
+// and passes every tick on to `next`, so it chains in front of a trace writer.
 #pragma once
 
 #include <cstdint>

@@ -8,9 +8,12 @@ const char* to_string(Role r) { return r == Role::Robot ? "robot" : "evader"; }
 
 const char* to_string(Kinematics k) {
   switch (k) {
-    case Kinematics::Step: return "step";
-    case Kinematics::Omni: return "omni";
-    case Kinematics::Differential: return "differential";
+    case Kinematics::Step:
+      return "step";
+    case Kinematics::Omni:
+      return "omni";
+    case Kinematics::Differential:
+      return "differential";
   }
   return "?";
 }

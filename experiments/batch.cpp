@@ -63,7 +63,8 @@ extern "C" void on_signal(int sig) {
 }
 
 const char* kResultColumns =
-    "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,wall_seconds";
+    "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,wall_"
+    "seconds";
 
 // `drawn`: the keys of the values randomize draws (random:KEY columns), in column order.
 std::string results_header(const SweepSpec& s, const std::vector<std::string>& drawn) {
@@ -97,8 +98,8 @@ Layout layout_of(const std::string& header) {
   for (size_t i = f.size(); i-- > 0;) {
     if (f[i] != "wall_seconds") continue;
     l.fixed = i > 1 && f[i - 1] == "sweep_fingerprint" && f[i - 2] == "fingerprint" ? 9
-              : i > 0 && f[i - 1] == "fingerprint"                                ? 8
-                                                                                  : 7;
+              : i > 0 && f[i - 1] == "fingerprint"                                  ? 8
+                                                                                    : 7;
     if (i < l.fixed) continue;
     for (size_t k = 1; k + l.fixed <= i; ++k) ++(f[k].rfind("random:", 0) == 0 ? l.drawn : l.keys);
     l.records = f.size() - i - 1;
@@ -129,7 +130,8 @@ std::vector<std::string> complete_lines(const std::string& text, size_t* complet
 }
 
 // An existing results.csv (its complete lines) may only be resumed by the sweep that wrote it.
-void require_header(const std::vector<std::string>& lines, const std::string& header, const fs::path& path) {
+void require_header(const std::vector<std::string>& lines, const std::string& header,
+                    const fs::path& path) {
   if (lines.empty() || lines[0] != header)
     throw UsageError(path.string() + " was written by a different sweep (its columns differ" +
                      (!lines.empty() && lines[0].find(",fingerprint,") == std::string::npos
@@ -158,8 +160,8 @@ Row parse_row(const std::string& line, const Layout& layout, const std::string& 
   const std::vector<std::string> f = csv_split(line);
   const size_t want = layout.fields();
   if (f.size() != want)
-    throw UsageError(where + ": a results row has " + std::to_string(f.size()) + " fields, expected " +
-                     std::to_string(want));
+    throw UsageError(where + ": a results row has " + std::to_string(f.size()) +
+                     " fields, expected " + std::to_string(want));
   Row r;
   try {
     r.point = std::stoull(f[0]);
@@ -169,8 +171,8 @@ Row parse_row(const std::string& line, const Layout& layout, const std::string& 
   }
   if (!sweep.empty() && layout.has_sweep() && f[layout.sweep()] != sweep)
     throw UsageError(where + ": the row of grid point " + f[0] + ", seed " + f[layout.seed()] +
-                     " was run by another sweep (sweep_fingerprint " + f[layout.sweep()] + ", not " + sweep +
-                     "): results of different experiments are never mixed");
+                     " was run by another sweep (sweep_fingerprint " + f[layout.sweep()] +
+                     ", not " + sweep + "): results of different experiments are never mixed");
   r.line = line;
   return r;
 }
@@ -204,12 +206,13 @@ class Progress {
       const int fill = total_ ? static_cast<int>(width * d / total_) : width;
       std::string bar(fill, '#');
       bar += std::string(width - fill, '.');
-      std::snprintf(buf, sizeof buf, "\r[%s] %zu/%zu  %.1f ep/s  ETA %.0fs  successes %zu ", bar.c_str(),
-                    d, total_, rate, eta, successes_.load());
+      std::snprintf(buf, sizeof buf, "\r[%s] %zu/%zu  %.1f ep/s  ETA %.0fs  successes %zu ",
+                    bar.c_str(), d, total_, rate, eta, successes_.load());
       std::cerr << buf << (final ? "\n" : "") << std::flush;
     } else {
-      std::snprintf(buf, sizeof buf, "batch: %zu/%zu episodes, %.1f ep/s, ETA %.0fs, successes %zu\n", d,
-                    total_, rate, eta, successes_.load());
+      std::snprintf(buf, sizeof buf,
+                    "batch: %zu/%zu episodes, %.1f ep/s, ETA %.0fs, successes %zu\n", d, total_,
+                    rate, eta, successes_.load());
       std::cerr << buf << std::flush;
     }
   }
@@ -232,8 +235,10 @@ const SummaryValue* block_value(const std::optional<SummaryBlock>& block, const 
 
 // A recorded fact: the team strategy's block, else the capture block's (capture.KEY), else
 // the narrative's (narrative.KEY).
-const SummaryValue* recorded_value(const std::optional<SummaryBlock>& team, const std::optional<SummaryBlock>& capture,
-                                   const std::optional<SummaryBlock>& narrative, const std::string& fact) {
+const SummaryValue* recorded_value(const std::optional<SummaryBlock>& team,
+                                   const std::optional<SummaryBlock>& capture,
+                                   const std::optional<SummaryBlock>& narrative,
+                                   const std::string& fact) {
   if (const SummaryValue* v = block_value(team, fact)) return v;
   if (const SummaryValue* v = block_value(capture, fact)) return v;
   return block_value(narrative, fact);
@@ -271,7 +276,8 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
                            std::string(in_zip ? "zip." : "grid.") + keys[k], e.problem());
         }
       for (const auto& set : s.sets)
-        if (e.file() == "--set " + set) throw InputError(s.source, 1, 1, "set", set + ": " + e.problem());
+        if (e.file() == "--set " + set)
+          throw InputError(s.source, 1, 1, "set", set + ": " + e.problem());
       throw;
     }
   }
@@ -286,8 +292,9 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
     const WorldSpec& base = specs[p].base();
     const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
     std::optional<SummaryBlock> capture, narrative;
-    if (world_hunts(base)) capture = capture_block(CaptureFacts{});                          // its keys
-    if (!base.narrative.empty()) narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
+    if (world_hunts(base)) capture = capture_block(CaptureFacts{});  // its keys
+    if (!base.narrative.empty())
+      narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
     if (block) blocks.insert(block->name);
     if (capture) blocks.insert(capture->name);
     if (narrative) blocks.insert(narrative->name);
@@ -295,7 +302,8 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
       const RecordedFact& rec = s.record[i];
       if (rec.optional) {
         const std::string wanted = rec.text.substr(0, rec.text.find('.'));
-        const bool writes = (block && block->name == wanted) || (capture && capture->name == wanted) ||
+        const bool writes = (block && block->name == wanted) ||
+                            (capture && capture->name == wanted) ||
                             (narrative && narrative->name == wanted);
         if (!writes) continue;  // an empty column at this point
         applied[i] = true;
@@ -306,32 +314,37 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
       if (rec.text.rfind(kCapturePrefix, 0) == 0) {
         if (!capture)
           throw InputError(s.source, rec.line, rec.col, where,
-                           "'" + rec.text + "' is a capture fact, and the " + team + " (grid point " +
-                               std::to_string(p) + ") does not hunt: capture does not apply to it");
+                           "'" + rec.text + "' is a capture fact, and the " + team +
+                               " (grid point " + std::to_string(p) +
+                               ") does not hunt: capture does not apply to it");
         std::vector<std::string> names;
         for (const auto& v : capture->values) names.push_back(kCapturePrefix + v.key);
-        throw InputError(s.source, rec.line, rec.col, where,
-                         "'" + rec.text + "' is not in the capture block" + known_or_near(rec.text, names));
+        throw InputError(
+            s.source, rec.line, rec.col, where,
+            "'" + rec.text + "' is not in the capture block" + known_or_near(rec.text, names));
       }
       if (rec.text.rfind(kNarrativePrefix, 0) == 0) {
         if (!narrative)
           throw InputError(s.source, rec.line, rec.col, where,
-                           "'" + rec.text + "' is a narrative fact, and the world (grid point " + std::to_string(p) +
+                           "'" + rec.text + "' is a narrative fact, and the world (grid point " +
+                               std::to_string(p) +
                                ") names no narrative: set `narrative: NAME` in " + s.world);
         std::vector<std::string> names;
         for (const auto& v : narrative->values) names.push_back(kNarrativePrefix + v.key);
-        throw InputError(s.source, rec.line, rec.col, where,
-                         "'" + rec.text + "' is not in the narrative block" + known_or_near(rec.text, names));
+        throw InputError(
+            s.source, rec.line, rec.col, where,
+            "'" + rec.text + "' is not in the narrative block" + known_or_near(rec.text, names));
       }
       if (!block)
-        throw InputError(s.source, rec.line, rec.col, where, team + " (grid point " + std::to_string(p) +
-                                                              ") writes no summary block");
+        throw InputError(s.source, rec.line, rec.col, where,
+                         team + " (grid point " + std::to_string(p) + ") writes no summary block");
       std::vector<std::string> names;
       for (const auto& v : block->values) names.push_back(block->name + "." + v.key);
       const std::string near = did_you_mean(rec.text, names);
       throw InputError(s.source, rec.line, rec.col, where,
                        "'" + rec.text + "' is not in the summary of " + team + " (grid point " +
-                           std::to_string(p) + ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+                           std::to_string(p) + ")" +
+                           (near.empty() ? "" : "; did you mean '" + near + "'?"));
     }
   }
   for (size_t i = 0; i < s.record.size(); ++i) {
@@ -339,10 +352,11 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
     if (!rec.optional || applied[i]) continue;
     std::string written;
     for (const auto& b : blocks) written += (written.empty() ? "" : ", ") + b;
-    throw InputError(s.source, rec.line, rec.col, "record[" + std::to_string(i) + "]",
-                     "'" + rec.text + "?': no grid point writes a '" + rec.text.substr(0, rec.text.find('.')) +
-                         "' block, so the column would be empty everywhere (" +
-                         (written.empty() ? std::string("they write none") : "they write: " + written) + ")");
+    throw InputError(
+        s.source, rec.line, rec.col, "record[" + std::to_string(i) + "]",
+        "'" + rec.text + "?': no grid point writes a '" + rec.text.substr(0, rec.text.find('.')) +
+            "' block, so the column would be empty everywhere (" +
+            (written.empty() ? std::string("they write none") : "they write: " + written) + ")");
   }
   return specs;
 }
@@ -367,7 +381,8 @@ std::vector<std::string> check_draws(const SweepSpec& s, const std::vector<World
         check_world_narrative(w);  // a draw could name it, or take away what it names
       } catch (const InputError& e) {
         throw InputError(e.file(), e.line(), e.column(), e.key(),
-                         e.problem() + " (grid point " + std::to_string(p) + ", seed " + std::to_string(seed) + ")");
+                         e.problem() + " (grid point " + std::to_string(p) + ", seed " +
+                             std::to_string(seed) + ")");
       }
       for (const auto& v : w.drawn)
         if (seen.insert(v.key).second) keys.push_back(v.key);
@@ -396,7 +411,8 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
         break;
       }
   }
-  l += "," + std::to_string(seed) + "," + to_string(r.outcome) + "," + std::to_string(r.steps) + ",";
+  l +=
+      "," + std::to_string(seed) + "," + to_string(r.outcome) + "," + std::to_string(r.steps) + ",";
   if (r.capture_step) l += std::to_string(*r.capture_step);
   l += "," + std::to_string(r.collisions) + ",";
   if (std::isfinite(r.min_clearance)) l += fmt_double(r.min_clearance);
@@ -407,14 +423,17 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
   for (const auto& rec : s.record) {
     l += ",";
     const SummaryValue* v = recorded_value(r.block, r.capture, r.narrative, rec.text);
-    if (v && !v->null) l += v->integer ? std::to_string(std::llround(v->value)) : fmt_double(v->value);  // as summary.json
+    if (v && !v->null)
+      l += v->integer ? std::to_string(std::llround(v->value))
+                      : fmt_double(v->value);  // as summary.json
   }
   return l;
 }
 
 // What an incomplete shard set lacks: the shard indices no directory holds (when all have
 // one shard count), the shards that stopped short, and the episode count.
-std::string missing_shards(const std::vector<SweepIdentity>& ids, const std::vector<size_t>& rows_per_dir,
+std::string missing_shards(const std::vector<SweepIdentity>& ids,
+                           const std::vector<size_t>& rows_per_dir,
                            const std::vector<std::string>& dirs, size_t merged) {
   std::string m;
   const int n = ids.front().shard_count;
@@ -425,14 +444,16 @@ std::string missing_shards(const std::vector<SweepIdentity>& ids, const std::vec
     for (const auto& id : ids) present.insert(id.shard_index);
     std::string absent;
     for (int i = 0; i < n; ++i)
-      if (!present.count(i)) absent += (absent.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(n);
+      if (!present.count(i))
+        absent += (absent.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(n);
     if (!absent.empty()) m += "no directory holds shard " + absent + "; ";
   }
   for (size_t d = 0; d < ids.size(); ++d)
     if (rows_per_dir[d] < ids[d].shard_episodes())
-      m += dirs[d] + " (shard " + ids[d].shard() + ") has " + std::to_string(rows_per_dir[d]) + " of its " +
-           std::to_string(ids[d].shard_episodes()) + " episodes (--resume it); ";
-  return m + std::to_string(merged) + " of the sweep's " + std::to_string(ids.front().episodes) + " episodes";
+      m += dirs[d] + " (shard " + ids[d].shard() + ") has " + std::to_string(rows_per_dir[d]) +
+           " of its " + std::to_string(ids[d].shard_episodes()) + " episodes (--resume it); ";
+  return m + std::to_string(merged) + " of the sweep's " + std::to_string(ids.front().episodes) +
+         " episodes";
 }
 
 int merge_command(const BatchOptions& o) {
@@ -446,18 +467,21 @@ int merge_command(const BatchOptions& o) {
     if (!fs::exists(p)) throw UsageError("--merge " + dir + ": no results.csv there");
     // Only shards of one sweep combine: the same fingerprint in every sweep.json.
     if (!fs::exists(fs::path(dir) / "sweep.json"))
-      throw UsageError("--merge " + dir + ": no sweep.json beside its results.csv (a hunt from before sweep "
+      throw UsageError("--merge " + dir +
+                       ": no sweep.json beside its results.csv (a hunt from before sweep "
                        "fingerprints wrote it), so it cannot be checked to be of the same sweep");
     ids.push_back(read_sweep_json(fs::path(dir) / "sweep.json"));
     if (ids.back().fingerprint != ids.front().fingerprint)
-      throw UsageError("--merge: " + o.merge.front() + " and " + dir + " hold results of different sweeps: " +
-                       identity_difference(ids.front(), ids.back()) + " (fingerprints " + ids.front().fingerprint +
-                       " and " + ids.back().fingerprint + ")");
+      throw UsageError(
+          "--merge: " + o.merge.front() + " and " + dir +
+          " hold results of different sweeps: " + identity_difference(ids.front(), ids.back()) +
+          " (fingerprints " + ids.front().fingerprint + " and " + ids.back().fingerprint + ")");
     const std::vector<std::string> lines = complete_lines(read_all(p), nullptr);
     if (lines.empty()) throw UsageError(p.string() + ": empty");
     if (header.empty()) header = lines[0];
     if (lines[0] != header)
-      throw UsageError(p.string() + ": its columns differ from the other shards' (a different sweep?)");
+      throw UsageError(p.string() +
+                       ": its columns differ from the other shards' (a different sweep?)");
     const Layout lay = layout_of(header);
     std::set<std::pair<size_t, uint64_t>> own;
     for (size_t i = 1; i < lines.size(); ++i) {
@@ -471,15 +495,17 @@ int merge_command(const BatchOptions& o) {
   }
   const bool partial = rows.size() < ids.front().episodes;
   if (partial && !o.allow_partial)
-    throw UsageError("--merge: an incomplete set of shards: " + missing_shards(ids, rows_per_dir, o.merge, rows.size()) +
+    throw UsageError("--merge: an incomplete set of shards: " +
+                     missing_shards(ids, rows_per_dir, o.merge, rows.size()) +
                      "; pass --allow-partial to merge what is there");
   std::vector<Row> all;
   for (const auto& [k, line] : rows) all.push_back({k.first, k.second, line});
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out " + o.out + ": " + ec.message());
-  const OutputLock lock = OutputLock::acquire(o.out);  // no batch or other merge writes there meanwhile
-  remove_stale_temps(lock);  // what a merge killed before its rename left
+  const OutputLock lock =
+      OutputLock::acquire(o.out);  // no batch or other merge writes there meanwhile
+  remove_stale_temps(lock);        // what a merge killed before its rename left
   const std::string results = sorted_results(header, all);
   // The merged directory is the whole sweep (shard 0/1): `--resume` finishes a partial one.
   SweepIdentity merged = ids.front();
@@ -491,9 +517,12 @@ int merge_command(const BatchOptions& o) {
   // As at the end of a batch, and not silenced by --quiet either.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (partial)
-    std::cerr << "hunt batch: merged a partial set: " << missing_shards(ids, rows_per_dir, o.merge, rows.size())
+    std::cerr << "hunt batch: merged a partial set: "
+              << missing_shards(ids, rows_per_dir, o.merge, rows.size())
               << " (`hunt batch SWEEP --resume --out " << o.out << "` runs the rest)\n";
-  if (!o.quiet) std::cerr << "merged " << all.size() << " episodes from " << o.merge.size() << " directories into " << o.out << "\n";
+  if (!o.quiet)
+    std::cerr << "merged " << all.size() << " episodes from " << o.merge.size()
+              << " directories into " << o.out << "\n";
   return 0;
 }
 
@@ -556,7 +585,8 @@ void validate_sweep_file(const std::string& path, const std::string& out) {
     const SweepIdentity id = sweep_identity(sweep, points, header, 0, 1);
     require_same_sweep(out, id);
     const Layout lay = layout_of(header);
-    for (size_t i = 1; i < lines.size(); ++i) parse_row(lines[i], lay, results.string(), id.fingerprint);
+    for (size_t i = 1; i < lines.size(); ++i)
+      parse_row(lines[i], lay, results.string(), id.fingerprint);
   }
 }
 
@@ -586,23 +616,26 @@ void parse_shard(const std::string& text, int& index, int& count) {
 int batch_command(const BatchOptions& o) {
   if (!o.merge.empty()) return merge_command(o);
   const SweepSpec sweep = load_sweep_file(o.sweep);
-  const std::vector<WorldTemplate> specs = load_points(sweep);  // validates everything first
-  const std::vector<std::string> drawn = check_draws(sweep, specs);   // every drawn world too
+  const std::vector<WorldTemplate> specs = load_points(sweep);       // validates everything first
+  const std::vector<std::string> drawn = check_draws(sweep, specs);  // every drawn world too
   if (o.dry_run) {
     const size_t per_shard = (sweep.episode_count() + static_cast<size_t>(o.shard_count) - 1 -
-                              static_cast<size_t>(o.shard_index)) / static_cast<size_t>(o.shard_count);
+                              static_cast<size_t>(o.shard_index)) /
+                             static_cast<size_t>(o.shard_count);
     std::cout << "sweep " << sweep.name << " (" << sweep.source << "): OK\n  world " << sweep.world
-              << "\n  " << sweep.point_count() << " grid points x " << sweep.seeds.size() << " seeds = "
-              << sweep.episode_count() << " episodes";
-    if (o.shard_count > 1) std::cout << "; shard " << o.shard_index << "/" << o.shard_count << ": " << per_shard;
+              << "\n  " << sweep.point_count() << " grid points x " << sweep.seeds.size()
+              << " seeds = " << sweep.episode_count() << " episodes";
+    if (o.shard_count > 1)
+      std::cout << "; shard " << o.shard_index << "/" << o.shard_count << ": " << per_shard;
     std::cout << "\n";
     for (const auto& k : sweep.keys()) std::cout << "  swept: " << k << "\n";
     for (const auto& r : sweep.record)
-      std::cout << "  recorded: " << r.text << (r.optional ? " (empty where the grid point does not write it)" : "")
-                << "\n";
+      std::cout << "  recorded: " << r.text
+                << (r.optional ? " (empty where the grid point does not write it)" : "") << "\n";
     if (!specs.empty())
       for (const auto& e : specs.front().entries())
-        std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location() << ")\n";
+        std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location()
+                  << ")\n";
     if (!drawn.empty())
       std::cout << "  " << drawn.size() << " drawn value" << (drawn.size() == 1 ? "" : "s")
                 << " per episode (random:... columns)\n";
@@ -621,15 +654,17 @@ int batch_command(const BatchOptions& o) {
   // One writer per directory, taken before looking at what is there: a second run or shard
   // into it is refused (exit 2) rather than interleaving its rows with this one's.
   const OutputLock lock = OutputLock::acquire(out.string());
-  // Temporaries a killed batch left, here and in traces/*/ (their processes are gone: we hold the lock).
+  // Temporaries a killed batch left, here and in traces/*/ (their processes are gone: we hold the
+  // lock).
   remove_stale_temps(lock, /*recursive=*/true);
 
   // Which episodes are already done (--resume), repairing a torn last row.
   std::set<std::pair<size_t, uint64_t>> done;
   if (fs::exists(results_path, ec)) {
     if (!o.resume)
-      throw UsageError(results_path.string() +
-                       " already exists: pass --resume to continue that sweep, or choose another --out");
+      throw UsageError(
+          results_path.string() +
+          " already exists: pass --resume to continue that sweep, or choose another --out");
     size_t complete = 0;
     const std::string text = read_all(results_path);
     const std::vector<std::string> lines = complete_lines(text, &complete);
@@ -676,7 +711,8 @@ int batch_command(const BatchOptions& o) {
 
   g_interrupted.store(false);
   g_abandon.store(false);
-  struct sigaction sa {}, old_int {}, old_term {};
+  struct sigaction sa {
+  }, old_int{}, old_term{};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old_int);
@@ -706,9 +742,11 @@ int batch_command(const BatchOptions& o) {
         const WorldSpec spec = episode_world(specs[j.point], j.seed);
         EpisodeResult r;
         if (o.traces) {
-          const fs::path dir = out / "traces" / ("p" + std::to_string(j.point) + "_s" + std::to_string(j.seed));
+          const fs::path dir =
+              out / "traces" / ("p" + std::to_string(j.point) + "_s" + std::to_string(j.seed));
           const EpisodeColumns cols = episode_columns(spec);
-          // One trace at most the cap of a run's (recording/trace_budget.h), and all within the budget.
+          // One trace at most the cap of a run's (recording/trace_budget.h), and all within the
+          // budget.
           const uint64_t limit = check_trace_fits(
               trace_size_bound(spec, cols.team.size(), cols.evader.size(), false), budget->limit(),
               out.string(), kMaxTraceBytes, o.max_bytes && *o.max_bytes == budget->limit());
@@ -723,7 +761,8 @@ int batch_command(const BatchOptions& o) {
           // The episode's own world (set:, grid values and draws applied), as `hunt run`
           // writes it: `hunt view` and a re-run need nothing else.
           const std::string world = world_to_yaml(spec, &strategy_catalog());
-          budget->take(summary.size() + world.size(), (dir / "summary.json").string() + " and world.yaml");
+          budget->take(summary.size() + world.size(),
+                       (dir / "summary.json").string() + " and world.yaml");
           trace.commit();
           write_file_atomic((dir / "summary.json").string(), summary);
           write_file_atomic((dir / "world.yaml").string(), world);
@@ -731,7 +770,8 @@ int batch_command(const BatchOptions& o) {
           r = run_episode(spec, nullptr, &g_abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no row
         }
-        const std::string line = result_line(sweep, drawn, j.point, j.seed, spec, r, identity.fingerprint, o.reproducible);
+        const std::string line = result_line(sweep, drawn, j.point, j.seed, spec, r,
+                                             identity.fingerprint, o.reproducible);
         {
           std::lock_guard<std::mutex> lock(write_mu);
           // One write() per row: a crash loses at most the in-flight episodes.
@@ -748,7 +788,8 @@ int batch_command(const BatchOptions& o) {
     }
   };
 
-  const int n_threads = std::max(1, o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+  const int n_threads =
+      std::max(1, o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency()));
   const int started = std::min<int>(n_threads, static_cast<int>(std::max<size_t>(1, jobs.size())));
   std::atomic<int> active{started};
   std::vector<std::thread> threads;
@@ -759,7 +800,8 @@ int batch_command(const BatchOptions& o) {
     });
   {
     // Progress: redraw often on a terminal, a plain line every 10 s otherwise.
-    const auto period = progress.tty() ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
+    const auto period =
+        progress.tty() ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
     auto last = std::chrono::steady_clock::now();
     while (active.load() > 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -780,11 +822,11 @@ int batch_command(const BatchOptions& o) {
     } catch (const InputError&) {
       throw;
     } catch (const OutputBudgetError& e) {  // exit 2: the rows written stay, --resume goes on
-      throw OutputBudgetError(std::string(e.what()) + "; the episodes done are in " + results_path.string() +
-                              ": " + o.resume_hint);
+      throw OutputBudgetError(std::string(e.what()) + "; the episodes done are in " +
+                              results_path.string() + ": " + o.resume_hint);
     } catch (const UsageError& e) {  // a trace that cannot fit (recording/trace_budget.h)
-      throw UsageError(std::string(e.what()) + "; the episodes done are in " + results_path.string() + ": " +
-                       o.resume_hint);
+      throw UsageError(std::string(e.what()) + "; the episodes done are in " +
+                       results_path.string() + ": " + o.resume_hint);
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("an episode failed: ") + e.what());
     }
@@ -809,8 +851,8 @@ int batch_command(const BatchOptions& o) {
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (interrupted) {
     restore_signals.active = false;
-    std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in " << results_path.string()
-              << " — " << o.resume_hint << "\n";
+    std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in "
+              << results_path.string() << " — " << o.resume_hint << "\n";
     return 130;
   }
   if (!o.quiet)

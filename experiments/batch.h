@@ -15,18 +15,18 @@ struct SweepSpec;
 
 struct BatchOptions {
   std::string sweep;
-  std::string out;              // default: out/<sweep name>
-  int jobs = 0;                 // 0: all cores
+  std::string out;  // default: out/<sweep name>
+  int jobs = 0;     // 0: all cores
   int shard_index = 0, shard_count = 1;
   bool resume = false;
   bool quiet = false;
-  bool reproducible = false;    // wall_seconds left empty, so files compare byte for byte
-  bool traces = false;          // also write each episode's trace.csv + summary.json
+  bool reproducible = false;          // wall_seconds left empty, so files compare byte for byte
+  bool traces = false;                // also write each episode's trace.csv + summary.json
   std::optional<uint64_t> max_bytes;  // --max-bytes: the traces' budget when below the free space
-  bool dry_run = false;         // validate every grid point, print the plan, write nothing
-  std::vector<std::string> merge;  // --merge DIR...: combine shards instead of running
-  bool allow_partial = false;   // --merge of an incomplete shard set (else exit status 2)
-  bool progress_tty = false;    // set by the caller: stderr is a terminal
+  bool dry_run = false;               // validate every grid point, print the plan, write nothing
+  std::vector<std::string> merge;     // --merge DIR...: combine shards instead of running
+  bool allow_partial = false;         // --merge of an incomplete shard set (else exit status 2)
+  bool progress_tty = false;          // set by the caller: stderr is a terminal
   std::string resume_hint = "run again with --resume to finish";  // said when interrupted
 };
 
@@ -34,8 +34,10 @@ struct BatchOptions {
 // SWEEP` writes there with PARENT = out (without --out), and `hunt figures` reads a shipped
 // sweep's results there with PARENT = --results. Loads the sweep file for its name (throws
 // InputError like load_sweep_file).
-std::filesystem::path sweep_results_dir(const std::filesystem::path& parent, const std::string& sweep_file);
-std::filesystem::path sweep_results_dir(const std::filesystem::path& parent, const SweepSpec& sweep);
+std::filesystem::path sweep_results_dir(const std::filesystem::path& parent,
+                                        const std::string& sweep_file);
+std::filesystem::path sweep_results_dir(const std::filesystem::path& parent,
+                                        const SweepSpec& sweep);
 
 // Parses "I/N" (0 <= I < N); throws UsageError.
 void parse_shard(const std::string& text, int& index, int& count);

@@ -24,7 +24,8 @@ std::string joined(const std::vector<std::string>& v) {
 }  // namespace
 
 PairedSpec parse_paired(const std::string& text) {
-  const std::string form = "--paired " + text + ": expected KEY=A,B (e.g. team.strategy=bcsla,dsla)";
+  const std::string form =
+      "--paired " + text + ": expected KEY=A,B (e.g. team.strategy=bcsla,dsla)";
   const size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw UsageError(form);
   PairedSpec s;
@@ -66,11 +67,12 @@ PairedComparison compare_paired(const ResultsTable& t, const PairedSpec& spec) {
   const size_t key = static_cast<size_t>(kit - t.key_names.begin());
   std::vector<std::string> values;  // in grid order
   for (const auto& e : t.episodes)
-    if (std::find(values.begin(), values.end(), e.keys[key]) == values.end()) values.push_back(e.keys[key]);
+    if (std::find(values.begin(), values.end(), e.keys[key]) == values.end())
+      values.push_back(e.keys[key]);
   for (const std::string* v : {&spec.a, &spec.b})
     if (std::find(values.begin(), values.end(), *v) == values.end())
-      throw UsageError("--paired: " + spec.key + " has no value '" + *v + "' in results.csv (values: " +
-                       joined(values) + ")");
+      throw UsageError("--paired: " + spec.key + " has no value '" + *v +
+                       "' in results.csv (values: " + joined(values) + ")");
 
   PairedComparison c;
   c.spec = spec;
@@ -124,13 +126,16 @@ PairedComparison compare_paired(const ResultsTable& t, const PairedSpec& spec) {
 std::string paired_csv(const PairedComparison& c) {
   std::string out;
   for (const auto& k : c.key_names) out += csv_field(k) + ",";
-  out += "pairs,both_captured,median_diff_steps,a_faster,b_faster,ties,sign_p,a_only,b_only,mcnemar_p\n";
+  out +=
+      "pairs,both_captured,median_diff_steps,a_faster,b_faster,ties,sign_p,a_only,b_only,mcnemar_"
+      "p\n";
   for (const auto& r : c.rows) {
     for (const auto& k : r.keys) out += csv_field(k) + ",";
     out += std::to_string(r.pairs) + "," + std::to_string(r.both) + "," +
-           (r.median_diff ? fmt_double(*r.median_diff) : std::string()) + "," + std::to_string(r.a_faster) +
-           "," + std::to_string(r.b_faster) + "," + std::to_string(r.ties) + "," + fmt_double(r.sign_p) + "," +
-           std::to_string(r.a_only) + "," + std::to_string(r.b_only) + "," + fmt_double(r.mcnemar_p) + "\n";
+           (r.median_diff ? fmt_double(*r.median_diff) : std::string()) + "," +
+           std::to_string(r.a_faster) + "," + std::to_string(r.b_faster) + "," +
+           std::to_string(r.ties) + "," + fmt_double(r.sign_p) + "," + std::to_string(r.a_only) +
+           "," + std::to_string(r.b_only) + "," + fmt_double(r.mcnemar_p) + "\n";
   }
   return out;
 }

@@ -20,12 +20,12 @@ struct PairedSpec {
 PairedSpec parse_paired(const std::string& text);
 
 struct PairedRow {
-  std::vector<std::string> keys;  // the other swept keys' values
-  long pairs = 0;                 // seeds run with both A and B
-  long both = 0;                  // pairs where both succeeded
-  std::optional<double> median_diff;  // median of A − B steps over `both`
+  std::vector<std::string> keys;              // the other swept keys' values
+  long pairs = 0;                             // seeds run with both A and B
+  long both = 0;                              // pairs where both succeeded
+  std::optional<double> median_diff;          // median of A − B steps over `both`
   long a_faster = 0, b_faster = 0, ties = 0;  // over `both`
-  long a_only = 0, b_only = 0;    // pairs where only one succeeded
+  long a_only = 0, b_only = 0;                // pairs where only one succeeded
   double sign_p = 1.0, mcnemar_p = 1.0;
 };
 

@@ -22,13 +22,16 @@ double binomial_two_sided_p(long k, long n) {
     // 2^n overflows: the probabilities in logs (lgamma), C(n, i)/2^n each.
     const double ln2 = std::log(2.0);
     for (long i = 0; i <= m; ++i)
-      tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * ln2);
+      tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
+                       n * ln2);
     tail *= 2.0;
   }
   return std::min(1.0, tail);
 }
 
-double sign_test_p(long a_better, long b_better) { return binomial_two_sided_p(a_better, a_better + b_better); }
+double sign_test_p(long a_better, long b_better) {
+  return binomial_two_sided_p(a_better, a_better + b_better);
+}
 
 double mcnemar_p(long a_only, long b_only) { return binomial_two_sided_p(a_only, a_only + b_only); }
 

@@ -41,20 +41,22 @@ std::string aggregate_table_csv(const ResultsTable& t, const std::vector<PointAg
   auto opt = [](const std::optional<double>& v) { return v ? fmt_double(*v) : std::string(); };
   std::string out = "point";
   for (const auto& k : t.key_names) out += "," + csv_field(k);
-  out += ",runs,captured,goal_reached,timeout,escaped,capture_rate,capture_ci95_low,capture_ci95_high,"
-         "success_rate,mean_steps,median_steps,p90_steps,mean_wall_seconds,"
-         "distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_steps\n";
+  out +=
+      ",runs,captured,goal_reached,timeout,escaped,capture_rate,capture_ci95_low,capture_ci95_high,"
+      "success_rate,mean_steps,median_steps,p90_steps,mean_wall_seconds,"
+      "distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_steps\n";
   for (const auto& a : points) {
     out += std::to_string(a.point);
     for (const auto& k : a.keys) out += "," + csv_field(k);
     const Interval95 ci = wilson_interval(a.captured, a.runs);
-    out += "," + std::to_string(a.runs) + "," + std::to_string(a.captured) + "," + std::to_string(a.goal) +
-           "," + std::to_string(a.timeout) + "," + std::to_string(a.escaped) + "," +
-           fmt_double(static_cast<double>(a.captured) / a.runs) + "," + fmt_double(ci.lo) + "," +
-           fmt_double(ci.hi) + "," + fmt_double(static_cast<double>(a.captured + a.goal) / a.runs) + ",";
+    out += "," + std::to_string(a.runs) + "," + std::to_string(a.captured) + "," +
+           std::to_string(a.goal) + "," + std::to_string(a.timeout) + "," +
+           std::to_string(a.escaped) + "," + fmt_double(static_cast<double>(a.captured) / a.runs) +
+           "," + fmt_double(ci.lo) + "," + fmt_double(ci.hi) + "," +
+           fmt_double(static_cast<double>(a.captured + a.goal) / a.runs) + ",";
     if (!a.success_steps.empty())
-      out += fmt_double(mean_of(a.success_steps)) + "," + fmt_double(median_of(a.success_steps)) + "," +
-             fmt_double(percentile_of(a.success_steps, 0.9));
+      out += fmt_double(mean_of(a.success_steps)) + "," + fmt_double(median_of(a.success_steps)) +
+             "," + fmt_double(percentile_of(a.success_steps, 0.9));
     else
       out += ",,";
     out += ",";
@@ -68,15 +70,18 @@ std::string aggregate_table_csv(const ResultsTable& t, const std::vector<PointAg
   return out;
 }
 
-std::vector<std::string> collapse_warnings(const ResultsTable& t, const std::vector<PointAggregate>& points) {
+std::vector<std::string> collapse_warnings(const ResultsTable& t,
+                                           const std::vector<PointAggregate>& points) {
   std::vector<std::string> out;
   for (const auto& a : points) {
     if (!a.distinct || *a.distinct >= a.runs) continue;
     std::string where;
-    for (size_t k = 0; k < a.keys.size(); ++k) where += (k ? ", " : "") + t.key_names[k] + "=" + a.keys[k];
+    for (size_t k = 0; k < a.keys.size(); ++k)
+      where += (k ? ", " : "") + t.key_names[k] + "=" + a.keys[k];
     if (where.empty()) where = "point " + std::to_string(a.point);
-    out.push_back(where + ": " + std::to_string(a.runs) + " seeds gave " + std::to_string(*a.distinct) +
-                  " distinct episode" + (*a.distinct == 1 ? "" : "s"));
+    out.push_back(where + ": " + std::to_string(a.runs) + " seeds gave " +
+                  std::to_string(*a.distinct) + " distinct episode" +
+                  (*a.distinct == 1 ? "" : "s"));
   }
   return out;
 }

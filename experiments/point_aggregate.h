@@ -16,8 +16,8 @@ struct PointAggregate {
   std::vector<std::string> keys;  // the swept values
   long runs = 0, captured = 0, goal = 0, timeout = 0, escaped = 0;
   std::vector<double> success_steps, wall;
-  std::vector<TimedRun> timed;     // every run, censored unless it succeeded
-  std::optional<long> distinct;    // different fingerprints; absent without that column
+  std::vector<TimedRun> timed;   // every run, censored unless it succeeded
+  std::optional<long> distinct;  // different fingerprints; absent without that column
 };
 
 std::vector<PointAggregate> aggregate_points(const ResultsTable& t);
@@ -29,7 +29,8 @@ std::string aggregate_table_csv(const ResultsTable& t, const std::vector<PointAg
 // One line per grid point whose seeds gave fewer distinct episodes than runs (the seed
 // does not reach the dynamics there, so the runs are replicates of one episode):
 // "team.strategy=bcsla, evader.pose[0]=3: 20 seeds gave 1 distinct episode".
-std::vector<std::string> collapse_warnings(const ResultsTable& t, const std::vector<PointAggregate>& points);
+std::vector<std::string> collapse_warnings(const ResultsTable& t,
+                                           const std::vector<PointAggregate>& points);
 std::vector<std::string> collapse_warnings(const std::string& results_csv);
 
 }  // namespace hunt

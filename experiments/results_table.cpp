@@ -8,7 +8,9 @@
 
 namespace hunt {
 
-bool is_success(const std::string& outcome) { return outcome == "captured" || outcome == "goal_reached"; }
+bool is_success(const std::string& outcome) {
+  return outcome == "captured" || outcome == "goal_reached";
+}
 
 ResultsTable read_results_table(const std::string& csv, const std::string& where) {
   std::vector<std::string> lines;
@@ -16,7 +18,8 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
     lines.push_back(csv.substr(start, nl - start));
   if (lines.empty()) throw UsageError(where + ": empty (no header)");
   const std::vector<std::string> head = csv_split(lines[0]);
-  if (head[0] != "point") throw UsageError(where + ": not a results.csv (its first column is not 'point')");
+  if (head[0] != "point")
+    throw UsageError(where + ": not a results.csv (its first column is not 'point')");
   const size_t seed = std::find(head.begin(), head.end(), "seed") - head.begin();
   if (seed == head.size()) throw UsageError(where + ": no column 'seed' in its header");
   // The result columns come after the swept keys; looking only there keeps a swept key from
@@ -27,7 +30,8 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
     if (required) throw UsageError(where + ": no column '" + name + "' in its header");
     return std::nullopt;
   };
-  const size_t outcome = *col("outcome", true), steps = *col("steps", true), wall = *col("wall_seconds", true);
+  const size_t outcome = *col("outcome", true), steps = *col("steps", true),
+               wall = *col("wall_seconds", true);
   const std::optional<size_t> fingerprint = col("fingerprint", false);
   const std::optional<size_t> sweep_fingerprint = col("sweep_fingerprint", false);
   std::vector<size_t> keys;
@@ -53,7 +57,8 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
       if (used != f[seed].size()) throw std::invalid_argument(f[seed]);
       e.steps = std::stod(f[steps]);
       if (!f[wall].empty()) e.wall_seconds = std::stod(f[wall]);
-      for (size_t i : facts) e.facts.push_back(f[i].empty() ? std::nullopt : std::optional<double>(std::stod(f[i])));
+      for (size_t i : facts)
+        e.facts.push_back(f[i].empty() ? std::nullopt : std::optional<double>(std::stod(f[i])));
     } catch (const std::exception&) {
       throw UsageError(where + ": malformed results row: " + lines[l]);
     }
@@ -65,8 +70,9 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
     if (sweep_fingerprint) {
       if (t.sweep_fingerprint.empty()) t.sweep_fingerprint = f[*sweep_fingerprint];
       if (f[*sweep_fingerprint] != t.sweep_fingerprint)
-        throw UsageError(where + ": rows of more than one sweep (sweep_fingerprint " + t.sweep_fingerprint +
-                         " and " + f[*sweep_fingerprint] + " at line " + std::to_string(l + 1) +
+        throw UsageError(where + ": rows of more than one sweep (sweep_fingerprint " +
+                         t.sweep_fingerprint + " and " + f[*sweep_fingerprint] + " at line " +
+                         std::to_string(l + 1) +
                          "): results of different experiments are never summarised together");
     }
     t.episodes.push_back(std::move(e));

@@ -16,8 +16,8 @@ struct ResultsTable {
     std::vector<std::string> keys;  // the swept values, as in key_names
     std::string outcome;
     double steps = 0.0;
-    std::optional<double> wall_seconds;  // empty with --reproducible
-    std::string fingerprint;             // "" when results.csv has no fingerprint column
+    std::optional<double> wall_seconds;        // empty with --reproducible
+    std::string fingerprint;                   // "" when results.csv has no fingerprint column
     std::vector<std::optional<double>> facts;  // as fact_names; empty cell → nullopt
   };
   // The swept keys: the columns after `point` up to the first `seed`, without those named

@@ -7,7 +7,8 @@ namespace hunt {
 
 KmMedian km_median(const std::vector<TimedRun>& runs) {
   std::vector<TimedRun> r = runs;
-  std::sort(r.begin(), r.end(), [](const TimedRun& a, const TimedRun& b) { return a.steps < b.steps; });
+  std::sort(r.begin(), r.end(),
+            [](const TimedRun& a, const TimedRun& b) { return a.steps < b.steps; });
   const double z = 1.959963984540054;
   KmMedian m;
   double s = 1.0, greenwood = 0.0;  // S(t) and Σ d_i / (n_i (n_i − d_i))

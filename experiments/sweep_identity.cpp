@@ -59,8 +59,8 @@ std::string part_difference(const std::string& part, const SweepIdentity& now) {
   if (part == "randomize") return "the randomize entries (the sweep's or the world's) differ";
   if (part == "record") return "`record:` differs";
   if (part == "world")
-    return "the resolved world of a grid point differs (" + (now.world.empty() ? "the world file" : now.world) +
-           ", or a file it names, changed)";
+    return "the resolved world of a grid point differs (" +
+           (now.world.empty() ? "the world file" : now.world) + ", or a file it names, changed)";
   if (part == "columns") return "the results columns differ";
   return "'" + part + "' differs";
 }
@@ -131,12 +131,14 @@ SweepIdentity read_sweep_json(const fs::path& file) {
   ss << in.rdbuf();
   SweepIdentity id;
   try {
-    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(ss.str());  // parts in file order
+    const nlohmann::ordered_json j =
+        nlohmann::ordered_json::parse(ss.str());  // parts in file order
     id.fingerprint = j.at("fingerprint").get<std::string>();
     id.version = j.at("hunt_version").get<std::string>();
     id.sweep = j.value("sweep", "");
     id.world = j.value("world", "");
-    for (const auto& [name, hash] : j.at("parts").items()) id.parts.emplace_back(name, hash.get<std::string>());
+    for (const auto& [name, hash] : j.at("parts").items())
+      id.parts.emplace_back(name, hash.get<std::string>());
     id.episodes = j.at("episodes").get<size_t>();
     const std::string shard = j.at("shard").get<std::string>();
     const size_t slash = shard.find('/');
@@ -166,17 +168,19 @@ void require_same_sweep(const fs::path& dir, const SweepIdentity& now) {
   const std::string what_to_do = "; delete " + dir.string() + " or write elsewhere (--out)";
   std::error_code ec;
   if (!fs::exists(file, ec))
-    throw UsageError((dir / "results.csv").string() +
-                     " was written by a different sweep, or by a hunt from before sweep fingerprints: there is "
-                     "no sweep.json beside it to tell" + what_to_do);
+    throw UsageError(
+        (dir / "results.csv").string() +
+        " was written by a different sweep, or by a hunt from before sweep fingerprints: there is "
+        "no sweep.json beside it to tell" +
+        what_to_do);
   const SweepIdentity old_id = read_sweep_json(file);
   if (old_id.fingerprint != now.fingerprint)
     throw UsageError(dir.string() + " holds the results of a different sweep: " +
-                     identity_difference(old_id, now) + " (fingerprint " + old_id.fingerprint + " there, " +
-                     now.fingerprint + " for " + now.sweep + ")" + what_to_do);
+                     identity_difference(old_id, now) + " (fingerprint " + old_id.fingerprint +
+                     " there, " + now.fingerprint + " for " + now.sweep + ")" + what_to_do);
   if (old_id.shard_index != now.shard_index || old_id.shard_count != now.shard_count)
-    throw UsageError(dir.string() + " holds shard " + old_id.shard() + " of this sweep, and this run is shard " +
-                     now.shard() + what_to_do);
+    throw UsageError(dir.string() + " holds shard " + old_id.shard() +
+                     " of this sweep, and this run is shard " + now.shard() + what_to_do);
 }
 
 }  // namespace hunt

@@ -28,7 +28,9 @@ struct SweepIdentity {
 
   // Episodes of the shard: those k < episodes with k mod shard_count == shard_index.
   size_t shard_episodes() const;
-  std::string shard() const { return std::to_string(shard_index) + "/" + std::to_string(shard_count); }
+  std::string shard() const {
+    return std::to_string(shard_index) + "/" + std::to_string(shard_count);
+  }
 };
 
 // The identity of `s` run as shard I/N; `points` are its grid points' worlds (load order),

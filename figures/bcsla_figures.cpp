@@ -28,7 +28,9 @@ using render::VAlign;
 
 namespace {
 
-Vec2 on(const Vec2& c, double r, double a) { return {c.x() + r * std::cos(a), c.y() - r * std::sin(a)}; }
+Vec2 on(const Vec2& c, double r, double a) {
+  return {c.x() + r * std::cos(a), c.y() - r * std::sin(a)};
+}
 
 // An arc (anticlockwise from a0 to a1) ending in an arrow head.
 void arc_arrow(DrawList& d, const Vec2& c, double r, double a0, double a1, const Stroke& s) {
@@ -57,7 +59,9 @@ DrawList fig3(const Context&) {
 
   for (int t = 0; t < kSectors; ++t) {
     const double a0 = heading + sector_lo(t), a1 = heading + sector_hi(t);
-    const Color fill = t == 4 ? Color::rgb(0xfdd9b5) : t % 2 ? Color::rgb(0xc6dbef) : Color::rgb(0xdeebf7);
+    const Color fill = t == 4  ? Color::rgb(0xfdd9b5)
+                       : t % 2 ? Color::rgb(0xc6dbef)
+                               : Color::rgb(0xdeebf7);
     d.wedge(c, rr + 6, R, a0, a1, fill, Stroke(Color::rgb(0x4f6d8f), 1.4));
     TextStyle ts;
     ts.size = 21;
@@ -144,8 +148,8 @@ DrawList fig2(const Context&) {
     const double dlm = bcsla::max_displacement(team, m);
     Plot p;
     char buf[160];
-    std::snprintf(buf, sizeof buf, "ID %d as the leader (%s): largest move %.2f m", team[pn.leader].id,
-                  pn.letters ? "+" : "×", dlm);
+    std::snprintf(buf, sizeof buf, "ID %d as the leader (%s): largest move %.2f m",
+                  team[pn.leader].id, pn.letters ? "+" : "×", dlm);
     p.title = buf;
     p.xlabel = "x (m)";
     p.ylabel = "y (m)";
@@ -159,7 +163,8 @@ DrawList fig2(const Context&) {
     circle.dash = {7, 5};
     circle.width = 1.4;
     for (int i = 0; i <= 120; ++i)
-      circle.points.emplace_back(r_s * std::cos(2 * kPi * i / 120), r_s * std::sin(2 * kPi * i / 120));
+      circle.points.emplace_back(r_s * std::cos(2 * kPi * i / 120),
+                                 r_s * std::sin(2 * kPi * i / 120));
     p.add(circle);
     render::Series robots;
     robots.label = "robots";
@@ -185,7 +190,8 @@ DrawList fig2(const Context&) {
       for (size_t k = 0; k < team.size(); ++k) {
         const Vec2 a = px(team[k].p), b = px(m.ideal[k]);
         const Vec2 u = (b - a).normalized();
-        dl.arrow(a + 7 * u, b - 8 * u, Stroke(pn.color.mix(render::colors::white, 0.25f), 1.6), 10, 8);
+        dl.arrow(a + 7 * u, b - 8 * u, Stroke(pn.color.mix(render::colors::white, 0.25f), 1.6), 10,
+                 8);
       }
       TextStyle ts;
       ts.size = 14;
@@ -231,18 +237,23 @@ const FigureRun& sim1_run(const Context& ctx) { return shipped_run(ctx, "bcsla_s
 std::vector<Sim1Panel> sim1_panels(const FigureRun& run) {
   const int last = last_recorded_step(run);
   std::vector<Sim1Panel> p = {{Sim1Moment::Start, 0}};
-  if (const auto f = first_failure(run)) p.push_back({Sim1Moment::Failed, std::min(last, f->second + 20)});
-  if (const auto seen = run.result.fact("first_seen_at")) p.push_back({Sim1Moment::Seen, static_cast<int>(*seen)});
+  if (const auto f = first_failure(run))
+    p.push_back({Sim1Moment::Failed, std::min(last, f->second + 20)});
+  if (const auto seen = run.result.fact("first_seen_at"))
+    p.push_back({Sim1Moment::Seen, static_cast<int>(*seen)});
   p.push_back({Sim1Moment::End, last});
   // Four panels: the first catch, else steps halfway between the others, when moments are missing.
   if (p.size() < 4)
-    if (const auto c = run.result.fact("first_catch_at")) p.push_back({Sim1Moment::Catch, static_cast<int>(*c)});
-  std::stable_sort(p.begin(), p.end(), [](const Sim1Panel& a, const Sim1Panel& b) { return a.step < b.step; });
+    if (const auto c = run.result.fact("first_catch_at"))
+      p.push_back({Sim1Moment::Catch, static_cast<int>(*c)});
+  std::stable_sort(p.begin(), p.end(),
+                   [](const Sim1Panel& a, const Sim1Panel& b) { return a.step < b.step; });
   while (p.size() < 4) {
     size_t gap = 0;
     for (size_t i = 1; i < p.size(); ++i)
       if (p[i].step - p[i - 1].step > p[gap + 1].step - p[gap].step) gap = i - 1;
-    p.insert(p.begin() + static_cast<long>(gap) + 1, {Sim1Moment::Middle, (p[gap].step + p[gap + 1].step) / 2});
+    p.insert(p.begin() + static_cast<long>(gap) + 1,
+             {Sim1Moment::Middle, (p[gap].step + p[gap + 1].step) / 2});
   }
   p.resize(4);
   return p;
@@ -293,16 +304,21 @@ Sim1Failure sim1_failure(const FigureRun& run) {
 // The panel's title above the scene.
 std::string sim1_title(const FigureRun& run, const Sim1Panel& p) {
   switch (p.moment) {
-    case Sim1Moment::Start: return "initial positions";
+    case Sim1Moment::Start:
+      return "initial positions";
     case Sim1Moment::Failed: {
       const Sim1Failure f = sim1_failure(run);
       return "robot " + std::to_string(f.id) + " has failed" +
              (f.pursuit ? ", the others re-adjust" : ", the team still searches");
     }
-    case Sim1Moment::Seen: return "T is seen for the first time";
-    case Sim1Moment::Catch: return "the circle shrinks to r_c";
-    case Sim1Moment::Middle: return "the hunt";
-    case Sim1Moment::End: return run.result.capture_step ? "T is captured" : "the run ends";
+    case Sim1Moment::Seen:
+      return "T is seen for the first time";
+    case Sim1Moment::Catch:
+      return "the circle shrinks to r_c";
+    case Sim1Moment::Middle:
+      return "the hunt";
+    case Sim1Moment::End:
+      return run.result.capture_step ? "T is captured" : "the run ends";
   }
   return "";
 }
@@ -322,7 +338,8 @@ std::string sim1_caption(const FigureRun& run, size_t index) {
       centre /= static_cast<double>(std::max(1, n));
       double spread = 0;
       for (const auto& r : run.spec.robots) spread = std::max(spread, (r.pose.p - centre).norm());
-      c += "the start: the " + number_word(n) + " robots start " + (spread < 2.0 ? "grouped" : "spread out");
+      c += "the start: the " + number_word(n) + " robots start " +
+           (spread < 2.0 ? "grouped" : "spread out");
       if (run.spec.bounds)
         c += " in the " + place(centre, *run.spec.bounds) + " of the arena, the evader T in the " +
              place(run.spec.evader.pose.p, *run.spec.bounds);
@@ -336,9 +353,9 @@ std::string sim1_caption(const FigureRun& run, size_t index) {
       c += "robot " + std::to_string(f.id) + " fails at step " + std::to_string(f.step) +
            " and stops where it is (grey, an obstacle to the others from then on)";
       if (f.pursuit) {
-        c += ", during the pursuit: " + story(run, prev + 1, p.step, others) + " — the others re-adjust on a " +
-             number_word(static_cast<int>(others.size())) + "-point circle (N " + std::to_string(n) + " → " +
-             std::to_string(others.size()) + ")";
+        c += ", during the pursuit: " + story(run, prev + 1, p.step, others) +
+             " — the others re-adjust on a " + number_word(static_cast<int>(others.size())) +
+             "-point circle (N " + std::to_string(n) + " → " + std::to_string(others.size()) + ")";
       } else {
         c += " while the team is still searching: " + states_at(run, f.step, others);
         c += seen ? "; T is first seen only at step " + std::to_string(static_cast<int>(*seen))
@@ -349,13 +366,16 @@ std::string sim1_caption(const FigureRun& run, size_t index) {
       break;
     }
     case Sim1Moment::Seen: {
-      c += "T is seen for the first time (first_seen_at): " + story(run, prev + 1, p.step, working_at(run, prev));
+      c += "T is seen for the first time (first_seen_at): " +
+           story(run, prev + 1, p.step, working_at(run, prev));
       const auto& f = run.at_step(p.step).frame;
       bool surround = false;
       for (int i : working_at(run, p.step)) surround = surround || f.agents[i].state == "surround";
       if (surround)
-        c += "; the team leaves the dispersion search for the besieging circle r_s around T (× the ideal positions on it)" +
-             (f.leader ? ", robot " + std::to_string(f.leader) + " its leader (gold ring)" : std::string());
+        c += "; the team leaves the dispersion search for the besieging circle r_s around T (× the "
+             "ideal positions on it)" +
+             (f.leader ? ", robot " + std::to_string(f.leader) + " its leader (gold ring)"
+                       : std::string());
       break;
     }
     case Sim1Moment::Catch:
@@ -365,7 +385,8 @@ std::string sim1_caption(const FigureRun& run, size_t index) {
     case Sim1Moment::End: {
       const std::string s = story(run, prev + 1, p.step, working_at(run, prev));
       c += (s.empty() ? "" : s + "; ") + ending_text(run);
-      if (run.result.capture_step) c += ": the circle has shrunk to r_c and T has no feasible direction left";
+      if (run.result.capture_step)
+        c += ": the circle has shrunk to r_c and T has no feasible direction left";
       break;
     }
   }
@@ -388,7 +409,8 @@ DrawList fig5(const Context& ctx, size_t index) {
   opt.overlays.circles = true;
   opt.overlays.ideal = p.moment != Sim1Moment::Start;
   opt.overlays.leader = true;
-  opt.title = "Simulation 1 (" + std::string(1, static_cast<char>('a' + index)) + "): " + sim1_title(run, p);
+  opt.title = "Simulation 1 (" + std::string(1, static_cast<char>('a' + index)) +
+              "): " + sim1_title(run, p);
   return render::draw_scene(run.spec, shown->frame, opt, &trails);
 }
 
@@ -405,7 +427,8 @@ DrawList environment(const Context& ctx, const std::string& file, const std::str
   p.grid = false;
   double lo = -26, hi = 26;
   for (const auto& o : spec.obstacles) {
-    for (const auto& q : o.points) lo = std::min({lo, q.x() - 1, q.y() - 1}), hi = std::max({hi, q.x() + 1, q.y() + 1});
+    for (const auto& q : o.points)
+      lo = std::min({lo, q.x() - 1, q.y() - 1}), hi = std::max({hi, q.x() + 1, q.y() + 1});
     if (o.kind == Obstacle::Kind::Circle)
       lo = std::min({lo, o.center.x() - o.radius - 1, o.center.y() - o.radius - 1}),
       hi = std::max({hi, o.center.x() + o.radius + 1, o.center.y() + o.radius + 1});
@@ -432,37 +455,40 @@ DrawList environment(const Context& ctx, const std::string& file, const std::str
   Vec2 centre = Vec2::Zero();
   for (const auto& a : spec.robots) centre += a.pose.p;
   centre /= static_cast<double>(std::max<size_t>(1, spec.robots.size()));
-  p.extras.push_back([spec, centre, robot, obstacle](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
-    const double s = (px({1, 0}) - px({0, 0})).norm();  // pixels per metre
-    const Stroke edge(obstacle.mix(render::colors::black, 0.4f), 0.8);
-    for (const auto& o : spec.obstacles) {
-      if (o.kind == Obstacle::Kind::Circle) {
-        d.circle(px(o.center), o.radius * s, obstacle, edge);
-      } else {
-        std::vector<Vec2> pts;
-        for (const auto& q : o.points) pts.push_back(px(q));
-        d.polygon(std::move(pts), obstacle, edge);
-      }
-    }
-    const Stroke ink(Color::rgb(0x222222), 0.8);
-    for (const auto& a : spec.robots) d.circle(px(a.pose.p), std::max(2.5, a.radius * s), robot, ink);
-    d.circle(px(spec.evader.pose.p), std::max(2.5, spec.evader.radius * s), render::kEvaderColor, ink);
-    // d: from the group's centre to the evader, drawn just below the axis.
-    const Vec2 a = px(centre), b = px(spec.evader.pose.p);
-    const Vec2 off(0, 14);
-    const Stroke dim(Color::rgb(0x222222), 1.3);
-    d.line(a + Vec2(0, 6), a + off + Vec2(0, 5), dim);
-    d.line(b + Vec2(0, 6), b + off + Vec2(0, 5), dim);
-    const Vec2 m = (a + b) / 2 + off;
-    d.arrow(m, a + off, dim, 7, 6);
-    d.arrow(m, b + off, dim, 7, 6);
-    TextStyle ts;
-    ts.size = 14;
-    ts.bold = true;
-    ts.anchor = Anchor::Center;
-    ts.valign = VAlign::Top;
-    d.text(m + Vec2(0, 4), "d", ts);
-  });
+  p.extras.push_back(
+      [spec, centre, robot, obstacle](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+        const double s = (px({1, 0}) - px({0, 0})).norm();  // pixels per metre
+        const Stroke edge(obstacle.mix(render::colors::black, 0.4f), 0.8);
+        for (const auto& o : spec.obstacles) {
+          if (o.kind == Obstacle::Kind::Circle) {
+            d.circle(px(o.center), o.radius * s, obstacle, edge);
+          } else {
+            std::vector<Vec2> pts;
+            for (const auto& q : o.points) pts.push_back(px(q));
+            d.polygon(std::move(pts), obstacle, edge);
+          }
+        }
+        const Stroke ink(Color::rgb(0x222222), 0.8);
+        for (const auto& a : spec.robots)
+          d.circle(px(a.pose.p), std::max(2.5, a.radius * s), robot, ink);
+        d.circle(px(spec.evader.pose.p), std::max(2.5, spec.evader.radius * s),
+                 render::kEvaderColor, ink);
+        // d: from the group's centre to the evader, drawn just below the axis.
+        const Vec2 a = px(centre), b = px(spec.evader.pose.p);
+        const Vec2 off(0, 14);
+        const Stroke dim(Color::rgb(0x222222), 1.3);
+        d.line(a + Vec2(0, 6), a + off + Vec2(0, 5), dim);
+        d.line(b + Vec2(0, 6), b + off + Vec2(0, 5), dim);
+        const Vec2 m = (a + b) / 2 + off;
+        d.arrow(m, a + off, dim, 7, 6);
+        d.arrow(m, b + off, dim, 7, 6);
+        TextStyle ts;
+        ts.size = 14;
+        ts.bold = true;
+        ts.anchor = Anchor::Center;
+        ts.valign = VAlign::Top;
+        d.text(m + Vec2(0, 4), "d", ts);
+      });
   return render::plot_figure(p, 760, 760);
 }
 
@@ -495,11 +521,13 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
   const size_t c_team = col("team.strategy"), c_d = col("evader.pose[0]"), c_runs = col("runs"),
                c_cap = col("captured"), c_km = col("km_median_steps"),
                c_km_lo = col("km_median_ci95_low"), c_km_hi = col("km_median_ci95_high"),
-               c_rate = col("capture_rate"), c_lo = col("capture_ci95_low"), c_hi = col("capture_ci95_high");
+               c_rate = col("capture_rate"), c_lo = col("capture_ci95_low"),
+               c_hi = col("capture_ci95_high");
   std::map<std::string, std::vector<Fig7Point>> out;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = csv_split(line);
-    if (f.size() != head.size()) throw std::runtime_error(csv.string() + ": malformed row: " + line);
+    if (f.size() != head.size())
+      throw std::runtime_error(csv.string() + ": malformed row: " + line);
     Fig7Point p;
     p.d = std::stod(f[c_d]);
     p.runs = std::stol(f[c_runs]);
@@ -513,7 +541,8 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
     out[f[c_team]].push_back(p);
   }
   for (auto& [team, pts] : out)
-    std::sort(pts.begin(), pts.end(), [](const Fig7Point& a, const Fig7Point& b) { return a.d < b.d; });
+    std::sort(pts.begin(), pts.end(),
+              [](const Fig7Point& a, const Fig7Point& b) { return a.d < b.d; });
   return out;
 }
 
@@ -602,7 +631,8 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
         d.text(px({p.d + dx, p.km}) + Vec2(0, i % 2 == 0 ? -9.0 : 17.0), cn, ts);
       }
     });
-    rate.extras.push_back([pts = it->second, dx, c = s.color](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
+    rate.extras.push_back([pts = it->second, dx, c = s.color](
+                              DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
       for (const auto& p : pts) error_bar(d, px({p.d + dx, p.lo}), px({p.d + dx, p.hi}), false, c);
     });
   }
@@ -615,20 +645,23 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
 }  // namespace
 
 void add_bcsla_figures(Registry& r) {
-  r.add({"bcsla-fig2",
-         "BCSLA paper, Fig. 2: leader adjustment — five robots approach the evader T from one side; "
-         "with ID 1 as the leader, angular matching sends them to the × points and the far robots "
-         "cross the group; with ID 2 (the middle robot) as the leader they take the + points a…e "
-         "in order and every move is shorter.",
-         fig2});
+  r.add(
+      {"bcsla-fig2",
+       "BCSLA paper, Fig. 2: leader adjustment — five robots approach the evader T from one side; "
+       "with ID 1 as the leader, angular matching sends them to the × points and the far robots "
+       "cross the group; with ID 2 (the middle robot) as the leader they take the + points a…e "
+       "in order and every move is shorter.",
+       fig2});
   r.add({"bcsla-fig3",
-         "BCSLA paper, Fig. 3: the range sensor S_{range} — nine 40° sectors S_0…S_8 around the robot, "
+         "BCSLA paper, Fig. 3: the range sensor S_{range} — nine 40° sectors S_0…S_8 around the "
+         "robot, "
          "numbered anticlockwise from the reverse of its heading; S_4 faces forward.",
          fig3});
   for (size_t i = 0; i < 4; ++i) {
     const std::string letter(1, static_cast<char>('a' + i));
     r.add({"bcsla-fig5" + letter,
-           {"BCSLA paper, Fig. 5(" + letter + "): ", [i](const Context& c) { return sim1_caption(sim1_run(c), i); }},
+           {"BCSLA paper, Fig. 5(" + letter + "): ",
+            [i](const Context& c) { return sim1_caption(sim1_run(c), i); }},
            [i](const Context& c) { return fig5(c, i); }});
   }
   r.add({"bcsla-fig6a",
@@ -636,26 +669,30 @@ void add_bcsla_figures(Registry& r) {
          "boundary, sparse clutter; four robots grouped at the origin and the evader at distance d "
          "on the +x axis (Fig. 7a varies d).",
          [](const Context& c) {
-           return environment(c, "bcsla_sim2_env1.yaml", "Simulation 2, environment 1: sparse clutter");
+           return environment(c, "bcsla_sim2_env1.yaml",
+                              "Simulation 2, environment 1: sparse clutter");
          }});
   r.add({"bcsla-fig6b",
          "BCSLA paper, Fig. 6(b): Simulation 2, environment 2 (worlds/bcsla_sim2_env2.yaml) — no "
          "boundary, dense clutter; the same start, the evader at distance d (Fig. 7b varies d).",
          [](const Context& c) {
-           return environment(c, "bcsla_sim2_env2.yaml", "Simulation 2, environment 2: dense clutter");
+           return environment(c, "bcsla_sim2_env2.yaml",
+                              "Simulation 2, environment 2: dense clutter");
          }});
-  r.add({"bcsla-fig7a",
-         "BCSLA paper, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
-         "for BCSLA, BCSLF, DSLA and DSLF, from sweeps/bcsla_fig7_env1.yaml (the evader's initial "
-         "heading drawn per seed): the Kaplan–Meier median steps to capture, a timeout counted as "
-         "censored at max_steps, with its 95% interval (an arrow: the interval stays open within the "
-         "runs); captures/runs written at every point, at the foot of the axes where fewer than half "
-         "capture and the median is not reached. Below, each approach's capture rate with its "
-         "Wilson 95% interval.",
-         [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
-         {"bcsla_fig7_env1"}});
+  r.add(
+      {"bcsla-fig7a",
+       "BCSLA paper, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
+       "for BCSLA, BCSLF, DSLA and DSLF, from sweeps/bcsla_fig7_env1.yaml (the evader's initial "
+       "heading drawn per seed): the Kaplan–Meier median steps to capture, a timeout counted as "
+       "censored at max_steps, with its 95% interval (an arrow: the interval stays open within the "
+       "runs); captures/runs written at every point, at the foot of the axes where fewer than half "
+       "capture and the median is not reached. Below, each approach's capture rate with its "
+       "Wilson 95% interval.",
+       [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
+       {"bcsla_fig7_env1"}});
   r.add({"bcsla-fig7b",
-         "BCSLA paper, Fig. 7(b): the same for environment 2 (dense clutter, sweeps/bcsla_fig7_env2.yaml).",
+         "BCSLA paper, Fig. 7(b): the same for environment 2 (dense clutter, "
+         "sweeps/bcsla_fig7_env2.yaml).",
          [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); },
          {"bcsla_fig7_env2"}});
 }

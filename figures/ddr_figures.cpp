@@ -142,13 +142,14 @@ ddr::Bounds bounds_of(const WorldSpec& w) {
 }
 
 std::string bounds_text(const ddr::Bounds& k) {
-  return "V_p = " + fmt(k.V_p, 1) + " m/s, V_e = " + fmt(k.V_e, 1) + " m/s, b = " + fmt(k.b, 1) + " m";
+  return "V_p = " + fmt(k.V_p, 1) + " m/s, V_e = " + fmt(k.V_e, 1) + " m/s, b = " + fmt(k.b, 1) +
+         " m";
 }
 
 // M sampled for shading: a Grid over [0, L_max] × [d0, d1] (δ in the plot's unit, `unit`
 // radians per plot unit). L is kept off 0, where b/L is infinite.
-render::Grid M_grid(const ddr::Bounds& k, double L_max, double d0, double d1, double unit,
-                    int nx, int ny, double sign) {
+render::Grid M_grid(const ddr::Bounds& k, double L_max, double d0, double d1, double unit, int nx,
+                    int ny, double sign) {
   return render::Grid::sample(0.0, L_max, nx, d0, d1, ny, [&](double L, double d) {
     return sign * ddr::M(std::max(L, 1e-9), d * unit, k);
   });
@@ -158,16 +159,16 @@ render::Grid M_grid(const ddr::Bounds& k, double L_max, double d0, double d1, do
 void add_sign_regions(Plot& p, const ddr::Bounds& k, double L_max, double d0, double d1,
                       double unit, int nx, int ny, const std::string& pos_label,
                       const std::string& neg_label) {
-  p.regions.push_back({render::region_rings(M_grid(k, L_max, d0, d1, unit, nx, ny, 1.0)),
-                       kPositive, pos_label, true});
+  p.regions.push_back({render::region_rings(M_grid(k, L_max, d0, d1, unit, nx, ny, 1.0)), kPositive,
+                       pos_label, true});
   p.regions.push_back({render::region_rings(M_grid(k, L_max, d0, d1, unit, nx, ny, -1.0)),
                        kNegative, neg_label, true});
 }
 
 // The M = 0 curves inside [d0, d1]: δ = c + s·δ*(L) for the branches (c, s) of every
 // quadrant, sampled from L_o* (where δ* = 0, Lemma 1) to L_max. In the plot's unit.
-void add_zero_curves(Plot& p, const ddr::Bounds& k, double L_max, double d0, double d1,
-                     double unit, double width, const std::string& label) {
+void add_zero_curves(Plot& p, const ddr::Bounds& k, double L_max, double d0, double d1, double unit,
+                     double width, const std::string& label) {
   const double Lo = ddr::L_o_star(k);
   const int n = 600;
   std::vector<std::vector<Vec2>> lines;
@@ -313,7 +314,8 @@ DrawList fig3(const Context& ctx) {
   TextStyle right_of = left_of;
   right_of.valign = VAlign::Top;
   p.texts.push_back({{Lo - 0.02, 1.75}, "L_o^* = " + fmt(Lo, 3) + " m (eq. 32)", left_of});
-  p.texts.push_back({{Lo_eff + 0.02, 1.75}, "L_o = max(L_o^*, b) = " + num(Lo_eff) + " m (Remark 1)", right_of});
+  p.texts.push_back(
+      {{Lo_eff + 0.02, 1.75}, "L_o = max(L_o^*, b) = " + num(Lo_eff) + " m (Remark 1)", right_of});
   TextStyle strip = label_style(12.5, Color::rgb(0x8a2b1f));
   strip.rotation = kPi / 2;
   p.texts.push_back({{Lo / 2, -1.3}, "M > 0 for every δ when L < L_o^*", strip});
@@ -328,7 +330,8 @@ DrawList fig3(const Context& ctx) {
   const TextStyle a_up = label_style(11.5, Color::rgb(0x555555), Anchor::Right, VAlign::Bottom);
   const TextStyle a_dn = label_style(11.5, Color::rgb(0x555555), Anchor::Right, VAlign::Top);
   auto deg = [](double r) { return num(rad2deg(r)) + "°"; };
-  p.texts.push_back({{L_max - 0.08, dinf + 0.03}, "δ^*(∞) = acos ρ = " + deg(dinf) + " (eq. 35)", a_up});
+  p.texts.push_back(
+      {{L_max - 0.08, dinf + 0.03}, "δ^*(∞) = acos ρ = " + deg(dinf) + " (eq. 35)", a_up});
   p.texts.push_back({{L_max - 0.08, kPi - dinf - 0.03}, "π − acos ρ = " + deg(kPi - dinf), a_dn});
   p.texts.push_back({{L_max - 0.08, -dinf - 0.03}, "−acos ρ = " + deg(-dinf), a_dn});
   p.texts.push_back({{L_max - 0.08, dinf - kPi + 0.03}, "−π + acos ρ = " + deg(dinf - kPi), a_up});
@@ -351,20 +354,25 @@ DrawList fig4(const Context& ctx) {
   add_sign_regions(p, k, L_max, 0.0, kPi / 2, 1.0, 481, 321, "M > 0: the OA breaks tracking",
                    "M < 0: the DDR tracks");
   add_zero_curves(p, k, L_max, 0.0, kPi / 2, 1.0, 3.0, "M(L, δ) = 0: δ = δ^*(L) (Lemma 1)");
-  p.refs.push_back({false, dinf, "δ^*(∞) = acos ρ = " + num(rad2deg(dinf)) + "° (eq. 35)", Stroke(kRef, 1.2, {3, 4})});
+  p.refs.push_back({false, dinf, "δ^*(∞) = acos ρ = " + num(rad2deg(dinf)) + "° (eq. 35)",
+                    Stroke(kRef, 1.2, {3, 4})});
   p.refs.push_back({true, Lo, "L_o^* = " + fmt(Lo, 3) + " m (eq. 32)", Stroke(kInk, 1.6, {8, 5})});
-  p.refs.push_back({true, Lo_eff, "L_o = max(L_o^*, b) = " + num(Lo_eff) + " m (Remark 1)", Stroke(kInk, 1.2, {2, 4})});
+  p.refs.push_back({true, Lo_eff, "L_o = max(L_o^*, b) = " + num(Lo_eff) + " m (Remark 1)",
+                    Stroke(kInk, 1.2, {2, 4})});
   // Where both simulations start: (L_I, δ_I) = (2, 40°).
   const double LI = 2.0, dI = deg2rad(40.0);
-  p.add(marker("start of Simulations 1 and 2: M(2, 40°) = " + fmt(ddr::M(LI, dI, k), 3),
-               {{LI, dI}}, render::Marker::Circle, kDdr, 9));
+  p.add(marker("start of Simulations 1 and 2: M(2, 40°) = " + fmt(ddr::M(LI, dI, k), 3), {{LI, dI}},
+               render::Marker::Circle, kDdr, 9));
   const double ds1 = ddr::delta_star_closed(Lo_eff, k);
   p.add(marker("δ^*(L_o) = " + fmt(rad2deg(ds1), 1) + "°", {{Lo_eff, ds1}}, render::Marker::Diamond,
                kZeroCurve, 9));
   const TextStyle big = label_style(16, Color::rgb(0x8a2b1f), Anchor::Center, VAlign::Middle, true);
   p.texts.push_back({{1.9, 1.16}, "M > 0: the OA breaks tracking", big});
-  p.texts.push_back({{3.9, 0.42}, "M < 0: the DDR tracks", label_style(16, kDdr, Anchor::Center, VAlign::Middle, true)});
-  p.texts.push_back({{4.6, ddr::delta_star_closed(4.6, k) + 0.04}, "δ^*(L)",
+  p.texts.push_back({{3.9, 0.42},
+                     "M < 0: the DDR tracks",
+                     label_style(16, kDdr, Anchor::Center, VAlign::Middle, true)});
+  p.texts.push_back({{4.6, ddr::delta_star_closed(4.6, k) + 0.04},
+                     "δ^*(L)",
                      label_style(14, kZeroCurve, Anchor::Right, VAlign::Bottom, true)});
   return render::plot_figure(p, 860, 600);
 }
@@ -375,8 +383,8 @@ DrawList fig4(const Context& ctx) {
 struct SimInfo {
   int number = 1;
   const char* file = "";
-  const char* what = "";   // "decrease" / "increase"
-  int first_fig = 8;       // the paper's number of the (L, δ) figure
+  const char* what = "";  // "decrease" / "increase"
+  int first_fig = 8;      // the paper's number of the (L, δ) figure
 };
 constexpr SimInfo kSim1{1, "ddr_decrease.yaml", "the DDR decreases L", 8};
 constexpr SimInfo kSim2{2, "ddr_increase.yaml", "the DDR increases L", 17};
@@ -387,11 +395,11 @@ struct Sim {
   const FigureRun* run = nullptr;
   ddr::Bounds k;
   ddr::BoundedParams params;
-  double L_B = 0;                // L_B* (eq. 36's, with Remark 1 as the run uses it)
-  std::optional<double> t_align; // end of the first step (i)
+  double L_B = 0;                 // L_B* (eq. 36's, with Remark 1 as the run uses it)
+  std::optional<double> t_align;  // end of the first step (i)
   double t_end = 0;
-  std::string title;             // "Simulation 1 (L_G = 1.25 m)"
-  int robot = 0, evader = 1;     // agent indices
+  std::string title;          // "Simulation 1 (L_G = 1.25 m)"
+  int robot = 0, evader = 1;  // agent indices
 };
 
 Sim load_sim(const Context& ctx, const SimInfo& info) {
@@ -403,7 +411,8 @@ Sim load_sim(const Context& ctx, const SimInfo& info) {
   s.L_B = ddr::L_B_star(s.k, s.params.epsilon, s.params.remark1_clamp);
   s.t_align = s.run->result.fact("align_time");
   s.t_end = s.run->steps.empty() ? 0.0 : s.run->steps.back().frame.time;
-  s.title = "Simulation " + std::to_string(info.number) + " (L_G = " + fmt(s.params.L_goal, 2) + " m)";
+  s.title =
+      "Simulation " + std::to_string(info.number) + " (L_G = " + fmt(s.params.L_goal, 2) + " m)";
   s.evader = static_cast<int>(s.run->spec.robots.size());
   return s;
 }
@@ -449,9 +458,11 @@ DrawList trajectory_L_delta(const Context& ctx, const SimInfo& info) {
   add_sign_regions(p, s.k, L_max, d0, d1, unit, 401, 401, "M > 0: the OA breaks tracking",
                    "M < 0: the DDR tracks");
   add_zero_curves(p, s.k, L_max, d0, d1, unit, 3.0, "M(L, δ) = 0: δ = ±δ^*(L) (Lemma 1)");
-  p.refs.push_back({true, s.L_B, "L_B^* = L_o + ε = " + fmt(s.L_B, 2) + " m", Stroke(kInk, 3.0, {10, 6})});
+  p.refs.push_back(
+      {true, s.L_B, "L_B^* = L_o + ε = " + fmt(s.L_B, 2) + " m", Stroke(kInk, 3.0, {10, 6})});
   p.refs.push_back({true, LG, "L_G = " + fmt(LG, 2) + " m", Stroke(kGoal, 1.6)});
-  p.refs.push_back({true, LG - eps, "L_G ± ε (ε = " + fmt(eps, 2) + " m)", Stroke(kGoal, 1.2, {4, 4})});
+  p.refs.push_back(
+      {true, LG - eps, "L_G ± ε (ε = " + fmt(eps, 2) + " m)", Stroke(kGoal, 1.2, {4, 4})});
   p.refs.push_back({true, LG + eps, "", Stroke(kGoal, 1.2, {4, 4})});
 
   render::Series traj;
@@ -462,9 +473,11 @@ DrawList trajectory_L_delta(const Context& ctx, const SimInfo& info) {
   p.add(traj);
   if (!path.empty()) {
     const Vec2 a = path.front(), b = path.back();
-    p.add(marker("start (" + fmt(a.x(), 2) + ", " + fmt(a.y(), 0) + "°)", {a}, render::Marker::Circle, kDdr, 10));
-    p.add(marker("end (" + fmt(b.x(), 4) + ", " + fmt(std::abs(b.y()) < 5e-3 ? 0.0 : b.y(), 2) + "°)", {b},
-                 render::Marker::Square, kDdr, 10));
+    p.add(marker("start (" + fmt(a.x(), 2) + ", " + fmt(a.y(), 0) + "°)", {a},
+                 render::Marker::Circle, kDdr, 10));
+    p.add(
+        marker("end (" + fmt(b.x(), 4) + ", " + fmt(std::abs(b.y()) < 5e-3 ? 0.0 : b.y(), 2) + "°)",
+               {b}, render::Marker::Square, kDdr, 10));
     // Direction marks: halfway through the alignment and halfway through step (ii).
     size_t i_align = path.size() / 2;
     for (size_t i = 1; i < path.size(); ++i)
@@ -487,7 +500,8 @@ DrawList trajectory_L_delta(const Context& ctx, const SimInfo& info) {
   }
   const TextStyle pos = label_style(14, Color::rgb(0x8a2b1f), Anchor::Center, VAlign::Middle, true);
   p.texts.push_back({{0.3, 62.0}, "M > 0", pos});
-  p.texts.push_back({{0.86 * L_max, 14.0}, "M < 0", label_style(14, kDdr, Anchor::Center, VAlign::Middle, true)});
+  p.texts.push_back(
+      {{0.86 * L_max, 14.0}, "M < 0", label_style(14, kDdr, Anchor::Center, VAlign::Middle, true)});
   return render::plot_figure(p, 880, 620);
 }
 
@@ -510,7 +524,8 @@ DrawList trajectories_xy(const Context& ctx, const SimInfo& info) {
     ddr_path.push_back(p);
     oa_path.push_back(e);
     // The evader's command of the tick that starts here is recorded with the next step.
-    const double u2 = i + 1 < s.run->steps.size() ? s.run->steps[i + 1].extra.at(s.evader)[cu2] : kNaN;
+    const double u2 =
+        i + 1 < s.run->steps.size() ? s.run->steps[i + 1].extra.at(s.evader)[cu2] : kNaN;
     if (st.frame.time + 1e-9 >= next) {
       marks.push_back({p, e, st.frame.agents.at(s.robot).pose.heading, deg2rad(u2)});
       next += dt_mark;
@@ -556,19 +571,22 @@ DrawList trajectories_xy(const Context& ctx, const SimInfo& info) {
   p.add(line("DDR (pursuer) path", thin_path(ddr_path, sx, sy, 1e-3), kDdr, 2.0));
   p.add(line("OA (evader) path", thin_path(oa_path, sx, sy, 1e-3), render::kEvaderColor, 2.0));
   // Legend samples for the pose glyphs drawn by the extra below.
-  p.add(marker("DDR pose: triangle along its heading θ_p", {}, render::Marker::Triangle, kDdrPose, 11));
+  p.add(marker("DDR pose: triangle along its heading θ_p", {}, render::Marker::Triangle, kDdrPose,
+               11));
   p.add(line("OA motion direction u_2", {}, render::kEvaderColor, 1.4));
   if (!ddr_path.empty()) {
     p.add(marker("start", {ddr_path.front(), oa_path.front()}, render::Marker::Circle, kInk, 11));
     p.add(marker("end", {ddr_path.back(), oa_path.back()}, render::Marker::Square, kInk, 11));
   }
-  if (switch_p) p.add(marker("DDR aligned: step (ii) begins", {}, render::Marker::Diamond, kGoal, 12));
+  if (switch_p)
+    p.add(marker("DDR aligned: step (ii) begins", {}, render::Marker::Diamond, kGoal, 12));
   p.extras.push_back([marks, switch_p](DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
     for (const auto& m : marks) {
       // The DDR: an isosceles triangle, tip along θ_p, centred on the robot.
       const Vec2 a = px(m.p);
       const Vec2 u = (px(m.p + unit(m.heading) * 1e-3) - a).normalized(), n(-u.y(), u.x());
-      d.polygon({a + u * 11.0, a - u * 6.0 + n * 5.5, a - u * 6.0 - n * 5.5}, kDdrPose, Stroke(kDdr, 1.2));
+      d.polygon({a + u * 11.0, a - u * 6.0 + n * 5.5, a - u * 6.0 - n * 5.5}, kDdrPose,
+                Stroke(kDdr, 1.2));
       // The OA: a dot and its direction of motion.
       const Vec2 b = px(m.e);
       d.circle(b, 3.2, render::kEvaderColor);
@@ -585,11 +603,13 @@ DrawList trajectories_xy(const Context& ctx, const SimInfo& info) {
   });
   const TextStyle lab = label_style(12.5, kInk, Anchor::Center, VAlign::Top);
   if (!ddr_path.empty()) {
-    p.texts.push_back({ddr_path.front() + Vec2(0.09, 0.0),
-                       "DDR (" + fmt(ddr_path.front().x(), 0) + ", " + fmt(ddr_path.front().y(), 0) + ")",
-                       label_style(12.5, kInk, Anchor::Left, VAlign::Middle)});
-    p.texts.push_back({oa_path.front() - Vec2(0.0, 0.1),
-                       "OA (" + fmt(oa_path.front().x(), 0) + ", " + fmt(oa_path.front().y(), 0) + ")", lab});
+    p.texts.push_back(
+        {ddr_path.front() + Vec2(0.09, 0.0),
+         "DDR (" + fmt(ddr_path.front().x(), 0) + ", " + fmt(ddr_path.front().y(), 0) + ")",
+         label_style(12.5, kInk, Anchor::Left, VAlign::Middle)});
+    p.texts.push_back(
+        {oa_path.front() - Vec2(0.0, 0.1),
+         "OA (" + fmt(oa_path.front().x(), 0) + ", " + fmt(oa_path.front().y(), 0) + ")", lab});
   }
   // The figure's height follows the data's aspect (about 912 px of axes width at 1000 px).
   const int W = 1000;
@@ -617,8 +637,8 @@ constexpr int kTimeW = 860, kTimeH = 540;
 // the top for the step (i) / step (ii) labels and a band at the bottom for the legend (which
 // then covers no data), and places the labels.
 // With `reserve` false the legend sits over empty space the caller knows of (no band).
-void finish_time_plot(Plot& p, const Sim& s, bool legend_right, std::optional<double> include = std::nullopt,
-                      bool reserve = true) {
+void finish_time_plot(Plot& p, const Sim& s, bool legend_right,
+                      std::optional<double> include = std::nullopt, bool reserve = true) {
   double lo = 1e300, hi = -1e300;
   auto take = [&](double v) {
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
@@ -650,7 +670,6 @@ void finish_time_plot(Plot& p, const Sim& s, bool legend_right, std::optional<do
   }
 }
 
-
 // Ticks after the first step (i) where the DDR re-aligned (state "align" again). The shipped
 // runs have none (u4 = 0 from the alignment to the goal, as in the paper); should a change of
 // the engine bring them back, the u3 and u4 plots say how many.
@@ -658,7 +677,8 @@ std::vector<double> realign_times(const Sim& s) {
   std::vector<double> t;
   if (!s.t_align) return t;
   for (const auto& st : s.run->steps)
-    if (st.frame.time > *s.t_align + 2 * s.run->spec.dt && st.frame.agents.at(s.robot).state == "align")
+    if (st.frame.time > *s.t_align + 2 * s.run->spec.dt &&
+        st.frame.agents.at(s.robot).state == "align")
       t.push_back(st.frame.time);
   return t;
 }
@@ -669,7 +689,8 @@ void note_realignments(Plot& p, const Sim& s, double y) {
   if (t.empty()) return;
   TextStyle st = label_style(12, Color::rgb(0x555555), Anchor::Left, VAlign::Middle);
   p.texts.push_back({{t.front() + 0.04, y},
-                     std::to_string(t.size()) + " one-tick re-alignments (" + fmt(s.run->spec.dt * 1e3, 1) + " ms each)",
+                     std::to_string(t.size()) + " one-tick re-alignments (" +
+                         fmt(s.run->spec.dt * 1e3, 1) + " ms each)",
                      st});
 }
 
@@ -680,18 +701,19 @@ DrawList time_L(const Context& ctx, const SimInfo& info) {
   const double LG = s.params.L_goal, eps = s.params.epsilon;
   Plot p = time_plot(s, "inter-player distance L(t) — " + std::string(info.what), "L (m)");
   p.refs.push_back({false, LG, "L_G = " + fmt(LG, 2) + " m", Stroke(kGoal, 1.6)});
-  p.refs.push_back({false, LG - eps, "L_G ± ε (ε = " + fmt(eps, 2) + " m)", Stroke(kGoal, 1.2, {4, 4})});
+  p.refs.push_back(
+      {false, LG - eps, "L_G ± ε (ε = " + fmt(eps, 2) + " m)", Stroke(kGoal, 1.2, {4, 4})});
   p.refs.push_back({false, LG + eps, "", Stroke(kGoal, 1.2, {4, 4})});
   p.add(line("L(t)", envelope(L), kDdr, 2.2));
   for (const auto& q : L)
     if (std::abs(q.y() - LG) <= eps) {
-      p.add(marker("band L_G ± ε reached: t = " + fmt(q.x(), 4) + " s, L = " + fmt(q.y(), 4) + " m", {q},
-                   render::Marker::Diamond, kGoal, 10));
+      p.add(marker("band L_G ± ε reached: t = " + fmt(q.x(), 4) + " s, L = " + fmt(q.y(), 4) + " m",
+                   {q}, render::Marker::Diamond, kGoal, 10));
       break;
     }
   if (!L.empty())
-    p.add(marker("end: t = " + fmt(L.back().x(), 4) + " s, L = " + fmt(L.back().y(), 4) + " m", {L.back()},
-                 render::Marker::Square, kDdr, 9));
+    p.add(marker("end: t = " + fmt(L.back().x(), 4) + " s, L = " + fmt(L.back().y(), 4) + " m",
+                 {L.back()}, render::Marker::Square, kDdr, 9));
   finish_time_plot(p, s, false);
   return render::plot_figure(p, kTimeW, kTimeH);
 }
@@ -701,7 +723,8 @@ DrawList time_u1(const Context& ctx, const SimInfo& info) {
   const Sim s = load_sim(ctx, info);
   const auto u1 = column(s, "oa_u1", s.evader);
   Plot p = time_plot(s, "the evader's speed u_1(t)", "u_1 (m/s)");
-  p.refs.push_back({false, s.k.V_e, "V_e^{max} = " + fmt(s.k.V_e, 2) + " m/s", Stroke(kBound, 1.4, {6, 4})});
+  p.refs.push_back(
+      {false, s.k.V_e, "V_e^{max} = " + fmt(s.k.V_e, 2) + " m/s", Stroke(kBound, 1.4, {6, 4})});
   p.add(line("u_1(t), the OA's command", envelope(u1), render::kEvaderColor, 2.2));
   finish_time_plot(p, s, true, 0.0, false);  // the legend goes below u1 = V_e
   return render::plot_figure(p, kTimeW, kTimeH);
@@ -713,15 +736,21 @@ DrawList time_u1(const Context& ctx, const SimInfo& info) {
 DrawList time_u2(const Context& ctx, const SimInfo& info) {
   const Sim s = load_sim(ctx, info);
   const bool away = info.number == 1;
-  auto wrap = [away](double deg) { return rad2deg(away ? wrap_2pi(deg2rad(deg)) : wrap_pi(deg2rad(deg))); };
+  auto wrap = [away](double deg) {
+    return rad2deg(away ? wrap_2pi(deg2rad(deg)) : wrap_pi(deg2rad(deg)));
+  };
   std::vector<Vec2> u2, radial;
   for (const auto& q : column(s, "oa_u2", s.evader)) u2.emplace_back(q.x(), wrap(q.y()));
-  for (const auto& q : column(s, "phi", s.robot)) radial.emplace_back(q.x(), wrap(q.y() + (away ? 180.0 : 0.0)));
+  for (const auto& q : column(s, "phi", s.robot))
+    radial.emplace_back(q.x(), wrap(q.y() + (away ? 180.0 : 0.0)));
   Plot p = time_plot(s, "the evader's direction u_2(t)", "u_2 (°)");
-  p.add(line(away ? "φ(t) + 180°: directly away from the DDR" : "φ(t): directly toward the DDR", envelope(radial),
-             Color::rgb(0x7f7f7f), 1.4, {7, 5}));
-  p.add(line("u_2(t), the OA's command (u_2^* of eq. 19 in step (i))", envelope(u2), render::kEvaderColor, 2.2));
-  if (away) p.refs.push_back({false, 90.0, "90° (the paper: u_2 approaches π/2)", Stroke(kRef, 1.0, {2, 3})});
+  p.add(line(away ? "φ(t) + 180°: directly away from the DDR" : "φ(t): directly toward the DDR",
+             envelope(radial), Color::rgb(0x7f7f7f), 1.4, {7, 5}));
+  p.add(line("u_2(t), the OA's command (u_2^* of eq. 19 in step (i))", envelope(u2),
+             render::kEvaderColor, 2.2));
+  if (away)
+    p.refs.push_back(
+        {false, 90.0, "90° (the paper: u_2 approaches π/2)", Stroke(kRef, 1.0, {2, 3})});
   finish_time_plot(p, s, true);
   return render::plot_figure(p, kTimeW, kTimeH);
 }
@@ -731,14 +760,16 @@ DrawList time_u3(const Context& ctx, const SimInfo& info) {
   const Sim s = load_sim(ctx, info);
   const auto u3 = envelope(column(s, "u3", s.robot));
   Plot p = time_plot(s, "the DDR's speed u_3(t)", "u_3 (m/s)");
-  p.refs.push_back({false, s.k.V_p, "±V_p^{max} = ±" + fmt(s.k.V_p, 1) + " m/s", Stroke(kBound, 1.4, {6, 4})});
+  p.refs.push_back(
+      {false, s.k.V_p, "±V_p^{max} = ±" + fmt(s.k.V_p, 1) + " m/s", Stroke(kBound, 1.4, {6, 4})});
   p.refs.push_back({false, -s.k.V_p, "", Stroke(kBound, 1.4, {6, 4})});
   p.refs.push_back({false, 0.0, "", Stroke(Color::rgb(0x999999), 1.0)});
   // Step (ii)'s speed as the run has it (its last tick; the caption says whether every tick).
   const auto after = column(s, "u3", s.robot);
   const double v = after.empty() ? 0.0 : after.back().y();
-  const std::string tail = std::abs(std::abs(v) - s.k.V_p) < 1e-12 ? (v < 0 ? "−V_p^{max} (backwards)" : "+V_p^{max}")
-                                                                    : fmt(v, 2) + " m/s";
+  const std::string tail = std::abs(std::abs(v) - s.k.V_p) < 1e-12
+                               ? (v < 0 ? "−V_p^{max} (backwards)" : "+V_p^{max}")
+                               : fmt(v, 2) + " m/s";
   p.add(line("u_3(t): u_3^* (eq. 16) in step (i), " + tail + " in step (ii)", u3, kDdr, 2.0));
   finish_time_plot(p, s, true);
   note_realignments(p, s, info.number == 1 ? -0.25 : 0.25);
@@ -782,7 +813,8 @@ DrawList time_delta(const Context& ctx, const SimInfo& info) {
   const Sim s = load_sim(ctx, info);
   const auto d = column(s, "delta", s.robot);
   std::vector<Vec2> ds;
-  for (const auto& q : column(s, "L", s.robot)) ds.emplace_back(q.x(), rad2deg(ddr::delta_star_closed(q.y(), s.k)));
+  for (const auto& q : column(s, "L", s.robot))
+    ds.emplace_back(q.x(), rad2deg(ddr::delta_star_closed(q.y(), s.k)));
   Plot p = time_plot(s, "the heading-to-rod angle δ(t)", "δ = θ_p − φ (°)");
   p.refs.push_back({false, 0.0, "", Stroke(Color::rgb(0x999999), 1.0)});
   p.add(line("δ^*(L(t)): M = 0 at the current L (Lemma 1)", envelope(ds), kZeroCurve, 1.6, {7, 5}));
@@ -809,7 +841,8 @@ std::string seconds(double t) { return "t = " + fmt(t, 4) + " s"; }
 // "Simulation 1 (L = 2 → L_G = 1.25 m)".
 std::string sim_text(const Sim& s) {
   const auto L = column(s, "L", s.robot);
-  return "Simulation " + std::to_string(s.info.number) + " (L = " + (L.empty() ? std::string("?") : num(L.front().y())) +
+  return "Simulation " + std::to_string(s.info.number) +
+         " (L = " + (L.empty() ? std::string("?") : num(L.front().y())) +
          " → L_G = " + num(s.params.L_goal) + " m)";
 }
 
@@ -821,20 +854,24 @@ std::string cap_L_delta(const Sim& s) {
   const auto path = L_delta_path(s);
   std::string c = "the trajectory in (L, δ)";
   if (!path.empty())
-    c += " from (" + num(path.front().x()) + ", " + fmt(path.front().y(), 0) + "°) to (" + num(path.back().x()) + ", " +
-         fmt(path.back().y(), 0) + "°)";
-  return c + " over the sign regions of M, with the thick M = 0 curve, L_B (thick dashed) and L_G ± ε.";
+    c += " from (" + num(path.front().x()) + ", " + fmt(path.front().y(), 0) + "°) to (" +
+         num(path.back().x()) + ", " + fmt(path.back().y(), 0) + "°)";
+  return c +
+         " over the sign regions of M, with the thick M = 0 curve, L_B (thick dashed) and L_G ± ε.";
 }
 
 std::string cap_xy(const Sim& s) {
   const auto u3 = after_alignment(s, "u3", s.robot);
   const auto L = column(s, "L", s.robot);
-  std::string c = "the players' trajectories in the plane, sub-sampled every 0.2 s: the DDR's heading θ_p, the OA's "
-                  "direction u_2 and the rod; the DDR aligns";
+  std::string c =
+      "the players' trajectories in the plane, sub-sampled every 0.2 s: the DDR's heading θ_p, the "
+      "OA's "
+      "direction u_2 and the rod; the DDR aligns";
   if (!u3.empty() && !L.empty()) {
     const bool back = u3.back().y() < 0, closer = L.back().y() < L.front().y();
-    c += ", then " + std::string(back ? "backs" : "drives forward") + (closer ? " toward" : " away from") + " the OA (L from " +
-         num(L.front().y()) + " to " + num(L.back().y()) + " m)";
+    c += ", then " + std::string(back ? "backs" : "drives forward") +
+         (closer ? " toward" : " away from") + " the OA (L from " + num(L.front().y()) + " to " +
+         num(L.back().y()) + " m)";
   }
   return c + ".";
 }
@@ -845,10 +882,13 @@ std::string cap_L(const Sim& s) {
   double drift = 0;
   for (const auto& q : L)
     if (!s.t_align || q.x() <= *s.t_align) drift = std::max(drift, std::abs(q.y() - L.front().y()));
-  std::string c = "L(t): " + std::string(drift < 1e-3 ? "constant" : "within " + num(drift) + " m of its start") +
-                  " while the DDR aligns" + align_text(s) + ", then " +
-                  (L.back().y() < L.front().y() ? "decreasing" : "increasing") + " to L_G";
-  if (const auto n = s.run->result.fact("submotions")) c += " in " + std::to_string(static_cast<int>(*n)) + " sub-motions";
+  std::string c =
+      "L(t): " +
+      std::string(drift < 1e-3 ? "constant" : "within " + num(drift) + " m of its start") +
+      " while the DDR aligns" + align_text(s) + ", then " +
+      (L.back().y() < L.front().y() ? "decreasing" : "increasing") + " to L_G";
+  if (const auto n = s.run->result.fact("submotions"))
+    c += " in " + std::to_string(static_cast<int>(*n)) + " sub-motions";
   return c + " (L = " + num(L.back().y()) + " m at " + seconds(L.back().x()) + ").";
 }
 
@@ -858,7 +898,8 @@ std::string cap_u1(const Sim& s) {
   for (const auto& q : u1) lo = std::min(lo, q.y()), hi = std::max(hi, q.y());
   if (u1.empty()) return "the evader's speed u_1(t).";
   if (lo == hi && lo == s.k.V_e) return "the evader's speed u_1(t), always V_e^{max}.";
-  return "the evader's speed u_1(t), between " + num(lo) + " and " + num(hi) + " m/s (V_e^{max} = " + num(s.k.V_e) + " m/s).";
+  return "the evader's speed u_1(t), between " + num(lo) + " and " + num(hi) +
+         " m/s (V_e^{max} = " + num(s.k.V_e) + " m/s).";
 }
 
 std::string cap_u2(const Sim& s) {
@@ -869,17 +910,20 @@ std::string cap_u2(const Sim& s) {
     away = std::max(away, std::abs(rad2deg(wrap_pi(deg2rad(u2[i].y() - phi[i].y() - 180.0)))));
     toward = std::max(toward, std::abs(rad2deg(wrap_pi(deg2rad(u2[i].y() - phi[i].y())))));
   }
-  std::string c = "the evader's direction u_2(t): u_2^* (eq. 19) while the DDR aligns" + align_text(s);
+  std::string c =
+      "the evader's direction u_2(t): u_2^* (eq. 19) while the DDR aligns" + align_text(s);
   if (u2.empty()) return c + ".";
   if (away < 1.0) return c + ", then φ + π (directly away from the DDR).";
   if (toward < 1.0) return c + ", then φ (directly toward the DDR).";
-  return c + ", then within " + num(std::min(away, toward)) + "° of " + (away < toward ? "φ + π." : "φ.");
+  return c + ", then within " + num(std::min(away, toward)) + "° of " +
+         (away < toward ? "φ + π." : "φ.");
 }
 
 std::string realign_text(const Sim& s) {
   const size_t n = realign_times(s).size();
   return n == 0 ? std::string()
-                : "; " + std::to_string(n) + " one-tick re-alignment" + (n == 1 ? "" : "s") + " between sub-motions";
+                : "; " + std::to_string(n) + " one-tick re-alignment" + (n == 1 ? "" : "s") +
+                      " between sub-motions";
 }
 
 std::string cap_u3(const Sim& s) {
@@ -889,8 +933,9 @@ std::string cap_u3(const Sim& s) {
   const double v = u3.back().y();
   size_t other = 0;
   for (const auto& q : u3) other += q.y() != v;
-  const std::string bound = std::abs(std::abs(v) - s.k.V_p) < 1e-12 ? std::string(v < 0 ? "−V_p^{max} (backwards)" : "+V_p^{max}")
-                                                                     : num(v) + " m/s";
+  const std::string bound = std::abs(std::abs(v) - s.k.V_p) < 1e-12
+                                ? std::string(v < 0 ? "−V_p^{max} (backwards)" : "+V_p^{max}")
+                                : num(v) + " m/s";
   c += ", then " + bound;
   c += other == 0 ? " at every tick to the goal (" + seconds(u3.back().x()) + ")"
                   : " (" + std::to_string(other) + " ticks of step (ii) differ)";
@@ -904,14 +949,17 @@ std::string cap_u4(const Sim& s) {
   size_t nonzero = 0;
   for (const auto& q : u4) nonzero += q.y() != 0.0;
   if (nonzero == 0 && realign_times(s).empty())
-    return c + "; exactly 0 from the end of the alignment" + (s.t_align ? " (" + seconds(*s.t_align) + ")" : std::string()) +
-           " to the goal (" + seconds(u4.back().x()) + "), as in the paper: the DDR never re-aligns.";
-  return c + "; 0 once parallel, apart from " + std::to_string(nonzero) + " ticks of step (ii)" + realign_text(s) + ".";
+    return c + "; exactly 0 from the end of the alignment" +
+           (s.t_align ? " (" + seconds(*s.t_align) + ")" : std::string()) + " to the goal (" +
+           seconds(u4.back().x()) + "), as in the paper: the DDR never re-aligns.";
+  return c + "; 0 once parallel, apart from " + std::to_string(nonzero) + " ticks of step (ii)" +
+         realign_text(s) + ".";
 }
 
 std::string cap_phi_dot(const Sim& s) {
   const auto pd = after_alignment(s, "phi_dot", s.robot);
-  std::string c = std::string("the rod rate φ'(t)") + (s.info.number == 2 ? " (the paper's caption; its text says φ)" : "") +
+  std::string c = std::string("the rod rate φ'(t)") +
+                  (s.info.number == 2 ? " (the paper's caption; its text says φ)" : "") +
                   ": eq. 17 while aligning" + align_text(s);
   if (pd.size() < 2) return c + ".";
   double m = 0;
@@ -920,9 +968,10 @@ std::string cap_phi_dot(const Sim& s) {
   std::snprintf(buf, sizeof buf, "%.1e", m);
   std::string e = buf;  // "1.5e-05" -> "1.5·10^{-5}"
   const size_t x = e.find('e');
-  if (x != std::string::npos) e = e.substr(0, x) + "·10^{" + std::to_string(std::stoi(e.substr(x + 1))) + "}";
-  return c + ", " + fmt(pd.front().y(), 3) + " rad/s at the first tick of step (ii), then |φ'| ≤ " + e +
-         " rad/s on the straight sub-motions.";
+  if (x != std::string::npos)
+    e = e.substr(0, x) + "·10^{" + std::to_string(std::stoi(e.substr(x + 1))) + "}";
+  return c + ", " + fmt(pd.front().y(), 3) + " rad/s at the first tick of step (ii), then |φ'| ≤ " +
+         e + " rad/s on the straight sub-motions.";
 }
 
 std::string cap_delta(const Sim& s) {
@@ -954,15 +1003,16 @@ void add_ddr_figures(Registry& r) {
          "the thick curves M = 0 (±δ^*(L), ±(π − δ^*(L))), L_o^* (eq. 32), Remark 1's L_o = b and "
          "the asymptotes acos ρ (eq. 35); V_p = 1 m/s, V_e = 0.5 m/s, b = 1 m.",
          fig3});
-  r.add({"ddr-fig4",
-         "DDR paper, Fig. 4: detail of Fig. 3 for δ ∈ [0, π/2]: M > 0 above the curve δ^*(L), M < 0 "
-         "below it; δ^*(L_o^*) = 0 and δ^*(L) → acos ρ; the simulations' start (2, 40°) is marked.",
-         fig4});
+  r.add(
+      {"ddr-fig4",
+       "DDR paper, Fig. 4: detail of Fig. 3 for δ ∈ [0, π/2]: M > 0 above the curve δ^*(L), M < 0 "
+       "below it; δ^*(L_o^*) = 0 and δ^*(L) → acos ρ; the simulations' start (2, 40°) is marked.",
+       fig4});
   struct Entry {
     DrawList (*make)(const Context&);
     std::string (*caption)(const Sim&);
   };
-  const auto add_sim = [&r](const SimInfo& info, const Entry (&entries)[9]) {
+  const auto add_sim = [&r](const SimInfo& info, const Entry(&entries)[9]) {
     for (int i = 0; i < 9; ++i)
       r.add({"ddr-fig" + std::to_string(info.first_fig + i),
              {"DDR paper, Fig. " + std::to_string(info.first_fig + i) + ": ",
@@ -973,18 +1023,26 @@ void add_ddr_figures(Registry& r) {
              entries[i].make});
   };
   const Entry sim1[9] = {
-      {sim_fig<trajectory_L_delta, kSim1>, cap_L_delta}, {sim_fig<trajectories_xy, kSim1>, cap_xy},
-      {sim_fig<time_L, kSim1>, cap_L},                   {sim_fig<time_u1, kSim1>, cap_u1},
-      {sim_fig<time_u2, kSim1>, cap_u2},                 {sim_fig<time_u3, kSim1>, cap_u3},
-      {sim_fig<time_u4, kSim1>, cap_u4},                 {sim_fig<time_phi_dot, kSim1>, cap_phi_dot},
+      {sim_fig<trajectory_L_delta, kSim1>, cap_L_delta},
+      {sim_fig<trajectories_xy, kSim1>, cap_xy},
+      {sim_fig<time_L, kSim1>, cap_L},
+      {sim_fig<time_u1, kSim1>, cap_u1},
+      {sim_fig<time_u2, kSim1>, cap_u2},
+      {sim_fig<time_u3, kSim1>, cap_u3},
+      {sim_fig<time_u4, kSim1>, cap_u4},
+      {sim_fig<time_phi_dot, kSim1>, cap_phi_dot},
       {sim_fig<time_delta, kSim1>, cap_delta},
   };
   add_sim(kSim1, sim1);
   const Entry sim2[9] = {
-      {sim_fig<trajectory_L_delta, kSim2>, cap_L_delta}, {sim_fig<trajectories_xy, kSim2>, cap_xy},
-      {sim_fig<time_L, kSim2>, cap_L},                   {sim_fig<time_u1, kSim2>, cap_u1},
-      {sim_fig<time_u2, kSim2>, cap_u2},                 {sim_fig<time_u3, kSim2>, cap_u3},
-      {sim_fig<time_u4, kSim2>, cap_u4},                 {sim_fig<time_phi_dot, kSim2>, cap_phi_dot},
+      {sim_fig<trajectory_L_delta, kSim2>, cap_L_delta},
+      {sim_fig<trajectories_xy, kSim2>, cap_xy},
+      {sim_fig<time_L, kSim2>, cap_L},
+      {sim_fig<time_u1, kSim2>, cap_u1},
+      {sim_fig<time_u2, kSim2>, cap_u2},
+      {sim_fig<time_u3, kSim2>, cap_u3},
+      {sim_fig<time_u4, kSim2>, cap_u4},
+      {sim_fig<time_phi_dot, kSim2>, cap_phi_dot},
       {sim_fig<time_delta, kSim2>, cap_delta},
   };
   add_sim(kSim2, sim2);

@@ -18,11 +18,12 @@
 namespace hunt::figures {
 
 struct Context {
-  std::filesystem::path worlds;   // the shipped worlds/ directory
-  std::filesystem::path sweeps;   // the shipped sweeps/ directory (bcsla-fig7a/b)
-  std::filesystem::path results;  // where sweep results live: RESULTS/<sweep name>/ (experiments/batch.h)
-  int jobs = 0;                   // threads for a sweep that must be run (0: all cores)
-  bool quiet = false;             // no batch progress on stderr
+  std::filesystem::path worlds;  // the shipped worlds/ directory
+  std::filesystem::path sweeps;  // the shipped sweeps/ directory (bcsla-fig7a/b)
+  std::filesystem::path
+      results;         // where sweep results live: RESULTS/<sweep name>/ (experiments/batch.h)
+  int jobs = 0;        // threads for a sweep that must be run (0: all cores)
+  bool quiet = false;  // no batch progress on stderr
 };
 
 // A figure could not be made because the user interrupted the sweep it needs (exit 130).

@@ -25,7 +25,8 @@ class CaptureRecorder final : public Recorder {
       : team_columns_(team_columns), run_(run), every_(every) {}
 
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override {
-    if (pending_ && (pending_->frame.step % every_ == 0)) run_.steps.push_back(std::move(*pending_));
+    if (pending_ && (pending_->frame.step % every_ == 0))
+      run_.steps.push_back(std::move(*pending_));
     FigureStep s;
     s.frame = scene_frame_from_state(spec, state, tick);
     const size_t nt = team_columns_, ne = run_.columns.size() - nt;
@@ -37,7 +38,8 @@ class CaptureRecorder final : public Recorder {
         for (size_t c = 0; c < nt && c < d->extra.size(); ++c) s.extra[i][c] = d->extra[c];
     }
     if (tick.evader)
-      for (size_t c = 0; c < ne && c < tick.evader->extra.size(); ++c) s.extra[n][nt + c] = tick.evader->extra[c];
+      for (size_t c = 0; c < ne && c < tick.evader->extra.size(); ++c)
+        s.extra[n][nt + c] = tick.evader->extra[c];
     pending_ = std::move(s);
   }
 
@@ -58,7 +60,8 @@ class CaptureRecorder final : public Recorder {
 int FigureRun::column(const std::string& name) const {
   for (size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return static_cast<int>(i);
-  throw std::runtime_error("figure: the run of '" + spec.name + "' has no trace column '" + name + "'");
+  throw std::runtime_error("figure: the run of '" + spec.name + "' has no trace column '" + name +
+                           "'");
 }
 
 std::vector<Vec2> FigureRun::series(const std::string& name, int agent) const {
@@ -70,7 +73,8 @@ std::vector<Vec2> FigureRun::series(const std::string& name, int agent) const {
 }
 
 const FigureStep& FigureRun::at_step(int step) const {
-  if (steps.empty()) throw std::runtime_error("figure: the run of '" + spec.name + "' recorded nothing");
+  if (steps.empty())
+    throw std::runtime_error("figure: the run of '" + spec.name + "' recorded nothing");
   for (const auto& s : steps)
     if (s.frame.step >= step) return s;
   return steps.back();
@@ -98,7 +102,8 @@ const FigureRun& shipped_run(const Context& ctx, const std::string& file,
   std::lock_guard<std::mutex> lock(mu);
   auto& slot = cache[key];
   if (!slot) {
-    const WorldSpec spec = load_world_file((ctx.worlds / file).string(), overrides, strategy_catalog());
+    const WorldSpec spec =
+        load_world_file((ctx.worlds / file).string(), overrides, strategy_catalog());
     slot = std::make_unique<FigureRun>(run_for_figure(spec, every));
   }
   return *slot;

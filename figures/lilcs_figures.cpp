@@ -139,8 +139,8 @@ void legend_row(DrawList& d, double y, double width, const std::vector<std::stri
 
 // One panel per robot, stacked, sharing the time axis (steps 0..last): m_state as a step
 // line over each robot's states, y ticks named by the states.
-DrawList state_figure(const FigureRun& run, const std::string& title, const std::vector<TimeLine>& lines,
-                      const std::vector<PanelNote>& notes) {
+DrawList state_figure(const FigureRun& run, const std::string& title,
+                      const std::vector<TimeLine>& lines, const std::vector<PanelNote>& notes) {
   const int n = static_cast<int>(run.spec.robots.size());
   const int col = run.column("m_state");
   const int last = last_step(run);
@@ -176,7 +176,8 @@ DrawList state_figure(const FigureRun& run, const std::string& title, const std:
 
   std::vector<std::pair<double, std::string>> yt;
   for (int lv = lo; lv <= 4; ++lv)
-    yt.emplace_back(lv, lv == 0 ? std::string("failed") : std::string(kStateNames[lv]) + " (" + std::to_string(lv) + ")");
+    yt.emplace_back(lv, lv == 0 ? std::string("failed")
+                                : std::string(kStateNames[lv]) + " (" + std::to_string(lv) + ")");
   const double xstep = render::nice_step(last, 12);
   std::vector<double> xv = render::nice_ticks(0, last, 12);
 
@@ -216,7 +217,8 @@ DrawList state_figure(const FigureRun& run, const std::string& title, const std:
       seg.width = 4.0;
       for (size_t a = 0; a < levels.size();) {
         size_t b = a;
-        while (b + 1 < levels.size() && levels[b + 1] == levels[a] && steps[b + 1] == steps[b] + 1) ++b;
+        while (b + 1 < levels.size() && levels[b + 1] == levels[a] && steps[b + 1] == steps[b] + 1)
+          ++b;
         if (levels[a] == lv) {
           const double x1 = std::min(steps[b] + 1, last);
           seg.points.emplace_back(steps[a], lv);
@@ -301,10 +303,11 @@ void draw_teleport(DrawList& d, const FigureRun& run, const render::View& view, 
   const Vec2 from = path.back(), dest = view.to_px(to);
   d.stroke_circle(from, r, Stroke(render::kEvaderColor, 1.4 * k, {3 * k, 2.5 * k}));
   const Vec2 u = (dest - from).normalized();
-  d.polyline({from + u * (r + 3 * k), dest - u * (r + 6 * k)},
-             Stroke(render::kEvaderColor.mix(render::colors::black, 0.25f), 1.5 * k, {7 * k, 4 * k}));
-  d.arrow(dest - u * (r + 14 * k), dest - u * (r + 3 * k), Stroke(render::kEvaderColor.mix(render::colors::black, 0.25f), 1.5 * k),
-          10 * k, 8 * k);
+  d.polyline(
+      {from + u * (r + 3 * k), dest - u * (r + 6 * k)},
+      Stroke(render::kEvaderColor.mix(render::colors::black, 0.25f), 1.5 * k, {7 * k, 4 * k}));
+  d.arrow(dest - u * (r + 14 * k), dest - u * (r + 3 * k),
+          Stroke(render::kEvaderColor.mix(render::colors::black, 0.25f), 1.5 * k), 10 * k, 8 * k);
   TextStyle ts;
   ts.size = 12 * k;
   ts.color = render::kEvaderColor.mix(render::colors::black, 0.35f);
@@ -346,13 +349,15 @@ DrawList fig1(const Context& ctx) {
 
   d.push_clip(view.viewport());
   // Where a robot must be to see T: within its sensing range S_max of T (pillar aside).
-  d.stroke_circle(ep, view.len(range), Stroke(render::kEvaderColor.with_alpha(0.75f), 1.4 * k, {7 * k, 5 * k}));
+  d.stroke_circle(ep, view.len(range),
+                  Stroke(render::kEvaderColor.with_alpha(0.75f), 1.4 * k, {7 * k, 5 * k}));
   TextStyle ts;
   ts.size = 13 * k;
   ts.color = render::kEvaderColor.mix(render::colors::black, 0.35f);
   ts.anchor = Anchor::Center;
   ts.valign = VAlign::Top;
-  halo_text(d, ep + Vec2(0, view.len(range) + 4 * k), "sensing range S_{max} = " + fmt("%.3g", range) + " around T", ts);
+  halo_text(d, ep + Vec2(0, view.len(range) + 4 * k),
+            "sensing range S_{max} = " + fmt("%.3g", range) + " around T", ts);
   TextStyle tl = ts;
   tl.bold = true;
   tl.size = 14 * k;
@@ -368,7 +373,8 @@ DrawList fig1(const Context& ctx) {
     const Vec2 p = view.to_px(a.pose.p);
     const Vec2 u = (ep - p).normalized();
     const double r = std::max(2.5, view.len(a.radius));
-    d.line(p + u * (r + 3 * k), ep - u * (er + 3 * k), Stroke(Color::rgb(0x666666), 1.2 * k, {4 * k, 3 * k}));
+    d.line(p + u * (r + 3 * k), ep - u * (er + 3 * k),
+           Stroke(Color::rgb(0x666666), 1.2 * k, {4 * k, 3 * k}));
     TextStyle ds;
     ds.size = 12 * k;
     ds.color = Color::rgb(0x444444);
@@ -398,7 +404,8 @@ DrawList fig2(const Context& ctx) {
   const FigureRun& run = shipped_run(ctx, "lilcs_sim1.yaml");
   std::vector<TimeLine> lines;
   if (run.result.capture_step)
-    lines.push_back({static_cast<double>(*run.result.capture_step), "capture (step " + std::to_string(*run.result.capture_step) + ")",
+    lines.push_back({static_cast<double>(*run.result.capture_step),
+                     "capture (step " + std::to_string(*run.result.capture_step) + ")",
                      Stroke(kCaptureColor, 1.3, {6, 4})});
   std::vector<PanelNote> notes;
   // ts_1: the first time a robot that was pursuing loses the evader (pursue -> predict).
@@ -406,7 +413,8 @@ DrawList fig2(const Context& ctx) {
   std::optional<PanelNote> ts1;
   for (size_t i = 0; i < run.spec.robots.size() && !ts1; ++i)
     for (size_t s = 1; s < run.steps.size(); ++s)
-      if (state_level(run.steps[s - 1], static_cast<int>(i), col) == 2 && state_level(run.steps[s], static_cast<int>(i), col) == 4) {
+      if (state_level(run.steps[s - 1], static_cast<int>(i), col) == 2 &&
+          state_level(run.steps[s], static_cast<int>(i), col) == 4) {
         if (!ts1 || run.steps[s].frame.step < ts1->step)
           ts1 = PanelNote{static_cast<int>(i), static_cast<double>(run.steps[s].frame.step),
                           "ts_1 = " + std::to_string(run.steps[s].frame.step) + ": evader lost"};
@@ -417,16 +425,19 @@ DrawList fig2(const Context& ctx) {
     // And where the prediction finds the evader again (predict -> pursue or catch).
     for (size_t s = 1; s < run.steps.size(); ++s) {
       if (run.steps[s].frame.step <= ts1->step) continue;
-      const double before = state_level(run.steps[s - 1], ts1->agent, col), now = state_level(run.steps[s], ts1->agent, col);
+      const double before = state_level(run.steps[s - 1], ts1->agent, col),
+                   now = state_level(run.steps[s], ts1->agent, col);
       if (before == 4 && (now == 2 || now == 3)) {
-        notes.push_back({ts1->agent, static_cast<double>(run.steps[s].frame.step),
-                         "step " + std::to_string(run.steps[s].frame.step) + ": found again by prediction"});
+        notes.push_back(
+            {ts1->agent, static_cast<double>(run.steps[s].frame.step),
+             "step " + std::to_string(run.steps[s].frame.step) + ": found again by prediction"});
         break;
       }
       if (before == 4 && now != 4) break;
     }
   }
-  return state_figure(run, "Simulation 1: state variations (m\\_state) of each robot", lines, notes);
+  return state_figure(run, "Simulation 1: state variations (m\\_state) of each robot", lines,
+                      notes);
 }
 
 DrawList fig5(const Context& ctx) {
@@ -436,7 +447,8 @@ DrawList fig5(const Context& ctx) {
     lines.push_back({static_cast<double>(*tp), "T moved by hand (step " + std::to_string(*tp) + ")",
                      Stroke(kEventColor, 1.3, {3, 3})});
   if (run.result.capture_step)
-    lines.push_back({static_cast<double>(*run.result.capture_step), "capture (step " + std::to_string(*run.result.capture_step) + ")",
+    lines.push_back({static_cast<double>(*run.result.capture_step),
+                     "capture (step " + std::to_string(*run.result.capture_step) + ")",
                      Stroke(kCaptureColor, 1.3, {6, 4})});
   return state_figure(run, "Simulation 3: state variations (m\\_state) of each robot", lines, {});
 }
@@ -450,7 +462,8 @@ Color robot_color(int i) {
 }
 
 // Small arrow heads along a path (every `every` points), pointing the way it was travelled.
-void direction_marks(DrawList& d, const PxMap& px, const std::vector<Vec2>& path, size_t every, const Color& c) {
+void direction_marks(DrawList& d, const PxMap& px, const std::vector<Vec2>& path, size_t every,
+                     const Color& c) {
   for (size_t i = every; i + 1 < path.size(); i += every) {
     const Vec2 a = px(path[i - 1]), b = px(path[i + 1]);
     if ((b - a).norm() < 1.0) continue;
@@ -485,8 +498,9 @@ DrawList fig3(const Context& ctx) {
     render::Series s;
     const int id = spec.robots[i].id;
     s.label = "robot " + std::to_string(id) + " (from S_" + std::to_string(id) + ")";
-    if (failed[i]) s.label = "robot " + std::to_string(id) + " (from S_" + std::to_string(id) + "; fails at step " +
-                             std::to_string(*failed[i]) + ", stops at P_1)";
+    if (failed[i])
+      s.label = "robot " + std::to_string(id) + " (from S_" + std::to_string(id) +
+                "; fails at step " + std::to_string(*failed[i]) + ", stops at P_1)";
     s.points = paths[i];
     s.color = robot_color(i);
     s.width = 2.0;
@@ -501,7 +515,9 @@ DrawList fig3(const Context& ctx) {
   p.add(es);
   const int cap = run.result.capture_step.value_or(last_step(run));
   render::Series ends;
-  ends.label = run.result.capture_step ? "positions at the capture (step " + std::to_string(cap) + ")" : "final positions";
+  ends.label = run.result.capture_step
+                   ? "positions at the capture (step " + std::to_string(cap) + ")"
+                   : "final positions";
   ends.color = Color::rgb(0x555555);
   ends.width = 0;
   ends.marker = render::Marker::Circle;
@@ -522,7 +538,8 @@ DrawList fig3(const Context& ctx) {
       }
     }
   }
-  if (std::any_of(first_seen.begin(), first_seen.end(), [](const auto& f) { return f.has_value(); })) {
+  if (std::any_of(first_seen.begin(), first_seen.end(),
+                  [](const auto& f) { return f.has_value(); })) {
     render::Series fsr;
     fsr.label = "a searching robot first sees T";
     fsr.color = Color::rgb(0x888888);
@@ -538,7 +555,8 @@ DrawList fig3(const Context& ctx) {
     // Walls and obstacles.
     if (spec.bounds) {
       const Vec2 a = px({b.xmin, b.ymax}), c = px({b.xmax, b.ymin});
-      d.rect({a.x() - 1.5, a.y() - 1.5, c.x() + 1.5, c.y() + 1.5}, std::nullopt, Stroke(Color::rgb(0x4a4a4a), 3.0));
+      d.rect({a.x() - 1.5, a.y() - 1.5, c.x() + 1.5, c.y() + 1.5}, std::nullopt,
+             Stroke(Color::rgb(0x4a4a4a), 3.0));
     }
     for (const auto& o : spec.obstacles) {
       const Stroke edge(render::kObstacleColor.mix(render::colors::black, 0.4f), 1.0);
@@ -569,7 +587,8 @@ DrawList fig3(const Context& ctx) {
     ls.valign = VAlign::Bottom;
     for (int i = 0; i <= n; ++i) {
       ls.color = (i < n ? robot_color(i) : render::kEvaderColor).mix(render::colors::black, 0.25f);
-      const std::string name = i < n ? "S_" + std::to_string(spec.robots[i].id) : std::string("S_T");
+      const std::string name =
+          i < n ? "S_" + std::to_string(spec.robots[i].id) : std::string("S_T");
       halo_text(d, px(paths[i].front()) + Vec2(9, -9), name, ls);
     }
     // Where a robot that started searching first sees the evader.
@@ -581,7 +600,8 @@ DrawList fig3(const Context& ctx) {
       if (!first_seen[i]) continue;
       const Vec2 q = px(first_seen[i]->second);
       const Color c = robot_color(i);
-      d.polygon({q + Vec2(0, -7), q + Vec2(7, 0), q + Vec2(0, 7), q + Vec2(-7, 0)}, c, Stroke(kInk, 1.2));
+      d.polygon({q + Vec2(0, -7), q + Vec2(7, 0), q + Vec2(0, 7), q + Vec2(-7, 0)}, c,
+                Stroke(kInk, 1.2));
       fs.color = c.mix(render::colors::black, 0.3f);
       const std::string label = "robot " + std::to_string(spec.robots[i].id) + " finds T (step " +
                                 std::to_string(first_seen[i]->first) + ")";
@@ -589,7 +609,8 @@ DrawList fig3(const Context& ctx) {
       const double left = px({b.xmin - 0.4, 0}).x();
       TextStyle ls2 = fs;
       Vec2 at = q + Vec2(-10, 0);
-      if (q.x() - 10 - render::default_font().measure(label, fs) < left + 4) ls2.anchor = Anchor::Left, at = q + Vec2(10, 0);
+      if (q.x() - 10 - render::default_font().measure(label, fs) < left + 4)
+        ls2.anchor = Anchor::Left, at = q + Vec2(10, 0);
       halo_text(d, at, label, ls2);
     }
     for (int i = 0; i < n; ++i) {
@@ -627,7 +648,8 @@ Vec2 away_from_robots(const render::SceneFrame& f) {
 // A magnified box in the scene's upper-right corner around the capture: the last steps of
 // every path, the agents in their state colours with their ids and distances to T, and a
 // frame in the main view showing the magnified area.
-void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st, const render::View& view, double k) {
+void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st,
+                   const render::View& view, double k) {
   const render::SceneAgent& e = st.frame.agents.back();
   // The evader and the robots at the capture: those catching it or within 2 m of it (a robot
   // searching far away is left out of the magnified box).
@@ -643,7 +665,8 @@ void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st, cons
   const Vec2 c = e.pose.p;
   const render::View zoom(c.x() - half, c.y() - half, c.x() + half, c.y() + half, box.inset(1));
   // The magnified area in the main view, and a leader line to the box.
-  const Vec2 a0 = view.to_px({c.x() - half, c.y() + half}), a1 = view.to_px({c.x() + half, c.y() - half});
+  const Vec2 a0 = view.to_px({c.x() - half, c.y() + half}),
+             a1 = view.to_px({c.x() + half, c.y() - half});
   const Stroke frame(Color::rgb(0x777777), 1.0 * k, {4 * k, 3 * k});
   d.rect({a0.x(), a0.y(), a1.x(), a1.y()}, std::nullopt, frame);
   d.line({a1.x(), a0.y()}, {box.x0 + (box.x1 - box.x0) * 0.5, box.y1}, frame);
@@ -654,19 +677,25 @@ void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st, cons
     if (!at_capture(st.frame.agents[i])) continue;
     std::vector<Vec2> path;
     for (const auto& s : run.steps)
-      if (s.frame.step >= from && s.frame.step <= st.frame.step) path.push_back(zoom.to_px(s.frame.agents[i].pose.p));
+      if (s.frame.step >= from && s.frame.step <= st.frame.step)
+        path.push_back(zoom.to_px(s.frame.agents[i].pose.p));
     const bool ev = st.frame.agents[i].evader;
-    d.polyline(path, Stroke(ev ? render::kEvaderColor.with_alpha(0.55f) : Color::rgb(0x3c4b5c, 0.45f), 1.6 * k));
+    d.polyline(
+        path,
+        Stroke(ev ? render::kEvaderColor.with_alpha(0.55f) : Color::rgb(0x3c4b5c, 0.45f), 1.6 * k));
   }
   const Color ink = kInk;
   for (const auto& a : st.frame.agents) {
     if (!at_capture(a)) continue;
     const Vec2 p = zoom.to_px(a.pose.p);
     const double r = zoom.len(a.radius);
-    const Color fill = a.evader ? render::kEvaderColor : a.failed ? render::kFailedColor : render::state_color(a.state);
+    const Color fill = a.evader   ? render::kEvaderColor
+                       : a.failed ? render::kFailedColor
+                                  : render::state_color(a.state);
     d.circle(p, r, fill, Stroke(a.evader ? Color::rgb(0x7a0000) : ink, 1.4 * k));
     const Vec2 u(std::cos(a.pose.heading), -std::sin(a.pose.heading));
-    d.line(p + u * (0.4 * r), p + u * (r + 4 * k), Stroke(a.evader ? Color::rgb(0x7a0000) : ink, 2.0 * k));
+    d.line(p + u * (0.4 * r), p + u * (r + 4 * k),
+           Stroke(a.evader ? Color::rgb(0x7a0000) : ink, 2.0 * k));
     TextStyle ts;
     ts.size = 13 * k;
     ts.bold = true;
@@ -684,7 +713,8 @@ void capture_inset(DrawList& d, const FigureRun& run, const FigureStep& st, cons
     ds.anchor = Anchor::Center;
     ds.valign = VAlign::Middle;
     Vec2 at = p - dir * (r + 16 * k);
-    at = Vec2(std::clamp(at.x(), box.x0 + 18 * k, box.x1 - 18 * k), std::clamp(at.y(), box.y0 + 26 * k, box.y1 - 10 * k));
+    at = Vec2(std::clamp(at.x(), box.x0 + 18 * k, box.x1 - 18 * k),
+              std::clamp(at.y(), box.y0 + 26 * k, box.y1 - 10 * k));
     halo_text(d, at, fmt("%.2f", (a.pose.p - e.pose.p).norm()), ds);
   }
   d.pop_clip();
@@ -706,22 +736,30 @@ struct Snapshot {
 int fig4_step(const FigureRun& run, char panel) {
   const int tp = teleport_step(run.spec).value_or(last_step(run) / 2);
   switch (panel) {
-    case 'a': return 0;
-    case 'b': return tp - 1;
-    case 'c': return tp;
-    default: return last_step(run);
+    case 'a':
+      return 0;
+    case 'b':
+      return tp - 1;
+    case 'c':
+      return tp;
+    default:
+      return last_step(run);
   }
 }
 
 Snapshot fig4_snapshot(const FigureRun& run, char panel) {
   const int step = fig4_step(run, panel);
   switch (panel) {
-    case 'a': return {step, "Simulation 3 (a): initial environment"};
-    case 'b': return {step, "Simulation 3 (b): " + states_in_brief(run, step)};
-    case 'c': return {step, "Simulation 3 (c): T moved, " + states_in_brief(run, step)};
+    case 'a':
+      return {step, "Simulation 3 (a): initial environment"};
+    case 'b':
+      return {step, "Simulation 3 (b): " + states_in_brief(run, step)};
+    case 'c':
+      return {step, "Simulation 3 (c): T moved, " + states_in_brief(run, step)};
     default:
-      return {step, std::string("Simulation 3 (d): ") +
-                        (run.result.capture_step ? "the evader is captured" : "the end of the run")};
+      return {step,
+              std::string("Simulation 3 (d): ") +
+                  (run.result.capture_step ? "the evader is captured" : "the end of the run")};
   }
 }
 
@@ -795,12 +833,14 @@ std::string obstacle_between(const WorldSpec& spec, const Vec2& a, const Vec2& b
   for (const auto& o : spec.obstacles) {
     if (o.kind == Obstacle::Kind::Circle) {
       const Vec2 d = b - a;
-      const double t = std::clamp((o.center - a).dot(d) / std::max(1e-12, d.squaredNorm()), 0.0, 1.0);
+      const double t =
+          std::clamp((o.center - a).dot(d) / std::max(1e-12, d.squaredNorm()), 0.0, 1.0);
       if ((a + t * d - o.center).norm() < o.radius) return circles == 1 ? "the pillar" : "a pillar";
     } else {
       for (size_t i = 0; i < o.points.size(); ++i) {
         const Vec2 p = o.points[i], q = o.points[(i + 1) % o.points.size()];
-        const double d1 = cross(b - a, p - a), d2 = cross(b - a, q - a), d3 = cross(q - p, a - p), d4 = cross(q - p, b - p);
+        const double d1 = cross(b - a, p - a), d2 = cross(b - a, q - a), d3 = cross(q - p, a - p),
+                     d4 = cross(q - p, b - p);
         if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return "an obstacle";
       }
     }
@@ -816,7 +856,8 @@ std::optional<std::pair<int, int>> first_loss(const FigureRun& run) {
   for (size_t i = 0; i < spans.size(); ++i)
     for (size_t k = 1; k < spans[i].size(); ++k)
       if (spans[i][k].state == "predict" && on_target(spans[i][k - 1].state)) {
-        if (!best || spans[i][k].from < best->second) best = std::make_pair(static_cast<int>(i), spans[i][k].from);
+        if (!best || spans[i][k].from < best->second)
+          best = std::make_pair(static_cast<int>(i), spans[i][k].from);
         break;
       }
   return best;
@@ -853,8 +894,8 @@ std::string fig1_caption(const Context& ctx) {
   const WorldSpec& spec = run.spec;
   std::string c = "initial environment of Simulation 1 (worlds/lilcs_sim1.yaml) at step 0 — ";
   if (spec.bounds)
-    c += "a " + num_text(spec.bounds->xmax - spec.bounds->xmin) + " × " + num_text(spec.bounds->ymax - spec.bounds->ymin) +
-         " walled arena";
+    c += "a " + num_text(spec.bounds->xmax - spec.bounds->xmin) + " × " +
+         num_text(spec.bounds->ymax - spec.bounds->ymin) + " walled arena";
   else
     c += "an open plane";
   int circles = 0;
@@ -862,7 +903,8 @@ std::string fig1_caption(const Context& ctx) {
   const int others = static_cast<int>(spec.obstacles.size()) - circles;
   std::vector<std::string> things;
   if (circles) things.push_back(number_word(circles) + (circles == 1 ? " pillar" : " pillars"));
-  if (others) things.push_back(number_word(others) + (others == 1 ? " other obstacle" : " other obstacles"));
+  if (others)
+    things.push_back(number_word(others) + (others == 1 ? " other obstacle" : " other obstacles"));
   if (!things.empty()) c += " with " + join_and(things);
   std::vector<std::string> ids;
   for (const auto& r : spec.robots) ids.push_back(std::to_string(r.id));
@@ -872,29 +914,36 @@ std::string fig1_caption(const Context& ctx) {
   std::vector<std::string> far;
   for (const auto& r : spec.robots) {
     const double d = (r.pose.p - spec.evader.pose.p).norm();
-    if (d > r.sensing_range) far.push_back("the robot of ID " + std::to_string(r.id) + " (" + fmt("%.1f", d) + " from T)");
+    if (d > r.sensing_range)
+      far.push_back("the robot of ID " + std::to_string(r.id) + " (" + fmt("%.1f", d) + " from T)");
   }
-  if (far.empty()) c += "every robot is within it";
-  else c += (far.size() == spec.robots.size() ? "" : "only ") + join_and(far) + (far.size() == 1 ? " is" : " are") + " out of it";
+  if (far.empty())
+    c += "every robot is within it";
+  else
+    c += (far.size() == spec.robots.size() ? "" : "only ") + join_and(far) +
+         (far.size() == 1 ? " is" : " are") + " out of it";
   return c + ". Then " + story(run, 1, 1) + ".";
 }
 
 std::string fig2_caption(const Context& ctx) {
   const FigureRun& run = shipped_run(ctx, "lilcs_sim1.yaml");
   const int last = last_step(run);
-  std::string c = "state variations of each robot in Simulation 1 (worlds/lilcs_sim1.yaml) — m_state (1 search, 2 pursue, "
-                  "3 catch, 4 predict) against the time step, from the first decision (step 1) to ";
+  std::string c =
+      "state variations of each robot in Simulation 1 (worlds/lilcs_sim1.yaml) — m_state (1 "
+      "search, 2 pursue, "
+      "3 catch, 4 predict) against the time step, from the first decision (step 1) to ";
   c += run.result.capture_step ? "the capture at step " + std::to_string(*run.result.capture_step)
                                : "the end at step " + std::to_string(last);
   c += ". " + capitalized(story(run, 1, last)) + ".";
   if (const auto loss = first_loss(run)) {
     const auto [i, step] = *loss;
-    c += " ts_1 = " + std::to_string(step) + " marks where robot " + std::to_string(run.spec.robots[i].id) +
-         " first loses the evader";
+    c += " ts_1 = " + std::to_string(step) + " marks where robot " +
+         std::to_string(run.spec.robots[i].id) + " first loses the evader";
     std::string behind;
     for (int k : {step - 1, step}) {
       const auto& f = run.at_step(std::max(0, k)).frame;
-      if (behind.empty()) behind = obstacle_between(run.spec, f.agents[i].pose.p, f.agents.back().pose.p);
+      if (behind.empty())
+        behind = obstacle_between(run.spec, f.agents[i].pose.p, f.agents.back().pose.p);
     }
     c += behind.empty() ? "." : ", hidden behind " + behind + ".";
   }
@@ -903,8 +952,9 @@ std::string fig2_caption(const Context& ctx) {
     for (const auto& sp : state_spans(run))
       for (const auto& x : sp)
         if (x.to >= *all && x.state != "pursue") pursuing = false;
-    c += " From step " + std::to_string(*all) + " on all " + number_word(static_cast<int>(run.spec.robots.size())) +
-         " robots " + (pursuing ? "pursue T" : "pursue or catch T") + " until the end.";
+    c += " From step " + std::to_string(*all) + " on all " +
+         number_word(static_cast<int>(run.spec.robots.size())) + " robots " +
+         (pursuing ? "pursue T" : "pursue or catch T") + " until the end.";
   }
   return c + no_failure_text(run);
 }
@@ -913,17 +963,20 @@ std::string fig3_caption(const Context& ctx) {
   const FigureRun& run = shipped_run(ctx, "lilcs_sim2.yaml");
   const WorldSpec& spec = run.spec;
   std::vector<std::string> s_names, ids;
-  for (const auto& r : spec.robots) s_names.push_back("S_" + std::to_string(r.id)), ids.push_back(std::to_string(r.id));
+  for (const auto& r : spec.robots)
+    s_names.push_back("S_" + std::to_string(r.id)), ids.push_back(std::to_string(r.id));
   s_names.push_back("S_T");
-  std::string c = "trajectories of the robots and the evader in Simulation 2 (worlds/lilcs_sim2.yaml). " +
-                  join_and(s_names) + " are the initial positions of the robots of ID " + join_and(ids) +
-                  " and of the evader";
+  std::string c =
+      "trajectories of the robots and the evader in Simulation 2 (worlds/lilcs_sim2.yaml). " +
+      join_and(s_names) + " are the initial positions of the robots of ID " + join_and(ids) +
+      " and of the evader";
   if (const auto f = first_failure(run))
     c += "; P_1 is where the robot of ID " + std::to_string(spec.robots[f->first].id) +
          " becomes dysfunctional (step " + std::to_string(f->second) + ") and stops";
   StoryOptions o;
   o.failed_where = " at P_1";
-  c += ". " + capitalized(story(run, 1, last_step(run), o)) + ". " + capitalized(ending_with_catchers(run)) +
+  c += ". " + capitalized(story(run, 1, last_step(run), o)) + ". " +
+       capitalized(ending_with_catchers(run)) +
        (run.result.capture_step ? " (filled circles: the positions at the capture)." : ".");
   return c;
 }
@@ -933,7 +986,8 @@ std::string fig3_caption(const Context& ctx) {
 int fig4c_told_until(const FigureRun& run, int tp) {
   int until = tp;
   for (const auto& sp : state_spans(run))
-    if (const StateSpan* s = span_at(sp, tp); s && s->state == "predict") until = std::max(until, s->to + 1);
+    if (const StateSpan* s = span_at(sp, tp); s && s->state == "predict")
+      until = std::max(until, s->to + 1);
   return std::min(until, last_step(run));
 }
 
@@ -950,20 +1004,24 @@ std::string fig4_caption(const Context& ctx, char panel) {
       std::vector<int> seers;
       const auto spans = state_spans(run);
       for (size_t i = 0; i < spans.size(); ++i)
-        if (const StateSpan* sp = span_at(spans[i], 1); sp && on_target(sp->state)) seers.push_back(spec.robots[i].id);
-      if (seers.empty()) c += "no robot sees the evader T";
-      else c += (seers.size() == 1 ? "only " : "") + robots_text(seers) + (seers.size() == 1 ? " sees" : " see") + " the evader T";
+        if (const StateSpan* sp = span_at(spans[i], 1); sp && on_target(sp->state))
+          seers.push_back(spec.robots[i].id);
+      if (seers.empty())
+        c += "no robot sees the evader T";
+      else
+        c += (seers.size() == 1 ? "only " : "") + robots_text(seers) +
+             (seers.size() == 1 ? " sees" : " see") + " the evader T";
       c += ": " + story(run, 1, 1);
       break;
     }
     case 'b': {
-      c += " at step " + std::to_string(step) + (tp ? ", the last step before T is moved by hand" : "") + " — " +
-           states_at(run, step);
+      c += " at step " + std::to_string(step) +
+           (tp ? ", the last step before T is moved by hand" : "") + " — " + states_at(run, step);
       if (!robots_in(run, "pursue", step).empty() || !robots_in(run, "catch", step).empty())
         c += "; × marks the ideal positions of the robots that have T";
       if (tp && to)
-        c += "; the dashed ring marks (" + num_text(to->x()) + ", " + num_text(to->y()) + "), where T is put at step " +
-             std::to_string(*tp);
+        c += "; the dashed ring marks (" + num_text(to->x()) + ", " + num_text(to->y()) +
+             "), where T is put at step " + std::to_string(*tp);
       break;
     }
     case 'c': {
@@ -978,7 +1036,8 @@ std::string fig4_caption(const Context& ctx, char panel) {
       std::sort(seeing.begin(), seeing.end());
       c += "T has been moved by hand (dashed arrow)" +
            (seeing.empty() ? std::string(" out of every robot's sight")
-                           : ", " + robots_text(seeing) + (seeing.size() == 1 ? " still has it" : " still have it"));
+                           : ", " + robots_text(seeing) +
+                                 (seeing.size() == 1 ? " still has it" : " still have it"));
       std::vector<int> predicting;
       bool in_vain = true;
       const auto spans = state_spans(run);
@@ -993,12 +1052,14 @@ std::string fig4_caption(const Context& ctx, char panel) {
         o.ongoing = false;
         o.to_the_end = false;
         c += "; " + std::string(in_vain ? "the prediction is in vain: " : "") +
-             story(run, step, fig4c_told_until(run, step), predicting, o) + " (× marks where each predicts T)";
+             story(run, step, fig4c_told_until(run, step), predicting, o) +
+             " (× marks where each predicts T)";
       }
       const std::string rest = states_at(run, step, [&] {
         std::vector<int> others;
         for (size_t i = 0; i < spec.robots.size(); ++i)
-          if (std::find(predicting.begin(), predicting.end(), static_cast<int>(i)) == predicting.end())
+          if (std::find(predicting.begin(), predicting.end(), static_cast<int>(i)) ==
+              predicting.end())
             others.push_back(static_cast<int>(i));
         return others;
       }());
@@ -1008,7 +1069,9 @@ std::string fig4_caption(const Context& ctx, char panel) {
     default: {
       const int from = tp ? fig4c_told_until(run, *tp) + 1 : 1;
       c += " at step " + std::to_string(step) + ", " +
-           (run.result.capture_step ? std::string("the capture (ringed)") : std::string("the end of the run")) + " — ";
+           (run.result.capture_step ? std::string("the capture (ringed)")
+                                    : std::string("the end of the run")) +
+           " — ";
       const std::string s = story(run, from, step);
       if (!s.empty()) c += (tp ? "after the hand move: " : "") + s + "; ";
       c += ending_with_catchers(run) + ". Trails show every path since step 0";
@@ -1021,10 +1084,12 @@ std::string fig4_caption(const Context& ctx, char panel) {
 std::string fig5_caption(const Context& ctx) {
   const FigureRun& run = shipped_run(ctx, "lilcs_sim3.yaml");
   const int last = last_step(run);
-  std::string c = "state variations of each robot in Simulation 3 (worlds/lilcs_sim3.yaml) — m_state against the time step. ";
+  std::string c =
+      "state variations of each robot in Simulation 3 (worlds/lilcs_sim3.yaml) — m_state against "
+      "the time step. ";
   if (const auto tp = teleport_step(run.spec)) {
-    c += "Until the hand move: " + story(run, 1, *tp - 1) + ". T is moved by hand at step " + std::to_string(*tp) +
-         ": " + story(run, *tp, last) + ". ";
+    c += "Until the hand move: " + story(run, 1, *tp - 1) + ". T is moved by hand at step " +
+         std::to_string(*tp) + ": " + story(run, *tp, last) + ". ";
   } else {
     c += capitalized(story(run, 1, last)) + ". ";
   }
@@ -1039,9 +1104,12 @@ void add_lilcs_figures(Registry& r) {
   r.add({"lilcs-fig3", {"LILCS paper, Fig. 3: ", fig3_caption}, fig3});
   for (const char panel : {'a', 'b', 'c', 'd'})
     r.add({"lilcs-fig4" + std::string(1, panel),
-           {"LILCS paper, Fig. 4(" + std::string(1, panel) + "): ", [panel](const Context& c) { return fig4_caption(c, panel); }},
+           {"LILCS paper, Fig. 4(" + std::string(1, panel) + "): ",
+            [panel](const Context& c) { return fig4_caption(c, panel); }},
            [panel](const Context& c) { return fig4(c, panel); }});
-  r.add({"lilcs-fig5", {"LILCS paper, Fig. 5: ", fig5_caption}, [](const Context& c) { return fig5(c); }});
+  r.add({"lilcs-fig5", {"LILCS paper, Fig. 5: ", fig5_caption}, [](const Context& c) {
+           return fig5(c);
+         }});
 }
 
 }  // namespace hunt::figures

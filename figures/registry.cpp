@@ -58,11 +58,15 @@ std::string Caption::text(const Context& ctx) const {
   try {
     return head_ + body_(ctx);
   } catch (const std::exception& e) {
-    return head_ + "(this caption is written from the shipped run, which could not be made: " + e.what() + ")";
+    return head_ +
+           "(this caption is written from the shipped run, which could not be made: " + e.what() +
+           ")";
   }
 }
 
-std::ostream& operator<<(std::ostream& os, const Caption& c) { return os << static_cast<std::string>(c); }
+std::ostream& operator<<(std::ostream& os, const Caption& c) {
+  return os << static_cast<std::string>(c);
+}
 
 void Registry::add(Figure f) {
   f.make = [make = std::move(f.make)](const Context& ctx) {
@@ -95,11 +99,15 @@ std::string missing_results_note(const Context& ctx, const std::string& stem) {
   const size_t want = sweep.episode_count();
   std::error_code ec;
   if (!fs::exists(dir / "results.csv", ec)) {
-    std::string note = "no results of sweep " + sweep.name + " in " + dir.string() + "/ (the folder named by its `name:`): "
-                       "running its " + std::to_string(want) + " episodes there, as `hunt batch " + file + " --out " +
-                       dir.string() + "` would";
-    if (const fs::path by_stem = ctx.results / stem; by_stem != dir && fs::exists(by_stem / "results.csv", ec))
-      note += " (" + by_stem.string() + "/ holds a results.csv, but is not the folder of the sweep's name: rename it to " +
+    std::string note = "no results of sweep " + sweep.name + " in " + dir.string() +
+                       "/ (the folder named by its `name:`): "
+                       "running its " +
+                       std::to_string(want) + " episodes there, as `hunt batch " + file +
+                       " --out " + dir.string() + "` would";
+    if (const fs::path by_stem = ctx.results / stem;
+        by_stem != dir && fs::exists(by_stem / "results.csv", ec))
+      note += " (" + by_stem.string() +
+              "/ holds a results.csv, but is not the folder of the sweep's name: rename it to " +
               dir.string() + " to use it)";
     return note;
   }
@@ -108,9 +116,9 @@ std::string missing_results_note(const Context& ctx, const std::string& stem) {
   for (std::string line; std::getline(in, line);) ++lines;
   const size_t have = lines > 0 ? lines - 1 : 0;  // below the header
   if (have >= want) return "";
-  return (dir / "results.csv").string() + " has " + std::to_string(have) + " of the sweep's " + std::to_string(want) +
-         " episodes: running the other " + std::to_string(want - have) + " there, as `hunt batch " + file +
-         " --resume --out " + dir.string() + "` would";
+  return (dir / "results.csv").string() + " has " + std::to_string(have) + " of the sweep's " +
+         std::to_string(want) + " episodes: running the other " + std::to_string(want - have) +
+         " there, as `hunt batch " + file + " --resume --out " + dir.string() + "` would";
 }
 
 std::filesystem::path sweep_aggregate(const Context& ctx, const std::string& stem) {
@@ -124,7 +132,8 @@ std::filesystem::path sweep_aggregate(const Context& ctx, const std::string& ste
   o.progress_tty = ::isatty(2) != 0;
   o.resume_hint = "`hunt figures` goes on from there when run again";
   // Said even with -q: a figure must not spend minutes on episodes without a word of why.
-  if (const std::string note = missing_results_note(ctx, stem); !note.empty()) std::cerr << "hunt figures: " << note << "\n";
+  if (const std::string note = missing_results_note(ctx, stem); !note.empty())
+    std::cerr << "hunt figures: " << note << "\n";
   if (batch_command(o) == 130)
     throw Interrupted("interrupted while running the episodes of " + o.sweep);
   return dir / "aggregate.csv";

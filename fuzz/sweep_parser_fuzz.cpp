@@ -10,7 +10,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const std::string dir = hunt_fuzz::source_dir() + "/sweeps";
-    const hunt::SweepSpec s = hunt::load_sweep_text(hunt_fuzz::as_text(data, size), dir + "/fuzz.yaml", dir);
+    const hunt::SweepSpec s =
+        hunt::load_sweep_text(hunt_fuzz::as_text(data, size), dir + "/fuzz.yaml", dir);
     (void)s.keys();
     if (s.point_count() == 0 || s.seeds.empty()) return 0;
     std::vector<std::string> overrides = s.sets;

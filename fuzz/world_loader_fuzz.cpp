@@ -7,8 +7,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    const hunt::WorldTemplate world =
-        hunt::WorldTemplate::from_text(hunt_fuzz::as_text(data, size), "fuzz.yaml", {}, hunt::strategy_catalog());
+    const hunt::WorldTemplate world = hunt::WorldTemplate::from_text(
+        hunt_fuzz::as_text(data, size), "fuzz.yaml", {}, hunt::strategy_catalog());
     const hunt::WorldSpec spec = world.randomized() ? world.draw(world.base().seed) : world.base();
     hunt::check_world_narrative(spec);
   } catch (const hunt::InputError&) {

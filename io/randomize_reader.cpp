@@ -57,7 +57,8 @@ class BlockReader {
   static std::string describe(const YAML::Node& n) {
     if (!n.IsDefined() || n.IsNull()) return "nothing";
     if (n.IsScalar()) return (n.Tag() == "!" ? "the string '" : "'") + n.Scalar() + "'";
-    if (n.IsSequence()) return "a list of " + std::to_string(n.size()) + (n.size() == 1 ? " item" : " items");
+    if (n.IsSequence())
+      return "a list of " + std::to_string(n.size()) + (n.size() == 1 ? " item" : " items");
     return "a map";
   }
 
@@ -77,15 +78,16 @@ std::string randomize_flow_text(const YAML::Node& n) {
   return e.c_str();
 }
 
-std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block,
-                                                 const std::string& source, int line, int col) {
+std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block, const std::string& source,
+                                                 int line, int col) {
   const BlockReader r(source);
   const Where at{line, col};
   std::vector<RandomizeEntry> out;
   if (!block.IsDefined() || block.IsNull()) return out;
   if (!block.IsMap())
-    r.fail(where(block, at), "randomize",
-           "expected a map of key path -> distribution, e.g. {evader.pose[2]: {uniform: [0, 360]}}");
+    r.fail(
+        where(block, at), "randomize",
+        "expected a map of key path -> distribution, e.g. {evader.pose[2]: {uniform: [0, 360]}}");
   for (const auto& kv : block) {
     const Where kw = where(kv.first, at);
     if (!kv.first.IsScalar()) r.fail(kw, "randomize", "keys must be world key paths");
@@ -109,45 +111,55 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block,
       const KeyRelation rel = key_relation(e.key, o.key);
       const std::string first = " (" + std::to_string(o.line) + ":" + std::to_string(o.col) + ")";
       if (rel == KeyRelation::Same)
-        r.fail(kw, key, (o.key == e.key ? "duplicate key" : "the same values as '" + o.key + "'") + first);
+        r.fail(kw, key,
+               (o.key == e.key ? "duplicate key" : "the same values as '" + o.key + "'") + first);
       if (rel != KeyRelation::Disjoint)
-        r.fail(kw, key, "overlaps the entry '" + o.key + "'" + first +
-                            ": each value is drawn by one entry only");
+        r.fail(kw, key,
+               "overlaps the entry '" + o.key + "'" + first +
+                   ": each value is drawn by one entry only");
     }
     const YAML::Node& d = kv.second;
     const Where dw = where(d, kw);
     if (!d.IsMap() || d.size() != 1)
-      r.fail(dw, key, std::string("expected one distribution: ") + kDistributions + ", got " +
-                          BlockReader::describe(d));
+      r.fail(dw, key,
+             std::string("expected one distribution: ") + kDistributions + ", got " +
+                 BlockReader::describe(d));
     const auto dist_kv = *d.begin();
     const Where nw = where(dist_kv.first, dw);
     const std::string name = dist_kv.first.IsScalar() ? dist_kv.first.Scalar() : "";
     const std::vector<std::string> names{"uniform", "normal", "choice", "jitter"};
-    if (name == "uniform") e.dist = Distribution::Uniform;
-    else if (name == "normal") e.dist = Distribution::Normal;
-    else if (name == "choice") e.dist = Distribution::Choice;
-    else if (name == "jitter") e.dist = Distribution::Jitter;
+    if (name == "uniform")
+      e.dist = Distribution::Uniform;
+    else if (name == "normal")
+      e.dist = Distribution::Normal;
+    else if (name == "choice")
+      e.dist = Distribution::Choice;
+    else if (name == "jitter")
+      e.dist = Distribution::Jitter;
     else {
       const std::string guess = did_you_mean(name, names);
-      r.fail(nw, key, "unknown distribution '" + name + "'" +
-                          (guess.empty() ? std::string(" (expected uniform, normal, choice or jitter)")
-                                         : ", did you mean '" + guess + "'?"));
+      r.fail(nw, key,
+             "unknown distribution '" + name + "'" +
+                 (guess.empty() ? std::string(" (expected uniform, normal, choice or jitter)")
+                                : ", did you mean '" + guess + "'?"));
     }
     const YAML::Node& args = dist_kv.second;
     const Where aw = where(args, nw);
     const std::string akey = key + "." + name;
     auto list_of = [&](size_t n, const char* shape) {
       if (!args.IsSequence() || args.size() != n)
-        r.fail(aw, akey, std::string("expected ") + std::to_string(n) + " numbers " + shape + ", got " +
-                             BlockReader::describe(args));
+        r.fail(aw, akey,
+               std::string("expected ") + std::to_string(n) + " numbers " + shape + ", got " +
+                   BlockReader::describe(args));
       for (size_t i = 0; i < n; ++i) e.args.push_back(r.number(args[i], where(args[i], aw), akey));
     };
     switch (e.dist) {
       case Distribution::Uniform:
         list_of(2, "[lo, hi]");
         if (e.args[0] > e.args[1])
-          r.fail(aw, akey, "lo must be <= hi, got [" + randomize_number_text(e.args[0]) + ", " +
-                               randomize_number_text(e.args[1]) + "]");
+          r.fail(aw, akey,
+                 "lo must be <= hi, got [" + randomize_number_text(e.args[0]) + ", " +
+                     randomize_number_text(e.args[1]) + "]");
         break;
       case Distribution::Normal:
         list_of(2, "[mean, sigma]");
@@ -159,10 +171,12 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block,
           e.jitter_scalar = true;
           e.args.push_back(r.number(args, aw, akey));
         } else if (args.IsSequence() && args.size() > 0) {
-          for (size_t i = 0; i < args.size(); ++i) e.args.push_back(r.number(args[i], where(args[i], aw), akey));
+          for (size_t i = 0; i < args.size(); ++i)
+            e.args.push_back(r.number(args[i], where(args[i], aw), akey));
         } else {
-          r.fail(aw, akey, "expected a half-width a or a list [a1, a2, ...], one per component, got " +
-                               BlockReader::describe(args));
+          r.fail(aw, akey,
+                 "expected a half-width a or a list [a1, a2, ...], one per component, got " +
+                     BlockReader::describe(args));
         }
         for (size_t i = 0; i < e.args.size(); ++i)
           if (e.args[i] < 0)
@@ -171,7 +185,9 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block,
         break;
       case Distribution::Choice:
         if (!args.IsSequence() || args.size() == 0)
-          r.fail(aw, akey, "expected a non-empty list of values [v1, v2, ...], got " + BlockReader::describe(args));
+          r.fail(aw, akey,
+                 "expected a non-empty list of values [v1, v2, ...], got " +
+                     BlockReader::describe(args));
         for (const auto& v : args) {
           if (!v.IsDefined() || v.IsNull()) r.fail(where(v, aw), akey, "a value is empty");
           e.choices.push_back(randomize_flow_text(v));
@@ -181,9 +197,10 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block,
     // Drawing does arithmetic on the arguments (hi - lo, mean + sigma * z): keep it finite.
     for (const double a : e.args)
       if (std::abs(a) > limits::kMaxParamMagnitude)
-        r.fail(aw, akey, "arguments must be at most " + randomize_number_text(limits::kMaxParamMagnitude) +
-                             " in magnitude (engine limit kMaxParamMagnitude), got " +
-                             randomize_number_text(a));
+        r.fail(aw, akey,
+               "arguments must be at most " + randomize_number_text(limits::kMaxParamMagnitude) +
+                   " in magnitude (engine limit kMaxParamMagnitude), got " +
+                   randomize_number_text(a));
     e.text = randomize_flow_text(d);
     out.push_back(std::move(e));
   }

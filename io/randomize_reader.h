@@ -15,8 +15,8 @@ namespace hunt {
 // lo <= hi, sigma and half-widths >= 0) and against the others (no key twice, no key inside
 // another); throws InputError at SOURCE:LINE:COL of the offending node. `line`/`col` locate
 // the block for nodes without a mark.
-std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block,
-                                                 const std::string& source, int line, int col);
+std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block, const std::string& source,
+                                                 int line, int col);
 
 // The block's entries as YAML flow text per key (for writing them back).
 std::string randomize_flow_text(const YAML::Node& n);

@@ -77,8 +77,7 @@ std::vector<SweepAxis> read_axes(const Reader& r, const YAML::Node& map, const s
     axis.col = kw.col;
     for (const auto& v : kv.second) {
       const Where vw = where(v, kw);
-      if (!v.IsDefined() || v.IsNull())
-        r.fail(vw, path, "a value is empty");
+      if (!v.IsDefined() || v.IsNull()) r.fail(vw, path, "a value is empty");
       axis.values.push_back({flow_text(v), vw.line, vw.col});
     }
     axes.push_back(std::move(axis));
@@ -101,9 +100,11 @@ YAML::Node parse_sweep_yaml(const std::string& text, const std::string& source) 
     }
     const size_t c = at + static_cast<size_t>(e.column()) - 1;
     if (e.column() < 1 || c >= text.size() || text[c] != '?') throw;
-    throw InputError(e.file(), e.line(), e.column(), e.key(),
-                     e.problem() + ": a '?' in a [flow, list] needs quotes, as in record: [\"bcsla.first_seen_at?\"], "
-                                   "or list the facts one a line (- bcsla.first_seen_at?)");
+    throw InputError(
+        e.file(), e.line(), e.column(), e.key(),
+        e.problem() +
+            ": a '?' in a [flow, list] needs quotes, as in record: [\"bcsla.first_seen_at?\"], "
+            "or list the facts one a line (- bcsla.first_seen_at?)");
   }
 }
 
@@ -119,7 +120,8 @@ uint64_t read_u64(const Reader& r, const YAML::Node& n, const std::string& key, 
   const Where w = where(n, at);
   if (!n.IsScalar()) r.fail(w, key, "expected a non-negative integer");
   const std::string s = n.Scalar();
-  if (s.empty() || s.size() > 19) r.fail(w, key, "expected a non-negative integer, got '" + s + "'");
+  if (s.empty() || s.size() > 19)
+    r.fail(w, key, "expected a non-negative integer, got '" + s + "'");
   uint64_t v = 0;
   for (char c : s) {
     if (c < '0' || c > '9') r.fail(w, key, "expected a non-negative integer, got '" + s + "'");
@@ -134,8 +136,9 @@ std::vector<uint64_t> read_seeds(const Reader& r, const YAML::Node& n, Where at)
   if (n.IsSequence()) {
     if (n.size() == 0) r.fail(w, "seeds", "expected at least one seed");
     if (n.size() > limits::kMaxSeeds)
-      r.fail(w, "seeds", std::to_string(n.size()) + " seeds, more than " +
-                             std::to_string(limits::kMaxSeeds) + " (engine limit kMaxSeeds)");
+      r.fail(w, "seeds",
+             std::to_string(n.size()) + " seeds, more than " + std::to_string(limits::kMaxSeeds) +
+                 " (engine limit kMaxSeeds)");
     for (size_t i = 0; i < n.size(); ++i)
       seeds.push_back(read_u64(r, n[i], "seeds[" + std::to_string(i) + "]", w));
   } else if (n.IsMap()) {
@@ -158,9 +161,11 @@ std::vector<uint64_t> read_seeds(const Reader& r, const YAML::Node& n, Where at)
     }
     if (!have_count) r.fail(w, "seeds.count", "missing required key 'count'");
     if (count == 0 || count > limits::kMaxSeeds)
-      r.fail(w, "seeds.count", "must be between 1 and " + std::to_string(limits::kMaxSeeds) +
-                                   " (engine limit kMaxSeeds), got " + std::to_string(count));
-    if (from > std::numeric_limits<uint64_t>::max() - count) r.fail(w, "seeds", "seed range overflows");
+      r.fail(w, "seeds.count",
+             "must be between 1 and " + std::to_string(limits::kMaxSeeds) +
+                 " (engine limit kMaxSeeds), got " + std::to_string(count));
+    if (from > std::numeric_limits<uint64_t>::max() - count)
+      r.fail(w, "seeds", "seed range overflows");
     for (uint64_t i = 0; i < count; ++i) seeds.push_back(from + i);
   } else {
     r.fail(w, "seeds", "expected {from: N, count: M} or a list of seeds");
@@ -185,7 +190,8 @@ std::string decimal(long double x) {
 // point is built; the product stops at the first factor past the limit, so it cannot
 // overflow (each factor and the limit are far below 2^64 / 2^32).
 void check_size(const Reader& r, const SweepSpec& s, Where seeds_at) {
-  static_assert(limits::kMaxGridPoints < (uint64_t{1} << 32) && limits::kMaxInputBytes < (uint64_t{1} << 32));
+  static_assert(limits::kMaxGridPoints < (uint64_t{1} << 32) &&
+                limits::kMaxInputBytes < (uint64_t{1} << 32));
   static_assert(limits::kMaxSeeds < (uint64_t{1} << 32));
   uint64_t points = 1;
   std::vector<const SweepAxis*> axes;
@@ -207,10 +213,10 @@ void check_size(const Reader& r, const SweepSpec& s, Where seeds_at) {
   // points <= 1e6 and seeds <= 1e6: the product fits 64 bits.
   const uint64_t episodes = points * s.seeds.size();
   if (episodes > limits::kMaxEpisodes)
-    r.fail(seeds_at, "seeds", std::to_string(points) + " grid points x " +
-                                  std::to_string(s.seeds.size()) + " seeds = " +
-                                  std::to_string(episodes) + " episodes, more than " +
-                                  std::to_string(limits::kMaxEpisodes) + " (engine limit kMaxEpisodes)");
+    r.fail(seeds_at, "seeds",
+           std::to_string(points) + " grid points x " + std::to_string(s.seeds.size()) +
+               " seeds = " + std::to_string(episodes) + " episodes, more than " +
+               std::to_string(limits::kMaxEpisodes) + " (engine limit kMaxEpisodes)");
 }
 
 }  // namespace
@@ -244,10 +250,11 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
                           const std::string& base_dir) {
   const Reader r(source);
   const YAML::Node doc = parse_sweep_yaml(text, source);
-  if (!doc.IsMap()) r.fail(where(doc), "", "the top level must be a map (name, world, grid, seeds, ...)");
+  if (!doc.IsMap())
+    r.fail(where(doc), "", "the top level must be a map (name, world, grid, seeds, ...)");
   SweepSpec s;
   s.source = source;
-  const std::vector<std::string> allowed{"name", "description", "world", "set",   "grid",
+  const std::vector<std::string> allowed{"name", "description", "world",  "set",      "grid",
                                          "zip",  "seeds",       "record", "randomize"};
   bool have_seeds = false;
   Where world_at{1, 1}, seeds_at{1, 1};
@@ -264,11 +271,13 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
     if (k == "name") {
       if (!kv.second.IsScalar() || kv.second.Scalar().empty()) r.fail(vw, k, "expected a name");
       s.name = kv.second.Scalar();
-      if (const std::string problem = name_problem(s.name); !problem.empty()) r.fail(vw, k, problem);
+      if (const std::string problem = name_problem(s.name); !problem.empty())
+        r.fail(vw, k, problem);
     } else if (k == "description") {
       if (!kv.second.IsScalar()) r.fail(vw, k, "expected text");
     } else if (k == "world") {
-      if (!kv.second.IsScalar() || kv.second.Scalar().empty()) r.fail(vw, k, "expected a world file path");
+      if (!kv.second.IsScalar() || kv.second.Scalar().empty())
+        r.fail(vw, k, "expected a world file path");
       world_rel = kv.second.Scalar();
       world_at = vw;
     } else if (k == "set") {
@@ -307,10 +316,12 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
         const bool optional = !v.empty() && v.back() == '?';
         if (optional) v.pop_back();
         const size_t dot = v.find('.');
-        if (dot == std::string::npos || dot == 0 || dot + 1 == v.size() || v.find('.', dot + 1) != std::string::npos ||
+        if (dot == std::string::npos || dot == 0 || dot + 1 == v.size() ||
+            v.find('.', dot + 1) != std::string::npos ||
             v.find_first_of(",\"\n ?") != std::string::npos)
-          r.fail(ew, at, "expected a summary fact BLOCK.KEY, like ddr.max_M (BLOCK.KEY? when only some "
-                         "grid points write BLOCK)");
+          r.fail(ew, at,
+                 "expected a summary fact BLOCK.KEY, like ddr.max_M (BLOCK.KEY? when only some "
+                 "grid points write BLOCK)");
         for (const auto& o : s.record)
           if (o.text == v) r.fail(ew, at, "'" + v + "' is listed twice");
         RecordedFact fact;
@@ -320,8 +331,10 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
       }
     } else {
       const std::string sug = did_you_mean(k, allowed);
-      r.fail(kw, k, "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, grid, zip, seeds, record, randomize"
-                                                 : "; did you mean '" + sug + "'?"));
+      r.fail(kw, k,
+             "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, "
+                                            "grid, zip, seeds, record, randomize"
+                                          : "; did you mean '" + sug + "'?"));
     }
   }
   // Every grid point runs every seed of `seeds:`, which set each episode's seed: a swept or
@@ -330,13 +343,16 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
       "an episode's seed comes from `seeds:`" +
       (have_seeds ? " (" + std::to_string(seeds_at.line) + ":" + std::to_string(seeds_at.col) + ")"
                   : std::string()) +
-      ", run at every grid point: list the seeds there, e.g. seeds: [1, 5, 9] or {from: 1, count: 20}";
+      ", run at every grid point: list the seeds there, e.g. seeds: [1, 5, 9] or {from: 1, count: "
+      "20}";
   for (const auto* axes : {&s.zip, &s.grid})
     for (const auto& a : *axes)
       if (a.key == "seed" || a.key == "seeds")
-        r.fail({a.line, a.col}, (axes == &s.zip ? "zip." : "grid.") + a.key, "not a key to sweep: " + seeds_hint);
+        r.fail({a.line, a.col}, (axes == &s.zip ? "zip." : "grid.") + a.key,
+               "not a key to sweep: " + seeds_hint);
   for (size_t i = 0; i < s.sets.size(); ++i)
-    if (is_seed_set(s.sets[i])) r.fail(set_at[i], "set[" + std::to_string(i) + "]", "seed cannot be set: " + seeds_hint);
+    if (is_seed_set(s.sets[i]))
+      r.fail(set_at[i], "set[" + std::to_string(i) + "]", "seed cannot be set: " + seeds_hint);
   if (s.name.empty()) r.fail({1, 1}, "name", "missing required key 'name'");
   if (world_rel.empty()) r.fail({1, 1}, "world", "missing required key 'world'");
   if (!have_seeds) r.fail({1, 1}, "seeds", "missing required key 'seeds'");
@@ -353,9 +369,11 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
         const std::string at = " (" + std::to_string(a.line) + ":" + std::to_string(a.col) + ")";
         const KeyRelation rel = key_relation(e.key, a.key);
         if (rel == KeyRelation::Same)
-          r.fail({e.line, e.col}, e.where(), "also swept in " + section + at + ": a key is either swept or drawn");
+          r.fail({e.line, e.col}, e.where(),
+                 "also swept in " + section + at + ": a key is either swept or drawn");
         if (rel == KeyRelation::SecondInside && e.dist != Distribution::Jitter)
-          r.fail({e.line, e.col}, e.where(), "would replace the swept key " + section + "." + a.key + at);
+          r.fail({e.line, e.col}, e.where(),
+                 "would replace the swept key " + section + "." + a.key + at);
       }
   // A relative world path is taken from the sweep file's folder if it exists there, else
   // from the current directory (sweeps/ files name worlds/… from the project root).
@@ -367,8 +385,10 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
   else if (fs::exists(rel, ec))
     s.world = rel.string();
   else
-    r.fail(world_at, "world", "world file '" + world_rel + "' not found (relative paths are "
-                              "looked up beside the sweep file, then in the current directory)");
+    r.fail(world_at, "world",
+           "world file '" + world_rel +
+               "' not found (relative paths are "
+               "looked up beside the sweep file, then in the current directory)");
   return s;
 }
 

@@ -1,6 +1,6 @@
 // A sweep: a base world, a grid over key paths (cartesian product) and/or
-// a zip of paired lists, seeds, and free conditions drawn per seed (randomize). Every episode is identified by its grid point and seed.
-// Like WorldSpec, loaded once and never mutated.
+// a zip of paired lists, seeds, and free conditions drawn per seed (randomize). Every episode is
+// identified by its grid point and seed. Like WorldSpec, loaded once and never mutated.
 #pragma once
 
 #include <cstdint>
@@ -13,8 +13,8 @@
 namespace hunt {
 
 struct SweepValue {
-  std::string text;      // the value as YAML flow text, ready for KEY=VALUE
-  int line = 0, col = 0; // where it is written in the sweep file (1-based)
+  std::string text;       // the value as YAML flow text, ready for KEY=VALUE
+  int line = 0, col = 0;  // where it is written in the sweep file (1-based)
 };
 
 // A summary fact recorded as a results.csv column. `optional` (written with a trailing `?`,
@@ -32,8 +32,8 @@ struct SweepAxis {
 
 struct SweepSpec {
   std::string name;
-  std::string source;  // the sweep file
-  std::string world;   // the base world file, resolved to a usable path
+  std::string source;             // the sweep file
+  std::string world;              // the base world file, resolved to a usable path
   std::vector<std::string> sets;  // base overrides applied to every episode (KEY=VALUE)
   std::vector<SweepAxis> zip;     // paired lists, all the same length (outermost axis)
   std::vector<SweepAxis> grid;    // cartesian product, first key slowest

@@ -52,15 +52,12 @@ struct Val {
   Loc loc;
 };
 
-std::string clip(const std::string& s) {
-  return s.size() <= 40 ? s : s.substr(0, 37) + "...";
-}
+std::string clip(const std::string& s) { return s.size() <= 40 ? s : s.substr(0, 37) + "..."; }
 
 // How a node reads in "expected X, got Y".
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar())
-    return (n.Tag() == "!" ? "the string '" : "'") + clip(n.Scalar()) + "'";
+  if (n.IsScalar()) return (n.Tag() == "!" ? "the string '" : "'") + clip(n.Scalar()) + "'";
   if (n.IsSequence()) {
     const size_t k = n.size();
     return "a list of " + std::to_string(k) + (k == 1 ? " item" : " items");
@@ -100,8 +97,7 @@ class Ctx {
   std::vector<Patch>& patches() { return patches_; }
   const std::vector<Patch>& patches() const { return patches_; }
 
-  [[noreturn]] void fail(const Loc& loc, const std::string& key,
-                         const std::string& problem) const {
+  [[noreturn]] void fail(const Loc& loc, const std::string& key, const std::string& problem) const {
     throw InputError(file_of(loc), loc.line, loc.col, key, problem);
   }
   [[noreturn]] void fail(const Val& v, const std::string& problem) const {
@@ -113,9 +109,7 @@ class Ctx {
     return loc.ov < 0 ? source_ : overrides_[loc.ov].origin();
   }
 
-  Val root(const YAML::Node& node) const {
-    return {node, "", mark_loc(-1, node.Mark(), Loc{})};
-  }
+  Val root(const YAML::Node& node) const { return {node, "", mark_loc(-1, node.Mark(), Loc{})}; }
 
   // A map value; key_mark stands in for values without a useful mark (null values).
   Val child(const Val& parent, const std::string& key, const YAML::Node& tree_node,
@@ -151,8 +145,7 @@ class Ctx {
 
   // The latest writer of `path` wins: an override whose value sits exactly there, one
   // that created the key, or whoever wrote the parent.
-  Loc resolve(const Loc& parent, const std::string& path, const YAML::Mark& m,
-              bool for_key) const {
+  Loc resolve(const Loc& parent, const std::string& path, const YAML::Mark& m, bool for_key) const {
     enum { Inherit, Exact, Created } how = Inherit;
     int who = parent.ov, created_col = 1;
     for (int i = 0; i < static_cast<int>(overrides_.size()); ++i) {
@@ -337,15 +330,17 @@ double read_coordinate(const Ctx& ctx, const Val& v) {
 double read_size(const Ctx& ctx, const Val& v) {
   read_positive(ctx, v);
   if (read_number(ctx, v) < limits::kMinSize)
-    ctx.fail(v, "must be at least " + fmt(limits::kMinSize) + " (engine limit kMinSize, Box2D's "
-                "contact skin), got " + v.node.Scalar());
+    ctx.fail(v, "must be at least " + fmt(limits::kMinSize) +
+                    " (engine limit kMinSize, Box2D's "
+                    "contact skin), got " +
+                    v.node.Scalar());
   return read_limited(ctx, v, limits::kMinSize, limits::kMaxLength, "kMaxLength");
 }
 
 // An angle in degrees, bounded, converted to radians.
 double read_angle_deg(const Ctx& ctx, const Val& v) {
-  const double rad = deg2rad(read_limited(ctx, v, -limits::kMaxAngleDeg, limits::kMaxAngleDeg,
-                                          "kMaxAngleDeg"));
+  const double rad =
+      deg2rad(read_limited(ctx, v, -limits::kMaxAngleDeg, limits::kMaxAngleDeg, "kMaxAngleDeg"));
   if (!std::isfinite(rad)) ctx.fail(v, "is not finite in radians");
   return rad;
 }
@@ -356,9 +351,9 @@ int read_int(const Ctx& ctx, const Val& v, int lo, int hi) {
   if (hi == INT_MAX && x > hi)
     ctx.fail(v, "is too large (at most " + std::to_string(INT_MAX) + "), got " + v.node.Scalar());
   if (x < lo || x > hi) {
-    const std::string range = hi == INT_MAX ? ">= " + std::to_string(lo)
-                                            : "in [" + std::to_string(lo) + ", " +
-                                                  std::to_string(hi) + "]";
+    const std::string range = hi == INT_MAX
+                                  ? ">= " + std::to_string(lo)
+                                  : "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     ctx.fail(v, "must be " + range + ", got " + v.node.Scalar());
   }
   return static_cast<int>(x);
@@ -367,8 +362,7 @@ int read_int(const Ctx& ctx, const Val& v, int lo, int hi) {
 uint64_t read_seed(const Ctx& ctx, const Val& v) {
   const double x = read_number(ctx, v);
   const std::string& s = v.node.Scalar();
-  if (x != std::floor(x) || x < 0)
-    ctx.fail(v, "expected a non-negative integer, got " + s);
+  if (x != std::floor(x) || x < 0) ctx.fail(v, "expected a non-negative integer, got " + s);
   // Exact for plain digits up to 2^64-1; other spellings (1e3) go through double.
   uint64_t seed = 0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), seed);
@@ -383,8 +377,7 @@ std::string read_string(const Ctx& ctx, const Val& v) {
 }
 
 std::vector<Val> read_list(const Ctx& ctx, const Val& v, const std::string& of) {
-  if (!v.node.IsSequence())
-    ctx.fail(v, "expected a list of " + of + ", got " + describe(v.node));
+  if (!v.node.IsSequence()) ctx.fail(v, "expected a list of " + of + ", got " + describe(v.node));
   std::vector<Val> out;
   for (size_t i = 0; i < v.node.size(); ++i) out.push_back(ctx.element(v, i, v.node[i]));
   return out;
@@ -400,8 +393,7 @@ std::vector<Val> read_list_at_most(const Ctx& ctx, const Val& v, const std::stri
 }
 
 // Exactly n numbers written as a list; `shape` spells them for the message ("[x, y]").
-std::vector<double> read_numbers(const Ctx& ctx, const Val& v, size_t n,
-                                 const std::string& shape) {
+std::vector<double> read_numbers(const Ctx& ctx, const Val& v, size_t n, const std::string& shape) {
   const std::string want = "expected " + std::to_string(n) + " numbers " + shape + ", got ";
   if (!v.node.IsSequence()) ctx.fail(v, want + describe(v.node));
   if (v.node.size() != n) ctx.fail(v, want + std::to_string(v.node.size()));
@@ -466,7 +458,8 @@ double read_param(const Ctx& ctx, const Val& v, const ParamInfo& p) {
   const bool above = p.above(x);
   if (p.below(x) || above) {
     // A strategy whose range stops at an engine limit (Q at kMaxDirections) says so.
-    const bool at_limit = above && p.type == ParamInfo::Type::Integer && p.hi == limits::kMaxDirections;
+    const bool at_limit =
+        above && p.type == ParamInfo::Type::Integer && p.hi == limits::kMaxDirections;
     ctx.fail(v, "must be " + range_text(p) + (at_limit ? " (engine limit kMaxDirections)" : "") +
                     ", got " + s);
   }
@@ -475,7 +468,8 @@ double read_param(const Ctx& ctx, const Val& v, const ParamInfo& p) {
     ctx.fail(v, "must be at most " + fmt(limits::kMaxSlipSigma) +
                     " (engine limit kMaxSlipSigma: wheel travel 1 + N(0, sigma)), got " + s);
   if (p.name == NoiseModel::kSenseKey && x > limits::kMaxSenseSigma)
-    ctx.fail(v, "must be at most " + fmt(limits::kMaxSenseSigma) + " (engine limit kMaxSenseSigma), got " + s);
+    ctx.fail(v, "must be at most " + fmt(limits::kMaxSenseSigma) +
+                    " (engine limit kMaxSenseSigma), got " + s);
   if (p.type == ParamInfo::Type::Integer && std::abs(x) > limits::kMaxIntegerParam)
     ctx.fail(v, "must be at most " + fmt(limits::kMaxIntegerParam) +
                     " in magnitude (engine limit kMaxIntegerParam), got " + s);
@@ -505,16 +499,15 @@ StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kin
   r.spec.name = read_string(ctx, r.name_val);
   r.info = ctx.catalog().find(kind, r.spec.name);
   if (!r.info)
-    ctx.fail(r.name_val, unknown_problem(r.spec.name, ctx.catalog().names(kind),
-                                         kind_name + " strategy", ""));
+    ctx.fail(r.name_val,
+             unknown_problem(r.spec.name, ctx.catalog().names(kind), kind_name + " strategy", ""));
   for (const auto& p : r.info->params) r.spec.params[p.name] = p.default_value;
   if (const Val* pv = m.find_section("params")) {
     std::vector<std::string> names;
     for (const auto& p : r.info->params) names.push_back(p.name);
     const MapReader pm(ctx, *pv, names, "parameter",
                        " of " + kind_name + " strategy '" + r.spec.name + "'");
-    for (const auto& e : pm.entries())
-    {
+    for (const auto& e : pm.entries()) {
       r.spec.params[e.key] = read_param(ctx, e.val, *r.info->param(e.key));
       r.param_vals.emplace(e.key, e.val);
     }
@@ -525,8 +518,8 @@ StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kin
 // ---------------------------------------------------------------------------------------
 // Agents
 
-const std::vector<std::string> kPhysicalKeys{"radius", "max_step", "sensing_range",
-                                             "kinematics", "v_max", "b"};
+const std::vector<std::string> kPhysicalKeys{"radius",     "max_step", "sensing_range",
+                                             "kinematics", "v_max",    "b"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -538,7 +531,8 @@ void read_physical(const Ctx& ctx, const MapReader& m, AgentSpec& a) {
   if (const Val* v = m.find("radius")) a.radius = read_size(ctx, *v);
   if (const Val* v = m.find("max_step")) {
     read_positive(ctx, *v);
-    a.max_step = read_limited(ctx, *v, 0.0, limits::kMaxStepLength, "kMaxStepLength, Box2D's b2_maxTranslation");
+    a.max_step = read_limited(ctx, *v, 0.0, limits::kMaxStepLength,
+                              "kMaxStepLength, Box2D's b2_maxTranslation");
   }
   if (const Val* v = m.find("sensing_range")) {
     read_positive(ctx, *v);
@@ -562,10 +556,10 @@ void check_kinematics_needs(const Ctx& ctx, const MapReader& m, const AgentSpec&
              "robot_defaults)");
   if (a.kinematics != Kinematics::Step && a.v_max * dt > limits::kMaxStepLength) {
     const Val* v = m.find("v_max");
-    const std::string problem =
-        "v_max " + fmt(a.v_max) + " x dt " + fmt(dt) + " = " + fmt(a.v_max * dt) +
-        " per tick, over " + fmt(limits::kMaxStepLength) +
-        " (engine limit kMaxStepLength, Box2D's b2_maxTranslation)";
+    const std::string problem = "v_max " + fmt(a.v_max) + " x dt " + fmt(dt) + " = " +
+                                fmt(a.v_max * dt) + " per tick, over " +
+                                fmt(limits::kMaxStepLength) +
+                                " (engine limit kMaxStepLength, Box2D's b2_maxTranslation)";
     if (v) ctx.fail(*v, problem);
     ctx.fail(m.self().loc, key_path_join(m.self().path, "v_max"), problem);
   }
@@ -650,7 +644,8 @@ Obstacle read_polygon(const Ctx& ctx, const Val& v) {
       as_float ? " once its vertices are rounded to float32 as Box2D gets them (engine limit " +
                      std::string(d.kind == PolygonDefect::Kind::Duplicate
                                      ? "kPolygonMinEdge " + fmt(limits::kPolygonMinEdge)
-                                     : "kPolygonMinOffset: at least " + fmt(min_offset) + " off") + ")"
+                                     : "kPolygonMinOffset: at least " + fmt(min_offset) + " off") +
+                     ")"
                : "";
   const std::string at = "points[" + std::to_string(d.vertex) + "]";
   const std::string edge = "points[" + std::to_string(d.other) + "]-points[" +
@@ -675,13 +670,12 @@ Obstacle read_polygon(const Ctx& ctx, const Val& v) {
 
 Obstacle read_obstacle(const Ctx& ctx, const Val& v) {
   const MapReader m(ctx, v, {"box", "circle", "polygon"});
-  if (m.entries().empty())
-    ctx.fail(v, "an obstacle is a map with one key: box, circle or polygon");
+  if (m.entries().empty()) ctx.fail(v, "an obstacle is a map with one key: box, circle or polygon");
   if (m.entries().size() > 1) {
     const auto& e = m.entries()[1];
     ctx.fail(e.key_loc, e.val.path,
-             "an obstacle has exactly one shape, got both '" + m.entries()[0].key +
-                 "' and '" + e.key + "' (write two list items)");
+             "an obstacle has exactly one shape, got both '" + m.entries()[0].key + "' and '" +
+                 e.key + "' (write two list items)");
   }
   const auto& e = m.entries()[0];
   if (e.key == "box") return read_box(ctx, e.val);
@@ -691,9 +685,12 @@ Obstacle read_obstacle(const Ctx& ctx, const Val& v) {
 
 const char* obstacle_kind(const Obstacle& o) {
   switch (o.kind) {
-    case Obstacle::Kind::Box: return "box";
-    case Obstacle::Kind::Circle: return "circle";
-    case Obstacle::Kind::Polygon: return "polygon";
+    case Obstacle::Kind::Box:
+      return "box";
+    case Obstacle::Kind::Circle:
+      return "circle";
+    case Obstacle::Kind::Polygon:
+      return "polygon";
   }
   return "?";
 }
@@ -743,8 +740,7 @@ void check_placement(const Ctx& ctx, const WorldSpec& w, const std::vector<Agent
 }
 
 void check_team_fits(const Ctx& ctx, const StrategyRead& team, const Val& robots_val,
-                     const std::vector<AgentSpec>& robots,
-                     const std::vector<AgentSource>& srcs) {
+                     const std::vector<AgentSpec>& robots, const std::vector<AgentSource>& srcs) {
   const StrategyInfo& info = *team.info;
   const int n = static_cast<int>(robots.size());
   const std::string who = "team strategy '" + info.name + "'";
@@ -752,9 +748,8 @@ void check_team_fits(const Ctx& ctx, const StrategyRead& team, const Val& robots
     ctx.fail(robots_val, who + " needs at least " + std::to_string(info.min_robots) +
                              " robots, got " + std::to_string(n));
   if (n > info.max_robots)
-    ctx.fail(robots_val, who + " drives at most " + std::to_string(info.max_robots) +
-                             " robot" + (info.max_robots == 1 ? "" : "s") + ", got " +
-                             std::to_string(n));
+    ctx.fail(robots_val, who + " drives at most " + std::to_string(info.max_robots) + " robot" +
+                             (info.max_robots == 1 ? "" : "s") + ", got " + std::to_string(n));
   std::vector<std::string> allowed;
   for (Kinematics k : info.kinematics) allowed.push_back(to_string(k));
   for (size_t i = 0; i < robots.size(); ++i) {
@@ -762,8 +757,8 @@ void check_team_fits(const Ctx& ctx, const StrategyRead& team, const Val& robots
     if (std::find(info.kinematics.begin(), info.kinematics.end(), k) != info.kinematics.end())
       continue;
     const std::string problem = "kinematics '" + std::string(to_string(k)) +
-                                "' is not supported by " + who + " (it drives: " +
-                                join(allowed) + ")";
+                                "' is not supported by " + who + " (it drives: " + join(allowed) +
+                                ")";
     if (srcs[i].kinematics) ctx.fail(*srcs[i].kinematics, problem);
     ctx.fail(srcs[i].map.loc, key_path_join(srcs[i].map.path, "kinematics"), problem);
   }
@@ -782,8 +777,8 @@ void check_goal_in_range(const Ctx& ctx, const StrategyRead& team, const WorldSp
     if (!(outer > a.sensing_range)) continue;
     const std::string problem =
         "the goal band's outer edge L_goal + epsilon = " + fmt(goal->second) + " + " +
-        fmt(eps->second) + " = " + fmt(outer) + " is beyond " + srcs[i].name +
-        "'s sensing_range " + fmt(a.sensing_range) +
+        fmt(eps->second) + " = " + fmt(outer) + " is beyond " + srcs[i].name + "'s sensing_range " +
+        fmt(a.sensing_range) +
         ": it could not see the evader there (raise sensing_range or lower L_goal)";
     const auto at = team.param_vals.find("L_goal");
     if (at != team.param_vals.end()) ctx.fail(at->second, problem);
@@ -831,17 +826,16 @@ Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
   } else {
     e.kind = Event::Kind::Fail;
     e.robot = read_int(ctx, *fl, INT_MIN, INT_MAX);
-    if (!w.robot_by_id(e.robot))
-      ctx.fail(*fl, "no robot has id " + fl->node.Scalar());
+    if (!w.robot_by_id(e.robot)) ctx.fail(*fl, "no robot has id " + fl->node.Scalar());
   }
   return e;
 }
 
 WorldSpec convert(const Ctx& ctx, const Val& root) {
-  const MapReader top(ctx, root,
-                      {"name", "description", "narrative", "seed", "max_steps", "dt", "sensor",
-                       "bounds", "obstacles", "robot_defaults", "robots", "evader", "team",
-                       "events", "randomize"});
+  const MapReader top(
+      ctx, root,
+      {"name", "description", "narrative", "seed", "max_steps", "dt", "sensor", "bounds",
+       "obstacles", "robot_defaults", "robots", "evader", "team", "events", "randomize"});
   WorldSpec w;
   const Val& name = top.require("name");
   w.name = read_string(ctx, name);
@@ -850,7 +844,8 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   // The name is the apps' to check (core knows no narratives); here only its form.
   if (const Val* v = top.find("narrative")) {
     w.narrative = read_string(ctx, *v);
-    if (w.narrative.empty()) ctx.fail(*v, "must not be empty (a narrative's name; leave the key out for none)");
+    if (w.narrative.empty())
+      ctx.fail(*v, "must not be empty (a narrative's name; leave the key out for none)");
     w.narrative_at = {ctx.file_of(v->loc), v->loc.line, v->loc.col};
   }
   if (const Val* v = top.find("seed")) w.seed = read_seed(ctx, *v);
@@ -876,7 +871,8 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   }
   if (const Val* v = top.find_section("bounds")) w.bounds = read_bounds(ctx, *v);
   if (const Val* v = top.find_section("obstacles"))
-    for (const Val& item : read_list_at_most(ctx, *v, "obstacles", limits::kMaxObstacles, "kMaxObstacles"))
+    for (const Val& item :
+         read_list_at_most(ctx, *v, "obstacles", limits::kMaxObstacles, "kMaxObstacles"))
       w.obstacles.push_back(read_obstacle(ctx, item));
 
   AgentSpec defaults;
@@ -924,8 +920,7 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
     for (Kinematics k : ek) allowed.push_back(to_string(k));
     const std::string problem = "kinematics '" + std::string(to_string(w.evader.kinematics)) +
                                 "' is not supported by evader strategy '" +
-                                evader_strategy.spec.name + "' (it drives: " + join(allowed) +
-                                ")";
+                                evader_strategy.spec.name + "' (it drives: " + join(allowed) + ")";
     if (evader_src.kinematics) ctx.fail(*evader_src.kinematics, problem);
     ctx.fail(ev.self().loc, "evader.kinematics", problem);
   }
@@ -977,8 +972,10 @@ void add_patch(const YAML::Node& root, std::vector<Patch>& patches, Override& ov
         step.is_index ? key_path_index(path, step.index) : key_path_join(path, step.key);
     for (auto& p : patches)
       if (p.path == next_path) {  // an earlier draw's node of our own: write into it
-        if (last) p.node = ov.value;
-        else apply_override_from(p.node, ov, i + 1, next_path);
+        if (last)
+          p.node = ov.value;
+        else
+          apply_override_from(p.node, ov, i + 1, next_path);
         return;
       }
     const std::string here = path.empty() ? "the top level" : "'" + path + "'";
@@ -1001,7 +998,8 @@ void add_patch(const YAML::Node& root, std::vector<Patch>& patches, Override& ov
       continue;
     }
     if (!c.IsMap())
-      throw InputError(origin, 1, step.column, next_path, here + " is " + tree_kind(c) + ", not a map");
+      throw InputError(origin, 1, step.column, next_path,
+                       here + " is " + tree_kind(c) + ", not a map");
     const bool has = tree_has_key(c, step.key);
     if (has) {
       const YAML::Node next = c[step.key];
@@ -1015,8 +1013,8 @@ void add_patch(const YAML::Node& root, std::vector<Patch>& patches, Override& ov
         continue;
       }
     }
-    patches.push_back({next_path, path, step.key, !has,
-                       last ? ov.value : YAML::Node(YAML::NodeType::Map)});
+    patches.push_back(
+        {next_path, path, step.key, !has, last ? ov.value : YAML::Node(YAML::NodeType::Map)});
     ov.created.emplace_back(next_path, step.column);
     if (!last) apply_override_from(patches.back().node, ov, i + 1, next_path);
     return;
@@ -1073,7 +1071,8 @@ YAML::Node tree_at(const YAML::Node& root, const std::string& key) {
   YAML::Node cur = root;
   for (const auto& s : parse_key_path(key, key, false)) {
     const YAML::Node& c = cur;
-    if (s.is_index ? !(c.IsSequence() && s.index < c.size()) : !(c.IsMap() && tree_has_key(c, s.key)))
+    if (s.is_index ? !(c.IsSequence() && s.index < c.size())
+                   : !(c.IsMap() && tree_has_key(c, s.key)))
       return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node next = s.is_index ? c[s.index] : c[s.key];
     cur.reset(next);
@@ -1105,7 +1104,7 @@ bool plain_number(const std::string& text, double& x) {
 struct WorldTemplate::Impl {
   std::string name;  // the source as errors name it
   const StrategyCatalog* catalog = nullptr;
-  YAML::Node doc;    // the world tree with the overrides applied; never changed afterwards
+  YAML::Node doc;  // the world tree with the overrides applied; never changed afterwards
   std::vector<Override> overrides;
   WorldSpec base;
   std::vector<RandomizeEntry> entries;
@@ -1137,8 +1136,10 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
     const Val root = ctx.root(doc);
     // Before the overrides, which would otherwise be blamed for a bad file.
     if (!doc.IsMap())
-      ctx.fail(root, "the top level must be a map of world keys (name, robots, evader, team, "
-                     "...), got " + describe(doc));
+      ctx.fail(root,
+               "the top level must be a map of world keys (name, robots, evader, team, "
+               "...), got " +
+                   describe(doc));
     // The world's randomize block is read before the overrides (its locations are the
     // file's) and taken out of the tree: it describes draws, not the world.
     std::vector<RandomizeEntry> own;
@@ -1200,7 +1201,8 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
         if (e.dist == Distribution::Jitter) {
           const YAML::Node n = tree_at(doc, key);
           if (!n.IsDefined() || n.IsNull())
-            entry_fail(e, "a jitter adds to the value at " + key + ", which the world does not set");
+            entry_fail(e,
+                       "a jitter adds to the value at " + key + ", which the world does not set");
           const size_t arity = n.IsSequence() ? n.size() : 1;
           if (n.IsSequence() && e.jitter_scalar)
             entry_fail(e, key + " has " + std::to_string(arity) +
@@ -1242,8 +1244,8 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
   Impl& m = *impl_;
   // The values first (pure functions of the seed and the keys), then the world they make.
   std::vector<DrawnValue> values;
-  std::vector<std::string> sets;   // KEY=VALUE per value
-  std::vector<size_t> entry_of;    // the entry of each value (non-decreasing)
+  std::vector<std::string> sets;  // KEY=VALUE per value
+  std::vector<size_t> entry_of;   // the entry of each value (non-decreasing)
   for (const auto& t : m.targets) {
     const RandomizeEntry& e = m.entries[t.entry];
     auto put = [&](DrawnValue v) {
@@ -1299,8 +1301,9 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
         }
       }
       if (blamed == m.entries.size()) throw;
-      entry_fail(m.entries[blamed], "with seed " + std::to_string(seed) + " the drawn world is invalid: " +
-                                        (err.key().empty() ? "" : err.key() + ": ") + err.problem());
+      entry_fail(m.entries[blamed],
+                 "with seed " + std::to_string(seed) + " the drawn world is invalid: " +
+                     (err.key().empty() ? "" : err.key() + ": ") + err.problem());
     }
   } catch (const YAML::Exception& e) {
     rethrow_yaml(e, m.name);

@@ -39,7 +39,8 @@ void params(YAML::Emitter& e, const Params& p, const StrategyInfo* info) {
 }  // namespace
 
 std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
-  const StrategyInfo* team = catalog ? catalog->find(StrategyInfo::Kind::Team, w.team.name) : nullptr;
+  const StrategyInfo* team =
+      catalog ? catalog->find(StrategyInfo::Kind::Team, w.team.name) : nullptr;
   const StrategyInfo* evader =
       catalog ? catalog->find(StrategyInfo::Kind::Evader, w.evader_strategy.name) : nullptr;
   YAML::Emitter e;
@@ -52,7 +53,8 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
   e << YAML::Key << "dt" << YAML::Value << num(w.dt);
   e << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "model"
     << YAML::Value << to_string(w.sensor_model);
-  if (w.sensor_model == SensorModel::Rays) e << YAML::Key << "rays" << YAML::Value << w.rays_per_sector;
+  if (w.sensor_model == SensorModel::Rays)
+    e << YAML::Key << "rays" << YAML::Value << w.rays_per_sector;
   e << YAML::EndMap;
   if (w.bounds)
     e << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(w.bounds->xmin)

@@ -21,7 +21,6 @@ namespace hunt {
 
 namespace {
 
-
 struct TextPos {
   int line = 1, col = 1;
 };
@@ -75,8 +74,8 @@ size_t utf8_sequence_length(const std::string& text, size_t i) {
 // Rejects what is not UTF-8 text: bad sequences, NUL and other control bytes (YAML
 // allows only tab, LF and CR among them).
 void check_text_impl(const std::string& text, const std::string& source) {
-  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') ||
-                           (text[0] == '\xFE' && text[1] == '\xFF')))
+  if (text.size() >= 2 &&
+      ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF')))
     throw InputError(source, 1, 1, "", "not UTF-8 text (looks like UTF-16; save it as UTF-8)");
   for (size_t i = 0; i < text.size();) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
@@ -102,12 +101,17 @@ class DocumentStart : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { note(m); }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    note(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
     note(m);
   }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
     note(m);
   }
   void OnMapEnd() override {}
@@ -118,8 +122,10 @@ class DocumentStart : public YAML::EventHandler {
   }
 };
 
-[[noreturn]] void fail_at(const std::string& source, const YAML::Mark& m, const std::string& problem) {
-  throw InputError(source, m.is_null() ? 1 : m.line + 1, m.is_null() ? 1 : m.column + 1, "", problem);
+[[noreturn]] void fail_at(const std::string& source, const YAML::Mark& m,
+                          const std::string& problem) {
+  throw InputError(source, m.is_null() ? 1 : m.line + 1, m.is_null() ? 1 : m.column + 1, "",
+                   problem);
 }
 
 YAML::Node parse_document_impl(const std::string& text, const std::string& source,
@@ -142,7 +148,8 @@ YAML::Node parse_document_impl(const std::string& text, const std::string& sourc
     }
     if (starts.empty()) throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
     if (starts.size() > 1)
-      fail_at(source, starts[1], "more than one YAML document ('---'); a " + what + " holds exactly one");
+      fail_at(source, starts[1],
+              "more than one YAML document ('---'); a " + what + " holds exactly one");
     return YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(source, e.mark.line + 1, e.mark.column + 1, "",
@@ -156,7 +163,9 @@ YAML::Node parse_document_impl(const std::string& text, const std::string& sourc
 
 }  // namespace
 
-void check_text(const std::string& text, const std::string& source) { check_text_impl(text, source); }
+void check_text(const std::string& text, const std::string& source) {
+  check_text_impl(text, source);
+}
 
 YAML::Node parse_yaml_text(const std::string& text, const std::string& source,
                            const std::string& what) {
@@ -172,17 +181,20 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   auto refuse_kind = [&](const struct stat& st) {
     if (S_ISDIR(st.st_mode)) throw InputError(path, 1, 1, "", "is a directory, not a " + what);
     if (!S_ISREG(st.st_mode))
-      throw InputError(path, 1, 1, "", "is not a regular file (a FIFO, device or socket), not a " + what);
+      throw InputError(path, 1, 1, "",
+                       "is not a regular file (a FIFO, device or socket), not a " + what);
     if (static_cast<uint64_t>(st.st_size) > limits::kMaxInputBytes)
-      throw InputError(path, 1, 1, "", "is " + std::to_string(st.st_size) + " bytes, over the " + cap +
-                                           " limit for a " + what + " (kMaxInputBytes)");
+      throw InputError(path, 1, 1, "",
+                       "is " + std::to_string(st.st_size) + " bytes, over the " + cap +
+                           " limit for a " + what + " (kMaxInputBytes)");
   };
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
     throw InputError(path, 1, 1, "", "cannot open the " + what + " (missing or unreadable)");
   refuse_kind(st);
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) throw InputError(path, 1, 1, "", "cannot open the " + what + " (missing or unreadable)");
+  if (fd < 0)
+    throw InputError(path, 1, 1, "", "cannot open the " + what + " (missing or unreadable)");
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
@@ -201,8 +213,8 @@ std::string read_text_file(const std::string& path, const std::string& what) {
     if (n == 0) break;
     text.append(buf, static_cast<size_t>(n));
     if (text.size() > limits::kMaxInputBytes)
-      throw InputError(path, 1, 1, "", "is over the " + cap + " limit for a " + what +
-                                           " (kMaxInputBytes)");
+      throw InputError(path, 1, 1, "",
+                       "is over the " + cap + " limit for a " + what + " (kMaxInputBytes)");
   }
   return text;
 }

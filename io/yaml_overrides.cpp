@@ -40,7 +40,7 @@ Override parse_override(const std::string& text) {
     ov.value = YAML::Load(text.substr(eq + 1));
   } catch (const YAML::Exception& e) {
     const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
-    const int col = e.mark.is_null() ? ov.value_column
+    const int col = e.mark.is_null()   ? ov.value_column
                     : e.mark.line == 0 ? ov.value_column + e.mark.column
                                        : e.mark.column + 1;
     throw InputError(origin, line, col, ov.path, "VALUE is not valid YAML: " + e.msg);

@@ -15,11 +15,11 @@
 namespace hunt {
 
 struct Override {
-  std::string text;              // "KEY=VALUE" exactly as given
+  std::string text;  // "KEY=VALUE" exactly as given
   std::vector<PathStep> steps;
-  std::string path;              // canonical key path ("robots[0].pose")
+  std::string path;  // canonical key path ("robots[0].pose")
   YAML::Node value;
-  int value_column = 1;          // 1-based column where VALUE starts in `text`
+  int value_column = 1;  // 1-based column where VALUE starts in `text`
   // Paths of map keys this override added to the tree (intermediate maps and, if new,
   // the final key), each with the column of its step in `text`.
   std::vector<std::pair<std::string, int>> created;

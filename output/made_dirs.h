@@ -15,7 +15,8 @@ class MadeDirs {
  public:
   explicit MadeDirs(const std::filesystem::path& dir) {
     std::error_code ec;
-    for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec);
+         p = p.parent_path()) {
       made_.push_back(p);
       if (p == p.parent_path()) break;
     }

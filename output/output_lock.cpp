@@ -32,21 +32,26 @@ OutputLock OutputLock::acquire(const std::string& dir) {
       if (e == EWOULDBLOCK)
         throw UsageError(dir + ": another hunt command is writing into this output directory (" +
                          path + " is locked); wait for it or choose another --out");
-      throw UsageError(dir + ": cannot lock the output directory (" + path + ": " + std::strerror(e) + ")");
+      throw UsageError(dir + ": cannot lock the output directory (" + path + ": " +
+                       std::strerror(e) + ")");
     }
     // The holder removes the file as it lets go: a lock won on a file no longer at `path` is
     // worth nothing (a third process may have made and locked a new one), so try again.
-    struct stat held {}, named {};
-    if (::fstat(fd, &held) == 0 && ::lstat(path.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
-        held.st_ino == named.st_ino)
+    struct stat held {
+    }, named{};
+    if (::fstat(fd, &held) == 0 && ::lstat(path.c_str(), &named) == 0 &&
+        held.st_dev == named.st_dev && held.st_ino == named.st_ino)
       return OutputLock(dir, path, fd);
     ::close(fd);
-    if (attempt == 100) throw UsageError(dir + ": cannot lock the output directory (" + path + " keeps changing)");
+    if (attempt == 100)
+      throw UsageError(dir + ": cannot lock the output directory (" + path + " keeps changing)");
   }
 }
 
 OutputLock::OutputLock(OutputLock&& other) noexcept
-    : dir_(std::move(other.dir_)), path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)) {}
+    : dir_(std::move(other.dir_)),
+      path_(std::move(other.path_)),
+      fd_(std::exchange(other.fd_, -1)) {}
 
 OutputLock& OutputLock::operator=(OutputLock&& other) noexcept {
   if (this != &other) {

@@ -65,8 +65,10 @@ void on_signal(int sig) {
     std::memcpy(path, s.path, sizeof path);
     path[PATH_MAX - 1] = '\0';
     if (s.seq.load(std::memory_order_acquire) != before) continue;
-    if (kind == 1) ::unlink(path);
-    else remove_dir_in_handler(path);
+    if (kind == 1)
+      ::unlink(path);
+    else
+      remove_dir_in_handler(path);
   }
   errno = saved;
   // End the way the signal would have ended the process (the exit status shows the signal).

@@ -77,7 +77,8 @@ void StagedDir::commit(const std::string& keep_regex) {
   }
   bool only_ours = true;
   for (const auto& e : fs::directory_iterator(target_, ec))
-    if (!std::regex_match(e.path().filename().string(), keep) || !e.is_regular_file()) only_ours = false;
+    if (!std::regex_match(e.path().filename().string(), keep) || !e.is_regular_file())
+      only_ours = false;
   if (ec) fail("cannot read", target_);
   if (only_ours) {
     // One step: every reader sees the whole earlier set or the whole new one.

@@ -22,7 +22,8 @@ mode_t process_umask() { return g_umask; }
 std::string temp_template(const std::string& target, const char* tag) {
   std::filesystem::path p(target);
   if (p.filename().empty()) p = p.parent_path();  // "frames/" is the directory frames
-  const std::string name = "." + p.filename().string() + "." + tag + "." + std::to_string(::getpid()) + ".XXXXXX";
+  const std::string name =
+      "." + p.filename().string() + "." + tag + "." + std::to_string(::getpid()) + ".XXXXXX";
   return (p.parent_path() / name).string();
 }
 

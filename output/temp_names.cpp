@@ -35,7 +35,8 @@ int remove_stale_temps(const OutputLock& lock, bool recursive) {
     return true;
   };
   if (recursive) {
-    for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
+    for (auto it = fs::recursive_directory_iterator(
+             dir, fs::directory_options::skip_permission_denied, ec);
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
       if (consider(*it)) it.disable_recursion_pending();  // a staging directory goes whole
   } else {

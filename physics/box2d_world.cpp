@@ -62,7 +62,8 @@ void check_polygon(const std::vector<Vec2>& pts, int i) {
     area2 += cross(a, b);
     // Box2D welds vertices closer than half its linear slop; keep a margin.
     if ((b - a).norm() < b2_linearSlop) throw bad_obstacle(i, "polygon edge too short");
-    if (cross(b - a, c - b) < 0.0) throw bad_obstacle(i, "polygon not convex and counter-clockwise");
+    if (cross(b - a, c - b) < 0.0)
+      throw bad_obstacle(i, "polygon not convex and counter-clockwise");
   }
   if (!(area2 > 0.0)) throw bad_obstacle(i, "polygon has no area");
 }
@@ -180,7 +181,7 @@ struct Box2dWorld::Impl {
 
   std::shared_ptr<const WorldSpec> spec;
   MutationLog log;
-  bool logging = true;  // false after disable_snapshots()
+  bool logging = true;      // false after disable_snapshots()
   ContactCounter contacts;  // declared before the world, which points to it
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<Agent> agents;
@@ -203,10 +204,12 @@ struct Box2dWorld::Impl {
   void add_walls(const Bounds& b);
 
   const SensedShape& static_shape(Tag tag, int index) const {
-    return tag == Tag::Wall ? walls[static_cast<size_t>(index)] : obstacles[static_cast<size_t>(index)];
+    return tag == Tag::Wall ? walls[static_cast<size_t>(index)]
+                            : obstacles[static_cast<size_t>(index)];
   }
   // The fixtures whose AABBs overlap the square of half-width `half` around c.
-  void query(const b2Fixture* self, const Vec2& c, double half, std::vector<b2Fixture*>& out) const {
+  void query(const b2Fixture* self, const Vec2& c, double half,
+             std::vector<b2Fixture*>& out) const {
     out.clear();
     Collect(world.GetContactManager().m_broadPhase, self, out).query(box_around(c, half));
   }
@@ -279,7 +282,8 @@ void Box2dWorld::Impl::add_obstacle(const Obstacle& o, int index) {
   b2FixtureDef fd;
   switch (o.kind) {
     case Obstacle::Kind::Box:
-      if (!(o.size.x() > 0.0 && o.size.y() > 0.0)) throw bad_obstacle(index, "box needs a positive size");
+      if (!(o.size.x() > 0.0 && o.size.y() > 0.0))
+        throw bad_obstacle(index, "box needs a positive size");
       poly.SetAsBox(static_cast<float>(o.size.x() / 2), static_cast<float>(o.size.y() / 2),
                     to_b2(o.center), static_cast<float>(o.angle));
       fd.shape = &poly;
@@ -320,13 +324,14 @@ void Box2dWorld::Impl::add_walls(const Bounds& b) {
   const double t = kWallThickness;
   // Corners given directly (not SetAsBox's centre ± half extent) so each inner face is the
   // bound's float value exactly. Bottom and top span the corners.
-  const double rect[4][4] = {{b.xmin - t, b.ymin - t, b.xmax + t, b.ymin},   // 0 bottom
-                             {b.xmax, b.ymin, b.xmax + t, b.ymax},           // 1 right
-                             {b.xmin - t, b.ymax, b.xmax + t, b.ymax + t},   // 2 top
-                             {b.xmin - t, b.ymin, b.xmin, b.ymax}};          // 3 left
+  const double rect[4][4] = {{b.xmin - t, b.ymin - t, b.xmax + t, b.ymin},  // 0 bottom
+                             {b.xmax, b.ymin, b.xmax + t, b.ymax},          // 1 right
+                             {b.xmin - t, b.ymax, b.xmax + t, b.ymax + t},  // 2 top
+                             {b.xmin - t, b.ymin, b.xmin, b.ymax}};         // 3 left
   for (int w = 0; w < 4; ++w) {
     const double* r = rect[w];
-    const b2Vec2 v[4] = {to_b2(r[0], r[1]), to_b2(r[2], r[1]), to_b2(r[2], r[3]), to_b2(r[0], r[3])};
+    const b2Vec2 v[4] = {to_b2(r[0], r[1]), to_b2(r[2], r[1]), to_b2(r[2], r[3]),
+                         to_b2(r[0], r[3])};
     b2PolygonShape poly;
     poly.Set(v, 4);
     b2FixtureDef fd;
@@ -401,8 +406,8 @@ void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
       const double d = r.d[static_cast<size_t>(q)];
       SectorReading& s = out.sectors[static_cast<size_t>(r.sector[static_cast<size_t>(q)])];
       const bool better = !s.hit || d < s.distance ||
-                          (d == s.distance && (kind_rank(kind) < kind_rank(s.what) ||
-                                               (kind == s.what && id < s.id)));
+                          (d == s.distance &&
+                           (kind_rank(kind) < kind_rank(s.what) || (kind == s.what && id < s.id)));
       if (!better) continue;
       s.hit = true;
       s.distance = d;
@@ -419,7 +424,8 @@ void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
     if (c.lb < near || c.lb > worst) continue;
     read(c.f);
     worst = 0.0;
-    for (const SectorReading& s : out.sectors) worst = std::max(worst, s.hit ? s.distance : a.range);
+    for (const SectorReading& s : out.sectors)
+      worst = std::max(worst, s.hit ? s.distance : a.range);
   }
 }
 
@@ -525,8 +531,10 @@ void Box2dWorld::sense(int agent, double heading, bool only_evader, SectorScan& 
   // centre to an agent in range lies inside the disc, so whatever blocks it is here too.
   thread_local std::vector<b2Fixture*> cands;
   m.query(a.fixture, a.pos, a.range, cands);
-  if (m.model == SensorModel::Exact) m.exact_scan(a, heading, cands, scan);
-  else m.ray_scan(a, heading, scan);
+  if (m.model == SensorModel::Exact)
+    m.exact_scan(a, heading, cands, scan);
+  else
+    m.ray_scan(a, heading, scan);
 
   const int evader = static_cast<int>(m.agents.size()) - 1;
   for (b2Fixture* f : cands) {
@@ -558,8 +566,12 @@ bool Box2dWorld::sees(int from, int to) const {
 
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
-bool same_bits(float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }
+bool same_bits(double a, double b) {
+  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b);
+}
+bool same_bits(float a, float b) {
+  return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b);
+}
 
 }  // namespace
 
@@ -605,10 +617,18 @@ void Box2dWorld::Impl::step(double dt) {
 
 void Box2dWorld::Impl::apply(const Mutation& m) {
   switch (m.kind) {
-    case Mutation::Kind::Velocity: set_velocity(m.agent, Vec2(m.x, m.y)); return;
-    case Mutation::Kind::Teleport: teleport(m.agent, Vec2(m.x, m.y)); return;
-    case Mutation::Kind::Freeze: freeze(m.agent); return;
-    case Mutation::Kind::Step: step(m.x); return;
+    case Mutation::Kind::Velocity:
+      set_velocity(m.agent, Vec2(m.x, m.y));
+      return;
+    case Mutation::Kind::Teleport:
+      teleport(m.agent, Vec2(m.x, m.y));
+      return;
+    case Mutation::Kind::Freeze:
+      freeze(m.agent);
+      return;
+    case Mutation::Kind::Step:
+      step(m.x);
+      return;
   }
 }
 
@@ -670,8 +690,9 @@ void Box2dWorld::restore(const PhysicsSnapshot& snapshot) {
   if (!s) throw std::invalid_argument("Box2dWorld::restore: not a snapshot of a Box2dWorld");
   const size_t agents = s->spec->robots.size() + 1;
   if (agents != impl_->agents.size())
-    throw std::invalid_argument("Box2dWorld::restore: the snapshot's world has " + std::to_string(agents) +
-                                " agents, this one " + std::to_string(impl_->agents.size()));
+    throw std::invalid_argument("Box2dWorld::restore: the snapshot's world has " +
+                                std::to_string(agents) + " agents, this one " +
+                                std::to_string(impl_->agents.size()));
   auto fresh = std::make_unique<Impl>(s->spec);
   s->log.for_each([&](const Mutation& m) { fresh->apply(m); });
   fresh->log = s->log;

@@ -36,8 +36,10 @@ void clip_to_polygon(const Vec2& a, const Vec2& d, const Vec2* v, int n, double&
       continue;
     }
     const double s = -f0 / df;
-    if (df > 0.0) lo = std::max(lo, s);  // entering
-    else hi = std::min(hi, s);           // leaving
+    if (df > 0.0)
+      lo = std::max(lo, s);  // entering
+    else
+      hi = std::min(hi, s);  // leaving
   }
 }
 
@@ -94,8 +96,10 @@ double polygon_in_wedge(const Vec2* v, int n, const Wedge& w) {
         continue;
       }
       const double s = -f[h] / df[h];
-      if (df[h] > 0.0) lo = std::max(lo, s);
-      else hi = std::min(hi, s);
+      if (df[h] > 0.0)
+        lo = std::max(lo, s);
+      else
+        hi = std::min(hi, s);
     }
     if (lo > hi) continue;
     const double ee = e.squaredNorm();
@@ -180,10 +184,12 @@ int sector_of(const Vec2& v, const SectorBorders& b) {
   return 0;  // v = 0: every sign is >= 0
 }
 
-void sector_distances(const Vec2& apex, const SectorBorders& b, double range,
-                      const SensedShape& s, ShapeReadings& out) {
+void sector_distances(const Vec2& apex, const SectorBorders& b, double range, const SensedShape& s,
+                      ShapeReadings& out) {
   out.count = 0;
-  const auto border = [&](int t) -> const Vec2& { return b[static_cast<size_t>(((t % kN) + kN) % kN)]; };
+  const auto border = [&](int t) -> const Vec2& {
+    return b[static_cast<size_t>(((t % kN) + kN) % kN)];
+  };
   const auto wrap = [](int t) { return ((t % kN) + kN) % kN; };
   // A cheap reject by the bounding disc, for every shape.
   const Vec2 c = s.center - apex;
@@ -265,8 +271,8 @@ void sector_distances(const Vec2& apex, const SectorBorders& b, double range,
   }
 }
 
-void half_plane_distances(const Vec2& apex, const SectorBorders& b, double range,
-                          const Vec2& n, double c, ShapeReadings& out) {
+void half_plane_distances(const Vec2& apex, const SectorBorders& b, double range, const Vec2& n,
+                          double c, ShapeReadings& out) {
   out.count = 0;
   const double h = c - n.dot(apex);  // the apex's distance to the plane
   if (!(h > 0.0) || h > range) return;

@@ -32,9 +32,10 @@ RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, 
       budget_(output_budget(dir.string(), max_bytes)),
       cols_(episode_columns(spec)),
       // The trace's size is bounded before anything is made (recording/trace_budget.h).
-      trace_limit_(check_trace_fits(trace_size_bound(spec, cols_.team.size(), cols_.evader.size(), trace_sensors),
-                                    budget_.limit(), dir.string(), kMaxTraceBytes,
-                                    max_bytes && *max_bytes == budget_.limit())),
+      trace_limit_(check_trace_fits(
+          trace_size_bound(spec, cols_.team.size(), cols_.evader.size(), trace_sensors),
+          budget_.limit(), dir.string(), kMaxTraceBytes,
+          max_bytes && *max_bytes == budget_.limit())),
       made_(dir),
       lock_(make_and_lock(dir)),
       trace_file_(output_child(dir, "trace.csv", "output").string()),

@@ -49,24 +49,28 @@ uint64_t free_bytes(const std::string& dir) {
   // A directory not made yet is on the filesystem of its nearest existing parent.
   std::filesystem::path p = std::filesystem::absolute(dir.empty() ? "." : dir).lexically_normal();
   std::error_code ec;
-  while (!std::filesystem::exists(p, ec) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
+  while (!std::filesystem::exists(p, ec) && p.has_parent_path() && p != p.parent_path())
+    p = p.parent_path();
   struct statvfs v {};
   if (::statvfs(p.c_str(), &v) != 0)
-    throw UsageError(dir + ": cannot read the free space of this output directory: " + std::strerror(errno));
+    throw UsageError(
+        dir + ": cannot read the free space of this output directory: " + std::strerror(errno));
   return sat_mul(v.f_bavail, v.f_frsize);
 }
 
-uint64_t check_trace_fits(const TraceBound& bound, uint64_t free, const std::string& dir, uint64_t cap,
-                          bool free_is_max_bytes) {
-  const std::string what = "trace.csv of this run could take up to " + human_bytes(bound.bytes) + " (" +
-                           std::to_string(bound.rows) + " rows: max_steps + 1 steps × agents)";
+uint64_t check_trace_fits(const TraceBound& bound, uint64_t free, const std::string& dir,
+                          uint64_t cap, bool free_is_max_bytes) {
+  const std::string what = "trace.csv of this run could take up to " + human_bytes(bound.bytes) +
+                           " (" + std::to_string(bound.rows) +
+                           " rows: max_steps + 1 steps × agents)";
   if (bound.bytes > cap)
-    throw UsageError(what + ", more than the " + human_bytes(cap) +
-                     " a run's trace may take; lower max_steps (or use `hunt batch`, which writes no trace)");
+    throw UsageError(
+        what + ", more than the " + human_bytes(cap) +
+        " a run's trace may take; lower max_steps (or use `hunt batch`, which writes no trace)");
   if (bound.bytes > free)
     throw UsageError(what + ", more than the " + human_bytes(free) +
-                     (free_is_max_bytes ? " --max-bytes allows" : " free in " + dir) +
-                     "; " + (free_is_max_bytes ? "raise --max-bytes" : "free some space") +
+                     (free_is_max_bytes ? " --max-bytes allows" : " free in " + dir) + "; " +
+                     (free_is_max_bytes ? "raise --max-bytes" : "free some space") +
                      ", lower max_steps or choose another --out");
   return std::min(cap, free);
 }

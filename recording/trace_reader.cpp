@@ -10,8 +10,8 @@ namespace hunt {
 
 namespace {
 
-const char* const kColumns[] = {"step", "time", "agent", "role", "x", "y", "heading", "state",
-                                "leader", "ideal_x", "ideal_y", "failed"};
+const char* const kColumns[] = {"step",    "time",  "agent",  "role",    "x",       "y",
+                                "heading", "state", "leader", "ideal_x", "ideal_y", "failed"};
 constexpr size_t kFixed = sizeof kColumns / sizeof kColumns[0];
 
 void split(const std::string& line, std::vector<std::string>& out) {
@@ -32,7 +32,8 @@ constexpr double kMaxTraceValue = std::numeric_limits<float>::max();
 // A cell of a row, parsed: errors name the file:line and the column.
 class Cells {
  public:
-  Cells(const std::vector<std::string>& c, const std::vector<std::string>& header, std::string where)
+  Cells(const std::vector<std::string>& c, const std::vector<std::string>& header,
+        std::string where)
       : c_(c), header_(header), where_(std::move(where)) {}
 
   [[noreturn]] void fail(size_t i, const std::string& problem) const {
@@ -44,8 +45,7 @@ class Cells {
     if (s.empty()) fail(i, "empty, expected a number");
     double v = 0;
     const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (res.ec == std::errc::result_out_of_range)
-      fail(i, "'" + s + "' is out of the float range");
+    if (res.ec == std::errc::result_out_of_range) fail(i, "'" + s + "' is out of the float range");
     if (res.ec != std::errc() || res.ptr != t.data() + t.size())
       fail(i, "'" + s + "' is not a number");
     if (!std::isfinite(v)) fail(i, "'" + s + "' is not finite");
@@ -120,7 +120,8 @@ bool TraceReader::read_row(TraceRow& r) {
   r.time = cells.number(1);
   r.agent = cells.integer(2, 0, std::numeric_limits<int>::max());
   r.evader = c[3] == "evader";
-  if (!r.evader && c[3] != "robot") cells.fail(3, "'" + c[3].substr(0, 40) + "', expected robot or evader");
+  if (!r.evader && c[3] != "robot")
+    cells.fail(3, "'" + c[3].substr(0, 40) + "', expected robot or evader");
   r.x = cells.number(4);
   r.y = cells.number(5);
   r.heading_deg = cells.number(6);
@@ -128,7 +129,8 @@ bool TraceReader::read_row(TraceRow& r) {
   r.leader = c[8].empty() ? 0 : cells.integer(8, 0, std::numeric_limits<int>::max());
   r.ideal.reset();
   if (!c[9].empty() || !c[10].empty()) r.ideal = Vec2(cells.number(9), cells.number(10));
-  if (c[11] != "0" && c[11] != "1") cells.fail(11, "'" + c[11].substr(0, 40) + "', expected 0 or 1");
+  if (c[11] != "0" && c[11] != "1")
+    cells.fail(11, "'" + c[11].substr(0, 40) + "', expected 0 or 1");
   r.failed = c[11] == "1";
   r.line = line;
   const size_t extra_end = sensors_ ? c.size() - kSectors : c.size();
@@ -174,9 +176,9 @@ bool TraceReader::next_step(std::vector<TraceRow>& rows) {
 SceneFrame scene_frame_from_rows(const WorldSpec& spec, const std::vector<TraceRow>& rows) {
   const size_t n = spec.robots.size();
   if (rows.size() != n + 1)
-    throw TraceError("trace step " + (rows.empty() ? std::string("?") : std::to_string(rows[0].step)) +
-                             ": " + std::to_string(rows.size()) + " rows, the world has " +
-                             std::to_string(n + 1) + " agents");
+    throw TraceError(
+        "trace step " + (rows.empty() ? std::string("?") : std::to_string(rows[0].step)) + ": " +
+        std::to_string(rows.size()) + " rows, the world has " + std::to_string(n + 1) + " agents");
   SceneFrame f;
   f.step = rows[0].step;
   f.time = rows[0].time;
@@ -185,7 +187,7 @@ SceneFrame scene_frame_from_rows(const WorldSpec& spec, const std::vector<TraceR
     const AgentSpec& a = i < n ? spec.robots[i] : spec.evader;
     if (r.evader != (i == n) || r.agent != a.id)
       throw TraceError("trace step " + std::to_string(f.step) + ": agent " +
-                               std::to_string(r.agent) + " does not match the world");
+                       std::to_string(r.agent) + " does not match the world");
     SceneAgent g;
     g.id = a.id;
     g.evader = i == n;

@@ -33,13 +33,13 @@ struct TraceRow {
   double x = 0, y = 0;
   double heading_deg = 0;
   std::string state;
-  int leader = 0;                 // 0: none
+  int leader = 0;  // 0: none
   std::optional<Vec2> ideal;
   bool failed = false;
-  std::vector<std::string> extra; // the strategy columns, as text
+  std::vector<std::string> extra;  // the strategy columns, as text
   // s0..s8 (`hunt run --trace-sensors`) when the trace has them and the row fills them.
   std::optional<std::array<double, kSectors>> sensors;
-  std::string line;               // the row as the file has it (without the line end)
+  std::string line;  // the row as the file has it (without the line end)
 };
 
 class TraceReader {

@@ -34,9 +34,11 @@ void TraceWriter::set_budget(ByteBudget* budget) {
 }
 
 void TraceWriter::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
-  if (sensors_ && !physics_) throw std::logic_error("TraceWriter: sensor columns without a physics world");
+  if (sensors_ && !physics_)
+    throw std::logic_error("TraceWriter: sensor columns without a physics world");
   const int n = static_cast<int>(spec.robots.size());
-  const std::string leader = tick.team && tick.team->leader > 0 ? std::to_string(tick.team->leader) : "";
+  const std::string leader =
+      tick.team && tick.team->leader > 0 ? std::to_string(tick.team->leader) : "";
   const std::string step = std::to_string(state.tick);
   // step × dt to twelve digits: 0.3, not the 0.30000000000000004 that 3 × 0.1 is in binary.
   const std::string time = fmt_double12(state.tick * spec.dt);
@@ -58,10 +60,14 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
     line_ += ',';
     const AgentDecision* d = robot ? tick.robot[i] : nullptr;
     if (robot) {
-      if (s.failed) line_ += "failed";
-      else if (d) line_ += d->state;
-      else if (tick.team) line_ += "idle";
-      else line_ += "start";
+      if (s.failed)
+        line_ += "failed";
+      else if (d)
+        line_ += d->state;
+      else if (tick.team)
+        line_ += "idle";
+      else
+        line_ += "start";
     } else {
       line_ += tick.evader ? tick.evader->state : "start";
     }
@@ -82,7 +88,8 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
     }
     for (size_t c = 0; c < evader_columns_.size(); ++c) {
       line_ += ',';
-      if (!robot && tick.evader && c < tick.evader->extra.size()) append_double(line_, tick.evader->extra[c]);
+      if (!robot && tick.evader && c < tick.evader->extra.size())
+        append_double(line_, tick.evader->extra[c]);
     }
     if (sensors_) {
       const SectorScan scan = physics_->scan(i, s.pose.heading);
@@ -93,8 +100,9 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
     }
     line_ += '\n';
     if (file_.bytes() + line_.size() > limit_)
-      throw UsageError(file_.path() + ": the trace reached its limit of " + std::to_string(limit_) +
-                       " bytes (the free space when the run began, at most the cap); the run was stopped");
+      throw UsageError(
+          file_.path() + ": the trace reached its limit of " + std::to_string(limit_) +
+          " bytes (the free space when the run began, at most the cap); the run was stopped");
     if (budget_) budget_->take(line_.size(), file_.path());
     file_.write(line_);
   }

@@ -95,8 +95,8 @@ void DrawList::arrow(const Vec2& from, const Vec2& to, const Stroke& s, double h
   const Vec2 base = to - u * hl;
   // The shaft stops inside the head so its round cap does not poke out of the tip.
   polyline({from, to - u * (hl * 0.5)}, s);
-  items_.push_back(PolygonItem{{to, base + n * (head_width / 2), base - n * (head_width / 2)},
-                               s.color, std::nullopt, 0});
+  items_.push_back(PolygonItem{
+      {to, base + n * (head_width / 2), base - n * (head_width / 2)}, s.color, std::nullopt, 0});
 }
 
 void DrawList::wedge(const Vec2& c, double r_inner, double r_outer, double a0, double a1,
@@ -151,7 +151,7 @@ std::vector<std::vector<Vec2>> dash_polyline(const std::vector<Vec2>& pts,
     out.push_back(pts);
     return out;
   }
-  size_t k = 0;                   // current pattern entry
+  size_t k = 0;                          // current pattern entry
   double left = std::max(0.0, dash[0]);  // length left in it
   bool on = true;
   std::vector<Vec2> cur{pts.front()};

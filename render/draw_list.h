@@ -81,8 +81,8 @@ class View {
 
 struct Stroke {
   Color color = colors::black;
-  double width = 1.0;          // px
-  std::vector<double> dash;    // on/off lengths in px; empty: solid
+  double width = 1.0;        // px
+  std::vector<double> dash;  // on/off lengths in px; empty: solid
   Stroke() = default;
   Stroke(const Color& c, double w = 1.0, std::vector<double> d = {})
       : color(c), width(w), dash(std::move(d)) {}
@@ -94,13 +94,13 @@ enum class Anchor { Left, Center, Right };
 enum class VAlign { Baseline, Top, Middle, Bottom };
 
 struct TextStyle {
-  double size = 13.0;          // px (the em size)
+  double size = 13.0;  // px (the em size)
   Anchor anchor = Anchor::Left;
   VAlign valign = VAlign::Baseline;
-  double rotation = 0.0;       // radians anticlockwise on screen, about the anchor point
+  double rotation = 0.0;  // radians anticlockwise on screen, about the anchor point
   Color color = colors::black;
   bool bold = false;
-  bool markup = true;          // interpret `_x`, `_{xy}`, `^x`, `^{xy}` (see text.h)
+  bool markup = true;  // interpret `_x`, `_{xy}`, `^x`, `^{xy}` (see text.h)
 };
 
 // ---- the primitives as stored ----
@@ -158,7 +158,8 @@ class DrawList {
   const std::vector<Item>& items() const { return items_; }
   size_t size() const { return items_.size(); }
 
-  void circle(const Vec2& c, double r, std::optional<Color> fill, std::optional<Stroke> stroke = {});
+  void circle(const Vec2& c, double r, std::optional<Color> fill,
+              std::optional<Stroke> stroke = {});
   void fill_circle(const Vec2& c, double r, const Color& fill) { circle(c, r, fill); }
   void stroke_circle(const Vec2& c, double r, const Stroke& s) { circle(c, r, std::nullopt, s); }
   // Convex polygon (either winding). A dashed stroke is emitted as a closed polyline.
@@ -186,7 +187,7 @@ class DrawList {
   // none) until the next mark; items before the first mark have layer "". The drawing
   // backends ignore marks, so marking never changes a picture.
   struct Mark {
-    size_t from = 0;     // index of the first item of the range
+    size_t from = 0;  // index of the first item of the range
     std::string layer;
     int agent = -1;
   };

@@ -81,7 +81,8 @@ void FrameWriter::work() {
     try {
       const std::vector<uint8_t> png = encode_png(job.image, opt_.png);
       const std::string path = path_for(job.index);
-      if (opt_.budget) opt_.budget->take(png.size(), std::filesystem::path(path).filename().string());
+      if (opt_.budget)
+        opt_.budget->take(png.size(), std::filesystem::path(path).filename().string());
       write_file_replace(path, png.data(), png.size());
       n = png.size();
     } catch (...) {

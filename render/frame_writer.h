@@ -22,11 +22,11 @@
 namespace hunt::render {
 
 struct FrameWriterOptions {
-  std::string dir;               // created if missing
+  std::string dir;  // created if missing
   std::string prefix = "frame_";
   int digits = 6;
-  int queue = 4;                 // frames read back and waiting for an encoder
-  int workers = 1;               // encoding threads (≥ 1)
+  int queue = 4;    // frames read back and waiting for an encoder
+  int workers = 1;  // encoding threads (≥ 1)
   PngOptions png;
   // Each PNG is charged to it before it is written (the command's output budget); a frame that
   // does not fit is not written, and the OutputBudgetError is thrown by the next write/finish.
@@ -50,7 +50,7 @@ class FrameWriter {
   void finish();
 
   int frames() const { return next_; }  // frames written so far
-  uint64_t bytes() const;  // PNG bytes written so far
+  uint64_t bytes() const;               // PNG bytes written so far
   std::string path_for(int index) const;
   const FrameWriterOptions& options() const { return opt_; }
 

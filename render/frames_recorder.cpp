@@ -33,16 +33,16 @@ std::pair<int, int> parse_size(const std::string& s) {
     if (b == e || !std::isdigit(static_cast<unsigned char>(*b))) throw UsageError(usage);
     const auto r = std::from_chars(b, e, v);
     if (r.ec == std::errc::result_out_of_range)
-      throw UsageError("--size " + s + ": width and height must be within " + std::to_string(kMinFrameSide) +
-                       ".." + std::to_string(kMaxFrameSide));
+      throw UsageError("--size " + s + ": width and height must be within " +
+                       std::to_string(kMinFrameSide) + ".." + std::to_string(kMaxFrameSide));
     if (r.ec != std::errc() || r.ptr != e) throw UsageError(usage);
     return v;
   };
   const long long w = number(s.data(), s.data() + x);
   const long long h = number(s.data() + x + 1, s.data() + s.size());
   if (w < kMinFrameSide || h < kMinFrameSide || w > kMaxFrameSide || h > kMaxFrameSide)
-    throw UsageError("--size " + s + ": width and height must be within " + std::to_string(kMinFrameSide) +
-                     ".." + std::to_string(kMaxFrameSide));
+    throw UsageError("--size " + s + ": width and height must be within " +
+                     std::to_string(kMinFrameSide) + ".." + std::to_string(kMaxFrameSide));
   return {static_cast<int>(w), static_cast<int>(h)};
 }
 
@@ -70,9 +70,10 @@ void check_frame_count(int last_step, int every) {
   if (n <= static_cast<uint64_t>(kMaxFrames)) return;
   // With K > last / (kMaxFrames - 1), last / K ≤ kMaxFrames - 2, so at most kMaxFrames frames.
   const uint64_t k = static_cast<uint64_t>(std::max(0, last_step)) / (kMaxFrames - 1) + 1;
-  throw UsageError("--every " + std::to_string(every) + ": " + std::to_string(n) + " frames of steps 0.." +
-                   std::to_string(last_step) + ", more than the " + std::to_string(kMaxFrames) +
-                   " a run or render may write; use --every " + std::to_string(k) + " or more");
+  throw UsageError("--every " + std::to_string(every) + ": " + std::to_string(n) +
+                   " frames of steps 0.." + std::to_string(last_step) + ", more than the " +
+                   std::to_string(kMaxFrames) + " a run or render may write; use --every " +
+                   std::to_string(k) + " or more");
 }
 
 double trace_float(double v) { return std::strtod(fmt_float(v).c_str(), nullptr); }
@@ -105,10 +106,12 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
     g.kinematics = a.kinematics;
     g.b = a.b;
     g.failed = s.failed;
-    const AgentDecision* d = i < n && i < static_cast<int>(tick.robot.size()) ? tick.robot[i] : nullptr;
+    const AgentDecision* d =
+        i < n && i < static_cast<int>(tick.robot.size()) ? tick.robot[i] : nullptr;
     if (i < n) {  // the same names trace.csv writes
       g.state = s.failed ? "failed" : d ? d->state : tick.team ? "idle" : "start";
-      if (d && d->ideal) g.ideal = Vec2(trace_double12(d->ideal->x()), trace_double12(d->ideal->y()));
+      if (d && d->ideal)
+        g.ideal = Vec2(trace_double12(d->ideal->x()), trace_double12(d->ideal->y()));
     } else {
       g.state = tick.evader ? tick.evader->state : "start";
     }
@@ -119,7 +122,8 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
 
 namespace {
 
-render::FrameWriterOptions writer_options(const std::string& dir, int max_steps, ByteBudget* budget) {
+render::FrameWriterOptions writer_options(const std::string& dir, int max_steps,
+                                          ByteBudget* budget) {
   std::error_code ec;
   if (fs::is_directory(dir, ec)) {  // stale frames of an earlier run would mix in
     static const std::regex frame_re(kFrameFileRegex);
@@ -226,9 +230,12 @@ void encode_video(const std::string& frames_dir, AtomicFile& mp4, ByteBudget* bu
     if (left < 2) budget->refuse(2, name);  // nothing left: refused before ffmpeg starts
     limit = left - std::min<uint64_t>(left / 2, uint64_t{1} << 20);
   }
-  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate,
-                                   "-pattern_type", "glob", "-i", pattern, "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4"};
+  std::vector<std::string> args = {
+      "ffmpeg",     "-y",      "-loglevel",     "error",
+      "-framerate", rate,      "-pattern_type", "glob",
+      "-i",         pattern,   "-c:v",          "libx264",
+      "-pix_fmt",   "yuv420p", "-vf",           "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+      "-f",         "mp4"};
   if (budget) args.insert(args.end(), {"-fs", std::to_string(limit)});
   args.push_back(mp4.temp_path());
   std::vector<char*> argv;

@@ -17,18 +17,26 @@ namespace hunt::render {
 
 namespace {
 
-enum Type : int { kSolid = 0, kCircle = 1, kSegment = 2, kWedge = 3, kPolygon = 4, kGlyph = 5, kRect = 6 };
+enum Type : int {
+  kSolid = 0,
+  kCircle = 1,
+  kSegment = 2,
+  kWedge = 3,
+  kPolygon = 4,
+  kGlyph = 5,
+  kRect = 6
+};
 
 // One instanced quad: a parallelogram (origin, edge vectors ex, ey) plus the shape's
 // parameters. Colours are premultiplied.
 struct Inst {
-  float q0[4];      // origin.xy, ex.xy
-  float q1[4];      // ey.xy, type, 0
+  float q0[4];  // origin.xy, ex.xy
+  float q1[4];  // ey.xy, type, 0
   float p0[4];
   float p1[4];
   float fill[4];
   float stroke[4];
-  float misc[4];    // stroke width, polygon offset, polygon count, 0
+  float misc[4];  // stroke width, polygon offset, polygon count, 0
 };
 static_assert(sizeof(Inst) == 7 * 16);
 constexpr int kAttribs = 7;
@@ -138,7 +146,8 @@ const char* const kFragmentBody[] = {
 constexpr int kTypes = 7;
 // The instance types by the draw-list items they draw ($HUNT_RENDER_STATS): a path's cover
 // quad, circles, polyline segments, wedges, polygons, text glyphs, axis-aligned rectangles.
-constexpr const char* kTypeNames[kTypes] = {"path", "circle", "polyline", "wedge", "polygon", "text", "rect"};
+constexpr const char* kTypeNames[kTypes] = {"path",    "circle", "polyline", "wedge",
+                                            "polygon", "text",   "rect"};
 
 const char* kPathVertex = R"(#version 330 core
 layout(location = 0) in vec2 a_pos;
@@ -220,10 +229,10 @@ struct IRect {
 
 struct Op {
   enum Kind { Draw, Clip, Path } kind = Draw;
-  int first = 0, count = 0;       // Draw: instances; Path: the cover instance in `first`
-  int type = kSolid;              // Draw: the primitive type of all its instances
-  IRect clip{};                   // Clip
-  int path_first = 0;             // Path: first ring in rings_
+  int first = 0, count = 0;  // Draw: instances; Path: the cover instance in `first`
+  int type = kSolid;         // Draw: the primitive type of all its instances
+  IRect clip{};              // Clip
+  int path_first = 0;        // Path: first ring in rings_
   int path_rings = 0;
   Color color;
 };
@@ -249,7 +258,7 @@ struct GlRenderer::Impl {
 
   // Per-frame scratch (kept to avoid reallocation).
   std::vector<Inst> inst;
-  std::vector<float> poly;   // vec4 per polygon edge: vertex, outward normal
+  std::vector<float> poly;  // vec4 per polygon edge: vertex, outward normal
   std::vector<float> path_pts;
   std::vector<std::pair<int, int>> rings;  // (first vertex, count) into path_pts
   std::vector<Op> ops;
@@ -326,7 +335,8 @@ struct GlRenderer::Impl {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, stencil_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              stencil_rb);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError("GL: framebuffer " + std::to_string(w) + "x" + std::to_string(h) +
                         " incomplete");
@@ -387,7 +397,8 @@ struct GlRenderer::Impl {
       for (size_t k = 1; k < pts.size(); ++k)
         add_segment(pts[k - 1], pts[k], pl.stroke.color, pl.stroke.width);
     };
-    if (pl.stroke.dash.empty()) emit(pl.pts);
+    if (pl.stroke.dash.empty())
+      emit(pl.pts);
     else
       for (const auto& d : dash_polyline(pl.pts, pl.stroke.dash)) emit(d);
   }
@@ -396,8 +407,10 @@ struct GlRenderer::Impl {
     const auto& v = pg.pts;
     const size_t n = v.size();
     if (n == 4) {  // an axis-aligned rectangle has a cheaper shader
-      const bool a = v[0].y() == v[1].y() && v[1].x() == v[2].x() && v[2].y() == v[3].y() && v[3].x() == v[0].x();
-      const bool b = v[0].x() == v[1].x() && v[1].y() == v[2].y() && v[2].x() == v[3].x() && v[3].y() == v[0].y();
+      const bool a = v[0].y() == v[1].y() && v[1].x() == v[2].x() && v[2].y() == v[3].y() &&
+                     v[3].x() == v[0].x();
+      const bool b = v[0].x() == v[1].x() && v[1].y() == v[2].y() && v[2].x() == v[3].x() &&
+                     v[3].y() == v[0].y();
       if (a || b) {
         const double x0 = std::min(v[0].x(), v[2].x()), x1 = std::max(v[0].x(), v[2].x());
         const double y0 = std::min(v[0].y(), v[2].y()), y1 = std::max(v[0].y(), v[2].y());
@@ -509,9 +522,9 @@ struct GlRenderer::Impl {
     const double rot = t.style.rotation;
     const bool upright = std::abs(rot) < 1e-9;
     // Upright text is snapped to whole pixels so glyph bitmaps land texel for pixel.
-    const Vec2 base = upright ? Vec2(std::round(t.pos.x() + lay.x_start),
-                                     std::round(t.pos.y() + lay.baseline_dy))
-                              : t.pos;
+    const Vec2 base =
+        upright ? Vec2(std::round(t.pos.x() + lay.x_start), std::round(t.pos.y() + lay.baseline_dy))
+                : t.pos;
     const double cs = std::cos(rot), sn = std::sin(rot);
     // Local frame (x along the baseline, y down) → screen, rotated anticlockwise on screen.
     const Vec2 ex(cs, -sn), ey(sn, cs);
@@ -599,8 +612,9 @@ struct GlRenderer::Impl {
         continue;
       } else if (const auto* cp = std::get_if<ClipPush>(&item)) {
         const IRect& cur = clips.back();
-        IRect r{static_cast<int>(std::lround(cp->rect.x0)), static_cast<int>(std::lround(cp->rect.y0)),
-                static_cast<int>(std::lround(cp->rect.x1)), static_cast<int>(std::lround(cp->rect.y1))};
+        IRect r{
+            static_cast<int>(std::lround(cp->rect.x0)), static_cast<int>(std::lround(cp->rect.y0)),
+            static_cast<int>(std::lround(cp->rect.x1)), static_cast<int>(std::lround(cp->rect.y1))};
         r.x0 = std::clamp(r.x0, cur.x0, cur.x1);
         r.x1 = std::clamp(r.x1, r.x0, cur.x1);
         r.y0 = std::clamp(r.y0, cur.y0, cur.y1);
@@ -741,7 +755,8 @@ struct GlRenderer::Impl {
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
     const GLenum err = glGetError();
-    if (err != GL_NO_ERROR) throw RenderError("GL error " + std::to_string(err) + " while rendering");
+    if (err != GL_NO_ERROR)
+      throw RenderError("GL error " + std::to_string(err) + " while rendering");
   }
 
   void bare(int w, int h, int tris, Image& img) {
@@ -778,7 +793,8 @@ struct GlRenderer::Impl {
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glUseProgram(bare_prog);
-    glUniform2f(glGetUniformLocation(bare_prog, "u_size"), static_cast<float>(w), static_cast<float>(h));
+    glUniform2f(glGetUniformLocation(bare_prog, "u_size"), static_cast<float>(w),
+                static_cast<float>(h));
     glUniform4f(glGetUniformLocation(bare_prog, "u_color"), 0.2f, 0.4f, 0.8f, 1.0f);
     glBindVertexArray(bare_vao);
     glDrawArrays(GL_TRIANGLES, 0, tris * 3);

@@ -17,13 +17,20 @@ class OsMesaContext final : public GlContext {
   OsMesaContext() {
     // OSMESA_RGBA (OSMESA_RGB draws wrong or black without an error); core 3.3
     // gives 4.5 core on llvmpipe. No depth/stencil here: the backend's FBO has its own.
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,   0,
-                           OSMESA_STENCIL_BITS, 0,
-                           OSMESA_ACCUM_BITS,   0,
-                           OSMESA_PROFILE,      OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
                            0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw RenderError("OSMesa: cannot create an OpenGL 3.3 core context");

@@ -92,28 +92,58 @@ std::vector<std::vector<Vec2>> march(const std::vector<double>& xs, const std::v
       const int c = (inside(i, j) ? 1 : 0) | (inside(i + 1, j) ? 2 : 0) |
                     (inside(i + 1, j + 1) ? 4 : 0) | (inside(i, j + 1) ? 8 : 0);
       if (c == 0 || c == 15) continue;
-      const Key e[4] = {{0, i, j}, {1, i + 1, j}, {0, i, j + 1}, {1, i, j}};  // bottom right top left
+      const Key e[4] = {
+          {0, i, j}, {1, i + 1, j}, {0, i, j + 1}, {1, i, j}};  // bottom right top left
       std::vector<std::pair<int, int>> segs;
       const double centre = (val(i, j) + val(i + 1, j) + val(i + 1, j + 1) + val(i, j + 1)) / 4;
       const bool cin = std::isfinite(centre) && centre > level;
       switch (c) {
-        case 1: segs = {{3, 0}}; break;
-        case 2: segs = {{0, 1}}; break;
-        case 3: segs = {{3, 1}}; break;
-        case 4: segs = {{1, 2}}; break;
-        case 5: segs = cin ? std::vector<std::pair<int, int>>{{0, 1}, {2, 3}}
-                           : std::vector<std::pair<int, int>>{{3, 0}, {1, 2}}; break;
-        case 6: segs = {{0, 2}}; break;
-        case 7: segs = {{3, 2}}; break;
-        case 8: segs = {{2, 3}}; break;
-        case 9: segs = {{0, 2}}; break;
-        case 10: segs = cin ? std::vector<std::pair<int, int>>{{3, 0}, {1, 2}}
-                            : std::vector<std::pair<int, int>>{{0, 1}, {2, 3}}; break;
-        case 11: segs = {{1, 2}}; break;
-        case 12: segs = {{1, 3}}; break;
-        case 13: segs = {{0, 1}}; break;
-        case 14: segs = {{3, 0}}; break;
-        default: break;
+        case 1:
+          segs = {{3, 0}};
+          break;
+        case 2:
+          segs = {{0, 1}};
+          break;
+        case 3:
+          segs = {{3, 1}};
+          break;
+        case 4:
+          segs = {{1, 2}};
+          break;
+        case 5:
+          segs = cin ? std::vector<std::pair<int, int>>{{0, 1}, {2, 3}}
+                     : std::vector<std::pair<int, int>>{{3, 0}, {1, 2}};
+          break;
+        case 6:
+          segs = {{0, 2}};
+          break;
+        case 7:
+          segs = {{3, 2}};
+          break;
+        case 8:
+          segs = {{2, 3}};
+          break;
+        case 9:
+          segs = {{0, 2}};
+          break;
+        case 10:
+          segs = cin ? std::vector<std::pair<int, int>>{{3, 0}, {1, 2}}
+                     : std::vector<std::pair<int, int>>{{0, 1}, {2, 3}};
+          break;
+        case 11:
+          segs = {{1, 2}};
+          break;
+        case 12:
+          segs = {{1, 3}};
+          break;
+        case 13:
+          segs = {{0, 1}};
+          break;
+        case 14:
+          segs = {{3, 0}};
+          break;
+        default:
+          break;
       }
       for (auto [a, b] : segs) {
         for (const Key& k : {e[a], e[b]})
@@ -160,7 +190,8 @@ std::vector<std::vector<Vec2>> contour_lines(const Grid& g, double level) {
   std::vector<double> xs(g.nx), ys(g.ny);
   for (int i = 0; i < g.nx; ++i) xs[i] = g.x(i);
   for (int j = 0; j < g.ny; ++j) ys[j] = g.y(j);
-  return march(xs, ys, [&](int i, int j) { return g.at(i, j); }, level);
+  return march(
+      xs, ys, [&](int i, int j) { return g.at(i, j); }, level);
 }
 
 std::vector<std::vector<Vec2>> region_rings(const Grid& g, double level) {
@@ -174,10 +205,13 @@ std::vector<std::vector<Vec2>> region_rings(const Grid& g, double level) {
   for (int i = 0; i < g.nx; ++i) xs[i + 1] = g.x(i);
   for (int j = 0; j < g.ny; ++j) ys[j + 1] = g.y(j);
   const double out = -std::numeric_limits<double>::infinity();
-  auto rings = march(xs, ys, [&](int i, int j) {
-    if (i == 0 || j == 0 || i == g.nx + 1 || j == g.ny + 1) return out;
-    return g.at(i - 1, j - 1);
-  }, level);
+  auto rings = march(
+      xs, ys,
+      [&](int i, int j) {
+        if (i == 0 || j == 0 || i == g.nx + 1 || j == g.ny + 1) return out;
+        return g.at(i - 1, j - 1);
+      },
+      level);
   for (auto& r : rings)
     if (r.size() > 2 && (r.front() - r.back()).norm() < 1e-12) r.pop_back();
   return rings;
@@ -189,8 +223,11 @@ void draw_marker(DrawList& d, Marker m, const Vec2& p, double s, const Color& c)
   const double h = s / 2;
   const Stroke edge(c.mix(colors::black, 0.35f), 1.0);
   switch (m) {
-    case Marker::None: break;
-    case Marker::Circle: d.circle(p, h, c, edge); break;
+    case Marker::None:
+      break;
+    case Marker::Circle:
+      d.circle(p, h, c, edge);
+      break;
     case Marker::Square:
       d.polygon({p + Vec2(-h, -h), p + Vec2(h, -h), p + Vec2(h, h), p + Vec2(-h, h)}, c, edge);
       break;
@@ -198,7 +235,8 @@ void draw_marker(DrawList& d, Marker m, const Vec2& p, double s, const Color& c)
       d.polygon({p + Vec2(0, -h * 1.15), p + Vec2(h, h * 0.85), p + Vec2(-h, h * 0.85)}, c, edge);
       break;
     case Marker::Diamond:
-      d.polygon({p + Vec2(0, -h * 1.2), p + Vec2(h, 0), p + Vec2(0, h * 1.2), p + Vec2(-h, 0)}, c, edge);
+      d.polygon({p + Vec2(0, -h * 1.2), p + Vec2(h, 0), p + Vec2(0, h * 1.2), p + Vec2(-h, 0)}, c,
+                edge);
       break;
     case Marker::Cross:
       d.line(p + Vec2(-h, -h), p + Vec2(h, h), Stroke(c, 1.8));
@@ -245,8 +283,10 @@ void Plot::draw(DrawList& d, const Rect& area) const {
         extend(y0, y1, p.y());
       }
   for (const auto& r : refs) {
-    if (r.vertical) extend(x0, x1, r.value);
-    else extend(y0, y1, r.value);
+    if (r.vertical)
+      extend(x0, x1, r.value);
+    else
+      extend(y0, y1, r.value);
   }
   if (x0 > x1) x0 = 0, x1 = 1;
   if (y0 > y1) y0 = 0, y1 = 1;
@@ -382,7 +422,8 @@ void Plot::draw(DrawList& d, const Rect& area) const {
     }
     if (s.marker != Marker::None)
       for (const auto& p : s.points)
-        if (std::isfinite(p.x()) && std::isfinite(p.y())) draw_marker(d, s.marker, px(p), s.marker_size, s.color);
+        if (std::isfinite(p.x()) && std::isfinite(p.y()))
+          draw_marker(d, s.marker, px(p), s.marker_size, s.color);
   }
   const std::function<Vec2(const Vec2&)> to_px = px;
   for (const auto& e : extras) e(d, to_px);
@@ -462,7 +503,8 @@ void Plot::draw(DrawList& d, const Rect& area) const {
   const bool r = legend == LegendPos::TopRight || legend == LegendPos::BottomRight;
   const bool t = legend == LegendPos::TopRight || legend == LegendPos::TopLeft;
   const double bx = r ? ax.x1 - 8 - bw : ax.x0 + 8, by = t ? ax.y0 + 8 : ax.y1 - 8 - bh;
-  d.rect({std::floor(bx) + 0.5, std::floor(by) + 0.5, std::floor(bx + bw) + 0.5, std::floor(by + bh) + 0.5},
+  d.rect({std::floor(bx) + 0.5, std::floor(by) + 0.5, std::floor(bx + bw) + 0.5,
+          std::floor(by + bh) + 0.5},
          colors::white.with_alpha(0.92f), Stroke(Color::rgb(0xbbbbbb), 1.0));
   for (size_t k = 0; k < entries.size(); ++k) {
     const Entry& e = entries[k];
@@ -471,7 +513,8 @@ void Plot::draw(DrawList& d, const Rect& area) const {
     if (e.kind == 0) {
       const Series& s = series[e.i];
       if (s.width > 0) d.line({sx0, y}, {sx1, y}, Stroke(s.color, s.width, s.dash));
-      if (s.marker != Marker::None) draw_marker(d, s.marker, {(sx0 + sx1) / 2, y}, s.marker_size, s.color);
+      if (s.marker != Marker::None)
+        draw_marker(d, s.marker, {(sx0 + sx1) / 2, y}, s.marker_size, s.color);
     } else if (e.kind == 1) {
       d.rect({sx0, y - fs * 0.45, sx1, y + fs * 0.45}, regions[e.i].color,
              Stroke(regions[e.i].color.mix(colors::black, 0.25f), 1.0));

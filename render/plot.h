@@ -29,18 +29,18 @@ std::string tick_label(double v, double step);
 enum class Marker { None, Circle, Square, Triangle, Diamond, Cross, Plus };
 
 struct Series {
-  std::string label;               // legend text ("" = not in the legend)
-  std::vector<Vec2> points;        // data coordinates; a NaN coordinate breaks the line
+  std::string label;         // legend text ("" = not in the legend)
+  std::vector<Vec2> points;  // data coordinates; a NaN coordinate breaks the line
   Color color = Color::rgb(0x1f77b4);
-  double width = 1.6;              // px; 0 = markers only
-  std::vector<double> dash;        // px
+  double width = 1.6;        // px; 0 = markers only
+  std::vector<double> dash;  // px
   Marker marker = Marker::None;
-  double marker_size = 7.0;        // px
-  bool step = false;               // post-step: horizontal to the next x, then vertical
+  double marker_size = 7.0;  // px
+  bool step = false;         // post-step: horizontal to the next x, then vertical
 };
 
 struct RefLine {
-  bool vertical = false;           // x = value, else y = value
+  bool vertical = false;  // x = value, else y = value
   double value = 0;
   std::string label;
   Stroke stroke{Color::rgb(0x555555), 1.2, {6, 4}};
@@ -50,7 +50,7 @@ struct Region {
   std::vector<std::vector<Vec2>> rings;  // data coordinates; even-odd
   Color color = Color::rgb(0xdbe8f5);
   std::string label;
-  bool outline = true;             // an anti-aliased edge in the fill colour (GL fills are not)
+  bool outline = true;  // an anti-aliased edge in the fill colour (GL fills are not)
 };
 
 struct Contour {
@@ -60,7 +60,7 @@ struct Contour {
 };
 
 struct PlotText {
-  Vec2 at;                         // data coordinates
+  Vec2 at;  // data coordinates
   std::string text;
   TextStyle style;
 };
@@ -92,7 +92,7 @@ class Plot {
   std::optional<std::pair<double, double>> xlim, ylim;  // default: data range, padded
   // Explicit ticks (value, label) instead of the 1-2-5 ones.
   std::optional<std::vector<std::pair<double, std::string>>> xticks, yticks;
-  bool equal_aspect = false;       // one unit is as long on both axes
+  bool equal_aspect = false;  // one unit is as long on both axes
   bool grid = true;
   LegendPos legend = LegendPos::TopRight;
   double font_size = 13;

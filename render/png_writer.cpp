@@ -39,7 +39,8 @@ void png_warning_fn(png_structp, png_const_charp) {}
 // between setjmp and png_error. Returns false with `err` filled on failure.
 bool encode_c(const Image& img, const PngOptions& opt, const png_bytep* rows,
               std::vector<uint8_t>* out, char* err) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, err, png_error_fn, png_warning_fn);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, err, png_error_fn, png_warning_fn);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   if (!info) {
@@ -67,7 +68,8 @@ bool encode_c(const Image& img, const PngOptions& opt, const png_bytep* rows,
 }
 
 bool decode_c(std::FILE* f, Image* img, std::vector<png_bytep>* rows, char* err) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, err, png_error_fn, png_warning_fn);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, err, png_error_fn, png_warning_fn);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   if (!info) {
@@ -93,7 +95,8 @@ bool decode_c(std::FILE* f, Image* img, std::vector<png_bytep>* rows, char* err)
   img->bottom_up = false;
   img->resize(static_cast<int>(w), static_cast<int>(h));
   rows->resize(h);
-  for (png_uint_32 y = 0; y < h; ++y) (*rows)[y] = img->rgba.data() + static_cast<size_t>(y) * w * 4;
+  for (png_uint_32 y = 0; y < h; ++y)
+    (*rows)[y] = img->rgba.data() + static_cast<size_t>(y) * w * 4;
   png_read_image(png, rows->data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
@@ -111,7 +114,8 @@ std::vector<uint8_t> encode_png(const Image& img, const PngOptions& opt) {
   std::vector<uint8_t> out;
   out.reserve(static_cast<size_t>(img.width) * img.height / 8 + 1024);
   char err[256] = "out of memory";
-  if (!encode_c(img, opt, rows.data(), &out, err)) throw std::runtime_error(std::string("PNG: ") + err);
+  if (!encode_c(img, opt, rows.data(), &out, err))
+    throw std::runtime_error(std::string("PNG: ") + err);
   return out;
 }
 
@@ -120,7 +124,8 @@ void write_file_replace(const std::string& path, const void* data, size_t size) 
   // O_EXCL, so a name planted in advance, or a symlink to another file, is never written.
   std::string templ = temp_template(path, "tmp");
   const int fd = ::mkostemp(templ.data(), O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error("cannot create a file beside " + path + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error("cannot create a file beside " + path + ": " + std::strerror(errno));
   const std::string tmp = templ;
   ::fchmod(fd, 0666 & ~process_umask());  // mkostemp made it 0600; give it the mode creat() would
   const char* bytes = static_cast<const char*>(data);
@@ -135,7 +140,8 @@ void write_file_replace(const std::string& path, const void* data, size_t size) 
   const bool closed = ::close(fd) == 0;
   if (done != size || !closed) {
     ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(done != size ? write_errno : errno));
+    throw std::runtime_error("cannot write " + tmp + ": " +
+                             std::strerror(done != size ? write_errno : errno));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int e = errno;

@@ -1,6 +1,7 @@
-// PNG with libpng: zlib level 1–3 and PNG_FILTER_NONE by default (measured on this project's frames: ~5× faster than
-// libpng's defaults at a similar size), written atomically (a temporary file beside the
-// target, then rename: an interrupted run never leaves a truncated PNG under the final name).
+// PNG with libpng: zlib level 1–3 and PNG_FILTER_NONE by default (measured on this project's
+// frames: ~5× faster than libpng's defaults at a similar size), written atomically (a temporary
+// file beside the target, then rename: an interrupted run never leaves a truncated PNG under the
+// final name).
 #pragma once
 
 #include <cstdint>
@@ -12,10 +13,10 @@
 namespace hunt::render {
 
 struct PngOptions {
-  int level = 3;       // zlib level
-  bool filter = false; // false: PNG_FILTER_NONE; true: libpng's adaptive filters
-  bool alpha = false;  // false: write RGB (the picture is opaque), dropping A
-  int strategy = 0;    // zlib strategy: 0 Z_DEFAULT_STRATEGY, 1 Z_FILTERED, 2 Z_HUFFMAN_ONLY, 3 Z_RLE
+  int level = 3;        // zlib level
+  bool filter = false;  // false: PNG_FILTER_NONE; true: libpng's adaptive filters
+  bool alpha = false;   // false: write RGB (the picture is opaque), dropping A
+  int strategy = 0;  // zlib strategy: 0 Z_DEFAULT_STRATEGY, 1 Z_FILTERED, 2 Z_HUFFMAN_ONLY, 3 Z_RLE
 };
 
 // Encodes to memory. Throws std::runtime_error.

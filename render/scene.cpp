@@ -16,7 +16,8 @@ const Color kObstacleColor = Color::rgb(0x8d99a6);
 
 namespace {
 
-const char* const kOverlayNames[] = {"sensors", "ideal", "circles", "leader", "fan", "trails", "rod"};
+const char* const kOverlayNames[] = {"sensors", "ideal",  "circles", "leader",
+                                     "fan",     "trails", "rod"};
 
 bool* overlay_field(Overlays& o, const std::string& n) {
   if (n == "sensors") return &o.sensors;
@@ -34,8 +35,8 @@ struct Named {
   uint32_t rgb;
 };
 const Named kStatePalette[] = {
-    {"search", 0x1f77b4}, {"pursue", 0xff7f0e}, {"surround", 0x2ca02c}, {"catch", 0x9467bd},
-    {"predict", 0x8c564b}, {"idle", 0x17becf}, {"start", 0x7f9fbf},
+    {"search", 0x1f77b4},  {"pursue", 0xff7f0e}, {"surround", 0x2ca02c}, {"catch", 0x9467bd},
+    {"predict", 0x8c564b}, {"idle", 0x17becf},   {"start", 0x7f9fbf},
 };
 const uint32_t kExtraPalette[] = {0xe377c2, 0xbcbd22, 0x393b79, 0x637939, 0x8c6d31,
                                   0x7b4173, 0x3182bd, 0x31a354, 0x756bb1, 0xe6550d};
@@ -205,7 +206,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
 
   // ---- world area ----
   d.mark("static");  // what depends on the view only: frame, grid, walls, obstacles
-  d.rect({std::floor(vp.x0) + 0.5, std::floor(vp.y0) + 0.5, std::floor(vp.x1) + 0.5, std::floor(vp.y1) + 0.5},
+  d.rect({std::floor(vp.x0) + 0.5, std::floor(vp.y0) + 0.5, std::floor(vp.x1) + 0.5,
+          std::floor(vp.y1) + 0.5},
          std::nullopt, Stroke(Color::rgb(0xd0d0d0), 1.0));
   d.push_clip(vp);
   if (opt.grid) {
@@ -328,7 +330,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     }
   }
   if (ov.rod) {
-    const SceneAgent* ev = !frame.agents.empty() && frame.agents.back().evader ? &frame.agents.back() : nullptr;
+    const SceneAgent* ev =
+        !frame.agents.empty() && frame.agents.back().evader ? &frame.agents.back() : nullptr;
     for (const auto& a : frame.agents) {
       if (a.evader || a.kinematics != Kinematics::Differential) continue;
       d.mark("rod", static_cast<int>(&a - frame.agents.data()));
@@ -347,7 +350,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
         Vec2 nrm = q - p;
         nrm = nrm.norm() > 1e-9 ? Vec2(Vec2(-nrm.y(), nrm.x()) / nrm.norm()) : Vec2(0, -1);
         if (nrm.y() > 0) nrm = -nrm;
-        d.text((p + q) / 2 + nrm * (14 * k), "L = " + fmt("%.3f", (ev->pose.p - a.pose.p).norm()), ts);
+        d.text((p + q) / 2 + nrm * (14 * k), "L = " + fmt("%.3f", (ev->pose.p - a.pose.p).norm()),
+               ts);
       }
       const Vec2 h(std::cos(a.pose.heading), -std::sin(a.pose.heading));
       const Vec2 n(-h.y(), h.x());
@@ -355,7 +359,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
         const double bp = view.len(a.b), wl = std::max(4.0, view.len(0.3 * a.b));
         d.line(p - n * bp, p + n * bp, Stroke(Color::rgb(0x333333), 2 * k));
         for (double s : {-1.0, 1.0})
-          d.line(p + n * (s * bp) - h * wl, p + n * (s * bp) + h * wl, Stroke(Color::rgb(0x111111), 4 * k));
+          d.line(p + n * (s * bp) - h * wl, p + n * (s * bp) + h * wl,
+                 Stroke(Color::rgb(0x111111), 4 * k));
       }
       d.arrow(p, p + h * std::max(36 * k, view.len(0.6 * std::max(a.b, a.radius * 3))),
               Stroke(rc, 2 * k), 9 * k, 7 * k);
@@ -372,8 +377,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     d.circle(c, r, fill, Stroke(edge, std::max(1.0, 1.2 * k)));
     const Vec2 u(std::cos(a.pose.heading), -std::sin(a.pose.heading));
     if (!a.failed)
-      d.line(c + u * (0.4 * r), c + u * (r + 3 * k), Stroke(a.evader ? Color::rgb(0x7a0000) : ink,
-                                                         std::max(1.2, 0.22 * r)));
+      d.line(c + u * (0.4 * r), c + u * (r + 3 * k),
+             Stroke(a.evader ? Color::rgb(0x7a0000) : ink, std::max(1.2, 0.22 * r)));
     if (!a.evader) {
       TextStyle ts;
       ts.size = 11 * k;
@@ -403,7 +408,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     ts.bold = false;
     ts.size = 13 * k;
     ts.anchor = Anchor::Right;
-    std::string right = "step " + std::to_string(frame.step) + "   t = " + fmt("%.6g", frame.time) + " s";
+    std::string right =
+        "step " + std::to_string(frame.step) + "   t = " + fmt("%.6g", frame.time) + " s";
     if (frame.outcome) right += "   " + std::string(to_string(*frame.outcome));
     d.text({opt.width - 8 * k, y}, right, ts);
   }
@@ -423,15 +429,18 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
       return false;
     };
     for (const auto& a : frame.agents)
-      if (!a.evader && !a.failed && !have(a.state)) entries.push_back({state_color(a.state), ink, a.state});
+      if (!a.evader && !a.failed && !have(a.state))
+        entries.push_back({state_color(a.state), ink, a.state});
     bool any_failed = false;
     for (const auto& a : frame.agents) any_failed = any_failed || (!a.evader && a.failed);
     if (any_failed) entries.push_back({kFailedColor, Color::rgb(0x8a8a8a), "failed"});
     if (!frame.agents.empty() && frame.agents.back().evader) {
       const auto& e = frame.agents.back();
-      entries.push_back({kEvaderColor, Color::rgb(0x7a0000), "evader" + (e.state.empty() ? "" : " (" + e.state + ")")});
+      entries.push_back({kEvaderColor, Color::rgb(0x7a0000),
+                         "evader" + (e.state.empty() ? "" : " (" + e.state + ")")});
     }
-    if (ov.leader && frame.leader > 0) entries.push_back({colors::transparent, Color::rgb(0xe6a800), "leader", true});
+    if (ov.leader && frame.leader > 0)
+      entries.push_back({colors::transparent, Color::rgb(0xe6a800), "leader", true});
     TextStyle ts;
     ts.size = 12 * k;
     ts.valign = VAlign::Middle;
@@ -441,8 +450,10 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     double x = 10 * k;
     for (const auto& e : entries) {
       const double r = 5.5 * k;
-      if (e.ring) d.stroke_circle({x + r, y}, r, Stroke(e.edge, 2.2 * k));
-      else d.circle({x + r, y}, r, e.fill, Stroke(e.edge, 1.0 * k));
+      if (e.ring)
+        d.stroke_circle({x + r, y}, r, Stroke(e.edge, 2.2 * k));
+      else
+        d.circle({x + r, y}, r, e.fill, Stroke(e.edge, 1.0 * k));
       x += 2 * r + 5 * k;
       d.text({x, y}, e.text, ts);
       x += default_font().measure(e.text, ts) + 16 * k;

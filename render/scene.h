@@ -65,8 +65,8 @@ struct SceneOptions {
   bool header = true;
   bool legend = true;
   bool grid = true;
-  std::string title;             // default: the world's name
-  std::optional<Bounds> view;    // world rectangle to show (default: see scene_view)
+  std::string title;           // default: the world's name
+  std::optional<Bounds> view;  // world rectangle to show (default: see scene_view)
 };
 
 // The world-to-pixel mapping a scene uses. Default world rectangle: the bounds (plus a

@@ -76,11 +76,20 @@ std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -122,8 +131,8 @@ std::string wedge_path(const WedgeItem& w) {
 std::string svg_element(const Item& item, const std::string& attrs) {
   std::string o;
   if (const auto* c = std::get_if<CircleItem>(&item)) {
-    o += "<circle" + attrs + " cx=\"" + svg_num(c->c.x()) + "\" cy=\"" + svg_num(c->c.y()) + "\" r=\"" +
-         svg_num(c->r) + "\"";
+    o += "<circle" + attrs + " cx=\"" + svg_num(c->c.x()) + "\" cy=\"" + svg_num(c->c.y()) +
+         "\" r=\"" + svg_num(c->r) + "\"";
     paint(o, "fill", c->fill);
     stroke_attrs(o, c->stroke, c->stroke_width);
     o += "/>\n";
@@ -165,8 +174,8 @@ std::string svg_element(const Item& item, const std::string& attrs) {
     if (s.bold) o += " font-weight=\"bold\"";
     paint(o, "fill", s.color);
     if (std::abs(s.rotation) > 1e-9)
-      o += " transform=\"rotate(" + svg_num(-rad2deg(s.rotation)) + " " + svg_num(t->pos.x()) + " " +
-           svg_num(t->pos.y()) + ")\"";
+      o += " transform=\"rotate(" + svg_num(-rad2deg(s.rotation)) + " " + svg_num(t->pos.x()) +
+           " " + svg_num(t->pos.y()) + ")\"";
     o += ">";
     const auto runs = parse_markup(t->text, s.markup);
     if (runs.size() == 1 && runs[0].scale == 1.0 && runs[0].shift == 0.0) {
@@ -198,7 +207,8 @@ std::string svg_element(const Item& item, const std::string& attrs) {
 }
 
 std::string svg_clip_def(const Rect& r, const std::string& id) {
-  const double x0 = std::round(r.x0), y0 = std::round(r.y0), x1 = std::round(r.x1), y1 = std::round(r.y1);
+  const double x0 = std::round(r.x0), y0 = std::round(r.y0), x1 = std::round(r.x1),
+               y1 = std::round(r.y1);
   return "<clipPath id=\"" + id + "\"><rect x=\"" + svg_num(x0) + "\" y=\"" + svg_num(y0) +
          "\" width=\"" + svg_num(std::max(0.0, x1 - x0)) + "\" height=\"" +
          svg_num(std::max(0.0, y1 - y0)) + "\"/></clipPath>\n";

@@ -162,9 +162,10 @@ Font::Font(const std::string& dir) : impl_(std::make_unique<Impl>()) {
         break;
       }
       // A bad input, not an internal failure (exit 2): the place to look and what to set.
-      throw InputError(path, 0, 0, "", "cannot load the font: set $HUNT_FONT_DIR to a directory holding " +
-                                           std::string(files[0]) + " (the build's default " + HUNT_FONT_DIR +
-                                           " comes with Debian's fonts-dejavu-core)");
+      throw InputError(path, 0, 0, "",
+                       "cannot load the font: set $HUNT_FONT_DIR to a directory holding " +
+                           std::string(files[0]) + " (the build's default " + HUNT_FONT_DIR +
+                           " comes with Debian's fonts-dejavu-core)");
     }
   }
   FT_Face f0 = impl_->face[0];
@@ -181,10 +182,14 @@ bool Font::has_glyph(char32_t c) const { return FT_Get_Char_Index(impl_->face[0]
 
 double Font::valign_offset(VAlign v, double size) const {
   switch (v) {
-    case VAlign::Baseline: return 0.0;
-    case VAlign::Top: return cap_height_ * size;
-    case VAlign::Middle: return cap_height_ * size / 2;
-    case VAlign::Bottom: return -descender_ * size;
+    case VAlign::Baseline:
+      return 0.0;
+    case VAlign::Top:
+      return cap_height_ * size;
+    case VAlign::Middle:
+      return cap_height_ * size / 2;
+    case VAlign::Bottom:
+      return -descender_ * size;
   }
   return 0.0;
 }
@@ -262,8 +267,9 @@ TextLayout Font::layout(const std::string& utf8, const TextStyle& style) {
     }
   }
   out.width = pen;
-  out.x_start = style.anchor == Anchor::Left ? 0.0
-                : style.anchor == Anchor::Center ? -pen / 2 : -pen;
+  out.x_start = style.anchor == Anchor::Left     ? 0.0
+                : style.anchor == Anchor::Center ? -pen / 2
+                                                 : -pen;
   out.baseline_dy = valign_offset(style.valign, style.size);
   return out;
 }

@@ -28,8 +28,8 @@ namespace hunt::render {
 struct TextRun {
   std::u32string text;
   std::string utf8;
-  double scale = 1.0;     // of the style's size
-  double shift = 0.0;     // baseline shift in em, positive = down (subscript)
+  double scale = 1.0;  // of the style's size
+  double shift = 0.0;  // baseline shift in em, positive = down (subscript)
 };
 
 // Splits text into runs (markup applied, or one run when markup is off).
@@ -39,23 +39,23 @@ std::u32string utf8_decode(const std::string& s);  // invalid bytes become U+FFF
 // A glyph placed by layout, in the text's own frame: x along the baseline from the anchor
 // point, y down, before rotation. Atlas rectangle in texels.
 struct PlacedGlyph {
-  double x = 0, y = 0;        // top-left of the bitmap
-  int w = 0, h = 0;           // bitmap size (0 for spaces)
-  int u = 0, v = 0;           // atlas position
+  double x = 0, y = 0;  // top-left of the bitmap
+  int w = 0, h = 0;     // bitmap size (0 for spaces)
+  int u = 0, v = 0;     // atlas position
 };
 
 struct TextLayout {
   std::vector<PlacedGlyph> glyphs;
-  double width = 0;           // advance width of the whole text, px
-  double baseline_dy = 0;     // the baseline's offset from the anchor point (valign), px
-  double x_start = 0;         // where the text starts relative to the anchor point (anchor), px
+  double width = 0;        // advance width of the whole text, px
+  double baseline_dy = 0;  // the baseline's offset from the anchor point (valign), px
+  double x_start = 0;      // where the text starts relative to the anchor point (anchor), px
 };
 
 // Glyph atlas: 8-bit coverage, rows of `width` bytes; grows in height when full.
 struct GlyphAtlas {
   int width = 1024, height = 1024;
   std::vector<uint8_t> pixels;
-  uint64_t generation = 0;    // bumped whenever pixels change
+  uint64_t generation = 0;  // bumped whenever pixels change
 };
 
 class Font {

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every test (GoogleTest through ctest).
+# Installs what is missing (the build's packages and the test rig: scripts/setup.sh --test), builds,
+# checks the C++ style, and runs every test (GoogleTest and pytest through ctest).
 # --sanitize also builds and runs the suite with AddressSanitizer + UBSan (debug preset).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/setup.sh
-./scripts/build.sh release
+./scripts/setup.sh --test
+./scripts/format.sh --check
+./scripts/build.sh release -DHUNT_BUILD_TESTS=ON -DHUNT_BUILD_BENCH=ON -DHUNT_BUILD_PYTHON=ON
 ctest --preset release
 # The library as an outside project uses it: cmake --install into a temporary prefix, then
 # examples/custom_strategy configured with only CMAKE_PREFIX_PATH, built and run.

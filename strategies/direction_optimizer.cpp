@@ -29,8 +29,9 @@ bool restricted_set(double rho_a, double rho_t, int t, double d_safe, double zet
   // Case 2: V < −1, even the farthest direction is too close.
   if (rho_a + rho_t < d_safe) return true;
   // Case 3: here ρ_a, ρ_t > 0 and V ∈ [−1, 1); clamp only against rounding.
-  const double V = (rho_a * rho_a + rho_t * rho_t - d_safe * d_safe) / (2.0 * rho_a * rho_t);  // eq. 4
-  const double alpha = std::acos(std::clamp(V, -1.0, 1.0));                                   // eq. 5
+  const double V =
+      (rho_a * rho_a + rho_t * rho_t - d_safe * d_safe) / (2.0 * rho_a * rho_t);  // eq. 4
+  const double alpha = std::acos(std::clamp(V, -1.0, 1.0));                       // eq. 5
   // The allowed arc [θ_hi + α, θ_lo − α + 2π] has length 16π/9 − 2α.
   if (alpha > 8.0 * kPi / 9.0) return true;
   const double shift = 2.0 * kPi * t / 9.0;
@@ -75,7 +76,8 @@ double wrap_angle(double a) { return -wrap_pi(-a); }
 std::vector<Interval> sector_feasible_set(double rho_a, double rho_t, int t, double d_safe,
                                           double zeta_rmax) {
   std::vector<Interval> out;
-  if (!restricted_set(rho_a, rho_t, t, d_safe, zeta_rmax, out)) out.push_back({-zeta_rmax, zeta_rmax});
+  if (!restricted_set(rho_a, rho_t, t, d_safe, zeta_rmax, out))
+    out.push_back({-zeta_rmax, zeta_rmax});
   return out;
 }
 
@@ -114,7 +116,9 @@ std::vector<Interval> feasible_rotations(const SectorScan& scan, double rho_a, d
   return std::vector<Interval>(omega.begin(), omega.end());
 }
 
-double nearest_rotation(const std::vector<Interval>& omega, double theta) { return nearest_in(omega, theta); }
+double nearest_rotation(const std::vector<Interval>& omega, double theta) {
+  return nearest_in(omega, theta);
+}
 double nearest_rotation(const IntervalSet& omega, double theta) { return nearest_in(omega, theta); }
 
 double step_toward(double rho_r, double v_max) { return std::max(0.0, std::min(v_max, rho_r)); }
@@ -123,7 +127,7 @@ Motion optimize_direction(const SectorScan& scan, double rho_r, double theta_r, 
                           double d_safe, double zeta_rmax) {
   IntervalSet omega;
   feasible_rotations(scan, rho_a, d_safe, zeta_rmax, omega);
-  if (omega.empty()) return Motion{-zeta_rmax, 0.0, false};  // eq. 8: turn right, stay
+  if (omega.empty()) return Motion{-zeta_rmax, 0.0, false};    // eq. 8: turn right, stay
   const double aim = rho_r > 0.0 ? wrap_angle(theta_r) : 0.0;  // A10b
   return Motion{nearest_rotation(omega, aim), rho_a, true};    // eq. 8
 }

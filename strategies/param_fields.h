@@ -42,7 +42,8 @@ ParamField<P> field(int P::*m, ParamInfo info) {
 template <class P>
 ParamField<P> field(bool P::*m, ParamInfo info) {
   info.default_value = P{}.*m ? 1.0 : 0.0;
-  return {std::move(info), [m](P& p, double v) { p.*m = v != 0.0; }, [m](const P& p) { return p.*m ? 1.0 : 0.0; }};
+  return {std::move(info), [m](P& p, double v) { p.*m = v != 0.0; },
+          [m](const P& p) { return p.*m ? 1.0 : 0.0; }};
 }
 
 template <class P>

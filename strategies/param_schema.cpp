@@ -33,7 +33,8 @@ ParamInfo boolean(std::string name, bool def, std::string help) {
   return p;
 }
 
-ParamInfo number(std::string name, double lo, bool lo_open, double hi, bool hi_open, std::string help) {
+ParamInfo number(std::string name, double lo, bool lo_open, double hi, bool hi_open,
+                 std::string help) {
   return number(std::move(name), 0.0, lo, lo_open, hi, hi_open, std::move(help));
 }
 
@@ -41,7 +42,9 @@ ParamInfo integer(std::string name, double lo, double hi, std::string help) {
   return integer(std::move(name), 0.0, lo, hi, std::move(help));
 }
 
-ParamInfo boolean(std::string name, std::string help) { return boolean(std::move(name), false, std::move(help)); }
+ParamInfo boolean(std::string name, std::string help) {
+  return boolean(std::move(name), false, std::move(help));
+}
 
 ParamInfo tau_deg() {
   return number("tau_deg", kDefaultTauDeg, 0.0, false, 180.0, false,

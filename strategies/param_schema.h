@@ -16,7 +16,8 @@ ParamInfo integer(std::string name, double def, double lo, double hi, std::strin
 ParamInfo boolean(std::string name, bool def, std::string help);
 // The same without a default, for a parameter table entry (strategies/param_fields.h), whose
 // default is its struct member's initializer.
-ParamInfo number(std::string name, double lo, bool lo_open, double hi, bool hi_open, std::string help);
+ParamInfo number(std::string name, double lo, bool lo_open, double hi, bool hi_open,
+                 std::string help);
 ParamInfo integer(std::string name, double lo, double hi, std::string help);
 ParamInfo boolean(std::string name, std::string help);
 

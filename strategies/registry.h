@@ -30,10 +30,12 @@ struct StrategyFamily {
   std::vector<EvaderEntry> evaders;
 };
 
-StrategyFamily engine_family();  // strategies/engine_family.cpp: greedy; safety-motion, random, static
-StrategyFamily bcsla_family();   // strategies/bcsla/family.cpp: bcsla (bcsla, bcslf, dsla, dslf)
-StrategyFamily lilcs_family();   // strategies/lilcs/family.cpp: lilcs
-StrategyFamily ddr_family();     // strategies/ddr/family.cpp: ddr (ddr-bounded; ddr-optimal, ddr-adversary)
+StrategyFamily
+engine_family();  // strategies/engine_family.cpp: greedy; safety-motion, random, static
+StrategyFamily bcsla_family();  // strategies/bcsla/family.cpp: bcsla (bcsla, bcslf, dsla, dslf)
+StrategyFamily lilcs_family();  // strategies/lilcs/family.cpp: lilcs
+StrategyFamily
+ddr_family();  // strategies/ddr/family.cpp: ddr (ddr-bounded; ddr-optimal, ddr-adversary)
 
 // The built-in families, then the one registered at run time.
 const std::vector<StrategyFamily>& strategy_families();

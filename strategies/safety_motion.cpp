@@ -22,7 +22,8 @@ double param_or(const Params& p, const char* key, double fallback) {
 std::vector<double> world_directions(const std::vector<bool>& feasible, int Q, double heading) {
   std::vector<double> out;
   for (int q = 0; q < Q; ++q)
-    if (feasible[static_cast<std::size_t>(q)]) out.push_back(wrap_pi(heading + candidate_direction(q, Q)));
+    if (feasible[static_cast<std::size_t>(q)])
+      out.push_back(wrap_pi(heading + candidate_direction(q, Q)));
   return out;
 }
 
@@ -30,8 +31,8 @@ EvaderDecision to_decision(const EvaderStep& step, const EvaderView& view, const
   EvaderDecision d;
   d.command = Command::turn_and_step(step.motion.beta, step.motion.step, step.motion.feasible);
   d.state = step.state;
-  d.directions = world_directions(feasible_directions(view.scan, view.max_step, p.L_safe, p.Q),
-                                  p.Q, view.pose.heading);
+  d.directions = world_directions(feasible_directions(view.scan, view.max_step, p.L_safe, p.Q), p.Q,
+                                  view.pose.heading);
   return d;
 }
 
@@ -78,7 +79,8 @@ bool direction_feasible(const SectorScan& scan, double V_e, double L_safe, doubl
 std::vector<bool> feasible_directions(const SectorScan& scan, double V_e, double L_safe, int Q) {
   std::vector<bool> out(static_cast<std::size_t>(std::max(Q, 0)));
   for (int q = 0; q < Q; ++q)
-    out[static_cast<std::size_t>(q)] = direction_feasible(scan, V_e, L_safe, candidate_direction(q, Q));
+    out[static_cast<std::size_t>(q)] =
+        direction_feasible(scan, V_e, L_safe, candidate_direction(q, Q));
   return out;
 }
 

@@ -75,7 +75,9 @@ class SafetyMotionEvader final : public EvaderStrategy {
   explicit SafetyMotionEvader(const Params& params) : p_(SafetyParams::from(params)) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
-  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<SafetyMotionEvader>(*this); }
+  std::unique_ptr<EvaderStrategy> clone() const override {
+    return std::make_unique<SafetyMotionEvader>(*this);
+  }
 
  private:
   SafetyParams p_;
@@ -86,7 +88,9 @@ class RandomEvader final : public EvaderStrategy {
   explicit RandomEvader(const Params& params) : p_(SafetyParams::from(params)) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
-  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<RandomEvader>(*this); }
+  std::unique_ptr<EvaderStrategy> clone() const override {
+    return std::make_unique<RandomEvader>(*this);
+  }
 
  private:
   SafetyParams p_;
@@ -97,7 +101,9 @@ class StaticEvader final : public EvaderStrategy {
   explicit StaticEvader(const Params& params) : p_(SafetyParams::from(params)) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
-  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<StaticEvader>(*this); }
+  std::unique_ptr<EvaderStrategy> clone() const override {
+    return std::make_unique<StaticEvader>(*this);
+  }
 
  private:
   SafetyParams p_;

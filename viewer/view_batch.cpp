@@ -98,7 +98,7 @@ std::string plain(const std::string& s) {
 
 struct Point {
   int index = 0;
-  std::vector<std::string> keys;  // values of the grid keys
+  std::vector<std::string> keys;   // values of the grid keys
   std::vector<std::string> cells;  // the whole aggregate row
 };
 
@@ -117,17 +117,18 @@ struct KeyPlot {
   std::string note;
 };
 
-KeyPlot key_plot(const std::vector<std::string>& keys, size_t k, const std::vector<Point>& points, int col,
-                 const std::string& ylabel, int lo_col, int hi_col, bool rate) {
+KeyPlot key_plot(const std::vector<std::string>& keys, size_t k, const std::vector<Point>& points,
+                 int col, const std::string& ylabel, int lo_col, int hi_col, bool rate) {
   KeyPlot out;
   std::string* note = &out.note;  // set when not every combination is drawn
-  std::vector<std::string> xs;  // the key's values in grid order
+  std::vector<std::string> xs;    // the key's values in grid order
   for (const auto& p : points)
     if (std::find(xs.begin(), xs.end(), p.keys[k]) == xs.end()) xs.push_back(p.keys[k]);
   bool numeric = true;
   for (const auto& x : xs) numeric = numeric && number(x).has_value();
   auto xpos = [&](const std::string& v) {
-    return numeric ? *number(v) : static_cast<double>(std::find(xs.begin(), xs.end(), v) - xs.begin());
+    return numeric ? *number(v)
+                   : static_cast<double>(std::find(xs.begin(), xs.end(), v) - xs.begin());
   };
   std::vector<std::string> groups;
   std::map<std::string, std::vector<const Point*>> by_group;
@@ -166,13 +167,15 @@ KeyPlot key_plot(const std::vector<std::string>& keys, size_t k, const std::vect
     s.label = plain(groups[g]);
     s.color = render::series_color(static_cast<int>(g));
     if (groups.size() > 1)
-      out.legend += "<span class=\"lg\"><span class=\"chip\" style=\"background:" + hex_of(s.color) + "\"></span>" +
-                    html_escape(groups[g]) + "</span>";
+      out.legend +=
+          "<span class=\"lg\"><span class=\"chip\" style=\"background:" + hex_of(s.color) +
+          "\"></span>" + html_escape(groups[g]) + "</span>";
     s.marker = render::Marker::Circle;
     s.marker_size = 6;
     s.width = 1.5;
     for (const Point* p : by_group[groups[g]]) {
-      const auto y = col >= 0 && col < static_cast<int>(p->cells.size()) ? number(p->cells[col]) : std::nullopt;
+      const auto y = col >= 0 && col < static_cast<int>(p->cells.size()) ? number(p->cells[col])
+                                                                         : std::nullopt;
       const double x = xpos(p->keys[k]);
       s.points.emplace_back(x, y ? *y : std::nan(""));
       any = any || y.has_value();
@@ -234,22 +237,27 @@ std::vector<BatchEpisode> batch_episodes(const fs::path& dir) {
     }
     out.push_back(std::move(ep));
   }
-  std::sort(out.begin(), out.end(),
-            [](const BatchEpisode& a, const BatchEpisode& b) { return std::tie(a.point, a.seed) < std::tie(b.point, b.seed); });
+  std::sort(out.begin(), out.end(), [](const BatchEpisode& a, const BatchEpisode& b) {
+    return std::tie(a.point, a.seed) < std::tie(b.point, b.seed);
+  });
   return out;
 }
 
 std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
   if (!fs::is_regular_file(dir / "aggregate.csv"))
-    throw UsageError(dir.string() + ": results.csv but no aggregate.csv (`hunt stats " + dir.string() +
-                     "` writes it from results.csv)");
+    throw UsageError(dir.string() + ": results.csv but no aggregate.csv (`hunt stats " +
+                     dir.string() + "` writes it from results.csv)");
   const auto agg = read_csv_file(dir / "aggregate.csv");
   if (agg.empty()) throw UsageError((dir / "aggregate.csv").string() + ": empty");
   const std::vector<std::string>& head = agg[0];
   const int cpoint = column_of(head, "point");
-  if (cpoint != 0) throw UsageError((dir / "aggregate.csv").string() + ": not a hunt aggregate.csv (no `point` column first)");
+  if (cpoint != 0)
+    throw UsageError((dir / "aggregate.csv").string() +
+                     ": not a hunt aggregate.csv (no `point` column first)");
   int cruns = column_of(head, "runs");
-  if (cruns < 0) throw UsageError((dir / "aggregate.csv").string() + ": not a hunt aggregate.csv (no `runs` column)");
+  if (cruns < 0)
+    throw UsageError((dir / "aggregate.csv").string() +
+                     ": not a hunt aggregate.csv (no `runs` column)");
   std::vector<std::string> keys(head.begin() + 1, head.begin() + cruns);
   std::vector<Point> points;
   for (size_t i = 1; i < agg.size(); ++i) {
@@ -270,8 +278,8 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
   const size_t eps_at = static_cast<size_t>(cruns);
   for (size_t c = 0; c < head.size(); ++c) {
     if (c == eps_at && !episodes.empty()) table += "<th class=\"nosort\">episodes</th>";
-    table += "<th data-col=\"" + std::to_string(c) + "\" title=\"sort by " + html_escape(head[c]) + "\">" +
-             html_escape(head[c]) + "</th>";
+    table += "<th data-col=\"" + std::to_string(c) + "\" title=\"sort by " + html_escape(head[c]) +
+             "\">" + html_escape(head[c]) + "</th>";
   }
   table += "</tr></thead><tbody>\n";
   int linked = 0;
@@ -282,8 +290,9 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
         table += "<td class=\"eps\">";
         for (const BatchEpisode* e : eps_of[p.index]) {
           const std::string href = "traces/" + e->dir.filename().string() + "/view.html";
-          table += "<a href=\"" + html_escape(href) + "\" title=\"" + html_escape(e->outcome + ", " + e->steps + " steps") +
-                   "\" class=\"ep " + html_escape(e->outcome) + "\">s" + std::to_string(e->seed) + "</a> ";
+          table += "<a href=\"" + html_escape(href) + "\" title=\"" +
+                   html_escape(e->outcome + ", " + e->steps + " steps") + "\" class=\"ep " +
+                   html_escape(e->outcome) + "\">s" + std::to_string(e->seed) + "</a> ";
           ++linked;
         }
         table += "</td>";
@@ -296,9 +305,10 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
         std::snprintf(buf, sizeof buf, "%.4g", *num);
         shown = buf;
       }
-      table += "<td" + std::string(num ? " class=\"num\"" : "") + " data-col=\"" + std::to_string(c) +
-               "\" data-v=\"" + html_escape(v) + "\"" +
-               (shown != v ? " title=\"" + html_escape(v) + "\"" : std::string()) + ">" + html_escape(shown) + "</td>";
+      table += "<td" + std::string(num ? " class=\"num\"" : "") + " data-col=\"" +
+               std::to_string(c) + "\" data-v=\"" + html_escape(v) + "\"" +
+               (shown != v ? " title=\"" + html_escape(v) + "\"" : std::string()) + ">" +
+               html_escape(shown) + "</td>";
     }
     table += "</tr>\n";
   }
@@ -314,15 +324,23 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
     for (const auto& p : points) goals = goals || number(p.cells[cgoal]).value_or(0) > 0;
   std::string plots;
   for (size_t k = 0; k < keys.size(); ++k) {
-    plots += "<section class=\"keyplots\"><h3>against <code>" + html_escape(keys[k]) + "</code></h3><div class=\"row\">";
-    auto one = [&](int col, const std::string& label, int lo, int hi, bool rate, const std::string& missing) {
+    plots += "<section class=\"keyplots\"><h3>against <code>" + html_escape(keys[k]) +
+             "</code></h3><div class=\"row\">";
+    auto one = [&](int col, const std::string& label, int lo, int hi, bool rate,
+                   const std::string& missing) {
       const KeyPlot kp = col >= 0 ? key_plot(keys, k, points, col, label, lo, hi, rate) : KeyPlot{};
       plots += "<figure class=\"plot\" data-column=\"" + html_escape(label) + "\">";
-      if (!kp.svg.empty()) plots += kp.svg;
-      else plots += "<p class=\"missing\">" + html_escape(col < 0 ? missing : "no values of " + label + " (none reached)") + "</p>";
-      if (!kp.svg.empty() && !kp.legend.empty()) plots += "<div class=\"plot-legend\">" + kp.legend + "</div>";
+      if (!kp.svg.empty())
+        plots += kp.svg;
+      else
+        plots += "<p class=\"missing\">" +
+                 html_escape(col < 0 ? missing : "no values of " + label + " (none reached)") +
+                 "</p>";
+      if (!kp.svg.empty() && !kp.legend.empty())
+        plots += "<div class=\"plot-legend\">" + kp.legend + "</div>";
       plots += "<figcaption>" + html_escape(label) + (kp.note.empty() ? "" : " — " + kp.note) +
-               (kp.bars ? "; bars: the 95% intervals aggregate.csv gives" : "") + "</figcaption></figure>";
+               (kp.bars ? "; bars: the 95% intervals aggregate.csv gives" : "") +
+               "</figcaption></figure>";
     };
     one(crate, "capture_rate", clo, chi, true, "aggregate.csv has no capture_rate column");
     if (goals) one(csucc, "success_rate", -1, -1, true, "aggregate.csv has no success_rate column");
@@ -330,7 +348,8 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
         "aggregate.csv has no km_median_steps column (`hunt stats DIR` adds it)");
     plots += "</div></section>\n";
   }
-  if (keys.empty()) plots = "<p class=\"missing\">This sweep has no grid keys (a single point).</p>";
+  if (keys.empty())
+    plots = "<p class=\"missing\">This sweep has no grid keys (a single point).</p>";
 
   size_t episodes_run = 0;
   {
@@ -338,10 +357,14 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
     if (!results.empty()) episodes_run = results.size() - 1;
   }
   const std::string name = fs::absolute(dir).lexically_normal().filename().string();
-  std::string info = std::to_string(points.size()) + " grid points, " + std::to_string(episodes_run) +
-                     " episodes in results.csv";
-  if (!episodes.empty()) info += ", " + std::to_string(episodes.size()) + " with traces (linked per point)";
-  else info += "; no traces kept (`hunt batch --traces` keeps them, and `hunt view` then makes their pages)";
+  std::string info = std::to_string(points.size()) + " grid points, " +
+                     std::to_string(episodes_run) + " episodes in results.csv";
+  if (!episodes.empty())
+    info += ", " + std::to_string(episodes.size()) + " with traces (linked per point)";
+  else
+    info +=
+        "; no traces kept (`hunt batch --traces` keeps them, and `hunt view` then makes their "
+        "pages)";
   std::string html = fill_template(view_assets::kBatchHtml, {{"TITLE", html_escape(name)},
                                                              {"INFO", html_escape(info)},
                                                              {"CSS", view_assets::kViewCss},

@@ -37,9 +37,9 @@ struct ViewSettings {
   // Instead of `shown`: what frames show by default (trails, leader), and the rod where a
   // robot drives differentially.
   bool shown_auto = false;
-  int every = 0;                  // keep every K-th step (and the last); 0: automatic
-  int max_kept = 10000;           // automatic `every`: at most this many kept steps
-  int chunk_steps = 250;          // kept steps per compressed chunk
+  int every = 0;          // keep every K-th step (and the last); 0: automatic
+  int max_kept = 10000;   // automatic `every`: at most this many kept steps
+  int chunk_steps = 250;  // kept steps per compressed chunk
 };
 
 // A run directory with its world: DIR/world.yaml when it has one, else summary.json's
@@ -53,13 +53,14 @@ struct RunDir {
 
 // Throws UsageError (exit 2) when DIR has no trace.csv or no world can be found for it, and
 // InputError when the world does not load.
-RunDir load_run_dir(const std::filesystem::path& dir, const std::vector<std::string>& fallback_sets = {},
+RunDir load_run_dir(const std::filesystem::path& dir,
+                    const std::vector<std::string>& fallback_sets = {},
                     std::optional<uint64_t> fallback_seed = std::nullopt,
                     const std::vector<std::filesystem::path>& world_search = {});
 
 struct RunPageStats {
-  int steps = 0;   // steps in the trace
-  int kept = 0;    // steps the page holds
+  int steps = 0;  // steps in the trace
+  int kept = 0;   // steps the page holds
   int every = 1;
   int chunks = 0;
   size_t bytes = 0;  // of the page
@@ -67,7 +68,8 @@ struct RunPageStats {
 
 // The page of a run. Reads DIR/trace.csv twice (the whole trace is checked before anything is
 // built). Throws UsageError on a malformed trace or one that does not match the world.
-std::string run_page_html(const RunDir& run, const ViewSettings& settings, RunPageStats* stats = nullptr);
+std::string run_page_html(const RunDir& run, const ViewSettings& settings,
+                          RunPageStats* stats = nullptr);
 
 // The parts of step `step`'s picture as the page stores them (static, agents and overlays,
 // header, legend), from the draw list of `frame`: exposed for tests, which compare them with
@@ -91,7 +93,8 @@ std::string zlib_compress(const std::string& text);
 // A JSON text made safe inside <script>: "</" and "<!--" escaped.
 std::string json_for_script(const nlohmann::json& j);
 // Fills the template's {{NAME}} placeholders.
-std::string fill_template(std::string tpl, const std::vector<std::pair<std::string, std::string>>& values);
+std::string fill_template(std::string tpl,
+                          const std::vector<std::pair<std::string, std::string>>& values);
 std::string html_escape(const std::string& s);
 
 }  // namespace hunt

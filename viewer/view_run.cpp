@@ -58,8 +58,9 @@ std::string base64(const std::string& in) {
 std::string zlib_compress(const std::string& text) {
   uLongf n = compressBound(static_cast<uLong>(text.size()));
   std::string out(n, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(out.data()), &n, reinterpret_cast<const Bytef*>(text.data()),
-                static_cast<uLong>(text.size()), 6) != Z_OK)
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &n,
+                reinterpret_cast<const Bytef*>(text.data()), static_cast<uLong>(text.size()),
+                6) != Z_OK)
     throw std::runtime_error("zlib: cannot compress the page's data");
   out.resize(n);
   return out;
@@ -84,7 +85,8 @@ std::string json_for_script(const json& j) {
   return o;
 }
 
-std::string fill_template(std::string tpl, const std::vector<std::pair<std::string, std::string>>& values) {
+std::string fill_template(std::string tpl,
+                          const std::vector<std::pair<std::string, std::string>>& values) {
   std::string out;
   out.reserve(tpl.size() + 1024);
   size_t i = 0;
@@ -94,10 +96,13 @@ std::string fill_template(std::string tpl, const std::vector<std::pair<std::stri
     const size_t b = tpl.find("}}", a + 2);
     if (b == std::string::npos) break;
     const std::string name = tpl.substr(a + 2, b - a - 2);
-    const auto it = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == name; });
+    const auto it =
+        std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == name; });
     out.append(tpl, i, a - i);
-    if (it != values.end()) out += it->second;
-    else out.append(tpl, a, b + 2 - a);
+    if (it != values.end())
+      out += it->second;
+    else
+      out.append(tpl, a, b + 2 - a);
     i = b + 2;
   }
   out.append(tpl, i, std::string::npos);
@@ -108,11 +113,20 @@ std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -133,7 +147,8 @@ json read_json_file(const fs::path& p) {
 }
 
 std::optional<Outcome> outcome_from(const std::string& s) {
-  for (Outcome o : {Outcome::Running, Outcome::Captured, Outcome::Timeout, Outcome::GoalReached, Outcome::Escaped})
+  for (Outcome o : {Outcome::Running, Outcome::Captured, Outcome::Timeout, Outcome::GoalReached,
+                    Outcome::Escaped})
     if (s == to_string(o)) return o;
   return std::nullopt;
 }
@@ -141,18 +156,21 @@ std::optional<Outcome> outcome_from(const std::string& s) {
 }  // namespace
 
 RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallback_sets,
-                    std::optional<uint64_t> fallback_seed, const std::vector<fs::path>& world_search) {
+                    std::optional<uint64_t> fallback_seed,
+                    const std::vector<fs::path>& world_search) {
   RunDir r;
   r.dir = dir;
   if (!fs::is_regular_file(dir / "trace.csv"))
-    throw UsageError(dir.string() + ": no trace.csv here (expected the output directory of `hunt run`, "
-                                    "or of `hunt batch` with results.csv and aggregate.csv)");
+    throw UsageError(dir.string() +
+                     ": no trace.csv here (expected the output directory of `hunt run`, "
+                     "or of `hunt batch` with results.csv and aggregate.csv)");
   r.summary = read_json_file(dir / "summary.json");
   if (fs::is_regular_file(dir / "world.yaml")) {
     r.spec = load_world_file((dir / "world.yaml").string(), {}, strategy_catalog());
     return r;
   }
-  if (!(r.summary.is_object() && r.summary.contains("world_file") && r.summary["world_file"].is_string()))
+  if (!(r.summary.is_object() && r.summary.contains("world_file") &&
+        r.summary["world_file"].is_string()))
     throw UsageError(dir.string() + ": no world.yaml and no summary.json naming the world");
   const std::string wf = r.summary["world_file"].get<std::string>();
   fs::path found;
@@ -164,13 +182,17 @@ RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallbac
       break;
     }
   if (found.empty())
-    throw UsageError(dir.string() + ": no world.yaml, and the world summary.json names (" + wf + ") is not found");
+    throw UsageError(dir.string() + ": no world.yaml, and the world summary.json names (" + wf +
+                     ") is not found");
   r.spec = load_world_file(found.string(), fallback_sets, strategy_catalog());
-  if (fallback_seed) r.spec.seed = *fallback_seed;
-  else if (r.summary.contains("seed") && r.summary["seed"].is_number_unsigned()) r.spec.seed = r.summary["seed"].get<uint64_t>();
+  if (fallback_seed)
+    r.spec.seed = *fallback_seed;
+  else if (r.summary.contains("seed") && r.summary["seed"].is_number_unsigned())
+    r.spec.seed = r.summary["seed"].get<uint64_t>();
   r.notes.push_back(dir.string() + " has no world.yaml; drawn with " + found.string() +
-                    (fallback_sets.empty() ? std::string(" (overrides given to that run with --set are not known)")
-                                           : " and its grid point's keys (the sweep's own `set:` is not known)"));
+                    (fallback_sets.empty()
+                         ? std::string(" (overrides given to that run with --set are not known)")
+                         : " and its grid point's keys (the sweep's own `set:` is not known)"));
   return r;
 }
 
@@ -211,8 +233,9 @@ ScenePieces scene_pieces(const render::DrawList& list) {
       if (key != open_key) {
         close();
         open_key = key;
-        p.dynamic += "<g class=\"" + std::string(m.layer == "agent" ? "ag" : "ov-" + m.layer) + "\"" +
-                     (m.agent >= 0 ? " data-a=\"" + std::to_string(m.agent) + "\"" : std::string()) + ">\n";
+        p.dynamic +=
+            "<g class=\"" + std::string(m.layer == "agent" ? "ag" : "ov-" + m.layer) + "\"" +
+            (m.agent >= 0 ? " data-a=\"" + std::to_string(m.agent) + "\"" : std::string()) + ">\n";
       }
       p.dynamic += render::svg_element(it);
     }
@@ -323,24 +346,24 @@ json make_plot(const PlotSpec& ps, double t0, double t1) {
   });
   std::string svg = render::to_svg(render::plot_figure(plot, W, H));
   if (svg.rfind("<?xml", 0) == 0) svg.erase(0, svg.find('\n') + 1);
-  return json{{"column", ps.column}, {"svg", svg}, {"t0", t0}, {"t1", t1},
-              {"x0", a.x()}, {"x1", b.x()}, {"y0", b.y()}, {"y1", a.y()}};
+  return json{{"column", ps.column}, {"svg", svg},  {"t0", t0},    {"t1", t1},
+              {"x0", a.x()},         {"x1", b.x()}, {"y0", b.y()}, {"y1", a.y()}};
 }
 
 const char* kind_name(Kinematics k) { return to_string(k); }
 
 // Steps in the trace, in order, with what the timeline and the trails need.
 struct TraceFacts {
-  std::vector<int> steps;                    // by ordinal
+  std::vector<int> steps;  // by ordinal
   std::vector<std::string> state_names;
-  std::vector<std::vector<Span>> spans;      // per agent
+  std::vector<std::vector<Span>> spans;  // per agent
   json events = json::array();
   std::vector<TraceRow> last_rows;
-  render::Trails trails;                     // every step, as the frame pipeline keeps them
+  render::Trails trails;  // every step, as the frame pipeline keeps them
   std::vector<std::string> columns, extra;
   bool sensors = false;
   std::vector<PlotSpec> plots;
-  std::vector<Vec2> origins;                 // by ordinal: the pixel of the world origin
+  std::vector<Vec2> origins;  // by ordinal: the pixel of the world origin
 };
 
 TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
@@ -358,7 +381,8 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
         {"L", "L"}, {"delta", "δ"}, {"u1", "u_1"}, {"u2", "u_2"}, {"u3", "u_3"}, {"u4", "u_4"}};
     for (const auto& [c, t] : want) {
       const auto it = std::find(f.extra.begin(), f.extra.end(), c);
-      if (it != f.extra.end()) f.plots.push_back({c, t, static_cast<int>(it - f.extra.begin()), {}});
+      if (it != f.extra.end())
+        f.plots.push_back({c, t, static_cast<int>(it - f.extra.begin()), {}});
     }
   }
   std::map<std::string, int> state_index;
@@ -377,24 +401,31 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
       auto [it, fresh] = state_index.emplace(r.state, static_cast<int>(f.state_names.size()));
       if (fresh) f.state_names.push_back(r.state);
       auto& sp = f.spans[a];
-      if (!sp.empty() && sp.back().state == it->second) sp.back().to = step;
-      else sp.push_back({it->second, step, step});
+      if (!sp.empty() && sp.back().state == it->second)
+        sp.back().to = step;
+      else
+        sp.push_back({it->second, step, step});
       if (a < n && r.failed && failed_at[a] < 0) {
         failed_at[a] = step;
-        f.events.push_back({{"step", step}, {"kind", "fail"}, {"agent", a},
+        f.events.push_back({{"step", step},
+                            {"kind", "fail"},
+                            {"agent", a},
                             {"text", "robot " + std::to_string(r.agent) + " fails"}});
       }
       if (a < n && step > 0 && seen_at[a] < 0 && kOnTarget.count(r.state)) {
         seen_at[a] = step;
-        f.events.push_back({{"step", step}, {"kind", "seen"}, {"agent", a},
-                            {"text", "robot " + std::to_string(r.agent) + " has T (" + r.state + ")"}});
+        f.events.push_back(
+            {{"step", step},
+             {"kind", "seen"},
+             {"agent", a},
+             {"text", "robot " + std::to_string(r.agent) + " has T (" + r.state + ")"}});
       }
     }
     if (frame.leader != leader) {
       const std::string text = frame.leader == 0 ? "no leader (was " + std::to_string(leader) + ")"
                                : leader == 0     ? "leader: robot " + std::to_string(frame.leader)
-                                                 : "leader: robot " + std::to_string(leader) + " → " +
-                                                       std::to_string(frame.leader);
+                                             : "leader: robot " + std::to_string(leader) + " → " +
+                                                   std::to_string(frame.leader);
       f.events.push_back({{"step", step}, {"kind", "leader"}, {"agent", -1}, {"text", text}});
       leader = frame.leader;
     }
@@ -417,29 +448,43 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
     for (int s : seen_at)
       if (s >= 0 && (team_seen < 0 || s < team_seen)) team_seen = s;
   if (team_seen >= 0)
-    f.events.push_back({{"step", team_seen}, {"kind", "team_seen"}, {"agent", -1},
-                        {"text", "T first seen" + (seen_src.empty() ? std::string() : " (" + seen_src + ")")}});
+    f.events.push_back(
+        {{"step", team_seen},
+         {"kind", "team_seen"},
+         {"agent", -1},
+         {"text", "T first seen" + (seen_src.empty() ? std::string() : " (" + seen_src + ")")}});
   for (const Event& e : spec.events)
     if (e.kind == Event::Kind::TeleportEvader && e.at <= f.steps.back()) {
       char buf[96];
-      std::snprintf(buf, sizeof buf, "evader moved by hand to (%g, %g)", e.position.x(), e.position.y());
-      f.events.push_back({{"step", e.at}, {"kind", "teleport"}, {"agent", static_cast<int>(n)}, {"text", buf}});
+      std::snprintf(buf, sizeof buf, "evader moved by hand to (%g, %g)", e.position.x(),
+                    e.position.y());
+      f.events.push_back(
+          {{"step", e.at}, {"kind", "teleport"}, {"agent", static_cast<int>(n)}, {"text", buf}});
     }
   std::string outcome;
-  if (run.summary.is_object() && run.summary.contains("outcome") && run.summary["outcome"].is_string())
+  if (run.summary.is_object() && run.summary.contains("outcome") &&
+      run.summary["outcome"].is_string())
     outcome = run.summary["outcome"].get<std::string>();
-  if (run.summary.is_object() && run.summary.contains("capture_step") && run.summary["capture_step"].is_number_integer())
-    f.events.push_back({{"step", run.summary["capture_step"].get<int>()}, {"kind", "capture"}, {"agent", -1},
+  if (run.summary.is_object() && run.summary.contains("capture_step") &&
+      run.summary["capture_step"].is_number_integer())
+    f.events.push_back({{"step", run.summary["capture_step"].get<int>()},
+                        {"kind", "capture"},
+                        {"agent", -1},
                         {"text", "captured"}});
   else if (!outcome.empty())
-    f.events.push_back({{"step", f.steps.back()}, {"kind", "end"}, {"agent", -1}, {"text", "the run ends: " + outcome}});
-  std::stable_sort(f.events.begin(), f.events.end(),
-                   [](const json& a, const json& b) { return a["step"].get<int>() < b["step"].get<int>(); });
+    f.events.push_back({{"step", f.steps.back()},
+                        {"kind", "end"},
+                        {"agent", -1},
+                        {"text", "the run ends: " + outcome}});
+  std::stable_sort(f.events.begin(), f.events.end(), [](const json& a, const json& b) {
+    return a["step"].get<int>() < b["step"].get<int>();
+  });
   return f;
 }
 
 // How much of each trail (the last step's polyline) is drawn at each ordinal, in px.
-std::vector<std::vector<float>> reveal_lengths(const render::Trails& trails, const render::View& view,
+std::vector<std::vector<float>> reveal_lengths(const render::Trails& trails,
+                                               const render::View& view,
                                                const std::vector<std::vector<Vec2>>& polylines) {
   std::vector<std::vector<float>> out(polylines.size());
   for (size_t a = 0; a < polylines.size() && a < trails.paths().size(); ++a) {
@@ -472,7 +517,8 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   if (settings.shown_auto) {
     settings.shown = render::Overlays{};
     settings.shown.trails = settings.shown.leader = true;
-    for (const auto& r : spec.robots) settings.shown.rod = settings.shown.rod || r.kinematics == Kinematics::Differential;
+    for (const auto& r : spec.robots)
+      settings.shown.rod = settings.shown.rod || r.kinematics == Kinematics::Differential;
   }
   const fs::path trace_path = run.dir / "trace.csv";
 
@@ -488,8 +534,10 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
     throw UsageError(e.what());
   }
   const int nsteps = static_cast<int>(facts.steps.size());
-  const int every = settings.every > 0 ? settings.every
-                                       : std::max(1, (nsteps + settings.max_kept - 1) / std::max(1, settings.max_kept));
+  const int every =
+      settings.every > 0
+          ? settings.every
+          : std::max(1, (nsteps + settings.max_kept - 1) / std::max(1, settings.max_kept));
   auto kept_at = [&](int ord) { return facts.steps[ord] % every == 0 || ord == nsteps - 1; };
   // The static part (frame, grid, walls, obstacles) depends on the view only. A world with
   // bounds has one view, so its static part is stored once; an unbounded world whose view
@@ -498,13 +546,15 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   {
     std::set<std::pair<double, double>> seen;
     for (int o = 0; o < nsteps; ++o)
-      if (kept_at(o)) seen.emplace(round_to(facts.origins[o].x(), 1e-6), round_to(facts.origins[o].y(), 1e-6));
+      if (kept_at(o))
+        seen.emplace(round_to(facts.origins[o].x(), 1e-6), round_to(facts.origins[o].y(), 1e-6));
     distinct_views = seen.size();
   }
   const bool statics_once = distinct_views <= 32;
 
   std::optional<Outcome> outcome;
-  if (run.summary.is_object() && run.summary.contains("outcome") && run.summary["outcome"].is_string())
+  if (run.summary.is_object() && run.summary.contains("outcome") &&
+      run.summary["outcome"].is_string())
     outcome = outcome_from(run.summary["outcome"].get<std::string>());
 
   // The trails: the last step's polylines, drawn once.
@@ -527,7 +577,8 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       double len = 0;
       for (size_t j = 1; j < pl->pts.size(); ++j) len += (pl->pts[j] - pl->pts[j - 1]).norm();
       trails.push_back({{"a", m.agent},
-                        {"svg", render::svg_element(tl.items()[i], " data-a=\"" + std::to_string(m.agent) + "\"")},
+                        {"svg", render::svg_element(tl.items()[i],
+                                                    " data-a=\"" + std::to_string(m.agent) + "\"")},
                         {"len", round_to(len, 0.01)}});
     }
     reveal = reveal_lengths(facts.trails, last_view, polylines);
@@ -571,15 +622,17 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       if (physics) {
         const int na = std::min<int>(physics->agent_count(), static_cast<int>(frame.agents.size()));
         for (int i = 0; i < na; ++i) physics->teleport(i, frame.agents[i].pose.p);
-        for (int i = 0; i < na; ++i) frame.agents[i].scan = physics->scan(i, frame.agents[i].pose.heading);
+        for (int i = 0; i < na; ++i)
+          frame.agents[i].scan = physics->scan(i, frame.agents[i].pose.heading);
       }
       const render::DrawList dl = render::draw_scene(spec, frame, opt, nullptr);
       ScenePieces pc = scene_pieces(dl);
       if (!clip) clip = pc.clip;
       const render::View v = render::scene_view(spec, frame, opt);
       const Vec2 o = v.to_px({0, 0});
-      auto [vit, fresh] = view_index.emplace(pc.static_part + "\f" + render::svg_num(o.x()) + "," + render::svg_num(o.y()),
-                                             static_cast<int>(views.size()));
+      auto [vit, fresh] = view_index.emplace(
+          pc.static_part + "\f" + render::svg_num(o.x()) + "," + render::svg_num(o.y()),
+          static_cast<int>(views.size()));
       if (fresh) {
         views.push_back({v.scale(), o.x(), o.y()});
         if (statics_once) statics.push_back(pc.static_part);
@@ -653,11 +706,14 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   }
   json overlays = json::array();
   const std::pair<const char*, bool render::Overlays::*> ov[] = {
-      {"trails", &render::Overlays::trails}, {"leader", &render::Overlays::leader},
-      {"ideal", &render::Overlays::ideal},   {"sensors", &render::Overlays::sensors},
+      {"trails", &render::Overlays::trails},
+      {"leader", &render::Overlays::leader},
+      {"ideal", &render::Overlays::ideal},
+      {"sensors", &render::Overlays::sensors},
       {"rod", &render::Overlays::rod}};
   for (const auto& [name, field] : ov)
-    if (settings.overlays.*field) overlays.push_back({{"name", name}, {"on", settings.shown.*field}});
+    if (settings.overlays.*field)
+      overlays.push_back({{"name", name}, {"on", settings.shown.*field}});
   json plots = json::array();
   for (const auto& ps : facts.plots)
     plots.push_back(make_plot(ps, ps.points.empty() ? 0.0 : ps.points.front().x(),
@@ -666,7 +722,8 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   auto sget = [&](const char* k) -> json {
     return run.summary.is_object() && run.summary.contains(k) ? run.summary[k] : json(nullptr);
   };
-  const std::string title = spec.name + " — " + fs::absolute(run.dir).lexically_normal().filename().string();
+  const std::string title =
+      spec.name + " — " + fs::absolute(run.dir).lexically_normal().filename().string();
   json meta = {
       {"version", 1},
       {"title", title},
@@ -707,7 +764,9 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   }
   std::string note;
   if (settings_in.overlays.circles || settings_in.overlays.fan)
-    note = "The circles and fan overlays come from the strategies' decisions, which trace.csv does not hold.";
+    note =
+        "The circles and fan overlays come from the strategies' decisions, which trace.csv does "
+        "not hold.";
   meta["note"] = note;
 
   std::string html = fill_template(view_assets::kRunHtml, {{"TITLE", html_escape(title)},

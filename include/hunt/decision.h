@@ -66,9 +66,9 @@ struct DebugCircle {
 struct AgentDecision {
   int id = 0;
   Command command;
-  std::string state;           // the paper's state name (trace.csv `state`)
-  std::optional<Vec2> ideal;   // ideal position (world frame) for trace and drawing
-  std::vector<double> extra;   // values for the strategy's extra trace columns
+  std::string state;          // the paper's state name (trace.csv `state`)
+  std::optional<Vec2> ideal;  // ideal position (world frame) for trace and drawing
+  std::vector<double> extra;  // values for the strategy's extra trace columns
 };
 
 enum class Outcome { Running, Captured, Timeout, GoalReached, Escaped };
@@ -85,7 +85,7 @@ struct TeamDecision {
 
 struct EvaderDecision {
   Command command;
-  std::string state;            // e.g. "flee", "turn", "random", "static"
+  std::string state;               // e.g. "flee", "turn", "random", "static"
   std::vector<double> directions;  // feasible candidate directions (world frame) for drawing
   std::vector<double> extra;
 };

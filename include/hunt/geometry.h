@@ -43,8 +43,8 @@ struct PolarFrame {
 
   static PolarFrame of_pose(const Pose& pose) { return {pose.p, pose.heading}; }
 
-  Vec2 to_local(const Vec2& world) const;    // parent cartesian -> local cartesian
-  Vec2 to_world(const Vec2& local) const;    // local cartesian -> parent cartesian
+  Vec2 to_local(const Vec2& world) const;  // parent cartesian -> local cartesian
+  Vec2 to_world(const Vec2& local) const;  // local cartesian -> parent cartesian
   double dir_to_local(double world_angle) const { return world_angle - axis; }
   double dir_to_world(double local_angle) const { return local_angle + axis; }
   // Polar coordinates (rho, theta) of a parent-frame point; theta in [0, 2π).

@@ -14,8 +14,8 @@ namespace hunt {
 // One normal robot as the team knows it (BCSLA family, greedy, DDR): world frame.
 struct RobotObs {
   int id = 0;
-  Pose pose;             // the team's knowledge of the pose (world frame)
-  SectorScan scan;       // this robot's own sector readings (its own frame)
+  Pose pose;        // the team's knowledge of the pose (world frame)
+  SectorScan scan;  // this robot's own sector readings (its own frame)
   bool sees_evader = false;
   double radius = 0.2;
   double max_step = 0.1;
@@ -31,34 +31,34 @@ struct RobotObs {
 // sees it, and who has failed. Failed robots send nothing, so they are absent from
 // `robots` and listed only by id.
 struct TeamView {
-  int tick = 0;          // the tick being decided (1-based)
+  int tick = 0;  // the tick being decided (1-based)
   double dt = 1.0;
-  std::vector<RobotObs> robots;  // normal robots, in world-file order
-  std::vector<int> failed;       // ids of failed robots
-  std::optional<Vec2> evader;    // evader centre when some normal robot sees it
+  std::vector<RobotObs> robots;     // normal robots, in world-file order
+  std::vector<int> failed;          // ids of failed robots
+  std::optional<Vec2> evader;       // evader centre when some normal robot sees it
   std::vector<int> evader_seen_by;  // ids of the normal robots that see it
   // What is perceived of the evader when seen: heading and velocity over the last tick
   // (per second). Used by the DDR tracker, which needs the evader's current controls.
   double evader_heading = 0.0;
   Vec2 evader_velocity = Vec2::Zero();
   double evader_radius = 0.2;
-  double evader_v_max = 0.0;     // the evader's speed bound as known to the team
+  double evader_v_max = 0.0;  // the evader's speed bound as known to the team
 };
 
 // What one robot perceives in its own local polar frame Σ_i (pole = its centre, axis =
 // its heading) — lilcs. This type holds no world coordinate at all, so a strategy
 // that receives only it cannot use a global frame.
 struct LocalSeen {
-  int id = 0;            // recognised identity (robots); 0 for the evader
-  Vec2 p = Vec2::Zero(); // position in Σ_i (cartesian; x along the heading)
-  double heading = 0.0;  // its heading relative to this robot's heading
+  int id = 0;             // recognised identity (robots); 0 for the evader
+  Vec2 p = Vec2::Zero();  // position in Σ_i (cartesian; x along the heading)
+  double heading = 0.0;   // its heading relative to this robot's heading
 };
 
 struct LocalView {
   int tick = 0;
   double dt = 1.0;
-  int self = 0;          // own id (identity, not a position)
-  SectorScan scan;       // own sector readings
+  int self = 0;                   // own id (identity, not a position)
+  SectorScan scan;                // own sector readings
   std::vector<LocalSeen> robots;  // other robots it sees (normal or failed: it cannot tell)
   std::optional<LocalSeen> evader;
   double radius = 0.2, max_step = 0.1, sensing_range = 3.0;

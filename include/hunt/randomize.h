@@ -34,10 +34,10 @@ struct RandomizeEntry {
 
 // One value drawn for an episode, as written into its world.
 struct DrawnValue {
-  std::string key;       // concrete (no [*]), e.g. evader.pose[2] or robots[0].pose[1]
-  bool numeric = true;   // false for a choice of a non-number (then only `text` holds it)
-  double value = 0.0;    // the number written into the world (a jitter: base + offset)
-  std::string text;      // the value as YAML flow text
+  std::string key;      // concrete (no [*]), e.g. evader.pose[2] or robots[0].pose[1]
+  bool numeric = true;  // false for a choice of a non-number (then only `text` holds it)
+  double value = 0.0;   // the number written into the world (a jitter: base + offset)
+  std::string text;     // the value as YAML flow text
 
   bool operator==(const DrawnValue&) const = default;
 };

@@ -32,7 +32,7 @@ class Rng {
 
 // Stream ids: robots use their positive id; the evader and engine-internal streams
 // use reserved ids far away from any robot id.
-constexpr uint64_t kEvaderStream = 0x45564144455200ULL;  // "EVADER"
+constexpr uint64_t kEvaderStream = 0x45564144455200ULL;       // "EVADER"
 constexpr uint64_t kNoiseStreamBase = 0x4E4F495345000000ULL;  // per-agent noise: base + id
 
 }  // namespace hunt

@@ -48,19 +48,19 @@ struct Perception {
 };
 
 struct SimState {
-  int tick = 0;                     // ticks completed
-  std::vector<AgentState> agents;   // robots in world-file order, then the evader
+  int tick = 0;                    // ticks completed
+  std::vector<AgentState> agents;  // robots in world-file order, then the evader
   Outcome outcome = Outcome::Running;
   std::optional<int> capture_step;
-  int collisions = 0;               // contacts Box2D reported (agent–agent, agent–obstacle)
+  int collisions = 0;  // contacts Box2D reported (agent–agent, agent–obstacle)
   double min_clearance = std::numeric_limits<double>::infinity();
   // Per scripted event (WorldSpec::events, in their order): the tick it was applied, 0 while
   // it waits (a teleport onto a robot waits until the spot is free), -1 when a later
   // teleport came first and replaced it.
   std::vector<int> event_applied_at;
-  std::vector<Rng> robot_rng;       // one stream per robot, keyed by its id
+  std::vector<Rng> robot_rng;  // one stream per robot, keyed by its id
   Rng evader_rng;
-  std::vector<Rng> noise_rng;       // per robot: Rng(seed, kNoiseStreamBase + id)
+  std::vector<Rng> noise_rng;          // per robot: Rng(seed, kNoiseStreamBase + id)
   std::vector<Perception> perception;  // per agent, indexed like `agents`
 
   int evader_index() const { return static_cast<int>(agents.size()) - 1; }

@@ -25,15 +25,15 @@ const char* to_string(Role r);
 const char* to_string(Kinematics k);
 
 struct AgentSpec {
-  int id = 0;               // robots: positive, unique; the evader: 0
+  int id = 0;  // robots: positive, unique; the evader: 0
   Role role = Role::Robot;
-  Pose pose;                // initial pose (heading in radians)
+  Pose pose;  // initial pose (heading in radians)
   double radius = 0.2;
-  double max_step = 0.1;    // length per tick (Step kinematics)
+  double max_step = 0.1;  // length per tick (Step kinematics)
   double sensing_range = 3.0;
   Kinematics kinematics = Kinematics::Step;
-  double v_max = 0.0;       // Omni / Differential: speed bound (length / second)
-  double b = 0.0;           // Differential: half the wheel base
+  double v_max = 0.0;          // Omni / Differential: speed bound (length / second)
+  double b = 0.0;              // Differential: half the wheel base
   std::optional<int> fail_at;  // tick at which the robot becomes dysfunctional
 
   bool operator==(const AgentSpec&) const = default;
@@ -76,7 +76,7 @@ struct StrategySpec {
 
 struct Event {
   enum class Kind { TeleportEvader, Fail };
-  int at = 0;           // tick, applied before that tick's decisions
+  int at = 0;  // tick, applied before that tick's decisions
   Kind kind = Kind::Fail;
   Vec2 position = Vec2::Zero();  // TeleportEvader
   int robot = 0;                 // Fail: robot id
@@ -107,7 +107,7 @@ struct KeyLocation {
 struct WorldSpec {
   std::string name;
   std::string description;
-  std::string source;       // path of the world file it came from ("" if built in code)
+  std::string source;  // path of the world file it came from ("" if built in code)
   // `narrative: NAME`: the paper's narrated run this world stands for (engine/narratives.h).
   // The loader only checks that it is a non-empty string; the apps check the name and that
   // the world fits it, and judge every run against it. "" when the world names none.
@@ -124,7 +124,7 @@ struct WorldSpec {
   AgentSpec evader;
   StrategySpec team;
   StrategySpec evader_strategy;
-  std::vector<Event> events;      // sorted by `at`, stable
+  std::vector<Event> events;  // sorted by `at`, stable
   // The world file's `randomize:` block, still to be drawn (WorldTemplate::draw); empty in a
   // drawn world, which lists what was drawn for its seed in `drawn` instead.
   std::vector<RandomizeEntry> randomize;

@@ -72,7 +72,8 @@ py::array_t<float> EnvCore::reset(std::optional<uint64_t> seed) {
   return observe();
 }
 
-py::array_t<float> EnvCore::step(const py::array_t<double, py::array::c_style | py::array::forcecast>& actions) {
+py::array_t<float> EnvCore::step(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& actions) {
   if (!episode_) throw py::value_error("ParallelEnv: reset() before step()");
   if (episode_->done()) throw py::value_error("ParallelEnv: the episode has ended; reset() first");
   const auto n = static_cast<py::ssize_t>(ids_.size());
@@ -81,7 +82,8 @@ py::array_t<float> EnvCore::step(const py::array_t<double, py::array::c_style | 
   const auto a = actions.unchecked<2>();
   for (py::ssize_t i = 0; i < n; ++i) {
     if (!std::isfinite(a(i, 0)) || !std::isfinite(a(i, 1)))
-      throw py::value_error("actions: robot_" + std::to_string(ids_[i]) + ": turn and step must be finite");
+      throw py::value_error("actions: robot_" + std::to_string(ids_[i]) +
+                            ": turn and step must be finite");
     team_->set(static_cast<int>(i), a(i, 0), a(i, 1));
   }
   episode_->step(1);
@@ -105,7 +107,8 @@ py::array_t<float> EnvCore::observe() const {
     const Vec2 d = ev.pose.p - p.p;
     o(i, kSectors) = seen ? 1.0f : 0.0f;
     o(i, kSectors + 1) = seen ? static_cast<float>(d.norm()) : 0.0f;
-    o(i, kSectors + 2) = seen ? static_cast<float>(wrap_pi(std::atan2(d.y(), d.x()) - p.heading)) : 0.0f;
+    o(i, kSectors + 2) =
+        seen ? static_cast<float>(wrap_pi(std::atan2(d.y(), d.x()) - p.heading)) : 0.0f;
   }
   return out;
 }
@@ -116,24 +119,33 @@ void bind_env(pybind11::module_& m) {
       .def("reset", &EnvCore::reset, py::arg("seed") = py::none())
       .def("step", &EnvCore::step, py::arg("actions"))
       .def_property_readonly("robot_ids", &EnvCore::robot_ids)
-      .def_property_readonly("robot_max_step", [](const EnvCore& e) {
-             std::vector<double> v;
-             for (const auto& r : e.world().base->robots) v.push_back(r.max_step);
-             return v;
-           })
-      .def_property_readonly("sensing_range", [](const EnvCore& e) {
-             std::vector<double> v;
-             for (const auto& r : e.world().base->robots) v.push_back(r.sensing_range);
-             return v;
-           })
+      .def_property_readonly("robot_max_step",
+                             [](const EnvCore& e) {
+                               std::vector<double> v;
+                               for (const auto& r : e.world().base->robots) v.push_back(r.max_step);
+                               return v;
+                             })
+      .def_property_readonly("sensing_range",
+                             [](const EnvCore& e) {
+                               std::vector<double> v;
+                               for (const auto& r : e.world().base->robots)
+                                 v.push_back(r.sensing_range);
+                               return v;
+                             })
       .def_property_readonly("done", [](const EnvCore& e) { return e.episode().done(); })
-      .def_property_readonly("outcome", [](const EnvCore& e) { return std::string(to_string(e.episode().outcome())); })
-      .def("render", [](const EnvCore& e, std::pair<int, int> size, const std::vector<std::string>& overlays) {
-             if (!e.started()) throw py::value_error("ParallelEnv: reset() before render()");
-             return render_frame(e.spec(), e.episode(), nullptr, size.first, size.second, overlays);
-           }, py::arg("size") = std::pair<int, int>{800, 800}, py::arg("overlays") = std::vector<std::string>{})
+      .def_property_readonly(
+          "outcome", [](const EnvCore& e) { return std::string(to_string(e.episode().outcome())); })
+      .def(
+          "render",
+          [](const EnvCore& e, std::pair<int, int> size, const std::vector<std::string>& overlays) {
+            if (!e.started()) throw py::value_error("ParallelEnv: reset() before render()");
+            return render_frame(e.spec(), e.episode(), nullptr, size.first, size.second, overlays);
+          },
+          py::arg("size") = std::pair<int, int>{800, 800},
+          py::arg("overlays") = std::vector<std::string>{})
       .def("positions", [](const EnvCore& e) { return positions_array(e.episode().state()); })
-      .def("headings", [](const EnvCore& e) {
+      .def("headings",
+           [](const EnvCore& e) {
              std::vector<double> h;
              for (const auto& a : e.episode().state().agents) h.push_back(a.pose.heading);
              return h;

@@ -30,7 +30,9 @@ class EnvCore {
   // A new episode of `seed` (the world's own when none); returns the first observations.
   pybind11::array_t<float> reset(std::optional<uint64_t> seed);
   // One tick with `actions` (n×2: turn, step; rows of robots in file order).
-  pybind11::array_t<float> step(const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>& actions);
+  pybind11::array_t<float> step(
+      const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>&
+          actions);
 
   const std::vector<int>& robot_ids() const { return ids_; }
   // Throws ValueError before the first reset().

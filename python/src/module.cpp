@@ -26,8 +26,9 @@ namespace {
 // Registers a team strategy whose factory is a Python callable: factory(world) -> an object
 // with decide(view). The callable is kept in the module's `_team_factories` dict (not in C++
 // statics, which would outlive the interpreter), looked up under the GIL for every episode.
-void register_python_team(const std::string& name, pybind11::object factory, const std::string& summary,
-                          const std::map<std::string, double>& params, pybind11::module_ m) {
+void register_python_team(const std::string& name, pybind11::object factory,
+                          const std::string& summary, const std::map<std::string, double>& params,
+                          pybind11::module_ m) {
   if (!PyCallable_Check(factory.ptr())) throw pybind11::type_error("factory must be callable");
   StrategyInfo info;
   info.name = name;
@@ -44,7 +45,8 @@ void register_python_team(const std::string& name, pybind11::object factory, con
     info.params.push_back(p);
   }
   pybind11::dict factories = m.attr("_team_factories");
-  if (factories.contains(name)) throw pybind11::value_error("team strategy '" + name + "' is already registered");
+  if (factories.contains(name))
+    throw pybind11::value_error("team strategy '" + name + "' is already registered");
   register_team_strategy(info, [name](const WorldSpec& spec) -> std::unique_ptr<Team> {
     pybind11::gil_scoped_acquire gil;
     pybind11::dict f = pybind11::module_::import("hunt._hunt").attr("_team_factories");
@@ -73,40 +75,55 @@ PYBIND11_MODULE(_hunt, m) {
       .def_property_readonly("seed", [](const WorldHandle& w) { return w.base->seed; })
       .def_property_readonly("max_steps", [](const WorldHandle& w) { return w.base->max_steps; })
       .def_property_readonly("dt", [](const WorldHandle& w) { return w.base->dt; })
-      .def_property_readonly("robot_ids", [](const WorldHandle& w) {
-        std::vector<int> ids;
-        for (const auto& r : w.base->robots) ids.push_back(r.id);
-        return ids;
-      })
-      .def_property_readonly("team_strategy", [](const WorldHandle& w) { return w.base->team.name; })
-      .def_property_readonly("team_params", [](const WorldHandle& w) { return w.base->team.params; })
-      .def_property_readonly("evader_strategy", [](const WorldHandle& w) { return w.base->evader_strategy.name; })
+      .def_property_readonly("robot_ids",
+                             [](const WorldHandle& w) {
+                               std::vector<int> ids;
+                               for (const auto& r : w.base->robots) ids.push_back(r.id);
+                               return ids;
+                             })
+      .def_property_readonly("team_strategy",
+                             [](const WorldHandle& w) { return w.base->team.name; })
+      .def_property_readonly("team_params",
+                             [](const WorldHandle& w) { return w.base->team.params; })
+      .def_property_readonly("evader_strategy",
+                             [](const WorldHandle& w) { return w.base->evader_strategy.name; })
       .def("__repr__", [](const WorldHandle& w) { return "<hunt.World '" + w.base->name + "'>"; });
 
   m.def("_load_world", &WorldHandle::load, py::arg("path"), py::arg("overrides"));
-  m.def("_run", [](const WorldHandle& w, std::optional<uint64_t> seed, py::object team) {
-          // The bare loop: no recorder beside the episode's own.
-          const auto spec = w.spec_for(seed);
-          std::unique_ptr<Episode> e =
-              team.is_none() ? std::make_unique<Episode>(*spec)
-                             : std::make_unique<Episode>(*spec, std::make_unique<PythonTeam>(std::move(team), "python"));
-          run_interruptibly(*e);
-          return summary_dict(e->summary_json(false));
-        }, py::arg("world"), py::arg("seed") = py::none(), py::arg("team") = py::none());
-  m.def("_register_team_strategy", [m](const std::string& name, py::object factory, const std::string& summary,
-                                      const std::map<std::string, double>& params) {
-          register_python_team(name, std::move(factory), summary, params, m);
-        }, py::arg("name"), py::arg("factory"), py::arg("summary") = "", py::arg("params") = std::map<std::string, double>{});
-  m.def("_batch", [](const std::string& sweep, const std::string& out, int jobs, bool reproducible) {
-          BatchOptions o;
-          o.sweep = sweep;
-          o.out = out;
-          o.jobs = jobs;
-          o.quiet = true;
-          o.reproducible = reproducible;
-          py::gil_scoped_release nogil;  // worker threads take it for Python strategies
-          return batch_command(o);
-        }, py::arg("sweep"), py::arg("out"), py::arg("jobs"), py::arg("reproducible"));
+  m.def(
+      "_run",
+      [](const WorldHandle& w, std::optional<uint64_t> seed, py::object team) {
+        // The bare loop: no recorder beside the episode's own.
+        const auto spec = w.spec_for(seed);
+        std::unique_ptr<Episode> e =
+            team.is_none() ? std::make_unique<Episode>(*spec)
+                           : std::make_unique<Episode>(
+                                 *spec, std::make_unique<PythonTeam>(std::move(team), "python"));
+        run_interruptibly(*e);
+        return summary_dict(e->summary_json(false));
+      },
+      py::arg("world"), py::arg("seed") = py::none(), py::arg("team") = py::none());
+  m.def(
+      "_register_team_strategy",
+      [m](const std::string& name, py::object factory, const std::string& summary,
+          const std::map<std::string, double>& params) {
+        register_python_team(name, std::move(factory), summary, params, m);
+      },
+      py::arg("name"), py::arg("factory"), py::arg("summary") = "",
+      py::arg("params") = std::map<std::string, double>{});
+  m.def(
+      "_batch",
+      [](const std::string& sweep, const std::string& out, int jobs, bool reproducible) {
+        BatchOptions o;
+        o.sweep = sweep;
+        o.out = out;
+        o.jobs = jobs;
+        o.quiet = true;
+        o.reproducible = reproducible;
+        py::gil_scoped_release nogil;  // worker threads take it for Python strategies
+        return batch_command(o);
+      },
+      py::arg("sweep"), py::arg("out"), py::arg("jobs"), py::arg("reproducible"));
 
   bind_python_team(m);
   bind_simulation(m);

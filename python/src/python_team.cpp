@@ -42,7 +42,8 @@ TeamDecision PythonTeam::decide(const TeamView& view, RngStreams& /*rng*/) {
   v.ids = std::move(ids);
   v.positions = std::move(positions);
   v.headings = std::move(headings);
-  v.evader = view.evader ? py::object(py::make_tuple(view.evader->x(), view.evader->y())) : py::none();
+  v.evader =
+      view.evader ? py::object(py::make_tuple(view.evader->x(), view.evader->y())) : py::none();
   v.step = view.tick;
 
   const py::object out = strategy_->attr("decide")(v);
@@ -58,7 +59,8 @@ TeamDecision PythonTeam::decide(const TeamView& view, RngStreams& /*rng*/) {
     ad.id = view.robots[i].id;
     ad.state = state_;
     if (std::isinf(r(i, 0)) || std::isinf(r(i, 1)))
-      throw py::value_error("decide(view): row " + std::to_string(i) + " (robot " + std::to_string(ad.id) +
+      throw py::value_error("decide(view): row " + std::to_string(i) + " (robot " +
+                            std::to_string(ad.id) +
                             ") is infinite: give a position, or NaN to stay");
     if (std::isnan(r(i, 0)) || std::isnan(r(i, 1))) {
       ad.command = Command::stay();
@@ -74,10 +76,13 @@ TeamDecision PythonTeam::decide(const TeamView& view, RngStreams& /*rng*/) {
 
 void bind_python_team(pybind11::module_& m) {
   py::class_<PyTeamView>(m, "TeamView", "What a Python team strategy sees of one tick.")
-      .def_readonly("ids", &PyTeamView::ids, "robot ids (int64, n): the normal robots, in file order")
-      .def_readonly("positions", &PyTeamView::positions, "their positions (float64, n×2), world frame")
+      .def_readonly("ids", &PyTeamView::ids,
+                    "robot ids (int64, n): the normal robots, in file order")
+      .def_readonly("positions", &PyTeamView::positions,
+                    "their positions (float64, n×2), world frame")
       .def_readonly("headings", &PyTeamView::headings, "their headings (float64, n), radians")
-      .def_readonly("evader", &PyTeamView::evader, "the evader's (x, y) when a robot sees it, else None")
+      .def_readonly("evader", &PyTeamView::evader,
+                    "the evader's (x, y) when a robot sees it, else None")
       .def_readonly("step", &PyTeamView::step, "the tick being decided (1-based)");
 }
 

@@ -27,11 +27,16 @@ void LastTick::record(const WorldSpec& spec, const SimState& state, const TickRe
   } else {
     team.reset();
   }
-  if (tick.evader) evader = *tick.evader; else evader.reset();
+  if (tick.evader)
+    evader = *tick.evader;
+  else
+    evader.reset();
   robot.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    if (i < tick.robot.size() && tick.robot[i]) robot[i] = *tick.robot[i];
-    else robot[i].reset();
+    if (i < tick.robot.size() && tick.robot[i])
+      robot[i] = *tick.robot[i];
+    else
+      robot[i].reset();
   }
   if (paths_.size() < state.agents.size()) paths_.resize(state.agents.size());
   for (size_t i = 0; i < state.agents.size(); ++i) paths_[i].push_back(state.agents[i].pose.p);
@@ -53,7 +58,8 @@ Outcome run_interruptibly(Episode& e) {
   return e.outcome();
 }
 
-std::vector<std::string> state_names(const WorldSpec& spec, const SimState& s, const TickRecord& t) {
+std::vector<std::string> state_names(const WorldSpec& spec, const SimState& s,
+                                     const TickRecord& t) {
   const size_t n = spec.robots.size();
   std::vector<std::string> out;
   out.reserve(n + 1);
@@ -65,7 +71,8 @@ std::vector<std::string> state_names(const WorldSpec& spec, const SimState& s, c
   return out;
 }
 
-PySimulation::PySimulation(const WorldHandle& world, std::optional<uint64_t> seed, pybind11::object team)
+PySimulation::PySimulation(const WorldHandle& world, std::optional<uint64_t> seed,
+                           pybind11::object team)
     : spec_(world.spec_for(seed)) {
   if (team.is_none())
     episode_ = std::make_unique<Episode>(*spec_);
@@ -101,58 +108,95 @@ py::list scan_list(const SectorScan& scan) {
 int agent_index(const PySimulation& s, int i) {
   const int n = static_cast<int>(s.episode().state().agents.size());
   if (i < 0) i += n;
-  if (i < 0 || i >= n) throw py::index_error("agent index out of range (" + std::to_string(n) + " agents)");
+  if (i < 0 || i >= n)
+    throw py::index_error("agent index out of range (" + std::to_string(n) + " agents)");
   return i;
 }
 
 }  // namespace
 
 void bind_simulation(pybind11::module_& m) {
-  py::class_<PySnapshot>(m, "Snapshot",
-                         "Everything of an episode that evolves, to continue from later (Simulation.restore).")
+  py::class_<PySnapshot>(
+      m, "Snapshot",
+      "Everything of an episode that evolves, to continue from later (Simulation.restore).")
       .def_property_readonly("tick", [](const PySnapshot& s) { return s.tick; });
 
   py::class_<PySimulation>(m, "Simulation", "One episode, stepped from Python.")
       .def(py::init<const WorldHandle&, std::optional<uint64_t>, py::object>(), py::arg("world"),
            py::arg("seed") = py::none(), py::arg("team") = py::none())
       .def(py::init([](const std::string& path, std::optional<uint64_t> seed, py::object team) {
-             return std::make_unique<PySimulation>(WorldHandle::load(path, {}), seed, std::move(team));
-           }), py::arg("world"), py::arg("seed") = py::none(), py::arg("team") = py::none(),
+             return std::make_unique<PySimulation>(WorldHandle::load(path, {}), seed,
+                                                   std::move(team));
+           }),
+           py::arg("world"), py::arg("seed") = py::none(), py::arg("team") = py::none(),
            "The same from a world file's path (no overrides)")
-      .def("step", [](PySimulation& s, int n) {
-             if (n < 0) throw py::value_error("n must be >= 0");
-             s.episode().step(n);
-           }, py::arg("n") = 1, "Advances n ticks (the first call records step 0 first); no-op once done.")
-      .def("run", [](PySimulation& s) { return std::string(to_string(run_interruptibly(s.episode()))); },
-           "Steps until the episode ends; returns the outcome.")
+      .def(
+          "step",
+          [](PySimulation& s, int n) {
+            if (n < 0) throw py::value_error("n must be >= 0");
+            s.episode().step(n);
+          },
+          py::arg("n") = 1,
+          "Advances n ticks (the first call records step 0 first); no-op once done.")
+      .def(
+          "run",
+          [](PySimulation& s) { return std::string(to_string(run_interruptibly(s.episode()))); },
+          "Steps until the episode ends; returns the outcome.")
       .def_property_readonly("done", [](const PySimulation& s) { return s.episode().done(); })
-      .def_property_readonly("outcome", [](const PySimulation& s) { return std::string(to_string(s.episode().outcome())); })
+      .def_property_readonly(
+          "outcome",
+          [](const PySimulation& s) { return std::string(to_string(s.episode().outcome())); })
       .def_property_readonly("tick", [](const PySimulation& s) { return s.episode().state().tick; })
-      .def_property_readonly("ids", [](const PySimulation& s) {
-             std::vector<int> ids;
-             for (const auto& a : s.episode().state().agents) ids.push_back(a.id);
-             return ids;
-           }, "agent ids: robots in file order, then the evader (0)")
-      .def("positions", [](const PySimulation& s) { return positions_array(s.episode().state()); },
-           "float64 (n+1)×2: robots in file order, then the evader")
-      .def("headings", [](const PySimulation& s) { return headings_array(s.episode().state()); },
-           "float64 (n+1): radians")
-      .def("states", [](const PySimulation& s) {
-             return state_names(s.spec(), s.episode().state(), s.last().view());
-           }, "the state names of the last tick (robots, then the evader), as trace.csv writes them")
-      .def("scan", [](const PySimulation& s, int i) { return scan_list(s.episode().scan(agent_index(s, i))); },
-           py::arg("i"), "agent i's nine sector readings now: dicts of hit, distance, what, id")
-      .def("summary", [](const PySimulation& s) { return summary_dict(s.episode().summary_json(false)); },
-           "summary.json's content so far (wall_seconds None)")
-      .def("summary_json", [](const PySimulation& s, bool with_timing) { return s.episode().summary_json(with_timing); },
-           py::arg("with_timing") = false, "summary.json's text, byte-equal to `hunt run --reproducible`'s")
+      .def_property_readonly(
+          "ids",
+          [](const PySimulation& s) {
+            std::vector<int> ids;
+            for (const auto& a : s.episode().state().agents) ids.push_back(a.id);
+            return ids;
+          },
+          "agent ids: robots in file order, then the evader (0)")
+      .def(
+          "positions", [](const PySimulation& s) { return positions_array(s.episode().state()); },
+          "float64 (n+1)×2: robots in file order, then the evader")
+      .def(
+          "headings", [](const PySimulation& s) { return headings_array(s.episode().state()); },
+          "float64 (n+1): radians")
+      .def(
+          "states",
+          [](const PySimulation& s) {
+            return state_names(s.spec(), s.episode().state(), s.last().view());
+          },
+          "the state names of the last tick (robots, then the evader), as trace.csv writes them")
+      .def(
+          "scan",
+          [](const PySimulation& s, int i) {
+            return scan_list(s.episode().scan(agent_index(s, i)));
+          },
+          py::arg("i"), "agent i's nine sector readings now: dicts of hit, distance, what, id")
+      .def(
+          "summary",
+          [](const PySimulation& s) { return summary_dict(s.episode().summary_json(false)); },
+          "summary.json's content so far (wall_seconds None)")
+      .def(
+          "summary_json",
+          [](const PySimulation& s, bool with_timing) {
+            return s.episode().summary_json(with_timing);
+          },
+          py::arg("with_timing") = false,
+          "summary.json's text, byte-equal to `hunt run --reproducible`'s")
       .def("snapshot", &PySimulation::snapshot)
       .def("restore", &PySimulation::restore, py::arg("snapshot"),
            "Continues from the snapshot (taken from this simulation or another of the same world)")
-      .def("render", [](const PySimulation& s, std::pair<int, int> size, const std::vector<std::string>& overlays) {
-             return render_frame(s.spec(), s.episode(), &s.last(), size.first, size.second, overlays);
-           }, py::arg("size") = std::pair<int, int>{800, 800}, py::arg("overlays") = std::vector<std::string>{},
-           "the scene now as an H×W×3 uint8 array");
+      .def(
+          "render",
+          [](const PySimulation& s, std::pair<int, int> size,
+             const std::vector<std::string>& overlays) {
+            return render_frame(s.spec(), s.episode(), &s.last(), size.first, size.second,
+                                overlays);
+          },
+          py::arg("size") = std::pair<int, int>{800, 800},
+          py::arg("overlays") = std::vector<std::string>{},
+          "the scene now as an H×W×3 uint8 array");
 }
 
 }  // namespace hunt::python

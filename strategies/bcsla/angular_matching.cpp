@@ -23,7 +23,7 @@ Matching angular_matching(const std::vector<Member>& team, std::size_t leader, c
                           double r_sc) {
   const std::size_t n = team.size();
   const double psi = angle_of(team[leader].p - c_T);  // step1_1: axis of Σ_ci
-  std::vector<long long> phi(n);                       // step1_2: φ_m ∈ [0, 2π), rounded
+  std::vector<long long> phi(n);                      // step1_2: φ_m ∈ [0, 2π), rounded
   for (std::size_t m = 0; m < n; ++m)
     phi[m] = m == leader ? 0 : tie_key(polar_angle(c_T, psi, team[m].p));
   std::vector<std::size_t> order(n);

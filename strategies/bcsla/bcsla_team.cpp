@@ -10,25 +10,30 @@
 
 namespace hunt::bcsla {
 
-
 const schema::ParamTable<BcslaParams>& BcslaParams::table() {
   using namespace schema;
   using P = BcslaParams;
   static const ParamTable<P> t = {
-      field(&P::tau_deg, number("tau_deg", 0.0, false, 180.0, false,
-                                "random rotation angle of the search step, degrees (eq. 1; bcsla Table I: 10)")),
-      field(&P::r_s, number("r_s", 0.0, true, kInf, false, "besieging circle radius r_s (outflank; bcsla Table I: 2.0)")),
-      field(&P::r_c, number("r_c", 0.0, true, kInf, false, "shrunk (catch) circle radius r_c (bcsla Table I: 0.5)")),
+      field(&P::tau_deg,
+            number("tau_deg", 0.0, false, 180.0, false,
+                   "random rotation angle of the search step, degrees (eq. 1; bcsla Table I: 10)")),
+      field(&P::r_s, number("r_s", 0.0, true, kInf, false,
+                            "besieging circle radius r_s (outflank; bcsla Table I: 2.0)")),
+      field(&P::r_c, number("r_c", 0.0, true, kInf, false,
+                            "shrunk (catch) circle radius r_c (bcsla Table I: 0.5)")),
       field(&P::k_d, number("k_d", 0.0, true, kInf, false,
-                            "distance constraint: every robot within k_d(s_max - 3r) of its r_c point (Table I: 0.75)")),
+                            "distance constraint: every robot within k_d(s_max - 3r) of its r_c "
+                            "point (Table I: 0.75)")),
       field(&P::k_as, number("k_as", 0.0, true, 1.0, true,
-                             "leader selection: the current leader's d_lm is multiplied by k_as < 1 (Table I: 0.9)")),
-      field(&P::n_prediction,
-            integer("n_prediction", 0, 1e9,
-                    "N_prediction: steps the team predicts the lost evader before searching again (Table I: 20)")),
-      field(&P::catch_exit, boolean("catch_exit",
-                                    "not from the paper: leave catch for prediction when the evader is "
-                                    "lost; 0 = the paper's model, catch lasts until capture")),
+                             "leader selection: the current leader's d_lm is multiplied by k_as < "
+                             "1 (Table I: 0.9)")),
+      field(&P::n_prediction, integer("n_prediction", 0, 1e9,
+                                      "N_prediction: steps the team predicts the lost evader "
+                                      "before searching again (Table I: 20)")),
+      field(&P::catch_exit,
+            boolean("catch_exit",
+                    "not from the paper: leave catch for prediction when the evader is "
+                    "lost; 0 = the paper's model, catch lasts until capture")),
   };
   return t;
 }
@@ -122,8 +127,8 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
       s_max = std::min(s_max, o.sensing_range);  // the team's shortest range, largest radius
       r = std::max(r, o.radius);
     }
-    shrink = direct || shrink_condition(team, li, *centre, p_.r_c,
-                                        distance_threshold(p_.k_d, s_max, r));
+    shrink =
+        direct || shrink_condition(team, li, *centre, p_.r_c, distance_threshold(p_.k_d, s_max, r));
   }
   const Events events = make_events(state_, seen, shrink, k_next, p_.n_prediction);
   GroupState next = sigma(state_, events, p_.catch_exit);
@@ -172,9 +177,9 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
     d.state = state_name(state_);
     if (state_ == GroupState::Search) {
       // Eq. 1: an ideal direction with the full step; the trace's ideal is p + v_max·dir.
-      const Vec2 dir = dispersion_direction(r.pose.p, r.pose.heading,
-                                            nearest_seen_robot(r, view.robots, ids), p_.tau(),
-                                            rng.robot(r.id));
+      const Vec2 dir =
+          dispersion_direction(r.pose.p, r.pose.heading, nearest_seen_robot(r, view.robots, ids),
+                               p_.tau(), rng.robot(r.id));
       d.command = Command::direction(dir, r.max_step);
       d.ideal = r.pose.p + r.max_step * dir;
       d.extra = {static_cast<double>(n), -1.0};
@@ -191,7 +196,9 @@ TeamDecision BcslaTeam::decide(const TeamView& view, RngStreams& rng) {
 std::optional<SummaryBlock> BcslaTeam::summary_block() const {
   SummaryBlock b;
   b.name = "bcsla";
-  auto integer = [&b](const char* key, int v) { b.values.push_back({key, double(v), true, false}); };
+  auto integer = [&b](const char* key, int v) {
+    b.values.push_back({key, double(v), true, false});
+  };
   auto maybe = [&b](const char* key, const std::optional<int>& v) {
     b.values.push_back({key, v ? double(*v) : 0.0, true, !v.has_value()});
   };

@@ -52,7 +52,11 @@ double d_lm(const std::vector<Member>& team, std::size_t c, const Vec2& c_T, dou
 }
 
 PolarIndex::PolarIndex(const std::vector<Member>& team, const Vec2& c_T)
-    : team_(team), c_T_(c_T), theta_(team.size()), sorted_(team.size()), sorted_theta_(team.size()) {
+    : team_(team),
+      c_T_(c_T),
+      theta_(team.size()),
+      sorted_(team.size()),
+      sorted_theta_(team.size()) {
   for (std::size_t m = 0; m < team.size(); ++m) theta_[m] = angle_of(team[m].p - c_T);
   std::iota(sorted_.begin(), sorted_.end(), std::size_t{0});
   std::sort(sorted_.begin(), sorted_.end(), [&](std::size_t a, std::size_t b) {
@@ -169,7 +173,7 @@ LeaderChoice select_leader(const std::vector<Member>& team, const Vec2& c_T, dou
   std::vector<std::size_t> pool = polar.candidates();
   const bool from_candidates = !pool.empty();
   if (!from_candidates) {
-    if (cur) return {*cur, false, polar.d_lm(*cur, r_sc) * k_as};  // step4_3: unchanged
+    if (cur) return {*cur, false, polar.d_lm(*cur, r_sc) * k_as};     // step4_3: unchanged
     for (std::size_t i = 0; i < team.size(); ++i) pool.push_back(i);  // A5b / A5c
   }
   // The winner is the least (tie_key(score), id, position in pool), whatever the order the
@@ -181,8 +185,8 @@ LeaderChoice select_leader(const std::vector<Member>& team, const Vec2& c_T, dou
   auto consider = [&](std::size_t c, double score) {
     const long long key = tie_key(score);
     if (!have || key < best_key ||
-        (key == best_key &&
-         (team[c].id < team[best.leader].id || (team[c].id == team[best.leader].id && c < best.leader)))) {
+        (key == best_key && (team[c].id < team[best.leader].id ||
+                             (team[c].id == team[best.leader].id && c < best.leader)))) {
       best = {c, from_candidates, score};
       best_key = key;
       have = true;

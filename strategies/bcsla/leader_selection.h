@@ -74,11 +74,11 @@ struct LeaderChoice {
 
 // step4_2..step4_3. `current` is the current leader's id, or none (first detection, or the
 // leader failed and dropped out of `team`). The candidate with minimum d_lm (current leader:
-// k_as·d_lm) wins, ties (within kTieResolution) by lowest id (A5d). No candidate: the current leader stays; when
-// there is none (A5b, A5c), the minimum d_lm over every normal robot wins. `team` must not
-// be empty. Cost: O(N log N) for the candidates, then d_lm (O(N)) per candidate — O(N²) per
-// call when most robots are candidates, as on a besieging circle; the paper (§4.2.3) scores
-// every candidate's matching. A candidate is dropped as soon as its partial d_lm already
+// k_as·d_lm) wins, ties (within kTieResolution) by lowest id (A5d). No candidate: the current
+// leader stays; when there is none (A5b, A5c), the minimum d_lm over every normal robot wins.
+// `team` must not be empty. Cost: O(N log N) for the candidates, then d_lm (O(N)) per candidate —
+// O(N²) per call when most robots are candidates, as on a besieging circle; the paper (§4.2.3)
+// scores every candidate's matching. A candidate is dropped as soon as its partial d_lm already
 // loses, which changes no result.
 LeaderChoice select_leader(const std::vector<Member>& team, const Vec2& c_T, double r_sc,
                            double k_as, std::optional<int> current);

@@ -18,7 +18,9 @@ namespace hunt::bcsla {
 bool angle_constraint(const std::vector<Member>& team, std::size_t leader, const Vec2& c_T);
 
 // k_d(s_max − 3r): the distance-constraint threshold (step3_3; Table I: 0.75·2.4 = 1.8).
-inline double distance_threshold(double k_d, double s_max, double r) { return k_d * (s_max - 3.0 * r); }
+inline double distance_threshold(double k_d, double s_max, double r) {
+  return k_d * (s_max - 3.0 * r);
+}
 
 // step3_1..step3_3: every robot is closer than `threshold` (strictly) to its AM(R_i, r_c) point.
 bool distance_constraint(const std::vector<Member>& team, std::size_t leader, const Vec2& c_T,

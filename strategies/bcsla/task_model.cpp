@@ -4,10 +4,14 @@ namespace hunt::bcsla {
 
 const char* state_name(GroupState q) {
   switch (q) {
-    case GroupState::Search: return "search";
-    case GroupState::Surround: return "surround";
-    case GroupState::Catch: return "catch";
-    case GroupState::Predict: return "predict";
+    case GroupState::Search:
+      return "search";
+    case GroupState::Surround:
+      return "surround";
+    case GroupState::Catch:
+      return "catch";
+    case GroupState::Predict:
+      return "predict";
   }
   return "search";
 }

@@ -89,9 +89,11 @@ double u2_star(double L, double phi, double theta_p, double b) {
   const double delta = wrap_2pi(theta_p - phi);
   double psi;
   if (delta <= kPi)  // ψ4
-    psi = std::atan2(-std::sin(phi) + r * std::cos(theta_p), -std::cos(phi) - r * std::sin(theta_p));
+    psi =
+        std::atan2(-std::sin(phi) + r * std::cos(theta_p), -std::cos(phi) - r * std::sin(theta_p));
   else  // ψ3
-    psi = std::atan2(-std::sin(phi) - r * std::cos(theta_p), -std::cos(phi) + r * std::sin(theta_p));
+    psi =
+        std::atan2(-std::sin(phi) - r * std::cos(theta_p), -std::cos(phi) + r * std::sin(theta_p));
   return wrap_2pi(psi);
 }
 
@@ -123,8 +125,10 @@ double fold_delta(double delta) {
 
 double alignment_error(double delta) {
   double e = wrap_pi(delta);  // [−π, π)
-  if (e > kPi / 2) e -= kPi;
-  else if (e <= -kPi / 2) e += kPi;
+  if (e > kPi / 2)
+    e -= kPi;
+  else if (e <= -kPi / 2)
+    e += kPi;
   return e;
 }
 
@@ -154,8 +158,10 @@ double delta_star_bisect(double L, const Bounds& k, int iterations) {
   if (M(L, lo, k) > 0.0) return kNaN;
   for (int i = 0; i < iterations; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (M(L, mid, k) < 0.0) lo = mid;
-    else hi = mid;
+    if (M(L, mid, k) < 0.0)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -189,8 +195,8 @@ double step_ii_speed(double L_C, double L_G, double delta, double V_p) {
   return -sgn(L_C - L_G) * facing_away * V_p;
 }
 
-bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon,
-                         const Bounds& k, bool remark1_clamp) {
+bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon, const Bounds& k,
+                         bool remark1_clamp) {
   const double bound = L_B_star(k, epsilon, remark1_clamp) + epsilon;
   return M(L_I, delta_I, k) < 0.0 && L_I > bound && L_G > bound && L_G - epsilon >= 0.0 &&
          epsilon > 0.0;
@@ -202,8 +208,8 @@ bool aligned(double delta, double L, double V_e, double dt, double tol) {
   return std::abs(alignment_error(delta)) <= tol + 2.0 * V_e * dt / L;
 }
 
-double align_turn_rate(double delta, double phi_dot, double u3s, double dt, double V_p,
-                       double b, double f) {
+double align_turn_rate(double delta, double phi_dot, double u3s, double dt, double V_p, double b,
+                       double f) {
   // δ' = u4 − φ'; the target is e → 0 within one tick: u4 = φ' − e/dt, then eq. 14 at u3*.
   const double w = f * max_turn_rate(u3s, V_p, b);
   return std::clamp(phi_dot - alignment_error(delta) / dt, -w, w);

@@ -18,9 +18,9 @@ namespace hunt::ddr {
 
 // The players' bounds.
 struct Bounds {
-  double V_p = 1.0;  // DDR speed bound (paper: 1 m/s)
-  double V_e = 0.5;  // OA speed bound (paper: 0.5 m/s)
-  double b = 1.0;    // half the wheel base (paper: 1 m)
+  double V_p = 1.0;                         // DDR speed bound (paper: 1 m/s)
+  double V_e = 0.5;                         // OA speed bound (paper: 0.5 m/s)
+  double b = 1.0;                           // half the wheel base (paper: 1 m)
   double rho() const { return V_e / V_p; }  // eq. 33
 };
 
@@ -115,8 +115,8 @@ double T_hat(double T_star_value, double L_C, double L_G, double V_p);
 double step_ii_speed(double L_C, double L_G, double delta, double V_p);
 // Theorem 1's hypotheses: M(L_I, δ_I) < 0, L_I and L_G > L_B* + ε, L_G − ε ≥ 0.
 // (C5: with Remark 1's clamp the paper's Simulation 1 does not satisfy them.)
-bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon,
-                         const Bounds& k, bool remark1_clamp = true);
+bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon, const Bounds& k,
+                         bool remark1_clamp = true);
 
 // ---------------------------------------------------------------------------------------
 // Step (i)'s turn law (C4) and its end.
@@ -128,11 +128,10 @@ bool theorem1_hypotheses(double L_I, double delta_I, double L_G, double epsilon,
 // within that band, so a tolerance below it would never end step (i).
 bool aligned(double delta, double L, double V_e, double dt, double tol);
 
-
 // u4 = clip(φ' − e/dt, ±f·(V_p − |u3*|)/b), e = alignment_error(δ): the largest turn toward
 // alignment within f (0 < f ≤ 1) of eq. 14's bound that does not overshoot within one
 // tick. `phi_dot` is eq. 17's φ'. The paper does not give its turn law; f = 1 is the fastest.
-double align_turn_rate(double delta, double phi_dot, double u3s, double dt, double V_p,
-                       double b, double f = 1.0);
+double align_turn_rate(double delta, double phi_dot, double u3s, double dt, double V_p, double b,
+                       double f = 1.0);
 
 }  // namespace hunt::ddr

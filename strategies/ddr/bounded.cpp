@@ -26,15 +26,23 @@ const schema::ParamTable<BoundedParams>& BoundedParams::table() {
                                "goal distance L_G (ddr Simulation 1: 1.25; Simulation 2: 3.0)")),
       field(&P::epsilon, number("epsilon", 0.0, true, kInf, false,
                                 "tolerance band half-width epsilon (ddr simulations: 0.20)")),
-      field(&P::stop_tolerance, number("stop_tolerance", 0.0, false, kInf, false,
-                                       "end goal_reached once |L - L_goal| <= this (1e-3 reproduces Figs 8 "
-                                       "and 17; epsilon stops at the band edge)")),
+      field(&P::stop_tolerance,
+            number("stop_tolerance", 0.0, false, kInf, false,
+                   "end goal_reached once |L - L_goal| <= this (1e-3 reproduces Figs 8 "
+                   "and 17; epsilon stops at the band edge)")),
       field(&P::align_tol_deg, align_tol_deg_param()),
-      field(&P::hold, boolean("hold", "after the goal keep holding L with step (i) until max_steps instead of ending")),
-      field(&P::remark1_clamp, boolean("remark1_clamp", "L_B* = max(L_o*, b) + epsilon (Remark 1); false: L_o* + epsilon")),
-      field(&P::turn_rate, number("turn_rate", 0.0, true, 1.0, false,
-                                  "step (i) turns at most this fraction of eq. 14's bound (V_p - |u3*|)/b; the paper "
-                                  "gives no turn law, 1 turns as fast as the robot can")),
+      field(
+          &P::hold,
+          boolean("hold",
+                  "after the goal keep holding L with step (i) until max_steps instead of ending")),
+      field(&P::remark1_clamp,
+            boolean("remark1_clamp",
+                    "L_B* = max(L_o*, b) + epsilon (Remark 1); false: L_o* + epsilon")),
+      field(&P::turn_rate,
+            number(
+                "turn_rate", 0.0, true, 1.0, false,
+                "step (i) turns at most this fraction of eq. 14's bound (V_p - |u3*|)/b; the paper "
+                "gives no turn law, 1 turns as fast as the robot can")),
   };
   return t;
 }
@@ -218,8 +226,9 @@ std::optional<SummaryBlock> BoundedTeam::summary_block() const {
       opt("phi_dot_align_end", first_align(&AlignSample::phi_dot, false)),
       opt("L_align_min", align_time_ ? std::optional<double>(first_align_.L_min) : std::nullopt),
       opt("L_align_max", align_time_ ? std::optional<double>(first_align_.L_max) : std::nullopt),
-      opt("L_align_spread",
-          align_time_ ? std::optional<double>(first_align_.L_max - first_align_.L_min) : std::nullopt),
+      opt("L_align_spread", align_time_
+                                ? std::optional<double>(first_align_.L_max - first_align_.L_min)
+                                : std::nullopt),
       // more facts
       num("stop_tolerance", p_.stop_tolerance),
       opt("L_initial", started(L_initial_)),

@@ -43,9 +43,10 @@ const schema::ParamTable<OptimalParams>& OptimalParams::table() {
   using namespace schema;
   using P = OptimalParams;
   static const ParamTable<P> t = {
-      field(&P::radial, integer("radial", -1, 1,
-                                "motion while the DDR is aligned (step ii): 1 away (Simulation 1), "
-                                "-1 toward (Simulation 2), 0 against the goal (away iff L > L_goal)")),
+      field(&P::radial,
+            integer("radial", -1, 1,
+                    "motion while the DDR is aligned (step ii): 1 away (Simulation 1), "
+                    "-1 toward (Simulation 2), 0 against the goal (away iff L > L_goal)")),
       field(&P::L_goal, L_goal_evader()),
       field(&P::align_tol_deg, align_tol_deg_param()),
   };
@@ -58,7 +59,9 @@ const schema::ParamTable<AdversaryParams>& AdversaryParams::table() {
   static const ParamTable<P> t = {
       field(&P::L_goal, L_goal_evader()),
       field(&P::directions, integer("directions", 4, 100000, "candidate headings per tick (360)")),
-      field(&P::predict, boolean("predict", "extrapolate the DDR's last-tick motion (else: the DDR stands still)")),
+      field(&P::predict,
+            boolean("predict",
+                    "extrapolate the DDR's last-tick motion (else: the DDR stands still)")),
   };
   return t;
 }
@@ -67,8 +70,10 @@ const schema::ParamTable<RandomOmniParams>& RandomOmniParams::table() {
   using namespace schema;
   using P = RandomOmniParams;
   static const ParamTable<P> t = {
-      field(&P::mean_hold, number("mean_hold", 0.0, true, kInf, false, "mean time between direction changes, seconds (0.5)")),
-      field(&P::full_speed, boolean("full_speed", "move at V_e (else a uniform speed in [0, V_e])")),
+      field(&P::mean_hold, number("mean_hold", 0.0, true, kInf, false,
+                                  "mean time between direction changes, seconds (0.5)")),
+      field(&P::full_speed,
+            boolean("full_speed", "move at V_e (else a uniform speed in [0, V_e])")),
   };
   return t;
 }
@@ -81,8 +86,7 @@ double evader_L_goal(const WorldSpec& w) {
 
 // --- ddr-optimal ---------------------------------------------------------------------------
 
-OptimalEvader::OptimalEvader(const Params& params, double L_goal)
-    : L_goal_(L_goal) {
+OptimalEvader::OptimalEvader(const Params& params, double L_goal) : L_goal_(L_goal) {
   const OptimalParams p = OptimalParams::from(params);
   radial_ = p.radial;
   align_tol_ = deg2rad(p.align_tol_deg);
@@ -119,8 +123,7 @@ EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
 
 // --- ddr-adversary -------------------------------------------------------------------------
 
-AdversaryEvader::AdversaryEvader(const Params& params, double L_goal)
-    : L_goal_(L_goal) {
+AdversaryEvader::AdversaryEvader(const Params& params, double L_goal) : L_goal_(L_goal) {
   const AdversaryParams p = AdversaryParams::from(params);
   directions_ = p.directions;
   predict_ = p.predict;
@@ -168,8 +171,7 @@ EvaderDecision AdversaryEvader::decide(const EvaderView& view, Rng& rng) {
 
 // --- ddr-random ----------------------------------------------------------------------------
 
-RandomOmniEvader::RandomOmniEvader(const Params& params)
-{
+RandomOmniEvader::RandomOmniEvader(const Params& params) {
   const RandomOmniParams p = RandomOmniParams::from(params);
   mean_hold_ = p.mean_hold;
   full_speed_ = p.full_speed;

@@ -65,7 +65,9 @@ class OptimalEvader final : public EvaderStrategy {
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView&) const override { return false; }
   std::vector<std::string> extra_columns() const override { return {"oa_u1", "oa_u2"}; }
-  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<OptimalEvader>(*this); }
+  std::unique_ptr<EvaderStrategy> clone() const override {
+    return std::make_unique<OptimalEvader>(*this);
+  }
 
  private:
   int radial_ = 1;
@@ -81,7 +83,9 @@ class AdversaryEvader final : public EvaderStrategy {
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView&) const override { return false; }
   std::vector<std::string> extra_columns() const override { return {"oa_u1", "oa_u2", "M_pred"}; }
-  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<AdversaryEvader>(*this); }
+  std::unique_ptr<EvaderStrategy> clone() const override {
+    return std::make_unique<AdversaryEvader>(*this);
+  }
 
  private:
   int directions_ = 360;
@@ -97,7 +101,9 @@ class RandomOmniEvader final : public EvaderStrategy {
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView&) const override { return false; }
   std::vector<std::string> extra_columns() const override { return {"oa_u1", "oa_u2"}; }
-  std::unique_ptr<EvaderStrategy> clone() const override { return std::make_unique<RandomOmniEvader>(*this); }
+  std::unique_ptr<EvaderStrategy> clone() const override {
+    return std::make_unique<RandomOmniEvader>(*this);
+  }
 
  private:
   double mean_hold_ = 0.5;

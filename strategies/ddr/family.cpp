@@ -62,14 +62,13 @@ StrategyFamily ddr_family() {
                                                        ddr::evader_L_goal(w));
        }});
 
-  f.evaders.push_back(
-      {evader_info("ddr-random",
-                   "omnidirectional random walk: a uniform direction held for an "
-                   "exponential time of mean mean_hold seconds",
-                   schema_of(ddr::RandomOmniParams::table())),
-       [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
-         return std::make_unique<ddr::RandomOmniEvader>(w.evader_strategy.params);
-       }});
+  f.evaders.push_back({evader_info("ddr-random",
+                                   "omnidirectional random walk: a uniform direction held for an "
+                                   "exponential time of mean mean_hold seconds",
+                                   schema_of(ddr::RandomOmniParams::table())),
+                       [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
+                         return std::make_unique<ddr::RandomOmniEvader>(w.evader_strategy.params);
+                       }});
   return f;
 }
 

@@ -37,11 +37,11 @@ bool rear_quadrants_covered(const std::vector<double>& lambda);
 
 struct CatchJudgement {
   enum class Reason {
-    OutsideNear,   // d_ce > x_near: not evaluated (false)
-    Alone,         // Step 1: N_Γi ≤ 1 (true)
-    TooFew,        // Step 2: n_Πi ≤ 2 (false)
-    Enclosed,      // Step 4 holds for some base (true)
-    NotEnclosed,   // Step 4 fails for every base (false)
+    OutsideNear,  // d_ce > x_near: not evaluated (false)
+    Alone,        // Step 1: N_Γi ≤ 1 (true)
+    TooFew,       // Step 2: n_Πi ≤ 2 (false)
+    Enclosed,     // Step 4 holds for some base (true)
+    NotEnclosed,  // Step 4 fails for every base (false)
   };
   bool may_catch = false;
   Reason reason = Reason::OutsideNear;

@@ -10,10 +10,14 @@ namespace hunt::lilcs {
 
 const char* state_name(State s) {
   switch (s) {
-    case State::Search: return "search";
-    case State::Pursue: return "pursue";
-    case State::Catch: return "catch";
-    case State::Predict: return "predict";
+    case State::Search:
+      return "search";
+    case State::Pursue:
+      return "pursue";
+    case State::Catch:
+      return "catch";
+    case State::Predict:
+      return "predict";
   }
   return "?";
 }

@@ -32,7 +32,7 @@ enum class State { Search = 1, Pursue = 2, Catch = 3, Predict = 4 };
 const char* state_name(State s);  // "search", "pursue", "catch", "predict"
 
 struct RobotDecision {
-  Command command;            // Position or Direction, in Σ_i
+  Command command;  // Position or Direction, in Σ_i
   State state = State::Search;
   std::optional<Vec2> ideal;  // ideal position in Σ_i (none while searching)
   int n_gamma = 0;            // N_Γi (0 when the evader is not seen)
@@ -66,8 +66,8 @@ class LilcsRobot {
 
   LilcsParams p_;
   State state_ = State::Search;
-  int catch_ticks_ = 0;    // ticks spent in catch since the last judgement
-  int predict_ticks_ = 0;  // k: ticks of the current prediction
+  int catch_ticks_ = 0;     // ticks spent in catch since the last judgement
+  int predict_ticks_ = 0;   // k: ticks of the current prediction
   LocalPrediction memory_;  // the last sighting, or the supposed position, in Σ_i
   RobotStats stats_;
 };

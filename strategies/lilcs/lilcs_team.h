@@ -21,7 +21,9 @@ class LilcsController final : public RobotController {
  public:
   explicit LilcsController(const LilcsParams& p) : robot_(p) {}
   AgentDecision decide(const LocalView& view, Rng& rng) override;
-  std::unique_ptr<RobotController> clone() const override { return std::make_unique<LilcsController>(*this); }
+  std::unique_ptr<RobotController> clone() const override {
+    return std::make_unique<LilcsController>(*this);
+  }
   const LilcsRobot& robot() const { return robot_; }
 
  private:

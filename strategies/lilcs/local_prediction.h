@@ -30,8 +30,8 @@ class LocalPrediction {
   void advance(double evader_step);
 
   bool valid() const { return valid_; }
-  const Vec2& point() const { return point_; }        // Ê in the current frame
-  const Vec2& direction() const { return dir_; }      // u in the current frame
+  const Vec2& point() const { return point_; }    // Ê in the current frame
+  const Vec2& direction() const { return dir_; }  // u in the current frame
 
  private:
   bool valid_ = false;

@@ -21,8 +21,8 @@ struct Neighbour {
 };
 
 struct Neighbourhood {
-  Vec2 self = Vec2::Zero();    // R_i (the pole of Σ_i when built from a LocalView)
-  Vec2 evader = Vec2::Zero();  // E
+  Vec2 self = Vec2::Zero();      // R_i (the pole of Σ_i when built from a LocalView)
+  Vec2 evader = Vec2::Zero();    // E
   std::vector<Neighbour> gamma;  // Γ_i, in the order the robot perceives them
 
   double d_ce() const { return (self - evader).norm(); }

@@ -16,11 +16,14 @@ namespace {
 
 // `hunt run WORLD ARGS` and `hunt check WORLD ARGS --resolved`: the run's world.yaml and what
 // check printed.
-std::pair<std::string, std::string> run_and_check(const std::string& world_file, const std::string& args) {
+std::pair<std::string, std::string> run_and_check(const std::string& world_file,
+                                                  const std::string& args) {
   TempDir d;
-  const Proc run = run_hunt("run " + world_file + " " + args + " --quiet --reproducible --out " + (d / "r").string());
+  const Proc run = run_hunt("run " + world_file + " " + args + " --quiet --reproducible --out " +
+                            (d / "r").string());
   EXPECT_EQ(run.status, 0) << run.out;
-  const Proc check = run_command(std::string(HUNT_EXE) + " check " + world_file + " " + args + " --resolved");  // stdout
+  const Proc check = run_command(std::string(HUNT_EXE) + " check " + world_file + " " + args +
+                                 " --resolved");  // stdout
   EXPECT_EQ(check.status, 0) << check.out;
   return {slurp(d / "r/world.yaml"), check.out};
 }
@@ -38,7 +41,8 @@ TEST(CheckOptions, ResolvedWithSeedAndStrategyIsTheRunsWorldYaml) {
 // A world with randomize entries: --seed draws them for that seed, as the run does.
 TEST(CheckOptions, SeedDrawsTheRandomizeEntriesAsTheRunDoes) {
   TempDir d;
-  spit(d / "w.yaml", slurp(world("greedy_arena.yaml")) + "randomize:\n  evader.pose[2]: {uniform: [0, 360]}\n");
+  spit(d / "w.yaml",
+       slurp(world("greedy_arena.yaml")) + "randomize:\n  evader.pose[2]: {uniform: [0, 360]}\n");
   const std::string w = (d / "w.yaml").string();
   const auto [written, printed] = run_and_check(w, "--seed 5 --set max_steps=20");
   EXPECT_EQ(printed, written);

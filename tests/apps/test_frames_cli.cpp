@@ -58,16 +58,18 @@ TEST(RenderingOff, HuntRunWithoutFramesCreatesNoGlContext) {
 
 TEST(Frames, RunWritesEveryKthStepAndTheLast) {
   TempDir d;
-  const Proc p = run_hunt("run " + kArena + " --set max_steps=30 --frames --every 7 --quiet --out " +
-                          (d / "x").string());
+  const Proc p =
+      run_hunt("run " + kArena + " --set max_steps=30 --frames --every 7 --quiet --out " +
+               (d / "x").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const auto f = frames_in(d / "x/frames");
   // Steps 0, 7, 14, 21, 28 and the last one, 30, each named by its step.
   ASSERT_EQ(f.size(), 6u);
   std::vector<std::string> names;
   for (const auto& p : f) names.push_back(p.filename().string());
-  EXPECT_EQ(names, (std::vector<std::string>{"frame_000000.png", "frame_000007.png", "frame_000014.png",
-                                             "frame_000021.png", "frame_000028.png", "frame_000030.png"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"frame_000000.png", "frame_000007.png", "frame_000014.png",
+                                      "frame_000021.png", "frame_000028.png", "frame_000030.png"}));
   const hunt::render::Image img = hunt::render::read_png(f.back().string());
   EXPECT_EQ(img.width, 800);
   EXPECT_EQ(img.height, 800);
@@ -76,8 +78,9 @@ TEST(Frames, RunWritesEveryKthStepAndTheLast) {
 
 TEST(Frames, SizeAndOverlayOptionsApply) {
   TempDir d;
-  const Proc p = run_hunt("run " + kArena + " --set max_steps=3 --frames --size 320x240 --overlay all --quiet --out " +
-                          (d / "x").string());
+  const Proc p = run_hunt(
+      "run " + kArena + " --set max_steps=3 --frames --size 320x240 --overlay all --quiet --out " +
+      (d / "x").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const auto f = frames_in(d / "x/frames");
   ASSERT_EQ(f.size(), 4u);
@@ -89,9 +92,11 @@ TEST(Frames, SizeAndOverlayOptionsApply) {
 TEST(Frames, RenderRedrawsTheSameFramesFromTheSavedRun) {
   TempDir d;
   const std::string opts = " --every 9 --size 400x400 --overlay sensors,ideal,leader,trails,rod";
-  const Proc a = run_hunt("run " + kArena + " --set max_steps=60 --frames --quiet --out " + (d / "x").string() + opts);
+  const Proc a = run_hunt("run " + kArena + " --set max_steps=60 --frames --quiet --out " +
+                          (d / "x").string() + opts);
   ASSERT_EQ(a.status, 0) << a.out;
-  const Proc b = run_hunt("render " + (d / "x").string() + " --quiet --out " + (d / "again").string() + opts);
+  const Proc b =
+      run_hunt("render " + (d / "x").string() + " --quiet --out " + (d / "again").string() + opts);
   ASSERT_EQ(b.status, 0) << b.out;
   const auto live = frames_in(d / "x/frames"), replay = frames_in(d / "again");
   ASSERT_EQ(live.size(), 8u);  // 0, 9, ..., 54 and 60
@@ -99,7 +104,8 @@ TEST(Frames, RenderRedrawsTheSameFramesFromTheSavedRun) {
   EXPECT_EQ(live.back().filename(), "frame_000060.png");
   for (size_t i = 0; i < live.size(); ++i) {
     EXPECT_EQ(replay[i].filename(), live[i].filename());  // `hunt render` names frames by step too
-    const auto x = hunt::render::read_png(live[i].string()), y = hunt::render::read_png(replay[i].string());
+    const auto x = hunt::render::read_png(live[i].string()),
+               y = hunt::render::read_png(replay[i].string());
     ASSERT_EQ(x.width, y.width);
     EXPECT_EQ(count_differing(x, y, 0), 0u) << live[i].filename();
   }
@@ -124,8 +130,9 @@ TEST(Frames, BadOptionsAreExit2AndWriteNothing) {
     const Proc p = run_hunt("run " + kArena + " --set max_steps=5" + out + bad);
     EXPECT_EQ(p.status, 2) << bad << ": " << p.out;
   }
-  EXPECT_NE(run_hunt("run " + kArena + out + " --frames --overlay sensor").out.find("valid: sensors"),
-            std::string::npos);
+  EXPECT_NE(
+      run_hunt("run " + kArena + out + " --frames --overlay sensor").out.find("valid: sensors"),
+      std::string::npos);
   EXPECT_FALSE(fs::exists(d / "x"));
   EXPECT_EQ(run_hunt("render " + (d / "nothing").string()).status, 2);
 }
@@ -135,7 +142,9 @@ TEST(Frames, BadOptionsAreExit2AndWriteNothing) {
 TEST(Frames, RenderOfABrokenTraceWritesNothing) {
   TempDir d;
   const std::string x = (d / "x").string();
-  ASSERT_EQ(run_hunt("run " + kArena + " --set max_steps=60 --frames --every 20 --quiet --out " + x).status, 0);
+  ASSERT_EQ(run_hunt("run " + kArena + " --set max_steps=60 --frames --every 20 --quiet --out " + x)
+                .status,
+            0);
   const auto before = frames_in(d / "x/frames");
   ASSERT_EQ(before.size(), 4u);  // 0, 20, 40, 60
   std::string trace = slurp(d / "x/trace.csv");
@@ -155,12 +164,15 @@ TEST(Frames, RenderOfABrokenTraceWritesNothing) {
 TEST(Frames, VideoNeedsFfmpeg) {
   TempDir d;
   if (hunt::ffmpeg_available()) {
-    const Proc p = run_hunt("run " + kArena + " --set max_steps=10 --frames --video --quiet --out " + (d / "x").string());
+    const Proc p =
+        run_hunt("run " + kArena + " --set max_steps=10 --frames --video --quiet --out " +
+                 (d / "x").string());
     ASSERT_EQ(p.status, 0) << p.out;
     EXPECT_TRUE(fs::exists(d / "x/frames.mp4"));
     return;
   }
-  const Proc p = run_hunt("run " + kArena + " --set max_steps=10 --frames --video --out " + (d / "x").string());
+  const Proc p = run_hunt("run " + kArena + " --set max_steps=10 --frames --video --out " +
+                          (d / "x").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("ffmpeg"), std::string::npos) << p.out;
   EXPECT_FALSE(fs::exists(d / "x"));

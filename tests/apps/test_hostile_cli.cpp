@@ -26,18 +26,18 @@ Proc hunt_guarded(const std::string& args) {
 }
 
 const char* const kWorld =
-    "name: hostile\n"                                  // 1
-    "bounds: [-10, -10, 10, 10]\n"                     // 2
-    "obstacles:\n"                                     // 3
-    "  - box: {center: [5, 5], size: [1, 1]}\n"        // 4
-    "robots:\n"                                        // 5
-    "  - {id: 1, pose: [-5, -5, 0]}\n"                 // 6
-    "  - {id: 2, pose: [-5, 5, 0]}\n"                  // 7
-    "evader:\n"                                        // 8
-    "  pose: [0, 0, 0]\n"                              // 9
-    "  strategy: safety-motion\n"                      // 10
-    "team:\n"                                          // 11
-    "  strategy: greedy\n";                            // 12
+    "name: hostile\n"                            // 1
+    "bounds: [-10, -10, 10, 10]\n"               // 2
+    "obstacles:\n"                               // 3
+    "  - box: {center: [5, 5], size: [1, 1]}\n"  // 4
+    "robots:\n"                                  // 5
+    "  - {id: 1, pose: [-5, -5, 0]}\n"           // 6
+    "  - {id: 2, pose: [-5, 5, 0]}\n"            // 7
+    "evader:\n"                                  // 8
+    "  pose: [0, 0, 0]\n"                        // 9
+    "  strategy: safety-motion\n"                // 10
+    "team:\n"                                    // 11
+    "  strategy: greedy\n";                      // 12
 
 std::string replace_line(int line, const std::string& text) {
   std::string out, base = kWorld;
@@ -68,8 +68,9 @@ TEST_P(HostileCli, CheckAndRunExit2AtTheKeyNamingTheLimit) {
   spit(w, text);
   const size_t at = text.find(c.marker);
   const size_t line_start = text.rfind('\n', at) + 1;  // npos + 1 = 0 on the first line
-  const std::string where = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) +
-                            ":" + std::to_string(at - line_start + 1);
+  const std::string where =
+      std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) +
+      ":" + std::to_string(at - line_start + 1);
   const Proc check = hunt_guarded("check " + w.string());
   EXPECT_EQ(check.status, 2) << c.what << "\n" << check.out;
   EXPECT_THAT(check.out, HasSubstr(w.string() + ":" + where + ":")) << c.what;
@@ -82,28 +83,33 @@ TEST_P(HostileCli, CheckAndRunExit2AtTheKeyNamingTheLimit) {
 INSTANTIATE_TEST_SUITE_P(
     Box2dAborts, HostileCli,
     ::testing::Values(
-        CrashWorld{"sliver polygon", 4, "  - polygon: {points: [[-2, -4], [0, -4], [-1, -3.9999999]]}",
-                   "[[-2", "kPolygonMinOffset"},
+        CrashWorld{"sliver polygon", 4,
+                   "  - polygon: {points: [[-2, -4], [0, -4], [-1, -3.9999999]]}", "[[-2",
+                   "kPolygonMinOffset"},
         CrashWorld{"bounds 1e8", 2, "bounds: [-1e8, -1e8, 1e8, 1e8]", "-1e8", "kMaxCoordinate"},
         CrashWorld{"max_step 1e39", 6, "  - {id: 1, pose: [-5, -5, 0], max_step: 1e39}", "1e39",
                    "kMaxStepLength"},
         CrashWorld{"dt 1e38", 12, "  strategy: greedy\ndt: 1e38", "1e38", "kMaxDt"},
-        CrashWorld{"box angle 1e308", 4, "  - box: {center: [5, 5], size: [1, 1], angle_deg: 1e308}",
-                   "1e308", "kMaxAngleDeg"},
+        CrashWorld{"box angle 1e308", 4,
+                   "  - box: {center: [5, 5], size: [1, 1], angle_deg: 1e308}", "1e308",
+                   "kMaxAngleDeg"},
         CrashWorld{"pose 1e39", 9, "  pose: [1e39, 0, 0]", "1e39", "kMaxCoordinate"},
-        CrashWorld{"slip_sigma 1e300", 12, "  strategy: lilcs\n  params: {slip_sigma: 1e300}", "1e300",
-                   "kMaxSlipSigma"},
+        CrashWorld{"slip_sigma 1e300", 12, "  strategy: lilcs\n  params: {slip_sigma: 1e300}",
+                   "1e300", "kMaxSlipSigma"},
         CrashWorld{"sensing_range 1e39", 6, "  - {id: 1, pose: [-5, -5, 0], sensing_range: 1e39}",
                    "1e39", "kMaxLength"},
-        CrashWorld{"Q 4e9", 10, "  strategy: safety-motion\n  params: {Q: 4e9}", "4e9", "kMaxDirections"},
-        CrashWorld{"Q 1e9", 10, "  strategy: safety-motion\n  params: {Q: 1e9}", "1e9", "kMaxDirections"},
+        CrashWorld{"Q 4e9", 10, "  strategy: safety-motion\n  params: {Q: 4e9}", "4e9",
+                   "kMaxDirections"},
+        CrashWorld{"Q 1e9", 10, "  strategy: safety-motion\n  params: {Q: 1e9}", "1e9",
+                   "kMaxDirections"},
         CrashWorld{"NUL in the name", 1, "name: \"a\\0b\"", "\"a", "control characters or NUL"},
         CrashWorld{"teleport onto a robot", 12,
                    "  strategy: greedy\nevents:\n  - {at: 5, teleport_evader: [-5, 5]}", "[-5, 5]}",
                    "overlaps robot 2"}));
 
 TEST(HostileCliSets, SetValuesAreLimitedAtTheirArgument) {
-  const Proc p = run_hunt("check " + world("greedy_open.yaml") + " --set 'robots[0].pose=[1e39, 0, 0]'");
+  const Proc p =
+      run_hunt("check " + world("greedy_open.yaml") + " --set 'robots[0].pose=[1e39, 0, 0]'");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr("--set robots[0].pose=[1e39, 0, 0]:1:"));
   EXPECT_THAT(p.out, HasSubstr("kMaxCoordinate"));
@@ -113,12 +119,14 @@ TEST(HostileCliSets, UnreachableDdrGoalIsRefusedWithTheReason) {
   // L_goal 4 + epsilon 0.2 beyond a sensing range of 3: used to run 778 steps and end
   // "escaped" with lost_sight.
   TempDir d;
-  const Proc p = run_hunt("run " + world("ddr_decrease.yaml") +
-                          " --set team.params.L_goal=4 --set 'robots[0].sensing_range=3' --quiet --out " +
-                          (d / "o").string());
+  const Proc p =
+      run_hunt("run " + world("ddr_decrease.yaml") +
+               " --set team.params.L_goal=4 --set 'robots[0].sensing_range=3' --quiet --out " +
+               (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr("team.params.L_goal"));
-  EXPECT_THAT(p.out, HasSubstr("L_goal + epsilon = 4 + 0.2 = 4.2 is beyond robot 1's sensing_range 3"));
+  EXPECT_THAT(p.out,
+              HasSubstr("L_goal + epsilon = 4 + 0.2 = 4.2 is beyond robot 1's sensing_range 3"));
   EXPECT_FALSE(fs::exists(d / "o"));
 }
 
@@ -162,7 +170,8 @@ TEST(HostileCliSweeps, HugeSeedCountAndGridAreRefusedBeforeAnyWork) {
   values += "]";
   // 1000^3 = 10^9 points: refused from the axes' lengths, not by building them.
   spit(s, "name: s\nworld: " + world("greedy_open.yaml") + "\ngrid:\n  max_steps: " + values +
-              "\n  evader.max_step: " + values + "\n  robots[0].max_step: " + values + "\nseeds: [1]\n");
+              "\n  evader.max_step: " + values + "\n  robots[0].max_step: " + values +
+              "\nseeds: [1]\n");
   p = hunt_guarded("batch " + s.string() + " --dry-run");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr("1000000000 points"));
@@ -194,8 +203,9 @@ TEST(HostileCliSweeps, SweepNameMustBeOnePathComponent) {
 class DamagedTrace : public ::testing::Test {
  protected:
   void SetUp() override {
-    const Proc p = run_hunt("run " + world("greedy_arena.yaml") +
-                            " --set max_steps=3 --trace-sensors --quiet --out " + (d_ / "r").string());
+    const Proc p =
+        run_hunt("run " + world("greedy_arena.yaml") +
+                 " --set max_steps=3 --trace-sensors --quiet --out " + (d_ / "r").string());
     ASSERT_EQ(p.status, 0) << p.out;
     trace_ = slurp(d_ / "r/trace.csv");
   }
@@ -221,7 +231,8 @@ class DamagedTrace : public ::testing::Test {
     spit(d_ / "r/trace.csv", out);
   }
   Proc render() {
-    return hunt_guarded("render " + (d_ / "r").string() + " --overlay sensors --out " + (d_ / "f").string());
+    return hunt_guarded("render " + (d_ / "r").string() + " --overlay sensors --out " +
+                        (d_ / "f").string());
   }
   TempDir d_;
   std::string trace_;
@@ -263,7 +274,8 @@ TEST_F(DamagedTrace, DecreasingStepIsRefused) {
   damage(10, 0, "0");
   const Proc p = render();
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_THAT(p.out, HasSubstr("trace.csv:12: column 'step': step 0 after step 1 (steps must increase)"));
+  EXPECT_THAT(p.out,
+              HasSubstr("trace.csv:12: column 'step': step 0 after step 1 (steps must increase)"));
 }
 
 TEST_F(DamagedTrace, AMillionBlankLinesAreSkippedAndCounted) {
@@ -288,4 +300,3 @@ TEST_F(DamagedTrace, SensorNanIsRefused) {
 }
 
 }  // namespace
-

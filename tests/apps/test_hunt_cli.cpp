@@ -41,14 +41,14 @@ TEST(HuntCli, UnknownSubcommandOrOptionIsExit2) {
 
 TEST(HuntCli, RunWritesSummaryAndTrace) {
   TempDir d;
-  const Proc p = run_hunt("run " + world("greedy_arena.yaml") + " --quiet --out " +
-                          (d / "x").string());
+  const Proc p =
+      run_hunt("run " + world("greedy_arena.yaml") + " --quiet --out " + (d / "x").string());
   ASSERT_EQ(p.status, 0) << p.out;
   EXPECT_TRUE(p.out.empty()) << p.out;
   const auto j = nlohmann::json::parse(slurp(d / "x/summary.json"));
-  for (const char* k : {"world", "strategy", "evader_strategy", "seed", "outcome", "captured",
-                        "steps", "capture_step", "robots", "failed_robots", "collisions",
-                        "min_clearance", "wall_seconds"})
+  for (const char* k :
+       {"world", "strategy", "evader_strategy", "seed", "outcome", "captured", "steps",
+        "capture_step", "robots", "failed_robots", "collisions", "min_clearance", "wall_seconds"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["world"], "greedy-arena");
   EXPECT_EQ(j["strategy"], "greedy");
@@ -57,8 +57,10 @@ TEST(HuntCli, RunWritesSummaryAndTrace) {
   const std::string outcome = j["outcome"];
   EXPECT_TRUE(outcome == "captured" || outcome == "timeout") << outcome;
   EXPECT_EQ(j["captured"].get<bool>(), outcome == "captured");
-  if (j["captured"].get<bool>()) EXPECT_EQ(j["capture_step"], j["steps"]);
-  else EXPECT_TRUE(j["capture_step"].is_null());
+  if (j["captured"].get<bool>())
+    EXPECT_EQ(j["capture_step"], j["steps"]);
+  else
+    EXPECT_TRUE(j["capture_step"].is_null());
 
   const std::string trace = slurp(d / "x/trace.csv");
   EXPECT_EQ(trace.substr(0, trace.find('\n')),
@@ -82,9 +84,10 @@ TEST(HuntCli, RunPrintsSummaryUnlessQuiet) {
 
 TEST(HuntCli, SeedAndStrategyOptionsApply) {
   TempDir d;
-  const Proc p = run_hunt("run " + world("greedy_arena.yaml") +
-                          " --seed 99 --set max_steps=5 --set evader.strategy=static --quiet --out " +
-                          d.path().string());
+  const Proc p =
+      run_hunt("run " + world("greedy_arena.yaml") +
+               " --seed 99 --set max_steps=5 --set evader.strategy=static --quiet --out " +
+               d.path().string());
   ASSERT_EQ(p.status, 0) << p.out;
   const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
   EXPECT_EQ(j["seed"], 99);
@@ -103,8 +106,8 @@ TEST(HuntCli, BadWorldIsExit2WithLocationAndWritesNothing) {
 
 TEST(HuntCli, BadOverrideIsExit2AndWritesNothing) {
   TempDir d;
-  const Proc p = run_hunt("run " + world("greedy_arena.yaml") + " --set team.params.tau_dge=3 --out " +
-                          (d / "o").string());
+  const Proc p = run_hunt("run " + world("greedy_arena.yaml") +
+                          " --set team.params.tau_dge=3 --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2);
   EXPECT_NE(p.out.find("tau_deg"), std::string::npos) << p.out;  // did you mean
   EXPECT_FALSE(fs::exists(d / "o"));
@@ -151,8 +154,8 @@ TEST(HuntCli, CheckRejectsBadWorldWithExit2) {
 
 TEST(HuntCli, RerunReplacesEarlierResultsWhole) {
   TempDir d;
-  const std::string base = "run " + world("greedy_arena.yaml") + " --quiet --reproducible --out " +
-                           d.path().string();
+  const std::string base =
+      "run " + world("greedy_arena.yaml") + " --quiet --reproducible --out " + d.path().string();
   ASSERT_EQ(run_hunt(base + " --set max_steps=30").status, 0);
   ASSERT_EQ(run_hunt(base + " --set max_steps=10").status, 0);
   const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
@@ -310,11 +313,13 @@ TEST(ShippedWorlds, RoundTripThroughTheWriter) {
     if (e.path().extension() != ".yaml") continue;
     ++n;
     SCOPED_TRACE(e.path().string());
-    const hunt::WorldSpec a = hunt::load_world_file(e.path().string(), {}, hunt::strategy_catalog());
+    const hunt::WorldSpec a =
+        hunt::load_world_file(e.path().string(), {}, hunt::strategy_catalog());
     const std::string text = hunt::world_to_yaml(a, &hunt::strategy_catalog());
     const hunt::WorldSpec b = hunt::load_world_text(text, "resolved", {}, hunt::strategy_catalog());
     expect_same_world(a, b);
-    EXPECT_EQ(hunt::world_to_yaml(b, &hunt::strategy_catalog()), text);  // the writer is a fixed point
+    EXPECT_EQ(hunt::world_to_yaml(b, &hunt::strategy_catalog()),
+              text);  // the writer is a fixed point
   }
   EXPECT_GE(n, 2u);
 }

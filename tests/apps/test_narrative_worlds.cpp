@@ -49,7 +49,9 @@ std::optional<hunt::InputError> narrative_error(const hunt::WorldSpec& spec) {
   return std::nullopt;
 }
 
-nlohmann::json summary_of(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
+nlohmann::json summary_of(const fs::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "summary.json"));
+}
 
 }  // namespace
 
@@ -73,7 +75,8 @@ TEST(NarrativeKey, LoaderKeepsTheNameAndWhereItIsWritten) {
 }
 
 TEST(NarrativeKey, LoaderRejectsWhatIsNotANameAtItsPlace) {
-  for (const std::string& bad : std::vector<std::string>{"narrative: \"\"", "narrative: [lilcs-sim1]", "narrative: {a: 1}", "narrative:"}) {
+  for (const std::string& bad : std::vector<std::string>{
+           "narrative: \"\"", "narrative: [lilcs-sim1]", "narrative: {a: 1}", "narrative:"}) {
     try {
       (void)load(world_text(bad));
       ADD_FAILURE() << bad << " was accepted";
@@ -88,7 +91,8 @@ TEST(NarrativeKey, WorldYamlWritesItBack) {
   const hunt::WorldSpec w = load(world_text("narrative: lilcs-sim1"));
   const std::string text = hunt::world_to_yaml(w, &hunt::strategy_catalog());
   EXPECT_NE(text.find("\nnarrative: lilcs-sim1\n"), std::string::npos) << text;
-  EXPECT_EQ(hunt::load_world_text(text, "again", {}, hunt::strategy_catalog()).narrative, "lilcs-sim1");
+  EXPECT_EQ(hunt::load_world_text(text, "again", {}, hunt::strategy_catalog()).narrative,
+            "lilcs-sim1");
   EXPECT_EQ(hunt::world_to_yaml(load(world_text(""))).find("narrative"), std::string::npos);
 }
 
@@ -113,13 +117,15 @@ TEST(NarrativeKey, AWorldLackingWhatTheNarrativeNamesIsAnErrorAtTheKey) {
   ASSERT_TRUE(no_teleport);
   EXPECT_EQ(no_teleport->line(), 2);
   EXPECT_EQ(no_teleport->column(), 12);
-  EXPECT_NE(no_teleport->problem().find("does not fit this world: the world has no teleport_evader event"),
+  EXPECT_NE(no_teleport->problem().find(
+                "does not fit this world: the world has no teleport_evader event"),
             std::string::npos)
       << no_teleport->what();
   const auto no_robot4 = narrative_error(load(world_text(
       "narrative: bcsla-sim1", "  - {id: 1, pose: [-2, 2, 0]}\n  - {id: 2, pose: [-1, 3, 0]}\n")));
   ASSERT_TRUE(no_robot4);
-  EXPECT_NE(no_robot4->problem().find("the world has no robot 4"), std::string::npos) << no_robot4->what();
+  EXPECT_NE(no_robot4->problem().find("the world has no robot 4"), std::string::npos)
+      << no_robot4->what();
   EXPECT_FALSE(narrative_error(load(world_text("narrative: lilcs-sim1"))));
   EXPECT_FALSE(narrative_error(load(world_text(""))));
 }
@@ -130,7 +136,8 @@ TEST(NarrativeKey, EveryCommandThatLoadsAWorldToRunChecksIt) {
   spit(d / "w.yaml", world_text("narrative: lilcs-sim3"));
   const std::string w = (d / "w.yaml").string();
   const std::string where = "w.yaml:2:12: narrative: narrative 'lilcs-sim3'";
-  for (const std::string& cmd : std::vector<std::string>{"run " + w + " --out " + (d / "o").string(), "check " + w, "probe " + w}) {
+  for (const std::string& cmd : std::vector<std::string>{
+           "run " + w + " --out " + (d / "o").string(), "check " + w, "probe " + w}) {
     const Proc p = run_hunt(cmd);
     EXPECT_EQ(p.status, 2) << cmd << "\n" << p.out;
     EXPECT_NE(p.out.find(where), std::string::npos) << cmd << "\n" << p.out;
@@ -141,7 +148,8 @@ TEST(NarrativeKey, EveryCommandThatLoadsAWorldToRunChecksIt) {
                          "\ngrid:\n  narrative: [lilcs-sim1, lilcs-sim3]\nseeds: [1]\n");
   const Proc b = run_hunt("batch " + (d / "s.yaml").string() + " --out " + (d / "b").string());
   EXPECT_EQ(b.status, 2) << b.out;
-  EXPECT_NE(b.out.find("s.yaml:4:27: grid.narrative: narrative 'lilcs-sim3'"), std::string::npos) << b.out;
+  EXPECT_NE(b.out.find("s.yaml:4:27: grid.narrative: narrative 'lilcs-sim3'"), std::string::npos)
+      << b.out;
   EXPECT_FALSE(fs::exists(d / "b"));
   // The world file's own key, when no sweep value names it.
   spit(d / "s2.yaml", "name: s\nworld: " + w + "\nseeds: [1]\n");
@@ -162,23 +170,27 @@ TEST(NarrativeRun, EpisodeResultCarriesTheVerdictWhenTheWorldNamesANarrative) {
   const hunt::EpisodeResult none = hunt::run_episode(load(world_text("")), nullptr);
   EXPECT_FALSE(none.narrative);
   EXPECT_EQ(none.fingerprint, r.fingerprint);  // judging leaves the run alone
-  EXPECT_EQ(hunt::summary_json(load(world_text("")), none, false).find("\"narrative\""), std::string::npos);
+  EXPECT_EQ(hunt::summary_json(load(world_text("")), none, false).find("\"narrative\""),
+            std::string::npos);
 }
 
 // docs/results-bcsla.md: with the shipped seed robot 4 fails at 420 while the team still
 // searches, so the run does not tell Fig. 5's story.
 TEST(NarrativeRun, BcslaSim1SummarySaysRobotFourFailedInTheSearch) {
   TempDir d;
-  const Proc p = run_hunt("run " + world("bcsla_sim1.yaml") + " --reproducible -q --out " + (d / "o").string());
+  const Proc p = run_hunt("run " + world("bcsla_sim1.yaml") + " --reproducible -q --out " +
+                          (d / "o").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const nlohmann::json n = summary_of(d / "o").at("narrative");
   EXPECT_EQ(n.at("name"), "bcsla-sim1");
   EXPECT_EQ(n.at("happened"), 0);
   EXPECT_TRUE(n.at("happened").is_number_integer());
-  EXPECT_NE(n.at("why").get<std::string>().find("robot 4 fails at step 420 while robots 1, 2 and 3 in search"),
+  EXPECT_NE(n.at("why").get<std::string>().find(
+                "robot 4 fails at step 420 while robots 1, 2 and 3 in search"),
             std::string::npos)
       << n;
-  EXPECT_NEAR(n.at("capture_robot_max_distance").get<double>(), 1.10, 0.01);  // captured, robot 4 left out
+  EXPECT_NEAR(n.at("capture_robot_max_distance").get<double>(), 1.10,
+              0.01);  // captured, robot 4 left out
   EXPECT_TRUE(n.at("evader_obstacle_clearance").is_number());
   // world.yaml names it too, so `hunt run DIR/world.yaml` judges the same story.
   EXPECT_NE(slurp(d / "o/world.yaml").find("\nnarrative: bcsla-sim1\n"), std::string::npos);
@@ -186,14 +198,15 @@ TEST(NarrativeRun, BcslaSim1SummarySaysRobotFourFailedInTheSearch) {
 
 TEST(NarrativeRun, LilcsSim1SummarySaysItHappened) {
   TempDir d;
-  const Proc p = run_hunt("run " + world("lilcs_sim1.yaml") + " --reproducible -q --out " + (d / "o").string());
+  const Proc p = run_hunt("run " + world("lilcs_sim1.yaml") + " --reproducible -q --out " +
+                          (d / "o").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const nlohmann::json n = summary_of(d / "o").at("narrative");
   EXPECT_EQ(n.at("happened"), 1);
   EXPECT_NE(n.at("why").get<std::string>().find("captured at step 86"), std::string::npos) << n;
   // A world naming none has no narrative object.
-  const Proc g = run_hunt("run " + world("greedy_arena.yaml") + " --reproducible -q --set max_steps=20 --out " +
-                          (d / "g").string());
+  const Proc g = run_hunt("run " + world("greedy_arena.yaml") +
+                          " --reproducible -q --set max_steps=20 --out " + (d / "g").string());
   ASSERT_EQ(g.status, 0) << g.out;
   EXPECT_FALSE(summary_of(d / "g").contains("narrative"));
 }
@@ -201,8 +214,9 @@ TEST(NarrativeRun, LilcsSim1SummarySaysItHappened) {
 // The narrated shipped worlds name their narrative, and each fits.
 TEST(NarrativeRun, NarratedShippedWorldsNameTheirNarrative) {
   const std::vector<std::pair<std::string, std::string>> worlds = {
-      {"bcsla_sim1.yaml", "bcsla-sim1"}, {"lilcs_sim1.yaml", "lilcs-sim1"},  {"lilcs_sim2.yaml", "lilcs-sim2"},
-      {"lilcs_sim3.yaml", "lilcs-sim3"}, {"ddr_decrease.yaml", "ddr-sim1"}, {"ddr_increase.yaml", "ddr-sim2"}};
+      {"bcsla_sim1.yaml", "bcsla-sim1"}, {"lilcs_sim1.yaml", "lilcs-sim1"},
+      {"lilcs_sim2.yaml", "lilcs-sim2"}, {"lilcs_sim3.yaml", "lilcs-sim3"},
+      {"ddr_decrease.yaml", "ddr-sim1"}, {"ddr_increase.yaml", "ddr-sim2"}};
   for (const auto& [file, name] : worlds) {
     const hunt::WorldSpec w = hunt::load_world_for_run(world(file), {}, "", std::nullopt);
     EXPECT_EQ(w.narrative, name) << file;

@@ -15,7 +15,9 @@ using namespace hunt_test;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 // Point 0: ten captures; point 1: ten timeouts; point 2: seven of ten.
 std::string results_csv() {
@@ -23,8 +25,13 @@ std::string results_csv() {
   for (int p = 0; p < 3; ++p)
     for (int s = 1; s <= 10; ++s) {
       const bool captured = p == 0 || (p == 2 && s <= 7);
-      csv += std::to_string(p) + "," + (p == 0 ? "0.2" : p == 1 ? "2" : "1e-05") + "," + std::to_string(s) + "," +
-             (captured ? "captured," + std::to_string(100 + s) : std::string("timeout,4000")) + ",\n";
+      csv += std::to_string(p) + "," +
+             (p == 0   ? "0.2"
+              : p == 1 ? "2"
+                       : "1e-05") +
+             "," + std::to_string(s) + "," +
+             (captured ? "captured," + std::to_string(100 + s) : std::string("timeout,4000")) +
+             ",\n";
     }
   return csv;
 }
@@ -77,7 +84,8 @@ TEST(NumberText, RunOutputsReadAsTheWorldWasWritten) {
   TempDir d;
   const Proc p = run_hunt("run " + hunt_test::world("bcsla_sim1.yaml") +
                           " --set max_steps=30 --set dt=0.2 --set team.params.catch_exit=true"
-                          " --set 'robots[0].pose=[-8, -8, 30]' --reproducible --quiet --out " + (d / "a").string());
+                          " --set 'robots[0].pose=[-8, -8, 30]' --reproducible --quiet --out " +
+                          (d / "a").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const std::string yaml = slurp(d / "a/world.yaml"), summary = slurp(d / "a/summary.json");
   EXPECT_TRUE(has(yaml, "\ndt: 0.2\n")) << yaml;
@@ -95,13 +103,15 @@ TEST(NumberText, RunOutputsReadAsTheWorldWasWritten) {
   EXPECT_TRUE(has(trace, "\n3,0.6,")) << trace.substr(0, 2000);
   EXPECT_TRUE(has(trace, "\n7,1.4,")) << trace.substr(0, 2000);
   for (size_t at = trace.find('\n'); at + 1 < trace.size(); at = trace.find('\n', at + 1)) {
-    const std::vector<std::string> cells = hunt::csv_split(trace.substr(at + 1, trace.find('\n', at + 1) - at - 1));
+    const std::vector<std::string> cells =
+        hunt::csv_split(trace.substr(at + 1, trace.find('\n', at + 1) - at - 1));
     ASSERT_GE(cells.size(), 2u);
-    EXPECT_FALSE(has(cells[1], "0000000") || has(cells[1], "9999999")) << cells[0] << "," << cells[1];
+    EXPECT_FALSE(has(cells[1], "0000000") || has(cells[1], "9999999"))
+        << cells[0] << "," << cells[1];
   }
   // world.yaml reproduces the run, byte for byte.
-  const Proc again = run_hunt("run " + (d / "a/world.yaml").string() + " --reproducible --quiet --out " +
-                              (d / "b").string());
+  const Proc again = run_hunt("run " + (d / "a/world.yaml").string() +
+                              " --reproducible --quiet --out " + (d / "b").string());
   ASSERT_EQ(again.status, 0) << again.out;
   EXPECT_EQ(slurp(d / "b/trace.csv"), slurp(d / "a/trace.csv"));
   EXPECT_EQ(slurp(d / "b/world.yaml"), yaml);

@@ -153,8 +153,9 @@ TEST(Probe, HeaderRowsAndOrderOnAShippedWorld) {
 TEST(Probe, RobotsAreListedByAscendingId) {
   TempDir d;
   std::string w = kAnalytic;
-  w.replace(w.find("  - {id: 1, pose: [0, 0, 0]}"), std::string("  - {id: 1, pose: [0, 0, 0]}").size(),
-            "  - {id: 7, pose: [0, 0, 0]}\n  - {id: 3, pose: [-2, 0, 0]}\n  - {id: 5, pose: [-4, 0, 0]}");
+  w.replace(
+      w.find("  - {id: 1, pose: [0, 0, 0]}"), std::string("  - {id: 1, pose: [0, 0, 0]}").size(),
+      "  - {id: 7, pose: [0, 0, 0]}\n  - {id: 3, pose: [-2, 0, 0]}\n  - {id: 5, pose: [-4, 0, 0]}");
   spit(d / "w.yaml", w);
   const Probe p = probe_ok((d / "w.yaml").string());
   ASSERT_EQ(p.rows.size(), 4u);
@@ -268,9 +269,12 @@ TEST(TraceSensors, ColumnsEqualTheProbeAtThatStep) {
   TempDir d;
   const std::string sets = " --set max_steps=40 --set robots[3].fail_at=10";
   ASSERT_EQ(run_split("run " + kSim1 + sets + " --quiet --reproducible --trace-sensors --out " +
-                      (d / "s").string()).status, 0);
+                      (d / "s").string())
+                .status,
+            0);
   ASSERT_EQ(run_split("run " + kSim1 + sets + " --quiet --reproducible --out " + (d / "p").string())
-                .status, 0);
+                .status,
+            0);
   const auto with = lines(slurp(d / "s/trace.csv"));
   const auto without = lines(slurp(d / "p/trace.csv"));
   ASSERT_EQ(with.size(), without.size());
@@ -278,7 +282,8 @@ TEST(TraceSensors, ColumnsEqualTheProbeAtThatStep) {
   const std::string suffix = sensor_suffix();
   ASSERT_GT(with[0].size(), suffix.size());
   EXPECT_EQ(with[0].substr(with[0].size() - suffix.size()), suffix) << with[0];
-  EXPECT_EQ(with[0].rfind("step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed", 0), 0u);
+  EXPECT_EQ(
+      with[0].rfind("step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed", 0), 0u);
   EXPECT_EQ(without[0].find(",s0"), std::string::npos) << without[0];
   for (size_t i = 0; i < with.size(); ++i) {
     auto c = split(with[i]);
@@ -318,7 +323,9 @@ TEST(TraceSensors, ColumnsEqualTheProbeAtThatStep) {
 TEST(TraceSensors, ReaderAndRenderAcceptTheColumnsAndRejectBadOnes) {
   TempDir d;
   const std::string x = (d / "x").string();
-  ASSERT_EQ(run_split("run " + kSim1 + " --set max_steps=12 --quiet --trace-sensors --out " + x).status, 0);
+  ASSERT_EQ(
+      run_split("run " + kSim1 + " --set max_steps=12 --quiet --trace-sensors --out " + x).status,
+      0);
   {
     hunt::TraceReader in((d / "x/trace.csv").string());
     EXPECT_TRUE(in.has_sensors());
@@ -345,7 +352,9 @@ TEST(TraceSensors, ReaderAndRenderAcceptTheColumnsAndRejectBadOnes) {
   EXPECT_EQ(frames, 4u);  // 0, 4, 8, 12
 
   // A trace without the flag still reads: no sensors.
-  ASSERT_EQ(run_split("run " + kSim1 + " --set max_steps=2 --quiet --out " + (d / "p").string()).status, 0);
+  ASSERT_EQ(
+      run_split("run " + kSim1 + " --set max_steps=2 --quiet --out " + (d / "p").string()).status,
+      0);
   {
     hunt::TraceReader in((d / "p/trace.csv").string());
     EXPECT_FALSE(in.has_sensors());

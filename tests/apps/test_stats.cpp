@@ -194,12 +194,13 @@ TEST(PairedTests, LargeCountsStayAccurate) {
 // The keys are the columns between point and seed minus random:…; the fixed columns are
 // found by name wherever they are; the torn last row is skipped; rows come out sorted.
 TEST(ResultsTable, ColumnsByNameNotPosition) {
-  std::string text = "point,random:x,team.strategy,seed,fingerprint,steps,bcsla.first_seen_at,outcome,"
-                     "wall_seconds,capture_step\n"
-                     "1,0.5,dsla,2,f2,300,,timeout,1.5,\n"
-                     "0,0.25,bcsla,9,f1,120,4,captured,,120\n"
-                     "0,0.75,bcsla,3,f0,80,2,goal_reached,0.5,\n"
-                     "1,0.5,dsla,3,f3";
+  std::string text =
+      "point,random:x,team.strategy,seed,fingerprint,steps,bcsla.first_seen_at,outcome,"
+      "wall_seconds,capture_step\n"
+      "1,0.5,dsla,2,f2,300,,timeout,1.5,\n"
+      "0,0.25,bcsla,9,f1,120,4,captured,,120\n"
+      "0,0.75,bcsla,3,f0,80,2,goal_reached,0.5,\n"
+      "1,0.5,dsla,3,f3";
   const hunt::ResultsTable t = hunt::read_results_table(text, "r.csv");
   EXPECT_EQ(t.key_names, (std::vector<std::string>{"team.strategy"}));
   EXPECT_TRUE(t.has_fingerprint);
@@ -212,10 +213,13 @@ TEST(ResultsTable, ColumnsByNameNotPosition) {
   EXPECT_EQ(t.episodes[1].seed, 9u);
   EXPECT_FALSE(t.episodes[1].wall_seconds.has_value());
   EXPECT_EQ(t.episodes[2].keys, (std::vector<std::string>{"dsla"}));
-  EXPECT_FALSE(hunt::read_results_table("point,k,seed,outcome,steps,wall_seconds\n", "r").has_fingerprint);
-  EXPECT_THROW(hunt::read_results_table("point,k,seed,outcome,wall_seconds\n", "r"), hunt::UsageError);
-  EXPECT_THROW(hunt::read_results_table("point,k,seed,outcome,steps,wall_seconds\n0,a,1,captured,x,\n", "r"),
+  EXPECT_FALSE(
+      hunt::read_results_table("point,k,seed,outcome,steps,wall_seconds\n", "r").has_fingerprint);
+  EXPECT_THROW(hunt::read_results_table("point,k,seed,outcome,wall_seconds\n", "r"),
                hunt::UsageError);
+  EXPECT_THROW(
+      hunt::read_results_table("point,k,seed,outcome,steps,wall_seconds\n0,a,1,captured,x,\n", "r"),
+      hunt::UsageError);
 }
 
 // Grid point 0 (bcsla): 90, 100, 120, 200, 1000c → S 0.8, 0.6, 0.4 → KM median 120; lower band
@@ -227,10 +231,12 @@ TEST(StatsAggregate, CensoringAwareColumns) {
   const std::string agg = hunt::aggregate_csv(small_results());
   const auto lines = lines_of(agg);
   ASSERT_EQ(lines.size(), 3u) << agg;
-  EXPECT_EQ(lines[0],
-            "point,team.strategy,evader.pose[0],runs,captured,goal_reached,timeout,escaped,capture_rate,"
-            "capture_ci95_low,capture_ci95_high,success_rate,mean_steps,median_steps,p90_steps,"
-            "mean_wall_seconds,distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_steps");
+  EXPECT_EQ(
+      lines[0],
+      "point,team.strategy,evader.pose[0],runs,captured,goal_reached,timeout,escaped,capture_rate,"
+      "capture_ci95_low,capture_ci95_high,success_rate,mean_steps,median_steps,p90_steps,"
+      "mean_wall_seconds,distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_"
+      "steps");
   EXPECT_EQ(field(agg, 0, "runs"), "5");
   EXPECT_EQ(field(agg, 0, "mean_steps"), "127.5");  // successes only: 510/4
   EXPECT_EQ(field(agg, 0, "distinct"), "5");
@@ -260,13 +266,15 @@ TEST(StatsAggregate, PointWithNoCaptureHasEmptyKmMedian) {
 
 TEST(StatsAggregate, CollapseWarnings) {
   EXPECT_EQ(hunt::collapse_warnings(small_results()),
-            (std::vector<std::string>{"team.strategy=dsla, evader.pose[0]=3: 4 seeds gave 1 distinct episode"}));
+            (std::vector<std::string>{
+                "team.strategy=dsla, evader.pose[0]=3: 4 seeds gave 1 distinct episode"}));
   EXPECT_EQ(hunt::collapse_warnings("point,seed,outcome,steps,wall_seconds,fingerprint\n"
                                     "0,1,timeout,9,,x\n0,2,timeout,9,,y\n0,3,timeout,9,,x\n"
                                     "1,1,timeout,9,,x\n1,2,timeout,9,,x\n2,1,timeout,9,,z\n"),
             (std::vector<std::string>{"point 0: 3 seeds gave 2 distinct episodes",
                                       "point 1: 2 seeds gave 1 distinct episode"}));
-  EXPECT_TRUE(hunt::collapse_warnings("point,seed,outcome,steps,wall_seconds\n0,1,timeout,9,\n0,2,timeout,9,\n")
+  EXPECT_TRUE(hunt::collapse_warnings(
+                  "point,seed,outcome,steps,wall_seconds\n0,1,timeout,9,\n0,2,timeout,9,\n")
                   .empty());  // without fingerprints nothing is known
 }
 
@@ -281,7 +289,8 @@ std::string paired_results() {
   for (int seed = 1; seed <= 20; ++seed) {
     const bool tie = seed >= 11 && seed <= 13;
     const int a = tie ? 300 : 100, b = tie ? 300 : seed == 10 ? 50 : 200;
-    s += row({1, "bcsla", 5, seed, seed == 20 ? "timeout" : "captured", seed == 20 ? 1000 : a, "p" + std::to_string(seed)});
+    s += row({1, "bcsla", 5, seed, seed == 20 ? "timeout" : "captured", seed == 20 ? 1000 : a,
+              "p" + std::to_string(seed)});
     s += row({3, "dsla", 5, seed, seed >= 14 && seed <= 19 ? "escaped" : "captured",
               seed >= 14 && seed <= 19 ? 700 : b, "q" + std::to_string(seed)});
   }
@@ -297,16 +306,20 @@ std::string paired_results() {
 // median A − B: nine −100, three 0, one +50 → −100; McNemar 6 vs 1 → 0.125.
 TEST(Paired, HandMadePairs) {
   const hunt::ResultsTable t = hunt::read_results_table(paired_results(), "r");
-  const hunt::PairedComparison c = hunt::compare_paired(t, hunt::parse_paired("team.strategy=bcsla,dsla"));
+  const hunt::PairedComparison c =
+      hunt::compare_paired(t, hunt::parse_paired("team.strategy=bcsla,dsla"));
   EXPECT_EQ(c.key_names, (std::vector<std::string>{"evader.pose[0]"}));
   EXPECT_EQ(hunt::paired_csv(c),
-            "evader.pose[0],pairs,both_captured,median_diff_steps,a_faster,b_faster,ties,sign_p,a_only,b_only,"
+            "evader.pose[0],pairs,both_captured,median_diff_steps,a_faster,b_faster,ties,sign_p,a_"
+            "only,b_only,"
             "mcnemar_p\n"
             "3,4,2,-25,1,0,1,1,1,0,1\n"
             "5,20,13,-100,9,1,3,0.021484375,6,1,0.125\n");
   // Swapping A and B flips the signs and the sides, not the p-values.
-  const hunt::PairedComparison s = hunt::compare_paired(t, hunt::parse_paired("team.strategy=dsla,bcsla"));
-  EXPECT_EQ(hunt::paired_csv(s).substr(hunt::paired_csv(s).find("\n5,")), "\n5,20,13,100,1,9,3,0.021484375,1,6,0.125\n");
+  const hunt::PairedComparison s =
+      hunt::compare_paired(t, hunt::parse_paired("team.strategy=dsla,bcsla"));
+  EXPECT_EQ(hunt::paired_csv(s).substr(hunt::paired_csv(s).find("\n5,")),
+            "\n5,20,13,100,1,9,3,0.021484375,1,6,0.125\n");
 }
 
 TEST(Paired, SpecKeepsBracketedValuesWhole) {
@@ -314,7 +327,8 @@ TEST(Paired, SpecKeepsBracketedValuesWhole) {
   EXPECT_EQ(p.key, "evader.pose");
   EXPECT_EQ(p.a, "[4, 0, 180]");
   EXPECT_EQ(p.b, "[8, 0, 180]");
-  for (const char* bad : {"team.strategy", "team.strategy=bcsla", "=a,b", "k=a,b,c", "k=a,", "k=a,a"})
+  for (const char* bad :
+       {"team.strategy", "team.strategy=bcsla", "=a,b", "k=a,b,c", "k=a,", "k=a,a"})
     EXPECT_THROW(hunt::parse_paired(bad), hunt::UsageError) << bad;
 }
 
@@ -324,10 +338,12 @@ TEST(Paired, ErrorsAreUsageErrorsAndWriteNothing) {
   spit(d / "results.csv", paired_results());
   spit(d / "aggregate.csv", "old\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"team.strategi=bcsla,dsla", "'team.strategi' is not a swept key of results.csv (swept: team.strategy, "
-                                   "evader.pose[0]); did you mean 'team.strategy'?"},
+      {"team.strategi=bcsla,dsla",
+       "'team.strategi' is not a swept key of results.csv (swept: team.strategy, "
+       "evader.pose[0]); did you mean 'team.strategy'?"},
       {"random:heading=1,2", "'random:heading' is not a swept key"},
-      {"team.strategy=bcsla,lilcs", "team.strategy has no value 'lilcs' in results.csv (values: bcsla, dsla, dslf)"},
+      {"team.strategy=bcsla,lilcs",
+       "team.strategy has no value 'lilcs' in results.csv (values: bcsla, dsla, dslf)"},
       {"team.strategy=bcsla", "expected KEY=A,B"},
   };
   for (const auto& [spec, message] : cases) {
@@ -359,24 +375,30 @@ TEST(StatsCommand, MarkdownTables) {
   std::ostringstream out, err;
   ASSERT_EQ(hunt::stats_command(o, out, err), 0);
   EXPECT_EQ(out.str(),
-            "| team.strategy | evader.pose[0] | n | captured | capture rate [95% CI] | KM median steps [95% CI] | "
+            "| team.strategy | evader.pose[0] | n | captured | capture rate [95% CI] | KM median "
+            "steps [95% CI] | "
             "RMST steps | distinct |\n"
             "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n"
             "| bcsla | 3 | 5 | 4 | 0.8 [0.376, 0.964] | 120 [90, -] | 302 | 5 |\n"
             "| dsla | 3 | 4 | 2 | 0.5 [0.15, 0.85] | 200 [150, -] | 587.5 | 1 |\n"
             "\n"
             "Paired on seed: team.strategy = bcsla (A) against dsla (B).\n\n"
-            "| evader.pose[0] | pairs | both succeeded | median A-B steps | A faster | B faster | ties | sign p | "
+            "| evader.pose[0] | pairs | both succeeded | median A-B steps | A faster | B faster | "
+            "ties | sign p | "
             "A only | B only | McNemar p |\n"
             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
             "| 3 | 4 | 2 | -25 | 1 | 0 | 1 | 1 | 1 | 0 | 1 |\n");
-  EXPECT_NE(err.str().find("hunt stats: team.strategy=dsla, evader.pose[0]=3: 4 seeds gave 1 distinct episode\n"),
-            std::string::npos) << err.str();
+  EXPECT_NE(
+      err.str().find(
+          "hunt stats: team.strategy=dsla, evader.pose[0]=3: 4 seeds gave 1 distinct episode\n"),
+      std::string::npos)
+      << err.str();
   // --facts: each recorded fact's mean per point (bcsla.first_seen_at is 7 in every row).
   o.facts = true;
   std::ostringstream facts_out, facts_err;
   ASSERT_EQ(hunt::stats_command(o, facts_out, facts_err), 0);
-  EXPECT_NE(facts_out.str().find("| distinct | mean bcsla.first_seen_at |\n"), std::string::npos) << facts_out.str();
+  EXPECT_NE(facts_out.str().find("| distinct | mean bcsla.first_seen_at |\n"), std::string::npos)
+      << facts_out.str();
   EXPECT_NE(facts_out.str().find("| 302 | 5 | 7 |\n"), std::string::npos) << facts_out.str();
   // --facts-max, and --by pooling points: d is 3 in both points, so --by evader.pose[0] is one
   // row of all 9 runs (6 captured; 9 distinct fingerprints among a..f: 6).
@@ -386,9 +408,11 @@ TEST(StatsCommand, MarkdownTables) {
   o.paired.clear();
   std::ostringstream by_out, by_err;
   ASSERT_EQ(hunt::stats_command(o, by_out, by_err), 0);
-  EXPECT_NE(by_out.str().find("| evader.pose[0] | n | captured |"), std::string::npos) << by_out.str();
+  EXPECT_NE(by_out.str().find("| evader.pose[0] | n | captured |"), std::string::npos)
+      << by_out.str();
   EXPECT_NE(by_out.str().find("| 3 | 9 | 6 | 0.667 ["), std::string::npos) << by_out.str();
-  EXPECT_NE(by_out.str().find("| 6 | 7 |\n"), std::string::npos) << by_out.str();  // distinct, max fact
+  EXPECT_NE(by_out.str().find("| 6 | 7 |\n"), std::string::npos)
+      << by_out.str();  // distinct, max fact
   o.by = {"no.such.key"};
   std::ostringstream bad_out, bad_err;
   EXPECT_THROW(hunt::stats_command(o, bad_out, bad_err), hunt::UsageError);
@@ -399,14 +423,17 @@ TEST(StatsCommand, MarkdownTables) {
   o.table = "md-paired";
   std::ostringstream paired_out, paired_err;
   ASSERT_EQ(hunt::stats_command(o, paired_out, paired_err), 0);
-  EXPECT_EQ(paired_out.str().rfind("Paired on seed: team.strategy = bcsla (A) against dsla (B).\n\n", 0), 0u)
+  EXPECT_EQ(
+      paired_out.str().rfind("Paired on seed: team.strategy = bcsla (A) against dsla (B).\n\n", 0),
+      0u)
       << paired_out.str();
   o.table = "md";
   // The p-values in the table: 3 significant digits.
   spit(d / "results.csv", paired_results());
   std::ostringstream out2, err2;
   ASSERT_EQ(hunt::stats_command(o, out2, err2), 0);
-  EXPECT_NE(out2.str().find("| 5 | 20 | 13 | -100 | 9 | 1 | 3 | 0.0215 | 6 | 1 | 0.125 |\n"), std::string::npos)
+  EXPECT_NE(out2.str().find("| 5 | 20 | 13 | -100 | 9 | 1 | 3 | 0.0215 | 6 | 1 | 0.125 |\n"),
+            std::string::npos)
       << out2.str();
 }
 
@@ -416,12 +443,13 @@ TEST(StatsCommand, MarkdownTables) {
 TEST(StatsCommand, FactsTableTurnsTheFactsIntoRows) {
   TempDir d;
   std::string s =
-      "point,team.strategy,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds,fingerprint,"
+      "point,team.strategy,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds,"
+      "fingerprint,"
       "ddr.x,ddr.y\n";
   const std::vector<std::string> rows = {
       "0,bcsla,1,goal_reached,10,,0,1,0,a,1,0.125", "0,bcsla,2,goal_reached,11,,0,1,0,b,2,0.125",
-      "0,bcsla,3,timeout,50,,0,1,0,c,,0.125",        "0,bcsla,4,goal_reached,12,,0,1,0,d,4,0.125",
-      "0,bcsla,5,escaped,7,,0,1,0,e,,0.125",         "1,dsla,1,goal_reached,9,,0,1,0,f,8,0.125"};
+      "0,bcsla,3,timeout,50,,0,1,0,c,,0.125",       "0,bcsla,4,goal_reached,12,,0,1,0,d,4,0.125",
+      "0,bcsla,5,escaped,7,,0,1,0,e,,0.125",        "1,dsla,1,goal_reached,9,,0,1,0,f,8,0.125"};
   for (const auto& r : rows) s += r + "\n";
   spit(d / "results.csv", s);
   hunt::StatsOptions o;
@@ -443,8 +471,10 @@ TEST(StatsCommand, FactsTableTurnsTheFactsIntoRows) {
   std::ostringstream both, both_err;
   ASSERT_EQ(hunt::stats_command(o, both, both_err), 0);
   EXPECT_NE(both.str().find("| mean ddr.x | 2.33 (3 of 5) | 8 |\n| max ddr.x | 4 (3 of 5) | 8 |\n"),
-            std::string::npos) << both.str();
-  // --digits out of range, and a table of facts from results that record none: exit 2, nothing written.
+            std::string::npos)
+      << both.str();
+  // --digits out of range, and a table of facts from results that record none: exit 2, nothing
+  // written.
   o.digits = 0;
   std::ostringstream e1, e1_err;
   EXPECT_THROW(hunt::stats_command(o, e1, e1_err), hunt::UsageError);
@@ -470,16 +500,23 @@ TEST(StatsCommand, FactsTableTurnsTheFactsIntoRows) {
 TEST(StatsCli, EndToEnd) {
   TempDir d;
   spit(d / "results.csv", paired_results());
-  const std::string args = "stats " + d.path().string() + " --paired team.strategy=bcsla,dsla --table md";
+  const std::string args =
+      "stats " + d.path().string() + " --paired team.strategy=bcsla,dsla --table md";
   const Split a = run_split(args);
   ASSERT_EQ(a.status, 0) << a.err;
   const Split b = run_split(args);
   EXPECT_EQ(a.out, b.out);
-  EXPECT_NE(a.out.find("Paired on seed: team.strategy = bcsla (A) against dsla (B)."), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("Paired on seed: team.strategy = bcsla (A) against dsla (B)."),
+            std::string::npos)
+      << a.out;
   EXPECT_EQ(slurp(d / "aggregate.csv"), hunt::aggregate_csv(paired_results()));
-  EXPECT_NE(slurp(d / "paired.csv").find("5,20,13,-100,9,1,3,0.021484375,6,1,0.125\n"), std::string::npos);
-  EXPECT_NE(a.err.find("hunt stats: team.strategy=dslf, evader.pose[0]=5: 3 seeds gave 1 distinct episode\n"),
-            std::string::npos) << a.err;
+  EXPECT_NE(slurp(d / "paired.csv").find("5,20,13,-100,9,1,3,0.021484375,6,1,0.125\n"),
+            std::string::npos);
+  EXPECT_NE(
+      a.err.find(
+          "hunt stats: team.strategy=dslf, evader.pose[0]=5: 3 seeds gave 1 distinct episode\n"),
+      std::string::npos)
+      << a.err;
   // Without --table nothing goes to stdout.
   EXPECT_EQ(run_split("stats " + d.path().string() + " -q").out, "");
 }
@@ -496,7 +533,9 @@ TEST(StatsCli, BadInputIsExit2AndWritesNothing) {
   spit(d / "results.csv", paired_results());
   const Split bad = run_split("stats " + d.path().string() + " --paired team.strategy=bcsla,nope");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("hunt: error: --paired: team.strategy has no value 'nope'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("hunt: error: --paired: team.strategy has no value 'nope'"),
+            std::string::npos)
+      << bad.err;
   EXPECT_EQ(run_split("stats " + d.path().string() + " --table html").status, 2);
   EXPECT_FALSE(fs::exists(d / "aggregate.csv"));
   EXPECT_FALSE(fs::exists(d / "paired.csv"));
@@ -506,14 +545,21 @@ TEST(StatsCli, BadInputIsExit2AndWritesNothing) {
 // bytes; distinct is filled exactly when results.csv has a fingerprint column.
 TEST(StatsCli, BatchAggregateMatchesStats) {
   TempDir d;
-  spit(d / "s.yaml", "name: t\nworld: " + world("greedy_arena.yaml") +
-                         "\nset: [max_steps=300]\ngrid:\n  evader.strategy: [safety-motion, static]\n"
-                         "seeds: {from: 1, count: 3}\n");
-  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 2 --out " + (d / "o").string()).status, 0);
+  spit(d / "s.yaml",
+       "name: t\nworld: " + world("greedy_arena.yaml") +
+           "\nset: [max_steps=300]\ngrid:\n  evader.strategy: [safety-motion, static]\n"
+           "seeds: {from: 1, count: 3}\n");
+  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 2 --out " +
+                     (d / "o").string())
+                .status,
+            0);
   const std::string agg = slurp(d / "o/aggregate.csv");
-  EXPECT_NE(lines_of(agg).at(0).find(",distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_steps"),
-            std::string::npos) << agg;
-  const bool fingerprints = lines_of(slurp(d / "o/results.csv")).at(0).find(",fingerprint") != std::string::npos;
+  EXPECT_NE(lines_of(agg).at(0).find(
+                ",distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_steps"),
+            std::string::npos)
+      << agg;
+  const bool fingerprints =
+      lines_of(slurp(d / "o/results.csv")).at(0).find(",fingerprint") != std::string::npos;
   EXPECT_EQ(field(agg, 0, "distinct").empty(), !fingerprints);
   EXPECT_EQ(field(agg, 0, "runs"), "3");
   ASSERT_EQ(run_split("stats " + (d / "o").string()).status, 0);

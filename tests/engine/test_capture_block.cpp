@@ -46,8 +46,8 @@ const SummaryValue& fact(const std::optional<SummaryBlock>& b, const std::string
   return fact(*b, key);
 }
 
-const std::vector<std::string> kKeys = {"robot_min_distance",       "robot_max_distance",
-                                        "robot_mean_distance",      "evader_wall_clearance",
+const std::vector<std::string> kKeys = {"robot_min_distance",        "robot_max_distance",
+                                        "robot_mean_distance",       "evader_wall_clearance",
                                         "evader_obstacle_clearance", "evader_blocked_by_walls"};
 
 }  // namespace
@@ -67,7 +67,8 @@ TEST(CaptureBlock, BcslaSim1SeedSevenIsRobotsThreeOneTwoInTheCorner) {
   ASSERT_EQ(s.capture_step, 2049);
   // The run itself: who is where at the capture.
   std::map<int, double> dist;
-  for (size_t i = 0; i < spec.robots.size(); ++i) dist[s.agents[i].id] = (s.agents[i].pose.p - s.evader().pose.p).norm();
+  for (size_t i = 0; i < spec.robots.size(); ++i)
+    dist[s.agents[i].id] = (s.agents[i].pose.p - s.evader().pose.p).norm();
   EXPECT_NEAR(dist[3], 0.52, 0.01);
   EXPECT_NEAR(dist[1], 0.85, 0.01);
   EXPECT_NEAR(dist[2], 1.10, 0.01);
@@ -81,21 +82,28 @@ TEST(CaptureBlock, BcslaSim1SeedSevenIsRobotsThreeOneTwoInTheCorner) {
   for (const auto& v : r.capture->values) keys.push_back(v.key);
   EXPECT_EQ(keys, kKeys);
   EXPECT_DOUBLE_EQ(fact(r.capture, "robot_min_distance").value, dist[3]);
-  EXPECT_DOUBLE_EQ(fact(r.capture, "robot_max_distance").value, dist[2]);  // robot 4 (failed) left out
-  EXPECT_NEAR(fact(r.capture, "robot_mean_distance").value, (dist[1] + dist[2] + dist[3]) / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(fact(r.capture, "robot_max_distance").value,
+                   dist[2]);  // robot 4 (failed) left out
+  EXPECT_NEAR(fact(r.capture, "robot_mean_distance").value, (dist[1] + dist[2] + dist[3]) / 3.0,
+              1e-12);
   EXPECT_NEAR(fact(r.capture, "evader_wall_clearance").value, 0.46 - spec.evader.radius, 0.01);
   EXPECT_FALSE(fact(r.capture, "evader_obstacle_clearance").null);
-  EXPECT_GT(fact(r.capture, "evader_obstacle_clearance").value, 5.0);  // the obstacles are near the centre
+  EXPECT_GT(fact(r.capture, "evader_obstacle_clearance").value,
+            5.0);  // the obstacles are near the centre
   EXPECT_EQ(fact(r.capture, "evader_blocked_by_walls").value, 6.0);
   EXPECT_TRUE(fact(r.capture, "evader_blocked_by_walls").integer);
   for (const auto& v : r.capture->values) EXPECT_FALSE(v.null) << v.key;
 
   // The narrative block's capture facts are the same numbers.
   ASSERT_TRUE(r.narrative);
-  EXPECT_EQ(fact(r.narrative, "capture_robot_min_distance").value, fact(r.capture, "robot_min_distance").value);
-  EXPECT_EQ(fact(r.narrative, "capture_robot_max_distance").value, fact(r.capture, "robot_max_distance").value);
-  EXPECT_EQ(fact(r.narrative, "evader_wall_clearance").value, fact(r.capture, "evader_wall_clearance").value);
-  EXPECT_EQ(fact(r.narrative, "evader_obstacle_clearance").value, fact(r.capture, "evader_obstacle_clearance").value);
+  EXPECT_EQ(fact(r.narrative, "capture_robot_min_distance").value,
+            fact(r.capture, "robot_min_distance").value);
+  EXPECT_EQ(fact(r.narrative, "capture_robot_max_distance").value,
+            fact(r.capture, "robot_max_distance").value);
+  EXPECT_EQ(fact(r.narrative, "evader_wall_clearance").value,
+            fact(r.capture, "evader_wall_clearance").value);
+  EXPECT_EQ(fact(r.narrative, "evader_obstacle_clearance").value,
+            fact(r.capture, "evader_obstacle_clearance").value);
 }
 
 // The block does not need a narrative: the same world without its `narrative:` key has the
@@ -138,7 +146,9 @@ TEST(CaptureBlock, SummaryJsonHasTheCaptureObject) {
   // Written after the team strategy's own block.
   std::vector<std::string> top;
   for (const auto& [k, v] : j.items()) top.push_back(k);
-  const auto at = [&](const std::string& k) { return std::find(top.begin(), top.end(), k) - top.begin(); };
+  const auto at = [&](const std::string& k) {
+    return std::find(top.begin(), top.end(), k) - top.begin();
+  };
   EXPECT_LT(at("bcsla"), at("capture"));
   EXPECT_LT(at("capture"), at("team_params"));
 }
@@ -188,7 +198,8 @@ TEST(CaptureFacts, FailedRobotsAreLeftOutOfTheDistances) {
   g.step = 5;
   g.robot_distance = {1.0, 0.25, 2.0, 4.0};
   g.wall_clearance = 0.3;
-  const CaptureFacts f = capture_facts(g, {false, true, false}, nullptr);  // robot index 3: not failed
+  const CaptureFacts f =
+      capture_facts(g, {false, true, false}, nullptr);  // robot index 3: not failed
   ASSERT_TRUE(f.robot_min_distance && f.robot_max_distance && f.robot_mean_distance);
   EXPECT_DOUBLE_EQ(*f.robot_min_distance, 1.0);  // 0.25 is the failed one's
   EXPECT_DOUBLE_EQ(*f.robot_max_distance, 4.0);

@@ -67,7 +67,9 @@ TEST(Episode, RunAfterSomeStepsEqualsOneRun) {
 TEST(Episode, RecorderSeesStepZeroThenEveryTick) {
   struct Count final : Recorder {
     std::vector<int> ticks;
-    void record(const WorldSpec&, const SimState& s, const TickRecord&) override { ticks.push_back(s.tick); }
+    void record(const WorldSpec&, const SimState& s, const TickRecord&) override {
+      ticks.push_back(s.tick);
+    }
   } count;
   const WorldSpec spec = load_world(world("greedy_open.yaml"), {"max_steps=20"});
   Episode e(spec);
@@ -81,7 +83,8 @@ TEST(Episode, SummaryJsonEqualsHuntRunReproducible) {
   hunt_test::TempDir tmp;
   for (const std::string& w : {std::string("greedy_open.yaml"), std::string("lilcs_sim1.yaml")}) {
     const std::filesystem::path out = tmp.path() / w;
-    const hunt_test::Proc p = hunt_test::run_hunt("run " + world(w) + " --reproducible --quiet --out " + out.string());
+    const hunt_test::Proc p =
+        hunt_test::run_hunt("run " + world(w) + " --reproducible --quiet --out " + out.string());
     ASSERT_EQ(p.status, 0) << p.out;
     Episode e(load_world(world(w)));
     e.run();
@@ -93,7 +96,8 @@ TEST(WriteRun, WritesWhatHuntRunWrites) {
   hunt_test::TempDir tmp;
   const std::filesystem::path cli = tmp.path() / "cli", lib = tmp.path() / "a" / "lib";
   const std::string w = world("greedy_open.yaml");
-  const hunt_test::Proc p = hunt_test::run_hunt("run " + w + " --set max_steps=300 --reproducible --quiet --out " + cli.string());
+  const hunt_test::Proc p = hunt_test::run_hunt(
+      "run " + w + " --set max_steps=300 --reproducible --quiet --out " + cli.string());
   ASSERT_EQ(p.status, 0) << p.out;
   write_run(load_world(w, kCap), lib.string(), false);
   for (const char* f : {"summary.json", "trace.csv", "world.yaml"})
@@ -104,8 +108,9 @@ TEST(WriteRun, RefusesAFileWhereTheDirectoryShouldBeAndWritesNothing) {
   hunt_test::TempDir tmp;
   const std::filesystem::path file = tmp.path() / "f";
   hunt_test::spit(file, "x");
-  EXPECT_THROW(write_run(load_world(world("greedy_open.yaml"), kCap), (file / "out").string(), false),
-               std::runtime_error);
+  EXPECT_THROW(
+      write_run(load_world(world("greedy_open.yaml"), kCap), (file / "out").string(), false),
+      std::runtime_error);
   EXPECT_EQ(slurp(file), "x");
 }
 
@@ -116,8 +121,9 @@ TEST(WriteRun, RefusesADirectoryAnotherWriterHoldsAndLeavesItsFilesAlone) {
   write_run(spec, dir.string(), false);
   const std::string before = slurp(dir / "summary.json");
   const OutputLock held = OutputLock::acquire(dir.string());  // as a `hunt run` writing there
-  EXPECT_THROW(write_run(load_world(world("greedy_open.yaml"), {"max_steps=60"}), dir.string(), false),
-               UsageError);
+  EXPECT_THROW(
+      write_run(load_world(world("greedy_open.yaml"), {"max_steps=60"}), dir.string(), false),
+      UsageError);
   EXPECT_EQ(slurp(dir / "summary.json"), before);
 }
 
@@ -127,17 +133,21 @@ TEST(Episode, StateAndScanAreWhatHuntProbeReports) {
   Episode e(spec);
   e.step(12);
   ASSERT_EQ(e.state().agents.size(), spec.robots.size() + 1);
-  for (size_t i = 0; i < spec.robots.size(); ++i) EXPECT_EQ(e.state().agents[i].id, spec.robots[i].id);
+  for (size_t i = 0; i < spec.robots.size(); ++i)
+    EXPECT_EQ(e.state().agents[i].id, spec.robots[i].id);
   EXPECT_EQ(e.state().agents.back().role, Role::Evader);
-  // hunt probe's rows: agent, s0..s8, h0..h8, x, y, ...; robots by id (here file order), then the evader.
-  const hunt_test::Proc p = hunt_test::run_command(std::string(HUNT_EXE) + " probe " + w + " --step 12");
+  // hunt probe's rows: agent, s0..s8, h0..h8, x, y, ...; robots by id (here file order), then the
+  // evader.
+  const hunt_test::Proc p =
+      hunt_test::run_command(std::string(HUNT_EXE) + " probe " + w + " --step 12");
   ASSERT_EQ(p.status, 0) << p.out;
   std::istringstream lines(p.out);
   std::string line;
   std::getline(lines, line);  // header
   for (int i = 0; i <= static_cast<int>(spec.robots.size()); ++i) {
     ASSERT_TRUE(std::getline(lines, line));
-    std::string expect = i < static_cast<int>(spec.robots.size()) ? std::to_string(spec.robots[i].id) : "evader";
+    std::string expect =
+        i < static_cast<int>(spec.robots.size()) ? std::to_string(spec.robots[i].id) : "evader";
     for (const SectorReading& r : e.scan(i).sectors) expect += "," + fmt_double(r.distance);
     EXPECT_EQ(line.substr(0, expect.size()), expect) << "agent " << i;
   }
@@ -147,8 +157,8 @@ TEST(Episode, StateAndScanAreWhatHuntProbeReports) {
 
 TEST(Episode, ACallersTeamRunsWithoutRegistration) {
   // The example's world: four robots around a static evader, two of them in sensing range.
-  const WorldSpec spec = load_world(hunt_test::source_dir() + "/examples/custom_strategy/world.yaml",
-                                    {"team.strategy=greedy"});
+  const WorldSpec spec = load_world(
+      hunt_test::source_dir() + "/examples/custom_strategy/world.yaml", {"team.strategy=greedy"});
   Episode e(spec, std::make_unique<sim_test::ChaseTeam>());
   e.run();
   const EpisodeResult r = e.result();

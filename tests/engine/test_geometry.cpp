@@ -54,7 +54,7 @@ TEST(Geometry, RotateAndCross) {
 
 TEST(PolarFrame, ToLocalAndBack) {
   const PolarFrame f{Vec2(2, 1), kPi / 2};  // axis along +y
-  const Vec2 l = f.to_local(Vec2(2, 3));     // 2 ahead along the axis
+  const Vec2 l = f.to_local(Vec2(2, 3));    // 2 ahead along the axis
   EXPECT_NEAR(l.x(), 2.0, 1e-12);
   EXPECT_NEAR(l.y(), 0.0, 1e-12);
   const Vec2 left = f.to_local(Vec2(1, 1));  // −x in the world is to the axis' left

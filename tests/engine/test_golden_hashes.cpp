@@ -55,8 +55,9 @@ TEST_P(GoldenHash, TrajectoryFingerprintIsTheRecordedOne) {
   ASSERT_TRUE(r.fingerprint.has_value());
   const std::string got = fingerprint_hex(*r.fingerprint);
   EXPECT_EQ(got, g.fingerprint)
-      << g.world << (*g.cap ? std::string(" with ") + g.cap : std::string()) << " (seed " << spec.seed
-      << ", " << to_string(r.outcome) << " at step " << r.steps << ") now runs differently.\n"
+      << g.world << (*g.cap ? std::string(" with ") + g.cap : std::string()) << " (seed "
+      << spec.seed << ", " << to_string(r.outcome) << " at step " << r.steps
+      << ") now runs differently.\n"
       << "If the change in behaviour is deliberate, record the new value in "
          "tests/engine/test_golden_hashes.cpp:\n    {\""
       << g.world << "\", \"" << g.cap << "\", \"" << got << "\"},";

@@ -19,7 +19,8 @@ class FixedControls final : public TeamStrategy {
   FixedControls(double u3, double u4) : u3_(u3), u4_(u4) {}
   TeamDecision decide(const TeamView& v, RngStreams&) override {
     TeamDecision d;
-    for (const auto& r : v.robots) d.robots.push_back({r.id, Command::controls(u3_, u4_), "drive", {}, {}});
+    for (const auto& r : v.robots)
+      d.robots.push_back({r.id, Command::controls(u3_, u4_), "drive", {}, {}});
     return d;
   }
 
@@ -76,7 +77,8 @@ const char* omni_evader() {
     info.name = "test-kinematics-omni";
     info.kinematics = {Kinematics::Omni};
     register_evader_strategy(info, [](const WorldSpec& w) {
-      return std::make_unique<OmniEvader>(w.evader_strategy.params.at("u1"), w.evader_strategy.params.at("u2"));
+      return std::make_unique<OmniEvader>(w.evader_strategy.params.at("u1"),
+                                          w.evader_strategy.params.at("u2"));
     });
     return "test-kinematics-omni";
   }();
@@ -93,8 +95,8 @@ Result drive(double dt, double T, double u3, double u4, double u1, double u2) {
   Episode episode(w, std::make_unique<FixedControls>(u3, u4));
   episode.run();
   const auto& s = episode.state();
-  return {s.agents[0].pose, s.evader().pose, s.agents[0].controls[0], s.agents[0].controls[1],
-          s.evader().controls[0], s.evader().controls[1]};
+  return {s.agents[0].pose,        s.evader().pose,        s.agents[0].controls[0],
+          s.agents[0].controls[1], s.evader().controls[0], s.evader().controls[1]};
 }
 
 }  // namespace

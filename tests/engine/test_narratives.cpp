@@ -20,7 +20,9 @@ using namespace hunt;
 
 namespace {
 
-WorldSpec shipped(const std::string& file) { return load_world_for_run(hunt_test::world(file), {}, "", std::nullopt); }
+WorldSpec shipped(const std::string& file) {
+  return load_world_for_run(hunt_test::world(file), {}, "", std::nullopt);
+}
 
 // A hand-built log: per robot id its spans as "state:from-to ..." ("start:0" for one step).
 RunLog make_log(const std::vector<std::pair<int, std::string>>& robots, Outcome outcome,
@@ -71,18 +73,21 @@ const SummaryValue& fact(const SummaryBlock& b, const std::string& key) {
 // ---- the registry ----------------------------------------------------------------------
 
 TEST(Narratives, RegistryNamesEveryNarratedSimulation) {
-  EXPECT_EQ(narrative_names(), (std::vector<std::string>{"bcsla-sim1", "lilcs-sim1", "lilcs-sim2", "lilcs-sim3",
-                                                          "ddr-sim1", "ddr-sim2"}));
+  EXPECT_EQ(narrative_names(), (std::vector<std::string>{"bcsla-sim1", "lilcs-sim1", "lilcs-sim2",
+                                                         "lilcs-sim3", "ddr-sim1", "ddr-sim2"}));
   EXPECT_EQ(find_narrative("nope"), nullptr);
   EXPECT_THROW(judge("nope", RunLog{}), std::invalid_argument);
-  EXPECT_THROW(run_narrated_episode(shipped("lilcs_sim1.yaml"), "nope", nullptr), std::invalid_argument);
+  EXPECT_THROW(run_narrated_episode(shipped("lilcs_sim1.yaml"), "nope", nullptr),
+               std::invalid_argument);
 }
 
 TEST(Narratives, FitsNamesWhatAWorldLacks) {
   EXPECT_EQ(find_narrative("bcsla-sim1")->fits(shipped("bcsla_sim1.yaml")), "");
   EXPECT_EQ(find_narrative("lilcs-sim3")->fits(shipped("lilcs_sim3.yaml")), "");
-  EXPECT_NE(find_narrative("lilcs-sim3")->fits(shipped("lilcs_sim1.yaml")).find("teleport"), std::string::npos);
-  EXPECT_EQ(find_narrative("lilcs-sim1")->fits(shipped("lilcs_sim2.yaml")), "the world has no robot 4");
+  EXPECT_NE(find_narrative("lilcs-sim3")->fits(shipped("lilcs_sim1.yaml")).find("teleport"),
+            std::string::npos);
+  EXPECT_EQ(find_narrative("lilcs-sim1")->fits(shipped("lilcs_sim2.yaml")),
+            "the world has no robot 4");
   EXPECT_EQ(find_narrative("ddr-sim1")->fits(WorldSpec{}), "the world has no robot");
 }
 
@@ -94,7 +99,8 @@ TEST(Narratives, FitsNamesWhatAWorldLacks) {
 TEST(NarrativesShipped, BcslaSim1FailsBecauseRobotFourFailsInTheSearch) {
   const WorldSpec spec = shipped("bcsla_sim1.yaml");
   const NarratedEpisode e = run_narrated_episode(spec, "bcsla-sim1", nullptr);
-  EXPECT_TRUE(failed_with(e.narrative, "robot 4 fails at step 420 while robots 1, 2 and 3 in search"));
+  EXPECT_TRUE(
+      failed_with(e.narrative, "robot 4 fails at step 420 while robots 1, 2 and 3 in search"));
   EXPECT_EQ(e.log.robots[3].failed_at, 420);
   EXPECT_EQ(e.log.outcome, Outcome::Captured);
   EXPECT_EQ(e.log.capture_step, 2049);
@@ -102,7 +108,8 @@ TEST(NarrativesShipped, BcslaSim1FailsBecauseRobotFourFailsInTheSearch) {
   EXPECT_EQ(fact(e.block, "happened").value, 0.0);
   EXPECT_TRUE(fact(e.block, "happened").integer);
   EXPECT_NEAR(fact(e.block, "capture_robot_min_distance").value, 0.52, 0.01);
-  EXPECT_NEAR(fact(e.block, "capture_robot_max_distance").value, 1.10, 0.01);  // robot 4 (failed) left out
+  EXPECT_NEAR(fact(e.block, "capture_robot_max_distance").value, 1.10,
+              0.01);  // robot 4 (failed) left out
   EXPECT_NEAR(fact(e.block, "evader_wall_clearance").value, 0.46 - spec.evader.radius, 0.01);
   EXPECT_FALSE(fact(e.block, "evader_obstacle_clearance").null);
 }
@@ -111,7 +118,8 @@ TEST(NarrativesShipped, BcslaSim1FailsBecauseRobotFourFailsInTheSearch) {
 TEST(NarrativesShipped, LilcsSim1Happens) {
   const NarratedEpisode e = run_narrated_episode(shipped("lilcs_sim1.yaml"), "lilcs-sim1", nullptr);
   EXPECT_TRUE(e.narrative.happened) << e.narrative.why;
-  EXPECT_NE(e.narrative.why.find("robot 3 loses the evader at step 8 (predict) and pursues again at step 18"),
+  EXPECT_NE(e.narrative.why.find(
+                "robot 3 loses the evader at step 8 (predict) and pursues again at step 18"),
             std::string::npos)
       << e.narrative.why;
   EXPECT_NE(e.narrative.why.find("captured at step 86"), std::string::npos) << e.narrative.why;
@@ -123,13 +131,15 @@ TEST(NarrativesShipped, LilcsSim2Happens) {
   const NarratedEpisode e = run_narrated_episode(shipped("lilcs_sim2.yaml"), "lilcs-sim2", nullptr);
   EXPECT_TRUE(e.narrative.happened) << e.narrative.why;
   EXPECT_NE(e.narrative.why.find("robot 2 fails at step 38"), std::string::npos) << e.narrative.why;
-  EXPECT_NE(e.narrative.why.find("robot 3 joins at step 523"), std::string::npos) << e.narrative.why;
+  EXPECT_NE(e.narrative.why.find("robot 3 joins at step 523"), std::string::npos)
+      << e.narrative.why;
 }
 
 // Simulation 3: robot 3 never sees the evader again after the teleport at 51.
 TEST(NarrativesShipped, LilcsSim3FailsBecauseRobotThreeNeverRefindsTheEvader) {
   const NarratedEpisode e = run_narrated_episode(shipped("lilcs_sim3.yaml"), "lilcs-sim3", nullptr);
-  EXPECT_TRUE(failed_with(e.narrative, "robot 3 never finds the evader again after the teleport at step 51"));
+  EXPECT_TRUE(failed_with(e.narrative,
+                          "robot 3 never finds the evader again after the teleport at step 51"));
   EXPECT_EQ(e.log.capture_step, 522);
   EXPECT_TRUE(fact(e.block, "evader_obstacle_clearance").null);  // no obstacles
   EXPECT_FALSE(fact(e.block, "evader_wall_clearance").null);
@@ -137,18 +147,21 @@ TEST(NarrativesShipped, LilcsSim3FailsBecauseRobotThreeNeverRefindsTheEvader) {
 
 // docs/results-ddr.md: both simulations align once, then only move, and reach the goal.
 TEST(NarrativesShipped, DdrSimulationsHappen) {
-  const NarratedEpisode d1 = run_narrated_episode(shipped("ddr_decrease.yaml"), "ddr-sim1", nullptr);
+  const NarratedEpisode d1 =
+      run_narrated_episode(shipped("ddr_decrease.yaml"), "ddr-sim1", nullptr);
   EXPECT_TRUE(d1.narrative.happened) << d1.narrative.why;
   EXPECT_NE(d1.narrative.why.find("(30 sub-motions)"), std::string::npos) << d1.narrative.why;
-  const NarratedEpisode d2 = run_narrated_episode(shipped("ddr_increase.yaml"), "ddr-sim2", nullptr);
+  const NarratedEpisode d2 =
+      run_narrated_episode(shipped("ddr_increase.yaml"), "ddr-sim2", nullptr);
   EXPECT_TRUE(d2.narrative.happened) << d2.narrative.why;
   // Not captured: no geometry facts; no walls or obstacles either.
-  for (const char* k : {"capture_robot_min_distance", "capture_robot_max_distance", "evader_wall_clearance",
-                        "evader_obstacle_clearance"})
+  for (const char* k : {"capture_robot_min_distance", "capture_robot_max_distance",
+                        "evader_wall_clearance", "evader_obstacle_clearance"})
     EXPECT_TRUE(fact(d1.block, k).null) << k;
   // The directions are the simulations' own: Simulation 2 retreats.
-  EXPECT_TRUE(failed_with(narrate(shipped("ddr_increase.yaml"), "ddr-sim1", d2.log, d2.result).narrative,
-                          "robot 1 is in retreat at step 25792, not approach"));
+  EXPECT_TRUE(
+      failed_with(narrate(shipped("ddr_increase.yaml"), "ddr-sim1", d2.log, d2.result).narrative,
+                  "robot 1 is in retreat at step 25792, not approach"));
 }
 
 // ---- hand-built logs: every condition fails on its own -----------------------------------
@@ -168,50 +181,60 @@ TEST(NarrativeBcslaSim1, PassesThePapersSequence) {
   const NarrativeResult r = judge("bcsla-sim1", bcsla());
   EXPECT_TRUE(r.happened) << r.why;
   EXPECT_EQ(r.why,
-            "search from step 1 → surround at step 100 (first sighting) → robot 4 fails at step 150 (robots 1, 2 "
-            "and 3 in surround) → robots 1, 2 and 3 in surround at step 151 → catch at step 200 → captured at "
+            "search from step 1 → surround at step 100 (first sighting) → robot 4 fails at step "
+            "150 (robots 1, 2 "
+            "and 3 in surround) → robots 1, 2 and 3 in surround at step 151 → catch at step 200 → "
+            "captured at "
             "step 300");
 }
 
 TEST(NarrativeBcslaSim1, EachConditionFails) {
   // 1. Not searching at step 1.
-  EXPECT_TRUE(failed_with(
-      judge("bcsla-sim1", make_log({{1, kBcslaOther}, {2, "start:0 surround:1-300"}, {3, kBcslaOther},
-                                    {4, "start:0 search:1-149 failed:150-300"}},
-                                   Outcome::Captured, 300)),
-      "at step 1 robot 2 is in surround, not search"));
+  EXPECT_TRUE(failed_with(judge("bcsla-sim1", make_log({{1, kBcslaOther},
+                                                        {2, "start:0 surround:1-300"},
+                                                        {3, kBcslaOther},
+                                                        {4, "start:0 search:1-149 failed:150-300"}},
+                                                       Outcome::Captured, 300)),
+                          "at step 1 robot 2 is in surround, not search"));
   // 2. Never seen; first sighting straight to catch (seize directly).
-  EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-149 failed:150-300", "start:0 search:1-300",
-                                                    Outcome::Timeout, std::nullopt)),
-                          "the evader is never seen"));
-  EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-99 catch:100-149 failed:150-300",
-                                                    "start:0 search:1-99 catch:100-300")),
-                          "at the first sighting (step 100) robot 1 is in catch, not surround"));
+  EXPECT_TRUE(failed_with(
+      judge("bcsla-sim1", bcsla("start:0 search:1-149 failed:150-300", "start:0 search:1-300",
+                                Outcome::Timeout, std::nullopt)),
+      "the evader is never seen"));
+  EXPECT_TRUE(
+      failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-99 catch:100-149 failed:150-300",
+                                            "start:0 search:1-99 catch:100-300")),
+                  "at the first sighting (step 100) robot 1 is in catch, not surround"));
   // 3. Robot 4 never fails (captured first); fails while the team searches.
-  EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla(kBcslaOther)), "captured at step 300, before robot 4 fails"));
+  EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla(kBcslaOther)),
+                          "captured at step 300, before robot 4 fails"));
   EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-49 failed:50-300")),
                           "robot 4 fails at step 50 while robots 1, 2 and 3 in search"));
   // 4. After the failure the others lose the evader for good.
-  EXPECT_TRUE(failed_with(judge("bcsla-sim1",
-                                bcsla("start:0 search:1-99 surround:100-149 failed:150-300",
-                                      "start:0 search:1-99 surround:100-149 predict:150-169 search:170-300",
-                                      Outcome::Timeout, std::nullopt)),
-                          "never surround or catch"));
+  EXPECT_TRUE(
+      failed_with(judge("bcsla-sim1",
+                        bcsla("start:0 search:1-99 surround:100-149 failed:150-300",
+                              "start:0 search:1-99 surround:100-149 predict:150-169 search:170-300",
+                              Outcome::Timeout, std::nullopt)),
+                  "never surround or catch"));
   // 5. They never shrink to catch.
-  EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-99 surround:100-149 failed:150-300",
-                                                    "start:0 search:1-99 surround:100-300", Outcome::Timeout,
-                                                    std::nullopt)),
-                          "never all reach catch"));
+  EXPECT_TRUE(failed_with(
+      judge("bcsla-sim1",
+            bcsla("start:0 search:1-99 surround:100-149 failed:150-300",
+                  "start:0 search:1-99 surround:100-300", Outcome::Timeout, std::nullopt)),
+      "never all reach catch"));
   // 6. Not captured.
-  EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-99 surround:100-149 failed:150-300",
-                                                    kBcslaOther, Outcome::Timeout, std::nullopt)),
-                          "outcome timeout, not captured"));
+  EXPECT_TRUE(
+      failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-99 surround:100-149 failed:150-300",
+                                            kBcslaOther, Outcome::Timeout, std::nullopt)),
+                  "outcome timeout, not captured"));
 }
 
 namespace {
 
 RunLog lilcs1(const std::string& r3 = "start:0 pursue:1-7 predict:8-17 pursue:18-86",
-              const std::string& r4 = "start:0 search:1-10 pursue:11-86", const std::string& r1 = "start:0 pursue:1-86",
+              const std::string& r4 = "start:0 search:1-10 pursue:11-86",
+              const std::string& r1 = "start:0 pursue:1-86",
               const std::string& r2 = "start:0 pursue:1-86", Outcome o = Outcome::Captured,
               std::optional<int> capture = 86) {
   return make_log({{1, r1}, {2, r2}, {3, r3}, {4, r4}}, o, capture);
@@ -229,31 +252,36 @@ TEST(NarrativeLilcsSim1, EachConditionFails) {
   const std::string r3 = "start:0 pursue:1-7 predict:8-17 pursue:18-86";
   EXPECT_TRUE(failed_with(judge("lilcs-sim1", lilcs1(r3, "start:0 pursue:1-86")),
                           "at step 1 robot 4 is in pursue, not search"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim1", lilcs1(r3, "start:0 search:1-10 pursue:11-86",
-                                                     "start:0 pursue:1-86", "start:0 search:1-5 pursue:6-86")),
-                          "at step 1 robot 2 is in search, not pursue"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim1", lilcs1("start:0 pursue:1-86")), "robot 3 never loses the evader"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim1", lilcs1("start:0 pursue:1-7 predict:8-17 search:18-86")),
-                          "robot 3 loses the evader at step 8 and never pursues it again"));
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim1", lilcs1(r3, "start:0 search:1-10 pursue:11-86", "start:0 pursue:1-86",
+                                 "start:0 search:1-5 pursue:6-86")),
+      "at step 1 robot 2 is in search, not pursue"));
+  EXPECT_TRUE(failed_with(judge("lilcs-sim1", lilcs1("start:0 pursue:1-86")),
+                          "robot 3 never loses the evader"));
+  EXPECT_TRUE(
+      failed_with(judge("lilcs-sim1", lilcs1("start:0 pursue:1-7 predict:8-17 search:18-86")),
+                  "robot 3 loses the evader at step 8 and never pursues it again"));
   // Robot 4 searches to the end (docs: seeds 5, 6, 7, 10).
   EXPECT_TRUE(failed_with(judge("lilcs-sim1", lilcs1(r3, "start:0 search:1-86")),
                           "robot 4 never pursues or catches from step 18 on"));
   // Each on the evader at some time, never all four together.
-  EXPECT_TRUE(failed_with(judge("lilcs-sim1", lilcs1(r3, "start:0 search:1-45 pursue:46-86",
-                                                     "start:0 pursue:1-40 predict:41-50 search:51-86")),
-                          "never pursue or catch together"));
+  EXPECT_TRUE(
+      failed_with(judge("lilcs-sim1", lilcs1(r3, "start:0 search:1-45 pursue:46-86",
+                                             "start:0 pursue:1-40 predict:41-50 search:51-86")),
+                  "never pursue or catch together"));
   EXPECT_TRUE(failed_with(
-      judge("lilcs-sim1", lilcs1(r3, "start:0 search:1-10 pursue:11-86", "start:0 pursue:1-86", "start:0 pursue:1-86",
-                                 Outcome::Timeout, std::nullopt)),
+      judge("lilcs-sim1", lilcs1(r3, "start:0 search:1-10 pursue:11-86", "start:0 pursue:1-86",
+                                 "start:0 pursue:1-86", Outcome::Timeout, std::nullopt)),
       "not captured"));
 }
 
 namespace {
 
-RunLog lilcs2(const std::string& r1 = "start:0 pursue:1-64 predict:65-74 pursue:75-414 catch:415-555",
-              const std::string& r3 = "start:0 search:1-522 pursue:523-545 catch:546-555",
-              const std::string& r2 = "start:0 pursue:1-37 failed:38-555", Outcome o = Outcome::Captured,
-              std::optional<int> capture = 555) {
+RunLog lilcs2(
+    const std::string& r1 = "start:0 pursue:1-64 predict:65-74 pursue:75-414 catch:415-555",
+    const std::string& r3 = "start:0 search:1-522 pursue:523-545 catch:546-555",
+    const std::string& r2 = "start:0 pursue:1-37 failed:38-555", Outcome o = Outcome::Captured,
+    std::optional<int> capture = 555) {
   return make_log({{1, r1}, {2, r2}, {3, r3}}, o, capture);
 }
 
@@ -263,7 +291,8 @@ TEST(NarrativeLilcsSim2, PassesThePapersSequence) {
   const NarrativeResult r = judge("lilcs-sim2", lilcs2());
   EXPECT_TRUE(r.happened) << r.why;
   EXPECT_EQ(r.why,
-            "robot 2 fails at step 38 → robot 1 chases alone from step 38 (robot 3 in search) → robot 3 joins at "
+            "robot 2 fails at step 38 → robot 1 chases alone from step 38 (robot 3 in search) → "
+            "robot 3 joins at "
             "step 523 (pursue) → captured at step 555 (robots 1 and 3 in catch)");
 }
 
@@ -272,16 +301,19 @@ TEST(NarrativeLilcsSim2, EachConditionFails) {
   const std::string r3 = "start:0 search:1-522 pursue:523-545 catch:546-555";
   EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2(r1, r3, "start:0 pursue:1-555")),
                           "captured at step 555, before robot 2 fails"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2(r1, r3, "start:0 pursue:1-555", Outcome::Timeout, std::nullopt)),
-                          "robot 2 never fails"));
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim2", lilcs2(r1, r3, "start:0 pursue:1-555", Outcome::Timeout, std::nullopt)),
+      "robot 2 never fails"));
   // Robot 1 has lost the evader when robot 2 fails and robot 3 takes over: no lone chase.
-  EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2("start:0 pursue:1-30 search:31-555", "start:0 search:1-35 pursue:36-555")),
+  EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2("start:0 pursue:1-30 search:31-555",
+                                                     "start:0 search:1-35 pursue:36-555")),
                           "robot 1 never chases the evader without robot 3"));
   // Robot 1 captures alone (docs: seed 8).
-  EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2(r1, "start:0 search:1-555")),
-                          "robot 3 never finds the evader after robot 1's lone chase from step 38"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2(r1, r3, "start:0 pursue:1-37 failed:38-555", Outcome::Timeout,
-                                                     std::nullopt)),
+  EXPECT_TRUE(
+      failed_with(judge("lilcs-sim2", lilcs2(r1, "start:0 search:1-555")),
+                  "robot 3 never finds the evader after robot 1's lone chase from step 38"));
+  EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2(r1, r3, "start:0 pursue:1-37 failed:38-555",
+                                                     Outcome::Timeout, std::nullopt)),
                           "not captured"));
   EXPECT_TRUE(failed_with(judge("lilcs-sim2", lilcs2("start:0 pursue:1-549 predict:550-555", r3)),
                           "at the capture (step 555) robot 1 is in predict, not pursue or catch"));
@@ -298,10 +330,12 @@ WorldSpec teleport_world() {
   return spec;
 }
 
-RunLog lilcs3(const std::string& r3 = "start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-522",
-              const std::string& r2 = "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
-              const std::string& r1 = "start:0 search:1-86 pursue:87-232 catch:233-522",
-              Outcome o = Outcome::Captured, std::optional<int> capture = 522) {
+RunLog lilcs3(
+    const std::string& r3 = "start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-522",
+    const std::string& r2 =
+        "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
+    const std::string& r1 = "start:0 search:1-86 pursue:87-232 catch:233-522",
+    Outcome o = Outcome::Captured, std::optional<int> capture = 522) {
   return make_log({{1, r1}, {2, r2}, {3, r3}}, o, capture);
 }
 
@@ -311,39 +345,49 @@ TEST(NarrativeLilcsSim3, PassesThePapersSequence) {
   const NarrativeResult r = judge("lilcs-sim3", lilcs3(), teleport_world());
   EXPECT_TRUE(r.happened) << r.why;
   EXPECT_EQ(r.why,
-            "teleport at step 51: robots 2 and 3 in predict → found again by robots 1 at 87, 2 at 508, 3 at 101 → "
+            "teleport at step 51: robots 2 and 3 in predict → found again by robots 1 at 87, 2 at "
+            "508, 3 at 101 → "
             "captured at step 522 (robot 1 in catch, robots 2 and 3 in pursue)");
 }
 
 TEST(NarrativeLilcsSim3, EachConditionFails) {
   const WorldSpec spec = teleport_world();
   EXPECT_TRUE(failed_with(judge("lilcs-sim3", lilcs3(), WorldSpec{}), "no teleport_evader event"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim3", make_log({{1, "start:0 search:1-40"}}, Outcome::Timeout), spec),
-                          "does not record both sides of the teleport"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim3",
-                                lilcs3("start:0 search:1-100 pursue:101-522", "start:0 search:1-507 pursue:508-522"),
-                                spec),
-                          "no robot has the evader at step 50, before the teleport"));
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3", make_log({{1, "start:0 search:1-40"}}, Outcome::Timeout), spec),
+      "does not record both sides of the teleport"));
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3",
+            lilcs3("start:0 search:1-100 pursue:101-522", "start:0 search:1-507 pursue:508-522"),
+            spec),
+      "no robot has the evader at step 50, before the teleport"));
   EXPECT_TRUE(failed_with(judge("lilcs-sim3", lilcs3("start:0 pursue:1-522"), spec),
                           "robot 3 is still in pursue at step 51, after the teleport"));
   // The shipped seed: robot 3 searches to the end.
-  EXPECT_TRUE(failed_with(judge("lilcs-sim3", lilcs3("start:0 pursue:1-50 predict:51-70 search:71-522"), spec),
-                          "robot 3 never finds the evader again after the teleport at step 51"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim3", lilcs3("start:0 pursue:1-50 predict:51-70 search:71-522",
-                                                     "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
-                                                     "start:0 search:1-522"),
-                                spec),
-                          "robot 1 never finds the evader after the teleport"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim3",
-                                lilcs3("start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-522",
-                                       "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
-                                       "start:0 search:1-86 pursue:87-232 catch:233-522", Outcome::Timeout, std::nullopt),
-                                spec),
-                          "not captured"));
-  EXPECT_TRUE(failed_with(judge("lilcs-sim3",
-                                lilcs3("start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-510 predict:511-522"),
-                                spec),
-                          "at the capture (step 522) robot 3 is in predict"));
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3", lilcs3("start:0 pursue:1-50 predict:51-70 search:71-522"), spec),
+      "robot 3 never finds the evader again after the teleport at step 51"));
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3",
+            lilcs3("start:0 pursue:1-50 predict:51-70 search:71-522",
+                   "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
+                   "start:0 search:1-522"),
+            spec),
+      "robot 1 never finds the evader after the teleport"));
+  EXPECT_TRUE(failed_with(
+      judge(
+          "lilcs-sim3",
+          lilcs3("start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-522",
+                 "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
+                 "start:0 search:1-86 pursue:87-232 catch:233-522", Outcome::Timeout, std::nullopt),
+          spec),
+      "not captured"));
+  EXPECT_TRUE(failed_with(
+      judge(
+          "lilcs-sim3",
+          lilcs3("start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-510 predict:511-522"),
+          spec),
+      "at the capture (step 522) robot 3 is in predict"));
 }
 
 namespace {
@@ -375,25 +419,33 @@ TEST(NarrativeDdr, PassesThePapersSequence) {
   const NarrativeResult r = judge("ddr-sim1", ddr_log(), ddr_world(), &b);
   EXPECT_TRUE(r.happened) << r.why;
   EXPECT_EQ(r.why,
-            "robot 1 aligns at steps 1-25791 → approach at steps 25792-40774 (30 sub-motions) → goal_reached at step "
+            "robot 1 aligns at steps 1-25791 → approach at steps 25792-40774 (30 sub-motions) → "
+            "goal_reached at step "
             "40774");
-  EXPECT_TRUE(judge("ddr-sim2", ddr_log("start:0 align:1-25791 retreat:25792-45775"), ddr_world(), &b).happened);
+  EXPECT_TRUE(
+      judge("ddr-sim2", ddr_log("start:0 align:1-25791 retreat:25792-45775"), ddr_world(), &b)
+          .happened);
 }
 
 TEST(NarrativeDdr, EachConditionFails) {
   const WorldSpec w = ddr_world();
   const SummaryBlock b = ddr_block();
-  EXPECT_TRUE(failed_with(judge("ddr-sim1", make_log({{1, "start:0"}}, Outcome::GoalReached), w, &b),
-                          "robot 1 never decides"));
+  EXPECT_TRUE(
+      failed_with(judge("ddr-sim1", make_log({{1, "start:0"}}, Outcome::GoalReached), w, &b),
+                  "robot 1 never decides"));
   EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log("start:0 approach:1-40774"), w, &b),
                           "robot 1 starts in approach at step 1, not align"));
   EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log("start:0 align:1-40774"), w, &b),
                           "never starts a sub-motion after the alignment"));
-  EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log("start:0 align:1-100 approach:101-200 align:201 approach:202-300"), w, &b),
-                          "robot 1 aligns again at step 201"));
-  EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log("start:0 align:1-100 approach:101-200 hold:201-300"), w, &b),
-                          "robot 1 is in hold at step 201, not approach"));
-  EXPECT_TRUE(failed_with(judge("ddr-sim2", ddr_log(), w, &b), "robot 1 is in approach at step 25792, not retreat"));
+  EXPECT_TRUE(failed_with(
+      judge("ddr-sim1", ddr_log("start:0 align:1-100 approach:101-200 align:201 approach:202-300"),
+            w, &b),
+      "robot 1 aligns again at step 201"));
+  EXPECT_TRUE(failed_with(
+      judge("ddr-sim1", ddr_log("start:0 align:1-100 approach:101-200 hold:201-300"), w, &b),
+      "robot 1 is in hold at step 201, not approach"));
+  EXPECT_TRUE(failed_with(judge("ddr-sim2", ddr_log(), w, &b),
+                          "robot 1 is in approach at step 25792, not retreat"));
   EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log(), w, nullptr), "no ddr summary block"));
   const SummaryBlock none = ddr_block(0);
   EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log(), w, &none), "counts no sub-motion"));
@@ -402,8 +454,10 @@ TEST(NarrativeDdr, EachConditionFails) {
   EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log(), w, &untimed), "no alignment time"));
   const SummaryBlock twice = ddr_block(30, 2.5791, 2.5793);
   EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log(), w, &twice), "step (i) ran again"));
-  EXPECT_TRUE(failed_with(judge("ddr-sim1", ddr_log("start:0 align:1-25791 approach:25792-40774", Outcome::Escaped), w, &b),
-                          "outcome escaped, not goal_reached"));
+  EXPECT_TRUE(failed_with(
+      judge("ddr-sim1", ddr_log("start:0 align:1-25791 approach:25792-40774", Outcome::Escaped), w,
+            &b),
+      "outcome escaped, not goal_reached"));
 }
 
 // ---- the recorders and the geometry ----------------------------------------------------
@@ -412,7 +466,8 @@ namespace {
 
 class Count final : public Recorder {
  public:
-  Count(std::vector<std::string>& calls, std::string name) : calls_(calls), name_(std::move(name)) {}
+  Count(std::vector<std::string>& calls, std::string name)
+      : calls_(calls), name_(std::move(name)) {}
   void record(const WorldSpec&, const SimState& s, const TickRecord&) override {
     calls_.push_back(name_ + std::to_string(s.tick));
   }
@@ -468,8 +523,9 @@ TEST(CaptureGeometry, KnownDistancesAndSurfaceGaps) {
   ASSERT_EQ(g.robot_distance.size(), 2u);
   EXPECT_DOUBLE_EQ(g.robot_distance[0], 1.0);
   EXPECT_DOUBLE_EQ(g.robot_distance[1], 3.0);
-  EXPECT_DOUBLE_EQ(*g.wall_clearance, 0.5 - 0.2);        // the east wall
-  EXPECT_DOUBLE_EQ(*g.obstacle_clearance, 1.5 - 0.2);    // the square, nearer than box (2) and circle (3.5)
+  EXPECT_DOUBLE_EQ(*g.wall_clearance, 0.5 - 0.2);  // the east wall
+  EXPECT_DOUBLE_EQ(*g.obstacle_clearance,
+                   1.5 - 0.2);  // the square, nearer than box (2) and circle (3.5)
   EXPECT_DOUBLE_EQ(obstacle_clearance(spec.obstacles[0], Vec2(9.5, 0), 0.2), 4.5 - 1.0 - 0.2);
   EXPECT_DOUBLE_EQ(obstacle_clearance(spec.obstacles[1], Vec2(9.5, 0), 0.2), 2.0 - 0.2);
   // A centre inside an obstacle counts its depth as negative distance.
@@ -537,9 +593,10 @@ TEST(RunLogRecorder, SpansFailureAndFinalGeometry) {
   EXPECT_DOUBLE_EQ(fact(b, "evader_wall_clearance").value, 0.3);
   EXPECT_DOUBLE_EQ(fact(b, "evader_obstacle_clearance").value, 1.3);
   // Not captured: every geometry fact null.
-  const SummaryBlock t = narrative_block(rec.finish(spec, Outcome::Timeout, std::nullopt), NarrativeResult{});
+  const SummaryBlock t =
+      narrative_block(rec.finish(spec, Outcome::Timeout, std::nullopt), NarrativeResult{});
   EXPECT_EQ(fact(t, "happened").value, 0.0);
-  for (const char* k : {"capture_robot_min_distance", "capture_robot_max_distance", "evader_wall_clearance",
-                        "evader_obstacle_clearance"})
+  for (const char* k : {"capture_robot_min_distance", "capture_robot_max_distance",
+                        "evader_wall_clearance", "evader_obstacle_clearance"})
     EXPECT_TRUE(fact(t, k).null) << k;
 }

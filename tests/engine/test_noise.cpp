@@ -26,7 +26,8 @@ namespace {
 struct Rig {
   explicit Rig(const WorldSpec& s, std::unique_ptr<Team> t = nullptr)
       : episode(t ? std::make_unique<Episode>(s, std::move(t)) : std::make_unique<Episode>(s)),
-        spec(episode->spec()), sim(episode->parts().sim.get()) {}
+        spec(episode->spec()),
+        sim(episode->parts().sim.get()) {}
   std::unique_ptr<Episode> episode;
   const WorldSpec& spec;
   Simulation* sim;
@@ -71,7 +72,8 @@ class GoTo final : public TeamStrategy {
   explicit GoTo(Vec2 w) : w_(w) {}
   TeamDecision decide(const TeamView& v, RngStreams&) override {
     TeamDecision d;
-    for (const RobotObs& r : v.robots) d.robots.push_back({r.id, Command::position(w_), "go", w_, {}});
+    for (const RobotObs& r : v.robots)
+      d.robots.push_back({r.id, Command::position(w_), "go", w_, {}});
     return d;
   }
 
@@ -94,9 +96,9 @@ TEST(Noise, ModelReadsTheTeamParameters) {
   const WorldSpec s = load(kLilcsWorld);
   EXPECT_EQ(s.team.params.at("slip_sigma"), 0.0);
   EXPECT_EQ(s.team.params.at("sense_sigma"), 0.0);
-  EXPECT_THROW(load_world_text(kLilcsWorld, "noise.yaml", {"team.params.slip_sigma=-1"},
-                               strategy_catalog()),
-               InputError);
+  EXPECT_THROW(
+      load_world_text(kLilcsWorld, "noise.yaml", {"team.params.slip_sigma=-1"}, strategy_catalog()),
+      InputError);
 }
 
 TEST(Noise, ZeroSigmasAreTheNoiseFreeLoopByteForByte) {
@@ -117,7 +119,8 @@ TEST(Noise, ZeroSigmasAreTheNoiseFreeLoopByteForByte) {
 }
 
 TEST(Noise, WithoutSlipTheBeliefIsTheTruth) {
-  Rig r(load_world_for_run(hunt_test::world("greedy_arena.yaml"), {"max_steps=200"}, "", std::nullopt));
+  Rig r(load_world_for_run(hunt_test::world("greedy_arena.yaml"), {"max_steps=200"}, "",
+                           std::nullopt));
   r.sim->start(nullptr);
   while (!r.sim->done()) {
     r.sim->tick(nullptr);
@@ -132,15 +135,16 @@ TEST(Noise, WithoutSlipTheBeliefIsTheTruth) {
 }
 
 TEST(Noise, SlipMakesTheBeliefDriftFromTheTruth) {
-  const WorldSpec spec = with_noise(
-      load_world_for_run(hunt_test::world("greedy_arena.yaml"), {"max_steps=600"}, "", std::nullopt),
-      0.05, 0.0);
+  const WorldSpec spec = with_noise(load_world_for_run(hunt_test::world("greedy_arena.yaml"),
+                                                       {"max_steps=600"}, "", std::nullopt),
+                                    0.05, 0.0);
   Rig r(spec);
   r.sim->start(nullptr);
   double err_early = 0.0, err_late = 0.0;
   int differ = 0;
   std::vector<Pose> prev_belief(spec.robots.size());
-  for (size_t i = 0; i < prev_belief.size(); ++i) prev_belief[i] = r.sim->believed_pose(static_cast<int>(i));
+  for (size_t i = 0; i < prev_belief.size(); ++i)
+    prev_belief[i] = r.sim->believed_pose(static_cast<int>(i));
   while (!r.sim->done()) {
     r.sim->tick(nullptr);
     const int t = r.sim->state().tick;
@@ -165,8 +169,8 @@ TEST(Noise, SlipMakesTheBeliefDriftFromTheTruth) {
   }
   // Long enough for drift to build up (the run ends by capture or at max_steps = 600).
   ASSERT_GE(r.sim->state().tick, 300);
-  EXPECT_GT(differ, 1000);           // executed steps differ from the commanded ones
-  EXPECT_GT(err_late, 0.1);          // the odometry drifts...
+  EXPECT_GT(differ, 1000);             // executed steps differ from the commanded ones
+  EXPECT_GT(err_late, 0.1);            // the odometry drifts...
   EXPECT_GT(err_late, 2 * err_early);  // ...and the drift grows
 }
 
@@ -295,7 +299,9 @@ TEST(Noise, PerceptionNoiseHasTheRequestedSpread) {
   };
   class Still final : public LocalTeam {
    public:
-    std::unique_ptr<RobotController> make_controller(int) const override { return std::make_unique<StillRobot>(); }
+    std::unique_ptr<RobotController> make_controller(int) const override {
+      return std::make_unique<StillRobot>();
+    }
   };
   WorldSpec spec = load(
       "name: still\nseed: 5\nmax_steps: 2000\nrobots:\n  - {id: 1, pose: [-1.5, 0, 30]}\n"
@@ -312,7 +318,8 @@ TEST(Noise, PerceptionNoiseHasTheRequestedSpread) {
     for (int i = 0; i < 2; ++i) {
       const LocalView v = r.sim->local_view(i);
       ASSERT_TRUE(v.evader.has_value());
-      const Vec2 e = v.evader->p - PolarFrame::of_pose(s.agents[i].pose).to_local(s.evader().pose.p);
+      const Vec2 e =
+          v.evader->p - PolarFrame::of_pose(s.agents[i].pose).to_local(s.evader().pose.p);
       sum += e.x() + e.y();
       sum2 += e.squaredNorm();
       n += 2;

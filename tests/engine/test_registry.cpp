@@ -36,7 +36,8 @@ TeamFactory chase_factory() {
 // `team_yaml`, written to a file.
 std::filesystem::path world_with_team(const hunt_test::TempDir& tmp, const std::string& team_yaml) {
   const std::string team = "team:\n  strategy: chase\n";
-  std::string text = hunt_test::slurp(hunt_test::source_dir() + "/examples/custom_strategy/world.yaml");
+  std::string text =
+      hunt_test::slurp(hunt_test::source_dir() + "/examples/custom_strategy/world.yaml");
   const size_t at = text.find(team);
   EXPECT_NE(at, std::string::npos);
   text.replace(at, team.size(), team_yaml);
@@ -54,8 +55,8 @@ TEST(Registry, ARegisteredTeamIsUsableByNameWithItsDefaults) {
   EXPECT_EQ(info->kind, StrategyInfo::Kind::Team);
 
   hunt_test::TempDir tmp;
-  const WorldSpec spec = load_world(world_with_team(tmp, "team:\n  strategy: " + name + "\n").string(),
-                                    {"max_steps=400"});
+  const WorldSpec spec = load_world(
+      world_with_team(tmp, "team:\n  strategy: " + name + "\n").string(), {"max_steps=400"});
   EXPECT_EQ(spec.team.name, name);
   EXPECT_EQ(spec.team.params.at("gain"), 0.5);  // the schema's default filled in
   Episode e(spec);
@@ -63,26 +64,31 @@ TEST(Registry, ARegisteredTeamIsUsableByNameWithItsDefaults) {
   EXPECT_EQ(e.outcome(), Outcome::Captured);
   EXPECT_EQ(e.result().collisions, 0);
   // The same through an override, as `hunt run --set team.strategy=NAME` gives it.
-  const WorldSpec over = load_world(hunt_test::world("greedy_open.yaml"), {"team.strategy=" + name});
+  const WorldSpec over =
+      load_world(hunt_test::world("greedy_open.yaml"), {"team.strategy=" + name});
   EXPECT_EQ(over.team.name, name);
 }
 
 TEST(Registry, ATakenNameThrows) {
-  EXPECT_THROW(register_team_strategy(chase_info("greedy"), chase_factory()), std::invalid_argument);
+  EXPECT_THROW(register_team_strategy(chase_info("greedy"), chase_factory()),
+               std::invalid_argument);
   register_team_strategy(chase_info("test-twice"), chase_factory());
-  EXPECT_THROW(register_team_strategy(chase_info("test-twice"), chase_factory()), std::invalid_argument);
+  EXPECT_THROW(register_team_strategy(chase_info("test-twice"), chase_factory()),
+               std::invalid_argument);
   // An evader of the same name is another kind: it does not clash.
   struct Still final : EvaderStrategy {
     EvaderDecision decide(const EvaderView&, Rng&) override { return {}; }
     bool captured(const EvaderView&) const override { return false; }
   };
-  register_evader_strategy(chase_info("test-twice"), [](const WorldSpec&) { return std::make_unique<Still>(); });
+  register_evader_strategy(chase_info("test-twice"),
+                           [](const WorldSpec&) { return std::make_unique<Still>(); });
   EXPECT_NE(strategy_catalog().find(StrategyInfo::Kind::Evader, "test-twice"), nullptr);
 }
 
 TEST(Registry, RefusesWhatCouldNotWork) {
   EXPECT_THROW(register_team_strategy(chase_info(""), chase_factory()), std::invalid_argument);
-  EXPECT_THROW(register_team_strategy(chase_info("test-nofactory"), nullptr), std::invalid_argument);
+  EXPECT_THROW(register_team_strategy(chase_info("test-nofactory"), nullptr),
+               std::invalid_argument);
   StrategyInfo twice = chase_info("test-param-twice");
   twice.params.push_back(twice.params.front());
   EXPECT_THROW(register_team_strategy(twice, chase_factory()), std::invalid_argument);
@@ -107,13 +113,15 @@ TEST(Registry, AnUnknownParameterOfARegisteredTeamIsRefusedWhereItIsWritten) {
     EXPECT_GT(e.line(), 0);
     EXPECT_GT(e.column(), 0);
     const std::string what = e.what();
-    EXPECT_NE(what.find(p.string() + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ":"),
+    EXPECT_NE(what.find(p.string() + ":" + std::to_string(e.line()) + ":" +
+                        std::to_string(e.column()) + ":"),
               std::string::npos)
         << what;
     EXPECT_NE(what.find("gian"), std::string::npos) << what;
   }
   // Its range is checked too.
-  const std::filesystem::path q = world_with_team(tmp, "team:\n  strategy: test-params\n  params: {gain: 3}\n");
+  const std::filesystem::path q =
+      world_with_team(tmp, "team:\n  strategy: test-params\n  params: {gain: 3}\n");
   EXPECT_THROW(load_world(q.string()), InputError);
 }
 

@@ -39,10 +39,13 @@ std::string ring_world(int n, double R, const std::string& evader_strategy, int 
 // A team that never ends the episode in capture (so a crowd keeps jostling to max_steps).
 class NoCapture final : public TeamStrategy {
  public:
-  explicit NoCapture(std::unique_ptr<Team> inner) : inner_(dynamic_cast<TeamStrategy*>(inner.release())) {}
+  explicit NoCapture(std::unique_ptr<Team> inner)
+      : inner_(dynamic_cast<TeamStrategy*>(inner.release())) {}
   bool needs_robot_visibility() const override { return inner_->needs_robot_visibility(); }
   bool capture_applies() const override { return false; }
-  TeamDecision decide(const TeamView& v, RngStreams& rng) override { return inner_->decide(v, rng); }
+  TeamDecision decide(const TeamView& v, RngStreams& rng) override {
+    return inner_->decide(v, rng);
+  }
 
  private:
   std::unique_ptr<TeamStrategy> inner_;  // the tests give it global teams only
@@ -57,7 +60,8 @@ struct Rig {
 Rig make_run(const WorldSpec& spec, bool capture_applies = true) {
   Rig r;
   r.episode = capture_applies ? std::make_unique<Episode>(spec)
-                              : std::make_unique<Episode>(spec, std::make_unique<NoCapture>(make_team_strategy(spec)));
+                              : std::make_unique<Episode>(
+                                    spec, std::make_unique<NoCapture>(make_team_strategy(spec)));
   r.sim = r.episode->parts().sim.get();
   r.evader = r.episode->parts().evader.get();
   return r;
@@ -112,7 +116,7 @@ TEST(Evader, MovesInOpenSpace) {
   Rig r = make_run(spec);
   r.sim->run(nullptr);
   const Vec2 p = r.sim->state().evader().pose.p;
-  EXPECT_GT(p.norm(), 0.5);   // ten random-walk steps of 0.1 with ±10° turns
+  EXPECT_GT(p.norm(), 0.5);  // ten random-walk steps of 0.1 with ±10° turns
   EXPECT_LE(p.norm(), 1.0 + 1e-5);
 }
 
@@ -159,7 +163,8 @@ TEST(Events, TeleportMovesTheEvader) {
 
 TEST(Views, TeamViewSharesTheEvaderOnlyWhenSeen) {
   const WorldSpec spec = load(
-      "name: v\nmax_steps: 3\nrobots:\n  - {id: 1, pose: [-2, 0, 0]}\n  - {id: 2, pose: [-9, 0, 0]}\n"
+      "name: v\nmax_steps: 3\nrobots:\n  - {id: 1, pose: [-2, 0, 0]}\n  - {id: 2, pose: [-9, 0, "
+      "0]}\n"
       "evader: {pose: [0, 0, 180], strategy: static}\nteam: {strategy: greedy}\n");
   Rig r = make_run(spec);
   r.sim->start(nullptr);
@@ -178,7 +183,8 @@ TEST(Views, TeamViewSharesTheEvaderOnlyWhenSeen) {
 
 TEST(Views, LocalViewIsInTheRobotsOwnFrame) {
   const WorldSpec spec = load(
-      "name: l\nmax_steps: 3\nrobots:\n  - {id: 1, pose: [1, 1, 90]}\n  - {id: 2, pose: [1, 3, 0]}\n"
+      "name: l\nmax_steps: 3\nrobots:\n  - {id: 1, pose: [1, 1, 90]}\n  - {id: 2, pose: [1, 3, "
+      "0]}\n"
       "evader: {pose: [0, 1, 0], strategy: static}\nteam: {strategy: lilcs}\n");
   Rig r = make_run(spec);
   r.sim->start(nullptr);
@@ -200,7 +206,8 @@ TEST(Invariants, LongRandomEpisodeNoOverlapBeyondSlop) {
   // ticks: capture is switched off so the jostling goes on the whole time.
   std::string s =
       "name: crowd\nseed: 5\nmax_steps: 3000\nbounds: [-5, -5, 5, 5]\nobstacles:\n"
-      "  - circle: {center: [0, 0], radius: 1.0}\n  - box: {center: [3, -3], size: [1, 2], angle_deg: 20}\n"
+      "  - circle: {center: [0, 0], radius: 1.0}\n  - box: {center: [3, -3], size: [1, 2], "
+      "angle_deg: 20}\n"
       "robots:\n";
   int id = 1;
   for (int i = 0; i < 4; ++i)
@@ -220,12 +227,13 @@ TEST(Invariants, LongRandomEpisodeNoOverlapBeyondSlop) {
   }
   EXPECT_EQ(r.sim->state().tick, 3000);
   EXPECT_GE(worst, -0.01);  // Box2D's slop is 0.005 per body
-  EXPECT_LT(worst, 0.15);    // the crowd really did press together
+  EXPECT_LT(worst, 0.15);   // the crowd really did press together
   std::cout << "worst clearance " << worst << ", contacts " << r.sim->state().collisions << "\n";
 }
 
 TEST(Invariants, SummaryMatchesState) {
-  const WorldSpec spec = load_world_for_run(hunt_test::world("greedy_open.yaml"), {}, "", std::nullopt);
+  const WorldSpec spec =
+      load_world_for_run(hunt_test::world("greedy_open.yaml"), {}, "", std::nullopt);
   const EpisodeResult r = run_episode(spec, nullptr);
   EXPECT_EQ(r.robots, 5);
   EXPECT_EQ(r.failed_robots, (std::vector<int>{2}));

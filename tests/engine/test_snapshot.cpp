@@ -67,21 +67,28 @@ class Digest final : public Recorder {
 std::string ending(const Simulation& sim, const Team& team) {
   std::ostringstream o;
   const SimState& s = sim.state();
-  o << to_string(s.outcome) << ' ' << s.tick << ' ' << (s.capture_step ? *s.capture_step : -1) << ' '
-    << s.collisions << ' ' << bits(s.min_clearance);
+  o << to_string(s.outcome) << ' ' << s.tick << ' ' << (s.capture_step ? *s.capture_step : -1)
+    << ' ' << s.collisions << ' ' << bits(s.min_clearance);
   if (const auto b = team.summary_block())
-    for (const SummaryValue& v : b->values) o << ' ' << v.key << '=' << (v.null ? "null" : bits(v.value));
+    for (const SummaryValue& v : b->values)
+      o << ' ' << v.key << '=' << (v.null ? "null" : bits(v.value));
   return o.str();
 }
 
 // One episode's parts, wired as an Episode wires them.
 struct Rig {
   explicit Rig(const WorldSpec& s, std::unique_ptr<Team> t = nullptr)
-      : spec(s), world(std::make_unique<physics::Box2dWorld>(spec)), team(t ? std::move(t) : make_team_strategy(spec)),
-        evader(make_evader_strategy(spec)), planner(make_motion_planner(spec)) {
+      : spec(s),
+        world(std::make_unique<physics::Box2dWorld>(spec)),
+        team(t ? std::move(t) : make_team_strategy(spec)),
+        evader(make_evader_strategy(spec)),
+        planner(make_motion_planner(spec)) {
     wire();
   }
-  void wire() { sim = std::make_unique<Simulation>(spec, spec.seed, SimulationParts{world.get(), team.get(), evader.get(), planner.get()}); }
+  void wire() {
+    sim = std::make_unique<Simulation>(
+        spec, spec.seed, SimulationParts{world.get(), team.get(), evader.get(), planner.get()});
+  }
 
   const WorldSpec& spec;
   std::unique_ptr<physics::Box2dWorld> world;
@@ -100,7 +107,8 @@ struct Snapshot {
 };
 
 Snapshot take(const Rig& r) {
-  Snapshot s{r.sim->state(), r.world->snapshot(), r.team->clone(), r.evader->clone(), r.planner->clone()};
+  Snapshot s{r.sim->state(), r.world->snapshot(), r.team->clone(), r.evader->clone(),
+             r.planner->clone()};
   if (!s.team || !s.evader || !s.planner) throw std::logic_error("a strategy without clone()");
   return s;
 }
@@ -122,7 +130,8 @@ std::vector<std::string> run_on(Rig& r) {
 }
 
 WorldSpec shipped(const std::string& name, std::vector<std::string> overrides) {
-  return load_world_file(std::string(HUNT_SOURCE_DIR) + "/worlds/" + name, overrides, strategy_catalog());
+  return load_world_file(std::string(HUNT_SOURCE_DIR) + "/worlds/" + name, overrides,
+                         strategy_catalog());
 }
 
 // Runs `spec` to tick k (or its end, if sooner), snapshots, runs on; then restores the
@@ -142,7 +151,8 @@ void expect_restores_exactly(const WorldSpec& spec, int k, const Team* team = nu
   const std::vector<std::string> fresh = run_on(b);
   EXPECT_EQ(ending(*b.sim, *b.team), original_end);
   ASSERT_EQ(fresh.size(), original.size());
-  for (size_t i = 0; i < original.size(); ++i) ASSERT_EQ(fresh[i], original[i]) << "row " << i << " after tick " << k;
+  for (size_t i = 0; i < original.size(); ++i)
+    ASSERT_EQ(fresh[i], original[i]) << "row " << i << " after tick " << k;
 
   put(a, snap);  // back into the rig that ran on (its world and strategies moved since)
   EXPECT_EQ(run_on(a), original);
@@ -165,19 +175,24 @@ TEST_P(ShippedWorld, RestoredRunContinuesBitForBit) {
 // Short caps keep it fast; k lies before each capped episode's end (lilcs_sim1 captures at 86).
 INSTANTIATE_TEST_SUITE_P(
     Worlds, ShippedWorld,
-    testing::Values(Case{"bcsla_sim1.yaml", {"max_steps=300"}, 120},
-                    Case{"bcsla_sim2_env1.yaml", {"max_steps=300"}, 150},
-                    Case{"bcsla_sim2_env2.yaml", {"max_steps=300"}, 150},
-                    Case{"ddr_decrease.yaml", {"max_steps=3000"}, 1200},
-                    Case{"ddr_increase.yaml", {"max_steps=3000"}, 1200},
-                    Case{"greedy_arena.yaml", {"max_steps=400"}, 150},
-                    Case{"greedy_open.yaml", {"max_steps=400"}, 150},
-                    Case{"lilcs_sim1.yaml", {"max_steps=300"}, 40},
-                    Case{"lilcs_sim2.yaml", {"max_steps=600"}, 450},
-                    Case{"lilcs_sim3.yaml", {"max_steps=300"}, 60},
-                    // The noise streams and dead-reckoned beliefs are state too.
-                    Case{"bcsla_sim1.yaml", {"max_steps=300", "team.params.slip_sigma=0.05", "team.params.sense_sigma=0.02"}, 100},
-                    Case{"lilcs_sim2.yaml", {"max_steps=300", "team.params.slip_sigma=0.05", "team.params.sense_sigma=0.02"}, 100}),
+    testing::Values(
+        Case{"bcsla_sim1.yaml", {"max_steps=300"}, 120},
+        Case{"bcsla_sim2_env1.yaml", {"max_steps=300"}, 150},
+        Case{"bcsla_sim2_env2.yaml", {"max_steps=300"}, 150},
+        Case{"ddr_decrease.yaml", {"max_steps=3000"}, 1200},
+        Case{"ddr_increase.yaml", {"max_steps=3000"}, 1200},
+        Case{"greedy_arena.yaml", {"max_steps=400"}, 150},
+        Case{"greedy_open.yaml", {"max_steps=400"}, 150},
+        Case{"lilcs_sim1.yaml", {"max_steps=300"}, 40},
+        Case{"lilcs_sim2.yaml", {"max_steps=600"}, 450},
+        Case{"lilcs_sim3.yaml", {"max_steps=300"}, 60},
+        // The noise streams and dead-reckoned beliefs are state too.
+        Case{"bcsla_sim1.yaml",
+             {"max_steps=300", "team.params.slip_sigma=0.05", "team.params.sense_sigma=0.02"},
+             100},
+        Case{"lilcs_sim2.yaml",
+             {"max_steps=300", "team.params.slip_sigma=0.05", "team.params.sense_sigma=0.02"},
+             100}),
     [](const testing::TestParamInfo<Case>& i) {
       std::string n = i.param.world;
       n = n.substr(0, n.find('.'));
@@ -210,7 +225,8 @@ class Pushers final : public TeamStrategy {
 TEST(Snapshot, MidContactCrowdRestoresExactly) {
   std::string s =
       "name: crowd\nseed: 5\nmax_steps: 200\nbounds: [-5, -5, 5, 5]\nobstacles:\n"
-      "  - circle: {center: [0, 0], radius: 1.0}\n  - box: {center: [3, -3], size: [1, 2], angle_deg: 20}\n"
+      "  - circle: {center: [0, 0], radius: 1.0}\n  - box: {center: [3, -3], size: [1, 2], "
+      "angle_deg: 20}\n"
       "robots:\n";
   int id = 1;
   for (int i = 0; i < 4; ++i)
@@ -231,7 +247,8 @@ TEST(Snapshot, MidContactCrowdRestoresExactly) {
   probe.sim->run(nullptr);
   ASSERT_GT(probe.sim->state().collisions, before) << "no contact after the snapshot";
   EXPECT_EQ(probe.sim->state().tick, 200);
-  std::cout << "snapshot at tick " << k << ", contacts " << before << " then " << probe.sim->state().collisions << "\n";
+  std::cout << "snapshot at tick " << k << ", contacts " << before << " then "
+            << probe.sim->state().collisions << "\n";
   expect_restores_exactly(spec, k, &team);
 }
 
@@ -262,8 +279,12 @@ TEST(Snapshot, OutlivesItsSourceAndRestoresTwice) {
 TEST(Snapshot, StrategyMemoryIsPartOfTheSnapshot) {
   // The snapshot falls where the memory matters: BCSLA's group has left search; a LILCS
   // robot has just lost the evader and predicts where it went.
-  const auto bcsla_predicts = [](const std::string& row) { return row.find(" team predict ") != std::string::npos; };
-  const auto lilcs_predicts = [](const std::string& row) { return row.find(" predict ") != std::string::npos; };
+  const auto bcsla_predicts = [](const std::string& row) {
+    return row.find(" team predict ") != std::string::npos;
+  };
+  const auto lilcs_predicts = [](const std::string& row) {
+    return row.find(" predict ") != std::string::npos;
+  };
   const std::vector<std::pair<const char*, std::function<bool(const std::string&)>>> cases = {
       {"bcsla_sim2_env1.yaml", bcsla_predicts}, {"lilcs_sim2.yaml", lilcs_predicts}};
   for (const auto& [world, memory_matters] : cases) {
@@ -322,7 +343,8 @@ TEST(PhysicsSnapshot, ReplayedWorldMatchesBitForBit) {
   physics::Box2dWorld a(spec);
   Rng rng(5, 1);
   const auto push = [&](physics::Box2dWorld& w, Rng& g) {
-    for (int i = 0; i < w.agent_count(); ++i) w.set_velocity(i, Vec2(g.uniform(-0.2, 0.2), g.uniform(-0.2, 0.2)));
+    for (int i = 0; i < w.agent_count(); ++i)
+      w.set_velocity(i, Vec2(g.uniform(-0.2, 0.2), g.uniform(-0.2, 0.2)));
     w.step(1.0);
   };
   for (int t = 0; t < 700; ++t) push(a, rng);  // 9 agents: 700 × 10 mutations
@@ -390,8 +412,8 @@ TEST(LoopNeeds, AskedOfTheTeamStrategy) {
   EXPECT_GE(teams, 5);
   EXPECT_FALSE(Rig(ddr).sim->capture_applies());
   EXPECT_TRUE(Rig(bcsla).sim->capture_applies());
-  EXPECT_TRUE(Rig(bcsla).sim->senses_robot_visibility());   // it asks (dispersion search)
-  EXPECT_TRUE(Rig(lilcs).sim->senses_robot_visibility());   // local views list the robots seen
+  EXPECT_TRUE(Rig(bcsla).sim->senses_robot_visibility());  // it asks (dispersion search)
+  EXPECT_TRUE(Rig(lilcs).sim->senses_robot_visibility());  // local views list the robots seen
   EXPECT_FALSE(Rig(greedy).sim->senses_robot_visibility());
 }
 

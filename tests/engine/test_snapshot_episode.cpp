@@ -159,7 +159,8 @@ TEST(EpisodeSnapshot, RefusesATeamWithoutClone) {
     (void)e.snapshot();
     FAIL() << "no error";
   } catch (const std::logic_error& x) {
-    EXPECT_NE(std::string(x.what()).find("team strategy cannot be copied"), std::string::npos) << x.what();
+    EXPECT_NE(std::string(x.what()).find("team strategy cannot be copied"), std::string::npos)
+        << x.what();
   }
   Episode ok(spec, std::make_unique<sim_test::ChaseTeam>());  // a caller's team with clone()
   ok.step(3);

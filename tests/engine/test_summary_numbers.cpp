@@ -23,7 +23,9 @@ uint64_t bits(double v) {
   return b;
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 // A result with awkward numbers in every kind of field summary.json has.
 EpisodeResult awkward_result() {
@@ -37,8 +39,11 @@ EpisodeResult awkward_result() {
   r.teleports.push_back({3, Vec2(0.2, -0.0), 5});
   SummaryBlock b;
   b.name = "bcsla";
-  b.values = {{"ratio", 0.2, false, false}, {"tiny", 5e-324, false, false}, {"count", 7, true, false},
-              {"never", 0, false, true}, {"whole", 3.0, false, false}};
+  b.values = {{"ratio", 0.2, false, false},
+              {"tiny", 5e-324, false, false},
+              {"count", 7, true, false},
+              {"never", 0, false, true},
+              {"whole", 3.0, false, false}};
   r.block = b;
   return r;
 }
@@ -51,8 +56,10 @@ TEST(SummaryNumbers, DoublesAreShortestAndReadBackExactly) {
   EXPECT_TRUE(has(text, "\n  \"wall_seconds\": 2,\n")) << text;
   EXPECT_TRUE(has(text, "\n  \"dt\": 0.2,\n")) << text;
   EXPECT_TRUE(has(text, "\n      \"target\": [\n        0.2,\n        0\n      ],\n")) << text;
-  EXPECT_TRUE(has(text, "\n    \"ratio\": 0.2,\n    \"tiny\": 5e-324,\n    \"count\": 7,\n    \"never\": null,\n"
-                        "    \"whole\": 3\n  },\n"))
+  EXPECT_TRUE(
+      has(text,
+          "\n    \"ratio\": 0.2,\n    \"tiny\": 5e-324,\n    \"count\": 7,\n    \"never\": null,\n"
+          "    \"whole\": 3\n  },\n"))
       << text;
   EXPECT_FALSE(has(text, "0.20000000000000001")) << text;  // no 17-digit tails, no 2.0
   EXPECT_FALSE(has(text, ".0,")) << text;
@@ -79,7 +86,8 @@ TEST(SummaryNumbers, ParametersInTheirDeclaredKinds) {
   EXPECT_TRUE(has(text, "\n  \"wall_seconds\": null,\n")) << text;
   const nlohmann::json j = nlohmann::json::parse(text);
   EXPECT_TRUE(j.at("team_params").at("catch_exit").is_boolean());
-  const WorldSpec on = load_world(hunt_test::world("bcsla_sim1.yaml"), {"team.params.catch_exit=true"});
+  const WorldSpec on =
+      load_world(hunt_test::world("bcsla_sim1.yaml"), {"team.params.catch_exit=true"});
   EXPECT_TRUE(has(summary_json(on, awkward_result(), false), "\n    \"catch_exit\": true,\n"));
 }
 

@@ -38,17 +38,19 @@ class ParkOnTheTarget : public TeamStrategy {
 };
 
 WorldSpec world(const std::string& events) {
-  return load_world_text("name: tp\nmax_steps: 80\nbounds: [-5, -5, 5, 5]\n"
-                         "robots:\n  - {id: 1, pose: [-1.5, 0, 0], max_step: 0.25}\n"
-                         "evader: {pose: [3, 3, 0], strategy: static}\nteam: {strategy: greedy}\n"
-                         "events:\n" + events,
-                         "tp.yaml", {}, strategy_catalog());
+  return load_world_text(
+      "name: tp\nmax_steps: 80\nbounds: [-5, -5, 5, 5]\n"
+      "robots:\n  - {id: 1, pose: [-1.5, 0, 0], max_step: 0.25}\n"
+      "evader: {pose: [3, 3, 0], strategy: static}\nteam: {strategy: greedy}\n"
+      "events:\n" +
+          events,
+      "tp.yaml", {}, strategy_catalog());
 }
 
 struct TeleportRun {
   std::vector<int> applied_at;
   std::optional<int> first_tick_at_origin;  // when the evader was first seen at (0, 0)
-  bool overlap = false;                      // any tick with the evader's disc on the robot's
+  bool overlap = false;                     // any tick with the evader's disc on the robot's
 };
 
 TeleportRun run(const WorldSpec& spec, int leave_at) {
@@ -93,7 +95,8 @@ TEST(TeleportEvents, AFreeTargetIsTakenAtItsTick) {
 }
 
 TEST(TeleportEvents, ALaterTeleportOvertakesOneStillWaiting) {
-  const WorldSpec spec = world("  - {at: 20, teleport_evader: [0, 0]}\n  - {at: 30, teleport_evader: [3, -3]}\n");
+  const WorldSpec spec =
+      world("  - {at: 20, teleport_evader: [0, 0]}\n  - {at: 30, teleport_evader: [3, -3]}\n");
   const TeleportRun r = run(spec, 40);
   ASSERT_EQ(r.applied_at.size(), 2u);
   EXPECT_EQ(r.applied_at[0], -1);  // overtaken: never applied, not even after the robot left
@@ -102,14 +105,15 @@ TEST(TeleportEvents, ALaterTeleportOvertakesOneStillWaiting) {
 }
 
 TEST(TeleportEvents, SummaryJsonSaysWhenEachTeleportHappened) {
-  const WorldSpec spec = load_world_file(std::string(HUNT_SOURCE_DIR) + "/worlds/lilcs_sim3.yaml", {},
-                                         strategy_catalog());
+  const WorldSpec spec = load_world_file(std::string(HUNT_SOURCE_DIR) + "/worlds/lilcs_sim3.yaml",
+                                         {}, strategy_catalog());
   const EpisodeResult r = run_episode(spec, nullptr);
   ASSERT_EQ(r.teleports.size(), 1u);
   EXPECT_EQ(r.teleports[0].at, 51);
   EXPECT_EQ(r.teleports[0].applied_at, std::optional<int>(51));  // seed 1: the target is free
   const std::string json = summary_json(spec, r, false);
-  EXPECT_NE(json.find("\"teleports\": [\n    {\n      \"at\": 51,\n      \"target\": [\n        3,\n        -2\n"
+  EXPECT_NE(json.find("\"teleports\": [\n    {\n      \"at\": 51,\n      \"target\": [\n        "
+                      "3,\n        -2\n"
                       "      ],\n      \"applied_at\": 51"),
             std::string::npos)
       << json;

@@ -39,7 +39,8 @@ TEST(FigureRun, EveryKKeepsMultiplesAndTheLastStep) {
   const figures::FigureRun all = figures::run_for_figure(spec);
   const figures::FigureRun some = figures::run_for_figure(spec, 50);
   ASSERT_GE(some.steps.size(), 2u);
-  for (size_t i = 0; i + 1 < some.steps.size(); ++i) EXPECT_EQ(some.steps[i].frame.step, 50 * static_cast<int>(i));
+  for (size_t i = 0; i + 1 < some.steps.size(); ++i)
+    EXPECT_EQ(some.steps[i].frame.step, 50 * static_cast<int>(i));
   EXPECT_EQ(some.steps.back().frame.step, all.result.steps);
   EXPECT_EQ(some.result.steps, all.result.steps);  // deterministic: the same run
   EXPECT_EQ(some.at_step(100).frame.step, 100);

@@ -29,7 +29,8 @@ const TempDir& fixture() {
     fs::create_directories(t / "sweeps");
     for (int e = 1; e <= 2; ++e)
       spit(t / ("sweeps/bcsla_fig7_env" + std::to_string(e) + ".yaml"),
-           "name: fig7-test-env" + std::to_string(e) + "\nworld: " + world("bcsla_sim2_env" + std::to_string(e) + ".yaml") +
+           "name: fig7-test-env" + std::to_string(e) +
+               "\nworld: " + world("bcsla_sim2_env" + std::to_string(e) + ".yaml") +
                "\nset: [max_steps=600]\ngrid:\n  team.strategy: [bcsla, bcslf, dsla, dslf]\n"
                "  evader.pose[0]: [3, 7]\nseeds: [1, 2]\n");
     return t;
@@ -48,13 +49,14 @@ hunt::figures::Context ctx() {
 
 bool has_text(const hunt::render::DrawList& list, const std::string& text) {
   for (const auto& item : list.items())
-    if (const auto* t = std::get_if<hunt::render::TextItem>(&item); t && t->text == text) return true;
+    if (const auto* t = std::get_if<hunt::render::TextItem>(&item); t && t->text == text)
+      return true;
   return false;
 }
 
 std::string figure_args() {
-  return " --worlds " + (fs::path(source_dir()) / "worlds").string() + " --sweeps " + (fixture() / "sweeps").string() +
-         " --results " + (fixture() / "results").string() + " -q";
+  return " --worlds " + (fs::path(source_dir()) / "worlds").string() + " --sweeps " +
+         (fixture() / "sweeps").string() + " --results " + (fixture() / "results").string() + " -q";
 }
 
 }  // namespace
@@ -71,10 +73,11 @@ TEST(Figures, ListNamesExactlyTheImplementedFigures) {
   EXPECT_EQ(listed, ids);
   // The issue's figure ids, exactly, in paper order. (The issue says "40 figures"; its list
   // names 39: 10 of bcsla, 8 of lilcs and 21 of ddr.)
-  std::vector<std::string> want = {"bcsla-fig2", "bcsla-fig3", "bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c",
-                                   "bcsla-fig5d", "bcsla-fig6a", "bcsla-fig6b", "bcsla-fig7a", "bcsla-fig7b",
-                                   "lilcs-fig1", "lilcs-fig2", "lilcs-fig3", "lilcs-fig4a", "lilcs-fig4b",
-                                   "lilcs-fig4c", "lilcs-fig4d", "lilcs-fig5", "ddr-fig2", "ddr-fig3", "ddr-fig4"};
+  std::vector<std::string> want = {
+      "bcsla-fig2",  "bcsla-fig3",  "bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c", "bcsla-fig5d",
+      "bcsla-fig6a", "bcsla-fig6b", "bcsla-fig7a", "bcsla-fig7b", "lilcs-fig1",  "lilcs-fig2",
+      "lilcs-fig3",  "lilcs-fig4a", "lilcs-fig4b", "lilcs-fig4c", "lilcs-fig4d", "lilcs-fig5",
+      "ddr-fig2",    "ddr-fig3",    "ddr-fig4"};
   for (int n = 8; n <= 25; ++n) want.push_back("ddr-fig" + std::to_string(n));
   ASSERT_EQ(want.size(), 39u);
   std::vector<std::string> in_order;
@@ -95,7 +98,8 @@ TEST_P(EveryFigure, GivesAValidPngAndSvg) {
   {
     const hunt::figures::Figure& f = *hunt::figures::registry().find(GetParam());
     TempDir d;
-    const Proc p = run_hunt("figures --only " + f.id + " --out " + d.path().string() + figure_args());
+    const Proc p =
+        run_hunt("figures --only " + f.id + " --out " + d.path().string() + figure_args());
     ASSERT_EQ(p.status, 0) << p.out;
     const hunt::render::DrawList list = f.make(ctx());
     const hunt::render::Image img = hunt::render::read_png((d / (f.id + ".png")).string());
@@ -104,7 +108,8 @@ TEST_P(EveryFigure, GivesAValidPngAndSvg) {
     EXPECT_GT(non_background(img), static_cast<size_t>(img.width * img.height / 50));  // not blank
     const std::string svg = slurp(d / (f.id + ".svg"));
     EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
-    EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(list.width())),
+    EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                       std::to_string(list.width())),
               std::string::npos);
     EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
     EXPECT_EQ(svg, hunt::render::to_svg(list));
@@ -147,7 +152,8 @@ TEST(Figures, UnknownIdIsExit2WithASuggestion) {
 TEST(Figures, Fig7PlotsTheSweepAggregate) {
   const hunt::figures::Context c = ctx();
   const fs::path agg = hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1");
-  const std::string results = slurp(c.results / "fig7-test-env1/results.csv");  // the folder of its name
+  const std::string results =
+      slurp(c.results / "fig7-test-env1/results.csv");  // the folder of its name
   ASSERT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 4 * 2 * 2);
   EXPECT_EQ(hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1"), agg);
   EXPECT_EQ(slurp(c.results / "fig7-test-env1/results.csv"), results);  // nothing re-run
@@ -173,18 +179,21 @@ TEST(Figures, Fig7PlotsTheSweepAggregate) {
       labels += std::count(counts.begin(), counts.end(), t->text) > 0;
   EXPECT_EQ(labels, counts.size());
   // The legend names the four approaches.
-  for (const char* name : {"BCSLA", "BCSLF", "DSLA", "DSLF"}) EXPECT_TRUE(has_text(list, name)) << name;
+  for (const char* name : {"BCSLA", "BCSLF", "DSLA", "DSLF"})
+    EXPECT_TRUE(has_text(list, name)) << name;
 }
 
 TEST(Figures, Fig7WithABadSweepIsExit2) {
   TempDir d;
   fs::create_directories(d / "sweeps");
-  spit(d / "sweeps/bcsla_fig7_env1.yaml", "name: x\nworld: " + world("bcsla_sim2_env1.yaml") +
-                                              "\ngrid:\n  team.strategy: [bcsla, bcsls]\nseeds: [1]\n");
+  spit(d / "sweeps/bcsla_fig7_env1.yaml",
+       "name: x\nworld: " + world("bcsla_sim2_env1.yaml") +
+           "\ngrid:\n  team.strategy: [bcsla, bcsls]\nseeds: [1]\n");
   const Proc p = run_hunt("figures --only bcsla-fig7a --out " + (d / "o").string() + " --sweeps " +
                           (d / "sweeps").string() + " -q");
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_NE(p.out.find("bcsla_fig7_env1.yaml:4:26: grid.team.strategy"), std::string::npos) << p.out;
+  EXPECT_NE(p.out.find("bcsla_fig7_env1.yaml:4:26: grid.team.strategy"), std::string::npos)
+      << p.out;
   EXPECT_FALSE(fs::exists(d / "o"));  // nothing written, not even the output directory
 }
 
@@ -193,15 +202,19 @@ TEST(Figures, BadFolderOptionsAreExit2AndWriteNothing) {
   fs::create_directories(d / "empty");
   const std::string out = " --out " + (d / "o").string() + " -q";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"figures --only bcsla-fig7a --sweeps " + (d / "empty").string(), "bcsla_fig7_env1.yaml:1:1: cannot open the sweep file"},
-      {"figures --only bcsla-fig7b --sweeps " + (d / "none").string(), "--sweeps " + (d / "none").string() + ": not a directory"},
-      {"figures --worlds " + (d / "none").string(), "--worlds " + (d / "none").string() + ": not a directory"},
+      {"figures --only bcsla-fig7a --sweeps " + (d / "empty").string(),
+       "bcsla_fig7_env1.yaml:1:1: cannot open the sweep file"},
+      {"figures --only bcsla-fig7b --sweeps " + (d / "none").string(),
+       "--sweeps " + (d / "none").string() + ": not a directory"},
+      {"figures --worlds " + (d / "none").string(),
+       "--worlds " + (d / "none").string() + ": not a directory"},
       {"figures --only bcsla-fig3 -j -1", "-j"},
       {"figures --only bcsla-fig3,bcsla-fig7a --results " + (d / "other").string(),
        "other/bcsla-fig7-env1/results.csv was written by a different sweep"},
   };
   fs::create_directories(d / "other/bcsla-fig7-env1");
-  spit(d / "other/bcsla-fig7-env1/results.csv", "point,dt,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n");
+  spit(d / "other/bcsla-fig7-env1/results.csv",
+       "point,dt,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n");
   for (const auto& [args, message] : cases) {
     const Proc p = run_hunt(args + out);
     EXPECT_EQ(p.status, 2) << args << "\n" << p.out;
@@ -215,12 +228,14 @@ TEST(Figures, BadFolderOptionsAreExit2AndWriteNothing) {
 TEST(Figures, Fig7InterruptedKeepsTheEpisodesAndGoesOn) {
   TempDir d;
   fs::create_directories(d / "sweeps");
-  spit(d / "sweeps/bcsla_fig7_env1.yaml", "name: x\nworld: " + world("bcsla_sim2_env1.yaml") +
-                                              "\nset: [max_steps=2000]\ngrid:\n  team.strategy: [bcsla, dslf]\n"
-                                              "  evader.pose[0]: [5, 9]\nseeds: {from: 1, count: 6}\n");
+  spit(d / "sweeps/bcsla_fig7_env1.yaml",
+       "name: x\nworld: " + world("bcsla_sim2_env1.yaml") +
+           "\nset: [max_steps=2000]\ngrid:\n  team.strategy: [bcsla, dslf]\n"
+           "  evader.pose[0]: [5, 9]\nseeds: {from: 1, count: 6}\n");
   const std::string out = (d / "o").string(), results = (d / "o/batch/x/results.csv").string();
   const std::string sweeps = (d / "sweeps").string();
-  const pid_t pid = spawn_hunt({"figures", "--only", "bcsla-fig7a", "--out", out, "--sweeps", sweeps, "-j", "1"});
+  const pid_t pid =
+      spawn_hunt({"figures", "--only", "bcsla-fig7a", "--out", out, "--sweeps", sweeps, "-j", "1"});
   wait_for_lines(results, 3);
   kill(pid, SIGINT);
   int st = 0;
@@ -232,12 +247,14 @@ TEST(Figures, Fig7InterruptedKeepsTheEpisodesAndGoesOn) {
   ASSERT_GE(kept, 3u);
   ASSERT_LT(kept, 25u);  // interrupted before the end
   const std::string before = slurp(results);
-  const Proc p = run_hunt("figures --only bcsla-fig7a --out " + out + " --sweeps " + sweeps + " -q");
+  const Proc p =
+      run_hunt("figures --only bcsla-fig7a --out " + out + " --sweeps " + sweeps + " -q");
   ASSERT_EQ(p.status, 0) << p.out;
   EXPECT_EQ(line_count(results), 25u);
   EXPECT_TRUE(fs::exists(d / "o/bcsla-fig7a.png"));
   // The kept rows are still there (the canonical rewrite sorts them; each is unchanged).
   const std::string after = slurp(results);
   std::istringstream in(before);
-  for (std::string line; std::getline(in, line);) EXPECT_NE(after.find(line + "\n"), std::string::npos) << line;
+  for (std::string line; std::getline(in, line);)
+    EXPECT_NE(after.find(line + "\n"), std::string::npos) << line;
 }

@@ -70,7 +70,8 @@ TEST(BcslaFigures, Fig5ShowsTheMomentsOfSimulation1InStepOrder) {
   const int seen = block_int(run, "first_seen_at");
   int fail = -1, failed_index = -1;
   for (size_t i = 0; i < run.spec.robots.size(); ++i)
-    if (run.spec.robots[i].fail_at) fail = *run.spec.robots[i].fail_at, failed_index = static_cast<int>(i);
+    if (run.spec.robots[i].fail_at)
+      fail = *run.spec.robots[i].fail_at, failed_index = static_cast<int>(i);
   ASSERT_GE(failed_index, 0);
   const int failed_id = run.spec.robots[failed_index].id;
   ASSERT_GT(run.result.steps, fail + 20);
@@ -82,16 +83,22 @@ TEST(BcslaFigures, Fig5ShowsTheMomentsOfSimulation1InStepOrder) {
     SCOPED_TRACE(id);
     EXPECT_TRUE(has_text_starting(make(id), "step " + std::to_string(want[i]) + " "));
     captions.push_back(caption(id));
-    EXPECT_NE(captions.back().find("at step " + std::to_string(want[i]) + " — "), std::string::npos) << captions.back();
+    EXPECT_NE(captions.back().find("at step " + std::to_string(want[i]) + " — "), std::string::npos)
+        << captions.back();
   }
   EXPECT_EQ(std::adjacent_find(want.begin(), want.end()), want.end());  // four distinct moments
-  auto panel_of = [&](int step) { return static_cast<size_t>(std::find(want.begin(), want.end(), step) - want.begin()); };
+  auto panel_of = [&](int step) {
+    return static_cast<size_t>(std::find(want.begin(), want.end(), step) - want.begin());
+  };
   // The failure: robot 4 is failed 20 steps later, not before; the caption says what the team
   // was doing when it failed, and, when that is not the pursuit, that the paper has it there.
   EXPECT_TRUE(run.at_step(fail + 20).frame.agents[failed_index].failed);
   EXPECT_FALSE(run.at_step(fail - 1).frame.agents[failed_index].failed);
   const std::string& cf = captions[panel_of(fail + 20)];
-  EXPECT_NE(cf.find("robot " + std::to_string(failed_id) + " fails at step " + std::to_string(fail)), std::string::npos) << cf;
+  EXPECT_NE(
+      cf.find("robot " + std::to_string(failed_id) + " fails at step " + std::to_string(fail)),
+      std::string::npos)
+      << cf;
   bool pursuit = false;
   for (size_t i = 0; i < run.spec.robots.size(); ++i)
     if (static_cast<int>(i) != failed_index) {
@@ -103,21 +110,27 @@ TEST(BcslaFigures, Fig5ShowsTheMomentsOfSimulation1InStepOrder) {
   } else {
     EXPECT_LT(fail, seen);
     EXPECT_NE(cf.find("while the team is still searching"), std::string::npos) << cf;
-    EXPECT_NE(cf.find("T is first seen only at step " + std::to_string(seen)), std::string::npos) << cf;
-    EXPECT_NE(cf.find("The paper narrates this failure during the pursuit"), std::string::npos) << cf;
-    EXPECT_EQ(cf.find("the others re-adjust on"), std::string::npos) << cf;  // only as the paper's story
-    EXPECT_TRUE(has_text_starting(make(std::string("bcsla-fig5") + static_cast<char>('a' + panel_of(fail + 20))),
-                                  "Simulation 1 (" + std::string(1, static_cast<char>('a' + panel_of(fail + 20))) +
-                                      "): robot " + std::to_string(failed_id) + " has failed, the team still searches"));
+    EXPECT_NE(cf.find("T is first seen only at step " + std::to_string(seen)), std::string::npos)
+        << cf;
+    EXPECT_NE(cf.find("The paper narrates this failure during the pursuit"), std::string::npos)
+        << cf;
+    EXPECT_EQ(cf.find("the others re-adjust on"), std::string::npos)
+        << cf;  // only as the paper's story
+    EXPECT_TRUE(has_text_starting(
+        make(std::string("bcsla-fig5") + static_cast<char>('a' + panel_of(fail + 20))),
+        "Simulation 1 (" + std::string(1, static_cast<char>('a' + panel_of(fail + 20))) +
+            "): robot " + std::to_string(failed_id) + " has failed, the team still searches"));
   }
   // The first sighting: the team leaves the search at that step, not before.
   EXPECT_NE(run.at_step(seen).frame.agents[0].state, "search");
   EXPECT_EQ(run.at_step(seen - 1).frame.agents[0].state, "search");
-  EXPECT_NE(captions[panel_of(seen)].find("find T at step " + std::to_string(seen)), std::string::npos)
+  EXPECT_NE(captions[panel_of(seen)].find("find T at step " + std::to_string(seen)),
+            std::string::npos)
       << captions[panel_of(seen)];
   // The capture: the last step, captured, and its caption says so.
   ASSERT_TRUE(run.steps.back().frame.outcome);
   EXPECT_EQ(*run.steps.back().frame.outcome, hunt::Outcome::Captured);
-  EXPECT_NE(captions[3].find("T is captured at step " + std::to_string(*run.result.capture_step)), std::string::npos)
+  EXPECT_NE(captions[3].find("T is captured at step " + std::to_string(*run.result.capture_step)),
+            std::string::npos)
       << captions[3];
 }

@@ -62,7 +62,8 @@ std::optional<int> header_step(const render::DrawList& d) {
   static const std::regex re("^step ([0-9]+) ");
   std::smatch m;
   for (const auto& it : d.items())
-    if (const auto* t = std::get_if<render::TextItem>(&it); t && std::regex_search(t->text, m, re)) return std::stoi(m[1]);
+    if (const auto* t = std::get_if<render::TextItem>(&it); t && std::regex_search(t->text, m, re))
+      return std::stoi(m[1]);
   return std::nullopt;
 }
 
@@ -73,7 +74,8 @@ std::vector<int> step_numbers(const std::string& c) {
   std::vector<int> out;
   for (std::sregex_iterator it(c.begin(), c.end(), re), end; it != end; ++it) {
     const std::string g = (*it)[1];
-    for (std::sregex_iterator jt(g.begin(), g.end(), num); jt != end; ++jt) out.push_back(std::stoi(jt->str()));
+    for (std::sregex_iterator jt(g.begin(), g.end(), num); jt != end; ++jt)
+      out.push_back(std::stoi(jt->str()));
   }
   return out;
 }
@@ -87,7 +89,8 @@ std::vector<std::string> all_numbers(std::string c) {
   c = std::regex_replace(c, std::regex("[A-Za-z]+_(\\{[^}]*\\}|[A-Za-z0-9]+)"), "");
   static const std::regex num("(−|-)?[0-9]+(\\.[0-9]+)?");
   std::vector<std::string> out;
-  for (std::sregex_iterator it(c.begin(), c.end(), num), end; it != end; ++it) out.push_back(it->str());
+  for (std::sregex_iterator it(c.begin(), c.end(), num), end; it != end; ++it)
+    out.push_back(it->str());
   return out;
 }
 
@@ -105,10 +108,12 @@ struct Case {
 };
 
 const Case kCases[] = {
-    {"bcsla-fig5a", "bcsla_sim1.yaml"}, {"bcsla-fig5b", "bcsla_sim1.yaml"}, {"bcsla-fig5c", "bcsla_sim1.yaml"},
-    {"bcsla-fig5d", "bcsla_sim1.yaml"}, {"lilcs-fig1", "lilcs_sim1.yaml"},  {"lilcs-fig2", "lilcs_sim1.yaml"},
-    {"lilcs-fig3", "lilcs_sim2.yaml"},  {"lilcs-fig4a", "lilcs_sim3.yaml"}, {"lilcs-fig4b", "lilcs_sim3.yaml"},
-    {"lilcs-fig4c", "lilcs_sim3.yaml"}, {"lilcs-fig4d", "lilcs_sim3.yaml"}, {"lilcs-fig5", "lilcs_sim3.yaml"},
+    {"bcsla-fig5a", "bcsla_sim1.yaml"}, {"bcsla-fig5b", "bcsla_sim1.yaml"},
+    {"bcsla-fig5c", "bcsla_sim1.yaml"}, {"bcsla-fig5d", "bcsla_sim1.yaml"},
+    {"lilcs-fig1", "lilcs_sim1.yaml"},  {"lilcs-fig2", "lilcs_sim1.yaml"},
+    {"lilcs-fig3", "lilcs_sim2.yaml"},  {"lilcs-fig4a", "lilcs_sim3.yaml"},
+    {"lilcs-fig4b", "lilcs_sim3.yaml"}, {"lilcs-fig4c", "lilcs_sim3.yaml"},
+    {"lilcs-fig4d", "lilcs_sim3.yaml"}, {"lilcs-fig5", "lilcs_sim3.yaml"},
 };
 
 }  // namespace
@@ -124,7 +129,8 @@ TEST(FigureCaptions, EveryStepNumberIsAFactOfTheRun) {
     const std::string c = f.caption.text(ctx());
     const auto steps = step_numbers(c);
     EXPECT_FALSE(steps.empty()) << c;
-    for (int s : steps) EXPECT_TRUE(facts.count(s)) << "step " << s << " is no fact of the run: " << c;
+    for (int s : steps)
+      EXPECT_TRUE(facts.count(s)) << "step " << s << " is no fact of the run: " << c;
   }
 }
 
@@ -145,7 +151,8 @@ TEST(FigureCaptions, EveryNumberComesFromTheRunOrItsWorld) {
     }
     allowed.insert(short_num(run.spec.robots.front().sensing_range));
     for (const auto& e : run.spec.events)
-      if (e.kind == Event::Kind::TeleportEvader) allowed.insert(short_num(e.position.x())), allowed.insert(short_num(e.position.y()));
+      if (e.kind == Event::Kind::TeleportEvader)
+        allowed.insert(short_num(e.position.x())), allowed.insert(short_num(e.position.y()));
     for (const auto& r : run.spec.robots) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.1f", (r.pose.p - run.spec.evader.pose.p).norm());
@@ -154,7 +161,8 @@ TEST(FigureCaptions, EveryNumberComesFromTheRunOrItsWorld) {
     if (std::string(k.id) == "lilcs-fig2")
       for (const char* lv : {"1", "2", "3", "4"}) allowed.insert(lv);
     const std::string c = f.caption.text(ctx());
-    for (const auto& n : all_numbers(c)) EXPECT_TRUE(allowed.count(n)) << "'" << n << "' is not the run's: " << c;
+    for (const auto& n : all_numbers(c))
+      EXPECT_TRUE(allowed.count(n)) << "'" << n << "' is not the run's: " << c;
   }
 }
 
@@ -165,30 +173,40 @@ TEST(FigureCaptions, CaptionsFollowTheContextFiguresAreMadeWith) {
   (void)f.make(ctx());
   EXPECT_EQ(static_cast<std::string>(f.caption), f.caption.text(ctx()));
   const figures::FigureRun& run = figures::shipped_run(ctx(), "lilcs_sim3.yaml");
-  EXPECT_NE(static_cast<std::string>(f.caption).find("at step " + std::to_string(*run.result.capture_step)), std::string::npos);
+  EXPECT_NE(static_cast<std::string>(f.caption).find("at step " +
+                                                     std::to_string(*run.result.capture_step)),
+            std::string::npos);
   // A caption that cannot be written says why, after its head.
   figures::Context none;
   none.worlds = "/nonexistent-worlds";
   const std::string broken = f.caption.text(none);
-  EXPECT_EQ(broken.rfind("LILCS paper, Fig. 4(d): (this caption is written from the shipped run", 0), 0u) << broken;
+  EXPECT_EQ(
+      broken.rfind("LILCS paper, Fig. 4(d): (this caption is written from the shipped run", 0), 0u)
+      << broken;
 }
 
 // The DDR's u3 and u4 captions: the run's alignment time, and what the controls do after it.
 TEST(FigureCaptions, DdrControlCaptionsStateTheRunsAlignment) {
   for (int sim : {1, 2}) {
     SCOPED_TRACE("Simulation " + std::to_string(sim));
-    const figures::FigureRun& run = figures::shipped_run(ctx(), sim == 1 ? "ddr_decrease.yaml" : "ddr_increase.yaml", {}, 1);
+    const figures::FigureRun& run =
+        figures::shipped_run(ctx(), sim == 1 ? "ddr_decrease.yaml" : "ddr_increase.yaml", {}, 1);
     const auto t = run.result.fact("align_time");
     ASSERT_TRUE(t);
     char at[32];
     std::snprintf(at, sizeof at, "t = %.4f s", *t);
-    const std::string u3 = figure("ddr-fig" + std::to_string(sim == 1 ? 13 : 22)).caption.text(ctx());
-    const std::string u4 = figure("ddr-fig" + std::to_string(sim == 1 ? 14 : 23)).caption.text(ctx());
+    const std::string u3 =
+        figure("ddr-fig" + std::to_string(sim == 1 ? 13 : 22)).caption.text(ctx());
+    const std::string u4 =
+        figure("ddr-fig" + std::to_string(sim == 1 ? 14 : 23)).caption.text(ctx());
     EXPECT_NE(u3.find(std::string("while aligning (until ") + at + ")"), std::string::npos) << u3;
-    EXPECT_NE(u3.find(sim == 1 ? "then −V_p^{max} (backwards) at every tick to the goal" : "then +V_p^{max} at every tick to the goal"),
+    EXPECT_NE(u3.find(sim == 1 ? "then −V_p^{max} (backwards) at every tick to the goal"
+                               : "then +V_p^{max} at every tick to the goal"),
               std::string::npos)
         << u3;
-    EXPECT_NE(u4.find(std::string("exactly 0 from the end of the alignment (") + at + ")"), std::string::npos) << u4;
+    EXPECT_NE(u4.find(std::string("exactly 0 from the end of the alignment (") + at + ")"),
+              std::string::npos)
+        << u4;
     for (const std::string& c : {u3, u4}) EXPECT_EQ(c.find("one-tick"), std::string::npos) << c;
   }
 }

@@ -58,7 +58,8 @@ std::optional<double> tick_value(std::string s) {
   if (a.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
   double den = 1;
   if (!rest.empty()) {
-    if (rest[0] != '/' || rest.size() < 2 || rest.find_first_not_of("0123456789", 1) != std::string::npos)
+    if (rest[0] != '/' || rest.size() < 2 ||
+        rest.find_first_not_of("0123456789", 1) != std::string::npos)
       return std::nullopt;
     den = std::stod(rest.substr(1));
   }
@@ -110,7 +111,8 @@ std::optional<render::Color> legend_color(const DrawList& d, const std::string& 
     if (!t || t->text != label || t->style.anchor != render::Anchor::Left) continue;
     for (size_t j = i; j-- > 0;) {
       if (const auto* l = std::get_if<render::PolylineItem>(&items[j])) return l->stroke.color;
-      if (const auto* p = std::get_if<render::PolygonItem>(&items[j]); p && p->fill) return *p->fill;
+      if (const auto* p = std::get_if<render::PolygonItem>(&items[j]); p && p->fill)
+        return *p->fill;
       if (const auto* c = std::get_if<render::CircleItem>(&items[j]); c && c->fill) return *c->fill;
     }
   }
@@ -121,7 +123,8 @@ std::optional<render::Color> legend_color(const DrawList& d, const std::string& 
 std::vector<const render::PolylineItem*> polylines(const DrawList& d, const render::Color& c) {
   std::vector<const render::PolylineItem*> out;
   for (const auto& it : d.items())
-    if (const auto* l = std::get_if<render::PolylineItem>(&it); l && l->stroke.color == c) out.push_back(l);
+    if (const auto* l = std::get_if<render::PolylineItem>(&it); l && l->stroke.color == c)
+      out.push_back(l);
   return out;
 }
 
@@ -159,7 +162,8 @@ std::vector<const render::PathItem*> paths(const DrawList& d) {
 std::string title_of(const DrawList& d) {
   const render::TextItem* top = nullptr;
   for (const auto& it : d.items())
-    if (const auto* t = std::get_if<render::TextItem>(&it); t && t->style.bold && (!top || t->pos.y() < top->pos.y()))
+    if (const auto* t = std::get_if<render::TextItem>(&it);
+        t && t->style.bold && (!top || t->pos.y() < top->pos.y()))
       top = t;
   return top ? top->text : "";
 }
@@ -184,15 +188,21 @@ void expect_draws(const std::vector<Vec2>& drawn, const std::vector<Vec2>& data,
     auto it = std::lower_bound(data.begin(), data.end(), v.x() - tt,
                                [](const Vec2& q, double t) { return q.x() < t; });
     bool ok = false;
-    for (; it != data.end() && it->x() <= v.x() + tt && !ok; ++it) ok = std::abs(it->y() - v.y()) <= tv;
-    if (!ok && ++bad <= 3) ADD_FAILURE() << "drawn (" << v.x() << ", " << v.y() << ") is not in the run";
+    for (; it != data.end() && it->x() <= v.x() + tt && !ok; ++it)
+      ok = std::abs(it->y() - v.y()) <= tv;
+    if (!ok && ++bad <= 3)
+      ADD_FAILURE() << "drawn (" << v.x() << ", " << v.y() << ") is not in the run";
   }
   EXPECT_EQ(bad, 0u);
   auto lo = [](const std::vector<Vec2>& s) {
-    return std::min_element(s.begin(), s.end(), [](const Vec2& p, const Vec2& q) { return p.y() < q.y(); })->y();
+    return std::min_element(s.begin(), s.end(),
+                            [](const Vec2& p, const Vec2& q) { return p.y() < q.y(); })
+        ->y();
   };
   auto hi = [](const std::vector<Vec2>& s) {
-    return std::max_element(s.begin(), s.end(), [](const Vec2& p, const Vec2& q) { return p.y() < q.y(); })->y();
+    return std::max_element(s.begin(), s.end(),
+                            [](const Vec2& p, const Vec2& q) { return p.y() < q.y(); })
+        ->y();
   };
   EXPECT_NEAR(lo(drawn), lo(data), tv);
   EXPECT_NEAR(hi(drawn), hi(data), tv);
@@ -214,7 +224,8 @@ TEST(DdrFigures, RegisteredInThePapersOrderAfterFig2) {
   EXPECT_EQ(ids, want);
   for (const auto& f : figures::registry().all())
     if (f.id.rfind("ddr-fig", 0) == 0) {
-      EXPECT_NE(f.caption.text(ctx()).find("Fig. " + f.id.substr(7) + ":"), std::string::npos) << f.id;
+      EXPECT_NE(f.caption.text(ctx()).find("Fig. " + f.id.substr(7) + ":"), std::string::npos)
+          << f.id;
     }
 }
 
@@ -227,8 +238,9 @@ TEST(DdrFigures, SignRegionsAgreeWithM) {
     double unit;  // radians per plotted δ unit
     double L1, d0, d1;
   };
-  for (const Case& c : {Case{3, 1.0, 6.0, -kPi, kPi}, Case{4, 1.0, 6.0, 0.0, kPi / 2},
-                        Case{8, kPi / 180, 2.5, -10.0, 90.0}, Case{17, kPi / 180, 3.5, -10.0, 90.0}}) {
+  for (const Case& c :
+       {Case{3, 1.0, 6.0, -kPi, kPi}, Case{4, 1.0, 6.0, 0.0, kPi / 2},
+        Case{8, kPi / 180, 2.5, -10.0, 90.0}, Case{17, kPi / 180, 3.5, -10.0, 90.0}}) {
     SCOPED_TRACE(fig_id(c.fig));
     const DrawList d = make(fig_id(c.fig));
     const Axes a = axes_of(d);
@@ -245,7 +257,8 @@ TEST(DdrFigures, SignRegionsAgreeWithM) {
         const double m = ddr::M(L, dl * c.unit, k);
         if (std::abs(m) < 0.04) continue;
         const Vec2 px = a.to_px({L, dl});
-        const bool in_pos = inside_even_odd(pos->rings, px), in_neg = inside_even_odd(neg->rings, px);
+        const bool in_pos = inside_even_odd(pos->rings, px),
+                   in_neg = inside_even_odd(neg->rings, px);
         EXPECT_NE(in_pos, in_neg) << "L = " << L << ", δ = " << dl;
         EXPECT_EQ(in_pos, m > 0) << "L = " << L << ", δ = " << dl << ", M = " << m;
         (m > 0 ? n_pos : n_neg)++;
@@ -301,7 +314,8 @@ TEST(DdrFigures, ZeroCurvesLieOnMZeroAndStartAtLoStar) {
   }
 }
 
-// Figs 8 and 17: from (2, 40°) to the goal band, inside M < 0 all the way, ending where the run ends.
+// Figs 8 and 17: from (2, 40°) to the goal band, inside M < 0 all the way, ending where the run
+// ends.
 TEST(DdrFigures, LDeltaTrajectoriesRunFromTheStartIntoTheGoalBand) {
   const ddr::Bounds k = paper_bounds();
   for (int sim : {1, 2}) {
@@ -360,7 +374,8 @@ TEST(DdrFigures, TimeSeriesAreTheRunsColumnsWithTheirExtremes) {
     const int evader = static_cast<int>(r.spec.robots.size());
     for (const Case& c : cases) {
       const std::string label = sim == 1 ? c.label1 : c.label2;
-      if (label.empty()) continue;  // Simulation 2 plots u2 in (−180°, 180°], not the column's range
+      if (label.empty())
+        continue;  // Simulation 2 plots u2 in (−180°, 180°], not the column's range
       const int fig = (sim == 1 ? 8 : 17) + c.offset;
       SCOPED_TRACE(fig_id(fig) + " " + c.column);
       const DrawList d = make(fig_id(fig));
@@ -398,7 +413,8 @@ TEST(DdrFigures, U4IsZeroFromTheFirstAlignmentToTheGoal) {
       }
       ++after;
       EXPECT_NE(st.frame.agents[0].state, "align") << st.frame.step;
-      if (st.extra[0][c4] != 0.0) ADD_FAILURE() << "u4 = " << st.extra[0][c4] << " at step " << st.frame.step;
+      if (st.extra[0][c4] != 0.0)
+        ADD_FAILURE() << "u4 = " << st.extra[0][c4] << " at step " << st.frame.step;
     }
     ASSERT_GT(after, 10000u);  // step (ii) lasts thousands of ticks, to the goal
     EXPECT_EQ(r.result.outcome, Outcome::GoalReached);
@@ -428,15 +444,19 @@ TEST(DdrFigures, U4IsZeroFromTheFirstAlignmentToTheGoal) {
     // Every tick within what is drawn around its time.
     std::vector<Vec2> drawn;
     for (const auto& p : u4->pts) drawn.push_back(a.to_data(p));
-    std::sort(drawn.begin(), drawn.end(), [](const Vec2& p, const Vec2& q) { return p.x() < q.x(); });
+    std::sort(drawn.begin(), drawn.end(),
+              [](const Vec2& p, const Vec2& q) { return p.x() < q.x(); });
     const double tt = a.px_x(1.5), tv = a.px_y(1.0);
     size_t outside = 0;
     for (const auto& q : run_column(r, "u4", 0)) {
-      auto it = std::lower_bound(drawn.begin(), drawn.end(), q.x() - tt, [](const Vec2& p, double t) { return p.x() < t; });
+      auto it = std::lower_bound(drawn.begin(), drawn.end(), q.x() - tt,
+                                 [](const Vec2& p, double t) { return p.x() < t; });
       double lo = 1e300, hi = -1e300;
-      for (; it != drawn.end() && it->x() <= q.x() + tt; ++it) lo = std::min(lo, it->y()), hi = std::max(hi, it->y());
+      for (; it != drawn.end() && it->x() <= q.x() + tt; ++it)
+        lo = std::min(lo, it->y()), hi = std::max(hi, it->y());
       if ((q.y() < lo - tv || q.y() > hi + tv) && ++outside <= 3)
-        ADD_FAILURE() << "tick t = " << q.x() << ", u4 = " << q.y() << " outside the drawn [" << lo << ", " << hi << "]";
+        ADD_FAILURE() << "tick t = " << q.x() << ", u4 = " << q.y() << " outside the drawn [" << lo
+                      << ", " << hi << "]";
     }
     EXPECT_EQ(outside, 0u);
     for (const auto& it : d.items())
@@ -476,7 +496,8 @@ TEST(DdrFigures, EuclideanTrajectoriesStartAtTheWorldPosesWithEqualAspect) {
     };
     std::vector<G> gs;
     for (const auto& it : d.items())
-      if (const auto* p = std::get_if<render::PolygonItem>(&it); p && p->fill && *p->fill == *glyph && p->stroke) {
+      if (const auto* p = std::get_if<render::PolygonItem>(&it);
+          p && p->fill && *p->fill == *glyph && p->stroke) {
         if (p->pts.size() != 3) continue;
         const Vec2 tip = p->pts[0], base = (p->pts[1] + p->pts[2]) / 2;
         const Vec2 u = tip - base;
@@ -492,7 +513,8 @@ TEST(DdrFigures, EuclideanTrajectoriesStartAtTheWorldPosesWithEqualAspect) {
     EXPECT_NEAR((first.at - Vec2(3, 0)).norm(), 0.0, 2 * tol);
     EXPECT_NEAR(rad2deg(wrap_pi(first.heading - deg2rad(40.0))), 0.0, 1.0);
     const G end = nearest(last.agents[0].pose.p);
-    const double rod = std::atan2(end.at.y() - last.agents[1].pose.p.y(), end.at.x() - last.agents[1].pose.p.x());
+    const double rod =
+        std::atan2(end.at.y() - last.agents[1].pose.p.y(), end.at.x() - last.agents[1].pose.p.x());
     EXPECT_NEAR(rad2deg(wrap_pi(end.heading - rod)), 0.0, 2.0);
   }
 }

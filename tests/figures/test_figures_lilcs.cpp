@@ -109,7 +109,8 @@ std::map<int, std::map<int, int>> trace_states(const std::string& world_file, co
       const int m = std::stoi(r.extra.at(c));
       EXPECT_GE(m, 1);
       EXPECT_LE(m, 4);
-      EXPECT_EQ(r.state, names[m]) << "robot " << r.agent << " step " << r.step;  // m_state names the state
+      EXPECT_EQ(r.state, names[m])
+          << "robot " << r.agent << " step " << r.step;  // m_state names the state
       out[r.agent][r.step] = m;
     }
   return out;
@@ -124,7 +125,8 @@ std::vector<std::map<int, int>> read_state_plot(const DrawList& d, int last) {
   static const char* const names[] = {"failed", "search", "pursue", "catch", "predict"};
   std::map<int, std::vector<double>> tick_y;  // level -> y of its tick label in each panel
   for (int lv = 0; lv <= 4; ++lv) {
-    const std::string label = lv == 0 ? std::string("failed") : std::string(names[lv]) + " (" + std::to_string(lv) + ")";
+    const std::string label =
+        lv == 0 ? std::string("failed") : std::string(names[lv]) + " (" + std::to_string(lv) + ")";
     for (const auto& t : texts_equal(d, label)) tick_y[lv].push_back(t.pos.y());
     std::sort(tick_y[lv].begin(), tick_y[lv].end());
   }
@@ -138,7 +140,8 @@ std::vector<std::map<int, int>> read_state_plot(const DrawList& d, int last) {
   std::sort(xt.begin(), xt.end());
   EXPECT_GE(xt.size(), 3u);
   if (xt.size() < 2) return {};
-  const double a = xt.front().second, b = (xt.back().second - xt.front().second) / (xt.back().first - xt.front().first);
+  const double a = xt.front().second,
+               b = (xt.back().second - xt.front().second) / (xt.back().first - xt.front().first);
   auto to_px = [&](double step) { return a + b * (step - xt.front().first); };
 
   struct Seg {
@@ -152,7 +155,8 @@ std::vector<std::map<int, int>> read_state_plot(const DrawList& d, int last) {
       for (int lv = 0; lv <= 4; ++lv)
         if (p->stroke.color == state_color(names[lv])) {
           EXPECT_NEAR(p->pts[0].y(), p->pts[1].y(), 1e-9);  // horizontal
-          segs.push_back({std::min(p->pts[0].x(), p->pts[1].x()), std::max(p->pts[0].x(), p->pts[1].x()), p->pts[0].y(), lv});
+          segs.push_back({std::min(p->pts[0].x(), p->pts[1].x()),
+                          std::max(p->pts[0].x(), p->pts[1].x()), p->pts[0].y(), lv});
         }
     }
   std::vector<std::map<int, int>> out(panels);
@@ -189,7 +193,8 @@ void expect_state_plot_is_the_trace(const std::string& id, const std::string& wo
     int mismatches = 0;
     for (int k = 1; k < last; ++k)
       if (plot[j].at(k) != want.at(k) && ++mismatches <= 5)
-        ADD_FAILURE() << "robot " << id_j << " step " << k << ": plotted " << plot[j].at(k) << ", trace " << want.at(k);
+        ADD_FAILURE() << "robot " << id_j << " step " << k << ": plotted " << plot[j].at(k)
+                      << ", trace " << want.at(k);
     EXPECT_EQ(mismatches, 0) << "robot " << id_j;
   }
 }
@@ -205,7 +210,9 @@ TEST(LilcsFigures, RegisteredInPaperOrderWithSeed001Captions) {
   EXPECT_EQ(ids, want);
   for (const auto& id : want) {
     const std::string fig = id.substr(std::string("lilcs-fig").size());
-    const std::string head = "LILCS paper, Fig. " + (fig.size() == 2 ? fig.substr(0, 1) + "(" + fig.substr(1) + ")" : fig) + ":";
+    const std::string head =
+        "LILCS paper, Fig. " +
+        (fig.size() == 2 ? fig.substr(0, 1) + "(" + fig.substr(1) + ")" : fig) + ":";
     EXPECT_EQ(figure(id).caption.head().rfind(head, 0), 0u) << id << ": " << caption(id);
     EXPECT_EQ(caption(id).rfind(head, 0), 0u) << id << ": " << caption(id);
   }
@@ -218,7 +225,8 @@ TEST(LilcsFigures, Fig1IsSimulation1AtStepZero) {
   const SceneFrame& f = run.at_step(0).frame;
   const View view = scene_view(run.spec, f, scene_options(d));
   EXPECT_TRUE(has_filled_circle_at(d, view.to_px(run.spec.evader.pose.p), kEvaderColor));
-  for (const auto& r : run.spec.robots) EXPECT_EQ(texts_equal(d, std::to_string(r.id)).size(), 1u) << r.id;
+  for (const auto& r : run.spec.robots)
+    EXPECT_EQ(texts_equal(d, std::to_string(r.id)).size(), 1u) << r.id;
   // Exactly the robots out of the evader's reach at the start get a "d > S_max" label: robot 4.
   int out_of_range = 0;
   for (const auto& r : run.spec.robots)
@@ -243,22 +251,29 @@ TEST(LilcsFigures, Fig2MarksTs1WhereRobot3LosesTheEvader) {
   const int c = run.column("m_state");
   int ts1 = -1;
   for (size_t s = 1; s < run.steps.size() && ts1 < 0; ++s)
-    if (run.steps[s - 1].extra[2][c] == 2 && run.steps[s].extra[2][c] == 4) ts1 = run.steps[s].frame.step;
+    if (run.steps[s - 1].extra[2][c] == 2 && run.steps[s].extra[2][c] == 4)
+      ts1 = run.steps[s].frame.step;
   ASSERT_GT(ts1, 0) << "robot 3 never goes from pursue to predict";
   const DrawList d = figure("lilcs-fig2").make(ctx());
   EXPECT_EQ(texts_equal(d, "ts_1 = " + std::to_string(ts1) + ": evader lost").size(), 1u);
   EXPECT_NE(caption("lilcs-fig2").find("ts_1 = " + std::to_string(ts1)), std::string::npos);
   ASSERT_TRUE(run.result.capture_step);
-  EXPECT_NE(caption("lilcs-fig2").find("capture at step " + std::to_string(*run.result.capture_step)), std::string::npos);
+  EXPECT_NE(
+      caption("lilcs-fig2").find("capture at step " + std::to_string(*run.result.capture_step)),
+      std::string::npos);
   // Where robot 3 finds the evader again, by prediction (predict -> pursue).
   int again = -1;
   for (size_t s = 1; s < run.steps.size() && again < 0; ++s)
-    if (run.steps[s].frame.step > ts1 && run.steps[s - 1].extra[2][c] == 4 && run.steps[s].extra[2][c] == 2)
+    if (run.steps[s].frame.step > ts1 && run.steps[s - 1].extra[2][c] == 4 &&
+        run.steps[s].extra[2][c] == 2)
       again = run.steps[s].frame.step;
   ASSERT_GT(again, ts1);
-  EXPECT_EQ(texts_equal(d, "step " + std::to_string(again) + ": found again by prediction").size(), 1u);
-  EXPECT_NE(caption("lilcs-fig2").find("loses T at step " + std::to_string(ts1) + " and predicts until step " +
-                                        std::to_string(again - 1) + ", then finds T again at step " + std::to_string(again)),
+  EXPECT_EQ(texts_equal(d, "step " + std::to_string(again) + ": found again by prediction").size(),
+            1u);
+  EXPECT_NE(caption("lilcs-fig2")
+                .find("loses T at step " + std::to_string(ts1) + " and predicts until step " +
+                      std::to_string(again - 1) + ", then finds T again at step " +
+                      std::to_string(again)),
             std::string::npos)
       << caption("lilcs-fig2");
 }
@@ -277,8 +292,10 @@ TEST(LilcsFigures, Fig3LabelsTheStartPointsAndP1WhereTheyAre) {
       EXPECT_LT((s.frame.agents[1].pose.p - p1).norm(), 1e-9) << s.frame.step;
     }
   }
-  const std::map<std::string, Vec2> world = {{"S_1", spec.robots[0].pose.p}, {"S_2", spec.robots[1].pose.p},
-                                             {"S_3", spec.robots[2].pose.p}, {"S_T", spec.evader.pose.p},
+  const std::map<std::string, Vec2> world = {{"S_1", spec.robots[0].pose.p},
+                                             {"S_2", spec.robots[1].pose.p},
+                                             {"S_3", spec.robots[2].pose.p},
+                                             {"S_T", spec.evader.pose.p},
                                              {"P_1", p1}};
   const DrawList d = figure("lilcs-fig3").make(ctx());
   std::map<std::string, Vec2> at;
@@ -299,8 +316,12 @@ TEST(LilcsFigures, Fig3LabelsTheStartPointsAndP1WhereTheyAre) {
   // The capture is far from P_1 and the caption names its step.
   ASSERT_TRUE(run.result.capture_step);
   EXPECT_GT((run.steps.back().frame.agents.back().pose.p - p1).norm(), 3.0);
-  EXPECT_NE(caption("lilcs-fig3").find("T is captured at step " + std::to_string(*run.result.capture_step)), std::string::npos);
-  EXPECT_NE(caption("lilcs-fig3").find("robot 2 pursues T from step 1, then fails at step " + std::to_string(fail) + " and stops at P_1"),
+  EXPECT_NE(caption("lilcs-fig3")
+                .find("T is captured at step " + std::to_string(*run.result.capture_step)),
+            std::string::npos);
+  EXPECT_NE(caption("lilcs-fig3")
+                .find("robot 2 pursues T from step 1, then fails at step " + std::to_string(fail) +
+                      " and stops at P_1"),
             std::string::npos)
       << caption("lilcs-fig3");
   // Robot 3 starts searching; the step where it first sees T is labelled and in the caption.
@@ -312,7 +333,8 @@ TEST(LilcsFigures, Fig3LabelsTheStartPointsAndP1WhereTheyAre) {
     }
   ASSERT_GT(found, 1);
   EXPECT_EQ(texts_equal(d, "robot 3 finds T (step " + std::to_string(found) + ")").size(), 1u);
-  EXPECT_NE(caption("lilcs-fig3").find("finds T at step " + std::to_string(found)), std::string::npos);
+  EXPECT_NE(caption("lilcs-fig3").find("finds T at step " + std::to_string(found)),
+            std::string::npos);
 }
 
 TEST(LilcsFigures, Fig4SnapshotsAreAtTheCaptionedStepsInOrderAroundTheTeleport) {
@@ -335,7 +357,8 @@ TEST(LilcsFigures, Fig4SnapshotsAreAtTheCaptionedStepsInOrderAroundTheTeleport) 
     const figures::FigureStep& st = run.at_step(*s);
     ASSERT_EQ(st.frame.step, *s);
     const View view = scene_view(run.spec, st.frame, scene_options(lists.back()));
-    EXPECT_TRUE(has_filled_circle_at(lists.back(), view.to_px(st.frame.agents.back().pose.p), kEvaderColor));
+    EXPECT_TRUE(has_filled_circle_at(lists.back(), view.to_px(st.frame.agents.back().pose.p),
+                                     kEvaderColor));
     for (size_t i = 0; i + 1 < st.frame.agents.size(); ++i)
       EXPECT_TRUE(has_filled_circle_at(lists.back(), view.to_px(st.frame.agents[i].pose.p),
                                        state_color(st.frame.agents[i].state)))
@@ -363,8 +386,10 @@ TEST(LilcsFigures, Fig4SnapshotsAreAtTheCaptionedStepsInOrderAroundTheTeleport) 
   // Everywhere else the evader moves at most one step per tick.
   for (size_t s = 1; s < run.steps.size(); ++s)
     if (run.steps[s].frame.step != *tp) {
-      EXPECT_LE((run.steps[s].frame.agents.back().pose.p - run.steps[s - 1].frame.agents.back().pose.p).norm(),
-                run.spec.evader.max_step + 1e-6)
+      EXPECT_LE(
+          (run.steps[s].frame.agents.back().pose.p - run.steps[s - 1].frame.agents.back().pose.p)
+              .norm(),
+          run.spec.evader.max_step + 1e-6)
           << run.steps[s].frame.step;
     }
 }
@@ -393,12 +418,14 @@ TEST(LilcsFigures, Fig4cShowsTheRobotsPredictingAfterTheTeleport) {
   ASSERT_EQ(end2, end3);
   EXPECT_EQ(run.at_step(end2).frame.agents[1].state, "search");
   EXPECT_EQ(run.at_step(end2).frame.agents[2].state, "search");
-  EXPECT_NE(c.find("the prediction is in vain: robots 2 and 3 lose T at step " + std::to_string(*s) +
-                   " and predict until step " + std::to_string(end2 - 1) + ", then return to search at step " +
-                   std::to_string(end2)),
+  EXPECT_NE(c.find("the prediction is in vain: robots 2 and 3 lose T at step " +
+                   std::to_string(*s) + " and predict until step " + std::to_string(end2 - 1) +
+                   ", then return to search at step " + std::to_string(end2)),
             std::string::npos)
       << c;
-  EXPECT_EQ(texts_equal(d, "Simulation 3 (c): T moved, robots 2 and 3 predict and robot 1 searches").size(), 1u);
+  EXPECT_EQ(texts_equal(d, "Simulation 3 (c): T moved, robots 2 and 3 predict and robot 1 searches")
+                .size(),
+            1u);
 }
 
 // (d): the capture; the caption names the robots catching at the capture, and a robot that
@@ -414,7 +441,9 @@ TEST(LilcsFigures, Fig4dTellsWhoCatchesAndWhoNeverSeesTAgain) {
     if (run.at_step(cap).frame.agents[i].state == "catch") catching.push_back(std::to_string(id));
     bool again = false;
     for (const auto& st : run.steps)
-      if (st.frame.step > tp) again = again || st.frame.agents[i].state == "pursue" || st.frame.agents[i].state == "catch";
+      if (st.frame.step > tp)
+        again =
+            again || st.frame.agents[i].state == "pursue" || st.frame.agents[i].state == "catch";
     size_t at = c.find("robot " + std::to_string(id) + " ");
     if (at == std::string::npos) at = c.find("robot " + std::to_string(id) + ",");
     const size_t never = c.find("never sees T again", at == std::string::npos ? 0 : at);
@@ -423,8 +452,8 @@ TEST(LilcsFigures, Fig4dTellsWhoCatchesAndWhoNeverSeesTAgain) {
     EXPECT_EQ(!again, never != std::string::npos && never < next) << id << ": " << c;
   }
   ASSERT_EQ(catching.size(), 2u);
-  EXPECT_NE(c.find("T is captured at step " + std::to_string(cap) + ", robots " + catching[0] + " and " + catching[1] +
-                   " catching"),
+  EXPECT_NE(c.find("T is captured at step " + std::to_string(cap) + ", robots " + catching[0] +
+                   " and " + catching[1] + " catching"),
             std::string::npos)
       << c;
 }

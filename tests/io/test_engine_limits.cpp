@@ -85,7 +85,8 @@ TEST(SweepLimits, GridAtTheLimitIsAccepted) {
 }
 
 TEST(SweepLimits, EpisodesOverTheLimitAreRefused) {
-  const Outcome o = sweep("grid:\n  a.x: " + axis_values(1000) + "\nseeds: {from: 1, count: 20000}\n");
+  const Outcome o =
+      sweep("grid:\n  a.x: " + axis_values(1000) + "\nseeds: {from: 1, count: 20000}\n");
   ASSERT_TRUE(o.refused);
   EXPECT_EQ(o.line, 5);
   EXPECT_THAT(o.message, HasSubstr("20000000 episodes"));

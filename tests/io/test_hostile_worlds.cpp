@@ -30,18 +30,18 @@ using ::testing::HasSubstr;
 
 // Line 1..: a valid world; BODY lines are appended (line numbers below count from here).
 const char* const kBase =
-    "name: hostile\n"                                  // 1
-    "bounds: [-10, -10, 10, 10]\n"                     // 2
-    "obstacles:\n"                                     // 3
-    "  - box: {center: [5, 5], size: [1, 1]}\n"        // 4
-    "robots:\n"                                        // 5
-    "  - {id: 1, pose: [-5, -5, 0]}\n"                 // 6
-    "  - {id: 2, pose: [-5, 5, 0]}\n"                  // 7
-    "evader:\n"                                        // 8
-    "  pose: [0, 0, 0]\n"                              // 9
-    "  strategy: safety-motion\n"                      // 10
-    "team:\n"                                          // 11
-    "  strategy: greedy\n";                            // 12
+    "name: hostile\n"                            // 1
+    "bounds: [-10, -10, 10, 10]\n"               // 2
+    "obstacles:\n"                               // 3
+    "  - box: {center: [5, 5], size: [1, 1]}\n"  // 4
+    "robots:\n"                                  // 5
+    "  - {id: 1, pose: [-5, -5, 0]}\n"           // 6
+    "  - {id: 2, pose: [-5, 5, 0]}\n"            // 7
+    "evader:\n"                                  // 8
+    "  pose: [0, 0, 0]\n"                        // 9
+    "  strategy: safety-motion\n"                // 10
+    "team:\n"                                    // 11
+    "  strategy: greedy\n";                      // 12
 
 struct Refusal {
   bool refused = false;
@@ -90,14 +90,16 @@ TEST(HostileWorlds, SliverPolygonThatFloat32FlattensIsRefused) {
 
 TEST(HostileWorlds, PolygonVerticesWeldedInFloat32AreRefused) {
   // Distinct in double (1e-4 apart), but closer than the linear slop.
-  const Refusal r = load(with_line(4, "  - polygon: {points: [[-2, -4], [0, -4], [0.0001, -4.0001], [-1, -2]]}"));
+  const Refusal r =
+      load(with_line(4, "  - polygon: {points: [[-2, -4], [0, -4], [0.0001, -4.0001], [-1, -2]]}"));
   ASSERT_TRUE(r.refused);
   EXPECT_EQ(r.line, 4);
   EXPECT_THAT(r.message, HasSubstr("duplicate point"));
 }
 
 TEST(HostileWorlds, ShippedPolygonShapesStillLoad) {
-  EXPECT_FALSE(load(with_line(4, "  - polygon: {points: [[-2, -4], [0, -4], [-1, -2.5]]}")).refused);
+  EXPECT_FALSE(
+      load(with_line(4, "  - polygon: {points: [[-2, -4], [0, -4], [-1, -2.5]]}")).refused);
 }
 
 TEST(HostileWorlds, FloatPolygonCheckSeesWhatDoubleDoesNot) {
@@ -141,7 +143,7 @@ TEST(HostileWorlds, EveryPolygonTheLoaderAcceptsBox2dTakes) {
 }
 
 struct Case {
-  int line;            // the base line replaced by `text`
+  int line;  // the base line replaced by `text`
   std::string text;
   std::string marker;  // where the refused value starts (its first occurrence in the world)
   std::string key, limit;
@@ -151,7 +153,8 @@ struct Case {
 std::pair<int, int> position_of(const std::string& text, const std::string& marker) {
   const size_t at = text.find(marker);
   const size_t line_start = text.rfind('\n', at);
-  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  const int line =
+      1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
   const int col = static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
   return {line, col};
 }
@@ -188,18 +191,20 @@ INSTANTIATE_TEST_SUITE_P(
              "kMaxStepLength"},
         Case{6, "  - {id: 1, pose: [-5, -5, 0], sensing_range: 1e39}", "1e39",
              "robots[0].sensing_range", "kMaxLength"},
-        Case{6, "  - {id: 1, pose: [-5, -5, 0], radius: 1e-9}", "1e-9", "robots[0].radius", "kMinSize"},
+        Case{6, "  - {id: 1, pose: [-5, -5, 0], radius: 1e-9}", "1e-9", "robots[0].radius",
+             "kMinSize"},
         Case{12, "  strategy: greedy\ndt: 1e38", "1e38", "dt", "kMinDt..kMaxDt"},
         Case{12, "  strategy: greedy\ndt: 1e-7", "1e-7", "dt", "kMinDt..kMaxDt"},
-        Case{12, "  strategy: greedy\nmax_steps: 2000000000", "2000000000", "max_steps", "kMaxSteps"},
-        Case{12, "  strategy: lilcs\n  params: {slip_sigma: 1e300}", "1e300", "team.params.slip_sigma",
-             "kMaxSlipSigma"},
+        Case{12, "  strategy: greedy\nmax_steps: 2000000000", "2000000000", "max_steps",
+             "kMaxSteps"},
+        Case{12, "  strategy: lilcs\n  params: {slip_sigma: 1e300}", "1e300",
+             "team.params.slip_sigma", "kMaxSlipSigma"},
         Case{12, "  strategy: lilcs\n  params: {sense_sigma: 1e300}", "1e300",
              "team.params.sense_sigma", "kMaxSenseSigma"},
         Case{12, "  strategy: greedy\n  params: {d_safe: 1e300}", "1e300", "team.params.d_safe",
              "kMaxParamMagnitude"},
-        Case{10, "  strategy: safety-motion\n  params: {Q: 4000000000}", "4000000000", "evader.params.Q",
-             "[4, 3600] (engine limit kMaxDirections)"},
+        Case{10, "  strategy: safety-motion\n  params: {Q: 4000000000}", "4000000000",
+             "evader.params.Q", "[4, 3600] (engine limit kMaxDirections)"},
         Case{12, "  strategy: greedy\nevents:\n  - {at: 5, teleport_evader: [1e39, 0]}", "1e39",
              "events[0].teleport_evader[0]", "kMaxCoordinate"}));
 
@@ -215,7 +220,8 @@ TEST(HostileWorlds, QOverTheDirectionLimitIsRefused) {
 TEST(HostileWorlds, SpeedTimesDtOverTheTickLimitIsRefused) {
   const std::string ddr =
       "name: d\ndt: 10\nrobots:\n"
-      "  - {id: 1, pose: [3, 0, 40], kinematics: differential, v_max: 1.0, b: 1.0, sensing_range: 100}\n"
+      "  - {id: 1, pose: [3, 0, 40], kinematics: differential, v_max: 1.0, b: 1.0, sensing_range: "
+      "100}\n"
       "evader: {pose: [1, 0, 0], kinematics: omni, v_max: 0.5, strategy: ddr-optimal}\n"
       "team: {strategy: ddr-bounded}\n";
   const Refusal r = load(ddr);
@@ -242,12 +248,15 @@ TEST(HostileWorlds, RobotsTooFarOutToTellApartAreRefused) {
 }
 
 TEST(HostileWorlds, TeleportOntoARobotIsRefused) {
-  const Refusal r = load(with_line(12, "  strategy: greedy\nevents:\n  - {at: 5, teleport_evader: [-5, -4.8]}"));
+  const Refusal r =
+      load(with_line(12, "  strategy: greedy\nevents:\n  - {at: 5, teleport_evader: [-5, -4.8]}"));
   ASSERT_TRUE(r.refused);
   EXPECT_EQ(r.line, 14);
   EXPECT_EQ(r.key, "events[0].teleport_evader");
   EXPECT_THAT(r.message, HasSubstr("overlaps robot 1"));
-  EXPECT_FALSE(load(with_line(12, "  strategy: greedy\nevents:\n  - {at: 5, teleport_evader: [-5, -4]}")).refused);
+  EXPECT_FALSE(
+      load(with_line(12, "  strategy: greedy\nevents:\n  - {at: 5, teleport_evader: [-5, -4]}"))
+          .refused);
 }
 
 const char* const kDdr =
@@ -270,8 +279,9 @@ TEST(HostileWorlds, ListsOverTheirCountLimitAreRefusedBeforeReading) {
   std::string robots = "robots:\n";
   for (size_t i = 0; i <= limits::kMaxRobots; ++i)
     robots += "  - {id: " + std::to_string(i + 1) + ", pose: [0, 0, 0]}\n";
-  const std::string text = "name: many\n" + robots +
-                           "evader: {pose: [0, 0, 0], strategy: safety-motion}\nteam: {strategy: greedy}\n";
+  const std::string text =
+      "name: many\n" + robots +
+      "evader: {pose: [0, 0, 0], strategy: safety-motion}\nteam: {strategy: greedy}\n";
   const Refusal r = load(text);
   ASSERT_TRUE(r.refused);
   EXPECT_EQ(r.line, 3);
@@ -280,7 +290,8 @@ TEST(HostileWorlds, ListsOverTheirCountLimitAreRefusedBeforeReading) {
 
 TEST(HostileWorlds, TooManyObstaclesOrEventsAreRefused) {
   std::string obstacles = "obstacles:\n";
-  for (size_t i = 0; i <= limits::kMaxObstacles; ++i) obstacles += "  - circle: {center: [9, 9], radius: 0.1}\n";
+  for (size_t i = 0; i <= limits::kMaxObstacles; ++i)
+    obstacles += "  - circle: {center: [9, 9], radius: 0.1}\n";
   // Replaces "obstacles:"; the base's own box follows the list.
   Refusal r = load(with_line(3, obstacles.substr(0, obstacles.size() - 1)));
   ASSERT_TRUE(r.refused);
@@ -356,7 +367,8 @@ TEST(BoundedReading, FifoIsRefusedWithoutBlocking) {
 }
 
 TEST(BoundedReading, FileOverTheSizeCapIsRefused) {
-  const std::string path = ::testing::TempDir() + "hunt-big-" + std::to_string(::getpid()) + ".yaml";
+  const std::string path =
+      ::testing::TempDir() + "hunt-big-" + std::to_string(::getpid()) + ".yaml";
   {
     std::ofstream out(path, std::ios::binary);
     out << std::string(limits::kMaxInputBytes + 1, '#');

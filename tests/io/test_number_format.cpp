@@ -64,7 +64,8 @@ TEST(NumberFormat, ShortestTextThatReadsBack) {
 }
 
 TEST(NumberFormat, ExactDoubleRoundTripsBitForBit) {
-  for (const double v : kAwkward) EXPECT_EQ(bits(parse(exact_double(v))), bits(v)) << exact_double(v);
+  for (const double v : kAwkward)
+    EXPECT_EQ(bits(parse(exact_double(v))), bits(v)) << exact_double(v);
   std::mt19937_64 rng(16);
   for (int i = 0; i < 200000; ++i) {
     uint64_t b = rng();
@@ -73,7 +74,8 @@ TEST(NumberFormat, ExactDoubleRoundTripsBitForBit) {
     if (!std::isfinite(v)) continue;
     const std::string t = exact_double(v);
     ASSERT_EQ(bits(parse(t)), b) << t;
-    ASSERT_LE(t.size(), 24u) << t;  // the widest the trace budget allows (recording/trace_budget.cpp)
+    ASSERT_LE(t.size(), 24u)
+        << t;  // the widest the trace budget allows (recording/trace_budget.cpp)
     if (v != 0.0) {
       ASSERT_EQ(parse(fmt_double(v)), v) << t;
     }
@@ -168,27 +170,33 @@ team:
   params: {catch_exit: true, r_s: 2.2, n_prediction: 20}
 )";
 
-WorldSpec load(const std::string& text) { return load_world_text(text, "numbers.yaml", {}, strategy_catalog()); }
+WorldSpec load(const std::string& text) {
+  return load_world_text(text, "numbers.yaml", {}, strategy_catalog());
+}
 
 TEST(WorldWriter, WritesTheShortestNumbersAndDeclaredKinds) {
   const std::string text = world_to_yaml(load(kWorld), &strategy_catalog());
   EXPECT_NE(text.find("dt: 0.2\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("{id: 1, pose: [-2.1, 2.2, 29.9], radius: 0.2, max_step: 0.1, sensing_range: 2.2"),
+  EXPECT_NE(
+      text.find("{id: 1, pose: [-2.1, 2.2, 29.9], radius: 0.2, max_step: 0.1, sensing_range: 2.2"),
+      std::string::npos)
+      << text;
+  EXPECT_NE(text.find("{box: {center: [0.2, -5.2], size: [0.6, 0.7], angle_deg: 30}}"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("{box: {center: [0.2, -5.2], size: [0.6, 0.7], angle_deg: 30}}"), std::string::npos) << text;
   EXPECT_NE(text.find("pose: [0.30000000000000004, 1e-300, 45]"), std::string::npos) << text;
   EXPECT_NE(text.find("pose: [-3, 5e-324, -0]"), std::string::npos) << text;  // the sign kept
   EXPECT_NE(text.find("seed: 9007199254740993\n"), std::string::npos) << text;
   EXPECT_NE(text.find("catch_exit: true"), std::string::npos) << text;
   EXPECT_NE(text.find("n_prediction: 20,"), std::string::npos) << text;
   EXPECT_NE(text.find("Q: 24,"), std::string::npos) << text;
-  for (const char* noise : {"0.20000000000000001", "0.10000000000000001", "2.2000000000000002", "29.899999"})
+  for (const char* noise :
+       {"0.20000000000000001", "0.10000000000000001", "2.2000000000000002", "29.899999"})
     EXPECT_EQ(text.find(noise), std::string::npos) << noise << " in\n" << text;
   // The default catch_exit (false) is written as a boolean too.
-  const std::string plain = world_to_yaml(load_world_text(kWorld, "numbers.yaml", {"team.params.catch_exit=false"},
-                                                          strategy_catalog()),
-                                          &strategy_catalog());
+  const std::string plain = world_to_yaml(
+      load_world_text(kWorld, "numbers.yaml", {"team.params.catch_exit=false"}, strategy_catalog()),
+      &strategy_catalog());
   EXPECT_NE(plain.find("catch_exit: false"), std::string::npos) << plain;
 }
 

@@ -22,30 +22,30 @@ namespace {
 
 // Lines 1-17 are fixed; `extra` starts at line 18.
 std::string world_text(const std::string& extra) {
-  return "name: r\n"                                   // 1
-         "seed: 3\n"                                   // 2
-         "max_steps: 50\n"                             // 3
-         "bounds: [-5, -5, 5, 5]\n"                    // 4
-         "obstacles:\n"                                // 5
+  return "name: r\n"                                    // 1
+         "seed: 3\n"                                    // 2
+         "max_steps: 50\n"                              // 3
+         "bounds: [-5, -5, 5, 5]\n"                     // 4
+         "obstacles:\n"                                 // 5
          "  - circle: {center: [0, 3], radius: 0.5}\n"  // 6
-         "robots:\n"                                   // 7
-         "  - {id: 1, pose: [-2, 0, 0]}\n"             // 8
-         "  - {id: 2, pose: [-2, 1, 90]}\n"            // 9
-         "  - {id: 3, pose: [-2, -1, 270]}\n"          // 10
-         "evader:\n"                                   // 11
-         "  pose: [2, 0, 180]\n"                       // 12
-         "  strategy: safety-motion\n"                 // 13
-         "team:\n"                                     // 14
-         "  strategy: bcsla\n"                         // 15
-         "  params: {tau_deg: 10}\n"                   // 16
-         "description: randomize test world\n"         // 17
+         "robots:\n"                                    // 7
+         "  - {id: 1, pose: [-2, 0, 0]}\n"              // 8
+         "  - {id: 2, pose: [-2, 1, 90]}\n"             // 9
+         "  - {id: 3, pose: [-2, -1, 270]}\n"           // 10
+         "evader:\n"                                    // 11
+         "  pose: [2, 0, 180]\n"                        // 12
+         "  strategy: safety-motion\n"                  // 13
+         "team:\n"                                      // 14
+         "  strategy: bcsla\n"                          // 15
+         "  params: {tau_deg: 10}\n"                    // 16
+         "description: randomize test world\n"          // 17
          + extra;
 }
 
 const std::string kDraws =
-    "randomize:\n"                                     // 18
-    "  evader.pose[2]: {uniform: [0, 360]}\n"          // 19
-    "  robots[*].pose: {jitter: [0.1, 0, 10]}\n";      // 20
+    "randomize:\n"                                 // 18
+    "  evader.pose[2]: {uniform: [0, 360]}\n"      // 19
+    "  robots[*].pose: {jitter: [0.1, 0, 10]}\n";  // 20
 
 WorldTemplate tmpl(const std::string& extra, const std::vector<std::string>& sets = {},
                    const std::vector<RandomizeEntry>& more = {}) {
@@ -88,7 +88,8 @@ InputError world_error(const std::string& entry, const std::vector<std::string>&
 
 // A sweep-file entry's error (the entry's line is 4).
 InputError sweep_error(const std::string& entry, const std::string& grid = "") {
-  const std::string text = "name: t\nworld: " + kWorld + "\nrandomize:\n" + entry + grid + "seeds: [1]\n";
+  const std::string text =
+      "name: t\nworld: " + kWorld + "\nrandomize:\n" + entry + grid + "seeds: [1]\n";
   return error_of([&] { (void)load_sweep_text(text, "s.yaml", "."); });
 }
 
@@ -105,15 +106,16 @@ TEST(Randomize, DrawsReproducePerSeed) {
   }
   EXPECT_EQ(a.evader.pose.heading, b.evader.pose.heading);
   EXPECT_EQ(a.seed, 7u);
-  EXPECT_TRUE(a.randomize.empty());           // drawn
-  EXPECT_EQ(t.base().randomize.size(), 2u);   // still to draw
+  EXPECT_TRUE(a.randomize.empty());          // drawn
+  EXPECT_EQ(t.base().randomize.size(), 2u);  // still to draw
   EXPECT_TRUE(t.base().drawn.empty());
 }
 
 TEST(Randomize, DrawsDifferAcrossSeeds) {
   const WorldTemplate t = tmpl(kDraws);
   std::set<double> headings;
-  for (uint64_t seed = 1; seed <= 20; ++seed) headings.insert(find(t.draw(seed), "evader.pose[2]")->value);
+  for (uint64_t seed = 1; seed <= 20; ++seed)
+    headings.insert(find(t.draw(seed), "evader.pose[2]")->value);
   EXPECT_EQ(headings.size(), 20u);
 }
 
@@ -126,7 +128,8 @@ TEST(Randomize, DrawsDependOnlyOnSeedAndKey) {
   for (uint64_t seed : {1u, 2u, 99u}) {
     const WorldSpec a = bcsla.draw(seed), b = dsla.draw(seed), c = alone.draw(seed);
     ASSERT_EQ(a.drawn.size(), b.drawn.size());
-    for (size_t i = 0; i < a.drawn.size(); ++i) EXPECT_EQ(a.drawn[i].value, b.drawn[i].value) << a.drawn[i].key;
+    for (size_t i = 0; i < a.drawn.size(); ++i)
+      EXPECT_EQ(a.drawn[i].value, b.drawn[i].value) << a.drawn[i].key;
     EXPECT_EQ(find(a, "evader.pose[2]")->value, find(c, "evader.pose[2]")->value);
     EXPECT_EQ(a.evader.pose.heading, b.evader.pose.heading);
     EXPECT_EQ(b.evader.pose.p.x(), 3.0);  // the grid value stays
@@ -175,7 +178,8 @@ TEST(Randomize, RecordedValuesAreTheWorldsValues) {
 
 TEST(Randomize, NormalAndChoice) {
   const WorldTemplate t = tmpl(
-      "randomize:\n  team.params.tau_deg: {normal: [10, 2]}\n  evader.strategy: {choice: [safety-motion, random, static]}\n");
+      "randomize:\n  team.params.tau_deg: {normal: [10, 2]}\n  evader.strategy: {choice: "
+      "[safety-motion, random, static]}\n");
   std::set<std::string> strategies;
   double sum = 0;
   const int n = 400;
@@ -195,7 +199,9 @@ TEST(Randomize, NormalAndChoice) {
 
 // A draw may write a key the world file leaves to its default.
 TEST(Randomize, DrawsKeysTheFileDoesNotWrite) {
-  const WorldTemplate t = tmpl("randomize:\n  evader.params.L_safe: {uniform: [0.3, 0.5]}\n  robot_defaults.sensing_range: {uniform: [2, 4]}\n");
+  const WorldTemplate t = tmpl(
+      "randomize:\n  evader.params.L_safe: {uniform: [0.3, 0.5]}\n  robot_defaults.sensing_range: "
+      "{uniform: [2, 4]}\n");
   const WorldSpec w = t.draw(4);
   EXPECT_EQ(w.evader_strategy.params.at("L_safe"), find(w, "evader.params.L_safe")->value);
   EXPECT_EQ(w.robots[1].sensing_range, find(w, "robot_defaults.sensing_range")->value);
@@ -204,7 +210,9 @@ TEST(Randomize, DrawsKeysTheFileDoesNotWrite) {
 
 // Drawing never changes the tree it draws from: a draw's values do not leak into the next.
 TEST(Randomize, DrawsDoNotLeakIntoEachOther) {
-  const WorldTemplate t = tmpl("randomize:\n  evader.params.L_safe: {uniform: [0.3, 0.5]}\n  robots[0].pose: {jitter: [0.1, 0.1, 5]}\n");
+  const WorldTemplate t = tmpl(
+      "randomize:\n  evader.params.L_safe: {uniform: [0.3, 0.5]}\n  robots[0].pose: {jitter: [0.1, "
+      "0.1, 5]}\n");
   const WorldSpec first = t.draw(1);
   (void)t.draw(2);
   const WorldSpec again = t.draw(1);
@@ -215,8 +223,10 @@ TEST(Randomize, DrawsDoNotLeakIntoEachOther) {
 
 // A sweep's entry with the same key replaces the world's; the world's others stay.
 TEST(Randomize, SweepEntryReplacesTheWorldsEntry) {
-  const SweepSpec s = load_sweep_text(
-      "name: t\nworld: " + kWorld + "\nrandomize:\n  evader.pose[2]: {uniform: [10, 20]}\nseeds: [1]\n", "s.yaml", ".");
+  const SweepSpec s =
+      load_sweep_text("name: t\nworld: " + kWorld +
+                          "\nrandomize:\n  evader.pose[2]: {uniform: [10, 20]}\nseeds: [1]\n",
+                      "s.yaml", ".");
   const WorldTemplate t = tmpl(kDraws, {}, s.randomize);
   ASSERT_EQ(t.entries().size(), 2u);
   EXPECT_EQ(t.entries()[0].key, "robots[*].pose");
@@ -260,8 +270,10 @@ TEST(Randomize, InvalidDrawnWorldNamesTheSeed) {
       ++good;
     } catch (const InputError& e) {
       ++bad;
-      expect_error(e, "w.yaml", 19, 3, "randomize.robots[0].pose",
-                   "with seed " + std::to_string(seed) + " the drawn world is invalid: robots[0].pose: robot 1 is outside the bounds");
+      expect_error(
+          e, "w.yaml", 19, 3, "randomize.robots[0].pose",
+          "with seed " + std::to_string(seed) +
+              " the drawn world is invalid: robots[0].pose: robot 1 is outside the bounds");
     }
   }
   EXPECT_GT(bad, 0);
@@ -276,7 +288,8 @@ TEST(Randomize, InvalidDrawnValueNamesTheSeed) {
       (void)t.draw(seed);
     } catch (const InputError& e) {
       found = true;
-      expect_error(e, "w.yaml", 19, 3, "randomize.robots[1].radius", "with seed " + std::to_string(seed));
+      expect_error(e, "w.yaml", 19, 3, "randomize.robots[1].radius",
+                   "with seed " + std::to_string(seed));
     }
   }
   EXPECT_TRUE(found);
@@ -286,45 +299,49 @@ TEST(Randomize, InvalidDrawnValueNamesTheSeed) {
 
 TEST(RandomizeErrors, UnknownKeyPath) {
   expect_error(world_error("  evader.pse[2]: {uniform: [0, 1]}\n"), "w.yaml", 19, 3,
-               "randomize.evader.pse[2]", "unknown key path: the world has no 'evader.pse', did you mean 'evader.pose'?");
+               "randomize.evader.pse[2]",
+               "unknown key path: the world has no 'evader.pse', did you mean 'evader.pose'?");
 }
 
 // Found by loading the drawn world, like any misspelt key (with a suggestion).
 TEST(RandomizeErrors, UnknownKey) {
   const WorldTemplate t = tmpl("randomize:\n  evader.radus: {uniform: [0.1, 0.2]}\n");
   expect_error(error_of([&] { (void)t.draw(1); }), "w.yaml", 19, 3, "randomize.evader.radus",
-               "with seed 1 the drawn world is invalid: evader.radus: unknown key 'radus', did you mean 'radius'?");
+               "with seed 1 the drawn world is invalid: evader.radus: unknown key 'radus', did you "
+               "mean 'radius'?");
 }
 
 TEST(RandomizeErrors, BadKeyPathSyntax) {
-  expect_error(world_error("  evader.pose[x]: {uniform: [0, 1]}\n"), "w.yaml", 19, 15, "randomize.evader.pose[x]",
-               "expected a list index");
+  expect_error(world_error("  evader.pose[x]: {uniform: [0, 1]}\n"), "w.yaml", 19, 15,
+               "randomize.evader.pose[x]", "expected a list index");
 }
 
 TEST(RandomizeErrors, WildcardOverANonList) {
-  expect_error(world_error("  evader[*].pose: {uniform: [0, 1]}\n"), "w.yaml", 19, 3, "randomize.evader[*].pose",
-               "[*] needs a list, and 'evader' is a map");
+  expect_error(world_error("  evader[*].pose: {uniform: [0, 1]}\n"), "w.yaml", 19, 3,
+               "randomize.evader[*].pose", "[*] needs a list, and 'evader' is a map");
 }
 
 TEST(RandomizeErrors, UnknownDistribution) {
-  expect_error(world_error("  evader.pose[2]: {unifrom: [0, 1]}\n"), "w.yaml", 19, 20, "randomize.evader.pose[2]",
+  expect_error(world_error("  evader.pose[2]: {unifrom: [0, 1]}\n"), "w.yaml", 19, 20,
+               "randomize.evader.pose[2]",
                "unknown distribution 'unifrom', did you mean 'uniform'?");
 }
 
 TEST(RandomizeErrors, NotOneDistribution) {
-  expect_error(world_error("  evader.pose[2]: {uniform: [0, 1], normal: [0, 1]}\n"), "w.yaml", 19, 19,
-               "randomize.evader.pose[2]", "expected one distribution");
+  expect_error(world_error("  evader.pose[2]: {uniform: [0, 1], normal: [0, 1]}\n"), "w.yaml", 19,
+               19, "randomize.evader.pose[2]", "expected one distribution");
   expect_error(world_error("  evader.pose[2]: 90\n"), "w.yaml", 19, 19, "randomize.evader.pose[2]",
                "expected one distribution");
 }
 
 TEST(RandomizeErrors, WrongArity) {
   expect_error(world_error("  evader.pose[2]: {uniform: [0]}\n"), "w.yaml", 19, 29,
-               "randomize.evader.pose[2].uniform", "expected 2 numbers [lo, hi], got a list of 1 item");
+               "randomize.evader.pose[2].uniform",
+               "expected 2 numbers [lo, hi], got a list of 1 item");
   expect_error(world_error("  evader.pose[2]: {normal: [0, 1, 2]}\n"), "w.yaml", 19, 28,
                "randomize.evader.pose[2].normal", "expected 2 numbers [mean, sigma]");
-  expect_error(world_error("  evader.strategy: {choice: []}\n"), "w.yaml", 19, 29, "randomize.evader.strategy.choice",
-               "expected a non-empty list");
+  expect_error(world_error("  evader.strategy: {choice: []}\n"), "w.yaml", 19, 29,
+               "randomize.evader.strategy.choice", "expected a non-empty list");
 }
 
 TEST(RandomizeErrors, LoAboveHi) {
@@ -355,24 +372,30 @@ TEST(RandomizeErrors, NegativeJitter) {
 }
 
 TEST(RandomizeErrors, JitterArityDiffersFromTheValue) {
-  expect_error(world_error("  robots[*].pose: {jitter: [0.1, 0.1]}\n"), "w.yaml", 19, 3, "randomize.robots[*].pose",
+  expect_error(world_error("  robots[*].pose: {jitter: [0.1, 0.1]}\n"), "w.yaml", 19, 3,
+               "randomize.robots[*].pose",
                "jitter has 2 half-widths but robots[0].pose has 3 values");
-  expect_error(world_error("  robots[0].pose: {jitter: 0.1}\n"), "w.yaml", 19, 3, "randomize.robots[0].pose",
+  expect_error(world_error("  robots[0].pose: {jitter: 0.1}\n"), "w.yaml", 19, 3,
+               "randomize.robots[0].pose",
                "robots[0].pose has 3 values: give one half-width per value");
 }
 
 TEST(RandomizeErrors, JitterNeedsAValue) {
-  expect_error(world_error("  robots[0].fail_at: {jitter: 5}\n"), "w.yaml", 19, 3, "randomize.robots[0].fail_at",
+  expect_error(world_error("  robots[0].fail_at: {jitter: 5}\n"), "w.yaml", 19, 3,
+               "randomize.robots[0].fail_at",
                "a jitter adds to the value at robots[0].fail_at, which the world does not set");
-  expect_error(world_error("  team.strategy: {jitter: 1}\n"), "w.yaml", 19, 3, "randomize.team.strategy",
-               "a jitter adds to numbers, and team.strategy is 'bcsla'");
+  expect_error(world_error("  team.strategy: {jitter: 1}\n"), "w.yaml", 19, 3,
+               "randomize.team.strategy", "a jitter adds to numbers, and team.strategy is 'bcsla'");
 }
 
 TEST(RandomizeErrors, OverlappingEntries) {
-  expect_error(world_error("  robots[*].pose: {jitter: [0, 0, 1]}\n  robots[1].pose[2]: {uniform: [0, 1]}\n"), "w.yaml",
-               20, 3, "randomize.robots[1].pose[2]", "overlaps the entry 'robots[*].pose' (19:3)");
-  expect_error(world_error("  evader.pose[2]: {uniform: [0, 1]}\n  evader.pose[2]: {uniform: [0, 2]}\n"), "w.yaml",
-               20, 3, "randomize.evader.pose[2]", "duplicate key (19:3)");
+  expect_error(
+      world_error(
+          "  robots[*].pose: {jitter: [0, 0, 1]}\n  robots[1].pose[2]: {uniform: [0, 1]}\n"),
+      "w.yaml", 20, 3, "randomize.robots[1].pose[2]", "overlaps the entry 'robots[*].pose' (19:3)");
+  expect_error(
+      world_error("  evader.pose[2]: {uniform: [0, 1]}\n  evader.pose[2]: {uniform: [0, 2]}\n"),
+      "w.yaml", 20, 3, "randomize.evader.pose[2]", "duplicate key (19:3)");
 }
 
 TEST(RandomizeErrors, SetCannotWriteRandomize) {
@@ -384,38 +407,50 @@ TEST(RandomizeErrors, SetCannotWriteRandomize) {
 // An override of a drawn key would be replaced silently: an error at the override (a jitter
 // adds to it, so that is fine).
 TEST(RandomizeErrors, OverrideOfADrawnKey) {
-  expect_error(error_of([] { (void)tmpl(kDraws, {"evader.pose[2]=90"}); }), "--set evader.pose[2]=90", 1, 12,
-               "evader.pose[2]", "is drawn by randomize entry 'evader.pose[2]' (w.yaml:19:3)");
+  expect_error(error_of([] { (void)tmpl(kDraws, {"evader.pose[2]=90"}); }),
+               "--set evader.pose[2]=90", 1, 12, "evader.pose[2]",
+               "is drawn by randomize entry 'evader.pose[2]' (w.yaml:19:3)");
   EXPECT_NO_THROW((void)tmpl(kDraws, {"robots[0].pose=[-1, 0, 0]"}));
 }
 
 TEST(RandomizeErrors, SweepEntryOverlapsTheWorldsEntry) {
-  const SweepSpec s = load_sweep_text(
-      "name: t\nworld: " + kWorld + "\nrandomize:\n  robots[1].pose[2]: {uniform: [0, 1]}\nseeds: [1]\n", "s.yaml", ".");
-  expect_error(error_of([&] { (void)tmpl(kDraws, {}, s.randomize); }), "s.yaml", 4, 3, "randomize.robots[1].pose[2]",
+  const SweepSpec s =
+      load_sweep_text("name: t\nworld: " + kWorld +
+                          "\nrandomize:\n  robots[1].pose[2]: {uniform: [0, 1]}\nseeds: [1]\n",
+                      "s.yaml", ".");
+  expect_error(error_of([&] { (void)tmpl(kDraws, {}, s.randomize); }), "s.yaml", 4, 3,
+               "randomize.robots[1].pose[2]",
                "overlaps the world's randomize entry 'robots[*].pose' (w.yaml:20:3)");
 }
 
 TEST(RandomizeErrors, SweepKeyAlsoSweptInGrid) {
-  expect_error(sweep_error("  evader.pose[2]: {uniform: [0, 360]}\n", "grid:\n  evader.pose[2]: [0, 90]\n"), "s.yaml",
-               4, 3, "randomize.evader.pose[2]", "also swept in grid (6:3)");
+  expect_error(
+      sweep_error("  evader.pose[2]: {uniform: [0, 360]}\n", "grid:\n  evader.pose[2]: [0, 90]\n"),
+      "s.yaml", 4, 3, "randomize.evader.pose[2]", "also swept in grid (6:3)");
 }
 
 TEST(RandomizeErrors, SweepKeyAlsoSweptInZip) {
-  expect_error(sweep_error("  robots[*].pose: {jitter: [0, 0, 5]}\n", "zip:\n  robots[0].pose: [[0, 0, 0]]\n"),
+  expect_error(sweep_error("  robots[*].pose: {jitter: [0, 0, 5]}\n",
+                           "zip:\n  robots[0].pose: [[0, 0, 0]]\n"),
                "s.yaml", 4, 3, "randomize.robots[*].pose", "also swept in zip (6:3)");
 }
 
 TEST(RandomizeErrors, SweepDrawWouldReplaceASweptKey) {
-  expect_error(sweep_error("  evader.pose: {choice: [[1, 0, 0], [2, 0, 0]]}\n", "grid:\n  evader.pose[0]: [3, 5]\n"),
-               "s.yaml", 4, 3, "randomize.evader.pose", "would replace the swept key grid.evader.pose[0]");
+  expect_error(sweep_error("  evader.pose: {choice: [[1, 0, 0], [2, 0, 0]]}\n",
+                           "grid:\n  evader.pose[0]: [3, 5]\n"),
+               "s.yaml", 4, 3, "randomize.evader.pose",
+               "would replace the swept key grid.evader.pose[0]");
   // A jitter of a key holding a swept one adds to the swept value.
-  EXPECT_NO_THROW((void)load_sweep_text("name: t\nworld: " + kWorld + "\nrandomize:\n  evader.pose: {jitter: [0, 0, 5]}\n"
-                                        "grid:\n  evader.pose[0]: [3, 5]\nseeds: [1]\n",
+  EXPECT_NO_THROW((void)load_sweep_text("name: t\nworld: " + kWorld +
+                                            "\nrandomize:\n  evader.pose: {jitter: [0, 0, 5]}\n"
+                                            "grid:\n  evader.pose[0]: [3, 5]\nseeds: [1]\n",
                                         "s.yaml", "."));
 }
 
 TEST(RandomizeErrors, SweepBlockNotAMap) {
-  expect_error(error_of([] { (void)load_sweep_text("name: t\nworld: " + kWorld + "\nrandomize: [a]\nseeds: [1]\n", "s.yaml", "."); }),
+  expect_error(error_of([] {
+                 (void)load_sweep_text(
+                     "name: t\nworld: " + kWorld + "\nrandomize: [a]\nseeds: [1]\n", "s.yaml", ".");
+               }),
                "s.yaml", 3, 12, "randomize", "expected a map of key path -> distribution");
 }

@@ -33,9 +33,12 @@ TEST(SweepSeeds, SeedIsNeitherSweptNorSet) {
   };
   const Case cases[] = {
       {head + "grid:\n  seed: [1, 2]\nseeds: [1]\n", "s.yaml:4:3: grid.seed: not a key to sweep"},
-      {head + "grid:\n  dt: [0.1]\n  seeds: [1, 2]\nseeds: [1]\n", "s.yaml:5:3: grid.seeds: not a key to sweep"},
-      {head + "zip:\n  seed: [1, 2]\n  dt: [0.1, 0.2]\nseeds: [1]\n", "s.yaml:4:3: zip.seed: not a key to sweep"},
-      {head + "set: [max_steps=5, seed=4]\nseeds: [1]\n", "s.yaml:3:20: set[1]: seed cannot be set"},
+      {head + "grid:\n  dt: [0.1]\n  seeds: [1, 2]\nseeds: [1]\n",
+       "s.yaml:5:3: grid.seeds: not a key to sweep"},
+      {head + "zip:\n  seed: [1, 2]\n  dt: [0.1, 0.2]\nseeds: [1]\n",
+       "s.yaml:4:3: zip.seed: not a key to sweep"},
+      {head + "set: [max_steps=5, seed=4]\nseeds: [1]\n",
+       "s.yaml:3:20: set[1]: seed cannot be set"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(c.text);
@@ -43,16 +46,17 @@ TEST(SweepSeeds, SeedIsNeitherSweptNorSet) {
     EXPECT_NE(e.find("`seeds:`"), std::string::npos) << e;  // where the seeds go instead
   }
   // With a seeds: block, the message says where it is.
-  EXPECT_NE(error_of(head + "seeds: {from: 1, count: 3}\ngrid:\n  seed: [1, 2]\n").find("`seeds:` (3:8)"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(head + "seeds: {from: 1, count: 3}\ngrid:\n  seed: [1, 2]\n").find("`seeds:` (3:8)"),
+      std::string::npos);
   EXPECT_EQ(error_of(head + "grid:\n  dt: [0.1]\nseeds: [1]\n"), "");
 }
 
 TEST(SweepRecord, TrailingQuestionMarkMakesAFactOptional) {
   const std::string head = "name: t\nworld: " + kWorld + "\nseeds: [1]\n";
   // A '?' is quoted in a [flow, list] (the YAML reader takes it for a key indicator there).
-  const hunt::SweepSpec s =
-      hunt::load_sweep_text(head + "record: [\"bcsla.first_seen_at?\", ddr.max_M]\n", "s.yaml", ".");
+  const hunt::SweepSpec s = hunt::load_sweep_text(
+      head + "record: [\"bcsla.first_seen_at?\", ddr.max_M]\n", "s.yaml", ".");
   ASSERT_EQ(s.record.size(), 2u);
   EXPECT_EQ(s.record[0].text, "bcsla.first_seen_at");  // the column's name, without the '?'
   EXPECT_TRUE(s.record[0].optional);
@@ -61,21 +65,25 @@ TEST(SweepRecord, TrailingQuestionMarkMakesAFactOptional) {
   EXPECT_EQ(s.record[1].text, "ddr.max_M");
   EXPECT_FALSE(s.record[1].optional);
   // One a line, no quotes needed.
-  const hunt::SweepSpec block =
-      hunt::load_sweep_text(head + "record:\n  - bcsla.first_seen_at?\n  - ddr.max_M\n", "s.yaml", ".");
+  const hunt::SweepSpec block = hunt::load_sweep_text(
+      head + "record:\n  - bcsla.first_seen_at?\n  - ddr.max_M\n", "s.yaml", ".");
   ASSERT_EQ(block.record.size(), 2u);
   EXPECT_EQ(block.record[0].text, "bcsla.first_seen_at");
   EXPECT_TRUE(block.record[0].optional);
   EXPECT_FALSE(block.record[1].optional);
   // Unquoted in a flow list: the YAML error, at the '?', says how to write it.
-  EXPECT_NE(error_of(head + "record: [bcsla.first_seen_at?]\n")
-                .find("s.yaml:4:29: not valid YAML: unknown token: a '?' in a [flow, list] needs quotes"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(head + "record: [bcsla.first_seen_at?]\n")
+          .find("s.yaml:4:29: not valid YAML: unknown token: a '?' in a [flow, list] needs quotes"),
+      std::string::npos)
       << error_of(head + "record: [bcsla.first_seen_at?]\n");
   // One column per fact, with or without the '?'; a '?' alone or inside is no fact.
-  EXPECT_NE(error_of(head + "record: [a.b, \"a.b?\"]\n").find("s.yaml:4:15: record[1]: 'a.b' is listed twice"),
+  EXPECT_NE(error_of(head + "record: [a.b, \"a.b?\"]\n")
+                .find("s.yaml:4:15: record[1]: 'a.b' is listed twice"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "record: [\"a?\"]\n").find("s.yaml:4:10: record[0]: expected a summary fact"),
+  EXPECT_NE(
+      error_of(head + "record: [\"a?\"]\n").find("s.yaml:4:10: record[0]: expected a summary fact"),
+      std::string::npos);
+  EXPECT_NE(error_of(head + "record: [\"a.b??\"]\n").find("s.yaml:4:10: record[0]"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "record: [\"a.b??\"]\n").find("s.yaml:4:10: record[0]"), std::string::npos);
 }

@@ -48,22 +48,21 @@ const StrategyCatalog& catalog() {
     StrategyCatalog cat;
     ParamInfo share = number("share_target", 1.0);
     share.type = ParamInfo::Type::Bool;
-    cat.strategies.push_back(strategy(
-        "greedy", K::Team,
-        {number("tau_deg", 10), number("d_safe", 0.3, 0.0, true), number("zeta_rmax_deg", 90),
-         share}));
+    cat.strategies.push_back(strategy("greedy", K::Team,
+                                      {number("tau_deg", 10), number("d_safe", 0.3, 0.0, true),
+                                       number("zeta_rmax_deg", 90), share}));
     ParamInfo n_pred = number("n_prediction", 20, 1);
     n_pred.type = ParamInfo::Type::Integer;
-    StrategyInfo bcsla = strategy(
-        "bcsla", K::Team,
-        {number("r_s", 2.0, 0.0, true), number("r_c", 0.5, 0.0, true), number("k_d", 0.75),
-         number("k_as", 0.9), number("tau_deg", 10), n_pred, number("zeta_rmax_deg", 90),
-         number("d_safe", 0.3, 0.0, true)});
+    StrategyInfo bcsla =
+        strategy("bcsla", K::Team,
+                 {number("r_s", 2.0, 0.0, true), number("r_c", 0.5, 0.0, true), number("k_d", 0.75),
+                  number("k_as", 0.9), number("tau_deg", 10), n_pred, number("zeta_rmax_deg", 90),
+                  number("d_safe", 0.3, 0.0, true)});
     bcsla.min_robots = 3;
     cat.strategies.push_back(bcsla);
-    StrategyInfo ddr = strategy("ddr-bounded", K::Team,
-                                {number("L_goal", 1.25, 0.0, true),
-                                 number("epsilon", 0.2, 0.0, true)});
+    StrategyInfo ddr =
+        strategy("ddr-bounded", K::Team,
+                 {number("L_goal", 1.25, 0.0, true), number("epsilon", 0.2, 0.0, true)});
     ddr.max_robots = 1;
     ddr.kinematics = {Kinematics::Differential};
     cat.strategies.push_back(ddr);
@@ -85,13 +84,13 @@ const StrategyCatalog& catalog() {
 
 // A small valid world; tests swap one piece for a bad one, keeping the line layout.
 const std::string kBase =
-    "name: test\n"                                           // 1
-    "bounds: [-10, -10, 10, 10]\n"                           // 2
-    "robots:\n"                                              // 3
-    "  - {id: 1, pose: [0, 0, 0]}\n"                         // 4  pose at col 19
-    "  - {id: 2, pose: [1, 0, 90]}\n"                        // 5
-    "evader: {pose: [5, 5, 180], strategy: safety-motion}\n" // 6  pose at col 16
-    "team: {strategy: greedy}\n";                            // 7  strategy value col 18
+    "name: test\n"                                            // 1
+    "bounds: [-10, -10, 10, 10]\n"                            // 2
+    "robots:\n"                                               // 3
+    "  - {id: 1, pose: [0, 0, 0]}\n"                          // 4  pose at col 19
+    "  - {id: 2, pose: [1, 0, 90]}\n"                         // 5
+    "evader: {pose: [5, 5, 180], strategy: safety-motion}\n"  // 6  pose at col 16
+    "team: {strategy: greedy}\n";                             // 7  strategy value col 18
 
 std::string swap(const std::string& text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
@@ -122,8 +121,8 @@ void expect_error(const InputError& e, const std::string& file, int line, int co
   EXPECT_EQ(e.column(), col) << e.what();
   EXPECT_EQ(e.key(), key) << e.what();
   EXPECT_THAT(e.what(), HasSubstr(part));
-  const std::string prefix = file + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                             ": " + (key.empty() ? "" : key + ": ");
+  const std::string prefix = file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " +
+                             (key.empty() ? "" : key + ": ");
   EXPECT_THAT(e.what(), StartsWith(prefix));
 }
 
@@ -305,8 +304,8 @@ TEST(WorldLoader, MinimalWorldGetsThePapersDefaults) {
   EXPECT_EQ(w.evader.max_step, 0.1);
   EXPECT_EQ(w.evader.sensing_range, 3.0);
   // Every schema parameter is present, from the defaults.
-  EXPECT_EQ(w.team.params, (Params{{"tau_deg", 10}, {"d_safe", 0.3}, {"zeta_rmax_deg", 90},
-                                   {"share_target", 1}}));
+  EXPECT_EQ(w.team.params,
+            (Params{{"tau_deg", 10}, {"d_safe", 0.3}, {"zeta_rmax_deg", 90}, {"share_target", 1}}));
   EXPECT_EQ(w.evader_strategy.params, (Params{{"Q", 24}, {"L_safe", 0.39}}));
 }
 
@@ -333,7 +332,8 @@ TEST(WorldLoader, RobotDefaultsApplyToRobotsAndEvaderUnlessOverridden) {
 }
 
 TEST(WorldLoader, ClockwisePolygonIsStoredCounterClockwise) {
-  const WorldSpec w = load(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [3, 4], [4, 4], [4, 3]]}\n");
+  const WorldSpec w =
+      load(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [3, 4], [4, 4], [4, 3]]}\n");
   ASSERT_EQ(w.obstacles.size(), 1u);
   EXPECT_GT(signed_area(w.obstacles[0].points), 0.0);
   EXPECT_EQ(w.obstacles[0].points.size(), 4u);
@@ -443,9 +443,7 @@ TEST(WorldLoaderFile, ControlCharacter) {
   expect_error("name: test\nseed: 1\x01\n", 2, 8, "", "control character 0x01");
 }
 
-TEST(WorldLoaderFile, Utf16) {
-  expect_error(std::string("\xff\xfen\0a\0", 6), 1, 1, "", "UTF-16");
-}
+TEST(WorldLoaderFile, Utf16) { expect_error(std::string("\xff\xfen\0a\0", 6), 1, 1, "", "UTF-16"); }
 
 TEST(WorldLoaderFile, NotYamlReportsTheParserMark) {
   expect_error("name: test\nrobots: [1, 2\n", 3, 1, "", "not valid YAML");
@@ -485,8 +483,8 @@ TEST(WorldLoaderKeys, UnknownTopLevelKeyWithSuggestion) {
 }
 
 TEST(WorldLoaderKeys, UnknownNestedKeyWithSuggestion) {
-  expect_error(swap(kBase, "{id: 2, pose: [1, 0, 90]}", "{id: 2, pose: [1, 0, 90], raduis: 1}"),
-               5, 31, "robots[1].raduis", "unknown key 'raduis', did you mean 'radius'?");
+  expect_error(swap(kBase, "{id: 2, pose: [1, 0, 90]}", "{id: 2, pose: [1, 0, 90], raduis: 1}"), 5,
+               31, "robots[1].raduis", "unknown key 'raduis', did you mean 'radius'?");
 }
 
 TEST(WorldLoaderKeys, UnknownKeyWithoutSuggestionListsTheKeys) {
@@ -506,8 +504,8 @@ TEST(WorldLoaderKeys, MissingRequiredTopLevelKeyPointsAtTheParentMap) {
 TEST(WorldLoaderKeys, MissingRequiredNestedKey) {
   expect_error(swap(kBase, "strategy: safety-motion", "radius: 0.2"), 6, 9, "evader.strategy",
                "missing required key 'strategy'");
-  expect_error(swap(kBase, "{id: 2, pose: [1, 0, 90]}", "{pose: [1, 0, 90]}"), 5, 5,
-               "robots[1].id", "missing required key 'id'");
+  expect_error(swap(kBase, "{id: 2, pose: [1, 0, 90]}", "{pose: [1, 0, 90]}"), 5, 5, "robots[1].id",
+               "missing required key 'id'");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -537,7 +535,8 @@ TEST(WorldLoaderTypes, MissingValueIsNothing) {
 
 TEST(WorldLoaderTypes, PoseWithTwoNumbersMatchesTheContractMessage) {
   const InputError e = error_of(swap(kBase, "pose: [1, 0, 90]", "pose: [1, 0]"));
-  EXPECT_STREQ(e.what(), "w.yaml:5:19: robots[1].pose: expected 3 numbers [x, y, heading_deg], got 2");
+  EXPECT_STREQ(e.what(),
+               "w.yaml:5:19: robots[1].pose: expected 3 numbers [x, y, heading_deg], got 2");
 }
 
 TEST(WorldLoaderTypes, BadElementInsideAList) {
@@ -574,10 +573,13 @@ TEST(WorldLoaderTypes, MaxStepsMustBePositiveInteger) {
 }
 
 TEST(WorldLoaderTypes, SensorRaysRange) {
-  expect_error(kBase + "sensor: {model: rays, rays: 65}\n", 8, 29, "sensor.rays", "must be in [1, 64], got 65");
+  expect_error(kBase + "sensor: {model: rays, rays: 65}\n", 8, 29, "sensor.rays",
+               "must be in [1, 64], got 65");
   // Rays are never silently ignored by the exact model.
-  expect_error(kBase + "sensor: {rays: 9}\n", 8, 16, "sensor.rays", "applies to 'model: rays' only");
-  expect_error(kBase + "sensor: {model: exact, rays: 9}\n", 8, 30, "sensor.rays", "applies to 'model: rays' only");
+  expect_error(kBase + "sensor: {rays: 9}\n", 8, 16, "sensor.rays",
+               "applies to 'model: rays' only");
+  expect_error(kBase + "sensor: {model: exact, rays: 9}\n", 8, 30, "sensor.rays",
+               "applies to 'model: rays' only");
   expect_error(kBase + "sensor: {model: rayz}\n", 8, 17, "sensor.model", "did you mean 'rays'?");
 }
 
@@ -592,8 +594,8 @@ TEST(WorldLoaderTypes, UnknownKinematicsWithSuggestion) {
 }
 
 TEST(WorldLoaderTypes, OmniNeedsVMax) {
-  expect_error(swap(kBase, "strategy: safety-motion", "strategy: ddr-optimal, kinematics: omni"),
-               6, 9, "evader.v_max", "kinematics 'omni' needs v_max > 0");
+  expect_error(swap(kBase, "strategy: safety-motion", "strategy: ddr-optimal, kinematics: omni"), 6,
+               9, "evader.v_max", "kinematics 'omni' needs v_max > 0");
 }
 
 TEST(WorldLoaderTypes, DifferentialNeedsB) {
@@ -617,23 +619,24 @@ TEST(WorldLoaderShapes, BoundsNeedFourNumbers) {
 }
 
 TEST(WorldLoaderShapes, NonConvexPolygon) {
-  expect_error(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [5, 3], [4, 3.5], [4, 5]]}\n",
-               9, 23, "obstacles[0].polygon.points", "not a convex polygon");
+  expect_error(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [5, 3], [4, 3.5], [4, 5]]}\n", 9,
+               23, "obstacles[0].polygon.points", "not a convex polygon");
 }
 
 TEST(WorldLoaderShapes, SelfIntersectingPolygon) {
-  expect_error(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [4, 4], [4, 3], [3, 4]]}\n",
-               9, 23, "obstacles[0].polygon.points", "not a convex polygon");
+  expect_error(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [4, 4], [4, 3], [3, 4]]}\n", 9,
+               23, "obstacles[0].polygon.points", "not a convex polygon");
 }
 
 TEST(WorldLoaderShapes, CollinearPolygon) {
-  expect_error(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [4, 3], [5, 3], [4, 5]]}\n",
-               9, 23, "obstacles[0].polygon.points", "degenerate polygon: points[2] lies on the line");
+  expect_error(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [4, 3], [5, 3], [4, 5]]}\n", 9,
+               23, "obstacles[0].polygon.points", "degenerate polygon: points[2] lies on the line");
 }
 
 TEST(WorldLoaderShapes, DuplicatePolygonPoint) {
   expect_error(kBase + "obstacles:\n  - polygon: {points: [[3, 3], [4, 3], [4, 3.001], [4, 5]]}\n",
-               9, 40, "obstacles[0].polygon.points[2]", "duplicate point: closer than 0.005 to points[1]");
+               9, 40, "obstacles[0].polygon.points[2]",
+               "duplicate point: closer than 0.005 to points[1]");
 }
 
 TEST(WorldLoaderShapes, PolygonPointCount) {
@@ -704,10 +707,11 @@ TEST(WorldLoaderAgents, AgentInsideCircleObstacle) {
 TEST(WorldLoaderAgents, AgentTouchingRotatedBox) {
   // A square turned 45°, half-diagonal 1, at (5, 3.5): corners at y = 2.5 and 4.5. The
   // evader (radius 0.2) at (5, 5) is clear; at (5, 2.4) it reaches over the lower corner.
-  const std::string box = "obstacles:\n  - box: {center: [5, 3.5], size: [1.41421356, 1.41421356], angle_deg: 45}\n";
+  const std::string box =
+      "obstacles:\n  - box: {center: [5, 3.5], size: [1.41421356, 1.41421356], angle_deg: 45}\n";
   EXPECT_NO_THROW(load(kBase + box));
-  expect_error(swap(kBase, "pose: [5, 5, 180]", "pose: [5, 2.4, 180]") + box, 6, 16,
-               "evader.pose", "the evader overlaps obstacles[0] (box)");
+  expect_error(swap(kBase, "pose: [5, 5, 180]", "pose: [5, 2.4, 180]") + box, 6, 16, "evader.pose",
+               "the evader overlaps obstacles[0] (box)");
 }
 
 TEST(WorldLoaderAgents, AgentInsidePolygon) {
@@ -721,8 +725,8 @@ TEST(WorldLoaderAgents, AgentOutsideBounds) {
 }
 
 TEST(WorldLoaderAgents, FailAtMustBeAPositiveTick) {
-  expect_error(swap(kBase, "{id: 1, pose: [0, 0, 0]}", "{id: 1, pose: [0, 0, 0], fail_at: 0}"),
-               4, 39, "robots[0].fail_at", "must be >= 1, got 0");
+  expect_error(swap(kBase, "{id: 1, pose: [0, 0, 0]}", "{id: 1, pose: [0, 0, 0], fail_at: 0}"), 4,
+               39, "robots[0].fail_at", "must be >= 1, got 0");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -734,8 +738,7 @@ TEST(WorldLoaderStrategies, UnknownTeamStrategyWithSuggestion) {
 }
 
 TEST(WorldLoaderStrategies, UnknownEvaderStrategyListsKnownOnes) {
-  expect_error(swap(kBase, "strategy: safety-motion", "strategy: zzzzzz"), 6, 39,
-               "evader.strategy",
+  expect_error(swap(kBase, "strategy: safety-motion", "strategy: zzzzzz"), 6, 39, "evader.strategy",
                "unknown evader strategy 'zzzzzz' (expected one of: safety-motion, static, "
                "random, ddr-optimal)");
 }
@@ -764,8 +767,8 @@ TEST(WorldLoaderStrategies, ParameterMultipleOf) {
 TEST(WorldLoaderStrategies, ParameterRange) {
   expect_error(swap(kBase, "{strategy: greedy}", "{strategy: greedy, params: {d_safe: 0}}"), 7, 43,
                "team.params.d_safe", "must be > 0, got 0");
-  expect_error(swap(kBase, "strategy: safety-motion", "strategy: safety-motion, params: {Q: 0}"),
-               6, 66, "evader.params.Q", "must be >= 4, got 0");
+  expect_error(swap(kBase, "strategy: safety-motion", "strategy: safety-motion, params: {Q: 0}"), 6,
+               66, "evader.params.Q", "must be >= 4, got 0");
 }
 
 TEST(WorldLoaderStrategies, BoolParameter) {
@@ -825,7 +828,8 @@ TEST(WorldLoaderEvents, NoAction) {
 TEST(WorldLoaderEvents, TickMustBePositive) {
   expect_error(kBase + "events:\n  - {at: 0, fail: 1}\n", 9, 10, "events[0].at",
                "must be >= 1, got 0");
-  expect_error(kBase + "events:\n  - {fail: 1}\n", 9, 5, "events[0].at", "missing required key 'at'");
+  expect_error(kBase + "events:\n  - {fail: 1}\n", 9, 5, "events[0].at",
+               "missing required key 'at'");
 }
 
 TEST(WorldLoaderEvents, FailMustNameAnExistingRobot) {
@@ -839,8 +843,9 @@ TEST(WorldLoaderEvents, TeleportOutsideBounds) {
 }
 
 TEST(WorldLoaderEvents, TeleportIntoAnObstacle) {
-  expect_error(kBase + "obstacles: [{circle: {center: [-5, -5], radius: 1}}]\n"
-                       "events:\n  - {at: 5, teleport_evader: [-5, -4.5]}\n",
+  expect_error(kBase +
+                   "obstacles: [{circle: {center: [-5, -5], radius: 1}}]\n"
+                   "events:\n  - {at: 5, teleport_evader: [-5, -4.5]}\n",
                10, 30, "events[0].teleport_evader", "overlaps obstacles[0] (circle)");
 }
 
@@ -905,8 +910,8 @@ TEST(WorldLoaderOverrides, UnknownKeyIntroducedByOverride) {
 }
 
 TEST(WorldLoaderOverrides, ErrorsOutsideTheOverrideStillNameTheFile) {
-  expect_error(error_of(kBase + "dt: -1\n", {"team.params.tau_deg=3"}),
-               "w.yaml", 8, 5, "dt", "must be > 0");
+  expect_error(error_of(kBase + "dt: -1\n", {"team.params.tau_deg=3"}), "w.yaml", 8, 5, "dt",
+               "must be > 0");
 }
 
 TEST(WorldLoaderOverrides, MissingEquals) {
@@ -918,8 +923,8 @@ TEST(WorldLoaderOverrides, MalformedKey) {
                "expected a key name");
   expect_error(error_of(kBase, {"robots[x].pose=1"}), "--set robots[x].pose=1", 1, 8,
                "robots[x].pose", "expected a list index");
-  expect_error(error_of(kBase, {"robots[0.pose=1"}), "--set robots[0.pose=1", 1, 9,
-               "robots[0.pose", "expected ']'");
+  expect_error(error_of(kBase, {"robots[0.pose=1"}), "--set robots[0.pose=1", 1, 9, "robots[0.pose",
+               "expected ']'");
   expect_error(error_of(kBase, {"=1"}), "--set =1", 1, 1, "", "expected a key path");
   expect_error(error_of(kBase, {"a b=1"}), "--set a b=1", 1, 2, "a b", "unexpected character ' '");
 }
@@ -961,9 +966,15 @@ TEST(WorldLoaderRobustness, MutatedFilesNeverEscapeAsOtherExceptions) {
       const size_t at = rng() % (text.size() + 1);
       const char c = alphabet[rng() % alphabet.size()];
       switch (rng() % 3) {
-        case 0: if (at < text.size()) text[at] = c; break;
-        case 1: text.insert(text.begin() + static_cast<long>(at), c); break;
-        default: if (at < text.size()) text.erase(at, 1 + rng() % 8); break;
+        case 0:
+          if (at < text.size()) text[at] = c;
+          break;
+        case 1:
+          text.insert(text.begin() + static_cast<long>(at), c);
+          break;
+        default:
+          if (at < text.size()) text.erase(at, 1 + rng() % 8);
+          break;
       }
     }
     try {
@@ -981,11 +992,13 @@ TEST(WorldLoaderRobustness, MutatedFilesNeverEscapeAsOtherExceptions) {
 
 TEST(WorldLoaderRobustness, ArbitraryOverridesNeverEscape) {
   std::mt19937 rng(777);
-  const std::vector<std::string> keys{"seed", "robots[0]", "robots[1].pose", "team", "team.params",
-                                      "evader.params.Q", "obstacles", "events", "bounds[2]", "x.y[3]",
-                                      "robots[0].pose[2]", "events[0]"};
-  const std::vector<std::string> values{"", "1", "-1", "abc", "[1, 2]", "{a: 1}", "[", "null", "~",
-                                        ".nan", "[0, 0, 0]", "{strategy: static}", "\"q\"", "[[1]]"};
+  const std::vector<std::string> keys{
+      "seed",      "robots[0]", "robots[1].pose", "team",   "team.params",       "evader.params.Q",
+      "obstacles", "events",    "bounds[2]",      "x.y[3]", "robots[0].pose[2]", "events[0]"};
+  const std::vector<std::string> values{"",       "1",      "-1",        "abc",
+                                        "[1, 2]", "{a: 1}", "[",         "null",
+                                        "~",      ".nan",   "[0, 0, 0]", "{strategy: static}",
+                                        "\"q\"",  "[[1]]"};
   for (int iter = 0; iter < 300; ++iter) {
     std::vector<std::string> ovs;
     for (int k = 0; k < 1 + static_cast<int>(rng() % 3); ++k)
@@ -1005,10 +1018,10 @@ TEST(WorldLoaderRobustness, ArbitraryOverridesNeverEscape) {
 
 TEST(DidYouMean, SuggestsTheClosestName) {
   const std::vector<std::string> keys{"radius", "max_step", "sensing_range", "max_steps"};
-  EXPECT_EQ(did_you_mean("radus", keys), "radius");     // deletion
-  EXPECT_EQ(did_you_mean("raduis", keys), "radius");    // transposition counts as one
-  EXPECT_EQ(did_you_mean("RADIUS", keys), "radius");    // case
-  EXPECT_EQ(did_you_mean("max_stepz", keys), "max_step");  // tie: the first listed
+  EXPECT_EQ(did_you_mean("radus", keys), "radius");           // deletion
+  EXPECT_EQ(did_you_mean("raduis", keys), "radius");          // transposition counts as one
+  EXPECT_EQ(did_you_mean("RADIUS", keys), "radius");          // case
+  EXPECT_EQ(did_you_mean("max_stepz", keys), "max_step");     // tie: the first listed
   EXPECT_EQ(did_you_mean("sensing", keys), "sensing_range");  // truncation
 }
 
@@ -1047,10 +1060,10 @@ TEST(ConvexPolygon, DefectsAndDiscOverlap) {
   for (int i = 0; i < 5; ++i) star.push_back(unit(2 * kTwoPi * i / 5));
   EXPECT_EQ(find_polygon_defect(star).kind, PolygonDefect::Kind::NotConvex);
 
-  EXPECT_TRUE(disc_overlaps_convex({0.5, 0.5}, 0.1, square));    // inside
-  EXPECT_TRUE(disc_overlaps_convex({1.1, 0.5}, 0.2, square));    // across an edge
+  EXPECT_TRUE(disc_overlaps_convex({0.5, 0.5}, 0.1, square));     // inside
+  EXPECT_TRUE(disc_overlaps_convex({1.1, 0.5}, 0.2, square));     // across an edge
   EXPECT_FALSE(disc_overlaps_convex({1.25, 0.5}, 0.25, square));  // touching
-  EXPECT_FALSE(disc_overlaps_convex({1.2, 1.2}, 0.25, square));  // near a corner, clear
+  EXPECT_FALSE(disc_overlaps_convex({1.2, 1.2}, 0.25, square));   // near a corner, clear
 }
 
 }  // namespace

@@ -69,8 +69,8 @@ TEST(ByteBudget, SizesAreBytesOrPowersOf1024) {
   EXPECT_EQ(parse_byte_size("3G"), 3ull << 30);
   EXPECT_EQ(parse_byte_size("16777215T"), 16777215ull << 40);
   EXPECT_EQ(parse_byte_size("18446744073709551615"), std::numeric_limits<uint64_t>::max());
-  for (const char* bad : {"", "0", "0K", "-1", "+1", "1.5", "10MB", "M", "1 M", "x", "18446744073709551616",
-                          "16777216T", "99999999999999999999999"})
+  for (const char* bad : {"", "0", "0K", "-1", "+1", "1.5", "10MB", "M", "1 M", "x",
+                          "18446744073709551616", "16777216T", "99999999999999999999999"})
     EXPECT_THROW(parse_byte_size(bad), std::invalid_argument) << bad;
 }
 

@@ -274,8 +274,8 @@ TEST(Box2dWorldScan, SectorNumbering) {
     double rel;  // direction of the object relative to the heading
     std::vector<int> sectors;
   };
-  for (const Case& c : std::vector<Case>{{kPi, {0, 8}}, {0.0, {4}}, {kPi / 2, {6}},
-                                          {-kPi / 2, {2}}, {deg2rad(-120.0), {1}}}) {
+  for (const Case& c : std::vector<Case>{
+           {kPi, {0, 8}}, {0.0, {4}}, {kPi / 2, {6}}, {-kPi / 2, {2}}, {deg2rad(-120.0), {1}}}) {
     WorldSpec s = world({robot(1, Vec2(0.0, 0.0), heading)});
     // Radius 0.2 at 1.5 spans ±7.7°, wider than the 8° gaps between rays.
     s.obstacles = {circle(1.5 * unit(heading + c.rel), 0.2)};
@@ -390,10 +390,9 @@ TEST(Box2dWorldScan, FrozenRobotIsStillARobot) {
 // ---- Line of sight -----------------------------------------------------------------------
 
 TEST(Box2dWorldSees, RangeAndObstacles) {
-  WorldSpec s = world({robot(1, Vec2(0.0, 0.0)), robot(2, Vec2(2.9, 0.0)),
-                       robot(3, Vec2(0.0, 3.1)), robot(4, Vec2(0.0, -2.5)),
-                       robot(5, Vec2(-1.5, 0.0)), robot(6, Vec2(-2.5, 0.0)),
-                       robot(7, Vec2(2.0, 2.0))});
+  WorldSpec s = world({robot(1, Vec2(0.0, 0.0)), robot(2, Vec2(2.9, 0.0)), robot(3, Vec2(0.0, 3.1)),
+                       robot(4, Vec2(0.0, -2.5)), robot(5, Vec2(-1.5, 0.0)),
+                       robot(6, Vec2(-2.5, 0.0)), robot(7, Vec2(2.0, 2.0))});
   s.obstacles = {circle(Vec2(0.0, -1.2), 0.3)};
   Box2dWorld w(s);
   EXPECT_TRUE(w.sees(0, 1));   // in range, clear
@@ -408,8 +407,8 @@ TEST(Box2dWorldSees, RangeAndObstacles) {
 
 TEST(Box2dWorldSees, ObstaclesOfEveryShapeBlock) {
   // Inside the (convex) bounds no wall can lie between two agents; boxes and polygons can.
-  WorldSpec s = world({robot(1, Vec2(0.0, 0.0)), robot(2, Vec2(0.0, 2.0)),
-                       robot(3, Vec2(5.0, 0.0)), robot(4, Vec2(5.0, 2.0))});
+  WorldSpec s = world({robot(1, Vec2(0.0, 0.0)), robot(2, Vec2(0.0, 2.0)), robot(3, Vec2(5.0, 0.0)),
+                       robot(4, Vec2(5.0, 2.0))});
   s.obstacles = {box(Vec2(0.0, 1.0), Vec2(2.0, 0.2), 0.2),
                  polygon({Vec2(4.0, 0.9), Vec2(6.0, 0.9), Vec2(5.0, 1.1)})};
   Box2dWorld w(s);
@@ -462,7 +461,8 @@ TEST(Box2dWorldContacts, VelocityIsZeroedAfterEachStep) {
 // ---- Clearance ---------------------------------------------------------------------------
 
 TEST(Box2dWorldClearance, CircleCircle) {
-  WorldSpec s = world({robot(1, Vec2(0.0, 0.0), 0.0, 1.0, 0.2), robot(2, Vec2(1.0, 0.0), 0.0, 1.0, 0.3)});
+  WorldSpec s =
+      world({robot(1, Vec2(0.0, 0.0), 0.0, 1.0, 0.2), robot(2, Vec2(1.0, 0.0), 0.0, 1.0, 0.3)});
   Box2dWorld w(s);
   EXPECT_NEAR(w.min_clearance(), 0.5, 1e-6);
   w.teleport(1, Vec2(0.4, 0.0));
@@ -597,8 +597,10 @@ WorldSpec arena(int agents) {
       if ((p - Vec2(3, 3)).norm() < 1.2 || (p - Vec2(7, 7)).norm() < 1.6 ||
           (p - Vec2(2.7, 7.5)).norm() < 1.2)
         continue;
-      if (placed + 1 < agents) s.robots.push_back(robot(placed + 1, p));
-      else s.evader = evader(p);
+      if (placed + 1 < agents)
+        s.robots.push_back(robot(placed + 1, p));
+      else
+        s.evader = evader(p);
       ++placed;
     }
   return s;
@@ -661,8 +663,8 @@ Gaps arena_gaps(const Box2dWorld& w, const WorldSpec& s) {
       g.agents = std::min(g.agents, (w.position(j) - p).norm() - 0.4);
     const double wall = std::min({p.x() - b.xmin, b.xmax - p.x(), p.y() - b.ymin, b.ymax - p.y()});
     const double circle = (p - s.obstacles[0].center).norm() - s.obstacles[0].radius;
-    const double obstacle = std::min({circle, polygon_distance(p, box),
-                                      polygon_distance(p, s.obstacles[2].points)});
+    const double obstacle =
+        std::min({circle, polygon_distance(p, box), polygon_distance(p, s.obstacles[2].points)});
     g.statics = std::min(g.statics, std::min(wall, obstacle) - 0.2);
   }
   return g;
@@ -694,7 +696,8 @@ TEST(Box2dWorldEpisode, NoOverlapBeyondSlopAndNoEscape) {
     // min_clearance agrees with the independent computation (overlaps are within margin).
     ASSERT_NEAR(w.min_clearance(), std::min(g.agents, g.statics), 1e-5) << "tick " << tick;
     for (int i = 0; i < w.agent_count(); ++i)
-      ASSERT_TRUE(s.bounds->contains(w.position(i), 0.2 - 0.01)) << "agent " << i << " tick " << tick;
+      ASSERT_TRUE(s.bounds->contains(w.position(i), 0.2 - 0.01))
+          << "agent " << i << " tick " << tick;
   }
   // Commands stop: every overlap relaxes to within the slop.
   for (int tick = 0; tick < 30; ++tick) w.step(1.0);
@@ -724,7 +727,8 @@ TEST(Box2dWorldEpisode, Deterministic) {
     EXPECT_EQ(a.position(i).y(), b.position(i).y());
     const SectorScan sa = a.scan(i, 0.5), sb = b.scan(i, 0.5);
     for (int t = 0; t < kSectors; ++t)
-      EXPECT_EQ(sa.sectors[static_cast<size_t>(t)].distance, sb.sectors[static_cast<size_t>(t)].distance);
+      EXPECT_EQ(sa.sectors[static_cast<size_t>(t)].distance,
+                sb.sectors[static_cast<size_t>(t)].distance);
   }
   EXPECT_EQ(a.min_clearance(), b.min_clearance());
 }

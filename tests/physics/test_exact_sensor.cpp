@@ -83,7 +83,8 @@ bool inside_convex(P p, const std::vector<P>& v) {  // closed
 // Signed distance to a convex CCW polygon's boundary (negative inside).
 double polygon_sd(P p, const std::vector<P>& v) {
   double d = kInf;
-  for (size_t k = 0; k < v.size(); ++k) d = std::min(d, dist_to_segment(p, v[k], v[(k + 1) % v.size()]));
+  for (size_t k = 0; k < v.size(); ++k)
+    d = std::min(d, dist_to_segment(p, v[k], v[(k + 1) % v.size()]));
   return inside_convex(p, v) ? -d : d;
 }
 
@@ -208,12 +209,14 @@ WorldSpec random_layout(Rng& rng, const LayoutOptions& opt) {
   b.ymax = b.ymin + rng.uniform(5.0, 12.0);
   s.bounds = b;
   const auto in_bounds = [&](double margin) {
-    return Vec2(rng.uniform(b.xmin - margin, b.xmax + margin), rng.uniform(b.ymin - margin, b.ymax + margin));
+    return Vec2(rng.uniform(b.xmin - margin, b.xmax + margin),
+                rng.uniform(b.ymin - margin, b.ymax + margin));
   };
   for (int k = rand_int(rng, 0, 3); k > 0; --k)
     s.obstacles.push_back(circle_obstacle(in_bounds(0.5), rng.uniform(0.15, 1.0)));
   for (int k = rand_int(rng, 0, 3); k > 0; --k)
-    s.obstacles.push_back(box_obstacle(in_bounds(0.5), Vec2(rng.uniform(0.3, 2.0), rng.uniform(0.3, 2.0)),
+    s.obstacles.push_back(box_obstacle(in_bounds(0.5),
+                                       Vec2(rng.uniform(0.3, 2.0), rng.uniform(0.3, 2.0)),
                                        rng.uniform(-kPi, kPi), rng.uniform01() < 0.5));
   for (int k = rand_int(rng, 0, 2); k > 0; --k)
     s.obstacles.push_back(polygon_obstacle(random_polygon(rng, in_bounds(0.5), 0.3, 1.2)));
@@ -245,7 +248,8 @@ WorldSpec random_layout(Rng& rng, const LayoutOptions& opt) {
             : side == 2 ? Vec2(along_x, b.ymax + beyond)
                         : Vec2(b.xmin - beyond, along_y);
       } else {
-        p = Vec2(rng.uniform(b.xmin + 0.5 * r, b.xmax - 0.5 * r), rng.uniform(b.ymin + 0.5 * r, b.ymax - 0.5 * r));
+        p = Vec2(rng.uniform(b.xmin + 0.5 * r, b.xmax - 0.5 * r),
+                 rng.uniform(b.ymin + 0.5 * r, b.ymax - 0.5 * r));
       }
       bool ok = true;
       for (size_t k = 0; k < s.obstacles.size() && ok; ++k) {
@@ -306,9 +310,9 @@ struct Body {
   HitKind what = HitKind::None;
   int id = -1;
   P c;
-  double r = 0.0;     // circle
-  std::vector<P> v;   // polygon, CCW
-  P n;                // half-plane {x : n·x >= off}
+  double r = 0.0;    // circle
+  std::vector<P> v;  // polygon, CCW
+  P n;               // half-plane {x : n·x >= off}
   double off = 0.0;
 };
 
@@ -323,10 +327,14 @@ struct Bodies {
         const auto it = robot_index.find(id);
         return it == robot_index.end() ? -1 : it->second;
       }
-      case HitKind::Evader: return id == 0 ? n_agents - 1 : -1;
-      case HitKind::Obstacle: return id >= 0 && id < n_obstacles ? n_agents + id : -1;
-      case HitKind::Wall: return id >= 0 && id < 4 ? n_agents + n_obstacles + id : -1;
-      case HitKind::None: return -1;
+      case HitKind::Evader:
+        return id == 0 ? n_agents - 1 : -1;
+      case HitKind::Obstacle:
+        return id >= 0 && id < n_obstacles ? n_agents + id : -1;
+      case HitKind::Wall:
+        return id >= 0 && id < 4 ? n_agents + n_obstacles + id : -1;
+      case HitKind::None:
+        return -1;
     }
     return -1;
   }
@@ -441,7 +449,8 @@ Readings body_readings(const Body& b, P o, double heading, double range) {
       const double rel_hi = rel_lo + 2 * alpha + 2e-6;
       if (rel_hi < -kSectorWidth / 2 || rel_lo > kSectorWidth / 2) continue;
       k_lo = std::max(0, static_cast<int>(std::floor((rel_lo + kSectorWidth / 2) / step)) - 1);
-      k_hi = std::min(kRefRays - 1, static_cast<int>(std::ceil((rel_hi + kSectorWidth / 2) / step)) + 1);
+      k_hi = std::min(kRefRays - 1,
+                      static_cast<int>(std::ceil((rel_hi + kSectorWidth / 2) / step)) + 1);
     }
     const double c = std::cos(s0), s = std::sin(s0);
     const auto dir = [&](int k) {
@@ -478,7 +487,7 @@ Readings body_readings(const Body& b, P o, double heading, double range) {
             const double den = ux * ey - uy * ex;  // u × e
             if (den == 0.0) continue;
             const double t_hit = (ax * ey - ay * ex) / den;  // (a × e) / (u × e)
-            const double sp = (ax * uy - ay * ux) / den;      // (a × u) / (u × e)
+            const double sp = (ax * uy - ay * ux) / den;     // (a × u) / (u × e)
             if (t_hit >= 0.0 && sp >= 0.0 && sp <= 1.0 && t_hit < best) best = t_hit;
           }
         }
@@ -532,19 +541,22 @@ RefScan reference_scan(const Bodies& bodies, int self, P o, double heading, doub
     }
     r.by_body[k] = body_readings(bodies.all[k], o, heading, range);
     for (int t = 0; t < kSectors; ++t)
-      r.best[static_cast<size_t>(t)] = std::min(r.best[static_cast<size_t>(t)], r.by_body[k][static_cast<size_t>(t)]);
+      r.best[static_cast<size_t>(t)] =
+          std::min(r.best[static_cast<size_t>(t)], r.by_body[k][static_cast<size_t>(t)]);
   }
   return r;
 }
 
 std::string describe(const SectorReading& s) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "{hit=%d d=%.12g %s %d}", s.hit ? 1 : 0, s.distance, to_string(s.what), s.id);
+  std::snprintf(buf, sizeof buf, "{hit=%d d=%.12g %s %d}", s.hit ? 1 : 0, s.distance,
+                to_string(s.what), s.id);
   return buf;
 }
 
 std::string where(int layout, int agent, int t) {
-  return "layout " + std::to_string(layout) + " agent " + std::to_string(agent) + " sector " + std::to_string(t);
+  return "layout " + std::to_string(layout) + " agent " + std::to_string(agent) + " sector " +
+         std::to_string(t);
 }
 
 // ---- Reference sight ---------------------------------------------------------------------
@@ -572,15 +584,19 @@ class SightReference {
   }
   int size() const { return static_cast<int>(pos_.size()); }
   bool in_range(int i, int j) const {
-    return (pos_[static_cast<size_t>(j)] - pos_[static_cast<size_t>(i)]).norm() <= range_[static_cast<size_t>(i)];
+    return (pos_[static_cast<size_t>(j)] - pos_[static_cast<size_t>(i)]).norm() <=
+           range_[static_cast<size_t>(i)];
   }
   bool sees(int i, int j) const {
-    return i != j && in_range(i, j) && !blocked(of(pos_[static_cast<size_t>(i)]), of(pos_[static_cast<size_t>(j)]));
+    return i != j && in_range(i, j) &&
+           !blocked(of(pos_[static_cast<size_t>(i)]), of(pos_[static_cast<size_t>(j)]));
   }
   bool blocked(P a, P b) const {
     if (bounds_) {
       const Bounds& w = *bounds_;
-      const auto interior = [&](P p) { return p.x > w.xmin && p.x < w.xmax && p.y > w.ymin && p.y < w.ymax; };
+      const auto interior = [&](P p) {
+        return p.x > w.xmin && p.x < w.xmax && p.y > w.ymin && p.y < w.ymax;
+      };
       if (!interior(a) || !interior(b)) return true;
     }
     for (const Shape& sh : shapes_) {
@@ -620,8 +636,8 @@ std::string list(const std::vector<int>& v) {
 
 // Every ordered pair of the world against the reference: sense (both modes) and sees.
 // Returns the number of mismatches (the first few reported).
-int check_sight(const WorldSpec& s, const SightReference& ref, const Box2dWorld& w, const std::string& label,
-                int& reported) {
+int check_sight(const WorldSpec& s, const SightReference& ref, const Box2dWorld& w,
+                const std::string& label, int& reported) {
   const std::vector<AgentSpec> agents = agents_of(s);
   const int n = static_cast<int>(agents.size());
   const int evader = n - 1;
@@ -630,9 +646,11 @@ int check_sight(const WorldSpec& s, const SightReference& ref, const Box2dWorld&
     ++fails;
     if (reported++ < kReport) ADD_FAILURE() << label << ": " << msg;
   };
-  std::vector<std::vector<bool>> want(static_cast<size_t>(n), std::vector<bool>(static_cast<size_t>(n)));
+  std::vector<std::vector<bool>> want(static_cast<size_t>(n),
+                                      std::vector<bool>(static_cast<size_t>(n)));
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) want[static_cast<size_t>(i)][static_cast<size_t>(j)] = ref.sees(i, j);
+    for (int j = 0; j < n; ++j)
+      want[static_cast<size_t>(i)][static_cast<size_t>(j)] = ref.sees(i, j);
   SectorScan scan;
   std::vector<int> visible;
   for (int i = 0; i < n; ++i) {
@@ -642,19 +660,22 @@ int check_sight(const WorldSpec& s, const SightReference& ref, const Box2dWorld&
     const double h = agents[static_cast<size_t>(i)].pose.heading;
     w.sense(i, h, false, scan, visible);
     if (visible != expect)
-      fail("agent " + std::to_string(i) + " at (" + std::to_string(agents[static_cast<size_t>(i)].pose.p.x()) + ", " +
-           std::to_string(agents[static_cast<size_t>(i)].pose.p.y()) + ") sees " + list(visible) + ", reference " +
-           list(expect));
+      fail("agent " + std::to_string(i) + " at (" +
+           std::to_string(agents[static_cast<size_t>(i)].pose.p.x()) + ", " +
+           std::to_string(agents[static_cast<size_t>(i)].pose.p.y()) + ") sees " + list(visible) +
+           ", reference " + list(expect));
     w.sense(i, h, true, scan, visible);
     const bool ev = want[static_cast<size_t>(i)][static_cast<size_t>(evader)];
     const std::vector<int> expect_ev = ev ? std::vector<int>{evader} : std::vector<int>{};
     if (visible != expect_ev)
-      fail("agent " + std::to_string(i) + " only_evader sees " + list(visible) + ", reference " + list(expect_ev));
+      fail("agent " + std::to_string(i) + " only_evader sees " + list(visible) + ", reference " +
+           list(expect_ev));
     for (int j = 0; j < n; ++j) {
       if (j == i) continue;
       if (w.sees(i, j) != want[static_cast<size_t>(i)][static_cast<size_t>(j)])
-        fail("sees(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + (w.sees(i, j) ? "true" : "false") +
-             ", reference " + (want[static_cast<size_t>(i)][static_cast<size_t>(j)] ? "true" : "false"));
+        fail("sees(" + std::to_string(i) + ", " + std::to_string(j) +
+             ") = " + (w.sees(i, j) ? "true" : "false") + ", reference " +
+             (want[static_cast<size_t>(i)][static_cast<size_t>(j)] ? "true" : "false"));
     }
   }
   return fails;
@@ -685,7 +706,8 @@ TEST(ExactSensorLayouts, MatchBruteForceReferenceAndBoundRays) {
     };
     std::vector<Sampled> sampled;
     sampled.push_back({"rays5 ", Box2dWorld(with_model(spec, SensorModel::Rays, 5)), {}, {}});
-    if (layout % 2 == 0) sampled.push_back({"rays64 ", Box2dWorld(with_model(spec, SensorModel::Rays, 64)), {}, {}});
+    if (layout % 2 == 0)
+      sampled.push_back({"rays64 ", Box2dWorld(with_model(spec, SensorModel::Rays, 64)), {}, {}});
     for (int f : frozen) {
       exact.freeze(f);
       for (Sampled& m : sampled) m.world.freeze(f);
@@ -704,8 +726,8 @@ TEST(ExactSensorLayouts, MatchBruteForceReferenceAndBoundRays) {
         m.world.sense(i, h, false, m.scan, m.visible);
         // Sight does not depend on the sensor model.
         if (m.visible != ve)
-          fail("layout " + std::to_string(layout) + " agent " + std::to_string(i) + ": visible exact " + list(ve) +
-               ", " + m.name + list(m.visible));
+          fail("layout " + std::to_string(layout) + " agent " + std::to_string(i) +
+               ": visible exact " + list(ve) + ", " + m.name + list(m.visible));
       }
       EXPECT_EQ(se.range, range);
       const RefScan ref = reference_scan(bodies, i, of(a.pose.p), h, range);
@@ -720,8 +742,8 @@ TEST(ExactSensorLayouts, MatchBruteForceReferenceAndBoundRays) {
           // Only a surface within the tolerance of the range may flip.
           const double edge = e.hit ? e.distance : want;
           if (!(std::abs(edge - range) <= kRefTol))
-            fail(at() + ": exact " + describe(e) + ", reference " + std::to_string(want) + " (range " +
-                 std::to_string(range) + ")");
+            fail(at() + ": exact " + describe(e) + ", reference " + std::to_string(want) +
+                 " (range " + std::to_string(range) + ")");
         } else if (e.hit) {
           ++hits;
           const double err = std::abs(e.distance - want);
@@ -735,9 +757,11 @@ TEST(ExactSensorLayouts, MatchBruteForceReferenceAndBoundRays) {
           const int body = bodies.named(e.what, e.id);
           if (body < 0 || body == i)
             fail(at() + ": exact names no other body: " + describe(e));
-          else if (!(std::abs(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)] - e.distance) <= kRefTol))
+          else if (!(std::abs(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)] -
+                              e.distance) <= kRefTol))
             fail(at() + ": exact " + describe(e) + " but that body reads " +
-                 std::to_string(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)]) + " here");
+                 std::to_string(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)]) +
+                 " here");
         } else if (e.distance != range || e.what != HitKind::None || e.id != -1) {
           fail(at() + ": no hit but " + describe(e));
         }
@@ -753,11 +777,13 @@ TEST(ExactSensorLayouts, MatchBruteForceReferenceAndBoundRays) {
             // The body the ray hit reaches into the sector at most that far away.
             const int body = bodies.named(r.what, r.id);
             if (body < 0 || body == i ||
-                !(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)] <= r.distance + kRayTol))
+                !(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)] <=
+                  r.distance + kRayTol))
               fail(at() + ": " + name + describe(r) + " names a body not that close in the sector");
           }
         }
-        if (sampled[0].scan.sectors[static_cast<size_t>(t)].distance > e.distance + 1e-3) ++rays5_gap;
+        if (sampled[0].scan.sectors[static_cast<size_t>(t)].distance > e.distance + 1e-3)
+          ++rays5_gap;
       }
     }
   }
@@ -765,9 +791,10 @@ TEST(ExactSensorLayouts, MatchBruteForceReferenceAndBoundRays) {
   // The layouts are not trivial: most sectors see something, and K = 5 often reads long.
   EXPECT_GT(hits, sectors / 3);
   EXPECT_GT(rays5_gap, sectors / 50);
-  std::printf("[ layouts ] %d layouts, %ld sectors, %ld hits; max |exact - reference| %.3g; "
-              "rays-5 longer by > 1e-3 in %ld sectors\n",
-              kLayouts, sectors, hits, max_ref_err, rays5_gap);
+  std::printf(
+      "[ layouts ] %d layouts, %ld sectors, %ld hits; max |exact - reference| %.3g; "
+      "rays-5 longer by > 1e-3 in %ld sectors\n",
+      kLayouts, sectors, hits, max_ref_err, rays5_gap);
 }
 
 // ---- 2. Sight -------------------------------------------------------------------------------
@@ -787,19 +814,22 @@ TEST(ExactSensorSight, RandomLayoutsMatchAllPairsDefinition) {
       for (int j = 0; j < ref.size(); ++j) {
         if (i == j) continue;
         ++pairs;
-        if (ref.sees(i, j)) ++seen;
-        else if (ref.in_range(i, j)) ++blocked_in_range;
+        if (ref.sees(i, j))
+          ++seen;
+        else if (ref.in_range(i, j))
+          ++blocked_in_range;
       }
   }
   EXPECT_EQ(fails, 0);
   EXPECT_GT(seen, pairs / 20);
   EXPECT_GT(blocked_in_range, seen / 20);
-  std::printf("[ sight ] %d layouts, %ld ordered pairs, %ld visible, %ld in range but blocked\n", kLayouts,
-              pairs, seen, blocked_in_range);
+  std::printf("[ sight ] %d layouts, %ld ordered pairs, %ld visible, %ld in range but blocked\n",
+              kLayouts, pairs, seen, blocked_in_range);
 }
 
 // A robot at a and the evader at b, nothing else but `obstacles`, no walls.
-WorldSpec pair_world(Vec2 a, Vec2 b, double range_a, double range_b, std::vector<Obstacle> obstacles) {
+WorldSpec pair_world(Vec2 a, Vec2 b, double range_a, double range_b,
+                     std::vector<Obstacle> obstacles) {
   WorldSpec s;
   s.robots = {agent_spec(7, Role::Robot, a, 0.3, 0.2, range_a)};
   s.evader = agent_spec(0, Role::Evader, b, -1.0, 0.2, range_b);
@@ -844,39 +874,42 @@ TEST(ExactSensorSight, GrazingCirclesAndCornersOnBothSides) {
                                 (clear ? " outside" : " cutting");
         // A circle whose distance to the segment is r ± delta.
         const double r = rng.uniform(0.1, 1.0);
-        expect_pair(pair_world(a, b, 4.0, 4.0, {circle_obstacle(p + (r + side * delta) * n, r)}), clear, clear,
-                    "circle" + tag);
+        expect_pair(pair_world(a, b, 4.0, 4.0, {circle_obstacle(p + (r + side * delta) * n, r)}),
+                    clear, clear, "circle" + tag);
         // A box whose nearest corner is delta from the segment (or delta past it).
         const Vec2 size(rng.uniform(0.2, 1.5), rng.uniform(0.2, 1.5));
         const double angle = rng.uniform(-kPi, kPi);
         const std::vector<Vec2> c0 = box_corners(Vec2::Zero(), size, angle);
-        const Vec2 corner = *std::min_element(c0.begin(), c0.end(), [&](const Vec2& x, const Vec2& y) {
-          return x.dot(n) < y.dot(n);
-        });
+        const Vec2 corner =
+            *std::min_element(c0.begin(), c0.end(),
+                              [&](const Vec2& x, const Vec2& y) { return x.dot(n) < y.dot(n); });
         const Vec2 centre = p + side * delta * n - corner;
-        expect_pair(pair_world(a, b, 4.0, 4.0, {box_obstacle(centre, size, angle, it % 2 == 0)}), clear, clear,
-                    "box" + tag);
+        expect_pair(pair_world(a, b, 4.0, 4.0, {box_obstacle(centre, size, angle, it % 2 == 0)}),
+                    clear, clear, "box" + tag);
         // A polygon's vertex the same way.
         std::vector<Vec2> poly = random_polygon(rng, Vec2::Zero(), 0.2, 1.0);
-        const Vec2 vertex = *std::min_element(poly.begin(), poly.end(), [&](const Vec2& x, const Vec2& y) {
-          return x.dot(n) < y.dot(n);
-        });
+        const Vec2 vertex =
+            *std::min_element(poly.begin(), poly.end(),
+                              [&](const Vec2& x, const Vec2& y) { return x.dot(n) < y.dot(n); });
         const Vec2 shift = p + side * delta * n - vertex;
         for (Vec2& q : poly) q += shift;
-        expect_pair(pair_world(a, b, 4.0, 4.0, {polygon_obstacle(poly)}), clear, clear, "polygon" + tag);
+        expect_pair(pair_world(a, b, 4.0, 4.0, {polygon_obstacle(poly)}), clear, clear,
+                    "polygon" + tag);
       }
     }
   }
   // Exact tangency counts as meeting the (closed) segment.
-  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0, {circle_obstacle(Vec2(2, 0.5), 0.5)}), false, false,
-              "tangent circle");
-  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0, {box_obstacle(Vec2(2, 0.5), Vec2(1, 1), 0.0, true)}),
+  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0, {circle_obstacle(Vec2(2, 0.5), 0.5)}),
+              false, false, "tangent circle");
+  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0,
+                         {box_obstacle(Vec2(2, 0.5), Vec2(1, 1), 0.0, true)}),
               false, false, "box edge on the segment");
-  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0, {box_obstacle(Vec2(2, 0.5 + 1e-12), Vec2(1, 1), 0.0, true)}),
+  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0,
+                         {box_obstacle(Vec2(2, 0.5 + 1e-12), Vec2(1, 1), 0.0, true)}),
               true, true, "box edge just off the segment");
   // A segment ending on an obstacle's surface is blocked.
-  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0, {circle_obstacle(Vec2(4, 0.5), 0.5)}), false, false,
-              "circle touching an endpoint");
+  expect_pair(pair_world(Vec2(0, 0), Vec2(4, 0), 5.0, 5.0, {circle_obstacle(Vec2(4, 0.5), 0.5)}),
+              false, false, "circle touching an endpoint");
 }
 
 TEST(ExactSensorSight, AgentsExactlyAtRange) {
@@ -894,7 +927,8 @@ TEST(ExactSensorSight, AgentsExactlyAtRange) {
     const double d = (b - a).norm();
     const std::string tag = " it " + std::to_string(it);
     expect_pair(pair_world(a, b, d, std::nextafter(d, 0.0), {}), true, false, "at range" + tag);
-    expect_pair(pair_world(a, b, std::nextafter(d, 0.0), std::nextafter(d, kInf), {}), false, true, "ulp" + tag);
+    expect_pair(pair_world(a, b, std::nextafter(d, 0.0), std::nextafter(d, kInf), {}), false, true,
+                "ulp" + tag);
   }
 }
 
@@ -906,7 +940,8 @@ TEST(ExactSensorDouble, FarFromOriginMotionIsIntegratedInDouble) {
   std::vector<double> dir;
   Rng rng(20240611, 5);
   for (int k = 0; k < 9; ++k) {
-    const Vec2 p(1e5 + 100.0 * (k % 3 - 1) + rng.uniform(-1, 1), 1e5 + 100.0 * (k / 3 - 1) + rng.uniform(-1, 1));
+    const Vec2 p(1e5 + 100.0 * (k % 3 - 1) + rng.uniform(-1, 1),
+                 1e5 + 100.0 * (k / 3 - 1) + rng.uniform(-1, 1));
     s.robots.push_back(agent_spec(k + 1, Role::Robot, p, 0.0, 0.2, 3.0));
     pos.push_back(p);
     dir.push_back(rng.uniform(-kPi, kPi));
@@ -918,7 +953,8 @@ TEST(ExactSensorDouble, FarFromOriginMotionIsIntegratedInDouble) {
   Box2dWorld w(s);
   for (int step = 0; step < 300; ++step) {
     for (int k = 0; k < w.agent_count(); ++k) {
-      const double a = dir[static_cast<size_t>(k)] + 0.01 * step * (k % 2 == 0 ? 1 : -1);  // some turn
+      const double a =
+          dir[static_cast<size_t>(k)] + 0.01 * step * (k % 2 == 0 ? 1 : -1);  // some turn
       const Vec2 v = 0.1 * unit(a);
       w.set_velocity(k, v);
       pos[static_cast<size_t>(k)] += v * 1.0;
@@ -926,8 +962,10 @@ TEST(ExactSensorDouble, FarFromOriginMotionIsIntegratedInDouble) {
     w.step(1.0);
     ASSERT_EQ(w.contacts_begun_last_step(), 0);
     for (int k = 0; k < w.agent_count(); ++k) {
-      ASSERT_NEAR(w.position(k).x(), pos[static_cast<size_t>(k)].x(), 1e-9) << "agent " << k << " step " << step;
-      ASSERT_NEAR(w.position(k).y(), pos[static_cast<size_t>(k)].y(), 1e-9) << "agent " << k << " step " << step;
+      ASSERT_NEAR(w.position(k).x(), pos[static_cast<size_t>(k)].x(), 1e-9)
+          << "agent " << k << " step " << step;
+      ASSERT_NEAR(w.position(k).y(), pos[static_cast<size_t>(k)].y(), 1e-9)
+          << "agent " << k << " step " << step;
     }
   }
 }
@@ -937,7 +975,8 @@ TEST(ExactSensorDouble, AgentsHalfAUnitApartFarFromOrigin) {
     const Vec2 a(1e5 + 0.123456789, 1e5 - 0.987654321);
     const Vec2 b = a + 0.5 * unit(heading);  // straight ahead: sector 4's centre
     WorldSpec s;
-    s.robots = {agent_spec(4, Role::Robot, a, heading, 0.2, 3.0), agent_spec(9, Role::Robot, b, heading, 0.15, 3.0)};
+    s.robots = {agent_spec(4, Role::Robot, a, heading, 0.2, 3.0),
+                agent_spec(9, Role::Robot, b, heading, 0.15, 3.0)};
     s.evader = agent_spec(0, Role::Evader, Vec2(1e5 + 50.0, 1e5 + 50.0), 0.0, 0.2, 3.0);
     Box2dWorld w(s);
     Vec2 pa = a, pb = b;
@@ -954,7 +993,8 @@ TEST(ExactSensorDouble, AgentsHalfAUnitApartFarFromOrigin) {
       }
       const double d = (pb - pa).norm();
       ASSERT_NEAR(d, 0.5, 1e-8);
-      const std::string tag = "heading " + std::to_string(heading) + " step " + std::to_string(step);
+      const std::string tag =
+          "heading " + std::to_string(heading) + " step " + std::to_string(step);
       const SectorScan sa = w.scan(0, heading);
       EXPECT_TRUE(sa.sectors[4].hit) << tag;
       EXPECT_EQ(sa.sectors[4].what, HitKind::Robot) << tag;
@@ -973,7 +1013,9 @@ TEST(ExactSensorDouble, AgentsHalfAUnitApartFarFromOrigin) {
 
 // A layout moved by `d`, every shape recomputed from its moved description.
 WorldSpec shifted(WorldSpec s, const Vec2& d) {
-  if (s.bounds) s.bounds = Bounds{s.bounds->xmin + d.x(), s.bounds->ymin + d.y(), s.bounds->xmax + d.x(), s.bounds->ymax + d.y()};
+  if (s.bounds)
+    s.bounds = Bounds{s.bounds->xmin + d.x(), s.bounds->ymin + d.y(), s.bounds->xmax + d.x(),
+                      s.bounds->ymax + d.y()};
   for (Obstacle& o : s.obstacles) {
     o.center += d;
     if (o.kind == Obstacle::Kind::Box) {
@@ -993,10 +1035,11 @@ TEST(ExactSensorDouble, FarFromOriginLayoutsMatchReferenceTo1e9) {
   int fails = 0, reported = 0;
   double max_err = 0.0;
   for (int layout = 0; layout < 40; ++layout) {
-    const WorldSpec spec =
-        shifted(random_layout(rng, {}), Vec2(1e5 + rng.uniform(-50, 50), 1e5 + rng.uniform(-50, 50)));
+    const WorldSpec spec = shifted(random_layout(rng, {}),
+                                   Vec2(1e5 + rng.uniform(-50, 50), 1e5 + rng.uniform(-50, 50)));
     Box2dWorld w(spec);
-    fails += check_sight(spec, SightReference(spec), w, "far layout " + std::to_string(layout), reported);
+    fails += check_sight(spec, SightReference(spec), w, "far layout " + std::to_string(layout),
+                         reported);
     const Bodies bodies = bodies_of(spec);
     const std::vector<AgentSpec> agents = agents_of(spec);
     SectorScan scan;
@@ -1013,15 +1056,17 @@ TEST(ExactSensorDouble, FarFromOriginLayoutsMatchReferenceTo1e9) {
         const double err = e.hit && ok_hit ? std::abs(e.distance - want) : 0.0;
         max_err = std::max(max_err, err);
         const int body = e.hit ? bodies.named(e.what, e.id) : -1;
-        const bool ok_body = !e.hit || (body >= 0 && body != i &&
-                                        std::abs(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)] -
-                                                 e.distance) <= 1e-9);
+        const bool ok_body =
+            !e.hit || (body >= 0 && body != i &&
+                       std::abs(ref.by_body[static_cast<size_t>(body)][static_cast<size_t>(t)] -
+                                e.distance) <= 1e-9);
         if (!ok_hit || !(err <= 1e-9) || !ok_body) {
           ++fails;
           if (reported++ < kReport) {
             char buf[64];
             std::snprintf(buf, sizeof buf, "%.15g", want);
-            ADD_FAILURE() << where(layout, i, t) << ": exact " << describe(e) << ", reference " << buf;
+            ADD_FAILURE() << where(layout, i, t) << ": exact " << describe(e) << ", reference "
+                          << buf;
           }
         }
       }

@@ -176,10 +176,10 @@ TEST(SectorGeometryLayouts, PostBetweenTheOldRaysReadsInItsSectorOnly) {
       const Shape post = circ(d * dir(a), r);
       Readings e = none();
       e[t] = d - r;
-      expect_layout("post sector " + std::to_string(t) + " k " + std::to_string(k), {post}, 3.0,
-                    e);
+      expect_layout("post sector " + std::to_string(t) + " k " + std::to_string(k), {post}, 3.0, e);
       for (int j = 0; j < 5; ++j)
-        EXPECT_TRUE(std::isinf(ray_to_circle(post.c, r, dir(sector_lo(t) + (j + 0.5) * 8.0 * kDeg))))
+        EXPECT_TRUE(
+            std::isinf(ray_to_circle(post.c, r, dir(sector_lo(t) + (j + 0.5) * 8.0 * kDeg))))
             << "old ray " << j << " of sector " << t << " should miss the post";
     }
   }
@@ -199,9 +199,9 @@ TEST(SectorGeometryLayouts, RobotStraddlingABorderReadsInBothSectors) {
       Readings e = none();
       e[delta > 0 ? above : below] = d - r;  // the centre's direction is inside: nearest point
       e[delta > 0 ? below : above] = on_border;
-      expect_layout("robot at border " + std::to_string(b) + " delta " +
-                        std::to_string(delta / kDeg),
-                    {robot}, 3.0, e);
+      expect_layout(
+          "robot at border " + std::to_string(b) + " delta " + std::to_string(delta / kDeg),
+          {robot}, 3.0, e);
     }
     // Centred on the border: both sectors see the nearest point.
     Readings e = none();
@@ -213,8 +213,8 @@ TEST(SectorGeometryLayouts, RobotStraddlingABorderReadsInBothSectors) {
   for (int t = 0; t < kSectors; ++t) {
     const double dc = 0.35;
     const double mid = sector_lo(t) + 20.0 * kDeg;
-    const double side = dc * std::cos(20.0 * kDeg) -
-                        std::sqrt(r * r - std::pow(dc * std::sin(20.0 * kDeg), 2));
+    const double side =
+        dc * std::cos(20.0 * kDeg) - std::sqrt(r * r - std::pow(dc * std::sin(20.0 * kDeg), 2));
     Readings e = none();
     e[t] = dc - r;
     e[(t + 1) % kSectors] = e[(t + kSectors - 1) % kSectors] = side;
@@ -306,7 +306,7 @@ TEST(SectorGeometryLayouts, WallReadsThePerpendicularAndItsBorderRays) {
   {
     // A corridor: a second wall 0.4 below. Every sector reads the nearer of the two walls.
     const Shape lower = poly({{-20.0, -2.4}, {20.0, -2.4}, {20.0, -0.4}, {-20.0, -0.4}});
-    const Readings e = {0.4 / c(50.0), 0.4 / c(10.0), 0.4,          0.4 / c(30.0), 0.4 / c(70.0),
+    const Readings e = {0.4 / c(50.0), 0.4 / c(10.0), 0.4,           0.4 / c(30.0), 0.4 / c(70.0),
                         0.5 / c(30.0), 0.5,           0.5 / c(10.0), 0.5 / c(50.0)};
     expect_layout("corridor", {wall, lower}, 3.0, e);
     // The same numbers from the closed form, for every sector.
@@ -346,8 +346,8 @@ TEST(SectorGeometryLayouts, RangeCutsOffWhatLiesBeyond) {
   expect_layout("post beyond range", {circ(Vec2(3.2, 0.0), 0.15)}, 3.0, none());
   // Exactly at the range still reads (the reading is "<= range"); only in the pose where
   // the distance is exactly 3 in double (3.25 − 0.25; a face x = 3 with its foot (3, 0)).
-  for (const Shape& s : {circ(Vec2(3.25, 0.0), 0.25),
-                         poly({{3.0, -0.5}, {4.0, -0.5}, {4.0, 0.5}, {3.0, 0.5}})}) {
+  for (const Shape& s :
+       {circ(Vec2(3.25, 0.0), 0.25), poly({{3.0, -0.5}, {4.0, -0.5}, {4.0, 0.5}, {3.0, 0.5}})}) {
     const Readings got = scan({s}, poses()[0], 3.0);
     for (int t = 0; t < kSectors; ++t) {
       if (t == 4) {
@@ -410,9 +410,9 @@ TEST(SectorGeometryLayouts, ApexCloseToTheEndOfALongBox) {
   const double normal = kPi / 2 + phi;
   Readings e = none();
   for (const int t : {4, 5, 6, 7, 8, 0}) e[t] = halfplane_min(normal, 0.1, sector_lo(t));
-  EXPECT_DOUBLE_EQ(e[7], 0.1);                                  // [100°, 140°] holds the normal
+  EXPECT_DOUBLE_EQ(e[7], 0.1);  // [100°, 140°] holds the normal
   EXPECT_NEAR(e[8], 0.1 / std::cos(140.0 * kDeg - normal), 1e-15);  // ≈ 0.1244
-  EXPECT_NEAR(e[0], 0.1 / std::cos(kPi - normal), 1e-15);          // ≈ 0.4281
+  EXPECT_NEAR(e[0], 0.1 / std::cos(kPi - normal), 1e-15);           // ≈ 0.4281
   for (const int t : {4, 5, 8, 0}) {
     // Where the sector's border nearer to the normal meets the face: x (before turning)
     // within the face's [−1, 29].
@@ -476,14 +476,15 @@ Shape random_shape(Rand& rnd) {
   if (kind < 0.32) return circ(c, rnd.uni(0.02, 0.7));
   if (kind < 0.56) return box(c, rnd.uni(0.03, 1.0), rnd.uni(0.03, 1.0), rnd.uni(-kPi, kPi));
   if (kind < 0.66)
-    return box(rnd.uni(0.0, 3.5) * dir(rnd.uni(-kPi, kPi)), rnd.uni(2.0, 15.0),
-               rnd.uni(0.02, 1.0), rnd.uni(-kPi, kPi));
+    return box(rnd.uni(0.0, 3.5) * dir(rnd.uni(-kPi, kPi)), rnd.uni(2.0, 15.0), rnd.uni(0.02, 1.0),
+               rnd.uni(-kPi, kPi));
   if (kind < 0.94) {
     for (;;) {
       const double rad = rnd.uni(0.05, 1.2);
       const int m = rnd.integer(3, 12);
       std::vector<Vec2> p;
-      for (int i = 0; i < m; ++i) p.push_back(c + rad * std::sqrt(rnd.u01()) * dir(rnd.uni(-kPi, kPi)));
+      for (int i = 0; i < m; ++i)
+        p.push_back(c + rad * std::sqrt(rnd.u01()) * dir(rnd.uni(-kPi, kPi)));
       std::vector<Vec2> h = hull(p);
       if (h.size() >= 3 && is_ccw_convex(h)) return poly(std::move(h));
     }
@@ -499,8 +500,8 @@ Shape random_shape(Rand& rnd) {
 // the unoptimised sanitizer build, and these loops run millions of times.
 struct Flat {
   bool is_circle = true;
-  double cx = 0.0, cy = 0.0, r = 0.0;  // circle
-  std::vector<double> x, y;            // polygon, CCW
+  double cx = 0.0, cy = 0.0, r = 0.0;   // circle
+  std::vector<double> x, y;             // polygon, CCW
   double bx = 0.0, by = 0.0, br = 0.0;  // a disc holding the shape
 };
 Flat flat(const Shape& s) {
@@ -622,8 +623,8 @@ double candidates_min(const Shape& s, const Vec2& u0, const Vec2& u1) {
   } else if (std::isinf(got) || std::abs(got - ref) <= tol) {
     return ::testing::AssertionSuccess();  // at the range itself either answer is right
   }
-  return ::testing::AssertionFailure() << "got " << got << ", reference " << ref << " (range "
-                                       << range << ", tol " << tol << ")";
+  return ::testing::AssertionFailure()
+         << "got " << got << ", reference " << ref << " (range " << range << ", tol " << tol << ")";
 }
 
 struct Layout {
@@ -684,7 +685,7 @@ Vec2 sampling_ray(double heading, int t, int j, int k_rays) {
 
 constexpr double kRange = 3.0;
 constexpr int kLayouts = 360;
-constexpr int kDenseEvery = 6;   // every 6th layout also gets the dense sampling
+constexpr int kDenseEvery = 6;     // every 6th layout also gets the dense sampling
 constexpr int kDenseRays = 20000;  // intervals per sector: 20,001 rays, both borders included
 
 TEST(SectorGeometryRandom, ExactReadingAgainstSampledRaysAndClosedForm) {
@@ -731,8 +732,8 @@ TEST(SectorGeometryRandom, ExactReadingAgainstSampledRaysAndClosedForm) {
       // Closed form, shape by shape.
       for (size_t i = 0; i < l.rel.size(); ++i) {
         const double ref = candidates_min(l.rel[i], u0, u1);
-        check(reading_matches(per[i][t], ref, kRange, 1e-9),
-              "closed form", li, t, static_cast<int>(i));
+        check(reading_matches(per[i][t], ref, kRange, 1e-9), "closed form", li, t,
+              static_cast<int>(i));
         if (ref <= kRange && !std::isinf(per[i][t]))
           worst_closed_form = std::max(worst_closed_form, std::abs(per[i][t] - ref));
       }
@@ -807,12 +808,13 @@ TEST(SectorGeometryRandom, ExactReadingAgainstSampledRaysAndClosedForm) {
     }
   }
   EXPECT_EQ(failures, 0) << "failed checks in all (the first 12 are reported above)";
-  EXPECT_GT(hits, kLayouts * 3);   // the layouts do reach the sensor
-  EXPECT_GT(inside, 10);           // and some put the apex inside a shape
-  std::printf("[ stats    ] %d layouts, %ld dense shape-sector pairs, %ld hits, %ld apex-inside;"
-              " worst gap dense-exact %.3g (rays alone %.3g), worst closed-form diff %.3g\n",
-              kLayouts, dense_pairs, hits, inside, worst_dense_gap, worst_gap_without_vertices,
-              worst_closed_form);
+  EXPECT_GT(hits, kLayouts * 3);  // the layouts do reach the sensor
+  EXPECT_GT(inside, 10);          // and some put the apex inside a shape
+  std::printf(
+      "[ stats    ] %d layouts, %ld dense shape-sector pairs, %ld hits, %ld apex-inside;"
+      " worst gap dense-exact %.3g (rays alone %.3g), worst closed-form diff %.3g\n",
+      kLayouts, dense_pairs, hits, inside, worst_dense_gap, worst_gap_without_vertices,
+      worst_closed_form);
   std::printf("[ stats    ] worst gap dense rays - exact over discs %.3g\n", worst_circle_rays);
 }
 
@@ -824,8 +826,9 @@ TEST(SectorGeometryRandom, WedgeFunctionsMatchClosedFormForAnyWidth) {
     const double a0 = rnd.uni(-kPi, kPi), width = rnd.uni(1e-3, kPi - 1e-3);
     const Wedge w{dir(a0), dir(a0 + width)};
     const double ref = candidates_min(s, w.u0, w.u1);
-    const double got = s.is_circle ? circle_in_wedge(s.c, s.r, w)
-                                   : polygon_in_wedge(s.pts.data(), static_cast<int>(s.pts.size()), w);
+    const double got = s.is_circle
+                           ? circle_in_wedge(s.c, s.r, w)
+                           : polygon_in_wedge(s.pts.data(), static_cast<int>(s.pts.size()), w);
     if (std::isinf(ref)) {
       EXPECT_TRUE(std::isinf(got)) << "case " << i << " got " << got;
     } else {
@@ -842,8 +845,9 @@ TEST(SectorGeometryRandom, RayCastsMatchAnalyticIntersections) {
     const Shape s = random_shape(rnd);
     const Vec2 u = dir(rnd.uni(-kPi, kPi));
     const double ref = my_ray(s, u);
-    const double got = s.is_circle ? ray_to_circle(s.c, s.r, u)
-                                   : ray_to_polygon(s.pts.data(), static_cast<int>(s.pts.size()), u);
+    const double got = s.is_circle
+                           ? ray_to_circle(s.c, s.r, u)
+                           : ray_to_polygon(s.pts.data(), static_cast<int>(s.pts.size()), u);
     if (std::isinf(ref)) {
       EXPECT_TRUE(std::isinf(got)) << "case " << i << " got " << got;
     } else {
@@ -942,9 +946,9 @@ TEST(SectorGeometryHelpers, HalfPlaneMatchesClosedFormAndABigBox) {
     }
     // A box 200 long, 4 deep standing for the half-plane (its other faces are out of range).
     const Vec2 foot = apex + h * n, along(-n.y(), n.x());
-    const SensedShape wall = SensedShape::polygon(
-        {foot - 100.0 * along, foot - 100.0 * along + 4.0 * n, foot + 100.0 * along + 4.0 * n,
-         foot + 100.0 * along});
+    const SensedShape wall =
+        SensedShape::polygon({foot - 100.0 * along, foot - 100.0 * along + 4.0 * n,
+                              foot + 100.0 * along + 4.0 * n, foot + 100.0 * along});
     ShapeReadings box_out;
     sector_distances(apex, b, range, wall, box_out);
     const Readings box_got = spread(box_out, range);
@@ -967,8 +971,7 @@ bool my_inside(const Flat& f, double px, double py) {
   const size_t n = f.x.size();
   for (size_t k = 0; k < n; ++k) {
     const size_t k1 = k + 1 == n ? 0 : k + 1;
-    if ((f.x[k1] - f.x[k]) * (py - f.y[k]) - (f.y[k1] - f.y[k]) * (px - f.x[k]) < 0.0)
-      return false;
+    if ((f.x[k1] - f.x[k]) * (py - f.y[k]) - (f.y[k1] - f.y[k]) * (px - f.x[k]) < 0.0) return false;
   }
   return true;
 }
@@ -1010,8 +1013,8 @@ TEST(SectorGeometryHelpers, SignedDistanceMatchesAnalyticAndDenseBoundary) {
         h = kTwoPi * s.r / m;
         for (int j = 0; j < m; ++j) {
           const double a = kTwoPi * j / m;
-          dense = std::min(dense, std::hypot(f.cx + f.r * std::cos(a) - px,
-                                             f.cy + f.r * std::sin(a) - py));
+          dense = std::min(
+              dense, std::hypot(f.cx + f.r * std::cos(a) - px, f.cy + f.r * std::sin(a) - py));
         }
       } else {
         const size_t n = f.x.size();
@@ -1039,9 +1042,8 @@ TEST(SectorGeometryHelpers, SignedDistanceMatchesAnalyticAndDenseBoundary) {
     const Vec2 p = c + rnd.uni(0.0, 4.0) * dir(rnd.uni(-kPi, kPi));
     const Vec2 q = rot(p - c, -a);
     const double qx = std::abs(q.x()) - hx, qy = std::abs(q.y()) - hy;
-    const double ref = (qx > 0.0 || qy > 0.0)
-                           ? std::hypot(std::max(qx, 0.0), std::max(qy, 0.0))
-                           : std::max(qx, qy);
+    const double ref = (qx > 0.0 || qy > 0.0) ? std::hypot(std::max(qx, 0.0), std::max(qy, 0.0))
+                                              : std::max(qx, qy);
     EXPECT_NEAR(signed_distance(p, sensed(box(c, hx, hy, a))), ref, 1e-12) << "box " << i;
   }
 }
@@ -1083,11 +1085,11 @@ TEST(SectorGeometryHelpers, SegmentMeetsMatchesDensePoints) {
   EXPECT_LT(undecided, 60);  // the segment passes within h/2 of the shape without a sample inside
   // Hand cases.
   const SensedShape sq = SensedShape::polygon({{1.0, -1.0}, {3.0, -1.0}, {3.0, 1.0}, {1.0, 1.0}});
-  EXPECT_TRUE(segment_meets(Vec2(0.0, 0.0), Vec2(1.5, 0.0), sq));    // enters
-  EXPECT_TRUE(segment_meets(Vec2(2.0, 0.0), Vec2(2.5, 0.5), sq));    // wholly inside
-  EXPECT_TRUE(segment_meets(Vec2(0.0, 3.0), Vec2(4.0, -3.0), sq));   // crosses through
-  EXPECT_FALSE(segment_meets(Vec2(0.0, 0.0), Vec2(0.9, 0.0), sq));   // stops short
-  EXPECT_FALSE(segment_meets(Vec2(0.0, 1.2), Vec2(4.0, 1.2), sq));   // passes above
+  EXPECT_TRUE(segment_meets(Vec2(0.0, 0.0), Vec2(1.5, 0.0), sq));   // enters
+  EXPECT_TRUE(segment_meets(Vec2(2.0, 0.0), Vec2(2.5, 0.5), sq));   // wholly inside
+  EXPECT_TRUE(segment_meets(Vec2(0.0, 3.0), Vec2(4.0, -3.0), sq));  // crosses through
+  EXPECT_FALSE(segment_meets(Vec2(0.0, 0.0), Vec2(0.9, 0.0), sq));  // stops short
+  EXPECT_FALSE(segment_meets(Vec2(0.0, 1.2), Vec2(4.0, 1.2), sq));  // passes above
   EXPECT_FALSE(segment_meets(Vec2(0.0, 2.5), Vec2(3.6, 1.1), sq));  // passes the corner (3, 1)
   const SensedShape disc = SensedShape::circle(Vec2(0.0, 0.0), 1.0);
   EXPECT_TRUE(segment_meets(Vec2(-2.0, 0.9), Vec2(2.0, 0.9), disc));

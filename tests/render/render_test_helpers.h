@@ -38,9 +38,11 @@ inline size_t count_differing(const hunt::render::Image& a, const hunt::render::
 }
 
 // True when every channel of the pixel is within tol/255 of the colour.
-inline bool pixel_is(const hunt::render::Image& img, int x, int y, float r, float g, float b, int tol = 3) {
+inline bool pixel_is(const hunt::render::Image& img, int x, int y, float r, float g, float b,
+                     int tol = 3) {
   const uint8_t* p = img.at(x, y);
-  const int e[3] = {int(std::lround(r * 255)), int(std::lround(g * 255)), int(std::lround(b * 255))};
+  const int e[3] = {int(std::lround(r * 255)), int(std::lround(g * 255)),
+                    int(std::lround(b * 255))};
   for (int c = 0; c < 3; ++c)
     if (std::abs(int(p[c]) - e[c]) > tol) return false;
   return true;

@@ -23,13 +23,16 @@ DrawList golden_list() {
   DrawList d(320, 240, colors::white);
   d.fill_circle({40, 40}, 26, Color::rgb(0x1f77b4));
   d.circle({105, 40}, 26, Color::rgb(0xff7f0e, 0.6f), Stroke(colors::black, 2.5));
-  d.polygon({{150, 16}, {205, 22}, {196, 66}, {154, 60}}, Color::rgb(0x2ca02c), Stroke(Color::rgb(0x114411), 1.5));
+  d.polygon({{150, 16}, {205, 22}, {196, 66}, {154, 60}}, Color::rgb(0x2ca02c),
+            Stroke(Color::rgb(0x114411), 1.5));
   d.rect({222, 14, 300, 66}, std::nullopt, Stroke(Color::rgb(0x555555), 2));
   d.polyline({{14, 100}, {70, 82}, {130, 112}, {190, 86}}, Stroke(Color::rgb(0xd62728), 3, {9, 5}));
   d.arrow({14, 130}, {120, 170}, Stroke(colors::black, 2), 11, 8);
-  d.wedge({250, 130}, 0, 52, deg2rad(10), deg2rad(80), Color::rgb(0x9467bd, 0.55f), Stroke(colors::black, 1));
+  d.wedge({250, 130}, 0, 52, deg2rad(10), deg2rad(80), Color::rgb(0x9467bd, 0.55f),
+          Stroke(colors::black, 1));
   d.wedge({250, 130}, 22, 40, deg2rad(150), deg2rad(300), Color::rgb(0x8c564b), std::nullopt);
-  d.fill_path({{{140, 120}, {200, 120}, {200, 180}, {140, 180}}, {{156, 136}, {184, 136}, {184, 164}, {156, 164}}},
+  d.fill_path({{{140, 120}, {200, 120}, {200, 180}, {140, 180}},
+               {{156, 136}, {184, 136}, {184, 164}, {156, 164}}},
               Color::rgb(0x17becf));
   d.push_clip({0, 180, 60, 240});
   d.fill_circle({60, 240}, 40, Color::rgb(0x333333));
@@ -71,7 +74,8 @@ TEST(GoldenRender, SvgBackendMatchesTheSvgGoldenExactly) {
   const std::string svg = to_svg(golden_list());
   const std::string path = golden_path("primitives.svg");
   if (update_goldens()) hunt_test::spit(path, svg);
-  EXPECT_EQ(svg, hunt_test::slurp(path)) << "rerun with HUNT_UPDATE_GOLDEN=1 after checking the picture";
+  EXPECT_EQ(svg, hunt_test::slurp(path))
+      << "rerun with HUNT_UPDATE_GOLDEN=1 after checking the picture";
   EXPECT_EQ(svg, to_svg(golden_list()));  // deterministic
   EXPECT_NE(svg.find("font-family=\"DejaVu Sans"), std::string::npos);
   EXPECT_NE(svg.find("<tspan font-size=\"11.9\" dy=\"4\">p</tspan>"), std::string::npos) << svg;
@@ -82,7 +86,7 @@ TEST(GoldenRender, SvgBackendMatchesTheSvgGoldenExactly) {
 
 TEST(GlBackend, IsNotUpsideDownAndFillsWhatItShould) {
   DrawList d(200, 100, colors::white);
-  d.rect({0, 0, 50, 20}, Color::rgb(0xff0000));      // top-left
+  d.rect({0, 0, 50, 20}, Color::rgb(0xff0000));       // top-left
   d.rect({150, 80, 200, 100}, Color::rgb(0x0000ff));  // bottom-right
   const Image img = render_image(d);
   EXPECT_TRUE(pixel_is(img, 5, 5, 1, 0, 0)) << pixel_str(img, 5, 5);
@@ -152,7 +156,8 @@ TEST(GlBackend, ClipsAndFillsPathsWithHoles) {
   EXPECT_TRUE(pixel_is(img, 30, 60, 0, 0, 0));
   EXPECT_TRUE(pixel_is(img, 70, 60, 1, 1, 1)) << pixel_str(img, 70, 60);  // clipped away
   EXPECT_TRUE(pixel_is(img, 15, 15, 0, 1, 0)) << pixel_str(img, 15, 15);
-  EXPECT_TRUE(pixel_is(img, 45, 25, 0, 0, 0)) << pixel_str(img, 45, 25);  // the hole shows the circle
+  EXPECT_TRUE(pixel_is(img, 45, 25, 0, 0, 0))
+      << pixel_str(img, 45, 25);  // the hole shows the circle
   EXPECT_TRUE(pixel_is(img, 80, 25, 0, 1, 0)) << pixel_str(img, 80, 25);
 }
 

@@ -54,7 +54,7 @@ TEST(DrawList, ComposesArrowsAndDashedCirclesFromPrimitives) {
   ASSERT_TRUE(std::holds_alternative<PolylineItem>(d.items().back()));
   const auto& pl = std::get<PolylineItem>(d.items().back());
   EXPECT_NEAR((pl.pts.front() - pl.pts.back()).norm(), 0, 1e-9);  // closed
-  d.wedge({0, 0}, 0, 10, 2.0, 1.0, colors::black);  // swapped angles are ordered
+  d.wedge({0, 0}, 0, 10, 2.0, 1.0, colors::black);                // swapped angles are ordered
   const auto& w = std::get<WedgeItem>(d.items().back());
   EXPECT_LT(w.a0, w.a1);
 }
@@ -113,7 +113,8 @@ TEST(Text, DejaVuHasTheGlyphsThePapersNeed) {
 }
 
 TEST(Contours, MarchingSquaresFindsACircleAndItsInside) {
-  const Grid g = Grid::sample(-2, 2, 81, -2, 2, 81, [](double x, double y) { return 1 - x * x - y * y; });
+  const Grid g =
+      Grid::sample(-2, 2, 81, -2, 2, 81, [](double x, double y) { return 1 - x * x - y * y; });
   const auto lines = contour_lines(g, 0);
   ASSERT_EQ(lines.size(), 1u);
   for (const auto& p : lines[0]) EXPECT_NEAR(p.norm(), 1.0, 0.01);
@@ -128,7 +129,8 @@ TEST(Contours, MarchingSquaresFindsACircleAndItsInside) {
   const auto hr = region_rings(h, 0);
   ASSERT_EQ(hr.size(), 1u);
   double ha = 0;
-  for (size_t i = 0; i < hr[0].size(); ++i) ha += cross(hr[0][i], hr[0][(i + 1) % hr[0].size()]) / 2;
+  for (size_t i = 0; i < hr[0].size(); ++i)
+    ha += cross(hr[0][i], hr[0][(i + 1) % hr[0].size()]) / 2;
   EXPECT_NEAR(std::abs(ha), 0.5, 1e-9);
 }
 
@@ -139,7 +141,8 @@ TEST(Overlays, ParseNamesAllAndNone) {
   EXPECT_TRUE(o.leader);
   EXPECT_FALSE(o.trails);
   const Overlays all = parse_overlays("all");
-  EXPECT_TRUE(all.sensors && all.ideal && all.circles && all.leader && all.fan && all.trails && all.rod);
+  EXPECT_TRUE(all.sensors && all.ideal && all.circles && all.leader && all.fan && all.trails &&
+              all.rod);
   EXPECT_EQ(parse_overlays("none"), Overlays{});
   EXPECT_EQ(parse_overlays(""), Overlays{});
   EXPECT_THROW(parse_overlays("sensor"), std::invalid_argument);
@@ -154,7 +157,8 @@ TEST(Palette, ColourByStateIsFixedAndDistinct) {
   EXPECT_EQ(state_color("failed"), kFailedColor);
   // Unknown names get a stable colour of their own, never the evader's.
   EXPECT_EQ(state_color("align"), state_color("align"));
-  for (const char* s : {"search", "pursue", "surround", "catch", "predict", "idle", "start", "align", "x"})
+  for (const char* s :
+       {"search", "pursue", "surround", "catch", "predict", "idle", "start", "align", "x"})
     EXPECT_NE(state_color(s), kEvaderColor) << s;
 }
 

@@ -38,9 +38,11 @@ TEST(PngWriter, PlantedSymlinksAtTempNamesAreNeverFollowed) {
   Dir d;
   const fs::path victim = d.path / "victim.txt";
   { std::ofstream(victim) << "precious"; }
-  // The names a predictable temp file would have had (this process's pid), all pointing at the victim.
+  // The names a predictable temp file would have had (this process's pid), all pointing at the
+  // victim.
   const std::string pid = std::to_string(::getpid());
-  for (const std::string& name : std::vector<std::string>{".out.png.tmp." + pid, ".out.png.tmp", ".out.png." + pid + ".tmp"})
+  for (const std::string& name :
+       std::vector<std::string>{".out.png.tmp." + pid, ".out.png.tmp", ".out.png." + pid + ".tmp"})
     fs::create_symlink(victim, d.path / name);
   hunt::render::write_file_replace((d.path / "out.png").string(), std::string("new bytes"));
   EXPECT_EQ(read_text(victim), "precious");
@@ -70,7 +72,8 @@ TEST(PngWriter, ReplacesWholeWithTheModeCreatWouldGive) {
 
 TEST(PngWriter, AMissingDirectoryIsAnErrorAndWritesNothing) {
   Dir d;
-  EXPECT_THROW(hunt::render::write_file_replace((d.path / "no/such/f.png").string(), std::string("x")),
-               std::runtime_error);
+  EXPECT_THROW(
+      hunt::render::write_file_replace((d.path / "no/such/f.png").string(), std::string("x")),
+      std::runtime_error);
   EXPECT_TRUE(fs::is_empty(d.path));
 }

@@ -53,11 +53,12 @@ TEST(Scene, RobotsAreColouredByStateAndFailedOnesGrey) {
   for (int i = 0; i < 4; ++i) {
     const Vec2 p = view.to_px(f.agents[i].pose.p);
     // Off-centre on the side away from the heading tick.
-    const Vec2 q = p - Vec2(std::cos(f.agents[i].pose.heading), -std::sin(f.agents[i].pose.heading)) * 3.0;
+    const Vec2 q =
+        p - Vec2(std::cos(f.agents[i].pose.heading), -std::sin(f.agents[i].pose.heading)) * 3.0;
     const Color c = f.agents[i].failed ? kFailedColor : state_color(f.agents[i].state);
     EXPECT_TRUE(pixel_is(img, static_cast<int>(q.x()), static_cast<int>(q.y()), c.r, c.g, c.b, 4))
-        << "robot " << f.agents[i].id << " (" << f.agents[i].state << "): "
-        << pixel_str(img, static_cast<int>(q.x()), static_cast<int>(q.y()));
+        << "robot " << f.agents[i].id << " (" << f.agents[i].state
+        << "): " << pixel_str(img, static_cast<int>(q.x()), static_cast<int>(q.y()));
   }
 }
 

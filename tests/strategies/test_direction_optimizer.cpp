@@ -129,7 +129,7 @@ TEST(SectorFeasibleSet, MatchesBruteForcePointToArcDistance) {
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(checked, 290000);
-  EXPECT_GT(inside, 50000);   // both outcomes are well represented
+  EXPECT_GT(inside, 50000);  // both outcomes are well represented
   EXPECT_GT(outside, 50000);
 }
 
@@ -198,7 +198,8 @@ TEST(OptimizeDirection, ObstacleAheadTurnsToTheNearestEndpoint) {
 TEST(OptimizeDirection, NarrowGapBetweenTwoObstacles) {
   // Obstacles in sectors 3 and 5 at the distance that gives α = 15°: a gap [−5°, 5°] ahead.
   const double alpha = 15 * kDeg;
-  const double rho_t = 0.1 * std::cos(alpha) + std::sqrt(0.01 * std::cos(alpha) * std::cos(alpha) + 0.08);
+  const double rho_t =
+      0.1 * std::cos(alpha) + std::sqrt(0.01 * std::cos(alpha) * std::cos(alpha) + 0.08);
   ASSERT_NEAR((0.01 + rho_t * rho_t - 0.09) / (0.2 * rho_t), std::cos(alpha), 1e-12);
   const SectorScan s = scan_of({{3, rho_t}, {5, rho_t}});
   const auto omega = feasible_rotations(s, 0.1, 0.3, kPi / 2);
@@ -248,9 +249,9 @@ TEST(DirectionOptimizer, PlanUsesItsParameters) {
   EXPECT_DOUBLE_EQ(m.beta, kPi / 3);
   EXPECT_DOUBLE_EQ(m.step, 0.1);
   const DirectionOptimizer strict(0.5, kPi / 2);  // D_safe 0.5 > ρ_a + 0.35: blocked ahead
-  EXPECT_FALSE(strict.plan(scan_of({{4, 0.35}, {3, 0.35}, {5, 0.35}, {2, 0.35}, {6, 0.35}}), 2.0,
-                           0.0, 0.1)
-                   .feasible);
+  EXPECT_FALSE(
+      strict.plan(scan_of({{4, 0.35}, {3, 0.35}, {5, 0.35}, {2, 0.35}, {6, 0.35}}), 2.0, 0.0, 0.1)
+          .feasible);
 }
 
 // Over random scenes: a feasible answer keeps D_safe from every point of every detecting
@@ -260,7 +261,7 @@ TEST(OptimizeDirection, PropertyKeepsDSafeFromEveryBorder) {
   std::mt19937_64 gen(777);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   constexpr int kArc = 400;     // samples per border arc
-  constexpr int kTurns = 1441;   // candidate turns for the optimality check
+  constexpr int kTurns = 1441;  // candidate turns for the optimality check
   const double d_safe = 0.3;
   int feasible = 0, blocked = 0;
 

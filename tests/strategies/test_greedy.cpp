@@ -28,7 +28,8 @@ class Streams final : public RngStreams {
   explicit Streams(uint64_t seed) : seed_(seed) {}
   Rng& robot(int id) override {
     auto it = streams_.find(id);
-    if (it == streams_.end()) it = streams_.emplace(id, Rng(seed_, static_cast<uint64_t>(id))).first;
+    if (it == streams_.end())
+      it = streams_.emplace(id, Rng(seed_, static_cast<uint64_t>(id))).first;
     return it->second;
   }
 

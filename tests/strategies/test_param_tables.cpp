@@ -21,7 +21,9 @@ using hunt::Params;
 // bound (or a half step down when at it), flipped for a bool.
 double other_value(const ParamInfo& p) {
   if (p.type == ParamInfo::Type::Bool) return p.default_value != 0.0 ? 0.0 : 1.0;
-  const double step = p.type == ParamInfo::Type::Integer ? 1.0 : 0.25 * (p.default_value == 0.0 ? 1.0 : p.default_value);
+  const double step = p.type == ParamInfo::Type::Integer
+                          ? 1.0
+                          : 0.25 * (p.default_value == 0.0 ? 1.0 : p.default_value);
   const double up = p.default_value + step;
   if (up < p.hi || (!p.hi_open && up == p.hi)) return up;
   return p.default_value - (p.type == ParamInfo::Type::Integer ? 1.0 : 0.5 * step);
@@ -41,16 +43,23 @@ void expect_wired(const hunt::schema::ParamTable<P>& table) {
     ASSERT_NE(v, f.info.default_value);
     const P p = hunt::schema::from_params(table, Params{{f.info.name, v}});
     for (const auto& g : table)
-      EXPECT_EQ(g.get(p), &g == &f ? v : g.info.default_value) << "setting " << f.info.name << " moved " << g.info.name;
+      EXPECT_EQ(g.get(p), &g == &f ? v : g.info.default_value)
+          << "setting " << f.info.name << " moved " << g.info.name;
   }
   // Keys the table does not name (the engine's) are left to their owners.
   const P q = hunt::schema::from_params(table, Params{{"d_safe", 9.0}});
   for (const auto& g : table) EXPECT_EQ(g.get(q), g.info.default_value);
 }
 
-TEST(ParamTables, BcslaEntriesSetTheirOwnMembers) { expect_wired(hunt::bcsla::BcslaParams::table()); }
-TEST(ParamTables, LilcsEntriesSetTheirOwnMembers) { expect_wired(hunt::lilcs::LilcsParams::table()); }
-TEST(ParamTables, DdrBoundedEntriesSetTheirOwnMembers) { expect_wired(hunt::ddr::BoundedParams::table()); }
+TEST(ParamTables, BcslaEntriesSetTheirOwnMembers) {
+  expect_wired(hunt::bcsla::BcslaParams::table());
+}
+TEST(ParamTables, LilcsEntriesSetTheirOwnMembers) {
+  expect_wired(hunt::lilcs::LilcsParams::table());
+}
+TEST(ParamTables, DdrBoundedEntriesSetTheirOwnMembers) {
+  expect_wired(hunt::ddr::BoundedParams::table());
+}
 
 TEST(ParamTables, DdrEvaderEntriesSetTheirOwnMembers) {
   expect_wired(hunt::ddr::OptimalParams::table());

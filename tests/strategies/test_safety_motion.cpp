@@ -22,8 +22,8 @@ namespace hunt {
 namespace {
 
 constexpr double kDeg = kPi / 180.0;
-constexpr double kR = 0.2;     // agent radius
-constexpr double kVe = 0.1;    // evader step
+constexpr double kR = 0.2;   // agent radius
+constexpr double kVe = 0.1;  // evader step
 constexpr double kLsafe = 0.39;
 constexpr int kQ = 24;
 
@@ -90,12 +90,12 @@ TEST(SafetyMotion, CandidateDirections) {
 }
 
 TEST(SafetyMotion, AngularDistanceToASector) {
-  EXPECT_DOUBLE_EQ(sector_angular_distance(0.0, 4), 0.0);           // inside [−20°, 20°]
+  EXPECT_DOUBLE_EQ(sector_angular_distance(0.0, 4), 0.0);  // inside [−20°, 20°]
   EXPECT_NEAR(sector_angular_distance(45 * kDeg, 4), 25 * kDeg, 1e-14);
   EXPECT_NEAR(sector_angular_distance(-kPi, 4), 160 * kDeg, 1e-14);
   EXPECT_NEAR(sector_angular_distance(170 * kDeg, 0), 10 * kDeg, 1e-14);  // across ±180°
   EXPECT_NEAR(sector_angular_distance(-100 * kDeg, 0), 40 * kDeg, 1e-14);
-  EXPECT_NEAR(sector_angular_distance(-kPi, 8), 0.0, 1e-14);         // −180° ≡ 180°, its hi end
+  EXPECT_NEAR(sector_angular_distance(-kPi, 8), 0.0, 1e-14);  // −180° ≡ 180°, its hi end
 }
 
 TEST(SafetyMotion, WorkedExampleOneRobotAhead) {
@@ -171,11 +171,11 @@ TEST(SafetyMotion, LargestCapturingRingRadiusForOneToFourRobots) {
     bool all_at = true, all_beyond = true;
     for (int k = 0; k < 720; ++k) {
       const double phase = k * 0.5 * kDeg;
-      all_at = all_at && no_feasible_direction(scan_of_discs(ring(row.n, row.r_max, phase)), kVe,
-                                               kLsafe, kQ);
-      all_beyond = all_beyond && no_feasible_direction(
-                                     scan_of_discs(ring(row.n, row.r_max + 0.005, phase)), kVe,
-                                     kLsafe, kQ);
+      all_at = all_at &&
+               no_feasible_direction(scan_of_discs(ring(row.n, row.r_max, phase)), kVe, kLsafe, kQ);
+      all_beyond =
+          all_beyond && no_feasible_direction(scan_of_discs(ring(row.n, row.r_max + 0.005, phase)),
+                                              kVe, kLsafe, kQ);
     }
     EXPECT_TRUE(all_at) << row.n << " robots at " << row.r_max;
     EXPECT_FALSE(all_beyond) << row.n << " robots at " << row.r_max + 0.005;
@@ -214,7 +214,7 @@ TEST(SafetyMotion, OpenSpaceMovesAFullRandomStep) {
   Rng rng(42, kEvaderStream);
   int ccw = 0, cw = 0;
   for (int tick = 0; tick < 200; ++tick) {
-    Rng probe = rng;  // the draw the strategy is about to make
+    Rng probe = rng;                            // the draw the strategy is about to make
     const bool left = probe.uniform01() < 0.5;  // sig = −1 → Rot(+τ)
     const EvaderDecision d = ev.decide(view_of(s, 0.3, 0.1), rng);
     EXPECT_EQ(d.state, "random");

@@ -39,12 +39,18 @@ std::string unbase64(const std::string& in) {
   int val = 0, bits = -8;
   for (unsigned char c : in) {
     int d;
-    if (c >= 'A' && c <= 'Z') d = c - 'A';
-    else if (c >= 'a' && c <= 'z') d = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') d = c - '0' + 52;
-    else if (c == '+') d = 62;
-    else if (c == '/') d = 63;
-    else break;
+    if (c >= 'A' && c <= 'Z')
+      d = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      d = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      d = c - '0' + 52;
+    else if (c == '+')
+      d = 62;
+    else if (c == '/')
+      d = 63;
+    else
+      break;
     val = (val << 6) | d;
     bits += 6;
     if (bits >= 0) {
@@ -59,7 +65,8 @@ std::string inflate(const std::string& z) {
   std::string out(z.size() * 20 + 1024, '\0');
   for (;;) {
     uLongf n = out.size();
-    const int rc = uncompress(reinterpret_cast<Bytef*>(out.data()), &n, reinterpret_cast<const Bytef*>(z.data()), z.size());
+    const int rc = uncompress(reinterpret_cast<Bytef*>(out.data()), &n,
+                              reinterpret_cast<const Bytef*>(z.data()), z.size());
     if (rc == Z_BUF_ERROR) {
       out.resize(out.size() * 2);
       continue;
@@ -87,7 +94,9 @@ std::vector<std::string> drawn_elements(const std::string& svg) {
   int n = 0;
   while (std::getline(ss, line)) {
     if (n++ < 3) continue;  // <?xml, <svg, background
-    if (line.rfind("<clipPath", 0) == 0 || line.rfind("<g clip-path", 0) == 0 || line == "</g>" || line == "</svg>") continue;
+    if (line.rfind("<clipPath", 0) == 0 || line.rfind("<g clip-path", 0) == 0 || line == "</g>" ||
+        line == "</svg>")
+      continue;
     v.push_back(line);
   }
   return v;
@@ -119,7 +128,8 @@ TEST(View, BadDirectoryIsExit2WithAClearMessageAndWritesNothing) {
 
   // A trace without its world.
   fs::create_directories(d / "noworld");
-  spit(d / "noworld/trace.csv", "step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed\n");
+  spit(d / "noworld/trace.csv",
+       "step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed\n");
   p = run_hunt("view " + (d / "noworld").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("no world.yaml"), std::string::npos) << p.out;
@@ -143,7 +153,8 @@ TEST(View, BadOptionsAreExit2AndWriteNothing) {
     EXPECT_EQ(p.status, 2) << bad << ": " << p.out;
     EXPECT_FALSE(fs::exists(d / "x/view.html")) << bad;
   }
-  EXPECT_NE(run_hunt("view " + x + " --overlay sensor").out.find("valid: sensors"), std::string::npos);
+  EXPECT_NE(run_hunt("view " + x + " --overlay sensor").out.find("valid: sensors"),
+            std::string::npos);
 }
 
 // A trace that breaks part-way: exit 2 naming the line; the page of an earlier `hunt view`
@@ -157,7 +168,8 @@ TEST(View, PageIsWrittenAtomically) {
   EXPECT_NE(ok.out.find("view.html (61 of 61 steps"), std::string::npos) << ok.out;
   const std::string before = slurp(d / "x/view.html");
   ASSERT_GT(before.size(), 10000u);
-  EXPECT_EQ(files_in(d / "x"), (std::vector<std::string>{"summary.json", "trace.csv", "view.html", "world.yaml"}));
+  EXPECT_EQ(files_in(d / "x"),
+            (std::vector<std::string>{"summary.json", "trace.csv", "view.html", "world.yaml"}));
 
   std::string trace = slurp(d / "x/trace.csv");
   size_t at = 0;
@@ -168,7 +180,8 @@ TEST(View, PageIsWrittenAtomically) {
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("trace.csv:150:"), std::string::npos) << bad.out;
   EXPECT_EQ(slurp(d / "x/view.html"), before);
-  EXPECT_EQ(files_in(d / "x"), (std::vector<std::string>{"summary.json", "trace.csv", "view.html", "world.yaml"}));
+  EXPECT_EQ(files_in(d / "x"),
+            (std::vector<std::string>{"summary.json", "trace.csv", "view.html", "world.yaml"}));
 }
 
 TEST(View, PageIsSelfContainedAndEmbedsTheRepositorysScript) {
@@ -180,7 +193,8 @@ TEST(View, PageIsSelfContainedAndEmbedsTheRepositorysScript) {
   for (const char* file : {"viewer/assets/run.js", "viewer/assets/view.css"}) {
     const std::string asset = slurp(fs::path(source_dir()) / file);
     ASSERT_GT(asset.size(), 100u) << file;
-    EXPECT_NE(html.find(asset), std::string::npos) << file << " is not embedded as it is in the repository";
+    EXPECT_NE(html.find(asset), std::string::npos)
+        << file << " is not embedded as it is in the repository";
   }
   // Nothing to fetch: no script or style from elsewhere, no link off the page.
   EXPECT_EQ(html.find("<script src"), std::string::npos);
@@ -203,7 +217,9 @@ TEST(View, PageIsSelfContainedAndEmbedsTheRepositorysScript) {
 TEST(View, EveryStepIsTheFramesDrawListAsSvg) {
   TempDir d;
   const std::string x = (d / "x").string();
-  ASSERT_EQ(run_hunt("run " + kArena + " --set max_steps=40 --quiet --trace-sensors --out " + x).status, 0);
+  ASSERT_EQ(
+      run_hunt("run " + kArena + " --set max_steps=40 --quiet --trace-sensors --out " + x).status,
+      0);
   ASSERT_EQ(run_hunt("view " + x + " --quiet --overlay sensors,ideal,leader,rod").status, 0);
   const auto data = page_data(slurp(d / "x/view.html"));
   ASSERT_TRUE(data.is_object());
@@ -212,7 +228,8 @@ TEST(View, EveryStepIsTheFramesDrawListAsSvg) {
   ASSERT_EQ(chunk["s"].size(), 41u);
   EXPECT_EQ(data["statics"].size(), 1u);  // a walled world: one view, its walls stored once
 
-  const hunt::WorldSpec spec = hunt::load_world_file((d / "x/world.yaml").string(), {}, hunt::strategy_catalog());
+  const hunt::WorldSpec spec =
+      hunt::load_world_file((d / "x/world.yaml").string(), {}, hunt::strategy_catalog());
   hunt::render::SceneOptions opt;
   opt.overlays = hunt::render::parse_overlays("sensors,ideal,leader,rod");
   hunt::physics::Box2dWorld physics(spec);
@@ -225,7 +242,8 @@ TEST(View, EveryStepIsTheFramesDrawListAsSvg) {
     if (k == 40) f.outcome = hunt::Outcome::Timeout;
     // The sensors overlay scans at the drawn pose, as the frame pipeline does.
     for (int i = 0; i < physics.agent_count(); ++i) physics.teleport(i, f.agents[i].pose.p);
-    for (int i = 0; i < physics.agent_count(); ++i) f.agents[i].scan = physics.scan(i, f.agents[i].pose.heading);
+    for (int i = 0; i < physics.agent_count(); ++i)
+      f.agents[i].scan = physics.scan(i, f.agents[i].pose.heading);
     const auto& e = chunk["s"][k];
     // Each step's view, and with it the static part, the page stores once.
     int vi = 0;
@@ -238,7 +256,8 @@ TEST(View, EveryStepIsTheFramesDrawListAsSvg) {
     page += e[0].get<std::string>() + e[1].get<std::string>() + legend;
     const hunt::render::DrawList dl = hunt::render::draw_scene(spec, f, opt);
     EXPECT_EQ(element_lines(page), drawn_elements(hunt::render::to_svg(dl))) << "step " << k;
-    EXPECT_NE(e[1].get<std::string>().find("step " + std::to_string(k) + " "), std::string::npos) << k;
+    EXPECT_NE(e[1].get<std::string>().find("step " + std::to_string(k) + " "), std::string::npos)
+        << k;
     ++k;
   }
   EXPECT_EQ(k, 41);
@@ -259,7 +278,9 @@ TEST(View, ScenePiecesSplitTheDrawListByItsMarks) {
   EXPECT_EQ(element_lines(all), drawn_elements(hunt::render::to_svg(dl)));
   // One group per agent, with its index, and the leader's ring in its own toggled group.
   for (int a = 0; a < 5; ++a)
-    EXPECT_NE(p.dynamic.find("<g class=\"ag\" data-a=\"" + std::to_string(a) + "\">"), std::string::npos) << a;
+    EXPECT_NE(p.dynamic.find("<g class=\"ag\" data-a=\"" + std::to_string(a) + "\">"),
+              std::string::npos)
+        << a;
   EXPECT_NE(p.dynamic.find("<g class=\"ov-leader\" data-a=\"1\">"), std::string::npos);
   EXPECT_NE(p.header.find("step 0"), std::string::npos);
   EXPECT_EQ(p.static_part.find("step 0"), std::string::npos);
@@ -268,10 +289,12 @@ TEST(View, ScenePiecesSplitTheDrawListByItsMarks) {
 TEST(View, BatchPageListsEveryPointAndLinksTheEpisodesPages) {
   TempDir d;
   const fs::path sweep = d / "s.yaml";
-  spit(sweep, "name: t\nworld: " + kArena + "\nset: [max_steps=40]\ngrid:\n  team.params.tau_deg: [5, 20]\n"
-              "  evader.pose: [[4, 4, 180], [0, 5, 90]]\nseeds: [3]\n");
+  spit(sweep, "name: t\nworld: " + kArena +
+                  "\nset: [max_steps=40]\ngrid:\n  team.params.tau_deg: [5, 20]\n"
+                  "  evader.pose: [[4, 4, 180], [0, 5, 90]]\nseeds: [3]\n");
   const std::string b = (d / "b").string();
-  ASSERT_EQ(run_hunt("batch " + sweep.string() + " --traces --quiet --jobs 2 --out " + b).status, 0);
+  ASSERT_EQ(run_hunt("batch " + sweep.string() + " --traces --quiet --jobs 2 --out " + b).status,
+            0);
   const Proc p = run_hunt("view " + b);
   ASSERT_EQ(p.status, 0) << p.out;
   EXPECT_NE(p.out.find("4 grid points"), std::string::npos) << p.out;
@@ -287,7 +310,8 @@ TEST(View, BatchPageListsEveryPointAndLinksTheEpisodesPages) {
   EXPECT_NE(html.find("against <code>evader.pose</code>"), std::string::npos);
 
   // --no-episodes: the batch page only.
-  for (int pt = 0; pt < 4; ++pt) fs::remove(d / "b" / ("traces/p" + std::to_string(pt) + "_s3/view.html"));
+  for (int pt = 0; pt < 4; ++pt)
+    fs::remove(d / "b" / ("traces/p" + std::to_string(pt) + "_s3/view.html"));
   ASSERT_EQ(run_hunt("view " + b + " --no-episodes --quiet").status, 0);
   EXPECT_FALSE(fs::exists(d / "b/traces/p0_s3/view.html"));
 
@@ -319,5 +343,6 @@ TEST(View, BatchPageListsEveryPointAndLinksTheEpisodesPages) {
   }
   spit(d / "b/aggregate.csv", out);
   ASSERT_EQ(run_hunt("view " + b + " --no-episodes --quiet").status, 0);
-  EXPECT_NE(slurp(d / "b/view.html").find("aggregate.csv has no km_median_steps column"), std::string::npos);
+  EXPECT_NE(slurp(d / "b/view.html").find("aggregate.csv has no km_median_steps column"),
+            std::string::npos);
 }

@@ -16,9 +16,11 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string sweep_text(int steps, int seeds) {
-  return "name: t\nworld: " + world("greedy_arena.yaml") + "\nset: [max_steps=" + std::to_string(steps) +
+  return "name: t\nworld: " + world("greedy_arena.yaml") +
+         "\nset: [max_steps=" + std::to_string(steps) +
          "]\ngrid:\n  team.params.tau_deg: [5, 20]\n  evader.strategy: [safety-motion, static]\n"
-         "seeds: {from: 1, count: " + std::to_string(seeds) + "}\n";
+         "seeds: {from: 1, count: " +
+         std::to_string(seeds) + "}\n";
 }
 
 }  // namespace
@@ -26,8 +28,14 @@ std::string sweep_text(int steps, int seeds) {
 TEST(Batch, ResultsIndependentOfJobs) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(300, 4));
-  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 1 --out " + (d / "a").string()).status, 0);
-  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 2 --out " + (d / "b").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 1 --out " +
+                     (d / "a").string())
+                .status,
+            0);
+  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible -j 2 --out " +
+                     (d / "b").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "a/results.csv"), slurp(d / "b/results.csv"));
   EXPECT_EQ(slurp(d / "a/aggregate.csv"), slurp(d / "b/aggregate.csv"));
   EXPECT_EQ(line_count(d / "a/results.csv"), 1u + 4 * 4);
@@ -38,31 +46,42 @@ TEST(Batch, ShardsMergeIntoTheUnshardedRun) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(300, 5));
   const std::string s = (d / "s.yaml").string();
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
   for (int i = 0; i < 3; ++i)
-    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/3 --out " +
-                       (d / ("s" + std::to_string(i))).string()).status, 0);
+    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) +
+                       "/3 --out " + (d / ("s" + std::to_string(i))).string())
+                  .status,
+              0);
   // Disjoint slices that cover everything.
-  EXPECT_EQ(line_count(d / "s0/results.csv") + line_count(d / "s1/results.csv") + line_count(d / "s2/results.csv"), 3u + 20);
+  EXPECT_EQ(line_count(d / "s0/results.csv") + line_count(d / "s1/results.csv") +
+                line_count(d / "s2/results.csv"),
+            3u + 20);
   ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " " +
-                     (d / "s2").string() + " --quiet --out " + (d / "m").string()).status, 0);
+                     (d / "s2").string() + " --quiet --out " + (d / "m").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "m/results.csv"), slurp(d / "full/results.csv"));
   EXPECT_EQ(slurp(d / "m/aggregate.csv"), slurp(d / "full/aggregate.csv"));
 }
 
 TEST(Batch, GnuParallelShards) {
-  if (std::system("command -v parallel >/dev/null 2>&1") != 0) GTEST_FAIL() << "GNU parallel is not installed (scripts/setup.sh installs it)";
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0)
+    GTEST_FAIL() << "GNU parallel is not installed (scripts/setup.sh installs it)";
   TempDir d;
   spit(d / "s.yaml", sweep_text(200, 3));
   const std::string s = (d / "s.yaml").string();
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
   const std::string cmd = "parallel --will-cite -j 2 " + std::string(HUNT_EXE) + " batch " + s +
-                          " --quiet --reproducible --shard {}/4 --out " + (d / "shard-{}").string() +
-                          " ::: 0 1 2 3";
+                          " --quiet --reproducible --shard {}/4 --out " +
+                          (d / "shard-{}").string() + " ::: 0 1 2 3";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  ASSERT_EQ(run_hunt("batch --merge " + (d / "shard-0").string() + " " + (d / "shard-1").string() + " " +
-                     (d / "shard-2").string() + " " + (d / "shard-3").string() + " --quiet --out " +
-                     (d / "m").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "shard-0").string() + " " + (d / "shard-1").string() +
+                     " " + (d / "shard-2").string() + " " + (d / "shard-3").string() +
+                     " --quiet --out " + (d / "m").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "m/results.csv"), slurp(d / "full/results.csv"));
 }
 
@@ -70,14 +89,16 @@ TEST(Batch, SlurmArrayScriptRunsEachTask) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(200, 3));
   for (int i = 0; i < 2; ++i) {
-    const std::string cmd = "HUNT=" + std::string(HUNT_EXE) + " SLURM_ARRAY_TASK_ID=" + std::to_string(i) +
-                            " SLURM_ARRAY_TASK_COUNT=2 bash " + source_dir() +
-                            "/examples/slurm/hunt-array.sbatch " + (d / "s.yaml").string() + " " +
-                            (d / "o").string() + " >/dev/null 2>&1";
+    const std::string cmd =
+        "HUNT=" + std::string(HUNT_EXE) + " SLURM_ARRAY_TASK_ID=" + std::to_string(i) +
+        " SLURM_ARRAY_TASK_COUNT=2 bash " + source_dir() + "/examples/slurm/hunt-array.sbatch " +
+        (d / "s.yaml").string() + " " + (d / "o").string() + " >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  ASSERT_EQ(run_hunt("batch --merge " + (d / "o/shard-0").string() + " " + (d / "o/shard-1").string() +
-                     " --quiet --out " + (d / "m").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "o/shard-0").string() + " " +
+                     (d / "o/shard-1").string() + " --quiet --out " + (d / "m").string())
+                .status,
+            0);
   EXPECT_EQ(line_count(d / "m/results.csv"), 1u + 12);
 }
 
@@ -85,8 +106,10 @@ TEST(Batch, ResumeAfterKillMatchesUninterruptedRun) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(3000, 10));
   const std::string s = (d / "s.yaml").string();
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
-  const pid_t pid = spawn_hunt({"batch", s, "--quiet", "--reproducible", "-j", "1", "--out", (d / "k").string()});
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
+  const pid_t pid =
+      spawn_hunt({"batch", s, "--quiet", "--reproducible", "-j", "1", "--out", (d / "k").string()});
   // Kill it hard once a few rows are written, mid-sweep.
   wait_for_lines(d / "k/results.csv", 4);
   kill(pid, SIGKILL);
@@ -100,7 +123,9 @@ TEST(Batch, ResumeAfterKillMatchesUninterruptedRun) {
     std::ofstream torn(d / "k/results.csv", std::ios::app);
     torn << "3,20,static,7,time";
   }
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "k/results.csv"), slurp(d / "full/results.csv"));
   EXPECT_EQ(slurp(d / "k/aggregate.csv"), slurp(d / "full/aggregate.csv"));
 }
@@ -109,7 +134,8 @@ TEST(Batch, SigintFinishesCleanlyAndResumes) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(3000, 10));
   const std::string s = (d / "s.yaml").string();
-  const pid_t pid = spawn_hunt({"batch", s, "--reproducible", "-j", "1", "--out", (d / "k").string()});
+  const pid_t pid =
+      spawn_hunt({"batch", s, "--reproducible", "-j", "1", "--out", (d / "k").string()});
   wait_for_lines(d / "k/results.csv", 3);
   kill(pid, SIGINT);
   int st = 0;
@@ -119,14 +145,17 @@ TEST(Batch, SigintFinishesCleanlyAndResumes) {
   EXPECT_TRUE(fs::exists(d / "k/aggregate.csv"));
   const size_t kept = line_count(d / "k/results.csv");
   EXPECT_GE(kept, 3u);
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string())
+                .status,
+            0);
   EXPECT_EQ(line_count(d / "k/results.csv"), 41u);
 }
 
 TEST(Batch, ExistingResultsNeedResume) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(100, 2));
-  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string();
+  const std::string cmd =
+      "batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string();
   ASSERT_EQ(run_hunt(cmd).status, 0);
   const std::string before = slurp(d / "o/results.csv");
   const Proc p = run_hunt(cmd);
@@ -141,9 +170,13 @@ TEST(Batch, ExistingResultsNeedResume) {
 TEST(Batch, ResumeRefusesAnotherSweepsResults) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(100, 2));
-  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string()).status, 0);
-  spit(d / "t.yaml", "name: t\nworld: " + world("greedy_arena.yaml") + "\ngrid: {dt: [1]}\nseeds: [1]\n");
-  const Proc p = run_hunt("batch " + (d / "t.yaml").string() + " --quiet --resume --out " + (d / "o").string());
+  ASSERT_EQ(
+      run_hunt("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string()).status,
+      0);
+  spit(d / "t.yaml",
+       "name: t\nworld: " + world("greedy_arena.yaml") + "\ngrid: {dt: [1]}\nseeds: [1]\n");
+  const Proc p = run_hunt("batch " + (d / "t.yaml").string() + " --quiet --resume --out " +
+                          (d / "o").string());
   EXPECT_EQ(p.status, 2);
   EXPECT_NE(p.out.find("different sweep"), std::string::npos) << p.out;
 }
@@ -152,7 +185,8 @@ TEST(Batch, BadShardOptionIsExit2) {
   TempDir d;
   spit(d / "s.yaml", sweep_text(100, 2));
   for (const char* bad : {"3/3", "-1/2", "a/b", "1", "1/0"}) {
-    const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --shard " + bad + " --out " + (d / "o").string());
+    const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --shard " + bad + " --out " +
+                            (d / "o").string());
     EXPECT_EQ(p.status, 2) << bad;
     EXPECT_FALSE(fs::exists(d / "o")) << bad;
   }
@@ -175,17 +209,29 @@ TEST(SweepErrors, EachRuleNamesTheLocation) {
       {"world not found", "name: t\nworld: nowhere.yaml\nseeds: [1]\n", ":2:8: world"},
       {"bad seeds", "name: t\nworld: " + w + "\nseeds: {from: 1, cont: 3}\n", ":3:18: seeds.cont"},
       {"negative seed", "name: t\nworld: " + w + "\nseeds: [-4]\n", ":3:9: seeds[0]"},
-      {"empty grid list", "name: t\nworld: " + w + "\ngrid:\n  dt: []\nseeds: [1]\n", ":4:7: grid.dt"},
-      {"zip lengths", "name: t\nworld: " + w + "\nzip:\n  dt: [1, 2]\n  max_steps: [5]\nseeds: [1]\n", ":5:3: zip.max_steps"},
-      {"bad grid value", "name: t\nworld: " + w + "\ngrid:\n  team.strategy: [greedy, gredy]\nseeds: [1]\n", ":4:27: grid.team.strategy"},
-      {"bad grid key", "name: t\nworld: " + w + "\ngrid:\n  team.parms.x: [1]\nseeds: [1]\n", ":4:"},
+      {"empty grid list", "name: t\nworld: " + w + "\ngrid:\n  dt: []\nseeds: [1]\n",
+       ":4:7: grid.dt"},
+      {"zip lengths",
+       "name: t\nworld: " + w + "\nzip:\n  dt: [1, 2]\n  max_steps: [5]\nseeds: [1]\n",
+       ":5:3: zip.max_steps"},
+      {"bad grid value",
+       "name: t\nworld: " + w + "\ngrid:\n  team.strategy: [greedy, gredy]\nseeds: [1]\n",
+       ":4:27: grid.team.strategy"},
+      {"bad grid key", "name: t\nworld: " + w + "\ngrid:\n  team.parms.x: [1]\nseeds: [1]\n",
+       ":4:"},
       {"not yaml", "name: [t\n", ":"},
-      {"record not a list", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: ddr.max_M\n", ":4:9: record"},
-      {"record not BLOCK.KEY", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [max_M]\n", ":4:10: record[0]"},
-      {"record twice", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [a.b, a.b]\n", ":4:15: record[1]"},
-      {"greedy has no block", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [ddr.max_M]\n", ":4:10: record[0]"},
-      {"no such fact", "name: t\nworld: " + world("ddr_decrease.yaml") + "\nseeds: [1]\nrecord: [ddr.max_m]\n",
-       ":4:10: record[0]: 'ddr.max_m' is not in the summary of team strategy 'ddr-bounded' (grid point 0); "
+      {"record not a list", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: ddr.max_M\n",
+       ":4:9: record"},
+      {"record not BLOCK.KEY", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [max_M]\n",
+       ":4:10: record[0]"},
+      {"record twice", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [a.b, a.b]\n",
+       ":4:15: record[1]"},
+      {"greedy has no block", "name: t\nworld: " + w + "\nseeds: [1]\nrecord: [ddr.max_M]\n",
+       ":4:10: record[0]"},
+      {"no such fact",
+       "name: t\nworld: " + world("ddr_decrease.yaml") + "\nseeds: [1]\nrecord: [ddr.max_m]\n",
+       ":4:10: record[0]: 'ddr.max_m' is not in the summary of team strategy 'ddr-bounded' (grid "
+       "point 0); "
        "did you mean 'ddr.max_M'?"},
   };
   for (const auto& c : cases) {
@@ -201,48 +247,62 @@ TEST(SweepErrors, EachRuleNamesTheLocation) {
 // `record:` adds summary facts as results.csv columns; they survive resume and merge.
 TEST(Batch, RecordedSummaryFactsAreColumns) {
   TempDir d;
-  spit(d / "s.yaml", "name: t\nworld: " + world("ddr_decrease.yaml") +
-                         "\nset: [dt=0.001, max_steps=3700]\ngrid:\n  team.params.L_goal: [1.5, 9]\n"
-                         "seeds: [1, 2]\nrecord: [ddr.max_M, ddr.submotions, ddr.goal_time]\n");
+  spit(d / "s.yaml",
+       "name: t\nworld: " + world("ddr_decrease.yaml") +
+           "\nset: [dt=0.001, max_steps=3700]\ngrid:\n  team.params.L_goal: [1.5, 9]\n"
+           "seeds: [1, 2]\nrecord: [ddr.max_M, ddr.submotions, ddr.goal_time]\n");
   const std::string s = (d / "s.yaml").string();
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible -j 2 --out " + (d / "a").string()).status, 0);
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible -j 2 --out " + (d / "a").string()).status,
+      0);
   const std::string res = slurp(d / "a/results.csv");
   std::stringstream ss(res);
   std::string head;
   std::getline(ss, head);
-  EXPECT_EQ(head, "point,team.params.L_goal,seed,outcome,steps,capture_step,collisions,min_clearance,"
-                  "fingerprint,sweep_fingerprint,wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
+  EXPECT_EQ(head,
+            "point,team.params.L_goal,seed,outcome,steps,capture_step,collisions,min_clearance,"
+            "fingerprint,sweep_fingerprint,wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
   int n = 0;
   for (std::string l; std::getline(ss, l); ++n) {
     const auto f = hunt::csv_split(l);
     ASSERT_EQ(f.size(), 14u) << l;
-    EXPECT_EQ(f[8].size(), 16u) << l;                       // the trajectory fingerprint
-    EXPECT_EQ(f[9].size(), 16u) << l;                       // the sweep's fingerprint
-    EXPECT_LT(std::stod(f[11]), 0.0) << l;                  // Theorem 1: M < 0 throughout
-    EXPECT_EQ(f[12].find('.'), std::string::npos) << l;     // an integer fact
-    if (f[3] == "goal_reached") EXPECT_FALSE(f[13].empty()) << l;
-    else EXPECT_TRUE(f[13].empty()) << l;                   // null: never reached
+    EXPECT_EQ(f[8].size(), 16u) << l;                    // the trajectory fingerprint
+    EXPECT_EQ(f[9].size(), 16u) << l;                    // the sweep's fingerprint
+    EXPECT_LT(std::stod(f[11]), 0.0) << l;               // Theorem 1: M < 0 throughout
+    EXPECT_EQ(f[12].find('.'), std::string::npos) << l;  // an integer fact
+    if (f[3] == "goal_reached")
+      EXPECT_FALSE(f[13].empty()) << l;
+    else
+      EXPECT_TRUE(f[13].empty()) << l;  // null: never reached
   }
   EXPECT_EQ(n, 4);
-  EXPECT_NE(res.find(",timeout,"), std::string::npos);      // L_goal 9 is out of reach in 3.7 s
+  EXPECT_NE(res.find(",timeout,"), std::string::npos);  // L_goal 9 is out of reach in 3.7 s
   // The aggregate ignores recorded columns; shards merge to the same bytes.
   EXPECT_EQ(line_count(d / "a/aggregate.csv"), 3u);
   for (int i = 0; i < 2; ++i)
-    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/2 --out " +
-                       (d / ("s" + std::to_string(i))).string()).status, 0);
-  ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " --quiet --out " +
-                     (d / "m").string()).status, 0);
+    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) +
+                       "/2 --out " + (d / ("s" + std::to_string(i))).string())
+                  .status,
+              0);
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() +
+                     " --quiet --out " + (d / "m").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "m/results.csv"), res);
   EXPECT_EQ(slurp(d / "m/aggregate.csv"), slurp(d / "a/aggregate.csv"));
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "a").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "a").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "a/results.csv"), res);
 }
 
 TEST(SweepSpec, GridIsTheCartesianProductAndZipPairs) {
   const std::string w = world("greedy_arena.yaml");
-  const hunt::SweepSpec s = hunt::load_sweep_text(
-      "name: t\nworld: " + w + "\nzip:\n  dt: [1, 2]\n  max_steps: [10, 20]\ngrid:\n  team.params.tau_deg: [5, 10, 15]\nseeds: {from: 3, count: 2}\n",
-      "t.yaml", ".");
+  const hunt::SweepSpec s =
+      hunt::load_sweep_text("name: t\nworld: " + w +
+                                "\nzip:\n  dt: [1, 2]\n  max_steps: [10, 20]\ngrid:\n  "
+                                "team.params.tau_deg: [5, 10, 15]\nseeds: {from: 3, count: 2}\n",
+                            "t.yaml", ".");
   EXPECT_EQ(s.point_count(), 6u);
   EXPECT_EQ(s.episode_count(), 12u);
   EXPECT_EQ(s.keys(), (std::vector<std::string>{"dt", "max_steps", "team.params.tau_deg"}));
@@ -334,7 +394,8 @@ TEST(ShippedSweeps, EverySweepValidates) {
     if (e.path().extension() != ".yaml") continue;
     ++n;
     TempDir d;
-    const Proc p = run_hunt("batch " + e.path().string() + " --dry-run --out " + (d / "o").string());
+    const Proc p =
+        run_hunt("batch " + e.path().string() + " --dry-run --out " + (d / "o").string());
     EXPECT_EQ(p.status, 0) << e.path() << "\n" << p.out;
     EXPECT_NE(p.out.find("episodes"), std::string::npos) << p.out;
     EXPECT_FALSE(fs::exists(d / "o"));

@@ -14,11 +14,12 @@ namespace {
 
 // A small sweep of 2 x 2 grid points; `tau` is the second tau_deg value, `seeds_from` the
 // first seed, `world_file` the world (default: the shipped arena).
-std::string sweep_text(const std::string& tau = "20", int seeds_from = 1, const std::string& world_file = "") {
+std::string sweep_text(const std::string& tau = "20", int seeds_from = 1,
+                       const std::string& world_file = "") {
   return "name: t\nworld: " + (world_file.empty() ? world("greedy_arena.yaml") : world_file) +
          "\nset: [max_steps=150]\ngrid:\n  team.params.tau_deg: [5, " + tau +
-         "]\n  evader.strategy: [safety-motion, static]\nseeds: {from: " + std::to_string(seeds_from) +
-         ", count: 2}\n";
+         "]\n  evader.strategy: [safety-motion, static]\nseeds: {from: " +
+         std::to_string(seeds_from) + ", count: 2}\n";
 }
 
 struct Snapshot {
@@ -38,9 +39,11 @@ void expect_unchanged(const Snapshot& before, const fs::path& dir) {
 
 // Runs the sweep, edits it (`edited` replaces the sweep file's text), resumes: exit 2,
 // naming `difference`, nothing written.
-void expect_resume_refused(const TempDir& d, const std::string& edited, const std::string& difference) {
+void expect_resume_refused(const TempDir& d, const std::string& edited,
+                           const std::string& difference) {
   spit(d / "s.yaml", sweep_text());
-  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " + (d / "o").string();
+  const std::string cmd =
+      "batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " + (d / "o").string();
   ASSERT_EQ(run_hunt(cmd).status, 0);
   // A torn last row, which a resume would repair: it must stay as it is.
   { std::ofstream(d / "o/results.csv", std::ios::app) << "3,20,static,7,time"; }
@@ -73,7 +76,8 @@ TEST(BatchIdentity, ResumeRefusesAnEditedWorldFile) {
   spit(d / "w.yaml", arena);
   const std::string sweep = sweep_text("20", 1, "w.yaml");  // beside the sweep file
   spit(d / "s.yaml", sweep);
-  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " + (d / "o").string();
+  const std::string cmd =
+      "batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " + (d / "o").string();
   ASSERT_EQ(run_hunt(cmd).status, 0);
   const Snapshot before = snapshot(d / "o");
   // The same sweep file, its world edited: the robots' sensing range.
@@ -96,7 +100,8 @@ TEST(BatchIdentity, ResumeRefusesAnEditedWorldFile) {
 TEST(BatchIdentity, ResumeRefusesResultsWithoutSweepJson) {
   TempDir d;
   spit(d / "s.yaml", sweep_text());
-  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string();
+  const std::string cmd =
+      "batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string();
   ASSERT_EQ(run_hunt(cmd).status, 0);
   fs::remove(d / "o/sweep.json");
   const std::string before = slurp(d / "o/results.csv");
@@ -112,7 +117,8 @@ TEST(BatchIdentity, ResumeRefusesResultsWithoutSweepJson) {
 TEST(BatchIdentity, ResumeRefusesAnotherVersionOrADamagedSweepJson) {
   TempDir d;
   spit(d / "s.yaml", sweep_text());
-  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string();
+  const std::string cmd =
+      "batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string();
   ASSERT_EQ(run_hunt(cmd).status, 0);
   std::string json = slurp(d / "o/sweep.json");
   const size_t v = json.find("\"hunt_version\": \"");
@@ -139,7 +145,8 @@ TEST(BatchIdentity, ResumeRefusesAnotherShardsDirectory) {
   const std::string s = (d / "s.yaml").string();
   ASSERT_EQ(run_hunt("batch " + s + " --quiet --shard 0/2 --out " + (d / "o").string()).status, 0);
   const Snapshot before = snapshot(d / "o");
-  const Proc p = run_hunt("batch " + s + " --quiet --resume --shard 1/2 --out " + (d / "o").string());
+  const Proc p =
+      run_hunt("batch " + s + " --quiet --resume --shard 1/2 --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("holds shard 0/2"), std::string::npos) << p.out;
   expect_unchanged(before, d / "o");
@@ -154,9 +161,9 @@ TEST(BatchIdentity, FiguresRefuseAnotherSweepsResults) {
   ASSERT_EQ(run_hunt("batch " + sweep.string() + " --quiet --out " + results.string()).status, 0);
   const Snapshot before = snapshot(results);
   spit(sweep, sweep_text("20", 5));  // the experiment changed since its results were written
-  const Proc p = run_hunt("figures --only bcsla-fig7a --quiet --worlds " + source_dir() + "/worlds --sweeps " +
-                          (d / "sweeps").string() + " --results " + (d / "res").string() + " --out " +
-                          (d / "fig").string());
+  const Proc p = run_hunt("figures --only bcsla-fig7a --quiet --worlds " + source_dir() +
+                          "/worlds --sweeps " + (d / "sweeps").string() + " --results " +
+                          (d / "res").string() + " --out " + (d / "fig").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("seeds differ"), std::string::npos) << p.out;
   expect_unchanged(before, results);
@@ -167,17 +174,26 @@ TEST(BatchIdentity, MergeRefusesShardsOfDifferentSweeps) {
   TempDir d;
   spit(d / "a.yaml", sweep_text("20"));
   spit(d / "b.yaml", sweep_text("25"));  // the same columns, another grid value
-  ASSERT_EQ(run_hunt("batch " + (d / "a.yaml").string() + " --quiet --shard 0/2 --out " + (d / "s0").string()).status, 0);
-  ASSERT_EQ(run_hunt("batch " + (d / "b.yaml").string() + " --quiet --shard 1/2 --out " + (d / "s1").string()).status, 0);
-  const Proc p = run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " --quiet --out " +
-                          (d / "m").string());
+  ASSERT_EQ(run_hunt("batch " + (d / "a.yaml").string() + " --quiet --shard 0/2 --out " +
+                     (d / "s0").string())
+                .status,
+            0);
+  ASSERT_EQ(run_hunt("batch " + (d / "b.yaml").string() + " --quiet --shard 1/2 --out " +
+                     (d / "s1").string())
+                .status,
+            0);
+  const Proc p = run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() +
+                          " --quiet --out " + (d / "m").string());
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_NE(p.out.find((d / "s0").string() + " and " + (d / "s1").string()), std::string::npos) << p.out;
+  EXPECT_NE(p.out.find((d / "s0").string() + " and " + (d / "s1").string()), std::string::npos)
+      << p.out;
   EXPECT_NE(p.out.find("grid"), std::string::npos) << p.out;
   EXPECT_FALSE(fs::exists(d / "m"));
   // --allow-partial does not make different sweeps one.
   EXPECT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() +
-                     " --allow-partial --quiet --out " + (d / "m").string()).status, 2);
+                     " --allow-partial --quiet --out " + (d / "m").string())
+                .status,
+            2);
   EXPECT_FALSE(fs::exists(d / "m"));
 }
 
@@ -185,12 +201,15 @@ TEST(BatchIdentity, MergeRefusesAnIncompleteShardSetUnlessAllowed) {
   TempDir d;
   spit(d / "s.yaml", sweep_text());
   const std::string s = (d / "s.yaml").string();
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible --out " + (d / "full").string()).status, 0);
   for (int i : {0, 2})
-    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/3 --out " +
-                       (d / ("s" + std::to_string(i))).string()).status, 0);
-  const std::string merge = "batch --merge " + (d / "s0").string() + " " + (d / "s2").string() + " --quiet --out " +
-                            (d / "m").string();
+    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) +
+                       "/3 --out " + (d / ("s" + std::to_string(i))).string())
+                  .status,
+              0);
+  const std::string merge = "batch --merge " + (d / "s0").string() + " " + (d / "s2").string() +
+                            " --quiet --out " + (d / "m").string();
   {
     const Proc p = run_hunt(merge);
     EXPECT_EQ(p.status, 2) << p.out;
@@ -200,17 +219,22 @@ TEST(BatchIdentity, MergeRefusesAnIncompleteShardSetUnlessAllowed) {
     EXPECT_FALSE(fs::exists(d / "m"));
   }
   // A shard that stopped short (its last row lost) is named with its count.
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard 1/3 --out " + (d / "s1").string()).status, 0);
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible --shard 1/3 --out " + (d / "s1").string())
+          .status,
+      0);
   {
     std::string rows = slurp(d / "s1/results.csv");
     rows.erase(rows.rfind('\n', rows.size() - 2) + 1);
     spit(d / "s1/results.csv", rows);
   }
   {
-    const Proc p = run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " " +
-                            (d / "s2").string() + " --quiet --out " + (d / "m").string());
+    const Proc p = run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() +
+                            " " + (d / "s2").string() + " --quiet --out " + (d / "m").string());
     EXPECT_EQ(p.status, 2) << p.out;
-    EXPECT_NE(p.out.find((d / "s1").string() + " (shard 1/3) has 2 of its 3 episodes"), std::string::npos) << p.out;
+    EXPECT_NE(p.out.find((d / "s1").string() + " (shard 1/3) has 2 of its 3 episodes"),
+              std::string::npos)
+        << p.out;
     EXPECT_FALSE(fs::exists(d / "m"));
   }
   // Allowed, the partial merge is a resumable directory of the whole sweep.
@@ -218,7 +242,9 @@ TEST(BatchIdentity, MergeRefusesAnIncompleteShardSetUnlessAllowed) {
   ASSERT_EQ(p.status, 0) << p.out;
   EXPECT_NE(p.out.find("partial"), std::string::npos) << p.out;
   EXPECT_EQ(line_count(d / "m/results.csv"), 1u + 5);
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "m").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "m").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "m/results.csv"), slurp(d / "full/results.csv"));
   EXPECT_EQ(slurp(d / "m/aggregate.csv"), slurp(d / "full/aggregate.csv"));
   EXPECT_EQ(slurp(d / "m/sweep.json"), slurp(d / "full/sweep.json"));
@@ -229,7 +255,8 @@ TEST(BatchIdentity, SecondWriterIntoOneDirectoryIsRefused) {
   // A robot that never moves and a static evader: an episode of 10^6 steps that is still
   // running when the second writer comes.
   spit(d / "s.yaml", "name: long\nworld: " + world("greedy_arena.yaml") +
-                         "\nset: [evader.strategy=static, robot_defaults.max_step=1e-9, robot_defaults.sensing_range=0.5,\n"
+                         "\nset: [evader.strategy=static, robot_defaults.max_step=1e-9, "
+                         "robot_defaults.sensing_range=0.5,\n"
                          "      \"robots=[{id: 1, pose: [-6, -6, 45]}]\", \"obstacles=[]\"]\n"
                          "grid: {max_steps: [1000000]}\nseeds: [1]\n");
   const std::string s = (d / "s.yaml").string();
@@ -254,8 +281,10 @@ TEST(BatchIdentity, RowsOfAnotherSweepAreRefusedWhereverTheyTurnUp) {
   spit(d / "a.yaml", sweep_text("20"));
   spit(d / "b.yaml", sweep_text("25"));  // the same columns, another grid value
   const std::string a = (d / "a.yaml").string(), b = (d / "b.yaml").string();
-  ASSERT_EQ(run_hunt("batch " + a + " --quiet --reproducible --out " + (d / "A").string()).status, 0);
-  ASSERT_EQ(run_hunt("batch " + b + " --quiet --reproducible --out " + (d / "B").string()).status, 0);
+  ASSERT_EQ(run_hunt("batch " + a + " --quiet --reproducible --out " + (d / "A").string()).status,
+            0);
+  ASSERT_EQ(run_hunt("batch " + b + " --quiet --reproducible --out " + (d / "B").string()).status,
+            0);
   const std::string sweep_b = slurp(d / "B/sweep.json");
   const std::string fp_b = sweep_b.substr(sweep_b.find("\"fingerprint\": \"") + 16, 16);
   const std::string rows_a = slurp(d / "A/results.csv");
@@ -267,7 +296,8 @@ TEST(BatchIdentity, RowsOfAnotherSweepAreRefusedWhereverTheyTurnUp) {
   spit(d / "X/results.csv", rows_a);
   const Snapshot before = snapshot(d / "X");
   {
-    const Proc p = run_hunt("batch " + b + " --quiet --reproducible --resume --out " + (d / "X").string());
+    const Proc p =
+        run_hunt("batch " + b + " --quiet --reproducible --resume --out " + (d / "X").string());
     EXPECT_EQ(p.status, 2) << p.out;
     EXPECT_NE(p.out.find("another sweep"), std::string::npos) << p.out;
     EXPECT_NE(p.out.find(fp_b), std::string::npos) << p.out;
@@ -276,8 +306,8 @@ TEST(BatchIdentity, RowsOfAnotherSweepAreRefusedWhereverTheyTurnUp) {
   }
   // The same directory as one shard of a merge: refused, nothing written.
   {
-    const Proc p = run_hunt("batch --merge " + (d / "X").string() + " --allow-partial --quiet --out " +
-                            (d / "m").string());
+    const Proc p = run_hunt("batch --merge " + (d / "X").string() +
+                            " --allow-partial --quiet --out " + (d / "m").string());
     EXPECT_EQ(p.status, 2) << p.out;
     EXPECT_NE(p.out.find("another sweep"), std::string::npos) << p.out;
     EXPECT_FALSE(fs::exists(d / "m/results.csv"));

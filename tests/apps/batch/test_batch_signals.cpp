@@ -14,11 +14,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // Grid point 0: an episode of 200 steps; grid point 1: one of 10^6 steps (one robot that
-// never moves, a static evader, nothing in the way: every episode runs to max_steps, cheaply). With -j 1 the short one is
-// written first, then the long one runs for far longer than the signals take to arrive.
+// never moves, a static evader, nothing in the way: every episode runs to max_steps, cheaply). With
+// -j 1 the short one is written first, then the long one runs for far longer than the signals take
+// to arrive.
 std::string long_sweep() {
   return "name: long\nworld: " + world("greedy_arena.yaml") +
-         "\nset: [evader.strategy=static, robot_defaults.max_step=1e-9, robot_defaults.sensing_range=0.5,\n"
+         "\nset: [evader.strategy=static, robot_defaults.max_step=1e-9, "
+         "robot_defaults.sensing_range=0.5,\n"
          "      \"robots=[{id: 1, pose: [-6, -6, 45]}]\", \"obstacles=[]\"]\n"
          "grid: {max_steps: [200, 1000000]}\nseeds: [1]\n";
 }
@@ -57,7 +59,8 @@ TEST(BatchSignals, SecondSigintAbandonsRunningEpisodesAndResumeCompletes) {
   TempDir d;
   spit(d / "s.yaml", long_sweep());
   const std::string s = (d / "s.yaml").string();
-  const pid_t pid = spawn_hunt({"batch", s, "--reproducible", "-j", "1", "--out", (d / "k").string()});
+  const pid_t pid =
+      spawn_hunt({"batch", s, "--reproducible", "-j", "1", "--out", (d / "k").string()});
   ASSERT_TRUE(wait_for_lines(d / "k/results.csv", 2));  // the header and the short episode
   const int st = signal_until_exit(pid, SIGINT);
   ASSERT_TRUE(WIFEXITED(st));
@@ -67,8 +70,13 @@ TEST(BatchSignals, SecondSigintAbandonsRunningEpisodesAndResumeCompletes) {
   expect_whole_rows(d / "k/results.csv");
   EXPECT_TRUE(fs::exists(d / "k/aggregate.csv"));
 
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume -j 1 --out " + (d / "k").string()).status, 0);
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible -j 1 --out " + (d / "full").string()).status, 0);
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible --resume -j 1 --out " + (d / "k").string())
+          .status,
+      0);
+  ASSERT_EQ(
+      run_hunt("batch " + s + " --quiet --reproducible -j 1 --out " + (d / "full").string()).status,
+      0);
   EXPECT_EQ(slurp(d / "k/results.csv"), slurp(d / "full/results.csv"));
   EXPECT_EQ(slurp(d / "k/aggregate.csv"), slurp(d / "full/aggregate.csv"));
   EXPECT_EQ(line_count(d / "k/results.csv"), 3u);
@@ -77,8 +85,8 @@ TEST(BatchSignals, SecondSigintAbandonsRunningEpisodesAndResumeCompletes) {
 TEST(BatchSignals, SigtermAbandonsRunningEpisodes) {
   TempDir d;
   spit(d / "s.yaml", long_sweep());
-  const pid_t pid =
-      spawn_hunt({"batch", (d / "s.yaml").string(), "--reproducible", "-j", "1", "--out", (d / "k").string()});
+  const pid_t pid = spawn_hunt(
+      {"batch", (d / "s.yaml").string(), "--reproducible", "-j", "1", "--out", (d / "k").string()});
   ASSERT_TRUE(wait_for_lines(d / "k/results.csv", 2));
   // One SIGTERM, no second: a batch that only finished its episodes on it would write the
   // long episode's row before it exits.

@@ -31,9 +31,10 @@ size_t column(const std::vector<std::string>& head, const std::string& name) {
   return 0;
 }
 
-const std::vector<std::string> kRecorded = {"capture.robot_min_distance", "capture.robot_max_distance",
-                                            "capture.robot_mean_distance", "capture.evader_wall_clearance",
-                                            "capture.evader_obstacle_clearance", "capture.evader_blocked_by_walls"};
+const std::vector<std::string> kRecorded = {
+    "capture.robot_min_distance",        "capture.robot_max_distance",
+    "capture.robot_mean_distance",       "capture.evader_wall_clearance",
+    "capture.evader_obstacle_clearance", "capture.evader_blocked_by_walls"};
 
 }  // namespace
 
@@ -44,15 +45,17 @@ TEST(CaptureBatch, RecordedCaptureFactsAreColumnsOfAWorldWithoutNarrative) {
   std::string record;
   for (const auto& k : kRecorded) record += (record.empty() ? "" : ", ") + k;
   spit(d / "s.yaml", "name: c\nworld: " + world("greedy_arena.yaml") +
-                         "\ngrid:\n  max_steps: [50, 4000]\nseeds: [7]\nrecord: [" + record + "]\n");
-  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " -q --reproducible --traces -j 1 --out " +
-                          (d / "o").string());
+                         "\ngrid:\n  max_steps: [50, 4000]\nseeds: [7]\nrecord: [" + record +
+                         "]\n");
+  const Proc p = run_hunt("batch " + (d / "s.yaml").string() +
+                          " -q --reproducible --traces -j 1 --out " + (d / "o").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const auto rows = rows_of(slurp(d / "o/results.csv"));
   ASSERT_EQ(rows.size(), 3u);
   const auto& head = rows[0];
   ASSERT_GE(head.size(), kRecorded.size());
-  EXPECT_EQ(std::vector<std::string>(head.end() - static_cast<long>(kRecorded.size()), head.end()), kRecorded);
+  EXPECT_EQ(std::vector<std::string>(head.end() - static_cast<long>(kRecorded.size()), head.end()),
+            kRecorded);
   const size_t outcome = column(head, "outcome"), point = column(head, "point");
   int captured = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
@@ -82,17 +85,22 @@ TEST(CaptureBatch, RecordedCaptureFactsAreColumnsOfAWorldWithoutNarrative) {
 
 TEST(CaptureBatch, CaptureFactsOfADdrWorldOrAnUnknownKeyAreALocatedError) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"name: c\nworld: " + world("ddr_decrease.yaml") + "\nseeds: [1]\nrecord: [capture.robot_max_distance]\n",
-       "s.yaml:4:10: record[0]: 'capture.robot_max_distance' is a capture fact, and the team strategy 'ddr-bounded' "
+      {"name: c\nworld: " + world("ddr_decrease.yaml") +
+           "\nseeds: [1]\nrecord: [capture.robot_max_distance]\n",
+       "s.yaml:4:10: record[0]: 'capture.robot_max_distance' is a capture fact, and the team "
+       "strategy 'ddr-bounded' "
        "(grid point 0) does not hunt: capture does not apply to it"},
       // Beside a narrative fact the DDR world does have.
       {"name: c\nworld: " + world("ddr_decrease.yaml") +
            "\nseeds: [1]\nrecord: [narrative.happened, capture.evader_wall_clearance]\n",
-       "s.yaml:4:30: record[1]: 'capture.evader_wall_clearance' is a capture fact, and the team strategy 'ddr-bounded' "
+       "s.yaml:4:30: record[1]: 'capture.evader_wall_clearance' is a capture fact, and the team "
+       "strategy 'ddr-bounded' "
        "(grid point 0) does not hunt"},
       // A hunting world, a misspelt key: a near name is suggested.
-      {"name: c\nworld: " + world("greedy_arena.yaml") + "\nseeds: [1]\nrecord: [capture.robot_max_distnce]\n",
-       "s.yaml:4:10: record[0]: 'capture.robot_max_distnce' is not in the capture block; did you mean "
+      {"name: c\nworld: " + world("greedy_arena.yaml") +
+           "\nseeds: [1]\nrecord: [capture.robot_max_distnce]\n",
+       "s.yaml:4:10: record[0]: 'capture.robot_max_distnce' is not in the capture block; did you "
+       "mean "
        "'capture.robot_max_distance'?"},
   };
   for (const auto& [text, where] : cases) {
@@ -108,14 +116,16 @@ TEST(CaptureBatch, CaptureFactsOfADdrWorldOrAnUnknownKeyAreALocatedError) {
 // The four Fig. 7 sweeps (exact and 5-ray sensor) record who makes the capture, and pass
 // the record check (what --dry-run runs) for all four approaches.
 TEST(CaptureBatch, ShippedFig7SweepsRecordTheCaptureGeometry) {
-  for (const std::string& n : std::vector<std::string>{"bcsla_fig7_env1", "bcsla_fig7_env2", "bcsla_fig7_env1_rays5",
-                                                       "bcsla_fig7_env2_rays5"}) {
+  for (const std::string& n :
+       std::vector<std::string>{"bcsla_fig7_env1", "bcsla_fig7_env2", "bcsla_fig7_env1_rays5",
+                                "bcsla_fig7_env2_rays5"}) {
     const std::string path = source_dir() + "/sweeps/" + n + ".yaml";
     const hunt::SweepSpec s = hunt::load_sweep_file(path);
     std::vector<std::string> rec;
     for (const auto& r : s.record) rec.push_back(r.text);
-    EXPECT_EQ(rec, (std::vector<std::string>{"capture.robot_min_distance", "capture.robot_max_distance",
-                                             "capture.evader_wall_clearance", "capture.evader_obstacle_clearance"}))
+    EXPECT_EQ(rec, (std::vector<std::string>{
+                       "capture.robot_min_distance", "capture.robot_max_distance",
+                       "capture.evader_wall_clearance", "capture.evader_obstacle_clearance"}))
         << n;
     EXPECT_NO_THROW(hunt::validate_sweep_file(path)) << n;
   }

@@ -37,7 +37,8 @@ size_t column(const std::vector<std::string>& head, const std::string& name) {
 // Two strategies × three seeds in lilcs_sim1, with the evader's heading and the robots'
 // x and heading drawn. Lines: the randomize entries are at 6 and 7.
 std::string sweep_text(int steps = 150) {
-  return "name: r\nworld: " + world("lilcs_sim1.yaml") + "\nset: [max_steps=" + std::to_string(steps) +
+  return "name: r\nworld: " + world("lilcs_sim1.yaml") +
+         "\nset: [max_steps=" + std::to_string(steps) +
          "]\ngrid:\n  team.strategy: [lilcs, bcsla]\nrandomize:\n"
          "  evader.pose[2]: {uniform: [0, 360]}\n"
          "  robots[*].pose: {jitter: [0.05, 0, 10]}\n"
@@ -48,8 +49,8 @@ std::string sweep_text(int steps = 150) {
 std::string run_sweep(const TempDir& d, const std::string& text, const std::string& out,
                       const std::string& extra = "") {
   spit(d / "s.yaml", text);
-  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " + (d / out).string() +
-                          " " + extra);
+  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " +
+                          (d / out).string() + " " + extra);
   EXPECT_EQ(p.status, 0) << p.out;
   return slurp(d / out / "results.csv");
 }
@@ -61,8 +62,11 @@ TEST(RandomizeBatch, DrawnColumnsSitBetweenTheKeysAndSeed) {
   const auto lines = lines_of(run_sweep(d, sweep_text(), "o"));
   std::string want = "point,team.strategy,random:evader.pose[2]";
   for (int i = 0; i < 4; ++i)
-    want += ",random:robots[" + std::to_string(i) + "].pose[0],random:robots[" + std::to_string(i) + "].pose[2]";
-  want += ",seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,wall_seconds";
+    want += ",random:robots[" + std::to_string(i) + "].pose[0],random:robots[" + std::to_string(i) +
+            "].pose[2]";
+  want +=
+      ",seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,"
+      "wall_seconds";
   ASSERT_EQ(lines.size(), 1u + 6);
   EXPECT_EQ(lines[0], want);
   for (size_t i = 1; i < lines.size(); ++i) {
@@ -107,8 +111,9 @@ TEST(RandomizeBatch, RecordedValuesAreTheWorldThatRan) {
     ASSERT_TRUE(j.contains("random")) << dir;
     EXPECT_EQ(j["random"].size(), 9u);
     EXPECT_EQ(j["fingerprint"], f[column(head, "fingerprint")]) << dir;
-    const hunt::WorldTemplate t = hunt::WorldTemplate::from_file(
-        sweep.world, {"max_steps=150", "team.strategy=" + f[1]}, hunt::strategy_catalog(), sweep.randomize);
+    const hunt::WorldTemplate t =
+        hunt::WorldTemplate::from_file(sweep.world, {"max_steps=150", "team.strategy=" + f[1]},
+                                       hunt::strategy_catalog(), sweep.randomize);
     const hunt::WorldSpec w = t.draw(std::stoull(f[11]));
     for (size_t c = 2; c < 11; ++c) {
       const std::string key = head[c].substr(std::string("random:").size());
@@ -126,10 +131,11 @@ TEST(RandomizeBatch, RecordedValuesAreTheWorldThatRan) {
     EXPECT_NEAR(std::stod(ev[6]), std::stod(f[2]), 1e-9) << dir;
     // The episode's world.yaml (set:, grid values and draws applied) re-runs it exactly.
     const fs::path again = d / ("again_" + dir);
-    const Proc run = run_hunt("run " + (d / "o/traces" / dir / "world.yaml").string() + " --seed " + f[11] +
-                              " --quiet --reproducible --out " + again.string());
+    const Proc run = run_hunt("run " + (d / "o/traces" / dir / "world.yaml").string() + " --seed " +
+                              f[11] + " --quiet --reproducible --out " + again.string());
     ASSERT_EQ(run.status, 0) << run.out;
-    EXPECT_EQ(nlohmann::json::parse(slurp(again / "summary.json"))["fingerprint"], j["fingerprint"]) << dir;
+    EXPECT_EQ(nlohmann::json::parse(slurp(again / "summary.json"))["fingerprint"], j["fingerprint"])
+        << dir;
     EXPECT_EQ(slurp(again / "trace.csv"), slurp(d / "o/traces" / dir / "trace.csv")) << dir;
   }
 }
@@ -138,8 +144,9 @@ TEST(RandomizeBatch, RecordedValuesAreTheWorldThatRan) {
 // world; tau_deg 20 searches differently; the greedy team's search turns differ by seed.
 TEST(RandomizeBatch, FingerprintsTellEpisodesApart) {
   TempDir d;
-  const std::string text = "name: f\nworld: " + world("greedy_arena.yaml") +
-                           "\nset: [max_steps=200]\ngrid:\n  team.params.tau_deg: [5, 5.0, 20]\nseeds: [1, 2, 3]\n";
+  const std::string text =
+      "name: f\nworld: " + world("greedy_arena.yaml") +
+      "\nset: [max_steps=200]\ngrid:\n  team.params.tau_deg: [5, 5.0, 20]\nseeds: [1, 2, 3]\n";
   const auto lines = lines_of(run_sweep(d, text, "o"));
   ASSERT_EQ(lines.size(), 1u + 9);
   const size_t fp = column(hunt::csv_split(lines[0]), "fingerprint");
@@ -166,7 +173,9 @@ TEST(RandomizeBatch, DrawingTheHeadingMakesSeedsIndependentEpisodes) {
   const std::string base = "name: f\nworld: " + world("bcsla_sim2_env2.yaml") +
                            "\nset: [max_steps=400]\ngrid:\n  evader.pose[0]: [3]\n";
   for (const bool drawn : {false, true}) {
-    const std::string text = base + (drawn ? "randomize:\n  evader.pose[2]: {uniform: [0, 360]}\n" : "") + "seeds: [1, 2, 3]\n";
+    const std::string text = base +
+                             (drawn ? "randomize:\n  evader.pose[2]: {uniform: [0, 360]}\n" : "") +
+                             "seeds: [1, 2, 3]\n";
     const auto lines = lines_of(run_sweep(d, text, drawn ? "b" : "a"));
     const size_t fp = column(hunt::csv_split(lines[0]), "fingerprint");
     std::set<std::string> fps;
@@ -183,15 +192,22 @@ TEST(RandomizeBatch, ResumeAndShardsKeepTheDrawnColumns) {
   const auto lines = lines_of(full);
   fs::create_directories(d / "k");
   fs::copy_file(d / "full/sweep.json", d / "k/sweep.json");
-  spit(d / "k/results.csv", lines[0] + "\n" + lines[1] + "\n" + lines[4] + "\n" + lines[2].substr(0, 40));
-  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string()).status, 0);
+  spit(d / "k/results.csv",
+       lines[0] + "\n" + lines[1] + "\n" + lines[4] + "\n" + lines[2].substr(0, 40));
+  ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --resume --out " + (d / "k").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "k/results.csv"), full);
   EXPECT_EQ(slurp(d / "k/aggregate.csv"), slurp(d / "full/aggregate.csv"));
   for (int i = 0; i < 2; ++i)
-    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) + "/2 --out " +
-                       (d / ("s" + std::to_string(i))).string()).status, 0);
-  ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() + " --quiet --out " +
-                     (d / "m").string()).status, 0);
+    ASSERT_EQ(run_hunt("batch " + s + " --quiet --reproducible --shard " + std::to_string(i) +
+                       "/2 --out " + (d / ("s" + std::to_string(i))).string())
+                  .status,
+              0);
+  ASSERT_EQ(run_hunt("batch --merge " + (d / "s0").string() + " " + (d / "s1").string() +
+                     " --quiet --out " + (d / "m").string())
+                .status,
+            0);
   EXPECT_EQ(slurp(d / "m/results.csv"), full);
 }
 
@@ -199,11 +215,14 @@ TEST(RandomizeBatch, ResumeAndShardsKeepTheDrawnColumns) {
 // lack it); the message says why.
 TEST(RandomizeBatch, ResumeRefusesResultsWithoutFingerprints) {
   TempDir d;
-  spit(d / "s.yaml", "name: t\nworld: " + world("greedy_arena.yaml") + "\ngrid: {dt: [1]}\nseeds: [1]\n");
+  spit(d / "s.yaml",
+       "name: t\nworld: " + world("greedy_arena.yaml") + "\ngrid: {dt: [1]}\nseeds: [1]\n");
   fs::create_directories(d / "o");
-  spit(d / "o/results.csv", "point,dt,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n"
-                            "0,1,1,timeout,10,,0,0.5,\n");
-  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --resume --out " + (d / "o").string());
+  spit(d / "o/results.csv",
+       "point,dt,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds\n"
+       "0,1,1,timeout,10,,0,0.5,\n");
+  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --resume --out " +
+                          (d / "o").string());
   EXPECT_EQ(p.status, 2);
   EXPECT_NE(p.out.find("different sweep"), std::string::npos) << p.out;
   EXPECT_NE(p.out.find("no fingerprint column"), std::string::npos) << p.out;
@@ -216,12 +235,16 @@ TEST(RandomizeBatch, DryRunRejectsAnInvalidDrawnWorld) {
   // lilcs_sim1's bounds are [-8, 8]: robot 4 at x = 4.1 jittered by up to 4 leaves them for
   // some seeds.
   spit(d / "s.yaml", "name: t\nworld: " + world("lilcs_sim1.yaml") +
-                         "\ngrid:\n  team.strategy: [lilcs, bcsla]\nrandomize:\n  robots[3].pose: {jitter: [4, 0, 0]}\n"
+                         "\ngrid:\n  team.strategy: [lilcs, bcsla]\nrandomize:\n  robots[3].pose: "
+                         "{jitter: [4, 0, 0]}\n"
                          "seeds: {from: 1, count: 30}\n");
-  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --dry-run --out " + (d / "o").string());
+  const Proc p =
+      run_hunt("batch " + (d / "s.yaml").string() + " --dry-run --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_NE(p.out.find("s.yaml:6:3: randomize.robots[3].pose: with seed "), std::string::npos) << p.out;
-  EXPECT_NE(p.out.find("the drawn world is invalid: robots[3].pose: robot 4 is outside the bounds"), std::string::npos)
+  EXPECT_NE(p.out.find("s.yaml:6:3: randomize.robots[3].pose: with seed "), std::string::npos)
+      << p.out;
+  EXPECT_NE(p.out.find("the drawn world is invalid: robots[3].pose: robot 4 is outside the bounds"),
+            std::string::npos)
       << p.out;
   EXPECT_NE(p.out.find("(grid point 0)"), std::string::npos) << p.out;
   EXPECT_FALSE(fs::exists(d / "o"));
@@ -230,10 +253,12 @@ TEST(RandomizeBatch, DryRunRejectsAnInvalidDrawnWorld) {
 // Errors that need the world (here an unknown key path) are still reported in the sweep file.
 TEST(RandomizeBatch, EntryErrorsAreAtTheSweepFilesEntry) {
   TempDir d;
-  spit(d / "s.yaml", "name: t\nworld: " + world("greedy_arena.yaml") + "\nrandomize:\n  evader.pse[2]: {uniform: [0, 360]}\nseeds: [1]\n");
+  spit(d / "s.yaml", "name: t\nworld: " + world("greedy_arena.yaml") +
+                         "\nrandomize:\n  evader.pse[2]: {uniform: [0, 360]}\nseeds: [1]\n");
   const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --dry-run");
   EXPECT_EQ(p.status, 2);
-  EXPECT_NE(p.out.find("s.yaml:4:3: randomize.evader.pse[2]: unknown key path: the world has no 'evader.pse', did you "
+  EXPECT_NE(p.out.find("s.yaml:4:3: randomize.evader.pse[2]: unknown key path: the world has no "
+                       "'evader.pse', did you "
                        "mean 'evader.pose'?"),
             std::string::npos)
       << p.out;
@@ -246,9 +271,14 @@ TEST(RandomizeRun, RecordsTheDrawsAndWritesTheDrawnWorld) {
   TempDir d;
   const std::string batch = run_sweep(d, sweep_text(), "o");
   spit(d / "w.yaml", slurp(world("lilcs_sim1.yaml")) +
-                         "randomize:\n  evader.pose[2]: {uniform: [0, 360]}\n  robots[*].pose: {jitter: [0.05, 0, 10]}\n");
-  ASSERT_EQ(run_hunt("run " + (d / "w.yaml").string() + " --seed 2 --strategy bcsla --set max_steps=150 --quiet "
-                     "--reproducible --out " + (d / "r").string()).status, 0);
+                         "randomize:\n  evader.pose[2]: {uniform: [0, 360]}\n  robots[*].pose: "
+                         "{jitter: [0.05, 0, 10]}\n");
+  ASSERT_EQ(run_hunt("run " + (d / "w.yaml").string() +
+                     " --seed 2 --strategy bcsla --set max_steps=150 --quiet "
+                     "--reproducible --out " +
+                     (d / "r").string())
+                .status,
+            0);
   const auto j = nlohmann::json::parse(slurp(d / "r/summary.json"));
   ASSERT_TRUE(j.contains("random"));
   const auto lines = lines_of(batch);
@@ -265,7 +295,10 @@ TEST(RandomizeRun, RecordsTheDrawsAndWritesTheDrawnWorld) {
   EXPECT_TRUE(found);
   const std::string drawn = slurp(d / "r/world.yaml");
   EXPECT_EQ(drawn.find("\nrandomize:"), std::string::npos);
-  ASSERT_EQ(run_hunt("run " + (d / "r/world.yaml").string() + " --quiet --reproducible --out " + (d / "r2").string()).status, 0);
+  ASSERT_EQ(run_hunt("run " + (d / "r/world.yaml").string() + " --quiet --reproducible --out " +
+                     (d / "r2").string())
+                .status,
+            0);
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "r2/summary.json"))["fingerprint"], j["fingerprint"]);
   EXPECT_EQ(slurp(d / "r2/trace.csv"), slurp(d / "r/trace.csv"));
   // `hunt check` lists the entries of the undrawn world.
@@ -285,7 +318,8 @@ TEST(RandomizeBatch, ShippedSweepsDrawTheFreeConditions) {
     EXPECT_EQ(s.randomize[0].args, (std::vector<double>{0, 360}));
   }
   for (int k = 1; k <= 3; ++k) {
-    const std::string path = source_dir() + "/sweeps/lilcs_robustness_sim" + std::to_string(k) + ".yaml";
+    const std::string path =
+        source_dir() + "/sweeps/lilcs_robustness_sim" + std::to_string(k) + ".yaml";
     const hunt::SweepSpec s = hunt::load_sweep_file(path);
     ASSERT_EQ(s.randomize.size(), 2u) << path;
     EXPECT_EQ(s.randomize[0].key, "evader.pose[2]");
@@ -297,6 +331,7 @@ TEST(RandomizeBatch, ShippedSweepsDrawTheFreeConditions) {
     TempDir d;
     const Proc p = run_hunt("batch " + path + " --dry-run");
     EXPECT_EQ(p.status, 0) << p.out;
-    EXPECT_NE(p.out.find("drawn per seed: robots[*].pose {jitter: [0, 0, 10]}"), std::string::npos) << p.out;
+    EXPECT_NE(p.out.find("drawn per seed: robots[*].pose {jitter: [0, 0, 10]}"), std::string::npos)
+        << p.out;
   }
 }

@@ -1,5 +1,6 @@
-// `record:` facts written BLOCK.KEY? : a fact only some of a sweep's team strategies write is an empty
-// column where it is absent, and is still checked where it is written; a seed cannot be swept.
+// `record:` facts written BLOCK.KEY? : a fact only some of a sweep's team strategies write is an
+// empty column where it is absent, and is still checked where it is written; a seed cannot be
+// swept.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -15,7 +16,8 @@ namespace {
 // LILCS and BCSLA on LILCS Simulation 1 (as the shipped robustness sweeps), short.
 std::string sweep(const std::string& record) {
   return "name: t\nworld: " + world("lilcs_sim1.yaml") +
-         "\nset: [max_steps=200]\ngrid:\n  team.strategy: [lilcs, bcsla]\nseeds: [1, 2]\nrecord: " + record + "\n";
+         "\nset: [max_steps=200]\ngrid:\n  team.strategy: [lilcs, bcsla]\nseeds: [1, 2]\nrecord: " +
+         record + "\n";
 }
 
 }  // namespace
@@ -23,7 +25,8 @@ std::string sweep(const std::string& record) {
 TEST(RecordOptional, EmptyWhereTheStrategyDoesNotWriteTheBlock) {
   TempDir d;
   spit(d / "s.yaml", sweep("\n  - bcsla.leader_changes?\n  - lilcs.catch_judgements?"));
-  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " + (d / "o").string());
+  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --reproducible --out " +
+                          (d / "o").string());
   ASSERT_EQ(p.status, 0) << p.out;
   std::stringstream ss(slurp(d / "o/results.csv"));
   std::string head;
@@ -47,19 +50,23 @@ TEST(RecordOptional, EmptyWhereTheStrategyDoesNotWriteTheBlock) {
 TEST(RecordOptional, StillCheckedWhereWrittenAndStrictWithoutTheMark) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       // A misspelt key of a block a grid point writes.
-      {"[\"bcsla.leader_change?\"]", "s.yaml:7:10: record[0]: 'bcsla.leader_change' is not in the summary of team "
-                                 "strategy 'bcsla' (grid point 1); did you mean 'bcsla.leader_changes'?"},
+      {"[\"bcsla.leader_change?\"]",
+       "s.yaml:7:10: record[0]: 'bcsla.leader_change' is not in the summary of team "
+       "strategy 'bcsla' (grid point 1); did you mean 'bcsla.leader_changes'?"},
       // A block no grid point writes: an empty column everywhere is a mistake.
-      {"[\"bcsl.leader_changes?\"]", "s.yaml:7:10: record[0]: 'bcsl.leader_changes?': no grid point writes a 'bcsl' "
-                                 "block"},
+      {"[\"bcsl.leader_changes?\"]",
+       "s.yaml:7:10: record[0]: 'bcsl.leader_changes?': no grid point writes a 'bcsl' "
+       "block"},
       // Without the '?', every grid point must write it.
-      {"[bcsla.leader_changes]", "s.yaml:7:10: record[0]: 'bcsla.leader_changes' is not in the summary of team "
-                                 "strategy 'lilcs' (grid point 0)"},
+      {"[bcsla.leader_changes]",
+       "s.yaml:7:10: record[0]: 'bcsla.leader_changes' is not in the summary of team "
+       "strategy 'lilcs' (grid point 0)"},
   };
   for (const auto& [record, message] : cases) {
     TempDir d;
     spit(d / "s.yaml", sweep(record));
-    const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string());
+    const Proc p =
+        run_hunt("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string());
     EXPECT_EQ(p.status, 2) << record << "\n" << p.out;
     EXPECT_NE(p.out.find(message), std::string::npos) << record << "\n" << p.out;
     EXPECT_FALSE(fs::exists(d / "o")) << record;
@@ -71,8 +78,9 @@ TEST(RecordOptional, DryRunSaysWhichFactsMayBeEmpty) {
   spit(d / "s.yaml", sweep("[\"bcsla.leader_changes?\"]"));
   const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --dry-run");
   ASSERT_EQ(p.status, 0) << p.out;
-  EXPECT_NE(p.out.find("recorded: bcsla.leader_changes (empty where the grid point does not write it)"),
-            std::string::npos)
+  EXPECT_NE(
+      p.out.find("recorded: bcsla.leader_changes (empty where the grid point does not write it)"),
+      std::string::npos)
       << p.out;
 }
 
@@ -80,11 +88,15 @@ TEST(RecordOptional, DryRunSaysWhichFactsMayBeEmpty) {
 // written, and results.csv never gets a second seed column.
 TEST(SweepSeeds, SweptSeedIsExit2AndWritesNothing) {
   TempDir d;
-  spit(d / "s.yaml", "name: t\nworld: " + world("greedy_arena.yaml") + "\ngrid:\n  seed: [1, 2]\nseeds: [1]\n");
-  const Proc p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string());
+  spit(d / "s.yaml",
+       "name: t\nworld: " + world("greedy_arena.yaml") + "\ngrid:\n  seed: [1, 2]\nseeds: [1]\n");
+  const Proc p =
+      run_hunt("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_NE(p.out.find("s.yaml:4:3: grid.seed: not a key to sweep: an episode's seed comes from `seeds:` (5:8)"),
-            std::string::npos)
+  EXPECT_NE(
+      p.out.find(
+          "s.yaml:4:3: grid.seed: not a key to sweep: an episode's seed comes from `seeds:` (5:8)"),
+      std::string::npos)
       << p.out;
   EXPECT_FALSE(fs::exists(d / "o"));
 }

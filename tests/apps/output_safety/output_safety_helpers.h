@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 
 inline const std::string kArena = world("greedy_arena.yaml");
 // Robots that barely move: the episode runs to max_steps, long enough to be signalled mid-run.
-inline const std::vector<std::string> kLong = {"--set", "max_steps=1000000", "--set", "robot_defaults.max_step=0.000001"};
+inline const std::vector<std::string> kLong = {"--set", "max_steps=1000000", "--set",
+                                               "robot_defaults.max_step=0.000001"};
 
 // Every regular file under `dir` (relative path → contents).
 inline std::map<std::string, std::string> snapshot(const fs::path& dir) {
@@ -37,7 +38,8 @@ inline std::vector<std::string> temporaries(const fs::path& dir) {
   std::vector<std::string> v;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (n.find(".tmp.") != std::string::npos || n.find(".staging.") != std::string::npos) v.push_back(n);
+    if (n.find(".tmp.") != std::string::npos || n.find(".staging.") != std::string::npos)
+      v.push_back(n);
   }
   return v;
 }
@@ -80,7 +82,8 @@ inline std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 // An earlier run's complete output set in DIR (a different seed from what the tests run next).
 inline void earlier_run(const fs::path& dir, const std::string& extra = "") {
-  const Proc p = run_hunt("run " + kArena + " --out " + q(dir) + " --seed 1 --set max_steps=300 -q --reproducible " + extra);
+  const Proc p = run_hunt("run " + kArena + " --out " + q(dir) +
+                          " --seed 1 --set max_steps=300 -q --reproducible " + extra);
   ASSERT_EQ(p.status, 0) << p.out;
 }
 
@@ -103,6 +106,5 @@ inline fs::path fake_ffmpeg(const TempDir& d, const std::string& script) {
 inline fs::path failing_ffmpeg(const TempDir& d) {
   return fake_ffmpeg(d, "echo 'ffmpeg: simulated failure' >&2\nexit 1\n");
 }
-
 
 }  // namespace hunt_test

@@ -76,12 +76,15 @@ TEST(OutputBudget, AVideoThatReachesTheBudgetIsRefusedAndFfmpegIsToldTheLimit) {
   // An ffmpeg that records its arguments and writes 3.2 MB, as a video longer than the budget would
   // (3 MiB less the trace and four frames) — ignoring -fs, which the check after it catches.
   const fs::path args = d / "ffmpeg-args";
-  const fs::path bin = fake_ffmpeg(d, "echo \"$@\" > " + q(args) +
-                                          "\nfor a; do last=$a; done\nhead -c 3200000 /dev/zero > \"$last\"\n");
-  const Proc p = run_command("PATH=" + q(bin) + ":\"$PATH\" " + HUNT_EXE + " run " + kArena + " --out " + q(out) +
-                             " --seed 2 --set max_steps=300 -q --frames --every 100 --video --max-bytes 3M 2>&1");
+  const fs::path bin =
+      fake_ffmpeg(d, "echo \"$@\" > " + q(args) +
+                         "\nfor a; do last=$a; done\nhead -c 3200000 /dev/zero > \"$last\"\n");
+  const Proc p = run_command(
+      "PATH=" + q(bin) + ":\"$PATH\" " + HUNT_EXE + " run " + kArena + " --out " + q(out) +
+      " --seed 2 --set max_steps=300 -q --frames --every 100 --video --max-bytes 3M 2>&1");
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_NE(p.out.find("frames.mp4 (ffmpeg stopped at the limit: -fs "), std::string::npos) << p.out;
+  EXPECT_NE(p.out.find("frames.mp4 (ffmpeg stopped at the limit: -fs "), std::string::npos)
+      << p.out;
   EXPECT_NE(slurp(args).find(" -fs "), std::string::npos) << slurp(args);
   EXPECT_TRUE(snapshot(out) == before);  // (not printed: megabytes of PNG)
   EXPECT_TRUE(temporaries(out).empty());
@@ -89,7 +92,8 @@ TEST(OutputBudget, AVideoThatReachesTheBudgetIsRefusedAndFfmpegIsToldTheLimit) {
 
 TEST(OutputBudget, MoreFramesThanADirectoryShouldHoldAreRefusedNamingTheEveryThatFits) {
   TempDir d;
-  const Proc p = run_hunt("run " + kArena + " --out " + q(d / "run") + " --set max_steps=200000 --frames -q");
+  const Proc p =
+      run_hunt("run " + kArena + " --out " + q(d / "run") + " --set max_steps=200000 --frames -q");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("200001 frames"), std::string::npos) << p.out;
   EXPECT_NE(p.out.find("use --every 3 or more"), std::string::npos) << p.out;
@@ -112,16 +116,19 @@ TEST(OutputBudget, BatchTracesPastMaxBytesStopWithTheRowsDoneAndResumeFinishes) 
   EXPECT_NE(no_traces.out.find("--max-bytes needs --traces"), std::string::npos) << no_traces.out;
   EXPECT_FALSE(fs::exists(out / "results.csv"));
   // ddr_sim1's first episode's trace fits in 100 MiB; the next one's bound does not.
-  const Proc p = run_hunt("batch " + q(sweep) + " --out " + q(out) + " --traces --max-bytes 100M -j 1 -q --reproducible");
+  const Proc p = run_hunt("batch " + q(sweep) + " --out " + q(out) +
+                          " --traces --max-bytes 100M -j 1 -q --reproducible");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("--resume"), std::string::npos) << p.out;
   const std::string rows = slurp(out / "results.csv");
   const auto lines = std::count(rows.begin(), rows.end(), '\n');
   EXPECT_GE(lines, 2) << rows;  // the header and the episode done
   EXPECT_LE(bytes_under(out / "traces"), uint64_t{100} << 20);
-  const Proc resumed = run_hunt("batch " + q(sweep) + " --out " + q(out) + " --traces --resume -q --reproducible");
+  const Proc resumed =
+      run_hunt("batch " + q(sweep) + " --out " + q(out) + " --traces --resume -q --reproducible");
   ASSERT_EQ(resumed.status, 0) << resumed.out;
-  const Proc whole = run_hunt("batch " + q(sweep) + " --out " + q(d / "whole") + " -q --reproducible");
+  const Proc whole =
+      run_hunt("batch " + q(sweep) + " --out " + q(d / "whole") + " -q --reproducible");
   ASSERT_EQ(whole.status, 0) << whole.out;
   EXPECT_EQ(slurp(out / "results.csv"), slurp(d / "whole" / "results.csv"));
 }
@@ -129,11 +136,13 @@ TEST(OutputBudget, BatchTracesPastMaxBytesStopWithTheRowsDoneAndResumeFinishes) 
 TEST(OutputBudget, MaxBytesTakesBytesOrPowersOf1024AndRefusesTheRest) {
   TempDir d;
   for (const char* good : {"64M", "67108864", "1g"}) {
-    const Proc p = run_hunt("run " + kArena + " --out " + q(d / "ok") + " -q --set max_steps=10 --max-bytes " + good);
+    const Proc p = run_hunt("run " + kArena + " --out " + q(d / "ok") +
+                            " -q --set max_steps=10 --max-bytes " + good);
     EXPECT_EQ(p.status, 0) << good << ": " << p.out;
   }
   for (const char* bad : {"0", "-1", "1.5", "10MB", "x", "", "99999999999999999999", "16777216T"}) {
-    const Proc p = run_hunt("run " + kArena + " --out " + q(d / "run") + " -q --max-bytes '" + bad + "'");
+    const Proc p =
+        run_hunt("run " + kArena + " --out " + q(d / "run") + " -q --max-bytes '" + bad + "'");
     EXPECT_EQ(p.status, 2) << bad << ": " << p.out;
     EXPECT_FALSE(fs::exists(d / "run")) << bad;
   }

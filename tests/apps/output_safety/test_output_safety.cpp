@@ -29,7 +29,6 @@
 namespace fs = std::filesystem;
 using namespace hunt_test;
 
-
 // --- temporaries ------------------------------------------------------------------------------
 
 TEST(OutputSafety, PlantedSymlinksAtPredictableTempNamesAreNotFollowed) {
@@ -44,8 +43,8 @@ TEST(OutputSafety, PlantedSymlinksAtPredictableTempNamesAreNotFollowed) {
   spit(bin / "ffmpeg", "#!/bin/sh\nfor a; do last=$a; done\necho video > \"$last\"\n");
   fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
   const int rc = run_hunt_in_child(
-      {"run", kArena, "--out", out.string(), "--set", "max_steps=20", "-q", "--frames", "--every", "10",
-       "--video"},
+      {"run", kArena, "--out", out.string(), "--set", "max_steps=20", "-q", "--frames", "--every",
+       "10", "--video"},
       [&](pid_t pid) {
         setenv("PATH", (bin.string() + ":" + getenv("PATH")).c_str(), 1);
         // Every name the outputs were prepared under before: .NAME.tmp.PID beside each output.
@@ -186,8 +185,9 @@ TEST(OutputSafety, FailureAfterTheTraceLeavesTheEarlierSetWholeAndConsistent) {
   ASSERT_TRUE(before.count("frames/frame_000100.png"));
   const fs::path bin = failing_ffmpeg(d);
   // The trace, world, summary and frames are all made; the video fails last.
-  const Proc p = run_command("PATH=" + q(bin) + ":\"$PATH\" " + HUNT_EXE + " run " + kArena + " --out " + q(out) +
-                             " --seed 2 --set max_steps=200 -q --frames --every 50 --video 2>&1");
+  const Proc p =
+      run_command("PATH=" + q(bin) + ":\"$PATH\" " + HUNT_EXE + " run " + kArena + " --out " +
+                  q(out) + " --seed 2 --set max_steps=200 -q --frames --every 50 --video 2>&1");
   EXPECT_NE(p.status, 0) << p.out;
   EXPECT_NE(p.out.find("ffmpeg"), std::string::npos) << p.out;
   EXPECT_EQ(snapshot(out), before);
@@ -279,22 +279,24 @@ TEST(OutputSafety, StagedDirSwapsWholeOrLeavesTheTarget) {
 TEST(OutputSafety, NegativeOrNonIntegerSeedExits2) {
   TempDir d;
   for (const char* seed : {"-1", "1.5", "18446744073709551616", "0x10", "+3", "", "1e3"}) {
-    const Proc p = run_hunt("run " + kArena + " --out " + q(d / "run") + " --set max_steps=5 -q --seed '" + seed + "'");
+    const Proc p = run_hunt("run " + kArena + " --out " + q(d / "run") +
+                            " --set max_steps=5 -q --seed '" + seed + "'");
     EXPECT_EQ(p.status, 2) << seed << "\n" << p.out;
   }
   EXPECT_FALSE(fs::exists(d / "run"));
   const Proc probe = run_hunt("probe " + kArena + " --seed -1");
   EXPECT_EQ(probe.status, 2) << probe.out;
-  const Proc top = run_hunt("run " + kArena + " --out " + q(d / "run") + " --set max_steps=5 -q --seed 18446744073709551615");
+  const Proc top = run_hunt("run " + kArena + " --out " + q(d / "run") +
+                            " --set max_steps=5 -q --seed 18446744073709551615");
   EXPECT_EQ(top.status, 0) << top.out;
 }
 
 TEST(OutputSafety, OutOfRangeSizeExits2) {
   TempDir d;
-  for (const char* size : {"4294967312x800", "800x4294967312", "8193x800", "15x800", "-800x800", "800x", "x800",
-                           "800x800x", "800 x800", "99999999999999999999x16"}) {
-    const Proc p = run_hunt("run " + kArena + " --out " + q(d / "run") + " --set max_steps=5 -q --frames --size '" +
-                            size + "'");
+  for (const char* size : {"4294967312x800", "800x4294967312", "8193x800", "15x800", "-800x800",
+                           "800x", "x800", "800x800x", "800 x800", "99999999999999999999x16"}) {
+    const Proc p = run_hunt("run " + kArena + " --out " + q(d / "run") +
+                            " --set max_steps=5 -q --frames --size '" + size + "'");
     EXPECT_EQ(p.status, 2) << size << "\n" << p.out;
     EXPECT_THROW(hunt::parse_size(size), hunt::UsageError) << size;
   }
@@ -312,8 +314,9 @@ TEST(OutputSafety, ReadOnlyOutExits2NamingTheDirectory) {
   fs::permissions(d.path(), fs::perms::all);  // the unprivileged user below reaches it
   // root writes anywhere: the command runs as nobody when this test runs as root.
   const bool root = ::geteuid() == 0;
-  const Proc p = run_command((root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : std::string()) +
-                             HUNT_EXE + " run " + kArena + " --out " + q(out) + " --set max_steps=5 -q 2>&1");
+  const Proc p =
+      run_command((root ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : std::string()) +
+                  HUNT_EXE + " run " + kArena + " --out " + q(out) + " --set max_steps=5 -q 2>&1");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find(out.string()), std::string::npos) << p.out;
   EXPECT_EQ(p.out.find("internal error"), std::string::npos) << p.out;
@@ -322,14 +325,16 @@ TEST(OutputSafety, ReadOnlyOutExits2NamingTheDirectory) {
 
 TEST(OutputSafety, TraceBoundRefusesARunWhoseTraceCannotFit) {
   TempDir d;
-  const Proc p = run_hunt("run " + kArena + " --out " + q(d / "run") + " --set max_steps=10000000 -q");
+  const Proc p =
+      run_hunt("run " + kArena + " --out " + q(d / "run") + " --set max_steps=10000000 -q");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("trace.csv"), std::string::npos) << p.out;
   EXPECT_NE(p.out.find("bytes"), std::string::npos) << p.out;
   EXPECT_FALSE(fs::exists(d / "run"));  // refused before anything is made
 
   // Free space is checked as well as the cap: a bound over the free space names both.
-  const hunt::WorldSpec spec = hunt::load_world_for_run(kArena, {"max_steps=1000"}, "", std::nullopt);
+  const hunt::WorldSpec spec =
+      hunt::load_world_for_run(kArena, {"max_steps=1000"}, "", std::nullopt);
   const hunt::TraceBound b = hunt::trace_size_bound(spec, 0, 0, false);
   EXPECT_EQ(b.rows, 1001u * 5u);
   try {
@@ -346,7 +351,8 @@ TEST(OutputSafety, TraceBoundRefusesARunWhoseTraceCannotFit) {
 TEST(OutputSafety, TraceBoundIsAnUpperBoundOfARealTrace) {
   TempDir d;
   for (bool sensors : {false, true}) {
-    const hunt::WorldSpec spec = hunt::load_world_for_run(kArena, {"max_steps=400"}, "", std::nullopt);
+    const hunt::WorldSpec spec =
+        hunt::load_world_for_run(kArena, {"max_steps=400"}, "", std::nullopt);
     const hunt::EpisodeColumns cols = hunt::episode_columns(spec);
     const std::string path = (d / "trace.csv").string();
     hunt::AtomicFile f(path);
@@ -354,7 +360,8 @@ TEST(OutputSafety, TraceBoundIsAnUpperBoundOfARealTrace) {
     hunt::LiveEpisode ep(spec);
     if (sensors) w.set_physics(&ep.physics());
     ep.simulation().run(ep.recorder(&w));
-    const hunt::TraceBound b = hunt::trace_size_bound(spec, cols.team.size(), cols.evader.size(), sensors);
+    const hunt::TraceBound b =
+        hunt::trace_size_bound(spec, cols.team.size(), cols.evader.size(), sensors);
     EXPECT_GT(f.bytes(), 1000u);
     EXPECT_LE(f.bytes(), b.bytes) << sensors;
   }
@@ -362,7 +369,8 @@ TEST(OutputSafety, TraceBoundIsAnUpperBoundOfARealTrace) {
 
 TEST(OutputSafety, TraceWriterStopsAtItsByteLimit) {
   TempDir d;
-  const hunt::WorldSpec spec = hunt::load_world_for_run(kArena, {"max_steps=400"}, "", std::nullopt);
+  const hunt::WorldSpec spec =
+      hunt::load_world_for_run(kArena, {"max_steps=400"}, "", std::nullopt);
   hunt::AtomicFile f((d / "trace.csv").string());
   hunt::TraceWriter w(f, {}, {});
   w.set_byte_limit(4000);
@@ -373,7 +381,8 @@ TEST(OutputSafety, TraceWriterStopsAtItsByteLimit) {
 TEST(OutputSafety, OutputNamesStayInTheirDirectory) {
   for (const char* bad : {"", ".", "..", "../x", "a/b", "/etc"})
     EXPECT_THROW(hunt::output_child("out", bad, "the world's name"), hunt::UsageError) << bad;
-  EXPECT_EQ(hunt::output_child("out", "greedy-arena", "the world's name"), fs::path("out/greedy-arena"));
+  EXPECT_EQ(hunt::output_child("out", "greedy-arena", "the world's name"),
+            fs::path("out/greedy-arena"));
   EXPECT_EQ(hunt::output_child("out", "..x", "n"), fs::path("out/..x"));
 }
 
@@ -426,9 +435,11 @@ TEST(OutputSafety, BatchRemovesTheTempsOfAKilledBatchHereAndInItsTraces) {
   if (dead == 0) _exit(0);
   wait_status(dead);
   TempDir d;
-  spit(d / "s.yaml", "name: t\nworld: " + world("greedy_arena.yaml") +
-                         "\nset: [max_steps=40]\ngrid: {team.params.tau_deg: [5]}\nseeds: [1, 2]\n");
-  const std::string cmd = "batch " + (d / "s.yaml").string() + " --quiet --traces --out " + (d / "o").string();
+  spit(d / "s.yaml",
+       "name: t\nworld: " + world("greedy_arena.yaml") +
+           "\nset: [max_steps=40]\ngrid: {team.params.tau_deg: [5]}\nseeds: [1, 2]\n");
+  const std::string cmd =
+      "batch " + (d / "s.yaml").string() + " --quiet --traces --out " + (d / "o").string();
   ASSERT_EQ(run_hunt(cmd).status, 0);
   // What a batch killed with SIGKILL mid-write leaves: a results.csv temp and a trace temp.
   const std::string tag = ".tmp." + std::to_string(dead) + ".abcdef";

@@ -16,7 +16,9 @@ namespace hunt::bcsla::test {
 constexpr double kDeg = kPi / 180.0;
 
 // The point at bearing `deg` (world, CCW from +x) and distance `rho` from `c`.
-inline Vec2 at(double deg, double rho, const Vec2& c = Vec2::Zero()) { return c + rho * unit(deg * kDeg); }
+inline Vec2 at(double deg, double rho, const Vec2& c = Vec2::Zero()) {
+  return c + rho * unit(deg * kDeg);
+}
 
 // Members with the given ids at the given bearings (degrees) and distances from `c`.
 inline std::vector<Member> ring(const std::vector<int>& ids, const std::vector<double>& deg,
@@ -37,7 +39,8 @@ class Streams final : public RngStreams {
   explicit Streams(uint64_t seed = 1) : seed_(seed) {}
   Rng& robot(int id) override {
     auto it = streams_.find(id);
-    if (it == streams_.end()) it = streams_.emplace(id, Rng(seed_, static_cast<uint64_t>(id))).first;
+    if (it == streams_.end())
+      it = streams_.emplace(id, Rng(seed_, static_cast<uint64_t>(id))).first;
     return it->second;
   }
 

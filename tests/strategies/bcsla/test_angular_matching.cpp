@@ -30,7 +30,7 @@ TEST(AngularMatching, FourRobotsLeaderOneTakesItsOwnRay) {
   const auto team = ring({1, 2, 3, 4}, {10, 100, 200, 290}, 3.0, c);
   const Matching m = angular_matching(team, 0, c, 2.0);
   EXPECT_EQ(m.slot, (std::vector<int>{0, 1, 2, 3}));
-  expect_point(m.ideal[0], at(10, 2.0, c));   // on the leader's own ray at r_sc
+  expect_point(m.ideal[0], at(10, 2.0, c));  // on the leader's own ray at r_sc
   expect_point(m.ideal[1], at(100, 2.0, c));
   expect_point(m.ideal[2], at(190, 2.0, c));
   expect_point(m.ideal[3], at(280, 2.0, c));
@@ -96,7 +96,8 @@ TEST(AngularMatching, RobotsOnTheirPointsStayThere) {
     }
     const auto team = ring(ids, deg, 2.0, Vec2(-4, 7));
     for (int leader = 0; leader < n; ++leader)
-      EXPECT_NEAR(max_displacement(team, angular_matching(team, leader, Vec2(-4, 7), 2.0)), 0.0, 1e-12);
+      EXPECT_NEAR(max_displacement(team, angular_matching(team, leader, Vec2(-4, 7), 2.0)), 0.0,
+                  1e-12);
   }
 }
 

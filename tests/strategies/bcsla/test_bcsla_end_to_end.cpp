@@ -36,8 +36,10 @@ class StateLog final : public Recorder {
     k.leader = t.team->leader;
     for (const AgentState& a : s.agents)
       if (a.role == Role::Robot) {
-        if (a.failed) k.failed.insert(a.id);
-        else ++k.normal;
+        if (a.failed)
+          k.failed.insert(a.id);
+        else
+          ++k.normal;
       }
     ticks.push_back(k);
   }
@@ -49,7 +51,8 @@ class StateLog final : public Recorder {
     return out;
   }
   bool entered(const std::string& state) const {
-    return std::any_of(ticks.begin(), ticks.end(), [&](const Tick& k) { return k.team_state == state; });
+    return std::any_of(ticks.begin(), ticks.end(),
+                       [&](const Tick& k) { return k.team_state == state; });
   }
   // Leader changes where the previous leader had not failed (ticks without a leader skipped).
   int healthy_leader_changes() const {
@@ -88,8 +91,7 @@ TEST(BcslaEndToEnd, Sim1ShippedSeedCapturesWithThreeAfterRobotFourFailsInTheSear
   EXPECT_EQ(seq.back(), "catch");
   const auto first_surround = std::find(seq.begin(), seq.end(), "surround");
   ASSERT_NE(first_surround, seq.end());
-  EXPECT_LT(first_surround - seq.begin(),
-            std::find(seq.begin(), seq.end(), "catch") - seq.begin());
+  EXPECT_LT(first_surround - seq.begin(), std::find(seq.begin(), seq.end(), "catch") - seq.begin());
   const auto fail = std::find_if(log.ticks.begin(), log.ticks.end(),
                                  [](const StateLog::Tick& k) { return k.failed.count(4) > 0; });
   ASSERT_NE(fail, log.ticks.end());
@@ -136,8 +138,10 @@ TEST(BcslaEndToEnd, Sim1CapturesForAtLeastEightOfTenOtherSeeds) {
   std::ostringstream why;
   for (uint64_t seed = 101; seed <= 110; ++seed) {
     const EpisodeResult r = run_episode(world("bcsla_sim1.yaml", seed), nullptr);
-    if (r.outcome == Outcome::Captured) ++captured;
-    else why << " seed " << seed << ": " << to_string(r.outcome);
+    if (r.outcome == Outcome::Captured)
+      ++captured;
+    else
+      why << " seed " << seed << ": " << to_string(r.outcome);
   }
   EXPECT_GE(captured, 8) << why.str();
 }
@@ -151,7 +155,8 @@ struct VariantRun {
 std::vector<VariantRun> variant_runs() {
   std::vector<VariantRun> runs;
   for (uint64_t s = 1; s <= 4; ++s) runs.push_back({"bcsla_sim1.yaml", s, {}});
-  for (uint64_t s = 1; s <= 2; ++s) runs.push_back({"bcsla_sim2_env2.yaml", s, {"evader.pose=[6,0,180]"}});
+  for (uint64_t s = 1; s <= 2; ++s)
+    runs.push_back({"bcsla_sim2_env2.yaml", s, {"evader.pose=[6,0,180]"}});
   return runs;
 }
 
@@ -193,8 +198,8 @@ TEST(BcslaEndToEnd, DirectSeizingNeverSurrounds) {
 
 TEST(BcslaEndToEnd, TraceAndSummaryFromTheCommandLine) {
   hunt_test::TempDir tmp;
-  const auto p = hunt_test::run_hunt("run " + hunt_test::world("bcsla_sim1.yaml") + " --quiet --out " +
-                                     (tmp / "o").string());
+  const auto p = hunt_test::run_hunt("run " + hunt_test::world("bcsla_sim1.yaml") +
+                                     " --quiet --out " + (tmp / "o").string());
   ASSERT_EQ(p.status, 0) << p.out;
   const std::string summary = hunt_test::slurp(tmp / "o" / "summary.json");
   EXPECT_NE(summary.find("\"bcsla\""), std::string::npos);
@@ -202,7 +207,8 @@ TEST(BcslaEndToEnd, TraceAndSummaryFromTheCommandLine) {
   std::istringstream trace(hunt_test::slurp(tmp / "o" / "trace.csv"));
   std::string line;
   std::getline(trace, line);
-  EXPECT_EQ(line, "step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed,n_normal,slot");
+  EXPECT_EQ(line,
+            "step,time,agent,role,x,y,heading,state,leader,ideal_x,ideal_y,failed,n_normal,slot");
   std::set<std::string> states;
   bool robot4_failed = false;
   while (std::getline(trace, line)) {
@@ -214,7 +220,8 @@ TEST(BcslaEndToEnd, TraceAndSummaryFromTheCommandLine) {
     if (f[2] == "4" && f[7] == "failed") robot4_failed = true;
   }
   EXPECT_TRUE(robot4_failed);
-  EXPECT_EQ(states, (std::set<std::string>{"start", "search", "surround", "predict", "catch", "failed"}));
+  EXPECT_EQ(states,
+            (std::set<std::string>{"start", "search", "surround", "predict", "catch", "failed"}));
 }
 
 }  // namespace

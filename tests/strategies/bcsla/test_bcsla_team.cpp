@@ -20,9 +20,15 @@ using test::at;
 using test::robot_obs;
 
 Params params(double n_prediction = 20, double catch_exit = 0) {
-  return {{"tau_deg", 10},         {"r_s", 2.0},  {"r_c", 0.5},
-          {"k_d", 0.75},           {"k_as", 0.9}, {"n_prediction", n_prediction},
-          {"catch_exit", catch_exit}, {"d_safe", 0.3}, {"zeta_rmax_deg", 90}};
+  return {{"tau_deg", 10},
+          {"r_s", 2.0},
+          {"r_c", 0.5},
+          {"k_d", 0.75},
+          {"k_as", 0.9},
+          {"n_prediction", n_prediction},
+          {"catch_exit", catch_exit},
+          {"d_safe", 0.3},
+          {"zeta_rmax_deg", 90}};
 }
 
 constexpr Variant kBcsla{true, true}, kBcslf{true, false}, kDsla{false, true}, kDslf{false, false};
@@ -33,8 +39,8 @@ struct At {
 };
 
 // A view at `tick`; the evader (at `evader`) is seen by `seen_by` (none: unseen).
-TeamView view(int tick, const std::vector<At>& robots, const Vec2& evader,
-              std::vector<int> seen_by, std::vector<int> failed = {}) {
+TeamView view(int tick, const std::vector<At>& robots, const Vec2& evader, std::vector<int> seen_by,
+              std::vector<int> failed = {}) {
   TeamView v;
   v.tick = tick;
   for (const At& a : robots) v.robots.push_back(robot_obs(a.id, a.p));
@@ -99,9 +105,9 @@ TEST(BcslaTeam, SearchUntilSeenThenSurroundWithTheBestCandidate) {
     EXPECT_NEAR(a.command.target.norm(), 2.0, 1e-12);  // on r_s
     EXPECT_EQ(a.command.target, *a.ideal);
   }
-  EXPECT_NEAR((of(d, 2).command.target - at(60, 2.0)).norm(), 0.0, 1e-12);  // point a
+  EXPECT_NEAR((of(d, 2).command.target - at(60, 2.0)).norm(), 0.0, 1e-12);   // point a
   EXPECT_NEAR((of(d, 4).command.target - at(204, 2.0)).norm(), 0.0, 1e-12);  // point c
-  EXPECT_EQ(of(d, 2).extra, (std::vector<double>{5, 0}));  // n_normal, slot
+  EXPECT_EQ(of(d, 2).extra, (std::vector<double>{5, 0}));                    // n_normal, slot
   EXPECT_EQ(value(team, "first_seen_at").value, 2);
 }
 
@@ -157,9 +163,11 @@ TEST(BcslaTeam, SeenAgainDuringPredictionResumes) {
   ASSERT_EQ(team.decide(view(1, fig2(), Vec2::Zero(), {3}), rng).team_state, "surround");
   ASSERT_EQ(team.decide(view(2, fig2(), Vec2::Zero(), {}), rng).team_state, "predict");
   ASSERT_EQ(team.decide(view(3, fig2(), Vec2::Zero(), {}), rng).team_state, "predict");
-  EXPECT_EQ(team.decide(view(4, fig2(), Vec2::Zero(), {3}), rng).team_state, "surround");  // esc5, esc4
+  EXPECT_EQ(team.decide(view(4, fig2(), Vec2::Zero(), {3}), rng).team_state,
+            "surround");  // esc5, esc4
   ASSERT_EQ(team.decide(view(5, on_circle(5, 2.0), Vec2(5, 5), {}), rng).team_state, "predict");
-  EXPECT_EQ(team.decide(view(6, on_circle(5, 2.0), Vec2::Zero(), {1}), rng).team_state, "catch");  // esc5, esc3
+  EXPECT_EQ(team.decide(view(6, on_circle(5, 2.0), Vec2::Zero(), {1}), rng).team_state,
+            "catch");  // esc5, esc3
 }
 
 TEST(BcslaTeam, CatchHasNoExitButFollowsTheSupposedPosition) {
@@ -184,7 +192,8 @@ TEST(BcslaTeam, CatchHasNoExitButFollowsTheSupposedPosition) {
 TEST(BcslaTeam, AdjustingLeaderSwitchesAFixedLeaderDoesNot) {
   test::Streams rng;
   BcslaTeam la(params(), kBcsla), lf(params(), kBcslf);
-  for (BcslaTeam* t : {&la, &lf}) ASSERT_EQ(t->decide(view(1, fig2(), Vec2::Zero(), {3}), rng).leader, 2);
+  for (BcslaTeam* t : {&la, &lf})
+    ASSERT_EQ(t->decide(view(1, fig2(), Vec2::Zero(), {3}), rng).leader, 2);
   // Robots 2 and 5 swap places: now only robot 5 splits the others.
   const auto swapped = fig2({1, 3, 5, 2, 4});
   EXPECT_EQ(la.decide(view(2, swapped, Vec2::Zero(), {3}), rng).leader, 5);
@@ -246,7 +255,8 @@ TEST(BcslaTeam, DirectSeizingTargetsCatchPointsFromDetectionOn) {
   // DSLA adjusts its leader in catch (it has no other pursuit state); DSLF does not.
   test::Streams rng;
   BcslaTeam la(params(), kDsla), lf(params(), kDslf);
-  for (BcslaTeam* t : {&la, &lf}) ASSERT_EQ(t->decide(view(1, fig2(), Vec2::Zero(), {3}), rng).leader, 2);
+  for (BcslaTeam* t : {&la, &lf})
+    ASSERT_EQ(t->decide(view(1, fig2(), Vec2::Zero(), {3}), rng).leader, 2);
   EXPECT_EQ(la.decide(view(2, fig2({1, 3, 5, 2, 4}), Vec2::Zero(), {3}), rng).leader, 5);
   EXPECT_EQ(lf.decide(view(2, fig2({1, 3, 5, 2, 4}), Vec2::Zero(), {3}), rng).leader, 2);
 }
@@ -257,7 +267,8 @@ TEST(BcslaTeam, FewerThanThreeRobotsIsReportedAndTheRestSeizeDirectly) {
   ASSERT_EQ(team.decide(view(1, fig2(), Vec2::Zero(), {3}), rng).team_state, "surround");
   EXPECT_TRUE(value(team, "below_three_at").null);
   // Three robots fail at once: N = 2.
-  TeamDecision d = team.decide(view(2, {{1, at(0, 3)}, {4, at(120, 3)}}, Vec2::Zero(), {1}, {2, 3, 5}), rng);
+  TeamDecision d =
+      team.decide(view(2, {{1, at(0, 3)}, {4, at(120, 3)}}, Vec2::Zero(), {1}, {2, 3, 5}), rng);
   EXPECT_EQ(d.team_state, "catch");
   ASSERT_EQ(d.robots.size(), 2u);
   for (const AgentDecision& a : d.robots) EXPECT_NEAR(a.command.target.norm(), 0.5, 1e-12);

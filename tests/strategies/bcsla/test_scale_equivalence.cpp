@@ -74,7 +74,8 @@ std::optional<Vec2> nearest_seen_robot_all_pairs(const RobotObs& self,
 }
 
 std::optional<std::size_t> reference_robot_all_pairs(const std::vector<RobotObs>& robots,
-                                                     const std::vector<int>& seen_by, const Vec2& p_T) {
+                                                     const std::vector<int>& seen_by,
+                                                     const Vec2& p_T) {
   std::optional<std::size_t> best;
   double best_d = 0.0;
   for (std::size_t k = 0; k < robots.size(); ++k) {
@@ -125,15 +126,16 @@ Scene random_scene(Rng& rng, int n) {
         q = s.c + Vec2(rng.uniform(-5, 5), rng.uniform(-5, 5));
         break;
       case 1:  // on a circle around the centre, evenly with a little jitter (a besieging ring)
-        q = s.c + rng.uniform(1.8, 2.2) * unit(kTwoPi * std::floor(rng.uniform(0, 24)) / 24 +
-                                               rng.uniform(-0.01, 0.01));
+        q = s.c + rng.uniform(1.8, 2.2) *
+                      unit(kTwoPi * std::floor(rng.uniform(0, 24)) / 24 + rng.uniform(-0.01, 0.01));
         break;
       case 2:  // on integer offsets from the centre: exact axes, diagonals, opposite pairs
         q = s.c + Vec2(std::round(rng.uniform(-3, 3)), std::round(rng.uniform(-3, 3)));
         break;
       case 3:  // exactly opposite (through the centre) or identical to an earlier robot
         if (!p.empty()) {
-          const Vec2 o = p[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(p.size()))];
+          const Vec2 o =
+              p[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(p.size()))];
           q = rng.uniform01() < 0.5 ? Vec2(s.c - (o - s.c)) : o;
         } else {
           q = s.c;
@@ -141,7 +143,8 @@ Scene random_scene(Rng& rng, int n) {
         break;
       case 4:  // the same ray as an earlier robot at a power-of-two multiple (identical angle)
         if (!p.empty()) {
-          const Vec2 o = p[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(p.size()))];
+          const Vec2 o =
+              p[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(p.size()))];
           q = s.c + pick(rng, {0.5, 2.0, 4.0, -1.0}) * (o - s.c);
         } else {
           q = s.c + Vec2(1, 0);
@@ -163,7 +166,8 @@ Scene random_scene(Rng& rng, int n) {
         if (s.c.y() == 0.0 && rng.uniform01() < 0.5) q.y() = pick(rng, {0.0, -0.0});
         break;
       case 7:  // along +x with tiny offsets (θ ≈ 0, where ulps are tiniest)
-        q = Vec2(s.c.x() + rng.uniform(0.5, 3), s.c.y() + pick(rng, {0.0, -0.0, 1e-17, -2e-17, 5e-17}));
+        q = Vec2(s.c.x() + rng.uniform(0.5, 3),
+                 s.c.y() + pick(rng, {0.0, -0.0, 1e-17, -2e-17, 5e-17}));
         break;
       case 8:  // the centre itself (atan2 of zeros), possibly with signed zeros
         q = s.c;
@@ -184,7 +188,8 @@ Scene random_scene(Rng& rng, int n) {
   for (int& id : ids) id = id * 3 - static_cast<int>(rng.uniform01() * 2);  // still unique
   for (std::size_t k = ids.size(); k > 1; --k)
     std::swap(ids[k - 1], ids[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(k))]);
-  for (int k = 0; k < n; ++k) s.team.push_back({ids[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(k)]});
+  for (int k = 0; k < n; ++k)
+    s.team.push_back({ids[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(k)]});
   return s;
 }
 
@@ -221,7 +226,8 @@ TEST(ScaleEquivalence, PolarIndexEqualsTheAllPairsLeaderSelection) {
     // compares all of them through its result anyway).
     for (std::size_t c = 0; c < s.team.size(); ++c) {
       if (n <= 60 || rng.uniform01() < 0.2) {
-        ASSERT_EQ(polar.d_lm(c, r_sc), d_lm(s.team, c, s.c, r_sc)) << "trial " << trial << " c " << c;
+        ASSERT_EQ(polar.d_lm(c, r_sc), d_lm(s.team, c, s.c, r_sc))
+            << "trial " << trial << " c " << c;
       }
     }
 
@@ -246,14 +252,16 @@ TEST(ScaleEquivalence, PolarIndexOnAnEvenRingAndOnOneRay) {
   for (int n : {3, 4, 10, 64, 200}) {
     std::vector<Member> ring;
     for (int k = 0; k < n; ++k) ring.push_back({n - k, 2.0 * unit(kTwoPi * k / n)});
-    for (std::optional<int> cur : {std::optional<int>(), std::optional<int>(1), std::optional<int>(n)})
+    for (std::optional<int> cur :
+         {std::optional<int>(), std::optional<int>(1), std::optional<int>(n)})
       expect_same(select_leader(ring, Vec2::Zero(), 2.0, 0.9, cur),
                   select_leader_all_pairs(ring, Vec2::Zero(), 2.0, 0.9, cur), "ring", n);
     // Everyone on one ray from the centre: all φ tie, ranked by id.
     std::vector<Member> ray;
     for (int k = 0; k < n; ++k) ray.push_back({(k * 7) % n + 1, Vec2(1.0 + k, 0.0)});
     const PolarIndex polar(ray, Vec2::Zero());
-    for (std::size_t c = 0; c < ray.size(); ++c) ASSERT_EQ(polar.d_lm(c, 2.0), d_lm(ray, c, Vec2::Zero(), 2.0));
+    for (std::size_t c = 0; c < ray.size(); ++c)
+      ASSERT_EQ(polar.d_lm(c, 2.0), d_lm(ray, c, Vec2::Zero(), 2.0));
     expect_same(select_leader(ray, Vec2::Zero(), 2.0, 0.9, 2),
                 select_leader_all_pairs(ray, Vec2::Zero(), 2.0, 0.9, 2), "ray", n);
   }
@@ -269,7 +277,8 @@ TEST(ScaleEquivalence, NearestSeenRobotAndReferenceRobotEqualTheLinearScans) {
     if (trial % 3 == 0)  // sparse ids: the hash-map path of IdIndex
       for (int& id : ids) id = id * 100003 + 7;
     for (std::size_t k = ids.size(); k > 1; --k)
-      std::swap(ids[k - 1], ids[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(k))]);
+      std::swap(ids[k - 1],
+                ids[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(k))]);
     for (int k = 0; k < n; ++k) {
       // Integer coordinates: many exactly equal distances, so ties are decided by order.
       const Vec2 p(std::round(rng.uniform(-4, 4)), std::round(rng.uniform(-4, 4)));
@@ -282,14 +291,17 @@ TEST(ScaleEquivalence, NearestSeenRobotAndReferenceRobotEqualTheLinearScans) {
         if (rng.uniform01() < 0.4) r.sees_robots.push_back(o.id);
       if (rng.uniform01() < 0.3) r.sees_robots.push_back(-5);
       if (rng.uniform01() < 0.3) r.sees_robots.push_back(999999999);
-      if (!r.sees_robots.empty() && rng.uniform01() < 0.3) r.sees_robots.push_back(r.sees_robots.front());
+      if (!r.sees_robots.empty() && rng.uniform01() < 0.3)
+        r.sees_robots.push_back(r.sees_robots.front());
       for (std::size_t k = r.sees_robots.size(); k > 1; --k)
-        std::swap(r.sees_robots[k - 1],
-                  r.sees_robots[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(k))]);
+        std::swap(
+            r.sees_robots[k - 1],
+            r.sees_robots[static_cast<std::size_t>(rng.uniform01() * static_cast<double>(k))]);
     }
     const IdIndex index = robot_index(robots);
     for (const RobotObs& r : robots) {
-      const auto fast = nearest_seen_robot(r, robots, index), ref = nearest_seen_robot_all_pairs(r, robots);
+      const auto fast = nearest_seen_robot(r, robots, index),
+                 ref = nearest_seen_robot_all_pairs(r, robots);
       ASSERT_EQ(fast.has_value(), ref.has_value()) << "trial " << trial;
       if (fast) {
         ASSERT_EQ(*fast, *ref) << "trial " << trial;
@@ -306,7 +318,8 @@ TEST(ScaleEquivalence, NearestSeenRobotAndReferenceRobotEqualTheLinearScans) {
     seen_by.push_back(424242);  // not a normal robot
     std::reverse(seen_by.begin(), seen_by.end());
     const Vec2 p_T(std::round(rng.uniform(-4, 4)), std::round(rng.uniform(-4, 4)));
-    ASSERT_EQ(reference_robot(robots, seen_by, p_T), reference_robot_all_pairs(robots, seen_by, p_T))
+    ASSERT_EQ(reference_robot(robots, seen_by, p_T),
+              reference_robot_all_pairs(robots, seen_by, p_T))
         << "trial " << trial;
   }
 }

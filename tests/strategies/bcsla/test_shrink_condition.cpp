@@ -123,7 +123,8 @@ TEST(ShrinkCondition, NeedsBothConstraints) {
   const double t = distance_threshold(0.75, 3.0, 0.2);
   // Angle holds but a robot is far away (4 from its r_c point).
   EXPECT_TRUE(angle_constraint(ring(ids(3), {0, 120, 240}, {2.0, 4.5, 2.0}), 0, Vec2::Zero()));
-  EXPECT_FALSE(shrink_condition(ring(ids(3), {0, 120, 240}, {2.0, 4.5, 2.0}), 0, Vec2::Zero(), 0.5, t));
+  EXPECT_FALSE(
+      shrink_condition(ring(ids(3), {0, 120, 240}, {2.0, 4.5, 2.0}), 0, Vec2::Zero(), 0.5, t));
   // Close enough but all on one side.
   EXPECT_TRUE(distance_constraint(ring(ids(3), {0, 30, 60}, 0.6), 0, Vec2::Zero(), 0.5, t));
   EXPECT_FALSE(shrink_condition(ring(ids(3), {0, 30, 60}, 0.6), 0, Vec2::Zero(), 0.5, t));

@@ -95,17 +95,17 @@ TEST(TaskModel, ADrivenSequenceVisitsEveryState) {
     bool seen, shrink;
   };
   const std::vector<Step> steps = {
-      {false, false}, {false, false},               // q1, q1
-      {true, false},  {true, false},                // → q2, q2
-      {false, false}, {false, false},               // → q4 (k 0), q4 (k 1)
-      {true, false},                                // → q2 (esc5, esc4)
+      {false, false}, {false, false},                                  // q1, q1
+      {true, false},  {true, false},                                   // → q2, q2
+      {false, false}, {false, false},                                  // → q4 (k 0), q4 (k 1)
+      {true, false},                                                   // → q2 (esc5, esc4)
       {false, false}, {false, false}, {false, false}, {false, false},  // → q4 k 0, 1, 2, → q1 (k 3)
-      {true, true},                                 // → q3 directly (esc2, esc3)
-      {false, false}, {true, false},                // q3, q3 (no exit)
+      {true, true},                   // → q3 directly (esc2, esc3)
+      {false, false}, {true, false},  // q3, q3 (no exit)
   };
-  const std::vector<Q> want = {Q::Search,   Q::Search,  Q::Surround, Q::Surround, Q::Predict,
-                               Q::Predict,  Q::Surround, Q::Predict, Q::Predict,  Q::Predict,
-                               Q::Search,   Q::Catch,   Q::Catch,    Q::Catch};
+  const std::vector<Q> want = {Q::Search,  Q::Search,   Q::Surround, Q::Surround, Q::Predict,
+                               Q::Predict, Q::Surround, Q::Predict,  Q::Predict,  Q::Predict,
+                               Q::Search,  Q::Catch,    Q::Catch,    Q::Catch};
   Q q = Q::Search;
   int k = 0;
   std::vector<Q> got;

@@ -28,15 +28,15 @@ const double kTh0 = deg2rad(40.0);
 
 TEST(DdrWorkedNumbers, CriticalDistanceAndRemark1) {
   EXPECT_NEAR(L_o_star(kPaper), 0.577350, 5e-7);  // eq. 32
-  EXPECT_DOUBLE_EQ(L_o_eff(kPaper), 1.0);          // Remark 1: max(L_o*, b)
+  EXPECT_DOUBLE_EQ(L_o_eff(kPaper), 1.0);         // Remark 1: max(L_o*, b)
   EXPECT_NEAR(L_o_star(kPaper), 1.0 / std::sqrt(3.0), 1e-15);
 }
 
 TEST(DdrWorkedNumbers, DeltaStarTable) {
   const struct {
     double L, delta_deg;
-  } rows[] = {{0.75, 18.1897}, {1.0, 30.0000}, {1.2, 35.3757}, {1.25, 36.4218},
-              {1.4, 39.0752},  {1.45, 39.8287}, {2.0, 45.5225}, {3.0, 50.4059},
+  } rows[] = {{0.75, 18.1897}, {1.0, 30.0000},  {1.2, 35.3757},  {1.25, 36.4218},
+              {1.4, 39.0752},  {1.45, 39.8287}, {2.0, 45.5225},  {3.0, 50.4059},
               {5.0, 54.2608},  {10.0, 57.1340}, {100.0, 59.7135}};
   for (const auto& r : rows) {
     EXPECT_NEAR(deg(delta_star_closed(r.L, kPaper)), r.delta_deg, 5e-5) << "L = " << r.L;
@@ -61,9 +61,9 @@ TEST(DdrWorkedNumbers, ControlsAtTheStart) {
   const double u2 = u2_star(kL0, kPhi0, kTh0, kPaper.b);
   EXPECT_NEAR(deg(u2), 163.835, 5e-4);  // eq. 19
   const double u3s = u3_star(kPhi0, kTh0, kPaper.V_e, u2);
-  EXPECT_NEAR(u3s, -0.626899, 5e-7);  // eq. 16
+  EXPECT_NEAR(u3s, -0.626899, 5e-7);                                             // eq. 16
   EXPECT_NEAR(phi_dot_star(kL0, kPhi0, kTh0, kPaper.V_e, u2), -0.271082, 5e-7);  // eq. 17
-  EXPECT_NEAR(max_heading_rate(u3s, kPaper.V_p, kPaper.b), 0.373101, 5e-7);    // eq. 18
+  EXPECT_NEAR(max_heading_rate(u3s, kPaper.V_p, kPaper.b), 0.373101, 5e-7);      // eq. 18
   // The cross-check of C2: |φ'| − max|θ_p'| = M/(b|cos δ|) = −0.10202 both ways.
   const double obj = evader_objective(kL0, kPhi0, kTh0, kPaper.V_e, u2, kPaper);
   EXPECT_NEAR(obj, -0.10202, 5e-6);
@@ -142,8 +142,8 @@ TEST(DdrConventions, C1U2StarIsTheFleeingAtan2Branch) {
   }
   // A one-argument atan would give the other branch at the simulations' start: 343.8°.
   const double r = kPaper.b / kL0;
-  const double atan_branch = std::atan((-std::sin(kPhi0) + r * std::cos(kTh0)) /
-                                       (-std::cos(kPhi0) - r * std::sin(kTh0)));
+  const double atan_branch =
+      std::atan((-std::sin(kPhi0) + r * std::cos(kTh0)) / (-std::cos(kPhi0) - r * std::sin(kTh0)));
   EXPECT_NEAR(deg(wrap_2pi(atan_branch)), 343.835, 5e-4);
   EXPECT_NEAR(deg(u2_star(kL0, kPhi0, kTh0, kPaper.b)), 163.835, 5e-4);
 }
@@ -281,10 +281,12 @@ TEST(DdrRodKinematics, U3StarHoldsTheDistanceAndEq17IsTheRodRate) {
   Rng rng(8, 1);
   for (int i = 0; i < 1000; ++i) {
     const double L = rng.uniform(0.5, 5), phi = rng.uniform(-kPi, kPi);
-    const double th = phi + rng.uniform(-1.3, 1.3), u1 = rng.uniform(0, 1), u2 = rng.uniform(0, kTwoPi);
+    const double th = phi + rng.uniform(-1.3, 1.3), u1 = rng.uniform(0, 1),
+                 u2 = rng.uniform(0, kTwoPi);
     const double u3s = u3_star(phi, th, u1, u2);
     ASSERT_NEAR(L_rate(phi, th, u1, u2, u3s), 0.0, 1e-12);
     ASSERT_NEAR(rod_rate(L, phi, th, u1, u2, u3s), phi_dot_star(L, phi, th, u1, u2), 1e-12);
   }
-  EXPECT_TRUE(std::isinf(u3_star(0.0, kPi / 2, 0.5, 0.0)) || std::abs(u3_star(0.0, kPi / 2, 0.5, 0.0)) > 1e12);
+  EXPECT_TRUE(std::isinf(u3_star(0.0, kPi / 2, 0.5, 0.0)) ||
+              std::abs(u3_star(0.0, kPi / 2, 0.5, 0.0)) > 1e12);
 }

@@ -125,14 +125,14 @@ TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
   const Episode r = run("ddr_decrease.yaml");
   EXPECT_EQ(r.result.outcome, Outcome::GoalReached);
   const double L = r.get("L_final");
-  EXPECT_LE(std::abs(L - 1.25), 0.2);    // within ε
-  EXPECT_LE(std::abs(L - 1.25), 1e-3);   // and within the stop tolerance (C6)
-  EXPECT_NEAR(L, 1.2508, 1e-4);          // reference: ends L = 1.2508
-  EXPECT_EQ(r.get("submotions"), 30);    // reference: 30 sub-motions
+  EXPECT_LE(std::abs(L - 1.25), 0.2);             // within ε
+  EXPECT_LE(std::abs(L - 1.25), 1e-3);            // and within the stop tolerance (C6)
+  EXPECT_NEAR(L, 1.2508, 1e-4);                   // reference: ends L = 1.2508
+  EXPECT_EQ(r.get("submotions"), 30);             // reference: 30 sub-motions
   EXPECT_NEAR(r.get("align_time"), 2.579, 1e-3);  // reference: 2.579 s
   EXPECT_NEAR(r.get("band_time"), 3.68, 5e-3);    // reference: t ≈ 3.68 s at L = 1.45
   EXPECT_NEAR(r.get("L_band_entry"), 1.45, 1e-3);
-  EXPECT_NEAR(r.get("goal_time"), 4.08, 5e-3);    // reference: t = 4.08 s
+  EXPECT_NEAR(r.get("goal_time"), 4.08, 5e-3);  // reference: t = 4.08 s
   EXPECT_LT(r.get("max_M"), 0.0);
   EXPECT_NEAR(r.get("M_initial"), -0.078151, 5e-7);
   EXPECT_EQ(r.get("overshoot"), 0.0);  // C6: radial evader, L never crosses L_G
@@ -153,8 +153,8 @@ TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
   EXPECT_NEAR(last.x[kU2], 123.90, 0.05);
   EXPECT_NEAR(first.x[kU3], -0.626899, 1e-6);  // u3*: −0.627 → −0.447
   EXPECT_NEAR(last.x[kU3], -0.447, 1e-3);
-  EXPECT_NEAR(first.x[kU4], -0.373101, 1e-6);  // u4 starts at −max|θ_p'|
-  EXPECT_LT(last.x[kU4], first.x[kU4]);        // |u4| grows as |u3| falls (Fig. 14)
+  EXPECT_NEAR(first.x[kU4], -0.373101, 1e-6);      // u4 starts at −max|θ_p'|
+  EXPECT_LT(last.x[kU4], first.x[kU4]);            // |u4| grows as |u3| falls (Fig. 14)
   EXPECT_NEAR(first.x[kPhiDot], -0.271082, 1e-6);  // φ': −0.271 → −0.112 (Fig. 15)
   EXPECT_NEAR(last.x[kPhiDot], -0.112, 1e-3);
 
@@ -171,7 +171,7 @@ TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
       ASSERT_NEAR(std::remainder(row.ev[1] - (row.x[kPhi] + 180.0), 360.0), 0.0, 1e-9);
     }
   }
-  EXPECT_GT(moving, 14000);  // 1.5 s of sub-motions at dt = 1e-4
+  EXPECT_GT(moving, 14000);                           // 1.5 s of sub-motions at dt = 1e-4
   EXPECT_EQ(r.get("u2_align_end_deg"), last.x[kU2]);  // Fig. 12's end value, as a fact
   // The first alignment's facts are its first and last trace rows, and the range of L in them.
   EXPECT_EQ(r.get("u2_align_start_deg"), first.x[kU2]);
@@ -186,7 +186,8 @@ TEST(DdrSimulation1, ReachesTheBandAndMatchesTheReferenceRun) {
   EXPECT_EQ(r.get("L_align_spread"), a.L_max - a.L_min);
   EXPECT_EQ(r.get("realign_ticks"), 0.0);  // no step (i) after the first alignment
   // u4 ends at its bound −(V_p − |u3*|)/b (C4 saturates to the last tick).
-  EXPECT_NEAR(last.x[kU4], -(r.spec.robots[0].v_max - std::abs(last.x[kU3])) / r.spec.robots[0].b, 1e-12);
+  EXPECT_NEAR(last.x[kU4], -(r.spec.robots[0].v_max - std::abs(last.x[kU3])) / r.spec.robots[0].b,
+              1e-12);
 }
 
 // Fig. 12's "u2 close to π/2": a slower turn law (a fraction of eq. 14's bound) ends the
@@ -201,7 +202,8 @@ TEST(DdrSimulation1, TurnRateFractionBoundsTheAlignmentTurn) {
   ASSERT_GT(a.ticks, 1000);
   for (int k = 0; k < a.ticks; ++k) {
     const Row& row = r.rows[static_cast<size_t>(k)];
-    ASSERT_LE(std::abs(row.x[kU4]), 0.75 * (Vp - std::abs(row.x[kU3])) / b + 1e-12) << "step " << row.step;
+    ASSERT_LE(std::abs(row.x[kU4]), 0.75 * (Vp - std::abs(row.x[kU3])) / b + 1e-12)
+        << "step " << row.step;
   }
   EXPECT_NEAR(r.get("align_time"), 6.2105, 1e-3);
   EXPECT_NEAR(r.get("u2_align_end_deg"), 75.017, 0.01);
@@ -215,8 +217,8 @@ TEST(DdrSimulation2, ReachesTheBandAndMatchesTheReferenceRun) {
   EXPECT_EQ(r.result.outcome, Outcome::GoalReached);
   const double L = r.get("L_final");
   EXPECT_LE(std::abs(L - 3.0), 1e-3);
-  EXPECT_NEAR(L, 2.9992, 1e-4);         // reference: ends L = 2.9992
-  EXPECT_EQ(r.get("submotions"), 35);   // reference: 35 sub-motions
+  EXPECT_NEAR(L, 2.9992, 1e-4);        // reference: ends L = 2.9992
+  EXPECT_EQ(r.get("submotions"), 35);  // reference: 35 sub-motions
   EXPECT_NEAR(r.get("align_time"), 2.579, 1e-3);
   EXPECT_NEAR(r.get("band_time"), 4.18, 5e-3);  // reference: t ≈ 4.18 s at L = 2.80
   EXPECT_NEAR(r.get("L_band_entry"), 2.80, 1e-3);
@@ -283,16 +285,16 @@ std::vector<std::string> random_start(Rng& rng, const std::string& evader, doubl
   const double phi = rng.uniform(-kPi, kPi);
   const Vec2 xe(rng.uniform(-5, 5), rng.uniform(-5, 5));
   const Vec2 xp = xe + LI * unit(phi);
-  return {"evader.strategy=" + evader,
-          "evader.params={}",
-          "dt=" + num(dt),
-          "max_steps=" + std::to_string(static_cast<int>(60.0 / dt)),
-          "evader.v_max=" + num(rho),
-          "robots[0].b=" + num(b),
-          "robots[0].pose=[" + num(xp.x()) + "," + num(xp.y()) + "," +
-              num(rad2deg(phi + delta)) + "]",
-          "evader.pose=[" + num(xe.x()) + "," + num(xe.y()) + ",0]",
-          "team.params.L_goal=" + num(LG)};
+  return {
+      "evader.strategy=" + evader,
+      "evader.params={}",
+      "dt=" + num(dt),
+      "max_steps=" + std::to_string(static_cast<int>(60.0 / dt)),
+      "evader.v_max=" + num(rho),
+      "robots[0].b=" + num(b),
+      "robots[0].pose=[" + num(xp.x()) + "," + num(xp.y()) + "," + num(rad2deg(phi + delta)) + "]",
+      "evader.pose=[" + num(xe.x()) + "," + num(xe.y()) + ",0]",
+      "team.params.L_goal=" + num(LG)};
 }
 
 void expect_guarantee(const std::string& evader, uint64_t seed) {
@@ -323,8 +325,8 @@ TEST(DdrGuarantee, RandomEvaderFromADozenRandomStartsWithNegativeM) {
 
 TEST(DdrGuarantee, AdversaryMaximisesThePredictedM) {
   // Its choice is the best of its 360 headings: no other heading predicts a larger M.
-  const Episode r = run("ddr_decrease.yaml", {"evader.strategy=ddr-adversary", "evader.params={}",
-                                          "max_steps=200"});
+  const Episode r = run("ddr_decrease.yaml",
+                        {"evader.strategy=ddr-adversary", "evader.params={}", "max_steps=200"});
   ASSERT_EQ(r.rows.size(), 200u);
   // At the first tick the DDR has not moved yet: the prediction is M after the evader's move.
   const ddr::Bounds k{1.0, 0.5, 1.0};
@@ -355,9 +357,9 @@ TEST(DdrOutcomes, StartWithPositiveMIsReportedAndTheOptimalEvaderEscapes) {
   EXPECT_EQ(r.result.steps, 1);  // ended by the first observed evader motion, not assumed
   // M ≥ 0 is reported, not treated as an escape: an evader that does not exploit it (here a
   // slow random walk, seed 3) is still tracked.
-  const Episode s = run("ddr_decrease.yaml",
-                        {"robots[0].pose=[3,0,80]", "evader.strategy=ddr-random",
-                         "evader.params={full_speed: false, mean_hold: 1000}", "seed=3"});
+  const Episode s =
+      run("ddr_decrease.yaml", {"robots[0].pose=[3,0,80]", "evader.strategy=ddr-random",
+                                "evader.params={full_speed: false, mean_hold: 1000}", "seed=3"});
   EXPECT_GT(s.get("M_initial"), 0.0);
   EXPECT_NE(s.result.outcome, Outcome::Escaped);
 }
@@ -387,7 +389,8 @@ TEST(DdrOutcomes, MaxStepsOutsideTheBandIsATimeout) {
 TEST(DdrOutcomes, LosingSightIsAnEscape) {
   // An obstacle between the DDR and the evader hides it (a goal band beyond the sensing
   // range is refused at load, so sight is lost this way).
-  const Episode r = run("ddr_increase.yaml", {"obstacles=[{circle: {center: [2, 0], radius: 0.3}}]"});
+  const Episode r =
+      run("ddr_increase.yaml", {"obstacles=[{circle: {center: [2, 0], radius: 0.3}}]"});
   EXPECT_EQ(r.result.outcome, Outcome::Escaped);
   EXPECT_EQ(r.get("lost_sight"), 1);
 }

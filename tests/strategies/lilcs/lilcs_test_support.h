@@ -77,8 +77,10 @@ inline Sequences sequences(const std::vector<Logged>& log) {
   Sequences s;
   for (const Logged& l : log) {
     auto& v = s[l.id];
-    if (!v.empty() && v.back().state == l.state && v.back().to == l.tick - 1) v.back().to = l.tick;
-    else v.push_back({l.state, l.tick, l.tick});
+    if (!v.empty() && v.back().state == l.state && v.back().to == l.tick - 1)
+      v.back().to = l.tick;
+    else
+      v.push_back({l.state, l.tick, l.tick});
   }
   return s;
 }

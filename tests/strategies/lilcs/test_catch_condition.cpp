@@ -172,8 +172,10 @@ TEST(CatchCondition, RobotsOutsideXNearAreNotInPi) {
 TEST(CatchCondition, JudgementIsFrameCovariant) {
   // The same configuration in any frame (rotated and translated) gets the same answer.
   const std::vector<std::vector<std::pair<double, double>>> cases{
-      {{1.1, 120.0}, {0.9, 240.0}}, {{1.1, 30.0}, {0.9, 60.0}},
-      {{1.0, 90.0}, {1.1, 180.0}, {0.9, 270.0}}, {{1.0, 60.0}, {1.0, 180.0}, {1.0, 200.0}},
+      {{1.1, 120.0}, {0.9, 240.0}},
+      {{1.1, 30.0}, {0.9, 60.0}},
+      {{1.0, 90.0}, {1.1, 180.0}, {0.9, 270.0}},
+      {{1.0, 60.0}, {1.0, 180.0}, {1.0, 200.0}},
       {{1.0, 25.0}, {1.1, 50.0}, {0.9, 80.0}}};
   for (const auto& c : cases) {
     Ring a;

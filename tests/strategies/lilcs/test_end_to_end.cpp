@@ -56,8 +56,10 @@ void expect_robust(const std::string& file) {
   std::string misses;
   for (uint64_t k = 1; k <= 20; ++k) {
     const EpisodeResult r = run_episode(shipped(file, base.seed + k), nullptr);
-    if (r.outcome == Outcome::Captured) ++captured;
-    else misses += " " + std::to_string(base.seed + k);
+    if (r.outcome == Outcome::Captured)
+      ++captured;
+    else
+      misses += " " + std::to_string(base.seed + k);
   }
   EXPECT_GE(captured, 16) << file << ": missed seeds" << misses;
 }

@@ -37,12 +37,13 @@ std::string pt(const Vec2& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]
 std::string world(const Transform& T, const std::string& extra_params = "") {
   std::string s = "name: lilcs-frame\nseed: 4\nmax_steps: 400\nobstacles:\n";
   s += "  - circle: {center: " + pt(T.p(1.0, 2.4)) + ", radius: 0.5}\n";
-  s += "  - box: {center: " + pt(T.p(-2.5, -2.0)) + ", size: [1.2, 0.6], angle_deg: " +
-       num(T.h(25.0)) + "}\n";
+  s += "  - box: {center: " + pt(T.p(-2.5, -2.0)) +
+       ", size: [1.2, 0.6], angle_deg: " + num(T.h(25.0)) + "}\n";
   s += "  - polygon: {points: [" + pt(T.p(3.0, -1.5)) + ", " + pt(T.p(4.2, -1.2)) + ", " +
        pt(T.p(3.4, -0.2)) + "]}\n";
   s += "robots:\n";
-  const double r[4][3] = {{-2.8, -0.5, 10.0}, {0.6, -2.9, 80.0}, {1.0, 3.6, 270.0}, {-6.8, 3.9, 300.0}};
+  const double r[4][3] = {
+      {-2.8, -0.5, 10.0}, {0.6, -2.9, 80.0}, {1.0, 3.6, 270.0}, {-6.8, 3.9, 300.0}};
   for (int i = 0; i < 4; ++i)
     s += "  - {id: " + std::to_string(i + 1) + ", pose: [" + num(T.p(r[i][0], r[i][1]).x()) + ", " +
          num(T.p(r[i][0], r[i][1]).y()) + ", " + num(T.h(r[i][2])) + "]}\n";
@@ -89,8 +90,10 @@ Compared compare(const WorldSpec& a, const WorldSpec& b, const Transform& T) {
     const auto& sa = ra.sim->state();
     const auto& sb = rb.sim->state();
     for (size_t i = 0; i < sa.agents.size(); ++i) {
-      c.worst_beta = std::max(c.worst_beta, std::abs(sa.agents[i].motion.beta - sb.agents[i].motion.beta));
-      c.worst_step = std::max(c.worst_step, std::abs(sa.agents[i].motion.step - sb.agents[i].motion.step));
+      c.worst_beta =
+          std::max(c.worst_beta, std::abs(sa.agents[i].motion.beta - sb.agents[i].motion.beta));
+      c.worst_step =
+          std::max(c.worst_step, std::abs(sa.agents[i].motion.step - sb.agents[i].motion.step));
       // Positions relative to robot 1, brought back by the inverse transform.
       const Vec2 da = sa.agents[i].pose.p - sa.agents[0].pose.p;
       const Vec2 db = rotate(sb.agents[i].pose.p - sb.agents[0].pose.p, -deg2rad(T.deg));

@@ -81,9 +81,11 @@ TEST(LocalPrediction, RobotCarriesTheSupposedEvaderThroughItsMotions) {
   const Vec2 u_world = (e_world - pose.p).normalized();
 
   // Motions the loop executed after each decision (as the direction optimizer might choose).
-  const std::vector<std::pair<double, double>> motions{
-      {deg2rad(30.0), 0.1}, {deg2rad(-50.0), 0.1}, {deg2rad(-90.0), 0.0}, {deg2rad(12.0), 0.07},
-      {deg2rad(80.0), 0.1}};
+  const std::vector<std::pair<double, double>> motions{{deg2rad(30.0), 0.1},
+                                                       {deg2rad(-50.0), 0.1},
+                                                       {deg2rad(-90.0), 0.0},
+                                                       {deg2rad(12.0), 0.07},
+                                                       {deg2rad(80.0), 0.1}};
   double beta = deg2rad(10.0), step = 0.1;  // the motion after the sighting tick
   for (int k = 1; k <= static_cast<int>(motions.size()); ++k) {
     pose = moved(pose, beta, step);
@@ -110,7 +112,8 @@ TEST(LocalPrediction, UselessPredictionReturnsToSearchAfterStepPredict) {
   LocalView v = view_at(1, 0.0, 0.0);
   v.evader = LocalSeen{0, Vec2(2.0, 0.0), 0.0};
   ASSERT_EQ(robot.decide(v, rng).state, State::Pursue);
-  for (int k = 1; k <= 4; ++k) EXPECT_EQ(robot.decide(view_at(1 + k, 0.0, 0.1), rng).state, State::Predict);
+  for (int k = 1; k <= 4; ++k)
+    EXPECT_EQ(robot.decide(view_at(1 + k, 0.0, 0.1), rng).state, State::Predict);
   EXPECT_EQ(robot.decide(view_at(6, 0.0, 0.1), rng).state, State::Search);
   EXPECT_EQ(robot.decide(view_at(7, 0.0, 0.1), rng).state, State::Search);
   EXPECT_EQ(robot.stats().predict_entries, 1);

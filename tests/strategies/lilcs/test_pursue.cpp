@@ -40,9 +40,13 @@ TEST(Zones, ProposedTableIValues) {
 }
 
 TEST(Zones, ParametersComeFromTheMap) {
-  const LilcsParams p = LilcsParams::from({{"k1", 6.0}, {"k2", 9.0}, {"delta", 0.05},
-                                           {"k3", 3.0}, {"alpha_s_deg", 20.0},
-                                           {"step_catch", 7}, {"step_predict", 5}});
+  const LilcsParams p = LilcsParams::from({{"k1", 6.0},
+                                           {"k2", 9.0},
+                                           {"delta", 0.05},
+                                           {"k3", 3.0},
+                                           {"alpha_s_deg", 20.0},
+                                           {"step_catch", 7},
+                                           {"step_predict", 5}});
   const Zones z = Zones::of(p, 3.0, 0.2);
   EXPECT_NEAR(z.x_far, 1.8, 1e-12);
   EXPECT_NEAR(z.x_near, 1.2, 1e-12);
@@ -56,11 +60,11 @@ TEST(Zones, ParametersComeFromTheMap) {
 }
 
 TEST(Zones, ApproachDistanceClosesZoneByZone) {
-  EXPECT_DOUBLE_EQ(kZones.approach_distance(2.9), 1.75);   // far zone: to x_far
+  EXPECT_DOUBLE_EQ(kZones.approach_distance(2.9), 1.75);  // far zone: to x_far
   EXPECT_DOUBLE_EQ(kZones.approach_distance(1.76), 1.75);
   EXPECT_DOUBLE_EQ(kZones.approach_distance(1.75), 1.05);  // (x_near, x_far]: to x_near − 2Δ
   EXPECT_DOUBLE_EQ(kZones.approach_distance(1.3), 1.05);
-  EXPECT_DOUBLE_EQ(kZones.approach_distance(0.8), 1.05);   // inside x_near: wait at x_near − 2Δ
+  EXPECT_DOUBLE_EQ(kZones.approach_distance(0.8), 1.05);  // inside x_near: wait at x_near − 2Δ
 }
 
 TEST(Pursue, AloneGoesToItsOwnRayAtTheZoneDistance) {
@@ -112,11 +116,11 @@ TEST(Pursue, MinimumAngleNeighbourIsTheOneConsidered) {
   // Three neighbours (ς = 90°): the one 20° away is R_min, rotated by 90° to R_i's side.
   const Vec2 e(3.0, -1.0);
   const Vec2 self = e + 2.0 * unit(deg2rad(0.0));
-  const Neighbourhood n = make_neighbourhood(
-      self, e,
-      {{2, e + 1.5 * unit(deg2rad(100.0))}, {3, e + 1.5 * unit(deg2rad(-20.0))},
-       {4, e + 2.5 * unit(deg2rad(200.0))}},
-      3.0);
+  const Neighbourhood n = make_neighbourhood(self, e,
+                                             {{2, e + 1.5 * unit(deg2rad(100.0))},
+                                              {3, e + 1.5 * unit(deg2rad(-20.0))},
+                                              {4, e + 2.5 * unit(deg2rad(200.0))}},
+                                             3.0);
   const IdealPosition p = pursue_position(n, kZones);
   EXPECT_EQ(p.partner, 3);
   EXPECT_NEAR(rad2deg(polar_angle(p.p, e)), 70.0, 1e-9);
