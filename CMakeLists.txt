@@ -61,6 +61,11 @@ find_package(Freetype REQUIRED)
 # hunt::recording, hunt::experiments, hunt::render) are shared, so each has one copy of its state
 # (the strategy registry lives in the engine); viewer/, figures/ and apps/ are static parts of the
 # command line. Each directory's sources are globbed, so adding a file needs no CMake edit.
+# include/hunt/version.h: the version and plugin API, from project() above (a generated public
+# header, installed with the others).
+set(HUNT_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
+configure_file(cmake/version.h.in ${HUNT_GENERATED_INCLUDE}/hunt/version.h @ONLY)
+
 function(hunt_layer name type)
   set(srcs "")
   foreach(dir ${ARGN})
@@ -70,7 +75,8 @@ function(hunt_layer name type)
   list(FILTER srcs EXCLUDE REGEX ".*/apps/main\\.cpp$")
   add_library(${name} ${type} ${srcs})
   target_include_directories(${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${HUNT_GENERATED_INCLUDE}>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(type STREQUAL "SHARED")
     string(REGEX REPLACE "^hunt_" "" export_name "${name}")
@@ -87,8 +93,9 @@ endfunction()
 # dynamic dependencies).
 hunt_layer(hunt_engine SHARED engine physics strategies)
 # Private dependencies stay inside the shared layers: a program that links them needs Eigen only.
+# dlopen (engine/plugin_loader.cpp) is in the C library itself on Debian 12's glibc.
 target_link_libraries(hunt_engine PUBLIC Eigen3::Eigen
-                      PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
+                      PRIVATE box2d::box2d nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # The output discipline: atomic files, locks, hidden temporary names, staged directories, budgets.
 hunt_layer(hunt_output SHARED output)
@@ -106,10 +113,6 @@ target_link_libraries(hunt_recording PUBLIC hunt_engine hunt_io hunt_output)
 hunt_layer(hunt_experiments SHARED experiments)
 target_link_libraries(hunt_experiments PUBLIC hunt_recording
                       PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
-# A batch's sweep fingerprint includes the version (experiments/sweep_identity.cpp); set on that
-# one file so a version bump recompiles only it.
-set_source_files_properties(experiments/sweep_identity.cpp PROPERTIES
-                            COMPILE_DEFINITIONS "HUNT_VERSION=\"${PROJECT_VERSION}\"")
 
 # render/: the only place that includes GL: draw lists, the OSMesa and SVG backends, text, scenes,
 # plots, frames of a run.
@@ -149,7 +152,12 @@ target_include_directories(hunt_viewer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gener
 
 # The reproduced paper figures (`hunt figures`).
 hunt_layer(hunt_figures STATIC figures)
-target_link_libraries(hunt_figures PUBLIC hunt_render hunt_experiments)
+target_link_libraries(hunt_figures PUBLIC hunt_render hunt_experiments PRIVATE ${CMAKE_DL_LIBS})
+# Where the shipped worlds are (figures/shipped_worlds.cpp): the installed share/hunt beside an
+# installed binary, or this source tree for a binary in this build tree.
+file(RELATIVE_PATH HUNT_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/hunt)
+set_source_files_properties(figures/shipped_worlds.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HUNT_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";HUNT_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";HUNT_DATA_FROM_BIN=\"${HUNT_DATA_FROM_BIN}\"")
 
 # apps/: the command line only (option parsing, dispatch, the *_command glue).
 hunt_layer(hunt_cli STATIC apps)
@@ -186,6 +194,10 @@ set_target_properties(hunt PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_
 # lib/cmake/hunt/hunt-config.cmake, so that another project does find_package(hunt CONFIG REQUIRED)
 # and links hunt::hunt (examples/custom_strategy/, tests/install/install_test.sh).
 install(DIRECTORY include/hunt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${HUNT_GENERATED_INCLUDE}/hunt/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hunt)
+# The shipped worlds and sweeps, side by side as in the tree (a sweep names ../worlds/...), where
+# `hunt figures` looks for them beside an installed binary (../share/hunt/worlds).
+install(DIRECTORY worlds sweeps DESTINATION ${CMAKE_INSTALL_DATADIR}/hunt FILES_MATCHING PATTERN "*.yaml")
 install(TARGETS hunt_engine hunt_output hunt_io hunt_recording hunt_experiments hunt_render hunt_all
         EXPORT hunt-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -204,6 +216,22 @@ if(HUNT_BUILD_TESTS)
   enable_testing()
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)
+  # Test plugins (tests/plugins/*.cpp): shared libraries the plugin tests load, each named to
+  # the tests by HUNT_TEST_PLUGIN_<NAME> (its path); stride twice, a "rebuilt" plugin of the same
+  # name and version that behaves differently.
+  set(HUNT_TEST_PLUGINS "")
+  foreach(p no_entry other_api throws builtin_name registers_nothing stride1 stride2)
+    string(REGEX REPLACE "[12]$" "" src ${p})
+    add_library(test_plugin_${p} MODULE tests/plugins/${src}.cpp)
+    target_link_libraries(test_plugin_${p} PRIVATE hunt_all)
+    if(src STREQUAL "stride")
+      string(REGEX REPLACE "^stride" "" ahead ${p})
+      target_compile_definitions(test_plugin_${p} PRIVATE STRIDE_AHEAD=${ahead})
+    endif()
+    string(TOUPPER ${p} P)
+    list(APPEND HUNT_TEST_PLUGINS test_plugin_${p})
+    list(APPEND HUNT_TEST_PLUGIN_DEFS "HUNT_TEST_PLUGIN_${P}=\"$<TARGET_FILE:test_plugin_${p}>\"")
+  endforeach()
   # One test program per layer (tests/<layer>/*.cpp → test_<layer>) and one per
   # sub-directory (tests/<layer>/<family>/*.cpp → test_<layer>_<family>), so a family's
   # tests build and run on their own.
@@ -214,8 +242,8 @@ if(HUNT_BUILD_TESTS)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE
       HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-      HUNT_EXE="$<TARGET_FILE:hunt>")
-    add_dependencies(${name} hunt)
+      HUNT_EXE="$<TARGET_FILE:hunt>" ${HUNT_TEST_PLUGIN_DEFS})
+    add_dependencies(${name} hunt ${HUNT_TEST_PLUGINS})
     if(HUNT_PCH)
       # Test programs share one precompiled GoogleTest + library set (the first one builds it).
       if(TARGET test_core AND NOT name STREQUAL "test_core")

@@ -2,9 +2,11 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/strategy_hint.h"
 #include "engine/narrated_episode.h"
 #include "engine/narratives.h"
 #include "engine/number_format.h"
+#include "hunt/plugin_loader.h"
 #include "hunt/world_loader.h"
 #include "io/world_writer.h"
 #include "strategies/catalog.h"
@@ -36,6 +38,11 @@ std::string agent(const AgentSpec& a) {
   if (a.fail_at) s += ", fails at tick " + std::to_string(*a.fail_at);
   return s;
 }
+// " (plugin chase 1.0)" for a strategy a plugin registered.
+std::string origin(StrategyInfo::Kind kind, const std::string& name) {
+  const std::optional<PluginInfo> p = plugin_of_strategy(kind, name);
+  return p ? " (plugin " + p->name + " " + p->version + ")" : "";
+}
 }  // namespace
 
 std::string describe_world(const WorldSpec& w) {
@@ -47,6 +54,7 @@ std::string describe_world(const WorldSpec& w) {
     o << "  narrative " << w.narrative << (n ? " (" + n->source + ")" : std::string())
       << ": every run is judged against it (summary.json `narrative`)\n";
   }
+  for (const auto& p : w.plugins) o << "  plugin " << p << "\n";
   o << "  seed " << w.seed << ", max_steps " << w.max_steps << ", dt " << num(w.dt) << ", sensor "
     << (w.sensor_model == SensorModel::Exact
             ? std::string("exact (nearest surface point per sector)")
@@ -76,10 +84,12 @@ std::string describe_world(const WorldSpec& w) {
     }
     o << "\n";
   }
-  o << "  team: " << w.team.name << " with " << w.robots.size() << " robots; "
+  o << "  team: " << w.team.name << origin(StrategyInfo::Kind::Team, w.team.name) << " with "
+    << w.robots.size() << " robots; "
     << params(w.team.params, StrategyInfo::Kind::Team, w.team.name) << "\n";
   for (const auto& r : w.robots) o << "    robot " << r.id << ": " << agent(r) << "\n";
-  o << "  evader: " << w.evader_strategy.name << "; "
+  o << "  evader: " << w.evader_strategy.name
+    << origin(StrategyInfo::Kind::Evader, w.evader_strategy.name) << "; "
     << params(w.evader_strategy.params, StrategyInfo::Kind::Evader, w.evader_strategy.name) << "\n";
   o << "    " << agent(w.evader) << "\n";
   if (!w.randomize.empty()) {
@@ -110,7 +120,13 @@ int check_command(const CheckOptions& c) {
   // seed is drawn once, so that an entry that makes an invalid world is reported here too.
   std::vector<std::string> sets = c.sets;
   if (!c.strategy.empty()) sets.push_back("team.strategy=" + c.strategy);  // as load_world_for_run
-  const WorldTemplate world = WorldTemplate::from_file(c.world, sets, strategy_catalog());
+  const WorldTemplate world = [&] {
+    try {
+      return WorldTemplate::from_file(c.world, sets, strategy_catalog());
+    } catch (const InputError& e) {
+      throw with_strategy_hint(e, c.world);
+    }
+  }();
   const WorldSpec& spec = world.base();
   check_world_narrative(spec);
   if (world.randomized()) check_world_narrative(world.draw(world.base().seed));

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -16,6 +17,8 @@
 #include "experiments/batch.h"
 #include "apps/commands.h"
 #include "output/byte_budget.h"
+#include "hunt/plugin_loader.h"
+#include "hunt/version.h"
 #include "hunt/world_loader.h"
 #include "render/text.h"
 
@@ -64,8 +67,12 @@ struct EnvVar {
 
 const std::vector<EnvVar>& env_vars() {
   static const std::vector<EnvVar> vars = {
+      {"HUNT_PLUGINS",
+       "plugins to load before the command runs, colon-separated paths (before --plugin)",
+       {"run", "render", "figures", "check", "probe", "batch", "stats", "view"}},
       {"HUNT_WORLDS",
-       "the shipped worlds' directory when --worlds is not given (tried before ./worlds)",
+       "the shipped worlds' directory when --worlds is not given (tried before the "
+       "installed share/hunt/worlds)",
        {"figures"}},
       {"HUNT_FONT_DIR",
        std::string("the directory of DejaVuSans.ttf, the font of text in pictures (default ") +
@@ -100,10 +107,39 @@ std::string env_footer(const std::string& command) {
 
 }  // namespace
 
+void load_command_plugins(const char* env, const std::vector<std::string>& given) {
+  const std::string list = env ? env : "";
+  for (size_t start = 0; start <= list.size();) {
+    size_t end = list.find(':', start);
+    if (end == std::string::npos) end = list.size();
+    const std::string path = list.substr(start, end - start);
+    if (!path.empty()) try {
+        load_plugin(path);
+      } catch (const PluginError& e) {
+        throw UsageError("HUNT_PLUGINS entry " + path + ": " + e.reason());
+      }
+    start = end + 1;
+  }
+  for (const auto& path : given) try {
+      load_plugin(path);
+    } catch (const PluginError& e) {
+      throw UsageError("--plugin " + path + ": " + e.reason());
+    }
+}
+
 int hunt_main(int argc, char** argv) {
   CLI::App app{"hunt — cooperative multi-robot hunting and pursuit–evasion simulator"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "hunt 0.1.0");
+  app.set_version_flag("--version", "hunt " HUNT_VERSION);
+  // Before any subcommand or after it (fallthrough): `hunt --plugin P run W` = `hunt run W --plugin
+  // P`.
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins,
+                 "Load a plugin (a shared library registering strategies, include/hunt/plugin.h) "
+                 "before the command runs; repeatable, after those of HUNT_PLUGINS")
+      ->type_name("PATH")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.fallthrough();
 
   RunOptions run;
   auto* run_cmd =
@@ -326,6 +362,7 @@ int hunt_main(int argc, char** argv) {
   }
 
   try {
+    load_command_plugins(std::getenv("HUNT_PLUGINS"), plugins);
     if (*run_cmd) {
       if (!run.frames.frames)
         for (const char* o : {"--every", "--size", "--overlay", "--video"})

@@ -18,7 +18,7 @@
 #include "output/temp_names.h"
 #include "recording/trace_reader.h"
 #include "hunt/world_loader.h"
-#include "strategies/catalog.h"
+#include "io/recorded_world.h"
 
 namespace hunt {
 
@@ -56,13 +56,13 @@ int render_command(const RenderOptions& o) {
   }
   WorldSpec spec;
   if (fs::is_regular_file(dir / "world.yaml")) {
-    spec = load_world_file((dir / "world.yaml").string(), {}, strategy_catalog());
+    spec = load_recorded_world((dir / "world.yaml").string(), {});
   } else if (summary.is_object() && summary.contains("world_file") &&
              summary["world_file"].is_string()) {
     std::cerr << "hunt: warning: " << o.dir << " has no world.yaml; using "
               << summary["world_file"].get<std::string>()
               << " (overrides given to that run with --set are not known)\n";
-    spec = load_world_file(summary["world_file"].get<std::string>(), {}, strategy_catalog());
+    spec = load_recorded_world(summary["world_file"].get<std::string>(), {});
   } else {
     throw UsageError(o.dir + ": no world.yaml and no summary.json naming the world");
   }

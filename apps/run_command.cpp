@@ -6,6 +6,7 @@
 
 #include "output/atomic_file.h"
 #include "apps/commands.h"
+#include "apps/strategy_hint.h"
 #include "render/text.h"
 #include "engine/run_episode.h"
 #include "engine/episode_parts.h"
@@ -26,7 +27,13 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
   std::vector<std::string> overrides = sets;
   // --strategy is an override like any other, so it gets the same validation.
   if (!strategy.empty()) overrides.push_back("team.strategy=" + strategy);
-  const WorldTemplate world = WorldTemplate::from_file(path, overrides, strategy_catalog());
+  const WorldTemplate world = [&] {
+    try {
+      return WorldTemplate::from_file(path, overrides, strategy_catalog());
+    } catch (const InputError& e) {
+      throw with_strategy_hint(e, path);  // an unknown strategy: which plugin would make it known
+    }
+  }();
   // A world with randomize entries is drawn for the run's seed: `hunt run` and `hunt probe`
   // at one seed see the same episode as `hunt batch` does.
   WorldSpec spec = world.randomized() ? world.draw(seed ? *seed : world.base().seed) : world.base();

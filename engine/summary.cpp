@@ -1,9 +1,12 @@
 #include "engine/summary.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "engine/number_format.h"
+#include "hunt/plugin_loader.h"
 #include "hunt/registry.h"
 #include "engine/trajectory_fingerprint.h"
 
@@ -151,6 +154,28 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
   j["team_params"] = params_json(spec.team.params, StrategyInfo::Kind::Team, spec.team.name);
   j["evader_params"] = params_json(spec.evader_strategy.params, StrategyInfo::Kind::Evader,
                                    spec.evader_strategy.name);
+  // Where the strategies came from when a plugin registered them: enough for `hunt check` to
+  // name the plugin a re-run needs, and to tell a rebuilt one (its file hash) apart.
+  if (const std::vector<PluginInfo> plugins = plugins_of_world(spec); !plugins.empty()) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const PluginInfo& p : plugins) {
+      nlohmann::ordered_json e = nlohmann::ordered_json::object();
+      e["name"] = p.name;
+      e["version"] = p.version;
+      e["file"] = p.path;
+      e["hash"] = p.hash;
+      for (const auto& [kind, what] : {std::pair{StrategyInfo::Kind::Team, "team_strategy"},
+                                       std::pair{StrategyInfo::Kind::Evader, "evader_strategy"}}) {
+        const std::string& name =
+            kind == StrategyInfo::Kind::Team ? spec.team.name : spec.evader_strategy.name;
+        const auto& names =
+            kind == StrategyInfo::Kind::Team ? p.team_strategies : p.evader_strategies;
+        if (std::find(names.begin(), names.end(), name) != names.end()) e[what] = name;
+      }
+      list.push_back(e);
+    }
+    j["plugins"] = list;
+  }
   std::string out;
   dump(j, 0, out);
   return out + "\n";

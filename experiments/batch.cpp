@@ -39,7 +39,7 @@
 #include "recording/trace_budget.h"
 #include "recording/trace_writer.h"
 #include "engine/trajectory_fingerprint.h"
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 #include "io/world_writer.h"
 #include "strategies/catalog.h"

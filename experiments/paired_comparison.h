@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/results_table.h"
+#include "hunt/results_table.h"
 
 namespace hunt {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/results_table.h"
+#include "hunt/results_table.h"
 #include "experiments/survival_stats.h"
 
 namespace hunt {

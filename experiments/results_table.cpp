@@ -1,4 +1,4 @@
-#include "experiments/results_table.h"
+#include "hunt/results_table.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,47 +1,23 @@
 #include "experiments/sweep_identity.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "engine/fnv1a.h"
 #include "hunt/errors.h"
+#include "hunt/plugin_loader.h"
+#include "hunt/version.h"
 #include "io/world_writer.h"
 #include "strategies/catalog.h"
-
-#ifndef HUNT_VERSION
-#error "HUNT_VERSION is set by CMakeLists.txt from project(hunt VERSION ...)"
-#endif
 
 namespace hunt {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// FNV-1a over bytes (not words): the same value on every machine, whatever its byte order.
-class Fnv1a {
- public:
-  void bytes(const std::string& s) {
-    for (const unsigned char c : s) {
-      h_ ^= c;
-      h_ *= 0x100000001b3ULL;
-    }
-  }
-  // Length-prefixed, so that "ab" + "c" and "a" + "bc" differ.
-  void field(const std::string& s) {
-    bytes(std::to_string(s.size()) + ":");
-    bytes(s);
-  }
-  std::string hex() const {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
-    return buf;
-  }
-
- private:
-  uint64_t h_ = 0xcbf29ce484222325ULL;
-};
 
 void add_axes(Fnv1a& h, const char* what, const std::vector<SweepAxis>& axes) {
   h.field(what);
@@ -81,7 +57,7 @@ SweepIdentity sweep_identity(const SweepSpec& s, const std::vector<WorldTemplate
   id.episodes = s.episode_count();
   id.shard_index = shard_index;
   id.shard_count = shard_count;
-  Fnv1a seeds, grid, set, randomize, record, world, columns;
+  Fnv1a seeds, grid, set, randomize, record, world, columns, plugins;
   for (const uint64_t seed : s.seeds) seeds.field(std::to_string(seed));
   add_axes(grid, "zip", s.zip);
   add_axes(grid, "grid", s.grid);
@@ -92,6 +68,17 @@ SweepIdentity sweep_identity(const SweepSpec& s, const std::vector<WorldTemplate
     // What an episode of the point runs, minus the seed (the sweep's seeds replace it).
     WorldSpec w = p.base();
     w.seed = 0;
+    // The plugins by what they are (name, version, file hash), not where they are: a shard on
+    // another machine, or a moved build, is the same experiment.
+    w.plugins.clear();
+    for (const PluginInfo& pi : plugins_of_world(w)) {
+      const std::string d = pi.describe();
+      if (std::find(id.plugins.begin(), id.plugins.end(), d) != id.plugins.end()) continue;
+      id.plugins.push_back(d);
+      plugins.field(pi.name);
+      plugins.field(pi.version);
+      plugins.field(pi.hash);
+    }
     world.field(world_to_yaml(w, &strategy_catalog()));
     randomize.field("point");
     for (const auto& e : p.entries()) {
@@ -99,9 +86,16 @@ SweepIdentity sweep_identity(const SweepSpec& s, const std::vector<WorldTemplate
       randomize.field(e.text);
     }
   }
-  id.parts = {{"seeds", seeds.hex()},         {"grid", grid.hex()},     {"set", set.hex()},
-              {"randomize", randomize.hex()}, {"record", record.hex()}, {"world", world.hex()},
-              {"columns", columns.hex()}};
+  id.parts = {{"seeds", seeds.hex()},
+              {"grid", grid.hex()},
+              {"set", set.hex()},
+              {"randomize", randomize.hex()},
+              {"record", record.hex()}};
+  // Only a sweep that runs a plugin's strategy has the part (the others' fingerprints are as
+  // they were before plugins existed).
+  if (!id.plugins.empty()) id.parts.emplace_back("plugins", plugins.hex());
+  id.parts.emplace_back("world", world.hex());
+  id.parts.emplace_back("columns", columns.hex());
   Fnv1a all;
   all.field("hunt " + id.version);
   for (const auto& [name, hash] : id.parts) all.field(name + "=" + hash);
@@ -118,6 +112,7 @@ std::string sweep_json(const SweepIdentity& id) {
   nlohmann::ordered_json parts;
   for (const auto& [name, hash] : id.parts) parts[name] = hash;
   j["parts"] = parts;
+  if (!id.plugins.empty()) j["plugins"] = id.plugins;
   j["episodes"] = id.episodes;
   j["shard"] = id.shard();
   j["shard_episodes"] = id.shard_episodes();
@@ -139,6 +134,7 @@ SweepIdentity read_sweep_json(const fs::path& file) {
     id.world = j.value("world", "");
     for (const auto& [name, hash] : j.at("parts").items())
       id.parts.emplace_back(name, hash.get<std::string>());
+    if (j.contains("plugins")) id.plugins = j.at("plugins").get<std::vector<std::string>>();
     id.episodes = j.at("episodes").get<size_t>();
     const std::string shard = j.at("shard").get<std::string>();
     const size_t slash = shard.find('/');
@@ -157,6 +153,19 @@ std::string identity_difference(const SweepIdentity& old_id, const SweepIdentity
   if (old_id.fingerprint == new_id.fingerprint) return "";
   if (old_id.version != new_id.version)
     return "hunt's version differs (" + old_id.version + " vs " + new_id.version + ")";
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : "; ") + x;
+    return s.empty() ? std::string("none") : s;
+  };
+  auto part = [](const SweepIdentity& id, const std::string& name) {
+    for (const auto& [n, hash] : id.parts)
+      if (n == name) return hash;
+    return std::string();
+  };
+  if (part(old_id, "plugins") != part(new_id, "plugins"))
+    return "the plugins of its strategies differ (" + list(old_id.plugins) + " there; " +
+           list(new_id.plugins) + " now): a rebuilt or changed plugin gives other results";
   for (const auto& [name, hash] : new_id.parts)
     for (const auto& [old_name, old_hash] : old_id.parts)
       if (old_name == name && old_hash != hash) return part_difference(name, new_id);

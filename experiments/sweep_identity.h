@@ -1,6 +1,7 @@
 // Which experiment a batch directory holds: a fingerprint of the resolved sweep (every grid
 // point's world after set/grid/zip, the seeds, the randomize entries, record:, the results
-// columns) and of hunt's version, kept in DIR/sweep.json beside results.csv. `--resume`,
+// columns, the name, version and file hash of each plugin whose strategy it runs) and of hunt's
+// version, kept in DIR/sweep.json beside results.csv. `--resume`,
 // `hunt figures` and `--merge` go on with, or combine, only results of the same
 // fingerprint, so an edited sweep or world file never mixes with old rows.
 #pragma once
@@ -11,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 
 namespace hunt {
@@ -20,6 +21,9 @@ struct SweepIdentity {
   std::string version;  // hunt's (CMakeLists.txt `project(hunt VERSION …)`)
   std::string sweep;    // the sweep file as given (for messages only; not hashed)
   std::string world;    // its base world file (for messages only)
+  // The plugins of the grid points' strategies, described (PluginInfo::describe(): name, version,
+  // path, file hash); their names, versions and hashes are the hashed part `plugins`.
+  std::vector<std::string> plugins;
   // The hashed parts, name → 16 hex digits, in the order a difference is named.
   std::vector<std::pair<std::string, std::string>> parts;
   std::string fingerprint;  // 16 hex digits over the version and every part

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "experiments/batch.h"
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 

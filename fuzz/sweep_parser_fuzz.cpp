@@ -2,7 +2,7 @@
 // such as ../worlds/lilcs_sim1.yaml resolve). A sweep that parses is then taken as far as
 // `hunt batch` takes it before running: its first grid point's world with the sweep's sets,
 // the point's values and its randomize entries, drawn for the first seed.
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 #include "fuzz/fuzz_support.h"
 #include "strategies/catalog.h"

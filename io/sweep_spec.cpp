@@ -1,4 +1,4 @@
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "engine/did_you_mean.h"
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hunt/limits.h"
+#include "hunt/plugin_loader.h"
 #include "io/randomize_reader.h"
 #include "hunt/world_loader.h"
 #include "io/yaml_document.h"
@@ -254,8 +255,8 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
     r.fail(where(doc), "", "the top level must be a map (name, world, grid, seeds, ...)");
   SweepSpec s;
   s.source = source;
-  const std::vector<std::string> allowed{"name", "description", "world",  "set",      "grid",
-                                         "zip",  "seeds",       "record", "randomize"};
+  const std::vector<std::string> allowed{"name", "description", "plugins", "world",  "set",
+                                         "grid", "zip",         "seeds",   "record", "randomize"};
   bool have_seeds = false;
   Where world_at{1, 1}, seeds_at{1, 1};
   std::string world_rel;
@@ -275,6 +276,26 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
         r.fail(vw, k, problem);
     } else if (k == "description") {
       if (!kv.second.IsScalar()) r.fail(vw, k, "expected text");
+    } else if (k == "plugins") {
+      // Loaded now, before the grid points' worlds are read (relative: from the sweep's folder).
+      if (!kv.second.IsSequence()) r.fail(vw, k, "expected a list of plugin paths");
+      if (kv.second.size() > limits::kMaxPlugins)
+        r.fail(vw, k,
+               std::to_string(kv.second.size()) + " plugins, more than " +
+                   std::to_string(limits::kMaxPlugins) + " (engine limit kMaxPlugins)");
+      for (size_t i = 0; i < kv.second.size(); ++i) {
+        const YAML::Node& e = kv.second[i];
+        const Where ew = where(e, vw);
+        const std::string at = "plugins[" + std::to_string(i) + "]";
+        if (!e.IsScalar() || e.Scalar().empty()) r.fail(ew, at, "expected a plugin's path");
+        std::filesystem::path p(e.Scalar());
+        if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+        try {
+          s.plugins.push_back(load_plugin(p.string()).path);
+        } catch (const PluginError& err) {
+          r.fail(ew, at, err.reason());
+        }
+      }
     } else if (k == "world") {
       if (!kv.second.IsScalar() || kv.second.Scalar().empty())
         r.fail(vw, k, "expected a world file path");
@@ -332,8 +353,8 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
     } else {
       const std::string sug = did_you_mean(k, allowed);
       r.fail(kw, k,
-             "unknown key" + (sug.empty() ? "; expected one of name, description, world, set, "
-                                            "grid, zip, seeds, record, randomize"
+             "unknown key" + (sug.empty() ? "; expected one of name, description, plugins, "
+                                            "world, set, grid, zip, seeds, record, randomize"
                                           : "; did you mean '" + sug + "'?"));
     }
   }

@@ -20,6 +20,8 @@
 
 #include "engine/convex_polygon.h"
 #include "hunt/limits.h"
+#include "hunt/notices.h"
+#include "hunt/plugin_loader.h"
 #include "engine/simulation.h"
 #include "io/randomize_reader.h"
 #include "io/yaml_overrides.h"
@@ -505,6 +507,37 @@ StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kin
   if (const Val* pv = m.find_section("params")) {
     std::vector<std::string> names;
     for (const auto& p : r.info->params) names.push_back(p.name);
+    // A strategy swap (`--strategy X`, a sweep's team.strategy value) keeps only the parameters X
+    // declares: those written before the swap, for the strategy it replaced, are dropped.
+    if (pv->node.IsMap() && r.name_val.loc.ov >= 0) {
+      std::vector<std::string> dropped;
+      for (auto it = pv->node.begin(); it != pv->node.end(); ++it) {
+        if (!it->first.IsScalar()) continue;
+        const std::string key = it->first.Scalar();
+        const Val v = ctx.child(*pv, key, it->second, it->first.Mark());
+        if (v.loc.ov < r.name_val.loc.ov &&
+            std::find(names.begin(), names.end(), key) == names.end()) {
+          dropped.push_back(key);
+          names.push_back(key);  // read past below, not into the parameters
+        }
+      }
+      if (!dropped.empty()) {
+        std::string by = ctx.file_of(r.name_val.loc);  // "--set team.strategy=X" (or a sweep's)
+        if (by.rfind("--set ", 0) == 0) by = by.substr(6);
+        notice(by + ": " + kind_name + " strategy '" + r.spec.name + "' does not declare " +
+               join(dropped) + " of " + pv->path + " (" + ctx.file_of(pv->loc) +
+               "): left out, as " + (dropped.size() == 1 ? "it belongs" : "they belong") +
+               " to the strategy it replaced");
+      }
+      const MapReader pm(ctx, *pv, names, "parameter",
+                         " of " + kind_name + " strategy '" + r.spec.name + "'");
+      for (const auto& e : pm.entries()) {
+        if (std::find(dropped.begin(), dropped.end(), e.key) != dropped.end()) continue;
+        r.spec.params[e.key] = read_param(ctx, e.val, *r.info->param(e.key));
+        r.param_vals.emplace(e.key, e.val);
+      }
+      return r;
+    }
     const MapReader pm(ctx, *pv, names, "parameter",
                        " of " + kind_name + " strategy '" + r.spec.name + "'");
     for (const auto& e : pm.entries()) {
@@ -513,6 +546,26 @@ StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kin
     }
   }
   return r;
+}
+
+// `plugins: [PATH, ...]`: each loaded before the strategies are read (a relative path is taken
+// from the folder of the file that writes it; from the current directory for --set).
+std::vector<std::string> read_plugins(const Ctx& ctx, const Val& v) {
+  std::vector<std::string> out;
+  for (const Val& item :
+       read_list_at_most(ctx, v, "plugin paths", limits::kMaxPlugins, "kMaxPlugins")) {
+    const std::string given = read_string(ctx, item);
+    if (given.empty()) ctx.fail(item, "an empty path (a plugin is a shared library's path)");
+    std::filesystem::path p(given);
+    if (p.is_relative() && item.loc.ov < 0 && !ctx.file_of(item.loc).empty())
+      p = std::filesystem::path(ctx.file_of(item.loc)).parent_path() / p;
+    try {
+      out.push_back(load_plugin(p.string()).path);
+    } catch (const PluginError& e) {
+      ctx.fail(item, e.reason());
+    }
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -834,7 +887,7 @@ Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
 WorldSpec convert(const Ctx& ctx, const Val& root) {
   const MapReader top(
       ctx, root,
-      {"name", "description", "narrative", "seed", "max_steps", "dt", "sensor", "bounds",
+      {"name", "description", "narrative", "plugins", "seed", "max_steps", "dt", "sensor", "bounds",
        "obstacles", "robot_defaults", "robots", "evader", "team", "events", "randomize"});
   WorldSpec w;
   const Val& name = top.require("name");
@@ -848,6 +901,7 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
       ctx.fail(*v, "must not be empty (a narrative's name; leave the key out for none)");
     w.narrative_at = {ctx.file_of(v->loc), v->loc.line, v->loc.col};
   }
+  if (const Val* v = top.find_section("plugins")) w.plugins = read_plugins(ctx, *v);
   if (const Val* v = top.find("seed")) w.seed = read_seed(ctx, *v);
   if (const Val* v = top.find("max_steps")) {
     w.max_steps = read_int(ctx, *v, 1, INT_MAX);

@@ -48,6 +48,11 @@ std::string world_to_yaml(const WorldSpec& w, const StrategyCatalog* catalog) {
   e << YAML::Key << "name" << YAML::Value << w.name;
   e << YAML::Key << "description" << YAML::Value << w.description;
   if (!w.narrative.empty()) e << YAML::Key << "narrative" << YAML::Value << w.narrative;
+  if (!w.plugins.empty()) {  // absolute paths: the written world loads them from anywhere
+    e << YAML::Key << "plugins" << YAML::Value << YAML::BeginSeq;
+    for (const auto& p : w.plugins) e << p;
+    e << YAML::EndSeq;
+  }
   e << YAML::Key << "seed" << YAML::Value << w.seed;
   e << YAML::Key << "max_steps" << YAML::Value << w.max_steps;
   e << YAML::Key << "dt" << YAML::Value << num(w.dt);

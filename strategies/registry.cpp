@@ -1,6 +1,7 @@
 #include "strategies/registry.h"
 
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -41,6 +42,8 @@ struct Registry {
   std::mutex mutex;
   std::vector<StrategyFamily> families;  // built-ins, then the run-time family
   StrategyCatalog catalog;
+  std::string origin;  // of the registrations now under way (set_registration_origin)
+  std::map<std::pair<StrategyInfo::Kind, std::string>, std::string> origins;
 };
 
 Registry& registry() {
@@ -62,8 +65,20 @@ void check_new(const Registry& r, const StrategyInfo& info, bool has_factory) {
   const std::string what = (info.kind == StrategyInfo::Kind::Team ? "team" : "evader") +
                            std::string(" strategy '") + info.name + "'";
   if (info.name.empty()) throw std::invalid_argument("a strategy needs a name");
-  if (r.catalog.find(info.kind, info.name))
-    throw std::invalid_argument(what + ": the name is taken");
+  if (r.catalog.find(info.kind, info.name)) {
+    const StrategyFamily& runtime = r.families.back();
+    bool built_in = true;
+    for (const auto& t : runtime.teams)
+      built_in = built_in && !(info.kind == StrategyInfo::Kind::Team && t.info.name == info.name);
+    for (const auto& e : runtime.evaders)
+      built_in = built_in && !(info.kind == StrategyInfo::Kind::Evader && e.info.name == info.name);
+    const auto it = r.origins.find({info.kind, info.name});
+    throw std::invalid_argument(what + ": the name is taken by " +
+                                (built_in ? std::string("a built-in strategy")
+                                 : it != r.origins.end()
+                                     ? "the plugin " + it->second
+                                     : std::string("a strategy registered before")));
+  }
   if (!has_factory) throw std::invalid_argument(what + ": the factory is empty");
   if (info.min_robots < 1 || info.max_robots < info.min_robots)
     throw std::invalid_argument(what + ": min_robots must be >= 1 and <= max_robots");
@@ -91,6 +106,7 @@ void register_team_strategy(StrategyInfo info, TeamFactory make) {
   Registry& r = registry();
   const std::lock_guard<std::mutex> lock(r.mutex);
   check_new(r, info, static_cast<bool>(make));
+  if (!r.origin.empty()) r.origins[{info.kind, info.name}] = r.origin;
   r.catalog.strategies.push_back(info);
   r.families.back().teams.push_back(TeamEntry{std::move(info), std::move(make)});
 }
@@ -100,8 +116,51 @@ void register_evader_strategy(StrategyInfo info, EvaderFactory make) {
   Registry& r = registry();
   const std::lock_guard<std::mutex> lock(r.mutex);
   check_new(r, info, static_cast<bool>(make));
+  if (!r.origin.empty()) r.origins[{info.kind, info.name}] = r.origin;
   r.catalog.strategies.push_back(info);
   r.families.back().evaders.push_back(EvaderEntry{std::move(info), std::move(make)});
+}
+
+RegistryMark registry_mark() {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  return {r.families.back().teams.size(), r.families.back().evaders.size(),
+          r.catalog.strategies.size()};
+}
+
+void registry_rollback(const RegistryMark& mark) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  StrategyFamily& runtime = r.families.back();
+  for (size_t i = mark.teams; i < runtime.teams.size(); ++i)
+    r.origins.erase({StrategyInfo::Kind::Team, runtime.teams[i].info.name});
+  for (size_t i = mark.evaders; i < runtime.evaders.size(); ++i)
+    r.origins.erase({StrategyInfo::Kind::Evader, runtime.evaders[i].info.name});
+  if (mark.teams < runtime.teams.size()) runtime.teams.resize(mark.teams);
+  if (mark.evaders < runtime.evaders.size()) runtime.evaders.resize(mark.evaders);
+  if (mark.catalog < r.catalog.strategies.size()) r.catalog.strategies.resize(mark.catalog);
+}
+
+std::string set_registration_origin(std::string origin) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  return std::exchange(r.origin, std::move(origin));
+}
+
+std::string registration_origin(StrategyInfo::Kind kind, const std::string& name) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  const auto it = r.origins.find({kind, name});
+  return it == r.origins.end() ? std::string() : it->second;
+}
+
+std::vector<std::pair<StrategyInfo::Kind, std::string>> registered_since(const RegistryMark& mark) {
+  Registry& r = registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  std::vector<std::pair<StrategyInfo::Kind, std::string>> out;
+  for (size_t i = mark.catalog; i < r.catalog.strategies.size(); ++i)
+    out.emplace_back(r.catalog.strategies[i].kind, r.catalog.strategies[i].name);
+  return out;
 }
 
 }  // namespace hunt

@@ -7,6 +7,8 @@
 
 #include <functional>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "hunt/strategy.h"
@@ -41,5 +43,22 @@ ddr_family();  // strategies/ddr/family.cpp: ddr (ddr-bounded; ddr-optimal, ddr-
 const std::vector<StrategyFamily>& strategy_families();
 // Their catalog entries, in the same order (what strategy_catalog() returns).
 const StrategyCatalog& registered_catalog();
+
+// What the plugin loader (engine/plugin_loader.cpp) needs of the run-time family: a mark of how
+// much is registered, the removal of everything registered after a mark (a plugin whose
+// registration failed leaves nothing behind), and the origin recorded with each strategy
+// registered while it is set (a plugin's path: named when another takes the name, and the
+// strategy's provenance).
+struct RegistryMark {
+  size_t teams = 0, evaders = 0, catalog = 0;
+};
+RegistryMark registry_mark();
+void registry_rollback(const RegistryMark& mark);
+// Set for the registrations that follow ("" : registered in code); returns the previous one.
+std::string set_registration_origin(std::string origin);
+// The origin a run-time strategy was registered with ("" for built-ins and code).
+std::string registration_origin(StrategyInfo::Kind kind, const std::string& name);
+// The run-time strategies registered after `mark`, as (kind, name) in registration order.
+std::vector<std::pair<StrategyInfo::Kind, std::string>> registered_since(const RegistryMark& mark);
 
 }  // namespace hunt

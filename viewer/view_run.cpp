@@ -18,7 +18,7 @@
 #include "physics/box2d_world.h"
 #include "render/plot.h"
 #include "render/svg_backend.h"
-#include "strategies/catalog.h"
+#include "io/recorded_world.h"
 
 namespace hunt {
 
@@ -166,7 +166,7 @@ RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallbac
                      "or of `hunt batch` with results.csv and aggregate.csv)");
   r.summary = read_json_file(dir / "summary.json");
   if (fs::is_regular_file(dir / "world.yaml")) {
-    r.spec = load_world_file((dir / "world.yaml").string(), {}, strategy_catalog());
+    r.spec = load_recorded_world((dir / "world.yaml").string(), {});
     return r;
   }
   if (!(r.summary.is_object() && r.summary.contains("world_file") &&
@@ -184,7 +184,7 @@ RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallbac
   if (found.empty())
     throw UsageError(dir.string() + ": no world.yaml, and the world summary.json names (" + wf +
                      ") is not found");
-  r.spec = load_world_file(found.string(), fallback_sets, strategy_catalog());
+  r.spec = load_recorded_world(found.string(), fallback_sets);
   if (fallback_seed)
     r.spec.seed = *fallback_seed;
   else if (r.summary.contains("seed") && r.summary["seed"].is_number_unsigned())

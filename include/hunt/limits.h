@@ -67,6 +67,7 @@ inline constexpr int kMaxRays = 64;
 inline constexpr size_t kMaxRobots = 1000;
 inline constexpr size_t kMaxObstacles = 10000;
 inline constexpr size_t kMaxEvents = 10000;
+inline constexpr size_t kMaxPlugins = 100;  // a world's or a sweep's `plugins:`
 
 // A sweep: seeds, grid points (the product of the axes' lengths, counted before any point
 // is built) and episodes (points × seeds).

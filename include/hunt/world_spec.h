@@ -113,6 +113,9 @@ struct WorldSpec {
   // the world fits it, and judge every run against it. "" when the world names none.
   std::string narrative;
   KeyLocation narrative_at;  // where the name is written, for those checks' errors
+  // `plugins:`: the plugins the world loads (include/hunt/plugin_loader.h), as absolute paths,
+  // loaded by the loader before it reads the strategies.
+  std::vector<std::string> plugins;
   uint64_t seed = 1;
   int max_steps = 4000;
   double dt = 1.0;

@@ -17,7 +17,8 @@ namespace {
 std::set<std::string> variables_read() {
   std::set<std::string> names;
   const std::regex call("getenv\\(\"([A-Z_]+)\"\\)");
-  for (const char* layer : {"apps", "render", "core", "sim", "physics", "strategies"})
+  for (const char* layer : {"engine", "physics", "strategies", "io", "output", "recording",
+                            "experiments", "render", "viewer", "figures", "apps"})
     for (const auto& e : fs::recursive_directory_iterator(fs::path(source_dir()) / layer)) {
       if (!e.is_regular_file()) continue;
       const std::string text = slurp(e.path());
@@ -39,10 +40,12 @@ TEST(CliEnvironment, EveryVariableReadIsInTheHelp) {
     EXPECT_NE(top.find("\n  " + n + " "), std::string::npos) << n << "\n" << top;
   // Each subcommand lists what it reads.
   const std::vector<std::pair<std::string, std::vector<std::string>>> reads = {
-      {"figures", {"HUNT_WORLDS", "HUNT_FONT_DIR", "HUNT_RENDER_STATS"}},
-      {"run", {"HUNT_FONT_DIR", "HUNT_RENDER_STATS", "PATH"}},
-      {"render", {"HUNT_FONT_DIR", "HUNT_RENDER_STATS", "PATH"}},
-      {"view", {"HUNT_FONT_DIR"}},
+      {"figures", {"HUNT_PLUGINS", "HUNT_WORLDS", "HUNT_FONT_DIR", "HUNT_RENDER_STATS"}},
+      {"run", {"HUNT_PLUGINS", "HUNT_FONT_DIR", "HUNT_RENDER_STATS", "PATH"}},
+      {"render", {"HUNT_PLUGINS", "HUNT_FONT_DIR", "HUNT_RENDER_STATS", "PATH"}},
+      {"view", {"HUNT_PLUGINS", "HUNT_FONT_DIR"}},
+      {"check", {"HUNT_PLUGINS"}},
+      {"batch", {"HUNT_PLUGINS"}},
   };
   for (const auto& [command, vars] : reads) {
     const std::string h = help(command);
@@ -50,7 +53,7 @@ TEST(CliEnvironment, EveryVariableReadIsInTheHelp) {
     for (const auto& v : vars)
       EXPECT_NE(h.find("\n  " + v + " "), std::string::npos) << command << ": " << v << "\n" << h;
   }
-  EXPECT_EQ(help("check").find("Environment:"), std::string::npos);  // it reads none
+  EXPECT_EQ(help("check").find("HUNT_FONT_DIR"), std::string::npos);  // it reads only plugins
   // probe keeps its own footer beside none of these.
   EXPECT_NE(help("probe").find("sees_evader"), std::string::npos);
 }

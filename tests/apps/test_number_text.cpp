@@ -8,7 +8,7 @@
 
 #include "experiments/batch.h"
 #include "experiments/point_aggregate.h"
-#include "experiments/results_table.h"
+#include "hunt/results_table.h"
 #include "test_helpers.h"
 
 using namespace hunt_test;

@@ -10,7 +10,7 @@
 #include "experiments/paired_comparison.h"
 #include "experiments/paired_tests.h"
 #include "experiments/point_aggregate.h"
-#include "experiments/results_table.h"
+#include "hunt/results_table.h"
 #include "experiments/survival_stats.h"
 #include "test_helpers.h"
 

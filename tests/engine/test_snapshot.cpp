@@ -404,6 +404,10 @@ TEST(LoopNeeds, AskedOfTheTeamStrategy) {
     const bool ddr_kind = info.kinematics == std::vector<Kinematics>{Kinematics::Differential};
     WorldSpec w = ddr_kind ? ddr : bcsla;
     w.team.name = info.name;
+    // Its own parameters (as the loader gives a swapped strategy): a strategy registered at run
+    // time (a plugin's, by another test) reads only the ones it declares.
+    w.team.params.clear();
+    for (const ParamInfo& p : info.params) w.team.params[p.name] = p.default_value;
     Rig r(w);
     EXPECT_EQ(r.team->capture_applies(), info.capture_applies) << info.name;
     EXPECT_EQ(r.sim->capture_applies(), info.capture_applies) << info.name;

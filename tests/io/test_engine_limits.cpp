@@ -8,7 +8,7 @@
 #include <string>
 
 #include "hunt/limits.h"
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 

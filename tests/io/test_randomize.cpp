@@ -11,7 +11,7 @@
 
 #include "hunt/randomize.h"
 #include "hunt/rng.h"
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 #include "io/world_writer.h"
 #include "strategies/catalog.h"

@@ -1,6 +1,6 @@
-// The sweep file reader (io/sweep_spec.h): what it refuses, at which place, and how it reads
-// `record:` facts that only some grid points write.
-#include "io/sweep_spec.h"
+// The sweep file reader (include/hunt/sweep_spec.h): what it refuses, at which place, and how it
+// reads `record:` facts that only some grid points write.
+#include "hunt/sweep_spec.h"
 
 #include <gtest/gtest.h>
 

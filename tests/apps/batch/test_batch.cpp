@@ -7,7 +7,7 @@
 #include "experiments/batch.h"
 #include "experiments/batch_stats.h"
 #include "test_helpers.h"
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 
 using namespace hunt_test;

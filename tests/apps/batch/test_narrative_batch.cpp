@@ -10,7 +10,7 @@
 
 #include "experiments/batch.h"
 #include "test_helpers.h"
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 
 using namespace hunt_test;
 namespace fs = std::filesystem;

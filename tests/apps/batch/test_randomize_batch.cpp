@@ -11,7 +11,7 @@
 
 #include "experiments/batch.h"
 #include "test_helpers.h"
-#include "io/sweep_spec.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 

@@ -32,8 +32,10 @@ struct SweepAxis {
 
 struct SweepSpec {
   std::string name;
-  std::string source;             // the sweep file
-  std::string world;              // the base world file, resolved to a usable path
+  std::string source;  // the sweep file
+  std::string world;   // the base world file, resolved to a usable path
+  // `plugins:`: loaded when the sweep file is read (absolute paths), before its worlds are.
+  std::vector<std::string> plugins;
   std::vector<std::string> sets;  // base overrides applied to every episode (KEY=VALUE)
   std::vector<SweepAxis> zip;     // paired lists, all the same length (outermost axis)
   std::vector<SweepAxis> grid;    // cartesian product, first key slowest
