@@ -15,6 +15,7 @@
 #include "apps/commands.h"
 #include "render/text.h"
 #include "figures/figure.h"
+#include "figures/shipped_worlds.h"
 #include "output/output_lock.h"
 #include "output/output_path.h"
 #include "output/temp_names.h"
@@ -34,15 +35,12 @@ fs::path find_worlds(const std::string& given) {
     if (!fs::is_directory(given)) throw UsageError("--worlds " + given + ": not a directory");
     return given;
   }
-  if (const char* env = std::getenv("HUNT_WORLDS"); env && *env) return env;
-  if (fs::is_directory("worlds")) return "worlds";
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (int up = 0; !ec && up < 5 && !exe.empty(); ++up) {
-    exe = exe.parent_path();
-    if (fs::is_directory(exe / "worlds")) return exe / "worlds";
-  }
-  return "worlds";
+  const fs::path found = figures::default_worlds();
+  if (found.empty())
+    throw UsageError(
+        "no shipped worlds found: pass --worlds DIR (a source tree's worlds/, or an installed "
+        "PREFIX/share/hunt/worlds) or set HUNT_WORLDS");
+  return found;
 }
 
 std::string html_escape(const std::string& s) {

@@ -32,8 +32,8 @@ struct Interrupted : std::runtime_error {
 };
 
 // The context figures were last made with (Figure::make records it), or, before any was
-// made, the default one: the worlds found as `hunt figures` finds them ($HUNT_WORLDS,
-// ./worlds, a worlds/ directory above the binary).
+// made, the default one: the worlds found as `hunt figures` finds them
+// (figures/shipped_worlds.h).
 Context caption_context();
 
 // A figure's caption: fixed text, or a fixed head ("LILCS paper, Fig. 4(a): ") followed by text

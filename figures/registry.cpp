@@ -11,6 +11,7 @@
 #include "experiments/batch.h"
 #include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
+#include "figures/shipped_worlds.h"
 #include "strategies/catalog.h"
 
 namespace hunt::figures {
@@ -25,20 +26,6 @@ void remember(const Context& ctx) {
   made_with = ctx;
 }
 
-// The worlds directory as `hunt figures` looks for it without --worlds.
-std::filesystem::path default_worlds() {
-  namespace fs = std::filesystem;
-  if (const char* env = std::getenv("HUNT_WORLDS"); env && *env) return env;
-  if (fs::is_directory("worlds")) return "worlds";
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (int up = 0; !ec && up < 5 && !exe.empty(); ++up) {
-    exe = exe.parent_path();
-    if (fs::is_directory(exe / "worlds")) return exe / "worlds";
-  }
-  return "worlds";
-}
-
 }  // namespace
 
 Context caption_context() {
@@ -48,6 +35,7 @@ Context caption_context() {
   }
   Context c;
   c.worlds = default_worlds();
+  if (c.worlds.empty()) c.worlds = "worlds";  // named in the captions that cannot be made
   c.sweeps = c.worlds.parent_path() / "sweeps";
   c.quiet = true;
   return c;
