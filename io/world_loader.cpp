@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -95,6 +96,13 @@ class Ctx {
       : source_(std::move(source)), catalog_(catalog) {}
 
   const StrategyCatalog& catalog() const { return catalog_; }
+  // The strategy names the file itself writes (team.strategy, evader.strategy), before any
+  // override: an override naming another one is a swap (read_strategy).
+  std::map<std::string, std::string>& file_names() { return file_names_; }
+  const std::string* file_name(const std::string& path) const {
+    const auto it = file_names_.find(path);
+    return it == file_names_.end() ? nullptr : &it->second;
+  }
   std::vector<Override>& overrides() { return overrides_; }
   std::vector<Patch>& patches() { return patches_; }
   const std::vector<Patch>& patches() const { return patches_; }
@@ -174,6 +182,7 @@ class Ctx {
 
   std::string source_;
   const StrategyCatalog& catalog_;
+  std::map<std::string, std::string> file_names_;
   std::vector<Override> overrides_;
   std::vector<Patch> patches_;
 };
@@ -507,9 +516,11 @@ StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kin
   if (const Val* pv = m.find_section("params")) {
     std::vector<std::string> names;
     for (const auto& p : r.info->params) names.push_back(p.name);
-    // A strategy swap (`--strategy X`, a sweep's team.strategy value) keeps only the parameters X
-    // declares: those written before the swap, for the strategy it replaced, are dropped.
-    if (pv->node.IsMap() && r.name_val.loc.ov >= 0) {
+    // A strategy swap (`--strategy X`, a sweep's team.strategy value, replacing the file's
+    // strategy by another) keeps only the parameters X declares: those written before the swap,
+    // for the strategy it replaced, are dropped.
+    const std::string* file_name = ctx.file_name(r.name_val.path);
+    if (pv->node.IsMap() && r.name_val.loc.ov >= 0 && file_name && *file_name != r.spec.name) {
       std::vector<std::string> dropped;
       for (auto it = pv->node.begin(); it != pv->node.end(); ++it) {
         if (!it->first.IsScalar()) continue;
@@ -1160,6 +1171,7 @@ struct WorldTemplate::Impl {
   const StrategyCatalog* catalog = nullptr;
   YAML::Node doc;  // the world tree with the overrides applied; never changed afterwards
   std::vector<Override> overrides;
+  std::map<std::string, std::string> file_names;  // Ctx::file_names()
   WorldSpec base;
   std::vector<RandomizeEntry> entries;
   // What the entries draw in this tree (fixed by the tree, not the seed): per concrete key,
@@ -1203,6 +1215,11 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
         own = read_randomize_block(it->second, m->name, km.line + 1, km.column + 1);
       }
     if (tree_has_key(doc, "randomize")) doc.remove("randomize");
+    const YAML::Node& file = doc;  // read only: a non-const [] may add keys
+    for (const char* who : {"team", "evader"})
+      if (tree_has_key(file, who) && file[who].IsMap() && tree_has_key(file[who], "strategy") &&
+          file[who]["strategy"].IsScalar())
+        ctx.file_names()[std::string(who) + ".strategy"] = file[who]["strategy"].Scalar();
     for (const auto& text_override : overrides) {
       Override ov = parse_override(text_override);
       if (!ov.steps.front().is_index && ov.steps.front().key == "randomize")
@@ -1217,6 +1234,7 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
     m->base.randomize = own;
     m->doc = doc;
     m->overrides = ctx.overrides();
+    m->file_names = ctx.file_names();
 
     // A sweep's entry replaces the world's entry with the same key; any other overlap
     // would draw one value twice.
@@ -1325,6 +1343,7 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
   auto attempt = [&](size_t count) {
     Ctx ctx(m.name, *m.catalog);
     ctx.overrides() = m.overrides;
+    ctx.file_names() = m.file_names;
     for (size_t i = 0; i < count; ++i) {
       Override ov = parse_override(sets[i]);
       add_patch(m.doc, ctx.patches(), ov);

@@ -8,5 +8,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(hunt CONFIG REQUIRED)
 
-add_executable(custom main.cpp)
+# The plugin: libchase.so, loaded by `hunt --plugin build/libchase.so ...`.
+add_library(chase MODULE chase.cpp)
+target_link_libraries(chase PRIVATE hunt::hunt)
+
+# A program of its own with the same strategy linked in: runs a world, or a sweep through the
+# library's sweep API.
+add_executable(custom main.cpp chase.cpp)
 target_link_libraries(custom PRIVATE hunt::hunt)

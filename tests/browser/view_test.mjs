@@ -14,7 +14,8 @@ import {execFileSync} from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import {fileURLToPath, pathToFileURL} from 'node:url';
+import {fileURLToPath} from 'node:url';
+import {launch, openPage} from './page.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const args = process.argv.slice(2);
@@ -24,20 +25,8 @@ const opt = (name, def) => {
 };
 const hunt = path.resolve(opt('--hunt', path.join(here, '../../build/release/hunt')));
 const source = path.resolve(opt('--source', path.join(here, '../..')));
-const chromium = process.env.HUNT_CHROMIUM || '/usr/bin/chromium';
 const keep = opt('--keep', '');
 
-let puppeteer;
-try {
-  puppeteer = (await import('puppeteer-core')).default;
-} catch (e) {
-  console.log(`FAIL: puppeteer-core is not installed in ${here}/node_modules (run scripts/setup.sh): ${e.message}`);
-  process.exit(1);
-}
-if (!fs.existsSync(chromium)) {
-  console.log(`FAIL: no Chromium at ${chromium} (apt-get install chromium, or scripts/setup.sh)`);
-  process.exit(1);
-}
 if (!fs.existsSync(hunt)) {
   console.error(`no hunt binary at ${hunt}`);
   process.exit(1);
@@ -74,22 +63,6 @@ function readTrace(file) {
 }
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-async function openPage(browser, file, hash = '') {
-  const page = await browser.newPage();
-  await page.setViewport({width: 1400, height: 1000});
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
-  page.on('request', (r) => {
-    const u = r.url();
-    if (!u.startsWith('file:')) problems.push(`request off the page: ${u}`);
-  });
-  await page.goto(pathToFileURL(file).href + hash, {waitUntil: 'load'});
-  await page.waitForFunction('window.huntReady === true', {timeout: 30000});
-  return {page, problems};
-}
 
 const label = (page) => page.$eval('#step-label', (e) => e.textContent);
 const waitLabel = (page, text) =>
@@ -151,11 +124,7 @@ function comparePositions(svg, traceRows, what) {
     `${svg.length} agents drawn, ${traceRows.length} in the trace, worst error ${worst} (tolerance ${tol})`);
 }
 
-const browser = await puppeteer.launch({
-  executablePath: chromium,
-  headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--no-first-run'],
-});
+const browser = await launch();
 try {
   // ---- a BCSLA run with sector readings ----
   const run = path.join(tmp, 'run');

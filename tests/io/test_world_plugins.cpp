@@ -119,6 +119,14 @@ TEST(StrategySwap, AnOverriddenTeamStrategyKeepsOnlyTheParametersItDeclares) {
   EXPECT_TRUE(n.texts.empty());
   EXPECT_THAT(bad(world, {"team.params.leed=1"}),
               HasSubstr("unknown parameter 'leed' of team strategy 'bcsla'"));
+  // No swap either when an override names the file's own strategy: its parameters are checked.
+  hunt_test::TempDir tmp;
+  std::string text = hunt_test::slurp(world);
+  text.replace(text.find("params: {tau_deg: 10,"), 21, "params: {leed: 1, tau_deg: 10,");
+  hunt_test::spit(tmp / "w.yaml", text);
+  EXPECT_THAT(bad((tmp / "w.yaml").string(), {"team.strategy=bcsla"}),
+              HasSubstr("team.params.leed: unknown parameter 'leed' of team strategy 'bcsla'"));
+  EXPECT_TRUE(n.texts.empty());
 }
 
 TEST(StrategySwap, TheEvaderToo) {
