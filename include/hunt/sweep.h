@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hunt/errors.h"
 #include "hunt/results_table.h"
 #include "hunt/sweep_spec.h"
 
