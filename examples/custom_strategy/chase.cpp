@@ -10,21 +10,27 @@
 
 namespace {
 
-// Every robot heads for the evader while some robot sees it, else stays. Command::position
-// hands the engine an ideal position: its direction optimization picks a step that keeps
-// the robot clear of walls, obstacles and the others.
+// Every robot heads for the evader while some robot sees it, aiming `lead` seconds ahead of its
+// last move; else it wanders (a turn of at most 20 degrees either way, then a full step).
+// Command::position and Command::direction hand the engine an ideal position or direction: its
+// direction optimization picks a step that keeps the robot clear of walls, obstacles and the
+// others.
 class Chase final : public hunt::TeamStrategy {
  public:
   explicit Chase(double lead) : lead_(lead) {}
-  hunt::TeamDecision decide(const hunt::TeamView& view, hunt::RngStreams&) override {
+  hunt::TeamDecision decide(const hunt::TeamView& view, hunt::RngStreams& rng) override {
     hunt::TeamDecision d;
     for (const hunt::RobotObs& r : view.robots) {
       hunt::AgentDecision a;
       a.id = r.id;
-      a.state = view.evader ? "chase" : "wait";
-      // Aim `lead` seconds ahead of the evader's last move.
-      a.command = view.evader ? hunt::Command::position(*view.evader + lead_ * view.evader_velocity)
-                              : hunt::Command::stay();
+      if (view.evader) {
+        a.state = "chase";
+        a.command = hunt::Command::position(*view.evader + lead_ * view.evader_velocity);
+      } else {
+        a.state = "wander";  // each robot's own random stream: the run is a function of its seed
+        const double turn = rng.robot(r.id).uniform(-1.0, 1.0) * hunt::deg2rad(20.0);
+        a.command = hunt::Command::direction(hunt::unit(r.pose.heading + turn), r.max_step);
+      }
       d.robots.push_back(a);
     }
     return d;
@@ -41,7 +47,7 @@ class Chase final : public hunt::TeamStrategy {
 void register_chase() {
   hunt::StrategyInfo info;
   info.name = "chase";
-  info.summary = "every robot heads for the evader while it is seen";
+  info.summary = "every robot heads for the evader while it is seen, else wanders";
   hunt::ParamInfo lead;
   lead.name = "lead";
   lead.default_value = 0.0;

@@ -1,5 +1,5 @@
 // The team strategy "chase": every robot heads for the evader while some robot sees it, else
-// stays. register_chase() adds it to hunt's registry (include/hunt/registry.h).
+// wanders. register_chase() adds it to hunt's registry (include/hunt/registry.h).
 #pragma once
 
 void register_chase();

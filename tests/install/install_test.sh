@@ -185,8 +185,8 @@ unset HUNT_PLUGINS
 
 # The plugin rebuilt with another behaviour (the same name and version): --resume refuses.
 cp -r "$src/examples/custom_strategy" "$work/chase2"
-sed -i 's/"wait"/"idle"/' "$work/chase2/chase.cpp"
-grep -q '"idle"' "$work/chase2/chase.cpp" || fail "could not change the plugin"
+sed -i 's/"wander"/"roam"/' "$work/chase2/chase.cpp"
+grep -q '"roam"' "$work/chase2/chase.cpp" || fail "could not change the plugin"
 { cmake -S "$work/chase2" -B "$work/chase2/build" "${generator[@]}" -DCMAKE_PREFIX_PATH="$prefix" &&
   cmake --build "$work/chase2/build" --target chase; } >"$work/chase2.log" 2>&1 ||
   { cat "$work/chase2.log"; fail "rebuilding the plugin failed"; }
