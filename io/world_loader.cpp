@@ -502,6 +502,34 @@ struct StrategyRead {
   std::map<std::string, Val> param_vals;  // where each parameter the file sets is written
 };
 
+// A strategy swap (`--strategy X`, a sweep's team.strategy value: an override naming another
+// strategy than the file's) keeps only the parameters X declares (`declared`): those of the
+// `params` map written before the swap, for the strategy it replaced, are returned, to be left
+// out, and named in a notice. Those written after it are the user's for X, checked as usual.
+std::vector<std::string> swapped_out(const Ctx& ctx, const StrategyRead& r, const Val& params,
+                                     const std::vector<std::string>& declared) {
+  const std::string* file_name = ctx.file_name(r.name_val.path);
+  if (!params.node.IsMap() || r.name_val.loc.ov < 0 || !file_name || *file_name == r.spec.name)
+    return {};
+  std::vector<std::string> dropped;
+  for (auto it = params.node.begin(); it != params.node.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string key = it->first.Scalar();
+    const Val v = ctx.child(params, key, it->second, it->first.Mark());
+    if (v.loc.ov < r.name_val.loc.ov &&
+        std::find(declared.begin(), declared.end(), key) == declared.end())
+      dropped.push_back(key);
+  }
+  if (dropped.empty()) return dropped;
+  std::string by = ctx.file_of(r.name_val.loc);  // "--set team.strategy=X" (or a sweep's value)
+  if (by.rfind("--set ", 0) == 0) by = by.substr(6);
+  const std::string kind = r.info->kind == StrategyInfo::Kind::Team ? "team" : "evader";
+  notice(by + ": " + kind + " strategy '" + r.spec.name + "' does not declare " + join(dropped) +
+         " of " + params.path + " (" + ctx.file_of(params.loc) + "): left out, as " +
+         (dropped.size() == 1 ? "it belongs" : "they belong") + " to the strategy it replaced");
+  return dropped;
+}
+
 // `strategy` and `params` of a map (team, or the evader's).
 StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kind kind) {
   const std::string kind_name = kind == StrategyInfo::Kind::Team ? "team" : "evader";
@@ -516,42 +544,12 @@ StrategyRead read_strategy(const Ctx& ctx, const MapReader& m, StrategyInfo::Kin
   if (const Val* pv = m.find_section("params")) {
     std::vector<std::string> names;
     for (const auto& p : r.info->params) names.push_back(p.name);
-    // A strategy swap (`--strategy X`, a sweep's team.strategy value, replacing the file's
-    // strategy by another) keeps only the parameters X declares: those written before the swap,
-    // for the strategy it replaced, are dropped.
-    const std::string* file_name = ctx.file_name(r.name_val.path);
-    if (pv->node.IsMap() && r.name_val.loc.ov >= 0 && file_name && *file_name != r.spec.name) {
-      std::vector<std::string> dropped;
-      for (auto it = pv->node.begin(); it != pv->node.end(); ++it) {
-        if (!it->first.IsScalar()) continue;
-        const std::string key = it->first.Scalar();
-        const Val v = ctx.child(*pv, key, it->second, it->first.Mark());
-        if (v.loc.ov < r.name_val.loc.ov &&
-            std::find(names.begin(), names.end(), key) == names.end()) {
-          dropped.push_back(key);
-          names.push_back(key);  // read past below, not into the parameters
-        }
-      }
-      if (!dropped.empty()) {
-        std::string by = ctx.file_of(r.name_val.loc);  // "--set team.strategy=X" (or a sweep's)
-        if (by.rfind("--set ", 0) == 0) by = by.substr(6);
-        notice(by + ": " + kind_name + " strategy '" + r.spec.name + "' does not declare " +
-               join(dropped) + " of " + pv->path + " (" + ctx.file_of(pv->loc) +
-               "): left out, as " + (dropped.size() == 1 ? "it belongs" : "they belong") +
-               " to the strategy it replaced");
-      }
-      const MapReader pm(ctx, *pv, names, "parameter",
-                         " of " + kind_name + " strategy '" + r.spec.name + "'");
-      for (const auto& e : pm.entries()) {
-        if (std::find(dropped.begin(), dropped.end(), e.key) != dropped.end()) continue;
-        r.spec.params[e.key] = read_param(ctx, e.val, *r.info->param(e.key));
-        r.param_vals.emplace(e.key, e.val);
-      }
-      return r;
-    }
+    const std::vector<std::string> dropped = swapped_out(ctx, r, *pv, names);
+    names.insert(names.end(), dropped.begin(), dropped.end());  // passed over, not read
     const MapReader pm(ctx, *pv, names, "parameter",
                        " of " + kind_name + " strategy '" + r.spec.name + "'");
     for (const auto& e : pm.entries()) {
+      if (std::find(dropped.begin(), dropped.end(), e.key) != dropped.end()) continue;
       r.spec.params[e.key] = read_param(ctx, e.val, *r.info->param(e.key));
       r.param_vals.emplace(e.key, e.val);
     }
