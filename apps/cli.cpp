@@ -16,6 +16,7 @@
 #include "experiments/batch.h"
 #include "apps/commands.h"
 #include "output/byte_budget.h"
+#include "output/interrupts.h"
 #include "hunt/world_loader.h"
 #include "render/text.h"
 
@@ -347,7 +348,12 @@ int hunt_main(int argc, char** argv) {
       if (batch.max_bytes && !batch.traces)
         throw UsageError("batch: --max-bytes needs --traces (it bounds the traces)");
       batch.progress_tty = ::isatty(2) != 0;
-      return batch_command(batch);
+      static StopFlags stop;  // static: the kept handlers may still set it on the way out
+      StopSignalScope signals(stop);
+      batch.stop = &stop;
+      const int status = batch_command(batch);
+      if (status == 130) signals.keep();  // exiting: a further Ctrl-C must not cut the last writes
+      return status;
     }
   } catch (const InputError& e) {
     std::cerr << "hunt: error: " << e.what() << "\n";

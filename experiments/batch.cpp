@@ -1,8 +1,8 @@
 #include "experiments/batch.h"
+#include "output/interrupts.h"
 #include "engine/did_you_mean.h"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -50,17 +50,6 @@ namespace hunt {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A first SIGINT stops handing out episodes and lets the running ones finish; a second
-// one, or SIGTERM (a scheduler's or `kill`'s "stop now"), also abandons the running ones at
-// their next tick. Lock-free atomics, so safe to set in a signal handler.
-std::atomic<bool> g_interrupted{false};
-std::atomic<bool> g_abandon{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-extern "C" void on_signal(int sig) {
-  if (sig == SIGTERM || g_interrupted.load()) g_abandon.store(true);
-  g_interrupted.store(true);
-}
 
 const char* kResultColumns =
     "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,wall_"
@@ -709,30 +698,13 @@ int batch_command(const BatchOptions& o) {
   std::atomic<bool> failed{false};
   std::exception_ptr failure;
 
-  g_interrupted.store(false);
-  g_abandon.store(false);
-  struct sigaction sa {
-  }, old_int{}, old_term{};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  // Kept until the command returns, and for good once interrupted (the process then exits
-  // 130): a further Ctrl-C while results.csv and aggregate.csv are written, or on the way
-  // out, must not kill it by the signal half way through them.
-  struct RestoreSignals {
-    const struct sigaction &int_, &term_;
-    bool active = true;
-    ~RestoreSignals() {
-      if (!active) return;
-      sigaction(SIGINT, &int_, nullptr);
-      sigaction(SIGTERM, &term_, nullptr);
-    }
-  } restore_signals{old_int, old_term};
+  // What the caller's signals asked (output/interrupts.h); none when it gives no flags.
+  StopFlags no_stop;
+  StopFlags& stop = o.stop ? *o.stop : no_stop;
 
   auto worker = [&] {
     for (;;) {
-      if (g_interrupted.load() || failed.load()) return;
+      if (stop.interrupted.load() || failed.load()) return;
       const size_t k = next.fetch_add(1);
       if (k >= jobs.size()) return;
       const Job& j = jobs[k];
@@ -755,7 +727,7 @@ int batch_command(const BatchOptions& o) {
           TraceWriter w(trace, cols.team, cols.evader);
           w.set_byte_limit(limit);
           w.set_budget(&*budget);
-          r = run_episode(spec, &w, &g_abandon);
+          r = run_episode(spec, &w, &stop.abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
           const std::string summary = summary_json(spec, r, !o.reproducible);
           // The episode's own world (set:, grid values and draws applied), as `hunt run`
@@ -767,7 +739,7 @@ int batch_command(const BatchOptions& o) {
           write_file_atomic((dir / "summary.json").string(), summary);
           write_file_atomic((dir / "world.yaml").string(), world);
         } else {
-          r = run_episode(spec, nullptr, &g_abandon);
+          r = run_episode(spec, nullptr, &stop.abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no row
         }
         const std::string line = result_line(sweep, drawn, j.point, j.seed, spec, r,
@@ -844,13 +816,12 @@ int batch_command(const BatchOptions& o) {
     }
   }
   const std::string results = sorted_results(header, all);
-  const bool interrupted = g_interrupted.load();
+  const bool interrupted = stop.interrupted.load();
   if (!interrupted) write_file_atomic(results_path.string(), results);
   write_file_atomic((out / "aggregate.csv").string(), aggregate_csv(results));
   // Not silenced by --quiet: a warning about the results, not progress.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (interrupted) {
-    restore_signals.active = false;
     std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in "
               << results_path.string() << " — " << o.resume_hint << "\n";
     return 130;

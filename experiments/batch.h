@@ -12,6 +12,7 @@
 namespace hunt {
 
 struct SweepSpec;
+struct StopFlags;
 
 struct BatchOptions {
   std::string sweep;
@@ -28,6 +29,10 @@ struct BatchOptions {
   bool allow_partial = false;         // --merge of an incomplete shard set (else exit status 2)
   bool progress_tty = false;          // set by the caller: stderr is a terminal
   std::string resume_hint = "run again with --resume to finish";  // said when interrupted
+  // Read while the batch runs (output/interrupts.h): interrupted stops handing out episodes,
+  // abandon also stops the running ones at their next tick. The batch installs no signal
+  // handler; null: nothing stops it.
+  StopFlags* stop = nullptr;
 };
 
 // PARENT/<the sweep's name:>, the one folder convention of a sweep's results: `hunt batch
@@ -48,9 +53,8 @@ void parse_shard(const std::string& text, int& index, int& count);
 // fingerprint, experiments/sweep_identity.h), so `--resume` can go on, else UsageError.
 void validate_sweep_file(const std::string& path, const std::string& out = "");
 
-// Returns the exit status: 0 done, 130 interrupted (results so far kept; --resume goes on).
-// A first SIGINT lets the running episodes finish; a second one, or SIGTERM, abandons them
-// at their next tick (their rows are not written).
+// Returns the exit status: 0 done, 130 interrupted by o.stop (results so far kept; --resume goes
+// on; abandoned episodes' rows are not written).
 int batch_command(const BatchOptions& o);
 
 // CSV helpers (exposed for tests).

@@ -1,4 +1,5 @@
 #include "output/signal_cleanup.h"
+#include "output/interrupts.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -77,8 +78,7 @@ void on_signal(int sig) {
 }
 
 // Installed wherever the signal still has its default action: a signal the parent told us to
-// ignore (nohup) stays ignored, and a command with its own handler (`hunt batch` finishes its
-// episodes on SIGINT, and its temporary files go with their destructors) keeps it.
+// ignore (nohup) stays ignored, and a handler already there is kept.
 void install_locked() {
   for (int sig : kSignals) {
     struct sigaction old {};
@@ -97,7 +97,6 @@ void install_locked() {
 TempRegistration::TempRegistration(const std::string& path, Kind kind) {
   if (path.empty() || path.size() >= PATH_MAX) return;
   std::lock_guard<std::mutex> lock(g_mutex);
-  install_locked();
   for (int i = 0; i < kSlots; ++i) {
     Slot& s = g_slots[i];
     if (s.kind.load(std::memory_order_relaxed) != 0) continue;
@@ -121,6 +120,11 @@ void TempRegistration::release() {
 }
 
 TempRegistration::~TempRegistration() { release(); }
+
+void install_cleanup_handlers() {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  install_locked();
+}
 
 TempRegistration::TempRegistration(TempRegistration&& other) noexcept
     : slot_(std::exchange(other.slot_, -1)) {}

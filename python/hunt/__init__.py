@@ -76,6 +76,8 @@ def batch(sweep_path, out, jobs=0, reproducible=True):
     OUT/aggregate.csv as dicts (numbers as floats, empty cells as None)."""
     sweep_path, out = _os.fspath(sweep_path), _os.fspath(out)
     status = _hunt._batch(sweep_path, out, int(jobs), bool(reproducible))
+    if status == 130:  # stopped by Ctrl-C (or SIGTERM): the rows so far are kept in OUT
+        raise KeyboardInterrupt(f"hunt batch {sweep_path}: interrupted; the results so far are in {out}")
     if status != 0:
         raise RuntimeError(f"hunt batch {sweep_path}: exit status {status}")
     with open(_os.path.join(out, "aggregate.csv"), newline="") as f:

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "experiments/batch.h"
+#include "output/interrupts.h"
 #include "hunt/episode.h"
 #include "hunt/registry.h"
 #include "hunt/world_loader.h"
@@ -120,6 +121,11 @@ PYBIND11_MODULE(_hunt, m) {
         o.jobs = jobs;
         o.quiet = true;
         o.reproducible = reproducible;
+        // Ctrl-C stops the batch as it stops `hunt batch` (output/interrupts.h), for this call
+        // only: the interpreter's own handlers are back when it returns.
+        StopFlags stop;
+        o.stop = &stop;
+        StopSignalScope signals(stop);
         py::gil_scoped_release nogil;  // worker threads take it for Python strategies
         return batch_command(o);
       },

@@ -27,3 +27,32 @@ def test_bad_sweep_is_an_input_error(tmp_path):
     sweep.write_text("name: bad\nworld: nowhere.yaml\nseeds: {from: 1, count: 2}\n")
     with pytest.raises(ValueError, match="bad.yaml:2"):
         hunt.batch(sweep, out=tmp_path / "out")
+
+
+def _dispositions():
+    """The C-level handler of SIGINT, SIGTERM and SIGHUP (signal.getsignal shows only Python's)."""
+    import ctypes
+    import signal as sig
+
+    class Sigaction(ctypes.Structure):  # glibc's struct sigaction on Linux
+        _fields_ = [("handler", ctypes.c_void_p), ("mask", ctypes.c_ulong * 16),
+                    ("flags", ctypes.c_int), ("restorer", ctypes.c_void_p)]
+
+    libc = ctypes.CDLL(None, use_errno=True)
+    out = {}
+    for s in (sig.SIGINT, sig.SIGTERM, sig.SIGHUP):
+        old = Sigaction()
+        assert libc.sigaction(int(s), None, ctypes.byref(old)) == 0
+        out[int(s)] = (old.handler, old.flags)
+    return out
+
+
+def test_batch_leaves_the_signal_dispositions_as_it_found_them(in_source, tmp_path):
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text(f"name: py-signals\nworld: {in_source / 'worlds/greedy_arena.yaml'}\n"
+                     "seeds: {from: 1, count: 2}\n")
+    before = _dispositions()
+    hunt.batch(str(sweep), out=tmp_path / "out", jobs=2)
+    assert _dispositions() == before
+    hunt.batch(str(sweep), out=tmp_path / "out2", jobs=1)  # a second call: nothing piles up
+    assert _dispositions() == before

@@ -1,0 +1,48 @@
+// Signals belong to the program, not to the library: no library call installs a handler. A
+// long command reads StopFlags; whoever owns the process decides what sets them.
+//
+// - The command line (apps/cli.cpp) calls install_cleanup_handlers() once: SIGINT, SIGTERM and
+//   SIGHUP then remove the live temporary outputs (output/signal_cleanup.h) and end the process
+//   by that signal. `hunt batch` puts a StopSignalScope over that for its duration.
+// - Python's hunt.batch holds a StopSignalScope while it runs and restores what was there.
+#pragma once
+
+#include <atomic>
+#include <csignal>
+
+namespace hunt {
+
+// What the signals asked of a batch so far: a first SIGINT stops handing out episodes and lets
+// the running ones finish (interrupted); a second one, or SIGTERM (a scheduler's or `kill`'s
+// "stop now"), abandons the running ones at their next tick too (abandon). Lock-free atomics,
+// so a signal handler may set them.
+struct StopFlags {
+  std::atomic<bool> interrupted{false};
+  std::atomic<bool> abandon{false};
+  static_assert(std::atomic<bool>::is_always_lock_free);
+};
+
+// While it lives, SIGINT and SIGTERM set `flags` as StopFlags says instead of their earlier
+// disposition, which the destructor puts back (unless keep()). One scope at a time per process.
+class StopSignalScope {
+ public:
+  explicit StopSignalScope(StopFlags& flags);
+  ~StopSignalScope();
+  StopSignalScope(const StopSignalScope&) = delete;
+  StopSignalScope& operator=(const StopSignalScope&) = delete;
+  // Leave the flags' handlers in place after the scope: a program about to exit after an
+  // interruption (a further Ctrl-C on the way out must not kill it half way through its last
+  // writes).
+  void keep() { keep_ = true; }
+
+ private:
+  struct sigaction old_int_ {}, old_term_{};
+  bool keep_ = false;
+};
+
+// SIGINT, SIGTERM and SIGHUP, wherever they still have their default action (a signal the
+// parent told us to ignore, nohup, stays ignored): remove the live temporaries, then end the
+// process by the signal (its exit status shows it). For a program's main; idempotent.
+void install_cleanup_handlers();
+
+}  // namespace hunt
