@@ -10,6 +10,7 @@
 #include <set>
 
 #include "output/atomic_file.h"
+#include "output/interrupts.h"
 #include "engine/did_you_mean.h"
 #include "experiments/batch.h"
 #include "apps/commands.h"
@@ -164,6 +165,10 @@ int figures_command(const FiguresOptions& o) {
   ctx.results = o.results.empty() ? out / "batch" : fs::path(o.results);
   ctx.jobs = o.jobs;
   ctx.quiet = o.quiet;
+  // A sweep still to run stops on Ctrl-C as `hunt batch` does (its rows kept for next time).
+  static StopFlags stop;  // static: the kept handlers may still set it on the way out
+  StopSignalScope signals(stop);
+  ctx.stop = &stop;
   // Bad input is reported before anything is written: every sweep a chosen figure plots
   // must load, with every grid point's world, and results already there must be its own.
   for (const figures::Figure* f : chosen)
@@ -186,6 +191,7 @@ int figures_command(const FiguresOptions& o) {
     } catch (const figures::Interrupted& e) {
       std::cerr << "hunt figures: " << f->id << ": " << e.what() << "\n";
       write_file_atomic((out / "index.html").string(), index_html(out));
+      signals.keep();  // exiting: a further Ctrl-C must not cut the last writes
       return 130;
     }
     const render::DrawList& list = *made;

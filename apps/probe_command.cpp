@@ -51,7 +51,7 @@ int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err) {
   const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
 
   Episode episode(spec);
-  episode.parts().world.disable_snapshots();
+  parts_of(episode).world.disable_snapshots();
   episode.step(o.step);
   const SimState& state = episode.state();
   if (state.tick < o.step)
@@ -70,7 +70,7 @@ int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err) {
   for (int t = 0; t < kSectors; ++t) csv += ",s" + std::to_string(t);
   for (int t = 0; t < kSectors; ++t) csv += ",h" + std::to_string(t);
   csv += ",x,y,heading_deg,sees_evader\n";
-  const Physics& physics = episode.parts().world;
+  const Physics& physics = parts_of(episode).world;
   for (const int i : order) {
     const AgentState& a = state.agents[i];
     const bool robot = i < n;

@@ -67,9 +67,10 @@ int run_command(const RunOptions& o) {
                                                 &outputs.trace(), &outputs.budget());
   }
   Episode episode(spec);
-  episode.parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
+  parts_of(episode)
+      .world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
-  if (o.trace_sensors) outputs.trace().set_physics(&episode.parts().world);
+  if (o.trace_sensors) outputs.trace().set_physics(&parts_of(episode).world);
   episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &outputs.trace());
   episode.run();
   const EpisodeResult r = episode.result();

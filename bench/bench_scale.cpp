@@ -109,7 +109,7 @@ void run_ticks(benchmark::State& state, bool seen, bool dense) {
   const double half = dense ? kHalf * std::sqrt(n / 1000.0) : kHalf;
   const hunt::WorldSpec spec = scale_world(n, seen, half);
   const auto episode = steady_episode(spec);
-  hunt::Simulation& sim = *episode->parts().sim;
+  hunt::Simulation& sim = *parts_of(*episode).sim;
   sim.start(nullptr);
   for (auto _ : state) sim.tick(nullptr);
   per_robot_counters(state, n);
@@ -161,7 +161,7 @@ void BM_ScaleBcslaDecide(benchmark::State& state) {
   const bool seen = state.range(1) != 0;
   const hunt::WorldSpec spec = scale_world(n, seen);
   const auto episode = steady_episode(spec);
-  hunt::Simulation& sim = *episode->parts().sim;
+  hunt::Simulation& sim = *parts_of(*episode).sim;
   sim.start(nullptr);
   const hunt::TeamView view = sim.team_view();
   auto team = hunt::make_team_strategy(spec);

@@ -61,7 +61,7 @@ void BM_HuntTickSearch(benchmark::State& state) {
   hunt::WorldSpec spec = hunt_world(n);
   spec.evader_strategy.name = "static";
   const auto episode = steady_episode(spec, std::make_unique<SearchOnly>());
-  hunt::Simulation& sim = *episode->parts().sim;
+  hunt::Simulation& sim = *parts_of(*episode).sim;
   sim.start(nullptr);
   for (auto _ : state) sim.tick(nullptr);
   state.counters["agents"] = n;
@@ -74,7 +74,7 @@ void BM_HuntTick(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const hunt::WorldSpec spec = hunt_world(n);
   const auto episode = steady_episode(spec, hunt::make_team_strategy(spec));
-  hunt::Simulation& sim = *episode->parts().sim;
+  hunt::Simulation& sim = *parts_of(*episode).sim;
   sim.start(nullptr);
   for (auto _ : state) sim.tick(nullptr);
   state.counters["agents"] = n;

@@ -2,7 +2,7 @@
 // hunting world (one whose team strategy ends with capture; not the DDR paper's goal-seeking
 // team), whether or not the world names a narrative. The facts are of the capture step —
 // the episode's final state when the evader is captured — and are computed once, when the
-// episode is finished (LiveEpisode::result), from run_log's geometry (capture_geometry), so
+// episode is finished (Episode::result), from run_log's geometry (capture_geometry), so
 // the narrative block's capture facts (engine/narratives.h) are the same numbers.
 //
 //   robot_min_distance, robot_max_distance, robot_mean_distance

@@ -138,25 +138,13 @@ std::string Episode::summary_json(bool with_timing) const {
 
 const WorldSpec& Episode::spec() const { return parts_->spec; }
 
-LiveEpisode::LiveEpisode(const WorldSpec& spec, std::unique_ptr<Team> team)
-    : parts_(std::make_unique<EpisodeParts>(spec, std::move(team))) {}
-LiveEpisode::~LiveEpisode() = default;
-Simulation& LiveEpisode::simulation() { return *parts_->sim; }
-const Simulation& LiveEpisode::simulation() const { return *parts_->sim; }
-const Physics& LiveEpisode::physics() const { return parts_->world; }
-Team& LiveEpisode::team() { return *parts_->team; }
-EpisodeResult LiveEpisode::result() const { return episode_result(*parts_); }
-
-Recorder* LiveEpisode::recorder(Recorder* next) {
-  if (parts_->fingerprint) throw std::logic_error("LiveEpisode::recorder: called twice");
-  parts_->user = next;
-  return parts_->front();
-}
+EpisodeParts& parts_of(Episode& e) { return *e.parts_; }
+const EpisodeParts& parts_of(const Episode& e) { return *e.parts_; }
 
 EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder,
                           const std::atomic<bool>* cancel) {
   Episode e(spec);
-  e.parts().world.disable_snapshots();  // nobody can snapshot this one: save the call log
+  parts_of(e).world.disable_snapshots();  // nobody can snapshot this one: save the call log
   e.set_recorder(recorder);
   if (e.run(cancel) == Outcome::Running) {
     EpisodeResult abandoned;  // nothing of an unfinished episode is reported

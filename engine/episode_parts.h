@@ -46,6 +46,10 @@ struct EpisodeParts {
   mutable std::shared_ptr<const WorldSpec> world_copy;
 };
 
+// The parts behind an episode (declared a friend of Episode).
+EpisodeParts& parts_of(Episode& e);
+const EpisodeParts& parts_of(const Episode& e);
+
 // What summary.json reports of the episode so far (Episode::result).
 EpisodeResult episode_result(const EpisodeParts& p);
 

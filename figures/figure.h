@@ -15,6 +15,10 @@
 #include "hunt/world_spec.h"
 #include "render/draw_list.h"
 
+namespace hunt {
+struct StopFlags;
+}
+
 namespace hunt::figures {
 
 struct Context {
@@ -24,6 +28,8 @@ struct Context {
       results;         // where sweep results live: RESULTS/<sweep name>/ (experiments/batch.h)
   int jobs = 0;        // threads for a sweep that must be run (0: all cores)
   bool quiet = false;  // no batch progress on stderr
+  // What the caller's signals asked of a sweep being run (output/interrupts.h); null: nothing.
+  StopFlags* stop = nullptr;
 };
 
 // A figure could not be made because the user interrupted the sweep it needs (exit 130).

@@ -131,6 +131,7 @@ std::filesystem::path sweep_aggregate(const Context& ctx, const std::string& ste
   o.quiet = ctx.quiet;
   o.progress_tty = ::isatty(2) != 0;
   o.resume_hint = "`hunt figures` goes on from there when run again";
+  o.stop = ctx.stop;
   // Said even with -q: a figure must not spend minutes on episodes without a word of why.
   if (const std::string note = missing_results_note(ctx, stem); !note.empty())
     std::cerr << "hunt figures: " << note << "\n";

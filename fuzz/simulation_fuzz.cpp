@@ -1,5 +1,5 @@
 // A short episode of any world the loader accepts, through the code `hunt run` uses
-// (engine/run_episode.h: LiveEpisode, its recorders, the trace writer with sensor columns, the
+// (include/hunt/episode.h: an Episode, its recorders, the trace writer with sensor columns, the
 // fingerprint, summary.json and the resolved world.yaml), capped at kMaxTicks ticks. The
 // loader must reject whatever the physics cannot run: a world it accepts that aborts or
 // trips a sanitizer in Box2D, the strategies or the writers is a finding. The trace goes to
@@ -8,6 +8,8 @@
 
 #include "output/atomic_file.h"
 #include "engine/run_episode.h"
+#include "engine/episode_parts.h"
+#include "hunt/episode.h"
 #include "engine/narrated_episode.h"
 #include "engine/summary.h"
 #include "recording/trace_writer.h"
@@ -36,12 +38,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const hunt::EpisodeColumns cols = hunt::episode_columns(spec);
   hunt::AtomicFile trace(trace_path);
   hunt::TraceWriter writer(trace, cols.team, cols.evader, /*sensors=*/true);
-  hunt::LiveEpisode episode(spec);
-  writer.set_physics(&episode.physics());
-  hunt::TrajectoryFingerprint fingerprint(episode.recorder(&writer));
-  episode.simulation().run(&fingerprint);
-  hunt::EpisodeResult r = episode.result();
-  r.fingerprint = fingerprint.finish(r);
+  hunt::Episode episode(spec);
+  writer.set_physics(&hunt::parts_of(episode).world);
+  episode.set_recorder(&writer);
+  episode.run();
+  const hunt::EpisodeResult r = episode.result();
   (void)hunt::summary_json(spec, r, false);
   (void)hunt::world_to_yaml(spec, &hunt::strategy_catalog());
   return 0;

@@ -36,7 +36,8 @@ class StopSignalScope {
   void keep() { keep_ = true; }
 
  private:
-  struct sigaction old_int_ {}, old_term_{};
+  struct sigaction old_int_ {
+  }, old_term_{};
   bool keep_ = false;
 };
 

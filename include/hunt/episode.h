@@ -57,18 +57,13 @@ class Episode {
   void restore(const EpisodeSnapshot& s);
   const WorldSpec& spec() const;
 
-  // The physics world, strategies and loop behind the episode (engine/episode_parts.h).
-  EpisodeParts& parts() { return *parts_; }
-  const EpisodeParts& parts() const { return *parts_; }
+  // In-tree tools reach the physics world, strategies and loop behind the episode
+  // (engine/episode_parts.h); nothing outside the tree can use them.
+  friend EpisodeParts& parts_of(Episode& e);
+  friend const EpisodeParts& parts_of(const Episode& e);
 
  private:
   std::unique_ptr<EpisodeParts> parts_;
 };
-
-// Runs spec with spec.seed and writes summary.json, trace.csv and world.yaml into `dir` as
-// `hunt run --out dir` does: the directories made as needed, under the directory's lock, each
-// file complete before any replaces the earlier one. Throws UsageError (a std::runtime_error)
-// for an unusable directory or a trace that would not fit.
-void write_run(const WorldSpec& spec, const std::string& dir, bool with_timing);
 
 }  // namespace hunt

@@ -19,3 +19,4 @@
 #include "hunt/world.h"
 #include "hunt/world_loader.h"
 #include "hunt/world_spec.h"
+#include "hunt/write_run.h"

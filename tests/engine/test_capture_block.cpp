@@ -16,6 +16,7 @@
 #include "engine/capture_block.h"
 #include "apps/commands.h"
 #include "engine/run_episode.h"
+#include "hunt/episode.h"
 #include "engine/summary.h"
 #include "test_helpers.h"
 
@@ -60,9 +61,9 @@ const std::vector<std::string> kKeys = {"robot_min_distance",        "robot_max_
 TEST(CaptureBlock, BcslaSim1SeedSevenIsRobotsThreeOneTwoInTheCorner) {
   const WorldSpec spec = shipped("bcsla_sim1.yaml");
   ASSERT_EQ(spec.seed, 7u);
-  LiveEpisode e(spec);
-  e.simulation().run(e.recorder(nullptr));
-  const SimState& s = e.simulation().state();
+  hunt::Episode e(spec);
+  e.run();
+  const SimState& s = e.state();
   ASSERT_EQ(s.outcome, Outcome::Captured);
   ASSERT_EQ(s.capture_step, 2049);
   // The run itself: who is where at the capture.

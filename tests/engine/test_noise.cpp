@@ -27,7 +27,7 @@ struct Rig {
   explicit Rig(const WorldSpec& s, std::unique_ptr<Team> t = nullptr)
       : episode(t ? std::make_unique<Episode>(s, std::move(t)) : std::make_unique<Episode>(s)),
         spec(episode->spec()),
-        sim(episode->parts().sim.get()) {}
+        sim(parts_of(*episode).sim.get()) {}
   std::unique_ptr<Episode> episode;
   const WorldSpec& spec;
   Simulation* sim;

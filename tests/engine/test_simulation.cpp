@@ -62,8 +62,8 @@ Rig make_run(const WorldSpec& spec, bool capture_applies = true) {
   r.episode = capture_applies ? std::make_unique<Episode>(spec)
                               : std::make_unique<Episode>(
                                     spec, std::make_unique<NoCapture>(make_team_strategy(spec)));
-  r.sim = r.episode->parts().sim.get();
-  r.evader = r.episode->parts().evader.get();
+  r.sim = parts_of(*r.episode).sim.get();
+  r.evader = parts_of(*r.episode).evader.get();
   return r;
 }
 

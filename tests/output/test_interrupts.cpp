@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "experiments/batch.h"
-#include "hunt/episode.h"
+#include "hunt/write_run.h"
 #include "hunt/world.h"
 #include "output/interrupts.h"
 #include "test_helpers.h"
@@ -15,7 +15,8 @@
 namespace {
 
 struct Dispositions {
-  struct sigaction intr {}, term{}, hup{};
+  struct sigaction intr {
+  }, term{}, hup{};
 };
 
 Dispositions now() {
@@ -33,7 +34,8 @@ void expect_same(const Dispositions& a, const Dispositions& b) {
 }
 
 std::filesystem::path scratch(const char* name) {
-  auto d = std::filesystem::temp_directory_path() / ("hunt_interrupts_" + std::to_string(::getpid())) / name;
+  auto d = std::filesystem::temp_directory_path() /
+           ("hunt_interrupts_" + std::to_string(::getpid())) / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d.parent_path());
   return d;
@@ -55,8 +57,8 @@ TEST(Interrupts, ABatchAndAWrittenRunLeaveTheDispositionsAsTheyWere) {
   o.traces = true;  // trace files register their temporaries for clean-up
   ASSERT_EQ(hunt::batch_command(o), 0);
   expect_same(before, now());
-  hunt::write_run(hunt::load_world(hunt_test::world("greedy_arena.yaml")),
-                  (dir / "run").string(), false);
+  hunt::write_run(hunt::load_world(hunt_test::world("greedy_arena.yaml")), (dir / "run").string(),
+                  false);
   expect_same(before, now());
 }
 

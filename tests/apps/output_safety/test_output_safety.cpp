@@ -16,6 +16,8 @@
 #include "output/atomic_file.h"
 #include "apps/commands.h"
 #include "engine/run_episode.h"
+#include "engine/episode_parts.h"
+#include "hunt/episode.h"
 #include "render/frames_recorder.h"
 #include "output/output_lock.h"
 #include "output/output_path.h"
@@ -357,9 +359,10 @@ TEST(OutputSafety, TraceBoundIsAnUpperBoundOfARealTrace) {
     const std::string path = (d / "trace.csv").string();
     hunt::AtomicFile f(path);
     hunt::TraceWriter w(f, cols.team, cols.evader, sensors);
-    hunt::LiveEpisode ep(spec);
-    if (sensors) w.set_physics(&ep.physics());
-    ep.simulation().run(ep.recorder(&w));
+    hunt::Episode ep(spec);
+    if (sensors) w.set_physics(&hunt::parts_of(ep).world);
+    ep.set_recorder(&w);
+    ep.run();
     const hunt::TraceBound b =
         hunt::trace_size_bound(spec, cols.team.size(), cols.evader.size(), sensors);
     EXPECT_GT(f.bytes(), 1000u);

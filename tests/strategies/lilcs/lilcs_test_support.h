@@ -11,6 +11,8 @@
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
 #include "engine/run_episode.h"
+#include "engine/episode_parts.h"
+#include "hunt/episode.h"
 #include "strategies/factory.h"
 
 namespace lilcs_test {
@@ -55,13 +57,12 @@ class RecordingTeam final : public hunt::LocalTeam {
 };
 
 // A world run through the real loop (Box2D, the world's evader, the direction optimizer).
-// (hunt::LiveEpisode, not hunt::Episode: test files that use this keep a type named Episode.)
 struct Rig {
   explicit Rig(const hunt::WorldSpec& s)
       : episode(s, std::make_unique<RecordingTeam>(hunt::make_team_strategy(s))),
-        team(static_cast<RecordingTeam&>(episode.team())),
-        sim(&episode.simulation()) {}
-  hunt::LiveEpisode episode;
+        team(static_cast<RecordingTeam&>(*hunt::parts_of(episode).team)),
+        sim(hunt::parts_of(episode).sim.get()) {}
+  hunt::Episode episode;
   RecordingTeam& team;
   hunt::Simulation* sim;
 };

@@ -23,14 +23,14 @@ WorldSpec shipped(const std::string& file, std::optional<uint64_t> seed = std::n
   return load_world_for_run(hunt_test::world(file), {}, "", seed);
 }
 
-struct Episode {
+struct RunRecord {
   Sequences seq;
   Outcome outcome = Outcome::Running;
   int steps = 0;
   SimState final_state;
 };
 
-Episode run(const WorldSpec& spec) {
+RunRecord run(const WorldSpec& spec) {
   Rig r(spec);
   r.sim->run(nullptr);
   return {lilcs_test::sequences(r.team.log), r.sim->state().outcome, r.sim->state().tick,
@@ -67,7 +67,7 @@ void expect_robust(const std::string& file) {
 }  // namespace
 
 TEST(EndToEnd, Sim1RobotThreeLosesTheEvaderAndFindsItByPrediction) {
-  const Episode r = run(shipped("lilcs_sim1.yaml"));
+  const RunRecord r = run(shipped("lilcs_sim1.yaml"));
   SCOPED_TRACE(describe(r.seq));
   ASSERT_EQ(r.outcome, Outcome::Captured);
   EXPECT_EQ(r.steps, 86);
@@ -85,7 +85,7 @@ TEST(EndToEnd, Sim1RobotThreeLosesTheEvaderAndFindsItByPrediction) {
 }
 
 TEST(EndToEnd, Sim2RobotOneChasesAloneAfterRobotTwoFails) {
-  const Episode r = run(shipped("lilcs_sim2.yaml"));
+  const RunRecord r = run(shipped("lilcs_sim2.yaml"));
   SCOPED_TRACE(describe(r.seq));
   ASSERT_EQ(r.outcome, Outcome::Captured);
   EXPECT_EQ(r.steps, 555);
@@ -111,7 +111,7 @@ TEST(EndToEnd, Sim2RobotOneChasesAloneAfterRobotTwoFails) {
 // since the start, finds T at 87 and holds it alone; robot 2 comes back at 508 and the two
 // capture it at 522. Robot 3 never sees T again.
 TEST(EndToEnd, Sim3TeleportedEvaderIsLostPredictedInVainAndFoundAgain) {
-  const Episode r = run(shipped("lilcs_sim3.yaml"));
+  const RunRecord r = run(shipped("lilcs_sim3.yaml"));
   SCOPED_TRACE(describe(r.seq));
   ASSERT_EQ(r.outcome, Outcome::Captured);
   EXPECT_EQ(r.steps, 522);
