@@ -41,15 +41,23 @@ class Cells {
   }
   double number(size_t i) const {
     const std::string& t = c_[i];
-    const std::string s = t.size() <= 40 ? t : t.substr(0, 37) + "...";  // for the messages
-    if (s.empty()) fail(i, "empty, expected a number");
+    if (t.empty()) fail(i, "empty, expected a number");
+    // The cell as messages quote it, appended rather than a chain of +: GCC 12 warns falsely
+    // about the inlined chain (-Warray-bounds on char_traits::copy, GCC bug 105651).
+    const auto quoted = [&t](const char* problem) {
+      std::string m = "'";
+      m.append(t, 0, t.size() <= 40 ? t.size() : 37);
+      if (t.size() > 40) m += "...";
+      m += "' ";
+      m += problem;
+      return m;
+    };
     double v = 0;
     const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (res.ec == std::errc::result_out_of_range) fail(i, "'" + s + "' is out of the float range");
-    if (res.ec != std::errc() || res.ptr != t.data() + t.size())
-      fail(i, "'" + s + "' is not a number");
-    if (!std::isfinite(v)) fail(i, "'" + s + "' is not finite");
-    if (std::abs(v) > kMaxTraceValue) fail(i, "'" + s + "' is out of the float range");
+    if (res.ec == std::errc::result_out_of_range) fail(i, quoted("is out of the float range"));
+    if (res.ec != std::errc() || res.ptr != t.data() + t.size()) fail(i, quoted("is not a number"));
+    if (!std::isfinite(v)) fail(i, quoted("is not finite"));
+    if (std::abs(v) > kMaxTraceValue) fail(i, quoted("is out of the float range"));
     return v;
   }
 

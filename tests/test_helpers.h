@@ -17,8 +17,18 @@
 
 namespace hunt_test {
 
-inline std::string source_dir() { return HUNT_SOURCE_DIR; }
-inline std::string world(const std::string& name) { return source_dir() + "/worlds/" + name; }
+inline const std::string& source_dir() {
+  static const std::string dir = HUNT_SOURCE_DIR;  // a reference, not a temporary: see world()
+  return dir;
+}
+// Strings here are built with += rather than a chain of +: GCC 12 warns falsely about the
+// inlined chain (-Warray-bounds on char_traits::copy, GCC bug 105651).
+inline std::string world(const std::string& name) {
+  std::string p = source_dir();
+  p += "/worlds/";
+  p += name;
+  return p;
+}
 
 struct Proc {
   int status = -1;
@@ -40,7 +50,11 @@ inline Proc run_command(const std::string& cmd) {
 
 // Runs `hunt ARGS` through the shell, capturing both streams.
 inline Proc run_hunt(const std::string& args) {
-  return run_command(std::string(HUNT_EXE) + " " + args + " 2>&1");
+  std::string cmd = HUNT_EXE;
+  cmd += " ";
+  cmd += args;
+  cmd += " 2>&1";
+  return run_command(cmd);
 }
 
 inline std::string slurp(const std::filesystem::path& p) {

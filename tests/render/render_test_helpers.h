@@ -14,7 +14,10 @@
 namespace render_test {
 
 inline std::string golden_path(const std::string& name) {
-  return hunt_test::source_dir() + "/tests/render/golden/" + name;
+  std::string p = hunt_test::source_dir();  // += rather than +: see tests/test_helpers.h
+  p += "/tests/render/golden/";
+  p += name;
+  return p;
 }
 inline bool update_goldens() {
   const char* e = std::getenv("HUNT_UPDATE_GOLDEN");

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "output/atomic_file.h"
+#include "output/interrupts.h"
 #include "apps/commands.h"
 #include "engine/run_episode.h"
 #include "engine/episode_parts.h"
@@ -79,6 +80,7 @@ TEST(OutputSafety, SigtermRemovesTheLiveTemporary) {
   spit(path, "old");
   const pid_t pid = fork();
   if (pid == 0) {
+    hunt::install_cleanup_handlers();  // as hunt's main does: the library installs none
     hunt::AtomicFile f(path);
     f.write("half");
     ::raise(SIGTERM);
