@@ -169,11 +169,17 @@ set(HUNT_PCH_HEADERS <Eigen/Core> <algorithm> <cmath> <cstdint> <filesystem> <fs
     <map> <memory> <optional> <regex> <set> <sstream> <stdexcept> <string> <unordered_map> <vector>)
 set(HUNT_LAYERS hunt_engine hunt_output hunt_io hunt_recording hunt_experiments hunt_render
     hunt_viewer hunt_figures hunt_cli)
+# Each layer its own: one reused from hunt_engine needs the engine's include directories and
+# definitions (Eigen's, Box2D's B2_SHARED), which hunt_output lacks (it failed to build) and
+# the others only partly have (GCC then ignored it). hunt_output has no Eigen.
 if(HUNT_PCH)
-  target_precompile_headers(hunt_engine PRIVATE ${HUNT_PCH_HEADERS})
   foreach(t ${HUNT_LAYERS})
-    if(NOT t STREQUAL "hunt_engine")
-      target_precompile_headers(${t} REUSE_FROM hunt_engine)
+    if(t STREQUAL "hunt_output")
+      set(pch ${HUNT_PCH_HEADERS})
+      list(FILTER pch EXCLUDE REGEX "Eigen")
+      target_precompile_headers(${t} PRIVATE ${pch})
+    else()
+      target_precompile_headers(${t} PRIVATE ${HUNT_PCH_HEADERS})
     endif()
   endforeach()
 endif()
