@@ -223,8 +223,8 @@ if(HUNT_BUILD_TESTS)
       HUNT_EXE="$<TARGET_FILE:hunt>")
     add_dependencies(${name} hunt)
     if(HUNT_PCH)
-      # Test programs share one precompiled GoogleTest + library set (the first one builds it).
-      if(TARGET test_core AND NOT name STREQUAL "test_core")
+      # Test programs share one precompiled GoogleTest + library set (test_engine, the first, builds it).
+      if(TARGET test_engine AND NOT name STREQUAL "test_engine")
         target_precompile_headers(${name} REUSE_FROM test_core)
       else()
         target_precompile_headers(${name} PRIVATE ${HUNT_PCH_HEADERS} <gtest/gtest.h> <gmock/gmock.h>)
