@@ -225,7 +225,7 @@ if(HUNT_BUILD_TESTS)
     if(HUNT_PCH)
       # Test programs share one precompiled GoogleTest + library set (test_engine, the first, builds it).
       if(TARGET test_engine AND NOT name STREQUAL "test_engine")
-        target_precompile_headers(${name} REUSE_FROM test_core)
+        target_precompile_headers(${name} REUSE_FROM test_engine)
       else()
         target_precompile_headers(${name} PRIVATE ${HUNT_PCH_HEADERS} <gtest/gtest.h> <gmock/gmock.h>)
       endif()
