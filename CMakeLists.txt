@@ -251,9 +251,9 @@ if(HUNT_BUILD_TESTS)
       HUNT_EXE="$<TARGET_FILE:hunt>" ${HUNT_TEST_PLUGIN_DEFS})
     add_dependencies(${name} hunt ${HUNT_TEST_PLUGINS})
     if(HUNT_PCH)
-      # Test programs share one precompiled GoogleTest + library set (the first one builds it).
-      if(TARGET test_core AND NOT name STREQUAL "test_core")
-        target_precompile_headers(${name} REUSE_FROM test_core)
+      # Test programs share one precompiled GoogleTest + library set (test_engine, the first, builds it).
+      if(TARGET test_engine AND NOT name STREQUAL "test_engine")
+        target_precompile_headers(${name} REUSE_FROM test_engine)
       else()
         target_precompile_headers(${name} PRIVATE ${HUNT_PCH_HEADERS} <gtest/gtest.h> <gmock/gmock.h>)
       endif()
@@ -317,6 +317,9 @@ if(HUNT_BUILD_TESTS)
              --self-test --build ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(docs_examples PROPERTIES TIMEOUT 300 COST 40)
   endif()
+  # The engine library's dynamic dependencies hold nothing of rendering or YAML.
+  add_test(NAME engine_is_headless COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine/headless_test.sh
+           $<TARGET_FILE:hunt_engine> $<TARGET_FILE:hunt_render>)
   # The main job's set-up installs none of the test rig (scripts/setup.sh's two lists, against
   # the apt cache's dependency closure).
   add_test(NAME setup_split COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/setup/setup_split_test.sh)
