@@ -317,6 +317,15 @@ if(HUNT_BUILD_TESTS)
              --self-test --build ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(docs_examples PROPERTIES TIMEOUT 300 COST 40)
   endif()
+  # The library as an outside project uses it (tests/install/install_test.sh): installed into a
+  # temporary prefix, the example and its plugin built against that prefix only, the plugin
+  # loaded by the installed hunt. Release only: a sanitized build's libraries need the
+  # sanitizer runtime in the outside project too.
+  if(NOT HUNT_SANITIZE)
+    add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh
+             ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(install PROPERTIES TIMEOUT 900 COST 60)
+  endif()
   # The engine library's dynamic dependencies hold nothing of rendering or YAML.
   add_test(NAME engine_is_headless COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine/headless_test.sh
            $<TARGET_FILE:hunt_engine> $<TARGET_FILE:hunt_render>)

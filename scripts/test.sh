@@ -7,10 +7,8 @@ cd "$(dirname "$0")/.."
 ./scripts/setup.sh --test
 ./scripts/format.sh --check
 ./scripts/build.sh release -DHUNT_BUILD_TESTS=ON -DHUNT_BUILD_BENCH=ON -DHUNT_BUILD_PYTHON=ON
+# ctest's `install` test uses the library as an outside project does (tests/install/).
 ctest --preset release
-# The library as an outside project uses it: cmake --install into a temporary prefix, then
-# examples/custom_strategy configured with only CMAKE_PREFIX_PATH, built and run.
-bash tests/install/install_test.sh build/release
 # Beyond ctest: the Slurm example on a real one-node cluster (root: it starts the daemons),
 # and GNU parallel with a killed and rerun shard.
 if [ "$(id -u)" -eq 0 ]; then bash tests/cluster/slurm_test.sh --hunt build/release/hunt
