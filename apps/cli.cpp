@@ -191,7 +191,8 @@ int hunt_main(int argc, char** argv) {
   figures_cmd->add_flag("--list", figures.list, "Print the figure ids and captions, write nothing");
   figures_cmd->add_option(
       "--worlds", figures.worlds,
-      "Directory of the shipped worlds (default: ./worlds, or beside the binary)");
+      "Directory of the shipped worlds (default: $HUNT_WORLDS, else share/hunt/worlds beside an "
+      "installed binary, or the source tree's worlds/ for a binary in its build tree)");
   figures_cmd->add_option("--sweeps", figures.sweeps,
                           "Directory of the shipped sweeps (default: sweeps/ beside the worlds)");
   figures_cmd->add_option(
