@@ -1,6 +1,7 @@
 // Writing a plugin: a shared library that registers strategies, loaded by every `hunt` command
 // (`hunt --plugin PATH`, HUNT_PLUGINS, `plugins:` in world and sweep files), by hunt::load_plugin
-// (include/hunt/plugin_loader.h) and by the Python module. docs/adding-a-strategy.md.
+// (include/hunt/plugin_loader.h), and by whatever loads a world or sweep file naming it in
+// `plugins:`. docs/adding-a-strategy.md.
 //
 //   void register_chase() {
 //     hunt::register_team_strategy(info, factory);   // include/hunt/registry.h

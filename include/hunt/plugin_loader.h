@@ -1,7 +1,7 @@
 // Loading plugins (include/hunt/plugin.h) into this process: what `hunt --plugin PATH`,
 // HUNT_PLUGINS and the `plugins:` key of world and sweep files do, and what a program of its own
-// or the Python module (hunt.load_plugin) calls. The strategies a plugin registers then work like
-// the built-in ones: worlds and sweeps loaded afterwards may name them.
+// calls. The strategies a plugin registers then work like the built-in ones: worlds and sweeps
+// loaded afterwards may name them.
 #pragma once
 
 #include <cstdint>
