@@ -461,6 +461,7 @@ void Simulation::check_capture() {
 
 void Simulation::start(Recorder* recorder) {
   state_.tick = 0;
+  state_.prepared = false;
   for (size_t i = 0; i < state_.agents.size(); ++i)
     state_.agents[i].pose.p = parts_.physics->position(static_cast<int>(i));
   for (size_t i = 0; i < spec_.robots.size(); ++i) state_.agents[i].belief = state_.agents[i].pose;
@@ -475,10 +476,17 @@ void Simulation::start(Recorder* recorder) {
   if (!done() && spec_.max_steps <= 0) state_.outcome = Outcome::Timeout;
 }
 
+void Simulation::prepare_tick() {
+  if (state_.prepared) return;
+  if (!done()) apply_events();  // nothing is scripted after the end
+  sense();
+  state_.prepared = true;
+}
+
 void Simulation::tick(Recorder* recorder) {
   if (done()) return;
-  apply_events();
-  sense();
+  prepare_tick();
+  state_.prepared = false;
 
   const int n = static_cast<int>(spec_.robots.size());
   const bool local = local_team_ != nullptr;

@@ -67,6 +67,12 @@ class Simulation {
   void start(Recorder* recorder);
   // One tick; no-op when done.
   void tick(Recorder* recorder);
+  // The first part of the next tick, done now: its scripted events applied and every agent
+  // sensed, so that state().perception and the views are what that tick decides on (what an
+  // environment observes between ticks). The tick then goes on from there: calling this
+  // changes nothing of what the run computes. Once done it only senses (what the agents
+  // perceive at the end). No-op when already prepared.
+  void prepare_tick();
   // start() then tick() until done; returns the outcome. With `cancel`, it is read once
   // before each tick and the loop stops when it is set (a batch abandoning its episodes on a
   // second Ctrl-C): the outcome is then Running and the episode unfinished.

@@ -20,12 +20,12 @@ EpisodeColumns episode_columns(const WorldSpec& spec) {
   return c;
 }
 
-EpisodeParts::EpisodeParts(const WorldSpec& s, std::unique_ptr<Team> t)
+EpisodeParts::EpisodeParts(const WorldSpec& s, std::unique_ptr<Team> t, std::unique_ptr<EvaderStrategy> e)
     : spec(s),
       t0(std::chrono::steady_clock::now()),
       world(spec),
       team(t ? std::move(t) : make_team_strategy(spec)),
-      evader(make_evader_strategy(spec)),
+      evader(e ? std::move(e) : make_evader_strategy(spec)),
       planner(make_motion_planner(spec)) {
   if (!spec.narrative.empty()) {
     if (!find_narrative(spec.narrative))
@@ -58,6 +58,9 @@ Episode::Episode(const WorldSpec& spec, std::unique_ptr<Team> team) {
   if (!team) throw std::invalid_argument("Episode: the team strategy is null");
   parts_ = std::make_unique<EpisodeParts>(spec, std::move(team));
 }
+
+Episode::Episode(const WorldSpec& spec, std::unique_ptr<Team> team, std::unique_ptr<EvaderStrategy> evader)
+    : parts_(std::make_unique<EpisodeParts>(spec, std::move(team), std::move(evader))) {}
 
 Episode::~Episode() = default;
 

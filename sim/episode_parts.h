@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <memory>
+#include <string>
 
 #include "core/simulation.h"
 #include "hunt/episode.h"
@@ -18,9 +19,10 @@
 namespace hunt {
 
 struct EpisodeParts {
-  // `team` null: the strategy spec.team names. Everything below refers to `spec`, so it is
-  // kept here; the wall clock starts with the parts.
-  EpisodeParts(const WorldSpec& spec, std::unique_ptr<Team> team);
+  // `team` / `evader` null: the strategies spec.team / spec.evader_strategy name. Everything
+  // below refers to `spec`, so it is kept here; the wall clock starts with the parts.
+  EpisodeParts(const WorldSpec& spec, std::unique_ptr<Team> team,
+               std::unique_ptr<EvaderStrategy> evader = nullptr);
   EpisodeParts(const EpisodeParts&) = delete;
   EpisodeParts& operator=(const EpisodeParts&) = delete;
 
@@ -48,5 +50,16 @@ struct EpisodeParts {
 
 // What summary.json reports of the episode so far (Episode::result).
 EpisodeResult episode_result(const EpisodeParts& p);
+
+// What a snapshot was taken of: the episode's world as YAML (its seed included), the ticks
+// done, whether step 0 was recorded, and its team (a copy): enough to take it again by
+// running the same world from the start, when the team is the world's own (pickling).
+struct SnapshotOrigin {
+  std::shared_ptr<const std::string> world;
+  int tick = 0;
+  bool started = false;
+  const Team* team = nullptr;
+};
+SnapshotOrigin snapshot_origin(const EpisodeSnapshot& s);
 
 }  // namespace hunt

@@ -60,6 +60,10 @@ std::shared_ptr<const EpisodeSnapshot> Episode::snapshot() const {
   return s;
 }
 
+SnapshotOrigin snapshot_origin(const EpisodeSnapshot& s) {
+  return SnapshotOrigin{s.world, s.state.tick, s.started, s.team.get()};
+}
+
 void Episode::restore(const EpisodeSnapshot& s) {
   EpisodeParts& p = *parts_;
   if (world_text(p) != s.world && *world_text(p) != *s.world)

@@ -27,6 +27,9 @@ class Episode {
   // `team` drives the robots instead of spec.team's strategy (whose name need not be
   // registered); its parameters are still spec.team.params.
   Episode(const WorldSpec& spec, std::unique_ptr<Team> team);
+  // `team` and `evader` drive the robots and the evader instead of the world's strategies
+  // (either may be null: the world's own). The world's evader parameters still apply.
+  Episode(const WorldSpec& spec, std::unique_ptr<Team> team, std::unique_ptr<EvaderStrategy> evader);
   ~Episode();
   Episode(const Episode&) = delete;
   Episode& operator=(const Episode&) = delete;

@@ -62,6 +62,9 @@ struct SimState {
   Rng evader_rng;
   std::vector<Rng> noise_rng;       // per robot: Rng(seed, kNoiseStreamBase + id)
   std::vector<Perception> perception;  // per agent, indexed like `agents`
+  // The next tick's scripted events are applied and `perception` is what it decides on
+  // (Simulation::prepare_tick); that tick then does not apply or sense again.
+  bool prepared = false;
 
   int evader_index() const { return static_cast<int>(agents.size()) - 1; }
   const AgentState& evader() const { return agents.back(); }
