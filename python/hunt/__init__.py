@@ -15,10 +15,21 @@ import os as _os
 
 from . import _hunt
 from ._hunt import InputError, Simulation, Snapshot, TeamView, UsageError, World
-from .env import ParallelEnv
 
 __all__ = ["InputError", "UsageError", "World", "Simulation", "Snapshot", "TeamView", "ParallelEnv",
+           "VectorEnv", "SingleAgentEnv",
            "load_world", "run", "register_team_strategy", "batch"]
+
+
+# The environments import Gymnasium and PettingZoo when those are installed: only when first used.
+_ENVS = {"ParallelEnv": "env", "VectorEnv": "env_vector", "SingleAgentEnv": "env_single"}
+
+
+def __getattr__(name):
+    if name in _ENVS:
+        import importlib
+        return getattr(importlib.import_module("." + _ENVS[name], __name__), name)
+    raise AttributeError(f"module 'hunt' has no attribute {name!r}")
 
 
 def _yaml_value(v):

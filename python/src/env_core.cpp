@@ -1,12 +1,16 @@
 #include "python/src/env_core.h"
 
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
-#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
 #include <unordered_map>
+#include <vector>
 
-#include "hunt/geometry.h"
+#include "python/src/action_reader.h"
+#include "python/src/env_episode.h"
 #include "python/src/render_frame.h"
 #include "python/src/state_arrays.h"
 
@@ -14,131 +18,221 @@ namespace py = pybind11;
 
 namespace hunt::python {
 
-// The team of an environment: each normal robot turns and steps as its action says.
-class ActionTeam final : public TeamStrategy {
+namespace {
+
+using SetupPtr = std::shared_ptr<EnvSetup>;
+
+py::array_t<float> float_array(const std::vector<float>& v) {
+  py::array_t<float> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+// One episode answering in PettingZoo's dicts, keyed by the learners' names.
+class EnvCore {
  public:
-  explicit ActionTeam(const WorldSpec& spec) {
-    for (size_t i = 0; i < spec.robots.size(); ++i) {
-      index_[spec.robots[i].id] = static_cast<int>(i);
-      max_step_.push_back(spec.robots[i].max_step);
+  explicit EnvCore(SetupPtr setup) : episode_(setup) {
+    for (size_t i = 0; i < setup->learners.size(); ++i) {
+      const std::string& name = setup->agent_names[setup->learners[i]];
+      names_.emplace_back(name);
+      index_[name] = static_cast<int>(i);
     }
-    actions_.assign(spec.robots.size(), Motion{0.0, 0.0, true});
+    actions_.assign(2 * names_.size(), 0.0);
+    given_.assign(names_.size(), 0);
   }
-  void set(int i, double turn, double step) {
-    actions_[i] = Motion{std::clamp(turn, -kPi, kPi), std::clamp(step, 0.0, max_step_[i]), true};
-  }
-  TeamDecision decide(const TeamView& view, RngStreams& /*rng*/) override {
-    TeamDecision d;
-    d.robots.reserve(view.robots.size());
-    for (const RobotObs& r : view.robots) {
-      AgentDecision a;
-      a.id = r.id;
-      const Motion& m = actions_[index_.at(r.id)];
-      a.command = Command::turn_and_step(m.beta, m.step);
-      a.state = "act";
-      d.robots.push_back(std::move(a));
+
+  // (observations, infos, agents) of a new episode.
+  py::tuple reset(uint64_t seed, int max_cycles) {
+    episode_.reset(seed, max_cycles);
+    py::dict obs, infos;
+    for (size_t i = 0; i < names_.size(); ++i) {
+      if (!episode_.active()[i]) continue;
+      obs[names_[i]] = observation(i);
+      infos[names_[i]] = info(i);
     }
+    return py::make_tuple(obs, infos, agents());
+  }
+
+  // (observations, rewards, terminations, truncations, infos, agents) of one tick.
+  py::tuple step(const py::dict& actions) {
+    if (!episode_.started()) throw py::value_error("reset() before step()");
+    if (episode_.over()) throw py::value_error("the episode has ended; reset() first");
+    std::fill(given_.begin(), given_.end(), 0);
+    for (const auto& [key, value] : actions) {
+      const auto it = PyUnicode_Check(key.ptr()) ? index_.find(key.cast<std::string>()) : index_.end();
+      if (it == index_.end())
+        throw py::value_error("actions: " + std::string(py::repr(key)) + " is not an agent of this environment");
+      const int i = it->second;
+      if (!episode_.active()[i])
+        throw py::value_error("actions: " + names_[i].cast<std::string>() + " is not an agent any more (its episode has ended)");
+      std::string why;
+      if (!read_action(value, &actions_[2 * i], why)) throw py::value_error("actions: " + names_[i].cast<std::string>() + ": " + why);
+      given_[i] = 1;
+    }
+    episode_.step(actions_.data(), given_.data());
+    py::dict obs, rewards, terminations, truncations, infos;
+    for (size_t i = 0; i < names_.size(); ++i) {
+      if (!episode_.stepped()[i]) continue;
+      const py::str& a = names_[i];
+      obs[a] = observation(i);
+      rewards[a] = episode_.rewards()[i];
+      terminations[a] = py::bool_(episode_.terminated()[i] != 0);
+      truncations[a] = py::bool_(episode_.truncated()[i] != 0);
+      infos[a] = info(i);
+    }
+    return py::make_tuple(obs, rewards, terminations, truncations, infos, agents());
+  }
+
+  py::list agents() const {
+    py::list out;
+    for (size_t i = 0; i < names_.size(); ++i)
+      if (episode_.active()[i]) out.append(names_[i]);
+    return out;
+  }
+
+  py::array_t<float> observation(size_t i) const {
+    py::array_t<float> a(episode_.setup().layouts[i].size());
+    episode_.observe(static_cast<int>(i), a.mutable_data());
+    return a;
+  }
+
+  py::dict info(size_t i) const {
+    py::dict d;
+    d[k_tick_] = episode_.tick();
+    d[k_seen_] = py::bool_(episode_.seen(static_cast<int>(i)));
+    d[k_captured_] = py::bool_(episode_.captured());
+    d[k_failed_] = py::bool_(episode_.failed(static_cast<int>(i)));
     return d;
   }
 
+  py::array_t<float> state() const {
+    py::array_t<float> a(episode_.setup().state.size());
+    episode_.fill_state(a.mutable_data());
+    return a;
+  }
+
+  // (actions T × L × 2, given T × L) since the reset.
+  py::tuple history() const {
+    const auto L = static_cast<py::ssize_t>(names_.size());
+    const auto T = static_cast<py::ssize_t>(episode_.history_given().size()) / std::max<py::ssize_t>(L, 1);
+    py::array_t<double> a({T, L, py::ssize_t{2}});
+    py::array_t<bool> g({T, L});
+    std::copy(episode_.history().begin(), episode_.history().end(), a.mutable_data());
+    std::copy(episode_.history_given().begin(), episode_.history_given().end(), g.mutable_data());
+    return py::make_tuple(a, g);
+  }
+
+  // The episode of `seed` with these actions replayed: where a pickled environment was.
+  void replay(uint64_t seed, int max_cycles,
+              const py::array_t<double, py::array::c_style | py::array::forcecast>& actions,
+              const py::array_t<bool, py::array::c_style | py::array::forcecast>& given) {
+    const auto L = static_cast<py::ssize_t>(names_.size());
+    if (actions.ndim() != 3 || actions.shape(1) != L || actions.shape(2) != 2 || given.ndim() != 2 ||
+        given.shape(0) != actions.shape(0) || given.shape(1) != L)
+      throw py::value_error("replay: the actions do not fit this environment's agents");
+    episode_.reset(seed, max_cycles);
+    std::vector<uint8_t> g(static_cast<size_t>(L));
+    for (py::ssize_t t = 0; t < actions.shape(0); ++t) {
+      for (py::ssize_t i = 0; i < L; ++i) g[i] = given.at(t, i) ? 1 : 0;
+      episode_.step(actions.data(t, 0, 0), g.data());
+    }
+  }
+
+  const EnvEpisode& episode() const { return episode_; }
+
  private:
-  std::unordered_map<int, int> index_;
-  std::vector<double> max_step_;
-  std::vector<Motion> actions_;
+  EnvEpisode episode_;
+  std::vector<py::str> names_;
+  std::unordered_map<std::string, int> index_;
+  std::vector<double> actions_;
+  std::vector<uint8_t> given_;
+  py::str k_tick_{"tick"}, k_seen_{"seen"}, k_captured_{"captured"}, k_failed_{"failed"};
 };
 
-EnvCore::EnvCore(WorldHandle world) : world_(std::move(world)) {
-  for (const auto& r : world_.base->robots) {
-    if (r.kinematics != Kinematics::Step)
-      throw py::value_error("ParallelEnv: robot " + std::to_string(r.id) +
-                            " is not a step robot (actions are a turn and a step)");
-    ids_.push_back(r.id);
-  }
+const EnvEpisode& started(const EnvCore& e) {
+  if (!e.episode().started()) throw py::value_error("reset() first");
+  return e.episode();
 }
 
-EnvCore::~EnvCore() = default;
+}  // namespace
 
-const Episode& EnvCore::episode() const {
-  if (!episode_) throw py::value_error("ParallelEnv: reset() first");
-  return *episode_;
-}
+void bind_env(py::module_& m) {
+  py::class_<EnvSetup, SetupPtr>(m, "EnvSetup", "What an environment chose (python/src/env_setup.h).")
+      .def(py::init([](const WorldHandle& world, std::vector<std::string> agents, std::vector<std::string> robot_features,
+                       std::vector<std::string> evader_features, int k_robots, bool normalize, std::string action_mode,
+                       bool normalize_actions, double step_reward, double capture_reward) {
+             EnvOptions o;
+             o.agents = std::move(agents);
+             o.robot_features = std::move(robot_features);
+             o.evader_features = std::move(evader_features);
+             o.k_robots = k_robots;
+             o.normalize = normalize;
+             o.action_mode = std::move(action_mode);
+             o.normalize_actions = normalize_actions;
+             o.step_reward = step_reward;
+             o.capture_reward = capture_reward;
+             return EnvSetup::make(world, o);
+           }),
+           py::arg("world"), py::arg("agents"), py::arg("robot_features"), py::arg("evader_features"),
+           py::arg("k_robots"), py::arg("normalize"), py::arg("action_mode"), py::arg("normalize_actions"),
+           py::arg("step_reward"), py::arg("capture_reward"))
+      .def_property_readonly("agent_names", [](const EnvSetup& s) { return s.agent_names; })
+      .def_property_readonly("learners", [](const EnvSetup& s) {
+        std::vector<std::string> out;
+        for (int i : s.learners) out.push_back(s.agent_names[i]);
+        return out;
+      })
+      .def_property_readonly("obs_size", [](const EnvSetup& s) { return s.obs_size; })
+      .def("obs_low", [](const EnvSetup& s, int i) { return float_array(s.layouts.at(i).low()); })
+      .def("obs_high", [](const EnvSetup& s, int i) { return float_array(s.layouts.at(i).high()); })
+      .def("obs_labels", [](const EnvSetup& s, int i) { return s.layouts.at(i).labels(); })
+      .def("action_low", [](const EnvSetup& s, int i) {
+        const auto& b = s.bounds.at(i);
+        return float_array({b.low[0], b.low[1]});
+      })
+      .def("action_high", [](const EnvSetup& s, int i) {
+        const auto& b = s.bounds.at(i);
+        return float_array({b.high[0], b.high[1]});
+      })
+      .def_property_readonly("state_low", [](const EnvSetup& s) { return float_array(s.state.low()); })
+      .def_property_readonly("state_high", [](const EnvSetup& s) { return float_array(s.state.high()); })
+      .def_property_readonly("state_labels", [](const EnvSetup& s) { return s.state.labels(); });
 
-py::array_t<float> EnvCore::reset(std::optional<uint64_t> seed) {
-  episode_.reset();
-  spec_ = world_.spec_for(seed);
-  auto team = std::make_unique<ActionTeam>(*spec_);
-  team_ = team.get();
-  episode_ = std::make_unique<Episode>(*spec_, std::move(team));
-  return observe();
-}
-
-py::array_t<float> EnvCore::step(const py::array_t<double, py::array::c_style | py::array::forcecast>& actions) {
-  if (!episode_) throw py::value_error("ParallelEnv: reset() before step()");
-  if (episode_->done()) throw py::value_error("ParallelEnv: the episode has ended; reset() first");
-  const auto n = static_cast<py::ssize_t>(ids_.size());
-  if (actions.ndim() != 2 || actions.shape(0) != n || actions.shape(1) != 2)
-    throw py::value_error("actions: expected shape (" + std::to_string(n) + ", 2)");
-  const auto a = actions.unchecked<2>();
-  for (py::ssize_t i = 0; i < n; ++i) {
-    if (!std::isfinite(a(i, 0)) || !std::isfinite(a(i, 1)))
-      throw py::value_error("actions: robot_" + std::to_string(ids_[i]) + ": turn and step must be finite");
-    team_->set(static_cast<int>(i), a(i, 0), a(i, 1));
-  }
-  episode_->step(1);
-  return observe();
-}
-
-py::array_t<float> EnvCore::observe() const {
-  const SimState& s = episode_->state();
-  const auto n = static_cast<py::ssize_t>(ids_.size());
-  py::array_t<float> out({n, py::ssize_t{kObsSize}});
-  auto o = out.mutable_unchecked<2>();
-  const AgentState& ev = s.evader();
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const SectorScan scan = episode_->scan(static_cast<int>(i));
-    bool seen = false;
-    for (int t = 0; t < kSectors; ++t) {
-      o(i, t) = static_cast<float>(scan.sectors[t].distance);
-      seen = seen || (scan.sectors[t].hit && scan.sectors[t].what == HitKind::Evader);
-    }
-    const Pose& p = s.agents[i].pose;
-    const Vec2 d = ev.pose.p - p.p;
-    o(i, kSectors) = seen ? 1.0f : 0.0f;
-    o(i, kSectors + 1) = seen ? static_cast<float>(d.norm()) : 0.0f;
-    o(i, kSectors + 2) = seen ? static_cast<float>(wrap_pi(std::atan2(d.y(), d.x()) - p.heading)) : 0.0f;
-  }
-  return out;
-}
-
-void bind_env(pybind11::module_& m) {
-  py::class_<EnvCore>(m, "EnvCore", "The compiled half of hunt.ParallelEnv.")
-      .def(py::init<WorldHandle>(), py::arg("world"))
-      .def("reset", &EnvCore::reset, py::arg("seed") = py::none())
+  py::class_<EnvCore>(m, "EnvCore", "One episode of an environment (the compiled half of hunt.ParallelEnv).")
+      .def(py::init<SetupPtr>(), py::arg("setup"))
+      .def("reset", &EnvCore::reset, py::arg("seed"), py::arg("max_cycles"))
       .def("step", &EnvCore::step, py::arg("actions"))
-      .def_property_readonly("robot_ids", &EnvCore::robot_ids)
-      .def_property_readonly("robot_max_step", [](const EnvCore& e) {
-             std::vector<double> v;
-             for (const auto& r : e.world().base->robots) v.push_back(r.max_step);
-             return v;
-           })
-      .def_property_readonly("sensing_range", [](const EnvCore& e) {
-             std::vector<double> v;
-             for (const auto& r : e.world().base->robots) v.push_back(r.sensing_range);
-             return v;
-           })
-      .def_property_readonly("done", [](const EnvCore& e) { return e.episode().done(); })
-      .def_property_readonly("outcome", [](const EnvCore& e) { return std::string(to_string(e.episode().outcome())); })
+      .def("state", [](const EnvCore& e) {
+        started(e);
+        return e.state();
+      })
+      .def("history", &EnvCore::history)
+      .def_property_readonly("agents", [](const EnvCore& e) {
+        started(e);
+        return e.agents();
+      })
+      .def("observe", [](const EnvCore& e, int i) {
+        started(e);
+        if (i < 0 || i >= static_cast<int>(e.episode().setup().learners.size())) throw py::index_error("no such learner");
+        return e.observation(static_cast<size_t>(i));
+      }, py::arg("i"))
+      .def("info", [](const EnvCore& e, int i) {
+        started(e);
+        if (i < 0 || i >= static_cast<int>(e.episode().setup().learners.size())) throw py::index_error("no such learner");
+        return e.info(static_cast<size_t>(i));
+      }, py::arg("i"))
+      .def("replay", &EnvCore::replay, py::arg("seed"), py::arg("max_cycles"), py::arg("actions"), py::arg("given"))
+      .def_property_readonly("started", [](const EnvCore& e) { return e.episode().started(); })
+      .def_property_readonly("seed", [](const EnvCore& e) { return started(e).seed(); })
+      .def_property_readonly("horizon", [](const EnvCore& e) { return started(e).horizon(); })
+      .def_property_readonly("tick", [](const EnvCore& e) { return started(e).tick(); })
+      .def_property_readonly("outcome", [](const EnvCore& e) { return std::string(to_string(started(e).episode().outcome())); })
+      .def("positions", [](const EnvCore& e) { return positions_array(started(e).episode().state()); })
+      .def("headings", [](const EnvCore& e) { return headings_array(started(e).episode().state()); })
       .def("render", [](const EnvCore& e, std::pair<int, int> size, const std::vector<std::string>& overlays) {
-             if (!e.started()) throw py::value_error("ParallelEnv: reset() before render()");
-             return render_frame(e.spec(), e.episode(), nullptr, size.first, size.second, overlays);
-           }, py::arg("size") = std::pair<int, int>{800, 800}, py::arg("overlays") = std::vector<std::string>{})
-      .def("positions", [](const EnvCore& e) { return positions_array(e.episode().state()); })
-      .def("headings", [](const EnvCore& e) {
-             std::vector<double> h;
-             for (const auto& a : e.episode().state().agents) h.push_back(a.pose.heading);
-             return h;
-           })
-      .def_property_readonly("tick", [](const EnvCore& e) { return e.episode().state().tick; });
+             const EnvEpisode& ep = started(e);
+             return render_frame(ep.spec(), ep.episode(), nullptr, size.first, size.second, overlays);
+           }, py::arg("size"), py::arg("overlays") = std::vector<std::string>{});
 }
 
 }  // namespace hunt::python

@@ -12,9 +12,11 @@
 #include "hunt/registry.h"
 #include "hunt/world_loader.h"
 #include "python/src/env_core.h"
+#include "python/src/pickling.h"
 #include "python/src/python_team.h"
 #include "python/src/simulation.h"
 #include "python/src/summary_dict.h"
+#include "python/src/vector_env.h"
 #include "python/src/world_handle.h"
 #include "sim/usage_error.h"
 
@@ -111,4 +113,6 @@ PYBIND11_MODULE(_hunt, m) {
   bind_python_team(m);
   bind_simulation(m);
   bind_env(m);
+  bind_vector_env(m);
+  bind_pickling(m);  // last: it extends World and Snapshot
 }

@@ -22,6 +22,6 @@ def test_readme_python_example_runs(in_source, capsys):
     assert len(blocks[0].strip().splitlines()) <= 10
     scope = {}
     exec(compile(blocks[0], "README.md", "exec"), scope)
-    assert scope["obs"]["robot_1"].shape == (12,)
+    assert scope["obs"]["robot_1"].shape == (51,)
     outcome, steps = capsys.readouterr().out.split()
     assert outcome == "captured" and int(steps) > 0
