@@ -38,11 +38,17 @@ foreach(f ${HUNT_PY_FILES})
 endforeach()
 add_custom_target(hunt_python ALL DEPENDS _hunt ${HUNT_PY_COPIES})
 
-# Installed, the module finds libhunt_sim relative to itself.
+# Installed, the module finds libhunt_sim beside itself (pip's layout, below) or relative to itself
+# (cmake --install's).
 file(RELATIVE_PATH HUNT_PY_TO_LIB /${HUNT_PYTHON_INSTALL_DIR}/hunt /${CMAKE_INSTALL_LIBDIR})
-set_target_properties(_hunt PROPERTIES INSTALL_RPATH "$ORIGIN/${HUNT_PY_TO_LIB}")
+set_target_properties(_hunt PROPERTIES INSTALL_RPATH "$ORIGIN;$ORIGIN/${HUNT_PY_TO_LIB}")
 install(TARGETS _hunt LIBRARY DESTINATION ${HUNT_PYTHON_INSTALL_DIR}/hunt)
 install(FILES ${HUNT_PY_FILES} DESTINATION ${HUNT_PYTHON_INSTALL_DIR}/hunt)
+# `pip install .` (setup.py): the package with the engine library beside the module, under
+# PREFIX/hunt; only installed when this component is asked for.
+install(TARGETS _hunt LIBRARY DESTINATION hunt COMPONENT python_package EXCLUDE_FROM_ALL)
+install(FILES ${HUNT_PY_FILES} DESTINATION hunt COMPONENT python_package EXCLUDE_FROM_ALL)
+install(TARGETS hunt_sim LIBRARY DESTINATION hunt NAMELINK_SKIP COMPONENT python_package EXCLUDE_FROM_ALL)
 
 if(HUNT_BUILD_TESTS)
   # tests/python/ under Debian's pytest, against the build tree's package; the source tree (the

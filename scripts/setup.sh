@@ -12,7 +12,9 @@ PKGS=(g++ cmake ninja-build pkg-config
       clang-14 libclang-rt-14-dev  # libFuzzer + sanitizer runtimes: scripts/fuzz.sh (fuzz/)
       munge slurmctld slurmd slurm-client  # a one-node Slurm: tests/cluster/slurm_test.sh
       chromium  # headless browser: the `hunt view` page tests (tests/browser/)
-      pybind11-dev python3-dev python3-numpy python3-pytest)  # the Python module (python/, tests/python/)
+      pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/, tests/python/)
+      python3-venv python3-setuptools python3-wheel  # its offline `pip install .` (tests/python/test_pip_install.py)
+      python3-cloudpickle python3-typing-extensions)  # what the RL conformance suites import (tests/python/test_env_conformance.py)
 missing=()
 for p in "${PKGS[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
