@@ -1,7 +1,7 @@
 // The evader of an environment in which it learns (agents "evader" or "all"): it does what its
 // action says (python/src/agent_action.h); whether it is captured is still the world's evader
-// strategy's test (bcsla eq. 10: no feasible direction left), so capture means what it means
-// in every other run.
+// strategy's test (bcsla eq. 10: no feasible direction left; docs/decisions.md A14), so capture
+// means what it means in every other run.
 #pragma once
 
 #include <memory>
@@ -13,7 +13,7 @@ namespace hunt::python {
 
 class ActionEvader final : public EvaderStrategy {
  public:
-  // `world`: the world's evader strategy, for its capture test and trace columns.
+  // `world`: the world's evader strategy, for its capture test.
   explicit ActionEvader(std::unique_ptr<EvaderStrategy> world) : world_(std::move(world)) {}
   // The next tick's command, in the evader's own frame (it stays until one is set).
   void set(const Command& local) { command_ = local; }
