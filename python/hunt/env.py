@@ -14,7 +14,7 @@ import warnings as _warnings
 import numpy as _np
 
 from . import _hunt
-from .env_setup import EnvChoices, check_render_mode, next_seed, render_fps, seed_of
+from .env_setup import EnvChoices, check_render_mode, checked_reward, next_seed, render_fps, seed_of
 from .env_spaces import np_random
 
 try:
@@ -125,14 +125,7 @@ class ParallelEnv(_Base):
         return obs, rewards, terms, truncs, infos
 
     def _reward(self, agent, observation, info):
-        r = self.reward_fn(self, agent, observation, info)
-        try:
-            r = float(r)
-        except (TypeError, ValueError):
-            raise ValueError(f"reward_fn returned {r!r} for {agent}: expected a number") from None
-        if not _np.isfinite(r):
-            raise ValueError(f"reward_fn returned {r} for {agent}: rewards must be finite")
-        return r
+        return checked_reward(self.reward_fn(self, agent, observation, info), agent)
 
     def state(self):
         """The global state now (state_space: each agent's x, y, cos and sin of its heading,

@@ -101,3 +101,14 @@ def seed_of(seed):
 def next_seed(rng):
     """The seed of the next episode of an environment whose generator is rng."""
     return int(rng.integers(0, 2**63))
+
+
+def checked_reward(r, agent):
+    """What a reward_fn returned, as a finite float (else ValueError naming the agent)."""
+    try:
+        value = float(r)
+    except (TypeError, ValueError):
+        raise ValueError(f"reward_fn returned {r!r} for {agent}: expected a number") from None
+    if not _np.isfinite(value):
+        raise ValueError(f"reward_fn returned {value} for {agent}: rewards must be finite")
+    return value

@@ -4,10 +4,8 @@ importable (registered as "hunt/SingleAgent-v0", so gymnasium.make builds it). I
 hunt.ParallelEnv of that one learner, read back as single values.
 """
 
-import numpy as _np
-
 from .env import ParallelEnv
-from .env_setup import RENDER_MODES, check_render_mode
+from .env_setup import RENDER_MODES, check_render_mode, checked_reward
 
 try:
     import gymnasium as _gym
@@ -100,14 +98,7 @@ class SingleAgentEnv(_Base):
         return o, r, terms[self.agent], truncs[self.agent], info
 
     def _reward(self, observation, info):
-        r = self.reward_fn(self, observation, info)
-        try:
-            r = float(r)
-        except (TypeError, ValueError):
-            raise ValueError(f"reward_fn returned {r!r}: expected a number") from None
-        if not _np.isfinite(r):
-            raise ValueError(f"reward_fn returned {r}: rewards must be finite")
-        return r
+        return checked_reward(self.reward_fn(self, observation, info), self.agent)
 
     def render(self):
         return self._env.render()

@@ -1,5 +1,6 @@
 # Shared setup of the Python module's tests (run by ctest's python_module test, which sets
 # PYTHONPATH to the build tree's package, HUNT_SOURCE_DIR and HUNT_EXE).
+import contextlib
 import os
 import pathlib
 
@@ -9,6 +10,20 @@ import pytest
 # the `hunt` binaries the tests start carry their own, and a second one makes them exit 1.
 # A child interpreter that loads the module needs it back (SANITIZER_PRELOAD).
 SANITIZER_PRELOAD = os.environ.pop("LD_PRELOAD", None)
+
+@contextlib.contextmanager
+def sanitizer_for_children():
+    """While it lasts, child interpreters started from os.environ (spawned processes) get the
+    sanitizer runtimes again, which the module of a sanitizer build needs."""
+    if not SANITIZER_PRELOAD:
+        yield
+        return
+    os.environ["LD_PRELOAD"] = SANITIZER_PRELOAD
+    try:
+        yield
+    finally:
+        os.environ.pop("LD_PRELOAD", None)
+
 
 SOURCE_DIR = pathlib.Path(os.environ.get("HUNT_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 HUNT_EXE = os.environ.get("HUNT_EXE", "")

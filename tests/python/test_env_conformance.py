@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import hunt
-from conftest import ECOSYSTEM_FROM, ECOSYSTEM_MISSING
+from conftest import ECOSYSTEM_FROM, ECOSYSTEM_MISSING, SOURCE_DIR, sanitizer_for_children
 
 WORLDS = ["worlds/greedy_arena.yaml", "worlds/bcsla_sim1.yaml", "worlds/lilcs_sim2.yaml"]
 AGENTS = ["robots", "evader", "all"]
@@ -113,7 +113,8 @@ def test_spawned_async_vector_env_is_distinct_and_deterministic(ecosystem):
 
     world, K = hunt.load_world("worlds/greedy_arena.yaml"), 4
     sync = gymnasium.vector.SyncVectorEnv(_single_agent_envs(world, K))
-    spawned = gymnasium.vector.AsyncVectorEnv(_single_agent_envs(world, K), context="spawn")
+    with sanitizer_for_children():
+        spawned = gymnasium.vector.AsyncVectorEnv(_single_agent_envs(world, K), context="spawn")
     try:
         rng = np.random.default_rng(1)
         a, b = sync.reset(seed=3), spawned.reset(seed=3)
@@ -173,13 +174,29 @@ def test_supersuit_copies_are_distinct_episodes(ecosystem, tmp_path):
     # Two processes of one copy each (SuperSuit seeds process p's copy c with seed + p + c), and
     # their automatic resets after 3 ticks: four distinct episodes.
     path = tmp_path / "arena.yaml"
-    path.write_text((hunt_source() / "worlds/greedy_arena.yaml").read_text()
+    path.write_text((SOURCE_DIR / "worlds/greedy_arena.yaml").read_text()
                     + "randomize:\n  robots[*].pose[2]: {uniform: [0, 360]}\n")
     run = _supersuit_run(str(path), 2, 3, 5, max_cycles=3).reshape(4, 2, 4, -1)
     starts = {run[0, c].tobytes() for c in range(2)} | {run[3, c].tobytes() for c in range(2)}
     assert len(starts) == 4
 
 
-def hunt_source():
-    from conftest import SOURCE_DIR
-    return SOURCE_DIR
+def test_spaces_are_gymnasium_boxes_that_compose(ecosystem):
+    import pickle
+
+    import gymnasium
+
+    env = hunt.ParallelEnv("worlds/greedy_arena.yaml", agents="all")
+    # What RLlib's PettingZoo wrapper does with them: one Dict of the agents' spaces.
+    obs_space = gymnasium.spaces.Dict({a: env.observation_space(a) for a in env.possible_agents})
+    act_space = gymnasium.spaces.Dict({a: env.action_space(a) for a in env.possible_agents})
+    obs_space.seed(4)
+    act_space.seed(4)
+    assert obs_space.contains(obs_space.sample()) and act_space.contains(act_space.sample())
+    obs, _ = env.reset(seed=1)
+    assert obs_space.contains(obs)
+    space = env.action_space("robot_1")
+    plain = gymnasium.spaces.Box(space.low, space.high, dtype=np.float32)
+    assert space == plain and plain == space and space != env.observation_space("robot_1")
+    assert gymnasium.spaces.flatdim(obs_space) == sum(env.observation_space(a).shape[0] for a in env.possible_agents)
+    assert pickle.loads(pickle.dumps(obs_space)) == obs_space

@@ -2,14 +2,13 @@
 # exactly as the original does, in this process and in another one (spawned: nothing shared).
 import copy
 import multiprocessing
-import os
 import pickle
 
 import numpy as np
 import pytest
 
 import hunt
-from conftest import SANITIZER_PRELOAD
+from conftest import sanitizer_for_children
 
 WORLD = "worlds/greedy_arena.yaml"
 
@@ -105,18 +104,8 @@ def test_a_pickled_env_goes_on_the_same_in_another_process(in_source):
     env.reset(seed=9)
     trajectory(env, 40, 1)
     data = pickle.dumps(env)
-    env_vars = {"PYTHONPATH": os.environ.get("PYTHONPATH", "")}
-    if SANITIZER_PRELOAD:
-        env_vars["LD_PRELOAD"] = SANITIZER_PRELOAD
-    ctx = multiprocessing.get_context("spawn")
-    old = dict(os.environ)
-    os.environ.update(env_vars)
-    try:
-        with ctx.Pool(1) as pool:
-            there = pickle.loads(pool.apply(_spawned, (data, 200)))
-    finally:
-        os.environ.clear()
-        os.environ.update(old)
+    with sanitizer_for_children(), multiprocessing.get_context("spawn").Pool(1) as pool:
+        there = pickle.loads(pool.apply(_spawned, (data, 200)))
     same(there, trajectory(env, 200, 3))
 
 
