@@ -43,7 +43,10 @@ class EnvCore {
 
   // (observations, infos, agents) of a new episode.
   py::tuple reset(uint64_t seed, int max_cycles) {
-    episode_.reset(seed, max_cycles);
+    {
+      py::gil_scoped_release nogil;  // other Python threads run meanwhile (their own environments)
+      episode_.reset(seed, max_cycles);
+    }
     py::dict obs, infos;
     for (size_t i = 0; i < names_.size(); ++i) {
       if (!episode_.active()[i]) continue;
@@ -69,7 +72,10 @@ class EnvCore {
       if (!read_action(value, &actions_[2 * i], why)) throw py::value_error("actions: " + names_[i].cast<std::string>() + ": " + why);
       given_[i] = 1;
     }
-    episode_.step(actions_.data(), given_.data());
+    {
+      py::gil_scoped_release nogil;
+      episode_.step(actions_.data(), given_.data());
+    }
     py::dict obs, rewards, terminations, truncations, infos;
     for (size_t i = 0; i < names_.size(); ++i) {
       if (!episode_.stepped()[i]) continue;

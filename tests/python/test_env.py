@@ -413,3 +413,22 @@ def test_non_step_world_is_refused(in_source):
         hunt.ParallelEnv(WORLD, agents=["robot_7"])
     with pytest.raises(ValueError, match="neither"):
         hunt.ParallelEnv(WORLD, agents="team")
+
+
+def test_environments_step_in_python_threads_without_the_gil(in_source):
+    # Each thread its own environment: the same episodes as one after the other.
+    import threading
+
+    def episode(seed, out):
+        env = hunt.ParallelEnv(WORLD, max_cycles=300)
+        out[seed] = rollout(env, seed, 300, rng_seed=seed)
+
+    alone, together = {}, {}
+    for s in (1, 2, 3):
+        episode(s, alone)
+    threads = [threading.Thread(target=episode, args=(s, together)) for s in (1, 2, 3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(alone[s], together[s]) for s in (1, 2, 3))
