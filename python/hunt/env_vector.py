@@ -169,35 +169,35 @@ class VectorEnv(_Base):
         if self.reward_fn is not None and not reset_only:
             rewards = self._rewards(out)
         if self.single_agent:
-            infos = {}
-            for key in _INFO_KEYS:
-                v = out[key] if key in ("tick", "captured") else out[key][:, 0]
-                if reset_only and self._partial(out):
-                    infos[key], infos["_" + key] = _np.where(out["reset"], v, _np.zeros_like(v)), out["reset"].copy()
-                else:
-                    infos[key], infos["_" + key] = v, _np.ones(self.num_envs, _np.bool_)
-            if self._same_step and not reset_only and out["reset"].any():
-                done = out["reset"]
-                final = _np.full(self.num_envs, None, dtype=object)
-                for k in _np.flatnonzero(done):
-                    final[k] = out["final_obs"][k, 0]
-                fi = {}
-                for key in _INFO_KEYS:
-                    v = out["final_" + key]
-                    fi[key], fi["_" + key] = v if v.ndim == 1 else v[:, 0], done.copy()
-                infos.update(final_obs=final, _final_obs=done.copy(), final_info=fi, _final_info=done.copy())
-            if reset_only:
-                return obs[:, 0], infos
-            return obs[:, 0], rewards[:, 0], terms[:, 0], truncs[:, 0], infos
-        infos = {k: out[k] for k in ("tick", "captured", "seen", "failed", "active", "stepped", "reset", "seed")}
-        if self._same_step and not reset_only:
-            infos.update({k: out[k] for k in out if k.startswith("final_")})
-        if reset_only:
-            return obs, infos
-        return obs, rewards, terms, truncs, infos
+            obs, rewards, terms, truncs = obs[:, 0], rewards[:, 0], terms[:, 0], truncs[:, 0]
+            infos = self._gymnasium_infos(out, reset_only)
+        else:
+            infos = {k: out[k] for k in ("tick", "captured", "seen", "failed", "active", "stepped", "reset", "seed")}
+            if self._same_step and not reset_only:
+                infos.update({k: out[k] for k in out if k.startswith("final_")})
+        return (obs, infos) if reset_only else (obs, rewards, terms, truncs, infos)
 
-    def _partial(self, out):
-        return not out["reset"].all()
+    def _gymnasium_infos(self, out, reset_only):
+        """The infos of the single-agent form as gymnasium.vector.SyncVectorEnv gathers them from
+        SingleAgentEnv's: each key with its `_key` mask of the episodes that gave one (a reset of
+        some episodes: those), and with same-step autoreset `final_obs` / `final_info` of the
+        episodes that ended."""
+        reset, K = out["reset"], self.num_envs
+        given = reset if reset_only and not reset.all() else _np.ones(K, _np.bool_)
+        infos = {}
+        for key in _INFO_KEYS:
+            v = out[key] if out[key].ndim == 1 else out[key][:, 0]
+            infos[key], infos["_" + key] = _np.where(given, v, _np.zeros_like(v)), given.copy()
+        if self._same_step and not reset_only and reset.any():
+            final = _np.full(K, None, dtype=object)
+            for k in _np.flatnonzero(reset):
+                final[k] = out["final_obs"][k, 0]
+            fi = {}
+            for key in _INFO_KEYS:
+                v = out["final_" + key]
+                fi[key], fi["_" + key] = v if v.ndim == 1 else v[:, 0], reset.copy()
+            infos.update(final_obs=final, _final_obs=reset.copy(), final_info=fi, _final_info=reset.copy())
+        return infos
 
     def _rewards(self, out):
         """reward_fn(env, observations, infos) -> rewards, for the agents that acted (the others get 0).
