@@ -17,7 +17,8 @@ namespace {
 std::set<std::string> variables_read() {
   std::set<std::string> names;
   const std::regex call("getenv\\(\"([A-Z_]+)\"\\)");
-  for (const char* layer : {"apps", "render", "core", "sim", "physics", "strategies"})
+  for (const char* layer : {"apps", "engine", "physics", "strategies", "io", "output", "recording",
+                            "experiments", "render", "viewer", "figures"})
     for (const auto& e : fs::recursive_directory_iterator(fs::path(source_dir()) / layer)) {
       if (!e.is_regular_file()) continue;
       const std::string text = slurp(e.path());
