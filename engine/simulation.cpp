@@ -122,6 +122,7 @@ void Simulation::restore(const SimState& s) {
                 std::to_string(spec_.robots[i].id));
   if (s.agents[n].role != Role::Evader) throw bad("has no evader last");
   state_ = s;
+  evader_sensed_ = false;
 }
 
 const Pose& Simulation::believed_pose(int i) const {
@@ -199,6 +200,7 @@ void Simulation::apply_events() {
       if (!evader_fits_at(e.position)) continue;
       parts_.physics->teleport(state_.evader_index(), e.position);
       state_.agents.back().pose.p = e.position;
+      evader_sensed_ = false;
       // An earlier one still waiting is overtaken, not applied after.
       for (size_t j = 0; j < k; ++j)
         if (spec_.events[j].kind == Event::Kind::TeleportEvader && state_.event_applied_at[j] == 0)
@@ -232,10 +234,12 @@ void Simulation::sense() {
       p.visible.clear();
       continue;
     }
+    if (i == e && evader_sensed_) continue;  // check_capture sensed it where it still is
     parts_.physics->sense(i, state_.agents[i].pose.heading, i < n && !robots_see_all_, p.scan,
                           p.visible);
     if (i < n) p.sees_evader = !p.visible.empty() && p.visible.back() == e;
   }
+  evader_sensed_ = false;
   if (noise_.sense()) draw_sense_noise();
 }
 
@@ -457,6 +461,9 @@ void Simulation::check_capture() {
   const int e = state_.evader_index();
   Perception& p = state_.perception[e];
   parts_.physics->sense(e, state_.agents[e].pose.heading, false, p.scan, p.visible);
+  // Nothing moves before the next tick's sense() but a scripted teleport (a robot failing
+  // only freezes where it stands), so that sense() keeps this reading of the evader.
+  evader_sensed_ = true;
   if (parts_.evader->captured(evader_view())) {
     state_.outcome = Outcome::Captured;
     state_.capture_step = state_.tick;

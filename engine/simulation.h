@@ -129,6 +129,7 @@ class Simulation {
   // Scratch, rewritten in full each tick before it is read (so never part of a snapshot):
   TeamView team_view_;               // the view handed to a global team, buffers reused
   std::vector<Vec2> prev_position_;  // positions at the start of the tick
+  bool evader_sensed_ = false;       // the evader's perception is of the world as it is now
 };
 
 }  // namespace hunt

@@ -27,12 +27,12 @@ std::vector<double> world_directions(const std::vector<bool>& feasible, int Q, d
   return out;
 }
 
-EvaderDecision to_decision(const EvaderStep& step, const EvaderView& view, const SafetyParams& p) {
+EvaderDecision to_decision(const EvaderStep& step, const EvaderView& view,
+                           const SafetyVerdict& verdict, int Q) {
   EvaderDecision d;
   d.command = Command::turn_and_step(step.motion.beta, step.motion.step, step.motion.feasible);
   d.state = step.state;
-  d.directions = world_directions(feasible_directions(view.scan, view.max_step, p.L_safe, p.Q), p.Q,
-                                  view.pose.heading);
+  d.directions = world_directions(verdict.feasible, Q, view.pose.heading);
   return d;
 }
 
@@ -118,16 +118,15 @@ double random_turn(double tau, Rng& rng) {
 }
 
 EvaderStep safety_motion(const SectorScan& scan, double V_e, const SafetyParams& p, Rng& rng) {
+  SafetyTest test(p.Q);
+  return safety_motion(scan, V_e, p, test.of(scan, V_e, p.L_safe), rng);
+}
+
+EvaderStep safety_motion(const SectorScan& scan, double V_e, const SafetyParams& p,
+                         const SafetyVerdict& verdict, Rng& rng) {
   // A11: with nothing sensed the evader moves randomly (the L_safe test then always passes).
   if (!scan.any_hit()) return random_motion(scan, V_e, p, rng);
-  std::vector<double> dis(static_cast<std::size_t>(p.Q));
-  std::vector<bool> feasible(static_cast<std::size_t>(p.Q));
-  for (int q = 0; q < p.Q; ++q) {
-    const auto k = static_cast<std::size_t>(q);
-    dis[k] = direction_clearance(scan, V_e, candidate_direction(q, p.Q));
-    feasible[k] = dis[k] >= p.L_safe;
-  }
-  const int q = select_direction(dis, feasible, p.Q);
+  const int q = select_direction(verdict.dis, verdict.feasible, p.Q);
   if (q >= 0) return {{candidate_direction(q, p.Q), V_e, true}, "flee"};
   return {{kRightTurn, 0.0, false}, "turn"};
 }
@@ -139,28 +138,31 @@ EvaderStep random_motion(const SectorScan& scan, double V_e, const SafetyParams&
 }
 
 EvaderDecision SafetyMotionEvader::decide(const EvaderView& view, Rng& rng) {
-  return to_decision(safety_motion(view.scan, view.max_step, p_, rng), view, p_);
+  const SafetyVerdict& v = test_.of(view.scan, view.max_step, p_.L_safe);
+  return to_decision(safety_motion(view.scan, view.max_step, p_, v, rng), view, v, p_.Q);
 }
 
 bool SafetyMotionEvader::captured(const EvaderView& view) const {
-  return no_feasible_direction(view.scan, view.max_step, p_.L_safe, p_.Q);
+  return test_.of(view.scan, view.max_step, p_.L_safe).feasible_count == 0;
 }
 
 EvaderDecision RandomEvader::decide(const EvaderView& view, Rng& rng) {
-  return to_decision(random_motion(view.scan, view.max_step, p_, rng), view, p_);
+  const SafetyVerdict& v = test_.of(view.scan, view.max_step, p_.L_safe);
+  return to_decision(random_motion(view.scan, view.max_step, p_, rng), view, v, p_.Q);
 }
 
 bool RandomEvader::captured(const EvaderView& view) const {
-  return no_feasible_direction(view.scan, view.max_step, p_.L_safe, p_.Q);
+  return test_.of(view.scan, view.max_step, p_.L_safe).feasible_count == 0;
 }
 
 EvaderDecision StaticEvader::decide(const EvaderView& view, Rng& rng) {
   (void)rng;
-  return to_decision({{0.0, 0.0, true}, "static"}, view, p_);
+  return to_decision({{0.0, 0.0, true}, "static"}, view,
+                     test_.of(view.scan, view.max_step, p_.L_safe), p_.Q);
 }
 
 bool StaticEvader::captured(const EvaderView& view) const {
-  return no_feasible_direction(view.scan, view.max_step, p_.L_safe, p_.Q);
+  return test_.of(view.scan, view.max_step, p_.L_safe).feasible_count == 0;
 }
 
 }  // namespace hunt

@@ -13,6 +13,7 @@
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
 #include "strategies/param_schema.h"
+#include "strategies/safety_test.h"
 
 namespace hunt {
 
@@ -65,14 +66,19 @@ struct EvaderStep {
 // The full safety-motion step: nothing sensed → random motion (A11); else eq. 11, falling
 // back to a right turn of π/2 without moving.
 EvaderStep safety_motion(const SectorScan& scan, double V_e, const SafetyParams& p, Rng& rng);
+// The same on the scan's verdict already computed (SafetyTest::of with p.Q, V_e, p.L_safe).
+EvaderStep safety_motion(const SectorScan& scan, double V_e, const SafetyParams& p,
+                         const SafetyVerdict& verdict, Rng& rng);
 // The random evader: a random ±τ turn and a full step if feasible, else the right turn.
 EvaderStep random_motion(const SectorScan& scan, double V_e, const SafetyParams& p, Rng& rng);
 
 // The evaders. All share the papers' capture test (Q, L_safe from their parameters, V_e =
-// view.max_step); `directions` holds the feasible candidates as world angles.
+// view.max_step); `directions` holds the feasible candidates as world angles. Each keeps
+// one SafetyTest: the capture check after a step and the next tick's decision read the same
+// scan, so the test runs once per tick (a copy from clone() keeps the last verdict too).
 class SafetyMotionEvader final : public EvaderStrategy {
  public:
-  explicit SafetyMotionEvader(const Params& params) : p_(SafetyParams::from(params)) {}
+  explicit SafetyMotionEvader(const Params& params) : p_(SafetyParams::from(params)), test_(p_.Q) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
   std::unique_ptr<EvaderStrategy> clone() const override {
@@ -81,11 +87,12 @@ class SafetyMotionEvader final : public EvaderStrategy {
 
  private:
   SafetyParams p_;
+  mutable SafetyTest test_;  // a cache of the last scan's verdict, not state of the strategy
 };
 
 class RandomEvader final : public EvaderStrategy {
  public:
-  explicit RandomEvader(const Params& params) : p_(SafetyParams::from(params)) {}
+  explicit RandomEvader(const Params& params) : p_(SafetyParams::from(params)), test_(p_.Q) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
   std::unique_ptr<EvaderStrategy> clone() const override {
@@ -94,11 +101,12 @@ class RandomEvader final : public EvaderStrategy {
 
  private:
   SafetyParams p_;
+  mutable SafetyTest test_;  // a cache of the last scan's verdict, not state of the strategy
 };
 
 class StaticEvader final : public EvaderStrategy {
  public:
-  explicit StaticEvader(const Params& params) : p_(SafetyParams::from(params)) {}
+  explicit StaticEvader(const Params& params) : p_(SafetyParams::from(params)), test_(p_.Q) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
   std::unique_ptr<EvaderStrategy> clone() const override {
@@ -107,6 +115,7 @@ class StaticEvader final : public EvaderStrategy {
 
  private:
   SafetyParams p_;
+  mutable SafetyTest test_;  // a cache of the last scan's verdict, not state of the strategy
 };
 
 }  // namespace hunt
