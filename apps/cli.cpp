@@ -124,6 +124,10 @@ int hunt_main(int argc, char** argv) {
                     "Append s0..s8 to every trace.csv row: the nine sector readings of that agent "
                     "at that row's positions (centre to the nearest surface; the sensing range "
                     "when nothing is seen), as `hunt probe --step K` prints them");
+  run_cmd->add_flag("--no-trace", run.no_trace,
+                    "Write no trace.csv (an earlier one in DIR is removed): summary.json and "
+                    "world.yaml only, for runs whose steps nobody reads (hunt render and hunt "
+                    "view need the trace)");
   auto add_frame_options = [](CLI::App* c, FrameCliOptions& f) {
     c->add_option("--every", f.every, "Draw every K-th step (and always the last)");
     c->add_option("--size", f.size, "Frame size WIDTHxHEIGHT (default 800x800)");

@@ -23,6 +23,7 @@ struct RunOptions {
   bool quiet = false;
   bool reproducible = false;
   bool trace_sensors = false;  // --trace-sensors: s0..s8 on every trace.csv row
+  bool no_trace = false;       // --no-trace: no trace.csv (summary.json and world.yaml only)
   FrameCliOptions frames;
   std::optional<uint64_t> max_bytes;  // --max-bytes: the outputs' budget when below the free space
 };

@@ -37,6 +37,9 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
 }
 
 int run_command(const RunOptions& o) {
+  if (o.no_trace && o.trace_sensors)
+    throw UsageError(
+        "run: --trace-sensors adds columns to trace.csv, which --no-trace does not write");
   // Frame options are checked before anything runs or is written (exit 2, nothing written).
   std::optional<FrameSettings> frames;
   if (o.frames.frames) {
@@ -55,7 +58,7 @@ int run_command(const RunOptions& o) {
   // parent) or --max-bytes, and a run whose trace cannot fit is refused before anything is made
   // (recording/run_outputs.h). So is a run of more frames than a directory should hold.
   if (frames) check_frame_count(spec.max_steps, frames->every);
-  RunOutputs outputs(spec, out, o.trace_sensors, o.max_bytes);
+  RunOutputs outputs(spec, out, o.trace_sensors, o.max_bytes, !o.no_trace);
   // Rendering is off unless --frames: then nothing of GL is created or touched. The frames are
   // drawn into a staging directory and replace the earlier ones only with the other outputs.
   const std::filesystem::path frames_dir = output_child(out, "frames", "output");
@@ -64,14 +67,14 @@ int run_command(const RunOptions& o) {
   if (frames) {
     frames_stage = std::make_unique<StagedDir>(frames_dir.string());
     recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(),
-                                                &outputs.trace(), &outputs.budget());
+                                                outputs.trace(), &outputs.budget());
   }
   Episode episode(spec);
   parts_of(episode)
       .world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
-  if (o.trace_sensors) outputs.trace().set_physics(&parts_of(episode).world);
-  episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &outputs.trace());
+  if (o.trace_sensors) outputs.trace()->set_physics(&parts_of(episode).world);
+  episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : outputs.trace());
   episode.run();
   const EpisodeResult r = episode.result();
   if (recorder) recorder->finish(r.outcome);

@@ -21,36 +21,85 @@ double round_significant(double v, int digits) {
   return x;
 }
 
+// A number to_chars wrote in scientific form ([-]d[.ddd]e±XX), laid out fixed: the digits
+// are the same, only the point moves (0.0015, 123450). Done here rather than by a second
+// to_chars in fixed form, which gives these very characters (tests/engine/test_number_format
+// checks it on millions of values) at twice the cost; only where the integer part has room
+// for all digits (exponent below `fixed_exact`), since above that to_chars' fixed form may
+// write the value's exact integer instead.
+bool relayout_fixed(std::string& out, const char* b, const char* e, int fixed_exact) {
+  const bool neg = *b == '-';
+  const char* p = neg ? b + 1 : b;
+  char digits[40];
+  int n = 0;
+  for (; p < e && *p != 'e'; ++p)
+    if (*p != '.') digits[n++] = *p;
+  if (p == e) return false;
+  ++p;
+  const bool eneg = *p == '-';
+  int exp = 0;
+  for (++p; p < e; ++p) exp = exp * 10 + (*p - '0');
+  if (eneg) exp = -exp;
+  if (exp >= fixed_exact) return false;
+  if (neg) out += '-';
+  if (exp < 0) {
+    out += "0.";
+    out.append(static_cast<size_t>(-exp - 1), '0');
+    out.append(digits, static_cast<size_t>(n));
+  } else if (n > exp + 1) {
+    out.append(digits, static_cast<size_t>(exp + 1));
+    out += '.';
+    out.append(digits + exp + 1, static_cast<size_t>(n - exp - 1));
+  } else {
+    out.append(digits, static_cast<size_t>(n));
+    out.append(static_cast<size_t>(exp + 1 - n), '0');
+  }
+  return true;
+}
+
+// The exponent of a scientific to_chars text.
+int exponent_of(const char* b, const char* e) {
+  const char* x = std::find(b, e, 'e') + 1;
+  int exp = 0;
+  std::from_chars(*x == '+' ? x + 1 : x, e, exp);
+  return exp;
+}
+
 // The shortest digits that read back to exactly v, laid out as Python's repr: fixed for
 // exponents -4 up to below `sci_from` (0.0001, 100000; to_chars' shortest would write 1e-04
 // and 1e+05), else scientific (1e-05, 1e+16). Doubles switch at 16 as Python does; floats,
 // with their 9 digits, at 9, so that no float takes more than 15 characters (the width
-// recording/trace_budget.cpp allows a trace position).
+// recording/trace_budget.cpp allows a trace position). `fixed_exact`: see relayout_fixed.
 template <class T>
-void append_shortest(std::string& out, T v, int sci_from) {
+void append_shortest(std::string& out, T v, int sci_from, int fixed_exact) {
   char buf[64];
   auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
   if (std::isfinite(v)) {
-    const char* e = std::find(buf, r.ptr, 'e') + 1;
-    int exp = 0;
-    std::from_chars(*e == '+' ? e + 1 : e, r.ptr, exp);
-    if (exp >= -4 && exp < sci_from)
+    const int exp = exponent_of(buf, r.ptr);
+    if (exp >= -4 && exp < sci_from) {
+      if (relayout_fixed(out, buf, r.ptr, fixed_exact)) return;
       r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+    }
   }
   out.append(buf, r.ptr);
 }
+
+// Doubles below 10^15 (< 2^53) and floats below 10^7 (< 2^24) hold no integer that to_chars
+// could write exactly with other digits than the shortest.
+constexpr int kDoubleFixedExact = 15;
+constexpr int kFloatFixedExact = 7;
 
 }  // namespace
 
 std::string exact_double(double v) {
   std::string s;
-  append_shortest(s, v, 16);
+  append_shortest(s, v, 16, kDoubleFixedExact);
   return s;
 }
 
 void append_double(std::string& out, double v) {
   if (v == 0.0) v = 0.0;  // no "-0"
-  append_shortest(out, v, 16);
+  append_shortest(out, v, 16, kDoubleFixedExact);
 }
 
 std::string fmt_double(double v) {
@@ -59,9 +108,40 @@ std::string fmt_double(double v) {
   return s;
 }
 
-void append_double12(std::string& out, double v) { append_double(out, round_significant(v, 12)); }
+void append_double12(std::string& out, double v) {
+  // The shortest text of the double nearest a decimal of at most 12 significant digits is
+  // that decimal (doubles tell every decimal of up to 15 digits apart), so its digits are
+  // to_chars' 12 without their trailing zeros: no round trip through from_chars needed.
+  // Where that does not hold (zero, tiny or huge values, nan, inf): the long way.
+  const double m = std::fabs(v);
+  if (!(m >= 1e-290 && m <= 1e290)) {
+    append_double(out, round_significant(v, 12));
+    return;
+  }
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, 11);
+  char* e = std::find(buf, r.ptr, 'e');
+  char* last = e;
+  while (last[-1] == '0') --last;
+  if (last[-1] == '.') --last;
+  // buf..last: the digits; e..r.ptr: the exponent.
+  char text[48];
+  char* t = std::copy(buf, last, text);
+  t = std::copy(static_cast<const char*>(e), static_cast<const char*>(r.ptr), t);
+  const int exp = exponent_of(text, t);
+  if (exp >= -4 && exp < 16 && relayout_fixed(out, text, t, kDoubleFixedExact)) return;
+  if (exp >= -4 && exp < 16) {
+    append_double(out, round_significant(v, 12));
+    return;
+  }
+  out.append(text, t);
+}
 
-std::string fmt_double12(double v) { return fmt_double(round_significant(v, 12)); }
+std::string fmt_double12(double v) {
+  std::string s;
+  append_double12(s, v);
+  return s;
+}
 
 std::string fmt_significant(double v, int digits) {
   return fmt_double(round_significant(v, digits));
@@ -94,11 +174,15 @@ std::string exact_degrees(double rad) {
   return found ? best : exact_double(d);
 }
 
-std::string fmt_float(double v) {
+void append_float(std::string& out, double v) {
   float f = static_cast<float>(v);
   if (f == 0.0f) f = 0.0f;
+  append_shortest(out, f, 9, kFloatFixedExact);
+}
+
+std::string fmt_float(double v) {
   std::string s;
-  append_shortest(s, f, 9);
+  append_float(s, v);
   return s;
 }
 

@@ -18,6 +18,7 @@ void append_double(std::string& out, double v);
 std::string exact_double(double v);
 // Positions come from Box2D in single precision: write the float exactly and briefly.
 std::string fmt_float(double v);
+void append_float(std::string& out, double v);
 // Rounded to twelve significant digits, then the shortest text of that: derived quantities
 // (angles in degrees, ideal points) whose last bits are noise from trigonometry.
 std::string fmt_double12(double v);

@@ -27,21 +27,24 @@ OutputLock make_and_lock(const std::filesystem::path& dir) {
 }  // namespace
 
 RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
-                       std::optional<uint64_t> max_bytes)
+                       std::optional<uint64_t> max_bytes, bool write_trace)
     : dir_(dir),
       budget_(output_budget(dir.string(), max_bytes)),
       cols_(episode_columns(spec)),
       // The trace's size is bounded before anything is made (recording/trace_budget.h).
-      trace_limit_(check_trace_fits(
-          trace_size_bound(spec, cols_.team.size(), cols_.evader.size(), trace_sensors),
-          budget_.limit(), dir.string(), kMaxTraceBytes,
-          max_bytes && *max_bytes == budget_.limit())),
+      trace_limit_(write_trace
+                       ? check_trace_fits(trace_size_bound(spec, cols_.team.size(),
+                                                           cols_.evader.size(), trace_sensors),
+                                          budget_.limit(), dir.string(), kMaxTraceBytes,
+                                          max_bytes && *max_bytes == budget_.limit())
+                       : 0),
       made_(dir),
-      lock_(make_and_lock(dir)),
-      trace_file_(output_child(dir, "trace.csv", "output").string()),
-      writer_(trace_file_, cols_.team, cols_.evader, trace_sensors) {
-  writer_.set_byte_limit(trace_limit_);
-  writer_.set_budget(&budget_);
+      lock_(make_and_lock(dir)) {
+  if (!write_trace) return;
+  trace_file_.emplace(output_child(dir, "trace.csv", "output").string());
+  writer_.emplace(*trace_file_, cols_.team, cols_.evader, trace_sensors);
+  writer_->set_byte_limit(trace_limit_);
+  writer_->set_budget(&budget_);
 }
 
 void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) {
@@ -54,14 +57,25 @@ void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) 
   summary_.emplace(output_child(dir_, "summary.json", "output").string());
   budget_.take(summary_json.size(), summary_->path());
   summary_->write(summary_json);
-  trace_file_.finish();
+  if (trace_file_) trace_file_->finish();
   world_->finish();
   summary_->finish();
 }
 
 void RunOutputs::commit() {
   // summary.json last: a directory with a new summary has the new trace and world beside it.
-  trace_file_.commit();
+  if (trace_file_) {
+    trace_file_->commit();
+  } else {
+    const std::filesystem::path old = output_child(dir_, "trace.csv", "output");
+    std::error_code ec;
+    std::filesystem::remove(old, ec);
+    if (ec)
+      throw UsageError(old.string() +
+                       ": cannot remove the earlier run's trace (this run writes "
+                       "none): " +
+                       ec.message());
+  }
   world_->commit();
   summary_->commit();
   made_.keep();

@@ -3,7 +3,10 @@
 // budget), the missing directories made and taken away again on failure, the directory locked
 // (a second writer is refused) and cleared of a killed run's temporaries, every file written
 // whole before any replaces the earlier one, summary.json last. What else a run writes (frames,
-// the video) goes between finish() and commit(), charged to the same budget.
+// the video) goes between finish() and commit(), charged to the same budget. Without a trace
+// (`hunt run --no-trace`) there is no trace.csv: an earlier one in the directory is removed
+// when the others are switched in, so the directory never pairs this run's summary with
+// another run's trace.
 #pragma once
 
 #include <cstdint>
@@ -25,11 +28,12 @@ class RunOutputs {
  public:
   // Throws UsageError (nothing made) for an unusable directory or a trace that cannot fit.
   RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
-             std::optional<uint64_t> max_bytes);
+             std::optional<uint64_t> max_bytes, bool write_trace = true);
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
-  TraceWriter& trace() { return writer_; }
+  // The trace's writer; nullptr without a trace.
+  TraceWriter* trace() { return writer_ ? &*writer_ : nullptr; }
   ByteBudget& budget() { return budget_; }
   const std::filesystem::path& dir() const { return dir_; }
 
@@ -45,8 +49,8 @@ class RunOutputs {
   uint64_t trace_limit_;
   MadeDirs made_;
   OutputLock lock_;
-  AtomicFile trace_file_;
-  TraceWriter writer_;
+  std::optional<AtomicFile> trace_file_;
+  std::optional<TraceWriter> writer_;
   std::optional<AtomicFile> world_, summary_;
 };
 

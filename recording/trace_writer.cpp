@@ -1,5 +1,6 @@
 #include "recording/trace_writer.h"
 
+#include <charconv>
 #include <stdexcept>
 
 #include "hunt/errors.h"
@@ -33,28 +34,42 @@ void TraceWriter::set_budget(ByteBudget* budget) {
   if (budget_) budget_->take(file_.bytes(), file_.path());
 }
 
+namespace {
+
+void append_int(std::string& out, long long v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
 void TraceWriter::record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) {
   if (sensors_ && !physics_)
     throw std::logic_error("TraceWriter: sensor columns without a physics world");
   const int n = static_cast<int>(spec.robots.size());
-  const std::string leader =
-      tick.team && tick.team->leader > 0 ? std::to_string(tick.team->leader) : "";
-  const std::string step = std::to_string(state.tick);
-  // step × dt to twelve digits: 0.3, not the 0.30000000000000004 that 3 × 0.1 is in binary.
-  const std::string time = fmt_double12(state.tick * spec.dt);
+  // What every row of the tick starts with: "step,time," — step × dt to twelve digits: 0.3,
+  // not the 0.30000000000000004 that 3 × 0.1 is in binary.
+  head_.clear();
+  append_int(head_, state.tick);
+  head_ += ',';
+  append_double12(head_, state.tick * spec.dt);
+  head_ += ',';
+  leader_.clear();
+  if (tick.team && tick.team->leader > 0) append_int(leader_, tick.team->leader);
+  // The tick's rows go out in one write; each is checked against the limit and charged to
+  // the budget before it joins them, as if written alone.
+  line_.clear();
   for (int i = 0; i <= n; ++i) {
+    const size_t row = line_.size();
     const AgentState& s = state.agents[i];
     const bool robot = i < n;
-    line_.clear();
-    line_ += step;
-    line_ += ',';
-    line_ += time;
-    line_ += ',';
-    line_ += std::to_string(s.id);
+    line_ += head_;
+    append_int(line_, s.id);
     line_ += robot ? ",robot," : ",evader,";
-    line_ += fmt_float(s.pose.p.x());
+    append_float(line_, s.pose.p.x());
     line_ += ',';
-    line_ += fmt_float(s.pose.p.y());
+    append_float(line_, s.pose.p.y());
     line_ += ',';
     append_double12(line_, rad2deg(s.pose.heading));
     line_ += ',';
@@ -72,7 +87,7 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
       line_ += tick.evader ? tick.evader->state : "start";
     }
     line_ += ',';
-    if (robot) line_ += leader;
+    if (robot) line_ += leader_;
     line_ += ',';
     if (d && d->ideal) {
       append_double12(line_, d->ideal->x());
@@ -99,13 +114,14 @@ void TraceWriter::record(const WorldSpec& spec, const SimState& state, const Tic
       }
     }
     line_ += '\n';
+    const size_t bytes = line_.size() - row;
     if (file_.bytes() + line_.size() > limit_)
       throw UsageError(
           file_.path() + ": the trace reached its limit of " + std::to_string(limit_) +
           " bytes (the free space when the run began, at most the cap); the run was stopped");
-    if (budget_) budget_->take(line_.size(), file_.path());
-    file_.write(line_);
+    if (budget_) budget_->take(bytes, file_.path());
   }
+  file_.write(line_);
 }
 
 }  // namespace hunt

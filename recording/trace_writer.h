@@ -47,7 +47,8 @@ class TraceWriter final : public Recorder {
   const Physics* physics_ = nullptr;
   uint64_t limit_ = UINT64_MAX;
   ByteBudget* budget_ = nullptr;
-  std::string line_;
+  std::string line_;  // the tick's rows
+  std::string head_, leader_;
 };
 
 }  // namespace hunt

@@ -15,7 +15,7 @@ void write_run(const WorldSpec& spec, const std::string& dir, bool with_timing) 
   Episode episode(spec);
   parts_of(episode)
       .world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
-  episode.set_recorder(&outputs.trace());
+  episode.set_recorder(outputs.trace());
   episode.run();
   outputs.finish(spec, episode.summary_json(with_timing));
   outputs.commit();

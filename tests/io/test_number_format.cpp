@@ -6,11 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "io/world_writer.h"
 #include "hunt/registry.h"
@@ -61,6 +65,103 @@ TEST(NumberFormat, ShortestTextThatReadsBack) {
   EXPECT_EQ(fmt_float(100000.0), "100000");
   EXPECT_EQ(fmt_float(1e9), "1e+09");
   EXPECT_EQ(fmt_float(0.0001), "0.0001");
+}
+
+// The text as it was first defined: to_chars' shortest scientific form, then to_chars again in
+// fixed form for exponents -4 .. below `sci_from`; twelve digits by a round trip through
+// from_chars. The writers lay the fixed form out themselves and skip the round trip (trace.csv
+// writes four of these numbers per row): the bytes must not change.
+template <class T>
+std::string reference_shortest(T v, int sci_from) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  if (std::isfinite(v)) {
+    const char* e = std::find(buf, r.ptr, 'e') + 1;
+    int exp = 0;
+    std::from_chars(*e == '+' ? e + 1 : e, r.ptr, exp);
+    if (exp >= -4 && exp < sci_from)
+      r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  }
+  return std::string(buf, r.ptr);
+}
+
+std::string reference_double(double v) { return reference_shortest(v == 0.0 ? 0.0 : v, 16); }
+
+std::string reference_double12(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 12);
+  double x = v;
+  std::from_chars(buf, r.ptr, x);
+  return reference_double(x);
+}
+
+std::string reference_float(double v) {
+  float f = static_cast<float>(v);
+  if (f == 0.0f) f = 0.0f;
+  return reference_shortest(f, 9);
+}
+
+TEST(NumberFormat, FastPathsWriteTheBytesOfTheTwoPassDefinition) {
+  std::mt19937_64 g(28);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> exp10(-30, 30);
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.1,
+                                0.3,
+                                1e-4,
+                                9.99995e-5,
+                                1e-5,
+                                99999.99999999,
+                                1e15,
+                                9.99999999999e14,
+                                1e16,
+                                123456789.0,
+                                16777216.0,
+                                16777217.0,
+                                1e7,
+                                9999999.5,
+                                2.5e-310,
+                                1e308,
+                                -1.7976931348623157e308,
+                                4.9e-324,
+                                std::nan(""),
+                                HUGE_VAL,
+                                -HUGE_VAL};
+  for (int k = 0; k < 1'500'000; ++k) {
+    const double m = unit(g);
+    switch (k % 4) {
+      case 0:  // positions and angles as a run writes them
+        values.push_back(m * 400.0);
+        break;
+      case 1:
+        values.push_back(m * std::pow(10.0, exp10(g)));
+        break;
+      case 2:  // random bits: every exponent and mantissa
+        values.push_back(std::bit_cast<double>(g()));
+        break;
+      default:  // short decimals and their neighbours
+        values.push_back(std::nextafter(std::round(m * 1e6) / 1e3, k % 8 < 4 ? 1e300 : -1e300));
+    }
+  }
+  size_t checked = 0;
+  for (const double v : values) {
+    std::string got;
+    append_double(got, v);
+    ASSERT_EQ(got, reference_double(v)) << "append_double " << std::hexfloat << v;
+    got.clear();
+    append_double12(got, v);
+    ASSERT_EQ(got, reference_double12(v)) << "append_double12 " << std::hexfloat << v;
+    ASSERT_EQ(fmt_double12(v), got);
+    got.clear();
+    append_float(got, v);
+    ASSERT_EQ(got, reference_float(v)) << "append_float " << std::hexfloat << v;
+    ASSERT_EQ(fmt_float(v), got);
+    ++checked;
+  }
+  EXPECT_EQ(checked, values.size());
 }
 
 TEST(NumberFormat, ExactDoubleRoundTripsBitForBit) {
