@@ -113,12 +113,24 @@ set_source_files_properties(experiments/sweep_identity.cpp PROPERTIES
 
 # render/: the only place that includes GL: draw lists, the OSMesa and SVG backends, text, scenes,
 # plots, frames of a run.
+# OSMesa and the GL drawing code (render/gl/) are a module, libhunt_gl.so, that libhunt_render
+# dlopens from its own directory the first time something is drawn with GL (render/gl_module.h):
+# OSMesa loads LLVM, most of a process's start-up, and a run, a batch or `import hunt` draws nothing.
 hunt_layer(hunt_render SHARED render)
+file(GLOB HUNT_GL_SRC CONFIGURE_DEPENDS render/gl/*.cpp)
+get_target_property(hunt_render_srcs hunt_render SOURCES)
+list(FILTER hunt_render_srcs EXCLUDE REGEX ".*/render/gl/[^/]*\\.cpp$")
+set_property(TARGET hunt_render PROPERTY SOURCES ${hunt_render_srcs})
 target_link_libraries(hunt_render PUBLIC hunt_recording
-                      PRIVATE PkgConfig::OSMESA PNG::PNG
-                              ZLIB::ZLIB Freetype::Freetype Threads::Threads)
-target_compile_definitions(hunt_render PRIVATE GL_GLEXT_PROTOTYPES
-                           HUNT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+                      PRIVATE PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(hunt_render PRIVATE HUNT_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+add_library(hunt_gl MODULE ${HUNT_GL_SRC})
+target_link_libraries(hunt_gl PRIVATE hunt_render PkgConfig::OSMESA)
+target_compile_definitions(hunt_gl PRIVATE GL_GLEXT_PROTOTYPES)
+set_target_properties(hunt_gl PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                      INSTALL_RPATH "$ORIGIN")
+# A program that links hunt_render may draw, so each is built with the module (the hunt binary
+# here; the bench and the Python module where they are defined).
 
 # `hunt view`: the page builder, with the page's script, style and templates (viewer/assets/)
 # compiled in as string literals (cmake/embed_assets.cmake writes view_assets.h), and zlib for
@@ -180,6 +192,7 @@ endif()
 
 add_executable(hunt apps/main.cpp)
 target_link_libraries(hunt PRIVATE hunt_cli)
+add_dependencies(hunt hunt_gl)
 set_target_properties(hunt PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # `cmake --install BUILD --prefix P`: include/hunt/*.h, the layers' shared libraries, the hunt binary and
@@ -190,6 +203,7 @@ install(TARGETS hunt_engine hunt_output hunt_io hunt_recording hunt_experiments 
         EXPORT hunt-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hunt_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS hunt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT hunt-targets NAMESPACE hunt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hunt)
 include(CMakePackageConfigHelpers)
@@ -209,7 +223,9 @@ if(HUNT_BUILD_TESTS)
   # tests build and run on their own.
   function(hunt_add_test_program name)
     add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE hunt_cli GTest::gtest_main GTest::gmock
+    # hunt_engine before box2d: the loader then finds the engine's free b2Timer first, as in
+    # the hunt binary (physics/box2d_timers.cpp).
+    target_link_libraries(${name} PRIVATE hunt_cli hunt_engine GTest::gtest_main GTest::gmock
                           nlohmann_json::nlohmann_json box2d::box2d yaml-cpp)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE
@@ -319,6 +335,7 @@ if(HUNT_BUILD_BENCH)
     file(GLOB HUNT_BENCH_SRC CONFIGURE_DEPENDS bench/*.cpp)
     if(HUNT_BENCH_SRC)
       add_executable(hunt_bench ${HUNT_BENCH_SRC})
+      add_dependencies(hunt_bench hunt_gl)
       target_link_libraries(hunt_bench PRIVATE hunt_experiments hunt_render box2d::box2d benchmark::benchmark)
       target_compile_definitions(hunt_bench PRIVATE HUNT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     endif()

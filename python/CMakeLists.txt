@@ -19,6 +19,7 @@ file(GLOB HUNT_PY_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no link-time optimisation (it would compile the module's code differently from
 # the `hunt` binary's, and it doubles the link time).
 pybind11_add_module(_hunt MODULE NO_EXTRAS ${HUNT_PY_SRC})
+add_dependencies(_hunt hunt_gl)  # render() loads it (render/gl_module.h)
 # hunt_experiments: `hunt.batch` runs `hunt batch`'s own code in-process, so that strategies
 # registered from Python are known to the sweep's episodes; hunt_render for Simulation.render().
 target_link_libraries(_hunt PRIVATE hunt_experiments hunt_render)

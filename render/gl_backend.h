@@ -9,6 +9,8 @@
 // buffer and are not edge-antialiased (draw an outline over them when it matters).
 // Overlapping pieces of one semi-transparent polyline (its joints) blend twice.
 //
+// The GL code and OSMesa live in a module, libhunt_gl.so (render/gl/, render/gl_module.h),
+// loaded on the first render(): a process that draws nothing with GL never loads OSMesa.
 // One GL context per process (gl_context.h), created on the first render() and reused;
 // rendering goes into a framebuffer object and is read back with glReadPixels as RGBA, rows
 // bottom-up (Image::bottom_up; png_writer flips them for free).

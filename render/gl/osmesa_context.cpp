@@ -1,16 +1,13 @@
-#include "render/osmesa_context.h"
+#include "render/gl/osmesa_context.h"
 
 #include <GL/osmesa.h>
 
-#include <atomic>
 #include <cstdint>
 #include <vector>
 
 namespace hunt::render {
 
 namespace {
-
-std::atomic<int> g_contexts{0};
 
 class OsMesaContext final : public GlContext {
  public:
@@ -63,8 +60,5 @@ class OsMesaContext final : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> create_osmesa_context() { return std::make_unique<OsMesaContext>(); }
-
-int gl_contexts_created() { return g_contexts.load(); }
-void note_gl_context_created() { g_contexts.fetch_add(1); }
 
 }  // namespace hunt::render
