@@ -16,6 +16,7 @@
 #include "engine/convex_polygon.h"
 #include "physics/mutation_log.h"
 #include "physics/sector_geometry.h"
+#include "physics/uniform_grid.h"
 
 namespace hunt::physics {
 namespace {
@@ -82,14 +83,11 @@ double ray_circle(const Vec2& o, const Vec2& u, b2Fixture* f, double fallback) {
   return t >= 0.0 ? t : fallback;
 }
 
-// Closest hit along a ray, skipping the caster's own fixture. Reused over a scan's rays.
+// Closest hit along a ray, skipping the caster's own fixture: b2World::RayCast's callback in
+// the reference path (BroadPhase::Box2dTree), which the rays' own walk is tested against.
 class ClosestHit final : public b2RayCastCallback {
  public:
   explicit ClosestHit(const b2Fixture* self) : self_(self) {}
-  void reset() {
-    fixture = nullptr;
-    fraction = 1.0f;
-  }
   float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fr) override {
     if (f == self_) return -1.0f;  // ignore, keep the ray as is
     fixture = f;
@@ -114,16 +112,23 @@ class SightBlocked final : public b2RayCastCallback {
   bool blocked = false;
 };
 
-// Every fixture whose (fat) AABB overlaps a query box, except the caller's own. Walks
-// Box2D's broad-phase tree through its template query (what b2World::QueryAABB does, in the
-// same order, without a virtual call per fixture): sensing queries it every tick per agent.
+// One leaf of Box2D's broad-phase tree: a fixture's proxy.
+struct Leaf {
+  b2Fixture* fixture;
+  int32 proxy;
+  int32 child;
+};
+
+// Every fixture whose (fat) AABB overlaps a query box, except the caller's own, in the tree's
+// order. Walks Box2D's broad-phase tree through its template query (what b2World::QueryAABB
+// does, in the same order, without a virtual call per fixture).
 class Collect {
  public:
-  Collect(const b2BroadPhase& bp, const b2Fixture* self, std::vector<b2Fixture*>& out)
+  Collect(const b2BroadPhase& bp, const b2Fixture* self, std::vector<Leaf>& out)
       : bp_(bp), self_(self), out_(out) {}
   bool QueryCallback(int32 proxy_id) {
-    b2Fixture* f = static_cast<const b2FixtureProxy*>(bp_.GetUserData(proxy_id))->fixture;
-    if (f != self_) out_.push_back(f);
+    const auto* p = static_cast<const b2FixtureProxy*>(bp_.GetUserData(proxy_id));
+    if (p->fixture != self_) out_.push_back({p->fixture, proxy_id, p->childIndex});
     return true;
   }
   void query(const b2AABB& box) { bp_.Query(this, box); }
@@ -131,14 +136,28 @@ class Collect {
  private:
   const b2BroadPhase& bp_;
   const b2Fixture* self_;
-  std::vector<b2Fixture*>& out_;
+  std::vector<Leaf>& out_;
 };
 
-b2AABB box_around(const Vec2& c, double half) {
+b2AABB to_b2(const Box& b) {
   b2AABB box;
-  box.lowerBound = to_b2(c.x() - half, c.y() - half);
-  box.upperBound = to_b2(c.x() + half, c.y() + half);
+  box.lowerBound = to_b2(b.x0, b.y0);
+  box.upperBound = to_b2(b.x1, b.y1);
   return box;
+}
+
+Box box_of(const SensedShape& s) {
+  if (s.kind == SensedShape::Kind::Circle)
+    return Box{s.center.x() - s.radius, s.center.y() - s.radius, s.center.x() + s.radius,
+               s.center.y() + s.radius};
+  Box b{s.points[0].x(), s.points[0].y(), s.points[0].x(), s.points[0].y()};
+  for (const Vec2& p : s.points) {
+    b.x0 = std::min(b.x0, p.x());
+    b.y0 = std::min(b.y0, p.y());
+    b.x1 = std::max(b.x1, p.x());
+    b.y1 = std::max(b.y1, p.y());
+  }
+  return b;
 }
 
 // Order of hit kinds for equal distances, so a reading never depends on tree order.
@@ -173,7 +192,7 @@ struct Box2dWorld::Impl {
     Vec2 pos = Vec2::Zero();  // the authoritative position, in double
     Vec2 vel = Vec2::Zero();  // commanded for the next step
   };
-  // What one broad-phase candidate is, with its shape in double.
+  // What one broad-phase candidate is: its kind and index (agent, obstacle or wall).
   struct Candidate {
     Tag tag;
     int index;
@@ -195,6 +214,9 @@ struct Box2dWorld::Impl {
   int rays_per_sector = 1;
   // Unit ray directions relative to the heading, sector-major: computed once, rotated per scan.
   std::vector<Vec2> ray_dirs;
+  BroadPhase broad_phase = BroadPhase::Grid;
+  UniformGrid grid;  // agents placed anew after every step and teleport
+  bool grid_built = false;
 
   const Agent& agent(int i) const { return agents.at(static_cast<size_t>(i)); }
   Agent& agent(int i) { return agents.at(static_cast<size_t>(i)); }
@@ -207,18 +229,43 @@ struct Box2dWorld::Impl {
     return tag == Tag::Wall ? walls[static_cast<size_t>(index)]
                             : obstacles[static_cast<size_t>(index)];
   }
-  // The fixtures whose AABBs overlap the square of half-width `half` around c.
-  void query(const b2Fixture* self, const Vec2& c, double half,
-             std::vector<b2Fixture*>& out) const {
+  // The static shapes in the grid's numbering: obstacles, then walls.
+  Candidate static_candidate(int s) const {
+    const int n = static_cast<int>(obstacles.size());
+    return s < n ? Candidate{Tag::Obstacle, s} : Candidate{Tag::Wall, s - n};
+  }
+  void build_static_grid();
+  void place_agents_in_grid();
+  // The leaves of Box2D's tree whose fat boxes meet `box`, except agent `self`'s (−1: none).
+  void tree_query(int self, const Box& box, std::vector<Leaf>& out) const {
     out.clear();
-    Collect(world.GetContactManager().m_broadPhase, self, out).query(box_around(c, half));
+    const b2Fixture* own = self >= 0 ? agents[static_cast<size_t>(self)].fixture : nullptr;
+    Collect(world.GetContactManager().m_broadPhase, own, out).query(to_b2(box));
+  }
+  // The bodies that may touch `box`, except agent `self` (−1: none): from the grid, exactly
+  // those whose own box meets it (padded; physics/uniform_grid.h), or from Box2D's tree.
+  void query(int self, const Box& box, std::vector<Candidate>& out) const {
+    query(self, box, out, broad_phase);
+  }
+  void query(int self, const Box& box, std::vector<Candidate>& out, BroadPhase with) const {
+    out.clear();
+    if (with == BroadPhase::Grid) {
+      thread_local std::vector<int> near_agents, near_statics;
+      near_agents.clear();
+      near_statics.clear();
+      grid.query(box, self, near_agents, near_statics);
+      for (int i : near_agents) out.push_back({Tag::Agent, i});
+      for (int k : near_statics) out.push_back(static_candidate(k));
+      return;
+    }
+    thread_local std::vector<Leaf> leaves;
+    tree_query(self, box, leaves);
+    for (const Leaf& l : leaves) out.push_back({tag_of(l.fixture), index_of(l.fixture)});
   }
   // Whether a static obstacle or wall among `cands` meets the segment a–b.
-  bool blocked(const Vec2& a, const Vec2& b, const std::vector<b2Fixture*>& cands) const {
-    for (b2Fixture* f : cands) {
-      const Tag t = tag_of(f);
-      if (t != Tag::Agent && segment_meets(a, b, static_shape(t, index_of(f)))) return true;
-    }
+  bool blocked(const Vec2& a, const Vec2& b, const std::vector<Candidate>& cands) const {
+    for (const Candidate& c : cands)
+      if (c.tag != Tag::Agent && segment_meets(a, b, static_shape(c.tag, c.index))) return true;
     return false;
   }
   // The mutations, unlogged (Box2dWorld's methods log them; a replay must not).
@@ -228,9 +275,14 @@ struct Box2dWorld::Impl {
   void step(double dt);
   void apply(const Mutation& m);
 
-  void exact_scan(const Agent& a, double heading, const std::vector<b2Fixture*>& cands,
+  void exact_scan(const Agent& a, double heading, const std::vector<Candidate>& cands,
                   SectorScan& out) const;
-  void ray_scan(const Agent& a, double heading, SectorScan& out) const;
+  void ray_scan(const Agent& a, double heading, const std::vector<Leaf>& leaves,
+                SectorScan& out) const;
+  // b2World::RayCast from p1 to p2 with the closest-hit rule, over `leaves` (the tree's own
+  // walk with BroadPhase::Box2dTree).
+  void ray_cast(const b2Vec2& p1, const b2Vec2& p2, const b2Fixture* self,
+                const std::vector<Leaf>& leaves, b2Fixture*& hit, float& fraction) const;
   void place(Agent& a, const Vec2& p) {
     a.pos = p;
     const b2Vec2 f = to_b2(p);
@@ -347,7 +399,7 @@ void Box2dWorld::Impl::add_walls(const Bounds& b) {
 }
 
 void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
-                                  const std::vector<b2Fixture*>& cands, SectorScan& out) const {
+                                  const std::vector<Candidate>& cands, SectorScan& out) const {
   const SectorBorders borders = sector_borders(heading);
   // Inside the arena a wall is the half-plane beyond its inner face: whatever of the half-
   // plane lies past the wall box's ends is farther than the neighbouring wall.
@@ -358,14 +410,14 @@ void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
   // than their bound (strictly, so ties keep the kind/id rule). Readings are exactly those
   // of reading every candidate.
   struct Cand {
-    b2Fixture* f;
+    Candidate f;
     double lb;
   };
   thread_local std::vector<Cand> order;
   order.clear();
-  for (b2Fixture* f : cands) {
-    const Tag tag = tag_of(f);
-    const int idx = index_of(f);
+  for (const Candidate& f : cands) {
+    const Tag tag = f.tag;
+    const int idx = f.index;
     double lb;
     if (tag == Tag::Agent) {
       const Agent& o = agents[static_cast<size_t>(idx)];
@@ -379,9 +431,9 @@ void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
     if (lb <= a.range) order.push_back({f, lb});
   }
   ShapeReadings r;
-  const auto read = [&](b2Fixture* f) {
-    const Tag tag = tag_of(f);
-    const int idx = index_of(f);
+  const auto read = [&](const Candidate& f) {
+    const Tag tag = f.tag;
+    const int idx = f.index;
     HitKind kind;
     int id;
     if (tag == Tag::Agent) {
@@ -429,12 +481,60 @@ void Box2dWorld::Impl::exact_scan(const Agent& a, double heading,
   }
 }
 
-void Box2dWorld::Impl::ray_scan(const Agent& a, double heading, SectorScan& out) const {
+void Box2dWorld::Impl::ray_cast(const b2Vec2& p1, const b2Vec2& p2, const b2Fixture* self,
+                                const std::vector<Leaf>& leaves, b2Fixture*& hit,
+                                float& fraction) const {
+  if (broad_phase == BroadPhase::Box2dTree) {
+    ClosestHit closest(self);
+    world.RayCast(&closest, p1, p2);
+    hit = closest.fixture;
+    fraction = closest.fraction;
+    return;
+  }
+  // b2DynamicTree::RayCast's own tests and clipping, leaf by leaf in the tree's order: a leaf
+  // the tree would not reach fails them too, or its shape lies too far off the ray to be hit.
+  const b2BroadPhase& bp = world.GetContactManager().m_broadPhase;
+  b2Vec2 r = p2 - p1;
+  r.Normalize();
+  const b2Vec2 v = b2Cross(1.0f, r);
+  const b2Vec2 abs_v = b2Abs(v);
+  float max_fraction = 1.0f;
+  b2AABB segment;
+  const auto clip = [&] {
+    const b2Vec2 t = p1 + max_fraction * (p2 - p1);
+    segment.lowerBound = b2Min(p1, t);
+    segment.upperBound = b2Max(p1, t);
+  };
+  clip();
+  hit = nullptr;
+  fraction = 1.0f;
+  for (const Leaf& leaf : leaves) {
+    const b2AABB& box = bp.GetFatAABB(leaf.proxy);
+    if (!b2TestOverlap(box, segment)) continue;
+    const b2Vec2 c = box.GetCenter();
+    const b2Vec2 h = box.GetExtents();
+    if (b2Abs(b2Dot(v, p1 - c)) - b2Dot(abs_v, h) > 0.0f) continue;
+    b2RayCastInput in;
+    in.p1 = p1;
+    in.p2 = p2;
+    in.maxFraction = max_fraction;
+    b2RayCastOutput out;
+    if (!leaf.fixture->RayCast(&out, in, leaf.child)) continue;
+    if (leaf.fixture == self) continue;  // the caster's own body: the ray goes on unclipped
+    hit = leaf.fixture;                  // the closest so far: the ray is clipped there
+    fraction = out.fraction;
+    if (out.fraction == 0.0f) return;  // Box2D stops at a zero fraction
+    max_fraction = out.fraction;
+    clip();
+  }
+}
+
+void Box2dWorld::Impl::ray_scan(const Agent& a, double heading, const std::vector<Leaf>& leaves,
+                                SectorScan& out) const {
   const b2Vec2 origin = a.body->GetPosition();
   const double ox = origin.x, oy = origin.y;
   const double ch = std::cos(heading), sh = std::sin(heading);
   const int k_rays = rays_per_sector;
-  ClosestHit hit(a.fixture);
   for (int t = 0; t < kSectors; ++t) {
     SectorReading& r = out.sectors[static_cast<size_t>(t)];
     for (int k = 0; k < k_rays; ++k) {
@@ -444,20 +544,21 @@ void Box2dWorld::Impl::ray_scan(const Agent& a, double heading, SectorScan& out)
       const double len = r.hit ? r.distance : a.range;
       const b2Vec2 end = to_b2(ox + len * dx, oy + len * dy);
       if (end == origin) break;  // nothing can be closer (and Box2D rejects empty rays)
-      hit.reset();
-      world.RayCast(&hit, origin, end);
-      if (hit.fixture == nullptr) continue;
+      b2Fixture* hit = nullptr;
+      float fraction = 1.0f;
+      ray_cast(origin, end, a.fixture, leaves, hit, fraction);
+      if (hit == nullptr) continue;
       // Polygons: the fraction along the float ray's own length is accurate (~1e-7).
       const double ex = end.x - ox, ey = end.y - oy;
-      double d = hit.fraction * std::sqrt(ex * ex + ey * ey);
-      if (hit.fixture->GetShape()->GetType() == b2Shape::e_circle)
-        d = ray_circle(Vec2(ox, oy), Vec2(dx, dy), hit.fixture, d);
+      double d = fraction * std::sqrt(ex * ex + ey * ey);
+      if (hit->GetShape()->GetType() == b2Shape::e_circle)
+        d = ray_circle(Vec2(ox, oy), Vec2(dx, dy), hit, d);
       d = std::min(d, a.range);
       if (r.hit && d >= r.distance) continue;
       r.hit = true;
       r.distance = d;
-      const int idx = index_of(hit.fixture);
-      switch (tag_of(hit.fixture)) {
+      const int idx = index_of(hit);
+      switch (tag_of(hit)) {
         case Tag::Agent:
           r.what = agents[static_cast<size_t>(idx)].kind;
           r.id = agents[static_cast<size_t>(idx)].id;
@@ -473,6 +574,28 @@ void Box2dWorld::Impl::ray_scan(const Agent& a, double heading, SectorScan& out)
       }
     }
   }
+}
+
+void Box2dWorld::Impl::build_static_grid() {
+  std::vector<Box> boxes;
+  for (const SensedShape& o : obstacles) boxes.push_back(box_of(o));
+  for (const SensedShape& w : walls) boxes.push_back(box_of(w));
+  // A sensing query then spans about 3 × 3 cells.
+  double cell = 0.0;
+  for (const Agent& a : agents) cell = std::max(cell, std::max(a.range, 2.0 * a.radius));
+  grid.build_static(boxes, cell);
+}
+
+void Box2dWorld::Impl::place_agents_in_grid() {
+  thread_local std::vector<Vec2> centres;
+  thread_local std::vector<double> radii;
+  centres.clear();
+  radii.clear();
+  for (const Agent& a : agents) {
+    centres.push_back(a.pos);
+    radii.push_back(a.radius);
+  }
+  grid.build_agents(centres, radii);
 }
 
 Box2dWorld::Impl::Impl(std::shared_ptr<const WorldSpec> built_from) : spec(std::move(built_from)) {
@@ -499,6 +622,8 @@ Box2dWorld::Impl::Impl(std::shared_ptr<const WorldSpec> built_from) : spec(std::
   for (size_t i = 0; i < spec.obstacles.size(); ++i)
     m.add_obstacle(spec.obstacles[i], static_cast<int>(i));
   if (spec.bounds) m.add_walls(*spec.bounds);
+  m.build_static_grid();
+  m.place_agents_in_grid();
 }
 
 Box2dWorld::Box2dWorld(const WorldSpec& spec)
@@ -529,17 +654,24 @@ void Box2dWorld::sense(int agent, double heading, bool only_evader, SectorScan& 
   // One broad-phase query over the sensing disc: the candidates for the readings and for
   // sight. A body reaching into the disc overlaps its bounding square; a segment from the
   // centre to an agent in range lies inside the disc, so whatever blocks it is here too.
-  thread_local std::vector<b2Fixture*> cands;
-  m.query(a.fixture, a.pos, a.range, cands);
-  if (m.model == SensorModel::Exact)
+  thread_local std::vector<Impl::Candidate> cands;
+  const Box square = UniformGrid::square(a.pos, a.range);
+  if (m.model == SensorModel::Exact) {
+    m.query(agent, square, cands);
     m.exact_scan(a, heading, cands, scan);
-  else
-    m.ray_scan(a, heading, scan);
+  } else {
+    // The rays: one query of Box2D's tree, whose leaves every ray of the scan then walks.
+    thread_local std::vector<Leaf> leaves;
+    m.tree_query(agent, square, leaves);
+    m.ray_scan(a, heading, leaves, scan);
+    cands.clear();
+    for (const Leaf& l : leaves) cands.push_back({tag_of(l.fixture), index_of(l.fixture)});
+  }
 
   const int evader = static_cast<int>(m.agents.size()) - 1;
-  for (b2Fixture* f : cands) {
-    if (tag_of(f) != Tag::Agent) continue;
-    const int j = index_of(f);
+  for (const Impl::Candidate& c : cands) {
+    if (c.tag != Tag::Agent) continue;
+    const int j = c.index;
     if (only_evader && j != evader) continue;
     const Vec2& q = m.agents[static_cast<size_t>(j)].pos;
     if ((q - a.pos).norm() > a.range) continue;
@@ -554,13 +686,11 @@ bool Box2dWorld::sees(int from, int to) const {
   const Impl::Agent& b = m.agent(to);
   const Vec2 d = b.pos - a.pos;
   if (d.norm() > a.range) return false;
-  thread_local std::vector<b2Fixture*> cands;
-  cands.clear();
-  Collect cb(m.world.GetContactManager().m_broadPhase, a.fixture, cands);
-  b2AABB box;
-  box.lowerBound = to_b2(std::min(a.pos.x(), b.pos.x()), std::min(a.pos.y(), b.pos.y()));
-  box.upperBound = to_b2(std::max(a.pos.x(), b.pos.x()), std::max(a.pos.y(), b.pos.y()));
-  cb.query(box);
+  thread_local std::vector<Impl::Candidate> cands;
+  // The segment's box, padded as a sensing square is.
+  const Vec2 mid = 0.5 * (a.pos + b.pos);
+  const Box around = UniformGrid::square(mid, 0.5 * std::max(std::abs(d.x()), std::abs(d.y())));
+  m.query(from, around, cands);
   return !m.blocked(a.pos, b.pos, cands);
 }
 
@@ -586,6 +716,7 @@ void Box2dWorld::Impl::teleport(int agent, const Vec2& p) {
   Agent& a = this->agent(agent);
   place(a, p);
   a.body->SetAwake(true);
+  place_agents_in_grid();
 }
 
 void Box2dWorld::Impl::freeze(int agent) {
@@ -613,6 +744,7 @@ void Box2dWorld::Impl::step(double dt) {
     a.vel = Vec2::Zero();
     a.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   }
+  m.place_agents_in_grid();  // the one spatial pass of the tick: every query reads it
 }
 
 void Box2dWorld::Impl::apply(const Mutation& m) {
@@ -699,6 +831,36 @@ void Box2dWorld::restore(const PhysicsSnapshot& snapshot) {
   impl_ = std::move(fresh);  // a restored world keeps its log again, whatever this one did
 }
 
+void Box2dWorld::set_broad_phase(BroadPhase b) { impl_->broad_phase = b; }
+
+std::vector<NearBody> Box2dWorld::bodies_near(const Vec2& c, double half, int self,
+                                              BroadPhase b) const {
+  const Impl& m = *impl_;
+  std::vector<Impl::Candidate> cands;
+  m.query(self, UniformGrid::square(c, half), cands, b);
+  std::vector<NearBody> out;
+  for (const Impl::Candidate& k : cands)
+    out.push_back({k.tag == Tag::Agent      ? NearBody::Kind::Agent
+                   : k.tag == Tag::Obstacle ? NearBody::Kind::Obstacle
+                                            : NearBody::Kind::Wall,
+                   k.index});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::array<double, 4> Box2dWorld::body_box(const NearBody& body) const {
+  const Impl& m = *impl_;
+  Box b;
+  if (body.kind == NearBody::Kind::Agent) {
+    const Impl::Agent& a = m.agent(body.index);
+    b = Box{a.pos.x() - a.radius, a.pos.y() - a.radius, a.pos.x() + a.radius, a.pos.y() + a.radius};
+  } else {
+    b = box_of(
+        m.static_shape(body.kind == NearBody::Kind::Wall ? Tag::Wall : Tag::Obstacle, body.index));
+  }
+  return {b.x0, b.y0, b.x1, b.y1};
+}
+
 int Box2dWorld::contacts_begun_last_step() const { return impl_->contacts.begun; }
 
 double Box2dWorld::min_clearance() const {
@@ -708,19 +870,19 @@ double Box2dWorld::min_clearance() const {
 double Box2dWorld::min_clearance_below(double bound) const {
   const Impl& m = *impl_;
   double best = std::numeric_limits<double>::infinity();
-  thread_local std::vector<b2Fixture*> cands;
-  for (const auto& a : m.agents) {
+  thread_local std::vector<Impl::Candidate> cands;
+  for (size_t i = 0; i < m.agents.size(); ++i) {
+    const auto& a = m.agents[i];
     // Only gaps below the bound matter; never look past the sensing range.
     const double margin = std::max(0.0, std::min(a.range, std::min(bound, best)));
-    m.query(a.fixture, a.pos, a.radius + margin, cands);
-    for (b2Fixture* f : cands) {
-      const Tag tag = tag_of(f);
+    m.query(static_cast<int>(i), UniformGrid::square(a.pos, a.radius + margin), cands);
+    for (const Impl::Candidate& c : cands) {
       double g;
-      if (tag == Tag::Agent) {
-        const auto& o = m.agents[static_cast<size_t>(index_of(f))];
+      if (c.tag == Tag::Agent) {
+        const auto& o = m.agents[static_cast<size_t>(c.index)];
         g = (o.pos - a.pos).norm() - a.radius - o.radius;
       } else {
-        g = signed_distance(a.pos, m.static_shape(tag, index_of(f))) - a.radius;
+        g = signed_distance(a.pos, m.static_shape(c.tag, c.index)) - a.radius;
       }
       if (g <= margin) best = std::min(best, g);
     }

@@ -15,7 +15,13 @@
 //   obstacle or a wall inside the sector and within range, in double
 //   (physics/sector_geometry.h). Candidates come from one AABB query over the sensing disc.
 //   `sensor: {model: rays, rays: K}`: the nearest hit of K Box2D rays per sector (never
-//   closer than the exact reading; a circle hit is redone in double along the ray).
+//   closer than the exact reading; a circle hit is redone in double along the ray). The rays
+//   walk the leaves of one query of Box2D's tree per scan, with b2World::RayCast's own tests
+//   in its order, so each finds what b2World::RayCast finds.
+// - Broad phase (exact readings, sight, clearance): a uniform grid over the double positions
+//   (physics/uniform_grid.h), placed anew once per step; it yields the bodies whose own box
+//   meets a query, which is what Box2D's tree yields less the bodies that only its fattened
+//   boxes reach, so every result is the one the tree gives (set_broad_phase picks the tree).
 //   Polygons are seen themselves, not their 0.01 contact skin.
 // - Sight: `to` within range (centre distance) and no obstacle or wall meeting the segment
 //   between the centres, tested in double on the same query's candidates.
@@ -37,12 +43,28 @@
 // which costs about as much as the original steps did.
 #pragma once
 
+#include <array>
+#include <compare>
 #include <memory>
+#include <vector>
 
 #include "engine/physics.h"
 #include "hunt/world_spec.h"
 
 namespace hunt::physics {
+
+// Which broad phase serves the exact readings, sight and clearance: the grid (the default)
+// or Box2D's own tree (the reference the grid is tested against).
+enum class BroadPhase { Grid, Box2dTree };
+
+// A body a broad-phase query yields: its kind and its index (agent, obstacle, wall id).
+struct NearBody {
+  enum class Kind { Agent, Obstacle, Wall };
+  Kind kind;
+  int index;
+  friend bool operator==(const NearBody&, const NearBody&) = default;
+  friend auto operator<=>(const NearBody&, const NearBody&) = default;
+};
 
 class Box2dWorld final : public hunt::Physics {
  public:
@@ -86,6 +108,14 @@ class Box2dWorld final : public hunt::Physics {
   // episode), which saves its memory and the time to write it (a fifth of a tick in a small
   // world).
   void disable_snapshots();
+
+  void set_broad_phase(BroadPhase b);
+  // The bodies a query square of half-width `half` about c yields (sorted), except agent
+  // `self` (−1: none), with the given broad phase: for tests.
+  std::vector<NearBody> bodies_near(const Vec2& c, double half, int self, BroadPhase b) const;
+  // The box in double of a body's own shape (an agent's disc, an obstacle, a wall's inner
+  // rectangle as the sensor sees it): for tests.
+  std::array<double, 4> body_box(const NearBody& body) const;
 
  private:
   struct Impl;
