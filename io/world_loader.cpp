@@ -14,6 +14,7 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
@@ -23,6 +24,7 @@
 #include "engine/simulation.h"
 #include "io/randomize_reader.h"
 #include "io/yaml_overrides.h"
+#include "physics/uniform_grid.h"
 
 namespace hunt {
 
@@ -717,24 +719,89 @@ Bounds read_bounds(const Ctx& ctx, const Val& v) {
 // ---------------------------------------------------------------------------------------
 // Whole-world checks
 
+// Where the agents and obstacles are, for the placement checks: a uniform grid (the engine's
+// broad phase, physics/uniform_grid.h), so that a world of many robots is checked in about
+// linear time rather than pair by pair. Each check reports what the pairwise loop would: the
+// lowest-numbered obstacle or agent that fails it.
+class PlacementIndex {
+ public:
+  PlacementIndex(const WorldSpec& w, const std::vector<AgentSpec>& agents) {
+    std::vector<physics::Box> boxes;
+    double cell = 0.0;
+    for (const Obstacle& o : w.obstacles) {
+      physics::Box b;
+      if (o.kind == Obstacle::Kind::Circle) {
+        b = {o.center.x() - o.radius, o.center.y() - o.radius, o.center.x() + o.radius,
+             o.center.y() + o.radius};
+      } else {
+        b = {o.points[0].x(), o.points[0].y(), o.points[0].x(), o.points[0].y()};
+        for (const Vec2& p : o.points)
+          b = {std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()),
+               std::max(b.y1, p.y())};
+      }
+      boxes.push_back(b);
+    }
+    std::vector<Vec2> centres;
+    std::vector<double> radii;
+    for (const AgentSpec& a : agents) {
+      centres.push_back(a.pose.p);
+      radii.push_back(a.radius);
+      cell = std::max(cell, 4.0 * a.radius);
+    }
+    grid_.build_static(boxes, cell);
+    grid_.build_agents(centres, radii);
+  }
+  // The first obstacle the disc overlaps, and the first agent below `below` it overlaps
+  // (−1: none).
+  int first_obstacle(const WorldSpec& w, const Vec2& c, double r) const {
+    near(c, r);
+    int first = -1;
+    for (int k : statics_)
+      if ((first < 0 || k < first) &&
+          disc_overlaps_obstacle(c, r, w.obstacles[static_cast<size_t>(k)]))
+        first = k;
+    return first;
+  }
+  int first_agent(const std::vector<AgentSpec>& agents, const Vec2& c, double r, int below) const {
+    near(c, r);
+    int first = -1;
+    for (int j : agents_) {
+      if (j >= below || (first >= 0 && j > first)) continue;
+      const AgentSpec& b = agents[static_cast<size_t>(j)];
+      if ((c - b.pose.p).norm() < r + b.radius) first = j;
+    }
+    return first;
+  }
+
+ private:
+  void near(const Vec2& c, double r) const {
+    agents_.clear();
+    statics_.clear();
+    grid_.query(physics::UniformGrid::square(c, r), -1, agents_, statics_);
+  }
+  physics::UniformGrid grid_;
+  mutable std::vector<int> agents_, statics_;
+};
+
 // Every agent's disc inside the bounds, clear of obstacles and of the other agents.
 void check_placement(const Ctx& ctx, const WorldSpec& w, const std::vector<AgentSpec>& agents,
-                     const std::vector<AgentSource>& srcs) {
+                     const std::vector<AgentSource>& srcs, const PlacementIndex& index) {
   for (size_t i = 0; i < agents.size(); ++i) {
     const AgentSpec& a = agents[i];
     const Val& at = srcs[i].pose;
     if (w.bounds && !w.bounds->contains(a.pose.p, a.radius))
       ctx.fail(at, srcs[i].name + " is outside the bounds " + bounds_text(*w.bounds) +
                        " (its disc of radius " + fmt(a.radius) + " must lie inside)");
-    for (size_t k = 0; k < w.obstacles.size(); ++k)
-      if (disc_overlaps_obstacle(a.pose.p, a.radius, w.obstacles[k]))
-        ctx.fail(at, srcs[i].name + " overlaps obstacles[" + std::to_string(k) + "] (" +
-                         obstacle_kind(w.obstacles[k]) + ")");
-    for (size_t j = 0; j < i; ++j) {
-      const double d = (a.pose.p - agents[j].pose.p).norm();
-      if (d < a.radius + agents[j].radius)
-        ctx.fail(at, srcs[i].name + " overlaps " + srcs[j].name + ": centres " + fmt(d) +
-                         " apart, radii sum to " + fmt(a.radius + agents[j].radius));
+    const int k = index.first_obstacle(w, a.pose.p, a.radius);
+    if (k >= 0)
+      ctx.fail(at, srcs[i].name + " overlaps obstacles[" + std::to_string(k) + "] (" +
+                       obstacle_kind(w.obstacles[static_cast<size_t>(k)]) + ")");
+    const int j = index.first_agent(agents, a.pose.p, a.radius, static_cast<int>(i));
+    if (j >= 0) {
+      const double d = (a.pose.p - agents[static_cast<size_t>(j)].pose.p).norm();
+      ctx.fail(at, srcs[i].name + " overlaps " + srcs[static_cast<size_t>(j)].name + ": centres " +
+                       fmt(d) + " apart, radii sum to " +
+                       fmt(a.radius + agents[static_cast<size_t>(j)].radius));
     }
   }
 }
@@ -788,7 +855,9 @@ void check_goal_in_range(const Ctx& ctx, const StrategyRead& team, const WorldSp
   }
 }
 
-Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
+Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w, const PlacementIndex& index,
+                 const std::vector<AgentSpec>& agents,
+                 const std::unordered_map<int, size_t>& robot_ids) {
   const MapReader m(ctx, v, {"at", "teleport_evader", "fail"});
   Event e;
   e.at = read_int(ctx, m.require("at"), 1, INT_MAX);
@@ -811,22 +880,23 @@ Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
     if (w.bounds && !w.bounds->contains(e.position, r))
       ctx.fail(*tp, "teleport target is outside the bounds " + bounds_text(*w.bounds) +
                         " (the evader's disc of radius " + fmt(r) + " must lie inside)");
-    for (size_t k = 0; k < w.obstacles.size(); ++k)
-      if (disc_overlaps_obstacle(e.position, r, w.obstacles[k]))
-        ctx.fail(*tp, "teleport target overlaps obstacles[" + std::to_string(k) + "] (" +
-                          obstacle_kind(w.obstacles[k]) + ")");
+    const int k = index.first_obstacle(w, e.position, r);
+    if (k >= 0)
+      ctx.fail(*tp, "teleport target overlaps obstacles[" + std::to_string(k) + "] (" +
+                        obstacle_kind(w.obstacles[static_cast<size_t>(k)]) + ")");
     // Robots are known only where they start; a target on a start is onto a robot.
-    for (const auto& robot : w.robots) {
+    const int j = index.first_agent(agents, e.position, r, static_cast<int>(w.robots.size()));
+    if (j >= 0) {
+      const AgentSpec& robot = w.robots[static_cast<size_t>(j)];
       const double d = (e.position - robot.pose.p).norm();
-      if (d < r + robot.radius)
-        ctx.fail(*tp, "teleport target overlaps robot " + std::to_string(robot.id) +
-                          " (at its initial pose): centres " + fmt(d) + " apart, radii sum to " +
-                          fmt(r + robot.radius));
+      ctx.fail(*tp, "teleport target overlaps robot " + std::to_string(robot.id) +
+                        " (at its initial pose): centres " + fmt(d) + " apart, radii sum to " +
+                        fmt(r + robot.radius));
     }
   } else {
     e.kind = Event::Kind::Fail;
     e.robot = read_int(ctx, *fl, INT_MIN, INT_MAX);
-    if (!w.robot_by_id(e.robot)) ctx.fail(*fl, "no robot has id " + fl->node.Scalar());
+    if (!robot_ids.count(e.robot)) ctx.fail(*fl, "no robot has id " + fl->node.Scalar());
   }
   return e;
 }
@@ -886,12 +956,13 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
       read_list_at_most(ctx, robots_val, "robots", limits::kMaxRobots, "kMaxRobots");
   if (robot_vals.empty()) ctx.fail(robots_val, "the team needs at least one robot");
   std::vector<AgentSource> srcs(robot_vals.size());
+  std::unordered_map<int, size_t> robot_ids;  // id → its robots[] index
   for (size_t i = 0; i < robot_vals.size(); ++i) {
     w.robots.push_back(read_robot(ctx, robot_vals[i], defaults, w.dt, srcs[i]));
-    for (size_t j = 0; j < i; ++j)
-      if (w.robots[j].id == w.robots[i].id)
-        ctx.fail(srcs[i].id, "duplicate robot id " + std::to_string(w.robots[i].id) +
-                                 " (also robots[" + std::to_string(j) + "])");
+    const auto [it, fresh] = robot_ids.emplace(w.robots[i].id, i);
+    if (!fresh)
+      ctx.fail(srcs[i].id, "duplicate robot id " + std::to_string(w.robots[i].id) +
+                               " (also robots[" + std::to_string(it->second) + "])");
   }
 
   const MapReader ev(ctx, top.require("evader"),
@@ -930,11 +1001,12 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   std::vector<AgentSpec> agents = w.robots;
   agents.push_back(w.evader);
   srcs.push_back(evader_src);
-  check_placement(ctx, w, agents, srcs);
+  const PlacementIndex index(w, agents);
+  check_placement(ctx, w, agents, srcs, index);
 
   if (const Val* v = top.find_section("events")) {
     for (const Val& item : read_list_at_most(ctx, *v, "events", limits::kMaxEvents, "kMaxEvents"))
-      w.events.push_back(read_event(ctx, item, w));
+      w.events.push_back(read_event(ctx, item, w, index, agents, robot_ids));
   }
   std::stable_sort(w.events.begin(), w.events.end(),
                    [](const Event& a, const Event& b) { return a.at < b.at; });

@@ -63,8 +63,12 @@ inline constexpr int kMaxDirections = 3600;
 inline constexpr int kMaxSteps = 10'000'000;
 // Rays per 40° sector (`sensor: {model: rays}`).
 inline constexpr int kMaxRays = 64;
-// Agents, obstacles and events per world: the load-time overlap checks are pairwise.
-inline constexpr size_t kMaxRobots = 1000;
+// Robots per world: memory (about 2 KB each, Box2D's body included) and a tick's time (the
+// broad phase is a uniform grid, so a tick's cost grows with N, not N²) allow more; 100,000
+// keeps a trace's rows (≈ 60 bytes per robot per step) and a world file within reach. The
+// load-time placement checks use the same grid.
+inline constexpr size_t kMaxRobots = 100'000;
+// Obstacles and events per world.
 inline constexpr size_t kMaxObstacles = 10000;
 inline constexpr size_t kMaxEvents = 10000;
 
@@ -74,8 +78,9 @@ inline constexpr uint64_t kMaxSeeds = 1'000'000;
 inline constexpr uint64_t kMaxGridPoints = 1'000'000;
 inline constexpr uint64_t kMaxEpisodes = 10'000'000;
 
-// World and sweep files are read whole: at most 4 MiB (the shipped ones are a few KiB).
-inline constexpr size_t kMaxInputBytes = 4u << 20;
+// World and sweep files are read whole: at most 32 MiB (the shipped ones are a few KiB; a world
+// of kMaxRobots robots written one per line takes about 5 MiB).
+inline constexpr size_t kMaxInputBytes = 32u << 20;
 // A name (world or sweep) is one path component of the output folder: at most 255 bytes,
 // the common file-name limit.
 inline constexpr size_t kMaxNameBytes = 255;
