@@ -12,16 +12,7 @@ namespace {
 constexpr double kMaxCellsPerItem = 4.0;
 constexpr double kMinCells = 64.0;
 
-int clamp_cell(double v, int n) {
-  if (!(v >= 0.0)) return 0;  // also NaN
-  if (v >= n - 1) return n - 1;
-  return static_cast<int>(v);
-}
-
 }  // namespace
-
-int UniformGrid::Layout::cx(double x) const { return clamp_cell(std::floor((x - x0) / cell), nx); }
-int UniformGrid::Layout::cy(double y) const { return clamp_cell(std::floor((y - y0) / cell), ny); }
 
 UniformGrid::Layout UniformGrid::layout(const Box& extent, double cell, size_t items) {
   Layout l;
@@ -34,6 +25,7 @@ UniformGrid::Layout UniformGrid::layout(const Box& extent, double cell, size_t i
   double c = cell;
   while ((std::floor(w / c) + 1.0) * (std::floor(h / c) + 1.0) > cap) c *= 2.0;
   l.cell = c;
+  l.inv = 1.0 / c;
   l.nx = static_cast<int>(std::floor(w / c)) + 1;
   l.ny = static_cast<int>(std::floor(h / c)) + 1;
   return l;

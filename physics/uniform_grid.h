@@ -50,9 +50,16 @@ class UniformGrid {
   struct Layout {
     double x0 = 0.0, y0 = 0.0, cell = 1.0;
     int nx = 0, ny = 0;
-    int cx(double x) const;
-    int cy(double y) const;
+    double inv = 1.0;  // 1 / cell
+    // The cell column / row of x / y, clamped to the grid (monotone in x / y).
+    int cx(double x) const { return clamp_cell((x - x0) * inv, nx); }
+    int cy(double y) const { return clamp_cell((y - y0) * inv, ny); }
   };
+  static int clamp_cell(double v, int n) {
+    if (!(v >= 0.0)) return 0;  // also NaN
+    if (v >= n - 1) return n - 1;
+    return static_cast<int>(v);  // truncation is floor for v >= 0
+  }
   static Layout layout(const Box& extent, double cell, size_t items);
 
   double cell_ = 1.0;
