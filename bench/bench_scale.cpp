@@ -1,4 +1,4 @@
-// The BCSLA team at scale: a whole tick at N = 100, 300, 1000 robots in a
+// The BCSLA team at scale: a whole tick at N = 100, 300, 1000, 2000 robots in a
 // 120 × 120 walled arena, the team's decision alone at N = 100, 1000, and leader
 // selection (bcsla §4.2.3) alone at N = 10, 100, 1000.
 //
@@ -14,7 +14,7 @@
 // are dropped early, which makes the usual (jittered) case far cheaper.
 //
 // BM_ScaleBcslaSearchDense: the search with the arena grown with N so that the density is
-// that of 1000 robots in 120 × 120 at every N. In the fixed arena each robot has ten times
+// that of 1000 robots in 120 × 120 at every N (up to 10,000). In the fixed arena each robot has ten times
 // more neighbours in range at N = 1000 than at 100; here it has the same, so the per-robot
 // cost isolates what depends on N itself (tree depth, caches) from what depends on crowding.
 //
@@ -127,14 +127,16 @@ const bool kRegistered = [] {
   const struct {
     int n;
     int ticks;
-  } sizes[] = {{100, 400}, {300, 150}, {1000, 40}};
+  } sizes[] = {{100, 400}, {300, 150}, {1000, 40}, {2000, 20}, {10000, 4}};
   for (const auto& v : variants)
-    for (const auto& s : sizes)
+    for (const auto& s : sizes) {
+      if (s.n > 2000 && !v.dense) continue;  // 10,000 robots only at constant density
       benchmark::RegisterBenchmark(v.name,
                                    [v](benchmark::State& st) { run_ticks(st, v.seen, v.dense); })
           ->Arg(s.n)
           ->Iterations(s.ticks)
           ->Unit(benchmark::kMillisecond);
+    }
   return true;
 }();
 
