@@ -9,16 +9,23 @@
     sim.positions(), sim.headings(), sim.states(), sim.render(size=(400, 400))
 """
 
-import csv as _csv
 import math as _math
 import os as _os
 
 from . import _hunt
 from ._hunt import InputError, Simulation, Snapshot, TeamView, UsageError, World
-from .env import ParallelEnv
 
 __all__ = ["InputError", "UsageError", "World", "Simulation", "Snapshot", "TeamView", "ParallelEnv",
            "load_world", "run", "register_team_strategy", "batch"]
+
+
+def __getattr__(name):
+    """hunt.ParallelEnv on first use: hunt.env imports numpy, which costs more than the rest of
+    `import hunt` together (a script that only runs worlds never pays it)."""
+    if name == "ParallelEnv":
+        from .env import ParallelEnv
+        return ParallelEnv
+    raise AttributeError(f"module 'hunt' has no attribute {name!r}")
 
 
 def _yaml_value(v):
@@ -80,8 +87,10 @@ def batch(sweep_path, out, jobs=0, reproducible=True):
         raise KeyboardInterrupt(f"hunt batch {sweep_path}: interrupted; the results so far are in {out}")
     if status != 0:
         raise RuntimeError(f"hunt batch {sweep_path}: exit status {status}")
+    import csv  # here, not at the top: it imports re and enum, a third of `import hunt` else
+
     with open(_os.path.join(out, "aggregate.csv"), newline="") as f:
-        return [{k: _cell(v) for k, v in row.items()} for row in _csv.DictReader(f)]
+        return [{k: _cell(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
 def _cell(text):
