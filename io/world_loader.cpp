@@ -98,6 +98,11 @@ class Ctx {
   std::vector<Override>& overrides() { return overrides_; }
   std::vector<Patch>& patches() { return patches_; }
   const std::vector<Patch>& patches() const { return patches_; }
+  // The obstacles of a conversion of this tree that no patch touches (a draw whose values
+  // all lie outside `obstacles`): convert takes them instead of reading the list again,
+  // which is most of a draw's time in a cluttered world. Reading is a function of the
+  // tree, so they are what it would read.
+  const std::vector<Obstacle>* same_obstacles = nullptr;
 
   [[noreturn]] void fail(const Loc& loc, const std::string& key, const std::string& problem) const {
     throw InputError(file_of(loc), loc.line, loc.col, key, problem);
@@ -940,10 +945,14 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
     }
   }
   if (const Val* v = top.find_section("bounds")) w.bounds = read_bounds(ctx, *v);
-  if (const Val* v = top.find_section("obstacles"))
-    for (const Val& item :
-         read_list_at_most(ctx, *v, "obstacles", limits::kMaxObstacles, "kMaxObstacles"))
-      w.obstacles.push_back(read_obstacle(ctx, item));
+  if (const Val* v = top.find_section("obstacles")) {
+    if (ctx.same_obstacles)
+      w.obstacles = *ctx.same_obstacles;
+    else
+      for (const Val& item :
+           read_list_at_most(ctx, *v, "obstacles", limits::kMaxObstacles, "kMaxObstacles"))
+        w.obstacles.push_back(read_obstacle(ctx, item));
+  }
 
   AgentSpec defaults;
   if (const Val* v = top.find_section("robot_defaults")) {
@@ -1339,10 +1348,17 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
       put({t.key, true, x, randomize_number_text(x)});
     }
   }
+  // Whether a drawn value lies in the obstacles (a key `obstacles`, `obstacles[…]…`).
+  bool obstacles_drawn = false;
+  for (const auto& v : values)
+    obstacles_drawn = obstacles_drawn ||
+                      (v.key.rfind("obstacles", 0) == 0 &&
+                       (v.key.size() == 9 || v.key[9] == '[' || v.key[9] == '.'));
   std::lock_guard<std::mutex> lock(m.mu);
   auto attempt = [&](size_t count) {
     Ctx ctx(m.name, *m.catalog);
     ctx.overrides() = m.overrides;
+    if (!obstacles_drawn) ctx.same_obstacles = &m.base.obstacles;
     for (size_t i = 0; i < count; ++i) {
       Override ov = parse_override(sets[i]);
       add_patch(m.doc, ctx.patches(), ov);

@@ -176,6 +176,29 @@ TEST(Randomize, RecordedValuesAreTheWorldsValues) {
   }
 }
 
+// A draw is the world the file makes with the drawn values set (--set KEY=VALUE): whether
+// the draw touches the obstacles (they are read again) or not (a draw takes the template's).
+TEST(Randomize, ADrawIsTheWorldOfItsValuesSet) {
+  for (const std::string extra :
+       {std::string(kDraws),
+        std::string(kDraws) + "  obstacles[0].circle.radius: {uniform: [0.2, 0.6]}\n",
+        std::string("randomize:\n  obstacles[0].circle.center: {jitter: [0.5, 0.5]}\n")}) {
+    const WorldTemplate t = tmpl(extra);
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
+      WorldSpec w = t.draw(seed);
+      std::vector<std::string> sets;
+      for (const auto& v : w.drawn) sets.push_back(v.key + "=" + v.text);
+      WorldSpec fresh = load_world_text(world_text(""), "w.yaml", sets, strategy_catalog());
+      fresh.seed = seed;
+      fresh.drawn = w.drawn;
+      w.source = fresh.source;
+      EXPECT_EQ(w, fresh) << extra << " seed " << seed;
+    }
+  }
+  const WorldSpec moved = tmpl("randomize:\n  obstacles[0].circle.center: {jitter: [0.5, 0.5]}\n").draw(4);
+  EXPECT_NE(moved.obstacles[0].center, Vec2(0, 3));
+}
+
 TEST(Randomize, NormalAndChoice) {
   const WorldTemplate t = tmpl(
       "randomize:\n  team.params.tau_deg: {normal: [10, 2]}\n  evader.strategy: {choice: "
