@@ -205,7 +205,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
   const Color ink = Color::rgb(0x222222);
 
   // ---- world area ----
-  d.mark("static");  // what depends on the view only: frame, grid, walls, obstacles
+  d.mark("static");  // what depends on the view only: frame, grid, walls (and the obstacles)
   d.rect({std::floor(vp.x0) + 0.5, std::floor(vp.y0) + 0.5, std::floor(vp.x1) + 0.5,
           std::floor(vp.y1) + 0.5},
          std::nullopt, Stroke(Color::rgb(0xd0d0d0), 1.0));
@@ -230,6 +230,9 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     d.rect({a.x() - wt / 2, a.y() - wt / 2, c.x() + wt / 2, c.y() + wt / 2}, std::nullopt,
            Stroke(Color::rgb(0x4a4a4a), wt));
   }
+  // Obstacles apart from the rest of the static part: a page whose view only moves stores
+  // them once and shifts them (hunt view).
+  d.mark("obstacles");
   for (const auto& o : spec.obstacles) {
     const Stroke os(darker(kObstacleColor, 0.4f), 1.0);
     if (o.kind == Obstacle::Kind::Circle) {

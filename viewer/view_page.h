@@ -76,9 +76,14 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings,
 // the SVG backend's output of draw_scene.
 struct ScenePieces {
   std::string static_part, dynamic, header, legend;
+  std::string obstacles;  // with ObstaclesApart::Keep: the obstacles, not in static_part
   std::optional<render::Rect> clip;
 };
-ScenePieces scene_pieces(const render::DrawList& list);
+// Where the obstacles go: into the static part (Inline), apart into `obstacles` (Keep), or
+// nowhere (Drop: a page that stored them once).
+enum class ObstaclesApart { Inline, Keep, Drop };
+ScenePieces scene_pieces(const render::DrawList& list,
+                         ObstaclesApart obstacles = ObstaclesApart::Inline);
 
 // Batch directories (results.csv and aggregate.csv).
 struct BatchPageStats {

@@ -198,7 +198,7 @@ RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallbac
 
 // ---- the pieces of a scene's draw list ----
 
-ScenePieces scene_pieces(const render::DrawList& list) {
+ScenePieces scene_pieces(const render::DrawList& list, ObstaclesApart obstacles) {
   ScenePieces p;
   std::string pre, inside;
   std::string open_key;
@@ -220,7 +220,9 @@ ScenePieces scene_pieces(const render::DrawList& list) {
       continue;
     }
     const render::DrawList::Mark m = list.mark_of(i);
-    if (m.layer == "static" || m.layer.empty()) {
+    if (m.layer == "obstacles" && obstacles != ObstaclesApart::Inline) {
+      if (obstacles == ObstaclesApart::Keep) p.obstacles += render::svg_element(it);
+    } else if (m.layer == "static" || m.layer == "obstacles" || m.layer.empty()) {
       (depth == 0 ? pre : inside) += render::svg_element(it);
     } else if (m.layer == "header") {
       p.header += render::svg_element(it);
@@ -364,6 +366,7 @@ struct TraceFacts {
   bool sensors = false;
   std::vector<PlotSpec> plots;
   std::vector<Vec2> origins;  // by ordinal: the pixel of the world origin
+  std::vector<double> scales;  // by ordinal: the view's pixels per world unit
 };
 
 TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
@@ -395,7 +398,9 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
     const int step = frame.step;
     f.steps.push_back(step);
     f.trails.add(frame);
-    f.origins.push_back(render::scene_view(spec, frame, opt).to_px({0, 0}));
+    const render::View view = render::scene_view(spec, frame, opt);
+    f.origins.push_back(view.to_px({0, 0}));
+    f.scales.push_back(view.scale());
     for (size_t a = 0; a <= n; ++a) {
       const TraceRow& r = rows[a];
       auto [it, fresh] = state_index.emplace(r.state, static_cast<int>(f.state_names.size()));
@@ -551,6 +556,12 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
     distinct_views = seen.size();
   }
   const bool statics_once = distinct_views <= 32;
+  // A view that follows the agents keeps its scale (render::scene_view) and only moves: the
+  // obstacles, most of a cluttered world's static part, are then stored once, in the first
+  // kept step's view, and shifted to each step's (as the trails are) instead of per step.
+  bool obstacles_once = !statics_once && !spec.obstacles.empty();
+  for (int o = 0; o < nsteps && obstacles_once; ++o)
+    obstacles_once = !kept_at(o) || facts.scales[o] == facts.scales.front();
 
   std::optional<Outcome> outcome;
   if (run.summary.is_object() && run.summary.contains("outcome") &&
@@ -599,6 +610,7 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   int chunk_first = 0;
   std::string prev_legend, prev_static;
   std::optional<render::Rect> clip;
+  json obstacles = nullptr;  // {svg, origin} when stored once
   int last_view_idx = -1;
   auto flush = [&] {
     if (entries.empty()) return;
@@ -626,15 +638,22 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
           frame.agents[i].scan = physics->scan(i, frame.agents[i].pose.heading);
       }
       const render::DrawList dl = render::draw_scene(spec, frame, opt, nullptr);
-      ScenePieces pc = scene_pieces(dl);
+      ScenePieces pc = scene_pieces(dl, !obstacles_once       ? ObstaclesApart::Inline
+                                        : obstacles.is_null() ? ObstaclesApart::Keep
+                                                              : ObstaclesApart::Drop);
       if (!clip) clip = pc.clip;
       const render::View v = render::scene_view(spec, frame, opt);
       const Vec2 o = v.to_px({0, 0});
+      if (obstacles_once && obstacles.is_null())
+        obstacles = {{"svg", std::move(pc.obstacles)},
+                     {"origin", {round_to(o.x(), 1e-3), round_to(o.y(), 1e-3)}}};
       auto [vit, fresh] = view_index.emplace(
           pc.static_part + "\f" + render::svg_num(o.x()) + "," + render::svg_num(o.y()),
           static_cast<int>(views.size()));
       if (fresh) {
-        views.push_back({v.scale(), o.x(), o.y()});
+        // To 1e-3 px (the elements' own coordinates have 0.01): a view that follows the
+        // agents has one per step.
+        views.push_back({v.scale(), round_to(o.x(), 1e-3), round_to(o.y(), 1e-3)});
         if (statics_once) statics.push_back(pc.static_part);
       }
       if (vit->second != last_view_idx) {
@@ -743,6 +762,7 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       {"clip", clip ? render::svg_clip_def(*clip, "vclip") : std::string()},
       {"views", views},
       {"statics", statics_once ? statics : json(nullptr)},
+      {"obstacles", obstacles},
       {"view_of", view_of},
       {"agents", agents},
       {"columns", facts.columns},

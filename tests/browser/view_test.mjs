@@ -281,6 +281,34 @@ try {
     await page.close();
   }
 
+  // ---- an unbounded cluttered world: the view follows the agents, the obstacles are stored
+  // once and shifted to each step's view ----
+  {
+    const run4 = path.join(tmp, 'clutter');
+    runHunt('run', 'worlds/bcsla_sim2_env1.yaml', '--set', 'max_steps=300', '--out', run4, '--quiet');
+    runHunt('view', run4, '--quiet');
+    const world = fs.readFileSync(path.join(run4, 'world.yaml'), 'utf8');
+    const centres = [...world.matchAll(/circle: \{center: \[([-\d.e]+), ([-\d.e]+)\]/g)].map((m) => [+m[1], +m[2]]);
+    const {page, problems} = await openPage(browser, path.join(run4, 'view.html'), '#step=250');
+    // Each obstacle circle, mapped back with this step's mapping, is at a circle of the world.
+    const drawn = await page.evaluate(() => {
+      const [s, ox, oy] = document.getElementById('scene').getAttribute('data-view').split(' ').map(Number);
+      const g = document.getElementById('L-obst');
+      const m = /translate\(([-\d.e]+) ([-\d.e]+)\)/.exec(g.getAttribute('transform') || '');
+      const dx = m ? +m[1] : 0, dy = m ? +m[2] : 0;
+      return [...g.querySelectorAll('circle')].map((c) => [(+c.getAttribute('cx') + dx - ox) / s, (oy - (+c.getAttribute('cy') + dy)) / s]);
+    });
+    let worst = 0;
+    for (const [x, y] of drawn) worst = Math.max(worst, Math.min(...centres.map(([a, b]) => Math.hypot(x - a, y - b))));
+    check(drawn.length === centres.length && centres.length > 0 && worst < 0.01,
+      'the obstacles stored once sit at their world positions in a moved view',
+      `${drawn.length} drawn, ${centres.length} in the world, worst ${worst}`);
+    const moved = await page.$eval('#L-obst', (g) => g.getAttribute('transform') || '');
+    check(/translate/.test(moved), 'at step 250 the obstacles are shifted from the first view', moved);
+    check(problems.length === 0, 'the cluttered run page: no console error', problems.join('; '));
+    await page.close();
+  }
+
   // ---- a DDR run: the time plots ----
   {
     const run3 = path.join(tmp, 'ddr');

@@ -263,6 +263,45 @@ TEST(View, EveryStepIsTheFramesDrawListAsSvg) {
   EXPECT_EQ(k, 41);
 }
 
+// A world without bounds: the view follows the agents, so every step has a static part of
+// its own; the obstacles are stored once (in the first step's view), not in every step's.
+TEST(View, AMovingViewStoresTheObstaclesOnce) {
+  TempDir d;
+  const std::string x = (d / "x").string();
+  ASSERT_EQ(run_hunt("run " + world("bcsla_sim2_env1.yaml") + " --set max_steps=400 -q --out " + x)
+                .status,
+            0);
+  ASSERT_EQ(run_hunt("view " + x + " --quiet").status, 0);
+  const auto data = page_data(slurp(d / "x/view.html"));
+  ASSERT_TRUE(data.is_object());
+  EXPECT_TRUE(data["statics"].is_null());
+  ASSERT_TRUE(data["obstacles"].is_object());
+  const hunt::WorldSpec spec =
+      hunt::load_world_file((d / "x/world.yaml").string(), {}, hunt::strategy_catalog());
+  // The first step's obstacles, as draw_scene draws them.
+  hunt::TraceReader reader((d / "x/trace.csv").string());
+  std::vector<hunt::TraceRow> rows;
+  ASSERT_TRUE(reader.next_step(rows));
+  const hunt::render::SceneFrame f = hunt::scene_frame_from_rows(spec, rows);
+  const hunt::render::DrawList dl = hunt::render::draw_scene(spec, f, hunt::render::SceneOptions{});
+  const hunt::ScenePieces p = hunt::scene_pieces(dl, hunt::ObstaclesApart::Keep);
+  EXPECT_EQ(data["obstacles"]["svg"].get<std::string>(), p.obstacles);
+  EXPECT_EQ(element_lines(p.obstacles).size(), spec.obstacles.size());
+  EXPECT_EQ(element_lines(p.static_part + p.obstacles).size(),
+            element_lines(hunt::scene_pieces(dl).static_part).size());
+  // No step stores them again: the static parts are the frame and grid only.
+  size_t statics = 0;
+  for (const auto& c : data["chunks"]) {
+    const auto chunk = nlohmann::json::parse(inflate(unbase64(c.get<std::string>())));
+    for (const auto& e : chunk["s"])
+      if (e.size() > 4 && e[4].is_string()) {
+        ++statics;
+        EXPECT_EQ(e[4].get<std::string>().find("<circle"), std::string::npos);
+      }
+  }
+  EXPECT_GT(statics, 1u);
+}
+
 TEST(View, ScenePiecesSplitTheDrawListByItsMarks) {
   const hunt::WorldSpec spec = hunt::load_world_file(kArena, {}, hunt::strategy_catalog());
   hunt::render::SceneFrame f = hunt::render::initial_frame(spec);

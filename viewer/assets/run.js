@@ -10,6 +10,9 @@
 //   statics         per view, its static part (frame | grid, walls, obstacles), stored once;
 //                   null when the view follows the agents step by step: then each chunk entry
 //                   has it as a fifth item (null: the entry before's)
+//   obstacles       null, or (a view that follows the agents) {svg, origin}: the obstacles
+//                   drawn once in the view whose world origin is at pixel `origin`, shifted
+//                   to each step's view; the static parts then hold no obstacles
 //   trails          the last step's trail polylines; each step draws the first `length` px
 //   spans, events   the state timeline: per agent [state, from, to], and the markers
 // The SVG of the scene comes from the same draw list as the PNG frames (render::draw_scene);
@@ -86,12 +89,13 @@
 
   // ---- the scene ----
   const scene = $('scene');
-  const L = {pre: $('L-pre'), stat: $('L-static'), trails: $('L-trails'), dyn: $('L-dyn'), sel: $('L-sel'),
+  const L = {pre: $('L-pre'), stat: $('L-static'), obst: $('L-obst'), trails: $('L-trails'), dyn: $('L-dyn'), sel: $('L-sel'),
              header: $('L-header'), legend: $('L-legend')};
   scene.setAttribute('viewBox', `0 0 ${W} ${H}`);
   scene.style.aspectRatio = `${W} / ${H}`;
   $('scene-defs').innerHTML = D.clip || '';
   if (!D.clip) $('L-world').removeAttribute('clip-path');
+  if (D.obstacles) L.obst.innerHTML = D.obstacles.svg;
   const trailEls = [];
   L.trails.innerHTML = D.trails.map((t) => t.svg).join('');
   D.trails.forEach((t, i) => { trailEls.push({el: L.trails.children[i], total: t.len}); });
@@ -131,6 +135,11 @@
     const dx = v[1] - D.trail_origin[0], dy = v[2] - D.trail_origin[1];
     if (Math.abs(dx) > 1e-9 || Math.abs(dy) > 1e-9) L.trails.setAttribute('transform', `translate(${dx} ${dy})`);
     else L.trails.removeAttribute('transform');
+    if (D.obstacles) {
+      const ox = v[1] - D.obstacles.origin[0], oy = v[2] - D.obstacles.origin[1];
+      if (Math.abs(ox) > 1e-9 || Math.abs(oy) > 1e-9) L.obst.setAttribute('transform', `translate(${ox} ${oy})`);
+      else L.obst.removeAttribute('transform');
+    }
     scene.setAttribute('data-view', v.join(' '));
     scene.setAttribute('data-step', kept[k]);
     cur = k;
