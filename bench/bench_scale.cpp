@@ -14,8 +14,8 @@
 // are dropped early, which makes the usual (jittered) case far cheaper.
 //
 // BM_ScaleBcslaSearchDense: the search with the arena grown with N so that the density is
-// that of 1000 robots in 120 × 120 at every N (up to 10,000). In the fixed arena each robot has ten times
-// more neighbours in range at N = 1000 than at 100; here it has the same, so the per-robot
+// that of 1000 robots in 120 × 120 at every N (up to 10,000). In the fixed arena each robot has ten
+// times more neighbours in range at N = 1000 than at 100; here it has the same, so the per-robot
 // cost isolates what depends on N itself (tree depth, caches) from what depends on crowding.
 //
 // Both run a fixed number of ticks from the same start, so two builds run the same ticks

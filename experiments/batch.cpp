@@ -250,12 +250,13 @@ std::string known_or_near(const std::string& fact, const std::vector<std::string
 std::vector<WorldTemplate> load_points(const SweepSpec& s) {
   std::vector<WorldTemplate> specs;
   const auto keys = s.keys();
+  const WorldSource world = WorldSource::read_file(s.world);  // parsed once for every point
   for (size_t p = 0; p < s.point_count(); ++p) {
     const auto values = s.point(p);
     std::vector<std::string> sets = s.sets;
     for (size_t k = 0; k < keys.size(); ++k) sets.push_back(keys[k] + "=" + values[k]->text);
     try {
-      specs.push_back(WorldTemplate::from_file(s.world, sets, strategy_catalog(), s.randomize));
+      specs.push_back(WorldTemplate::from_source(world, sets, strategy_catalog(), s.randomize));
       check_world_narrative(specs.back().base());  // (a sweep value may name it)
     } catch (const InputError& e) {
       for (size_t k = 0; k < keys.size(); ++k)

@@ -99,9 +99,9 @@ class Ctx {
   std::vector<Patch>& patches() { return patches_; }
   const std::vector<Patch>& patches() const { return patches_; }
   // The obstacles of a conversion of this tree that no patch touches (a draw whose values
-  // all lie outside `obstacles`): convert takes them instead of reading the list again,
-  // which is most of a draw's time in a cluttered world. Reading is a function of the
-  // tree, so they are what it would read.
+  // all lie outside `obstacles`, a template whose overrides do): convert takes them instead
+  // of reading the list again, which is most of a draw's time in a cluttered world. Reading
+  // is a function of the tree, so they are what it would read.
   const std::vector<Obstacle>* same_obstacles = nullptr;
 
   [[noreturn]] void fail(const Loc& loc, const std::string& key, const std::string& problem) const {
@@ -1106,9 +1106,18 @@ void add_patch(const YAML::Node& root, std::vector<Patch>& patches, Override& ov
   throw InputError(e.source, e.line, e.col, e.where(), problem);
 }
 
-// The concrete keys of an entry's key path in the tree ([*] over every element).
-void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vector<PathStep>& steps,
-                size_t i, const std::string& path, std::vector<std::string>& out) {
+// The patch at `path`, if any (the overrides and draws written over a tree, as Ctx sees them).
+const Patch* patch_at(const std::vector<Patch>& patches, const std::string& path) {
+  for (const auto& p : patches)
+    if (p.path == path) return &p;
+  return nullptr;
+}
+
+// The concrete keys of an entry's key path in the tree with its patches ([*] over every
+// element).
+void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vector<Patch>& patches,
+                const std::vector<PathStep>& steps, size_t i, const std::string& path,
+                std::vector<std::string>& out) {
   if (i == steps.size()) {
     out.push_back(path);
     return;
@@ -1117,14 +1126,21 @@ void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vecto
   if (s.any) {
     if (!cur.IsDefined() || !cur.IsSequence())
       entry_fail(e, "[*] needs a list, and '" + path + "' is " + tree_kind(cur));
-    for (size_t k = 0; k < cur.size(); ++k)
-      expand_key(e, cur[k], steps, i + 1, key_path_index(path, k), out);
+    for (size_t k = 0; k < cur.size(); ++k) {
+      const std::string next = key_path_index(path, k);
+      const Patch* p = patch_at(patches, next);
+      expand_key(e, p ? p->node : YAML::Node(cur[k]), patches, steps, i + 1, next, out);
+    }
     return;
   }
   const std::string next = s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
+  if (const Patch* p = patch_at(patches, next)) {
+    expand_key(e, p->node, patches, steps, i + 1, next, out);
+    return;
+  }
   if (s.is_index ? cur.IsDefined() && cur.IsSequence() && s.index < cur.size()
                  : cur.IsDefined() && cur.IsMap() && tree_has_key(cur, s.key)) {
-    expand_key(e, s.is_index ? cur[s.index] : cur[s.key], steps, i + 1, next, out);
+    expand_key(e, s.is_index ? cur[s.index] : cur[s.key], patches, steps, i + 1, next, out);
     return;
   }
   // Not in the tree: the draw writes it there (the loader then says whether the world has
@@ -1147,10 +1163,18 @@ void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vecto
   out.push_back(rest);
 }
 
-// The node at a concrete key, or an undefined node when the tree does not have it.
-YAML::Node tree_at(const YAML::Node& root, const std::string& key) {
+// The node at a concrete key of the tree with its patches, or an undefined node when it
+// does not have it.
+YAML::Node tree_at(const YAML::Node& root, const std::vector<Patch>& patches,
+                   const std::string& key) {
   YAML::Node cur = root;
+  std::string path;
   for (const auto& s : parse_key_path(key, key, false)) {
+    path = s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
+    if (const Patch* p = patch_at(patches, path)) {
+      cur.reset(p->node);
+      continue;
+    }
     const YAML::Node& c = cur;
     if (s.is_index ? !(c.IsSequence() && s.index < c.size())
                    : !(c.IsMap() && tree_has_key(c, s.key)))
@@ -1182,11 +1206,62 @@ bool plain_number(const std::string& text, double& x) {
 
 }  // namespace
 
+namespace {
+
+// Whether key path `key` is `top` or lies inside it.
+bool key_within(const std::string& key, const std::string& top) {
+  return key.rfind(top, 0) == 0 &&
+         (key.size() == top.size() || key[top.size()] == '.' || key[top.size()] == '[');
+}
+
+}  // namespace
+
+// The parsed world file, shared by every template made from it and never changed: the
+// overrides of each are patches over it (Ctx reads the tree through them), so a sweep's
+// grid points parse the file once.
+struct WorldSource::Tree {
+  std::string name;                 // the source as errors name it
+  YAML::Node doc;                   // without its randomize block
+  std::vector<RandomizeEntry> own;  // the world's randomize block
+  // The obstacles as read by a template whose overrides leave them alone: every such
+  // template reads the same (Ctx::same_obstacles).
+  std::optional<std::vector<Obstacle>> plain_obstacles;
+  std::mutex mu;  // yaml-cpp promises nothing about concurrent reads of one tree
+};
+
+WorldSource WorldSource::from_text(const std::string& text, const std::string& source) {
+  auto t = std::make_shared<Tree>();
+  t->name = source.empty() ? "<text>" : source;
+  try {
+    t->doc = parse_yaml_text(text, t->name, "world file");
+    if (t->doc.IsMap()) {
+      // The world's randomize block is read before any override (its locations are the
+      // file's) and taken out of the tree: it describes draws, not the world.
+      for (auto it = t->doc.begin(); it != t->doc.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == "randomize") {
+          const YAML::Mark km = it->first.Mark();
+          t->own = read_randomize_block(it->second, t->name, km.line + 1, km.column + 1);
+        }
+      if (tree_has_key(t->doc, "randomize")) t->doc.remove("randomize");
+    }
+  } catch (const YAML::Exception& e) {
+    rethrow_yaml(e, t->name);
+  }
+  WorldSource w;
+  w.tree_ = std::move(t);
+  w.source_ = source;
+  return w;
+}
+
+WorldSource WorldSource::read_file(const std::string& path) {
+  return from_text(read_text_file(path, "world file"), path);
+}
+
 struct WorldTemplate::Impl {
-  std::string name;  // the source as errors name it
+  std::shared_ptr<WorldSource::Tree> tree;
   const StrategyCatalog* catalog = nullptr;
-  YAML::Node doc;  // the world tree with the overrides applied; never changed afterwards
   std::vector<Override> overrides;
+  std::vector<Patch> patches;  // the overrides written over tree->doc
   WorldSpec base;
   std::vector<RandomizeEntry> entries;
   // What the entries draw in this tree (fixed by the tree, not the seed): per concrete key,
@@ -1201,19 +1276,20 @@ struct WorldTemplate::Impl {
     std::vector<Component> jitter;
   };
   std::vector<Target> targets;
-  std::mutex mu;  // yaml-cpp promises nothing about concurrent reads of one tree
 };
 
-WorldTemplate WorldTemplate::from_text(const std::string& text, const std::string& source,
-                                       const std::vector<std::string>& overrides,
-                                       const StrategyCatalog& catalog,
-                                       const std::vector<RandomizeEntry>& extra) {
+WorldTemplate WorldTemplate::from_source(const WorldSource& src,
+                                         const std::vector<std::string>& overrides,
+                                         const StrategyCatalog& catalog,
+                                         const std::vector<RandomizeEntry>& extra) {
   auto m = std::make_shared<Impl>();
-  m->name = source.empty() ? "<text>" : source;
+  m->tree = src.tree_;
   m->catalog = &catalog;
+  const std::string& name = m->tree->name;
+  const YAML::Node& doc = m->tree->doc;
+  std::lock_guard<std::mutex> lock(m->tree->mu);
   try {
-    YAML::Node doc = parse_yaml_text(text, m->name, "world file");
-    Ctx ctx(m->name, catalog);
+    Ctx ctx(name, catalog);
     const Val root = ctx.root(doc);
     // Before the overrides, which would otherwise be blamed for a bad file.
     if (!doc.IsMap())
@@ -1221,29 +1297,26 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
                "the top level must be a map of world keys (name, robots, evader, team, "
                "...), got " +
                    describe(doc));
-    // The world's randomize block is read before the overrides (its locations are the
-    // file's) and taken out of the tree: it describes draws, not the world.
-    std::vector<RandomizeEntry> own;
-    for (auto it = doc.begin(); it != doc.end(); ++it)
-      if (it->first.IsScalar() && it->first.Scalar() == "randomize") {
-        const YAML::Mark km = it->first.Mark();
-        own = read_randomize_block(it->second, m->name, km.line + 1, km.column + 1);
-      }
-    if (tree_has_key(doc, "randomize")) doc.remove("randomize");
+    const std::vector<RandomizeEntry>& own = m->tree->own;
     for (const auto& text_override : overrides) {
       Override ov = parse_override(text_override);
       if (!ov.steps.front().is_index && ov.steps.front().key == "randomize")
         throw InputError(ov.origin(), 1, 1, ov.path,
                          "randomize entries cannot be set with --set (write them in the world "
                          "file or in a sweep file's randomize)");
-      apply_override(doc, ov);
+      add_patch(doc, ctx.patches(), ov);
       ctx.overrides().push_back(std::move(ov));
     }
+    bool obstacles_set = false;
+    for (const auto& ov : ctx.overrides())
+      obstacles_set = obstacles_set || key_within(ov.path, "obstacles");
+    if (!obstacles_set && m->tree->plain_obstacles) ctx.same_obstacles = &*m->tree->plain_obstacles;
     m->base = convert(ctx, root);
-    m->base.source = source;
+    if (!obstacles_set && !m->tree->plain_obstacles) m->tree->plain_obstacles = m->base.obstacles;
+    m->base.source = src.source_;
     m->base.randomize = own;
-    m->doc = doc;
     m->overrides = ctx.overrides();
+    m->patches = ctx.patches();
 
     // A sweep's entry replaces the world's entry with the same key; any other overlap
     // would draw one value twice.
@@ -1276,11 +1349,11 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
     for (size_t i = 0; i < m->entries.size(); ++i) {
       const RandomizeEntry& e = m->entries[i];
       std::vector<std::string> keys;
-      expand_key(e, doc, parse_key_path(e.key, e.key, true), 0, "", keys);
+      expand_key(e, doc, m->patches, parse_key_path(e.key, e.key, true), 0, "", keys);
       for (const auto& key : keys) {
         Impl::Target t{i, key, {}};
         if (e.dist == Distribution::Jitter) {
-          const YAML::Node n = tree_at(doc, key);
+          const YAML::Node n = tree_at(doc, m->patches, key);
           if (!n.IsDefined() || n.IsNull())
             entry_fail(e,
                        "a jitter adds to the value at " + key + ", which the world does not set");
@@ -1304,18 +1377,25 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
       }
     }
   } catch (const YAML::Exception& e) {
-    rethrow_yaml(e, m->name);
+    rethrow_yaml(e, name);
   }
   WorldTemplate t;
   t.impl_ = std::move(m);
   return t;
 }
 
+WorldTemplate WorldTemplate::from_text(const std::string& text, const std::string& source,
+                                       const std::vector<std::string>& overrides,
+                                       const StrategyCatalog& catalog,
+                                       const std::vector<RandomizeEntry>& extra) {
+  return from_source(WorldSource::from_text(text, source), overrides, catalog, extra);
+}
+
 WorldTemplate WorldTemplate::from_file(const std::string& path,
                                        const std::vector<std::string>& overrides,
                                        const StrategyCatalog& catalog,
                                        const std::vector<RandomizeEntry>& extra) {
-  return from_text(read_text_file(path, "world file"), path, overrides, catalog, extra);
+  return from_source(WorldSource::read_file(path), overrides, catalog, extra);
 }
 
 const WorldSpec& WorldTemplate::base() const { return impl_->base; }
@@ -1350,21 +1430,35 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
   }
   // Whether a drawn value lies in the obstacles (a key `obstacles`, `obstacles[…]…`).
   bool obstacles_drawn = false;
+  for (const auto& v : values) obstacles_drawn = obstacles_drawn || key_within(v.key, "obstacles");
+  // A drawn value at or inside an override's patch is written into that patch's node
+  // (add_patch): then the overrides are read again for each attempt, so that the template's
+  // own nodes never change. Otherwise the draw's patches sit beside the template's.
+  bool into_override = false;
   for (const auto& v : values)
-    obstacles_drawn = obstacles_drawn ||
-                      (v.key.rfind("obstacles", 0) == 0 &&
-                       (v.key.size() == 9 || v.key[9] == '[' || v.key[9] == '.'));
-  std::lock_guard<std::mutex> lock(m.mu);
+    for (const auto& p : m.patches) into_override = into_override || key_within(v.key, p.path);
+  const std::string& name = m.tree->name;
+  const YAML::Node& doc = m.tree->doc;
+  std::lock_guard<std::mutex> lock(m.tree->mu);
   auto attempt = [&](size_t count) {
-    Ctx ctx(m.name, *m.catalog);
-    ctx.overrides() = m.overrides;
+    Ctx ctx(name, *m.catalog);
+    if (!into_override) {
+      ctx.overrides() = m.overrides;
+      ctx.patches() = m.patches;
+    } else {
+      for (const auto& o : m.overrides) {
+        Override ov = parse_override(o.text);
+        add_patch(doc, ctx.patches(), ov);
+        ctx.overrides().push_back(std::move(ov));
+      }
+    }
     if (!obstacles_drawn) ctx.same_obstacles = &m.base.obstacles;
     for (size_t i = 0; i < count; ++i) {
       Override ov = parse_override(sets[i]);
-      add_patch(m.doc, ctx.patches(), ov);
+      add_patch(doc, ctx.patches(), ov);
       ctx.overrides().push_back(std::move(ov));
     }
-    return convert(ctx, ctx.root(m.doc));
+    return convert(ctx, ctx.root(doc));
   };
   try {
     try {
@@ -1394,7 +1488,7 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
                      (err.key().empty() ? "" : err.key() + ": ") + err.problem());
     }
   } catch (const YAML::Exception& e) {
-    rethrow_yaml(e, m.name);
+    rethrow_yaml(e, name);
   }
 }
 

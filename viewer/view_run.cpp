@@ -365,7 +365,7 @@ struct TraceFacts {
   std::vector<std::string> columns, extra;
   bool sensors = false;
   std::vector<PlotSpec> plots;
-  std::vector<Vec2> origins;  // by ordinal: the pixel of the world origin
+  std::vector<Vec2> origins;   // by ordinal: the pixel of the world origin
   std::vector<double> scales;  // by ordinal: the view's pixels per world unit
 };
 

@@ -24,6 +24,23 @@ WorldSpec load_world_text(const std::string& text, const std::string& source,
                           const std::vector<std::string>& overrides,
                           const StrategyCatalog& catalog);
 
+// A world file read and parsed once (its text checked, its `randomize:` block read), from
+// which templates with different overrides are made without parsing it again: a sweep's
+// grid points. Copies share the parsed tree, which nothing changes. Throws InputError at a
+// file that is not YAML or whose randomize block is malformed.
+class WorldSource {
+ public:
+  static WorldSource read_file(const std::string& path);
+  // `source` names the text in error messages.
+  static WorldSource from_text(const std::string& text, const std::string& source);
+
+ private:
+  friend class WorldTemplate;
+  struct Tree;
+  std::shared_ptr<Tree> tree_;
+  std::string source_;
+};
+
 // A world file with its overrides applied, read and validated once, from which the world of
 // any seed is drawn (its `randomize:` block, and a sweep's). Copies share the read tree;
 // draw() may be called from several threads.
@@ -41,6 +58,11 @@ class WorldTemplate {
                                  const std::vector<std::string>& overrides,
                                  const StrategyCatalog& catalog,
                                  const std::vector<RandomizeEntry>& extra = {});
+  // The same from a parsed file (from_file reads and parses it, then does this).
+  static WorldTemplate from_source(const WorldSource& source,
+                                   const std::vector<std::string>& overrides,
+                                   const StrategyCatalog& catalog,
+                                   const std::vector<RandomizeEntry>& extra = {});
 
   // The world before any draw (its `randomize` is the world file's block).
   const WorldSpec& base() const;

@@ -30,8 +30,8 @@ TEST(NoTrace, WritesTheSummaryAndWorldOfARunWithATraceAndNoTrace) {
 
 TEST(NoTrace, RemovesAnEarlierTraceSoTheDirectoryHoldsOneRun) {
   TempDir d;
-  const std::string w = world("greedy_arena.yaml") + " --set max_steps=30 -q --out " +
-                        (d / "run").string();
+  const std::string w =
+      world("greedy_arena.yaml") + " --set max_steps=30 -q --out " + (d / "run").string();
   ASSERT_EQ(run_hunt("run " + w).status, 0);
   ASSERT_TRUE(fs::exists(d / "run/trace.csv"));
   ASSERT_EQ(run_hunt("run " + w + " --no-trace").status, 0);
@@ -43,8 +43,8 @@ TEST(NoTrace, RemovesAnEarlierTraceSoTheDirectoryHoldsOneRun) {
 
 TEST(NoTrace, WithTraceSensorsIsAUsageErrorAndWritesNothing) {
   TempDir d;
-  const Proc p = run_hunt("run " + world("greedy_arena.yaml") + " --no-trace --trace-sensors --out " +
-                          (d / "run").string());
+  const Proc p = run_hunt("run " + world("greedy_arena.yaml") +
+                          " --no-trace --trace-sensors --out " + (d / "run").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_NE(p.out.find("--no-trace"), std::string::npos) << p.out;
   EXPECT_FALSE(fs::exists(d / "run"));
@@ -76,10 +76,9 @@ TEST(StartUp, DrawingLoadsTheGlModuleOnce) {
 
 TEST(StartUp, BoxTwoDsStepTimersBindToTheEnginesFreeOnes) {
   TempDir d;
-  const Proc p = run_command(std::string("LD_DEBUG=bindings ") + HUNT_EXE + " run " +
-                             world("greedy_arena.yaml") +
-                             " --set max_steps=5 -q --no-trace --out " + (d / "run").string() +
-                             " 2>&1 | grep b2Timer");
+  const Proc p = run_command(
+      std::string("LD_DEBUG=bindings ") + HUNT_EXE + " run " + world("greedy_arena.yaml") +
+      " --set max_steps=5 -q --no-trace --out " + (d / "run").string() + " 2>&1 | grep b2Timer");
   // libbox2d's own calls (b2World::Step's timers) go to the engine's definitions.
   for (const char* sym : {"_ZNK7b2Timer15GetMillisecondsEv", "_ZN7b2TimerC1Ev"}) {
     bool bound = false;

@@ -16,7 +16,8 @@ namespace hunt {
 namespace {
 
 // n robots on a lattice of spacing 1 (radius 0.2) in a square arena, an evader in a corner.
-std::string lattice(size_t n, const std::string& extra_robots = "", const std::string& obstacles = "") {
+std::string lattice(size_t n, const std::string& extra_robots = "",
+                    const std::string& obstacles = "") {
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   std::string t = "name: lattice\nbounds: [-2, -2, " + std::to_string(side + 4) + ", " +
                   std::to_string(side + 4) + "]\n" + obstacles + "robots:\n";
@@ -53,9 +54,10 @@ TEST(LargeWorlds, AnOverlapNamesTheFirstRobotItOverlaps) {
   EXPECT_EQ(msg.rfind("robots[400].pose: robot 90001 overlaps robot 4: centres 0.5 apart", 0), 0u)
       << msg;
   // The first robot in file order that overlaps is the one reported.
-  const std::string two = "  - {id: 90001, pose: [10.5, 10.5, 0]}\n"
-                          "  - {id: 90002, pose: [10.5, 10.7, 0]}\n"
-                          "  - {id: 90003, pose: [3.1, 0, 0]}\n";
+  const std::string two =
+      "  - {id: 90001, pose: [10.5, 10.5, 0]}\n"
+      "  - {id: 90002, pose: [10.5, 10.7, 0]}\n"
+      "  - {id: 90003, pose: [3.1, 0, 0]}\n";
   const std::string msg2 = refusal(lattice(400, two));
   EXPECT_EQ(msg2.rfind("robots[401].pose: robot 90002 overlaps robot 90001:", 0), 0u) << msg2;
 }
@@ -63,7 +65,8 @@ TEST(LargeWorlds, AnOverlapNamesTheFirstRobotItOverlaps) {
 TEST(LargeWorlds, AnObstacleOverlapNamesTheLowestObstacle) {
   const std::string obstacles =
       "obstacles:\n  - circle: {center: [30.5, 30.5], radius: 0.2}\n"
-      "  - circle: {center: [5.5, 0], radius: 0.4}\n  - box: {center: [5.5, 0], size: [0.6, 0.2]}\n";
+      "  - circle: {center: [5.5, 0], radius: 0.4}\n  - box: {center: [5.5, 0], size: [0.6, "
+      "0.2]}\n";
   const std::string msg = refusal(lattice(2000, "", obstacles));
   EXPECT_NE(msg.find("robot 6 overlaps obstacles[1] (circle)"), std::string::npos) << msg;
 }

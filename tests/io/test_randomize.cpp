@@ -179,7 +179,7 @@ TEST(Randomize, RecordedValuesAreTheWorldsValues) {
 // A draw is the world the file makes with the drawn values set (--set KEY=VALUE): whether
 // the draw touches the obstacles (they are read again) or not (a draw takes the template's).
 TEST(Randomize, ADrawIsTheWorldOfItsValuesSet) {
-  for (const std::string extra :
+  for (const std::string& extra :
        {std::string(kDraws),
         std::string(kDraws) + "  obstacles[0].circle.radius: {uniform: [0.2, 0.6]}\n",
         std::string("randomize:\n  obstacles[0].circle.center: {jitter: [0.5, 0.5]}\n")}) {
@@ -195,8 +195,50 @@ TEST(Randomize, ADrawIsTheWorldOfItsValuesSet) {
       EXPECT_EQ(w, fresh) << extra << " seed " << seed;
     }
   }
-  const WorldSpec moved = tmpl("randomize:\n  obstacles[0].circle.center: {jitter: [0.5, 0.5]}\n").draw(4);
+  const WorldSpec moved =
+      tmpl("randomize:\n  obstacles[0].circle.center: {jitter: [0.5, 0.5]}\n").draw(4);
   EXPECT_NE(moved.obstacles[0].center, Vec2(0, 3));
+}
+
+// Templates made from one parsed file (a sweep's grid points) are those made from the text
+// each time: their worlds and draws, with overrides the draws write into (a jitter at an
+// overridden value, a list replaced and walked by [*]) or beside; and a draw changes
+// neither the template nor the next draw.
+TEST(Randomize, TemplatesOfOneParsedFileAreThoseOfTheText) {
+  const std::string text = world_text(kDraws);
+  const WorldSource src = WorldSource::from_text(text, "w.yaml");
+  const std::vector<std::vector<std::string>> points = {
+      {},
+      {"evader.pose[0]=3"},
+      {"robots[0].pose=[-3, 0.5, 10]", "team.params.tau_deg=20"},
+      {"robots=[{id: 1, pose: [-2, 0, 0]}, {id: 7, pose: [-3, 2, 45]}, {id: 4, pose: [-3, -2, 0]}]"},
+      {"obstacles[0].circle.radius=0.3", "evader.pose[1]=0.5"}};
+  for (const auto& sets : points) {
+    const WorldTemplate shared = WorldTemplate::from_source(src, sets, strategy_catalog());
+    const WorldTemplate own = WorldTemplate::from_text(text, "w.yaml", sets, strategy_catalog());
+    const WorldSpec before = shared.base();
+    EXPECT_EQ(shared.base(), own.base()) << sets.size();
+    for (uint64_t seed = 1; seed <= 6; ++seed) {
+      const WorldSpec a = shared.draw(seed);
+      EXPECT_EQ(a, own.draw(seed)) << seed;
+      EXPECT_EQ(a, shared.draw(seed)) << seed;
+      // The world of the overrides and then the drawn values set.
+      std::vector<std::string> all = sets;
+      for (const auto& v : a.drawn) all.push_back(v.key + "=" + v.text);
+      WorldSpec set = load_world_text(world_text(""), "w.yaml", all, strategy_catalog());
+      set.seed = seed;
+      set.drawn = a.drawn;
+      EXPECT_EQ(a, set) << seed;
+    }
+    EXPECT_EQ(shared.base(), before);
+  }
+  // An error in an override is where it is either way.
+  try {
+    (void)WorldTemplate::from_source(src, {"evader.pose[7]=1"}, strategy_catalog());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    expect_error(e, "--set evader.pose[7]=1", 1, 12, "evader.pose[7]", "index past the end");
+  }
 }
 
 TEST(Randomize, NormalAndChoice) {
