@@ -16,15 +16,19 @@ from . import _hunt
 from ._hunt import InputError, Simulation, Snapshot, TeamView, UsageError, World
 
 __all__ = ["InputError", "UsageError", "World", "Simulation", "Snapshot", "TeamView", "ParallelEnv",
+           "VectorEnv", "SingleAgentEnv",
            "load_world", "run", "register_team_strategy", "batch"]
 
 
+# The environments on first use: they import numpy (more than the rest of `import hunt`
+# together) and Gymnasium and PettingZoo when those are installed.
+_ENVS = {"ParallelEnv": "env", "VectorEnv": "env_vector", "SingleAgentEnv": "env_single"}
+
+
 def __getattr__(name):
-    """hunt.ParallelEnv on first use: hunt.env imports numpy, which costs more than the rest of
-    `import hunt` together (a script that only runs worlds never pays it)."""
-    if name == "ParallelEnv":
-        from .env import ParallelEnv
-        return ParallelEnv
+    if name in _ENVS:
+        import importlib
+        return getattr(importlib.import_module("." + _ENVS[name], __name__), name)
     raise AttributeError(f"module 'hunt' has no attribute {name!r}")
 
 
