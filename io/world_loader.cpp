@@ -15,6 +15,7 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
@@ -26,6 +27,7 @@
 #include "engine/simulation.h"
 #include "io/randomize_reader.h"
 #include "io/yaml_overrides.h"
+#include "physics/uniform_grid.h"
 
 namespace hunt {
 
@@ -106,6 +108,11 @@ class Ctx {
   std::vector<Override>& overrides() { return overrides_; }
   std::vector<Patch>& patches() { return patches_; }
   const std::vector<Patch>& patches() const { return patches_; }
+  // The obstacles of a conversion of this tree that no patch touches (a draw whose values
+  // all lie outside `obstacles`, a template whose overrides do): convert takes them instead
+  // of reading the list again, which is most of a draw's time in a cluttered world. Reading
+  // is a function of the tree, so they are what it would read.
+  const std::vector<Obstacle>* same_obstacles = nullptr;
 
   [[noreturn]] void fail(const Loc& loc, const std::string& key, const std::string& problem) const {
     throw InputError(file_of(loc), loc.line, loc.col, key, problem);
@@ -779,24 +786,89 @@ Bounds read_bounds(const Ctx& ctx, const Val& v) {
 // ---------------------------------------------------------------------------------------
 // Whole-world checks
 
+// Where the agents and obstacles are, for the placement checks: a uniform grid (the engine's
+// broad phase, physics/uniform_grid.h), so that a world of many robots is checked in about
+// linear time rather than pair by pair. Each check reports what the pairwise loop would: the
+// lowest-numbered obstacle or agent that fails it.
+class PlacementIndex {
+ public:
+  PlacementIndex(const WorldSpec& w, const std::vector<AgentSpec>& agents) {
+    std::vector<physics::Box> boxes;
+    double cell = 0.0;
+    for (const Obstacle& o : w.obstacles) {
+      physics::Box b;
+      if (o.kind == Obstacle::Kind::Circle) {
+        b = {o.center.x() - o.radius, o.center.y() - o.radius, o.center.x() + o.radius,
+             o.center.y() + o.radius};
+      } else {
+        b = {o.points[0].x(), o.points[0].y(), o.points[0].x(), o.points[0].y()};
+        for (const Vec2& p : o.points)
+          b = {std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()),
+               std::max(b.y1, p.y())};
+      }
+      boxes.push_back(b);
+    }
+    std::vector<Vec2> centres;
+    std::vector<double> radii;
+    for (const AgentSpec& a : agents) {
+      centres.push_back(a.pose.p);
+      radii.push_back(a.radius);
+      cell = std::max(cell, 4.0 * a.radius);
+    }
+    grid_.build_static(boxes, cell);
+    grid_.build_agents(centres, radii);
+  }
+  // The first obstacle the disc overlaps, and the first agent below `below` it overlaps
+  // (−1: none).
+  int first_obstacle(const WorldSpec& w, const Vec2& c, double r) const {
+    near(c, r);
+    int first = -1;
+    for (int k : statics_)
+      if ((first < 0 || k < first) &&
+          disc_overlaps_obstacle(c, r, w.obstacles[static_cast<size_t>(k)]))
+        first = k;
+    return first;
+  }
+  int first_agent(const std::vector<AgentSpec>& agents, const Vec2& c, double r, int below) const {
+    near(c, r);
+    int first = -1;
+    for (int j : agents_) {
+      if (j >= below || (first >= 0 && j > first)) continue;
+      const AgentSpec& b = agents[static_cast<size_t>(j)];
+      if ((c - b.pose.p).norm() < r + b.radius) first = j;
+    }
+    return first;
+  }
+
+ private:
+  void near(const Vec2& c, double r) const {
+    agents_.clear();
+    statics_.clear();
+    grid_.query(physics::UniformGrid::square(c, r), -1, agents_, statics_);
+  }
+  physics::UniformGrid grid_;
+  mutable std::vector<int> agents_, statics_;
+};
+
 // Every agent's disc inside the bounds, clear of obstacles and of the other agents.
 void check_placement(const Ctx& ctx, const WorldSpec& w, const std::vector<AgentSpec>& agents,
-                     const std::vector<AgentSource>& srcs) {
+                     const std::vector<AgentSource>& srcs, const PlacementIndex& index) {
   for (size_t i = 0; i < agents.size(); ++i) {
     const AgentSpec& a = agents[i];
     const Val& at = srcs[i].pose;
     if (w.bounds && !w.bounds->contains(a.pose.p, a.radius))
       ctx.fail(at, srcs[i].name + " is outside the bounds " + bounds_text(*w.bounds) +
                        " (its disc of radius " + fmt(a.radius) + " must lie inside)");
-    for (size_t k = 0; k < w.obstacles.size(); ++k)
-      if (disc_overlaps_obstacle(a.pose.p, a.radius, w.obstacles[k]))
-        ctx.fail(at, srcs[i].name + " overlaps obstacles[" + std::to_string(k) + "] (" +
-                         obstacle_kind(w.obstacles[k]) + ")");
-    for (size_t j = 0; j < i; ++j) {
-      const double d = (a.pose.p - agents[j].pose.p).norm();
-      if (d < a.radius + agents[j].radius)
-        ctx.fail(at, srcs[i].name + " overlaps " + srcs[j].name + ": centres " + fmt(d) +
-                         " apart, radii sum to " + fmt(a.radius + agents[j].radius));
+    const int k = index.first_obstacle(w, a.pose.p, a.radius);
+    if (k >= 0)
+      ctx.fail(at, srcs[i].name + " overlaps obstacles[" + std::to_string(k) + "] (" +
+                       obstacle_kind(w.obstacles[static_cast<size_t>(k)]) + ")");
+    const int j = index.first_agent(agents, a.pose.p, a.radius, static_cast<int>(i));
+    if (j >= 0) {
+      const double d = (a.pose.p - agents[static_cast<size_t>(j)].pose.p).norm();
+      ctx.fail(at, srcs[i].name + " overlaps " + srcs[static_cast<size_t>(j)].name + ": centres " +
+                       fmt(d) + " apart, radii sum to " +
+                       fmt(a.radius + agents[static_cast<size_t>(j)].radius));
     }
   }
 }
@@ -850,7 +922,9 @@ void check_goal_in_range(const Ctx& ctx, const StrategyRead& team, const WorldSp
   }
 }
 
-Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
+Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w, const PlacementIndex& index,
+                 const std::vector<AgentSpec>& agents,
+                 const std::unordered_map<int, size_t>& robot_ids) {
   const MapReader m(ctx, v, {"at", "teleport_evader", "fail"});
   Event e;
   e.at = read_int(ctx, m.require("at"), 1, INT_MAX);
@@ -873,22 +947,23 @@ Event read_event(const Ctx& ctx, const Val& v, const WorldSpec& w) {
     if (w.bounds && !w.bounds->contains(e.position, r))
       ctx.fail(*tp, "teleport target is outside the bounds " + bounds_text(*w.bounds) +
                         " (the evader's disc of radius " + fmt(r) + " must lie inside)");
-    for (size_t k = 0; k < w.obstacles.size(); ++k)
-      if (disc_overlaps_obstacle(e.position, r, w.obstacles[k]))
-        ctx.fail(*tp, "teleport target overlaps obstacles[" + std::to_string(k) + "] (" +
-                          obstacle_kind(w.obstacles[k]) + ")");
+    const int k = index.first_obstacle(w, e.position, r);
+    if (k >= 0)
+      ctx.fail(*tp, "teleport target overlaps obstacles[" + std::to_string(k) + "] (" +
+                        obstacle_kind(w.obstacles[static_cast<size_t>(k)]) + ")");
     // Robots are known only where they start; a target on a start is onto a robot.
-    for (const auto& robot : w.robots) {
+    const int j = index.first_agent(agents, e.position, r, static_cast<int>(w.robots.size()));
+    if (j >= 0) {
+      const AgentSpec& robot = w.robots[static_cast<size_t>(j)];
       const double d = (e.position - robot.pose.p).norm();
-      if (d < r + robot.radius)
-        ctx.fail(*tp, "teleport target overlaps robot " + std::to_string(robot.id) +
-                          " (at its initial pose): centres " + fmt(d) + " apart, radii sum to " +
-                          fmt(r + robot.radius));
+      ctx.fail(*tp, "teleport target overlaps robot " + std::to_string(robot.id) +
+                        " (at its initial pose): centres " + fmt(d) + " apart, radii sum to " +
+                        fmt(r + robot.radius));
     }
   } else {
     e.kind = Event::Kind::Fail;
     e.robot = read_int(ctx, *fl, INT_MIN, INT_MAX);
-    if (!w.robot_by_id(e.robot)) ctx.fail(*fl, "no robot has id " + fl->node.Scalar());
+    if (!robot_ids.count(e.robot)) ctx.fail(*fl, "no robot has id " + fl->node.Scalar());
   }
   return e;
 }
@@ -933,10 +1008,14 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
     }
   }
   if (const Val* v = top.find_section("bounds")) w.bounds = read_bounds(ctx, *v);
-  if (const Val* v = top.find_section("obstacles"))
-    for (const Val& item :
-         read_list_at_most(ctx, *v, "obstacles", limits::kMaxObstacles, "kMaxObstacles"))
-      w.obstacles.push_back(read_obstacle(ctx, item));
+  if (const Val* v = top.find_section("obstacles")) {
+    if (ctx.same_obstacles)
+      w.obstacles = *ctx.same_obstacles;
+    else
+      for (const Val& item :
+           read_list_at_most(ctx, *v, "obstacles", limits::kMaxObstacles, "kMaxObstacles"))
+        w.obstacles.push_back(read_obstacle(ctx, item));
+  }
 
   AgentSpec defaults;
   if (const Val* v = top.find_section("robot_defaults")) {
@@ -949,12 +1028,13 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
       read_list_at_most(ctx, robots_val, "robots", limits::kMaxRobots, "kMaxRobots");
   if (robot_vals.empty()) ctx.fail(robots_val, "the team needs at least one robot");
   std::vector<AgentSource> srcs(robot_vals.size());
+  std::unordered_map<int, size_t> robot_ids;  // id → its robots[] index
   for (size_t i = 0; i < robot_vals.size(); ++i) {
     w.robots.push_back(read_robot(ctx, robot_vals[i], defaults, w.dt, srcs[i]));
-    for (size_t j = 0; j < i; ++j)
-      if (w.robots[j].id == w.robots[i].id)
-        ctx.fail(srcs[i].id, "duplicate robot id " + std::to_string(w.robots[i].id) +
-                                 " (also robots[" + std::to_string(j) + "])");
+    const auto [it, fresh] = robot_ids.emplace(w.robots[i].id, i);
+    if (!fresh)
+      ctx.fail(srcs[i].id, "duplicate robot id " + std::to_string(w.robots[i].id) +
+                               " (also robots[" + std::to_string(it->second) + "])");
   }
 
   const MapReader ev(ctx, top.require("evader"),
@@ -993,11 +1073,12 @@ WorldSpec convert(const Ctx& ctx, const Val& root) {
   std::vector<AgentSpec> agents = w.robots;
   agents.push_back(w.evader);
   srcs.push_back(evader_src);
-  check_placement(ctx, w, agents, srcs);
+  const PlacementIndex index(w, agents);
+  check_placement(ctx, w, agents, srcs, index);
 
   if (const Val* v = top.find_section("events")) {
     for (const Val& item : read_list_at_most(ctx, *v, "events", limits::kMaxEvents, "kMaxEvents"))
-      w.events.push_back(read_event(ctx, item, w));
+      w.events.push_back(read_event(ctx, item, w, index, agents, robot_ids));
   }
   std::stable_sort(w.events.begin(), w.events.end(),
                    [](const Event& a, const Event& b) { return a.at < b.at; });
@@ -1088,9 +1169,18 @@ void add_patch(const YAML::Node& root, std::vector<Patch>& patches, Override& ov
   throw InputError(e.source, e.line, e.col, e.where(), problem);
 }
 
-// The concrete keys of an entry's key path in the tree ([*] over every element).
-void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vector<PathStep>& steps,
-                size_t i, const std::string& path, std::vector<std::string>& out) {
+// The patch at `path`, if any (the overrides and draws written over a tree, as Ctx sees them).
+const Patch* patch_at(const std::vector<Patch>& patches, const std::string& path) {
+  for (const auto& p : patches)
+    if (p.path == path) return &p;
+  return nullptr;
+}
+
+// The concrete keys of an entry's key path in the tree with its patches ([*] over every
+// element).
+void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vector<Patch>& patches,
+                const std::vector<PathStep>& steps, size_t i, const std::string& path,
+                std::vector<std::string>& out) {
   if (i == steps.size()) {
     out.push_back(path);
     return;
@@ -1099,14 +1189,21 @@ void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vecto
   if (s.any) {
     if (!cur.IsDefined() || !cur.IsSequence())
       entry_fail(e, "[*] needs a list, and '" + path + "' is " + tree_kind(cur));
-    for (size_t k = 0; k < cur.size(); ++k)
-      expand_key(e, cur[k], steps, i + 1, key_path_index(path, k), out);
+    for (size_t k = 0; k < cur.size(); ++k) {
+      const std::string next = key_path_index(path, k);
+      const Patch* p = patch_at(patches, next);
+      expand_key(e, p ? p->node : YAML::Node(cur[k]), patches, steps, i + 1, next, out);
+    }
     return;
   }
   const std::string next = s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
+  if (const Patch* p = patch_at(patches, next)) {
+    expand_key(e, p->node, patches, steps, i + 1, next, out);
+    return;
+  }
   if (s.is_index ? cur.IsDefined() && cur.IsSequence() && s.index < cur.size()
                  : cur.IsDefined() && cur.IsMap() && tree_has_key(cur, s.key)) {
-    expand_key(e, s.is_index ? cur[s.index] : cur[s.key], steps, i + 1, next, out);
+    expand_key(e, s.is_index ? cur[s.index] : cur[s.key], patches, steps, i + 1, next, out);
     return;
   }
   // Not in the tree: the draw writes it there (the loader then says whether the world has
@@ -1129,10 +1226,18 @@ void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vecto
   out.push_back(rest);
 }
 
-// The node at a concrete key, or an undefined node when the tree does not have it.
-YAML::Node tree_at(const YAML::Node& root, const std::string& key) {
+// The node at a concrete key of the tree with its patches, or an undefined node when it
+// does not have it.
+YAML::Node tree_at(const YAML::Node& root, const std::vector<Patch>& patches,
+                   const std::string& key) {
   YAML::Node cur = root;
+  std::string path;
   for (const auto& s : parse_key_path(key, key, false)) {
+    path = s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
+    if (const Patch* p = patch_at(patches, path)) {
+      cur.reset(p->node);
+      continue;
+    }
     const YAML::Node& c = cur;
     if (s.is_index ? !(c.IsSequence() && s.index < c.size())
                    : !(c.IsMap() && tree_has_key(c, s.key)))
@@ -1164,11 +1269,62 @@ bool plain_number(const std::string& text, double& x) {
 
 }  // namespace
 
+namespace {
+
+// Whether key path `key` is `top` or lies inside it.
+bool key_within(const std::string& key, const std::string& top) {
+  return key.rfind(top, 0) == 0 &&
+         (key.size() == top.size() || key[top.size()] == '.' || key[top.size()] == '[');
+}
+
+}  // namespace
+
+// The parsed world file, shared by every template made from it and never changed: the
+// overrides of each are patches over it (Ctx reads the tree through them), so a sweep's
+// grid points parse the file once.
+struct WorldSource::Tree {
+  std::string name;                 // the source as errors name it
+  YAML::Node doc;                   // without its randomize block
+  std::vector<RandomizeEntry> own;  // the world's randomize block
+  // The obstacles as read by a template whose overrides leave them alone: every such
+  // template reads the same (Ctx::same_obstacles).
+  std::optional<std::vector<Obstacle>> plain_obstacles;
+  std::mutex mu;  // yaml-cpp promises nothing about concurrent reads of one tree
+};
+
+WorldSource WorldSource::from_text(const std::string& text, const std::string& source) {
+  auto t = std::make_shared<Tree>();
+  t->name = source.empty() ? "<text>" : source;
+  try {
+    t->doc = parse_yaml_text(text, t->name, "world file");
+    if (t->doc.IsMap()) {
+      // The world's randomize block is read before any override (its locations are the
+      // file's) and taken out of the tree: it describes draws, not the world.
+      for (auto it = t->doc.begin(); it != t->doc.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == "randomize") {
+          const YAML::Mark km = it->first.Mark();
+          t->own = read_randomize_block(it->second, t->name, km.line + 1, km.column + 1);
+        }
+      if (tree_has_key(t->doc, "randomize")) t->doc.remove("randomize");
+    }
+  } catch (const YAML::Exception& e) {
+    rethrow_yaml(e, t->name);
+  }
+  WorldSource w;
+  w.tree_ = std::move(t);
+  w.source_ = source;
+  return w;
+}
+
+WorldSource WorldSource::read_file(const std::string& path) {
+  return from_text(read_text_file(path, "world file"), path);
+}
+
 struct WorldTemplate::Impl {
-  std::string name;  // the source as errors name it
+  std::shared_ptr<WorldSource::Tree> tree;
   const StrategyCatalog* catalog = nullptr;
-  YAML::Node doc;  // the world tree with the overrides applied; never changed afterwards
   std::vector<Override> overrides;
+  std::vector<Patch> patches;  // the overrides written over tree->doc
   std::map<std::string, std::string> file_names;  // Ctx::file_names()
   WorldSpec base;
   std::vector<RandomizeEntry> entries;
@@ -1184,19 +1340,20 @@ struct WorldTemplate::Impl {
     std::vector<Component> jitter;
   };
   std::vector<Target> targets;
-  std::mutex mu;  // yaml-cpp promises nothing about concurrent reads of one tree
 };
 
-WorldTemplate WorldTemplate::from_text(const std::string& text, const std::string& source,
-                                       const std::vector<std::string>& overrides,
-                                       const StrategyCatalog& catalog,
-                                       const std::vector<RandomizeEntry>& extra) {
+WorldTemplate WorldTemplate::from_source(const WorldSource& src,
+                                         const std::vector<std::string>& overrides,
+                                         const StrategyCatalog& catalog,
+                                         const std::vector<RandomizeEntry>& extra) {
   auto m = std::make_shared<Impl>();
-  m->name = source.empty() ? "<text>" : source;
+  m->tree = src.tree_;
   m->catalog = &catalog;
+  const std::string& name = m->tree->name;
+  const YAML::Node& doc = m->tree->doc;
+  std::lock_guard<std::mutex> lock(m->tree->mu);
   try {
-    YAML::Node doc = parse_yaml_text(text, m->name, "world file");
-    Ctx ctx(m->name, catalog);
+    Ctx ctx(name, catalog);
     const Val root = ctx.root(doc);
     // Before the overrides, which would otherwise be blamed for a bad file.
     if (!doc.IsMap())
@@ -1204,34 +1361,30 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
                "the top level must be a map of world keys (name, robots, evader, team, "
                "...), got " +
                    describe(doc));
-    // The world's randomize block is read before the overrides (its locations are the
-    // file's) and taken out of the tree: it describes draws, not the world.
-    std::vector<RandomizeEntry> own;
-    for (auto it = doc.begin(); it != doc.end(); ++it)
-      if (it->first.IsScalar() && it->first.Scalar() == "randomize") {
-        const YAML::Mark km = it->first.Mark();
-        own = read_randomize_block(it->second, m->name, km.line + 1, km.column + 1);
-      }
-    if (tree_has_key(doc, "randomize")) doc.remove("randomize");
-    const YAML::Node& file = doc;  // read only: a non-const [] may add keys
+    const std::vector<RandomizeEntry>& own = m->tree->own;
     for (const char* who : {"team", "evader"})
-      if (tree_has_key(file, who) && file[who].IsMap() && tree_has_key(file[who], "strategy") &&
-          file[who]["strategy"].IsScalar())
-        ctx.file_names()[std::string(who) + ".strategy"] = file[who]["strategy"].Scalar();
+      if (tree_has_key(doc, who) && doc[who].IsMap() && tree_has_key(doc[who], "strategy") &&
+          doc[who]["strategy"].IsScalar())
+        ctx.file_names()[std::string(who) + ".strategy"] = doc[who]["strategy"].Scalar();
     for (const auto& text_override : overrides) {
       Override ov = parse_override(text_override);
       if (!ov.steps.front().is_index && ov.steps.front().key == "randomize")
         throw InputError(ov.origin(), 1, 1, ov.path,
                          "randomize entries cannot be set with --set (write them in the world "
                          "file or in a sweep file's randomize)");
-      apply_override(doc, ov);
+      add_patch(doc, ctx.patches(), ov);
       ctx.overrides().push_back(std::move(ov));
     }
+    bool obstacles_set = false;
+    for (const auto& ov : ctx.overrides())
+      obstacles_set = obstacles_set || key_within(ov.path, "obstacles");
+    if (!obstacles_set && m->tree->plain_obstacles) ctx.same_obstacles = &*m->tree->plain_obstacles;
     m->base = convert(ctx, root);
-    m->base.source = source;
+    if (!obstacles_set && !m->tree->plain_obstacles) m->tree->plain_obstacles = m->base.obstacles;
+    m->base.source = src.source_;
     m->base.randomize = own;
-    m->doc = doc;
     m->overrides = ctx.overrides();
+    m->patches = ctx.patches();
     m->file_names = ctx.file_names();
 
     // A sweep's entry replaces the world's entry with the same key; any other overlap
@@ -1265,11 +1418,11 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
     for (size_t i = 0; i < m->entries.size(); ++i) {
       const RandomizeEntry& e = m->entries[i];
       std::vector<std::string> keys;
-      expand_key(e, doc, parse_key_path(e.key, e.key, true), 0, "", keys);
+      expand_key(e, doc, m->patches, parse_key_path(e.key, e.key, true), 0, "", keys);
       for (const auto& key : keys) {
         Impl::Target t{i, key, {}};
         if (e.dist == Distribution::Jitter) {
-          const YAML::Node n = tree_at(doc, key);
+          const YAML::Node n = tree_at(doc, m->patches, key);
           if (!n.IsDefined() || n.IsNull())
             entry_fail(e,
                        "a jitter adds to the value at " + key + ", which the world does not set");
@@ -1293,18 +1446,25 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
       }
     }
   } catch (const YAML::Exception& e) {
-    rethrow_yaml(e, m->name);
+    rethrow_yaml(e, name);
   }
   WorldTemplate t;
   t.impl_ = std::move(m);
   return t;
 }
 
+WorldTemplate WorldTemplate::from_text(const std::string& text, const std::string& source,
+                                       const std::vector<std::string>& overrides,
+                                       const StrategyCatalog& catalog,
+                                       const std::vector<RandomizeEntry>& extra) {
+  return from_source(WorldSource::from_text(text, source), overrides, catalog, extra);
+}
+
 WorldTemplate WorldTemplate::from_file(const std::string& path,
                                        const std::vector<std::string>& overrides,
                                        const StrategyCatalog& catalog,
                                        const std::vector<RandomizeEntry>& extra) {
-  return from_text(read_text_file(path, "world file"), path, overrides, catalog, extra);
+  return from_source(WorldSource::read_file(path), overrides, catalog, extra);
 }
 
 const WorldSpec& WorldTemplate::base() const { return impl_->base; }
@@ -1337,17 +1497,38 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
       put({t.key, true, x, randomize_number_text(x)});
     }
   }
-  std::lock_guard<std::mutex> lock(m.mu);
+  // Whether a drawn value lies in the obstacles (a key `obstacles`, `obstacles[…]…`).
+  bool obstacles_drawn = false;
+  for (const auto& v : values) obstacles_drawn = obstacles_drawn || key_within(v.key, "obstacles");
+  // A drawn value at or inside an override's patch is written into that patch's node
+  // (add_patch): then the overrides are read again for each attempt, so that the template's
+  // own nodes never change. Otherwise the draw's patches sit beside the template's.
+  bool into_override = false;
+  for (const auto& v : values)
+    for (const auto& p : m.patches) into_override = into_override || key_within(v.key, p.path);
+  const std::string& name = m.tree->name;
+  const YAML::Node& doc = m.tree->doc;
+  std::lock_guard<std::mutex> lock(m.tree->mu);
   auto attempt = [&](size_t count) {
-    Ctx ctx(m.name, *m.catalog);
-    ctx.overrides() = m.overrides;
+    Ctx ctx(name, *m.catalog);
+    if (!into_override) {
+      ctx.overrides() = m.overrides;
+      ctx.patches() = m.patches;
+    } else {
+      for (const auto& o : m.overrides) {
+        Override ov = parse_override(o.text);
+        add_patch(doc, ctx.patches(), ov);
+        ctx.overrides().push_back(std::move(ov));
+      }
+    }
+    if (!obstacles_drawn) ctx.same_obstacles = &m.base.obstacles;
     ctx.file_names() = m.file_names;
     for (size_t i = 0; i < count; ++i) {
       Override ov = parse_override(sets[i]);
-      add_patch(m.doc, ctx.patches(), ov);
+      add_patch(doc, ctx.patches(), ov);
       ctx.overrides().push_back(std::move(ov));
     }
-    return convert(ctx, ctx.root(m.doc));
+    return convert(ctx, ctx.root(doc));
   };
   try {
     try {
@@ -1377,7 +1558,7 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
                      (err.key().empty() ? "" : err.key() + ": ") + err.problem());
     }
   } catch (const YAML::Exception& e) {
-    rethrow_yaml(e, m.name);
+    rethrow_yaml(e, name);
   }
 }
 

@@ -9,7 +9,6 @@
     sim.positions(), sim.headings(), sim.states(), sim.render(size=(400, 400))
 """
 
-import csv as _csv
 import math as _math
 import os as _os
 
@@ -21,7 +20,8 @@ __all__ = ["InputError", "UsageError", "World", "Simulation", "Snapshot", "TeamV
            "load_world", "run", "register_team_strategy", "batch"]
 
 
-# The environments import Gymnasium and PettingZoo when those are installed: only when first used.
+# The environments on first use: they import numpy (more than the rest of `import hunt`
+# together) and Gymnasium and PettingZoo when those are installed.
 _ENVS = {"ParallelEnv": "env", "VectorEnv": "env_vector", "SingleAgentEnv": "env_single"}
 
 
@@ -91,8 +91,10 @@ def batch(sweep_path, out, jobs=0, reproducible=True):
         raise KeyboardInterrupt(f"hunt batch {sweep_path}: interrupted; the results so far are in {out}")
     if status != 0:
         raise RuntimeError(f"hunt batch {sweep_path}: exit status {status}")
+    import csv  # here, not at the top: it imports re and enum, a third of `import hunt` else
+
     with open(_os.path.join(out, "aggregate.csv"), newline="") as f:
-        return [{k: _cell(v) for k, v in row.items()} for row in _csv.DictReader(f)]
+        return [{k: _cell(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
 def _cell(text):
