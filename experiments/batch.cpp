@@ -661,10 +661,7 @@ int batch_command(const BatchOptions& o) {
   // Which episodes are already done (--resume), repairing a torn last row.
   std::set<std::pair<size_t, uint64_t>> done;
   if (fs::exists(results_path, ec)) {
-    if (!o.resume)
-      throw UsageError(
-          results_path.string() +
-          " already exists: pass --resume to continue that sweep, or choose another --out");
+    if (!o.resume) throw UsageError(results_path.string() + " already exists: " + o.existing_hint);
     size_t complete = 0;
     const std::string text = read_all(results_path);
     const std::vector<std::string> lines = complete_lines(text, &complete);

@@ -28,6 +28,8 @@ struct BatchOptions {
   bool allow_partial = false;         // --merge of an incomplete shard set (else exit status 2)
   bool progress_tty = false;          // set by the caller: stderr is a terminal
   std::string resume_hint = "run again with --resume to finish";  // said when interrupted
+  // Said when OUT/results.csv exists and resume is not set (the Python API names its own).
+  std::string existing_hint = "pass --resume to continue that sweep, or choose another --out";
 };
 
 // PARENT/<the sweep's name:>, the one folder convention of a sweep's results: `hunt batch

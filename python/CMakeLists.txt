@@ -19,9 +19,10 @@ file(GLOB HUNT_PY_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no link-time optimisation (it would compile the module's code differently from
 # the `hunt` binary's, and it doubles the link time).
 pybind11_add_module(_hunt MODULE NO_EXTRAS ${HUNT_PY_SRC})
-# hunt_experiments: `hunt.batch` runs `hunt batch`'s own code in-process, so that strategies
-# registered from Python are known to the sweep's episodes; hunt_render for Simulation.render().
-target_link_libraries(_hunt PRIVATE hunt_experiments hunt_render)
+# hunt_cli: `python3 -m hunt` calls the command line's own entry point in-process (and
+# `hunt.batch` `hunt batch`'s code), so that strategies registered from Python are known to
+# every command; it brings the experiments and render layers (Episode.render()).
+target_link_libraries(_hunt PRIVATE hunt_cli)
 set_target_properties(_hunt PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hunt
   CXX_VISIBILITY_PRESET hidden)

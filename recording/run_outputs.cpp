@@ -28,20 +28,45 @@ OutputLock make_and_lock(const std::filesystem::path& dir) {
 
 RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
                        std::optional<uint64_t> max_bytes)
+    : RunOutputs(spec, dir, TraceOptions{true, trace_sensors}, max_bytes, episode_columns(spec)) {}
+
+RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, TraceOptions trace,
+                       std::optional<uint64_t> max_bytes, EpisodeColumns columns)
     : dir_(dir),
       budget_(output_budget(dir.string(), max_bytes)),
-      cols_(episode_columns(spec)),
+      cols_(std::move(columns)),
+      trace_options_(trace),
       // The trace's size is bounded before anything is made (recording/trace_budget.h).
-      trace_limit_(check_trace_fits(
-          trace_size_bound(spec, cols_.team.size(), cols_.evader.size(), trace_sensors),
-          budget_.limit(), dir.string(), kMaxTraceBytes,
-          max_bytes && *max_bytes == budget_.limit())),
+      trace_limit_(trace.write
+                       ? check_trace_fits(trace_size_bound(spec, cols_.team.size(),
+                                                           cols_.evader.size(), trace.sensors),
+                                          budget_.limit(), dir.string(), kMaxTraceBytes,
+                                          max_bytes && *max_bytes == budget_.limit())
+                       : 0),
       made_(dir),
-      lock_(make_and_lock(dir)),
-      trace_file_(output_child(dir, "trace.csv", "output").string()),
-      writer_(trace_file_, cols_.team, cols_.evader, trace_sensors) {
-  writer_.set_byte_limit(trace_limit_);
-  writer_.set_budget(&budget_);
+      lock_(make_and_lock(dir)) {
+  if (!trace.write) return;
+  trace_file_.emplace(output_child(dir, "trace.csv", "output").string());
+  writer_.emplace(*trace_file_, cols_.team, cols_.evader, trace.sensors);
+  writer_->set_byte_limit(trace_limit_);
+  writer_->set_budget(&budget_);
+}
+
+namespace {
+class NoRecorder final : public Recorder {
+ public:
+  void record(const WorldSpec&, const SimState&, const TickRecord&) override {}
+};
+}  // namespace
+
+Recorder& RunOutputs::recorder() {
+  static NoRecorder none;
+  return writer_ ? static_cast<Recorder&>(*writer_) : none;
+}
+
+TraceWriter& RunOutputs::trace() {
+  if (!writer_) throw std::logic_error("RunOutputs::trace: this run writes no trace");
+  return *writer_;
 }
 
 void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) {
@@ -54,14 +79,20 @@ void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) 
   summary_.emplace(output_child(dir_, "summary.json", "output").string());
   budget_.take(summary_json.size(), summary_->path());
   summary_->write(summary_json);
-  trace_file_.finish();
+  if (trace_file_) trace_file_->finish();
   world_->finish();
   summary_->finish();
 }
 
 void RunOutputs::commit() {
   // summary.json last: a directory with a new summary has the new trace and world beside it.
-  trace_file_.commit();
+  if (trace_file_) {
+    trace_file_->commit();
+  } else {
+    // No trace this time: an earlier run's would describe another episode.
+    std::error_code ec;
+    std::filesystem::remove(output_child(dir_, "trace.csv", "output"), ec);
+  }
   world_->commit();
   summary_->commit();
   made_.keep();

@@ -21,15 +21,29 @@
 
 namespace hunt {
 
+// What a run writes besides world.yaml and summary.json.
+struct TraceOptions {
+  bool write = true;     // false: no trace.csv (and an earlier run's is removed with the commit)
+  bool sensors = false;  // s0..s8 on every row (`hunt run --trace-sensors`)
+};
+
 class RunOutputs {
  public:
   // Throws UsageError (nothing made) for an unusable directory or a trace that cannot fit.
   RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
              std::optional<uint64_t> max_bytes);
+  // The same for a run whose team is not the strategy spec.team names (a Python object driving
+  // it): `columns` are the extra trace columns its strategies fill.
+  RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, TraceOptions trace,
+             std::optional<uint64_t> max_bytes, EpisodeColumns columns);
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
-  TraceWriter& trace() { return writer_; }
+  // The recorder of the run (the trace writer; with TraceOptions::write false, a recorder that
+  // writes nothing).
+  Recorder& recorder();
+  // The trace writer (throws std::logic_error without a trace).
+  TraceWriter& trace();
   ByteBudget& budget() { return budget_; }
   const std::filesystem::path& dir() const { return dir_; }
 
@@ -42,11 +56,12 @@ class RunOutputs {
   std::filesystem::path dir_;
   ByteBudget budget_;
   EpisodeColumns cols_;
+  TraceOptions trace_options_;
   uint64_t trace_limit_;
   MadeDirs made_;
   OutputLock lock_;
-  AtomicFile trace_file_;
-  TraceWriter writer_;
+  std::optional<AtomicFile> trace_file_;
+  std::optional<TraceWriter> writer_;
   std::optional<AtomicFile> world_, summary_;
 };
 

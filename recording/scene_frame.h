@@ -1,6 +1,7 @@
 // One recorded step as a picture needs it: every agent's pose, state, ideal point and readings,
-// and the team's circles, in world coordinates. Filled from a live run (render/frames_recorder.h)
-// or from a saved trace.csv (recording/trace_reader.h), so both draw the same frame.
+// and the team's circles and lines, in world coordinates. Filled from a live run
+// (render/frames_recorder.h) or from a saved trace.csv (recording/trace_reader.h), so both draw the
+// same frame.
 #pragma once
 
 #include <optional>
@@ -33,6 +34,7 @@ struct SceneFrame {
   std::vector<SceneAgent> agents;  // robots in world-file order, then the evader last
   int leader = 0;                  // 0: none
   std::vector<DebugCircle> circles;
+  std::vector<DebugLine> lines;
   std::vector<double> evader_directions;  // world-frame angles
   // Set on the last frame of a run (the outcome is decided after the last record).
   std::optional<Outcome> outcome;

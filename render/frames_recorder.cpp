@@ -90,7 +90,10 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
   f.step = state.tick;
   f.time = trace_time(state.tick * spec.dt);
   f.leader = tick.team && tick.team->leader > 0 ? tick.team->leader : 0;
-  if (tick.team) f.circles = tick.team->circles;
+  if (tick.team) {
+    f.circles = tick.team->circles;
+    f.lines = tick.team->lines;
+  }
   if (tick.evader) f.evader_directions = tick.evader->directions;
   const int n = static_cast<int>(spec.robots.size());
   for (int i = 0; i <= n; ++i) {

@@ -306,6 +306,18 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
         d.text({c.x(), c.y() - r - 2 * k}, ci.label, ts);
       }
     }
+    for (const auto& li : frame.lines) {
+      const Vec2 a = view.to_px(li.from), b = view.to_px(li.to);
+      d.line(a, b, Stroke(Color::rgb(0x555555), 1.2 * k, {6 * k, 4 * k}));
+      if (!li.label.empty()) {
+        TextStyle ts;
+        ts.size = 10 * k;
+        ts.anchor = Anchor::Center;
+        ts.valign = VAlign::Bottom;
+        ts.color = Color::rgb(0x555555);
+        d.text({0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()) - 2 * k}, li.label, ts);
+      }
+    }
   }
   if (ov.fan && !frame.agents.empty() && frame.agents.back().evader) {
     const SceneAgent& e = frame.agents.back();

@@ -27,7 +27,7 @@ namespace hunt::render {
 struct Overlays {
   bool sensors = false;  // the nine sector wedges of every agent, cut at their readings
   bool ideal = false;    // each robot's ideal position and a dashed line to it
-  bool circles = false;  // the strategy's circles (besieging r_s, catch r_c, ...)
+  bool circles = false;  // the strategy's circles and lines (besieging r_s, catch r_c, ...)
   bool leader = false;   // a ring around the leader
   bool fan = false;      // the evader's feasible candidate directions
   bool trails = false;   // every agent's path so far

@@ -10,6 +10,9 @@
 # size at the first submission, kept in OUTDIR/shards: a task that was preempted or failed
 # can be resubmitted alone (sbatch --array=5 ... with the same arguments), keeps its slice of
 # the 16 and continues with --resume. HUNT_SHARDS=N sets the count explicitly.
+# HUNT is the command that runs (default `hunt`); for strategies written in Python, the
+# module's command line: HUNT="python3 -m hunt --import my_strategy.py" (words split at
+# spaces; the module's path as the compute nodes see it).
 #SBATCH --job-name=hunt-sweep
 #SBATCH --cpus-per-task=2
 #SBATCH --time=02:00:00
@@ -18,7 +21,7 @@ set -euo pipefail
 SWEEP="${1:?usage: sbatch --array=0-(N-1) hunt-array.sbatch SWEEP OUTDIR [BATCH OPTIONS]}"
 OUT="${2:?usage: sbatch --array=0-(N-1) hunt-array.sbatch SWEEP OUTDIR [BATCH OPTIONS]}"
 shift 2
-HUNT="${HUNT:-hunt}"
+read -r -a HUNT_CMD <<< "${HUNT:-hunt}"
 I="${SLURM_ARRAY_TASK_ID:?not inside a Slurm array task}"
 mkdir -p "$OUT"
 # A resubmitted task sees only its own small array (SLURM_ARRAY_TASK_COUNT=1), so the count
@@ -35,5 +38,5 @@ if [ "$(cat "$OUT/shards")" != "$N" ]; then
 fi
 resume=""
 if [ -f "$OUT/shard-$I/results.csv" ]; then resume="--resume"; fi
-exec "$HUNT" batch "$SWEEP" --shard "$I/$N" --jobs "${SLURM_CPUS_PER_TASK:-1}" --quiet $resume \
+exec "${HUNT_CMD[@]}" batch "$SWEEP" --shard "$I/$N" --jobs "${SLURM_CPUS_PER_TASK:-1}" --quiet $resume \
   --out "$OUT/shard-$I" "$@"

@@ -63,6 +63,13 @@ struct DebugCircle {
   std::string label;
 };
 
+// A segment to draw (a bearing, a pairing, a planned path's leg). World frame.
+struct DebugLine {
+  Vec2 from = Vec2::Zero();
+  Vec2 to = Vec2::Zero();
+  std::string label;
+};
+
 struct AgentDecision {
   int id = 0;
   Command command;
@@ -79,6 +86,7 @@ struct TeamDecision {
   std::string team_state;             // group state (BCSLA); "" when per-robot
   int leader = 0;                     // 0: none
   std::vector<DebugCircle> circles;
+  std::vector<DebugLine> lines;
   // A strategy may end the episode (ddr: goal_reached / escaped).
   Outcome end = Outcome::Running;
 };

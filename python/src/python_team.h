@@ -1,8 +1,9 @@
-// A team strategy written in Python: any object with `decide(view)`. Each tick the team's
-// view is handed to it as a `hunt.TeamView` (ids, positions n×2, headings, evader (x, y) or
-// None, step); it returns an n×2 array of ideal positions in the world frame, one row per
-// robot of the view, which the engine moves to through direction optimization exactly as it
-// does for the C++ strategies. A row with a NaN makes that robot stay.
+// A team strategy written in Python with a global view: any object with decide(view). Each
+// tick it gets a hunt.TeamView (python/src/views.h) and returns a hunt.TeamDecision or an n×2
+// array of ideal positions (python/src/decisions.h), which the engine moves the robots toward
+// through direction optimization exactly as for the C++ strategies. The object's optional
+// methods answer hunt::Team's questions (python/src/team_hooks.h); snapshot()/restore(), or a
+// picklable object, let an episode it drives be snapshotted (python/src/strategy_copy.h).
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -13,29 +14,31 @@
 #include <vector>
 
 #include "hunt/strategy.h"
+#include "python/src/py_ref.h"
+#include "python/src/team_hooks.h"
 
 namespace hunt::python {
 
-// What a Python strategy sees of one tick (hunt.TeamView).
-struct PyTeamView {
-  pybind11::object ids, positions, headings, evader;
-  int step = 0;
-};
-
 class PythonTeam final : public TeamStrategy {
  public:
-  // `state`: the state name its robots carry in the trace and in Simulation.states().
-  PythonTeam(pybind11::object strategy, std::string state);
-  // Holds the GIL to drop the object: a batch destroys its episodes on worker threads.
-  ~PythonTeam() override;
+  // With the GIL held. `who` names it in messages; `state`: its robots' state name when a
+  // decision names none; `world`: the hunt.World its views carry.
+  PythonTeam(pybind11::object strategy, std::string who, std::string state, pybind11::object world);
   // Called with or without the GIL (a batch's worker threads): it takes it while Python runs.
   TeamDecision decide(const TeamView& view, RngStreams& rng) override;
+  bool needs_robot_visibility() const override { return hooks_.needs_robot_visibility; }
+  bool capture_applies() const override { return hooks_.capture_applies; }
+  std::vector<std::string> extra_columns() const override { return hooks_.extra_columns; }
+  std::optional<SummaryBlock> summary_block() const override;
+  Outcome on_timeout() const override;
+  std::unique_ptr<Team> clone() const override;
 
  private:
-  std::unique_ptr<pybind11::object> strategy_;
-  std::string state_;
-};
+  PythonTeam(const PythonTeam& other, pybind11::object strategy);
 
-void bind_python_team(pybind11::module_& m);
+  PyRef strategy_, world_;
+  std::string who_, state_;
+  TeamHooks hooks_;
+};
 
 }  // namespace hunt::python

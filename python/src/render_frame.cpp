@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "render/frames_recorder.h"
-#include "python/src/simulation.h"
+#include "python/src/episode.h"
 #include "render/gl_backend.h"
 #include "render/scene.h"
 

@@ -1,7 +1,10 @@
 // A loaded world as the Python module holds it (`hunt.World`): the resolved WorldSpec of the
 // file and its overrides, and, for a world with a `randomize:` block, the template its
-// episodes are drawn from, so that a seed gives the episode `hunt run --seed` gives.
+// episodes are drawn from, so that a seed gives the episode `hunt run --seed` gives. A
+// registered strategy's factory receives the episode's world as one (WorldHandle::of).
 #pragma once
+
+#include <pybind11/pybind11.h>
 
 #include <cstdint>
 #include <memory>
@@ -27,5 +30,7 @@ struct WorldHandle {
   // The episode of `seed` (the world's own seed when none): drawn when the world randomizes.
   std::shared_ptr<const WorldSpec> spec_for(std::optional<uint64_t> seed) const;
 };
+
+void bind_world(pybind11::module_& m);
 
 }  // namespace hunt::python

@@ -1,11 +1,11 @@
-#include "python/src/simulation.h"
+#include "python/src/episode.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
 
-#include "python/src/python_team.h"
+#include "python/src/python_strategy.h"
 #include "python/src/render_frame.h"
 #include "python/src/state_arrays.h"
 #include "python/src/summary_dict.h"
@@ -23,6 +23,7 @@ void LastTick::record(const WorldSpec& spec, const SimState& state, const TickRe
     team->team_state = tick.team->team_state;
     team->leader = tick.team->leader;
     team->circles = tick.team->circles;
+    team->lines = tick.team->lines;
     team->end = tick.team->end;
   } else {
     team.reset();
@@ -71,21 +72,33 @@ std::vector<std::string> state_names(const WorldSpec& spec, const SimState& s,
   return out;
 }
 
-PySimulation::PySimulation(const WorldHandle& world, std::optional<uint64_t> seed,
-                           pybind11::object team)
-    : spec_(world.spec_for(seed)) {
-  if (team.is_none())
-    episode_ = std::make_unique<Episode>(*spec_);
-  else
-    episode_ = std::make_unique<Episode>(*spec_, std::make_unique<PythonTeam>(team, "python"));
+EpisodeSetup episode_setup(const WorldHandle& world, std::optional<uint64_t> seed,
+                           pybind11::object team) {
+  EpisodeSetup s;
+  s.spec = world.spec_for(seed);
+  if (team.is_none()) return s;
+  auto spec = std::make_shared<WorldSpec>(*s.spec);
+  spec->team.name = python_name(team);
+  spec->team.params.clear();
+  s.spec = spec;
+  s.team = team_from_object(std::move(team), "the Python team strategy " + spec->team.name,
+                            "python", py::cast(WorldHandle::of(*spec)), *spec);
+  return s;
+}
+
+PyEpisode::PyEpisode(const WorldHandle& world, std::optional<uint64_t> seed,
+                     pybind11::object team) {
+  EpisodeSetup s = episode_setup(world, seed, std::move(team));
+  spec_ = s.spec;
+  episode_ = s.make();
   episode_->set_recorder(&last_);
 }
 
-PySnapshot PySimulation::snapshot() const {
+PySnapshot PyEpisode::snapshot() const {
   return PySnapshot{episode_->snapshot(), last_, episode_->state().tick};
 }
 
-void PySimulation::restore(const PySnapshot& s) {
+void PyEpisode::restore(const PySnapshot& s) {
   episode_->restore(*s.episode);
   last_ = s.last;
 }
@@ -105,7 +118,7 @@ py::list scan_list(const SectorScan& scan) {
   return out;
 }
 
-int agent_index(const PySimulation& s, int i) {
+int agent_index(const PyEpisode& s, int i) {
   const int n = static_cast<int>(s.episode().state().agents.size());
   if (i < 0) i += n;
   if (i < 0 || i >= n)
@@ -115,24 +128,25 @@ int agent_index(const PySimulation& s, int i) {
 
 }  // namespace
 
-void bind_simulation(pybind11::module_& m) {
+void bind_episode(pybind11::module_& m) {
   py::class_<PySnapshot>(
       m, "Snapshot",
-      "Everything of an episode that evolves, to continue from later (Simulation.restore).")
+      "Everything of an episode that evolves, to continue from later (Episode.restore).")
       .def_property_readonly("tick", [](const PySnapshot& s) { return s.tick; });
 
-  py::class_<PySimulation>(m, "Simulation", "One episode, stepped from Python.")
-      .def(py::init<const WorldHandle&, std::optional<uint64_t>, py::object>(), py::arg("world"),
-           py::arg("seed") = py::none(), py::arg("team") = py::none())
-      .def(py::init([](const std::string& path, std::optional<uint64_t> seed, py::object team) {
-             return std::make_unique<PySimulation>(WorldHandle::load(path, {}), seed,
-                                                   std::move(team));
+  py::class_<PyEpisode>(m, "Episode", "One episode, stepped from Python.")
+      .def(py::init([](py::object world, std::optional<uint64_t> seed, py::object team) {
+             // A hunt.World, or a world file's path (str or os.PathLike) loaded without overrides.
+             if (py::isinstance<WorldHandle>(world))
+               return std::make_unique<PyEpisode>(world.cast<const WorldHandle&>(), seed,
+                                                  std::move(team));
+             const std::string path = py::str(py::module_::import("os").attr("fspath")(world));
+             return std::make_unique<PyEpisode>(WorldHandle::load(path, {}), seed, std::move(team));
            }),
-           py::arg("world"), py::arg("seed") = py::none(), py::arg("team") = py::none(),
-           "The same from a world file's path (no overrides)")
+           py::arg("world"), py::arg("seed") = py::none(), py::arg("team") = py::none())
       .def(
           "step",
-          [](PySimulation& s, int n) {
+          [](PyEpisode& s, int n) {
             if (n < 0) throw py::value_error("n must be >= 0");
             s.episode().step(n);
           },
@@ -140,56 +154,57 @@ void bind_simulation(pybind11::module_& m) {
           "Advances n ticks (the first call records step 0 first); no-op once done.")
       .def(
           "run",
-          [](PySimulation& s) { return std::string(to_string(run_interruptibly(s.episode()))); },
+          [](PyEpisode& s) { return std::string(to_string(run_interruptibly(s.episode()))); },
           "Steps until the episode ends; returns the outcome.")
-      .def_property_readonly("done", [](const PySimulation& s) { return s.episode().done(); })
+      .def_property_readonly("done", [](const PyEpisode& s) { return s.episode().done(); })
       .def_property_readonly(
           "outcome",
-          [](const PySimulation& s) { return std::string(to_string(s.episode().outcome())); })
-      .def_property_readonly("tick", [](const PySimulation& s) { return s.episode().state().tick; })
+          [](const PyEpisode& s) { return std::string(to_string(s.episode().outcome())); })
+      .def_property_readonly("tick", [](const PyEpisode& s) { return s.episode().state().tick; })
+      .def_property_readonly(
+          "world", [](const PyEpisode& s) { return WorldHandle::of(s.spec()); },
+          "the episode's world (drawn for its seed; its team as it runs)")
       .def_property_readonly(
           "ids",
-          [](const PySimulation& s) {
+          [](const PyEpisode& s) {
             std::vector<int> ids;
             for (const auto& a : s.episode().state().agents) ids.push_back(a.id);
             return ids;
           },
           "agent ids: robots in file order, then the evader (0)")
       .def(
-          "positions", [](const PySimulation& s) { return positions_array(s.episode().state()); },
+          "positions", [](const PyEpisode& s) { return positions_array(s.episode().state()); },
           "float64 (n+1)×2: robots in file order, then the evader")
       .def(
-          "headings", [](const PySimulation& s) { return headings_array(s.episode().state()); },
+          "headings", [](const PyEpisode& s) { return headings_array(s.episode().state()); },
           "float64 (n+1): radians")
       .def(
           "states",
-          [](const PySimulation& s) {
+          [](const PyEpisode& s) {
             return state_names(s.spec(), s.episode().state(), s.last().view());
           },
           "the state names of the last tick (robots, then the evader), as trace.csv writes them")
       .def(
           "scan",
-          [](const PySimulation& s, int i) {
-            return scan_list(s.episode().scan(agent_index(s, i)));
-          },
+          [](const PyEpisode& s, int i) { return scan_list(s.episode().scan(agent_index(s, i))); },
           py::arg("i"), "agent i's nine sector readings now: dicts of hit, distance, what, id")
       .def(
           "summary",
-          [](const PySimulation& s) { return summary_dict(s.episode().summary_json(false)); },
+          [](const PyEpisode& s) { return summary_dict(s.episode().summary_json(false)); },
           "summary.json's content so far (wall_seconds None)")
       .def(
           "summary_json",
-          [](const PySimulation& s, bool with_timing) {
+          [](const PyEpisode& s, bool with_timing) {
             return s.episode().summary_json(with_timing);
           },
           py::arg("with_timing") = false,
           "summary.json's text, byte-equal to `hunt run --reproducible`'s")
-      .def("snapshot", &PySimulation::snapshot)
-      .def("restore", &PySimulation::restore, py::arg("snapshot"),
+      .def("snapshot", &PyEpisode::snapshot)
+      .def("restore", &PyEpisode::restore, py::arg("snapshot"),
            "Continues from the snapshot (taken from this simulation or another of the same world)")
       .def(
           "render",
-          [](const PySimulation& s, std::pair<int, int> size,
+          [](const PyEpisode& s, std::pair<int, int> size,
              const std::vector<std::string>& overlays) {
             return render_frame(s.spec(), s.episode(), &s.last(), size.first, size.second,
                                 overlays);

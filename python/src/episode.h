@@ -1,6 +1,6 @@
-// `hunt.Simulation`: one episode stepped from Python. It keeps what the last tick decided
-// (state names, ideal points, circles, the evader's candidate directions) and every agent's
-// path, for states() and render().
+// `hunt.Episode` (also named hunt.Simulation): one episode stepped from Python. It keeps what
+// the last tick decided (state names, ideal points, circles and lines, the evader's candidate
+// directions) and every agent's path, for states() and render().
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -32,17 +32,30 @@ class LastTick final : public Recorder {
   std::vector<std::vector<Vec2>> paths_;  // every agent's positions so far
 };
 
-// A snapshot as Python holds it: the episode's, and what the Simulation keeps beside it.
+// A snapshot as Python holds it: the episode's, and what hunt.Episode keeps beside it.
 struct PySnapshot {
   std::shared_ptr<const EpisodeSnapshot> episode;
   LastTick last;
   int tick = 0;
 };
 
-class PySimulation {
+// The episode of `world` at `seed`, with the world's team or, when `team` is not None, a Python
+// team object in its place (python/src/python_strategy.h). The spec then names the object
+// (summary.json's "strategy": python:<module.qualname>) and no parameters: it was given none.
+struct EpisodeSetup {
+  std::shared_ptr<const WorldSpec> spec;
+  std::unique_ptr<Team> team;  // null: the world's own
+  std::unique_ptr<Episode> make() {
+    return team ? std::make_unique<Episode>(*spec, std::move(team))
+                : std::make_unique<Episode>(*spec);
+  }
+};
+EpisodeSetup episode_setup(const WorldHandle& world, std::optional<uint64_t> seed,
+                           pybind11::object team);
+
+class PyEpisode {
  public:
-  // `team`: a Python object with decide(view) that replaces the world's team, or None.
-  PySimulation(const WorldHandle& world, std::optional<uint64_t> seed, pybind11::object team);
+  PyEpisode(const WorldHandle& world, std::optional<uint64_t> seed, pybind11::object team);
 
   Episode& episode() { return *episode_; }
   const Episode& episode() const { return *episode_; }
@@ -64,6 +77,6 @@ Outcome run_interruptibly(Episode& e);
 // State names as trace.csv writes them: robots in file order, then the evader.
 std::vector<std::string> state_names(const WorldSpec& spec, const SimState& s, const TickRecord& t);
 
-void bind_simulation(pybind11::module_& m);
+void bind_episode(pybind11::module_& m);
 
 }  // namespace hunt::python
