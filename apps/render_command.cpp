@@ -16,6 +16,7 @@
 #include "output/output_lock.h"
 #include "output/staged_dir.h"
 #include "output/temp_names.h"
+#include "recording/shapes_reader.h"
 #include "recording/trace_reader.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
@@ -66,9 +67,9 @@ int render_command(const RenderOptions& o) {
   } else {
     throw UsageError(o.dir + ": no world.yaml and no summary.json naming the world");
   }
-  if ((settings.overlays.circles || settings.overlays.fan) && !o.quiet)
-    std::cerr << "hunt: note: the circles and fan overlays come from the strategies' decisions, "
-                 "which trace.csv does not hold; only `hunt run --frames` draws them\n";
+  if (settings.overlays.fan && !o.quiet)
+    std::cerr << "hunt: note: the fan overlay comes from the evader's decisions, which the run "
+                 "directory does not hold; only `hunt run --frames` draws it\n";
 
   std::optional<Outcome> outcome;
   if (summary.is_object() && summary.contains("outcome") && summary["outcome"].is_string())
@@ -79,8 +80,13 @@ int render_command(const RenderOptions& o) {
   int last_step = 0;
   try {
     TraceReader check((dir / "trace.csv").string());
+    ShapesReader shapes((dir / "shapes.csv").string());  // the strategy's circles and lines
     std::vector<TraceRow> rows;
-    while (check.next_step(rows)) last_step = scene_frame_from_rows(spec, rows).step;
+    while (check.next_step(rows)) {
+      SceneFrame f = scene_frame_from_rows(spec, rows);
+      shapes.fill(f);
+      last_step = f.step;
+    }
   } catch (const TraceError& e) {
     throw UsageError(e.what());
   }
@@ -112,8 +118,13 @@ int render_command(const RenderOptions& o) {
   FramePipeline pipeline(spec, settings, stage.path(), &budget);
   try {
     TraceReader reader((dir / "trace.csv").string());
+    ShapesReader shapes((dir / "shapes.csv").string());
     std::vector<TraceRow> rows;
-    while (reader.next_step(rows)) pipeline.push(scene_frame_from_rows(spec, rows));
+    while (reader.next_step(rows)) {
+      SceneFrame f = scene_frame_from_rows(spec, rows);
+      shapes.fill(f);
+      pipeline.push(std::move(f));
+    }
   } catch (const TraceError& e) {
     throw UsageError(e.what());
   }

@@ -64,13 +64,13 @@ int run_command(const RunOptions& o) {
   if (frames) {
     frames_stage = std::make_unique<StagedDir>(frames_dir.string());
     recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(),
-                                                &outputs.trace(), &outputs.budget());
+                                                &outputs.recorder(), &outputs.budget());
   }
   Episode episode(spec);
   episode.parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
   if (o.trace_sensors) outputs.trace().set_physics(&episode.parts().world);
-  episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &outputs.trace());
+  episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &outputs.recorder());
   episode.run();
   const EpisodeResult r = episode.result();
   if (recorder) recorder->finish(r.outcome);

@@ -26,8 +26,9 @@ std::string megabytes(size_t bytes) {
   return buf;
 }
 
-// Every overlay a saved run can redraw (circles and fan need the strategies' decisions).
-const char* const kReplayable = "trails,leader,ideal,sensors,rod";
+// Every overlay a saved run can redraw (the fan needs the evader's decisions; circles, a run's
+// shapes.csv, are left out of the page of a run without one).
+const char* const kReplayable = "trails,leader,ideal,sensors,circles,rod";
 
 ViewSettings view_settings(const ViewOptions& o, std::ostream& err) {
   ViewSettings s;
@@ -47,9 +48,9 @@ ViewSettings view_settings(const ViewOptions& o, std::ostream& err) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--overlay: ") + e.what());
   }
-  if ((s.overlays.circles || s.overlays.fan) && !o.quiet)
-    err << "hunt: note: the circles and fan overlays come from the strategies' decisions, which "
-           "trace.csv does not hold; the page leaves them out\n";
+  if (s.overlays.fan && !o.quiet)
+    err << "hunt: note: the fan overlay comes from the evader's decisions, which the run "
+           "directory does not hold; the page leaves it out\n";
   return s;
 }
 

@@ -25,6 +25,7 @@
 #include "output/atomic_file.h"
 #include "experiments/batch_stats.h"
 #include "engine/capture_block.h"
+#include "engine/chain_recorder.h"
 #include "hunt/errors.h"
 #include "engine/run_episode.h"
 #include "engine/narrated_episode.h"
@@ -37,6 +38,7 @@
 #include "experiments/sweep_identity.h"
 #include "output/temp_names.h"
 #include "recording/trace_budget.h"
+#include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
 #include "engine/trajectory_fingerprint.h"
 #include "io/sweep_spec.h"
@@ -752,7 +754,9 @@ int batch_command(const BatchOptions& o) {
           TraceWriter w(trace, cols.team, cols.evader);
           w.set_byte_limit(limit);
           w.set_budget(&*budget);
-          r = run_episode(spec, &w, &g_abandon);
+          ShapesWriter shapes(dir / "shapes.csv", &*budget);
+          ChainRecorder both(&w, &shapes);
+          r = run_episode(spec, &both, &g_abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
           const std::string summary = summary_json(spec, r, !o.reproducible);
           // The episode's own world (set:, grid values and draws applied), as `hunt run`
@@ -760,7 +764,9 @@ int batch_command(const BatchOptions& o) {
           const std::string world = world_to_yaml(spec, &strategy_catalog());
           budget->take(summary.size() + world.size(),
                        (dir / "summary.json").string() + " and world.yaml");
+          shapes.finish();
           trace.commit();
+          shapes.commit();
           write_file_atomic((dir / "summary.json").string(), summary);
           write_file_atomic((dir / "world.yaml").string(), world);
         } else {

@@ -44,25 +44,18 @@ RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, 
                                           max_bytes && *max_bytes == budget_.limit())
                        : 0),
       made_(dir),
-      lock_(make_and_lock(dir)) {
+      lock_(make_and_lock(dir)),
+      shapes_(output_child(dir, "shapes.csv", "output"), &budget_),
+      chain_(nullptr, nullptr) {
   if (!trace.write) return;
   trace_file_.emplace(output_child(dir, "trace.csv", "output").string());
   writer_.emplace(*trace_file_, cols_.team, cols_.evader, trace.sensors);
   writer_->set_byte_limit(trace_limit_);
   writer_->set_budget(&budget_);
+  chain_ = ChainRecorder(&*writer_, &shapes_);
 }
 
-namespace {
-class NoRecorder final : public Recorder {
- public:
-  void record(const WorldSpec&, const SimState&, const TickRecord&) override {}
-};
-}  // namespace
-
-Recorder& RunOutputs::recorder() {
-  static NoRecorder none;
-  return writer_ ? static_cast<Recorder&>(*writer_) : none;
-}
+Recorder& RunOutputs::recorder() { return chain_; }
 
 TraceWriter& RunOutputs::trace() {
   if (!writer_) throw std::logic_error("RunOutputs::trace: this run writes no trace");
@@ -80,6 +73,7 @@ void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) 
   budget_.take(summary_json.size(), summary_->path());
   summary_->write(summary_json);
   if (trace_file_) trace_file_->finish();
+  shapes_.finish();
   world_->finish();
   summary_->finish();
 }
@@ -93,6 +87,7 @@ void RunOutputs::commit() {
     std::error_code ec;
     std::filesystem::remove(output_child(dir_, "trace.csv", "output"), ec);
   }
+  shapes_.commit();
   world_->commit();
   summary_->commit();
   made_.keep();

@@ -1,5 +1,5 @@
-// The outputs of one run in a directory (trace.csv, world.yaml, summary.json), as `hunt run`
-// and hunt::write_run make them: checked before anything exists (the trace's bound against the
+// The outputs of one run in a directory (trace.csv, shapes.csv, world.yaml, summary.json), as `hunt
+// run` and hunt::write_run make them: checked before anything exists (the trace's bound against the
 // budget), the missing directories made and taken away again on failure, the directory locked
 // (a second writer is refused) and cleared of a killed run's temporaries, every file written
 // whole before any replaces the earlier one, summary.json last. What else a run writes (frames,
@@ -17,6 +17,8 @@
 #include "engine/run_episode.h"
 #include "output/made_dirs.h"
 #include "output/output_lock.h"
+#include "engine/chain_recorder.h"
+#include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
 
 namespace hunt {
@@ -39,8 +41,8 @@ class RunOutputs {
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
-  // The recorder of the run (the trace writer; with TraceOptions::write false, a recorder that
-  // writes nothing).
+  // The recorder of the run: the trace writer and the shapes writer (with TraceOptions::write
+  // false, a recorder that writes nothing).
   Recorder& recorder();
   // The trace writer (throws std::logic_error without a trace).
   TraceWriter& trace();
@@ -62,6 +64,8 @@ class RunOutputs {
   OutputLock lock_;
   std::optional<AtomicFile> trace_file_;
   std::optional<TraceWriter> writer_;
+  ShapesWriter shapes_;
+  ChainRecorder chain_;  // writer_, then shapes_
   std::optional<AtomicFile> world_, summary_;
 };
 

@@ -13,7 +13,7 @@ void write_run(const WorldSpec& spec, const std::string& dir, bool with_timing) 
   RunOutputs outputs(spec, dir, /*trace_sensors=*/false, std::nullopt);
   Episode episode(spec);
   episode.parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
-  episode.set_recorder(&outputs.trace());
+  episode.set_recorder(&outputs.recorder());
   episode.run();
   outputs.finish(spec, episode.summary_json(with_timing));
   outputs.commit();

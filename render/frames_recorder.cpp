@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/number_format.h"
+#include "recording/shapes_writer.h"
 #include "physics/box2d_world.h"
 
 extern char** environ;
@@ -91,8 +92,13 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
   f.time = trace_time(state.tick * spec.dt);
   f.leader = tick.team && tick.team->leader > 0 ? tick.team->leader : 0;
   if (tick.team) {
-    f.circles = tick.team->circles;
-    f.lines = tick.team->lines;
+    // As shapes.csv holds them, so `hunt render` draws the same frames again.
+    for (const DebugCircle& c : tick.team->circles)
+      f.circles.push_back({Vec2(shape_number(c.center.x()), shape_number(c.center.y())),
+                           shape_number(c.radius), c.label});
+    for (const DebugLine& l : tick.team->lines)
+      f.lines.push_back({Vec2(shape_number(l.from.x()), shape_number(l.from.y())),
+                         Vec2(shape_number(l.to.x()), shape_number(l.to.y())), l.label});
   }
   if (tick.evader) f.evader_directions = tick.evader->directions;
   const int n = static_cast<int>(spec.robots.size());

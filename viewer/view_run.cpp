@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "hunt/errors.h"
+#include "recording/shapes_reader.h"
 #include "recording/trace_reader.h"
 #include "viewer/view_assets.h"
 #include "viewer/view_page.h"
@@ -521,6 +522,14 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       settings.shown.rod = settings.shown.rod || r.kinematics == Kinematics::Differential;
   }
   const fs::path trace_path = run.dir / "trace.csv";
+  // The strategy's circles and lines, when it drew any (shapes.csv, recording/shapes_writer.h).
+  std::optional<ShapesReader> shapes;
+  try {
+    shapes.emplace((run.dir / "shapes.csv").string());
+  } catch (const TraceError& e) {
+    throw UsageError(e.what());
+  }
+  if (!shapes->present()) settings.overlays.circles = settings.shown.circles = false;
 
   render::SceneOptions opt;
   opt.width = settings.width;
@@ -619,6 +628,7 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       if (!kept_at(ord)) continue;
       render::SceneFrame frame = scene_frame_from_rows(spec, rows);
       if (ord == nsteps - 1) frame.outcome = outcome;
+      if (settings.overlays.circles) shapes->fill(frame);
       if (physics) {
         const int na = std::min<int>(physics->agent_count(), static_cast<int>(frame.agents.size()));
         for (int i = 0; i < na; ++i) physics->teleport(i, frame.agents[i].pose.p);
@@ -706,11 +716,9 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   }
   json overlays = json::array();
   const std::pair<const char*, bool render::Overlays::*> ov[] = {
-      {"trails", &render::Overlays::trails},
-      {"leader", &render::Overlays::leader},
-      {"ideal", &render::Overlays::ideal},
-      {"sensors", &render::Overlays::sensors},
-      {"rod", &render::Overlays::rod}};
+      {"trails", &render::Overlays::trails},   {"leader", &render::Overlays::leader},
+      {"ideal", &render::Overlays::ideal},     {"sensors", &render::Overlays::sensors},
+      {"circles", &render::Overlays::circles}, {"rod", &render::Overlays::rod}};
   for (const auto& [name, field] : ov)
     if (settings.overlays.*field)
       overlays.push_back({{"name", name}, {"on", settings.shown.*field}});
@@ -763,10 +771,12 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
     meta["trail_origin"] = {o.x(), o.y()};
   }
   std::string note;
-  if (settings_in.overlays.circles || settings_in.overlays.fan)
+  if (settings_in.overlays.fan)
     note =
-        "The circles and fan overlays come from the strategies' decisions, which trace.csv does "
-        "not hold.";
+        "The fan overlay comes from the evader's decisions, which the run directory does not "
+        "hold.";
+  else if (settings_in.overlays.circles && !shapes->present())
+    note = "This run's strategy drew no circles or lines (the run directory has no shapes.csv).";
   meta["note"] = note;
 
   std::string html = fill_template(view_assets::kRunHtml, {{"TITLE", html_escape(title)},

@@ -53,6 +53,11 @@ def test_states_ideal_extra_and_summary_block_are_written(in_source, tmp_path):
     evader = [r for r in tick3 if r["role"] == "evader"][0]
     assert evader["gain"] == "" and evader["phase"] == ""
     assert s["labelled"] == {"ticks": 12, "half": 0.5, "flag": 1, "never": None}
+    # The debug geometry, every tick, for `hunt view` and `hunt render` (shapes.csv).
+    shapes = list(csv.DictReader(open(tmp_path / "run/shapes.csv", newline="")))
+    assert len(shapes) == 24 and [r["step"] for r in shapes[:2]] == ["1", "1"]
+    assert shapes[0] == {"step": "1", "shape": "circle", "x": "0", "y": "0", "radius": "1.5", "x2": "", "y2": "", "label": "r"}
+    assert shapes[1] == {"step": "1", "shape": "line", "x": "0", "y": "0", "radius": "", "x2": "1", "y2": "1", "label": ""}
     assert (tmp_path / "run/summary.json").read_text().count('"ticks": 12') == 1
 
 

@@ -1,0 +1,85 @@
+#include "recording/shapes_writer.h"
+
+#include <cstdlib>
+
+#include "engine/number_format.h"
+#include "hunt/errors.h"
+#include "recording/trace_budget.h"
+
+namespace hunt {
+
+namespace {
+
+void append_label(std::string& out, const std::string& label) {
+  if (label.find_first_of(",\"\r\n") == std::string::npos) {
+    out += label;
+    return;
+  }
+  out += '"';
+  for (const char c : label) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  out += '"';
+}
+
+}  // namespace
+
+double shape_number(double v) { return std::strtod(fmt_double12(v).c_str(), nullptr); }
+
+ShapesWriter::ShapesWriter(std::filesystem::path file, ByteBudget* budget)
+    : path_(std::move(file)), budget_(budget) {}
+
+void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRecord& tick) {
+  if (!tick.team || (tick.team->circles.empty() && tick.team->lines.empty())) return;
+  if (!file_) {
+    file_ = std::make_unique<AtomicFile>(path_.string());
+    const std::string header = "step,shape,x,y,radius,x2,y2,label\n";
+    if (budget_) budget_->take(header.size(), path_.string());
+    file_->write(header);
+  }
+  line_.clear();
+  const std::string step = std::to_string(state.tick);
+  for (const DebugCircle& c : tick.team->circles) {
+    line_ += step + ",circle,";
+    append_double12(line_, c.center.x());
+    line_ += ',';
+    append_double12(line_, c.center.y());
+    line_ += ',';
+    append_double12(line_, c.radius);
+    line_ += ",,,";
+    append_label(line_, c.label);
+    line_ += '\n';
+  }
+  for (const DebugLine& l : tick.team->lines) {
+    line_ += step + ",line,";
+    append_double12(line_, l.from.x());
+    line_ += ',';
+    append_double12(line_, l.from.y());
+    line_ += ",,";
+    append_double12(line_, l.to.x());
+    line_ += ',';
+    append_double12(line_, l.to.y());
+    line_ += ',';
+    append_label(line_, l.label);
+    line_ += '\n';
+  }
+  // Bounded like a trace: the cap of one (recording/trace_budget.h), and the command's budget.
+  if (file_->bytes() + line_.size() > kMaxTraceBytes)
+    throw UsageError(path_.string() + ": the shapes reached the limit of " +
+                     std::to_string(kMaxTraceBytes) + " bytes; the run was stopped");
+  if (budget_) budget_->take(line_.size(), path_.string());
+  file_->write(line_);
+}
+
+void ShapesWriter::finish() {
+  if (file_) file_->finish();
+}
+
+void ShapesWriter::commit() {
+  if (file_) {
+    file_->commit();
+    return;
+  }
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
+}  // namespace hunt
