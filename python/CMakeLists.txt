@@ -74,4 +74,22 @@ if(HUNT_BUILD_TESTS)
     list(APPEND HUNT_PY_TEST_ENV "LD_PRELOAD=${HUNT_SANITIZER_PRELOAD}" ASAN_OPTIONS=detect_leaks=0)
   endif()
   set_tests_properties(python_module PROPERTIES TIMEOUT 900 ENVIRONMENT "${HUNT_PY_TEST_ENV}")
+  # The page `python3 -m hunt view` writes of a Python strategy's runs, in headless Chromium
+  # (tests/browser/; node found by the top level, like browser_view's). Under the sanitizers
+  # only the interpreters it starts get the runtimes (HUNT_PY_PRELOAD), not Chromium.
+  if(HUNT_NODE)
+    add_test(NAME browser_view_python
+             COMMAND ${HUNT_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/view_python_test.mjs
+                     --python ${Python3_EXECUTABLE} --pythonpath ${CMAKE_CURRENT_BINARY_DIR}
+                     --source ${PROJECT_SOURCE_DIR})
+    set(HUNT_BROWSER_PY_ENV "")
+    if(HUNT_SANITIZE)
+      set(HUNT_BROWSER_PY_ENV "HUNT_PY_PRELOAD=${HUNT_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
+    endif()
+    set_tests_properties(browser_view_python PROPERTIES TIMEOUT 300 COST 20
+                         ENVIRONMENT "${HUNT_BROWSER_PY_ENV}")
+  else()
+    add_test(NAME browser_view_python
+             COMMAND sh -c "echo 'browser_view_python: no node on PATH (run scripts/setup.sh)'; exit 1")
+  endif()
 endif()
