@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "recording/csv_text.h"  // csv_field, csv_split: results.csv is CSV
+
 namespace hunt {
 
 struct SweepSpec;
@@ -54,10 +56,6 @@ void validate_sweep_file(const std::string& path, const std::string& out = "");
 // A first SIGINT lets the running episodes finish; a second one, or SIGTERM, abandons them
 // at their next tick (their rows are not written).
 int batch_command(const BatchOptions& o);
-
-// CSV helpers (exposed for tests).
-std::string csv_field(const std::string& s);
-std::vector<std::string> csv_split(const std::string& line);
 
 // Writes aggregate.csv text from results.csv text (rows in any order).
 std::string aggregate_csv(const std::string& results_csv);

@@ -1,11 +1,13 @@
 #include "recording/shapes_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 
+#include "recording/csv_text.h"
 #include "recording/trace_reader.h"
 
 namespace hunt {
@@ -13,36 +15,6 @@ namespace hunt {
 namespace {
 
 const char* const kHeader = "step,shape,x,y,radius,x2,y2,label";
-
-// CSV fields of one line: a field may be quoted ("" for a quote inside).
-bool split(const std::string& s, std::vector<std::string>& out) {
-  out.clear();
-  std::string cur;
-  bool quoted = false, was_quoted = false;
-  for (size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < s.size() && s[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"' && cur.empty() && !was_quoted) {
-      quoted = was_quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-      was_quoted = false;
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return !quoted;
-}
 
 }  // namespace
 
@@ -66,8 +38,10 @@ bool ShapesReader::read(Row& r) {
     if (!s.empty() && s.back() == '\r') s.pop_back();
     if (s.empty()) continue;
     const std::string where = path_ + ":" + std::to_string(line_) + ": ";
-    std::vector<std::string> f;
-    if (!split(s, f) || f.size() != 8) throw TraceError(where + "expected 8 fields: " + kHeader);
+    // An odd number of quotes: a quoted label left open.
+    const std::vector<std::string> f = csv_split(s);
+    if (std::count(s.begin(), s.end(), '"') % 2 != 0 || f.size() != 8)
+      throw TraceError(where + "expected 8 fields: " + kHeader);
     auto number = [&](const std::string& text, const char* column) {
       char* end = nullptr;
       errno = 0;

@@ -4,23 +4,10 @@
 
 #include "engine/number_format.h"
 #include "hunt/errors.h"
+#include "recording/csv_text.h"
 #include "recording/trace_budget.h"
 
 namespace hunt {
-
-namespace {
-
-void append_label(std::string& out, const std::string& label) {
-  if (label.find_first_of(",\"\r\n") == std::string::npos) {
-    out += label;
-    return;
-  }
-  out += '"';
-  for (const char c : label) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  out += '"';
-}
-
-}  // namespace
 
 double shape_number(double v) { return std::strtod(fmt_double12(v).c_str(), nullptr); }
 
@@ -45,7 +32,7 @@ void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRec
     line_ += ',';
     append_double12(line_, c.radius);
     line_ += ",,,";
-    append_label(line_, c.label);
+    line_ += csv_field(c.label);
     line_ += '\n';
   }
   for (const DebugLine& l : tick.team->lines) {
@@ -58,7 +45,7 @@ void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRec
     line_ += ',';
     append_double12(line_, l.to.y());
     line_ += ',';
-    append_label(line_, l.label);
+    line_ += csv_field(l.label);
     line_ += '\n';
   }
   // Bounded like a trace: the cap of one (recording/trace_budget.h), and the command's budget.
