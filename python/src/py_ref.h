@@ -16,16 +16,26 @@ class PyRef {
     pybind11::gil_scoped_acquire gil;
     if (other.obj_) obj_ = std::make_unique<pybind11::object>(*other.obj_);
   }
+  PyRef(PyRef&&) noexcept = default;
   PyRef& operator=(const PyRef&) = delete;
-  ~PyRef() {
-    if (!obj_) return;
-    pybind11::gil_scoped_acquire gil;
-    obj_.reset();
+  PyRef& operator=(PyRef&& other) {
+    if (this != &other) {
+      release();
+      obj_ = std::move(other.obj_);
+    }
+    return *this;
   }
+  ~PyRef() { release(); }
   // Call with the GIL held.
   const pybind11::object& get() const { return *obj_; }
 
  private:
+  void release() {
+    if (!obj_) return;
+    pybind11::gil_scoped_acquire gil;
+    obj_.reset();
+  }
+
   std::unique_ptr<pybind11::object> obj_;
 };
 

@@ -41,10 +41,7 @@ EvaderDecision PythonEvader::decide(const EvaderView& view, Rng& rng) {
   py::gil_scoped_acquire gil;
   PyEvaderView* v = nullptr;
   const py::object pv = evader_view(view, &rng, world_.get(), &v);
-  struct Close {
-    PyEvaderView* v;
-    ~Close() { v->rng = nullptr; }
-  } close{v};
+  const StreamsOpen<PyEvaderView> open{v};
   const py::object out = strategy_.get().attr("decide")(pv);
   return evader_decision(out, view, {who_, state_, extra_columns_.size()});
 }

@@ -20,10 +20,7 @@ AgentDecision PythonController::decide(const LocalView& view, Rng& rng) {
   py::gil_scoped_acquire gil;
   PyLocalView* v = nullptr;
   const py::object pv = local_view(view, rng, &v);
-  struct Close {
-    PyLocalView* v;
-    ~Close() { v->rng = nullptr; }
-  } close{v};
+  const StreamsOpen<PyLocalView> open{v};
   const py::object out = controller_.get().attr("decide")(pv);
   return robot_decision(out, view, kinematics_, {who_, state_, extra_columns_});
 }
@@ -37,14 +34,13 @@ std::unique_ptr<RobotController> PythonController::clone() const {
 
 PythonLocalTeam::PythonLocalTeam(py::object team, std::string who, std::string state,
                                  const WorldSpec& spec)
-    : team_(std::move(team)), who_(std::move(who)), state_(std::move(state)) {
+    : PythonTeamBase(std::move(team), std::move(who), std::move(state)) {
   for (const auto& r : spec.robots) kinematics_[r.id] = r.kinematics;
-  hooks_ = TeamHooks::of(team_.get(), who_);
 }
 
 std::unique_ptr<RobotController> PythonLocalTeam::make_controller(int robot_id) const {
   py::gil_scoped_acquire gil;
-  py::object c = team_.get().attr("make_controller")(robot_id);
+  py::object c = object_.get().attr("make_controller")(robot_id);
   if (!py::hasattr(c, "decide"))
     throw py::type_error(who_ + ": make_controller(" + std::to_string(robot_id) +
                          ") must return an object with decide(local_view)");
@@ -56,18 +52,15 @@ std::unique_ptr<RobotController> PythonLocalTeam::make_controller(int robot_id) 
 
 std::optional<SummaryBlock> PythonLocalTeam::summary_block() const {
   py::gil_scoped_acquire gil;
-  if (!py::hasattr(team_.get(), "summary_block")) return std::nullopt;
+  if (!py::hasattr(object_.get(), "summary_block")) return std::nullopt;
   py::dict controllers;
   for (const auto& [id, c] : this->controllers())
     controllers[py::int_(id)] = static_cast<const PythonController*>(c)->object();
   // summary_block(controllers): a local team's facts live in its robots.
-  return summary_block_from(team_.get().attr("summary_block")(controllers), who_);
+  return summary_block_from(object_.get().attr("summary_block")(controllers), who_);
 }
 
-Outcome PythonLocalTeam::on_timeout() const { return timeout_outcome_of(team_.get(), who_); }
-
 std::unique_ptr<Team> PythonLocalTeam::clone() const {
-  // LocalTeam's copy clones every controller (each through PythonController::clone).
   return std::make_unique<PythonLocalTeam>(*this);
 }
 

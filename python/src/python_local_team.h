@@ -37,23 +37,18 @@ class PythonController final : public RobotController {
   size_t extra_columns_;
 };
 
-class PythonLocalTeam final : public LocalTeam {
+class PythonLocalTeam final : public PythonTeamBase<LocalTeam> {
  public:
   // With the GIL held. `spec`: the episode's world (each robot's kinematics).
   PythonLocalTeam(pybind11::object team, std::string who, std::string state, const WorldSpec& spec);
   std::unique_ptr<RobotController> make_controller(int robot_id) const override;
-  bool needs_robot_visibility() const override { return hooks_.needs_robot_visibility; }
-  bool capture_applies() const override { return hooks_.capture_applies; }
-  std::vector<std::string> extra_columns() const override { return hooks_.extra_columns; }
   std::optional<SummaryBlock> summary_block() const override;
-  Outcome on_timeout() const override;
+  // The team object is shared (what evolves lives in the controllers, which LocalTeam's copy
+  // clones one by one).
   std::unique_ptr<Team> clone() const override;
 
  private:
-  PyRef team_;
-  std::string who_, state_;
   std::map<int, Kinematics> kinematics_;
-  TeamHooks hooks_;
 };
 
 }  // namespace hunt::python

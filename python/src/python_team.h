@@ -14,31 +14,22 @@
 #include <vector>
 
 #include "hunt/strategy.h"
-#include "python/src/py_ref.h"
 #include "python/src/team_hooks.h"
 
 namespace hunt::python {
 
-class PythonTeam final : public TeamStrategy {
+class PythonTeam final : public PythonTeamBase<TeamStrategy> {
  public:
   // With the GIL held. `who` names it in messages; `state`: its robots' state name when a
   // decision names none; `world`: the hunt.World its views carry.
   PythonTeam(pybind11::object strategy, std::string who, std::string state, pybind11::object world);
   // Called with or without the GIL (a batch's worker threads): it takes it while Python runs.
   TeamDecision decide(const TeamView& view, RngStreams& rng) override;
-  bool needs_robot_visibility() const override { return hooks_.needs_robot_visibility; }
-  bool capture_applies() const override { return hooks_.capture_applies; }
-  std::vector<std::string> extra_columns() const override { return hooks_.extra_columns; }
   std::optional<SummaryBlock> summary_block() const override;
-  Outcome on_timeout() const override;
   std::unique_ptr<Team> clone() const override;
 
  private:
-  PythonTeam(const PythonTeam& other, pybind11::object strategy);
-
-  PyRef strategy_, world_;
-  std::string who_, state_;
-  TeamHooks hooks_;
+  PyRef world_;
 };
 
 }  // namespace hunt::python

@@ -64,6 +64,14 @@ pybind11::object local_view(const LocalView& v, Rng& rng, PyLocalView** out);
 pybind11::object evader_view(const EvaderView& v, Rng* rng, const pybind11::object& world,
                              PyEvaderView** out);
 
+// Closes a view's random streams when the decide() call it was made for returns, however it
+// returns (the streams are the loop's, gone after the call).
+template <class View>
+struct StreamsOpen {
+  View* view;
+  ~StreamsOpen() { view->rng = nullptr; }
+};
+
 void bind_views(pybind11::module_& m);
 
 }  // namespace hunt::python
