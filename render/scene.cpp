@@ -293,30 +293,27 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
   }
   if (ov.circles) {
     d.mark("circles");
+    const Stroke dashed(Color::rgb(0x555555), 1.2 * k, {6 * k, 4 * k});
+    // A label centred above `at` (px).
+    auto label = [&](const Vec2& at, const std::string& text) {
+      if (text.empty()) return;
+      TextStyle ts;
+      ts.size = 10 * k;
+      ts.anchor = Anchor::Center;
+      ts.valign = VAlign::Bottom;
+      ts.color = Color::rgb(0x555555);
+      d.text({at.x(), at.y() - 2 * k}, text, ts);
+    };
     for (const auto& ci : frame.circles) {
       const Vec2 c = view.to_px(ci.center);
       const double r = view.len(ci.radius);
-      d.stroke_circle(c, r, Stroke(Color::rgb(0x555555), 1.2 * k, {6 * k, 4 * k}));
-      if (!ci.label.empty()) {
-        TextStyle ts;
-        ts.size = 10 * k;
-        ts.anchor = Anchor::Center;
-        ts.valign = VAlign::Bottom;
-        ts.color = Color::rgb(0x555555);
-        d.text({c.x(), c.y() - r - 2 * k}, ci.label, ts);
-      }
+      d.stroke_circle(c, r, dashed);
+      label({c.x(), c.y() - r}, ci.label);
     }
     for (const auto& li : frame.lines) {
       const Vec2 a = view.to_px(li.from), b = view.to_px(li.to);
-      d.line(a, b, Stroke(Color::rgb(0x555555), 1.2 * k, {6 * k, 4 * k}));
-      if (!li.label.empty()) {
-        TextStyle ts;
-        ts.size = 10 * k;
-        ts.anchor = Anchor::Center;
-        ts.valign = VAlign::Bottom;
-        ts.color = Color::rgb(0x555555);
-        d.text({0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()) - 2 * k}, li.label, ts);
-      }
+      d.line(a, b, dashed);
+      label(0.5 * (a + b), li.label);
     }
   }
   if (ov.fan && !frame.agents.empty() && frame.agents.back().evader) {
