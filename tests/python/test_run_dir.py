@@ -122,3 +122,63 @@ def test_batch_refusals(in_source, tmp_path, ring):
     with pytest.raises(hunt.InputError, match="bad.yaml:4:.*lilcz"):
         hunt.batch(bad, out=tmp_path / "bad")
     assert not (tmp_path / "bad").exists()
+
+
+def test_a_failing_strategy_fails_its_batch_as_runtime_error(in_source, tmp_path):
+    import cli_strategies  # noqa: F401  (registers raises-at-5)
+    s = tmp_path / "s.yaml"
+    s.write_text(f"name: s\nworld: {in_source / 'worlds/lilcs_sim1.yaml'}\n"
+                 "grid:\n  team.strategy: [raises-at-5]\nseeds: {from: 1, count: 2}\n")
+    with pytest.raises(RuntimeError, match="an episode failed: KeyError: 'raised by the strategy at tick 5'"):
+        hunt.batch(s, out=tmp_path / "out")
+
+
+INTERRUPTED = r"""
+import os, pathlib, signal, sys, threading, time
+import hunt
+import cli_strategies  # registers slow-chase
+sweep, out = sys.argv[1], pathlib.Path(sys.argv[2])
+
+def rows():
+    f = out / "results.csv"
+    return len(f.read_text().splitlines()) - 1 if f.exists() else 0
+
+def interrupt():
+    while rows() < 1:
+        time.sleep(0.005)
+    os.kill(os.getpid(), signal.SIGINT)
+
+threading.Thread(target=interrupt, daemon=True).start()
+try:
+    hunt.batch(sweep, out=out, jobs=1)
+    print("not interrupted")
+except KeyboardInterrupt as e:
+    print("interrupted after", rows(), "rows:", e)
+print("resumed", [r["runs"] for r in hunt.batch(sweep, out=out, jobs=1, resume=True)])
+try:  # Python's own Ctrl-C is back
+    os.kill(os.getpid(), signal.SIGINT)
+    time.sleep(5)
+    print("no KeyboardInterrupt")
+except KeyboardInterrupt:
+    print("Ctrl-C is Python's again")
+"""
+
+
+def test_ctrl_c_stops_a_batch_keeping_its_rows(in_source, tmp_path):
+    import os
+    import sys
+    from conftest import SANITIZER_PRELOAD
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(f"name: s\nworld: {in_source / 'worlds/lilcs_sim1.yaml'}\n"
+                     "grid:\n  team.strategy: [slow-chase]\nseeds: {from: 1, count: 6}\n")
+    (tmp_path / "interrupted.py").write_text(INTERRUPTED)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([os.environ.get("PYTHONPATH", ""), str(in_source / "tests/python")]))
+    if SANITIZER_PRELOAD:
+        env["LD_PRELOAD"] = SANITIZER_PRELOAD
+    r = subprocess.run([sys.executable, str(tmp_path / "interrupted.py"), str(sweep), str(tmp_path / "out")],
+                       capture_output=True, text=True, env=env, cwd=in_source, timeout=300)
+    lines = r.stdout.splitlines()
+    assert r.returncode == 0, r.stderr
+    assert lines[0].startswith("interrupted after") and "resume=True" in lines[0], r.stdout
+    assert 1 <= int(lines[0].split()[2]) < 6
+    assert lines[1:] == ["resumed [6.0]", "Ctrl-C is Python's again"], r.stdout
