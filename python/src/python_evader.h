@@ -1,9 +1,9 @@
 // An evader strategy written in Python: an object with decide(view) that gets a
 // hunt.EvaderView (world frame) and returns a hunt.EvaderDecision (target in the world frame).
 // Its optional captured(view) is the capture test; without one, the papers' test (bcsla
-// eq. 10: no feasible direction among the Q candidates, with the strategy's Q and L_safe
-// parameters when it declares them, else Table I's). extra_columns() and snapshot()/restore()
-// (or a picklable object) as for teams.
+// eq. 10: no feasible direction among the Q candidates), with the strategy's Q and L_safe
+// parameters when it declares them, else Table I's (docs/decisions.md A15). extra_columns()
+// and snapshot()/restore() (or a picklable object) as for teams.
 #pragma once
 
 #include <pybind11/pybind11.h>
