@@ -110,3 +110,23 @@ def test_the_world_carries_the_static_geometry(in_source):
     assert w.evader_params["Q"] == 24 and isinstance(w.evader_params["Q"], int)
     assert isinstance(w.team_params["tau_deg"], float)
     assert hunt.load_world("worlds/bcsla_sim1.yaml").team_params["catch_exit"] is False
+
+
+def test_robot_sightings_only_for_a_strategy_that_asks(in_source):
+    class Looks:
+        def __init__(self, asks):
+            self.asks, self.seen = asks, []
+
+        def needs_robot_visibility(self):
+            return self.asks
+
+        def decide(self, view):
+            self.seen.append([list(s) for s in view.sees_robots])
+            return np.full((len(view.ids), 2), np.nan)
+
+    asks, not_asked = Looks(True), Looks(False)
+    for team in (asks, not_asked):
+        hunt.Episode(WORLD, seed=7, team=team).step(3)
+    # The four robots start a metre apart: each sees the other three.
+    assert asks.seen[0] == [[2, 3, 4], [1, 3, 4], [1, 2, 4], [1, 2, 3]]
+    assert not_asked.seen[0] == [[], [], [], []]
