@@ -92,7 +92,9 @@ target_link_libraries(hunt_engine PUBLIC Eigen3::Eigen
 
 # The output discipline: atomic files, locks, hidden temporary names, staged directories, budgets.
 hunt_layer(hunt_output SHARED output)
-target_link_libraries(hunt_output PRIVATE Threads::Threads)
+# Eigen only for the precompiled header it shares with the other layers (HUNT_PCH, on without
+# ccache): its first line is <Eigen/Core>, and a fresh build otherwise stops at it.
+target_link_libraries(hunt_output PRIVATE Threads::Threads Eigen3::Eigen)
 
 # World and sweep files: YAML in, a checked WorldSpec / SweepSpec out, and back to YAML.
 hunt_layer(hunt_io SHARED io)
