@@ -2,7 +2,6 @@
 
 #include <pybind11/stl.h>
 
-#include <csignal>
 #include <optional>
 #include <string>
 
@@ -11,6 +10,7 @@
 #include "experiments/batch.h"
 #include "hunt/errors.h"
 #include "output/byte_budget.h"
+#include "output/interrupts.h"
 #include "python/src/episode.h"
 #include "python/src/summary_dict.h"
 #include "python/src/world_handle.h"
@@ -61,22 +61,14 @@ py::dict run(const WorldHandle& w, std::optional<uint64_t> seed, py::object team
   RunOutputs outputs(*setup.spec, *out, TraceOptions{trace, trace_sensors}, limit,
                      std::move(columns));
   std::unique_ptr<Episode> e = setup.make();
-  e->parts().world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
-  if (trace_sensors) outputs.trace().set_physics(&e->parts().world);
+  parts_of(*e).world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
+  if (trace_sensors) outputs.trace().set_physics(&parts_of(*e).world);
   e->set_recorder(&outputs.recorder());
   run_interruptibly(*e);
   const std::string summary = e->summary_json(!reproducible);
   outputs.finish(*setup.spec, summary);
   outputs.commit();
   return summary_dict(summary);
-}
-
-// Python's own SIGINT handler, put back after `hunt batch`'s (it keeps its own for good once
-// interrupted: a process of the command line then exits).
-void restore_python_sigint() {
-  const py::module_ signal = py::module_::import("signal");
-  const py::object handler = signal.attr("getsignal")(static_cast<int>(SIGINT));
-  if (!handler.is_none()) signal.attr("signal")(static_cast<int>(SIGINT), handler);
 }
 
 int batch(const std::string& sweep, const std::string& out, int jobs, bool resume, bool traces,
@@ -103,13 +95,13 @@ int batch(const std::string& sweep, const std::string& out, int jobs, bool resum
   o.quiet = quiet;
   o.resume_hint = "call hunt.batch again with resume=True to finish";
   o.existing_hint = "pass resume=True to continue that sweep, or choose another out";
-  int status = 0;
-  {
-    py::gil_scoped_release nogil;  // worker threads take it for Python strategies
-    status = batch_command(o);
-  }
-  restore_python_sigint();
-  return status;
+  // Ctrl-C stops the batch as it stops `hunt batch` (output/interrupts.h), for this call only:
+  // the interpreter's own handlers are back when it returns.
+  StopFlags stop;
+  o.stop = &stop;
+  const StopSignalScope signals(stop);
+  py::gil_scoped_release nogil;  // worker threads take it for Python strategies
+  return batch_command(o);
 }
 
 }  // namespace
