@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "output/interrupts.h"
 
 namespace py = pybind11;
 
@@ -21,6 +22,10 @@ void bind_cli(py::module_& m) {
         std::vector<char*> p;
         for (auto& a : argv) p.push_back(a.data());
         p.push_back(nullptr);
+        // The process is the command line's, as the binary's main() makes it: its signals
+        // remove the live temporaries on the way out (python/hunt/cli.py gives SIGINT back its
+        // default first, so Ctrl-C ends a command as it ends the binary's).
+        install_cleanup_handlers();
         int status = 0;
         {
           py::gil_scoped_release nogil;  // a batch's worker threads take it for Python strategies

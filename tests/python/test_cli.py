@@ -158,3 +158,24 @@ def test_help_names_the_import_option():
     r = python_hunt("--help")
     assert r.returncode == 0 and r.stdout.startswith("python3 -m hunt [--import MODULE]...")
     assert "Subcommands:" in r.stdout or "SUBCOMMAND" in r.stdout
+
+
+def test_ctrl_c_ends_a_run_as_it_ends_the_binarys(tmp_path):
+    # Killed by SIGINT half way, the process ends by that signal, its temporaries removed, and
+    # the directory holds nothing it had not before (the lock file aside).
+    out = tmp_path / "run"
+    env = dict(os.environ, **({"LD_PRELOAD": SANITIZER_PRELOAD} if SANITIZER_PRELOAD else {}))
+    p = subprocess.Popen([sys.executable, "-m", "hunt", "--import", str(CLI_STRATEGIES), "run",
+                          "worlds/lilcs_sim1.yaml", "--strategy", "slow-chase", "--set",
+                          "evader.pose=[-7,-7,0]", "--out", str(out), "-q"], cwd=SOURCE_DIR, env=env)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not any(f.name.startswith(".trace.csv") for f in
+                                                  (out.iterdir() if out.exists() else [])):
+        assert p.poll() is None
+        time.sleep(0.01)
+    time.sleep(0.2)
+    p.send_signal(signal.SIGINT)
+    assert p.wait(timeout=60) == -signal.SIGINT
+    left = sorted(f.name for f in out.iterdir()) if out.exists() else []
+    assert [n for n in left if n.startswith(".") and not n.endswith("lock")] == [], left
+    assert "summary.json" not in left
