@@ -26,6 +26,7 @@ MAIN_PKGS=(g++ cmake ninja-build pkg-config
 TEST_PKGS=(libgtest-dev libbenchmark-dev
            pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
            python3-cloudpickle python3-typing-extensions  # the RL suites' dependencies (tests/python)
+           python3-venv python3-setuptools python3-wheel  # its offline `pip install .` (tests/python)
            parallel   # GNU parallel: sharded batches (tests/cluster, docs)
            clang-14 libclang-rt-14-dev clang-format-14  # sanitizers, libFuzzer (fuzz/), the style check
            munge slurmctld slurmd slurm-client  # a one-node Slurm: tests/cluster/slurm_test.sh

@@ -15,7 +15,6 @@ from . import _hunt
 from ._hunt import (Episode, EvaderView, InputError, LocalView, OutputBudgetError, Snapshot,
                     TeamView, UsageError, World)
 from .decisions import EvaderDecision, RobotDecision, TeamDecision
-from .env import ParallelEnv
 from .runs import batch, run
 from .strategies import Param, register_evader_strategy, register_team_strategy
 from .world import load_world
@@ -32,5 +31,16 @@ __all__ = [
     "TeamView", "LocalView", "EvaderView", "TeamDecision", "RobotDecision", "EvaderDecision",
     "Param", "register_team_strategy", "register_evader_strategy",
     # environments
-    "ParallelEnv",
+    "ParallelEnv", "VectorEnv", "SingleAgentEnv",
 ]
+
+
+# The environments import Gymnasium and PettingZoo when those are installed: only when first used.
+_ENVS = {"ParallelEnv": "env", "VectorEnv": "env_vector", "SingleAgentEnv": "env_single"}
+
+
+def __getattr__(name):
+    if name in _ENVS:
+        import importlib
+        return getattr(importlib.import_module("." + _ENVS[name], __name__), name)
+    raise AttributeError(f"module 'hunt' has no attribute {name!r}")

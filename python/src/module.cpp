@@ -7,8 +7,10 @@
 #include "python/src/cli.h"
 #include "python/src/env_core.h"
 #include "python/src/episode.h"
+#include "python/src/pickling.h"
 #include "python/src/python_strategy.h"
 #include "python/src/runs.h"
+#include "python/src/vector_env.h"
 #include "python/src/views.h"
 #include "python/src/world_handle.h"
 
@@ -31,4 +33,6 @@ PYBIND11_MODULE(_hunt, m) {
   bind_runs(m);               // hunt.run, hunt.batch
   bind_cli(m);                // python3 -m hunt
   bind_env(m);                // ParallelEnv's core
+  bind_vector_env(m);         // VectorEnv's core
+  bind_pickling(m);           // last: it extends World and Snapshot
 }
