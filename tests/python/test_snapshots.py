@@ -1,5 +1,8 @@
 # Snapshots of episodes driven by Python strategies: a strategy with snapshot()/restore(), or
 # any picklable one, is copied with its memory; one that cannot be copied says so.
+import copy
+import pickle
+
 import numpy as np
 import pytest
 
@@ -114,3 +117,18 @@ def test_local_teams_and_evaders_by_name_are_snapshotted(in_source, tmp_path):
     ep.restore(snap)
     ep.run()
     assert ep.summary_json() == first
+    # A snapshot stays in its process: what it holds of a Python strategy does not pickle.
+    with pytest.raises(TypeError, match="with a Python team cannot be pickled"):
+        pickle.dumps(snap)
+    world_only = hunt.Episode(hunt.load_world(world, {"max_steps": 300}), seed=3)
+    world_only.step(5)
+    with pytest.raises(TypeError, match="with a Python evader cannot be pickled"):
+        pickle.dumps(world_only.snapshot())
+    global_team = hunt.Episode(WORLD, seed=7, team=Zigzag())
+    global_team.step(5)
+    with pytest.raises(TypeError, match="with a Python team cannot be pickled"):
+        copy.deepcopy(global_team.snapshot())
+    # The world's own strategies: it pickles (rebuilt by replaying its world to its tick).
+    own = hunt.Episode(WORLD, seed=7)
+    own.step(5)
+    assert pickle.loads(pickle.dumps(own.snapshot())) is not None
