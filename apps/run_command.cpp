@@ -65,7 +65,8 @@ int run_command(const RunOptions& o) {
   // parent) or --max-bytes, and a run whose trace cannot fit is refused before anything is made
   // (recording/run_outputs.h). So is a run of more frames than a directory should hold.
   if (frames) check_frame_count(spec.max_steps, frames->every);
-  RunOutputs outputs(spec, out, o.trace_sensors, o.max_bytes, !o.no_trace);
+  RunOutputs outputs(spec, out, TraceOptions{!o.no_trace, o.trace_sensors}, o.max_bytes,
+                     episode_columns(spec));
   // Rendering is off unless --frames: then nothing of GL is created or touched. The frames are
   // drawn into a staging directory and replace the earlier ones only with the other outputs.
   const std::filesystem::path frames_dir = output_child(out, "frames", "output");
@@ -74,14 +75,14 @@ int run_command(const RunOptions& o) {
   if (frames) {
     frames_stage = std::make_unique<StagedDir>(frames_dir.string());
     recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(),
-                                                outputs.trace(), &outputs.budget());
+                                                &outputs.recorder(), &outputs.budget());
   }
   Episode episode(spec);
   parts_of(episode)
       .world.disable_snapshots();  // nobody snapshots it: memory stays flat in long runs
   // --trace-sensors: the writer scans the episode's own physics world as each row is recorded.
-  if (o.trace_sensors) outputs.trace()->set_physics(&parts_of(episode).world);
-  episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : outputs.trace());
+  if (o.trace_sensors) outputs.trace().set_physics(&parts_of(episode).world);
+  episode.set_recorder(recorder ? static_cast<Recorder*>(recorder.get()) : &outputs.recorder());
   episode.run();
   const EpisodeResult r = episode.result();
   if (recorder) recorder->finish(r.outcome);

@@ -56,13 +56,14 @@ const EpisodeParts& parts_of(const Episode& e);
 EpisodeResult episode_result(const EpisodeParts& p);
 
 // What a snapshot was taken of: the episode's world (its seed included), the ticks done,
-// whether step 0 was recorded, and its team (a copy): enough to take it again by running the
-// same world from the start, when the team is the world's own (pickling).
+// whether step 0 was recorded, and its team and evader (copies): enough to take it again by
+// running the same world from the start, when both are the world's own (pickling).
 struct SnapshotOrigin {
   std::shared_ptr<const WorldSpec> world;
   int tick = 0;
   bool started = false;
   const Team* team = nullptr;
+  const EvaderStrategy* evader = nullptr;
 };
 SnapshotOrigin snapshot_origin(const EpisodeSnapshot& s);
 

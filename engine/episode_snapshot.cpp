@@ -67,7 +67,7 @@ std::shared_ptr<const EpisodeSnapshot> Episode::snapshot() const {
 }
 
 SnapshotOrigin snapshot_origin(const EpisodeSnapshot& s) {
-  return SnapshotOrigin{s.world, s.state.tick, s.started, s.team.get()};
+  return SnapshotOrigin{s.world, s.state.tick, s.started, s.team.get(), s.evader.get()};
 }
 
 void Episode::restore(const EpisodeSnapshot& s) {

@@ -25,6 +25,7 @@
 #include "output/atomic_file.h"
 #include "experiments/batch_stats.h"
 #include "engine/capture_block.h"
+#include "engine/chain_recorder.h"
 #include "hunt/errors.h"
 #include "engine/run_episode.h"
 #include "engine/narrated_episode.h"
@@ -37,6 +38,7 @@
 #include "experiments/sweep_identity.h"
 #include "output/temp_names.h"
 #include "recording/trace_budget.h"
+#include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
 #include "engine/trajectory_fingerprint.h"
 #include "hunt/sweep_spec.h"
@@ -518,44 +520,6 @@ int merge_command(const BatchOptions& o) {
 
 }  // namespace
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"') q += '"';
-    q += c;
-  }
-  return q + "\"";
-}
-
-std::vector<std::string> csv_split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 std::string aggregate_csv(const std::string& results_csv) {
   if (complete_lines(results_csv, nullptr).empty()) return "";
   const ResultsTable table = read_results_table(results_csv, "results.csv");
@@ -651,10 +615,7 @@ int batch_command(const BatchOptions& o) {
   // Which episodes are already done (--resume), repairing a torn last row.
   std::set<std::pair<size_t, uint64_t>> done;
   if (fs::exists(results_path, ec)) {
-    if (!o.resume)
-      throw UsageError(
-          results_path.string() +
-          " already exists: pass --resume to continue that sweep, or choose another --out");
+    if (!o.resume) throw UsageError(results_path.string() + " already exists: " + o.existing_hint);
     size_t complete = 0;
     const std::string text = read_all(results_path);
     const std::vector<std::string> lines = complete_lines(text, &complete);
@@ -728,7 +689,9 @@ int batch_command(const BatchOptions& o) {
           TraceWriter w(trace, cols.team, cols.evader);
           w.set_byte_limit(limit);
           w.set_budget(&*budget);
-          r = run_episode(spec, &w, &stop.abandon);
+          ShapesWriter shapes(dir / "shapes.csv", &*budget);
+          ChainRecorder both(&w, &shapes);
+          r = run_episode(spec, &both, &stop.abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
           const std::string summary = summary_json(spec, r, !o.reproducible);
           // The episode's own world (set:, grid values and draws applied), as `hunt run`
@@ -736,7 +699,9 @@ int batch_command(const BatchOptions& o) {
           const std::string world = world_to_yaml(spec, &strategy_catalog());
           budget->take(summary.size() + world.size(),
                        (dir / "summary.json").string() + " and world.yaml");
+          shapes.finish();
           trace.commit();
+          shapes.commit();
           write_file_atomic((dir / "summary.json").string(), summary);
           write_file_atomic((dir / "world.yaml").string(), world);
         } else {

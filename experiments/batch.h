@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "recording/csv_text.h"  // csv_field, csv_split: results.csv is CSV
+
 namespace hunt {
 
 struct SweepSpec;
@@ -29,6 +31,8 @@ struct BatchOptions {
   bool allow_partial = false;         // --merge of an incomplete shard set (else exit status 2)
   bool progress_tty = false;          // set by the caller: stderr is a terminal
   std::string resume_hint = "run again with --resume to finish";  // said when interrupted
+  // Said when OUT/results.csv exists and resume is not set (the Python API names its own).
+  std::string existing_hint = "pass --resume to continue that sweep, or choose another --out";
   // Read while the batch runs (output/interrupts.h): interrupted stops handing out episodes,
   // abandon also stops the running ones at their next tick. The batch installs no signal
   // handler; null: nothing stops it.
@@ -56,10 +60,6 @@ void validate_sweep_file(const std::string& path, const std::string& out = "");
 // Returns the exit status: 0 done, 130 interrupted by o.stop (results so far kept; --resume goes
 // on; abandoned episodes' rows are not written).
 int batch_command(const BatchOptions& o);
-
-// CSV helpers (exposed for tests).
-std::string csv_field(const std::string& s);
-std::vector<std::string> csv_split(const std::string& line);
 
 // Writes aggregate.csv text from results.csv text (rows in any order).
 std::string aggregate_csv(const std::string& results_csv);

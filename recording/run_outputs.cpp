@@ -27,24 +27,39 @@ OutputLock make_and_lock(const std::filesystem::path& dir) {
 }  // namespace
 
 RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
-                       std::optional<uint64_t> max_bytes, bool write_trace)
+                       std::optional<uint64_t> max_bytes)
+    : RunOutputs(spec, dir, TraceOptions{true, trace_sensors}, max_bytes, episode_columns(spec)) {}
+
+RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, TraceOptions trace,
+                       std::optional<uint64_t> max_bytes, EpisodeColumns columns)
     : dir_(dir),
       budget_(output_budget(dir.string(), max_bytes)),
-      cols_(episode_columns(spec)),
+      cols_(std::move(columns)),
+      trace_options_(trace),
       // The trace's size is bounded before anything is made (recording/trace_budget.h).
-      trace_limit_(write_trace
+      trace_limit_(trace.write
                        ? check_trace_fits(trace_size_bound(spec, cols_.team.size(),
-                                                           cols_.evader.size(), trace_sensors),
+                                                           cols_.evader.size(), trace.sensors),
                                           budget_.limit(), dir.string(), kMaxTraceBytes,
                                           max_bytes && *max_bytes == budget_.limit())
                        : 0),
       made_(dir),
-      lock_(make_and_lock(dir)) {
-  if (!write_trace) return;
+      lock_(make_and_lock(dir)),
+      shapes_(output_child(dir, "shapes.csv", "output"), &budget_),
+      chain_(nullptr, nullptr) {
+  if (!trace.write) return;
   trace_file_.emplace(output_child(dir, "trace.csv", "output").string());
-  writer_.emplace(*trace_file_, cols_.team, cols_.evader, trace_sensors);
+  writer_.emplace(*trace_file_, cols_.team, cols_.evader, trace.sensors);
   writer_->set_byte_limit(trace_limit_);
   writer_->set_budget(&budget_);
+  chain_ = ChainRecorder(&*writer_, &shapes_);
+}
+
+Recorder& RunOutputs::recorder() { return chain_; }
+
+TraceWriter& RunOutputs::trace() {
+  if (!writer_) throw std::logic_error("RunOutputs::trace: this run writes no trace");
+  return *writer_;
 }
 
 void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) {
@@ -58,6 +73,7 @@ void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) 
   budget_.take(summary_json.size(), summary_->path());
   summary_->write(summary_json);
   if (trace_file_) trace_file_->finish();
+  shapes_.finish();
   world_->finish();
   summary_->finish();
 }
@@ -67,6 +83,7 @@ void RunOutputs::commit() {
   if (trace_file_) {
     trace_file_->commit();
   } else {
+    // No trace this time: an earlier run's would describe another episode.
     const std::filesystem::path old = output_child(dir_, "trace.csv", "output");
     std::error_code ec;
     std::filesystem::remove(old, ec);
@@ -76,6 +93,7 @@ void RunOutputs::commit() {
                        "none): " +
                        ec.message());
   }
+  shapes_.commit();
   world_->commit();
   summary_->commit();
   made_.keep();

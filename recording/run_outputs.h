@@ -1,5 +1,5 @@
-// The outputs of one run in a directory (trace.csv, world.yaml, summary.json), as `hunt run`
-// and hunt::write_run make them: checked before anything exists (the trace's bound against the
+// The outputs of one run in a directory (trace.csv, shapes.csv, world.yaml, summary.json), as `hunt
+// run` and hunt::write_run make them: checked before anything exists (the trace's bound against the
 // budget), the missing directories made and taken away again on failure, the directory locked
 // (a second writer is refused) and cleared of a killed run's temporaries, every file written
 // whole before any replaces the earlier one, summary.json last. What else a run writes (frames,
@@ -20,20 +20,35 @@
 #include "engine/run_episode.h"
 #include "output/made_dirs.h"
 #include "output/output_lock.h"
+#include "engine/chain_recorder.h"
+#include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
 
 namespace hunt {
+
+// What a run writes besides world.yaml and summary.json.
+struct TraceOptions {
+  bool write = true;     // false: no trace.csv (and an earlier run's is removed with the commit)
+  bool sensors = false;  // s0..s8 on every row (`hunt run --trace-sensors`)
+};
 
 class RunOutputs {
  public:
   // Throws UsageError (nothing made) for an unusable directory or a trace that cannot fit.
   RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, bool trace_sensors,
-             std::optional<uint64_t> max_bytes, bool write_trace = true);
+             std::optional<uint64_t> max_bytes);
+  // The same for a run whose team is not the strategy spec.team names (a Python object driving
+  // it): `columns` are the extra trace columns its strategies fill.
+  RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, TraceOptions trace,
+             std::optional<uint64_t> max_bytes, EpisodeColumns columns);
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
-  // The trace's writer; nullptr without a trace.
-  TraceWriter* trace() { return writer_ ? &*writer_ : nullptr; }
+  // The recorder of the run: the trace writer and the shapes writer (with TraceOptions::write
+  // false, a recorder that writes nothing).
+  Recorder& recorder();
+  // The trace writer (throws std::logic_error without a trace).
+  TraceWriter& trace();
   ByteBudget& budget() { return budget_; }
   const std::filesystem::path& dir() const { return dir_; }
 
@@ -46,11 +61,14 @@ class RunOutputs {
   std::filesystem::path dir_;
   ByteBudget budget_;
   EpisodeColumns cols_;
+  TraceOptions trace_options_;
   uint64_t trace_limit_;
   MadeDirs made_;
   OutputLock lock_;
   std::optional<AtomicFile> trace_file_;
   std::optional<TraceWriter> writer_;
+  ShapesWriter shapes_;
+  ChainRecorder chain_;  // writer_, then shapes_
   std::optional<AtomicFile> world_, summary_;
 };
 

@@ -9,8 +9,10 @@
 #include "io/world_writer.h"
 #include "hunt/registry.h"
 #include "hunt/world_loader.h"
+#include "python/src/episode.h"
+#include "python/src/python_evader.h"
+#include "python/src/python_local_team.h"
 #include "python/src/python_team.h"
-#include "python/src/simulation.h"
 #include "python/src/world_handle.h"
 #include "engine/episode_parts.h"
 #include "engine/narrated_episode.h"
@@ -71,10 +73,14 @@ void bind_pickling(py::module_& m) {
   snapshot.attr("__reduce__") = py::cpp_function(
       [](const PySnapshot& s) {
         const SnapshotOrigin o = snapshot_origin(*s.episode);
-        if (dynamic_cast<const PythonTeam*>(o.team))
+        if (dynamic_cast<const PythonTeam*>(o.team) || dynamic_cast<const PythonLocalTeam*>(o.team))
           throw py::type_error(
-              "a snapshot of a simulation with a Python team cannot be pickled: "
+              "a snapshot of an episode with a Python team cannot be pickled: "
               "the team's memory is a Python object");
+        if (dynamic_cast<const PythonEvader*>(o.evader))
+          throw py::type_error(
+              "a snapshot of an episode with a Python evader cannot be pickled: "
+              "the evader's memory is a Python object");
         return py::make_tuple(py::module_::import("hunt.pickling").attr("snapshot"),
                               py::make_tuple(world_to_yaml(*o.world), o.tick, o.started));
       },
