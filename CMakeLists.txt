@@ -307,7 +307,7 @@ if(HUNT_BUILD_TESTS)
   endif()
   # The engine library's dynamic dependencies hold nothing of rendering or YAML.
   add_test(NAME engine_is_headless COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine/headless_test.sh
-           $<TARGET_FILE:hunt_engine> $<TARGET_FILE:hunt_render>)
+           $<TARGET_FILE:hunt_engine> $<TARGET_FILE:hunt_gl> $<TARGET_FILE:hunt_render>)
   # The main job's set-up installs none of the test rig (scripts/setup.sh's two lists, against
   # the apt cache's dependency closure).
   add_test(NAME setup_split COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/setup/setup_split_test.sh)
