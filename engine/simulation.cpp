@@ -40,38 +40,6 @@ const AgentSpec& agent_spec(const WorldSpec& spec, int index) {
 
 }  // namespace
 
-NoiseModel NoiseModel::from(const Params& team_params) {
-  NoiseModel m;
-  const auto get = [&](const char* key) {
-    const auto it = team_params.find(key);
-    const double v = it == team_params.end() ? 0.0 : it->second;
-    if (!std::isfinite(v) || v < 0.0)
-      throw std::invalid_argument(std::string("team.params.") + key + " must be finite and >= 0");
-    return v;
-  };
-  m.slip_sigma = get(kSlipKey);
-  m.sense_sigma = get(kSenseKey);
-  return m;
-}
-
-std::vector<ParamInfo> noise_param_schema() {
-  ParamInfo slip;
-  slip.name = NoiseModel::kSlipKey;
-  slip.default_value = 0.0;
-  slip.lo = 0.0;
-  slip.help =
-      "wheel slip: each wheel travels (1 + N(0, sigma)) times its commanded distance; odometry "
-      "integrates the commanded motion (engine noise, docs/worlds.md; 0 = none)";
-  ParamInfo sense;
-  sense.name = NoiseModel::kSenseKey;
-  sense.default_value = 0.0;
-  sense.lo = 0.0;
-  sense.help =
-      "perception noise: N(0, sigma^2) on each coordinate of every measured position (engine "
-      "noise, docs/worlds.md; 0 = none)";
-  return {slip, sense};
-}
-
 Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts parts)
     : spec_(spec), parts_(parts) {
   if (!parts_.physics || !parts_.team || !parts_.evader || !parts_.planner)

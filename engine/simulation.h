@@ -17,6 +17,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "engine/noise_model.h"
 #include "engine/physics.h"
 #include "hunt/recorder.h"
 #include "hunt/sim_state.h"
@@ -25,24 +26,6 @@
 #include "hunt/world_spec.h"
 
 namespace hunt {
-
-// The loop's noise model, from the team strategy's parameters (keys absent = 0).
-struct NoiseModel {
-  static constexpr const char* kSlipKey = "slip_sigma";
-  static constexpr const char* kSenseKey = "sense_sigma";
-  // Wheel slip: each of a step robot's two wheels (separation 2r) travels (1 + σ·N(0,1))
-  // times its commanded distance, independently for the turn and for the step.
-  double slip_sigma = 0.0;
-  // Perception: N(0, σ²) added to each coordinate of every measured position.
-  double sense_sigma = 0.0;
-
-  static NoiseModel from(const Params& team_params);
-  bool slip() const { return slip_sigma > 0.0; }
-  bool sense() const { return sense_sigma > 0.0; }
-};
-
-// Catalog entries for the two keys, for team strategies that expose the noise model.
-std::vector<ParamInfo> noise_param_schema();
 
 // What the loop runs over. What the loop needs of the team (whether its robots' mutual
 // sight is sensed, whether capture applies) it asks the team strategy itself, once, when

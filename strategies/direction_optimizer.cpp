@@ -6,6 +6,19 @@
 
 namespace hunt {
 
+const schema::ParamTable<PlannerParams>& PlannerParams::table() {
+  using namespace schema;
+  using P = PlannerParams;
+  static const ParamTable<P> t = {
+      field(&P::d_safe,
+            number("d_safe", 0.0, true, kInf, false,
+                   "direction-optimization safety distance D_safe (eq. 2; bcsla Table I: 0.3)")),
+      field(&P::zeta_rmax_deg, number("zeta_rmax_deg", 0.0, true, 180.0, false,
+                                      "maximum turn per step, degrees (eq. 6; bcsla Table I: 90)")),
+  };
+  return t;
+}
+
 namespace {
 
 // Endpoint distances this close count as equal, so that symmetric scenes resolve by the

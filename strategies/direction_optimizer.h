@@ -9,14 +9,23 @@
 #include "hunt/motion.h"
 #include "hunt/sensing.h"
 #include "hunt/strategy.h"
+#include "hunt/world_spec.h"
 #include "strategies/interval_set.h"
+#include "strategies/param_fields.h"
 
 namespace hunt {
 
-// The papers' defaults (bcsla Table I): D_safe = r + v_max, ζ_rmax = π/2.
-constexpr double kDefaultDSafe = 0.3;
-constexpr double kDefaultZetaRmax = kPi / 2.0;
-constexpr double kDefaultZetaRmaxDeg = 90.0;  // the file's unit: zeta_rmax_deg
+// The optimizer's two parameters, read from the team strategy's (every strategy whose robots
+// it steers lists them); a team without them gets these defaults.
+struct PlannerParams {
+  double d_safe = 0.3;          // D_safe, eq. 2 (bcsla Table I: r + v_max)
+  double zeta_rmax_deg = 90.0;  // ζ_rmax, eq. 6, degrees (bcsla Table I: π/2)
+  double zeta_rmax() const { return deg2rad(zeta_rmax_deg); }
+  // The parameter table (catalog entries, these members' defaults); from() reads the team's
+  // parameter map through it, missing keys keeping the defaults above.
+  static const schema::ParamTable<PlannerParams>& table();
+  static PlannerParams from(const Params& p) { return schema::from_params(table(), p); }
+};
 
 // Maps an angle into (−π, π], where θ_r and β live; core's wrap_pi is [−π, π).
 double wrap_angle(double a);
@@ -58,8 +67,9 @@ Motion optimize_direction(const SectorScan& scan, double rho_r, double theta_r, 
 
 class DirectionOptimizer final : public MotionPlanner {
  public:
-  explicit DirectionOptimizer(double d_safe = kDefaultDSafe, double zeta_rmax = kDefaultZetaRmax)
-      : d_safe_(d_safe), zeta_rmax_(zeta_rmax) {}
+  DirectionOptimizer(double d_safe, double zeta_rmax) : d_safe_(d_safe), zeta_rmax_(zeta_rmax) {}
+  explicit DirectionOptimizer(const PlannerParams& p)
+      : DirectionOptimizer(p.d_safe, p.zeta_rmax()) {}
   Motion plan(const SectorScan& scan, double rho_r, double theta_r, double rho_a) const override;
   std::unique_ptr<MotionPlanner> clone() const override {
     return std::make_unique<DirectionOptimizer>(*this);

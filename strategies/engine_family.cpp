@@ -1,6 +1,9 @@
 // The engine's own strategies: the greedy baseline team and the hunting evaders.
+#include <algorithm>
+
+#include "strategies/direction_optimizer.h"
 #include "strategies/greedy.h"
-#include "strategies/param_schema.h"
+#include "strategies/param_fields.h"
 #include "strategies/registry.h"
 #include "strategies/safety_motion.h"
 
@@ -24,6 +27,15 @@ EvaderEntry evader(StrategyInfo info) {
           }};
 }
 
+// The static evader never turns: SafetyParams without tau_deg.
+std::vector<ParamInfo> capture_test_params() {
+  std::vector<ParamInfo> p = schema::schema_of(SafetyParams::table());
+  p.erase(
+      std::remove_if(p.begin(), p.end(), [](const ParamInfo& i) { return i.name == "tau_deg"; }),
+      p.end());
+  return p;
+}
+
 }  // namespace
 
 StrategyFamily engine_family() {
@@ -36,7 +48,8 @@ StrategyFamily engine_family() {
   greedy.summary =
       "baseline: every robot heads straight for the evader once seen, random search (eq. 1) before";
   greedy.min_robots = 1;
-  greedy.params = {tau_deg(), d_safe(), zeta_rmax_deg()};
+  greedy.params = schema_of(GreedyParams::table());
+  for (ParamInfo& p : schema_of(PlannerParams::table())) greedy.params.push_back(std::move(p));
   f.teams.push_back({std::move(greedy), [](const WorldSpec& w) -> std::unique_ptr<Team> {
                        return std::make_unique<GreedyTeam>(w.team.params);
                      }});
@@ -44,12 +57,12 @@ StrategyFamily engine_family() {
   f.evaders.push_back(evader<SafetyMotionEvader>(evader_info(
       "safety-motion",
       "bcsla safety-motion: flee along the front candidate with the most clearance (eqs 9-11)",
-      {q_param(), l_safe(), tau_deg()})));
+      schema_of(SafetyParams::table()))));
   f.evaders.push_back(evader<RandomEvader>(evader_info(
       "random", "random +-tau turn and a full step each tick when it keeps L_safe, else turn right",
-      {q_param(), l_safe(), tau_deg()})));
+      schema_of(SafetyParams::table()))));
   f.evaders.push_back(evader<StaticEvader>(evader_info(
-      "static", "never moves (capture is still tested by eq. 10)", {q_param(), l_safe()})));
+      "static", "never moves (capture is still tested by eq. 10)", capture_test_params())));
   return f;
 }
 

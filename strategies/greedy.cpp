@@ -2,14 +2,14 @@
 
 #include <utility>
 
-#include "strategies/param_schema.h"
 #include "strategies/safety_motion.h"
 
 namespace hunt {
 
-GreedyTeam::GreedyTeam(const Params& params) {
-  const auto it = params.find("tau_deg");
-  tau_ = deg2rad(it == params.end() ? schema::kDefaultTauDeg : it->second);
+const schema::ParamTable<GreedyParams>& GreedyParams::table() {
+  static const schema::ParamTable<GreedyParams> t = {
+      schema::field(&GreedyParams::tau_deg, schema::tau_deg())};
+  return t;
 }
 
 TeamDecision GreedyTeam::decide(const TeamView& view, RngStreams& rng) {
@@ -24,7 +24,7 @@ TeamDecision GreedyTeam::decide(const TeamView& view, RngStreams& rng) {
       d.ideal = *view.evader;
     } else {
       // Eq. 1 with b1 = 0: turn the heading by ±τ and take a full step along it.
-      const double beta = random_turn(tau_, rng.robot(r.id));
+      const double beta = random_turn(p_.tau(), rng.robot(r.id));
       d.command = Command::direction(unit(r.pose.heading + beta), r.max_step);
       d.state = "search";
     }

@@ -5,19 +5,27 @@
 
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
+#include "strategies/param_fields.h"
 
 namespace hunt {
 
+// Its own parameter (the direction optimizer's, PlannerParams, come with it in the catalog).
+struct GreedyParams {
+  double tau_deg = 10.0;  // eq. 1's random rotation, degrees (bcsla Table I)
+  double tau() const { return deg2rad(tau_deg); }
+  static const schema::ParamTable<GreedyParams>& table();
+  static GreedyParams from(const Params& p) { return schema::from_params(table(), p); }
+};
+
 class GreedyTeam final : public TeamStrategy {
  public:
-  // Keys: tau_deg (eq. 1's random rotation, bcsla Table I: 10°).
-  explicit GreedyTeam(const Params& params);
+  explicit GreedyTeam(const Params& params) : p_(GreedyParams::from(params)) {}
   TeamDecision decide(const TeamView& view, RngStreams& rng) override;
   std::unique_ptr<Team> clone() const override { return std::make_unique<GreedyTeam>(*this); }
-  double tau() const { return tau_; }
+  double tau() const { return p_.tau(); }
 
  private:
-  double tau_;  // radians
+  GreedyParams p_;
 };
 
 }  // namespace hunt

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,6 +53,15 @@ std::vector<ParamInfo> schema_of(const ParamTable<P>& table) {
   out.reserve(table.size());
   for (const auto& f : table) out.push_back(f.info);
   return out;
+}
+
+// The catalog entry named `name` (with its default): for a family listing another struct's
+// parameters among its own, in its own order. Throws std::out_of_range for a name not there.
+template <class P>
+ParamInfo schema_entry(const ParamTable<P>& table, const std::string& name) {
+  for (const auto& f : table)
+    if (f.info.name == name) return f.info;
+  throw std::out_of_range("no parameter '" + name + "' in the table");
 }
 
 // The struct from a strategy's parameter map: every key the table names and the map has;

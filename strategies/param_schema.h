@@ -21,15 +21,8 @@ ParamInfo number(std::string name, double lo, bool lo_open, double hi, bool hi_o
 ParamInfo integer(std::string name, double lo, double hi, std::string help);
 ParamInfo boolean(std::string name, std::string help);
 
-constexpr double kDefaultTauDeg = 10.0;  // bcsla Table I
-constexpr int kDefaultQ = 24;
-constexpr double kDefaultLSafe = 0.39;
-
-// Parameters several strategies share, with the papers' defaults (bcsla Table I).
-ParamInfo tau_deg();        // search turn, degrees (kDefaultTauDeg)
-ParamInfo d_safe();         // direction-optimization safety distance (0.3)
-ParamInfo zeta_rmax_deg();  // maximum turn per step, degrees (90)
-ParamInfo q_param();        // evader candidate directions (24)
-ParamInfo l_safe();         // evader safety distance (0.39)
+// The search turn τ of eq. 1, degrees, an entry of several tables (bcsla, greedy, the evaders'):
+// one name, range and help for the paper's one parameter.
+ParamInfo tau_deg();
 
 }  // namespace hunt::schema

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+
+#include "hunt/limits.h"
 
 namespace hunt {
 
@@ -13,11 +16,6 @@ namespace {
 constexpr double kTieEps = 1e-12;
 
 bool same(double a, double b) { return a == b || std::abs(a - b) <= kTieEps; }
-
-double param_or(const Params& p, const char* key, double fallback) {
-  const auto it = p.find(key);
-  return it == p.end() ? fallback : it->second;
-}
 
 std::vector<double> world_directions(const std::vector<bool>& feasible, int Q, double heading) {
   std::vector<double> out;
@@ -40,12 +38,24 @@ constexpr double kRightTurn = -kPi / 2.0;  // "turn right π/2 without moving" (
 
 }  // namespace
 
-SafetyParams SafetyParams::from(const Params& params) {
-  SafetyParams p;
-  p.Q = static_cast<int>(std::lround(param_or(params, "Q", p.Q)));
-  p.L_safe = param_or(params, "L_safe", p.L_safe);
-  p.tau_deg = param_or(params, "tau_deg", p.tau_deg);
-  return p;
+const schema::ParamTable<SafetyParams>& SafetyParams::table() {
+  using namespace schema;
+  using P = SafetyParams;
+  static const ParamTable<P> t = [] {
+    ParamInfo q = integer("Q", 4, limits::kMaxDirections,
+                          "number of candidate escape directions, a multiple of 4 (eq. 9; bcsla "
+                          "Table I: 24)");
+    q.multiple_of = 4;
+    return ParamTable<P>{
+        field(&P::Q, std::move(q)),
+        field(
+            &P::L_safe,
+            number("L_safe", 0.0, true, kInf, false,
+                   "evader safety distance to every sensed border (eq. 10; bcsla Table I: 0.39)")),
+        field(&P::tau_deg, schema::tau_deg()),
+    };
+  }();
+  return t;
 }
 
 double candidate_direction(int q, int Q) { return -kPi + kTwoPi * q / Q; }  // eq. 9

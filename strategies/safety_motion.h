@@ -12,18 +12,21 @@
 #include "hunt/sensing.h"
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
-#include "strategies/param_schema.h"
+#include "strategies/param_fields.h"
 
 namespace hunt {
 
-// Parameters shared by the evaders (bcsla Table I: Q = 24, L_safe = 0.39, τ = 10°).
+// Parameters shared by the evaders (bcsla Table I). The static evader, which never turns,
+// lists Q and L_safe only (its capture test's).
 struct SafetyParams {
-  int Q = schema::kDefaultQ;
-  double L_safe = schema::kDefaultLSafe;
-  double tau_deg = schema::kDefaultTauDeg;
+  int Q = 24;             // candidate escape directions, eq. 9
+  double L_safe = 0.39;   // safety distance, eq. 10
+  double tau_deg = 10.0;  // random turn τ, eq. 1, degrees
   double tau() const { return deg2rad(tau_deg); }
-  // From a strategy's parameter map (keys Q, L_safe, tau_deg); missing keys keep defaults.
-  static SafetyParams from(const Params& p);
+  // The parameter table (catalog entries, these members' defaults); from() reads a strategy's
+  // parameter map through it, missing keys keeping the defaults above.
+  static const schema::ParamTable<SafetyParams>& table();
+  static SafetyParams from(const Params& p) { return schema::from_params(table(), p); }
 };
 
 // ζ_q = −π + 2πq/Q (eq. 9).

@@ -14,9 +14,7 @@ const schema::ParamTable<BcslaParams>& BcslaParams::table() {
   using namespace schema;
   using P = BcslaParams;
   static const ParamTable<P> t = {
-      field(&P::tau_deg,
-            number("tau_deg", 0.0, false, 180.0, false,
-                   "random rotation angle of the search step, degrees (eq. 1; bcsla Table I: 10)")),
+      field(&P::tau_deg, schema::tau_deg()),
       field(&P::r_s, number("r_s", 0.0, true, kInf, false,
                             "besieging circle radius r_s (outflank; bcsla Table I: 2.0)")),
       field(&P::r_c, number("r_c", 0.0, true, kInf, false,

@@ -22,9 +22,9 @@ namespace hunt::bcsla {
 
 // Table I's leader-adjusting, search and predict parameters.
 struct BcslaParams {
-  double tau_deg = schema::kDefaultTauDeg;  // τ, eq. 1, degrees (bcsla Table I)
-  double r_s = 2.0;                         // besieging radius (§4.2)
-  double r_c = 0.5;                         // shrunk (catch) radius (§4.2)
+  double tau_deg = 10.0;    // τ, eq. 1, degrees (bcsla Table I)
+  double r_s = 2.0;         // besieging radius (§4.2)
+  double r_c = 0.5;         // shrunk (catch) radius (§4.2)
   double k_d = 0.75;        // distance-constraint factor, threshold k_d(s_max − 3r) (step3_3)
   double k_as = 0.9;        // current-leader bonus, < 1 (step4_2)
   int n_prediction = 20;    // N_prediction, steps allowed in q4 (§4.5)

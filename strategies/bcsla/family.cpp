@@ -6,9 +6,10 @@
 #include <utility>
 #include <vector>
 
-#include "engine/simulation.h"
+#include "engine/noise_model.h"
 #include "strategies/bcsla/bcsla_team.h"
-#include "strategies/param_schema.h"
+#include "strategies/direction_optimizer.h"
+#include "strategies/param_fields.h"
 #include "strategies/registry.h"
 
 namespace hunt {
@@ -20,14 +21,16 @@ namespace {
 std::vector<ParamInfo> bcsla_params() {
   std::vector<ParamInfo> p = schema::schema_of(bcsla::BcslaParams::table());
   const auto at = p.end() - 1;  // catch_exit
-  p.insert(at, {schema::zeta_rmax_deg(), schema::d_safe()});
+  const auto& planner = PlannerParams::table();
+  p.insert(at, {schema::schema_entry(planner, "zeta_rmax_deg"),
+                schema::schema_entry(planner, "d_safe")});
   return p;
 }
 
 // Table I plus the engine's noise parameters (one schema, shared with LILCS).
 std::vector<ParamInfo> bcsla_params_with_noise() {
   std::vector<ParamInfo> p = bcsla_params();
-  for (ParamInfo& n : noise_param_schema()) p.push_back(std::move(n));
+  for (ParamInfo& n : schema::schema_of(NoiseModel::table())) p.push_back(std::move(n));
   return p;
 }
 

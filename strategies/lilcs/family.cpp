@@ -5,9 +5,10 @@
 #include <utility>
 #include <vector>
 
-#include "engine/simulation.h"
+#include "engine/noise_model.h"
+#include "strategies/direction_optimizer.h"
 #include "strategies/lilcs/lilcs_team.h"
-#include "strategies/param_schema.h"
+#include "strategies/param_fields.h"
 #include "strategies/registry.h"
 
 namespace hunt {
@@ -17,9 +18,8 @@ namespace {
 std::vector<ParamInfo> lilcs_params() {
   using namespace schema;
   std::vector<ParamInfo> p = schema_of(lilcs::LilcsParams::table());
-  p.push_back(d_safe());
-  p.push_back(zeta_rmax_deg());
-  for (ParamInfo& n : noise_param_schema()) p.push_back(std::move(n));
+  for (ParamInfo& q : schema_of(PlannerParams::table())) p.push_back(std::move(q));
+  for (ParamInfo& n : schema_of(NoiseModel::table())) p.push_back(std::move(n));
   return p;
 }
 

@@ -6,11 +6,16 @@
 #include <set>
 #include <string>
 
+#include "engine/noise_model.h"
 #include "strategies/bcsla/bcsla_team.h"
+#include "strategies/catalog.h"
 #include "strategies/ddr/bounded.h"
 #include "strategies/ddr/evaders.h"
+#include "strategies/direction_optimizer.h"
+#include "strategies/greedy.h"
 #include "strategies/lilcs/lilcs_params.h"
 #include "strategies/param_fields.h"
+#include "strategies/safety_motion.h"
 
 namespace {
 
@@ -47,7 +52,7 @@ void expect_wired(const hunt::schema::ParamTable<P>& table) {
           << "setting " << f.info.name << " moved " << g.info.name;
   }
   // Keys the table does not name (the engine's) are left to their owners.
-  const P q = hunt::schema::from_params(table, Params{{"d_safe", 9.0}});
+  const P q = hunt::schema::from_params(table, Params{{"no_such_key", 9.0}});
   for (const auto& g : table) EXPECT_EQ(g.get(q), g.info.default_value);
 }
 
@@ -67,6 +72,45 @@ TEST(ParamTables, DdrEvaderEntriesSetTheirOwnMembers) {
   expect_wired(hunt::ddr::RandomOmniParams::table());
 }
 
+TEST(ParamTables, EngineEntriesSetTheirOwnMembers) {
+  expect_wired(hunt::GreedyParams::table());
+  expect_wired(hunt::SafetyParams::table());
+  expect_wired(hunt::PlannerParams::table());
+  expect_wired(hunt::NoiseModel::table());
+}
+
+// Every catalog entry of a strategy comes from one table: its default is that table's member's.
+TEST(ParamTables, CatalogDefaultsAreTheTablesMembers) {
+  using hunt::StrategyInfo;
+  const auto& catalog = hunt::strategy_catalog();
+  const auto def = [&](StrategyInfo::Kind k, const std::string& s, const std::string& p) {
+    const StrategyInfo* info = catalog.find(k, s);
+    EXPECT_NE(info, nullptr) << s;
+    const ParamInfo* e = info ? info->param(p) : nullptr;
+    EXPECT_NE(e, nullptr) << s << "." << p;
+    return e ? e->default_value : -1.0;
+  };
+  const auto team = StrategyInfo::Kind::Team;
+  const auto evader = StrategyInfo::Kind::Evader;
+  const hunt::PlannerParams planner;
+  for (const char* s : {"greedy", "bcsla", "lilcs"}) {
+    EXPECT_EQ(def(team, s, "d_safe"), planner.d_safe) << s;
+    EXPECT_EQ(def(team, s, "zeta_rmax_deg"), planner.zeta_rmax_deg) << s;
+  }
+  EXPECT_EQ(def(team, "greedy", "tau_deg"), hunt::GreedyParams{}.tau_deg);
+  for (const char* s : {"bcsla", "lilcs"}) {
+    EXPECT_EQ(def(team, s, "slip_sigma"), 0.0) << s;
+    EXPECT_EQ(def(team, s, "sense_sigma"), 0.0) << s;
+  }
+  const hunt::SafetyParams safety;
+  for (const char* s : {"safety-motion", "random", "static"}) {
+    EXPECT_EQ(def(evader, s, "Q"), safety.Q) << s;
+    EXPECT_EQ(def(evader, s, "L_safe"), safety.L_safe) << s;
+  }
+  EXPECT_EQ(def(evader, "random", "tau_deg"), safety.tau_deg);
+  EXPECT_EQ(catalog.find(evader, "static")->param("tau_deg"), nullptr);  // it never turns
+}
+
 TEST(ParamTables, AnglesStayInTheFilesDegrees) {
   // The struct keeps degrees, so the default reads back exactly and radians come from one
   // conversion (what a world giving the value explicitly gets).
@@ -75,6 +119,8 @@ TEST(ParamTables, AnglesStayInTheFilesDegrees) {
   EXPECT_EQ(b.tau(), hunt::deg2rad(10.0));
   const auto l = hunt::lilcs::LilcsParams::from({{"alpha_s_deg", 20.0}});
   EXPECT_EQ(l.alpha_s(), hunt::deg2rad(20.0));
+  EXPECT_EQ(hunt::PlannerParams::from({}).zeta_rmax(), hunt::deg2rad(90.0));
+  EXPECT_EQ(hunt::GreedyParams::from({{"tau_deg", 20.0}}).tau(), hunt::deg2rad(20.0));
 }
 
 }  // namespace
