@@ -241,12 +241,7 @@ void Simulation::fill_team_view(TeamView& v) const {
     const Perception& seen = state_.perception[i];
     o.scan = seen.scan;
     o.sees_evader = seen.sees_evader;
-    o.radius = a.radius;
-    o.max_step = a.max_step;
-    o.sensing_range = a.sensing_range;
-    o.kinematics = a.kinematics;
-    o.v_max = a.v_max;
-    o.b = a.b;
+    o.body() = a.body();
     if (team_sight_)
       for (int j : seen.visible)
         if (j < n) o.sees_robots.push_back(state_.agents[j].id);
@@ -276,7 +271,7 @@ void Simulation::fill_team_view(TeamView& v) const {
       v.evader_velocity = rotate(ev.velocity, off);
     }
   }
-  v.evader_radius = spec_.evader.radius;
+  v.evader_body = spec_.evader.body();
   v.evader_v_max = spec_.evader.kinematics == Kinematics::Step ? spec_.evader.max_step / spec_.dt
                                                                : spec_.evader.v_max;
 }
@@ -292,9 +287,7 @@ LocalView Simulation::local_view(int i) const {
   v.dt = spec_.dt;
   v.self = s.id;
   v.scan = seen.scan;
-  v.radius = a.radius;
-  v.max_step = a.max_step;
-  v.sensing_range = a.sensing_range;
+  v.body() = a.body();
   // What it believes it did: the commanded motion (equal to the executed one without slip).
   v.last_beta = s.commanded.beta;
   v.last_step = s.commanded.step;
@@ -324,14 +317,13 @@ EvaderView Simulation::evader_view() const {
   v.dt = spec_.dt;
   v.pose = ev.pose;
   v.scan = state_.perception[n].scan;
-  v.radius = spec_.evader.radius;
-  v.max_step = spec_.evader.max_step;
-  v.sensing_range = spec_.evader.sensing_range;
-  v.kinematics = spec_.evader.kinematics;
-  v.v_max = spec_.evader.v_max;
+  v.body() = spec_.evader.body();
   for (int j : state_.perception[n].visible) {
     const AgentSpec& a = spec_.robots[j];
-    v.robots.push_back({a.id, state_.agents[j].pose, a.radius, a.v_max, a.b, a.kinematics});
+    EvaderView::Seen& seen = v.robots.emplace_back();
+    seen.body() = a.body();
+    seen.id = a.id;
+    seen.pose = state_.agents[j].pose;
   }
   return v;
 }

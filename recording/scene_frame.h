@@ -13,14 +13,11 @@
 
 namespace hunt {
 
-struct SceneAgent {
+// An agent as drawn: its body (include/hunt/agent_body.h) at this step's pose.
+struct SceneAgent : AgentBody {
   int id = 0;
   bool evader = false;
   Pose pose;
-  double radius = 0.2;
-  double sensing_range = 3.0;
-  Kinematics kinematics = Kinematics::Step;
-  double b = 0.0;
   bool failed = false;
   std::string state;
   std::optional<Vec2> ideal;

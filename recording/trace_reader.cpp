@@ -193,10 +193,7 @@ SceneFrame scene_frame_from_rows(const WorldSpec& spec, const std::vector<TraceR
     g.evader = i == n;
     g.pose.p = Vec2(r.x, r.y);
     g.pose.heading = deg2rad(r.heading_deg);
-    g.radius = a.radius;
-    g.sensing_range = a.sensing_range;
-    g.kinematics = a.kinematics;
-    g.b = a.b;
+    g.body() = a.body();
     g.failed = r.failed;
     g.state = r.state;
     g.ideal = r.ideal;

@@ -101,10 +101,7 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
     g.evader = i == n;
     g.pose.p = Vec2(trace_float(s.pose.p.x()), trace_float(s.pose.p.y()));
     g.pose.heading = deg2rad(trace_double12(rad2deg(s.pose.heading)));
-    g.radius = a.radius;
-    g.sensing_range = a.sensing_range;
-    g.kinematics = a.kinematics;
-    g.b = a.b;
+    g.body() = a.body();
     g.failed = s.failed;
     const AgentDecision* d =
         i < n && i < static_cast<int>(tick.robot.size()) ? tick.robot[i] : nullptr;

@@ -134,10 +134,7 @@ SceneFrame initial_frame(const WorldSpec& spec) {
     s.id = a.id;
     s.evader = evader;
     s.pose = a.pose;
-    s.radius = a.radius;
-    s.sensing_range = a.sensing_range;
-    s.kinematics = a.kinematics;
-    s.b = a.b;
+    s.body() = a.body();
     s.state = "start";
     return s;
   };

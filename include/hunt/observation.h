@@ -11,18 +11,13 @@
 
 namespace hunt {
 
-// One normal robot as the team knows it (BCSLA family, greedy, DDR): world frame.
-struct RobotObs {
+// One normal robot as the team knows it (BCSLA family, greedy, DDR): world frame; its body
+// (radius, max_step, ...) as the world gives it.
+struct RobotObs : AgentBody {
   int id = 0;
   Pose pose;        // the team's knowledge of the pose (world frame)
   SectorScan scan;  // this robot's own sector readings (its own frame)
   bool sees_evader = false;
-  double radius = 0.2;
-  double max_step = 0.1;
-  double sensing_range = 3.0;
-  Kinematics kinematics = Kinematics::Step;
-  double v_max = 0.0;
-  double b = 0.0;
   std::vector<int> sees_robots;  // ids of the robots (normal or failed) it sees
 };
 
@@ -41,8 +36,8 @@ struct TeamView {
   // (per second). Used by the DDR tracker, which needs the evader's current controls.
   double evader_heading = 0.0;
   Vec2 evader_velocity = Vec2::Zero();
-  double evader_radius = 0.2;
-  double evader_v_max = 0.0;  // the evader's speed bound as known to the team
+  AgentBody evader_body;      // the evader's physics, as known to the team
+  double evader_v_max = 0.0;  // its speed bound per second: v_max, or max_step / dt (Step)
 };
 
 // What one robot perceives in its own local polar frame Σ_i (pole = its centre, axis =
@@ -54,37 +49,30 @@ struct LocalSeen {
   double heading = 0.0;   // its heading relative to this robot's heading
 };
 
-struct LocalView {
+// Its own body (radius, max_step, sensing_range, ...) holds no coordinate either.
+struct LocalView : AgentBody {
   int tick = 0;
   double dt = 1.0;
   int self = 0;                   // own id (identity, not a position)
   SectorScan scan;                // own sector readings
   std::vector<LocalSeen> robots;  // other robots it sees (normal or failed: it cannot tell)
   std::optional<LocalSeen> evader;
-  double radius = 0.2, max_step = 0.1, sensing_range = 3.0;
   // Its own motion over the last tick as it believes it executed it (commanded turn and
   // step): what it needs to carry remembered points into the new frame.
   double last_beta = 0.0;
   double last_step = 0.0;
 };
 
-// What the evader knows: its own pose and scan, and the robots it sees (world frame;
-// the DDR paper's evader strategies need the pursuer's pose).
-struct EvaderView {
+// What the evader knows: its own body, pose and scan, and the robots it sees with their bodies
+// (world frame; the DDR paper's evader strategies need the pursuer's pose, v_max and b).
+struct EvaderView : AgentBody {
   int tick = 0;
   double dt = 1.0;
   Pose pose;
   SectorScan scan;
-  double radius = 0.2, max_step = 0.1, sensing_range = 3.0;
-  Kinematics kinematics = Kinematics::Step;
-  double v_max = 0.0;
-  struct Seen {
-    int id;
+  struct Seen : AgentBody {
+    int id = 0;
     Pose pose;
-    double radius;
-    double v_max;
-    double b;
-    Kinematics kinematics;
   };
   std::vector<Seen> robots;
 };

@@ -10,30 +10,22 @@
 #include <string>
 #include <vector>
 
+#include "hunt/agent_body.h"
 #include "hunt/geometry.h"
 #include "hunt/randomize.h"
 
 namespace hunt {
 
 enum class Role { Robot, Evader };
-enum class Kinematics { Step, Omni, Differential };
-// Step: the hunting papers' agent, which turns by β and moves at most max_step per tick.
-// Omni: the DDR paper's evader, velocity (u1, u2) with u1 <= v_max.
-// Differential: the DDR paper's robot, controls (u3, u4) inside the rhombus of eq. 14.
 
 const char* to_string(Role r);
-const char* to_string(Kinematics k);
 
-struct AgentSpec {
+// An agent of the world: its body (radius, max_step, ...: include/hunt/agent_body.h), who it is
+// and where it starts.
+struct AgentSpec : AgentBody {
   int id = 0;  // robots: positive, unique; the evader: 0
   Role role = Role::Robot;
-  Pose pose;  // initial pose (heading in radians)
-  double radius = 0.2;
-  double max_step = 0.1;  // length per tick (Step kinematics)
-  double sensing_range = 3.0;
-  Kinematics kinematics = Kinematics::Step;
-  double v_max = 0.0;          // Omni / Differential: speed bound (length / second)
-  double b = 0.0;              // Differential: half the wheel base
+  Pose pose;                   // initial pose (heading in radians)
   std::optional<int> fail_at;  // tick at which the robot becomes dysfunctional
 
   bool operator==(const AgentSpec&) const = default;

@@ -201,6 +201,33 @@ TEST(Views, LocalViewIsInTheRobotsOwnFrame) {
   EXPECT_NEAR((v.evader->p - e).norm(), 0.0, 1e-9);
 }
 
+// Every view carries each agent's whole body, as the world gives it (one AgentBody, copied whole).
+TEST(Views, CarryEachAgentsWholeBody) {
+  const WorldSpec spec = load(
+      "name: b\nmax_steps: 3\nrobots:\n"
+      "  - {id: 1, pose: [0, 0, 0], radius: 0.25, max_step: 0.15, sensing_range: 4}\n"
+      "  - {id: 2, pose: [1, 0, 0], radius: 0.3, max_step: 0.05, sensing_range: 2.5}\n"
+      "evader: {pose: [2, 0, 0], radius: 0.15, max_step: 0.12, sensing_range: 3.5, "
+      "strategy: static}\nteam: {strategy: greedy}\n");
+  ASSERT_NE(spec.robots[0].body(), spec.robots[1].body());
+  ASSERT_NE(spec.robots[0].body(), spec.evader.body());
+  Rig r = make_run(spec);
+  r.sim->start(nullptr);
+  r.sim->tick(nullptr);
+  const TeamView t = r.sim->team_view();
+  ASSERT_EQ(t.robots.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(t.robots[i].body(), spec.robots[i].body()) << i;
+    EXPECT_EQ(r.sim->local_view(static_cast<int>(i)).body(), spec.robots[i].body()) << i;
+  }
+  EXPECT_EQ(t.evader_body, spec.evader.body());
+  const EvaderView e = r.sim->evader_view();
+  EXPECT_EQ(e.body(), spec.evader.body());
+  ASSERT_EQ(e.robots.size(), 2u);  // both within its 3.5
+  for (const auto& seen : e.robots)
+    EXPECT_EQ(seen.body(), spec.robot_by_id(seen.id)->body()) << seen.id;
+}
+
 TEST(Invariants, LongRandomEpisodeNoOverlapBeyondSlop) {
   // Twelve greedy robots in a cluttered arena crowd around a random evader for 3000
   // ticks: capture is switched off so the jostling goes on the whole time.
