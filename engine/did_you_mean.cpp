@@ -51,4 +51,19 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return "";
 }
 
+std::string unknown_problem(const std::string& name, const std::vector<std::string>& allowed,
+                            const std::string& noun, const std::string& owner) {
+  std::string s = "unknown " + noun + " '" + name + "'" + owner;
+  const std::string guess = did_you_mean(name, allowed);
+  if (!guess.empty()) return s + ", did you mean '" + guess + "'?";
+  if (allowed.empty()) return s + " (there are none)";
+  return s + " (expected one of: " + join_names(allowed) + ")";
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& w : names) s += (s.empty() ? "" : ", ") + w;
+  return s;
+}
+
 }  // namespace hunt

@@ -1,0 +1,382 @@
+// WorldTemplate: a world file read once, with its overrides, and the world of any seed drawn
+// from it (its randomize entries and a sweep's, written over the read tree as patches).
+#include <mutex>
+
+#include <yaml-cpp/yaml.h>
+
+#include "engine/did_you_mean.h"
+#include "hunt/world_loader.h"
+#include "io/located_value.h"
+#include "io/randomize_reader.h"
+#include "io/scalar_reader.h"
+#include "io/world_conversion.h"
+#include "io/yaml_document.h"
+#include "io/yaml_overrides.h"
+
+namespace hunt {
+
+namespace {
+
+bool tree_has_key(const YAML::Node& map, const std::string& key) {
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return true;
+  return false;
+}
+
+const char* tree_kind(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  return "a single value";
+}
+
+// Writes ov.value at ov.path over `root` as patches, never changing the tree: a node that
+// exists is replaced by a patch at its path; at the first missing map key (or an empty value
+// to be filled) a node of our own starts, into which the rest is written like apply_override
+// does. Created keys are recorded in ov.created, as apply_override records them.
+void add_patch(const YAML::Node& root, std::vector<Patch>& patches, Override& ov) {
+  const std::string origin = ov.origin();
+  YAML::Node cur = root;
+  std::string path;
+  for (size_t i = 0; i < ov.steps.size(); ++i) {
+    const PathStep& step = ov.steps[i];
+    const bool last = i + 1 == ov.steps.size();
+    const std::string next_path =
+        step.is_index ? key_path_index(path, step.index) : key_path_join(path, step.key);
+    for (auto& p : patches)
+      if (p.path == next_path) {  // an earlier draw's node of our own: write into it
+        if (last)
+          p.node = ov.value;
+        else
+          apply_override_from(p.node, ov, i + 1, next_path);
+        return;
+      }
+    const std::string here = path.empty() ? "the top level" : "'" + path + "'";
+    const YAML::Node& c = cur;
+    if (step.is_index) {
+      if (!c.IsSequence())
+        throw InputError(origin, 1, step.column, next_path,
+                         here + " is " + tree_kind(c) + ", not a list");
+      if (step.index >= c.size())
+        throw InputError(origin, 1, step.column, next_path,
+                         "index past the end: " + here + " has " + std::to_string(c.size()) +
+                             " element" + (c.size() == 1 ? "" : "s"));
+      if (last) {
+        patches.push_back({next_path, path, "", false, ov.value});
+        return;
+      }
+      const YAML::Node next = c[step.index];
+      cur.reset(next);
+      path = next_path;
+      continue;
+    }
+    if (!c.IsMap())
+      throw InputError(origin, 1, step.column, next_path,
+                       here + " is " + tree_kind(c) + ", not a map");
+    const bool has = tree_has_key(c, step.key);
+    if (has) {
+      const YAML::Node next = c[step.key];
+      if (last) {
+        patches.push_back({next_path, path, step.key, false, ov.value});
+        return;
+      }
+      if (!next.IsNull()) {
+        cur.reset(next);
+        path = next_path;
+        continue;
+      }
+    }
+    patches.push_back(
+        {next_path, path, step.key, !has, last ? ov.value : YAML::Node(YAML::NodeType::Map)});
+    ov.created.emplace_back(next_path, step.column);
+    if (!last) apply_override_from(patches.back().node, ov, i + 1, next_path);
+    return;
+  }
+}
+
+[[noreturn]] void entry_fail(const RandomizeEntry& e, const std::string& problem) {
+  throw InputError(e.source, e.line, e.col, e.where(), problem);
+}
+
+// The concrete keys of an entry's key path in the tree ([*] over every element).
+void expand_key(const RandomizeEntry& e, const YAML::Node& cur, const std::vector<PathStep>& steps,
+                size_t i, const std::string& path, std::vector<std::string>& out) {
+  if (i == steps.size()) {
+    out.push_back(path);
+    return;
+  }
+  const PathStep& s = steps[i];
+  if (s.any) {
+    if (!cur.IsDefined() || !cur.IsSequence())
+      entry_fail(e, "[*] needs a list, and '" + path + "' is " + tree_kind(cur));
+    for (size_t k = 0; k < cur.size(); ++k)
+      expand_key(e, cur[k], steps, i + 1, key_path_index(path, k), out);
+    return;
+  }
+  const std::string next = s.is_index ? key_path_index(path, s.index) : key_path_join(path, s.key);
+  if (s.is_index ? cur.IsDefined() && cur.IsSequence() && s.index < cur.size()
+                 : cur.IsDefined() && cur.IsMap() && tree_has_key(cur, s.key)) {
+    expand_key(e, s.is_index ? cur[s.index] : cur[s.key], steps, i + 1, next, out);
+    return;
+  }
+  // Not in the tree: the draw writes it there (the loader then says whether the world has
+  // such a key), but an index further on has no list to go into.
+  std::string rest = next;
+  for (size_t k = i + 1; k < steps.size(); ++k) {
+    if (steps[k].is_index) {
+      std::string problem = "unknown key path: the world has no '" + next + "'";
+      if (!s.is_index && cur.IsDefined() && cur.IsMap()) {
+        std::vector<std::string> names;
+        for (auto it = cur.begin(); it != cur.end(); ++it)
+          if (it->first.IsScalar()) names.push_back(it->first.Scalar());
+        const std::string guess = did_you_mean(s.key, names);
+        if (!guess.empty()) problem += ", did you mean '" + key_path_join(path, guess) + "'?";
+      }
+      entry_fail(e, problem);
+    }
+    rest = key_path_join(rest, steps[k].key);
+  }
+  out.push_back(rest);
+}
+
+// The node at a concrete key, or an undefined node when the tree does not have it.
+YAML::Node tree_at(const YAML::Node& root, const std::string& key) {
+  YAML::Node cur = root;
+  for (const auto& s : parse_key_path(key, key, false)) {
+    const YAML::Node& c = cur;
+    if (s.is_index ? !(c.IsSequence() && s.index < c.size())
+                   : !(c.IsMap() && tree_has_key(c, s.key)))
+      return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node next = s.is_index ? c[s.index] : c[s.key];
+    cur.reset(next);
+  }
+  return cur;
+}
+
+double jitter_base(const RandomizeEntry& e, const YAML::Node& n, const std::string& key) {
+  double x = 0.0;
+  if (!n.IsScalar() || n.Tag() == "!" || parse_number(n.Scalar(), x) != NumberParse::Ok)
+    entry_fail(e, "a jitter adds to numbers, and " + key + " is " + describe(n));
+  return x;
+}
+
+[[noreturn]] void rethrow_yaml(const YAML::Exception& e, const std::string& name) {
+  // Conversion never asks yaml-cpp to convert types, but no yaml-cpp exception may
+  // escape the loader whatever happens.
+  const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+  const int col = e.mark.is_null() ? 1 : e.mark.column + 1;
+  throw InputError(name, line, col, "", "YAML error: " + e.msg);
+}
+
+}  // namespace
+
+struct WorldTemplate::Impl {
+  std::string name;  // the source as errors name it
+  const StrategyCatalog* catalog = nullptr;
+  YAML::Node doc;  // the world tree with the overrides applied; never changed afterwards
+  std::vector<Override> overrides;
+  WorldSpec base;
+  std::vector<RandomizeEntry> entries;
+  // What the entries draw in this tree (fixed by the tree, not the seed): per concrete key,
+  // and for a jitter per component with a half-width > 0.
+  struct Component {
+    std::string key;
+    double base = 0.0, half_width = 0.0;
+  };
+  struct Target {
+    size_t entry = 0;
+    std::string key;
+    std::vector<Component> jitter;
+  };
+  std::vector<Target> targets;
+  std::mutex mu;  // yaml-cpp promises nothing about concurrent reads of one tree
+};
+
+WorldTemplate WorldTemplate::from_text(const std::string& text, const std::string& source,
+                                       const std::vector<std::string>& overrides,
+                                       const StrategyCatalog& catalog,
+                                       const std::vector<RandomizeEntry>& extra) {
+  auto m = std::make_shared<Impl>();
+  m->name = source.empty() ? "<text>" : source;
+  m->catalog = &catalog;
+  try {
+    YAML::Node doc = parse_yaml_text(text, m->name, "world file");
+    Ctx ctx(m->name, catalog);
+    const Val root = ctx.root(doc);
+    // Before the overrides, which would otherwise be blamed for a bad file.
+    if (!doc.IsMap())
+      ctx.fail(root,
+               "the top level must be a map of world keys (name, robots, evader, team, "
+               "...), got " +
+                   describe(doc));
+    // The world's randomize block is read before the overrides (its locations are the
+    // file's) and taken out of the tree: it describes draws, not the world.
+    std::vector<RandomizeEntry> own;
+    for (auto it = doc.begin(); it != doc.end(); ++it)
+      if (it->first.IsScalar() && it->first.Scalar() == "randomize") {
+        const YAML::Mark km = it->first.Mark();
+        own = read_randomize_block(it->second, m->name, km.line + 1, km.column + 1);
+      }
+    if (tree_has_key(doc, "randomize")) doc.remove("randomize");
+    for (const auto& text_override : overrides) {
+      Override ov = parse_override(text_override);
+      if (!ov.steps.front().is_index && ov.steps.front().key == "randomize")
+        throw InputError(ov.origin(), 1, 1, ov.path,
+                         "randomize entries cannot be set with --set (write them in the world "
+                         "file or in a sweep file's randomize)");
+      apply_override(doc, ov);
+      ctx.overrides().push_back(std::move(ov));
+    }
+    m->base = convert(ctx, root);
+    m->base.source = source;
+    m->base.randomize = own;
+    m->doc = doc;
+    m->overrides = ctx.overrides();
+
+    // A sweep's entry replaces the world's entry with the same key; any other overlap
+    // would draw one value twice.
+    for (const auto& o : own) {
+      bool replaced = false;
+      for (const auto& x : extra) replaced = replaced || x.key == o.key;
+      if (!replaced) m->entries.push_back(o);
+    }
+    const size_t n_own = m->entries.size();
+    for (const auto& x : extra) {
+      for (size_t i = 0; i < n_own; ++i) {
+        const RandomizeEntry& o = m->entries[i];
+        if (key_relation(x.key, o.key) != KeyRelation::Disjoint)
+          entry_fail(x, "overlaps the world's randomize entry '" + o.key + "' (" + o.location() +
+                            "): each value is drawn by one entry only (an entry with the same "
+                            "key replaces the world's)");
+      }
+      m->entries.push_back(x);
+    }
+    // An override under a drawn key would be silently replaced by the draw.
+    for (const auto& ov : m->overrides)
+      for (const auto& e : m->entries) {
+        if (e.dist == Distribution::Jitter) continue;  // a jitter adds to the overridden value
+        const KeyRelation rel = key_relation(e.key, ov.path);
+        if (rel == KeyRelation::Same || rel == KeyRelation::SecondInside)
+          throw InputError(ov.origin(), 1, ov.key_column(), ov.path,
+                           "is drawn by randomize entry '" + e.key + "' (" + e.location() +
+                               "), which would replace this value");
+      }
+    for (size_t i = 0; i < m->entries.size(); ++i) {
+      const RandomizeEntry& e = m->entries[i];
+      std::vector<std::string> keys;
+      expand_key(e, doc, parse_key_path(e.key, e.key, true), 0, "", keys);
+      for (const auto& key : keys) {
+        Impl::Target t{i, key, {}};
+        if (e.dist == Distribution::Jitter) {
+          const YAML::Node n = tree_at(doc, key);
+          if (!n.IsDefined() || n.IsNull())
+            entry_fail(e,
+                       "a jitter adds to the value at " + key + ", which the world does not set");
+          const size_t arity = n.IsSequence() ? n.size() : 1;
+          if (n.IsSequence() && e.jitter_scalar)
+            entry_fail(e, key + " has " + std::to_string(arity) +
+                              " values: give one half-width per value, e.g. {jitter: [a1, ..., a" +
+                              std::to_string(arity) + "]}");
+          if (e.args.size() != arity)
+            entry_fail(e, "jitter has " + std::to_string(e.args.size()) + " half-width" +
+                              (e.args.size() == 1 ? "" : "s") + " but " + key + " has " +
+                              std::to_string(arity) + " value" + (arity == 1 ? "" : "s"));
+          for (size_t c = 0; c < arity; ++c) {
+            if (e.args[c] == 0.0) continue;  // nothing drawn, nothing recorded
+            const std::string ck = n.IsSequence() ? key_path_index(key, c) : key;
+            const YAML::Node v = n.IsSequence() ? YAML::Node(n[c]) : n;
+            t.jitter.push_back({ck, jitter_base(e, v, ck), e.args[c]});
+          }
+        }
+        m->targets.push_back(std::move(t));
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    rethrow_yaml(e, m->name);
+  }
+  WorldTemplate t;
+  t.impl_ = std::move(m);
+  return t;
+}
+
+WorldTemplate WorldTemplate::from_file(const std::string& path,
+                                       const std::vector<std::string>& overrides,
+                                       const StrategyCatalog& catalog,
+                                       const std::vector<RandomizeEntry>& extra) {
+  return from_text(read_text_file(path, "world file"), path, overrides, catalog, extra);
+}
+
+const WorldSpec& WorldTemplate::base() const { return impl_->base; }
+const std::vector<RandomizeEntry>& WorldTemplate::entries() const { return impl_->entries; }
+
+WorldSpec WorldTemplate::draw(uint64_t seed) const {
+  Impl& m = *impl_;
+  // The values first (pure functions of the seed and the keys), then the world they make.
+  std::vector<DrawnValue> values;
+  std::vector<std::string> sets;  // KEY=VALUE per value
+  std::vector<size_t> entry_of;   // the entry of each value (non-decreasing)
+  for (const auto& t : m.targets) {
+    const RandomizeEntry& e = m.entries[t.entry];
+    auto put = [&](DrawnValue v) {
+      sets.push_back(v.key + "=" + v.text);
+      entry_of.push_back(t.entry);
+      values.push_back(std::move(v));
+    };
+    if (e.dist == Distribution::Jitter) {
+      for (const auto& c : t.jitter) {
+        const double x = randomize_number(e, seed, c.key, c.base, c.half_width);
+        put({c.key, true, x, randomize_number_text(x)});
+      }
+    } else if (e.dist == Distribution::Choice) {
+      DrawnValue v{t.key, false, 0.0, e.choices[randomize_choice(e, seed, t.key)]};
+      v.numeric = plain_number(v.text, v.value);
+      put(std::move(v));
+    } else {
+      const double x = randomize_number(e, seed, t.key);
+      put({t.key, true, x, randomize_number_text(x)});
+    }
+  }
+  std::lock_guard<std::mutex> lock(m.mu);
+  auto attempt = [&](size_t count) {
+    Ctx ctx(m.name, *m.catalog);
+    ctx.overrides() = m.overrides;
+    for (size_t i = 0; i < count; ++i) {
+      Override ov = parse_override(sets[i]);
+      add_patch(m.doc, ctx.patches(), ov);
+      ctx.overrides().push_back(std::move(ov));
+    }
+    return convert(ctx, ctx.root(m.doc));
+  };
+  try {
+    try {
+      WorldSpec w = attempt(sets.size());
+      w.source = m.base.source;
+      w.seed = seed;
+      w.drawn = std::move(values);
+      return w;
+    } catch (const InputError& err) {
+      // The entry to blame: the one whose value the error names, else the first whose
+      // values, added entry by entry, make the world fail (a robot jittered into an obstacle
+      // is reported at the robot's pose in the world file).
+      size_t blamed = m.entries.size();
+      for (size_t i = 0; i < sets.size() && blamed == m.entries.size(); ++i)
+        if (err.file() == "--set " + sets[i]) blamed = entry_of[i];
+      for (size_t k = 0, count = 0; k < m.entries.size() && blamed == m.entries.size(); ++k) {
+        while (count < sets.size() && entry_of[count] == k) ++count;
+        try {
+          (void)attempt(count);
+        } catch (const InputError&) {
+          blamed = k;
+        }
+      }
+      if (blamed == m.entries.size()) throw;
+      entry_fail(m.entries[blamed],
+                 "with seed " + std::to_string(seed) + " the drawn world is invalid: " +
+                     (err.key().empty() ? "" : err.key() + ": ") + err.problem());
+    }
+  } catch (const YAML::Exception& e) {
+    rethrow_yaml(e, m.name);
+  }
+}
+
+}  // namespace hunt
