@@ -9,6 +9,9 @@
 #include "engine/episode_parts.h"
 #include "engine/narratives.h"
 #include "engine/summary.h"
+#include "engine/world_checks.h"
+#include "hunt/errors.h"
+#include "hunt/registry.h"
 #include "strategies/factory.h"
 
 namespace hunt {
@@ -20,8 +23,25 @@ EpisodeColumns episode_columns(const WorldSpec& spec) {
   return c;
 }
 
+namespace {
+
+// `spec`, unless check_world finds a problem: then an InputError of the first, without a
+// location (what() is "KEY.PATH: problem"). A team of the caller's is not the catalog's to check.
+const WorldSpec& checked(const WorldSpec& spec, bool own_team) {
+  WorldCheckOptions options;
+  options.team_strategy = !own_team;
+  const std::vector<CheckedProblem> problems = world_problems(spec, strategy_catalog(), options);
+  if (!problems.empty()) {
+    const Problem& p = problems.front().problem;
+    throw InputError("", 0, 0, p.key, p.text);
+  }
+  return spec;
+}
+
+}  // namespace
+
 EpisodeParts::EpisodeParts(const WorldSpec& s, std::unique_ptr<Team> t)
-    : spec(s),
+    : spec(checked(s, t != nullptr)),
       t0(std::chrono::steady_clock::now()),
       world(spec),
       team(t ? std::move(t) : make_team_strategy(spec)),

@@ -15,6 +15,15 @@ std::string key_path_index(const std::string& parent, size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
+std::string key_path_parent(const std::string& path) {
+  if (!path.empty() && path.back() == ']') {
+    const size_t open = path.rfind('[');
+    return open == std::string::npos ? "" : path.substr(0, open);
+  }
+  const size_t dot = path.rfind('.');
+  return dot == std::string::npos ? "" : path.substr(0, dot);
+}
+
 namespace {
 
 bool is_name_char(char c) {

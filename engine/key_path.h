@@ -19,6 +19,9 @@ struct PathStep {
 
 std::string key_path_join(const std::string& parent, const std::string& key);
 std::string key_path_index(const std::string& parent, size_t index);
+// The path of the map or list holding `path` ("robots[0]" for "robots[0].pose", "robots" for
+// "robots[0]", "" for a top-level key).
+std::string key_path_parent(const std::string& path);
 
 // Parses a key path alone; `[*]` is accepted only with `wildcard`. Errors are InputErrors naming
 // `origin`, line 1 and the column in `key`.

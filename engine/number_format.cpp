@@ -42,6 +42,12 @@ void append_shortest(std::string& out, T v, int sci_from) {
 
 }  // namespace
 
+std::string fmt_general(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  return std::string(buf, r.ptr);
+}
+
 std::string exact_double(double v) {
   std::string s;
   append_shortest(s, v, 16);

@@ -22,6 +22,10 @@ std::string fmt_float(double v);
 // (angles in degrees, ideal points) whose last bits are noise from trigonometry.
 std::string fmt_double12(double v);
 void append_double12(std::string& out, double v);
+// printf's %g: six significant digits, in exponent form beyond (1e+09, 1e-06): the limits and
+// derived numbers in the texts of a world's problems, as world files' errors have always shown
+// them.
+std::string fmt_general(double v);
 // Rounded to `digits` (1 to 17) significant digits for display, then the shortest text of that.
 std::string fmt_significant(double v, int digits);
 // An angle held in radians, in degrees without the conversion noise (30, not 29.999999999999996).

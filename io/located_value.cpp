@@ -1,7 +1,5 @@
 #include "io/located_value.h"
 
-#include <sstream>
-
 namespace hunt {
 
 std::string clip(const std::string& s) { return s.size() <= 40 ? s : s.substr(0, 37) + "..."; }
@@ -16,16 +14,44 @@ std::string describe(const YAML::Node& n) {
   return "a map";
 }
 
-std::string join(const std::vector<std::string>& words) {
-  std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
-  return s;
+int Ctx::read_order(const std::string& path) const {
+  const auto it = reads_.find(path);
+  return it == reads_.end() ? -1 : it->second;
 }
 
-std::string fmt(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
+const Problem* Ctx::first_read(const std::vector<CheckedProblem>& problems) const {
+  const Problem* best = nullptr;
+  int best_order = -1;
+  for (const auto& p : problems) {
+    const int order = read_order(p.after);
+    if (order >= 0 && (!best || order < best_order)) best = &p.problem, best_order = order;
+  }
+  return best;
+}
+
+InputError Ctx::located(const Problem& p) const {
+  std::vector<std::string> keys{p.key};
+  keys.insert(keys.end(), p.also.begin(), p.also.end());
+  std::string key = keys.back(), text = p.text;
+  auto it = written_.end();
+  for (const auto& k : keys)
+    if ((it = written_.find(k)) != written_.end()) {
+      key = k;
+      break;
+    }
+  if (it == written_.end()) {
+    // Not written (a default): at the map holding it.
+    std::string holder = key;
+    while (it == written_.end() && !holder.empty())
+      it = written_.find(holder = key_path_parent(holder));
+    if (it == written_.end()) return InputError(source_, 1, 1, key, text);
+  } else if (key == p.key && it->second.scalar && !p.value.empty() &&
+             text.size() >= p.value.size() &&
+             text.compare(text.size() - p.value.size(), p.value.size(), p.value) == 0) {
+    text = text.substr(0, text.size() - p.value.size()) + it->second.text;
+  }
+  const Loc& loc = it->second.loc;
+  return InputError(file_of(loc), loc.line, loc.col, key, text);
 }
 
 }  // namespace hunt

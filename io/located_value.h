@@ -3,13 +3,16 @@
 // so every error names file:line:col and the key. Internal to io/ (needs yaml-cpp).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "engine/key_path.h"
+#include "engine/world_checks.h"
 #include "hunt/errors.h"
+#include "hunt/problem.h"
 #include "hunt/strategy_catalog.h"
 #include "io/yaml_overrides.h"
 
@@ -32,8 +35,6 @@ struct Val {
 std::string clip(const std::string& s);
 // How a node reads in "expected X, got Y".
 std::string describe(const YAML::Node& n);
-std::string join(const std::vector<std::string>& words);
-std::string fmt(double x);
 
 // A value written over a read tree without changing it: the drawn values of one episode,
 // so that the tree is read once per world and shared by every draw.
@@ -67,7 +68,9 @@ class Ctx {
     return loc.ov < 0 ? source_ : overrides_[loc.ov].origin();
   }
 
-  Val root(const YAML::Node& node) const { return {node, "", mark_loc(-1, node.Mark(), Loc{})}; }
+  Val root(const YAML::Node& node) const {
+    return written({node, "", mark_loc(-1, node.Mark(), Loc{})});
+  }
 
   // A map value; key_mark stands in for values without a useful mark (null values).
   Val child(const Val& parent, const std::string& key, const YAML::Node& tree_node,
@@ -75,18 +78,44 @@ class Ctx {
     const std::string path = key_path_join(parent.path, key);
     const YAML::Node& node = patched(path, tree_node);
     const YAML::Mark m = node.IsNull() || node.Mark().is_null() ? key_mark : node.Mark();
-    return {node, path, resolve(parent.loc, path, m, false)};
+    return written({node, path, resolve(parent.loc, path, m, false)});
   }
   Val element(const Val& parent, size_t i, const YAML::Node& tree_node) const {
     const std::string path = key_path_index(parent.path, i);
     const YAML::Node& node = patched(path, tree_node);
-    return {node, path, resolve(parent.loc, path, node.Mark(), false)};
+    return written({node, path, resolve(parent.loc, path, node.Mark(), false)});
   }
   Loc key_loc(const Val& parent, const std::string& key, const YAML::Mark& key_mark) const {
     return resolve(parent.loc, key_path_join(parent.path, key), key_mark, true);
   }
 
+  // What the reading met, for check_world's problems (a record of it, hence mutable): where
+  // every key path it met was written, and the order in which parts were read whole.
+  // `v` is read: the checks of its part (engine/world_checks.h, CheckedProblem::after) are due.
+  void read(const Val& v) const { reads_.emplace(v.path, static_cast<int>(reads_.size())); }
+  // The first of `problems` the reading had reached: of those whose part was read, the one read
+  // earliest (the first listed of those alike); nullptr when none.
+  const Problem* first_read(const std::vector<CheckedProblem>& problems) const;
+  // The problem at the file:line:col of the first of its keys (key, also...) that was written
+  // there, else of the map holding the last; the value quoted as written.
+  InputError located(const Problem& p) const;
+
  private:
+  struct Written {
+    Loc loc;
+    bool scalar = false;
+    std::string text;  // a scalar's text
+  };
+  Val written(Val v) const {
+    Written& w = written_[v.path];
+    w.loc = v.loc;
+    w.scalar = v.node.IsScalar();
+    w.text = w.scalar ? v.node.Scalar() : "";
+    return v;
+  }
+  // The order in which `path` was read whole; -1 when it was not.
+  int read_order(const std::string& path) const;
+
   Loc mark_loc(int ov, const YAML::Mark& m, const Loc& fallback) const {
     if (m.is_null()) return fallback;
     if (ov < 0) return {ov, m.line + 1, m.column + 1};
@@ -132,6 +161,8 @@ class Ctx {
   const StrategyCatalog& catalog_;
   std::vector<Override> overrides_;
   std::vector<Patch> patches_;
+  mutable std::map<std::string, Written> written_;
+  mutable std::map<std::string, int> reads_;
 };
 
 }  // namespace hunt

@@ -1,11 +1,11 @@
 #include "io/scalar_reader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <climits>
 #include <cmath>
 
-#include "hunt/limits.h"
 #include "io/map_reader.h"
 
 namespace hunt {
@@ -74,38 +74,6 @@ double read_positive(const Ctx& ctx, const Val& v) {
   return x;
 }
 
-// A number in [lo, hi], the range of the engine limit named `limit` (include/hunt/limits.h).
-double read_limited(const Ctx& ctx, const Val& v, double lo, double hi, const std::string& limit) {
-  const double x = read_number(ctx, v);
-  if (!(x >= lo && x <= hi))
-    ctx.fail(v, "must be in [" + fmt(lo) + ", " + fmt(hi) + "] (engine limit " + limit + "), got " +
-                    v.node.Scalar());
-  return x;
-}
-
-double read_coordinate(const Ctx& ctx, const Val& v) {
-  return read_limited(ctx, v, -limits::kMaxCoordinate, limits::kMaxCoordinate, "kMaxCoordinate");
-}
-
-// A radius, side or half wheel base: > 0, then within [kMinSize, kMaxLength].
-double read_size(const Ctx& ctx, const Val& v) {
-  read_positive(ctx, v);
-  if (read_number(ctx, v) < limits::kMinSize)
-    ctx.fail(v, "must be at least " + fmt(limits::kMinSize) +
-                    " (engine limit kMinSize, Box2D's "
-                    "contact skin), got " +
-                    v.node.Scalar());
-  return read_limited(ctx, v, limits::kMinSize, limits::kMaxLength, "kMaxLength");
-}
-
-// An angle in degrees, bounded, converted to radians.
-double read_angle_deg(const Ctx& ctx, const Val& v) {
-  const double rad =
-      deg2rad(read_limited(ctx, v, -limits::kMaxAngleDeg, limits::kMaxAngleDeg, "kMaxAngleDeg"));
-  if (!std::isfinite(rad)) ctx.fail(v, "is not finite in radians");
-  return rad;
-}
-
 int read_int(const Ctx& ctx, const Val& v, int lo, int hi) {
   const double x = read_number(ctx, v);
   if (x != std::floor(x)) ctx.fail(v, "expected a whole number, got " + v.node.Scalar());
@@ -118,6 +86,15 @@ int read_int(const Ctx& ctx, const Val& v, int lo, int hi) {
     ctx.fail(v, "must be " + range + ", got " + v.node.Scalar());
   }
   return static_cast<int>(x);
+}
+
+int read_whole(const Ctx& ctx, const Val& v, bool clamp_high) {
+  const double x = read_number(ctx, v);
+  if (x != std::floor(x)) ctx.fail(v, "expected a whole number, got " + v.node.Scalar());
+  if (!clamp_high && x > INT_MAX)
+    ctx.fail(v, "is too large (at most " + std::to_string(INT_MAX) + "), got " + v.node.Scalar());
+  return static_cast<int>(
+      std::clamp(x, static_cast<double>(INT_MIN), static_cast<double>(INT_MAX)));
 }
 
 uint64_t read_seed(const Ctx& ctx, const Val& v) {
@@ -144,7 +121,6 @@ std::vector<Val> read_list(const Ctx& ctx, const Val& v, const std::string& of) 
   return out;
 }
 
-// A list of at most `most` items (the engine limit `limit`), checked before any is read.
 std::vector<Val> read_list_at_most(const Ctx& ctx, const Val& v, const std::string& of, size_t most,
                                    const std::string& limit) {
   if (v.node.IsSequence() && v.node.size() > most)
@@ -153,7 +129,6 @@ std::vector<Val> read_list_at_most(const Ctx& ctx, const Val& v, const std::stri
   return read_list(ctx, v, of);
 }
 
-// Exactly n numbers written as a list; `shape` spells them for the message ("[x, y]").
 std::vector<double> read_numbers(const Ctx& ctx, const Val& v, size_t n, const std::string& shape) {
   const std::string want = "expected " + std::to_string(n) + " numbers " + shape + ", got ";
   if (!v.node.IsSequence()) ctx.fail(v, want + describe(v.node));
@@ -163,18 +138,14 @@ std::vector<double> read_numbers(const Ctx& ctx, const Val& v, size_t n, const s
   return out;
 }
 
-// A position: both coordinates within kMaxCoordinate.
 Vec2 read_vec2(const Ctx& ctx, const Val& v) {
-  read_numbers(ctx, v, 2, "[x, y]");
-  return {read_coordinate(ctx, ctx.element(v, 0, v.node[0])),
-          read_coordinate(ctx, ctx.element(v, 1, v.node[1]))};
+  const std::vector<double> x = read_numbers(ctx, v, 2, "[x, y]");
+  return {x[0], x[1]};
 }
 
 Pose read_pose(const Ctx& ctx, const Val& v) {
-  read_numbers(ctx, v, 3, "[x, y, heading_deg]");
-  return {Vec2(read_coordinate(ctx, ctx.element(v, 0, v.node[0])),
-               read_coordinate(ctx, ctx.element(v, 1, v.node[1]))),
-          read_angle_deg(ctx, ctx.element(v, 2, v.node[2]))};
+  const std::vector<double> x = read_numbers(ctx, v, 3, "[x, y, heading_deg]");
+  return {Vec2(x[0], x[1]), deg2rad(x[2])};
 }
 
 Kinematics read_kinematics(const Ctx& ctx, const Val& v) {

@@ -227,7 +227,7 @@ WorldTemplate WorldTemplate::from_text(const std::string& text, const std::strin
       apply_override(doc, ov);
       ctx.overrides().push_back(std::move(ov));
     }
-    m->base = convert(ctx, root);
+    m->base = read_world(ctx, root);
     m->base.source = source;
     m->base.randomize = own;
     m->doc = doc;
@@ -345,7 +345,7 @@ WorldSpec WorldTemplate::draw(uint64_t seed) const {
       add_patch(m.doc, ctx.patches(), ov);
       ctx.overrides().push_back(std::move(ov));
     }
-    return convert(ctx, ctx.root(m.doc));
+    return read_world(ctx, ctx.root(m.doc));
   };
   try {
     try {

@@ -21,11 +21,15 @@ struct EpisodeParts;     // the engine's objects behind an episode (in-tree tool
 class Episode {
  public:
   // The world's own strategies, seed spec.seed. The episode keeps its own copy of spec; the
-  // wall clock (EpisodeResult::wall_seconds) starts here. Throws std::invalid_argument for a
-  // strategy or narrative name nothing knows (load_world has already refused those).
+  // wall clock (EpisodeResult::wall_seconds) starts here. Throws InputError for a world that
+  // check_world (include/hunt/check_world.h) refuses, with the first problem's message and no
+  // location ("team.params.tau_deg: must be in [0, 180], got 720"; load_world has already
+  // refused such a world at its file:line:col), and std::invalid_argument for a narrative name
+  // nothing knows.
   explicit Episode(const WorldSpec& spec);
   // `team` drives the robots instead of spec.team's strategy (whose name need not be
-  // registered); its parameters are still spec.team.params.
+  // registered, and whose parameters and fit to the robots are then not checked); its
+  // parameters are still spec.team.params.
   Episode(const WorldSpec& spec, std::unique_ptr<Team> team);
   ~Episode();
   Episode(const Episode&) = delete;

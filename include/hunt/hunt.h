@@ -2,12 +2,15 @@
 // strategy interfaces and views, and the run-time strategy registry. docs/library.md.
 #pragma once
 
+#include "hunt/agent_body.h"
+#include "hunt/check_world.h"
 #include "hunt/decision.h"
 #include "hunt/episode.h"
 #include "hunt/episode_result.h"
 #include "hunt/geometry.h"
 #include "hunt/motion.h"
 #include "hunt/observation.h"
+#include "hunt/problem.h"
 #include "hunt/randomize.h"
 #include "hunt/recorder.h"
 #include "hunt/registry.h"

@@ -1,12 +1,14 @@
 // The names and parameter schemas of the strategies, so the world loader can reject
-// unknown names and keys (with "did you mean") and fill in the papers' defaults. The
-// catalog is data: strategies/ provides it, core/ only reads it.
+// unknown names and keys (with "did you mean") and fill in the papers' defaults, and
+// check_world can check a world against them. The catalog is data: strategies/ provides it.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "hunt/problem.h"
 #include "hunt/world_spec.h"
 
 namespace hunt {
@@ -40,6 +42,10 @@ struct StrategyInfo {
   // Kinematics the agents driven by this strategy must have.
   std::vector<Kinematics> kinematics{Kinematics::Step};
   std::vector<ParamInfo> params;
+  // What this strategy needs of a world beyond its parameters' ranges (the DDR's goal band
+  // within the robot's sensing range), as check_world's problems; empty: nothing more. Called
+  // only for a world whose strategies and parameters are otherwise fine.
+  std::function<std::vector<Problem>(const WorldSpec&)> check;
 
   const ParamInfo* param(const std::string& key) const {
     for (const auto& p : params)

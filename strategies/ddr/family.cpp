@@ -1,6 +1,8 @@
 // The ddr family's strategies: catalog entries (names, parameters, the papers'
 // defaults) and factories. ddr-bounded drives exactly one differential-drive robot; the
 // evaders are omnidirectional. Capture does not apply to any of them.
+#include "engine/key_path.h"
+#include "engine/number_format.h"
 #include "strategies/ddr/bounded.h"
 #include "strategies/ddr/evaders.h"
 #include "strategies/param_schema.h"
@@ -9,6 +11,29 @@
 namespace hunt {
 
 namespace {
+
+// ddr-bounded holds its distance to the evader in the band [L_goal - epsilon, L_goal + epsilon]:
+// its robot must sense the evader anywhere in the band, or it loses sight of it there.
+std::vector<Problem> goal_band_in_range(const WorldSpec& w) {
+  const ddr::BoundedParams p = ddr::BoundedParams::from(w.team.params);
+  const double outer = p.L_goal + p.epsilon;
+  std::vector<Problem> out;
+  for (size_t i = 0; i < w.robots.size(); ++i) {
+    const AgentSpec& a = w.robots[i];
+    if (!(outer > a.sensing_range)) continue;
+    Problem problem;
+    problem.key = "team.params.L_goal";
+    problem.text = "the goal band's outer edge L_goal + epsilon = " + fmt_general(p.L_goal) +
+                   " + " + fmt_general(p.epsilon) + " = " + fmt_general(outer) +
+                   " is beyond robot " + std::to_string(a.id) + "'s sensing_range " +
+                   fmt_general(a.sensing_range) +
+                   ": it could not see the evader there (raise sensing_range or lower L_goal)";
+    problem.also = {"team.params.epsilon",
+                    key_path_join(key_path_index("robots", i), "sensing_range")};
+    out.push_back(std::move(problem));
+  }
+  return out;
+}
 
 StrategyInfo evader_info(std::string name, std::string summary, std::vector<ParamInfo> params) {
   StrategyInfo s;
@@ -38,6 +63,7 @@ StrategyFamily ddr_family() {
   team.capture_applies = false;
   team.kinematics = {Kinematics::Differential};
   team.params = schema_of(ddr::BoundedParams::table());
+  team.check = goal_band_in_range;
   f.teams.push_back({std::move(team), [](const WorldSpec& w) -> std::unique_ptr<Team> {
                        return std::make_unique<ddr::BoundedTeam>(w.team.params);
                      }});

@@ -24,7 +24,7 @@ fail() {
 }
 
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || { cat "$work/install.log"; fail "cmake --install failed"; }
-for f in include/hunt/hunt.h include/hunt/episode.h lib/cmake/hunt/hunt-config.cmake bin/hunt; do
+for f in include/hunt/hunt.h include/hunt/episode.h include/hunt/check_world.h include/hunt/problem.h lib/cmake/hunt/hunt-config.cmake bin/hunt; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
 for lib in engine output io recording experiments render; do
