@@ -1,6 +1,4 @@
 // The engine's own strategies: the greedy baseline team and the hunting evaders.
-#include <algorithm>
-
 #include "strategies/direction_optimizer.h"
 #include "strategies/greedy.h"
 #include "strategies/param_fields.h"
@@ -25,15 +23,6 @@ EvaderEntry evader(StrategyInfo info) {
   return {std::move(info), [](const WorldSpec& w) -> std::unique_ptr<EvaderStrategy> {
             return std::make_unique<Impl>(w.evader_strategy.params);
           }};
-}
-
-// The static evader never turns: SafetyParams without tau_deg.
-std::vector<ParamInfo> capture_test_params() {
-  std::vector<ParamInfo> p = schema::schema_of(SafetyParams::table());
-  p.erase(
-      std::remove_if(p.begin(), p.end(), [](const ParamInfo& i) { return i.name == "tau_deg"; }),
-      p.end());
-  return p;
 }
 
 }  // namespace
@@ -61,8 +50,9 @@ StrategyFamily engine_family() {
   f.evaders.push_back(evader<RandomEvader>(evader_info(
       "random", "random +-tau turn and a full step each tick when it keeps L_safe, else turn right",
       schema_of(SafetyParams::table()))));
-  f.evaders.push_back(evader<StaticEvader>(evader_info(
-      "static", "never moves (capture is still tested by eq. 10)", capture_test_params())));
+  f.evaders.push_back(
+      evader<StaticEvader>(evader_info("static", "never moves (capture is still tested by eq. 10)",
+                                       schema_of(CaptureParams::table()))));
   return f;
 }
 

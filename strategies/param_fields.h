@@ -9,6 +9,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,18 @@ ParamField<P> field(bool P::*m, ParamInfo info) {
   info.default_value = P{}.*m ? 1.0 : 0.0;
   return {std::move(info), [m](P& p, double v) { p.*m = v != 0.0; },
           [m](const P& p) { return p.*m ? 1.0 : 0.0; }};
+}
+
+// A base struct's table as entries of a struct derived from it (the same entries and defaults:
+// a Derived{} holds a Base{}).
+template <class Derived, class Base>
+ParamTable<Derived> base_fields(const ParamTable<Base>& table) {
+  static_assert(std::is_base_of_v<Base, Derived>);
+  ParamTable<Derived> out;
+  for (const auto& f : table)
+    out.push_back({f.info, [set = f.set](Derived& p, double v) { set(p, v); },
+                   [get = f.get](const Derived& p) { return get(p); }});
+  return out;
 }
 
 template <class P>

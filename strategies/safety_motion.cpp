@@ -25,7 +25,7 @@ std::vector<double> world_directions(const std::vector<bool>& feasible, int Q, d
   return out;
 }
 
-EvaderDecision to_decision(const EvaderStep& step, const EvaderView& view, const SafetyParams& p) {
+EvaderDecision to_decision(const EvaderStep& step, const EvaderView& view, const CaptureParams& p) {
   EvaderDecision d;
   d.command = Command::turn_and_step(step.motion.beta, step.motion.step, step.motion.feasible);
   d.state = step.state;
@@ -38,9 +38,9 @@ constexpr double kRightTurn = -kPi / 2.0;  // "turn right π/2 without moving" (
 
 }  // namespace
 
-const schema::ParamTable<SafetyParams>& SafetyParams::table() {
+const schema::ParamTable<CaptureParams>& CaptureParams::table() {
   using namespace schema;
-  using P = SafetyParams;
+  using P = CaptureParams;
   static const ParamTable<P> t = [] {
     ParamInfo q = integer("Q", 4, limits::kMaxDirections,
                           "number of candidate escape directions, a multiple of 4 (eq. 9; bcsla "
@@ -52,8 +52,18 @@ const schema::ParamTable<SafetyParams>& SafetyParams::table() {
             &P::L_safe,
             number("L_safe", 0.0, true, kInf, false,
                    "evader safety distance to every sensed border (eq. 10; bcsla Table I: 0.39)")),
-        field(&P::tau_deg, schema::tau_deg()),
     };
+  }();
+  return t;
+}
+
+const schema::ParamTable<SafetyParams>& SafetyParams::table() {
+  using namespace schema;
+  using P = SafetyParams;
+  static const ParamTable<P> t = [] {
+    ParamTable<P> out = base_fields<P>(CaptureParams::table());
+    out.push_back(field(&P::tau_deg, schema::tau_deg()));
+    return out;
   }();
   return t;
 }

@@ -16,15 +16,22 @@
 
 namespace hunt {
 
-// Parameters shared by the evaders (bcsla Table I). The static evader, which never turns,
-// lists Q and L_safe only (its capture test's).
-struct SafetyParams {
-  int Q = 24;             // candidate escape directions, eq. 9
-  double L_safe = 0.39;   // safety distance, eq. 10
-  double tau_deg = 10.0;  // random turn τ, eq. 1, degrees
-  double tau() const { return deg2rad(tau_deg); }
+// The papers' capture test's parameters (bcsla Table I), every evader's here: all the static
+// evader, which never turns, lists.
+struct CaptureParams {
+  int Q = 24;            // candidate escape directions, eq. 9
+  double L_safe = 0.39;  // safety distance, eq. 10
   // The parameter table (catalog entries, these members' defaults); from() reads a strategy's
   // parameter map through it, missing keys keeping the defaults above.
+  static const schema::ParamTable<CaptureParams>& table();
+  static CaptureParams from(const Params& p) { return schema::from_params(table(), p); }
+};
+
+// The moving evaders' parameters: the capture test's and the random turn.
+struct SafetyParams : CaptureParams {
+  double tau_deg = 10.0;  // random turn τ, eq. 1, degrees
+  double tau() const { return deg2rad(tau_deg); }
+  // CaptureParams' entries, then tau_deg.
   static const schema::ParamTable<SafetyParams>& table();
   static SafetyParams from(const Params& p) { return schema::from_params(table(), p); }
 };
@@ -101,7 +108,7 @@ class RandomEvader final : public EvaderStrategy {
 
 class StaticEvader final : public EvaderStrategy {
  public:
-  explicit StaticEvader(const Params& params) : p_(SafetyParams::from(params)) {}
+  explicit StaticEvader(const Params& params) : p_(CaptureParams::from(params)) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
   std::unique_ptr<EvaderStrategy> clone() const override {
@@ -109,7 +116,7 @@ class StaticEvader final : public EvaderStrategy {
   }
 
  private:
-  SafetyParams p_;
+  CaptureParams p_;
 };
 
 }  // namespace hunt

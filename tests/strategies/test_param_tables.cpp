@@ -5,6 +5,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 #include "engine/noise_model.h"
 #include "strategies/bcsla/bcsla_team.h"
@@ -74,6 +75,7 @@ TEST(ParamTables, DdrEvaderEntriesSetTheirOwnMembers) {
 
 TEST(ParamTables, EngineEntriesSetTheirOwnMembers) {
   expect_wired(hunt::GreedyParams::table());
+  expect_wired(hunt::CaptureParams::table());
   expect_wired(hunt::SafetyParams::table());
   expect_wired(hunt::PlannerParams::table());
   expect_wired(hunt::NoiseModel::table());
@@ -103,12 +105,35 @@ TEST(ParamTables, CatalogDefaultsAreTheTablesMembers) {
     EXPECT_EQ(def(team, s, "sense_sigma"), 0.0) << s;
   }
   const hunt::SafetyParams safety;
-  for (const char* s : {"safety-motion", "random", "static"}) {
+  for (const char* s : {"safety-motion", "random"}) {
     EXPECT_EQ(def(evader, s, "Q"), safety.Q) << s;
     EXPECT_EQ(def(evader, s, "L_safe"), safety.L_safe) << s;
+    EXPECT_EQ(def(evader, s, "tau_deg"), safety.tau_deg) << s;
   }
-  EXPECT_EQ(def(evader, "random", "tau_deg"), safety.tau_deg);
+  const hunt::CaptureParams capture;
+  EXPECT_EQ(def(evader, "static", "Q"), capture.Q);
+  EXPECT_EQ(def(evader, "static", "L_safe"), capture.L_safe);
   EXPECT_EQ(catalog.find(evader, "static")->param("tau_deg"), nullptr);  // it never turns
+}
+
+// Each engine evader's catalog entry lists exactly its table, in the table's order.
+TEST(ParamTables, EngineEvadersListTheirOwnTables) {
+  using hunt::StrategyInfo;
+  const auto names = [](const std::vector<ParamInfo>& params) {
+    std::vector<std::string> out;
+    for (const auto& p : params) out.push_back(p.name);
+    return out;
+  };
+  const auto listed = [&](const std::string& s) {
+    const StrategyInfo* info = hunt::strategy_catalog().find(StrategyInfo::Kind::Evader, s);
+    return info ? names(info->params) : std::vector<std::string>{};
+  };
+  const auto safety = names(hunt::schema::schema_of(hunt::SafetyParams::table()));
+  EXPECT_EQ(safety, (std::vector<std::string>{"Q", "L_safe", "tau_deg"}));
+  EXPECT_EQ(listed("safety-motion"), safety);
+  EXPECT_EQ(listed("random"), safety);
+  EXPECT_EQ(listed("static"), names(hunt::schema::schema_of(hunt::CaptureParams::table())));
+  EXPECT_EQ(listed("static"), (std::vector<std::string>{"Q", "L_safe"}));
 }
 
 TEST(ParamTables, AnglesStayInTheFilesDegrees) {
