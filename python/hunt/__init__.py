@@ -63,11 +63,13 @@ def run(world, seed=None, team=None):
     return _hunt._run(_world(world), seed, team)
 
 
-def register_team_strategy(name, factory, summary="", params=None):
+def register_team_strategy(name, factory, summary="", params=None, check=None):
     """Makes a Python team strategy usable by name in world files and sweeps (team.strategy: NAME).
     factory(world) returns an object with decide(view). `params`: {key: default} the world's
-    team.params may set (numbers)."""
-    _hunt._register_team_strategy(name, factory, summary, dict(params or {}))
+    team.params may set (numbers). `check(world)`, when given, returns the (key, text) problems
+    the strategy finds in a world beyond its parameters' ranges; a world with one is refused
+    (hunt.InputError at the file's line and column of `key`)."""
+    _hunt._register_team_strategy(name, factory, summary, dict(params or {}), check)
 
 
 def batch(sweep_path, out, jobs=0, reproducible=True):

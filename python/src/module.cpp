@@ -9,6 +9,7 @@
 
 #include "experiments/batch.h"
 #include "hunt/episode.h"
+#include "hunt/problem.h"
 #include "hunt/registry.h"
 #include "hunt/world_loader.h"
 #include "python/src/env_core.h"
@@ -26,10 +27,14 @@ namespace {
 // Registers a team strategy whose factory is a Python callable: factory(world) -> an object
 // with decide(view). The callable is kept in the module's `_team_factories` dict (not in C++
 // statics, which would outlive the interpreter), looked up under the GIL for every episode.
+// `check`, when not None, is the strategy's own check (StrategyInfo::check): check(world) returns
+// (key, text) pairs, the problems it finds; kept in `_team_checks` as the factory is.
 void register_python_team(const std::string& name, pybind11::object factory,
                           const std::string& summary, const std::map<std::string, double>& params,
-                          pybind11::module_ m) {
+                          pybind11::object check, pybind11::module_ m) {
   if (!PyCallable_Check(factory.ptr())) throw pybind11::type_error("factory must be callable");
+  if (!check.is_none() && !PyCallable_Check(check.ptr()))
+    throw pybind11::type_error("check must be callable or None");
   StrategyInfo info;
   info.name = name;
   info.kind = StrategyInfo::Kind::Team;
@@ -44,6 +49,17 @@ void register_python_team(const std::string& name, pybind11::object factory,
     p.help = "a parameter of the Python strategy " + name;
     info.params.push_back(p);
   }
+  if (!check.is_none())
+    info.check = [name](const WorldSpec& spec) {
+      pybind11::gil_scoped_acquire gil;
+      pybind11::dict checks = pybind11::module_::import("hunt._hunt").attr("_team_checks");
+      std::vector<Problem> out;
+      for (pybind11::handle item : checks[pybind11::str(name)](WorldHandle::of(spec))) {
+        const auto [key, text] = item.cast<std::pair<std::string, std::string>>();
+        out.push_back({key, text, "", {}});
+      }
+      return out;
+    };
   pybind11::dict factories = m.attr("_team_factories");
   if (factories.contains(name))
     throw pybind11::value_error("team strategy '" + name + "' is already registered");
@@ -54,6 +70,7 @@ void register_python_team(const std::string& name, pybind11::object factory,
     return std::make_unique<PythonTeam>(std::move(strategy), name);
   });
   factories[pybind11::str(name)] = factory;
+  if (!check.is_none()) pybind11::dict(m.attr("_team_checks"))[pybind11::str(name)] = check;
 }
 
 }  // namespace
@@ -67,6 +84,7 @@ PYBIND11_MODULE(_hunt, m) {
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<UsageError>(m, "UsageError", PyExc_ValueError);
   m.attr("_team_factories") = py::dict();
+  m.attr("_team_checks") = py::dict();
 
   py::class_<WorldHandle>(m, "World", "A loaded world file with its overrides (hunt.load_world).")
       .def_property_readonly("path", [](const WorldHandle& w) { return w.path; })
@@ -106,11 +124,11 @@ PYBIND11_MODULE(_hunt, m) {
   m.def(
       "_register_team_strategy",
       [m](const std::string& name, py::object factory, const std::string& summary,
-          const std::map<std::string, double>& params) {
-        register_python_team(name, std::move(factory), summary, params, m);
+          const std::map<std::string, double>& params, py::object check) {
+        register_python_team(name, std::move(factory), summary, params, std::move(check), m);
       },
       py::arg("name"), py::arg("factory"), py::arg("summary") = "",
-      py::arg("params") = std::map<std::string, double>{});
+      py::arg("params") = std::map<std::string, double>{}, py::arg("check") = py::none());
   m.def(
       "_batch",
       [](const std::string& sweep, const std::string& out, int jobs, bool reproducible) {

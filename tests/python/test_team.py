@@ -120,3 +120,33 @@ def test_registered_strategy_runs_by_name_in_worlds_and_sweeps(in_source, tmp_pa
     assert sorted(made) == [1.0] * 3 + [3.0] * 3
     assert sorted(r["team.params.gain"] for r in rows) == [1.0, 3.0]
     assert all(r["runs"] == 3 for r in rows), rows
+
+
+def test_a_registered_strategys_own_check_refuses_worlds_like_a_built_ins(in_source):
+    # check(world) is the strategy's StrategyInfo::check: the loader reports its problems at the
+    # file's place of the key, as it does the DDR's goal band.
+    seen = []
+
+    def pairs_only(world):
+        seen.append(world.robot_ids)
+        return [] if len(world.robot_ids) == 2 else [("robots", "this team hunts in pairs")]
+
+    hunt.register_team_strategy("py-pairs", lambda w: HeadForEvader(), check=pairs_only)
+    with pytest.raises(hunt.InputError,
+                       match=r"greedy_arena\.yaml:\d+:\d+: robots: this team hunts in pairs"):
+        hunt.load_world("worlds/greedy_arena.yaml", {"team": "{strategy: py-pairs}"})
+    assert seen == [[1, 2, 3, 4]]
+    two = "[{id: 1, pose: [-6, -6, 45]}, {id: 2, pose: [-5, -6, 90]}]"
+    world = hunt.load_world("worlds/greedy_arena.yaml", {"team": "{strategy: py-pairs}", "robots": two})
+    assert world.robot_ids == [1, 2]
+    assert hunt.run(world, seed=7)["strategy"] == "py-pairs"
+
+    with pytest.raises(TypeError, match="check"):
+        hunt.register_team_strategy("py-bad-check", lambda w: HeadForEvader(), check=3)
+
+    def raises(world):
+        raise KeyError("from check")
+
+    hunt.register_team_strategy("py-raising-check", lambda w: HeadForEvader(), check=raises)
+    with pytest.raises(KeyError, match="from check"):
+        hunt.load_world("worlds/greedy_arena.yaml", {"team": "{strategy: py-raising-check}"})
