@@ -76,6 +76,12 @@ const char* omni_evader() {
     StrategyInfo info;
     info.name = "test-kinematics-omni";
     info.kinematics = {Kinematics::Omni};
+    // Declared, as a world's parameters must be (check_world refuses keys not listed).
+    for (const char* key : {"u1", "u2"}) {
+      ParamInfo p;
+      p.name = key;
+      info.params.push_back(p);
+    }
     register_evader_strategy(info, [](const WorldSpec& w) {
       return std::make_unique<OmniEvader>(w.evader_strategy.params.at("u1"),
                                           w.evader_strategy.params.at("u2"));
