@@ -169,11 +169,17 @@ set(HUNT_PCH_HEADERS <Eigen/Core> <algorithm> <cmath> <cstdint> <filesystem> <fs
     <map> <memory> <optional> <regex> <set> <sstream> <stdexcept> <string> <unordered_map> <vector>)
 set(HUNT_LAYERS hunt_engine hunt_output hunt_io hunt_recording hunt_experiments hunt_render
     hunt_viewer hunt_figures hunt_cli)
+# Each layer its own: one reused from hunt_engine needs the engine's include directories and
+# definitions (Eigen's, Box2D's B2_SHARED), which hunt_output lacks (it failed to build) and
+# the others only partly have (GCC then ignored it). hunt_output has no Eigen.
 if(HUNT_PCH)
-  target_precompile_headers(hunt_engine PRIVATE ${HUNT_PCH_HEADERS})
   foreach(t ${HUNT_LAYERS})
-    if(NOT t STREQUAL "hunt_engine")
-      target_precompile_headers(${t} REUSE_FROM hunt_engine)
+    if(t STREQUAL "hunt_output")
+      set(pch ${HUNT_PCH_HEADERS})
+      list(FILTER pch EXCLUDE REGEX "Eigen")
+      target_precompile_headers(${t} PRIVATE ${pch})
+    else()
+      target_precompile_headers(${t} PRIVATE ${HUNT_PCH_HEADERS})
     endif()
   endforeach()
 endif()
@@ -217,9 +223,9 @@ if(HUNT_BUILD_TESTS)
       HUNT_EXE="$<TARGET_FILE:hunt>")
     add_dependencies(${name} hunt)
     if(HUNT_PCH)
-      # Test programs share one precompiled GoogleTest + library set (the first one builds it).
-      if(TARGET test_core AND NOT name STREQUAL "test_core")
-        target_precompile_headers(${name} REUSE_FROM test_core)
+      # Test programs share one precompiled GoogleTest + library set (test_engine, the first, builds it).
+      if(TARGET test_engine AND NOT name STREQUAL "test_engine")
+        target_precompile_headers(${name} REUSE_FROM test_engine)
       else()
         target_precompile_headers(${name} PRIVATE ${HUNT_PCH_HEADERS} <gtest/gtest.h> <gmock/gmock.h>)
       endif()
@@ -283,6 +289,9 @@ if(HUNT_BUILD_TESTS)
              --self-test --build ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(docs_examples PROPERTIES TIMEOUT 300 COST 40)
   endif()
+  # The engine library's dynamic dependencies hold nothing of rendering or YAML.
+  add_test(NAME engine_is_headless COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine/headless_test.sh
+           $<TARGET_FILE:hunt_engine> $<TARGET_FILE:hunt_render>)
   # The main job's set-up installs none of the test rig (scripts/setup.sh's two lists, against
   # the apt cache's dependency closure).
   add_test(NAME setup_split COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/setup/setup_split_test.sh)

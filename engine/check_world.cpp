@@ -509,8 +509,10 @@ std::vector<CheckedProblem> world_problems(const WorldSpec& w, const StrategyCat
   check_kinematics_needs(c, w.evader, "evader", w.dt);
 
   bool evader_fine = false, team_fine = false;
-  const StrategyInfo* evader = check_strategy(c, w.evader_strategy, "evader",
-                                              StrategyInfo::Kind::Evader, catalog, evader_fine);
+  const StrategyInfo* evader =
+      options.evader_strategy ? check_strategy(c, w.evader_strategy, "evader",
+                                               StrategyInfo::Kind::Evader, catalog, evader_fine)
+                              : nullptr;
   const StrategyInfo* team =
       options.team_strategy
           ? check_strategy(c, w.team, "team", StrategyInfo::Kind::Team, catalog, team_fine)

@@ -26,10 +26,12 @@ EpisodeColumns episode_columns(const WorldSpec& spec) {
 namespace {
 
 // `spec`, unless check_world finds a problem: then an InputError of the first, without a
-// location (what() is "KEY.PATH: problem"). A team of the caller's is not the catalog's to check.
-const WorldSpec& checked(const WorldSpec& spec, bool own_team) {
+// location (what() is "KEY.PATH: problem"). A strategy of the caller's is not the catalog's to
+// check.
+const WorldSpec& checked(const WorldSpec& spec, bool own_team, bool own_evader) {
   WorldCheckOptions options;
   options.team_strategy = !own_team;
+  options.evader_strategy = !own_evader;
   const std::vector<CheckedProblem> problems = world_problems(spec, strategy_catalog(), options);
   if (!problems.empty()) {
     const Problem& p = problems.front().problem;
@@ -40,12 +42,13 @@ const WorldSpec& checked(const WorldSpec& spec, bool own_team) {
 
 }  // namespace
 
-EpisodeParts::EpisodeParts(const WorldSpec& s, std::unique_ptr<Team> t)
-    : spec(checked(s, t != nullptr)),
+EpisodeParts::EpisodeParts(const WorldSpec& s, std::unique_ptr<Team> t,
+                           std::unique_ptr<EvaderStrategy> e)
+    : spec(checked(s, t != nullptr, e != nullptr)),
       t0(std::chrono::steady_clock::now()),
       world(spec),
       team(t ? std::move(t) : make_team_strategy(spec)),
-      evader(make_evader_strategy(spec)),
+      evader(e ? std::move(e) : make_evader_strategy(spec)),
       planner(make_motion_planner(spec)) {
   if (!spec.narrative.empty()) {
     if (!find_narrative(spec.narrative))
@@ -78,6 +81,10 @@ Episode::Episode(const WorldSpec& spec, std::unique_ptr<Team> team) {
   if (!team) throw std::invalid_argument("Episode: the team strategy is null");
   parts_ = std::make_unique<EpisodeParts>(spec, std::move(team));
 }
+
+Episode::Episode(const WorldSpec& spec, std::unique_ptr<Team> team,
+                 std::unique_ptr<EvaderStrategy> evader)
+    : parts_(std::make_unique<EpisodeParts>(spec, std::move(team), std::move(evader))) {}
 
 Episode::~Episode() = default;
 
@@ -158,25 +165,13 @@ std::string Episode::summary_json(bool with_timing) const {
 
 const WorldSpec& Episode::spec() const { return parts_->spec; }
 
-LiveEpisode::LiveEpisode(const WorldSpec& spec, std::unique_ptr<Team> team)
-    : parts_(std::make_unique<EpisodeParts>(spec, std::move(team))) {}
-LiveEpisode::~LiveEpisode() = default;
-Simulation& LiveEpisode::simulation() { return *parts_->sim; }
-const Simulation& LiveEpisode::simulation() const { return *parts_->sim; }
-const Physics& LiveEpisode::physics() const { return parts_->world; }
-Team& LiveEpisode::team() { return *parts_->team; }
-EpisodeResult LiveEpisode::result() const { return episode_result(*parts_); }
-
-Recorder* LiveEpisode::recorder(Recorder* next) {
-  if (parts_->fingerprint) throw std::logic_error("LiveEpisode::recorder: called twice");
-  parts_->user = next;
-  return parts_->front();
-}
+EpisodeParts& parts_of(Episode& e) { return *e.parts_; }
+const EpisodeParts& parts_of(const Episode& e) { return *e.parts_; }
 
 EpisodeResult run_episode(const WorldSpec& spec, Recorder* recorder,
                           const std::atomic<bool>* cancel) {
   Episode e(spec);
-  e.parts().world.disable_snapshots();  // nobody can snapshot this one: save the call log
+  parts_of(e).world.disable_snapshots();  // nobody can snapshot this one: save the call log
   e.set_recorder(recorder);
   if (e.run(cancel) == Outcome::Running) {
     EpisodeResult abandoned;  // nothing of an unfinished episode is reported

@@ -27,6 +27,9 @@ struct WorldCheckOptions {
   // false: the caller drives the robots (Episode(spec, team)), so spec.team's name, parameters
   // and fit to the robots are not checked.
   bool team_strategy = true;
+  // false: the caller drives the evader (Episode(spec, team, evader)), so spec.evader_strategy's
+  // name, parameters and fit to the evader's kinematics are not checked.
+  bool evader_strategy = true;
 };
 
 // In the order a world file is read: the header, bounds, obstacles, robots, the evader, its

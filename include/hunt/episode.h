@@ -31,6 +31,11 @@ class Episode {
   // registered, and whose parameters and fit to the robots are then not checked); its
   // parameters are still spec.team.params.
   Episode(const WorldSpec& spec, std::unique_ptr<Team> team);
+  // `team` and `evader` drive the robots and the evader instead of the world's strategies
+  // (either may be null: the world's own; a strategy given here is not checked against the
+  // catalog, its name, parameters and kinematics). The world's evader parameters still apply.
+  Episode(const WorldSpec& spec, std::unique_ptr<Team> team,
+          std::unique_ptr<EvaderStrategy> evader);
   ~Episode();
   Episode(const Episode&) = delete;
   Episode& operator=(const Episode&) = delete;
@@ -61,18 +66,13 @@ class Episode {
   void restore(const EpisodeSnapshot& s);
   const WorldSpec& spec() const;
 
-  // The physics world, strategies and loop behind the episode (engine/episode_parts.h).
-  EpisodeParts& parts() { return *parts_; }
-  const EpisodeParts& parts() const { return *parts_; }
+  // In-tree tools reach the physics world, strategies and loop behind the episode
+  // (engine/episode_parts.h); nothing outside the tree can use them.
+  friend EpisodeParts& parts_of(Episode& e);
+  friend const EpisodeParts& parts_of(const Episode& e);
 
  private:
   std::unique_ptr<EpisodeParts> parts_;
 };
-
-// Runs spec with spec.seed and writes summary.json, trace.csv and world.yaml into `dir` as
-// `hunt run --out dir` does: the directories made as needed, under the directory's lock, each
-// file complete before any replaces the earlier one. Throws UsageError (a std::runtime_error)
-// for an unusable directory or a trace that would not fit.
-void write_run(const WorldSpec& spec, const std::string& dir, bool with_timing);
 
 }  // namespace hunt

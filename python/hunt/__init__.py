@@ -15,10 +15,21 @@ import os as _os
 
 from . import _hunt
 from ._hunt import InputError, Simulation, Snapshot, TeamView, UsageError, World
-from .env import ParallelEnv
 
 __all__ = ["InputError", "UsageError", "World", "Simulation", "Snapshot", "TeamView", "ParallelEnv",
+           "VectorEnv", "SingleAgentEnv",
            "load_world", "run", "register_team_strategy", "batch"]
+
+
+# The environments import Gymnasium and PettingZoo when those are installed: only when first used.
+_ENVS = {"ParallelEnv": "env", "VectorEnv": "env_vector", "SingleAgentEnv": "env_single"}
+
+
+def __getattr__(name):
+    if name in _ENVS:
+        import importlib
+        return getattr(importlib.import_module("." + _ENVS[name], __name__), name)
+    raise AttributeError(f"module 'hunt' has no attribute {name!r}")
 
 
 def _yaml_value(v):
@@ -78,6 +89,8 @@ def batch(sweep_path, out, jobs=0, reproducible=True):
     OUT/aggregate.csv as dicts (numbers as floats, empty cells as None)."""
     sweep_path, out = _os.fspath(sweep_path), _os.fspath(out)
     status = _hunt._batch(sweep_path, out, int(jobs), bool(reproducible))
+    if status == 130:  # stopped by Ctrl-C (or SIGTERM): the rows so far are kept in OUT
+        raise KeyboardInterrupt(f"hunt batch {sweep_path}: interrupted; the results so far are in {out}")
     if status != 0:
         raise RuntimeError(f"hunt batch {sweep_path}: exit status {status}")
     with open(_os.path.join(out, "aggregate.csv"), newline="") as f:

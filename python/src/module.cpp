@@ -8,14 +8,17 @@
 #include <string>
 
 #include "experiments/batch.h"
+#include "output/interrupts.h"
 #include "hunt/episode.h"
 #include "hunt/problem.h"
 #include "hunt/registry.h"
 #include "hunt/world_loader.h"
 #include "python/src/env_core.h"
+#include "python/src/pickling.h"
 #include "python/src/python_team.h"
 #include "python/src/simulation.h"
 #include "python/src/summary_dict.h"
+#include "python/src/vector_env.h"
 #include "python/src/world_handle.h"
 #include "hunt/errors.h"
 
@@ -138,6 +141,11 @@ PYBIND11_MODULE(_hunt, m) {
         o.jobs = jobs;
         o.quiet = true;
         o.reproducible = reproducible;
+        // Ctrl-C stops the batch as it stops `hunt batch` (output/interrupts.h), for this call
+        // only: the interpreter's own handlers are back when it returns.
+        StopFlags stop;
+        o.stop = &stop;
+        StopSignalScope signals(stop);
         py::gil_scoped_release nogil;  // worker threads take it for Python strategies
         return batch_command(o);
       },
@@ -146,4 +154,6 @@ PYBIND11_MODULE(_hunt, m) {
   bind_python_team(m);
   bind_simulation(m);
   bind_env(m);
+  bind_vector_env(m);
+  bind_pickling(m);  // last: it extends World and Snapshot
 }

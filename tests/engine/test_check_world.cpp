@@ -243,6 +243,31 @@ TEST(CheckWorld, AnEpisodeWithItsOwnTeamSkipsTheTeamStrategysChecks) {
   EXPECT_THROW(Episode(w, std::make_unique<sim_test::ChaseTeam>()), InputError);
 }
 
+// An evader of the caller's that never moves.
+class StillEvader final : public EvaderStrategy {
+ public:
+  EvaderDecision decide(const EvaderView&, Rng&) override {
+    EvaderDecision d;
+    d.command = Command::stay();
+    return d;
+  }
+  bool captured(const EvaderView&) const override { return false; }
+  std::unique_ptr<EvaderStrategy> clone() const override {
+    return std::make_unique<StillEvader>(*this);
+  }
+};
+
+TEST(CheckWorld, AnEpisodeWithItsOwnEvaderSkipsTheEvaderStrategysChecks) {
+  WorldSpec w = hunt_in_code();
+  w.evader_strategy = {"not-registered", {{"anything", 1e12}}};
+  EXPECT_THROW(Episode{w}, InputError);
+  Episode e(w, nullptr, std::make_unique<StillEvader>());
+  e.step(3);
+  EXPECT_EQ(e.state().tick, 3);
+  w.team.params["tau_deg"] = 720;  // the world's own team is still checked
+  EXPECT_THROW(Episode(w, nullptr, std::make_unique<StillEvader>()), InputError);
+}
+
 TEST(CheckWorld, AStrategysOwnCheckComesThroughItsCatalogEntry) {
   StrategyInfo info;
   info.name = "check-world-test-pair";
