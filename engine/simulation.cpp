@@ -40,38 +40,6 @@ const AgentSpec& agent_spec(const WorldSpec& spec, int index) {
 
 }  // namespace
 
-NoiseModel NoiseModel::from(const Params& team_params) {
-  NoiseModel m;
-  const auto get = [&](const char* key) {
-    const auto it = team_params.find(key);
-    const double v = it == team_params.end() ? 0.0 : it->second;
-    if (!std::isfinite(v) || v < 0.0)
-      throw std::invalid_argument(std::string("team.params.") + key + " must be finite and >= 0");
-    return v;
-  };
-  m.slip_sigma = get(kSlipKey);
-  m.sense_sigma = get(kSenseKey);
-  return m;
-}
-
-std::vector<ParamInfo> noise_param_schema() {
-  ParamInfo slip;
-  slip.name = NoiseModel::kSlipKey;
-  slip.default_value = 0.0;
-  slip.lo = 0.0;
-  slip.help =
-      "wheel slip: each wheel travels (1 + N(0, sigma)) times its commanded distance; odometry "
-      "integrates the commanded motion (engine noise, docs/worlds.md; 0 = none)";
-  ParamInfo sense;
-  sense.name = NoiseModel::kSenseKey;
-  sense.default_value = 0.0;
-  sense.lo = 0.0;
-  sense.help =
-      "perception noise: N(0, sigma^2) on each coordinate of every measured position (engine "
-      "noise, docs/worlds.md; 0 = none)";
-  return {slip, sense};
-}
-
 Simulation::Simulation(const WorldSpec& spec, uint64_t seed, SimulationParts parts)
     : spec_(spec), parts_(parts) {
   if (!parts_.physics || !parts_.team || !parts_.evader || !parts_.planner)
@@ -277,12 +245,7 @@ void Simulation::fill_team_view(TeamView& v) const {
     const Perception& seen = state_.perception[i];
     o.scan = seen.scan;
     o.sees_evader = seen.sees_evader;
-    o.radius = a.radius;
-    o.max_step = a.max_step;
-    o.sensing_range = a.sensing_range;
-    o.kinematics = a.kinematics;
-    o.v_max = a.v_max;
-    o.b = a.b;
+    o.body() = a.body();
     if (team_sight_)
       for (int j : seen.visible)
         if (j < n) o.sees_robots.push_back(state_.agents[j].id);
@@ -312,7 +275,7 @@ void Simulation::fill_team_view(TeamView& v) const {
       v.evader_velocity = rotate(ev.velocity, off);
     }
   }
-  v.evader_radius = spec_.evader.radius;
+  v.evader_body = spec_.evader.body();
   v.evader_v_max = spec_.evader.kinematics == Kinematics::Step ? spec_.evader.max_step / spec_.dt
                                                                : spec_.evader.v_max;
 }
@@ -328,9 +291,7 @@ LocalView Simulation::local_view(int i) const {
   v.dt = spec_.dt;
   v.self = s.id;
   v.scan = seen.scan;
-  v.radius = a.radius;
-  v.max_step = a.max_step;
-  v.sensing_range = a.sensing_range;
+  v.body() = a.body();
   // What it believes it did: the commanded motion (equal to the executed one without slip).
   v.last_beta = s.commanded.beta;
   v.last_step = s.commanded.step;
@@ -360,14 +321,13 @@ EvaderView Simulation::evader_view() const {
   v.dt = spec_.dt;
   v.pose = ev.pose;
   v.scan = state_.perception[n].scan;
-  v.radius = spec_.evader.radius;
-  v.max_step = spec_.evader.max_step;
-  v.sensing_range = spec_.evader.sensing_range;
-  v.kinematics = spec_.evader.kinematics;
-  v.v_max = spec_.evader.v_max;
+  v.body() = spec_.evader.body();
   for (int j : state_.perception[n].visible) {
     const AgentSpec& a = spec_.robots[j];
-    v.robots.push_back({a.id, state_.agents[j].pose, a.radius, a.v_max, a.b, a.kinematics});
+    EvaderView::Seen& seen = v.robots.emplace_back();
+    seen.body() = a.body();
+    seen.id = a.id;
+    seen.pose = state_.agents[j].pose;
   }
   return v;
 }

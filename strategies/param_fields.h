@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -46,12 +48,33 @@ ParamField<P> field(bool P::*m, ParamInfo info) {
           [m](const P& p) { return p.*m ? 1.0 : 0.0; }};
 }
 
+// A base struct's table as entries of a struct derived from it (the same entries and defaults:
+// a Derived{} holds a Base{}).
+template <class Derived, class Base>
+ParamTable<Derived> base_fields(const ParamTable<Base>& table) {
+  static_assert(std::is_base_of_v<Base, Derived>);
+  ParamTable<Derived> out;
+  for (const auto& f : table)
+    out.push_back({f.info, [set = f.set](Derived& p, double v) { set(p, v); },
+                   [get = f.get](const Derived& p) { return get(p); }});
+  return out;
+}
+
 template <class P>
 std::vector<ParamInfo> schema_of(const ParamTable<P>& table) {
   std::vector<ParamInfo> out;
   out.reserve(table.size());
   for (const auto& f : table) out.push_back(f.info);
   return out;
+}
+
+// The catalog entry named `name` (with its default): for a family listing another struct's
+// parameters among its own, in its own order. Throws std::out_of_range for a name not there.
+template <class P>
+ParamInfo schema_entry(const ParamTable<P>& table, const std::string& name) {
+  for (const auto& f : table)
+    if (f.info.name == name) return f.info;
+  throw std::out_of_range("no parameter '" + name + "' in the table");
 }
 
 // The struct from a strategy's parameter map: every key the table names and the map has;

@@ -12,19 +12,29 @@
 #include "hunt/sensing.h"
 #include "hunt/strategy.h"
 #include "hunt/world_spec.h"
-#include "strategies/param_schema.h"
+#include "strategies/param_fields.h"
 #include "strategies/safety_test.h"
 
 namespace hunt {
 
-// Parameters shared by the evaders (bcsla Table I: Q = 24, L_safe = 0.39, τ = 10°).
-struct SafetyParams {
-  int Q = schema::kDefaultQ;
-  double L_safe = schema::kDefaultLSafe;
-  double tau_deg = schema::kDefaultTauDeg;
+// The papers' capture test's parameters (bcsla Table I), every evader's here: all the static
+// evader, which never turns, lists.
+struct CaptureParams {
+  int Q = 24;            // candidate escape directions, eq. 9
+  double L_safe = 0.39;  // safety distance, eq. 10
+  // The parameter table (catalog entries, these members' defaults); from() reads a strategy's
+  // parameter map through it, missing keys keeping the defaults above.
+  static const schema::ParamTable<CaptureParams>& table();
+  static CaptureParams from(const Params& p) { return schema::from_params(table(), p); }
+};
+
+// The moving evaders' parameters: the capture test's and the random turn.
+struct SafetyParams : CaptureParams {
+  double tau_deg = 10.0;  // random turn τ, eq. 1, degrees
   double tau() const { return deg2rad(tau_deg); }
-  // From a strategy's parameter map (keys Q, L_safe, tau_deg); missing keys keep defaults.
-  static SafetyParams from(const Params& p);
+  // CaptureParams' entries, then tau_deg.
+  static const schema::ParamTable<SafetyParams>& table();
+  static SafetyParams from(const Params& p) { return schema::from_params(table(), p); }
 };
 
 // ζ_q = −π + 2πq/Q (eq. 9).
@@ -106,7 +116,7 @@ class RandomEvader final : public EvaderStrategy {
 
 class StaticEvader final : public EvaderStrategy {
  public:
-  explicit StaticEvader(const Params& params) : p_(SafetyParams::from(params)), test_(p_.Q) {}
+  explicit StaticEvader(const Params& params) : p_(CaptureParams::from(params)), test_(p_.Q) {}
   EvaderDecision decide(const EvaderView& view, Rng& rng) override;
   bool captured(const EvaderView& view) const override;
   std::unique_ptr<EvaderStrategy> clone() const override {
@@ -114,7 +124,7 @@ class StaticEvader final : public EvaderStrategy {
   }
 
  private:
-  SafetyParams p_;
+  CaptureParams p_;
   mutable SafetyTest test_;  // a cache of the last scan's verdict, not state of the strategy
 };
 

@@ -62,15 +62,19 @@ def _info(name, summary, params, kinematics, min_robots=1, max_robots=None, capt
 
 
 def register_team_strategy(name, factory, summary="", params=None, kinematics=("step",),
-                           min_robots=1, max_robots=None, capture_applies=True):
+                           min_robots=1, max_robots=None, capture_applies=True, check=None):
     """Makes a Python team strategy usable by name in world files and sweeps (team.strategy:
     NAME). factory(world) gets the episode's hunt.World and returns an object with
     decide(view) (a team with one view) or make_controller(robot_id) (a local team of per-robot
     controllers). `params`: {key: default or hunt.Param} the world's team.params may set.
-    `kinematics`: the robots' kinds it drives (step, omni, differential). A taken or bad name
-    is a ValueError."""
+    `kinematics`: the robots' kinds it drives (step, omni, differential). `check(world)`, when
+    given, returns the (key, text) problems the strategy finds in a world beyond its
+    parameters' ranges; a world with one is refused (hunt.InputError at the file's line and
+    column of `key`). A taken or bad name is a ValueError, a check that is not callable a
+    TypeError."""
     _hunt._register_team_strategy(
-        _info(name, summary, params, kinematics, min_robots, max_robots, capture_applies), factory)
+        _info(name, summary, params, kinematics, min_robots, max_robots, capture_applies), factory,
+        check)
 
 
 def register_evader_strategy(name, factory, summary="", params=None, kinematics=("step",)):

@@ -5,8 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "hunt/registry.h"
 #include "hunt/limits.h"
+#include "hunt/problem.h"
+#include "hunt/registry.h"
 #include "python/src/decisions.h"
 #include "python/src/python_evader.h"
 #include "python/src/python_local_team.h"
@@ -126,8 +127,22 @@ std::unique_ptr<Team> team_from_object(py::object obj, const std::string& who,
   return std::make_unique<PythonTeam>(std::move(obj), who, state, std::move(world));
 }
 
-void register_python_team(const PyStrategyInfo& in, py::object factory, py::module_ m) {
-  const StrategyInfo info = strategy_info(in, StrategyInfo::Kind::Team);
+void register_python_team(const PyStrategyInfo& in, py::object factory, py::object check,
+                          py::module_ m) {
+  if (!check.is_none() && !PyCallable_Check(check.ptr()))
+    throw py::type_error("check must be callable or None");
+  StrategyInfo info = strategy_info(in, StrategyInfo::Kind::Team);
+  if (!check.is_none())
+    info.check = [name = info.name](const WorldSpec& spec) {
+      py::gil_scoped_acquire gil;
+      py::dict checks = py::module_::import("hunt._hunt").attr("_team_checks");
+      std::vector<Problem> out;
+      for (py::handle item : checks[py::str(name)](WorldHandle::of(spec))) {
+        const auto [key, text] = item.cast<std::pair<std::string, std::string>>();
+        out.push_back({key, text, "", {}});
+      }
+      return out;
+    };
   add_factory(info, factory, m, [&] {
     const std::string name = info.name;
     register_team_strategy(info, [name](const WorldSpec& spec) -> std::unique_ptr<Team> {
@@ -138,6 +153,7 @@ void register_python_team(const PyStrategyInfo& in, py::object factory, py::modu
                               std::move(world), spec);
     });
   });
+  if (!check.is_none()) py::dict(m.attr("_team_checks"))[py::str(info.name)] = check;
 }
 
 void register_python_evader(const PyStrategyInfo& in, py::object factory, py::module_ m) {
@@ -158,6 +174,7 @@ void register_python_evader(const PyStrategyInfo& in, py::object factory, py::mo
 
 void bind_python_strategies(py::module_& m) {
   m.attr("_team_factories") = py::dict();
+  m.attr("_team_checks") = py::dict();  // a team strategy's check(world), by name
   m.attr("_evader_factories") = py::dict();
   py::class_<PyParam>(m, "_Param")
       .def(py::init<>())
@@ -182,10 +199,10 @@ void bind_python_strategies(py::module_& m) {
       .def_readwrite("capture_applies", &PyStrategyInfo::capture_applies);
   m.def(
       "_register_team_strategy",
-      [m](const PyStrategyInfo& info, py::object factory) {
-        register_python_team(info, std::move(factory), m);
+      [m](const PyStrategyInfo& info, py::object factory, py::object check) {
+        register_python_team(info, std::move(factory), std::move(check), m);
       },
-      py::arg("info"), py::arg("factory"));
+      py::arg("info"), py::arg("factory"), py::arg("check") = py::none());
   m.def(
       "_register_evader_strategy",
       [m](const PyStrategyInfo& info, py::object factory) {

@@ -45,9 +45,11 @@ struct PyStrategyInfo {
 // Registers `factory(world) -> object` under info.name (kept in the module `m`'s
 // _team_factories / _evader_factories, looked up under the GIL for every episode). Throws
 // ValueError for a bad or taken name or a bad parameter, TypeError for a factory that is not
-// callable.
+// callable. A team's `check`, when not None, is its StrategyInfo::check: check(world) returns
+// (key, text) pairs, the problems it finds (kept in `_team_checks` as the factory is, called
+// under the GIL wherever the world is checked); TypeError when it is not callable.
 void register_python_team(const PyStrategyInfo& info, pybind11::object factory,
-                          pybind11::module_ m);
+                          pybind11::object check, pybind11::module_ m);
 void register_python_evader(const PyStrategyInfo& info, pybind11::object factory,
                             pybind11::module_ m);
 

@@ -140,7 +140,7 @@ py::object team_view(const TeamView& v, RngStreams& rng, const py::object& world
   t.evader_velocity = v.evader ? pair_or_none(v.evader_velocity) : py::object(py::none());
   t.evader_seen_by = ints(v.evader_seen_by);
   t.evader_heading = v.evader_heading;
-  t.evader_radius = v.evader_radius;
+  t.evader_radius = v.evader_body.radius;
   t.evader_v_max = v.evader_v_max;
   t.world = world;
   t.rng = &rng;
