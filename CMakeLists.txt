@@ -96,7 +96,7 @@ target_link_libraries(hunt_output PRIVATE Threads::Threads)
 
 # World and sweep files: YAML in, a checked WorldSpec / SweepSpec out, and back to YAML.
 hunt_layer(hunt_io SHARED io)
-target_link_libraries(hunt_io PUBLIC hunt_engine PRIVATE yaml-cpp)
+target_link_libraries(hunt_io PUBLIC hunt_engine PRIVATE hunt_output yaml-cpp)
 
 # A run's files: trace.csv (written and read back), summary.json, world.yaml, the frame model.
 hunt_layer(hunt_recording SHARED recording)

@@ -14,6 +14,7 @@
 #include "render/frames_recorder.h"
 #include "recording/trace_budget.h"
 #include "output/output_lock.h"
+#include "output/regular_file.h"
 #include "output/staged_dir.h"
 #include "output/temp_names.h"
 #include "recording/trace_reader.h"
@@ -47,9 +48,12 @@ int render_command(const RenderOptions& o) {
         "run without --video for the PNG frames only");
 
   nlohmann::json summary;
-  if (std::ifstream in(dir / "summary.json"); in) {
+  if (std::error_code ec; fs::exists(fs::symlink_status(dir / "summary.json", ec))) {
+    // A FIFO or device planted as summary.json is refused without blocking or reading it.
+    const std::string text =
+        read_regular_file_or_throw(dir / "summary.json", "summary.json", uint64_t{64} << 20);
     try {
-      summary = nlohmann::json::parse(in);
+      summary = nlohmann::json::parse(text);
     } catch (const std::exception&) {
       summary = nullptr;
     }

@@ -14,6 +14,7 @@
 #include "output/atomic_file.h"
 #include "experiments/batch_stats.h"
 #include "apps/commands.h"
+#include "output/regular_file.h"
 #include "engine/number_format.h"
 #include "experiments/paired_comparison.h"
 #include "experiments/point_aggregate.h"
@@ -223,13 +224,11 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   const fs::path dir(o.dir), results = dir / "results.csv";
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw UsageError(o.dir + ": no such directory");
-  if (!fs::is_regular_file(results, ec))
+  if (!fs::exists(fs::symlink_status(results, ec)))
     throw UsageError(o.dir + ": no results.csv there (a `hunt batch` output directory?)");
-  std::ifstream in(results, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw UsageError(results.string() + ": cannot be read");
-  const ResultsTable table = read_results_table(text.str(), results.string());
+  // A FIFO or device in its place is refused without blocking or reading it.
+  const std::string text = read_regular_file_or_throw(results, "results.csv");
+  const ResultsTable table = read_results_table(text, results.string());
   if (o.table == "md-facts" && table.fact_names.empty())
     throw UsageError("--table md-facts: " + results.string() +
                      " records no facts (see the sweep's record:)");

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -32,6 +33,8 @@
 #include "engine/number_format.h"
 #include "output/output_lock.h"
 #include "output/output_path.h"
+#include "output/regular_file.h"
+#include "experiments/results_table.h"
 #include "experiments/point_aggregate.h"
 #include "engine/summary.h"
 #include "experiments/sweep_identity.h"
@@ -97,12 +100,8 @@ Layout layout_of(const std::string& header) {
   throw UsageError("not a results.csv header: " + header);
 }
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+// A results.csv (or a FIFO or device planted in its place, refused without blocking).
+std::string read_all(const fs::path& p) { return read_regular_file_or_throw(p, "results.csv"); }
 
 // Splits text into complete lines (those ending in '\n'); `tail` gets a trailing partial
 // line (an interrupted write), which callers drop.
@@ -152,12 +151,10 @@ Row parse_row(const std::string& line, const Layout& layout, const std::string& 
     throw UsageError(where + ": a results row has " + std::to_string(f.size()) +
                      " fields, expected " + std::to_string(want));
   Row r;
-  try {
-    r.point = std::stoull(f[0]);
-    r.seed = std::stoull(f[layout.seed()]);
-  } catch (const std::exception&) {
+  uint64_t point = 0;
+  if (!parse_count(f[0], point) || !parse_count(f[layout.seed()], r.seed))
     throw UsageError(where + ": malformed results row: " + line);
-  }
+  r.point = point;
   if (!sweep.empty() && layout.has_sweep() && f[layout.sweep()] != sweep)
     throw UsageError(where + ": the row of grid point " + f[0] + ", seed " + f[layout.seed()] +
                      " was run by another sweep (sweep_fingerprint " + f[layout.sweep()] +
@@ -245,18 +242,87 @@ std::string known_or_near(const std::string& fact, const std::vector<std::string
   return " (it has: " + known + ")";
 }
 
-// Loads the world of every grid point once; an error caused by a sweep value is reported
-// at that value in the sweep file.
-std::vector<WorldTemplate> load_points(const SweepSpec& s) {
-  std::vector<WorldTemplate> specs;
+// The recorded facts checked at grid point p (visit_points).
+void check_recorded(const SweepSpec& s, size_t p, const WorldSpec& base, std::vector<bool>& applied,
+                    std::set<std::string>& blocks) {
+  const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
+  std::optional<SummaryBlock> capture, narrative;
+  if (world_hunts(base)) capture = capture_block(CaptureFacts{});  // its keys
+  if (!base.narrative.empty())
+    narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
+  if (block) blocks.insert(block->name);
+  if (capture) blocks.insert(capture->name);
+  if (narrative) blocks.insert(narrative->name);
+  for (size_t i = 0; i < s.record.size(); ++i) {
+    const RecordedFact& rec = s.record[i];
+    if (rec.optional) {
+      const std::string wanted = rec.text.substr(0, rec.text.find('.'));
+      const bool writes = (block && block->name == wanted) ||
+                          (capture && capture->name == wanted) ||
+                          (narrative && narrative->name == wanted);
+      if (!writes) continue;  // an empty column at this point
+      applied[i] = true;
+    }
+    if (recorded_value(block, capture, narrative, rec.text)) continue;
+    const std::string where = "record[" + std::to_string(i) + "]";
+    const std::string team = "team strategy '" + base.team.name + "'";
+    if (rec.text.rfind(kCapturePrefix, 0) == 0) {
+      if (!capture)
+        throw InputError(s.source, rec.line, rec.col, where,
+                         "'" + rec.text + "' is a capture fact, and the " + team + " (grid point " +
+                             std::to_string(p) + ") does not hunt: capture does not apply to it");
+      std::vector<std::string> names;
+      for (const auto& v : capture->values) names.push_back(kCapturePrefix + v.key);
+      throw InputError(
+          s.source, rec.line, rec.col, where,
+          "'" + rec.text + "' is not in the capture block" + known_or_near(rec.text, names));
+    }
+    if (rec.text.rfind(kNarrativePrefix, 0) == 0) {
+      if (!narrative)
+        throw InputError(s.source, rec.line, rec.col, where,
+                         "'" + rec.text + "' is a narrative fact, and the world (grid point " +
+                             std::to_string(p) + ") names no narrative: set `narrative: NAME` in " +
+                             s.world);
+      std::vector<std::string> names;
+      for (const auto& v : narrative->values) names.push_back(kNarrativePrefix + v.key);
+      throw InputError(
+          s.source, rec.line, rec.col, where,
+          "'" + rec.text + "' is not in the narrative block" + known_or_near(rec.text, names));
+    }
+    if (!block)
+      throw InputError(s.source, rec.line, rec.col, where,
+                       team + " (grid point " + std::to_string(p) + ") writes no summary block");
+    std::vector<std::string> names;
+    for (const auto& v : block->values) names.push_back(block->name + "." + v.key);
+    const std::string near = did_you_mean(rec.text, names);
+    throw InputError(s.source, rec.line, rec.col, where,
+                     "'" + rec.text + "' is not in the summary of " + team + " (grid point " +
+                         std::to_string(p) + ")" +
+                         (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+}
+
+// Loads the world of every grid point once, handing each to `use` as it is checked (a dry run
+// keeps none: memory stays flat in the number of points); an error caused by a sweep value is
+// reported at that value in the sweep file.
+// Thrown when the caller's signals stop the checking of the points (nothing is written yet).
+struct StoppedWhileChecking {};
+
+void visit_points(const SweepSpec& s, const std::function<void(size_t, WorldTemplate&&)>& use,
+                  const StopFlags* stop = nullptr) {
   const auto keys = s.keys();
+  std::vector<bool> applied(s.record.size(), false);
+  std::set<std::string> blocks;  // what the grid points write, for the message
   for (size_t p = 0; p < s.point_count(); ++p) {
+    // A signal ends the checking of a million points too, not only the episodes.
+    if (stop && stop->interrupted.load()) throw StoppedWhileChecking{};
+    std::optional<WorldTemplate> loaded;
     const auto values = s.point(p);
     std::vector<std::string> sets = s.sets;
     for (size_t k = 0; k < keys.size(); ++k) sets.push_back(keys[k] + "=" + values[k]->text);
     try {
-      specs.push_back(WorldTemplate::from_file(s.world, sets, strategy_catalog(), s.randomize));
-      check_world_narrative(specs.back().base());  // (a sweep value may name it)
+      loaded.emplace(WorldTemplate::from_file(s.world, sets, strategy_catalog(), s.randomize));
+      check_world_narrative(loaded->base());  // (a sweep value may name it)
     } catch (const InputError& e) {
       for (size_t k = 0; k < keys.size(); ++k)
         if (e.file() == "--set " + keys[k] + "=" + values[k]->text) {
@@ -269,72 +335,13 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
           throw InputError(s.source, 1, 1, "set", set + ": " + e.problem());
       throw;
     }
-  }
-  // Every recorded fact must be in the summary block of every grid point's team strategy,
-  // or (capture.KEY) in the capture block of a grid point whose world hunts, or
-  // (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
-  // An optional fact (BLOCK.KEY?) is checked only at the grid points that write BLOCK, and
-  // must apply to one at least (a misspelt BLOCK would otherwise be an empty column).
-  std::vector<bool> applied(s.record.size(), false);
-  std::set<std::string> blocks;  // what the grid points write, for the message
-  for (size_t p = 0; p < specs.size() && !s.record.empty(); ++p) {
-    const WorldSpec& base = specs[p].base();
-    const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
-    std::optional<SummaryBlock> capture, narrative;
-    if (world_hunts(base)) capture = capture_block(CaptureFacts{});  // its keys
-    if (!base.narrative.empty())
-      narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
-    if (block) blocks.insert(block->name);
-    if (capture) blocks.insert(capture->name);
-    if (narrative) blocks.insert(narrative->name);
-    for (size_t i = 0; i < s.record.size(); ++i) {
-      const RecordedFact& rec = s.record[i];
-      if (rec.optional) {
-        const std::string wanted = rec.text.substr(0, rec.text.find('.'));
-        const bool writes = (block && block->name == wanted) ||
-                            (capture && capture->name == wanted) ||
-                            (narrative && narrative->name == wanted);
-        if (!writes) continue;  // an empty column at this point
-        applied[i] = true;
-      }
-      if (recorded_value(block, capture, narrative, rec.text)) continue;
-      const std::string where = "record[" + std::to_string(i) + "]";
-      const std::string team = "team strategy '" + base.team.name + "'";
-      if (rec.text.rfind(kCapturePrefix, 0) == 0) {
-        if (!capture)
-          throw InputError(s.source, rec.line, rec.col, where,
-                           "'" + rec.text + "' is a capture fact, and the " + team +
-                               " (grid point " + std::to_string(p) +
-                               ") does not hunt: capture does not apply to it");
-        std::vector<std::string> names;
-        for (const auto& v : capture->values) names.push_back(kCapturePrefix + v.key);
-        throw InputError(
-            s.source, rec.line, rec.col, where,
-            "'" + rec.text + "' is not in the capture block" + known_or_near(rec.text, names));
-      }
-      if (rec.text.rfind(kNarrativePrefix, 0) == 0) {
-        if (!narrative)
-          throw InputError(s.source, rec.line, rec.col, where,
-                           "'" + rec.text + "' is a narrative fact, and the world (grid point " +
-                               std::to_string(p) +
-                               ") names no narrative: set `narrative: NAME` in " + s.world);
-        std::vector<std::string> names;
-        for (const auto& v : narrative->values) names.push_back(kNarrativePrefix + v.key);
-        throw InputError(
-            s.source, rec.line, rec.col, where,
-            "'" + rec.text + "' is not in the narrative block" + known_or_near(rec.text, names));
-      }
-      if (!block)
-        throw InputError(s.source, rec.line, rec.col, where,
-                         team + " (grid point " + std::to_string(p) + ") writes no summary block");
-      std::vector<std::string> names;
-      for (const auto& v : block->values) names.push_back(block->name + "." + v.key);
-      const std::string near = did_you_mean(rec.text, names);
-      throw InputError(s.source, rec.line, rec.col, where,
-                       "'" + rec.text + "' is not in the summary of " + team + " (grid point " +
-                           std::to_string(p) + ")" +
-                           (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
+    // Every recorded fact must be in the summary block of every grid point's team strategy,
+    // or (capture.KEY) in the capture block of a grid point whose world hunts, or
+    // (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
+    // An optional fact (BLOCK.KEY?) is checked only at the grid points that write BLOCK, and
+    // must apply to one at least (a misspelt BLOCK would otherwise be an empty column).
+    if (!s.record.empty()) check_recorded(s, p, loaded->base(), applied, blocks);
+    use(p, std::move(*loaded));
   }
   for (size_t i = 0; i < s.record.size(); ++i) {
     const RecordedFact& rec = s.record[i];
@@ -347,36 +354,45 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
             "' block, so the column would be empty everywhere (" +
             (written.empty() ? std::string("they write none") : "they write: " + written) + ")");
   }
+}
+
+std::vector<WorldTemplate> load_points(const SweepSpec& s, const StopFlags* stop = nullptr) {
+  std::vector<WorldTemplate> specs;
+  visit_points(
+      s, [&](size_t, WorldTemplate&& w) { specs.push_back(std::move(w)); }, stop);
   return specs;
 }
 
-// Draws the world of every (grid point, seed) once, so that a draw making an invalid world
-// is found before anything runs. Returns the keys of the drawn values in column order (as
+// Draws the world of grid point p for every seed, so that a draw making an invalid world is
+// found before anything runs. Adds the keys of the drawn values to `keys` in column order (as
 // they first appear over the grid points; the keys do not depend on the seed).
+void check_point_draws(const SweepSpec& s, size_t p, const WorldTemplate& point,
+                       std::vector<std::string>& keys, std::set<std::string>& seen) {
+  if (!point.randomized()) return;
+  for (const uint64_t seed : s.seeds) {
+    WorldSpec w;
+    try {
+      w = point.draw(seed);
+    } catch (const InputError& e) {
+      throw InputError(e.file(), e.line(), e.column(), e.key(),
+                       e.problem() + " (grid point " + std::to_string(p) + ")");
+    }
+    try {
+      check_world_narrative(w);  // a draw could name it, or take away what it names
+    } catch (const InputError& e) {
+      throw InputError(e.file(), e.line(), e.column(), e.key(),
+                       e.problem() + " (grid point " + std::to_string(p) + ", seed " +
+                           std::to_string(seed) + ")");
+    }
+    for (const auto& v : w.drawn)
+      if (seen.insert(v.key).second) keys.push_back(v.key);
+  }
+}
+
 std::vector<std::string> check_draws(const SweepSpec& s, const std::vector<WorldTemplate>& points) {
   std::vector<std::string> keys;
   std::set<std::string> seen;
-  for (size_t p = 0; p < points.size(); ++p) {
-    if (!points[p].randomized()) continue;
-    for (const uint64_t seed : s.seeds) {
-      WorldSpec w;
-      try {
-        w = points[p].draw(seed);
-      } catch (const InputError& e) {
-        throw InputError(e.file(), e.line(), e.column(), e.key(),
-                         e.problem() + " (grid point " + std::to_string(p) + ")");
-      }
-      try {
-        check_world_narrative(w);  // a draw could name it, or take away what it names
-      } catch (const InputError& e) {
-        throw InputError(e.file(), e.line(), e.column(), e.key(),
-                         e.problem() + " (grid point " + std::to_string(p) + ", seed " +
-                             std::to_string(seed) + ")");
-      }
-      for (const auto& v : w.drawn)
-        if (seen.insert(v.key).second) keys.push_back(v.key);
-    }
-  }
+  for (size_t p = 0; p < points.size(); ++p) check_point_draws(s, p, points[p], keys, seen);
   return keys;
 }
 
@@ -465,8 +481,10 @@ int merge_command(const BatchOptions& o) {
           "--merge: " + o.merge.front() + " and " + dir +
           " hold results of different sweeps: " + identity_difference(ids.front(), ids.back()) +
           " (fingerprints " + ids.front().fingerprint + " and " + ids.back().fingerprint + ")");
-    const std::vector<std::string> lines = complete_lines(read_all(p), nullptr);
+    const std::string text = read_all(p);
+    const std::vector<std::string> lines = complete_lines(text, nullptr);
     if (lines.empty()) throw UsageError(p.string() + ": empty");
+    read_results_table(text, p.string());  // every value as the writer writes it
     if (header.empty()) header = lines[0];
     if (lines[0] != header)
       throw UsageError(p.string() +
@@ -569,13 +587,15 @@ void validate_sweep_file(const std::string& path, const std::string& out) {
   std::error_code ec;
   if (!out.empty() && fs::exists(results, ec)) {
     const std::string header = results_header(sweep, drawn);
-    const std::vector<std::string> lines = complete_lines(read_all(results), nullptr);
+    const std::string text = read_all(results);
+    const std::vector<std::string> lines = complete_lines(text, nullptr);
     require_header(lines, header, results);
     const SweepIdentity id = sweep_identity(sweep, points, header, 0, 1);
     require_same_sweep(out, id);
     const Layout lay = layout_of(header);
     for (size_t i = 1; i < lines.size(); ++i)
       parse_row(lines[i], lay, results.string(), id.fingerprint);
+    read_results_table(text.substr(0, text.rfind('\n') + 1), results.string());
   }
 }
 
@@ -602,12 +622,34 @@ void parse_shard(const std::string& text, int& index, int& count) {
     throw UsageError("--shard " + text + ": need 0 <= I < N");
 }
 
+static int batch_run(const BatchOptions& o);
+
 int batch_command(const BatchOptions& o) {
   if (!o.merge.empty()) return merge_command(o);
+  try {
+    return batch_run(o);
+  } catch (const StoppedWhileChecking&) {
+    std::cerr << "hunt batch: interrupted while checking the sweep's grid points; nothing was "
+                 "written\n";
+    return 130;
+  }
+}
+
+static int batch_run(const BatchOptions& o) {
   const SweepSpec sweep = load_sweep_file(o.sweep);
-  const std::vector<WorldTemplate> specs = load_points(sweep);       // validates everything first
-  const std::vector<std::string> drawn = check_draws(sweep, specs);  // every drawn world too
   if (o.dry_run) {
+    // Every point and draw checked as a batch would, one point at a time: a dry run of the
+    // 10^6 points kMaxGridPoints allows holds one world, not a million.
+    std::vector<std::string> drawn;
+    std::set<std::string> seen;
+    std::vector<RandomizeEntry> first_entries;
+    visit_points(
+        sweep,
+        [&](size_t p, WorldTemplate&& w) {
+          check_point_draws(sweep, p, w, drawn, seen);
+          if (p == 0) first_entries = w.entries();
+        },
+        o.stop);
     const size_t per_shard = (sweep.episode_count() + static_cast<size_t>(o.shard_count) - 1 -
                               static_cast<size_t>(o.shard_index)) /
                              static_cast<size_t>(o.shard_count);
@@ -621,15 +663,16 @@ int batch_command(const BatchOptions& o) {
     for (const auto& r : sweep.record)
       std::cout << "  recorded: " << r.text
                 << (r.optional ? " (empty where the grid point does not write it)" : "") << "\n";
-    if (!specs.empty())
-      for (const auto& e : specs.front().entries())
-        std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location()
-                  << ")\n";
+    for (const auto& e : first_entries)
+      std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location() << ")\n";
     if (!drawn.empty())
       std::cout << "  " << drawn.size() << " drawn value" << (drawn.size() == 1 ? "" : "s")
                 << " per episode (random:... columns)\n";
     return 0;
   }
+  const std::vector<WorldTemplate> specs =
+      load_points(sweep, o.stop);                                    // validates everything first
+  const std::vector<std::string> drawn = check_draws(sweep, specs);  // every drawn world too
   const fs::path out = o.out.empty() ? sweep_results_dir("out", sweep) : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
   const std::string header = results_header(sweep, drawn);
@@ -659,6 +702,7 @@ int batch_command(const BatchOptions& o) {
     const std::vector<std::string> lines = complete_lines(text, &complete);
     require_header(lines, header, results_path);  // the columns first: an older file says so
     require_same_sweep(out, identity);            // then only this sweep's own rows go on
+    read_results_table(text.substr(0, complete), results_path.string());  // strict values
     for (size_t i = 1; i < lines.size(); ++i) {
       const Row r = parse_row(lines[i], lay, results_path.string(), identity.fingerprint);
       done.insert({r.point, r.seed});

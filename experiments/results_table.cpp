@@ -1,12 +1,67 @@
 #include "experiments/results_table.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include "experiments/batch.h"
 #include "hunt/errors.h"
 
 namespace hunt {
+
+bool parse_count(const std::string& text, uint64_t& out) {
+  // Digits only, as std::to_string writes them: no sign, space, leading zero or "0x".
+  if (text.empty() || (text.size() > 1 && text[0] == '0')) return false;
+  for (char c : text)
+    if (c < '0' || c > '9') return false;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size();
+}
+
+bool parse_real(const std::string& text, double& out) {
+  // What fmt_double writes: an optional '-', digits, '.', an exponent; finite. from_chars
+  // alone would take "nan", "inf" and "infinity", which the writer never writes.
+  const size_t digit = text.size() > 1 && text[0] == '-' ? 1 : 0;
+  if (text.empty() || text[digit] < '0' || text[digit] > '9') return false;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(out);
+}
+
+namespace {
+
+// The fields of one line with the 1-based column each starts at.
+std::vector<std::pair<std::string, size_t>> split_columns(const std::string& line) {
+  std::vector<std::pair<std::string, size_t>> out;
+  std::string cur;
+  size_t start = 0;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back(cur, start + 1);
+      cur.clear();
+      start = i + 1;
+    } else {
+      cur += c;
+    }
+  }
+  out.emplace_back(cur, start + 1);
+  return out;
+}
+
+}  // namespace
 
 bool is_success(const std::string& outcome) {
   return outcome == "captured" || outcome == "goal_reached";
@@ -46,22 +101,33 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
   for (size_t i = wall + 1; i < head.size(); ++i)
     if (i != fingerprint) facts.push_back(i), t.fact_names.push_back(head[i]);
   for (size_t l = 1; l < lines.size(); ++l) {
-    const std::vector<std::string> f = csv_split(lines[l]);
-    if (f.size() != head.size()) continue;
+    const auto fc = split_columns(lines[l]);
+    if (fc.size() != head.size()) continue;
+    std::vector<std::string> f;
+    for (const auto& [text, c] : fc) f.push_back(text);
+    // A value the writer never writes is refused where it is: one `nan` in steps would
+    // otherwise reach the Kaplan–Meier loop, and a "-1" point would wrap to 2^64 − 1.
+    auto bad = [&](size_t i, const std::string& want) {
+      return UsageError(where + ":" + std::to_string(l + 1) + ":" + std::to_string(fc[i].second) +
+                        ": " + head[i] + ": '" + f[i] + "' is not " + want);
+    };
+    auto count = [&](size_t i) {
+      uint64_t v = 0;
+      if (!parse_count(f[i], v)) throw bad(i, "a whole number (digits only)");
+      return v;
+    };
+    auto real = [&](size_t i) {
+      double v = 0;
+      if (!parse_real(f[i], v)) throw bad(i, "a finite number");
+      return v;
+    };
     ResultsTable::Episode e;
-    try {
-      size_t used = 0;
-      e.point = std::stoull(f[0], &used);
-      if (used != f[0].size()) throw std::invalid_argument(f[0]);
-      e.seed = std::stoull(f[seed], &used);
-      if (used != f[seed].size()) throw std::invalid_argument(f[seed]);
-      e.steps = std::stod(f[steps]);
-      if (!f[wall].empty()) e.wall_seconds = std::stod(f[wall]);
-      for (size_t i : facts)
-        e.facts.push_back(f[i].empty() ? std::nullopt : std::optional<double>(std::stod(f[i])));
-    } catch (const std::exception&) {
-      throw UsageError(where + ": malformed results row: " + lines[l]);
-    }
+    e.point = count(0);
+    e.seed = count(seed);
+    e.steps = static_cast<double>(count(steps));
+    if (!f[wall].empty()) e.wall_seconds = real(wall);
+    for (size_t i : facts)
+      e.facts.push_back(f[i].empty() ? std::nullopt : std::optional<double>(real(i)));
     for (size_t k : keys) e.keys.push_back(f[k]);
     e.outcome = f[outcome];
     if (fingerprint) e.fingerprint = f[*fingerprint];

@@ -35,8 +35,13 @@ struct ResultsTable {
 // Parses results.csv text. A row whose field count differs from the header's (a torn last
 // row) is skipped, as is an unterminated last line. Throws UsageError naming `where` for a
 // header without point/seed/outcome/steps/wall_seconds, an unreadable number, or rows of
-// more than one sweep.
+// more than one sweep, or a value the writer never writes (at FILE:LINE:COLUMN).
 ResultsTable read_results_table(const std::string& csv, const std::string& where);
+
+// The strict number grammars of results.csv: a count is digits only (as std::to_string writes
+// it), a real is what fmt_double writes (finite; no '+', space, "nan" or "inf").
+bool parse_count(const std::string& text, uint64_t& out);
+bool parse_real(const std::string& text, double& out);
 
 // Success ends an episode early: captured, or goal_reached for goal-seeking teams.
 bool is_success(const std::string& outcome);

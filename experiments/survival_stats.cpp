@@ -18,7 +18,8 @@ KmMedian km_median(const std::vector<TimedRun>& runs) {
     const double at_risk = static_cast<double>(r.size() - i);
     double d = 0.0;
     size_t j = i;
-    for (; j < r.size() && r[j].steps == t; ++j) d += r[j].success;
+    // r[i] always counts: a NaN (which equals nothing, itself included) must not stop the walk.
+    for (; j < r.size() && (j == i || r[j].steps == t); ++j) d += r[j].success;
     i = j;
     if (d == 0.0) continue;  // censoring only: S and its variance do not change
     s *= 1.0 - d / at_risk;

@@ -1,5 +1,7 @@
 #include "experiments/sweep_identity.h"
 
+#include "output/regular_file.h"
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -125,14 +127,11 @@ std::string sweep_json(const SweepIdentity& id) {
 }
 
 SweepIdentity read_sweep_json(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw UsageError(file.string() + ": cannot be read");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // A FIFO or device planted as sweep.json is refused without blocking or reading it.
+  const std::string text = read_regular_file_or_throw(file, "sweep.json", uint64_t{16} << 20);
   SweepIdentity id;
   try {
-    const nlohmann::ordered_json j =
-        nlohmann::ordered_json::parse(ss.str());  // parts in file order
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);  // parts in file order
     id.fingerprint = j.at("fingerprint").get<std::string>();
     id.version = j.at("hunt_version").get<std::string>();
     id.sweep = j.value("sweep", "");

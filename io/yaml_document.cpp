@@ -1,5 +1,7 @@
 #include "io/yaml_document.h"
 
+#include "output/regular_file.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -174,49 +176,18 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& source,
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
-  // Only a regular file of bounded size: a FIFO would block the open or the read forever,
-  // a device (/dev/zero) never ends. stat first for a clear message; then open without
-  // blocking and fstat what was opened, so a file swapped in between is caught too.
-  const std::string cap = std::to_string(limits::kMaxInputBytes >> 20) + " MiB";
-  auto refuse_kind = [&](const struct stat& st) {
-    if (S_ISDIR(st.st_mode)) throw InputError(path, 1, 1, "", "is a directory, not a " + what);
-    if (!S_ISREG(st.st_mode))
-      throw InputError(path, 1, 1, "",
-                       "is not a regular file (a FIFO, device or socket), not a " + what);
-    if (static_cast<uint64_t>(st.st_size) > limits::kMaxInputBytes)
-      throw InputError(path, 1, 1, "",
-                       "is " + std::to_string(st.st_size) + " bytes, over the " + cap +
-                           " limit for a " + what + " (kMaxInputBytes)");
-  };
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
+  // Only a regular file of bounded size (output/regular_file.h: never blocks on a FIFO nor
+  // reads a device), its refusal said as this file's InputError.
+  std::string problem;
+  std::string text = read_regular_file(path, limits::kMaxInputBytes, problem);
+  if (problem.empty()) return text;
+  if (problem.rfind("cannot be opened", 0) == 0)
     throw InputError(path, 1, 1, "", "cannot open the " + what + " (missing or unreadable)");
-  refuse_kind(st);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0)
-    throw InputError(path, 1, 1, "", "cannot open the " + what + " (missing or unreadable)");
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  if (::fstat(fd, &st) != 0) throw InputError(path, 1, 1, "", "cannot read the " + what);
-  refuse_kind(st);
-  // Read one byte past the cap to notice a file that grew after fstat.
-  std::string text;
-  char buf[65536];
-  for (;;) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw InputError(path, 1, 1, "", "cannot read the " + what);
-    }
-    if (n == 0) break;
-    text.append(buf, static_cast<size_t>(n));
-    if (text.size() > limits::kMaxInputBytes)
-      throw InputError(path, 1, 1, "",
-                       "is over the " + cap + " limit for a " + what + " (kMaxInputBytes)");
-  }
-  return text;
+  if (problem.find(" limit") != std::string::npos)
+    problem += " for a " + what + " (kMaxInputBytes)";
+  else
+    problem += ", not a " + what;
+  throw InputError(path, 1, 1, "", problem);
 }
 
 }  // namespace hunt

@@ -1,5 +1,7 @@
 #include "recording/trace_reader.h"
 
+#include "output/regular_file.h"
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -79,7 +81,18 @@ class Cells {
 
 }  // namespace
 
-TraceReader::TraceReader(const std::string& path) : in_(path), path_(path) {
+namespace {
+
+// A FIFO or device planted as a trace would block the open or never end: refused first.
+const std::string& regular_trace(const std::string& path) {
+  if (auto p = regular_file_problem(path, kMaxReadBackBytes); p && p->rfind("cannot", 0) != 0)
+    throw TraceError(path + ": " + *p + ", not a trace");
+  return path;
+}
+
+}  // namespace
+
+TraceReader::TraceReader(const std::string& path) : in_(regular_trace(path)), path_(path) {
   if (!in_) throw TraceError("cannot read " + path);
   std::string header;
   if (!std::getline(in_, header)) throw TraceError(path + ": empty file");

@@ -1,5 +1,9 @@
 #include "render/text.h"
 
+#include <optional>
+
+#include "output/regular_file.h"
+
 #include "hunt/errors.h"
 
 #include <ft2build.h>
@@ -156,7 +160,13 @@ Font::Font(const std::string& dir) : impl_(std::make_unique<Impl>()) {
   const char* files[2] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf"};
   for (int f = 0; f < 2; ++f) {
     const std::string path = dir + "/" + files[f];
-    if (FT_New_Face(impl_->lib, path.c_str(), 0, &impl_->face[f]) != 0) {
+    // FreeType would block on a FIFO and read a device for ever: a regular file only.
+    const std::optional<std::string> kind = regular_file_problem(path, kMaxReadBackBytes);
+    if (kind && f == 0 && kind->rfind("cannot be opened", 0) != 0)
+      throw InputError(path, 0, 0, "",
+                       *kind + ", not a font: set $HUNT_FONT_DIR to a directory holding " +
+                           std::string(files[0]));
+    if (kind || FT_New_Face(impl_->lib, path.c_str(), 0, &impl_->face[f]) != 0) {
       if (f == 1 && impl_->face[0]) {  // no bold face: fall back to the regular one
         impl_->face[1] = nullptr;
         break;

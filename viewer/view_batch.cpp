@@ -14,6 +14,7 @@
 #include "hunt/errors.h"
 #include "viewer/view_assets.h"
 #include "viewer/view_batch.h"
+#include "output/regular_file.h"
 #include "viewer/view_page.h"
 #include "render/plot.h"
 #include "render/svg_backend.h"
@@ -24,12 +25,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::vector<std::vector<std::string>> read_csv_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
   std::vector<std::vector<std::string>> rows;
-  if (!in) return rows;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str();
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(p, ec))) return rows;
+  // A FIFO or device in its place is refused without blocking or reading it.
+  const std::string s = read_regular_file_or_throw(p, p.filename().string());
   std::vector<std::string> row;
   std::string field;
   bool quoted = false, any = false;

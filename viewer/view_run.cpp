@@ -14,6 +14,7 @@
 #include "recording/trace_reader.h"
 #include "viewer/view_assets.h"
 #include "viewer/view_page.h"
+#include "output/regular_file.h"
 #include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
 #include "render/plot.h"
@@ -137,10 +138,12 @@ std::string html_escape(const std::string& s) {
 namespace {
 
 json read_json_file(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(p, ec))) return nullptr;
+  // A FIFO or device in its place is refused without blocking or reading it.
+  const std::string text = read_regular_file_or_throw(p, p.filename().string(), uint64_t{64} << 20);
   try {
-    return json::parse(in);
+    return json::parse(text);
   } catch (const std::exception&) {
     return nullptr;
   }

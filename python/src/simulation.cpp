@@ -74,20 +74,69 @@ std::vector<std::string> state_names(const WorldSpec& spec, const SimState& s,
 PySimulation::PySimulation(const WorldHandle& world, std::optional<uint64_t> seed,
                            pybind11::object team)
     : spec_(world.spec_for(seed)) {
-  if (team.is_none())
+  python_team_ = !team.is_none();
+  if (!python_team_)
     episode_ = std::make_unique<Episode>(*spec_);
   else
     episode_ = std::make_unique<Episode>(*spec_, std::make_unique<PythonTeam>(team, "python"));
   episode_->set_recorder(&last_);
 }
 
+void PySimulation::require_idle(const char* what) const {
+  if (broken_ && std::string(what) != "restore")
+    throw std::runtime_error(std::string("Simulation.") + what +
+                             "(): an exception stopped this simulation in the middle of a tick; "
+                             "make a new one, or restore a snapshot");
+  if (ticking_)
+    throw std::runtime_error(std::string("Simulation.") + what +
+                             "() called while this simulation is ticking (from its team's "
+                             "decide()): a callback may read the view it is given, not step, "
+                             "restore or snapshot the simulation that calls it");
+}
+
+void PySimulation::advance(int n, bool to_end) {
+  require_idle(to_end ? "run" : "step");
+  struct Ticking {
+    bool& flag;
+    explicit Ticking(bool& f) : flag(f) { flag = true; }
+    ~Ticking() { flag = false; }
+  } ticking(ticking_);
+  auto ticks = [&](int k) {
+    try {
+      episode_->step(k);
+    } catch (...) {
+      broken_ = true;  // the tick it came from is half done
+      throw;
+    }
+  };
+  if (!to_end) return ticks(n);
+  // As run_interruptibly: Ctrl-C between slices, at a tick boundary (the simulation stays usable).
+  while (!episode_->done()) {
+    ticks(256);
+    if (PyErr_CheckSignals() != 0) throw pybind11::error_already_set();
+  }
+}
+
 PySnapshot PySimulation::snapshot() const {
-  return PySnapshot{episode_->snapshot(), last_, episode_->state().tick};
+  require_idle("snapshot");
+  return PySnapshot{episode_->snapshot(), last_, episode_->state().tick, python_team_};
 }
 
 void PySimulation::restore(const PySnapshot& s) {
+  require_idle("restore");
+  // The snapshot holds the team's own state: the world's strategy's, or nothing of a Python
+  // team's. Restored into a simulation of the other kind it would silently drop (or invent)
+  // the team that was running.
+  if (s.python_team != python_team_)
+    throw std::runtime_error(
+        std::string("Simulation.restore(): the snapshot was taken with ") +
+        (s.python_team ? "a Python team" : "the world's own team strategy") +
+        ", and this simulation runs " +
+        (python_team_ ? "a Python team" : "the world's own team strategy") +
+        ": restore it into a simulation made with the same kind of team");
   episode_->restore(*s.episode);
   last_ = s.last;
+  broken_ = false;
 }
 
 namespace {
@@ -134,13 +183,16 @@ void bind_simulation(pybind11::module_& m) {
           "step",
           [](PySimulation& s, int n) {
             if (n < 0) throw py::value_error("n must be >= 0");
-            s.episode().step(n);
+            s.advance(n, false);
           },
           py::arg("n") = 1,
           "Advances n ticks (the first call records step 0 first); no-op once done.")
       .def(
           "run",
-          [](PySimulation& s) { return std::string(to_string(run_interruptibly(s.episode()))); },
+          [](PySimulation& s) {
+            s.advance(0, true);
+            return std::string(to_string(s.episode().outcome()));
+          },
           "Steps until the episode ends; returns the outcome.")
       .def_property_readonly("done", [](const PySimulation& s) { return s.episode().done(); })
       .def_property_readonly(

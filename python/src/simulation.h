@@ -37,6 +37,7 @@ struct PySnapshot {
   std::shared_ptr<const EpisodeSnapshot> episode;
   LastTick last;
   int tick = 0;
+  bool python_team = false;  // taken with a Python team in place of the world's
 };
 
 class PySimulation {
@@ -50,8 +51,18 @@ class PySimulation {
   const LastTick& last() const { return last_; }
   PySnapshot snapshot() const;
   void restore(const PySnapshot& s);
+  // Ticks the episode (n ticks, or to its end with `to_end`), checking Python's signals.
+  // While it ticks, the team's decide() runs Python: a callback that steps, runs, restores or
+  // snapshots this same simulation would change the episode under the tick that is running
+  // (a use-after-free), so each of those raises RuntimeError instead (require_idle). A tick
+  // that an exception cut short leaves the simulation unusable (RuntimeError) until a restore.
+  void advance(int n, bool to_end);
+  void require_idle(const char* what) const;
 
  private:
+  bool python_team_ = false;
+  bool ticking_ = false;
+  bool broken_ = false;  // an exception left a tick half done: only restore() goes on
   std::shared_ptr<const WorldSpec> spec_;  // outlives the episode
   LastTick last_;
   std::unique_ptr<Episode> episode_;

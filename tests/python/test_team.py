@@ -120,3 +120,49 @@ def test_registered_strategy_runs_by_name_in_worlds_and_sweeps(in_source, tmp_pa
     assert sorted(made) == [1.0] * 3 + [3.0] * 3
     assert sorted(r["team.params.gain"] for r in rows) == [1.0, 3.0]
     assert all(r["runs"] == 3 for r in rows), rows
+
+
+class _Reenters:
+    """A team whose decide() calls back into the simulation that is ticking it."""
+
+    def __init__(self, action):
+        self.sim = None
+        self.snap = None
+        self.action = action
+
+    def decide(self, view):
+        if self.action == "step":
+            self.sim.step()
+        elif self.action == "run":
+            self.sim.run()
+        elif self.action == "restore":
+            self.sim.restore(self.snap)
+        elif self.action == "snapshot":
+            self.sim.snapshot()
+        return view.positions
+
+
+@pytest.mark.parametrize("action", ["step", "run", "restore", "snapshot"])
+def test_decide_that_reenters_its_simulation_is_a_runtime_error(in_source, action):
+    world = hunt.load_world("worlds/greedy_arena.yaml")
+    team = _Reenters(action)
+    sim = hunt.Simulation(world, seed=7, team=team)
+    team.sim = sim
+    team.snap = hunt.Simulation(world, seed=7).snapshot()
+    with pytest.raises(RuntimeError, match="while this simulation is ticking"):
+        sim.step(3)
+    # The tick it was in is half done: the simulation says so rather than go on from there.
+    team.action = None
+    with pytest.raises(RuntimeError, match="middle of a tick"):
+        sim.step()
+
+
+def test_restore_of_another_team_kind_is_refused(in_source):
+    world = hunt.load_world("worlds/greedy_arena.yaml")
+    own = hunt.Simulation(world, seed=7)
+    own.step(5)
+    py = hunt.Simulation(world, seed=7, team=HeadForEvader())
+    with pytest.raises(RuntimeError, match="same kind of team"):
+        py.restore(own.snapshot())
+    py.step(5)  # still the Python team's episode
+    assert py.tick == 5
