@@ -124,7 +124,8 @@ target_compile_definitions(hunt_render PRIVATE GL_GLEXT_PROTOTYPES
 # compiled in as string literals (cmake/embed_assets.cmake writes view_assets.h), and zlib for
 # its compressed steps.
 hunt_layer(hunt_viewer STATIC viewer)
-target_link_libraries(hunt_viewer PUBLIC hunt_render PRIVATE ZLIB::ZLIB)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+target_link_libraries(hunt_viewer PUBLIC hunt_render PRIVATE ZLIB::ZLIB PkgConfig::NETTLE)
 set(HUNT_VIEW_ASSETS kRunHtml=viewer/assets/run.html kBatchHtml=viewer/assets/batch.html
     kViewCss=viewer/assets/view.css kRunJs=viewer/assets/run.js kBatchJs=viewer/assets/batch.js)
 set(HUNT_VIEW_INPUTS "")

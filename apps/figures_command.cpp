@@ -14,6 +14,7 @@
 #include "engine/did_you_mean.h"
 #include "experiments/batch.h"
 #include "apps/commands.h"
+#include "viewer/page_encoding.h"
 #include "render/text.h"
 #include "figures/figure.h"
 #include "output/output_lock.h"
@@ -44,23 +45,6 @@ fs::path find_worlds(const std::string& given) {
     if (fs::is_directory(exe / "worlds")) return exe / "worlds";
   }
   return "worlds";
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&')
-      o += "&amp;";
-    else if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
 }
 
 bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -102,7 +86,9 @@ std::string markup_html(const std::string& s) {
 
 std::string index_html(const fs::path& out) {
   std::string h =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n" +
+      page_csp_meta({}) +  // no script at all
+      "\n"
       "<title>hunt — reproduced figures</title>\n<style>\n"
       "body{font-family:'DejaVu Sans',sans-serif;max-width:1100px;margin:2em auto;padding:0 "
       "1em;color:#222}\n"
@@ -114,8 +100,9 @@ std::string index_html(const fs::path& out) {
       "from the same draw list.</p>\n";
   for (const auto& f : figures::registry().all()) {
     if (!fs::exists(out / (f.id + ".png"))) continue;
-    h += "<figure id=\"" + f.id + "\">\n<img src=\"" + f.id + ".png\" alt=\"" + f.id + "\">\n";
-    h += "<figcaption><b>" + f.id + "</b> — " + markup_html(f.caption) + " (<a href=\"" + f.id +
+    const std::string id = html_escape(f.id);  // every value through the page encoder
+    h += "<figure id=\"" + id + "\">\n<img src=\"" + id + ".png\" alt=\"" + id + "\">\n";
+    h += "<figcaption><b>" + id + "</b> — " + markup_html(f.caption) + " (<a href=\"" + id +
          ".svg\">SVG</a>)</figcaption>\n</figure>\n";
   }
   h += "</body>\n</html>\n";

@@ -21,7 +21,8 @@ esac
 MAIN_PKGS=(g++ cmake ninja-build pkg-config
            libbox2d-dev libeigen3-dev libosmesa6-dev libpng-dev zlib1g-dev
            libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-           libfreetype-dev fonts-dejavu-core)
+           libfreetype-dev fonts-dejavu-core
+           nettle-dev)  # SHA-256 of a view page's script for its Content-Security-Policy
 # The test rig (scripts/test.sh).
 TEST_PKGS=(libgtest-dev libbenchmark-dev
            pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests

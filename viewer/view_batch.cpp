@@ -365,12 +365,15 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
     info +=
         "; no traces kept (`hunt batch --traces` keeps them, and `hunt view` then makes their "
         "pages)";
-  std::string html = fill_template(view_assets::kBatchHtml, {{"TITLE", html_escape(name)},
-                                                             {"INFO", html_escape(info)},
-                                                             {"CSS", view_assets::kViewCss},
-                                                             {"TABLE", table},
-                                                             {"PLOTS", plots},
-                                                             {"JS", view_assets::kBatchJs}});
+  std::string html =
+      fill_template(view_assets::kBatchHtml,
+                    {{"CSP", page_csp_meta({"\n" + std::string(view_assets::kBatchJs) + "\n"})},
+                     {"TITLE", html_escape(name)},
+                     {"INFO", html_escape(info)},
+                     {"CSS", view_assets::kViewCss},
+                     {"TABLE", table},
+                     {"PLOTS", plots},
+                     {"JS", view_assets::kBatchJs}});
   if (stats) {
     stats->points = static_cast<int>(points.size());
     stats->episodes_linked = linked;

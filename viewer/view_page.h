@@ -27,6 +27,7 @@
 
 #include "hunt/world_spec.h"
 #include "render/scene.h"
+#include "viewer/page_encoding.h"
 
 namespace hunt {
 
@@ -90,11 +91,8 @@ std::string batch_page_html(const std::filesystem::path& dir, BatchPageStats* st
 // Helpers shared by the pages.
 std::string base64(const std::string& bytes);
 std::string zlib_compress(const std::string& text);
-// A JSON text made safe inside <script>: "</" and "<!--" escaped.
-std::string json_for_script(const nlohmann::json& j);
 // Fills the template's {{NAME}} placeholders.
 std::string fill_template(std::string tpl,
                           const std::vector<std::pair<std::string, std::string>>& values);
-std::string html_escape(const std::string& s);
 
 }  // namespace hunt

@@ -67,25 +67,6 @@ std::string zlib_compress(const std::string& text) {
   return out;
 }
 
-std::string json_for_script(const json& j) {
-  const std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
-  std::string o;
-  o.reserve(s.size() + s.size() / 64);
-  for (size_t i = 0; i < s.size(); ++i) {
-    // '<' only ever occurs inside JSON strings, where "<\/" and "<\u0021" mean the same.
-    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') {
-      o += "<\\/";
-      ++i;
-    } else if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '!') {
-      o += "<\\u0021";
-      ++i;
-    } else {
-      o += s[i];
-    }
-  }
-  return o;
-}
-
 std::string fill_template(std::string tpl,
                           const std::vector<std::pair<std::string, std::string>>& values) {
   std::string out;
@@ -108,29 +89,6 @@ std::string fill_template(std::string tpl,
   }
   out.append(tpl, i, std::string::npos);
   return out;
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
 }
 
 // ---- the run directory ----
@@ -156,6 +114,38 @@ std::optional<Outcome> outcome_from(const std::string& s) {
   return std::nullopt;
 }
 
+// The summary fields a page uses, each checked against its type before it reaches the page:
+// one that does not fit (a capture_step holding markup, an outcome hunt never writes) is left
+// out, with a note naming it, and never shown.
+void check_summary_fields(json& summary, const fs::path& file, std::vector<std::string>& notes) {
+  if (summary.is_null()) return;
+  if (!summary.is_object()) {
+    notes.push_back(file.string() + " is not a JSON object; left out of the page");
+    summary = nullptr;
+    return;
+  }
+  struct Field {
+    const char* name;
+    const char* type;
+    bool (*fits)(const json&);
+  };
+  const Field fields[] = {
+      {"outcome", "one of hunt's outcomes",
+       [](const json& v) { return v.is_string() && outcome_from(v.get<std::string>()); }},
+      {"capture_step", "a whole number or null",
+       [](const json& v) { return v.is_null() || v.is_number_unsigned(); }},
+      {"steps", "a whole number", [](const json& v) { return v.is_number_unsigned(); }},
+      {"seed", "a whole number", [](const json& v) { return v.is_number_unsigned(); }},
+      {"world_file", "a string", [](const json& v) { return v.is_string(); }},
+  };
+  for (const Field& f : fields) {
+    const auto it = summary.find(f.name);
+    if (it == summary.end() || f.fits(*it)) continue;
+    notes.push_back(file.string() + ": " + f.name + " is not " + f.type + "; left out of the page");
+    summary.erase(it);
+  }
+}
+
 }  // namespace
 
 RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallback_sets,
@@ -168,6 +158,7 @@ RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallbac
                      ": no trace.csv here (expected the output directory of `hunt run`, "
                      "or of `hunt batch` with results.csv and aggregate.csv)");
   r.summary = read_json_file(dir / "summary.json");
+  check_summary_fields(r.summary, dir / "summary.json", r.notes);
   if (fs::is_regular_file(dir / "world.yaml")) {
     r.spec = load_world_file((dir / "world.yaml").string(), {}, strategy_catalog());
     return r;
@@ -772,10 +763,13 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
         "not hold.";
   meta["note"] = note;
 
-  std::string html = fill_template(view_assets::kRunHtml, {{"TITLE", html_escape(title)},
-                                                           {"CSS", view_assets::kViewCss},
-                                                           {"DATA", json_for_script(meta)},
-                                                           {"JS", view_assets::kRunJs}});
+  std::string html =
+      fill_template(view_assets::kRunHtml,
+                    {{"CSP", page_csp_meta({"\n" + std::string(view_assets::kRunJs) + "\n"})},
+                     {"TITLE", html_escape(title)},
+                     {"CSS", view_assets::kViewCss},
+                     {"DATA", json_island(meta)},
+                     {"JS", view_assets::kRunJs}});
   if (stats) {
     stats->steps = nsteps;
     stats->kept = static_cast<int>(kept_steps.size());

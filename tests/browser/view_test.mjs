@@ -337,6 +337,66 @@ try {
     check(ep.problems.length === 0, 'the episode page: no console error', ep.problems.join('; '));
     await ep.page.close();
   }
+
+  // ---- hostile summaries: markup in a field the page shows runs nothing ----
+  // The summary's fields are checked against their types (an ill-typed one is left out), the
+  // script writes file content as text, and the Content-Security-Policy lets only the page's
+  // own script run: markup planted in the page itself (the last line of defence) runs nothing.
+  {
+    const payload = '<img src=x onerror="document.title=\'PWNED\';window.pwned=1">';
+    const plant = (file) => {
+      const html = fs.readFileSync(file, 'utf8');
+      fs.writeFileSync(file, html.replace('</body>', `${payload}</body>`));
+    };
+    const taint = (dir) => {
+      const f = path.join(dir, 'summary.json');
+      const j = JSON.parse(fs.readFileSync(f, 'utf8'));
+      j.capture_step = payload;
+      j.outcome = payload;
+      fs.writeFileSync(f, JSON.stringify(j, null, 2));
+    };
+    const pwned = (page) => page.evaluate(() => window.pwned === 1 || document.title === 'PWNED');
+    const run = path.join(tmp, 'hostile-run');
+    runHunt('run', 'worlds/greedy_arena.yaml', '--set', 'max_steps=40', '--out', run, '--quiet');
+    taint(run);
+    runHunt('view', run, '--quiet');
+    let {page} = await openPage(browser, path.join(run, 'view.html'));
+    await sleep(300);
+    check(!(await pwned(page)), 'a capture_step holding markup runs no script on the run page');
+    check((await page.$$eval('#facts img', (i) => i.length)) === 0, 'and makes no element there');
+    await page.close();
+    plant(path.join(run, 'view.html'));
+    ({page} = await openPage(browser, path.join(run, 'view.html')));
+    await sleep(300);
+    check(!(await pwned(page)), 'markup planted in the run page runs nothing (Content-Security-Policy)');
+    await page.close();
+
+    const sweep = path.join(tmp, 'hostile-sweep.yaml');
+    fs.writeFileSync(sweep, ['name: hostile-view', `world: ${path.join(source, 'worlds/greedy_arena.yaml')}`,
+      'set: [max_steps=40]', 'grid: {team.params.tau_deg: [5, 10]}', 'seeds: [1]', ''].join('\n'));
+    const batch = path.join(tmp, 'hostile-batch');
+    runHunt('batch', sweep, '--traces', '--out', batch, '--quiet', '--jobs', '1');
+    taint(path.join(batch, 'traces', 'p0_s1'));
+    runHunt('view', batch, '--quiet');
+    ({page} = await openPage(browser, path.join(batch, 'traces', 'p0_s1', 'view.html')));
+    await sleep(300);
+    check(!(await pwned(page)), 'a capture_step holding markup runs no script on a batch episode page');
+    await page.close();
+    plant(path.join(batch, 'view.html'));
+    ({page} = await openPage(browser, path.join(batch, 'view.html')));
+    await sleep(300);
+    check(!(await pwned(page)), 'markup planted in the batch page runs nothing (Content-Security-Policy)');
+    await page.close();
+
+    const figs = path.join(tmp, 'figures');
+    runHunt('figures', '--only', 'bcsla-fig3', '--out', figs, '--quiet');
+    plant(path.join(figs, 'index.html'));
+    const fp = await browser.newPage();
+    await fp.goto(pathToFileURL(path.join(figs, 'index.html')).href, {waitUntil: 'load'});
+    await sleep(300);
+    check(!(await pwned(fp)), 'markup planted in the figures index runs nothing (Content-Security-Policy)');
+    await fp.close();
+  }
 } catch (e) {
   failed++;
   console.log(`not ok - the test stopped: ${e.stack || e}`);

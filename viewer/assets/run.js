@@ -147,7 +147,11 @@
     const fl = $('frame-link');
     if (frameSteps && frameSteps.has(step)) {
       const name = `frame_${String(step).padStart(D.frames.digits, '0')}.png`;
-      fl.innerHTML = `PNG frame of this step: <a href="${D.frames.dir}/${name}">${D.frames.dir}/${name}</a>`;
+      const a = document.createElement('a');
+      a.href = `${D.frames.dir}/${name}`;
+      a.textContent = `${D.frames.dir}/${name}`;
+      fl.textContent = 'PNG frame of this step: ';
+      fl.append(a);
     } else if (frameSteps) {
       fl.textContent = 'No PNG frame of this step in frames/.';
     }
@@ -552,11 +556,25 @@
 
   // ---- facts ----
   const frameSteps = D.frames ? new Set(D.frames.steps) : null;
-  const facts = [`world <b>${esc(D.world)}</b>`, `team <b>${esc(D.strategy)}</b> vs evader <b>${esc(D.evader_strategy)}</b>`,
-    `seed ${D.seed}`, `${D.steps_total} steps (last ${D.last_step}, dt ${D.dt} s)`];
-  if (D.outcome) facts.push(`outcome <b>${esc(D.outcome)}</b>${D.capture_step !== null && D.capture_step !== undefined ? ' at step ' + D.capture_step : ''}`);
-  if (D.every > 1) facts.push(`every ${D.every}th step kept (${nK} steps)`);
-  $('facts').innerHTML = facts.join(' · ');
+  // File content as data only: text nodes and <b> elements, never markup.
+  const facts = [['world ', [D.world]], ['team ', [D.strategy], ' vs evader ', [D.evader_strategy]],
+    [`seed ${D.seed}`], [`${D.steps_total} steps (last ${D.last_step}, dt ${D.dt} s)`]];
+  if (D.outcome) facts.push(['outcome ', [D.outcome], Number.isInteger(D.capture_step) ? ` at step ${D.capture_step}` : '']);
+  if (D.every > 1) facts.push([`every ${D.every}th step kept (${nK} steps)`]);
+  const factsBox = $('facts');
+  factsBox.textContent = '';
+  facts.forEach((parts, i) => {
+    if (i) factsBox.append(' · ');
+    for (const part of parts) {
+      if (Array.isArray(part)) {
+        const b = document.createElement('b');
+        b.textContent = String(part[0]);
+        factsBox.append(b);
+      } else {
+        factsBox.append(part);
+      }
+    }
+  });
 
   // ---- start ----
   window.hunt = {
