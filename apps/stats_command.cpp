@@ -14,6 +14,7 @@
 #include "output/atomic_file.h"
 #include "experiments/batch_stats.h"
 #include "apps/commands.h"
+#include "output/output_lock.h"
 #include "output/regular_file.h"
 #include "engine/number_format.h"
 #include "experiments/paired_comparison.h"
@@ -226,6 +227,9 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   if (!fs::is_directory(dir, ec)) throw UsageError(o.dir + ": no such directory");
   if (!fs::exists(fs::symlink_status(results, ec)))
     throw UsageError(o.dir + ": no results.csv there (a `hunt batch` output directory?)");
+  // It rewrites aggregate.csv (and paired.csv): the folder's lock first, so a batch, merge or
+  // other stats writing there is refused rather than raced.
+  const OutputLock lock = OutputLock::acquire(dir.string());
   // A FIFO or device in its place is refused without blocking or reading it.
   const std::string text = read_regular_file_or_throw(results, "results.csv");
   const ResultsTable table = read_results_table(text, results.string());

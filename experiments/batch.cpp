@@ -68,53 +68,13 @@ std::string results_header(const SweepSpec& s, const std::vector<std::string>& d
   return h;
 }
 
-// Where the fields of a results row are: point, the swept keys, the drawn values
-// (random:KEY), the nine fixed result columns (seed … fingerprint, sweep_fingerprint,
-// wall_seconds), then the recorded summary facts. No swept key can be named wall_seconds (it
-// is not a world key), so the last one found is the fixed column, and none contains ':', so
-// random: columns are told apart. Files of older hunts have eight fixed columns (no
-// sweep_fingerprint) or seven (no fingerprint either): their rows are read, never trusted
-// to belong to a sweep.
-struct Layout {
-  size_t keys = 0, drawn = 0, fixed = 9, records = 0;
-  size_t seed() const { return 1 + keys + drawn; }
-  size_t fields() const { return 1 + keys + drawn + fixed + records; }
-  // The row's sweep fingerprint (every row carries the identity of the sweep that ran it).
-  bool has_sweep() const { return fixed == 9; }
-  size_t sweep() const { return seed() + 7; }
-};
-
-Layout layout_of(const std::string& header) {
-  const auto f = csv_split(header);
-  Layout l;
-  for (size_t i = f.size(); i-- > 0;) {
-    if (f[i] != "wall_seconds") continue;
-    l.fixed = i > 1 && f[i - 1] == "sweep_fingerprint" && f[i - 2] == "fingerprint" ? 9
-              : i > 0 && f[i - 1] == "fingerprint"                                  ? 8
-                                                                                    : 7;
-    if (i < l.fixed) continue;
-    for (size_t k = 1; k + l.fixed <= i; ++k) ++(f[k].rfind("random:", 0) == 0 ? l.drawn : l.keys);
-    l.records = f.size() - i - 1;
-    return l;
-  }
-  throw UsageError("not a results.csv header: " + header);
-}
-
-// A results.csv (or a FIFO or device planted in its place, refused without blocking).
 std::string read_all(const fs::path& p) { return read_regular_file_or_throw(p, "results.csv"); }
 
-// Splits text into complete lines (those ending in '\n'); `tail` gets a trailing partial
-// line (an interrupted write), which callers drop.
-std::vector<std::string> complete_lines(const std::string& text, size_t* complete_bytes) {
-  std::vector<std::string> lines;
-  size_t start = 0;
-  for (size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') {
-      lines.push_back(text.substr(start, i - start));
-      start = i + 1;
-    }
-  if (complete_bytes) *complete_bytes = start;
-  return lines;
+// The header line of a results.csv text (none when it has no complete line).
+std::vector<std::string> first_line(const std::string& text) {
+  const size_t nl = text.find('\n');
+  if (nl == std::string::npos) return {};
+  return {text.substr(0, nl)};
 }
 
 // An existing results.csv (its complete lines) may only be resumed by the sweep that wrote it.
@@ -127,46 +87,24 @@ void require_header(const std::vector<std::string>& lines, const std::string& he
                           : ")"));
 }
 
-struct Row {
-  size_t point = 0;
-  uint64_t seed = 0;
-  std::string line;
-};
-
-// Canonical order: grid point, then seed.
-void sort_rows(std::vector<Row>& rows) {
-  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
-    return a.point != b.point ? a.point < b.point : a.seed < b.seed;
-  });
+// The rows a results.csv must hold to be this sweep's (experiments/results_table.h).
+ResultsSchema schema_of(const SweepSpec& s, const std::string& fingerprint) {
+  ResultsSchema schema;
+  schema.sweep_fingerprint = fingerprint;
+  schema.points = s.point_count();
+  schema.seeds.insert(s.seeds.begin(), s.seeds.end());
+  schema.keys = [&s](size_t p) {
+    std::vector<std::string> v;
+    for (const auto* x : s.point(p)) v.push_back(x->text);
+    return v;
+  };
+  return schema;
 }
 
-// `sweep`: the fingerprint the row must carry ("" = any). A row of another sweep (a
-// results.csv put beside another sweep's sweep.json, or rows appended by hand) is refused
-// rather than counted with this one's.
-Row parse_row(const std::string& line, const Layout& layout, const std::string& where,
-              const std::string& sweep) {
-  const std::vector<std::string> f = csv_split(line);
-  const size_t want = layout.fields();
-  if (f.size() != want)
-    throw UsageError(where + ": a results row has " + std::to_string(f.size()) +
-                     " fields, expected " + std::to_string(want));
-  Row r;
-  uint64_t point = 0;
-  if (!parse_count(f[0], point) || !parse_count(f[layout.seed()], r.seed))
-    throw UsageError(where + ": malformed results row: " + line);
-  r.point = point;
-  if (!sweep.empty() && layout.has_sweep() && f[layout.sweep()] != sweep)
-    throw UsageError(where + ": the row of grid point " + f[0] + ", seed " + f[layout.seed()] +
-                     " was run by another sweep (sweep_fingerprint " + f[layout.sweep()] +
-                     ", not " + sweep + "): results of different experiments are never mixed");
-  r.line = line;
-  return r;
-}
-
-std::string sorted_results(const std::string& header, std::vector<Row> rows) {
-  sort_rows(rows);
-  std::string out = header + "\n";
-  for (const auto& r : rows) out += r.line + "\n";
+// The file's rows in canonical order (the reader sorts them), under its header.
+std::string canonical_results(const ResultsTable& t) {
+  std::string out = t.header + "\n";
+  for (const auto& e : t.episodes) out += e.raw + "\n";
   return out;
 }
 
@@ -481,22 +419,29 @@ int merge_command(const BatchOptions& o) {
           "--merge: " + o.merge.front() + " and " + dir +
           " hold results of different sweeps: " + identity_difference(ids.front(), ids.back()) +
           " (fingerprints " + ids.front().fingerprint + " and " + ids.back().fingerprint + ")");
-    const std::string text = read_all(p);
-    const std::vector<std::string> lines = complete_lines(text, nullptr);
-    if (lines.empty()) throw UsageError(p.string() + ": empty");
-    read_results_table(text, p.string());  // every value as the writer writes it
-    if (header.empty()) header = lines[0];
-    if (lines[0] != header)
+    const ResultsTable t = read_results_table(read_all(p), p.string());
+    if (header.empty()) header = t.header;
+    if (t.header != header)
       throw UsageError(p.string() +
                        ": its columns differ from the other shards' (a different sweep?)");
-    const Layout lay = layout_of(header);
+    if (!t.sweep_fingerprint.empty() && t.sweep_fingerprint != ids.back().fingerprint)
+      throw UsageError(p.string() + ": its rows were run by another sweep (sweep_fingerprint " +
+                       t.sweep_fingerprint + ", not " + ids.back().fingerprint +
+                       "): results of different experiments are never mixed");
+    if (t.episodes.size() > ids.back().shard_episodes())
+      throw UsageError(p.string() + " has " + std::to_string(t.episodes.size()) +
+                       " rows, more than the " + std::to_string(ids.back().shard_episodes()) +
+                       " episodes of its shard " + ids.back().shard() +
+                       ": rows that are not episodes of the sweep");
     std::set<std::pair<size_t, uint64_t>> own;
-    for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], lay, p.string(), ids.back().fingerprint);
-      const auto key = std::make_pair(r.point, r.seed);
+    for (const auto& e : t.episodes) {
+      const auto key = std::make_pair(e.point, e.seed);
       own.insert(key);
-      const auto it = rows.find(key);
-      if (it == rows.end()) rows.emplace(key, r.line);
+      const auto [it, fresh] = rows.emplace(key, e.raw);
+      if (!fresh && it->second != e.raw)
+        throw UsageError("--merge: grid point " + std::to_string(e.point) + ", seed " +
+                         std::to_string(e.seed) + " has two different rows (" + p.string() +
+                         " and an earlier directory)");
     }
     rows_per_dir.push_back(own.size());
   }
@@ -505,15 +450,14 @@ int merge_command(const BatchOptions& o) {
     throw UsageError("--merge: an incomplete set of shards: " +
                      missing_shards(ids, rows_per_dir, o.merge, rows.size()) +
                      "; pass --allow-partial to merge what is there");
-  std::vector<Row> all;
-  for (const auto& [k, line] : rows) all.push_back({k.first, k.second, line});
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out " + o.out + ": " + ec.message());
   const OutputLock lock =
-      OutputLock::acquire(o.out);  // no batch or other merge writes there meanwhile
-  remove_stale_temps(lock);        // what a merge killed before its rename left
-  const std::string results = sorted_results(header, all);
+      OutputLock::acquire(o.out);       // no batch or other merge writes there meanwhile
+  remove_stale_temps(lock);             // what a merge killed before its rename left
+  std::string results = header + "\n";  // the map's order: grid point, then seed
+  for (const auto& [k, line] : rows) results += line + "\n";
   // The merged directory is the whole sweep (shard 0/1): `--resume` finishes a partial one.
   SweepIdentity merged = ids.front();
   merged.shard_index = 0;
@@ -528,7 +472,7 @@ int merge_command(const BatchOptions& o) {
               << missing_shards(ids, rows_per_dir, o.merge, rows.size())
               << " (`hunt batch SWEEP --resume --out " << o.out << "` runs the rest)\n";
   if (!o.quiet)
-    std::cerr << "merged " << all.size() << " episodes from " << o.merge.size()
+    std::cerr << "merged " << rows.size() << " episodes from " << o.merge.size()
               << " directories into " << o.out << "\n";
   return 0;
 }
@@ -536,7 +480,7 @@ int merge_command(const BatchOptions& o) {
 }  // namespace
 
 std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) {
     if (c == '"') q += '"';
@@ -574,7 +518,7 @@ std::vector<std::string> csv_split(const std::string& line) {
 }
 
 std::string aggregate_csv(const std::string& results_csv) {
-  if (complete_lines(results_csv, nullptr).empty()) return "";
+  if (first_line(results_csv).empty()) return "";
   const ResultsTable table = read_results_table(results_csv, "results.csv");
   return aggregate_table_csv(table, aggregate_points(table));
 }
@@ -588,14 +532,11 @@ void validate_sweep_file(const std::string& path, const std::string& out) {
   if (!out.empty() && fs::exists(results, ec)) {
     const std::string header = results_header(sweep, drawn);
     const std::string text = read_all(results);
-    const std::vector<std::string> lines = complete_lines(text, nullptr);
-    require_header(lines, header, results);
+    require_header(first_line(text), header, results);
     const SweepIdentity id = sweep_identity(sweep, points, header, 0, 1);
     require_same_sweep(out, id);
-    const Layout lay = layout_of(header);
-    for (size_t i = 1; i < lines.size(); ++i)
-      parse_row(lines[i], lay, results.string(), id.fingerprint);
-    read_results_table(text.substr(0, text.rfind('\n') + 1), results.string());
+    const ResultsSchema schema = schema_of(sweep, id.fingerprint);
+    read_results_table(text, results.string(), &schema);
   }
 }
 
@@ -676,7 +617,6 @@ static int batch_run(const BatchOptions& o) {
   const fs::path out = o.out.empty() ? sweep_results_dir("out", sweep) : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
   const std::string header = results_header(sweep, drawn);
-  const Layout lay = layout_of(header);
   const SweepIdentity identity = sweep_identity(sweep, specs, header, o.shard_index, o.shard_count);
 
   std::error_code ec;
@@ -691,23 +631,20 @@ static int batch_run(const BatchOptions& o) {
   remove_stale_temps(lock, /*recursive=*/true);
 
   // Which episodes are already done (--resume), repairing a torn last row.
+  const ResultsSchema schema = schema_of(sweep, identity.fingerprint);
   std::set<std::pair<size_t, uint64_t>> done;
   if (fs::exists(results_path, ec)) {
     if (!o.resume)
       throw UsageError(
           results_path.string() +
           " already exists: pass --resume to continue that sweep, or choose another --out");
-    size_t complete = 0;
     const std::string text = read_all(results_path);
-    const std::vector<std::string> lines = complete_lines(text, &complete);
-    require_header(lines, header, results_path);  // the columns first: an older file says so
-    require_same_sweep(out, identity);            // then only this sweep's own rows go on
-    read_results_table(text.substr(0, complete), results_path.string());  // strict values
-    for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], lay, results_path.string(), identity.fingerprint);
-      done.insert({r.point, r.seed});
-    }
-    if (complete < text.size()) fs::resize_file(results_path, complete);  // a torn row
+    require_header(first_line(text), header, results_path);  // the columns first: an older file
+    require_same_sweep(out, identity);                       // then only this sweep's own rows
+    const ResultsTable t = read_results_table(text, results_path.string(), &schema);
+    for (const auto& e : t.episodes) done.insert({e.point, e.seed});
+    if (t.complete_bytes < text.size())
+      fs::resize_file(results_path, t.complete_bytes);  // a torn row
   } else {
     // The identity first: a results.csv never exists without the sweep.json that names it.
     write_file_atomic((out / "sweep.json").string(), sweep_json(identity));
@@ -850,29 +787,22 @@ static int batch_run(const BatchOptions& o) {
 
   // Canonical results.csv (sorted by grid point and seed, read back from disk: memory
   // stays flat while the episodes run), and the aggregate of everything done so far.
-  std::vector<Row> all;
-  {
-    std::set<std::pair<size_t, uint64_t>> seen;
-    const std::vector<std::string> lines = complete_lines(read_all(results_path), nullptr);
-    for (size_t i = 1; i < lines.size(); ++i) {
-      Row r = parse_row(lines[i], lay, results_path.string(), identity.fingerprint);
-      if (seen.insert({r.point, r.seed}).second) all.push_back(std::move(r));
-    }
-  }
-  const std::string results = sorted_results(header, all);
+  const ResultsTable written =
+      read_results_table(read_all(results_path), results_path.string(), &schema);
+  const std::string results = canonical_results(written);
   const bool interrupted = stop.interrupted.load();
   if (!interrupted) write_file_atomic(results_path.string(), results);
   write_file_atomic((out / "aggregate.csv").string(), aggregate_csv(results));
   // Not silenced by --quiet: a warning about the results, not progress.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (interrupted) {
-    std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in "
+    std::cerr << "hunt batch: interrupted; " << written.episodes.size() << " episodes are in "
               << results_path.string() << " — " << o.resume_hint << "\n";
     return 130;
   }
   if (!o.quiet)
-    std::cerr << "hunt batch: " << all.size() << " episodes in " << results_path.string() << " and "
-              << (out / "aggregate.csv").string() << "\n";
+    std::cerr << "hunt batch: " << written.episodes.size() << " episodes in "
+              << results_path.string() << " and " << (out / "aggregate.csv").string() << "\n";
   return 0;
 }
 

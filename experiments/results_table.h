@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,7 @@ struct ResultsTable {
     std::optional<double> wall_seconds;        // empty with --reproducible
     std::string fingerprint;                   // "" when results.csv has no fingerprint column
     std::vector<std::optional<double>> facts;  // as fact_names; empty cell → nullopt
+    std::string raw;                           // the row as written (no '\n')
   };
   // The swept keys: the columns after `point` up to the first `seed`, without those named
   // random:… (per-episode draws, different in every row, not grid coordinates).
@@ -30,13 +33,29 @@ struct ResultsTable {
   // The recorded summary facts (the sweep's `record:`), the columns after wall_seconds.
   std::vector<std::string> fact_names;
   std::vector<Episode> episodes;  // by grid point, then seed
+  std::string header;             // the header line as written
+  size_t complete_bytes = 0;      // where the complete rows end (a torn last row after)
 };
 
-// Parses results.csv text. A row whose field count differs from the header's (a torn last
-// row) is skipped, as is an unterminated last line. Throws UsageError naming `where` for a
-// header without point/seed/outcome/steps/wall_seconds, an unreadable number, or rows of
-// more than one sweep, or a value the writer never writes (at FILE:LINE:COLUMN).
-ResultsTable read_results_table(const std::string& csv, const std::string& where);
+// What a row must agree with when the sweep is known (--resume, validation): its point is one
+// of the sweep's, its seed one of its seeds, its key columns that point's values, its
+// sweep_fingerprint the sweep's.
+struct ResultsSchema {
+  std::string sweep_fingerprint;
+  size_t points = 0;
+  std::set<uint64_t> seeds;
+  std::function<std::vector<std::string>(size_t)> keys;  // a point's swept values, as written
+};
+
+// The one reader of results.csv (hunt stats, --paired, --resume, --merge, hunt figures, hunt
+// view): RFC 4180 records, so a quoted value may hold a comma, a quote or a newline. A torn last
+// row (no line end: an interrupted write) is left out; any other row that breaks the schema is
+// a UsageError at WHERE:LINE:COLUMN: a field count other than the header's, a number the writer
+// never writes, an outcome not in the vocabulary, a second row of one (point, seed), key
+// columns that disagree within a grid point, rows of more than one sweep, and with `schema`
+// a row that is not an episode of that sweep.
+ResultsTable read_results_table(const std::string& csv, const std::string& where,
+                                const ResultsSchema* schema = nullptr);
 
 // The strict number grammars of results.csv: a count is digits only (as std::to_string writes
 // it), a real is what fmt_double writes (finite; no '+', space, "nan" or "inf").

@@ -15,6 +15,9 @@
 #include "viewer/view_assets.h"
 #include "viewer/view_batch.h"
 #include "output/regular_file.h"
+#include "experiments/results_table.h"
+
+#include <limits>
 #include "viewer/view_page.h"
 #include "render/plot.h"
 #include "render/svg_backend.h"
@@ -208,12 +211,13 @@ KeyPlot key_plot(const std::vector<std::string>& keys, size_t k, const std::vect
 
 std::vector<BatchEpisode> batch_episodes(const fs::path& dir) {
   std::vector<BatchEpisode> out;
-  const auto results = read_csv_file(dir / "results.csv");
-  std::vector<std::string> rh;
-  if (!results.empty()) rh = results[0];
-  const int rpoint = column_of(rh, "point"), rseed = column_of(rh, "seed");
-  const int routcome = column_of(rh, "outcome"), rsteps = column_of(rh, "steps");
+  // The one results.csv reader (experiments/results_table.h): a row that breaks its schema
+  // is an error here as in hunt stats.
   std::error_code ec;
+  ResultsTable table;
+  if (fs::exists(fs::symlink_status(dir / "results.csv", ec)))
+    table = read_results_table(read_regular_file_or_throw(dir / "results.csv", "results.csv"),
+                               (dir / "results.csv").string());
   if (!fs::is_directory(dir / "traces", ec)) return out;
   static const std::regex re(R"(p(\d+)_s(\d+))");
   for (const auto& e : fs::directory_iterator(dir / "traces", ec)) {
@@ -223,16 +227,20 @@ std::vector<BatchEpisode> batch_episodes(const fs::path& dir) {
     if (!fs::is_regular_file(e.path() / "trace.csv")) continue;
     BatchEpisode ep;
     ep.dir = e.path();
-    ep.point = std::stoi(m[1].str());
-    ep.seed = std::stoull(m[2].str());
-    for (size_t i = 1; i < results.size(); ++i) {
-      const auto& r = results[i];
-      if (r.size() != rh.size() || rpoint < 0 || rseed < 0) continue;
-      if (r[rpoint] != m[1].str() || r[rseed] != m[2].str()) continue;
-      for (int c = rpoint + 1; c < rseed; ++c)
-        if (rh[c].rfind("random:", 0) != 0) ep.sets.push_back(rh[c] + "=" + r[c]);
-      if (routcome >= 0) ep.outcome = r[routcome];
-      if (rsteps >= 0) ep.steps = r[rsteps];
+    uint64_t point = 0;
+    // A name hunt batch never writes (a leading zero, a point past int) is refused by name.
+    if (!parse_count(m[1].str(), point) || !parse_count(m[2].str(), ep.seed) ||
+        point > static_cast<uint64_t>(std::numeric_limits<int>::max()))
+      throw UsageError(e.path().string() +
+                       ": not an episode folder hunt batch writes (traces/p<point>_s<seed>, "
+                       "whole numbers without leading zeros)");
+    ep.point = static_cast<int>(point);
+    for (const auto& row : table.episodes) {
+      if (row.point != point || row.seed != ep.seed) continue;
+      for (size_t k = 0; k < table.key_names.size(); ++k)
+        ep.sets.push_back(table.key_names[k] + "=" + row.keys[k]);
+      ep.outcome = row.outcome;
+      ep.steps = std::to_string(static_cast<uint64_t>(row.steps));
       break;
     }
     out.push_back(std::move(ep));
@@ -353,8 +361,12 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
 
   size_t episodes_run = 0;
   {
-    const auto results = read_csv_file(dir / "results.csv");
-    if (!results.empty()) episodes_run = results.size() - 1;
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(dir / "results.csv", ec)))
+      episodes_run =
+          read_results_table(read_regular_file_or_throw(dir / "results.csv", "results.csv"),
+                             (dir / "results.csv").string())
+              .episodes.size();
   }
   const std::string name = fs::absolute(dir).lexically_normal().filename().string();
   std::string info = std::to_string(points.size()) + " grid points, " +

@@ -15,6 +15,8 @@
 #include "viewer/view_assets.h"
 #include "viewer/view_page.h"
 #include "output/regular_file.h"
+#include "experiments/results_table.h"
+#include "hunt/limits.h"
 #include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
 #include "render/plot.h"
@@ -671,7 +673,16 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
         std::smatch m;
         const std::string name = de.path().filename().string();
         if (std::regex_match(name, m, re)) {
-          fsteps.push_back(std::stoi(m[1].str()));
+          // The step of a frame hunt wrote is at most kMaxSteps: a longer number is not ours.
+          uint64_t step = 0;
+          const std::string number = m[1].str();  // zero-padded to six or more
+          const size_t nz = number.find_first_not_of('0');
+          if (!parse_count(nz == std::string::npos ? "0" : number.substr(nz), step) ||
+              step > static_cast<uint64_t>(limits::kMaxSteps))
+            throw UsageError(de.path().string() +
+                             ": not a frame hunt writes (frame_<step>.png with a step of at most " +
+                             std::to_string(limits::kMaxSteps) + ")");
+          fsteps.push_back(static_cast<int>(step));
           digits = m[1].str().size();
         }
       }

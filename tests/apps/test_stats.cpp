@@ -484,6 +484,7 @@ TEST(StatsCommand, FactsTableTurnsTheFactsIntoRows) {
   std::istringstream lines(small_results());
   for (std::string line; std::getline(lines, line);)
     no_facts += line.substr(0, line.rfind(',')) + "\n";
+  no_facts.pop_back();  // the torn last row stays torn (a complete short row is an error)
   spit(d / "results.csv", no_facts);
   o.table = "md";
   std::ostringstream fine, fine_err;

@@ -32,8 +32,8 @@ TEST(DryRunBounds, PointsAreNotHeldAtOnce) {
   spit(d / "s.yaml", wide_sweep(100));
   // 10^4 points in 200 MiB of address space (the command alone needs under 200 MB): the points
   // held at once used to need ~410 MB more.
-  const Proc p = run_command("ulimit -v 204800; timeout 600 " + std::string(HUNT_EXE) +
-                             " batch " + (d / "s.yaml").string() + " --dry-run 2>&1");
+  const Proc p = run_command("ulimit -v 204800; timeout 600 " + std::string(HUNT_EXE) + " batch " +
+                             (d / "s.yaml").string() + " --dry-run 2>&1");
   EXPECT_EQ(p.status, 0) << p.out;
   EXPECT_THAT(p.out, HasSubstr("10000 grid points x 1 seeds = 10000 episodes"));
 }

@@ -21,8 +21,8 @@ class ResultsValues : public ::testing::TestWithParam<BadValue> {};
 // Row 3 of the file (the second episode) gets the bad value.
 std::string tampered(const fs::path& results, const BadValue& b, std::string& where) {
   std::string text = slurp(results);
-  const size_t col = replace_field(text, 2, column_of(text.substr(0, text.find('\n')), b.column),
-                                   b.value);
+  const size_t col =
+      replace_field(text, 2, column_of(text.substr(0, text.find('\n')), b.column), b.value);
   where = results.string() + ":3:" + std::to_string(col) + ": " + b.column + ": '" + b.value + "'";
   return text;
 }
@@ -79,11 +79,11 @@ TEST_P(ResultsValues, MergeRefusesTheShard) {
   EXPECT_FALSE(fs::exists(d / "m/results.csv"));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Hostile, ResultsValues,
-    ::testing::Values(BadValue{"steps", "nan"}, BadValue{"steps", "-nan"},
-                      BadValue{"steps", "NAN"}, BadValue{"steps", "inf"},
-                      BadValue{"steps", "1e3"}, BadValue{"steps", "+20"},
-                      BadValue{"steps", " 20"}, BadValue{"steps", "-1"},
-                      BadValue{"point", "-1"}, BadValue{"seed", "0x1"},
-                      BadValue{"wall_seconds", "nan"}, BadValue{"wall_seconds", "infinity"}));
+INSTANTIATE_TEST_SUITE_P(Hostile, ResultsValues,
+                         ::testing::Values(BadValue{"steps", "nan"}, BadValue{"steps", "-nan"},
+                                           BadValue{"steps", "NAN"}, BadValue{"steps", "inf"},
+                                           BadValue{"steps", "1e3"}, BadValue{"steps", "+20"},
+                                           BadValue{"steps", " 20"}, BadValue{"steps", "-1"},
+                                           BadValue{"point", "-1"}, BadValue{"seed", "0x1"},
+                                           BadValue{"wall_seconds", "nan"},
+                                           BadValue{"wall_seconds", "infinity"}));

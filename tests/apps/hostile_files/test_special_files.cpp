@@ -31,7 +31,8 @@ TEST_P(SpecialFiles, ResultsCsvUnderResume) {
   TempDir d;
   const fs::path sweep = finished_batch(d.path());
   plant(d / "o/results.csv", GetParam());
-  const Proc p = guarded("batch " + sweep.string() + " --quiet --resume --out " + (d / "o").string());
+  const Proc p =
+      guarded("batch " + sweep.string() + " --quiet --resume --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr((d / "o/results.csv").string() + ": is not a regular file"));
 }
@@ -40,7 +41,8 @@ TEST_P(SpecialFiles, SweepJsonUnderResume) {
   TempDir d;
   const fs::path sweep = finished_batch(d.path());
   plant(d / "o/sweep.json", GetParam());
-  const Proc p = guarded("batch " + sweep.string() + " --quiet --resume --out " + (d / "o").string());
+  const Proc p =
+      guarded("batch " + sweep.string() + " --quiet --resume --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr((d / "o/sweep.json").string() + ": is not a regular file"));
 }
@@ -71,10 +73,10 @@ TEST_P(SpecialFiles, FontInHuntFontDir) {
   TempDir d;
   fs::create_directories(d / "fonts");
   plant(d / "fonts/DejaVuSans.ttf", GetParam());
-  const Proc p = run_command("HUNT_FONT_DIR=" + (d / "fonts").string() + " timeout 120 " +
-                             std::string(HUNT_EXE) + " run " + world("greedy_arena.yaml") +
-                             " --set max_steps=3 --frames --quiet --out " + (d / "o").string() +
-                             " 2>&1");
+  const Proc p =
+      run_command("HUNT_FONT_DIR=" + (d / "fonts").string() + " timeout 120 " +
+                  std::string(HUNT_EXE) + " run " + world("greedy_arena.yaml") +
+                  " --set max_steps=3 --frames --quiet --out " + (d / "o").string() + " 2>&1");
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr("not a regular file"));
   EXPECT_FALSE(fs::exists(d / "o/summary.json"));
