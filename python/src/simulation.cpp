@@ -128,12 +128,11 @@ void PySimulation::restore(const PySnapshot& s) {
   // team's. Restored into a simulation of the other kind it would silently drop (or invent)
   // the team that was running.
   if (s.python_team != python_team_)
-    throw std::runtime_error(
-        std::string("Simulation.restore(): the snapshot was taken with ") +
-        (s.python_team ? "a Python team" : "the world's own team strategy") +
-        ", and this simulation runs " +
-        (python_team_ ? "a Python team" : "the world's own team strategy") +
-        ": restore it into a simulation made with the same kind of team");
+    throw std::runtime_error(std::string("Simulation.restore(): the snapshot was taken with ") +
+                             (s.python_team ? "a Python team" : "the world's own team strategy") +
+                             ", and this simulation runs " +
+                             (python_team_ ? "a Python team" : "the world's own team strategy") +
+                             ": restore it into a simulation made with the same kind of team");
   episode_->restore(*s.episode);
   last_ = s.last;
   broken_ = false;
