@@ -105,7 +105,7 @@ target_link_libraries(hunt_output PRIVATE Threads::Threads Eigen3::Eigen)
 
 # World and sweep files: YAML in, a checked WorldSpec / SweepSpec out, and back to YAML.
 hunt_layer(hunt_io SHARED io)
-target_link_libraries(hunt_io PUBLIC hunt_engine PRIVATE yaml-cpp)
+target_link_libraries(hunt_io PUBLIC hunt_engine PRIVATE hunt_output yaml-cpp)
 
 # A run's files: trace.csv (written and read back), summary.json, world.yaml, the frame model.
 hunt_layer(hunt_recording SHARED recording)
@@ -141,7 +141,8 @@ set_target_properties(hunt_gl PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY $
 # compiled in as string literals (cmake/embed_assets.cmake writes view_assets.h), and zlib for
 # its compressed steps.
 hunt_layer(hunt_viewer STATIC viewer)
-target_link_libraries(hunt_viewer PUBLIC hunt_render PRIVATE ZLIB::ZLIB)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+target_link_libraries(hunt_viewer PUBLIC hunt_render PRIVATE ZLIB::ZLIB PkgConfig::NETTLE)
 set(HUNT_VIEW_ASSETS kRunHtml=viewer/assets/run.html kBatchHtml=viewer/assets/batch.html
     kViewCss=viewer/assets/view.css kRunJs=viewer/assets/run.js kBatchJs=viewer/assets/batch.js)
 set(HUNT_VIEW_INPUTS "")

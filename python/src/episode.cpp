@@ -5,9 +5,11 @@
 
 #include <algorithm>
 
+#include "engine/episode_parts.h"
 #include "python/src/python_strategy.h"
 #include "python/src/render_frame.h"
 #include "python/src/state_arrays.h"
+#include "python/src/strategy_kinds.h"
 #include "python/src/summary_dict.h"
 
 namespace py = pybind11;
@@ -94,13 +96,64 @@ PyEpisode::PyEpisode(const WorldHandle& world, std::optional<uint64_t> seed,
   episode_->set_recorder(&last_);
 }
 
+void PyEpisode::require_idle(const char* what) const {
+  if (broken_ && std::string(what) != "restore")
+    throw std::runtime_error(std::string("Episode.") + what +
+                             "(): an exception stopped this episode in the middle of a tick; "
+                             "make a new one, or restore a snapshot");
+  if (ticking_)
+    throw std::runtime_error(std::string("Episode.") + what +
+                             "() called while this episode is ticking (from one of its Python "
+                             "strategies): a callback may read the view it is given, not step, "
+                             "restore or snapshot the episode that calls it");
+}
+
+void PyEpisode::advance(int n, bool to_end) {
+  require_idle(to_end ? "run" : "step");
+  struct Ticking {
+    bool& flag;
+    explicit Ticking(bool& f) : flag(f) { flag = true; }
+    ~Ticking() { flag = false; }
+  } ticking(ticking_);
+  auto ticks = [&](int k) {
+    try {
+      episode_->step(k);
+    } catch (...) {
+      broken_ = true;  // the tick it came from is half done
+      throw;
+    }
+  };
+  if (!to_end) return ticks(n);
+  // As run_interruptibly: Ctrl-C between slices, at a tick boundary (the episode stays usable).
+  while (!episode_->done()) {
+    ticks(256);
+    if (PyErr_CheckSignals() != 0) throw pybind11::error_already_set();
+  }
+}
+
 PySnapshot PyEpisode::snapshot() const {
+  require_idle("snapshot");
   return PySnapshot{episode_->snapshot(), last_, episode_->state().tick};
 }
 
 void PyEpisode::restore(const PySnapshot& s) {
+  require_idle("restore");
+  // The snapshot holds copies of the strategies that drove it, which restore() puts in place
+  // of this episode's: across kinds (the world's own, a Python team, per-robot controllers, a
+  // Python evader) that would swap in strategies this episode was not made with.
+  const SnapshotOrigin o = snapshot_origin(*s.episode);
+  const EpisodeParts& mine = parts_of(*episode_);
+  const StrategyKinds taken = strategy_kinds(o.team, o.evader);
+  const StrategyKinds here = strategy_kinds(mine.team.get(), mine.evader.get());
+  if (taken != here)
+    throw std::runtime_error("Episode.restore(): the snapshot was taken of an episode driven by " +
+                             taken.describe() + ", and this episode is driven by " +
+                             here.describe() +
+                             ": restore it into an episode made with the same kind of team and "
+                             "evader");
   episode_->restore(*s.episode);
   last_ = s.last;
+  broken_ = false;
 }
 
 namespace {
@@ -148,13 +201,16 @@ void bind_episode(pybind11::module_& m) {
           "step",
           [](PyEpisode& s, int n) {
             if (n < 0) throw py::value_error("n must be >= 0");
-            s.episode().step(n);
+            s.advance(n, false);
           },
           py::arg("n") = 1,
           "Advances n ticks (the first call records step 0 first); no-op once done.")
       .def(
           "run",
-          [](PyEpisode& s) { return std::string(to_string(run_interruptibly(s.episode()))); },
+          [](PyEpisode& s) {
+            s.advance(0, true);
+            return std::string(to_string(s.episode().outcome()));
+          },
           "Steps until the episode ends; returns the outcome.")
       .def_property_readonly("done", [](const PyEpisode& s) { return s.episode().done(); })
       .def_property_readonly(
@@ -201,7 +257,7 @@ void bind_episode(pybind11::module_& m) {
           "summary.json's text, byte-equal to `hunt run --reproducible`'s")
       .def("snapshot", &PyEpisode::snapshot)
       .def("restore", &PyEpisode::restore, py::arg("snapshot"),
-           "Continues from the snapshot (taken from this simulation or another of the same world)")
+           "Continues from the snapshot (taken from this episode or another of the same world)")
       .def(
           "render",
           [](const PyEpisode& s, std::pair<int, int> size,

@@ -1,4 +1,4 @@
-# Team strategies written in Python: passed to run/Simulation, or registered by name.
+# Team strategies written in Python: passed to run/Episode, or registered by name.
 import numpy as np
 import pytest
 
@@ -120,3 +120,119 @@ def test_registered_strategy_runs_by_name_in_worlds_and_sweeps(in_source, tmp_pa
     assert sorted(made) == [1.0] * 3 + [3.0] * 3
     assert sorted(r["team.params.gain"] for r in rows) == [1.0, 3.0]
     assert all(r["runs"] == 3 for r in rows), rows
+
+
+class _Reenters:
+    """A team whose decide() calls back into the episode that is ticking it."""
+
+    def __init__(self, action):
+        self.episode = None
+        self.snap = None
+        self.action = action
+
+    def decide(self, view):
+        if self.action == "step":
+            self.episode.step()
+        elif self.action == "run":
+            self.episode.run()
+        elif self.action == "restore":
+            self.episode.restore(self.snap)
+        elif self.action == "snapshot":
+            self.episode.snapshot()
+        return view.positions
+
+
+@pytest.mark.parametrize("action", ["step", "run", "restore", "snapshot"])
+def test_decide_that_reenters_its_episode_is_a_runtime_error(in_source, action):
+    world = hunt.load_world("worlds/greedy_arena.yaml")
+    team = _Reenters(action)
+    episode = hunt.Episode(world, seed=7, team=team)
+    team.episode = episode
+    team.snap = hunt.Episode(world, seed=7).snapshot()
+    with pytest.raises(RuntimeError, match=rf"Episode\.{action}\(\) called while this episode is ticking"):
+        episode.step(3)
+    # The tick it was in is half done: the episode says so rather than go on from there.
+    team.action = None
+    with pytest.raises(RuntimeError, match=r"Episode\.step\(\): .* middle of a tick"):
+        episode.step()
+    with pytest.raises(RuntimeError, match="middle of a tick"):
+        episode.snapshot()
+    # Only restore goes on, from a snapshot of the same kind of team.
+    fresh = hunt.Episode(world, seed=7, team=_Reenters(None))
+    fresh.step(2)
+    episode.restore(fresh.snapshot())
+    episode.step(3)
+    assert episode.tick == 5
+
+
+def test_the_first_name_reenters_alike(in_source):
+    world = hunt.load_world("worlds/greedy_arena.yaml")
+    team = _Reenters("step")
+    team.episode = hunt.Simulation(world, seed=7, team=team)  # hunt.Episode's first name
+    with pytest.raises(RuntimeError, match="while this episode is ticking"):
+        team.episode.run()
+
+
+class _Forward:
+    def decide(self, view):
+        return hunt.RobotDecision((0.5, 0.0), state="forward")
+
+
+class _ForwardTeam:
+    """A team of per-robot controllers (make_controller)."""
+
+    def make_controller(self, robot_id):
+        return _Forward()
+
+
+def _north(world):
+    class North:
+        def decide(self, view):
+            return hunt.EvaderDecision(np.asarray(view.position) + (0.0, 5.0), state="north")
+    return North()
+
+
+hunt.register_evader_strategy("py-north-kinds", _north)
+
+
+def _python_evader_world(tmp_path):
+    text = open("worlds/greedy_arena.yaml").read()
+    text = text.replace("  strategy: safety-motion\n  params: {Q: 24, L_safe: 0.39}",
+                        "  strategy: py-north-kinds\n")
+    assert "py-north-kinds" in text
+    f = tmp_path / "python_evader.yaml"
+    f.write_text(text)
+    return hunt.load_world(f)
+
+
+@pytest.mark.parametrize("taken,into", [
+    ("world", "global"), ("global", "world"), ("global", "local"), ("local", "global"),
+    ("world", "local"), ("evader", "world"), ("world", "evader")])
+def test_restore_across_kinds_is_refused(in_source, tmp_path, taken, into):
+    world = hunt.load_world("worlds/greedy_arena.yaml")
+
+    def make(kind):
+        if kind == "evader":
+            return hunt.Episode(_python_evader_world(tmp_path), seed=7)
+        team = {"world": None, "global": HeadForEvader(), "local": _ForwardTeam()}[kind]
+        return hunt.Episode(world, seed=7, team=team)
+
+    source = make(taken)
+    source.step(5)
+    target = make(into)
+    with pytest.raises(RuntimeError, match="same kind of team and evader"):
+        target.restore(source.snapshot())
+    target.step(5)  # still its own episode, untouched
+    assert target.tick == 5
+
+
+def test_restore_of_the_same_kind_goes_on(in_source, tmp_path):
+    ep = hunt.Episode(_python_evader_world(tmp_path), seed=7, team=_ForwardTeam())
+    ep.step(4)
+    s = ep.snapshot()
+    ep.step(6)
+    after = ep.positions()
+    ep.restore(s)
+    assert ep.tick == 4
+    ep.step(6)
+    assert np.array_equal(ep.positions(), after)
