@@ -1324,7 +1324,7 @@ struct WorldTemplate::Impl {
   std::shared_ptr<WorldSource::Tree> tree;
   const StrategyCatalog* catalog = nullptr;
   std::vector<Override> overrides;
-  std::vector<Patch> patches;  // the overrides written over tree->doc
+  std::vector<Patch> patches;                     // the overrides written over tree->doc
   std::map<std::string, std::string> file_names;  // Ctx::file_names()
   WorldSpec base;
   std::vector<RandomizeEntry> entries;

@@ -211,7 +211,8 @@ TEST(Randomize, TemplatesOfOneParsedFileAreThoseOfTheText) {
       {},
       {"evader.pose[0]=3"},
       {"robots[0].pose=[-3, 0.5, 10]", "team.params.tau_deg=20"},
-      {"robots=[{id: 1, pose: [-2, 0, 0]}, {id: 7, pose: [-3, 2, 45]}, {id: 4, pose: [-3, -2, 0]}]"},
+      {"robots=[{id: 1, pose: [-2, 0, 0]}, {id: 7, pose: [-3, 2, 45]}, {id: 4, pose: [-3, -2, "
+       "0]}]"},
       {"obstacles[0].circle.radius=0.3", "evader.pose[1]=0.5"}};
   for (const auto& sets : points) {
     const WorldTemplate shared = WorldTemplate::from_source(src, sets, strategy_catalog());
