@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -33,6 +34,8 @@
 #include "engine/number_format.h"
 #include "output/output_lock.h"
 #include "output/output_path.h"
+#include "output/regular_file.h"
+#include "hunt/results_table.h"
 #include "experiments/point_aggregate.h"
 #include "engine/summary.h"
 #include "experiments/sweep_identity.h"
@@ -67,57 +70,13 @@ std::string results_header(const SweepSpec& s, const std::vector<std::string>& d
   return h;
 }
 
-// Where the fields of a results row are: point, the swept keys, the drawn values
-// (random:KEY), the nine fixed result columns (seed … fingerprint, sweep_fingerprint,
-// wall_seconds), then the recorded summary facts. No swept key can be named wall_seconds (it
-// is not a world key), so the last one found is the fixed column, and none contains ':', so
-// random: columns are told apart. Files of older hunts have eight fixed columns (no
-// sweep_fingerprint) or seven (no fingerprint either): their rows are read, never trusted
-// to belong to a sweep.
-struct Layout {
-  size_t keys = 0, drawn = 0, fixed = 9, records = 0;
-  size_t seed() const { return 1 + keys + drawn; }
-  size_t fields() const { return 1 + keys + drawn + fixed + records; }
-  // The row's sweep fingerprint (every row carries the identity of the sweep that ran it).
-  bool has_sweep() const { return fixed == 9; }
-  size_t sweep() const { return seed() + 7; }
-};
+std::string read_all(const fs::path& p) { return read_regular_file_or_throw(p, "results.csv"); }
 
-Layout layout_of(const std::string& header) {
-  const auto f = csv_split(header);
-  Layout l;
-  for (size_t i = f.size(); i-- > 0;) {
-    if (f[i] != "wall_seconds") continue;
-    l.fixed = i > 1 && f[i - 1] == "sweep_fingerprint" && f[i - 2] == "fingerprint" ? 9
-              : i > 0 && f[i - 1] == "fingerprint"                                  ? 8
-                                                                                    : 7;
-    if (i < l.fixed) continue;
-    for (size_t k = 1; k + l.fixed <= i; ++k) ++(f[k].rfind("random:", 0) == 0 ? l.drawn : l.keys);
-    l.records = f.size() - i - 1;
-    return l;
-  }
-  throw UsageError("not a results.csv header: " + header);
-}
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Splits text into complete lines (those ending in '\n'); `tail` gets a trailing partial
-// line (an interrupted write), which callers drop.
-std::vector<std::string> complete_lines(const std::string& text, size_t* complete_bytes) {
-  std::vector<std::string> lines;
-  size_t start = 0;
-  for (size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') {
-      lines.push_back(text.substr(start, i - start));
-      start = i + 1;
-    }
-  if (complete_bytes) *complete_bytes = start;
-  return lines;
+// The header line of a results.csv text (none when it has no complete line).
+std::vector<std::string> first_line(const std::string& text) {
+  const size_t nl = text.find('\n');
+  if (nl == std::string::npos) return {};
+  return {text.substr(0, nl)};
 }
 
 // An existing results.csv (its complete lines) may only be resumed by the sweep that wrote it.
@@ -130,48 +89,24 @@ void require_header(const std::vector<std::string>& lines, const std::string& he
                           : ")"));
 }
 
-struct Row {
-  size_t point = 0;
-  uint64_t seed = 0;
-  std::string line;
-};
-
-// Canonical order: grid point, then seed.
-void sort_rows(std::vector<Row>& rows) {
-  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
-    return a.point != b.point ? a.point < b.point : a.seed < b.seed;
-  });
+// The rows a results.csv must hold to be this sweep's (hunt/results_table.h).
+ResultsSchema schema_of(const SweepSpec& s, const std::string& fingerprint) {
+  ResultsSchema schema;
+  schema.sweep_fingerprint = fingerprint;
+  schema.points = s.point_count();
+  schema.seeds.insert(s.seeds.begin(), s.seeds.end());
+  schema.keys = [&s](size_t p) {
+    std::vector<std::string> v;
+    for (const auto* x : s.point(p)) v.push_back(x->text);
+    return v;
+  };
+  return schema;
 }
 
-// `sweep`: the fingerprint the row must carry ("" = any). A row of another sweep (a
-// results.csv put beside another sweep's sweep.json, or rows appended by hand) is refused
-// rather than counted with this one's.
-Row parse_row(const std::string& line, const Layout& layout, const std::string& where,
-              const std::string& sweep) {
-  const std::vector<std::string> f = csv_split(line);
-  const size_t want = layout.fields();
-  if (f.size() != want)
-    throw UsageError(where + ": a results row has " + std::to_string(f.size()) +
-                     " fields, expected " + std::to_string(want));
-  Row r;
-  try {
-    r.point = std::stoull(f[0]);
-    r.seed = std::stoull(f[layout.seed()]);
-  } catch (const std::exception&) {
-    throw UsageError(where + ": malformed results row: " + line);
-  }
-  if (!sweep.empty() && layout.has_sweep() && f[layout.sweep()] != sweep)
-    throw UsageError(where + ": the row of grid point " + f[0] + ", seed " + f[layout.seed()] +
-                     " was run by another sweep (sweep_fingerprint " + f[layout.sweep()] +
-                     ", not " + sweep + "): results of different experiments are never mixed");
-  r.line = line;
-  return r;
-}
-
-std::string sorted_results(const std::string& header, std::vector<Row> rows) {
-  sort_rows(rows);
-  std::string out = header + "\n";
-  for (const auto& r : rows) out += r.line + "\n";
+// The file's rows in canonical order (the reader sorts them), under its header.
+std::string canonical_results(const ResultsTable& t) {
+  std::string out = t.header + "\n";
+  for (const auto& e : t.episodes) out += e.raw + "\n";
   return out;
 }
 
@@ -247,19 +182,88 @@ std::string known_or_near(const std::string& fact, const std::vector<std::string
   return " (it has: " + known + ")";
 }
 
-// Loads the world of every grid point once; an error caused by a sweep value is reported
-// at that value in the sweep file.
-std::vector<WorldTemplate> load_points(const SweepSpec& s) {
-  std::vector<WorldTemplate> specs;
+// The recorded facts checked at grid point p (visit_points).
+void check_recorded(const SweepSpec& s, size_t p, const WorldSpec& base, std::vector<bool>& applied,
+                    std::set<std::string>& blocks) {
+  const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
+  std::optional<SummaryBlock> capture, narrative;
+  if (world_hunts(base)) capture = capture_block(CaptureFacts{});  // its keys
+  if (!base.narrative.empty())
+    narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
+  if (block) blocks.insert(block->name);
+  if (capture) blocks.insert(capture->name);
+  if (narrative) blocks.insert(narrative->name);
+  for (size_t i = 0; i < s.record.size(); ++i) {
+    const RecordedFact& rec = s.record[i];
+    if (rec.optional) {
+      const std::string wanted = rec.text.substr(0, rec.text.find('.'));
+      const bool writes = (block && block->name == wanted) ||
+                          (capture && capture->name == wanted) ||
+                          (narrative && narrative->name == wanted);
+      if (!writes) continue;  // an empty column at this point
+      applied[i] = true;
+    }
+    if (recorded_value(block, capture, narrative, rec.text)) continue;
+    const std::string where = "record[" + std::to_string(i) + "]";
+    const std::string team = "team strategy '" + base.team.name + "'";
+    if (rec.text.rfind(kCapturePrefix, 0) == 0) {
+      if (!capture)
+        throw InputError(s.source, rec.line, rec.col, where,
+                         "'" + rec.text + "' is a capture fact, and the " + team + " (grid point " +
+                             std::to_string(p) + ") does not hunt: capture does not apply to it");
+      std::vector<std::string> names;
+      for (const auto& v : capture->values) names.push_back(kCapturePrefix + v.key);
+      throw InputError(
+          s.source, rec.line, rec.col, where,
+          "'" + rec.text + "' is not in the capture block" + known_or_near(rec.text, names));
+    }
+    if (rec.text.rfind(kNarrativePrefix, 0) == 0) {
+      if (!narrative)
+        throw InputError(s.source, rec.line, rec.col, where,
+                         "'" + rec.text + "' is a narrative fact, and the world (grid point " +
+                             std::to_string(p) + ") names no narrative: set `narrative: NAME` in " +
+                             s.world);
+      std::vector<std::string> names;
+      for (const auto& v : narrative->values) names.push_back(kNarrativePrefix + v.key);
+      throw InputError(
+          s.source, rec.line, rec.col, where,
+          "'" + rec.text + "' is not in the narrative block" + known_or_near(rec.text, names));
+    }
+    if (!block)
+      throw InputError(s.source, rec.line, rec.col, where,
+                       team + " (grid point " + std::to_string(p) + ") writes no summary block");
+    std::vector<std::string> names;
+    for (const auto& v : block->values) names.push_back(block->name + "." + v.key);
+    const std::string near = did_you_mean(rec.text, names);
+    throw InputError(s.source, rec.line, rec.col, where,
+                     "'" + rec.text + "' is not in the summary of " + team + " (grid point " +
+                         std::to_string(p) + ")" +
+                         (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+}
+
+// Loads the world of every grid point once, handing each to `use` as it is checked (a dry run
+// keeps none: memory stays flat in the number of points); an error caused by a sweep value is
+// reported at that value in the sweep file.
+// Thrown when the caller's signals stop the checking of the points (nothing is written yet).
+struct StoppedWhileChecking {};
+
+void visit_points(const SweepSpec& s, const std::function<void(size_t, WorldTemplate&&)>& use,
+                  const StopFlags* stop = nullptr) {
   const auto keys = s.keys();
   const WorldSource world = WorldSource::read_file(s.world);  // parsed once for every point
+  std::vector<bool> applied(s.record.size(), false);
+  std::set<std::string> blocks;  // what the grid points write, for the message
   for (size_t p = 0; p < s.point_count(); ++p) {
+    // A signal ends the checking of a million points too, not only the episodes.
+    if (stop && stop->interrupted.load()) throw StoppedWhileChecking{};
+    std::optional<WorldTemplate> loaded;
     const auto values = s.point(p);
     std::vector<std::string> sets = s.sets;
     for (size_t k = 0; k < keys.size(); ++k) sets.push_back(keys[k] + "=" + values[k]->text);
     try {
-      specs.push_back(WorldTemplate::from_source(world, sets, strategy_catalog(), s.randomize));
-      check_world_narrative(specs.back().base());  // (a sweep value may name it)
+      loaded.emplace(WorldTemplate::from_source(world, sets, strategy_catalog(), s.randomize));
+      check_world_narrative(loaded->base());  // (a sweep value may name it)
     } catch (const InputError& e) {
       for (size_t k = 0; k < keys.size(); ++k)
         if (e.file() == "--set " + keys[k] + "=" + values[k]->text) {
@@ -272,72 +276,13 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
           throw InputError(s.source, 1, 1, "set", set + ": " + e.problem());
       throw;
     }
-  }
-  // Every recorded fact must be in the summary block of every grid point's team strategy,
-  // or (capture.KEY) in the capture block of a grid point whose world hunts, or
-  // (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
-  // An optional fact (BLOCK.KEY?) is checked only at the grid points that write BLOCK, and
-  // must apply to one at least (a misspelt BLOCK would otherwise be an empty column).
-  std::vector<bool> applied(s.record.size(), false);
-  std::set<std::string> blocks;  // what the grid points write, for the message
-  for (size_t p = 0; p < specs.size() && !s.record.empty(); ++p) {
-    const WorldSpec& base = specs[p].base();
-    const std::optional<SummaryBlock> block = make_team_strategy(base)->summary_block();
-    std::optional<SummaryBlock> capture, narrative;
-    if (world_hunts(base)) capture = capture_block(CaptureFacts{});  // its keys
-    if (!base.narrative.empty())
-      narrative = narrative_block(RunLog{}, NarrativeResult{});  // its keys
-    if (block) blocks.insert(block->name);
-    if (capture) blocks.insert(capture->name);
-    if (narrative) blocks.insert(narrative->name);
-    for (size_t i = 0; i < s.record.size(); ++i) {
-      const RecordedFact& rec = s.record[i];
-      if (rec.optional) {
-        const std::string wanted = rec.text.substr(0, rec.text.find('.'));
-        const bool writes = (block && block->name == wanted) ||
-                            (capture && capture->name == wanted) ||
-                            (narrative && narrative->name == wanted);
-        if (!writes) continue;  // an empty column at this point
-        applied[i] = true;
-      }
-      if (recorded_value(block, capture, narrative, rec.text)) continue;
-      const std::string where = "record[" + std::to_string(i) + "]";
-      const std::string team = "team strategy '" + base.team.name + "'";
-      if (rec.text.rfind(kCapturePrefix, 0) == 0) {
-        if (!capture)
-          throw InputError(s.source, rec.line, rec.col, where,
-                           "'" + rec.text + "' is a capture fact, and the " + team +
-                               " (grid point " + std::to_string(p) +
-                               ") does not hunt: capture does not apply to it");
-        std::vector<std::string> names;
-        for (const auto& v : capture->values) names.push_back(kCapturePrefix + v.key);
-        throw InputError(
-            s.source, rec.line, rec.col, where,
-            "'" + rec.text + "' is not in the capture block" + known_or_near(rec.text, names));
-      }
-      if (rec.text.rfind(kNarrativePrefix, 0) == 0) {
-        if (!narrative)
-          throw InputError(s.source, rec.line, rec.col, where,
-                           "'" + rec.text + "' is a narrative fact, and the world (grid point " +
-                               std::to_string(p) +
-                               ") names no narrative: set `narrative: NAME` in " + s.world);
-        std::vector<std::string> names;
-        for (const auto& v : narrative->values) names.push_back(kNarrativePrefix + v.key);
-        throw InputError(
-            s.source, rec.line, rec.col, where,
-            "'" + rec.text + "' is not in the narrative block" + known_or_near(rec.text, names));
-      }
-      if (!block)
-        throw InputError(s.source, rec.line, rec.col, where,
-                         team + " (grid point " + std::to_string(p) + ") writes no summary block");
-      std::vector<std::string> names;
-      for (const auto& v : block->values) names.push_back(block->name + "." + v.key);
-      const std::string near = did_you_mean(rec.text, names);
-      throw InputError(s.source, rec.line, rec.col, where,
-                       "'" + rec.text + "' is not in the summary of " + team + " (grid point " +
-                           std::to_string(p) + ")" +
-                           (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
+    // Every recorded fact must be in the summary block of every grid point's team strategy,
+    // or (capture.KEY) in the capture block of a grid point whose world hunts, or
+    // (narrative.KEY) in the narrative block of a grid point whose world names a narrative.
+    // An optional fact (BLOCK.KEY?) is checked only at the grid points that write BLOCK, and
+    // must apply to one at least (a misspelt BLOCK would otherwise be an empty column).
+    if (!s.record.empty()) check_recorded(s, p, loaded->base(), applied, blocks);
+    use(p, std::move(*loaded));
   }
   for (size_t i = 0; i < s.record.size(); ++i) {
     const RecordedFact& rec = s.record[i];
@@ -350,36 +295,45 @@ std::vector<WorldTemplate> load_points(const SweepSpec& s) {
             "' block, so the column would be empty everywhere (" +
             (written.empty() ? std::string("they write none") : "they write: " + written) + ")");
   }
+}
+
+std::vector<WorldTemplate> load_points(const SweepSpec& s, const StopFlags* stop = nullptr) {
+  std::vector<WorldTemplate> specs;
+  visit_points(
+      s, [&](size_t, WorldTemplate&& w) { specs.push_back(std::move(w)); }, stop);
   return specs;
 }
 
-// Draws the world of every (grid point, seed) once, so that a draw making an invalid world
-// is found before anything runs. Returns the keys of the drawn values in column order (as
+// Draws the world of grid point p for every seed, so that a draw making an invalid world is
+// found before anything runs. Adds the keys of the drawn values to `keys` in column order (as
 // they first appear over the grid points; the keys do not depend on the seed).
+void check_point_draws(const SweepSpec& s, size_t p, const WorldTemplate& point,
+                       std::vector<std::string>& keys, std::set<std::string>& seen) {
+  if (!point.randomized()) return;
+  for (const uint64_t seed : s.seeds) {
+    WorldSpec w;
+    try {
+      w = point.draw(seed);
+    } catch (const InputError& e) {
+      throw InputError(e.file(), e.line(), e.column(), e.key(),
+                       e.problem() + " (grid point " + std::to_string(p) + ")");
+    }
+    try {
+      check_world_narrative(w);  // a draw could name it, or take away what it names
+    } catch (const InputError& e) {
+      throw InputError(e.file(), e.line(), e.column(), e.key(),
+                       e.problem() + " (grid point " + std::to_string(p) + ", seed " +
+                           std::to_string(seed) + ")");
+    }
+    for (const auto& v : w.drawn)
+      if (seen.insert(v.key).second) keys.push_back(v.key);
+  }
+}
+
 std::vector<std::string> check_draws(const SweepSpec& s, const std::vector<WorldTemplate>& points) {
   std::vector<std::string> keys;
   std::set<std::string> seen;
-  for (size_t p = 0; p < points.size(); ++p) {
-    if (!points[p].randomized()) continue;
-    for (const uint64_t seed : s.seeds) {
-      WorldSpec w;
-      try {
-        w = points[p].draw(seed);
-      } catch (const InputError& e) {
-        throw InputError(e.file(), e.line(), e.column(), e.key(),
-                         e.problem() + " (grid point " + std::to_string(p) + ")");
-      }
-      try {
-        check_world_narrative(w);  // a draw could name it, or take away what it names
-      } catch (const InputError& e) {
-        throw InputError(e.file(), e.line(), e.column(), e.key(),
-                         e.problem() + " (grid point " + std::to_string(p) + ", seed " +
-                             std::to_string(seed) + ")");
-      }
-      for (const auto& v : w.drawn)
-        if (seen.insert(v.key).second) keys.push_back(v.key);
-    }
-  }
+  for (size_t p = 0; p < points.size(); ++p) check_point_draws(s, p, points[p], keys, seen);
   return keys;
 }
 
@@ -468,20 +422,29 @@ int merge_command(const BatchOptions& o) {
           "--merge: " + o.merge.front() + " and " + dir +
           " hold results of different sweeps: " + identity_difference(ids.front(), ids.back()) +
           " (fingerprints " + ids.front().fingerprint + " and " + ids.back().fingerprint + ")");
-    const std::vector<std::string> lines = complete_lines(read_all(p), nullptr);
-    if (lines.empty()) throw UsageError(p.string() + ": empty");
-    if (header.empty()) header = lines[0];
-    if (lines[0] != header)
+    const ResultsTable t = read_results_table(read_all(p), p.string());
+    if (header.empty()) header = t.header;
+    if (t.header != header)
       throw UsageError(p.string() +
                        ": its columns differ from the other shards' (a different sweep?)");
-    const Layout lay = layout_of(header);
+    if (!t.sweep_fingerprint.empty() && t.sweep_fingerprint != ids.back().fingerprint)
+      throw UsageError(p.string() + ": its rows were run by another sweep (sweep_fingerprint " +
+                       t.sweep_fingerprint + ", not " + ids.back().fingerprint +
+                       "): results of different experiments are never mixed");
+    if (t.episodes.size() > ids.back().shard_episodes())
+      throw UsageError(p.string() + " has " + std::to_string(t.episodes.size()) +
+                       " rows, more than the " + std::to_string(ids.back().shard_episodes()) +
+                       " episodes of its shard " + ids.back().shard() +
+                       ": rows that are not episodes of the sweep");
     std::set<std::pair<size_t, uint64_t>> own;
-    for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], lay, p.string(), ids.back().fingerprint);
-      const auto key = std::make_pair(r.point, r.seed);
+    for (const auto& e : t.episodes) {
+      const auto key = std::make_pair(e.point, e.seed);
       own.insert(key);
-      const auto it = rows.find(key);
-      if (it == rows.end()) rows.emplace(key, r.line);
+      const auto [it, fresh] = rows.emplace(key, e.raw);
+      if (!fresh && it->second != e.raw)
+        throw UsageError("--merge: grid point " + std::to_string(e.point) + ", seed " +
+                         std::to_string(e.seed) + " has two different rows (" + p.string() +
+                         " and an earlier directory)");
     }
     rows_per_dir.push_back(own.size());
   }
@@ -490,15 +453,14 @@ int merge_command(const BatchOptions& o) {
     throw UsageError("--merge: an incomplete set of shards: " +
                      missing_shards(ids, rows_per_dir, o.merge, rows.size()) +
                      "; pass --allow-partial to merge what is there");
-  std::vector<Row> all;
-  for (const auto& [k, line] : rows) all.push_back({k.first, k.second, line});
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw UsageError("--out " + o.out + ": " + ec.message());
   const OutputLock lock =
-      OutputLock::acquire(o.out);  // no batch or other merge writes there meanwhile
-  remove_stale_temps(lock);        // what a merge killed before its rename left
-  const std::string results = sorted_results(header, all);
+      OutputLock::acquire(o.out);       // no batch or other merge writes there meanwhile
+  remove_stale_temps(lock);             // what a merge killed before its rename left
+  std::string results = header + "\n";  // the map's order: grid point, then seed
+  for (const auto& [k, line] : rows) results += line + "\n";
   // The merged directory is the whole sweep (shard 0/1): `--resume` finishes a partial one.
   SweepIdentity merged = ids.front();
   merged.shard_index = 0;
@@ -513,7 +475,7 @@ int merge_command(const BatchOptions& o) {
               << missing_shards(ids, rows_per_dir, o.merge, rows.size())
               << " (`hunt batch SWEEP --resume --out " << o.out << "` runs the rest)\n";
   if (!o.quiet)
-    std::cerr << "merged " << all.size() << " episodes from " << o.merge.size()
+    std::cerr << "merged " << rows.size() << " episodes from " << o.merge.size()
               << " directories into " << o.out << "\n";
   return 0;
 }
@@ -521,7 +483,7 @@ int merge_command(const BatchOptions& o) {
 }  // namespace
 
 std::string aggregate_csv(const std::string& results_csv) {
-  if (complete_lines(results_csv, nullptr).empty()) return "";
+  if (first_line(results_csv).empty()) return "";
   const ResultsTable table = read_results_table(results_csv, "results.csv");
   return aggregate_table_csv(table, aggregate_points(table));
 }
@@ -534,13 +496,12 @@ void validate_sweep_file(const std::string& path, const std::string& out) {
   std::error_code ec;
   if (!out.empty() && fs::exists(results, ec)) {
     const std::string header = results_header(sweep, drawn);
-    const std::vector<std::string> lines = complete_lines(read_all(results), nullptr);
-    require_header(lines, header, results);
+    const std::string text = read_all(results);
+    require_header(first_line(text), header, results);
     const SweepIdentity id = sweep_identity(sweep, points, header, 0, 1);
     require_same_sweep(out, id);
-    const Layout lay = layout_of(header);
-    for (size_t i = 1; i < lines.size(); ++i)
-      parse_row(lines[i], lay, results.string(), id.fingerprint);
+    const ResultsSchema schema = schema_of(sweep, id.fingerprint);
+    read_results_table(text, results.string(), &schema);
   }
 }
 
@@ -567,12 +528,34 @@ void parse_shard(const std::string& text, int& index, int& count) {
     throw UsageError("--shard " + text + ": need 0 <= I < N");
 }
 
+static int batch_run(const BatchOptions& o);
+
 int batch_command(const BatchOptions& o) {
   if (!o.merge.empty()) return merge_command(o);
+  try {
+    return batch_run(o);
+  } catch (const StoppedWhileChecking&) {
+    std::cerr << "hunt batch: interrupted while checking the sweep's grid points; nothing was "
+                 "written\n";
+    return 130;
+  }
+}
+
+static int batch_run(const BatchOptions& o) {
   const SweepSpec sweep = load_sweep_file(o.sweep);
-  const std::vector<WorldTemplate> specs = load_points(sweep);       // validates everything first
-  const std::vector<std::string> drawn = check_draws(sweep, specs);  // every drawn world too
   if (o.dry_run) {
+    // Every point and draw checked as a batch would, one point at a time: a dry run of the
+    // 10^6 points kMaxGridPoints allows holds one world, not a million.
+    std::vector<std::string> drawn;
+    std::set<std::string> seen;
+    std::vector<RandomizeEntry> first_entries;
+    visit_points(
+        sweep,
+        [&](size_t p, WorldTemplate&& w) {
+          check_point_draws(sweep, p, w, drawn, seen);
+          if (p == 0) first_entries = w.entries();
+        },
+        o.stop);
     const size_t per_shard = (sweep.episode_count() + static_cast<size_t>(o.shard_count) - 1 -
                               static_cast<size_t>(o.shard_index)) /
                              static_cast<size_t>(o.shard_count);
@@ -586,19 +569,19 @@ int batch_command(const BatchOptions& o) {
     for (const auto& r : sweep.record)
       std::cout << "  recorded: " << r.text
                 << (r.optional ? " (empty where the grid point does not write it)" : "") << "\n";
-    if (!specs.empty())
-      for (const auto& e : specs.front().entries())
-        std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location()
-                  << ")\n";
+    for (const auto& e : first_entries)
+      std::cout << "  drawn per seed: " << e.key << " " << e.text << " (" << e.location() << ")\n";
     if (!drawn.empty())
       std::cout << "  " << drawn.size() << " drawn value" << (drawn.size() == 1 ? "" : "s")
                 << " per episode (random:... columns)\n";
     return 0;
   }
+  const std::vector<WorldTemplate> specs =
+      load_points(sweep, o.stop);                                    // validates everything first
+  const std::vector<std::string> drawn = check_draws(sweep, specs);  // every drawn world too
   const fs::path out = o.out.empty() ? sweep_results_dir("out", sweep) : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
   const std::string header = results_header(sweep, drawn);
-  const Layout lay = layout_of(header);
   const SweepIdentity identity = sweep_identity(sweep, specs, header, o.shard_index, o.shard_count);
 
   std::error_code ec;
@@ -613,19 +596,17 @@ int batch_command(const BatchOptions& o) {
   remove_stale_temps(lock, /*recursive=*/true);
 
   // Which episodes are already done (--resume), repairing a torn last row.
+  const ResultsSchema schema = schema_of(sweep, identity.fingerprint);
   std::set<std::pair<size_t, uint64_t>> done;
   if (fs::exists(results_path, ec)) {
     if (!o.resume) throw UsageError(results_path.string() + " already exists: " + o.existing_hint);
-    size_t complete = 0;
     const std::string text = read_all(results_path);
-    const std::vector<std::string> lines = complete_lines(text, &complete);
-    require_header(lines, header, results_path);  // the columns first: an older file says so
-    require_same_sweep(out, identity);            // then only this sweep's own rows go on
-    for (size_t i = 1; i < lines.size(); ++i) {
-      const Row r = parse_row(lines[i], lay, results_path.string(), identity.fingerprint);
-      done.insert({r.point, r.seed});
-    }
-    if (complete < text.size()) fs::resize_file(results_path, complete);  // a torn row
+    require_header(first_line(text), header, results_path);  // the columns first: an older file
+    require_same_sweep(out, identity);                       // then only this sweep's own rows
+    const ResultsTable t = read_results_table(text, results_path.string(), &schema);
+    for (const auto& e : t.episodes) done.insert({e.point, e.seed});
+    if (t.complete_bytes < text.size())
+      fs::resize_file(results_path, t.complete_bytes);  // a torn row
   } else {
     // The identity first: a results.csv never exists without the sweep.json that names it.
     write_file_atomic((out / "sweep.json").string(), sweep_json(identity));
@@ -772,29 +753,22 @@ int batch_command(const BatchOptions& o) {
 
   // Canonical results.csv (sorted by grid point and seed, read back from disk: memory
   // stays flat while the episodes run), and the aggregate of everything done so far.
-  std::vector<Row> all;
-  {
-    std::set<std::pair<size_t, uint64_t>> seen;
-    const std::vector<std::string> lines = complete_lines(read_all(results_path), nullptr);
-    for (size_t i = 1; i < lines.size(); ++i) {
-      Row r = parse_row(lines[i], lay, results_path.string(), identity.fingerprint);
-      if (seen.insert({r.point, r.seed}).second) all.push_back(std::move(r));
-    }
-  }
-  const std::string results = sorted_results(header, all);
+  const ResultsTable written =
+      read_results_table(read_all(results_path), results_path.string(), &schema);
+  const std::string results = canonical_results(written);
   const bool interrupted = stop.interrupted.load();
   if (!interrupted) write_file_atomic(results_path.string(), results);
   write_file_atomic((out / "aggregate.csv").string(), aggregate_csv(results));
   // Not silenced by --quiet: a warning about the results, not progress.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (interrupted) {
-    std::cerr << "hunt batch: interrupted; " << all.size() << " episodes are in "
+    std::cerr << "hunt batch: interrupted; " << written.episodes.size() << " episodes are in "
               << results_path.string() << " — " << o.resume_hint << "\n";
     return 130;
   }
   if (!o.quiet)
-    std::cerr << "hunt batch: " << all.size() << " episodes in " << results_path.string() << " and "
-              << (out / "aggregate.csv").string() << "\n";
+    std::cerr << "hunt batch: " << written.episodes.size() << " episodes in "
+              << results_path.string() << " and " << (out / "aggregate.csv").string() << "\n";
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "recording/shapes_reader.h"
 
+#include "output/regular_file.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -21,6 +23,9 @@ const char* const kHeader = "step,shape,x,y,radius,x2,y2,label";
 ShapesReader::ShapesReader(const std::string& path) : path_(path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return;
+  // A FIFO or device planted as shapes.csv would block the open or never end: refused first.
+  if (auto p = regular_file_problem(path, kMaxReadBackBytes); p && p->rfind("cannot", 0) != 0)
+    throw TraceError(path + ": " + *p + ", not a shapes.csv");
   in_.open(path);
   std::string header;
   if (!in_ || !std::getline(in_, header))

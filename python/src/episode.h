@@ -63,8 +63,18 @@ class PyEpisode {
   const LastTick& last() const { return last_; }
   PySnapshot snapshot() const;
   void restore(const PySnapshot& s);
+  // Ticks the episode (n ticks, or to its end with `to_end`), checking Python's signals.
+  // While it ticks, its Python strategies run (a team's decide(), a controller's, an
+  // evader's): a callback that steps, runs, restores or snapshots this same episode would
+  // change the episode under the tick that is running (a use-after-free), so each of those
+  // raises RuntimeError instead (require_idle). A tick that an exception cut short leaves the
+  // episode unusable (RuntimeError) until a restore.
+  void advance(int n, bool to_end);
+  void require_idle(const char* what) const;
 
  private:
+  bool ticking_ = false;
+  bool broken_ = false;  // an exception left a tick half done: only restore() goes on
   std::shared_ptr<const WorldSpec> spec_;  // outlives the episode
   LastTick last_;
   std::unique_ptr<Episode> episode_;
