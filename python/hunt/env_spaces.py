@@ -46,12 +46,14 @@ class _BatchedSample:
             n = max(1, min(_SAMPLE_BATCH, _SAMPLE_VALUES // max(1, int(_np.prod(self.shape)))))
             u = rng.random((n,) + self.shape)
             low = self.low.astype(_np.float64)
-            self._batch = _np.clip(low + (self.high.astype(_np.float64) - low) * u, self.low, self.high).astype(self.dtype)
+            batch = _np.clip(low + (self.high.astype(_np.float64) - low) * u, self.low, self.high).astype(self.dtype)
+            self._batch = list(batch)  # its rows: a list index is a fifth of an array's
             self._batch_at = 0
             self._batch_rng = rng
         x = self._batch[self._batch_at]
         self._batch_at += 1
         return x
+
 
 
 if _gym is not None:
@@ -67,6 +69,13 @@ if _gym is not None:
             return super().seed(seed)
 
         def sample(self, mask=None, probability=None):
+            # The next row of the current batch in a few attribute reads (a random rollout
+            # calls this once per agent per step), else the long way.
+            batch, i = self._batch, self._batch_at
+            if (batch is not None and i < len(batch) and self._batch_rng is self._np_random
+                    and mask is None and probability is None):
+                self._batch_at = i + 1
+                return batch[i]
             if mask is not None or probability is not None:
                 return super().sample(mask=mask, probability=probability)
             return self._draw()
@@ -107,6 +116,13 @@ else:
             return [entropy if seed is None else seed]
 
         def sample(self, mask=None, probability=None):
+            # The next row of the current batch in a few attribute reads (a random rollout
+            # calls this once per agent per step), else the long way.
+            batch, i = self._batch, self._batch_at
+            if (batch is not None and i < len(batch) and self._batch_rng is self._np_random
+                    and mask is None and probability is None):
+                self._batch_at = i + 1
+                return batch[i]
             if mask is not None or probability is not None:
                 raise ValueError("Box.sample: masks and probabilities are for discrete spaces")
             return self._draw()
