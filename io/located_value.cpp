@@ -2,7 +2,13 @@
 
 namespace hunt {
 
-std::string clip(const std::string& s) { return s.size() <= 40 ? s : s.substr(0, 37) + "..."; }
+std::string clip(const std::string& s) {
+  if (s.size() <= 40) return s;
+  // Three dots appended as chars: GCC 12 warns falsely on `substr + "..."` (bug 105651).
+  std::string out(s, 0, 37);
+  out.append(3, '.');
+  return out;
+}
 
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";

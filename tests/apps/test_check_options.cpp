@@ -22,8 +22,11 @@ std::pair<std::string, std::string> run_and_check(const std::string& world_file,
   const Proc run = run_hunt("run " + world_file + " " + args + " --quiet --reproducible --out " +
                             (d / "r").string());
   EXPECT_EQ(run.status, 0) << run.out;
-  const Proc check = run_command(std::string(HUNT_EXE) + " check " + world_file + " " + args +
-                                 " --resolved");  // stdout
+  // Appended piece by piece: GCC 12 warns falsely on a long inlined + chain (bug 105651).
+  std::string check_cmd = HUNT_EXE;
+  check_cmd += " check " + world_file + " " + args;
+  check_cmd += " --resolved";
+  const Proc check = run_command(check_cmd);  // stdout
   EXPECT_EQ(check.status, 0) << check.out;
   return {slurp(d / "r/world.yaml"), check.out};
 }

@@ -12,7 +12,12 @@ namespace {
 
 // The shared objects the dynamic loader opened while running `hunt ARGS` (LD_DEBUG=files).
 std::string loaded_by(const std::string& args) {
-  return run_command(std::string("LD_DEBUG=files ") + HUNT_EXE + " " + args + " 2>&1").out;
+  // Appended piece by piece: GCC 12 warns falsely on a long inlined + chain (bug 105651).
+  std::string cmd = "LD_DEBUG=files ";
+  cmd += HUNT_EXE;
+  cmd += " " + args;
+  cmd += " 2>&1";
+  return run_command(cmd).out;
 }
 
 }  // namespace
@@ -76,9 +81,13 @@ TEST(StartUp, DrawingLoadsTheGlModuleOnce) {
 
 TEST(StartUp, BoxTwoDsStepTimersBindToTheEnginesFreeOnes) {
   TempDir d;
-  const Proc p = run_command(
-      std::string("LD_DEBUG=bindings ") + HUNT_EXE + " run " + world("greedy_arena.yaml") +
-      " --set max_steps=5 -q --no-trace --out " + (d / "run").string() + " 2>&1 | grep b2Timer");
+  // Appended piece by piece: GCC 12 warns falsely on a long inlined + chain (bug 105651).
+  std::string cmd = "LD_DEBUG=bindings ";
+  cmd += HUNT_EXE;
+  cmd += " run " + world("greedy_arena.yaml");
+  cmd += " --set max_steps=5 -q --no-trace --out " + (d / "run").string();
+  cmd += " 2>&1 | grep b2Timer";
+  const Proc p = run_command(cmd);
   // libbox2d's own calls (b2World::Step's timers) go to the engine's definitions.
   for (const char* sym : {"_ZNK7b2Timer15GetMillisecondsEv", "_ZN7b2TimerC1Ev"}) {
     bool bound = false;

@@ -77,6 +77,10 @@ TEST(PluginLoader, AGoodPluginRegistersItsStrategiesAndSaysWhatItIs) {
 TEST(PluginLoader, EveryBadPluginIsRefusedWithItsReasonAndLeavesNothingRegistered) {
   hunt_test::TempDir tmp;
   hunt_test::spit(tmp / "libtext.so", "not an ELF file\n");
+  // Appended, not one + chain: GCC 12 warns falsely on that inlined chain (bug 105651).
+  std::string other_api = "built against hunt plugin API 0.0 (hunt 0.0.1), and this hunt loads ";
+  other_api += "plugin API ";
+  other_api += HUNT_PLUGIN_API_VERSION;
   struct Case {
     std::string path, reason;
   } cases[] = {
@@ -84,9 +88,7 @@ TEST(PluginLoader, EveryBadPluginIsRefusedWithItsReasonAndLeavesNothingRegistere
       {tmp.path().string(), "not a regular file"},
       {(tmp / "libtext.so").string(), "not a loadable shared library"},
       {HUNT_TEST_PLUGIN_NO_ENTRY, "not a hunt plugin: it exports no hunt_plugin_api_version"},
-      {HUNT_TEST_PLUGIN_OTHER_API, std::string("built against hunt plugin API 0.0 (hunt 0.0.1), "
-                                               "and this hunt loads plugin API ") +
-                                       HUNT_PLUGIN_API_VERSION},
+      {HUNT_TEST_PLUGIN_OTHER_API, other_api},
       {HUNT_TEST_PLUGIN_THROWS, "its registration failed: the test plugin's registration gives up"},
       {HUNT_TEST_PLUGIN_BUILTIN_NAME,
        "its registration failed: team strategy 'greedy': the name is taken by a built-in "

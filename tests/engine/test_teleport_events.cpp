@@ -105,8 +105,9 @@ TEST(TeleportEvents, ALaterTeleportOvertakesOneStillWaiting) {
 }
 
 TEST(TeleportEvents, SummaryJsonSaysWhenEachTeleportHappened) {
-  const WorldSpec spec = load_world_file(std::string(HUNT_SOURCE_DIR) + "/worlds/lilcs_sim3.yaml",
-                                         {}, strategy_catalog());
+  std::string path = HUNT_SOURCE_DIR;  // appended: GCC 12 warns falsely on `+` here (bug 105651)
+  path += "/worlds/lilcs_sim3.yaml";
+  const WorldSpec spec = load_world_file(path, {}, strategy_catalog());
   const EpisodeResult r = run_episode(spec, nullptr);
   ASSERT_EQ(r.teleports.size(), 1u);
   EXPECT_EQ(r.teleports[0].at, 51);
