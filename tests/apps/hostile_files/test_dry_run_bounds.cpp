@@ -27,7 +27,20 @@ std::string wide_sweep(int b_values) {
 
 }  // namespace
 
+// AddressSanitizer reserves terabytes of address space for its shadow memory, so no `ulimit -v`
+// bound can hold under it: the bound is checked by the release suite.
+#if defined(__SANITIZE_ADDRESS__)
+#define HUNT_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HUNT_TEST_ASAN 1
+#endif
+#endif
+
 TEST(DryRunBounds, PointsAreNotHeldAtOnce) {
+#ifdef HUNT_TEST_ASAN
+  GTEST_SKIP() << "an address-space bound cannot hold under AddressSanitizer";
+#endif
   TempDir d;
   spit(d / "s.yaml", wide_sweep(100));
   // 10^4 points in 200 MiB of address space (the command alone needs under 200 MB): the points
