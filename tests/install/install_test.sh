@@ -142,19 +142,20 @@ node "$src/tests/browser/states_test.mjs" --page "$work/prun/view.html" --states
   { cat "$work/browser.log"; fail "the page of the plugin's run does not show its states (Chromium)"; }
 
 # batch: chase beside bcsla, the plugin from HUNT_PLUGINS. The whole sweep, the sweep killed and
-# resumed, and its two shards merged give the same results.csv.
+# resumed, and its two shards merged give the same results.csv. 80 episodes: enough that the
+# kill lands before a fast machine finishes the sweep (12 did not).
 cat >"$work/sweep.yaml" <<EOF
 name: chase-against-bcsla
 world: $prefix/share/hunt/worlds/bcsla_sim1.yaml
 set: [max_steps=1500]
 grid:
   team.strategy: [bcsla, chase]
-seeds: {from: 1, count: 6}
+seeds: {from: 1, count: 40}
 EOF
 export HUNT_PLUGINS=$plugin
 "$hunt" batch "$work/sweep.yaml" --reproducible --quiet -j 2 --out "$work/whole" 2>"$work/batch.log" ||
   { cat "$work/batch.log"; fail "the sweep over bcsla and chase failed"; }
-[ "$(($(wc -l <"$work/whole/results.csv") - 1))" -eq 12 ] || fail "the sweep wrote $(wc -l <"$work/whole/results.csv") lines"
+[ "$(($(wc -l <"$work/whole/results.csv") - 1))" -eq 80 ] || fail "the sweep wrote $(wc -l <"$work/whole/results.csv") lines"
 "$hunt" batch "$work/sweep.yaml" --reproducible --quiet -j 1 --out "$work/killed" 2>/dev/null &
 pid=$!
 for _ in $(seq 600); do
@@ -168,7 +169,7 @@ status=$?
 set -e
 [ "$status" -eq 130 ] || fail "the killed batch exited $status, not 130"
 kept=$(($(wc -l <"$work/killed/results.csv") - 1))
-[ "$kept" -lt 12 ] || fail "the batch finished before it was killed"
+[ "$kept" -lt 80 ] || fail "the batch finished before it was killed"
 "$hunt" batch "$work/sweep.yaml" --reproducible --quiet -j 2 --resume --out "$work/killed" ||
   fail "--resume after the kill failed"
 cmp -s "$work/whole/results.csv" "$work/killed/results.csv" || fail "killed ($kept done) and resumed != the whole sweep"
@@ -249,7 +250,7 @@ set -e
 
 # The example program's sweep, through the library's sweep API: hunt batch's episodes.
 "$ex/custom" --sweep "$work/sweep.yaml" "$work/api" >"$work/api.log" 2>&1 || { cat "$work/api.log"; fail "the example's sweep failed"; }
-grep -q '^team.strategy=chase: [0-9]* of 6 captured' "$work/api.log" || { cat "$work/api.log"; fail "the example's sweep printed no chase line"; }
+grep -q '^team.strategy=chase: [0-9]* of 40 captured' "$work/api.log" || { cat "$work/api.log"; fail "the example's sweep printed no chase line"; }
 cmp -s <(cut -d, -f1-8 "$work/whole/results.csv") <(cut -d, -f1-8 "$work/api/results.csv") ||
   fail "the sweep API's results differ from hunt batch's"
 cd "$work"
@@ -278,4 +279,4 @@ grep -qE '^captured at tick [0-9]+$' "$work/first.out" || { cat "$work/first.out
   fail "the installed hunt does not run"
 [ -s "$work/cli/summary.json" ] || fail "the installed hunt wrote no summary.json"
 
-echo "install_test: ok ($rows trace rows; $(ls "$prefix"/include/hunt/*.h | wc -l) headers compile alone; the plugin in run, batch, stats, view, render; $kept of 12 episodes kept by the kill)"
+echo "install_test: ok ($rows trace rows; $(ls "$prefix"/include/hunt/*.h | wc -l) headers compile alone; the plugin in run, batch, stats, view, render; $kept of 80 episodes kept by the kill)"
