@@ -143,7 +143,8 @@ set_target_properties(hunt_gl PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY $
 hunt_layer(hunt_viewer STATIC viewer)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 target_link_libraries(hunt_viewer PUBLIC hunt_render PRIVATE ZLIB::ZLIB PkgConfig::NETTLE)
-set(HUNT_VIEW_ASSETS kRunHtml=viewer/assets/run.html kBatchHtml=viewer/assets/batch.html
+set(HUNT_VIEW_ASSETS kHeadHtml=viewer/assets/head.html kRunHtml=viewer/assets/run.html
+    kBatchHtml=viewer/assets/batch.html
     kViewCss=viewer/assets/view.css kRunJs=viewer/assets/run.js kBatchJs=viewer/assets/batch.js)
 set(HUNT_VIEW_INPUTS "")
 set(HUNT_VIEW_DEPENDS "")

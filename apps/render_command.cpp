@@ -17,6 +17,7 @@
 #include "output/regular_file.h"
 #include "output/staged_dir.h"
 #include "output/temp_names.h"
+#include "recording/fan_reader.h"
 #include "recording/shapes_reader.h"
 #include "recording/trace_reader.h"
 #include "hunt/world_loader.h"
@@ -71,10 +72,6 @@ int render_command(const RenderOptions& o) {
   } else {
     throw UsageError(o.dir + ": no world.yaml and no summary.json naming the world");
   }
-  if (settings.overlays.fan && !o.quiet)
-    std::cerr << "hunt: note: the fan overlay comes from the evader's decisions, which the run "
-                 "directory does not hold; only `hunt run --frames` draws it\n";
-
   std::optional<Outcome> outcome;
   if (summary.is_object() && summary.contains("outcome") && summary["outcome"].is_string())
     outcome = outcome_from(summary["outcome"].get<std::string>());
@@ -85,10 +82,12 @@ int render_command(const RenderOptions& o) {
   try {
     TraceReader check((dir / "trace.csv").string());
     ShapesReader shapes((dir / "shapes.csv").string());  // the strategy's circles and lines
+    FanReader fan((dir / "fan.csv").string());           // the evader's directions
     std::vector<TraceRow> rows;
     while (check.next_step(rows)) {
       SceneFrame f = scene_frame_from_rows(spec, rows);
       shapes.fill(f);
+      fan.fill(f);
       last_step = f.step;
     }
   } catch (const TraceError& e) {
@@ -123,10 +122,12 @@ int render_command(const RenderOptions& o) {
   try {
     TraceReader reader((dir / "trace.csv").string());
     ShapesReader shapes((dir / "shapes.csv").string());
+    FanReader fan((dir / "fan.csv").string());
     std::vector<TraceRow> rows;
     while (reader.next_step(rows)) {
       SceneFrame f = scene_frame_from_rows(spec, rows);
       shapes.fill(f);
+      fan.fill(f);
       pipeline.push(std::move(f));
     }
   } catch (const TraceError& e) {

@@ -20,17 +20,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string megabytes(size_t bytes) {
+// A page's size as a reader takes it in: bytes, kB or MB (a 40 kB batch page is not "0.0 MB").
+std::string size_text(size_t bytes) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f MB", bytes / 1e6);
+  if (bytes < 1000)
+    std::snprintf(buf, sizeof buf, "%zu bytes", bytes);
+  else if (bytes < 1000000)
+    std::snprintf(buf, sizeof buf, "%.0f kB", bytes / 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f MB", bytes / 1e6);
   return buf;
 }
 
-// Every overlay a saved run can redraw (the fan needs the evader's decisions; circles, a run's
-// shapes.csv, are left out of the page of a run without one).
-const char* const kReplayable = "trails,leader,ideal,sensors,circles,rod";
+// Every overlay a saved run can redraw (circles, a run's shapes.csv, and the fan, its fan.csv,
+// are left out of the page of a run without one).
+const char* const kReplayable = "trails,leader,ideal,sensors,circles,fan,rod";
 
-ViewSettings view_settings(const ViewOptions& o, std::ostream& err) {
+ViewSettings view_settings(const ViewOptions& o) {
   ViewSettings s;
   std::tie(s.width, s.height) = parse_size(o.size);
   if (o.every < 0)
@@ -48,9 +54,6 @@ ViewSettings view_settings(const ViewOptions& o, std::ostream& err) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--overlay: ") + e.what());
   }
-  if (s.overlays.fan && !o.quiet)
-    err << "hunt: note: the fan overlay comes from the evader's decisions, which the run "
-           "directory does not hold; the page leaves it out\n";
   return s;
 }
 
@@ -69,7 +72,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
     throw UsageError(o.dir +
                      ": neither a run directory (trace.csv, from `hunt run`) nor a batch directory "
                      "(results.csv and aggregate.csv, from `hunt batch`)");
-  const ViewSettings settings = view_settings(o, err);
+  const ViewSettings settings = view_settings(o);
   render::default_font();  // the plots' text is measured with it: a missing font is exit 2 before
                            // any work
   const fs::path page = o.out.empty() ? dir / "view.html" : fs::path(o.out);
@@ -93,7 +96,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
     if (!o.quiet)
       out << "hunt: " << page.string() << " (" << st.kept << " of " << st.steps << " steps"
           << (st.every > 1 ? ", every " + std::to_string(st.every) + "th" : std::string()) << ", "
-          << megabytes(st.bytes) << ")\n";
+          << size_text(st.bytes) << ")\n";
     return 0;
   }
 
@@ -127,7 +130,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
         write_file_atomic((e.dir / "view.html").string(), run_page_html(run, es, &st));
         ++made;
         if (!o.quiet)
-          err << "hunt: " << (e.dir / "view.html").string() << " (" << megabytes(st.bytes) << ")\n";
+          err << "hunt: " << (e.dir / "view.html").string() << " (" << size_text(st.bytes) << ")\n";
       } catch (const std::exception& ex) {
         ++failed;
         err << "hunt: warning: no page for " << e.dir.string() << ": " << ex.what() << "\n";
@@ -137,7 +140,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
   write_file_atomic(page.string(), html);
   if (!o.quiet) {
     out << "hunt: " << page.string() << " (" << bs.points << " grid points, "
-        << megabytes(html.size()) << ")";
+        << size_text(html.size()) << ")";
     if (made || failed)
       out << "; " << made << " episode pages"
           << (failed ? ", " + std::to_string(failed) + " failed" : "");

@@ -41,6 +41,7 @@
 #include "experiments/sweep_identity.h"
 #include "output/temp_names.h"
 #include "recording/trace_budget.h"
+#include "recording/fan_writer.h"
 #include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
 #include "engine/trajectory_fingerprint.h"
@@ -671,7 +672,9 @@ static int batch_run(const BatchOptions& o) {
           w.set_byte_limit(limit);
           w.set_budget(&*budget);
           ShapesWriter shapes(dir / "shapes.csv", &*budget);
-          ChainRecorder both(&w, &shapes);
+          FanWriter fan(dir / "fan.csv", &*budget);
+          ChainRecorder geometry(&shapes, &fan);
+          ChainRecorder both(&w, &geometry);
           r = run_episode(spec, &both, &stop.abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
           const std::string summary = summary_json(spec, r, !o.reproducible);
@@ -681,8 +684,10 @@ static int batch_run(const BatchOptions& o) {
           budget->take(summary.size() + world.size(),
                        (dir / "summary.json").string() + " and world.yaml");
           shapes.finish();
+          fan.finish();
           trace.commit();
           shapes.commit();
+          fan.commit();
           write_file_atomic((dir / "summary.json").string(), summary);
           write_file_atomic((dir / "world.yaml").string(), world);
         } else {

@@ -54,6 +54,7 @@ SweepIdentity sweep_identity(const SweepSpec& s, const std::vector<WorldTemplate
                              const std::string& header, int shard_index, int shard_count) {
   SweepIdentity id;
   id.version = HUNT_VERSION;
+  id.name = s.name;
   id.sweep = s.source;
   id.world = s.world;
   id.episodes = s.episode_count();
@@ -109,6 +110,7 @@ std::string sweep_json(const SweepIdentity& id) {
   nlohmann::ordered_json j;
   j["fingerprint"] = id.fingerprint;
   j["hunt_version"] = id.version;
+  j["name"] = id.name;
   j["sweep"] = id.sweep;
   j["world"] = id.world;
   nlohmann::ordered_json parts;
@@ -129,6 +131,7 @@ SweepIdentity read_sweep_json(const fs::path& file) {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);  // parts in file order
     id.fingerprint = j.at("fingerprint").get<std::string>();
     id.version = j.at("hunt_version").get<std::string>();
+    id.name = j.value("name", "");
     id.sweep = j.value("sweep", "");
     id.world = j.value("world", "");
     for (const auto& [name, hash] : j.at("parts").items())

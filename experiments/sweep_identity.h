@@ -19,6 +19,7 @@ namespace hunt {
 
 struct SweepIdentity {
   std::string version;  // hunt's (CMakeLists.txt `project(hunt VERSION …)`)
+  std::string name;     // the sweep's `name:` (for titles and messages only; not hashed)
   std::string sweep;    // the sweep file as given (for messages only; not hashed)
   std::string world;    // its base world file (for messages only)
   // The plugins of the grid points' strategies, described (PluginInfo::describe(): name, version,

@@ -46,13 +46,15 @@ RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, 
       made_(dir),
       lock_(make_and_lock(dir)),
       shapes_(output_child(dir, "shapes.csv", "output"), &budget_),
+      fan_(output_child(dir, "fan.csv", "output"), &budget_),
+      geometry_(&shapes_, &fan_),
       chain_(nullptr, nullptr) {
   if (!trace.write) return;
   trace_file_.emplace(output_child(dir, "trace.csv", "output").string());
   writer_.emplace(*trace_file_, cols_.team, cols_.evader, trace.sensors);
   writer_->set_byte_limit(trace_limit_);
   writer_->set_budget(&budget_);
-  chain_ = ChainRecorder(&*writer_, &shapes_);
+  chain_ = ChainRecorder(&*writer_, &geometry_);
 }
 
 Recorder& RunOutputs::recorder() { return chain_; }
@@ -74,6 +76,7 @@ void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) 
   summary_->write(summary_json);
   if (trace_file_) trace_file_->finish();
   shapes_.finish();
+  fan_.finish();
   world_->finish();
   summary_->finish();
 }
@@ -94,6 +97,7 @@ void RunOutputs::commit() {
                        ec.message());
   }
   shapes_.commit();
+  fan_.commit();
   world_->commit();
   summary_->commit();
   made_.keep();

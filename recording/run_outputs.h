@@ -1,4 +1,4 @@
-// The outputs of one run in a directory (trace.csv, shapes.csv, world.yaml, summary.json), as `hunt
+// The outputs of one run in a directory (trace.csv, shapes.csv, fan.csv, world.yaml, summary.json), as `hunt
 // run` and hunt::write_run make them: checked before anything exists (the trace's bound against the
 // budget), the missing directories made and taken away again on failure, the directory locked
 // (a second writer is refused) and cleared of a killed run's temporaries, every file written
@@ -21,6 +21,7 @@
 #include "output/made_dirs.h"
 #include "output/output_lock.h"
 #include "engine/chain_recorder.h"
+#include "recording/fan_writer.h"
 #include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
 
@@ -44,8 +45,8 @@ class RunOutputs {
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
-  // The recorder of the run: the trace writer and the shapes writer (with TraceOptions::write
-  // false, a recorder that writes nothing).
+  // The recorder of the run: the trace writer and the debug geometry's writers (shapes.csv,
+  // fan.csv) (with TraceOptions::write false, a recorder that writes nothing).
   Recorder& recorder();
   // The trace writer (throws std::logic_error without a trace).
   TraceWriter& trace();
@@ -68,7 +69,9 @@ class RunOutputs {
   std::optional<AtomicFile> trace_file_;
   std::optional<TraceWriter> writer_;
   ShapesWriter shapes_;
-  ChainRecorder chain_;  // writer_, then shapes_
+  FanWriter fan_;
+  ChainRecorder geometry_;  // shapes_, then fan_
+  ChainRecorder chain_;     // writer_, then geometry_
   std::optional<AtomicFile> world_, summary_;
 };
 

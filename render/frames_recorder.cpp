@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/number_format.h"
+#include "recording/fan_writer.h"
 #include "recording/shapes_writer.h"
 #include "physics/box2d_world.h"
 
@@ -100,7 +101,8 @@ render::SceneFrame scene_frame_from_state(const WorldSpec& spec, const SimState&
       f.lines.push_back({Vec2(shape_number(l.from.x()), shape_number(l.from.y())),
                          Vec2(shape_number(l.to.x()), shape_number(l.to.y())), l.label});
   }
-  if (tick.evader) f.evader_directions = tick.evader->directions;
+  // As fan.csv holds them (to 0.01°), for the same reason.
+  if (tick.evader) f.evader_directions = fan_as_recorded(tick.evader->directions);
   const int n = static_cast<int>(spec.robots.size());
   for (int i = 0; i <= n; ++i) {
     const AgentState& s = state.agents[i];

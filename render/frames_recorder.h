@@ -11,7 +11,7 @@
 // The sensors overlay needs sector readings: the pipeline keeps its own Box2D world of the
 // spec, moves the agents to the drawn poses and scans there, so both paths draw the readings
 // at the drawn pose. The circles and fan overlays come from the strategies' decisions, which
-// trace.csv does not hold: only the live path can draw them.
+// the run directory holds beside trace.csv (shapes.csv, fan.csv), as the live path draws them.
 #pragma once
 
 #include <filesystem>

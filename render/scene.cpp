@@ -34,9 +34,14 @@ struct Named {
   const char* name;
   uint32_t rgb;
 };
+// The hunting papers' states, then the DDR's (its robot's and its evaders'), each named so
+// that no two share a colour (the hash palette below gave `optimal` and `approach` one), and
+// none a colour of that palette, which other names get.
 const Named kStatePalette[] = {
-    {"search", 0x1f77b4},  {"pursue", 0xff7f0e}, {"surround", 0x2ca02c}, {"catch", 0x9467bd},
-    {"predict", 0x8c564b}, {"idle", 0x17becf},   {"start", 0x7f9fbf},
+    {"search", 0x1f77b4},  {"pursue", 0xff7f0e},    {"surround", 0x2ca02c}, {"catch", 0x9467bd},
+    {"predict", 0x8c564b}, {"idle", 0x17becf},      {"start", 0x7f9fbf},    {"align", 0x5254a3},
+    {"hold", 0x8ca252},    {"approach", 0xe7ba52},  {"retreat", 0xd6616b},  {"optimal", 0x843c39},
+    {"flee", 0xa55194},    {"adversary", 0x6b6ecf}, {"random", 0x9c9ede},   {"blind", 0x636363},
 };
 const uint32_t kExtraPalette[] = {0xe377c2, 0xbcbd22, 0x393b79, 0x637939, 0x8c6d31,
                                   0x7b4173, 0x3182bd, 0x31a354, 0x756bb1, 0xe6550d};

@@ -16,6 +16,7 @@
 #include "viewer/view_batch.h"
 #include "output/regular_file.h"
 #include "hunt/results_table.h"
+#include "experiments/sweep_identity.h"
 
 #include <limits>
 #include "viewer/view_page.h"
@@ -115,6 +116,7 @@ std::string hex_of(const render::Color& c) {
 
 struct KeyPlot {
   std::string svg;     // empty: no values
+  std::pair<double, double> ylim{0, 0};  // the y range drawn (every value and interval in it)
   std::string legend;  // HTML, below the plot (a legend inside would hide points)
   bool bars = false;   // intervals drawn
   std::string note;
@@ -158,13 +160,15 @@ KeyPlot key_plot(const std::vector<std::string>& keys, size_t k, const std::vect
     plot.xticks = ticks;
     plot.xlim = std::make_pair(-0.5, xs.size() - 0.5);
   }
-  if (rate) plot.ylim = std::make_pair(-0.03, 1.08);
   bool any = false;
   struct Bar {
     double x, lo, hi;
     render::Color c;
   };
   std::vector<Bar> bars;
+  // The y range holds every value and every interval drawn (a range fitted to the points
+  // alone cut the 95% intervals off the panel).
+  double ymin = std::numeric_limits<double>::infinity(), ymax = -ymin;
   for (size_t g = 0; g < groups.size() && g < kMaxSeries; ++g) {
     render::Series s;
     s.label = plain(groups[g]);
@@ -175,22 +179,41 @@ KeyPlot key_plot(const std::vector<std::string>& keys, size_t k, const std::vect
           "\"></span>" + html_escape(groups[g]) + "</span>";
     s.marker = render::Marker::Circle;
     s.marker_size = 6;
-    s.width = 1.5;
+    // Values of a categorical key (team.strategy) are not a scale: points, no line between
+    // them, and each series a little aside so that equal values do not hide each other.
+    s.width = numeric ? 1.5 : 0.0;
+    const size_t drawn = std::min(groups.size(), kMaxSeries);
+    const double aside = numeric || drawn < 2 ? 0.0 : (g - (drawn - 1) / 2.0) * 0.3 / drawn;
     for (const Point* p : by_group[groups[g]]) {
       const auto y = col >= 0 && col < static_cast<int>(p->cells.size()) ? number(p->cells[col])
                                                                          : std::nullopt;
-      const double x = xpos(p->keys[k]);
+      const double x = xpos(p->keys[k]) + aside;
+      if (y) {
+        ymin = std::min(ymin, *y);
+        ymax = std::max(ymax, *y);
+      }
       s.points.emplace_back(x, y ? *y : std::nan(""));
       any = any || y.has_value();
       if (y && lo_col >= 0 && hi_col >= 0 && lo_col < static_cast<int>(p->cells.size()) &&
           hi_col < static_cast<int>(p->cells.size())) {
         const auto lo = number(p->cells[lo_col]), hi = number(p->cells[hi_col]);
-        if (lo && hi) bars.push_back({x, *lo, *hi, s.color});
+        if (lo && hi) {
+          bars.push_back({x, *lo, *hi, s.color});
+          ymin = std::min(ymin, *lo);
+          ymax = std::max(ymax, *hi);
+        }
       }
     }
     plot.add(std::move(s));
   }
   if (!any) return out;
+  if (rate) {
+    plot.ylim = std::make_pair(-0.03, 1.08);
+  } else {
+    const double pad = std::max(0.05 * (ymax - ymin), 1e-9 + 0.05 * std::abs(ymax));
+    plot.ylim = std::make_pair(ymin - pad, ymax + pad);
+  }
+  out.ylim = *plot.ylim;
   out.bars = !bars.empty();
   if (!bars.empty())
     plot.extras.push_back([bars](render::DrawList& d, const std::function<Vec2(const Vec2&)>& map) {
@@ -337,7 +360,12 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
     auto one = [&](int col, const std::string& label, int lo, int hi, bool rate,
                    const std::string& missing) {
       const KeyPlot kp = col >= 0 ? key_plot(keys, k, points, col, label, lo, hi, rate) : KeyPlot{};
-      plots += "<figure class=\"plot\" data-column=\"" + html_escape(label) + "\">";
+      plots += "<figure class=\"plot\" data-column=\"" + html_escape(label) + "\" data-key=\"" +
+               html_escape(keys[k]) + "\"" +
+               (kp.svg.empty() ? std::string()
+                               : " data-ylim=\"" + render::svg_num(kp.ylim.first) + " " +
+                                     render::svg_num(kp.ylim.second) + "\"") +
+               ">";
       if (!kp.svg.empty())
         plots += kp.svg;
       else
@@ -368,7 +396,16 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
                              (dir / "results.csv").string())
               .episodes.size();
   }
-  const std::string name = fs::absolute(dir).lexically_normal().filename().string();
+  // The title: the sweep's `name:` (sweep.json), else the folder's name (a hunt from before
+  // sweep.json held it).
+  std::string name = fs::absolute(dir).lexically_normal().filename().string();
+  {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(dir / "sweep.json", ec))) {
+      const SweepIdentity id = read_sweep_json(dir / "sweep.json");
+      if (!id.name.empty()) name = id.name;
+    }
+  }
   std::string info = std::to_string(points.size()) + " grid points, " +
                      std::to_string(episodes_run) + " episodes in results.csv";
   if (!episodes.empty())
@@ -379,10 +416,11 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
         "pages)";
   std::string html =
       fill_template(view_assets::kBatchHtml,
-                    {{"CSP", page_csp_meta({"\n" + std::string(view_assets::kBatchJs) + "\n"})},
+                    {{"HEAD", page_head(page_csp_meta({"\n" + std::string(view_assets::kBatchJs) +
+                                                       "\n"}),
+                                        html_escape(name))},
                      {"TITLE", html_escape(name)},
                      {"INFO", html_escape(info)},
-                     {"CSS", view_assets::kViewCss},
                      {"TABLE", table},
                      {"PLOTS", plots},
                      {"JS", view_assets::kBatchJs}});

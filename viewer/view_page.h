@@ -10,6 +10,8 @@
 // and overlays (one <g> per agent and overlay, so the page can toggle overlays and pick
 // agents), the header and, when it changes, the legend. Trails, which grow with the run, are
 // the last step's trail polylines, stored once; each step stores how much of each is drawn.
+// The evader's fan (a line per candidate direction, most of a step's bytes were it SVG) is
+// stored as fan.csv's text of the step, and the page draws its lines from it.
 // Steps are stored in chunks, each a zlib stream in base64 that the page inflates with the
 // browser's DecompressionStream when it first needs one.
 //
@@ -19,6 +21,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,12 +82,23 @@ struct ScenePieces {
   std::string static_part, dynamic, header, legend;
   std::string obstacles;  // with ObstaclesApart::Keep: the obstacles, not in static_part
   std::optional<render::Rect> clip;
+  // With fan_apart: the fan's lines, left out of `dynamic` (whose fan group is left empty,
+  // for the page to fill from the step's directions).
+  std::vector<render::PolylineItem> fan;
 };
 // Where the obstacles go: into the static part (Inline), apart into `obstacles` (Keep), or
 // nowhere (Drop: a page that stored them once).
 enum class ObstaclesApart { Inline, Keep, Drop };
+// The page's dashed circles (a circles overlay's r_s, r_c: a polyline of up to 720 points each,
+// most of a step's bytes) drawn once each, about the origin, as <defs> (svg: elements with ids
+// hc0, hc1, ...); each step then places one with a <use>.
+struct CircleDefs {
+  std::map<std::string, int> index;  // element about the origin -> its number
+  std::vector<std::string> svg;
+};
 ScenePieces scene_pieces(const render::DrawList& list,
-                         ObstaclesApart obstacles = ObstaclesApart::Inline);
+                         ObstaclesApart obstacles = ObstaclesApart::Inline, bool fan_apart = false,
+                         CircleDefs* circles = nullptr);
 
 // Batch directories (results.csv and aggregate.csv).
 struct BatchPageStats {
@@ -96,6 +110,9 @@ std::string batch_page_html(const std::filesystem::path& dir, BatchPageStats* st
 // Helpers shared by the pages.
 std::string base64(const std::string& bytes);
 std::string zlib_compress(const std::string& text);
+// The <head> both pages share (viewer/assets/head.html): the policy's <meta> (page_csp_meta),
+// the title (HTML-escaped already) and the style.
+std::string page_head(const std::string& csp_meta, const std::string& title_html);
 // Fills the template's {{NAME}} placeholders.
 std::string fill_template(std::string tpl,
                           const std::vector<std::pair<std::string, std::string>>& values);

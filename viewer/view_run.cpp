@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "hunt/errors.h"
+#include "recording/fan_reader.h"
+#include "recording/fan_writer.h"
 #include "recording/shapes_reader.h"
 #include "recording/trace_reader.h"
 #include "viewer/view_assets.h"
@@ -21,6 +23,7 @@
 #include "hunt/world_loader.h"
 #include "physics/box2d_world.h"
 #include "render/plot.h"
+#include "render/robot_colors.h"
 #include "render/svg_backend.h"
 #include "io/recorded_world.h"
 
@@ -92,6 +95,11 @@ std::string fill_template(std::string tpl,
   }
   out.append(tpl, i, std::string::npos);
   return out;
+}
+
+std::string page_head(const std::string& csp_meta, const std::string& title_html) {
+  return fill_template(view_assets::kHeadHtml,
+                       {{"CSP", csp_meta}, {"TITLE", title_html}, {"CSS", view_assets::kViewCss}});
 }
 
 // ---- the run directory ----
@@ -195,7 +203,26 @@ RunDir load_run_dir(const fs::path& dir, const std::vector<std::string>& fallbac
 
 // ---- the pieces of a scene's draw list ----
 
-ScenePieces scene_pieces(const render::DrawList& list, ObstaclesApart obstacles) {
+namespace {
+
+// The centre of a closed polyline whose points all lie on one circle (a dashed circle as
+// DrawList::circle makes it), else nothing.
+std::optional<Vec2> circle_centre(const std::vector<Vec2>& p) {
+  if (p.size() < 9 || p.front() != p.back()) return std::nullopt;
+  Vec2 c = Vec2::Zero();
+  for (size_t i = 0; i + 1 < p.size(); ++i) c += p[i];
+  c /= static_cast<double>(p.size() - 1);
+  const double r = (p.front() - c).norm();
+  if (!(r > 0.5)) return std::nullopt;
+  for (const Vec2& q : p)
+    if (std::abs((q - c).norm() - r) > 1e-6 * r) return std::nullopt;
+  return c;
+}
+
+}  // namespace
+
+ScenePieces scene_pieces(const render::DrawList& list, ObstaclesApart obstacles, bool fan_apart,
+                         CircleDefs* circles) {
   ScenePieces p;
   std::string pre, inside;
   std::string open_key;
@@ -236,6 +263,24 @@ ScenePieces scene_pieces(const render::DrawList& list, ObstaclesApart obstacles)
             "<g class=\"" + std::string(m.layer == "agent" ? "ag" : "ov-" + m.layer) + "\"" +
             (m.agent >= 0 ? " data-a=\"" + std::to_string(m.agent) + "\"" : std::string()) + ">\n";
       }
+      if (fan_apart && m.layer == "fan") {
+        if (const auto* pl = std::get_if<render::PolylineItem>(&it)) p.fan.push_back(*pl);
+        continue;
+      }
+      if (circles && m.layer == "circles")
+        if (const auto* pl = std::get_if<render::PolylineItem>(&it))
+          if (const auto c = circle_centre(pl->pts)) {
+            render::PolylineItem about = *pl;
+            for (Vec2& q : about.pts) q -= *c;
+            const std::string key = render::svg_element(render::Item(about));
+            auto [at, fresh] = circles->index.emplace(key, static_cast<int>(circles->svg.size()));
+            if (fresh)
+              circles->svg.push_back(render::svg_element(
+                  render::Item(std::move(about)), " id=\"hc" + std::to_string(at->second) + "\""));
+            p.dynamic += "<use href=\"#hc" + std::to_string(at->second) + "\" x=\"" +
+                         render::svg_num(c->x()) + "\" y=\"" + render::svg_num(c->y()) + "\"/>\n";
+            continue;
+          }
       p.dynamic += render::svg_element(it);
     }
   }
@@ -261,6 +306,20 @@ std::string hex_color(const render::Color& c) {
 
 double round_to(double v, double q) { return std::round(v / q) * q; }
 
+// What a sector reading hit, as one letter for the page (run.js names it): wall, obstacle,
+// robot, evader, or '.' for nothing.
+char hit_letter(const SectorReading& s) {
+  if (!s.hit) return '.';
+  switch (s.what) {
+    case HitKind::Wall: return 'w';
+    case HitKind::Obstacle: return 'o';
+    case HitKind::Robot: return 'r';
+    case HitKind::Evader: return 'e';
+    case HitKind::None: break;
+  }
+  return '.';
+}
+
 double parse_or_nan(const std::string& s) {
   if (s.empty()) return std::nan("");
   char* end = nullptr;
@@ -274,7 +333,7 @@ struct Span {
 
 // The time plots of a DDR run: L, δ, u1..u4 as the trace has them.
 struct PlotSpec {
-  std::string column, title;
+  std::string column, title, unit;
   int index = -1;  // in TraceRow::extra
   std::vector<Vec2> points;
 };
@@ -328,6 +387,7 @@ json make_plot(const PlotSpec& ps, double t0, double t1) {
   render::Plot plot;
   plot.title = ps.title;
   plot.xlabel = "t (s)";
+  plot.ylabel = ps.title + " (" + ps.unit + ")";
   plot.legend = render::LegendPos::None;
   plot.font_size = 11;
   if (t1 <= t0) t1 = t0 + 1;
@@ -377,12 +437,16 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
   const bool ddr = std::find(f.extra.begin(), f.extra.end(), "L") != f.extra.end() &&
                    std::find(f.extra.begin(), f.extra.end(), "delta") != f.extra.end();
   if (ddr) {
-    const std::vector<std::pair<std::string, std::string>> want = {
-        {"L", "L"}, {"delta", "δ"}, {"u1", "u_1"}, {"u2", "u_2"}, {"u3", "u_3"}, {"u4", "u_4"}};
-    for (const auto& [c, t] : want) {
-      const auto it = std::find(f.extra.begin(), f.extra.end(), c);
+    // Each with the unit its trace column is in (docs/results-ddr.md): angles in degrees.
+    struct Want {
+      const char *column, *title, *unit;
+    };
+    const Want want[] = {{"L", "L", "m"},        {"delta", "δ", "°"},  {"u1", "u_1", "m/s"},
+                         {"u2", "u_2", "°"},     {"u3", "u_3", "m/s"}, {"u4", "u_4", "rad/s"}};
+    for (const Want& w : want) {
+      const auto it = std::find(f.extra.begin(), f.extra.end(), w.column);
       if (it != f.extra.end())
-        f.plots.push_back({c, t, static_cast<int>(it - f.extra.begin()), {}});
+        f.plots.push_back({w.column, w.title, w.unit, static_cast<int>(it - f.extra.begin()), {}});
     }
   }
   std::map<std::string, int> state_index;
@@ -403,10 +467,30 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
       auto [it, fresh] = state_index.emplace(r.state, static_cast<int>(f.state_names.size()));
       if (fresh) f.state_names.push_back(r.state);
       auto& sp = f.spans[a];
-      if (!sp.empty() && sp.back().state == it->second)
+      const bool entered = sp.empty() || sp.back().state != it->second;
+      const std::string was = sp.empty() ? std::string() : f.state_names[sp.back().state];
+      if (!entered)
         sp.back().to = step;
       else
         sp.push_back({it->second, step, step});
+      // Every state entry of a robot after the first step (the timeline's bands show them;
+      // the events list names each): a sighting, a re-sighting, catch, predict, a search again.
+      if (a < n && entered && !was.empty() && !r.failed) {
+        const std::string who = "robot " + std::to_string(r.agent);
+        const bool on = kOnTarget.count(r.state) > 0, was_on = kOnTarget.count(was) > 0;
+        if (on && !was_on && seen_at[a] >= 0)
+          f.events.push_back({{"step", step},
+                              {"kind", "resight"},
+                              {"agent", a},
+                              {"state", r.state},
+                              {"text", who + " has T again (" + r.state + ", was " + was + ")"}});
+        else if (!(on && !was_on))
+          f.events.push_back({{"step", step},
+                              {"kind", "state"},
+                              {"agent", a},
+                              {"state", r.state},
+                              {"text", who + ": " + was + " → " + r.state}});
+      }
       if (a < n && r.failed && failed_at[a] < 0) {
         failed_at[a] = step;
         f.events.push_back({{"step", step},
@@ -420,6 +504,7 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
             {{"step", step},
              {"kind", "seen"},
              {"agent", a},
+             {"state", r.state},
              {"text", "robot " + std::to_string(r.agent) + " has T (" + r.state + ")"}});
       }
     }
@@ -523,14 +608,18 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       settings.shown.rod = settings.shown.rod || r.kinematics == Kinematics::Differential;
   }
   const fs::path trace_path = run.dir / "trace.csv";
-  // The strategy's circles and lines, when it drew any (shapes.csv, recording/shapes_writer.h).
+  // The strategy's circles and lines, when it drew any (shapes.csv, recording/shapes_writer.h),
+  // and the evader's candidate directions, when it gave any (fan.csv, recording/fan_writer.h).
   std::optional<ShapesReader> shapes;
+  std::optional<FanReader> fan;
   try {
     shapes.emplace((run.dir / "shapes.csv").string());
+    fan.emplace((run.dir / "fan.csv").string());
   } catch (const TraceError& e) {
     throw UsageError(e.what());
   }
   if (!shapes->present()) settings.overlays.circles = settings.shown.circles = false;
+  if (!fan->present()) settings.overlays.fan = settings.shown.fan = false;
 
   render::SceneOptions opt;
   opt.width = settings.width;
@@ -592,8 +681,14 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       polylines[m.agent] = pl->pts;
       double len = 0;
       for (size_t j = 1; j < pl->pts.size(); ++j) len += (pl->pts[j] - pl->pts[j - 1]).norm();
+      // A robot's trail in its own colour (render/robot_colors.h), at the draw list's opacity:
+      // the colour that names the robot in the timeline and the agent panel too.
+      render::PolylineItem item = *pl;
+      if (m.agent < static_cast<int>(n))
+        item.stroke.color =
+            render::robot_color(spec.robots[m.agent].id).with_alpha(pl->stroke.color.a);
       trails.push_back({{"a", m.agent},
-                        {"svg", render::svg_element(tl.items()[i],
+                        {"svg", render::svg_element(render::Item(std::move(item)),
                                                     " data-a=\"" + std::to_string(m.agent) + "\"")},
                         {"len", round_to(len, 0.01)}});
     }
@@ -601,8 +696,11 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   }
 
   // Pass 2: the kept steps' pictures and rows, in compressed chunks.
+  // Also for a trace with readings: the agent panel names what each sector hit, measured as
+  // the wedges are, at the drawn pose.
   std::unique_ptr<physics::Box2dWorld> physics;
-  if (settings.overlays.sensors) physics = std::make_unique<physics::Box2dWorld>(spec);
+  if (settings.overlays.sensors || facts.sensors)
+    physics = std::make_unique<physics::Box2dWorld>(spec);
   // The views, each with its static part (frame, grid, walls, obstacles: a function of the
   // view alone), stored once each.
   json views = json::array(), statics = json::array();
@@ -612,17 +710,23 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   std::vector<std::string> chunks;
   json entries = json::array();
   std::string rows_text;
+  std::string hits_text;  // per kept step and agent, nine letters (hit_letter)
   int chunk_first = 0;
   std::string prev_legend, prev_static;
   std::optional<render::Rect> clip;
   json obstacles = nullptr;  // {svg, origin} when stored once
+  std::map<double, std::pair<double, double>> fan_radii;  // view scale -> fan line from, to (px)
+  std::string fan_line;  // a fan line's SVG element, its points "@"
+  CircleDefs circle_defs;
   int last_view_idx = -1;
   auto flush = [&] {
     if (entries.empty()) return;
-    const json c = {{"first", chunk_first}, {"s", entries}, {"rows", rows_text}};
+    json c = {{"first", chunk_first}, {"s", entries}, {"rows", rows_text}};
+    if (physics && facts.sensors) c["hits"] = hits_text;
     chunks.push_back(base64(zlib_compress(c.dump(-1, ' ', false, json::error_handler_t::replace))));
     entries = json::array();
     rows_text.clear();
+    hits_text.clear();
     chunk_first = static_cast<int>(kept_steps.size());
     prev_legend.clear();
     prev_static.clear();
@@ -637,6 +741,7 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       render::SceneFrame frame = scene_frame_from_rows(spec, rows);
       if (ord == nsteps - 1) frame.outcome = outcome;
       if (settings.overlays.circles) shapes->fill(frame);
+      if (settings.overlays.fan) fan->fill(frame);
       if (physics) {
         const int na = std::min<int>(physics->agent_count(), static_cast<int>(frame.agents.size()));
         for (int i = 0; i < na; ++i) physics->teleport(i, frame.agents[i].pose.p);
@@ -644,9 +749,11 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
           frame.agents[i].scan = physics->scan(i, frame.agents[i].pose.heading);
       }
       const render::DrawList dl = render::draw_scene(spec, frame, opt, nullptr);
-      ScenePieces pc = scene_pieces(dl, !obstacles_once       ? ObstaclesApart::Inline
-                                        : obstacles.is_null() ? ObstaclesApart::Keep
-                                                              : ObstaclesApart::Drop);
+      ScenePieces pc = scene_pieces(dl,
+                                    !obstacles_once       ? ObstaclesApart::Inline
+                                    : obstacles.is_null() ? ObstaclesApart::Keep
+                                                          : ObstaclesApart::Drop,
+                                    /*fan_apart=*/true, &circle_defs);
       if (!clip) clip = pc.clip;
       const render::View v = render::scene_view(spec, frame, opt);
       const Vec2 o = v.to_px({0, 0});
@@ -677,10 +784,30 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       if (!statics_once) {
         e.push_back(pc.static_part == prev_static ? json(nullptr) : json(pc.static_part));
         prev_static = std::move(pc.static_part);
+      } else {
+        e.push_back(nullptr);
+      }
+      // The fan as fan.csv has it: the page draws a line per direction, from the evader's
+      // disc out, at the radii the draw list drew them (one pair per view scale).
+      if (!pc.fan.empty() && !frame.agents.empty()) {
+        const Vec2 c = v.to_px(frame.agents.back().pose.p);
+        const auto& first = pc.fan.front().pts;
+        if (!fan_radii.count(v.scale()) && first.size() == 2)
+          fan_radii[v.scale()] = {(first[0] - c).norm(), (first[1] - c).norm()};
+        if (fan_line.empty()) {
+          fan_line = render::svg_element(render::Item(pc.fan.front()));
+          const size_t a = fan_line.find(" points=\"") + 9, b = fan_line.find('"', a);
+          fan_line.replace(a, b - a, "@");
+        }
+        e.push_back(fan_text(fan_centidegrees(frame.evader_directions)));
       }
       prev_legend = std::move(pc.legend);
       entries.push_back(std::move(e));
       for (const auto& r : rows) rows_text += r.line + "\n";
+      if (physics && facts.sensors)
+        for (const auto& a : frame.agents)
+          for (int t = 0; t < kSectors; ++t)
+            hits_text += a.scan ? hit_letter(a.scan->sectors[t]) : '.';
       kept_steps.push_back(frame.step);
       if (static_cast<int>(entries.size()) >= settings.chunk_steps) flush();
     }
@@ -728,6 +855,8 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
                       {"label", i == n ? std::string("evader") : "robot " + std::to_string(a.id)},
                       {"radius", a.radius},
                       {"range", a.sensing_range},
+                      // Its identity colour (render/robot_colors.h); the evader keeps its red.
+                      {"color", i == n ? hex_color(render::kEvaderColor) : render::robot_hex(a.id)},
                       {"kinematics", kind_name(a.kinematics)}});
   }
   json states = json::array();
@@ -742,7 +871,8 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   const std::pair<const char*, bool render::Overlays::*> ov[] = {
       {"trails", &render::Overlays::trails},   {"leader", &render::Overlays::leader},
       {"ideal", &render::Overlays::ideal},     {"sensors", &render::Overlays::sensors},
-      {"circles", &render::Overlays::circles}, {"rod", &render::Overlays::rod}};
+      {"circles", &render::Overlays::circles}, {"fan", &render::Overlays::fan},
+      {"rod", &render::Overlays::rod}};
   for (const auto& [name, field] : ov)
     if (settings.overlays.*field)
       overlays.push_back({{"name", name}, {"on", settings.shown.*field}});
@@ -769,14 +899,15 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       {"steps_total", nsteps},
       {"last_step", facts.steps.back()},
       {"every", every},
-      {"kept", kept_steps},
+
       {"width", settings.width},
       {"height", settings.height},
       {"clip", clip ? render::svg_clip_def(*clip, "vclip") : std::string()},
-      {"views", views},
+      {"circle_defs", circle_defs.svg},
+
       {"statics", statics_once ? statics : json(nullptr)},
       {"obstacles", obstacles},
-      {"view_of", view_of},
+
       {"agents", agents},
       {"columns", facts.columns},
       {"sensors", facts.sensors},
@@ -784,31 +915,46 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
       {"spans", spans},
       {"events", facts.events},
       {"overlays", overlays},
-      {"trails", trails},
+
       {"plots", plots},
       {"frames", frames},
       {"chunk_steps", settings.chunk_steps},
       {"chunks", chunks},
   };
+  if (!fan_line.empty()) {
+    json radii = json::array();
+    for (const auto& [scale, r] : fan_radii) radii.push_back({scale, r.first, r.second});
+    meta["fan"] = {{"line", fan_line}, {"radii", radii}};
+  } else {
+    meta["fan"] = nullptr;
+  }
   // The trails are drawn in the last step's view; other views shift them.
   {
     const Vec2 o = last_view.to_px({0, 0});
     meta["trail_origin"] = {o.x(), o.y()};
   }
   std::string note;
-  if (settings_in.overlays.fan)
-    note =
-        "The fan overlay comes from the evader's decisions, which the run directory does not "
-        "hold.";
-  else if (settings_in.overlays.circles && !shapes->present())
+  if (settings_in.overlays.circles && !shapes->present())
     note = "This run's strategy drew no circles or lines (the run directory has no shapes.csv).";
+  if (settings_in.overlays.fan && !fan->present())
+    note += std::string(note.empty() ? "" : " ") +
+            "This run's evader gave no candidate directions (the run directory has no fan.csv).";
   meta["note"] = note;
 
+  // What grows with the run, one value or more per kept step, compressed as a chunk is (the
+  // page inflates it first): the kept steps, the views and where each starts, the trails.
+  {
+    const json bulk = {{"kept", kept_steps}, {"views", views}, {"view_of", view_of},
+                       {"trails", trails}};
+    meta["bulk"] =
+        base64(zlib_compress(bulk.dump(-1, ' ', false, json::error_handler_t::replace)));
+  }
   std::string html =
       fill_template(view_assets::kRunHtml,
-                    {{"CSP", page_csp_meta({"\n" + std::string(view_assets::kRunJs) + "\n"})},
+                    {{"HEAD", page_head(page_csp_meta({"\n" + std::string(view_assets::kRunJs) +
+                                                       "\n"}),
+                                        html_escape(title))},
                      {"TITLE", html_escape(title)},
-                     {"CSS", view_assets::kViewCss},
                      {"DATA", json_island(meta)},
                      {"JS", view_assets::kRunJs}});
   if (stats) {

@@ -6,7 +6,7 @@
 //
 // Exit status 0 when every check passes, 1 otherwise (also without Chromium or puppeteer-core).
 import fs from 'node:fs';
-import {launch, openPage} from './page.mjs';
+import {launch, openPage} from './helpers.mjs';
 
 const args = process.argv.slice(2);
 const opt = (name) => {

@@ -13,38 +13,17 @@
 // Exit status 0 when every check passes, 1 otherwise (also without Chromium or puppeteer-core).
 import {execFileSync} from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import {fileURLToPath, pathToFileURL} from 'node:url';
+import {fileURLToPath} from 'node:url';
+import {checker, clickAgent, label, launch, openPage, opt, scratch, shownRow} from './helpers.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-const args = process.argv.slice(2);
-const opt = (name, def) => {
-  const i = args.indexOf(name);
-  return i >= 0 && i + 1 < args.length ? args[i + 1] : def;
-};
 const python = opt('--python', '/usr/bin/python3');
 const pythonpath = path.resolve(opt('--pythonpath', path.join(here, '../../build/release/python')));
 const source = path.resolve(opt('--source', path.join(here, '../..')));
-const chromium = process.env.HUNT_CHROMIUM || '/usr/bin/chromium';
-const keep = opt('--keep', '');
 const ring = path.join(source, 'examples/python_strategy/ring.py');
 
-let puppeteer;
-try {
-  puppeteer = (await import('puppeteer-core')).default;
-} catch (e) {
-  console.log(`FAIL: puppeteer-core is not installed in ${here}/node_modules (run scripts/setup.sh): ${e.message}`);
-  process.exit(1);
-}
-if (!fs.existsSync(chromium)) {
-  console.log(`FAIL: no Chromium at ${chromium} (apt-get install chromium, or scripts/setup.sh)`);
-  process.exit(1);
-}
-
-const tmp = keep ? path.resolve(keep) : fs.mkdtempSync(path.join(os.tmpdir(), 'hunt-view-py-'));
-if (keep) fs.rmSync(tmp, {recursive: true, force: true});
-fs.mkdirSync(tmp, {recursive: true});
+const {dir: tmp, done} = scratch(opt('--keep'), 'hunt-view-py-');
 // Under the sanitizers the module needs their runtimes preloaded into the interpreter
 // (HUNT_PY_PRELOAD, set by ctest); Chromium must not get them.
 const env = {...process.env, PYTHONPATH: pythonpath,
@@ -52,36 +31,9 @@ const env = {...process.env, PYTHONPATH: pythonpath,
 const huntPy = (...a) => execFileSync(python, ['-m', 'hunt', '--import', ring, ...a],
   {cwd: source, env, stdio: ['ignore', 'pipe', 'pipe']}).toString();
 
-let passed = 0, failed = 0;
-function check(cond, what, detail = '') {
-  if (cond) {
-    passed++;
-    console.log(`ok - ${what}`);
-  } else {
-    failed++;
-    console.log(`not ok - ${what}${detail ? ': ' + detail : ''}`);
-  }
-}
+const {check, stopped, finish} = checker();
 
-async function openPage(browser, file, hash = '') {
-  const page = await browser.newPage();
-  await page.setViewport({width: 1400, height: 1000});
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  page.on('request', (r) => { if (!r.url().startsWith('file:')) problems.push(`request off the page: ${r.url()}`); });
-  await page.goto(pathToFileURL(file).href + hash, {waitUntil: 'load'});
-  await page.waitForFunction('window.huntReady === true', {timeout: 30000});
-  return {page, problems};
-}
-
-const label = (page) => page.$eval('#step-label', (e) => e.textContent);
-
-const browser = await puppeteer.launch({
-  executablePath: chromium,
-  headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--no-first-run'],
-});
+const browser = await launch();
 try {
   // ---- one run: the evader starts out of every robot's sight, so the robots search first ----
   const run = path.join(tmp, 'ring');
@@ -106,7 +58,7 @@ try {
     // The circles overlay: the ring (a dashed circle, drawn as a polyline) and a line per robot.
     const circlesShown = () => page.evaluate(() => {
       const g = document.querySelector('#L-dyn .ov-circles');
-      return g ? {shown: getComputedStyle(g).display !== 'none', items: g.querySelectorAll('polyline, line, path, circle').length}
+      return g ? {shown: getComputedStyle(g).display !== 'none', items: g.querySelectorAll('polyline, line, path, circle, use').length}
                : null;
     });
     const box = await page.$('#ov-circles');
@@ -117,16 +69,15 @@ try {
     check(before && after && !before.shown && after.shown && after.items >= 5,
       'it toggles on, drawing the ring and the slot lines', JSON.stringify({before, after}));
 
+    // The evader's fan (lilcs's safety motion) is drawn from fan.csv beside the ring's geometry.
+    const fanRow = fs.readFileSync(path.join(run, 'fan.csv'), 'utf8').split('\n').find((l) => l.startsWith(`${at},`));
+    const want = fanRow ? fanRow.split(',')[1].split(' ').reduce((n, t) => n + (t.includes(':') ? +t.split(':')[2] : 1), 0) : 0;
+    const fanLines = await page.$$eval('#L-dyn .ov-fan polyline', (l) => l.length);
+    check(want > 0 && fanLines === want, "the evader's fan is drawn, a line per direction of fan.csv", `${fanLines} vs ${want}`);
+
     // A click on robot 1 shows its row, the strategy's slot_distance among the columns.
-    const circle = await page.$('#L-dyn g.ag[data-a="0"] circle');
-    const cb = await circle.boundingBox();
-    await page.mouse.click(cb.x + cb.width / 2, cb.y + cb.height / 2);
-    await page.waitForSelector('#agent-row', {timeout: 5000}).catch(() => {});
-    const shown = await page.evaluate(() => {
-      const o = {};
-      for (const tr of document.querySelectorAll('#agent-row tr')) o[tr.getAttribute('data-col')] = tr.querySelector('td').textContent.trim();
-      return o;
-    });
+    await clickAgent(page, 0);
+    const shown = await shownRow(page);
     const row = rows.find((r) => +r[0] === at && r[2] === '1');
     check(columns.every((c, i) => shown[c] === row[i]) && shown.slot_distance !== '',
       "a click on robot 1 shows its trace row, slot_distance too", JSON.stringify(shown));
@@ -155,6 +106,11 @@ try {
     const links = await page.$$eval('#agg a.ep', (as) => as.map((a) => a.getAttribute('href')));
     check(links.length === 4 && links.every((h) => fs.existsSync(path.join(batch, h))),
       "every episode's page is linked and written", `${links.length} links`);
+    // team.strategy is categorical: its values drawn as points, no line between them.
+    const joined = await page.$$eval('figure.plot[data-key="team.strategy"] svg polyline', (pls) =>
+      pls.filter((p) => p.getAttribute('stroke') === '#1f77b4' && !p.hasAttribute('stroke-opacity')).length);
+    const marks = await page.$$eval('figure.plot[data-key="team.strategy"] svg circle', (cs) => cs.length);
+    check(joined === 0 && marks >= 2, 'a categorical key is drawn as points, not a line', `${joined} lines, ${marks} points`);
     check(problems.length === 0, 'the batch page: no console error', problems.join('; '));
     await page.close();
     const ep = await openPage(browser, path.join(batch, 'traces/p0_s1/view.html'));
@@ -164,11 +120,9 @@ try {
     await ep.page.close();
   }
 } catch (e) {
-  failed++;
-  console.log(`not ok - the test stopped: ${e.stack || e}`);
+  stopped(e);
 } finally {
   await browser.close();
-  if (!keep) fs.rmSync(tmp, {recursive: true, force: true});
+  done();
 }
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+finish();

@@ -12,62 +12,23 @@
 // is not installed (scripts/setup.sh installs both).
 import {execFileSync} from 'node:child_process';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import {fileURLToPath, pathToFileURL} from 'node:url';
-import {launch, openPage} from './page.mjs';
+import {checker, clickAgent, label, launch, openPage, opt, readTrace, scratch, shownRow, sleep, waitLabel} from './helpers.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-const args = process.argv.slice(2);
-const opt = (name, def) => {
-  const i = args.indexOf(name);
-  return i >= 0 && i + 1 < args.length ? args[i + 1] : def;
-};
 const hunt = path.resolve(opt('--hunt', path.join(here, '../../build/release/hunt')));
 const source = path.resolve(opt('--source', path.join(here, '../..')));
-const keep = opt('--keep', '');
 
 if (!fs.existsSync(hunt)) {
   console.error(`no hunt binary at ${hunt}`);
   process.exit(1);
 }
 
-const tmp = keep ? path.resolve(keep) : fs.mkdtempSync(path.join(os.tmpdir(), 'hunt-view-'));
-if (keep) fs.rmSync(tmp, {recursive: true, force: true});  // --keep DIR: made afresh, left for a look
-fs.mkdirSync(tmp, {recursive: true});
+const {dir: tmp, done} = scratch(opt('--keep'), 'hunt-view-');
 const runHunt = (...a) => execFileSync(hunt, a, {cwd: source, stdio: ['ignore', 'pipe', 'pipe']}).toString();
 
-let passed = 0, failed = 0;
-function check(cond, what, detail = '') {
-  if (cond) {
-    passed++;
-    console.log(`ok - ${what}`);
-  } else {
-    failed++;
-    console.log(`not ok - ${what}${detail ? ': ' + detail : ''}`);
-  }
-}
-
-// trace.csv as {columns, rows: Map(step -> [row per agent])}.
-function readTrace(file) {
-  const lines = fs.readFileSync(file, 'utf8').split('\n').filter((l) => l.length);
-  const columns = lines[0].split(',');
-  const rows = new Map();
-  for (const l of lines.slice(1)) {
-    const f = l.split(',');
-    const s = +f[0];
-    if (!rows.has(s)) rows.set(s, []);
-    rows.get(s).push(f);
-  }
-  return {columns, rows};
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-const label = (page) => page.$eval('#step-label', (e) => e.textContent);
-const waitLabel = (page, text) =>
-  page.waitForFunction((t) => document.getElementById('step-label').textContent === t, {timeout: 10000}, text)
-    .then(() => true, () => false);
+const {check, stopped, finish} = checker();
 
 // The agents' world positions as the SVG draws them: the circle of each agent's group, mapped
 // back with the scene's current world-to-pixel mapping.
@@ -180,16 +141,9 @@ try {
     check(await waitLabel(page, 'step 1000'), 'changing #step= jumps there', await label(page));
 
     // A click on robot 2 shows its row and its nine readings.
-    const circle = await page.$('#L-dyn g.ag[data-a="1"] circle');
-    const cb = await circle.boundingBox();
-    await page.mouse.click(cb.x + cb.width / 2, cb.y + cb.height / 2);
-    await page.waitForSelector('#agent-row', {timeout: 5000}).catch(() => {});
-    const shown = await page.evaluate(() => {
-      const o = {};
-      for (const tr of document.querySelectorAll('#agent-row tr')) o[tr.getAttribute('data-col')] = tr.querySelector('td').textContent.trim();
-      o.sectors = Array.from(document.querySelectorAll('#agent-sectors li')).map((li) => li.textContent);
-      return o;
-    });
+    await clickAgent(page, 1);
+    const shown = await shownRow(page);
+    shown.sectors = await page.$$eval('#agent-sectors li', (lis) => lis.map((li) => li.textContent));
     const row2 = trace.rows.get(1000)[1];
     const allMatch = trace.columns.every((c, i) => shown[c] === row2[i]);
     check(allMatch, "a click on robot 2 shows its trace row, every column",
@@ -231,7 +185,107 @@ try {
     await page.mouse.click(mb.x + mb.width / 2, mb.y + mb.height / 2);
     check(await waitLabel(page, `step ${failStep}`), 'a click on a timeline marker jumps to it', await label(page));
 
+    // What each sector hit, beside its distance: a reading short of the range names a wall,
+    // an obstacle, a robot or the evader, and a full-range one nothing.
+    await page.evaluate(() => { location.hash = '#step=1000'; });
+    await waitLabel(page, 'step 1000');
+    await clickAgent(page, 1);
+    const hitsShown = await page.$$eval('#agent-sectors li', (lis) => lis.map((li) => li.getAttribute('data-hit')));
+    const range = +(await page.evaluate(() => window.hunt.data.agents[1].range));
+    check(hitsShown.length === 9 && hitsShown.every((h, k) => (+row2[si + k] < range - 1e-9
+      ? ['wall', 'obstacle', 'robot', 'evader'].includes(h) : h === 'nothing')) && hitsShown.some((h) => h !== 'nothing'),
+    'each sector names what it hit beside its distance', JSON.stringify(hitsShown));
+
+    // Per-robot colours: each robot's trail and timeline label in its own colour, the one the
+    // page's data holds (render/robot_colors.h's robot_hex, checked by tests/viewer), no two alike.
+    const colours = await page.evaluate(() => {
+      const D = window.hunt.data;
+      return D.agents.map((ag, a) => ({
+        evader: ag.evader, want: ag.color,
+        trail: (document.querySelector(`#L-trails polyline[data-a="${a}"]`) || {getAttribute: () => null}).getAttribute('stroke'),
+        label: (document.querySelectorAll('#timeline .tl-label')[a + 1] || {getAttribute: () => null}).getAttribute('fill'),
+      }));
+    });
+    const robots = colours.filter((c) => !c.evader);
+    check(robots.length === 4 && robots.every((c) => /^#[0-9a-f]{6}$/.test(c.want) && c.trail === c.want && c.label === c.want) &&
+      new Set(robots.map((c) => c.want)).size === robots.length,
+    'every robot has its own colour, on its trail and its timeline label', JSON.stringify(colours));
+
+    // The events: every state entry of a robot (a sighting, a re-sighting, catch, predict, ...),
+    // as the trace has them, each in the list at its step.
+    const stateCol = trace.columns.indexOf('state'), failedCol = trace.columns.indexOf('failed');
+    const want = new Set();
+    const steps = [...trace.rows.keys()].sort((a, b) => a - b);
+    for (let i = 1; i < steps.length; i++) {
+      const prev = trace.rows.get(steps[i - 1]), now = trace.rows.get(steps[i]);
+      now.forEach((r, a) => {
+        if (r[3] === 'robot' && r[failedCol] === '0' && prev[a][stateCol] !== r[stateCol]) want.add(`${steps[i]}:${a}:${r[stateCol]}`);
+      });
+    }
+    const listed = await page.$$eval('#events li', (lis) => lis.map((li) => ({
+      kind: li.getAttribute('data-kind'), step: li.getAttribute('data-step'), agent: li.getAttribute('data-agent'),
+      state: li.getAttribute('data-state'), text: li.textContent})));
+    const entries = listed.filter((e) => ['state', 'seen', 'resight'].includes(e.kind));
+    const got = new Set(entries.map((e) => `${e.step}:${e.agent}:${e.state}`));
+    check(want.size > 0 && want.size === got.size && [...want].every((w) => got.has(w)),
+      'the events list every state entry of every robot', `${[...want].filter((w) => !got.has(w)).slice(0, 5).join(' ')} missing; ${got.size} listed, ${want.size} in the trace`);
+    const entered = (st) => entries.some((e) => e.kind === 'state' && e.text.endsWith(`→ ${st}`));
+    check(entered('catch'), 'the events list the entry into catch', entries.map((e) => e.text).slice(0, 12).join('; '));
+    const predicts = [...want].some((w) => w.endsWith(':predict'));
+    check(!predicts || entered('predict'), 'and every entry into predict the trace has', `${predicts}`);
+    check(await page.$eval('#t-note', (e) => /target/.test(e.textContent) && /evader/.test(e.textContent)),
+      'the page says that T is the evader');
+
     check(problems.length === 0, 'the run page: no console error, nothing fetched', problems.join('; '));
+    await page.close();
+  }
+
+  // ---- what the strategy thought: the besieging and catch circles at a surround step, and
+  // the evader's fan, drawn from the run directory (shapes.csv, fan.csv) ----
+  {
+    const shapes = fs.readFileSync(path.join(run, 'shapes.csv'), 'utf8').trim().split('\n').slice(1).map((l) => l.split(','));
+    const stateCol = trace.columns.indexOf('state'), failedCol = trace.columns.indexOf('failed');
+    const surround = [...trace.rows.keys()].sort((a, b) => a - b).find((st) => {
+      const robots = trace.rows.get(st).filter((r) => r[3] === 'robot' && r[failedCol] === '0');
+      return robots.length > 0 && robots.every((r) => r[stateCol] === 'surround') && shapes.some((c) => +c[0] === st && c[7] === 'r_s');
+    });
+    check(surround !== undefined, 'the run has a step where the team surrounds T', `${surround}`);
+    const {page, problems} = await openPage(browser, path.join(run, 'view.html'), `#step=${surround}`);
+    await page.click('#ov-circles');
+    const drawn = await page.evaluate(() => {
+      const [s, ox, oy] = document.getElementById('scene').getAttribute('data-view').split(' ').map(Number);
+      const g = document.querySelector('#L-dyn .ov-circles');
+      if (!g || getComputedStyle(g).display === 'none') return null;
+      // Each dashed circle is a <use> of one drawn about the origin in the scene's <defs>.
+      const rings = [...g.querySelectorAll('use')].map((u) => {
+        const pl = document.getElementById(u.getAttribute('href').slice(1));
+        const dx = +u.getAttribute('x'), dy = +u.getAttribute('y');
+        return pl.getAttribute('points').split(' ').map((p) => p.split(',').map(Number)).map(([x, y]) => [x + dx, y + dy]);
+      });
+      return {s, ox, oy, rings,
+              labels: [...g.querySelectorAll('text')].map((t) => t.textContent)};
+    });
+    const ringAt = (name) => {
+      const c = shapes.find((r) => +r[0] === surround && r[7] === name);
+      if (!drawn || !c) return false;
+      const cx = drawn.ox + drawn.s * +c[2], cy = drawn.oy - drawn.s * +c[3], R = drawn.s * +c[4];
+      return drawn.rings.some((pts) => pts.length > 8 && pts.every(([x, y]) => Math.abs(Math.hypot(x - cx, y - cy) - R) < 0.05));
+    };
+    check(ringAt('r_s') && drawn.labels.includes('r_s'), `at step ${surround} (surround) the besieging circle r_s is drawn where shapes.csv has it`,
+      JSON.stringify(drawn && drawn.labels));
+    check(ringAt('r_c') && drawn.labels.includes('r_c'), 'and the catch circle r_c');
+    check(await page.$$eval('#L-dyn .ov-ideal', (g) => g.length) >= 4, 'and the ideal points');
+    // The fan: one line per direction fan.csv holds at this step.
+    const fanRow = fs.readFileSync(path.join(run, 'fan.csv'), 'utf8').split('\n').find((l) => l.startsWith(`${surround},`));
+    const count = fanRow ? fanRow.split(',')[1].split(' ').reduce((n, t) => n + (t.includes(':') ? +t.split(':')[2] : 1), 0) : 0;
+    await page.click('#ov-fan');
+    const fanLines = await page.evaluate(() => {
+      const g = document.querySelector('#L-dyn .ov-fan');
+      return g && getComputedStyle(g).display !== 'none' ? g.querySelectorAll('polyline, line').length : -1;
+    });
+    check(count > 0 && fanLines === count, "and the evader's fan, a line per direction of fan.csv", `${fanLines} drawn, ${count} in fan.csv`);
+    await page.screenshot({path: path.join(tmp, 'surround.png')});
+    check(problems.length === 0, 'the surround page: no console error', problems.join('; '));
     await page.close();
   }
 
@@ -327,6 +381,17 @@ try {
     const links = await page.$$eval('#agg a.ep', (as) => as.map((a) => a.getAttribute('href')));
     check(links.length === want.length * 2 && links.every((h) => fs.existsSync(path.join(batch, h))),
       "every episode's page is linked and written", `${links.length} links`);
+    // The title is the sweep's name (not the folder's), and each median plot's y range holds
+    // every 95% interval aggregate.csv gives.
+    check((await page.$eval('#title', (e) => e.textContent)) === 'view-test', "the title is the sweep's name");
+    const head = fs.readFileSync(path.join(batch, 'aggregate.csv'), 'utf8').split('\n')[0].split(',');
+    const [lo, hi] = ['km_median_ci95_low', 'km_median_ci95_high'].map((c) => head.indexOf(c));
+    const bounds = agg.flatMap((l) => [l.split(',')[lo], l.split(',')[hi]]).filter((v) => v !== '').map(Number);
+    const ylims = await page.$$eval('figure.plot[data-column="km_median_steps"]', (fs) => fs.map((f) => f.getAttribute('data-ylim')));
+    check(bounds.length > 0 && ylims.length === 2 && ylims.every((y) => {
+      const [a, b] = (y || '').split(' ').map(Number);
+      return bounds.every((v) => v >= a && v <= b);
+    }), "the median plots' y ranges hold every interval", `${ylims.join(' | ')} vs ${Math.min(...bounds)}..${Math.max(...bounds)}`);
     check(problems.length === 0, 'the batch page: no console error', problems.join('; '));
     await page.close();
     const ep = await openPage(browser, path.join(batch, links[0]), '#step=50');
@@ -395,11 +460,9 @@ try {
     await fp.close();
   }
 } catch (e) {
-  failed++;
-  console.log(`not ok - the test stopped: ${e.stack || e}`);
+  stopped(e);
 } finally {
   await browser.close();
-  if (!keep) fs.rmSync(tmp, {recursive: true, force: true});
+  done();
 }
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+finish();

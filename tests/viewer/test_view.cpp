@@ -83,7 +83,13 @@ nlohmann::json page_data(const std::string& html) {
   const size_t a = html.find(open);
   if (a == std::string::npos) return nullptr;
   const size_t b = html.find("</script>", a);
-  return nlohmann::json::parse(html.substr(a + open.size(), b - a - open.size()));
+  nlohmann::json d = nlohmann::json::parse(html.substr(a + open.size(), b - a - open.size()));
+  // What grows with the run comes compressed (`bulk`: kept, views, view_of, trails).
+  if (d.contains("bulk")) {
+    d.update(nlohmann::json::parse(inflate(unbase64(d["bulk"].get<std::string>()))));
+    d.erase("bulk");
+  }
+  return d;
 }
 
 // The SVG elements of a to_svg text, in order, without the document, background and clips.
@@ -169,7 +175,7 @@ TEST(View, PageIsWrittenAtomically) {
   const std::string before = slurp(d / "x/view.html");
   ASSERT_GT(before.size(), 10000u);
   EXPECT_EQ(files_in(d / "x"),
-            (std::vector<std::string>{"summary.json", "trace.csv", "view.html", "world.yaml"}));
+            (std::vector<std::string>{"fan.csv", "summary.json", "trace.csv", "view.html", "world.yaml"}));
 
   std::string trace = slurp(d / "x/trace.csv");
   size_t at = 0;
@@ -181,7 +187,7 @@ TEST(View, PageIsWrittenAtomically) {
   EXPECT_NE(bad.out.find("trace.csv:150:"), std::string::npos) << bad.out;
   EXPECT_EQ(slurp(d / "x/view.html"), before);
   EXPECT_EQ(files_in(d / "x"),
-            (std::vector<std::string>{"summary.json", "trace.csv", "view.html", "world.yaml"}));
+            (std::vector<std::string>{"fan.csv", "summary.json", "trace.csv", "view.html", "world.yaml"}));
 }
 
 TEST(View, PageIsSelfContainedAndEmbedsTheRepositorysScript) {

@@ -1,10 +1,13 @@
 // The run page of `hunt view` (viewer/assets/run.js, embedded into view.html at build time).
 //
-// The page's data (the <script id="hunt-data"> JSON, written by viewer/view_run.cpp):
+// The page's data (the <script id="hunt-data"> JSON, written by viewer/view_run.cpp; kept,
+// views, view_of and trails inside `bulk`, a zlib stream in base64 of them):
 //   kept            the step numbers the page holds, ascending
 //   chunks          per chunk_steps kept steps, a zlib stream in base64 of
 //                   {first, s: [[agents+overlays, header, legend|null, trail lengths]],
-//                    rows: the trace.csv rows of those steps}; a null legend is the previous one
+//                    rows: the trace.csv rows of those steps, hits: for a trace with readings,
+//                    nine letters per agent and step, what each sector hit (w wall, o obstacle,
+//                    r robot, e evader, . nothing)}; a null legend is the previous one
 //   views, view_of  the scene's world-to-pixel mappings [scale, x0, y0] (pixel of the world
 //                   origin) and from which kept index each one holds
 //   statics         per view, its static part (frame | grid, walls, obstacles), stored once;
@@ -13,14 +16,26 @@
 //   obstacles       null, or (a view that follows the agents) {svg, origin}: the obstacles
 //                   drawn once in the view whose world origin is at pixel `origin`, shifted
 //                   to each step's view; the static parts then hold no obstacles
+//   circle_defs     the dashed circles (the circles overlay's r_s, r_c, ...) about the origin,
+//                   ids hc0, hc1, ...: a step places one with <use href="#hcN" x= y=>
 //   trails          the last step's trail polylines; each step draws the first `length` px
+//   fan             null, or {line: a fan line's SVG element with its points "@", radii:
+//                   [[view scale, from, to]]}: a chunk entry's sixth item is then the step's
+//                   fan.csv text (hundredths of a degree, runs A:D:N), and the page draws a
+//                   line per direction from the evader's centre, `from` to `to` px out, into
+//                   the step's empty fan group
 //   spans, events   the state timeline: per agent [state, from, to], and the markers
+//   agents          per agent its id, label, radius, range and identity colour (`color`, from
+//                   render/robot_colors.h: the palette is the binary's, never written here)
 // The SVG of the scene comes from the same draw list as the PNG frames (render::draw_scene);
 // this script only places it, shows one step at a time, and adds the controls.
-(function () {
+(async function () {
   'use strict';
   const marks = window.huntMarks = {start: performance.now()};
   const D = JSON.parse(document.getElementById('hunt-data').textContent);
+  // kept, views, view_of and trails come compressed, as a chunk does (`bulk`).
+  Object.assign(D, JSON.parse(await inflate(bytesOf(D.bulk))));
+  delete D.bulk;
   marks.parsed = performance.now();
   const $ = (id) => document.getElementById(id);
   const SVGNS = 'http://www.w3.org/2000/svg';
@@ -80,6 +95,13 @@
     return vo.length ? vo[lo][1] : 0;
   }
   const viewAt = (k) => D.views[viewIndexAt(k)];
+  // What each of agent a's nine sectors hit at kept index k (letters, see above), or null.
+  const hitName = {w: 'wall', o: 'obstacle', r: 'robot', e: 'evader', '.': 'nothing'};
+  function hitsOf(c, k, a) {
+    if (typeof c.hits !== 'string') return null;
+    const at = ((k - c.first) * nA + a) * 9;
+    return at + 9 <= c.hits.length ? c.hits.slice(at, at + 9) : null;
+  }
   function rowOf(c, k, a) {
     if (!c.lines) c.lines = c.rows.split('\n');
     const line = c.lines[(k - c.first) * nA + a];
@@ -93,7 +115,8 @@
              header: $('L-header'), legend: $('L-legend')};
   scene.setAttribute('viewBox', `0 0 ${W} ${H}`);
   scene.style.aspectRatio = `${W} / ${H}`;
-  $('scene-defs').innerHTML = D.clip || '';
+  // The clip, and the dashed circles each step places with a <use> (circle_defs).
+  $('scene-defs').innerHTML = (D.clip || '') + (D.circle_defs || []).join('');
   if (!D.clip) $('L-world').removeAttribute('clip-path');
   if (D.obstacles) L.obst.innerHTML = D.obstacles.svg;
   const trailEls = [];
@@ -122,6 +145,7 @@
     }
     if (lg !== shownLegend) { L.legend.innerHTML = lg; shownLegend = lg; }
     L.dyn.innerHTML = e[0];
+    if (D.fan && typeof e[5] === 'string') drawFan(e[5], vi);
     L.header.innerHTML = e[1];
     const lens = e[3];
     for (const t of trailEls) {
@@ -195,6 +219,49 @@
   }
   const goStep = (step) => goIndex(keptIndexOf(step));
 
+  // ---- the fan ----
+  // render::svg_num: two decimals, halves away from zero, no trailing zeros.
+  function svgNum(v) {
+    if (!isFinite(v)) return '0';
+    let k = Math.sign(v) * Math.round(Math.abs(v) * 100);
+    if (k === 0) return '0';
+    const neg = k < 0;
+    k = Math.abs(k);
+    let s = String(Math.floor(k / 100));
+    const f = k % 100;
+    if (f) {
+      let t = String(f).padStart(2, '0');
+      if (t.endsWith('0')) t = t.slice(0, -1);
+      s += '.' + t;
+    }
+    return neg ? '-' + s : s;
+  }
+  // fan.csv's directions field: hundredths of a degree, A:D:N a run of N.
+  function fanAngles(text) {
+    const out = [];
+    for (const t of text.split(' ')) {
+      const p = t.split(':').map(Number);
+      if (p.length === 3) for (let i = 0; i < p[2] && i < 100000; i++) out.push(p[0] + p[1] * i);
+      else out.push(p[0]);
+    }
+    return out;
+  }
+  function drawFan(text, vi) {
+    const g = L.dyn.querySelector('g.ov-fan');
+    const c = agentCircle(nA - 1);
+    if (!g || !c || !D.fan.radii.length) return;
+    const scale = D.views[vi][0];
+    const r = D.fan.radii.find((x) => Math.abs(x[0] - scale) <= 1e-9 * scale) || D.fan.radii[0];
+    const cx = +c.getAttribute('cx'), cy = +c.getAttribute('cy');
+    const out = [];
+    for (const cd of fanAngles(text)) {
+      const a = (cd / 100) * (Math.PI / 180), ux = Math.cos(a), uy = -Math.sin(a);
+      out.push(D.fan.line.replace('@', `${svgNum(cx + ux * r[1])},${svgNum(cy + uy * r[1])} ` +
+        `${svgNum(cx + ux * r[2])},${svgNum(cy + uy * r[2])}`));
+    }
+    g.innerHTML = out.join('');
+  }
+
   // ---- selection ----
   function agentCircle(a) {
     return L.dyn.querySelector(`g.ag[data-a="${a}"] circle`);
@@ -216,10 +283,19 @@
     drawSelection();
     showAgent();
   }
+  // A small square of an agent's identity colour (a colour of the page's data, set as a style
+  // property, never as markup).
+  function colorChip(color) {
+    const c = document.createElement('span');
+    c.className = 'chip id-chip';
+    c.style.background = color;
+    return c;
+  }
   function esc(s) {
     return String(s).replace(/[&<>"]/g, (ch) => ({'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;'}[ch]));
   }
-  function sectorGlyph(vals, range, headingDeg) {
+  const hitFill = {w: '#ff9f1c', o: '#ff9f1c', r: '#1f77b4', e: '#e41a1c'};
+  function sectorGlyph(vals, range, headingDeg, hits) {
     const R = 70, cx = 85, cy = 85;
     const parts = [`<svg class="sectors" viewBox="0 0 170 170" width="170" height="170" xmlns="${SVGNS}">`,
       `<circle cx="${cx}" cy="${cy}" r="${R}" fill="none" stroke="#ccc" stroke-dasharray="3 3"/>`];
@@ -230,7 +306,7 @@
       const a0 = (headingDeg + 180 + 40 * t) * Math.PI / 180, a1 = a0 + 40 * Math.PI / 180;
       const p = (a, rr) => `${(cx + rr * Math.cos(a)).toFixed(2)} ${(cy - rr * Math.sin(a)).toFixed(2)}`;
       parts.push(`<path d="M${cx} ${cy}L${p(a0, r)}A${r.toFixed(2)} ${r.toFixed(2)} 0 0 0 ${p(a1, r)}Z" ` +
-        `fill="${hit ? '#ff9f1c' : '#e8e8e8'}" fill-opacity="${hit ? 0.45 : 0.6}" stroke="#888" stroke-width="0.7"/>`);
+        `fill="${hit ? (hits && hitFill[hits[t]]) || '#ff9f1c' : '#e8e8e8'}" fill-opacity="${hit ? 0.45 : 0.6}" stroke="#888" stroke-width="0.7"/>`);
       const m = (a0 + a1) / 2, lr = Math.min(R + 6, Math.max(r, 22) + 4);
       parts.push(`<text x="${(cx + lr * Math.cos(m)).toFixed(1)}" y="${(cy - lr * Math.sin(m) + 3).toFixed(1)}" ` +
         `font-size="8.5" text-anchor="middle" fill="#333">s${t}</text>`);
@@ -252,6 +328,7 @@
     const row = rowOf(currentChunk, cur, selected);
     $('agent-hint').style.display = 'none';
     $('agent-title').textContent = `${ag.label} at step ${kept[cur]}`;
+    $('agent-title').prepend(colorChip(ag.color));
     if (!row) { body.textContent = 'no trace row'; return; }
     const html = ['<table id="agent-row" class="kv"><tbody>'];
     D.columns.forEach((c, i) => {
@@ -271,9 +348,14 @@
       }
       html.push('<h3>Sector readings</h3>');
       if (ok) {
-        html.push(`<div id="agent-sectors">${sectorGlyph(vals, ag.range, +row[colIndex.heading])}` +
-          `<ol class="sector-list" start="0">${vals.map((v, t) => `<li data-sector="${t}">s${t} = ${v}</li>`).join('')}</ol></div>` +
-          `<p class="note">Distance from the centre to the nearest surface per 40° sector (s4 centred on the heading); ${ag.range} = nothing within range.</p>`);
+        const hits = hitsOf(currentChunk, cur, selected);
+        const what = (t) => {
+          if (!(vals[t] < ag.range - 1e-9)) return 'nothing';
+          return hits ? (hitName[hits[t]] || 'something') : '';
+        };
+        html.push(`<div id="agent-sectors">${sectorGlyph(vals, ag.range, +row[colIndex.heading], hits)}` +
+          `<ol class="sector-list" start="0">${vals.map((v, t) => `<li data-sector="${t}" data-hit="${what(t)}">s${t} = ${v}${what(t) ? ` <span class="hit hit-${what(t)}">${what(t)}</span>` : ''}</li>`).join('')}</ol></div>` +
+          `<p class="note">Distance from the centre to the nearest surface per 40° sector (s4 centred on the heading); ${ag.range} = nothing within range. What each sector hit is measured at the drawn pose, as the sensor wedges are.</p>`);
       } else {
         html.push('<p class="note">This row has no readings.</p>');
       }
@@ -382,6 +464,7 @@
   const markerShape = {
     fail: (x, y) => `<path d="M${x - 4} ${y - 4}L${x + 4} ${y + 4}M${x - 4} ${y + 4}L${x + 4} ${y - 4}" stroke="#000" stroke-width="2.2"/>`,
     seen: (x, y) => `<path d="M${x} ${y - 5}L${x + 4.5} ${y + 4}L${x - 4.5} ${y + 4}Z" fill="#ffd400" stroke="#6b5800"/>`,
+    resight: (x, y) => `<path d="M${x} ${y - 5}L${x + 4.5} ${y + 4}L${x - 4.5} ${y + 4}Z" fill="#fff" stroke="#6b5800" stroke-width="1.4"/>`,
     team_seen: (x, y) => `<path d="M${x} ${y - 6}L${x + 5} ${y}L${x} ${y + 6}L${x - 5} ${y}Z" fill="#ffd400" stroke="#6b5800"/>`,
     teleport: (x, y) => `<path d="M${x - 5} ${y}L${x + 5} ${y}M${x + 1} ${y - 4}L${x + 5} ${y}L${x + 1} ${y + 4}" stroke="#c0008a" stroke-width="2" fill="none"/>`,
     leader: (x, y) => `<circle cx="${x}" cy="${y}" r="3.6" fill="none" stroke="#e6a800" stroke-width="2"/>`,
@@ -399,7 +482,8 @@
     out.push(`<rect x="${TL.left}" y="${TL.top}" width="${tlW - TL.left - TL.right}" height="${TL.teamH}" fill="#f4f4f4"/>`);
     D.spans.forEach((sp, a) => {
       const y = rowY(a);
-      out.push(`<text x="4" y="${y + TL.rowH - 3}" class="tl-label">${esc(D.agents[a].label)}</text>`);
+      out.push(`<rect x="4" y="${y + 3}" width="9" height="9" fill="${esc(D.agents[a].color)}" class="tl-id" data-agent="${a}"/>` +
+        `<text x="17" y="${y + TL.rowH - 3}" class="tl-label" fill="${esc(D.agents[a].color)}">${esc(D.agents[a].label)}</text>`);
       out.push(`<g class="tl-row" data-agent="${a}">`);
       for (const [si, from, to] of sp) {
         const x0 = xOf(from), x1 = Math.max(x0 + 0.6, xOf(Math.min(to + 1, lastStep)));
@@ -410,6 +494,7 @@
       out.push('</g>');
     });
     for (const e of D.events) {
+      if (e.kind === 'state') continue;  // the bands show them; the events list names them
       const x = xOf(e.step);
       const y = e.agent >= 0 ? rowY(e.agent) + TL.rowH / 2 : TL.top + TL.teamH / 2;
       const shape = markerShape[e.kind] || markerShape.end;
@@ -455,7 +540,7 @@
   window.addEventListener('resize', drawTimeline);
   const lg = [];
   for (const s of D.states) lg.push(`<span class="lg"><span class="chip" style="background:${s[1]}"></span>${esc(s[0])}</span>`);
-  const mk = {team_seen: 'T first seen', seen: 'robot has T', fail: 'failure', teleport: 'moved by hand', leader: 'leader change', capture: 'capture', end: 'end'};
+  const mk = {team_seen: 'T first seen', seen: 'robot has T', resight: 'has T again', fail: 'failure', teleport: 'moved by hand', leader: 'leader change', capture: 'capture', end: 'end'};
   const kinds = new Set(D.events.map((e) => e.kind));
   for (const k of Object.keys(mk)) {
     if (kinds.has(k)) lg.push(`<span class="lg"><svg width="14" height="14" viewBox="-7 -7 14 14">${markerShape[k](0, 0)}</svg>${mk[k]}</span>`);
@@ -466,7 +551,13 @@
   const evList = $('events');
   for (const e of D.events) {
     const li = document.createElement('li');
-    li.innerHTML = `<a href="#step=${e.step}" data-step="${e.step}">step ${e.step}</a> ${esc(e.text)}`;
+    li.setAttribute('data-kind', e.kind);
+    li.setAttribute('data-step', e.step);
+    li.setAttribute('data-agent', e.agent);
+    if (e.state) li.setAttribute('data-state', e.state);
+    li.innerHTML = `<a href="#step=${e.step}" data-step="${e.step}">step ${e.step}</a> `;
+    if (e.agent >= 0 && D.agents[e.agent]) li.append(colorChip(D.agents[e.agent].color), ' ');
+    li.append(e.text);
     evList.appendChild(li);
   }
   if (!D.events.length) evList.innerHTML = '<li class="note">none</li>';

@@ -83,6 +83,23 @@ TEST_P(SpecialFiles, ShapesCsvForView) {
   EXPECT_FALSE(fs::exists(d / "r/view.html"));
 }
 
+// fan.csv (the evader's candidate directions) likewise, for hunt view and hunt render.
+TEST_P(SpecialFiles, FanCsvForViewAndRender) {
+  TempDir d;
+  ASSERT_EQ(run_hunt("run " + world("greedy_arena.yaml") + " --set max_steps=5 --quiet --out " +
+                     (d / "r").string())
+                .status,
+            0);
+  plant(d / "r/fan.csv", GetParam());
+  for (const char* command : {"view ", "render "}) {
+    const Proc p = guarded(command + (d / "r").string());
+    EXPECT_EQ(p.status, 2) << command << p.out;
+    EXPECT_THAT(p.out, HasSubstr((d / "r/fan.csv").string() + ": is not a regular file"));
+  }
+  EXPECT_FALSE(fs::exists(d / "r/view.html"));
+  EXPECT_FALSE(fs::exists(d / "r/frames"));
+}
+
 TEST_P(SpecialFiles, FontInHuntFontDir) {
   TempDir d;
   fs::create_directories(d / "fonts");
