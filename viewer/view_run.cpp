@@ -473,9 +473,10 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
         sp.back().to = step;
       else
         sp.push_back({it->second, step, step});
-      // Every state entry of a robot after the first step (the timeline's bands show them;
-      // the events list names each): a sighting, a re-sighting, catch, predict, a search again.
-      if (a < n && entered && !was.empty() && !r.failed) {
+      // Every state entry of a robot after its first decision (the timeline's bands show
+      // them; the events list names each): a sighting, a re-sighting, catch, predict, a
+      // search again. Leaving `start` (step 0's name, before any decision) is not one.
+      if (a < n && entered && !was.empty() && was != "start" && !r.failed) {
         const std::string who = "robot " + std::to_string(r.agent);
         const bool on = kOnTarget.count(r.state) > 0, was_on = kOnTarget.count(was) > 0;
         if (on && !was_on && seen_at[a] >= 0)

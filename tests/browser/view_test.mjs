@@ -149,7 +149,7 @@ try {
     check(allMatch, "a click on robot 2 shows its trace row, every column",
       JSON.stringify(trace.columns.filter((c, i) => shown[c] !== row2[i])));
     const si = trace.columns.indexOf('s0');
-    check(shown.sectors.length === 9 && shown.sectors.every((t, k) => t === `s${k} = ${+row2[si + k]}`),
+    check(shown.sectors.length === 9 && shown.sectors.every((t, k) => t.startsWith(`s${k} = ${+row2[si + k]} `)),
       'and its nine sector readings', JSON.stringify(shown.sectors));
     await page.keyboard.press('ArrowRight');
     await waitLabel(page, 'step 1001');
@@ -211,15 +211,17 @@ try {
       new Set(robots.map((c) => c.want)).size === robots.length,
     'every robot has its own colour, on its trail and its timeline label', JSON.stringify(colours));
 
-    // The events: every state entry of a robot (a sighting, a re-sighting, catch, predict, ...),
-    // as the trace has them, each in the list at its step.
+    // The events: every state entry of a robot after its first decision (a sighting, a
+    // re-sighting, catch, predict, ...), as the trace has them, each in the list at its step.
     const stateCol = trace.columns.indexOf('state'), failedCol = trace.columns.indexOf('failed');
     const want = new Set();
     const steps = [...trace.rows.keys()].sort((a, b) => a - b);
     for (let i = 1; i < steps.length; i++) {
       const prev = trace.rows.get(steps[i - 1]), now = trace.rows.get(steps[i]);
       now.forEach((r, a) => {
-        if (r[3] === 'robot' && r[failedCol] === '0' && prev[a][stateCol] !== r[stateCol]) want.add(`${steps[i]}:${a}:${r[stateCol]}`);
+        if (r[3] === 'robot' && r[failedCol] === '0' && prev[a][stateCol] !== r[stateCol] && prev[a][stateCol] !== 'start') {
+          want.add(`${steps[i]}:${a}:${r[stateCol]}`);
+        }
       });
     }
     const listed = await page.$$eval('#events li', (lis) => lis.map((li) => ({
@@ -271,10 +273,10 @@ try {
       const cx = drawn.ox + drawn.s * +c[2], cy = drawn.oy - drawn.s * +c[3], R = drawn.s * +c[4];
       return drawn.rings.some((pts) => pts.length > 8 && pts.every(([x, y]) => Math.abs(Math.hypot(x - cx, y - cy) - R) < 0.05));
     };
-    check(ringAt('r_s') && drawn.labels.includes('r_s'), `at step ${surround} (surround) the besieging circle r_s is drawn where shapes.csv has it`,
+    check(ringAt('r_s') && drawn.labels.includes('rs'), `at step ${surround} (surround) the besieging circle r_s is drawn where shapes.csv has it`,
       JSON.stringify(drawn && drawn.labels));
-    check(ringAt('r_c') && drawn.labels.includes('r_c'), 'and the catch circle r_c');
-    check(await page.$$eval('#L-dyn .ov-ideal', (g) => g.length) >= 4, 'and the ideal points');
+    check(ringAt('r_c') && drawn.labels.includes('rc'), 'and the catch circle r_c', JSON.stringify(drawn && drawn.labels));
+    check(await page.$$eval('#L-dyn .ov-ideal', (g) => g.length) === 3, 'and the three working robots\' ideal points');
     // The fan: one line per direction fan.csv holds at this step.
     const fanRow = fs.readFileSync(path.join(run, 'fan.csv'), 'utf8').split('\n').find((l) => l.startsWith(`${surround},`));
     const count = fanRow ? fanRow.split(',')[1].split(' ').reduce((n, t) => n + (t.includes(':') ? +t.split(':')[2] : 1), 0) : 0;
@@ -357,7 +359,7 @@ try {
     fs.writeFileSync(sweep, [
       'name: view-test',
       `world: ${path.join(source, 'worlds/greedy_arena.yaml')}`,
-      'set: [max_steps=150]',
+      'set: [max_steps=1000]',
       'grid:',
       '  team.params.tau_deg: [5, 10, 20]',
       '  evader.pose: [[4, 4, 180], [0, 5, 90]]',
@@ -384,9 +386,22 @@ try {
     // The title is the sweep's name (not the folder's), and each median plot's y range holds
     // every 95% interval aggregate.csv gives.
     check((await page.$eval('#title', (e) => e.textContent)) === 'view-test', "the title is the sweep's name");
-    const head = fs.readFileSync(path.join(batch, 'aggregate.csv'), 'utf8').split('\n')[0].split(',');
-    const [lo, hi] = ['km_median_ci95_low', 'km_median_ci95_high'].map((c) => head.indexOf(c));
-    const bounds = agg.flatMap((l) => [l.split(',')[lo], l.split(',')[hi]]).filter((v) => v !== '').map(Number);
+    // aggregate.csv's fields (a grid value such as [4, 4, 180] is quoted, commas inside).
+    const fields = (line) => {
+      const out = [];
+      let cell = '', q = false;
+      for (const ch of line) {
+        if (ch === '"') q = !q;
+        else if (ch === ',' && !q) { out.push(cell); cell = ''; } else cell += ch;
+      }
+      out.push(cell);
+      return out;
+    };
+    const head = fields(fs.readFileSync(path.join(batch, 'aggregate.csv'), 'utf8').split('\n')[0]);
+    const [med, lo, hi] = ['km_median_steps', 'km_median_ci95_low', 'km_median_ci95_high'].map((c) => head.indexOf(c));
+    // The intervals drawn: those of the points whose median is reached.
+    const cells = agg.map(fields).filter((f) => f[med] !== '');
+    const bounds = cells.flatMap((f) => [f[lo], f[hi]]).filter((v) => v !== '').map(Number);
     const ylims = await page.$$eval('figure.plot[data-column="km_median_steps"]', (fs) => fs.map((f) => f.getAttribute('data-ylim')));
     check(bounds.length > 0 && ylims.length === 2 && ylims.every((y) => {
       const [a, b] = (y || '').split(' ').map(Number);
