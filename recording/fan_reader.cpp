@@ -1,11 +1,9 @@
 #include "recording/fan_reader.h"
 
 #include <charconv>
-#include <filesystem>
 #include <limits>
 
-#include "hunt/limits.h"
-#include "output/regular_file.h"
+#include "recording/step_csv.h"
 #include "recording/fan_writer.h"
 #include "recording/trace_reader.h"
 
@@ -56,21 +54,8 @@ std::vector<int> parse_fan_text(const std::string& text, const std::string& wher
   return out;
 }
 
-FanReader::FanReader(const std::string& path) : path_(path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return;
-  // A FIFO or device planted as fan.csv would block the open or never end: refused first.
-  if (auto p = regular_file_problem(path, kMaxReadBackBytes); p && p->rfind("cannot", 0) != 0)
-    throw TraceError(path + ": " + *p + ", not a fan.csv");
-  in_.open(path);
-  std::string header;
-  if (!in_ || !std::getline(in_, header))
-    throw TraceError(path + ": cannot read it (a run's fan.csv)");
-  if (!header.empty() && header.back() == '\r') header.pop_back();
-  if (header != kHeader)
-    throw TraceError(path + ":1: not a fan.csv header (expected " + std::string(kHeader) + ")");
-  present_ = true;
-}
+FanReader::FanReader(const std::string& path)
+    : path_(path), present_(open_step_csv(path, kHeader, "fan.csv", in_)) {}
 
 bool FanReader::read(Row& r) {
   std::string s;

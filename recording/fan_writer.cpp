@@ -2,9 +2,7 @@
 
 #include <cmath>
 
-#include "hunt/errors.h"
 #include "hunt/geometry.h"
-#include "recording/trace_budget.h"
 
 namespace hunt {
 
@@ -48,39 +46,19 @@ std::string fan_text(const std::vector<int>& c) {
 }
 
 FanWriter::FanWriter(std::filesystem::path file, ByteBudget* budget)
-    : path_(std::move(file)), budget_(budget) {}
+    : file_(std::move(file), "step,directions", "the evader's directions", budget) {}
 
 void FanWriter::record(const WorldSpec&, const SimState& state, const TickRecord& tick) {
   if (!tick.evader || tick.evader->directions.empty()) return;
-  if (!file_) {
-    file_ = std::make_unique<AtomicFile>(path_.string());
-    const std::string header = "step,directions\n";
-    if (budget_) budget_->take(header.size(), path_.string());
-    file_->write(header);
-  }
   line_ = std::to_string(state.tick);
   line_ += ',';
   line_ += fan_text(fan_centidegrees(tick.evader->directions));
   line_ += '\n';
-  // Bounded like a trace: the cap of one (recording/trace_budget.h), and the command's budget.
-  if (file_->bytes() + line_.size() > kMaxTraceBytes)
-    throw UsageError(path_.string() + ": the evader's directions reached the limit of " +
-                     std::to_string(kMaxTraceBytes) + " bytes; the run was stopped");
-  if (budget_) budget_->take(line_.size(), path_.string());
-  file_->write(line_);
+  file_.append(line_);  // bounded like a trace (recording/step_csv.h)
 }
 
-void FanWriter::finish() {
-  if (file_) file_->finish();
-}
+void FanWriter::finish() { file_.finish(); }
 
-void FanWriter::commit() {
-  if (file_) {
-    file_->commit();
-    return;
-  }
-  std::error_code ec;
-  std::filesystem::remove(path_, ec);
-}
+void FanWriter::commit() { file_.commit(); }
 
 }  // namespace hunt

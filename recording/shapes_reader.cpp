@@ -1,6 +1,6 @@
 #include "recording/shapes_reader.h"
 
-#include "output/regular_file.h"
+#include "recording/step_csv.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -20,21 +20,8 @@ const char* const kHeader = "step,shape,x,y,radius,x2,y2,label";
 
 }  // namespace
 
-ShapesReader::ShapesReader(const std::string& path) : path_(path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return;
-  // A FIFO or device planted as shapes.csv would block the open or never end: refused first.
-  if (auto p = regular_file_problem(path, kMaxReadBackBytes); p && p->rfind("cannot", 0) != 0)
-    throw TraceError(path + ": " + *p + ", not a shapes.csv");
-  in_.open(path);
-  std::string header;
-  if (!in_ || !std::getline(in_, header))
-    throw TraceError(path + ": cannot read it (a run's shapes.csv)");
-  if (!header.empty() && header.back() == '\r') header.pop_back();
-  if (header != kHeader)
-    throw TraceError(path + ":1: not a shapes.csv header (expected " + std::string(kHeader) + ")");
-  present_ = true;
-}
+ShapesReader::ShapesReader(const std::string& path)
+    : path_(path), present_(open_step_csv(path, kHeader, "shapes.csv", in_)) {}
 
 bool ShapesReader::read(Row& r) {
   std::string s;

@@ -3,25 +3,17 @@
 #include <cstdlib>
 
 #include "engine/number_format.h"
-#include "hunt/errors.h"
 #include "recording/csv_text.h"
-#include "recording/trace_budget.h"
 
 namespace hunt {
 
 double shape_number(double v) { return std::strtod(fmt_double12(v).c_str(), nullptr); }
 
 ShapesWriter::ShapesWriter(std::filesystem::path file, ByteBudget* budget)
-    : path_(std::move(file)), budget_(budget) {}
+    : file_(std::move(file), "step,shape,x,y,radius,x2,y2,label", "the shapes", budget) {}
 
 void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRecord& tick) {
   if (!tick.team || (tick.team->circles.empty() && tick.team->lines.empty())) return;
-  if (!file_) {
-    file_ = std::make_unique<AtomicFile>(path_.string());
-    const std::string header = "step,shape,x,y,radius,x2,y2,label\n";
-    if (budget_) budget_->take(header.size(), path_.string());
-    file_->write(header);
-  }
   line_.clear();
   const std::string step = std::to_string(state.tick);
   for (const DebugCircle& c : tick.team->circles) {
@@ -48,25 +40,11 @@ void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRec
     line_ += csv_field(l.label);
     line_ += '\n';
   }
-  // Bounded like a trace: the cap of one (recording/trace_budget.h), and the command's budget.
-  if (file_->bytes() + line_.size() > kMaxTraceBytes)
-    throw UsageError(path_.string() + ": the shapes reached the limit of " +
-                     std::to_string(kMaxTraceBytes) + " bytes; the run was stopped");
-  if (budget_) budget_->take(line_.size(), path_.string());
-  file_->write(line_);
+  file_.append(line_);  // bounded like a trace (recording/step_csv.h)
 }
 
-void ShapesWriter::finish() {
-  if (file_) file_->finish();
-}
+void ShapesWriter::finish() { file_.finish(); }
 
-void ShapesWriter::commit() {
-  if (file_) {
-    file_->commit();
-    return;
-  }
-  std::error_code ec;
-  std::filesystem::remove(path_, ec);
-}
+void ShapesWriter::commit() { file_.commit(); }
 
 }  // namespace hunt

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "engine/simulation.h"
-#include "output/atomic_file.h"
 #include "output/byte_budget.h"
+#include "recording/step_csv.h"
 
 namespace hunt {
 
@@ -36,9 +36,7 @@ class ShapesWriter final : public Recorder {
   void commit();
 
  private:
-  std::filesystem::path path_;
-  ByteBudget* budget_;
-  std::unique_ptr<AtomicFile> file_;
+  StepCsvWriter file_;
   std::string line_;
 };
 
