@@ -27,6 +27,13 @@ void check_world_narrative(const WorldSpec& spec) {
     throw InputError(
         at.file, at.line, at.col, "narrative",
         "narrative '" + n->name + "' (" + n->source + ") does not fit this world: " + lack);
+  // The loader refuses a world file pairing it with another team, and leaves it out when an
+  // override replaces the team; a world built in code is held to the same.
+  if (spec.team.name != n->team)
+    throw InputError(at.file, at.line, at.col, "narrative",
+                     "narrative '" + n->name + "' (" + n->source + ") tells of a " + n->team +
+                         " team, and this world's team is " + spec.team.name +
+                         ": its runs could never tell it");
 }
 
 NarratedEpisode narrate(const WorldSpec& spec, const std::string& name, RunLog log,

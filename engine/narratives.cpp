@@ -1,3 +1,4 @@
+// Labels such as (A16) are the decisions in docs/decisions.md.
 #include "engine/narratives.h"
 
 #include <algorithm>
@@ -141,7 +142,10 @@ NarrativeResult judge_bcsla_sim1(const RunLog& log, const WorldSpec&, const Summ
                 std::to_string(log.robots[i].id) + " is in " + log.state(i, *seen) +
                 ", not surround");
   seq.push_back("surround at " + step_text(*seen) + " (first sighting)");
-  // 3. Robot 4 fails while the others have the evader (or predict it): seen before.
+  // 3. Robot 4 fails during the pursuit (A16): the others besiege on r_s (surround) or predict it,
+  // and none has shrunk to catch yet, so the failure changes the besieging points the paper
+  // says they re-adjust before they shrink (a failure once the team is in catch tells another
+  // story: the capture is under way).
   const std::optional<int>& fail = log.robots[f].failed_at;
   if (!fail)
     return no(log.outcome == Outcome::Captured && log.capture_step
@@ -152,9 +156,10 @@ NarrativeResult judge_bcsla_sim1(const RunLog& log, const WorldSpec&, const Summ
   if (others.empty())
     return no("no other robot is normal when robot 4 fails at " + step_text(*fail));
   for (int i : others)
-    if (!in(log.state(i, *fail), {"surround", "predict", "catch"}))
+    if (!in(log.state(i, *fail), {"surround", "predict"}))
       return no("robot 4 fails at " + step_text(*fail) + " while " +
-                states_text(log, others, *fail));
+                states_text(log, others, *fail) +
+                (catching(log.state(i, *fail)) ? " (already shrinking to the capture)" : ""));
   seq.push_back("robot 4 fails at " + step_text(*fail) + " (" + states_text(log, others, *fail) +
                 ")");
   // 4. The others keep besieging after the failure.
@@ -285,17 +290,19 @@ NarrativeResult judge_lilcs_sim2(const RunLog& log, const WorldSpec&, const Summ
 }
 
 // ---- lilcs, Simulation 3 (Figs 4–5): adaptability ---------------------------------------
-// The paper: the evader is moved by hand; the robots that had it lose it and predict; then
-// all three find it again and capture it together.
+// The paper: the evader is moved by hand; the robots that had it (2 and 3) lose it and
+// predict; robot 3 re-sights it and pursues, then robots 1 and 2 find it in turn; capture.
 const Event* teleport_event(const WorldSpec& spec) {
   for (const Event& e : spec.events)
     if (e.kind == Event::Kind::TeleportEvader) return &e;
   return nullptr;
 }
 
+constexpr int kLilcsRefinder = 3;  // the robot that re-sights the evader first
+
 std::string fits_lilcs_sim3(const WorldSpec& spec) {
   if (!teleport_event(spec)) return "the world has no teleport_evader event";
-  return spec.robots.empty() ? "the world has no robot" : "";
+  return missing_robots(spec, {kLilcsRefinder});
 }
 
 NarrativeResult judge_lilcs_sim3(const RunLog& log, const WorldSpec& spec, const SummaryBlock*) {
@@ -304,9 +311,11 @@ NarrativeResult judge_lilcs_sim3(const RunLog& log, const WorldSpec& spec, const
   const int at = ev->at;
   if (at < 1 || at > log.last_step)
     return no("the run does not record both sides of the teleport at " + step_text(at));
+  const int r3 = log.index_of(kLilcsRefinder);
+  if (r3 < 0) return no("the run has no robot 3");
   std::vector<std::string> seq;
   const int n = static_cast<int>(log.robots.size());
-  // 1. Every robot that had the evader just before loses it at the teleport.
+  // 1. Every robot that had the evader just before loses it at the teleport, robot 3 too.
   std::vector<int> holders;
   for (int i = 0; i < n; ++i)
     if (on_evader(log.state(i, at - 1))) holders.push_back(i);
@@ -316,17 +325,27 @@ NarrativeResult judge_lilcs_sim3(const RunLog& log, const WorldSpec& spec, const
     if (!in(log.state(i, at), {"predict", "search"}))
       return no("robot " + std::to_string(log.robots[i].id) + " is still in " + log.state(i, at) +
                 " at " + step_text(at) + ", after the teleport");
+  if (std::find(holders.begin(), holders.end(), r3) == holders.end())
+    return no("robot 3 is in " + log.state(r3, at - 1) + " at " + step_text(at - 1) +
+              ", before the teleport: it has no evader to re-find");
   seq.push_back("teleport at " + step_text(at) + ": " + states_text(log, holders, at));
-  // 2. Afterwards every robot finds it (again).
+  // 2. Afterwards every robot finds it (again), robot 3 strictly before the others (B12).
   std::vector<std::string> found;
+  std::vector<int> first(n);
   for (int i = 0; i < n; ++i) {
     const auto t = first_step(log, at + 1, [&](int s) { return on_evader(log.state(i, s)); });
     const bool had = std::find(holders.begin(), holders.end(), i) != holders.end();
     if (!t)
       return no("robot " + std::to_string(log.robots[i].id) + " never finds the evader" +
                 (had ? " again" : "") + " after the teleport at " + step_text(at));
+    first[i] = *t;
     found.push_back(std::to_string(log.robots[i].id) + " at " + std::to_string(*t));
   }
+  for (int i = 0; i < n; ++i)
+    if (i != r3 && first[i] <= first[r3])
+      return no("robot " + std::to_string(log.robots[i].id) + " finds the evader at " +
+                step_text(first[i]) + ", " + (first[i] == first[r3] ? "with" : "before") +
+                " robot 3 (" + step_text(first[r3]) + "): robot 3 does not re-find it first");
   seq.push_back("found again by robots " + join(found, ", "));
   // 3. Captured with every robot on the evader.
   if (log.outcome != Outcome::Captured || !log.capture_step)
@@ -414,12 +433,12 @@ SummaryValue number(const std::string& key, std::optional<double> v) {
 
 const std::vector<Narrative>& narratives() {
   static const std::vector<Narrative> all = {
-      {"bcsla-sim1", "bcsla, Simulation 1 (Fig. 5)", fits_bcsla_sim1, judge_bcsla_sim1},
-      {"lilcs-sim1", "lilcs, Simulation 1 (Figs 1-2)", fits_lilcs_sim1, judge_lilcs_sim1},
-      {"lilcs-sim2", "lilcs, Simulation 2 (Fig. 3)", fits_lilcs_sim2, judge_lilcs_sim2},
-      {"lilcs-sim3", "lilcs, Simulation 3 (Figs 4-5)", fits_lilcs_sim3, judge_lilcs_sim3},
-      {"ddr-sim1", "ddr, Simulation 1", fits_ddr, judge_ddr_sim1},
-      {"ddr-sim2", "ddr, Simulation 2", fits_ddr, judge_ddr_sim2},
+      {"bcsla-sim1", "bcsla, Simulation 1 (Fig. 5)", "bcsla", fits_bcsla_sim1, judge_bcsla_sim1},
+      {"lilcs-sim1", "lilcs, Simulation 1 (Figs 1-2)", "lilcs", fits_lilcs_sim1, judge_lilcs_sim1},
+      {"lilcs-sim2", "lilcs, Simulation 2 (Fig. 3)", "lilcs", fits_lilcs_sim2, judge_lilcs_sim2},
+      {"lilcs-sim3", "lilcs, Simulation 3 (Figs 4-5)", "lilcs", fits_lilcs_sim3, judge_lilcs_sim3},
+      {"ddr-sim1", "ddr, Simulation 1", "ddr-bounded", fits_ddr, judge_ddr_sim1},
+      {"ddr-sim2", "ddr, Simulation 2", "ddr-bounded", fits_ddr, judge_ddr_sim2},
   };
   return all;
 }

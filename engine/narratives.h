@@ -6,13 +6,15 @@
 //
 // Names (for a world key `narrative: NAME`):
 //   bcsla-sim1  bcsla Simulation 1 (Fig. 5): search → surround → robot 4 fails during the
-//               pursuit → the others keep besieging → catch → captured.
+//               pursuit (the others in surround or predict, none in catch yet) → the
+//               others keep besieging → catch → captured.
 //   lilcs-sim1  lilcs Simulation 1 (Figs 1–2): robot 4 searches while 1–3 pursue; robot 3
 //               loses the evader (predict) and pursues again; then all four pursue; captured.
 //   lilcs-sim2  lilcs Simulation 2 (Fig. 3): robot 2 fails; robot 1 chases alone; robot 3
 //               joins; robots 1 and 3 on the evader at the capture.
 //   lilcs-sim3  lilcs Simulation 3 (Figs 4–5): the teleport makes every robot that had
-//               the evader lose it; all three find it again and are on it at the capture.
+//               the evader lose it (robot 3 among them); robot 3 re-finds it first, then
+//               the others find it in turn; all are on it at the capture.
 //   ddr-sim1    ddr Simulation 1: one alignment (step (i)), then approach sub-motions
 //               only, goal reached.
 //   ddr-sim2    ddr Simulation 2: the same with retreat sub-motions.
@@ -39,6 +41,7 @@ struct NarrativeResult {
 struct Narrative {
   std::string name;
   std::string source;  // where the paper narrates it
+  std::string team;    // the team strategy the paper narrates (its states are the story's)
   // "" when `spec` has what the narrative names (its robots, a teleport event); otherwise
   // what is missing. For validating a world's `narrative:` key.
   std::string (*fits)(const WorldSpec& spec);

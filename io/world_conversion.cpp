@@ -8,6 +8,7 @@
 
 #include "engine/convex_polygon.h"
 #include "engine/did_you_mean.h"
+#include "engine/narratives.h"
 #include "hunt/limits.h"
 #include "hunt/notices.h"
 #include "hunt/plugin_loader.h"
@@ -64,6 +65,33 @@ std::vector<std::string> swapped_out(const Ctx& ctx, const Val& name, const Stra
          "): left out, as " + (dropped.size() == 1 ? "it belongs" : "they belong") +
          " to the strategy it replaced");
   return dropped;
+}
+
+// A narrative tells of one paper's team (engine/narratives.h). The world file's own team
+// must be it: a narrative of another team could never happen, so that is an error at the
+// narrative naming where team.strategy is written (also when an override names the
+// narrative). An override that replaces the file's team (--strategy, --set, a sweep's value)
+// makes another experiment on the paper's world: the narrative is left out, with a notice,
+// as the parameters of a replaced strategy are.
+void check_narrative_team(const Ctx& ctx, const Val& narrative, const Val& team, WorldSpec& w) {
+  const Narrative* n = find_narrative(w.narrative);
+  if (!n || n->team == w.team.name) return;  // an unknown name: check_world_narrative's
+  const bool team_replaced = team.loc.ov >= 0 && narrative.loc.ov < 0;
+  if (!team_replaced)
+    ctx.fail(narrative, "narrative '" + n->name + "' (" + n->source + ") tells of a " + n->team +
+                            " team, and this world's team is " + w.team.name +
+                            " (team.strategy at " + ctx.file_of(team.loc) + ":" +
+                            std::to_string(team.loc.line) + ":" + std::to_string(team.loc.col) +
+                            "): its runs could never tell it; name the " + n->team +
+                            " team or leave the key out");
+  std::string by = ctx.file_of(team.loc);
+  if (by.rfind("--set ", 0) == 0) by = by.substr(6);
+  notice(by + ": team strategy '" + w.team.name + "' replaces the " + n->team +
+         " team that narrative '" + n->name + "' (" + w.narrative_at.file + ":" +
+         std::to_string(w.narrative_at.line) + ":" + std::to_string(w.narrative_at.col) +
+         ") tells of: the narrative is left out");
+  w.narrative.clear();
+  w.narrative_at = {};
 }
 
 // `strategy` and `params` of a map (team, or the evader's) into `s`: the catalog's defaults, then
@@ -267,8 +295,10 @@ void convert(const Ctx& ctx, const Val& root, WorldSpec& w, AgentBody& defaults)
   w.name = read_string(ctx, name);
   ctx.read(name);
   if (const Val* v = top.find("description")) w.description = read_string(ctx, *v);
-  // The name is the apps' to check (the engine knows no narratives); here only its form.
-  if (const Val* v = top.find("narrative")) {
+  // Its form here; the name and what it needs are check_world_narrative's (after any draw),
+  // the team it tells of is checked below, once the team is read.
+  const Val* narrative = top.find("narrative");
+  if (const Val* v = narrative) {
     w.narrative = read_string(ctx, *v);
     if (w.narrative.empty())
       ctx.fail(*v, "must not be empty (a narrative's name; leave the key out for none)");
@@ -333,6 +363,7 @@ void convert(const Ctx& ctx, const Val& root, WorldSpec& w, AgentBody& defaults)
 
   const MapReader team(ctx, top.require("team"), {"strategy", "params"});
   read_strategy(ctx, team, StrategyInfo::Kind::Team, w.team);
+  if (narrative) check_narrative_team(ctx, *narrative, team.require("strategy"), w);
   ctx.read(team.self());  // what spans the agents and the strategies
 
   if (const Val* v = top.find_section("events"))

@@ -1,8 +1,9 @@
 name: narrative-bcsla-sim1
 description: >-
   bcsla Simulation 1 (Fig. 5): how often does a run tell the paper's story (search,
-  surround at the first sighting, robot 4 failing mid-pursuit while the others besiege, the
-  others besieging and shrinking to catch, capture)? The world bcsla_sim1 as shipped
+  surround at the first sighting, robot 4 failing mid-pursuit while the others besiege
+  (surround or predict, none in catch yet), the others besieging and shrinking to catch,
+  capture)? The world bcsla_sim1 as shipped
   (narrative: bcsla-sim1) at seeds 1-50; nothing is drawn (no randomize), so what varies
   per seed is the strategies' own random streams: the robots' random search turns (tau_deg)
   and the evader's random walk while it senses nothing. Robot 4 still fails at tick 420, so

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "engine/run_episode.h"
 #include "engine/narrated_episode.h"
 #include "engine/summary.h"
+#include "hunt/notices.h"
 #include "hunt/world_loader.h"
 #include "io/world_writer.h"
 #include "strategies/catalog.h"
@@ -26,13 +28,15 @@ namespace {
 
 // Four robots (ids 1-4) and no teleport: fits bcsla-sim1 and lilcs-sim1, not lilcs-sim3.
 // `narrative` goes on line 2 (its value at column 12).
-std::string world_text(const std::string& narrative_line, const std::string& robots = "") {
+std::string world_text(const std::string& narrative_line, const std::string& robots = "",
+                       const std::string& team = "lilcs") {
   return "name: w\n" + narrative_line +
          "\nseed: 3\nmax_steps: 50\nbounds: [-8, -8, 8, 8]\nrobots:\n" +
          (robots.empty() ? "  - {id: 1, pose: [-2, 2, 0]}\n  - {id: 2, pose: [-1, 3, 0]}\n"
                            "  - {id: 3, pose: [-2, -2, 0]}\n  - {id: 4, pose: [4, 2, 0]}\n"
                          : robots) +
-         "evader:\n  pose: [0, 0, 180]\n  strategy: safety-motion\nteam:\n  strategy: lilcs\n";
+         "evader:\n  pose: [0, 0, 180]\n  strategy: safety-motion\nteam:\n  strategy: " + team +
+         "\n";
 }
 
 hunt::WorldSpec load(const std::string& text, const std::vector<std::string>& sets = {}) {
@@ -121,13 +125,75 @@ TEST(NarrativeKey, AWorldLackingWhatTheNarrativeNamesIsAnErrorAtTheKey) {
                 "does not fit this world: the world has no teleport_evader event"),
             std::string::npos)
       << no_teleport->what();
-  const auto no_robot4 = narrative_error(load(world_text(
-      "narrative: bcsla-sim1", "  - {id: 1, pose: [-2, 2, 0]}\n  - {id: 2, pose: [-1, 3, 0]}\n")));
+  const auto no_robot4 = narrative_error(
+      load(world_text("narrative: bcsla-sim1",
+                      "  - {id: 1, pose: [-2, 2, 0]}\n  - {id: 2, pose: [-1, 3, 0]}\n", "bcsla")));
   ASSERT_TRUE(no_robot4);
   EXPECT_NE(no_robot4->problem().find("the world has no robot 4"), std::string::npos)
       << no_robot4->what();
   EXPECT_FALSE(narrative_error(load(world_text("narrative: lilcs-sim1"))));
   EXPECT_FALSE(narrative_error(load(world_text(""))));
+}
+
+// A narrative tells of one paper's team; a world file that pairs it with another team (the
+// example docs/worlds.md once showed: bcsla-sim1 and a greedy team) could never tell it, and
+// is an error at the narrative key naming where team.strategy is written — also when an
+// override names the narrative. A team put in by an override is another experiment on the
+// paper's world: the narrative is left out, with a notice, as a replaced strategy's params are.
+TEST(NarrativeKey, ANarrativeOfAnotherTeamIsAnErrorNamingBothKeys) {
+  const auto load_error = [](const std::string& text, const std::vector<std::string>& sets = {}) {
+    try {
+      load(text, sets);
+    } catch (const hunt::InputError& e) {
+      return std::optional<hunt::InputError>(e);
+    }
+    return std::optional<hunt::InputError>();
+  };
+  const std::string text = world_text("narrative: bcsla-sim1");  // team: lilcs, on line 15
+  const auto e = load_error(text);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), "w.yaml");
+  EXPECT_EQ(e->line(), 2);
+  EXPECT_EQ(e->column(), 12);
+  EXPECT_EQ(e->key(), "narrative");
+  EXPECT_EQ(e->problem(),
+            "narrative 'bcsla-sim1' (bcsla, Simulation 1 (Fig. 5)) tells of a bcsla team, and "
+            "this world's team is lilcs (team.strategy at w.yaml:15:13): its runs could never "
+            "tell it; name the bcsla team or leave the key out");
+  const auto by_set = load_error(world_text(""), {"narrative=ddr-sim1"});
+  ASSERT_TRUE(by_set);
+  EXPECT_EQ(by_set->file(), "--set narrative=ddr-sim1");
+  EXPECT_NE(by_set->problem().find("tells of a ddr-bounded team, and this world's team is lilcs"),
+            std::string::npos)
+      << by_set->what();
+  // Both by overrides: still the pairing asked for, still an error.
+  EXPECT_TRUE(load_error(world_text(""), {"narrative=bcsla-sim1", "team.strategy=greedy"}));
+  // The team it tells of: no error, the narrative kept.
+  EXPECT_EQ(load(text, {"team.strategy=bcsla"}).narrative, "bcsla-sim1");
+  // Another team by an override: the narrative is left out, with a notice naming both.
+  std::vector<std::string> said;
+  const hunt::NoticeHandler before =
+      hunt::set_notice_handler([&said](const std::string& m) { said.push_back(m); });
+  hunt::forget_notices();
+  const hunt::WorldSpec swapped =
+      load(world_text("narrative: lilcs-sim1"), {"team.strategy=bcsla"});
+  hunt::set_notice_handler(before);
+  EXPECT_EQ(swapped.narrative, "");
+  EXPECT_FALSE(narrative_error(swapped));
+  EXPECT_FALSE(hunt::run_episode(swapped, nullptr).narrative);
+  EXPECT_NE(std::find(said.begin(), said.end(),
+                      "team.strategy=bcsla: team strategy 'bcsla' replaces the lilcs team that "
+                      "narrative 'lilcs-sim1' (w.yaml:2:12) tells of: the narrative is left out"),
+            said.end())
+      << (said.empty() ? std::string("no notice") : said.front());
+  // A world built in code is held to the same by check_world_narrative.
+  hunt::WorldSpec built = load(world_text("narrative: lilcs-sim1"));
+  built.team.name = "bcsla";
+  const auto code = narrative_error(built);
+  ASSERT_TRUE(code);
+  EXPECT_NE(code->problem().find("tells of a lilcs team, and this world's team is bcsla"),
+            std::string::npos)
+      << code->what();
 }
 
 // hunt run, check, probe and batch all refuse it before anything runs or is written.

@@ -210,6 +210,19 @@ TEST(NarrativeBcslaSim1, EachConditionFails) {
                           "captured at step 300, before robot 4 fails"));
   EXPECT_TRUE(failed_with(judge("bcsla-sim1", bcsla("start:0 search:1-49 failed:50-300")),
                           "robot 4 fails at step 50 while robots 1, 2 and 3 in search"));
+  // Fails once the others have shrunk to catch (docs: seed 18): not during the besieging the
+  // paper has them re-adjust, but with the capture under way.
+  EXPECT_TRUE(failed_with(
+      judge("bcsla-sim1",
+            bcsla("start:0 search:1-99 surround:100-199 catch:200-249 failed:250-300")),
+      "robot 4 fails at step 250 while robots 1, 2 and 3 in catch (already shrinking to the "
+      "capture)"));
+  // Predicting (the evader just out of sight) is still the pursuit.
+  EXPECT_TRUE(judge("bcsla-sim1",
+                    bcsla("start:0 search:1-99 surround:100-139 predict:140-149 failed:150-300",
+                          "start:0 search:1-99 surround:100-139 predict:140-150 "
+                          "surround:151-199 catch:200-300"))
+                  .happened);
   // 4. After the failure the others lose the evader for good.
   EXPECT_TRUE(
       failed_with(judge("bcsla-sim1",
@@ -330,12 +343,19 @@ WorldSpec teleport_world() {
   return spec;
 }
 
-RunLog lilcs3(
-    const std::string& r3 = "start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-522",
-    const std::string& r2 =
-        "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
-    const std::string& r1 = "start:0 search:1-86 pursue:87-232 catch:233-522",
-    Outcome o = Outcome::Captured, std::optional<int> capture = 522) {
+const std::string& lilcs3_r3() {
+  static const std::string s = "start:0 pursue:1-50 predict:51-70 search:71-80 pursue:81-522";
+  return s;
+}
+const std::string& lilcs3_r2() {
+  static const std::string s =
+      "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522";
+  return s;
+}
+
+RunLog lilcs3(const std::string& r3 = lilcs3_r3(), const std::string& r2 = lilcs3_r2(),
+              const std::string& r1 = "start:0 search:1-86 pursue:87-232 catch:233-522",
+              Outcome o = Outcome::Captured, std::optional<int> capture = 522) {
   return make_log({{1, r1}, {2, r2}, {3, r3}}, o, capture);
 }
 
@@ -346,7 +366,7 @@ TEST(NarrativeLilcsSim3, PassesThePapersSequence) {
   EXPECT_TRUE(r.happened) << r.why;
   EXPECT_EQ(r.why,
             "teleport at step 51: robots 2 and 3 in predict → found again by robots 1 at 87, 2 at "
-            "508, 3 at 101 → "
+            "508, 3 at 81 → "
             "captured at step 522 (robot 1 in catch, robots 2 and 3 in pursue)");
 }
 
@@ -375,19 +395,55 @@ TEST(NarrativeLilcsSim3, EachConditionFails) {
             spec),
       "robot 1 never finds the evader after the teleport"));
   EXPECT_TRUE(failed_with(
-      judge(
-          "lilcs-sim3",
-          lilcs3("start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-522",
-                 "start:0 search:1-10 pursue:11-50 predict:51-70 search:71-507 pursue:508-522",
-                 "start:0 search:1-86 pursue:87-232 catch:233-522", Outcome::Timeout, std::nullopt),
-          spec),
+      judge("lilcs-sim3",
+            lilcs3(lilcs3_r3(), lilcs3_r2(), "start:0 search:1-86 pursue:87-232 catch:233-522",
+                   Outcome::Timeout, std::nullopt),
+            spec),
       "not captured"));
   EXPECT_TRUE(failed_with(
-      judge(
-          "lilcs-sim3",
-          lilcs3("start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-510 predict:511-522"),
-          spec),
+      judge("lilcs-sim3",
+            lilcs3("start:0 pursue:1-50 predict:51-70 search:71-80 pursue:81-510 predict:511-522"),
+            spec),
       "at the capture (step 522) robot 3 is in predict"));
+}
+
+// The paper's order (lilcs §IV, Simulation 3): robot 3 re-sights T first, then robots 1 and
+// 2 find it in turn. The orders the docs' seeds 33 and 39 showed — another robot first, or
+// at the same step — and a robot 3 that never had the evader are not that story.
+TEST(NarrativeLilcsSim3, RobotThreeMustReFindTheEvaderFirst) {
+  const WorldSpec spec = teleport_world();
+  // Robot 1 finds it at 87, robot 3 only at 101.
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3", lilcs3("start:0 pursue:1-50 predict:51-70 search:71-100 pursue:101-522"),
+            spec),
+      "robot 1 finds the evader at step 87, before robot 3 (step 101): robot 3 does not "
+      "re-find it first"));
+  // Robot 2 re-finds it before robot 3 (by prediction, straight back to pursue).
+  EXPECT_TRUE(failed_with(judge("lilcs-sim3",
+                                lilcs3(lilcs3_r3(),
+                                       "start:0 search:1-10 pursue:11-50 predict:51-60 "
+                                       "pursue:61-522"),
+                                spec),
+                          "robot 2 finds the evader at step 61, before robot 3 (step 81)"));
+  // A tie is not "first".
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3", lilcs3(lilcs3_r3(), lilcs3_r2(), "start:0 search:1-80 pursue:81-522"),
+            spec),
+      "robot 1 finds the evader at step 81, with robot 3 (step 81)"));
+  // Robot 3 never had the evader: it finds it, but does not re-find it.
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3", lilcs3("start:0 search:1-80 pursue:81-522"), spec),
+      "robot 3 is in search at step 50, before the teleport: it has no evader to re-find"));
+  // A run without robot 3 cannot tell it, and a world without one does not fit.
+  EXPECT_TRUE(failed_with(
+      judge("lilcs-sim3", make_log({{1, lilcs3_r2()}, {2, lilcs3_r2()}}, Outcome::Captured, 522),
+            spec),
+      "the run has no robot 3"));
+  WorldSpec two = teleport_world();
+  two.robots.resize(2);
+  two.robots[0].id = 1;
+  two.robots[1].id = 2;
+  EXPECT_EQ(find_narrative("lilcs-sim3")->fits(two), "the world has no robot 3");
 }
 
 namespace {
