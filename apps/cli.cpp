@@ -153,7 +153,11 @@ int hunt_main(int argc, char** argv) {
       ->take_last()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--out", run.out, "Output directory (default: out/<world name>)");
-  run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing on success");
+  auto* run_quiet = run_cmd->add_flag("--quiet,-q", run.quiet,
+                                      "Print nothing on success (default: one line, the outcome, "
+                                      "the steps and where the files are)");
+  run_cmd->add_flag("--json", run.json, "Print summary.json on stdout instead of the one line")
+      ->excludes(run_quiet);
   run_cmd->add_flag("--reproducible", run.reproducible,
                     "Write wall_seconds as null so repeated runs are byte-identical");
   run_cmd->add_flag("--trace-sensors", run.trace_sensors,
@@ -297,6 +301,13 @@ int hunt_main(int argc, char** argv) {
       "With --table: also each recorded fact's mean per row (over the runs that have it)");
   stats_cmd->add_flag("--facts-max", stats.facts_max,
                       "With --table: also each recorded fact's maximum per row");
+  stats_cmd
+      ->add_option("--below", stats.below,
+                   "With --table: also count the runs whose recorded FACT is below X, per row "
+                   "(\"k of m\", m the runs that have the fact): FACT=X, comma-separated, "
+                   "repeatable")
+      ->delimiter(',')
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   stats_cmd
       ->add_option("--digits", stats.digits,
                    "Significant digits of the facts in the tables (default 4)")

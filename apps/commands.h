@@ -2,12 +2,14 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <iosfwd>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "hunt/episode_result.h"
 #include "hunt/world_spec.h"
 #include "hunt/errors.h"
 #include "render/frame_options.h"
@@ -21,6 +23,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string out;
   bool quiet = false;
+  bool json = false;  // --json: summary.json on stdout instead of the one line
   bool reproducible = false;
   bool trace_sensors = false;  // --trace-sensors: s0..s8 on every trace.csv row
   bool no_trace = false;       // --no-trace: no trace.csv (summary.json and world.yaml only)
@@ -75,6 +78,9 @@ struct StatsOptions {
   std::vector<std::string>
       by;          // --by K1,K2: Markdown rows pool the points that agree on these keys
   int digits = 4;  // --digits: significant digits of the facts in the Markdown tables
+  // --below FACT=X (repeatable, comma-separated): the Markdown tables also count, per row,
+  // the runs whose FACT is below X, "k of m" over the m runs that have the fact.
+  std::vector<std::string> below;
   bool quiet = false;
 };
 
@@ -94,6 +100,10 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
                              const std::string& strategy, std::optional<uint64_t> seed);
 
 int run_command(const RunOptions& o);
+// What `hunt run` prints on success: "OUTCOME after STEPS steps; DIR: FILES" (the files it
+// wrote there: summary.json, world.yaml, trace.csv unless --no-trace, the frames and video).
+std::string run_line(const EpisodeResult& r, const std::filesystem::path& out, bool trace,
+                     std::optional<int> frames, bool video);
 int check_command(const CheckOptions& o);
 // Prints the probe CSV to `out` (notes, such as an episode ending before --step, to `err`).
 int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err);

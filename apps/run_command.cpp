@@ -43,6 +43,16 @@ WorldSpec load_world_for_run(const std::string& path, const std::vector<std::str
   return spec;
 }
 
+std::string run_line(const EpisodeResult& r, const std::filesystem::path& out, bool trace,
+                     std::optional<int> frames, bool video) {
+  std::string files = "summary.json, world.yaml";
+  if (trace) files += ", trace.csv";
+  if (frames) files += ", frames/ (" + std::to_string(*frames) + " PNG)";
+  if (video) files += ", frames.mp4";
+  return std::string(to_string(r.outcome)) + " after " + std::to_string(r.steps) + " steps; " +
+         out.string() + ": " + files;
+}
+
 int run_command(const RunOptions& o) {
   if (o.no_trace && o.trace_sensors)
     throw UsageError(
@@ -100,10 +110,13 @@ int run_command(const RunOptions& o) {
   if (video) video->commit();
   outputs.commit();
 
-  if (!o.quiet) std::cout << summary;
-  if (recorder && !o.quiet)
-    std::cerr << "hunt: " << recorder->frames() << " frames in " << frames_dir.string()
-              << (o.frames.video ? " and " + (out / "frames.mp4").string() : std::string()) << "\n";
+  if (o.json)
+    std::cout << summary;
+  else if (!o.quiet)
+    std::cout << run_line(r, out, !o.no_trace,
+                          recorder ? std::optional<int>(recorder->frames()) : std::nullopt,
+                          o.frames.video)
+              << "\n";
   return 0;
 }
 

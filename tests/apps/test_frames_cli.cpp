@@ -58,10 +58,14 @@ TEST(RenderingOff, HuntRunWithoutFramesCreatesNoGlContext) {
 
 TEST(Frames, RunWritesEveryKthStepAndTheLast) {
   TempDir d;
-  const Proc p =
-      run_hunt("run " + kArena + " --set max_steps=30 --frames --every 7 --quiet --out " +
-               (d / "x").string());
+  const Proc p = run_hunt("run " + kArena + " --set max_steps=30 --frames --every 7 --out " +
+                          (d / "x").string());
   ASSERT_EQ(p.status, 0) << p.out;
+  // The one line hunt run prints names the frames with the other files.
+  EXPECT_NE(p.out.find("; " + (d / "x").string() +
+                       ": summary.json, world.yaml, trace.csv, frames/ (6 PNG)\n"),
+            std::string::npos)
+      << p.out;
   const auto f = frames_in(d / "x/frames");
   // Steps 0, 7, 14, 21, 28 and the last one, 30, each named by its step.
   ASSERT_EQ(f.size(), 6u);

@@ -73,13 +73,28 @@ TEST(HuntCli, RunWritesSummaryAndTrace) {
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
 
-TEST(HuntCli, RunPrintsSummaryUnlessQuiet) {
+// One line — the outcome, the steps, where the files are — unless --json (summary.json
+// itself, byte for byte) or --quiet (nothing); --json and --quiet together are refused.
+TEST(HuntCli, RunPrintsOneLineOrTheSummaryWithJson) {
   TempDir d;
-  const Proc p = run_hunt("run " + world("greedy_arena.yaml") + " --set max_steps=20 --out " +
-                          (d / "y").string());
+  const std::string y = (d / "y").string();
+  const Proc p = run_hunt("run " + world("greedy_arena.yaml") + " --set max_steps=20 --out " + y);
   ASSERT_EQ(p.status, 0) << p.out;
-  EXPECT_EQ(nlohmann::json::parse(p.out)["steps"], 20);
-  EXPECT_EQ(nlohmann::json::parse(p.out)["outcome"], "timeout");
+  EXPECT_EQ(p.out, "timeout after 20 steps; " + y + ": summary.json, world.yaml, trace.csv\n");
+  const Proc c = run_hunt("run " + world("lilcs_sim1.yaml") + " --no-trace --out " + y);
+  ASSERT_EQ(c.status, 0) << c.out;
+  EXPECT_EQ(c.out, "captured after 86 steps; " + y + ": summary.json, world.yaml\n");
+  const Proc j = run_hunt("run " + world("greedy_arena.yaml") +
+                          " --set max_steps=20 --reproducible --json --out " + y);
+  ASSERT_EQ(j.status, 0) << j.out;
+  EXPECT_EQ(j.out, slurp(d / "y/summary.json"));
+  EXPECT_EQ(nlohmann::json::parse(j.out)["steps"], 20);
+  EXPECT_EQ(nlohmann::json::parse(j.out)["outcome"], "timeout");
+  const Proc both =
+      run_hunt("run " + world("greedy_arena.yaml") + " --json --quiet --out " + (d / "z").string());
+  EXPECT_EQ(both.status, 2) << both.out;
+  EXPECT_NE(both.out.find("--quiet excludes --json"), std::string::npos) << both.out;
+  EXPECT_FALSE(fs::exists(d / "z"));
 }
 
 TEST(HuntCli, SeedAndStrategyOptionsApply) {
