@@ -105,7 +105,58 @@ std::string fact_cell(const Group& g, size_t k, bool max, int digits) {
   return have == n ? m : m + " (" + std::to_string(have) + " of " + std::to_string(n) + ")";
 }
 
+// A --below FACT=X: the fact's column in results.csv and the threshold.
+struct Below {
+  std::string fact, text;  // text: X as given, for the column head
+  size_t column = 0;
+  double x = 0.0;
+};
+
+std::vector<Below> parse_below(const ResultsTable& t, const std::vector<std::string>& specs) {
+  std::vector<Below> out;
+  for (const std::string& s : specs) {
+    const size_t eq = s.rfind('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
+      throw UsageError("--below " + s +
+                       ": expected FACT=X, e.g. narrative.evader_wall_clearance=0.3");
+    Below b;
+    b.fact = s.substr(0, eq);
+    b.text = s.substr(eq + 1);
+    const auto it = std::find(t.fact_names.begin(), t.fact_names.end(), b.fact);
+    if (it == t.fact_names.end()) {
+      std::string known;
+      for (const auto& f : t.fact_names) known += (known.empty() ? "" : ", ") + f;
+      throw UsageError("--below " + s + ": '" + b.fact +
+                       "' is not a recorded fact of this batch (" +
+                       (known.empty() ? "it records none" : "recorded: " + known) + ")");
+    }
+    b.column = static_cast<size_t>(it - t.fact_names.begin());
+    size_t used = 0;
+    try {
+      b.x = std::stod(b.text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != b.text.size() || !std::isfinite(b.x))
+      throw UsageError("--below " + s + ": '" + b.text + "' is not a finite number");
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::string below_head(const Below& b) { return b.fact + " < " + b.text; }
+
+// The runs of a group whose fact is below the threshold, "k of m" over the m that have it;
+// "-" when none has it.
+std::string below_cell(const Group& g, const Below& b) {
+  long have = 0, k = 0;
+  for (const auto* e : g.episodes)
+    if (const auto& v = e->facts[b.column]) ++have, k += *v < b.x;
+  return have == 0 ? "-" : std::to_string(k) + " of " + std::to_string(have);
+}
+
 std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
+  const std::vector<Below> below = parse_below(t, o.below);
   const std::vector<Group> groups = groups_of(t, o.by);
   // A success is a capture in a hunt, goal_reached for a goal-seeking team (DDR).
   bool goal = false;
@@ -121,6 +172,7 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
     if (o.facts) numbers.push_back("mean " + f);
     if (o.facts_max) numbers.push_back("max " + f);
   }
+  for (const Below& b : below) numbers.push_back(below_head(b));
   const std::vector<std::string> key_head = !o.by.empty() ? o.by
                                             : t.key_names.empty()
                                                 ? std::vector<std::string>{"point"}
@@ -153,6 +205,7 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
       if (o.facts) c.push_back(fact_cell(g, k, false, o.digits));
       if (o.facts_max) c.push_back(fact_cell(g, k, true, o.digits));
     }
+    for (const Below& b : below) c.push_back(below_cell(g, b));
     out += row(c);
   }
   return out;
@@ -161,6 +214,7 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
 // The recorded facts turned on their side: a row per fact, a column per row of the md table
 // (a grid point, or a --by group), for sweeps with few points and many facts.
 std::string facts_markdown(const ResultsTable& t, const StatsOptions& o) {
+  const std::vector<Below> below = parse_below(t, o.below);
   const std::vector<Group> groups = groups_of(t, o.by);
   const std::vector<std::string>& names = !o.by.empty() ? o.by : t.key_names;
   std::vector<std::string> columns;
@@ -192,6 +246,11 @@ std::string facts_markdown(const ResultsTable& t, const StatsOptions& o) {
       for (const auto& g : groups) c.push_back(fact_cell(g, k, max, o.digits));
       out += row(c);
     }
+  for (const Below& b : below) {
+    std::vector<std::string> c{below_head(b)};
+    for (const auto& g : groups) c.push_back(below_cell(g, b));
+    out += row(c);
+  }
   return out;
 }
 
@@ -238,6 +297,11 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
                      " records no facts (see the sweep's record:)");
   const std::vector<PointAggregate> points = aggregate_points(table);
   // Everything is checked before anything is written.
+  if (!o.below.empty() && o.table.empty())
+    throw UsageError("--below counts runs in the Markdown tables: it needs --table md or md-facts");
+  if (o.table == "md-paired" && !o.below.empty())
+    throw UsageError("--below counts runs per grid point: not in --table md-paired");
+  parse_below(table, o.below);
   std::optional<PairedComparison> paired;
   if (!o.paired.empty()) paired = compare_paired(table, parse_paired(o.paired));
 

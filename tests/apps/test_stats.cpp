@@ -496,6 +496,66 @@ TEST(StatsCommand, FactsTableTurnsTheFactsIntoRows) {
   EXPECT_FALSE(fs::exists(d / "aggregate.csv"));
 }
 
+// --below FACT=X counts the runs whose fact is below X, "k of m" over the m runs that have
+// it: a share where a mean of a two-humped fact misleads. ddr.x is 1, 2, 4 (two runs without)
+// for bcsla and 8 for dsla; below 3: 2 of 3 and 0 of 1; below 1 (strictly): 0 of 3.
+TEST(StatsCommand, BelowCountsTheRunsUnderAThreshold) {
+  TempDir d;
+  std::string s =
+      "point,team.strategy,seed,outcome,steps,capture_step,collisions,min_clearance,wall_seconds,"
+      "fingerprint,ddr.x,ddr.y\n";
+  for (const auto& r : std::vector<std::string>{
+           "0,bcsla,1,goal_reached,10,,0,1,0,a,1,0.125",
+           "0,bcsla,2,goal_reached,11,,0,1,0,b,2,0.125", "0,bcsla,3,timeout,50,,0,1,0,c,,0.125",
+           "0,bcsla,4,goal_reached,12,,0,1,0,d,4,0.125", "0,bcsla,5,escaped,7,,0,1,0,e,,0.125",
+           "1,dsla,1,goal_reached,9,,0,1,0,f,8,0.125"})
+    s += r + "\n";
+  spit(d / "results.csv", s);
+  hunt::StatsOptions o;
+  o.dir = d.path().string();
+  o.table = "md";
+  o.below = {"ddr.x=3", "ddr.x=1", "ddr.y=0.5"};
+  std::ostringstream out, err;
+  ASSERT_EQ(hunt::stats_command(o, out, err), 0);
+  EXPECT_NE(out.str().find("| distinct | ddr.x < 3 | ddr.x < 1 | ddr.y < 0.5 |\n"),
+            std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find("| 5 | 2 of 3 | 0 of 3 | 5 of 5 |\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("| 1 | 0 of 1 | 0 of 1 | 1 of 1 |\n"), std::string::npos) << out.str();
+  // md-facts: a row each, after the facts.
+  o.table = "md-facts";
+  o.below = {"ddr.x=3"};
+  std::ostringstream facts, facts_err;
+  ASSERT_EQ(hunt::stats_command(o, facts, facts_err), 0);
+  EXPECT_NE(facts.str().find("| ddr.y | 0.125 | 0.125 |\n| ddr.x < 3 | 2 of 3 | 0 of 1 |\n"),
+            std::string::npos)
+      << facts.str();
+  // Bad: not FACT=X, a fact not recorded, not a number, without a table, with md-paired.
+  fs::remove(d / "aggregate.csv");
+  o.table = "md";
+  for (const char* bad : {"ddr.x", "=3", "ddr.x=", "ddr.z=1", "ddr.x=one", "ddr.x=nan"}) {
+    o.below = {bad};
+    std::ostringstream e, e_err;
+    EXPECT_THROW(hunt::stats_command(o, e, e_err), hunt::UsageError) << bad;
+  }
+  o.below = {"ddr.x=3"};
+  o.table.clear();
+  std::ostringstream no_table, no_table_err;
+  EXPECT_THROW(hunt::stats_command(o, no_table, no_table_err), hunt::UsageError);
+  EXPECT_FALSE(fs::exists(d / "aggregate.csv"));
+  const Split cli = run_split("stats " + d.path().string() + " --table md --below ddr.z=1");
+  EXPECT_EQ(cli.status, 2);
+  EXPECT_NE(cli.err.find("--below ddr.z=1: 'ddr.z' is not a recorded fact of this batch "
+                         "(recorded: ddr.x, ddr.y)"),
+            std::string::npos)
+      << cli.err;
+  EXPECT_FALSE(fs::exists(d / "aggregate.csv"));
+  const Split ok = run_split("stats " + d.path().string() +
+                             " --table md -q --below ddr.x=3,ddr.x=1 --below ddr.y=0.5");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("| ddr.x < 3 | ddr.x < 1 | ddr.y < 0.5 |"), std::string::npos) << ok.out;
+}
+
 // Through the binary: exit 0, the same stdout twice, aggregate.csv exactly what `hunt batch`
 // writes for these results, paired.csv, the warning on stderr.
 TEST(StatsCli, EndToEnd) {
