@@ -601,7 +601,8 @@ static int batch_run(const BatchOptions& o) {
   if (fs::exists(results_path, ec)) {
     if (!o.resume) throw UsageError(results_path.string() + " already exists: " + o.existing_hint);
     const std::string text = read_all(results_path);
-    require_header(first_line(text), header, results_path);  // the columns first: an older file
+    refuse_other_sweep(out, identity);  // another sweep's folder: named, whatever its columns
+    require_header(first_line(text), header, results_path);  // the columns: an older file
     require_same_sweep(out, identity);                       // then only this sweep's own rows
     const ResultsTable t = read_results_table(text, results_path.string(), &schema);
     for (const auto& e : t.episodes) done.insert({e.point, e.seed});

@@ -54,6 +54,7 @@ SweepIdentity sweep_identity(const SweepSpec& s, const std::vector<WorldTemplate
                              const std::string& header, int shard_index, int shard_count) {
   SweepIdentity id;
   id.version = HUNT_VERSION;
+  id.name = s.name;
   id.sweep = s.source;
   id.world = s.world;
   id.episodes = s.episode_count();
@@ -109,6 +110,7 @@ std::string sweep_json(const SweepIdentity& id) {
   nlohmann::ordered_json j;
   j["fingerprint"] = id.fingerprint;
   j["hunt_version"] = id.version;
+  j["name"] = id.name;
   j["sweep"] = id.sweep;
   j["world"] = id.world;
   nlohmann::ordered_json parts;
@@ -129,6 +131,7 @@ SweepIdentity read_sweep_json(const fs::path& file) {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);  // parts in file order
     id.fingerprint = j.at("fingerprint").get<std::string>();
     id.version = j.at("hunt_version").get<std::string>();
+    id.name = j.value("name", "");
     id.sweep = j.value("sweep", "");
     id.world = j.value("world", "");
     for (const auto& [name, hash] : j.at("parts").items())
@@ -171,9 +174,44 @@ std::string identity_difference(const SweepIdentity& old_id, const SweepIdentity
   return "the sweep differs";
 }
 
+namespace {
+
+std::string delete_hint(const fs::path& dir) {
+  return "; delete " + dir.string() + " or write elsewhere (--out)";
+}
+
+std::string named(const SweepIdentity& id) {
+  return "'" + id.name + "' (" + (id.sweep.empty() ? "" : id.sweep + ", ") + "fingerprint " +
+         id.fingerprint + ")";
+}
+
+}  // namespace
+
+std::string other_sweep(const fs::path& dir, const SweepIdentity& old_id,
+                        const SweepIdentity& now) {
+  if (old_id.fingerprint == now.fingerprint || old_id.name.empty() || old_id.name == now.name)
+    return "";
+  return dir.string() + " holds the results of a different sweep, " + named(old_id) + ", not of " +
+         named(now);
+}
+
+void refuse_other_sweep(const fs::path& dir, const SweepIdentity& now) {
+  const fs::path file = dir / "sweep.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return;
+  SweepIdentity old_id;
+  try {
+    old_id = read_sweep_json(file);
+  } catch (const UsageError&) {
+    return;  // a damaged sweep.json: require_same_sweep names it
+  }
+  if (const std::string m = other_sweep(dir, old_id, now); !m.empty())
+    throw UsageError(m + delete_hint(dir));
+}
+
 void require_same_sweep(const fs::path& dir, const SweepIdentity& now) {
   const fs::path file = dir / "sweep.json";
-  const std::string what_to_do = "; delete " + dir.string() + " or write elsewhere (--out)";
+  const std::string what_to_do = delete_hint(dir);
   std::error_code ec;
   if (!fs::exists(file, ec))
     throw UsageError(
@@ -182,6 +220,8 @@ void require_same_sweep(const fs::path& dir, const SweepIdentity& now) {
         "no sweep.json beside it to tell" +
         what_to_do);
   const SweepIdentity old_id = read_sweep_json(file);
+  if (const std::string m = other_sweep(dir, old_id, now); !m.empty())
+    throw UsageError(m + what_to_do);
   if (old_id.fingerprint != now.fingerprint)
     throw UsageError(dir.string() + " holds the results of a different sweep: " +
                      identity_difference(old_id, now) + " (fingerprint " + old_id.fingerprint +

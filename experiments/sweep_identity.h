@@ -19,6 +19,7 @@ namespace hunt {
 
 struct SweepIdentity {
   std::string version;  // hunt's (CMakeLists.txt `project(hunt VERSION …)`)
+  std::string name;     // the sweep's `name:` (for messages only; not hashed)
   std::string sweep;    // the sweep file as given (for messages only; not hashed)
   std::string world;    // its base world file (for messages only)
   // The plugins of the grid points' strategies, described (PluginInfo::describe(): name, version,
@@ -51,6 +52,20 @@ SweepIdentity read_sweep_json(const std::filesystem::path& file);
 // "" when both have one fingerprint; else what differs first, in words ("the seeds
 // differ", "hunt's version differs (0.1.0 vs 0.2.0)", …).
 std::string identity_difference(const SweepIdentity& old_id, const SweepIdentity& new_id);
+
+// "" when `old_id` may be `now`'s sweep; otherwise, when it names another one (another
+// `name:`, so another experiment rather than an edit of this one), the message saying so:
+// "DIR holds the results of a different sweep, 'NAME' (FILE, fingerprint F), not of 'NOW'
+// (FILE, fingerprint G)". Fingerprints equal: "". A sweep.json without a name (an older
+// hunt's) names no other sweep.
+std::string other_sweep(const std::filesystem::path& dir, const SweepIdentity& old_id,
+                        const SweepIdentity& now);
+
+// `--resume` before it reads DIR/results.csv: throws UsageError when DIR/sweep.json is
+// readable and names another sweep (other_sweep), so that sweep is what the message names
+// rather than the columns or a world file it differs in. Nothing when there is no readable
+// sweep.json (require_same_sweep says so).
+void refuse_other_sweep(const std::filesystem::path& dir, const SweepIdentity& now);
 
 // `--resume` (and `hunt figures`) on DIR: throws UsageError (exit status 2) unless
 // DIR/sweep.json holds `now`'s fingerprint and shard, naming the difference and what to do.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include "test_helpers.h"
 
@@ -95,6 +96,44 @@ TEST(BatchIdentity, ResumeRefusesAnEditedWorldFile) {
   spit(d / "w.yaml", arena);
   ASSERT_EQ(run_hunt(cmd + " --resume").status, 0);
   expect_unchanged(before, d / "o");
+}
+
+// Another sweep's folder (another `name:`) is named as such — its name, file and fingerprint —
+// instead of the first part it differs in (here its world file, which nobody changed), whether
+// its columns match this sweep's or not.
+TEST(BatchIdentity, ResumeIntoAnotherSweepsFolderNamesThatSweep) {
+  TempDir d;
+  std::string arena = slurp(world("greedy_arena.yaml"));
+  spit(d / "w.yaml", arena);
+  const size_t at = arena.find("sensing_range: 3.0");
+  ASSERT_NE(at, std::string::npos);
+  arena.replace(at, 18, "sensing_range: 2.5");
+  spit(d / "w2.yaml", arena);
+  spit(d / "s.yaml", sweep_text("20", 1, "w.yaml"));
+  std::string other = sweep_text("20", 1, "w2.yaml");
+  other.replace(0, 8, "name: other\n");  // "name: t\n"
+  spit(d / "u.yaml", other);
+  const std::string columns = "name: third\nworld: w.yaml\nset: [max_steps=150]\nseeds: [1]\n";
+  spit(d / "v.yaml", columns);
+  const std::string out = " --quiet --reproducible --out " + (d / "o").string();
+  ASSERT_EQ(run_hunt("batch " + (d / "s.yaml").string() + out).status, 0);
+  const Snapshot before = snapshot(d / "o");
+  EXPECT_NE(before.sweep.find("\"name\": \"t\""), std::string::npos) << before.sweep;
+  const std::string fp = nlohmann::json::parse(before.sweep)["fingerprint"];
+  for (const char* file : {"u.yaml", "v.yaml"}) {
+    const Proc p = run_hunt("batch " + (d / file).string() + out + " --resume");
+    EXPECT_EQ(p.status, 2) << p.out;
+    EXPECT_NE(p.out.find((d / "o").string() + " holds the results of a different sweep, 't' (" +
+                         (d / "s.yaml").string() + ", fingerprint " + fp + "), not of '" +
+                         (std::string(file) == "u.yaml" ? "other" : "third") + "' (" +
+                         (d / file).string() + ", fingerprint "),
+              std::string::npos)
+        << p.out;
+    EXPECT_EQ(p.out.find("resolved world"), std::string::npos) << p.out;
+    EXPECT_EQ(p.out.find("columns differ"), std::string::npos) << p.out;
+    EXPECT_NE(p.out.find("delete " + (d / "o").string()), std::string::npos) << p.out;
+    expect_unchanged(before, d / "o");
+  }
 }
 
 TEST(BatchIdentity, ResumeRefusesResultsWithoutSweepJson) {
