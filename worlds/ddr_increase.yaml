@@ -3,7 +3,7 @@ description: "DDR paper, Simulation 2: the DDR increases the distance from L = 2
 # the run is judged against Simulation 2's story (summary.json narrative); it tells it, whatever the seed
 narrative: ddr-sim2
 seed: 1
-dt: 0.0001                # s per tick: the paper gives none (C8 in docs/decisions.md); Box2D float positions degrade smaller steps
+dt: 0.0001                # s per tick: the paper gives none (C8 in docs/decisions.md); runs at 1e-3 and 2e-5 s agree with it to within a 1e-3 s tick (docs/results-ddr.md), and 1e-4 s times the alignment and the band to 0.1 ms
 max_steps: 100000         # 10 s
 robots:
   # L = 2, phi = 0, theta_p = 40 deg, so delta = 40 deg; sensing_range: the paper assumes full observation

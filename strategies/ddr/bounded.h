@@ -27,13 +27,15 @@
 //    |u3*| > V_p (a start with M ≥ 0): then it takes the evader as still, so that only an
 //    observed motion can end the episode `escaped`.
 //  * "Aligned" (step (i) done) is |alignment_error(δ)| ≤ align_tol_deg + 2 V_e dt / L
-//    (analysis.h aligned()): align_tol_deg (default 1e-4° = 1.7e-6 rad, some 30 times the
-//    noise of Box2D's float positions) plus what the evader can do within the tick the DDR
-//    cannot yet see. Without the second term a direction-switching evader (ddr-adversary)
-//    holds δ in a ±0.003° limit cycle and step (i) never ends. The C4 turn law lands on
-//    δ = 0, to rounding, in the tick after it stops saturating.
+//    (analysis.h aligned()): align_tol_deg (default 1e-4° = 1.7e-6 rad, a sixtieth of the
+//    largest one-tick turn at dt = 1e-4 s, V_p dt / b = 1e-4 rad, and far above the double
+//    rounding of δ) plus what the evader can do within the tick the DDR cannot yet see. Without the
+//    second term a direction-switching evader (ddr-adversary) holds δ in a ±0.003° limit cycle and
+//    step (i) never ends. The C4 turn law lands on δ = 0, to rounding, in the tick after it stops
+//    saturating.
 //  * The observed evader velocity is the engine's displacement over the last tick / dt:
-//    one tick late, and quantised by Box2D's float positions (≈1e-7 m).
+//    one tick late; positions are double (physics/box2d_world.h), so it is the tick's
+//    motion to rounding.
 //  * Trace columns (robot rows) describe what the decision saw and did: L, delta, phi, M at
 //    the start of the tick; u1, u2 the evader controls observed (last tick); u3, u4 the
 //    controls applied this tick; phi_dot the rod rate they predict. delta, phi, u2 in

@@ -107,8 +107,8 @@ EvaderDecision OptimalEvader::decide(const EvaderView& view, Rng& rng) {
   // Is the DDR in step (ii)? It starts one exactly when it sees itself aligned (the same
   // test, same tolerance, same tick), and then drives straight: u4 = 0 leaves its heading
   // bit-for-bit unchanged. Testing the straight drive as well keeps the evader radial for
-  // the whole sub-motion even when float rounding in Box2D's positions lets δ creep past
-  // the tolerance.
+  // the whole sub-motion even when δ grows past the tolerance during it: the residue step (i)
+  // leaves turns the rod while the heading is fixed (docs/results-ddr.md, Simulation 1).
   const bool straight = prev_p_ && std::abs(wrap_pi(ddr.pose.heading - prev_heading_)) <= 1e-12 &&
                         (ddr.pose.p - *prev_p_).norm() > 0.0;
   prev_p_ = ddr.pose.p;
