@@ -127,7 +127,9 @@ TEST(NarrativeKey, AWorldLackingWhatTheNarrativeNamesIsAnErrorAtTheKey) {
       << no_teleport->what();
   const auto no_robot4 = narrative_error(
       load(world_text("narrative: bcsla-sim1",
-                      "  - {id: 1, pose: [-2, 2, 0]}\n  - {id: 2, pose: [-1, 3, 0]}\n", "bcsla")));
+                      "  - {id: 1, pose: [-2, 2, 0]}\n  - {id: 2, pose: [-1, 3, 0]}\n"
+                      "  - {id: 3, pose: [-2, -2, 0]}\n",
+                      "bcsla")));
   ASSERT_TRUE(no_robot4);
   EXPECT_NE(no_robot4->problem().find("the world has no robot 4"), std::string::npos)
       << no_robot4->what();
