@@ -417,12 +417,27 @@ Sim load_sim(const Context& ctx, const SimInfo& info) {
   return s;
 }
 
-// (time, value) of a column, non-finite values dropped.
+// (time, value) of a column, non-finite values dropped. A row's positions are the state at
+// the end of its tick, its strategy columns what the tick's decision saw and did at its start
+// (L, δ, φ, M of the state then; the controls from then on): one dt before the row's time. So
+// a column is placed at the start of its tick, the time of the state it describes, which is
+// the time the ddr block gives (align_time, band_time, goal_time).
 std::vector<Vec2> column(const Sim& s, const std::string& name, int agent) {
   std::vector<Vec2> out;
   for (const auto& q : s.run->series(name, agent))
-    if (std::isfinite(q.y())) out.push_back(q);
+    if (std::isfinite(q.y())) out.emplace_back(q.x() - s.run->spec.dt, q.y());
   return out;
+}
+
+// L(t): the column, then the state the run ends in. A strategy that reaches its goal ends the
+// episode in a decision no row records (the loop records before it decides), so the last row's
+// L is a tick early; the ddr block's goal_time and L_final are the end state's.
+std::vector<Vec2> L_series(const Sim& s) {
+  std::vector<Vec2> L = column(s, "L", s.robot);
+  const auto t = s.run->result.fact("goal_time"), L_end = s.run->result.fact("L_final");
+  if (t && L_end && (L.empty() || *t > L.back().x() + 0.5 * s.run->spec.dt))
+    L.emplace_back(*t, *L_end);
+  return L;
 }
 
 // The (L, δ) trajectory (δ in degrees), one point per decision.
@@ -676,10 +691,10 @@ void finish_time_plot(Plot& p, const Sim& s, bool legend_right,
 std::vector<double> realign_times(const Sim& s) {
   std::vector<double> t;
   if (!s.t_align) return t;
-  for (const auto& st : s.run->steps)
-    if (st.frame.time > *s.t_align + 2 * s.run->spec.dt &&
-        st.frame.agents.at(s.robot).state == "align")
-      t.push_back(st.frame.time);
+  const double dt = s.run->spec.dt;
+  for (const auto& st : s.run->steps)  // a row's state is its tick's decision, at its start
+    if (st.frame.time - dt > *s.t_align + dt && st.frame.agents.at(s.robot).state == "align")
+      t.push_back(st.frame.time - dt);
   return t;
 }
 
@@ -697,7 +712,7 @@ void note_realignments(Plot& p, const Sim& s, double y) {
 // Fig. 10 / 19: L(t), constant during the alignment, then moving to L_G in sub-motions.
 DrawList time_L(const Context& ctx, const SimInfo& info) {
   const Sim s = load_sim(ctx, info);
-  const auto L = column(s, "L", s.robot);
+  const auto L = L_series(s);
   const double LG = s.params.L_goal, eps = s.params.epsilon;
   Plot p = time_plot(s, "inter-player distance L(t) — " + std::string(info.what), "L (m)");
   p.refs.push_back({false, LG, "L_G = " + fmt(LG, 2) + " m", Stroke(kGoal, 1.6)});
@@ -826,10 +841,11 @@ DrawList time_delta(const Context& ctx, const SimInfo& info) {
 // ---------------------------------------------------------------------------------------
 // Captions of Figs 8–25, written from the runs.
 
-// The values of a column after the first step (i) (the ticks of step (ii)), as (t, value).
+// The values of a column after the first step (i) (the ticks of step (ii), the first
+// decided at align_time), as (t, value).
 std::vector<Vec2> after_alignment(const Sim& s, const std::string& name, int agent) {
   std::vector<Vec2> out;
-  const double t0 = s.t_align.value_or(0.0) + 0.5 * s.run->spec.dt;
+  const double t0 = s.t_align.value_or(0.0) - 0.5 * s.run->spec.dt;
   for (const auto& q : column(s, name, agent))
     if (q.x() > t0) out.push_back(q);
   return out;
@@ -877,7 +893,7 @@ std::string cap_xy(const Sim& s) {
 }
 
 std::string cap_L(const Sim& s) {
-  const auto L = column(s, "L", s.robot);
+  const auto L = L_series(s);
   if (L.empty()) return "L(t).";
   double drift = 0;
   for (const auto& q : L)

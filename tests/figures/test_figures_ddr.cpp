@@ -528,3 +528,34 @@ TEST(DdrFigures, EachFigureNamesItsSimulationAndTheTwoSimulationsDiffer) {
     EXPECT_NE(render::to_svg(a), render::to_svg(b));
   }
 }
+
+// Figs 10 and 19 label the band entry and the end with the times the ddr block gives
+// (band_time, goal_time): a row's strategy columns are of the state at the start of its tick,
+// one dt before the row's time, and are plotted there (once, the legend said 3.6792 s where
+// summary.json said 3.6791). The L beside them is the block's too (L_band_entry, L_final).
+TEST(DdrFigures, LTimeLabelsAreTheDdrBlocksTimes) {
+  const auto four = [](double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4f", v);
+    return std::string(buf);
+  };
+  for (int sim : {1, 2}) {
+    SCOPED_TRACE("Simulation " + std::to_string(sim));
+    const auto& r = run_of(sim);
+    const auto band = r.result.fact("band_time"), L_band = r.result.fact("L_band_entry");
+    const auto goal = r.result.fact("goal_time"), L_final = r.result.fact("L_final");
+    ASSERT_TRUE(band && L_band && goal && L_final);
+    const DrawList d = make(fig_id(sim == 1 ? 10 : 19));
+    std::vector<std::string> texts;
+    for (const auto& it : d.items())
+      if (const auto* t = std::get_if<render::TextItem>(&it)) texts.push_back(t->text);
+    const auto has = [&texts](const std::string& s) {
+      return std::find(texts.begin(), texts.end(), s) != texts.end();
+    };
+    const std::string band_label =
+        "band L_G ± ε reached: t = " + four(*band) + " s, L = " + four(*L_band) + " m";
+    EXPECT_TRUE(has(band_label)) << band_label;
+    const std::string end_label = "end: t = " + four(*goal) + " s, L = " + four(*L_final) + " m";
+    EXPECT_TRUE(has(end_label)) << end_label;
+  }
+}
