@@ -328,6 +328,10 @@ if(HUNT_BUILD_TESTS)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs_tables.sh --check
                      --hunt $<TARGET_FILE:hunt> --jobs 2)
     set_tests_properties(docs_tables PROPERTIES TIMEOUT 1200)
+    # ... and it hands hunt batch a --jobs only when given one (a stand-in hunt, no runs).
+    add_test(NAME docs_tables_options
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/docs_tables_options_test.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR})
     # Every yaml and sh example of README.md and docs/*.md runs as written (tests/docs/), and
     # the checker itself fails on broken examples.
     add_test(NAME docs_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/docs_examples.py

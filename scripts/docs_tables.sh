@@ -16,12 +16,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-mode="" hunt=./build/release/hunt jobs=0 keep=""
+mode="" hunt=./build/release/hunt jobs=() keep=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --check|--write) mode="${1#--}"; shift ;;
     --hunt) hunt="$2"; shift 2 ;;
-    --jobs) jobs="$2"; shift 2 ;;
+    --jobs) jobs=(--jobs "$2"); shift 2 ;;  # without it hunt batch takes every core
     --keep) keep="$2"; shift 2 ;;
     -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "docs_tables: unknown option $1" >&2; exit 2 ;;
@@ -50,7 +50,7 @@ for f in "${docs[@]}"; do
     stem="$(basename "$sweep" .yaml)"
     rm -rf "${runs:?}/$stem"
     echo "docs_tables: hunt batch $sweep" >&2
-    "$hunt" batch "$sweep" --out "$runs/$stem" --reproducible --quiet --jobs "$jobs" 2>"$tmp/batch.err" ||
+    "$hunt" batch "$sweep" --out "$runs/$stem" --reproducible --quiet "${jobs[@]}" 2>"$tmp/batch.err" ||
       { cat "$tmp/batch.err" >&2; exit 1; }
     done_sweep[$sweep]=1
   done <"$f"
