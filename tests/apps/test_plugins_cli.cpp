@@ -234,8 +234,11 @@ TEST(PluginsCli, AStrategySwapSaysWhatItLeavesOutOncePerCommand) {
   Proc p = run_hunt("run " + world("bcsla_sim1.yaml") +
                     " --strategy greedy --set max_steps=5 --quiet --out " + (d / "r").string());
   ASSERT_EQ(p.status, 0) << p.out;
-  EXPECT_EQ(count(p.out, "hunt: note: team.strategy=greedy: team strategy 'greedy'"), 1u) << p.out;
+  // Once each: the parameters it leaves out, and the world's narrative (of the bcsla team).
+  EXPECT_EQ(count(p.out, "hunt: note: team.strategy=greedy: team strategy 'greedy'"), 2u) << p.out;
   EXPECT_NE(p.out.find("does not declare r_s, r_c, k_d, k_as, n_prediction"), std::string::npos)
+      << p.out;
+  EXPECT_NE(p.out.find("replaces the bcsla team that narrative 'bcsla-sim1'"), std::string::npos)
       << p.out;
   const auto j = nlohmann::json::parse(slurp(d / "r/summary.json"));
   EXPECT_EQ(j["team_params"],
@@ -246,7 +249,7 @@ TEST(PluginsCli, AStrategySwapSaysWhatItLeavesOutOncePerCommand) {
                          "seeds: {from: 1, count: 4}\n");
   p = run_hunt("batch " + (d / "s.yaml").string() + " --quiet -j 2 --out " + (d / "b").string());
   ASSERT_EQ(p.status, 0) << p.out;
-  EXPECT_EQ(count(p.out, "hunt: note: team.strategy=greedy: team strategy 'greedy'"), 1u) << p.out;
-  EXPECT_EQ(count(p.out, "hunt: note: team.strategy=lilcs: team strategy 'lilcs'"), 1u) << p.out;
-  EXPECT_EQ(count(p.out, "hunt: note:"), 2u) << p.out;
+  EXPECT_EQ(count(p.out, "hunt: note: team.strategy=greedy: team strategy 'greedy'"), 2u) << p.out;
+  EXPECT_EQ(count(p.out, "hunt: note: team.strategy=lilcs: team strategy 'lilcs'"), 2u) << p.out;
+  EXPECT_EQ(count(p.out, "hunt: note:"), 4u) << p.out;
 }

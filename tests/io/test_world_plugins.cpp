@@ -101,11 +101,15 @@ TEST(StrategySwap, AnOverriddenTeamStrategyKeepsOnlyTheParametersItDeclares) {
     // greedy's parameters only: those it shares with bcsla keep the file's values.
     EXPECT_EQ(w.team.params, (Params{{"d_safe", 0.3}, {"tau_deg", 10}, {"zeta_rmax_deg", 90}}));
   }
-  ASSERT_EQ(n.texts.size(), 1u);  // said once
+  ASSERT_EQ(n.texts.size(), 2u);  // each said once: the parameters, and the world's narrative
   EXPECT_EQ(n.texts[0],
             "team.strategy=greedy: team strategy 'greedy' does not declare r_s, r_c, k_d, k_as, "
             "n_prediction of team.params (" +
                 world + "): left out, as they belong to the strategy it replaced");
+  EXPECT_EQ(n.texts[1],
+            "team.strategy=greedy: team strategy 'greedy' replaces the bcsla team that "
+            "narrative 'bcsla-sim1' (" +
+                world + ":13:12) tells of: the narrative is left out");
   // A parameter written after the swap is the user's: strict.
   EXPECT_THAT(bad(world, {"team.strategy=greedy", "team.params.r_s=1"}),
               HasSubstr("team.params.r_s: unknown parameter 'r_s' of team strategy 'greedy'"));
