@@ -217,36 +217,31 @@ mkdir -p "$bad"
   cmake --build "$bad/build"; } >"$work/bad-plugins.log" 2>&1 ||
   { cat "$work/bad-plugins.log"; fail "building the bad plugins failed"; }
 echo "text, not a library" >"$bad/libtext.so"
-refused() {  # PLUGIN REASON
+# `hunt ARGS... --out DIR` must exit 2 with an error matching WANT (a grep pattern) and write nothing.
+refused_by() {  # WANT ARGS...
+  local want=$1
+  shift
   set +e
-  "$hunt" --plugin "$1" run "$src/examples/custom_strategy/world.yaml" --out "$work/refused" >"$work/refused.log" 2>&1
+  "$hunt" "$@" --out "$work/refused" >"$work/refused.log" 2>&1
   local st=$?
   set -e
-  [ "$st" -eq 2 ] || { cat "$work/refused.log"; fail "plugin $1 exited $st, not 2"; }
-  grep -qF -- "$2" "$work/refused.log" || { cat "$work/refused.log"; fail "plugin $1: the error lacks '$2'"; }
-  [ ! -e "$work/refused" ] || fail "plugin $1 was refused but $work/refused was written"
+  [ "$st" -eq 2 ] && grep -q -- "$want" "$work/refused.log" ||
+    { cat "$work/refused.log"; fail "hunt $*: exit $st, or the error lacks '$want'"; }
+  [ ! -e "$work/refused" ] || fail "hunt $* was refused but wrote $work/refused"
+}
+refused() {  # PLUGIN REASON
+  refused_by "$2" --plugin "$1" run "$src/examples/custom_strategy/world.yaml"
 }
 refused "$bad/absent.so" "no such file"
 refused "$bad/libtext.so" "not a loadable shared library"
 refused "$bad/build/libno_entry.so" "not a hunt plugin"
-refused "$bad/build/libother_api.so" "built against hunt plugin API 0.0"
+refused "$bad/build/libother_api.so" "built against hunt plugin API 0\.0"
 refused "$bad/build/libthrows.so" "its registration failed: the test plugin's registration gives up"
 refused "$bad/build/libbuiltin_name.so" "the name is taken by a built-in strategy"
 sed 's#^team:$#plugins: [bad-plugins/build/libthrows.so]\nteam:#' "$src/examples/custom_strategy/world.yaml" >"$work/bad-world.yaml"
-set +e
-"$hunt" run "$work/bad-world.yaml" --out "$work/refused" >"$work/refused.log" 2>&1
-st=$?
-set -e
-[ "$st" -eq 2 ] && grep -q "$work/bad-world.yaml:[0-9]*:[0-9]*: plugins\[0\]: its registration failed" "$work/refused.log" ||
-  { cat "$work/refused.log"; fail "a world's bad plugin: exit $st"; }
+refused_by "$work/bad-world.yaml:[0-9]*:[0-9]*: plugins\[0\]: its registration failed" run "$work/bad-world.yaml"
 printf 'name: bad\nplugins: [bad-plugins/libtext.so]\nworld: %s\nseeds: [1]\n' "$src/examples/custom_strategy/world.yaml" >"$work/bad-sweep.yaml"
-set +e
-"$hunt" batch "$work/bad-sweep.yaml" --out "$work/refused" >"$work/refused.log" 2>&1
-st=$?
-set -e
-[ "$st" -eq 2 ] && grep -q "bad-sweep.yaml:2:11: plugins\[0\]: not a loadable shared library" "$work/refused.log" ||
-  { cat "$work/refused.log"; fail "a sweep's bad plugin: exit $st"; }
-[ ! -e "$work/refused" ] || fail "a refused sweep wrote $work/refused"
+refused_by "bad-sweep.yaml:2:11: plugins\[0\]: not a loadable shared library" batch "$work/bad-sweep.yaml"
 
 # The example program's sweep, through the library's sweep API: hunt batch's episodes.
 "$ex/custom" --sweep "$work/sweep.yaml" "$work/api" >"$work/api.log" 2>&1 || { cat "$work/api.log"; fail "the example's sweep failed"; }
