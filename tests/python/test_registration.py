@@ -11,7 +11,10 @@ class Still:
 
 
 def world_with(tmp_path, team):
+    # Another team in the file: the world's narrative (of the lilcs team) goes too, else the
+    # loader refuses the pairing.
     text = open("worlds/lilcs_sim1.yaml").read().replace("team:\n  strategy: lilcs", team)
+    text = "\n".join(l for l in text.split("\n") if not l.startswith("narrative:"))
     f = tmp_path / "w.yaml"
     f.write_text(text)
     return f
