@@ -174,9 +174,44 @@ std::string identity_difference(const SweepIdentity& old_id, const SweepIdentity
   return "the sweep differs";
 }
 
+namespace {
+
+std::string delete_hint(const fs::path& dir) {
+  return "; delete " + dir.string() + " or write elsewhere (--out)";
+}
+
+std::string named(const SweepIdentity& id) {
+  return "'" + id.name + "' (" + (id.sweep.empty() ? "" : id.sweep + ", ") + "fingerprint " +
+         id.fingerprint + ")";
+}
+
+}  // namespace
+
+std::string other_sweep(const fs::path& dir, const SweepIdentity& old_id,
+                        const SweepIdentity& now) {
+  if (old_id.fingerprint == now.fingerprint || old_id.name.empty() || old_id.name == now.name)
+    return "";
+  return dir.string() + " holds the results of a different sweep, " + named(old_id) + ", not of " +
+         named(now);
+}
+
+void refuse_other_sweep(const fs::path& dir, const SweepIdentity& now) {
+  const fs::path file = dir / "sweep.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return;
+  SweepIdentity old_id;
+  try {
+    old_id = read_sweep_json(file);
+  } catch (const UsageError&) {
+    return;  // a damaged sweep.json: require_same_sweep names it
+  }
+  if (const std::string m = other_sweep(dir, old_id, now); !m.empty())
+    throw UsageError(m + delete_hint(dir));
+}
+
 void require_same_sweep(const fs::path& dir, const SweepIdentity& now) {
   const fs::path file = dir / "sweep.json";
-  const std::string what_to_do = "; delete " + dir.string() + " or write elsewhere (--out)";
+  const std::string what_to_do = delete_hint(dir);
   std::error_code ec;
   if (!fs::exists(file, ec))
     throw UsageError(
@@ -185,6 +220,8 @@ void require_same_sweep(const fs::path& dir, const SweepIdentity& now) {
         "no sweep.json beside it to tell" +
         what_to_do);
   const SweepIdentity old_id = read_sweep_json(file);
+  if (const std::string m = other_sweep(dir, old_id, now); !m.empty())
+    throw UsageError(m + what_to_do);
   if (old_id.fingerprint != now.fingerprint)
     throw UsageError(dir.string() + " holds the results of a different sweep: " +
                      identity_difference(old_id, now) + " (fingerprint " + old_id.fingerprint +
