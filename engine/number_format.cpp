@@ -1,8 +1,10 @@
 #include "engine/number_format.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 #include "hunt/geometry.h"
 
@@ -103,10 +105,114 @@ std::string exact_double(double v) {
   return s;
 }
 
+namespace {
+
+// `digits` digit characters d laid out as relayout_fixed does for a number whose first digit
+// has decimal exponent `exp` (-4 <= exp < kDoubleFixedExact).
+void append_fixed(std::string& out, bool neg, const char* d, int digits, int exp) {
+  char text[48];
+  char* t = text;
+  if (neg) *t++ = '-';
+  if (exp < 0) {
+    *t++ = '0';
+    *t++ = '.';
+    for (int i = 0; i < -exp - 1; ++i) *t++ = '0';
+    t = std::copy(d, d + digits, t);
+  } else if (digits > exp + 1) {
+    t = std::copy(d, d + exp + 1, t);
+    *t++ = '.';
+    t = std::copy(d + exp + 1, d + digits, t);
+  } else {
+    t = std::copy(d, d + digits, t);
+    for (int i = 0; i < exp + 1 - digits; ++i) *t++ = '0';
+  }
+  out.append(text, t);
+}
+
+// Whole numbers below 10^15 are their own shortest text: every integer there is a double, so
+// no fewer digits name this one (a shorter decimal is another integer).
+bool append_whole(std::string& out, double v) {
+  if (!(std::fabs(v) < 1e15) || v != std::trunc(v)) return false;
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v));
+  out.append(buf, r.ptr);
+  return true;
+}
+
+}  // namespace
+
 void append_double(std::string& out, double v) {
   if (v == 0.0) v = 0.0;  // no "-0"
+  if (append_whole(out, v)) return;
   append_shortest(out, v, 16, kDoubleFixedExact);
 }
+
+namespace {
+
+constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                             1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+// The twelve decimal digits of n < 10^12, two at a time from a table and the two halves
+// independently (a chain of twelve divisions by 10 would cost more than all the rest).
+void write12(char* d, uint64_t n) {
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
+  uint32_t hi = static_cast<uint32_t>(n / 1'000'000), lo = static_cast<uint32_t>(n % 1'000'000);
+  for (int i = 4; i >= 0; i -= 2) {
+    const uint32_t a = hi % 100, b = lo % 100;
+    hi /= 100;
+    lo /= 100;
+    d[i] = kPairs[2 * a];
+    d[i + 1] = kPairs[2 * a + 1];
+    d[i + 6] = kPairs[2 * b];
+    d[i + 7] = kPairs[2 * b + 1];
+  }
+}
+
+// floor(log10 m) or one less, for a positive finite m: 1233/4096 is log10(2) to 1e-5, good
+// for binary exponents up to 1e4.
+int decimal_exponent_estimate(double m) {
+  const int b = static_cast<int>((std::bit_cast<uint64_t>(m) >> 52) & 0x7ff) - 1023;
+  return (b * 1233) >> 12;  // an arithmetic shift: floor for negative b too
+}
+
+// The twelve significant digits to_chars(v, scientific, 11) rounds |v| to, as an integer
+// 10^11 <= n < 10^12 and the decimal exponent of its first digit, computed in double: the
+// scaled value m·10^(11−exp) is one correctly rounded product or quotient of exact powers of
+// ten, off by less than 2^-53·10^12 ≈ 1.2e-4, so its nearest integer is to_chars' rounding of
+// the exact value wherever that lies farther than 10^-3 from a half (or from the bounds that fix
+// exp). False there (about one value in 500), and outside 10^-4 <= |v| < 10^14.
+bool twelve_digits(double m, uint64_t& n, int& exp) {
+  if (!(m >= 1e-4 && m < 1e14)) return false;
+  // From the binary exponent: log10(2^b) rounded down is at most one below the decimal one.
+  exp = decimal_exponent_estimate(m);
+  double s = 0.0;
+  for (int tries = 0; tries < 3; ++tries) {
+    const int k = 11 - exp;
+    if (k < -15 || k > 15) return false;
+    s = k >= 0 ? m * kPow10[k] : m / kPow10[-k];
+    if (s < 1e11)
+      --exp;
+    else if (s >= 1e12)
+      ++exp;
+    else
+      break;
+  }
+  if (!(s >= 1e11 + 1e-3 && s < 1e12 - 1e-2)) return false;
+  const double whole = static_cast<double>(static_cast<int64_t>(s));  // floor: s > 0
+  const double frac = s - whole;  // exact: s < 2^53
+  if (std::fabs(frac - 0.5) < 1e-3) return false;
+  n = static_cast<uint64_t>(whole) + (frac > 0.5 ? 1 : 0);
+  if (n == 1'000'000'000'000ULL) {  // 9.999999999996 → 10.0000000000
+    n = 100'000'000'000ULL;
+    ++exp;
+  }
+  return true;
+}
+
+}  // namespace
 
 std::string fmt_double(double v) {
   std::string s;
@@ -120,6 +226,16 @@ void append_double12(std::string& out, double v) {
   // to_chars' 12 without their trailing zeros: no round trip through from_chars needed.
   // Where that does not hold (zero, tiny or huge values, nan, inf): the long way.
   const double m = std::fabs(v);
+  uint64_t n = 0;
+  int e10 = 0;
+  if (twelve_digits(m, n, e10)) {  // most numbers: the digits without to_chars
+    char d[12];
+    write12(d, n);
+    int digits = 12;
+    while (d[digits - 1] == '0') --digits;
+    append_fixed(out, v < 0.0, d, digits, e10);
+    return;
+  }
   if (!(m >= 1e-290 && m <= 1e290)) {
     append_double(out, round_significant(v, 12));
     return;

@@ -69,7 +69,8 @@ TEST(NumberFormat, ShortestTextThatReadsBack) {
 
 // The text as it was first defined: to_chars' shortest scientific form, then to_chars again in
 // fixed form for exponents -4 .. below `sci_from`; twelve digits by a round trip through
-// from_chars. The writers lay the fixed form out themselves and skip the round trip (trace.csv
+// from_chars. The writers lay the fixed form out themselves, take twelve digits from one scaled
+// product and write whole numbers as integers (trace.csv
 // writes four of these numbers per row): the bytes must not change.
 template <class T>
 std::string reference_shortest(T v, int sci_from) {
@@ -132,6 +133,24 @@ TEST(NumberFormat, FastPathsWriteTheBytesOfTheTwoPassDefinition) {
                                 -HUGE_VAL};
   for (int k = 0; k < 1'500'000; ++k) {
     const double m = unit(g);
+    switch (k % 7) {
+      case 4:  // whole numbers (append_double writes them as integers)
+        values.push_back(std::round(m * std::pow(10.0, exp10(g) % 16)));
+        continue;
+      case 5: {  // exact halves at the 13th significant digit, and their neighbours: the ties
+        // and near-ties that append_double12 leaves to to_chars
+        const double t = (std::round(std::fabs(m) * 1e12) + 0.5) * std::ldexp(1.0, -(k % 12));
+        values.push_back(k % 3 == 0 ? t : std::nextafter(t, k % 3 == 1 ? 1e300 : -1e300));
+        continue;
+      }
+      case 6: {  // a few ulps about powers of ten, where the twelve digits carry into a thirteenth
+        const double p = std::pow(10.0, exp10(g) % 16) * (1.0 + (k % 11 - 5) * 1e-13);
+        values.push_back(m < 0.0 ? -p : p);
+        continue;
+      }
+      default:
+        break;
+    }
     switch (k % 4) {
       case 0:  // positions and angles as a run writes them
         values.push_back(m * 400.0);
