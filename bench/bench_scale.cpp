@@ -29,6 +29,7 @@
 #include <memory>
 #include <vector>
 
+#include "hunt/limits.h"
 #include "hunt/rng.h"
 #include "bench/no_capture_team.h"
 #include "engine/simulation.h"
@@ -58,7 +59,7 @@ void fill_defaults(hunt::StrategySpec& s, hunt::StrategyInfo::Kind kind) {
 hunt::WorldSpec scale_world(int n, bool seen, double half = kHalf) {
   hunt::WorldSpec w;
   w.name = "bench_scale";
-  w.max_steps = 1 << 30;
+  w.max_steps = hunt::limits::kMaxSteps;  // the most a world may run: a bench never ends it
   w.bounds = hunt::Bounds{-half, -half, half, half};
   w.team.name = "bcsla";
   w.evader_strategy.name = "safety-motion";

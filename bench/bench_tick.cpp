@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bench/grid_world.h"
+#include "hunt/limits.h"
 #include "bench/no_capture_team.h"
 #include "engine/simulation.h"
 #include "hunt/episode.h"
@@ -26,7 +27,7 @@ void fill_defaults(hunt::StrategySpec& s, hunt::StrategyInfo::Kind kind) {
 hunt::WorldSpec hunt_world(int n) {
   hunt::WorldSpec w = hunt_bench::grid_world(n);
   w.name = "bench";
-  w.max_steps = 1 << 30;
+  w.max_steps = hunt::limits::kMaxSteps;  // the most a world may run: a bench never ends it
   w.team.name = "greedy";
   w.evader_strategy.name = "safety-motion";
   fill_defaults(w.team, hunt::StrategyInfo::Kind::Team);
