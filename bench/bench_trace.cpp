@@ -1,6 +1,6 @@
 // What writing trace.csv costs a run: the whole episode of worlds/bcsla_sim2_env1.yaml (4000
-// ticks, as `hunt run` runs it) with the trace writer as its recorder (BM_RunTrace/1) and with
-// none (BM_RunTrace/0); main.cpp prints the trace's share of the run's CPU time,
+// ticks, as `hunt run` runs it) with the trace writer as its recorder (BM_TraceShare/1) and with
+// none (BM_TraceShare/0); main.cpp prints the trace's share of the run's CPU time,
 // (t1 − t0) / t1. The rows go to a temporary file that is never committed.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void BM_RunTrace(benchmark::State& state) {
+void BM_TraceShare(benchmark::State& state) {
   const bool trace = state.range(0) != 0;
   const hunt::WorldSpec spec =
       hunt::load_world_file(std::string(HUNT_SOURCE_DIR) + "/worlds/bcsla_sim2_env1.yaml", {},
@@ -42,6 +42,6 @@ void BM_RunTrace(benchmark::State& state) {
   }
   state.counters["steps"] = static_cast<double>(steps) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_RunTrace)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TraceShare)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Runs the benchmarks, then prints hunt's overhead over the bare Box2D loop as ratios
 // (BM_HuntTick/N ÷ BM_BareBox2dTick/N, and BM_PhysicsTick/N ÷ BM_BareBox2dTick/N), and the
 // batch speed-up of --jobs 2 over --jobs 1 (BM_Fig7Batch), and the trace's share of a run's
-// tick time (BM_RunTrace).
+// tick time (BM_TraceShare).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -28,7 +28,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
       std::printf("speed-up hunt batch --jobs 2 over --jobs 1 (Fig. 7 slice) = %.2f\n",
                   j1->second / j2->second);
     // CPU time: the process's own, which another process on the machine slows less.
-    const auto t0 = cpu_.find("BM_RunTrace/0"), t1 = cpu_.find("BM_RunTrace/1");
+    const auto t0 = cpu_.find("BM_TraceShare/0"), t1 = cpu_.find("BM_TraceShare/1");
     if (t0 != cpu_.end() && t1 != cpu_.end())
       std::printf("trace writing's share of a run's CPU time (bcsla_sim2_env1) = %.1f %%\n",
                   100.0 * (t1->second - t0->second) / t1->second);
