@@ -115,8 +115,9 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
                                       what,
                                       std::string(goal ? "goal" : "capture") + " rate [95% CI]",
                                       "KM median steps [95% CI]",
-                                      "RMST steps",
+                                      "RMST steps [95% CI]",
                                       "distinct"};
+  if (t.has_first_seen) numbers.push_back("never found");
   for (const auto& f : t.fact_names) {
     if (o.facts) numbers.push_back("mean " + f);
     if (o.facts_max) numbers.push_back("max " + f);
@@ -130,10 +131,11 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
     std::vector<std::string> c = g.keys;
     std::vector<TimedRun> timed;
     std::set<std::string> prints;
-    long wins = 0;
+    long wins = 0, never_found = 0;
     for (const auto* e : g.episodes) {
       const bool ok = is_success(e->outcome);
       wins += ok;
+      never_found += e->first_seen ? 0 : 1;
       timed.push_back({e->steps, ok});
       prints.insert(e->fingerprint);
     }
@@ -147,8 +149,14 @@ std::string aggregate_markdown(const ResultsTable& t, const StatsOptions& o) {
     c.push_back(km.median || km.lo || km.hi
                     ? or_dash(km.median) + " [" + or_dash(km.lo) + ", " + or_dash(km.hi) + "]"
                     : "-");
-    c.push_back(decimals(restricted_mean_steps(timed), 1));
+    const RmstInterval rmst = restricted_mean_interval(timed);
+    c.push_back(decimals(restricted_mean_steps(timed), 1) +
+                (rmst.lo ? " [" + decimals(*rmst.lo, 1) + ", " + decimals(*rmst.hi, 1) + "]" : ""));
     c.push_back(t.has_fingerprint ? std::to_string(prints.size()) : "-");
+    // Runs in which no robot ever saw the evader: a failure of the search, not of the capture.
+    if (t.has_first_seen)
+      c.push_back(std::to_string(never_found) + " (" +
+                  decimals(static_cast<double>(never_found) / static_cast<double>(n), 3) + ")");
     for (size_t k = 0; k < t.fact_names.size(); ++k) {
       if (o.facts) c.push_back(fact_cell(g, k, false, o.digits));
       if (o.facts_max) c.push_back(fact_cell(g, k, true, o.digits));

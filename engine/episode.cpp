@@ -131,6 +131,7 @@ EpisodeResult episode_result(const EpisodeParts& p) {
   r.outcome = s.outcome;
   r.steps = s.tick;
   r.capture_step = s.capture_step;
+  r.first_seen = s.first_seen;
   r.robots = static_cast<int>(p.spec.robots.size());
   for (const auto& a : s.agents)
     if (a.role == Role::Robot && a.failed) r.failed_robots.push_back(a.id);

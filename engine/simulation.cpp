@@ -460,6 +460,12 @@ void Simulation::tick(Recorder* recorder) {
   state_.prepared = false;
 
   const int n = static_cast<int>(spec_.robots.size());
+  if (!state_.first_seen)  // sense() leaves a failed robot's sees_evader false
+    for (int i = 0; i < n; ++i)
+      if (state_.perception[i].sees_evader) {
+        state_.first_seen = state_.tick + 1;
+        break;
+      }
   const bool local = local_team_ != nullptr;
   TeamDecision team;
   if (local) {

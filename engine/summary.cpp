@@ -101,6 +101,10 @@ std::string summary_json(const WorldSpec& spec, const EpisodeResult& r, bool wit
     j["capture_step"] = *r.capture_step;
   else
     j["capture_step"] = nullptr;
+  if (r.first_seen)
+    j["first_seen"] = *r.first_seen;
+  else
+    j["first_seen"] = nullptr;  // no robot ever saw the evader
   j["robots"] = r.robots;
   j["failed_robots"] = r.failed_robots;
   // Scripted teleports and when they happened (a robot on the target delays one).

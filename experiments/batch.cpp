@@ -57,8 +57,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kResultColumns =
-    "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,wall_"
-    "seconds";
+    "seed,outcome,steps,capture_step,first_seen,collisions,min_clearance,fingerprint,sweep_"
+    "fingerprint,wall_seconds";
 
 // `drawn`: the keys of the values randomize draws (random:KEY columns), in column order.
 std::string results_header(const SweepSpec& s, const std::vector<std::string>& drawn) {
@@ -360,6 +360,8 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
   l +=
       "," + std::to_string(seed) + "," + to_string(r.outcome) + "," + std::to_string(r.steps) + ",";
   if (r.capture_step) l += std::to_string(*r.capture_step);
+  l += ",";
+  if (r.first_seen) l += std::to_string(*r.first_seen);  // empty: the evader was never found
   l += "," + std::to_string(r.collisions) + ",";
   if (std::isfinite(r.min_clearance)) l += fmt_double(r.min_clearance);
   l += ",";

@@ -28,6 +28,7 @@ std::vector<PointAggregate> aggregate_points(const ResultsTable& t) {
     if (e.wall_seconds) a.wall.push_back(*e.wall_seconds);
     a.timed.push_back({e.steps, success});
     if (t.has_fingerprint) fingerprints[e.point].insert(e.fingerprint);
+    if (t.has_first_seen) a.never_found = a.never_found.value_or(0) + (e.first_seen ? 0 : 1);
   }
   std::vector<PointAggregate> out;
   for (auto& [point, a] : acc) {
@@ -44,7 +45,8 @@ std::string aggregate_table_csv(const ResultsTable& t, const std::vector<PointAg
   out +=
       ",runs,captured,goal_reached,timeout,escaped,capture_rate,capture_ci95_low,capture_ci95_high,"
       "success_rate,mean_steps,median_steps,p90_steps,mean_wall_seconds,"
-      "distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_steps\n";
+      "distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_steps,"
+      "rmst_ci95_low,rmst_ci95_high,never_found,never_found_share\n";
   for (const auto& a : points) {
     out += std::to_string(a.point);
     for (const auto& k : a.keys) out += "," + csv_field(k);
@@ -64,8 +66,16 @@ std::string aggregate_table_csv(const ResultsTable& t, const std::vector<PointAg
     out += ",";
     if (a.distinct) out += std::to_string(*a.distinct);
     const KmMedian km = km_median(a.timed);
+    const RmstInterval rmst = restricted_mean_interval(a.timed);
     out += "," + opt(km.median) + "," + opt(km.lo) + "," + opt(km.hi) + "," +
-           fmt_double(restricted_mean_steps(a.timed)) + "\n";
+           fmt_double(restricted_mean_steps(a.timed)) + "," + opt(rmst.lo) + "," + opt(rmst.hi) +
+           ",";
+    if (a.never_found)
+      out += std::to_string(*a.never_found) + "," +
+             fmt_double(static_cast<double>(*a.never_found) / static_cast<double>(a.runs));
+    else
+      out += ",";
+    out += "\n";
   }
   return out;
 }

@@ -18,12 +18,15 @@ struct PointAggregate {
   std::vector<double> success_steps, wall;
   std::vector<TimedRun> timed;   // every run, censored unless it succeeded
   std::optional<long> distinct;  // different fingerprints; absent without that column
+  // Runs whose evader no robot ever saw (first_seen empty); absent without that column.
+  std::optional<long> never_found;
 };
 
 std::vector<PointAggregate> aggregate_points(const ResultsTable& t);
 
 // The aggregate.csv text: point, the keys, runs … mean_wall_seconds, then distinct,
-// km_median_steps, km_median_ci95_low/high and rmst_steps.
+// km_median_steps, km_median_ci95_low/high, rmst_steps, rmst_ci95_low/high, never_found and
+// never_found_share.
 std::string aggregate_table_csv(const ResultsTable& t, const std::vector<PointAggregate>& points);
 
 // One line per grid point whose seeds gave fewer distinct episodes than runs (the seed

@@ -159,6 +159,7 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
   const size_t outcome = *col("outcome", true), steps = *col("steps", true),
                wall = *col("wall_seconds", true);
   const std::optional<size_t> fingerprint = col("fingerprint", false);
+  const std::optional<size_t> first_seen = col("first_seen", false);
   const std::optional<size_t> sweep_fingerprint = col("sweep_fingerprint", false);
   std::vector<size_t> keys;
   ResultsTable t;
@@ -168,9 +169,10 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
       t.key_names.push_back(head[i]);
     }
   t.has_fingerprint = fingerprint.has_value();
+  t.has_first_seen = first_seen.has_value();
   std::vector<size_t> facts;
   for (size_t i = wall + 1; i < head.size(); ++i)
-    if (i != fingerprint) facts.push_back(i), t.fact_names.push_back(head[i]);
+    if (i != fingerprint && i != first_seen) facts.push_back(i), t.fact_names.push_back(head[i]);
   t.header = csv.substr(0, records[0].end - 1);
   t.complete_bytes = complete;
   std::map<std::pair<size_t, uint64_t>, size_t> lines_of;  // (point, seed) → its line
@@ -209,6 +211,8 @@ ResultsTable read_results_table(const std::string& csv, const std::string& where
     e.seed = count(seed);
     e.steps = static_cast<double>(count(steps));
     if (!f[wall].empty()) e.wall_seconds = real(wall);
+    if (first_seen && !f[*first_seen].empty())
+      e.first_seen = static_cast<double>(count(*first_seen));
     for (size_t i : facts)
       e.facts.push_back(f[i].empty() ? std::nullopt : std::optional<double>(real(i)));
     for (size_t k : keys) e.keys.push_back(f[k]);

@@ -47,4 +47,21 @@ double restricted_mean_steps(const std::vector<TimedRun>& runs) {
   return sum / static_cast<double>(runs.size());
 }
 
+RmstInterval restricted_mean_interval(const std::vector<TimedRun>& runs) {
+  RmstInterval ci;
+  if (runs.size() < 2) return ci;
+  const double n = static_cast<double>(runs.size());
+  const double mean = restricted_mean_steps(runs);
+  double ss = 0.0;
+  for (const auto& r : runs) ss += (r.steps - mean) * (r.steps - mean);
+  const double half = 1.959963984540054 * std::sqrt(ss / (n - 1.0) / n);
+  // A mean of steps in [min, max] lies there: the bounds are clipped to the runs' range (so
+  // never past max_steps).
+  double lo = runs.front().steps, hi = lo;
+  for (const auto& r : runs) lo = std::min(lo, r.steps), hi = std::max(hi, r.steps);
+  ci.lo = std::max(lo, mean - half);
+  ci.hi = std::min(hi, mean + half);
+  return ci;
+}
+
 }  // namespace hunt

@@ -32,4 +32,13 @@ KmMedian km_median(const std::vector<TimedRun>& runs);
 // censored by the step cap. 0 for no runs.
 double restricted_mean_steps(const std::vector<TimedRun>& runs);
 
+// A 95% interval for that restricted mean: mean ± z·s/√n (the normal approximation; s the
+// sample standard deviation of the runs' steps), clipped to the runs' smallest and largest
+// steps (a mean cannot leave them, so the bounds never pass max_steps). Every run's restricted
+// steps are observed when no run is censored before the cap. Absent for fewer than two runs.
+struct RmstInterval {
+  std::optional<double> lo, hi;
+};
+RmstInterval restricted_mean_interval(const std::vector<TimedRun>& runs);
+
 }  // namespace hunt

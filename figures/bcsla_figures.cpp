@@ -7,6 +7,10 @@
 #include <stdexcept>
 
 #include "experiments/batch.h"
+#include "experiments/batch_stats.h"
+#include "hunt/sweep_spec.h"
+#include "hunt/world_loader.h"
+#include "strategies/catalog.h"
 #include "figures/figure.h"
 #include "figures/figure_run.h"
 #include "figures/run_story.h"
@@ -495,17 +499,11 @@ DrawList environment(const Context& ctx, const std::string& file, const std::str
 // One grid point of a Fig. 7 sweep's aggregate.csv.
 struct Fig7Point {
   double d = 0;
-  long runs = 0, captured = 0;
-  // Kaplan–Meier median steps to capture (timeouts censored) and its 95% interval; NaN
-  // where the curve or the band does not come down to 1/2 within the runs.
-  double km = std::numeric_limits<double>::quiet_NaN();
-  double km_lo = std::numeric_limits<double>::quiet_NaN(), km_hi = km_lo;
-  double rate = 0, lo = 0, hi = 0;  // capture rate, Wilson 95%
+  long runs = 0, captured = 0, never_found = 0;
+  double rate = 0, lo = 0, hi = 0;           // capture rate, Wilson 95%
+  double rmst = 0, rmst_lo = 0, rmst_hi = 0;  // steps restricted to max_steps, 95%
+  double nf = 0, nf_lo = 0, nf_hi = 0;        // never-found share, Wilson 95%
 };
-
-double number_or_nan(const std::string& f) {
-  return f.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(f);
-}
 
 // aggregate.csv → approach → points by d (the evader's x; the robots start at the origin).
 std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::path& csv) {
@@ -519,10 +517,10 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
     throw std::runtime_error(csv.string() + ": no column '" + name + "' (not a Fig. 7 sweep?)");
   };
   const size_t c_team = col("team.strategy"), c_d = col("evader.pose[0]"), c_runs = col("runs"),
-               c_cap = col("captured"), c_km = col("km_median_steps"),
-               c_km_lo = col("km_median_ci95_low"), c_km_hi = col("km_median_ci95_high"),
-               c_rate = col("capture_rate"), c_lo = col("capture_ci95_low"),
-               c_hi = col("capture_ci95_high");
+               c_cap = col("captured"), c_rate = col("capture_rate"),
+               c_lo = col("capture_ci95_low"), c_hi = col("capture_ci95_high"),
+               c_rmst = col("rmst_steps"), c_rmst_lo = col("rmst_ci95_low"),
+               c_rmst_hi = col("rmst_ci95_high"), c_nf = col("never_found");
   std::map<std::string, std::vector<Fig7Point>> out;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = csv_split(line);
@@ -532,12 +530,21 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
     p.d = std::stod(f[c_d]);
     p.runs = std::stol(f[c_runs]);
     p.captured = std::stol(f[c_cap]);
-    p.km = number_or_nan(f[c_km]);
-    p.km_lo = number_or_nan(f[c_km_lo]);
-    p.km_hi = number_or_nan(f[c_km_hi]);
     p.rate = std::stod(f[c_rate]);
     p.lo = std::stod(f[c_lo]);
     p.hi = std::stod(f[c_hi]);
+    p.rmst = std::stod(f[c_rmst]);
+    // One run has no interval: drawn as a point without a bar.
+    p.rmst_lo = f[c_rmst_lo].empty() ? p.rmst : std::stod(f[c_rmst_lo]);
+    p.rmst_hi = f[c_rmst_hi].empty() ? p.rmst : std::stod(f[c_rmst_hi]);
+    if (f[c_nf].empty())
+      throw std::runtime_error(csv.string() + ": no never_found count (results.csv of an older "
+                               "hunt, without first_seen: run the sweep again)");
+    p.never_found = std::stol(f[c_nf]);
+    const Interval95 nf = wilson_interval(p.never_found, p.runs);
+    p.nf = static_cast<double>(p.never_found) / static_cast<double>(p.runs);
+    p.nf_lo = nf.lo;
+    p.nf_hi = nf.hi;
     out[f[c_team]].push_back(p);
   }
   for (auto& [team, pts] : out)
@@ -546,100 +553,148 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
   return out;
 }
 
-// An error bar at x from a to b (pixels); an open end (the interval not closed within the
-// runs) is drawn as an arrowhead at the top of the axes instead of a cap.
-void error_bar(DrawList& d, const Vec2& a, const Vec2& b, bool open_top, const Color& c) {
+// An error bar at x from a to b (pixels), capped at both ends.
+void error_bar(DrawList& d, const Vec2& a, const Vec2& b, const Color& c) {
   const Stroke st(c, 1.4);
   d.line(a, b, st);
   d.line(a - Vec2(4, 0), a + Vec2(4, 0), st);
-  if (open_top) {
-    d.line(b, b + Vec2(-4, 6), st);
-    d.line(b, b + Vec2(4, 6), st);
-  } else {
-    d.line(b - Vec2(4, 0), b + Vec2(4, 0), st);
-  }
+  d.line(b - Vec2(4, 0), b + Vec2(4, 0), st);
 }
 
-// Figs. 7a/7b: the paper's quantity, steps to capture against the initial distance d, for
-// the four approaches, with failures kept: the Kaplan–Meier median (a timeout is censored at
-// its steps) with its 95% interval, and captures/runs written at every point (at the foot of
-// the axes where the median is not reached); below, the capture rate with its Wilson 95%
-// interval. All from the sweep's aggregate.csv.
+const std::vector<std::pair<std::string, std::string>> kFig7Approaches = {
+    {"bcsla", "BCSLA"}, {"bcslf", "BCSLF"}, {"dsla", "DSLA"}, {"dslf", "DSLF"}};
+const std::vector<render::Marker> kFig7Markers = {render::Marker::Circle, render::Marker::Square,
+                                                  render::Marker::Triangle,
+                                                  render::Marker::Diamond};
+
+// The step cap of a Fig. 7 sweep's world (its `set:` applied): what the restricted mean is
+// restricted to.
+int fig7_max_steps(const Context& ctx, const std::string& stem) {
+  const SweepSpec sweep = load_sweep_file((ctx.sweeps / (stem + ".yaml")).string());
+  return load_world_file(sweep.world, sweep.sets, strategy_catalog()).max_steps;
+}
+
+// Figs. 7a/7b: the paper plots steps to capture against the initial distance d for the four
+// approaches; most runs of environment 1 never capture, so a median of the captures alone (or
+// a Kaplan–Meier median, not reached at most points) leaves the panel empty. Three panels
+// that are defined at every point instead, each with its 95% interval: (i) the capture rate
+// (Wilson), (ii) the steps restricted to max_steps — every run's steps, a timeout counted at
+// the cap (RMST, normal interval) — and (iii) the share of runs in which no robot ever sees the
+// evader (results.csv's first_seen empty; Wilson). The legend is a row above the panels, so it
+// covers no point; the approaches sit side by side at each d. All from aggregate.csv
+// (docs/decisions.md A16).
 DrawList fig7(const Context& ctx, const std::string& stem, const std::string& env) {
   const auto data = read_fig7(sweep_aggregate(ctx, stem));
-  const std::vector<std::pair<std::string, std::string>> approaches = {
-      {"bcsla", "BCSLA"}, {"bcslf", "BCSLF"}, {"dsla", "DSLA"}, {"dslf", "DSLF"}};
-  const std::vector<render::Marker> markers = {render::Marker::Circle, render::Marker::Square,
-                                               render::Marker::Triangle, render::Marker::Diamond};
-  double dmin = 1e300, dmax = -1e300, smax = 0;
+  if (data.empty()) throw std::runtime_error(stem + ": the sweep has no results");
+  const int cap = fig7_max_steps(ctx, stem);
+  double dmin = 1e300, dmax = -1e300;
   long runs = 0;
   for (const auto& [team, pts] : data)
-    for (const auto& p : pts) {
+    for (const auto& p : pts)
       dmin = std::min(dmin, p.d), dmax = std::max(dmax, p.d), runs = std::max(runs, p.runs);
-      for (double v : {p.km, p.km_hi})
-        if (!std::isnan(v)) smax = std::max(smax, v);
+  const double pad = std::max(0.8, 0.06 * (dmax - dmin));
+  const int W = 900, H = 1180;
+  DrawList d(W, H);
+  TextStyle title;
+  title.size = 17;
+  title.bold = true;
+  title.anchor = Anchor::Center;
+  title.valign = VAlign::Middle;
+  d.text({W / 2.0, 22}, "Fig. 7(" + std::string(stem.back() == '1' ? "a" : "b") + "): " + env +
+                            ", n = " + std::to_string(runs) + " seeds per point",
+         title);
+  // The legend: one row, the four approaches.
+  {
+    TextStyle ls;
+    ls.size = 14;
+    ls.valign = VAlign::Middle;
+    render::Font& font = render::default_font();
+    double total = 0;
+    for (const auto& a : kFig7Approaches)
+      if (data.count(a.first)) total += 52 + font.measure(a.second, ls) + 26;
+    double x = (W - total) / 2;
+    const double y = 50;
+    for (size_t i = 0; i < kFig7Approaches.size(); ++i) {
+      if (!data.count(kFig7Approaches[i].first)) continue;  // not in this sweep
+      const Color c = render::series_color(static_cast<int>(i));
+      d.line({x, y}, {x + 40, y}, Stroke(c, 2.0));
+      render::draw_marker(d, kFig7Markers[i], {x + 20, y}, 9, c);  // as the panels draw it
+      d.text({x + 52, y}, kFig7Approaches[i].second, ls);
+      x += 52 + font.measure(kFig7Approaches[i].second, ls) + 26;
     }
-  if (data.empty()) throw std::runtime_error(stem + ": the sweep has no results");
-  const double pad = std::max(0.5, 0.06 * (dmax - dmin));
-  const double top = smax > 0 ? smax * 1.35 : 1.0;  // room for the legend
-  Plot steps, rate;
-  steps.title = "Fig. 7(" + std::string(stem.back() == '1' ? "a" : "b") + "): " + env +
-                " — steps to capture vs d (n = " + std::to_string(runs) + " seeds per point)";
-  steps.ylabel = "steps to capture (Kaplan–Meier median, 95% CI)";
-  steps.xlim = rate.xlim = std::make_pair(dmin - pad, dmax + pad);
-  steps.ylim = std::make_pair(0.0, top);
-  steps.legend = render::LegendPos::TopLeft;
-  rate.xlabel = "initial distance d (m)";
-  rate.ylabel = "capture rate (95% CI)";
-  rate.ylim = std::make_pair(-0.02, 1.05);
-  rate.legend = render::LegendPos::None;
-  for (size_t i = 0; i < approaches.size(); ++i) {
-    const auto it = data.find(approaches[i].first);
-    if (it == data.end()) continue;
-    render::Series s;
-    s.label = approaches[i].second;
-    s.color = render::series_color(static_cast<int>(i));
-    s.marker = markers[i];
-    s.width = 2.0;
-    render::Series r = s;
-    r.label.clear();
-    const double dx = (static_cast<double>(i) - 1.5) * 0.2;  // side by side at each d
-    for (const auto& p : it->second) {
-      s.points.emplace_back(p.d + dx, p.km);  // NaN: median not reached, the line breaks
-      r.points.emplace_back(p.d + dx, p.rate);
-    }
-    steps.add(s);
-    rate.add(r);
-    steps.extras.push_back([pts = it->second, dx, i, top, c = s.color](
-                               DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
-      TextStyle ts;
-      ts.size = 10;
-      ts.color = c;
-      ts.anchor = Anchor::Center;
-      ts.markup = false;
-      for (const auto& p : pts) {
-        const std::string cn = std::to_string(p.captured) + "/" + std::to_string(p.runs);
-        if (std::isnan(p.km)) {  // fewer than half captured: say so at the foot, staggered
-          d.text(px({p.d + dx, 0.0}) + Vec2(0, -6.0 - 11.0 * static_cast<double>(i)), cn, ts);
-          continue;
-        }
-        const bool open = std::isnan(p.km_hi);
-        const Vec2 a = px({p.d + dx, std::isnan(p.km_lo) ? p.km : p.km_lo});
-        const Vec2 b = px({p.d + dx, open ? top : p.km_hi});
-        error_bar(d, a, b, open, c);
-        // Above the marker for BCSLA and DSLA, below for the F variants, so neighbours part.
-        d.text(px({p.d + dx, p.km}) + Vec2(0, i % 2 == 0 ? -9.0 : 17.0), cn, ts);
-      }
-    });
-    rate.extras.push_back([pts = it->second, dx, c = s.color](
-                              DrawList& d, const std::function<Vec2(const Vec2&)>& px) {
-      for (const auto& p : pts) error_bar(d, px({p.d + dx, p.lo}), px({p.d + dx, p.hi}), false, c);
-    });
   }
-  DrawList d(900, 900);
-  steps.draw(d, {0, 0, 900, 560});
-  rate.draw(d, {0, 560, 900, 900});
+  Plot rate, steps, lost;
+  rate.title = "(i) capture rate, with its Wilson 95% interval";
+  rate.ylabel = "capture rate";
+  rate.ylim = std::make_pair(-0.03, 1.05);
+  steps.title = "(ii) steps, restricted mean: a timeout counts as max\\_steps = " +
+                std::to_string(cap) + " (dashed); 95% interval";
+  steps.ylabel = "steps (RMST)";
+  steps.ylim = std::make_pair(0.0, cap * 1.06);
+  steps.refs.push_back({false, static_cast<double>(cap), "", Stroke(Color::rgb(0x555555), 1.2, {6, 4})});
+  lost.title = "(iii) evader never seen by any robot: share of runs, Wilson 95% interval";
+  lost.ylabel = "never found";
+  lost.xlabel = "initial distance d (m)";
+  lost.ylim = std::make_pair(-0.03, 1.05);
+  std::vector<double> ds;
+  for (const auto& [team, pts] : data)
+    for (const auto& p : pts)
+      if (std::find(ds.begin(), ds.end(), p.d) == ds.end()) ds.push_back(p.d);
+  std::sort(ds.begin(), ds.end());
+  std::vector<std::pair<double, std::string>> xt;
+  for (double v : ds) xt.emplace_back(v, render::tick_label(v, 1.0));
+  for (Plot* p : {&rate, &steps, &lost}) {
+    p->xlim = std::make_pair(dmin - pad, dmax + pad);
+    p->xticks = xt;
+    p->legend = render::LegendPos::None;
+  }
+  for (size_t i = 0; i < kFig7Approaches.size(); ++i) {
+    const auto it = data.find(kFig7Approaches[i].first);
+    if (it == data.end()) continue;
+    const double dx = (static_cast<double>(i) - 1.5) * 0.22;  // side by side at each d
+    const Color c = render::series_color(static_cast<int>(i));
+    auto panel = [&](Plot& p, double Fig7Point::*v, double Fig7Point::*lo, double Fig7Point::*hi) {
+      render::Series s;
+      s.label = kFig7Approaches[i].second;
+      s.color = c;
+      s.marker = kFig7Markers[i];
+      s.marker_size = 9;
+      s.width = 1.6;
+      for (const auto& q : it->second) s.points.emplace_back(q.d + dx, q.*v);
+      p.extras.push_back([pts = it->second, dx, c, lo, hi](
+                             DrawList& dl, const std::function<Vec2(const Vec2&)>& px) {
+        for (const auto& q : pts) error_bar(dl, px({q.d + dx, q.*lo}), px({q.d + dx, q.*hi}), c);
+      });
+      p.add(s);
+    };
+    panel(rate, &Fig7Point::rate, &Fig7Point::lo, &Fig7Point::hi);
+    panel(steps, &Fig7Point::rmst, &Fig7Point::rmst_lo, &Fig7Point::rmst_hi);
+    panel(lost, &Fig7Point::nf, &Fig7Point::nf_lo, &Fig7Point::nf_hi);
+  }
+  rate.draw(d, {0, 66, static_cast<double>(W), 420});
+  steps.draw(d, {0, 420, static_cast<double>(W), 790});
+  lost.draw(d, {0, 790, static_cast<double>(W), static_cast<double>(H)});
   return d;
+}
+
+// The caption's account of a Fig. 7 sweep: n and the cap, from its results.
+std::string fig7_caption(const Context& ctx, const std::string& stem, const std::string& env) {
+  const int cap = fig7_max_steps(ctx, stem);
+  const SweepSpec sweep = load_sweep_file((ctx.sweeps / (stem + ".yaml")).string());
+  return "steps to capture against the initial distance d in " + env +
+         " for BCSLA, BCSLF, DSLA and DSLF, from sweeps/" + stem +
+         ".yaml (the evader's initial heading drawn per seed, the same for every approach): n = " +
+         std::to_string(sweep.seeds.size()) +
+         " runs (seeds) at every point. Three panels, each point with its 95% interval: (i) the "
+         "capture rate (captured/n, Wilson interval); (ii) the restricted mean steps (RMST): the "
+         "mean over all n runs of the steps each ran, a run that times out counted at max_steps "
+         "= " +
+         std::to_string(cap) +
+         " (the dashed line), so it is defined at every point and a point on the line captured "
+         "nothing (mean ± 1.96 s/√n); (iii) the share of runs in which no robot ever saw the "
+         "evader (summary.json's first_seen empty; Wilson interval) — those runs fail in the "
+         "search, the others that do not capture fail after finding it. The four approaches are "
+         "drawn side by side at each d.";
 }
 
 }  // namespace
@@ -679,20 +734,14 @@ void add_bcsla_figures(Registry& r) {
            return environment(c, "bcsla_sim2_env2.yaml",
                               "Simulation 2, environment 2: dense clutter");
          }});
-  r.add(
-      {"bcsla-fig7a",
-       "BCSLA paper, Fig. 7(a): steps to capture against the initial distance d in environment 1 "
-       "for BCSLA, BCSLF, DSLA and DSLF, from sweeps/bcsla_fig7_env1.yaml (the evader's initial "
-       "heading drawn per seed): the Kaplan–Meier median steps to capture, a timeout counted as "
-       "censored at max_steps, with its 95% interval (an arrow: the interval stays open within the "
-       "runs); captures/runs written at every point, at the foot of the axes where fewer than half "
-       "capture and the median is not reached. Below, each approach's capture rate with its "
-       "Wilson 95% interval.",
-       [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
-       {"bcsla_fig7_env1"}});
+  r.add({"bcsla-fig7a",
+         {"BCSLA paper, Fig. 7(a): ",
+          [](const Context& c) { return fig7_caption(c, "bcsla_fig7_env1", "environment 1 (sparse clutter)"); }},
+         [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
+         {"bcsla_fig7_env1"}});
   r.add({"bcsla-fig7b",
-         "BCSLA paper, Fig. 7(b): the same for environment 2 (dense clutter, "
-         "sweeps/bcsla_fig7_env2.yaml).",
+         {"BCSLA paper, Fig. 7(b): ",
+          [](const Context& c) { return fig7_caption(c, "bcsla_fig7_env2", "environment 2 (dense clutter)"); }},
          [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); },
          {"bcsla_fig7_env2"}});
 }

@@ -29,6 +29,7 @@
 #include "figures/figure_run.h"
 #include "figures/run_story.h"
 #include "render/plot.h"
+#include "render/robot_colors.h"
 #include "render/scene.h"
 #include "render/text.h"
 
@@ -455,10 +456,9 @@ DrawList fig5(const Context& ctx) {
 
 // ---- Fig. 3: the trajectories of Simulation 2 ----
 
-// Identity colours for the robots' paths (tab10 without its red, which is the evader's).
-Color robot_color(int i) {
-  static const int pick[] = {0, 2, 4, 1, 5, 6, 8, 9, 7};
-  return render::series_color(pick[i % 9]);
+// Robot index i's identity colour: its id's, as in frames, scene figures and the viewer.
+Color robot_color(const WorldSpec& spec, int i) {
+  return render::robot_color(spec.robots.at(static_cast<size_t>(i)).id);
 }
 
 // Small arrow heads along a path (every `every` points), pointing the way it was travelled.
@@ -502,7 +502,7 @@ DrawList fig3(const Context& ctx) {
       s.label = "robot " + std::to_string(id) + " (from S_" + std::to_string(id) +
                 "; fails at step " + std::to_string(*failed[i]) + ", stops at P_1)";
     s.points = paths[i];
-    s.color = robot_color(i);
+    s.color = robot_color(spec, i);
     s.width = 2.0;
     p.add(s);
   }
@@ -569,13 +569,13 @@ DrawList fig3(const Context& ctx) {
       }
     }
     for (int i = 0; i <= n; ++i) {
-      const Color c = i < n ? robot_color(i) : render::kEvaderColor;
+      const Color c = i < n ? robot_color(spec, i) : render::kEvaderColor;
       direction_marks(d, px, paths[i], 40, c);
     }
     // Start points (hollow), end points (filled), P_1 (a cross where the failed robot stands).
     const Stroke ink(kInk, 1.2);
     for (int i = 0; i <= n; ++i) {
-      const Color c = i < n ? robot_color(i) : render::kEvaderColor;
+      const Color c = i < n ? robot_color(spec, i) : render::kEvaderColor;
       const double r = std::max(4.0, (i < n ? spec.robots[i].radius : spec.evader.radius) * s);
       d.circle(px(paths[i].front()), r, render::colors::white, Stroke(c, 2.2));
       d.circle(px(paths[i].back()), r, (i < n && failed[i]) ? render::kFailedColor : c, ink);
@@ -586,7 +586,7 @@ DrawList fig3(const Context& ctx) {
     ls.anchor = Anchor::Left;
     ls.valign = VAlign::Bottom;
     for (int i = 0; i <= n; ++i) {
-      ls.color = (i < n ? robot_color(i) : render::kEvaderColor).mix(render::colors::black, 0.25f);
+      ls.color = (i < n ? robot_color(spec, i) : render::kEvaderColor).mix(render::colors::black, 0.25f);
       const std::string name =
           i < n ? "S_" + std::to_string(spec.robots[i].id) : std::string("S_T");
       halo_text(d, px(paths[i].front()) + Vec2(9, -9), name, ls);
@@ -599,7 +599,7 @@ DrawList fig3(const Context& ctx) {
     for (int i = 0; i < n; ++i) {
       if (!first_seen[i]) continue;
       const Vec2 q = px(first_seen[i]->second);
-      const Color c = robot_color(i);
+      const Color c = robot_color(spec, i);
       d.polygon({q + Vec2(0, -7), q + Vec2(7, 0), q + Vec2(0, 7), q + Vec2(-7, 0)}, c,
                 Stroke(kInk, 1.2));
       fs.color = c.mix(render::colors::black, 0.3f);
@@ -628,22 +628,6 @@ DrawList fig3(const Context& ctx) {
 }
 
 // ---- Fig. 4: selected images of Simulation 3 ----
-
-// A unit pixel direction from the robots near the evader towards it (down-left when none is
-// near): where a label beside the evader is in nobody's way.
-Vec2 away_from_robots(const render::SceneFrame& f) {
-  const render::SceneAgent& e = f.agents.back();
-  Vec2 sum = Vec2::Zero();
-  for (const auto& a : f.agents) {
-    if (a.evader) continue;
-    const Vec2 v = e.pose.p - a.pose.p;
-    const double dist = v.norm();
-    if (dist > 1e-9 && dist < 2.0) sum += v / (dist * dist);
-  }
-  if (sum.norm() < 1e-9) return Vec2(-0.6, 0.8);
-  const Vec2 u = sum.normalized();
-  return Vec2(u.x(), -u.y());  // world y up, pixels y down
-}
 
 // A magnified box in the scene's upper-right corner around the capture: the last steps of
 // every path, the agents in their state colours with their ids and distances to T, and a
@@ -799,13 +783,7 @@ DrawList fig4(const Context& ctx, char panel) {
   const double er = std::max(2.5, view.len(e.radius));
   const bool captured = st.frame.outcome && *st.frame.outcome == Outcome::Captured;
   if (captured) d.stroke_circle(ep, er + 5 * k, Stroke(kCaptureColor, 2.0 * k));
-  TextStyle tl = ts;
-  tl.bold = true;
-  tl.size = 13 * k;
-  tl.anchor = Anchor::Center;
-  tl.valign = VAlign::Middle;
-  if (!captured) halo_text(d, ep + away_from_robots(st.frame) * (er + 10 * k), "T", tl);
-  d.pop_clip();
+  d.pop_clip();  // (the scene labels T itself)
   if (captured) capture_inset(d, run, st, view, k);
   return d;
 }

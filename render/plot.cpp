@@ -217,8 +217,6 @@ std::vector<std::vector<Vec2>> region_rings(const Grid& g, double level) {
   return rings;
 }
 
-namespace {
-
 void draw_marker(DrawList& d, Marker m, const Vec2& p, double s, const Color& c) {
   const double h = s / 2;
   const Stroke edge(c.mix(colors::black, 0.35f), 1.0);
@@ -248,6 +246,8 @@ void draw_marker(DrawList& d, Marker m, const Vec2& p, double s, const Color& c)
       break;
   }
 }
+
+namespace {
 
 void extend(double& lo, double& hi, double v) {
   if (!std::isfinite(v)) return;
@@ -420,10 +420,14 @@ void Plot::draw(DrawList& d, const Rect& area) const {
       }
       flush();
     }
-    if (s.marker != Marker::None)
+    if (s.marker != Marker::None) {
+      // Marked, so a test can count the points a panel really draws (kMarkersLayer).
+      d.mark(kMarkersLayer + title, static_cast<int>(&s - series.data()));
       for (const auto& p : s.points)
         if (std::isfinite(p.x()) && std::isfinite(p.y()))
           draw_marker(d, s.marker, px(p), s.marker_size, s.color);
+      d.mark(kPlotLayer + title);
+    }
   }
   const std::function<Vec2(const Vec2&)> to_px = px;
   for (const auto& e : extras) e(d, to_px);

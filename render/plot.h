@@ -28,6 +28,15 @@ std::string tick_label(double v, double step);
 
 enum class Marker { None, Circle, Square, Triangle, Diamond, Cross, Plus };
 
+// A marker of size s (px) centred at p, as a plot draws its series' points and legend keys.
+void draw_marker(DrawList& d, Marker m, const Vec2& p, double s, const Color& c);
+
+// Plot::draw marks the markers of each series: layer kMarkersLayer + the plot's title, agent
+// = the series' index; what follows them, kPlotLayer + the title. Backends ignore marks; a
+// test counts a panel's drawn points by them.
+inline const std::string kMarkersLayer = "plot-markers:";
+inline const std::string kPlotLayer = "plot:";
+
 struct Series {
   std::string label;         // legend text ("" = not in the legend)
   std::vector<Vec2> points;  // data coordinates; a NaN coordinate breaks the line

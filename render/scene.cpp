@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "render/plot.h"
+#include "render/robot_colors.h"
 #include "render/text.h"
 
 namespace hunt::render {
@@ -255,7 +256,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
       for (const Vec2& w : path) px.push_back(view.to_px(w));
       std::vector<Vec2> pts = simplify_polyline(px, 0.4);
       const SceneAgent& a = frame.agents[i];
-      const Color c = a.evader ? kEvaderColor.with_alpha(0.55f) : Color::rgb(0x3c4b5c, 0.45f);
+      // Each robot's trail in its own colour (robot_colors.h), as in the viewer.
+      const Color c = a.evader ? kEvaderColor.with_alpha(0.55f) : robot_color(a.id).with_alpha(0.7f);
       d.mark("trails", static_cast<int>(i));
       d.polyline(std::move(pts), Stroke(c, std::max(1.0, 1.4 * k)));
     }
@@ -294,15 +296,21 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
   if (ov.circles) {
     d.mark("circles");
     const Stroke dashed(Color::rgb(0x555555), 1.2 * k, {6 * k, 4 * k});
-    // A label centred above `at` (px).
+    // A label centred above `at` (px), on a white box so it reads over trails and the grid.
     auto label = [&](const Vec2& at, const std::string& text) {
       if (text.empty()) return;
       TextStyle ts;
-      ts.size = 10 * k;
+      ts.size = 14 * k;
+      ts.bold = true;
       ts.anchor = Anchor::Center;
       ts.valign = VAlign::Bottom;
-      ts.color = Color::rgb(0x555555);
-      d.text({at.x(), at.y() - 2 * k}, text, ts);
+      ts.color = Color::rgb(0x333333);
+      const double w = default_font().measure(text, ts), h = 15 * k;
+      const Vec2 base(at.x(), at.y() - 3 * k);
+      d.rect({base.x() - w / 2 - 2 * k, base.y() - h - 1 * k, base.x() + w / 2 + 2 * k,
+              base.y() + 1 * k},
+             colors::white.with_alpha(0.85f), std::nullopt);
+      d.text(base, text, ts);
     };
     for (const auto& ci : frame.circles) {
       const Vec2 c = view.to_px(ci.center);
@@ -382,19 +390,27 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     const Vec2 c = view.to_px(a.pose.p);
     const double r = rpx(a);
     const Color fill = agent_color(a);
-    const Color edge = a.evader ? Color::rgb(0x7a0000) : a.failed ? Color::rgb(0x8a8a8a) : ink;
-    d.circle(c, r, fill, Stroke(edge, std::max(1.0, 1.2 * k)));
+    // A robot's outline and id are its identity colour (robot_colors.h); the fill its state.
+    const Color edge = a.evader ? Color::rgb(0x7a0000) : a.failed ? Color::rgb(0x8a8a8a)
+                                                                  : robot_color(a.id);
+    d.circle(c, r, fill, Stroke(edge, a.evader || a.failed ? std::max(1.0, 1.2 * k)
+                                                           : std::max(1.8, 2.2 * k)));
     const Vec2 u(std::cos(a.pose.heading), -std::sin(a.pose.heading));
     if (!a.failed)
       d.line(c + u * (0.4 * r), c + u * (r + 3 * k),
              Stroke(a.evader ? Color::rgb(0x7a0000) : ink, std::max(1.2, 0.22 * r)));
-    if (!a.evader) {
+    {
+      // The robot's id, or T for the evader (the papers' target), up and right of the disc.
       TextStyle ts;
-      ts.size = 11 * k;
-      ts.color = a.failed ? Color::rgb(0x777777) : ink;
+      ts.size = (a.evader ? 13 : 11) * k;
+      ts.bold = true;
+      ts.color = a.evader   ? Color::rgb(0xa00000)
+                 : a.failed ? Color::rgb(0x777777)
+                            : robot_color(a.id).mix(colors::black, 0.2f);
       ts.markup = false;
       ts.valign = VAlign::Bottom;
-      d.text(c + Vec2(r * 0.75 + 1.5 * k, -r * 0.75 - 1 * k), std::to_string(a.id), ts);
+      d.text(c + Vec2(r * 0.75 + 1.5 * k, -r * 0.75 - 1 * k), a.evader ? "T" : std::to_string(a.id),
+             ts);
     }
     if (ov.leader && !a.evader && a.id == frame.leader && frame.leader > 0) {
       d.mark("leader", static_cast<int>(&a - frame.agents.data()));
@@ -446,7 +462,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     if (!frame.agents.empty() && frame.agents.back().evader) {
       const auto& e = frame.agents.back();
       entries.push_back({kEvaderColor, Color::rgb(0x7a0000),
-                         "evader" + (e.state.empty() ? "" : " (" + e.state + ")")});
+                         "T: the evader" + (e.state.empty() ? "" : " (" + e.state + ")")});
     }
     if (ov.leader && frame.leader > 0)
       entries.push_back({colors::transparent, Color::rgb(0xe6a800), "leader", true});
@@ -467,6 +483,19 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
       d.text({x, y}, e.text, ts);
       x += default_font().measure(e.text, ts) + 16 * k;
     }
+    // The scale bar, right-aligned in the legend row: a 1-2-5 length near a sixth of the view.
+    const double len = nice_step(view.to_world({vp.x1, 0}).x() - view.to_world({vp.x0, 0}).x(), 6);
+    const std::string what = tick_label(len, len) + " m";
+    const double bar = view.len(len);
+    const double x1 = opt.width - 10 * k, x0 = x1 - bar;
+    d.mark("scale");
+    const Stroke sb(ink, std::max(1.5, 2 * k));
+    d.line({x0, y}, {x1, y}, sb);
+    d.line({x0, y - 5 * k}, {x0, y + 5 * k}, sb);
+    d.line({x1, y - 5 * k}, {x1, y + 5 * k}, sb);
+    TextStyle ss = ts;
+    ss.anchor = Anchor::Right;
+    d.text({x0 - 6 * k, y}, what, ss);
   }
   return d;
 }

@@ -1,7 +1,8 @@
 name: bcsla-fig7-env2-rays5
 description: >-
   The sensitivity of Fig. 7(b) to the sensor model: sweeps/bcsla_fig7_env2.yaml (the same
-  worlds, approaches, d, seeds and heading draws) with the sampled sensor, the nearest of 5
+  worlds, approaches, d and heading draws, on its first 20 seeds: the sampled sensor costs
+  about four times the exact one) with the sampled sensor, the nearest of 5
   rays per 40-degree sector, instead of the exact sector distance.
 world: ../worlds/bcsla_sim2_env2.yaml
 set: [sensor.model=rays, sensor.rays=5]

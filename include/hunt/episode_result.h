@@ -15,6 +15,8 @@ struct EpisodeResult {
   Outcome outcome = Outcome::Running;
   int steps = 0;
   std::optional<int> capture_step;
+  // The first tick a working robot saw the evader (SimState::first_seen); none: never found.
+  std::optional<int> first_seen;
   int robots = 0;
   std::vector<int> failed_robots;
   // Each scripted teleport (world order): its tick, target and the tick it happened, later

@@ -18,6 +18,9 @@ struct ResultsTable {
     std::vector<std::string> keys;  // the swept values, as in key_names
     std::string outcome;
     double steps = 0.0;
+    // The first tick a robot saw the evader (summary.json's first_seen); none when it was
+    // never found, or when the file has no first_seen column (has_first_seen).
+    std::optional<double> first_seen;
     std::optional<double> wall_seconds;        // empty with --reproducible
     std::string fingerprint;                   // "" when results.csv has no fingerprint column
     std::vector<std::optional<double>> facts;  // as fact_names; empty cell → nullopt
@@ -27,6 +30,7 @@ struct ResultsTable {
   // random:… (per-episode draws, different in every row, not grid coordinates).
   std::vector<std::string> key_names;
   bool has_fingerprint = false;
+  bool has_first_seen = false;  // the file has a first_seen column (older hunts wrote none)
   // The sweep every row was run by (results.csv's sweep_fingerprint column; "" in files of
   // older hunts). A file whose rows name two sweeps is refused.
   std::string sweep_fingerprint;

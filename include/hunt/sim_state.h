@@ -52,6 +52,9 @@ struct SimState {
   std::vector<AgentState> agents;  // robots in world-file order, then the evader
   Outcome outcome = Outcome::Running;
   std::optional<int> capture_step;
+  // The first tick a working robot had the evader in view when it decided (sensed at the tick's
+  // start); none while no robot has seen it. A fact of the run, not of any strategy.
+  std::optional<int> first_seen;
   int collisions = 0;  // contacts Box2D reported (agent–agent, agent–obstacle)
   double min_clearance = std::numeric_limits<double>::infinity();
   // Per scripted event (WorldSpec::events, in their order): the tick it was applied, 0 while

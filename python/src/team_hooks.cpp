@@ -20,6 +20,7 @@ const std::set<std::string>& summary_keys() {
   static const std::set<std::string> k = {"world",        "strategy",      "evader_strategy",
                                           "seed",         "random",        "outcome",
                                           "captured",     "steps",         "capture_step",
+                                          "first_seen",
                                           "robots",       "failed_robots", "teleports",
                                           "collisions",   "min_clearance", "fingerprint",
                                           "wall_seconds", "max_steps",     "dt",

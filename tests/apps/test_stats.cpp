@@ -377,10 +377,12 @@ TEST(StatsCommand, MarkdownTables) {
   EXPECT_EQ(out.str(),
             "| team.strategy | evader.pose[0] | n | captured | capture rate [95% CI] | KM median "
             "steps [95% CI] | "
-            "RMST steps | distinct |\n"
+            "RMST steps [95% CI] | distinct |\n"
             "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n"
-            "| bcsla | 3 | 5 | 4 | 0.8 [0.376, 0.964] | 120 [90, -] | 302 | 5 |\n"
-            "| dsla | 3 | 4 | 2 | 0.5 [0.15, 0.85] | 200 [150, -] | 587.5 | 1 |\n"
+            // RMST 302 ± 1.96 s/√5 (s = 392.6) is −42.1..646.1, clipped to the runs' 90..1000;
+            // 587.5 ± 1.96 · 476.8/2 runs past 1000, clipped there.
+            "| bcsla | 3 | 5 | 4 | 0.8 [0.376, 0.964] | 120 [90, -] | 302 [90, 646.1] | 5 |\n"
+            "| dsla | 3 | 4 | 2 | 0.5 [0.15, 0.85] | 200 [150, -] | 587.5 [150, 1000] | 1 |\n"
             "\n"
             "Paired on seed: team.strategy = bcsla (A) against dsla (B).\n\n"
             "| evader.pose[0] | pairs | both succeeded | median A-B steps | A faster | B faster | "

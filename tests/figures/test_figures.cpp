@@ -13,6 +13,7 @@
 #include "figures/figure.h"
 #include "render/png_writer.h"
 #include "render/svg_backend.h"
+#include "render/draw_list_boxes.h"
 #include "render/render_test_helpers.h"
 
 using namespace hunt_test;
@@ -146,10 +147,11 @@ TEST(Figures, UnknownIdIsExit2WithASuggestion) {
   EXPECT_NE(p.out.find("did you mean 'bcsla-fig3'"), std::string::npos) << p.out;
 }
 
-// Fig. 7 plots the sweep's aggregate: the Kaplan–Meier median steps per approach and d with
-// captures/runs written at every point (failures visible, not dropped), and the capture
-// rates; a complete result is not run again.
-TEST(Figures, Fig7PlotsTheSweepAggregate) {
+// Fig. 7 plots the sweep's aggregate in three panels defined at every point — the capture
+// rate, the steps restricted to max_steps and the share of runs whose evader is never found —
+// so every approach has a point at every d in every panel (the old figure's Kaplan–Meier
+// panel drew one point of seven where most runs time out); a complete result is not run again.
+TEST(Figures, Fig7DrawsEveryPointInEveryPanel) {
   const hunt::figures::Context c = ctx();
   const fs::path agg = hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1");
   const std::string results =
@@ -157,30 +159,71 @@ TEST(Figures, Fig7PlotsTheSweepAggregate) {
   ASSERT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 4 * 2 * 2);
   EXPECT_EQ(hunt::figures::sweep_aggregate(c, "bcsla_fig7_env1"), agg);
   EXPECT_EQ(slurp(c.results / "fig7-test-env1/results.csv"), results);  // nothing re-run
-  std::ifstream in(agg);
-  std::string line;
-  std::getline(in, line);
-  const auto head = hunt::csv_split(line);
-  const auto col = [&](const std::string& name) {
-    return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
-  };
-  ASSERT_LT(col("km_median_steps"), head.size());
-  std::vector<std::string> counts;  // "captured/runs" of every point
-  while (std::getline(in, line)) {
-    const auto f = hunt::csv_split(line);
-    counts.push_back(f[col("captured")] + "/" + f[col("runs")]);
-  }
-  EXPECT_EQ(counts.size(), 8u);
   const hunt::render::DrawList list = hunt::figures::registry().find("bcsla-fig7a")->make(c);
-  EXPECT_GT(list.size(), 0u);
-  size_t labels = 0;  // every point says its captures and n, plotted or not
-  for (const auto& item : list.items())
-    if (const auto* t = std::get_if<hunt::render::TextItem>(&item))
-      labels += std::count(counts.begin(), counts.end(), t->text) > 0;
-  EXPECT_EQ(labels, counts.size());
-  // The legend names the four approaches.
+  const auto panels = points_per_panel(list);
+  ASSERT_EQ(panels.size(), 3u);  // capture rate, steps, never found
+  for (const auto& [panel, per_series] : panels) {
+    SCOPED_TRACE(panel);
+    ASSERT_EQ(per_series.size(), 4u);  // the four approaches
+    for (const auto& [series, drawn] : per_series) {
+      EXPECT_GE(2 * drawn, 2) << "series " << series << ": fewer than half its points drawn";
+      EXPECT_EQ(drawn, 2) << "series " << series;  // both d of the test sweep
+    }
+  }
+  // The legend names the four approaches; the title and caption say n.
   for (const char* name : {"BCSLA", "BCSLF", "DSLA", "DSLF"})
     EXPECT_TRUE(has_text(list, name)) << name;
+  EXPECT_TRUE(has_text(list, "Fig. 7(a): environment 1 (sparse), n = 2 seeds per point"));
+  const std::string cap = hunt::figures::registry().find("bcsla-fig7a")->caption.text(c);
+  EXPECT_NE(cap.find("n = 2 runs (seeds) at every point"), std::string::npos) << cap;
+  EXPECT_NE(cap.find("max_steps = 600"), std::string::npos) << cap;  // the test sweep's cap
+}
+
+// No two labels of Fig. 7 overlap and no label covers a data point.
+TEST(Figures, Fig7LabelsDoNotCollide) {
+  const hunt::figures::Context c = ctx();
+  for (const char* id : {"bcsla-fig7a", "bcsla-fig7b"}) {
+    SCOPED_TRACE(id);
+    const hunt::render::DrawList list = hunt::figures::registry().find(id)->make(c);
+    const auto texts = text_boxes(list);
+    ASSERT_GT(texts.size(), 20u);
+    for (size_t i = 0; i < texts.size(); ++i)
+      for (size_t j = i + 1; j < texts.size(); ++j)
+        EXPECT_FALSE(overlap(texts[i].first, texts[j].first))
+            << "'" << texts[i].second << "' and '" << texts[j].second << "'";
+    const auto marks = marker_boxes(list);
+    ASSERT_EQ(marks.size(), 3u * 4 * 2);
+    for (const auto& t : texts)
+      for (const auto& m : marks)
+        EXPECT_FALSE(overlap(t.first, m.box))
+            << "'" << t.second << "' covers a point of " << m.layer << ", series " << m.series;
+  }
+}
+
+// The collision test sees a collision: two labels drawn on one spot, and a label on a point.
+TEST(Figures, LabelCollisionTestSeesOverlaps) {
+  hunt::render::DrawList d(200, 100);
+  hunt::render::TextStyle ts;
+  d.text({20, 50}, "BCSLA", ts);
+  d.text({30, 52}, "DSLA", ts);
+  d.text({150, 50}, "alone", ts);
+  const auto texts = text_boxes(d);
+  ASSERT_EQ(texts.size(), 3u);
+  EXPECT_TRUE(overlap(texts[0].first, texts[1].first));
+  EXPECT_FALSE(overlap(texts[0].first, texts[2].first));
+  hunt::render::Plot p;
+  p.title = "t";
+  hunt::render::Series s;
+  s.marker = hunt::render::Marker::Square;
+  s.points = {{0, 0}, {1, 1}};
+  p.add(s);
+  p.texts.push_back({{1, 1}, "on the point", {}});
+  const hunt::render::DrawList q = hunt::render::plot_figure(p, 300, 200);
+  const auto marks = marker_boxes(q);
+  ASSERT_EQ(marks.size(), 2u);
+  bool covered = false;
+  for (const auto& t : text_boxes(q)) covered = covered || overlap(t.first, marks[1].box);
+  EXPECT_TRUE(covered);
 }
 
 TEST(Figures, Fig7WithABadSweepIsExit2) {

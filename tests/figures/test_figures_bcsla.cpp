@@ -134,3 +134,28 @@ TEST(BcslaFigures, Fig5ShowsTheMomentsOfSimulation1InStepOrder) {
             std::string::npos)
       << captions[3];
 }
+
+// Every scene figure of both papers has a scale bar in metres (the "scale" layer: a line and
+// its "N m" label), draws T at the evader, and its legend says T is the evader.
+TEST(SceneFigures, HaveAScaleBarAndTAtTheEvader) {
+  for (const char* id : {"bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c", "bcsla-fig5d",
+                         "lilcs-fig4a", "lilcs-fig4b", "lilcs-fig4c", "lilcs-fig4d"}) {
+    SCOPED_TRACE(id);
+    const auto list = make(id);
+    bool bar_text = false, bar_line = false, t = false, legend = false;
+    for (size_t i = 0; i < list.items().size(); ++i) {
+      const auto& item = list.items()[i];
+      const bool scale = list.mark_of(i).layer == "scale";
+      if (const auto* x = std::get_if<hunt::render::TextItem>(&item)) {
+        bar_text = bar_text || (scale && x->text.size() > 2 &&
+                                x->text.compare(x->text.size() - 2, 2, " m") == 0);
+        t = t || x->text == "T";
+        legend = legend || x->text.rfind("T: the evader", 0) == 0;
+      }
+      bar_line = bar_line || (scale && std::holds_alternative<hunt::render::PolylineItem>(item));
+    }
+    EXPECT_TRUE(bar_text && bar_line) << "no scale bar";
+    EXPECT_TRUE(t) << "no T at the evader";
+    EXPECT_TRUE(legend) << "the legend does not say T is the evader";
+  }
+}

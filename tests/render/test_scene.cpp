@@ -4,6 +4,7 @@
 
 #include "hunt/world_loader.h"
 #include "render/gl_backend.h"
+#include "render/robot_colors.h"
 #include "render/scene.h"
 #include "render/svg_backend.h"
 #include "render_test_helpers.h"
@@ -105,4 +106,112 @@ TEST(Scene, UnboundedWorldsFollowTheAgentsAtAFixedScale) {
     EXPECT_GT(e.y(), 0);
     EXPECT_LT(e.y(), opt.height);
   }
+}
+
+namespace {
+
+// The scale bar: the mark "scale" holds a text "N m" and a line whose length is N metres at
+// the view's scale; nullopt when the scene has none.
+struct ScaleBar {
+  double metres = 0, px = 0;
+};
+std::optional<ScaleBar> scale_bar(const DrawList& d) {
+  std::optional<ScaleBar> bar;
+  double longest = 0;
+  for (size_t i = 0; i < d.items().size(); ++i) {
+    if (d.mark_of(i).layer != "scale") continue;
+    if (const auto* t = std::get_if<TextItem>(&d.items()[i])) {
+      if (t->text.size() < 3 || t->text.substr(t->text.size() - 2) != " m") continue;
+      if (!bar) bar = ScaleBar{};
+      bar->metres = std::stod(t->text);
+    } else if (const auto* l = std::get_if<PolylineItem>(&d.items()[i])) {
+      longest = std::max(longest, (l->pts.back() - l->pts.front()).norm());
+    }
+  }
+  if (bar) bar->px = longest;
+  return bar;
+}
+
+}  // namespace
+
+// Every scene has a scale bar in metres, and it is as long as it says: N m at the view's scale.
+TEST(Scene, ScaleBarIsAsLongAsItSays) {
+  for (const bool bounded : {true, false}) {
+    WorldSpec spec = arena();
+    if (!bounded) spec.bounds.reset();
+    const SceneFrame f = initial_frame(spec);
+    SceneOptions opt;
+    const View view = scene_view(spec, f, opt);
+    const auto bar = scale_bar(draw_scene(spec, f, opt));
+    ASSERT_TRUE(bar) << "no scale bar (bounded " << bounded << ")";
+    EXPECT_GT(bar->metres, 0);
+    EXPECT_NEAR(bar->px, view.len(bar->metres), 0.01);
+    // A readable length: between a tenth and a half of the view's width.
+    EXPECT_GT(bar->px, 0.1 * opt.width);
+    EXPECT_LT(bar->px, 0.5 * opt.width);
+  }
+}
+
+// A robot's trail, outline and id label are its identity colour (robot_colors.h) while its
+// fill stays its state's; the evader is labelled T, and the legend says T is the evader.
+TEST(Scene, RobotsKeepTheirColourAndTheEvaderIsT) {
+  const WorldSpec spec = arena();
+  SceneFrame f = initial_frame(spec);
+  for (auto& a : f.agents) a.state = "search";
+  Trails t;
+  t.add(f);
+  for (auto& a : f.agents) a.pose.p += Vec2(0.5, 0.25);
+  t.add(f);
+  SceneOptions opt;
+  opt.overlays.trails = true;
+  const DrawList d = draw_scene(spec, f, opt, &t);
+  const View view = scene_view(spec, f, opt);
+  auto same_rgb = [](const Color& a, const Color& b) {
+    return a.r == b.r && a.g == b.g && a.b == b.b;
+  };
+  for (size_t i = 0; i < d.items().size(); ++i) {
+    const DrawList::Mark m = d.mark_of(i);
+    if (m.agent < 0 || m.agent >= static_cast<int>(spec.robots.size())) continue;
+    const Color want = robot_color(spec.robots[m.agent].id);
+    if (m.layer == "trails") {
+      const auto* l = std::get_if<PolylineItem>(&d.items()[i]);
+      ASSERT_TRUE(l);
+      EXPECT_TRUE(same_rgb(l->stroke.color, want)) << "trail of robot " << m.agent;
+    } else if (m.layer == "agent") {
+      if (const auto* c = std::get_if<CircleItem>(&d.items()[i])) {
+        ASSERT_TRUE(c->fill && c->stroke);
+        EXPECT_TRUE(same_rgb(*c->fill, state_color("search"))) << "fill of robot " << m.agent;
+        EXPECT_TRUE(same_rgb(*c->stroke, want)) << "outline of robot " << m.agent;
+      }
+    }
+  }
+  // Two robots never share a colour in the papers' teams (ids 1..5).
+  for (int a = 1; a <= 5; ++a)
+    for (int b = a + 1; b <= 5; ++b) EXPECT_NE(robot_rgb(a), robot_rgb(b)) << a << " " << b;
+  bool t_at_evader = false, legend = false;
+  const Vec2 e = view.to_px(f.agents.back().pose.p);
+  for (const auto& item : d.items())
+    if (const auto* x = std::get_if<TextItem>(&item)) {
+      t_at_evader = t_at_evader || (x->text == "T" && (x->pos - e).norm() < 3 * view.len(0.3) + 12);
+      legend = legend || x->text.rfind("T: the evader", 0) == 0;
+    }
+  EXPECT_TRUE(t_at_evader);
+  EXPECT_TRUE(legend);
+}
+
+// The strategy's circle labels (r_s, r_c) are set large enough to read: 14 px at 800 × 800.
+TEST(Scene, CircleLabelsAreLegible) {
+  const WorldSpec spec = arena();
+  SceneFrame f = initial_frame(spec);
+  f.circles = {{spec.evader.pose.p, 2.0, "r_s"}, {spec.evader.pose.p, 1.0, "r_c"}};
+  SceneOptions opt;
+  opt.overlays.circles = true;
+  const DrawList d = draw_scene(spec, f, opt);
+  int labels = 0;
+  for (const auto& item : d.items())
+    if (const auto* x = std::get_if<TextItem>(&item); x && (x->text == "r_s" || x->text == "r_c")) {
+      ++labels;
+      EXPECT_GE(x->style.size, 14.0) << x->text;
+    }
+  EXPECT_EQ(labels, 2);
 }

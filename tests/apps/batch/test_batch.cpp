@@ -331,7 +331,7 @@ TEST(Aggregate, HandMadeResults) {
   ASSERT_EQ(lines.size(), 3u);
   const auto f = hunt::csv_split(lines[1]);
   // point,key,runs,captured,goal,timeout,escaped,rate,lo,hi,success,mean,median,p90,wall,
-  // distinct,km_median,km_lo,km_hi,rmst
+  // distinct,km_median,km_lo,km_hi,rmst,rmst_lo,rmst_hi,never_found,never_found_share
   EXPECT_EQ(f[1], "[4, 0, 180]");
   EXPECT_EQ(f[2], "4");
   EXPECT_EQ(f[3], "3");
@@ -349,12 +349,19 @@ TEST(Aggregate, HandMadeResults) {
   // 300 and 4000 censored: S 0.75, 0.5 → median 200; lower band 0.128 at 100 → 100; upper band
   // 0.845 at 200, 0.665 at 300, then only censoring → empty. RMST = 4600/4. No fingerprint
   // column: distinct empty.
-  ASSERT_EQ(f.size(), 20u);
+  ASSERT_EQ(f.size(), 24u);
   EXPECT_EQ(f[15], "");
   EXPECT_EQ(f[16], "200");
   EXPECT_EQ(f[17], "100");
   EXPECT_EQ(f[18], "");
   EXPECT_EQ(f[19], "1150");
+  // Then rmst_ci95_low/high: 1150 ± 1.959964 · s/√4, s² = 10850000/3, so ± 1863.68; the low
+  // bound clipped to the smallest run (100). No first_seen column: never_found and its share
+  // are empty.
+  EXPECT_EQ(f[20], "100");
+  EXPECT_NEAR(std::stod(f[21]), 3013.68, 0.01);
+  EXPECT_EQ(f[22], "");
+  EXPECT_EQ(f[23], "");
   const auto g = hunt::csv_split(lines[2]);
   EXPECT_EQ(g[7], "0");
   EXPECT_EQ(g[11], "");  // no captured runs: no step statistics
