@@ -681,6 +681,21 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
 std::string fig7_caption(const Context& ctx, const std::string& stem, const std::string& env) {
   const int cap = fig7_max_steps(ctx, stem);
   const SweepSpec sweep = load_sweep_file((ctx.sweeps / (stem + ".yaml")).string());
+  // Whether every approach lost the evader in the same runs at each d (they all search the
+  // same way until the first sighting, on the same starts).
+  // Read only when the results are there: a caption never runs a sweep (`hunt figures --list`).
+  const std::filesystem::path agg =
+      sweep_results_dir(ctx.results, (ctx.sweeps / (stem + ".yaml")).string()) / "aggregate.csv";
+  std::map<std::string, std::vector<Fig7Point>> data;
+  if (missing_results_note(ctx, stem).empty() && std::filesystem::exists(agg))
+    data = read_fig7(agg);
+  bool alike = data.size() > 1;
+  for (const auto& [team, pts] : data) {
+    const auto& first = data.begin()->second;
+    alike = alike && pts.size() == first.size();
+    for (size_t k = 0; alike && k < pts.size(); ++k)
+      alike = pts[k].d == first[k].d && pts[k].never_found == first[k].never_found;
+  }
   return "steps to capture against the initial distance d in " + env +
          " for BCSLA, BCSLF, DSLA and DSLF, from sweeps/" + stem +
          ".yaml (the evader's initial heading drawn per seed, the same for every approach): n = " +
@@ -693,8 +708,11 @@ std::string fig7_caption(const Context& ctx, const std::string& stem, const std:
          " (the dashed line), so it is defined at every point and a point on the line captured "
          "nothing (mean ± 1.96 s/√n); (iii) the share of runs in which no robot ever saw the "
          "evader (summary.json's first_seen empty; Wilson interval) — those runs fail in the "
-         "search, the others that do not capture fail after finding it. The four approaches are "
-         "drawn side by side at each d.";
+         "search, the others that do not capture fail after finding it" +
+         std::string(alike ? " (the same share for every approach at each d: they search alike "
+                             "until the first sighting, on the same starts)"
+                           : "") +
+         ". The four approaches are drawn side by side at each d.";
 }
 
 }  // namespace
