@@ -236,7 +236,9 @@ TEST(StatsAggregate, CensoringAwareColumns) {
       "point,team.strategy,evader.pose[0],runs,captured,goal_reached,timeout,escaped,capture_rate,"
       "capture_ci95_low,capture_ci95_high,success_rate,mean_steps,median_steps,p90_steps,"
       "mean_wall_seconds,distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_"
-      "steps");
+      "steps,rmst_ci95_low,rmst_ci95_high,never_found,never_found_share");
+  // No first_seen column in this (older) layout: the never-found count is unknown, not 0.
+  EXPECT_EQ(field(agg, 0, "never_found"), "");
   EXPECT_EQ(field(agg, 0, "runs"), "5");
   EXPECT_EQ(field(agg, 0, "mean_steps"), "127.5");  // successes only: 510/4
   EXPECT_EQ(field(agg, 0, "distinct"), "5");
@@ -401,7 +403,8 @@ TEST(StatsCommand, MarkdownTables) {
   ASSERT_EQ(hunt::stats_command(o, facts_out, facts_err), 0);
   EXPECT_NE(facts_out.str().find("| distinct | mean bcsla.first_seen_at |\n"), std::string::npos)
       << facts_out.str();
-  EXPECT_NE(facts_out.str().find("| 302 | 5 | 7 |\n"), std::string::npos) << facts_out.str();
+  EXPECT_NE(facts_out.str().find("| 302 [90, 646.1] | 5 | 7 |\n"), std::string::npos)
+      << facts_out.str();
   // --facts-max, and --by pooling points: d is 3 in both points, so --by evader.pose[0] is one
   // row of all 9 runs (6 captured; 9 distinct fingerprints among a..f: 6).
   o.facts = false;

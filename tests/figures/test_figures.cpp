@@ -161,10 +161,10 @@ TEST(Figures, Fig7DrawsEveryPointInEveryPanel) {
   EXPECT_EQ(slurp(c.results / "fig7-test-env1/results.csv"), results);  // nothing re-run
   const hunt::render::DrawList list = hunt::figures::registry().find("bcsla-fig7a")->make(c);
   const auto panels = points_per_panel(list);
-  ASSERT_EQ(panels.size(), 3u);  // capture rate, steps, never found
+  EXPECT_EQ(panels.size(), 3u);  // capture rate, steps, never found
   for (const auto& [panel, per_series] : panels) {
     SCOPED_TRACE(panel);
-    ASSERT_EQ(per_series.size(), 4u);  // the four approaches
+    EXPECT_EQ(per_series.size(), 4u);  // the four approaches
     for (const auto& [series, drawn] : per_series) {
       EXPECT_GE(2 * drawn, 2) << "series " << series << ": fewer than half its points drawn";
       EXPECT_EQ(drawn, 2) << "series " << series;  // both d of the test sweep
@@ -192,7 +192,7 @@ TEST(Figures, Fig7LabelsDoNotCollide) {
         EXPECT_FALSE(overlap(texts[i].first, texts[j].first))
             << "'" << texts[i].second << "' and '" << texts[j].second << "'";
     const auto marks = marker_boxes(list);
-    ASSERT_EQ(marks.size(), 3u * 4 * 2);
+    EXPECT_EQ(marks.size(), 3u * 4 * 2);
     for (const auto& t : texts)
       for (const auto& m : marks)
         EXPECT_FALSE(overlap(t.first, m.box))

@@ -31,11 +31,13 @@ std::string cell(const std::string& csv, size_t row, const std::string& name) {
 
 nlohmann::json summary_of(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
 
-// A static evader the robots cannot see with a 0.3 m range in 100 steps, and see at once with 12.
+// A static evader across the arena that robots with a 0.3 m range do not find in 100 steps,
+// and one 2 m from them that a 12 m range sees at once.
 std::string sweep() {
   return "name: fs\nworld: " + world("greedy_arena.yaml") +
-         "\nset: [max_steps=100, evader.strategy=static]\ngrid:\n"
-         "  robot_defaults.sensing_range: [0.3, 12]\nseeds: [1, 2]\n";
+         "\nset: [max_steps=100, evader.strategy=static]\nzip:\n"
+         "  robot_defaults.sensing_range: [0.3, 12]\n"
+         "  evader.pose: [[4, 4, 180], [-4, -4, 0]]\nseeds: [1, 2]\n";
 }
 
 }  // namespace
@@ -58,12 +60,12 @@ TEST(FirstSeen, ANeverFoundRunHasItEmptyAndCountsInTheShare) {
     const fs::path run = d / ("run" + seed);
     ASSERT_EQ(run_hunt("run " + world("greedy_arena.yaml") +
                        " --set max_steps=100 --set evader.strategy=static"
-                       " --set robot_defaults.sensing_range=12 --seed " +
+                       " --set robot_defaults.sensing_range=12 --set 'evader.pose=[-4,-4,0]' --seed " +
                        seed + " --reproducible --out " + run.string())
                   .status,
               0);
     EXPECT_EQ(summary_of(run)["first_seen"].get<int>(), std::stoi(seen)) << seed;
-    EXPECT_GE(std::stoi(seen), 1);
+    EXPECT_EQ(std::stoi(seen), 1);  // in view from the start: the first tick decides on it
   }
   const std::string agg = slurp(d / "o/aggregate.csv");
   EXPECT_EQ(cell(agg, 0, "never_found"), "2");
@@ -136,11 +138,16 @@ TEST(FirstSeen, ReaderTakesCountsOnly) {
 // The restricted mean's interval: mean ± 1.96 s/√n, clipped to the runs' range; none for one run.
 TEST(FirstSeen, RestrictedMeanInterval) {
   using hunt::TimedRun;
-  // 100, 200, 300: mean 200, s = 100, half width 1.959964 · 100/√3 = 113.16.
-  const auto ci = hunt::restricted_mean_interval({{100, true}, {200, true}, {300, true}});
+  // 0, 100, 200, 300, 400: mean 200, s = 158.11, half width 1.959964 · 158.11/√5 = 138.59.
+  const auto ci = hunt::restricted_mean_interval(
+      {{0, true}, {100, true}, {200, true}, {300, true}, {400, true}});
   ASSERT_TRUE(ci.lo && ci.hi);
-  EXPECT_NEAR(*ci.lo, 200 - 113.158, 1e-3);
-  EXPECT_NEAR(*ci.hi, 200 + 113.158, 1e-3);
+  EXPECT_NEAR(*ci.lo, 200 - 138.590, 1e-3);
+  EXPECT_NEAR(*ci.hi, 200 + 138.590, 1e-3);
+  // 100, 200, 300: 200 ± 113.16 passes both ends of the runs; clipped to 100 and 300.
+  const auto both = hunt::restricted_mean_interval({{100, true}, {200, true}, {300, true}});
+  EXPECT_EQ(*both.lo, 100.0);
+  EXPECT_EQ(*both.hi, 300.0);
   // Three timeouts at 4000 and one capture at 100: mean 3025, the upper bound clipped to 4000.
   const auto cut = hunt::restricted_mean_interval(
       {{4000, false}, {4000, false}, {4000, false}, {100, true}});
