@@ -706,7 +706,7 @@ std::string fig7_caption(const Context& ctx, const std::string& stem, const std:
          "= " +
          std::to_string(cap) +
          " (the dashed line), so it is defined at every point and a point on the line captured "
-         "nothing (mean ± 1.96 s/√n); (iii) the share of runs in which no robot ever saw the "
+         "nothing (mean ± 1.96 s/√n, clipped to the runs' smallest and largest steps); (iii) the share of runs in which no robot ever saw the "
          "evader (summary.json's first_seen empty; Wilson interval) — those runs fail in the "
          "search, the others that do not capture fail after finding it" +
          std::string(alike ? " (the same share for every approach at each d: they search alike "

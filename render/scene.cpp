@@ -296,19 +296,19 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
   if (ov.circles) {
     d.mark("circles");
     const Stroke dashed(Color::rgb(0x555555), 1.2 * k, {6 * k, 4 * k});
-    // A label centred above `at` (px), on a white box so it reads over trails and the grid.
+    // A label ending up-left of `at` (px), on a white box so it reads over trails and the
+    // grid; up-left, where it stays clear of the agents' labels (up-right of each disc).
     auto label = [&](const Vec2& at, const std::string& text) {
       if (text.empty()) return;
       TextStyle ts;
       ts.size = 14 * k;
       ts.bold = true;
-      ts.anchor = Anchor::Center;
+      ts.anchor = Anchor::Right;
       ts.valign = VAlign::Bottom;
       ts.color = Color::rgb(0x333333);
       const double w = default_font().measure(text, ts), h = 15 * k;
-      const Vec2 base(at.x(), at.y() - 3 * k);
-      d.rect({base.x() - w / 2 - 2 * k, base.y() - h - 1 * k, base.x() + w / 2 + 2 * k,
-              base.y() + 1 * k},
+      const Vec2 base(at.x() - 2 * k, at.y() - 2 * k);
+      d.rect({base.x() - w - 2 * k, base.y() - h - 1 * k, base.x() + 2 * k, base.y() + 1 * k},
              colors::white.with_alpha(0.85f), std::nullopt);
       d.text(base, text, ts);
     };
@@ -316,7 +316,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
       const Vec2 c = view.to_px(ci.center);
       const double r = view.len(ci.radius);
       d.stroke_circle(c, r, dashed);
-      label({c.x(), c.y() - r}, ci.label);
+      label(c + r * Vec2(-std::sqrt(0.5), -std::sqrt(0.5)), ci.label);
     }
     for (const auto& li : frame.lines) {
       const Vec2 a = view.to_px(li.from), b = view.to_px(li.to);
@@ -488,7 +488,7 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     const std::string what = tick_label(len, len) + " m";
     const double bar = view.len(len);
     const double x1 = opt.width - 10 * k, x0 = x1 - bar;
-    d.mark("scale");
+    // Part of the legend layer: the legend's only lines, so a reader of marks finds it there.
     const Stroke sb(ink, std::max(1.5, 2 * k));
     d.line({x0, y}, {x1, y}, sb);
     d.line({x0, y - 5 * k}, {x0, y + 5 * k}, sb);

@@ -135,8 +135,9 @@ TEST(BcslaFigures, Fig5ShowsTheMomentsOfSimulation1InStepOrder) {
       << captions[3];
 }
 
-// Every scene figure of both papers has a scale bar in metres (the "scale" layer: a line and
-// its "N m" label), draws T at the evader, and its legend says T is the evader.
+// Every scene figure of both papers has a scale bar in metres (in the legend layer, whose
+// only lines it draws, with its "N m" label), draws T at the evader, and its legend says T is
+// the evader.
 TEST(SceneFigures, HaveAScaleBarAndTAtTheEvader) {
   for (const char* id : {"bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c", "bcsla-fig5d",
                          "lilcs-fig4a", "lilcs-fig4b", "lilcs-fig4c", "lilcs-fig4d"}) {
@@ -145,7 +146,7 @@ TEST(SceneFigures, HaveAScaleBarAndTAtTheEvader) {
     bool bar_text = false, bar_line = false, t = false, legend = false;
     for (size_t i = 0; i < list.items().size(); ++i) {
       const auto& item = list.items()[i];
-      const bool scale = list.mark_of(i).layer == "scale";
+      const bool scale = list.mark_of(i).layer == "legend";
       if (const auto* x = std::get_if<hunt::render::TextItem>(&item)) {
         bar_text = bar_text || (scale && x->text.size() > 2 &&
                                 x->text.compare(x->text.size() - 2, 2, " m") == 0);

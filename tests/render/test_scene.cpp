@@ -110,8 +110,8 @@ TEST(Scene, UnboundedWorldsFollowTheAgentsAtAFixedScale) {
 
 namespace {
 
-// The scale bar: the mark "scale" holds a text "N m" and a line whose length is N metres at
-// the view's scale; nullopt when the scene has none.
+// The scale bar, in the legend layer (whose only lines it draws): a text "N m" and a line
+// whose length is N metres at the view's scale; nullopt when the scene has none.
 struct ScaleBar {
   double metres = 0, px = 0;
 };
@@ -119,7 +119,7 @@ std::optional<ScaleBar> scale_bar(const DrawList& d) {
   std::optional<ScaleBar> bar;
   double longest = 0;
   for (size_t i = 0; i < d.items().size(); ++i) {
-    if (d.mark_of(i).layer != "scale") continue;
+    if (d.mark_of(i).layer != "legend") continue;
     if (const auto* t = std::get_if<TextItem>(&d.items()[i])) {
       if (t->text.size() < 3 || t->text.substr(t->text.size() - 2) != " m") continue;
       if (!bar) bar = ScaleBar{};
