@@ -260,20 +260,21 @@ TEST(Batch, RecordedSummaryFactsAreColumns) {
   std::string head;
   std::getline(ss, head);
   EXPECT_EQ(head,
-            "point,team.params.L_goal,seed,outcome,steps,capture_step,collisions,min_clearance,"
-            "fingerprint,sweep_fingerprint,wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
+            "point,team.params.L_goal,seed,outcome,steps,capture_step,first_seen,collisions,"
+            "min_clearance,fingerprint,sweep_fingerprint,wall_seconds,ddr.max_M,ddr.submotions,"
+            "ddr.goal_time");
   int n = 0;
   for (std::string l; std::getline(ss, l); ++n) {
     const auto f = hunt::csv_split(l);
-    ASSERT_EQ(f.size(), 14u) << l;
-    EXPECT_EQ(f[8].size(), 16u) << l;                    // the trajectory fingerprint
-    EXPECT_EQ(f[9].size(), 16u) << l;                    // the sweep's fingerprint
-    EXPECT_LT(std::stod(f[11]), 0.0) << l;               // Theorem 1: M < 0 throughout
-    EXPECT_EQ(f[12].find('.'), std::string::npos) << l;  // an integer fact
+    ASSERT_EQ(f.size(), 15u) << l;
+    EXPECT_EQ(f[9].size(), 16u) << l;                    // the trajectory fingerprint
+    EXPECT_EQ(f[10].size(), 16u) << l;                   // the sweep's fingerprint
+    EXPECT_LT(std::stod(f[12]), 0.0) << l;               // Theorem 1: M < 0 throughout
+    EXPECT_EQ(f[13].find('.'), std::string::npos) << l;  // an integer fact
     if (f[3] == "goal_reached")
-      EXPECT_FALSE(f[13].empty()) << l;
+      EXPECT_FALSE(f[14].empty()) << l;
     else
-      EXPECT_TRUE(f[13].empty()) << l;  // null: never reached
+      EXPECT_TRUE(f[14].empty()) << l;  // null: never reached
   }
   EXPECT_EQ(n, 4);
   EXPECT_NE(res.find(",timeout,"), std::string::npos);  // L_goal 9 is out of reach in 3.7 s

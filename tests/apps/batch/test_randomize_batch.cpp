@@ -65,17 +65,17 @@ TEST(RandomizeBatch, DrawnColumnsSitBetweenTheKeysAndSeed) {
     want += ",random:robots[" + std::to_string(i) + "].pose[0],random:robots[" + std::to_string(i) +
             "].pose[2]";
   want +=
-      ",seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,"
-      "wall_seconds";
+      ",seed,outcome,steps,capture_step,first_seen,collisions,min_clearance,fingerprint,"
+      "sweep_fingerprint,wall_seconds";
   ASSERT_EQ(lines.size(), 1u + 6);
   EXPECT_EQ(lines[0], want);
   for (size_t i = 1; i < lines.size(); ++i) {
     const auto f = hunt::csv_split(lines[i]);
-    ASSERT_EQ(f.size(), 20u) << lines[i];
-    EXPECT_EQ(f[18], hunt::csv_split(lines[1])[18]) << lines[i];  // every row: the one sweep
-    EXPECT_EQ(f[18].size(), 16u) << lines[i];
-    EXPECT_EQ(f[17].size(), 16u) << lines[i];  // the fingerprint: 16 hex digits
-    EXPECT_EQ(f[17].find_first_not_of("0123456789abcdef"), std::string::npos) << lines[i];
+    ASSERT_EQ(f.size(), 21u) << lines[i];
+    EXPECT_EQ(f[19], hunt::csv_split(lines[1])[19]) << lines[i];  // every row: the one sweep
+    EXPECT_EQ(f[19].size(), 16u) << lines[i];
+    EXPECT_EQ(f[18].size(), 16u) << lines[i];  // the fingerprint: 16 hex digits
+    EXPECT_EQ(f[18].find_first_not_of("0123456789abcdef"), std::string::npos) << lines[i];
   }
 }
 
