@@ -582,7 +582,7 @@ int fig7_max_steps(const Context& ctx, const std::string& stem) {
 // the cap (RMST, normal interval) — and (iii) the share of runs in which no robot ever sees the
 // evader (results.csv's first_seen empty; Wilson). The legend is a row above the panels, so it
 // covers no point; the approaches sit side by side at each d. All from aggregate.csv
-// (docs/decisions.md A16).
+// (docs/decisions.md A17).
 DrawList fig7(const Context& ctx, const std::string& stem, const std::string& env) {
   const auto data = read_fig7(sweep_aggregate(ctx, stem));
   if (data.empty()) throw std::runtime_error(stem + ": the sweep has no results");
