@@ -236,7 +236,9 @@ TEST(StatsAggregate, CensoringAwareColumns) {
       "point,team.strategy,evader.pose[0],runs,captured,goal_reached,timeout,escaped,capture_rate,"
       "capture_ci95_low,capture_ci95_high,success_rate,mean_steps,median_steps,p90_steps,"
       "mean_wall_seconds,distinct,km_median_steps,km_median_ci95_low,km_median_ci95_high,rmst_"
-      "steps");
+      "steps,rmst_ci95_low,rmst_ci95_high,never_found,never_found_share");
+  // No first_seen column in this (older) layout: the never-found count is unknown, not 0.
+  EXPECT_EQ(field(agg, 0, "never_found"), "");
   EXPECT_EQ(field(agg, 0, "runs"), "5");
   EXPECT_EQ(field(agg, 0, "mean_steps"), "127.5");  // successes only: 510/4
   EXPECT_EQ(field(agg, 0, "distinct"), "5");
@@ -377,10 +379,12 @@ TEST(StatsCommand, MarkdownTables) {
   EXPECT_EQ(out.str(),
             "| team.strategy | evader.pose[0] | n | captured | capture rate [95% CI] | KM median "
             "steps [95% CI] | "
-            "RMST steps | distinct |\n"
+            "RMST steps [95% CI] | distinct |\n"
             "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n"
-            "| bcsla | 3 | 5 | 4 | 0.8 [0.376, 0.964] | 120 [90, -] | 302 | 5 |\n"
-            "| dsla | 3 | 4 | 2 | 0.5 [0.15, 0.85] | 200 [150, -] | 587.5 | 1 |\n"
+            // RMST 302 ± 1.96 s/√5 (s = 392.6) is −42.1..646.1, clipped to the runs' 90..1000;
+            // 587.5 ± 1.96 · 476.8/2 runs past 1000, clipped there.
+            "| bcsla | 3 | 5 | 4 | 0.8 [0.376, 0.964] | 120 [90, -] | 302 [90, 646.1] | 5 |\n"
+            "| dsla | 3 | 4 | 2 | 0.5 [0.15, 0.85] | 200 [150, -] | 587.5 [150, 1000] | 1 |\n"
             "\n"
             "Paired on seed: team.strategy = bcsla (A) against dsla (B).\n\n"
             "| evader.pose[0] | pairs | both succeeded | median A-B steps | A faster | B faster | "
@@ -399,7 +403,8 @@ TEST(StatsCommand, MarkdownTables) {
   ASSERT_EQ(hunt::stats_command(o, facts_out, facts_err), 0);
   EXPECT_NE(facts_out.str().find("| distinct | mean bcsla.first_seen_at |\n"), std::string::npos)
       << facts_out.str();
-  EXPECT_NE(facts_out.str().find("| 302 | 5 | 7 |\n"), std::string::npos) << facts_out.str();
+  EXPECT_NE(facts_out.str().find("| 302 [90, 646.1] | 5 | 7 |\n"), std::string::npos)
+      << facts_out.str();
   // --facts-max, and --by pooling points: d is 3 in both points, so --by evader.pose[0] is one
   // row of all 9 runs (6 captured; 9 distinct fingerprints among a..f: 6).
   o.facts = false;

@@ -260,20 +260,21 @@ TEST(Batch, RecordedSummaryFactsAreColumns) {
   std::string head;
   std::getline(ss, head);
   EXPECT_EQ(head,
-            "point,team.params.L_goal,seed,outcome,steps,capture_step,collisions,min_clearance,"
-            "fingerprint,sweep_fingerprint,wall_seconds,ddr.max_M,ddr.submotions,ddr.goal_time");
+            "point,team.params.L_goal,seed,outcome,steps,capture_step,first_seen,collisions,"
+            "min_clearance,fingerprint,sweep_fingerprint,wall_seconds,ddr.max_M,ddr.submotions,"
+            "ddr.goal_time");
   int n = 0;
   for (std::string l; std::getline(ss, l); ++n) {
     const auto f = hunt::csv_split(l);
-    ASSERT_EQ(f.size(), 14u) << l;
-    EXPECT_EQ(f[8].size(), 16u) << l;                    // the trajectory fingerprint
-    EXPECT_EQ(f[9].size(), 16u) << l;                    // the sweep's fingerprint
-    EXPECT_LT(std::stod(f[11]), 0.0) << l;               // Theorem 1: M < 0 throughout
-    EXPECT_EQ(f[12].find('.'), std::string::npos) << l;  // an integer fact
+    ASSERT_EQ(f.size(), 15u) << l;
+    EXPECT_EQ(f[9].size(), 16u) << l;                    // the trajectory fingerprint
+    EXPECT_EQ(f[10].size(), 16u) << l;                   // the sweep's fingerprint
+    EXPECT_LT(std::stod(f[12]), 0.0) << l;               // Theorem 1: M < 0 throughout
+    EXPECT_EQ(f[13].find('.'), std::string::npos) << l;  // an integer fact
     if (f[3] == "goal_reached")
-      EXPECT_FALSE(f[13].empty()) << l;
+      EXPECT_FALSE(f[14].empty()) << l;
     else
-      EXPECT_TRUE(f[13].empty()) << l;  // null: never reached
+      EXPECT_TRUE(f[14].empty()) << l;  // null: never reached
   }
   EXPECT_EQ(n, 4);
   EXPECT_NE(res.find(",timeout,"), std::string::npos);  // L_goal 9 is out of reach in 3.7 s
@@ -331,7 +332,7 @@ TEST(Aggregate, HandMadeResults) {
   ASSERT_EQ(lines.size(), 3u);
   const auto f = hunt::csv_split(lines[1]);
   // point,key,runs,captured,goal,timeout,escaped,rate,lo,hi,success,mean,median,p90,wall,
-  // distinct,km_median,km_lo,km_hi,rmst
+  // distinct,km_median,km_lo,km_hi,rmst,rmst_lo,rmst_hi,never_found,never_found_share
   EXPECT_EQ(f[1], "[4, 0, 180]");
   EXPECT_EQ(f[2], "4");
   EXPECT_EQ(f[3], "3");
@@ -349,12 +350,19 @@ TEST(Aggregate, HandMadeResults) {
   // 300 and 4000 censored: S 0.75, 0.5 → median 200; lower band 0.128 at 100 → 100; upper band
   // 0.845 at 200, 0.665 at 300, then only censoring → empty. RMST = 4600/4. No fingerprint
   // column: distinct empty.
-  ASSERT_EQ(f.size(), 20u);
+  ASSERT_EQ(f.size(), 24u);
   EXPECT_EQ(f[15], "");
   EXPECT_EQ(f[16], "200");
   EXPECT_EQ(f[17], "100");
   EXPECT_EQ(f[18], "");
   EXPECT_EQ(f[19], "1150");
+  // Then rmst_ci95_low/high: 1150 ± 1.959964 · s/√4, s² = 10850000/3, so ± 1863.68; the low
+  // bound clipped to the smallest run (100). No first_seen column: never_found and its share
+  // are empty.
+  EXPECT_EQ(f[20], "100");
+  EXPECT_NEAR(std::stod(f[21]), 3013.68, 0.01);
+  EXPECT_EQ(f[22], "");
+  EXPECT_EQ(f[23], "");
   const auto g = hunt::csv_split(lines[2]);
   EXPECT_EQ(g[7], "0");
   EXPECT_EQ(g[11], "");  // no captured runs: no step statistics
