@@ -20,7 +20,7 @@
 #include "figures/shipped_worlds.h"
 #include "output/output_lock.h"
 #include "output/output_path.h"
-#include "output/temp_names.h"
+#include "output/output_dir.h"
 #include "hunt/world_loader.h"
 #include "render/gl_backend.h"
 #include "render/png_writer.h"
@@ -162,20 +162,19 @@ int figures_command(const FiguresOptions& o) {
       validate_sweep_file(file, sweep_results_dir(ctx.results, file).string());
     }
   render::default_font();  // a missing font: exit 2 before anything is written
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (!fs::is_directory(out))
-    throw UsageError("--out " + o.out + ": cannot create the output directory" +
-                     (ec ? ": " + ec.message() : ""));
-  const OutputLock lock = OutputLock::acquire(out.string());  // one `hunt figures` per --out
-  remove_stale_temps(lock);
+  OutputDir out_dir = OutputDir::open(out, /*create=*/true);
+  const OutputLock lock = OutputLock::acquire(out_dir);  // one `hunt figures` per --out
+  out_dir.attach(lock);
+  for (const figures::Figure* f : chosen)
+    for (const char* ext : {".png", ".svg"}) out_dir.require_file_slot(f->id + ext);
+  out_dir.require_file_slot("index.html");
   for (const figures::Figure* f : chosen) {
     std::optional<render::DrawList> made;
     try {
       made = f->make(ctx);
     } catch (const figures::Interrupted& e) {
       std::cerr << "hunt figures: " << f->id << ": " << e.what() << "\n";
-      write_file_atomic((out / "index.html").string(), index_html(out));
+      write_file_atomic(out_dir, "index.html", index_html(out));
       signals.keep();  // exiting: a further Ctrl-C must not cut the last writes
       return 130;
     }
@@ -184,15 +183,15 @@ int figures_command(const FiguresOptions& o) {
     render::GlRenderer::instance().render(list, img);
     // Through AtomicFile: a temporary made with O_EXCL, never a planted symlink followed.
     const std::vector<uint8_t> png = render::encode_png(img);
-    AtomicFile png_file(output_child(out, f->id + ".png", "figure id").string());
+    AtomicFile png_file(out_dir, output_child(out, f->id + ".png", "figure id").filename());
     png_file.write(reinterpret_cast<const char*>(png.data()), png.size());
     png_file.commit();
-    write_file_atomic(output_child(out, f->id + ".svg", "figure id").string(),
+    write_file_atomic(out_dir, output_child(out, f->id + ".svg", "figure id").filename(),
                       render::to_svg(list));
     std::cout << (out / (f->id + ".png")).string() << "  " << (out / (f->id + ".svg")).string()
               << "\n";
   }
-  write_file_atomic((out / "index.html").string(), index_html(out));
+  write_file_atomic(out_dir, "index.html", index_html(out));
   std::cout << (out / "index.html").string() << "\n";
   return 0;
 }

@@ -16,7 +16,8 @@
 #include "output/output_lock.h"
 #include "output/regular_file.h"
 #include "output/staged_dir.h"
-#include "output/temp_names.h"
+#include "output/output_dir.h"
+#include "output/output_set.h"
 #include "recording/shapes_reader.h"
 #include "recording/trace_reader.h"
 #include "hunt/world_loader.h"
@@ -39,6 +40,10 @@ std::optional<Outcome> outcome_from(const std::string& s) {
 
 int render_command(const RenderOptions& o) {
   const fs::path dir(o.dir);
+  // The run's directory, held by its descriptor: a link planted at any of its files is refused.
+  const OutputDir run_dir = OutputDir::open(dir, false);
+  for (const char* name : {"trace.csv", "shapes.csv", "world.yaml", "summary.json"})
+    run_dir.refuse_link(name);
   if (!fs::is_regular_file(dir / "trace.csv"))
     throw UsageError(o.dir + ": no trace.csv here (expected the output directory of `hunt run`)");
   const FrameSettings settings = frame_settings(o.frames);
@@ -51,8 +56,7 @@ int render_command(const RenderOptions& o) {
   nlohmann::json summary;
   if (std::error_code ec; fs::exists(fs::symlink_status(dir / "summary.json", ec))) {
     // A FIFO or device planted as summary.json is refused without blocking or reading it.
-    const std::string text =
-        read_regular_file_or_throw(dir / "summary.json", "summary.json", uint64_t{64} << 20);
+    const std::string text = run_dir.read_file("summary.json", "summary.json", uint64_t{64} << 20);
     try {
       summary = nlohmann::json::parse(text);
     } catch (const std::exception&) {
@@ -107,18 +111,19 @@ int render_command(const RenderOptions& o) {
   // another render writing there is refused (the default: DIR itself).
   fs::path parent = frames_dir.parent_path();
   if (parent.empty()) parent = ".";
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent))
-    throw UsageError("--out " + o.out + ": cannot create " + parent.string() +
-                     (ec ? ": " + ec.message() : ""));
-  const OutputLock lock = OutputLock::acquire(parent.string());
-  remove_stale_temps(lock);
+  OutputDir out = OutputDir::open(parent, /*create=*/true);
+  const OutputLock lock = OutputLock::acquire(out);
+  out.attach(lock);
+  // DIR is read as a reader when the frames go elsewhere: a run writing there is refused.
+  std::optional<OutputLock> reading;
+  if (!out.same_as(run_dir)) reading.emplace(OutputLock::acquire(run_dir, OutputLock::Mode::Read));
+  const std::string frames_name = frames_dir.filename().string();
+  if (o.frames.video) out.require_file_slot(frames_name + ".mp4");
 
   // Drawn into a staging directory: the earlier frames stay until the new ones are all there.
   // The frames and the video may take the free space there, or --max-bytes.
   ByteBudget budget = output_budget(parent.string(), o.max_bytes);
-  StagedDir stage(frames_dir.string());
+  StagedDir stage(out, frames_name);
   FramePipeline pipeline(spec, settings, stage.path(), &budget);
   try {
     TraceReader reader((dir / "trace.csv").string());
@@ -135,12 +140,18 @@ int render_command(const RenderOptions& o) {
   pipeline.finish(outcome);
   std::unique_ptr<AtomicFile> video;
   if (o.frames.video) {
-    video =
-        std::make_unique<AtomicFile>((parent / (frames_dir.filename().string() + ".mp4")).string());
+    video = std::make_unique<AtomicFile>(out, frames_name + ".mp4");
     encode_video(stage.path(), *video, &budget);
   }
-  stage.commit(kFrameFileRegex);
-  if (video) video->commit();
+  if (stage.switchable_whole(kFrameFileRegex)) {
+    OutputSet set(out);  // the frames and their video together
+    set.add(stage);
+    if (video) set.add(*video);
+    set.commit();
+  } else {
+    stage.commit(kFrameFileRegex);
+    if (video) video->commit();
+  }
   if (!o.quiet)
     std::cout << "hunt: " << pipeline.frames() << " frames in " << frames_dir.string() << "\n";
   return 0;

@@ -73,7 +73,9 @@ int run_command(const RunOptions& o) {
   std::unique_ptr<StagedDir> frames_stage;
   std::unique_ptr<FramesRecorder> recorder;
   if (frames) {
-    frames_stage = std::make_unique<StagedDir>(frames_dir.string());
+    // A link or a file at DIR/frames (or DIR/frames.mp4) is refused before the run starts.
+    if (o.frames.video) outputs.out().require_file_slot("frames.mp4");
+    frames_stage = std::make_unique<StagedDir>(outputs.out(), "frames");
     recorder = std::make_unique<FramesRecorder>(spec, *frames, frames_stage->path(),
                                                 &outputs.recorder(), &outputs.budget());
   }
@@ -93,12 +95,16 @@ int run_command(const RunOptions& o) {
   outputs.finish(spec, summary);
   std::unique_ptr<AtomicFile> video;
   if (recorder && o.frames.video) {
-    video = std::make_unique<AtomicFile>(output_child(out, "frames.mp4", "output").string());
+    video = std::make_unique<AtomicFile>(outputs.out(), "frames.mp4");
     encode_video(frames_stage->path(), *video, &outputs.budget());
   }
-  if (frames_stage) frames_stage->commit(kFrameFileRegex);
-  if (video) video->commit();
-  outputs.commit();
+  // The frames go with the set when DIR/frames holds only frames (or is not there); a frames
+  // directory that also holds files of yours gets its frames replaced one by one first.
+  if (frames_stage && !frames_stage->switchable_whole(kFrameFileRegex)) {
+    frames_stage->commit(kFrameFileRegex);
+    frames_stage.reset();
+  }
+  outputs.commit(frames_stage.get(), video.get());
 
   if (!o.quiet) std::cout << summary;
   if (recorder && !o.quiet)

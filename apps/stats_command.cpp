@@ -14,6 +14,7 @@
 #include "output/atomic_file.h"
 #include "experiments/batch_stats.h"
 #include "apps/commands.h"
+#include "output/output_dir.h"
 #include "output/output_lock.h"
 #include "output/regular_file.h"
 #include "engine/number_format.h"
@@ -229,9 +230,13 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
     throw UsageError(o.dir + ": no results.csv there (a `hunt batch` output directory?)");
   // It rewrites aggregate.csv (and paired.csv): the folder's lock first, so a batch, merge or
   // other stats writing there is refused rather than raced.
-  const OutputLock lock = OutputLock::acquire(dir.string());
-  // A FIFO or device in its place is refused without blocking or reading it.
-  const std::string text = read_regular_file_or_throw(results, "results.csv");
+  OutputDir folder = OutputDir::open(dir, false);
+  const OutputLock lock = OutputLock::acquire(folder);
+  folder.attach(lock);
+  // A FIFO, device or link in its place is refused without blocking, reading or following it.
+  const std::string text = folder.read_file("results.csv", "results.csv");
+  folder.require_file_slot("aggregate.csv");
+  if (!o.paired.empty()) folder.require_file_slot("paired.csv");
   const ResultsTable table = read_results_table(text, results.string());
   if (o.table == "md-facts" && table.fact_names.empty())
     throw UsageError("--table md-facts: " + results.string() +
@@ -241,8 +246,8 @@ int stats_command(const StatsOptions& o, std::ostream& out, std::ostream& err) {
   std::optional<PairedComparison> paired;
   if (!o.paired.empty()) paired = compare_paired(table, parse_paired(o.paired));
 
-  write_file_atomic((dir / "aggregate.csv").string(), aggregate_table_csv(table, points));
-  if (paired) write_file_atomic((dir / "paired.csv").string(), paired_csv(*paired));
+  write_file_atomic(folder, "aggregate.csv", aggregate_table_csv(table, points));
+  if (paired) write_file_atomic(folder, "paired.csv", paired_csv(*paired));
   if (o.table == "md") {
     out << aggregate_markdown(table, o);
     if (paired) out << "\n" << paired_markdown(*paired);

@@ -2,6 +2,7 @@
 // viewer/view_page.h and docs/viewer.md.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include "output/atomic_file.h"
@@ -9,7 +10,7 @@
 #include "render/frames_recorder.h"
 #include "render/text.h"
 #include "output/output_lock.h"
-#include "output/temp_names.h"
+#include "output/output_dir.h"
 #include "viewer/view_batch.h"
 #include "viewer/view_page.h"
 #include "hunt/world_loader.h"
@@ -73,15 +74,33 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
   render::default_font();  // the plots' text is measured with it: a missing font is exit 2 before
                            // any work
   const fs::path page = o.out.empty() ? dir / "view.html" : fs::path(o.out);
-  // The directories written into are locked (a run or batch still writing DIR is refused):
-  // the page's, and for a batch DIR itself, where the episodes' pages go.
+  // Every folder is held by its descriptor (output/output_dir.h): a link planted at a file or
+  // folder hunt reads or writes there is refused, naming it, before anything is written.
+  OutputDir in = OutputDir::open(dir, false);
+  for (const char* name : {"trace.csv", "shapes.csv", "world.yaml", "summary.json", "frames",
+                           "results.csv", "aggregate.csv", "sweep.json", "traces", "view.html"})
+    in.refuse_link(name);
   fs::path page_dir = page.parent_path();
   if (page_dir.empty()) page_dir = ".";
-  std::vector<OutputLock> locks;
-  locks.push_back(OutputLock::acquire(page_dir.string()));
-  if (batch && !o.no_episodes && !fs::equivalent(page_dir, dir, ec))
-    locks.push_back(OutputLock::acquire(dir.string()));
-  for (const OutputLock& l : locks) remove_stale_temps(l);
+  OutputDir page_out = OutputDir::open(page_dir, false);
+  const std::string page_name = page.filename().string();
+  if (page_name.empty() || page_name == "." || page_name == "..")
+    throw UsageError(page.string() + ": --out names the page's file, not a directory");
+  page_out.require_file_slot(page_name);
+  // The folders written into are locked as a writer (a run or batch still writing there is
+  // refused): the page's, and for a batch DIR itself, where the episodes' pages go. DIR, when
+  // only read, is locked as a reader.
+  const bool writes_dir = batch && !o.no_episodes;
+  const OutputLock page_lock = OutputLock::acquire(page_out);
+  page_out.attach(page_lock);
+  const bool apart = !page_out.same_as(in);
+  std::optional<OutputLock> dir_lock;
+  if (apart) {
+    dir_lock.emplace(
+        OutputLock::acquire(in, writes_dir ? OutputLock::Mode::Write : OutputLock::Mode::Read));
+    if (writes_dir) in.attach(*dir_lock);
+  }
+  const OutputDir& episodes_root = apart ? in : page_out;
 
   if (!batch) {
     const RunDir run = load_run_dir(dir);
@@ -89,7 +108,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
       for (const auto& n : run.notes) err << "hunt: warning: " << n << "\n";
     RunPageStats st;
     const std::string html = run_page_html(run, settings, &st);
-    write_file_atomic(page.string(), html);
+    write_file_atomic(page_out, page_name, html);
     if (!o.quiet)
       out << "hunt: " << page.string() << " (" << st.kept << " of " << st.steps << " steps"
           << (st.every > 1 ? ", every " + std::to_string(st.every) + "th" : std::string()) << ", "
@@ -110,8 +129,15 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
       search.push_back(p);
       if (p == p.root_path() || search.size() > 6) break;
     }
+    // Each episode's folder opened below DIR without following a link: a link planted at
+    // traces/p0_s1 is refused before any page is written.
+    std::optional<OutputDir> traces;
+    std::vector<OutputDir> ep_dirs;
+    if (!eps.empty()) traces.emplace(episodes_root.sub("traces", false));
+    for (const auto& e : eps) ep_dirs.push_back(traces->sub(e.dir.filename().string(), false));
     bool noted = false;
-    for (const auto& e : eps) {
+    for (size_t i = 0; i < eps.size(); ++i) {
+      const BatchEpisode& e = eps[i];
       try {
         const RunDir run = load_run_dir(e.dir, e.sets, e.seed, search);
         if (!run.notes.empty() && !noted && !o.quiet) {
@@ -124,7 +150,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
         }
         ViewSettings es = settings;
         RunPageStats st;
-        write_file_atomic((e.dir / "view.html").string(), run_page_html(run, es, &st));
+        write_file_atomic(ep_dirs[i], "view.html", run_page_html(run, es, &st));
         ++made;
         if (!o.quiet)
           err << "hunt: " << (e.dir / "view.html").string() << " (" << megabytes(st.bytes) << ")\n";
@@ -134,7 +160,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
       }
     }
   }
-  write_file_atomic(page.string(), html);
+  write_file_atomic(page_out, page_name, html);
   if (!o.quiet) {
     out << "hunt: " << page.string() << " (" << bs.points << " grid points, "
         << megabytes(html.size()) << ")";

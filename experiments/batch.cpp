@@ -39,7 +39,8 @@
 #include "experiments/point_aggregate.h"
 #include "engine/summary.h"
 #include "experiments/sweep_identity.h"
-#include "output/temp_names.h"
+#include "output/output_dir.h"
+#include "output/staged_dir.h"
 #include "recording/trace_budget.h"
 #include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
@@ -70,7 +71,11 @@ std::string results_header(const SweepSpec& s, const std::vector<std::string>& d
   return h;
 }
 
-std::string read_all(const fs::path& p) { return read_regular_file_or_throw(p, "results.csv"); }
+// A results.csv read through its folder's descriptor: a link planted there is refused.
+std::string read_all(const fs::path& p) {
+  return OutputDir::open(p.has_parent_path() ? p.parent_path() : fs::path("."), false)
+      .read_file(p.filename().string(), "results.csv");
+}
 
 // The header line of a results.csv text (none when it has no complete line).
 std::vector<std::string> first_line(const std::string& text) {
@@ -408,8 +413,12 @@ int merge_command(const BatchOptions& o) {
   std::map<std::pair<size_t, uint64_t>, std::string> rows;
   std::vector<SweepIdentity> ids;
   std::vector<size_t> rows_per_dir;
+  std::vector<OutputLock> reading;  // each shard read as a reader: none is being written
   for (const auto& dir : o.merge) {
     const fs::path p = fs::path(dir) / "results.csv";
+    std::error_code same;
+    if (fs::is_directory(dir) && !fs::equivalent(dir, o.out, same))
+      reading.push_back(OutputLock::acquire(dir, OutputLock::Mode::Read));
     if (!fs::exists(p)) throw UsageError("--merge " + dir + ": no results.csv there");
     // Only shards of one sweep combine: the same fingerprint in every sweep.json.
     if (!fs::exists(fs::path(dir) / "sweep.json"))
@@ -453,21 +462,22 @@ int merge_command(const BatchOptions& o) {
     throw UsageError("--merge: an incomplete set of shards: " +
                      missing_shards(ids, rows_per_dir, o.merge, rows.size()) +
                      "; pass --allow-partial to merge what is there");
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec) throw UsageError("--out " + o.out + ": " + ec.message());
-  const OutputLock lock =
-      OutputLock::acquire(o.out);       // no batch or other merge writes there meanwhile
-  remove_stale_temps(lock);             // what a merge killed before its rename left
+  OutputDir out = OutputDir::open(o.out, /*create=*/true);
+  // No batch or other merge writes there meanwhile; what a merge killed before its rename left
+  // goes (the lock's manifest names it).
+  const OutputLock lock = OutputLock::acquire(out);
+  out.attach(lock);
+  for (const char* name : {"sweep.json", "results.csv", "aggregate.csv"})
+    out.require_file_slot(name);
   std::string results = header + "\n";  // the map's order: grid point, then seed
   for (const auto& [k, line] : rows) results += line + "\n";
   // The merged directory is the whole sweep (shard 0/1): `--resume` finishes a partial one.
   SweepIdentity merged = ids.front();
   merged.shard_index = 0;
   merged.shard_count = 1;
-  write_file_atomic((fs::path(o.out) / "sweep.json").string(), sweep_json(merged));
-  write_file_atomic((fs::path(o.out) / "results.csv").string(), results);
-  write_file_atomic((fs::path(o.out) / "aggregate.csv").string(), aggregate_csv(results));
+  write_file_atomic(out, "sweep.json", sweep_json(merged));
+  write_file_atomic(out, "results.csv", results);
+  write_file_atomic(out, "aggregate.csv", aggregate_csv(results));
   // As at the end of a batch, and not silenced by --quiet either.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (partial)
@@ -585,34 +595,44 @@ static int batch_run(const BatchOptions& o) {
   const SweepIdentity identity = sweep_identity(sweep, specs, header, o.shard_index, o.shard_count);
 
   std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out))
-    throw UsageError("--out " + out.string() + ": cannot create the output directory");
+  OutputDir out_dir = OutputDir::open(out, /*create=*/true);
   // One writer per directory, taken before looking at what is there: a second run or shard
-  // into it is refused (exit 2) rather than interleaving its rows with this one's.
-  const OutputLock lock = OutputLock::acquire(out.string());
-  // Temporaries a killed batch left, here and in traces/*/ (their processes are gone: we hold the
-  // lock).
-  remove_stale_temps(lock, /*recursive=*/true);
+  // into it is refused (exit 2) rather than interleaving its rows with this one's. The
+  // temporaries a killed batch left, here and in traces/, go (the lock's manifest names them).
+  const OutputLock lock = OutputLock::acquire(out_dir);
+  out_dir.attach(lock);
+  // Every name written is checked first: a link or directory there is refused, nothing written.
+  for (const char* name : {"sweep.json", "results.csv", "aggregate.csv"})
+    out_dir.require_file_slot(name);
+  std::optional<OutputDir> traces_dir;
+  if (o.traces) {
+    traces_dir.emplace(out_dir.sub("traces", /*create=*/true));
+    // A link or file planted where an episode's folder goes is refused before anything is
+    // written.
+    const size_t S = sweep.seeds.size();
+    for (size_t e = static_cast<size_t>(o.shard_index); e < sweep.episode_count();
+         e += static_cast<size_t>(o.shard_count))
+      traces_dir->require_dir_slot("p" + std::to_string(e / S) + "_s" +
+                                   std::to_string(sweep.seeds[e % S]));
+  }
 
   // Which episodes are already done (--resume), repairing a torn last row.
   const ResultsSchema schema = schema_of(sweep, identity.fingerprint);
   std::set<std::pair<size_t, uint64_t>> done;
-  if (fs::exists(results_path, ec)) {
+  if (out_dir.exists("results.csv")) {
+    const UnpolledScope busy(o.stop);  // a SIGTERM while the rows are read ends the batch
     if (!o.resume) throw UsageError(results_path.string() + " already exists: " + o.existing_hint);
-    const std::string text = read_all(results_path);
+    const std::string text = out_dir.read_file("results.csv", "results.csv");
     require_header(first_line(text), header, results_path);  // the columns first: an older file
     require_same_sweep(out, identity);                       // then only this sweep's own rows
     const ResultsTable t = read_results_table(text, results_path.string(), &schema);
     for (const auto& e : t.episodes) done.insert({e.point, e.seed});
     if (t.complete_bytes < text.size())
-      fs::resize_file(results_path, t.complete_bytes);  // a torn row
+      out_dir.truncate_file("results.csv", t.complete_bytes);  // a torn row
   } else {
     // The identity first: a results.csv never exists without the sweep.json that names it.
-    write_file_atomic((out / "sweep.json").string(), sweep_json(identity));
-    AtomicFile f(results_path.string());
-    f.write(header + "\n");
-    f.commit();
+    write_file_atomic(out_dir, "sweep.json", sweep_json(identity));
+    write_file_atomic(out_dir, "results.csv", header + "\n");
   }
 
   // The episodes of this shard still to run, in canonical order.
@@ -633,8 +653,7 @@ static int batch_run(const BatchOptions& o) {
   std::optional<ByteBudget> budget;
   if (o.traces) budget.emplace(output_budget(out.string(), o.max_bytes));
 
-  const int fd = ::open(results_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error("cannot append to " + results_path.string());
+  const int fd = out_dir.open_append("results.csv", "results.csv");
   std::mutex write_mu;
   Progress progress(jobs.size(), o.progress_tty, o.quiet);
   std::atomic<size_t> next{0};
@@ -657,20 +676,26 @@ static int batch_run(const BatchOptions& o) {
         const WorldSpec spec = episode_world(specs[j.point], j.seed);
         EpisodeResult r;
         if (o.traces) {
-          const fs::path dir =
-              out / "traces" / ("p" + std::to_string(j.point) + "_s" + std::to_string(j.seed));
+          const std::string ep_name =
+              "p" + std::to_string(j.point) + "_s" + std::to_string(j.seed);
+          const fs::path dir = out / "traces" / ep_name;
           const EpisodeColumns cols = episode_columns(spec);
           // One trace at most the cap of a run's (recording/trace_budget.h), and all within the
           // budget.
           const uint64_t limit = check_trace_fits(
               trace_size_bound(spec, cols.team.size(), cols.evader.size(), false), budget->limit(),
               out.string(), kMaxTraceBytes, o.max_bytes && *o.max_bytes == budget->limit());
-          fs::create_directories(dir);
-          AtomicFile trace((dir / "trace.csv").string());
+          // The episode's files are made in a staging folder and switched in as one
+          // (traces/p0_s1 appears whole or not at all; output/staged_dir.h).
+          traces_dir->require_dir_slot(ep_name);
+          StagedDir stage(*traces_dir, ep_name);
+          OutputDir staged = traces_dir->sub(stage.staging_name(), false);
+          staged.detach();  // what is made inside goes with the staging folder
+          AtomicFile trace(staged, "trace.csv");
           TraceWriter w(trace, cols.team, cols.evader);
           w.set_byte_limit(limit);
           w.set_budget(&*budget);
-          ShapesWriter shapes(dir / "shapes.csv", &*budget);
+          ShapesWriter shapes(staged, &*budget);
           ChainRecorder both(&w, &shapes);
           r = run_episode(spec, &both, &stop.abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
@@ -683,8 +708,9 @@ static int batch_run(const BatchOptions& o) {
           shapes.finish();
           trace.commit();
           shapes.commit();
-          write_file_atomic((dir / "summary.json").string(), summary);
-          write_file_atomic((dir / "world.yaml").string(), world);
+          write_file_atomic(staged, "summary.json", summary);
+          write_file_atomic(staged, "world.yaml", world);
+          stage.commit(".*");  // an earlier folder of this episode (a lost row) is exchanged
         } else {
           r = run_episode(spec, nullptr, &stop.abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no row
@@ -752,13 +778,15 @@ static int batch_run(const BatchOptions& o) {
   }
 
   // Canonical results.csv (sorted by grid point and seed, read back from disk: memory
-  // stays flat while the episodes run), and the aggregate of everything done so far.
+  // stays flat while the episodes run), and the aggregate of everything done so far. No flag is
+  // read meanwhile: a SIGTERM ends the batch at once (its rows are on disk already).
+  const UnpolledScope busy(o.stop);
   const ResultsTable written =
       read_results_table(read_all(results_path), results_path.string(), &schema);
   const std::string results = canonical_results(written);
   const bool interrupted = stop.interrupted.load();
-  if (!interrupted) write_file_atomic(results_path.string(), results);
-  write_file_atomic((out / "aggregate.csv").string(), aggregate_csv(results));
+  if (!interrupted) write_file_atomic(out_dir, "results.csv", results);
+  write_file_atomic(out_dir, "aggregate.csv", aggregate_csv(results));
   // Not silenced by --quiet: a warning about the results, not progress.
   for (const auto& w : collapse_warnings(results)) std::cerr << "hunt batch: " << w << "\n";
   if (interrupted) {

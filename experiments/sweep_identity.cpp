@@ -1,5 +1,6 @@
 #include "experiments/sweep_identity.h"
 
+#include "output/output_dir.h"
 #include "output/regular_file.h"
 
 #include <algorithm>
@@ -123,7 +124,10 @@ std::string sweep_json(const SweepIdentity& id) {
 
 SweepIdentity read_sweep_json(const fs::path& file) {
   // A FIFO or device planted as sweep.json is refused without blocking or reading it.
-  const std::string text = read_regular_file_or_throw(file, "sweep.json", uint64_t{16} << 20);
+  // Read through its folder's descriptor: a link planted as sweep.json is refused, not followed.
+  const std::string text =
+      OutputDir::open(file.has_parent_path() ? file.parent_path() : fs::path("."), false)
+          .read_file(file.filename().string(), "sweep.json", uint64_t{16} << 20);
   SweepIdentity id;
   try {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);  // parts in file order

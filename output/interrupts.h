@@ -19,11 +19,31 @@ namespace hunt {
 struct StopFlags {
   std::atomic<bool> interrupted{false};
   std::atomic<bool> abandon{false};
+  // Set while the holder does work that reads no flag (reading a results.csv back, the final
+  // aggregate): a SIGTERM then ends the process at once, its temporaries removed, instead of
+  // waiting for a check that may never come (a busy or spinning batch must honour SIGTERM).
+  std::atomic<bool> unpolled{false};
   static_assert(std::atomic<bool>::is_always_lock_free);
 };
 
 // While it lives, SIGINT and SIGTERM set `flags` as StopFlags says instead of their earlier
 // disposition, which the destructor puts back (unless keep()). One scope at a time per process.
+// While it lives, `flags.unpolled` is set (the work between is not watching the flags).
+class UnpolledScope {
+ public:
+  explicit UnpolledScope(StopFlags* flags) : flags_(flags) {
+    if (flags_) flags_->unpolled.store(true);
+  }
+  ~UnpolledScope() {
+    if (flags_) flags_->unpolled.store(false);
+  }
+  UnpolledScope(const UnpolledScope&) = delete;
+  UnpolledScope& operator=(const UnpolledScope&) = delete;
+
+ private:
+  StopFlags* flags_;
+};
+
 class StopSignalScope {
  public:
   explicit StopSignalScope(StopFlags& flags);
@@ -45,5 +65,8 @@ class StopSignalScope {
 // parent told us to ignore, nohup, stays ignored): remove the live temporaries, then end the
 // process by the signal (its exit status shows it). For a program's main; idempotent.
 void install_cleanup_handlers();
+// What those handlers do: remove the live temporaries, then end the process by `sig`.
+// Async-signal-safe.
+[[noreturn]] void end_by_signal(int sig);
 
 }  // namespace hunt

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstring>
 #include <mutex>
+#include <pthread.h>
 #include <utility>
 
 namespace hunt {
@@ -55,8 +56,11 @@ void remove_dir_in_handler(const char* path) {
   }
 }
 
-void on_signal(int sig) {
-  const int saved = errno;
+void on_signal(int sig) { end_by_signal(sig); }
+
+}  // namespace
+
+void end_by_signal(int sig) {
   char path[PATH_MAX];
   for (Slot& s : g_slots) {
     const unsigned before = s.seq.load(std::memory_order_acquire);
@@ -71,11 +75,17 @@ void on_signal(int sig) {
     else
       remove_dir_in_handler(path);
   }
-  errno = saved;
   // End the way the signal would have ended the process (the exit status shows the signal).
   std::signal(sig, SIG_DFL);
+  sigset_t s;
+  sigemptyset(&s);
+  sigaddset(&s, sig);
+  ::pthread_sigmask(SIG_UNBLOCK, &s, nullptr);  // inside a handler the signal is blocked
   std::raise(sig);
+  ::_exit(128 + sig);  // not reached
 }
+
+namespace {
 
 // Installed wherever the signal still has its default action: a signal the parent told us to
 // ignore (nohup) stays ignored, and a handler already there is kept.

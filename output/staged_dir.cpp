@@ -1,18 +1,19 @@
 #include "output/staged_dir.h"
 
+#include <dirent.h>
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <stdio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <regex>
-#include <stdexcept>
 #include <vector>
 
 #include "hunt/errors.h"
+#include "output/output_fault.h"
 #include "output/temp_names.h"
 
 namespace hunt {
@@ -26,80 +27,116 @@ fs::path without_trailing_slash(fs::path p) {
   return p;
 }
 
-[[noreturn]] void fail(const std::string& what, const std::string& path) {
-  throw std::runtime_error(what + " " + path + ": " + std::strerror(errno));
+OutputDir parent_dir(const std::string& target) {
+  const fs::path t = without_trailing_slash(target);
+  return OutputDir::open(t.has_parent_path() ? t.parent_path() : fs::path("."), false);
+}
+
+// The names in the directory NAME of DIR_FD (opened without following a link); false when it
+// cannot be read.
+bool list_dir(int dir_fd, const std::string& name, std::vector<std::pair<std::string, bool>>& out) {
+  const int fd = ::openat(dir_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  DIR* d = ::fdopendir(fd);
+  if (!d) {
+    ::close(fd);
+    return false;
+  }
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n == "." || n == "..") continue;
+    struct stat st {};
+    const bool regular =
+        ::fstatat(::dirfd(d), n.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
+    out.emplace_back(n, regular);
+  }
+  ::closedir(d);
+  return true;
 }
 
 }  // namespace
 
-StagedDir::StagedDir(std::string target) : target_(without_trailing_slash(target).string()) {
-  // A target that is a symlink to a directory (frames kept on another disk) is staged beside
-  // the directory it names: renames cannot cross filesystems, and the link stays as it is.
-  std::error_code ec;
-  if (fs::is_symlink(target_, ec) && fs::is_directory(target_, ec)) {
-    const fs::path real = fs::canonical(target_, ec);
-    if (!ec) target_ = real.string();
-  }
-  std::string templ = temp_template(target_, "staging");
-  std::vector<char> buf(templ.begin(), templ.end());
-  buf.push_back('\0');
-  if (!::mkdtemp(buf.data())) {
-    std::string dir = fs::path(target_).parent_path().string();
-    if (dir.empty()) dir = ".";
-    throw UsageError(dir + ": cannot create a directory in this output directory (for " + target_ +
-                     ": " + std::strerror(errno) + ")");
-  }
-  staging_ = buf.data();
-  ::chmod(staging_.c_str(), 0777 & ~process_umask());  // mkdtemp made it 0700
-  registration_ = TempRegistration(staging_, TempRegistration::Kind::Directory);
+StagedDir::StagedDir(const OutputDir& parent, std::string name)
+    : target_(parent.path_of(name).string()), name_(std::move(name)) {
+  parent.require_dir_slot(name_);
+  parent_fd_ = ::fcntl(parent.fd(), F_DUPFD_CLOEXEC, 0);
+  if (parent_fd_ < 0) throw_output_fault(target_, "cannot hold its directory open", errno);
+  staging_ = make_temp_dir(parent, name_);
+  staging_path_ = parent.path_of(staging_).string();
+  registration_ = TempRegistration(staging_path_, TempRegistration::Kind::Directory);
+}
+
+StagedDir::StagedDir(std::string target)
+    : StagedDir(parent_dir(target), without_trailing_slash(target).filename().string()) {
+  target_ = without_trailing_slash(target).string();
 }
 
 StagedDir::~StagedDir() {
-  if (committed_) return;
-  std::error_code ec;
-  fs::remove_all(staging_, ec);
+  if (!committed_) remove_tree_at(parent_fd_, staging_);
+  if (parent_fd_ >= 0) ::close(parent_fd_);
+}
+
+bool StagedDir::switchable_whole(const std::string& keep_regex) const {
+  struct stat st {};
+  if (::fstatat(parent_fd_, name_.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) return true;
+  if (!S_ISDIR(st.st_mode)) return false;
+  const std::regex keep(keep_regex);
+  std::vector<std::pair<std::string, bool>> names;
+  if (!list_dir(parent_fd_, name_, names)) return false;
+  for (const auto& [n, regular] : names)
+    if (!regular || !std::regex_match(n, keep)) return false;
+  return true;
+}
+
+void StagedDir::switched() {
+  committed_ = true;
+  remove_tree_at(parent_fd_, staging_);  // the earlier frames, if they were exchanged
+  registration_ = TempRegistration();
 }
 
 void StagedDir::commit(const std::string& keep_regex) {
   if (committed_) return;
-  const std::regex keep(keep_regex);
-  std::error_code ec;
-  const fs::file_status st = fs::symlink_status(target_, ec);
-  if (!fs::exists(st)) {
-    if (std::rename(staging_.c_str(), target_.c_str()) != 0) fail("cannot rename into", target_);
-    committed_ = true;
-    registration_ = TempRegistration();
+  struct stat st {};
+  const bool there = ::fstatat(parent_fd_, name_.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0;
+  if (there && S_ISLNK(st.st_mode)) throw UsageError(link_refusal(target_));
+  if (there && !S_ISDIR(st.st_mode))
+    throw UsageError(target_ + ": is a file, where hunt writes a directory of frames; it was "
+                               "not replaced");
+  if (!there) {
+    if (::renameat2(parent_fd_, staging_.c_str(), parent_fd_, name_.c_str(), RENAME_NOREPLACE) != 0)
+      throw_output_fault(target_, "cannot be renamed into place", errno);
+    switched();
     return;
   }
-  if (!fs::is_directory(st)) {
-    errno = ENOTDIR;
-    fail("cannot replace", target_);
-  }
-  bool only_ours = true;
-  for (const auto& e : fs::directory_iterator(target_, ec))
-    if (!std::regex_match(e.path().filename().string(), keep) || !e.is_regular_file())
-      only_ours = false;
-  if (ec) fail("cannot read", target_);
-  if (only_ours) {
+  if (switchable_whole(keep_regex)) {
     // One step: every reader sees the whole earlier set or the whole new one.
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0)
-      fail("cannot exchange into", target_);
-    committed_ = true;
-    fs::remove_all(staging_, ec);  // now the earlier set
-    registration_ = TempRegistration();
+    if (::renameat2(parent_fd_, staging_.c_str(), parent_fd_, name_.c_str(), RENAME_EXCHANGE) != 0)
+      throw_output_fault(target_, "cannot be exchanged into place", errno);
+    switched();
     return;
   }
-  std::vector<fs::path> old;
-  for (const auto& e : fs::directory_iterator(target_, ec))
-    if (std::regex_match(e.path().filename().string(), keep)) old.push_back(e.path());
-  for (const auto& p : old) fs::remove(p, ec);
-  for (const auto& e : fs::directory_iterator(staging_, ec)) {
-    const fs::path to = fs::path(target_) / e.path().filename();
-    if (std::rename(e.path().c_str(), to.c_str()) != 0) fail("cannot rename into", to.string());
-  }
-  committed_ = true;
-  fs::remove_all(staging_, ec);
-  registration_ = TempRegistration();
+  const std::regex keep(keep_regex);
+  const int target_fd =
+      ::openat(parent_fd_, name_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  const int staging_fd =
+      ::openat(parent_fd_, staging_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  struct Closer {
+    int a, b;
+    ~Closer() {
+      if (a >= 0) ::close(a);
+      if (b >= 0) ::close(b);
+    }
+  } closer{target_fd, staging_fd};
+  if (target_fd < 0 || staging_fd < 0) throw_output_fault(target_, "cannot be opened", errno);
+  std::vector<std::pair<std::string, bool>> old, fresh;
+  list_dir(parent_fd_, name_, old);
+  for (const auto& [n, regular] : old)
+    if (std::regex_match(n, keep)) ::unlinkat(target_fd, n.c_str(), 0);
+  list_dir(parent_fd_, staging_, fresh);
+  for (const auto& [n, regular] : fresh)
+    if (::renameat(staging_fd, n.c_str(), target_fd, n.c_str()) != 0)
+      throw_output_fault(fs::path(target_) / n, "cannot be renamed into place", errno);
+  switched();
 }
 
 }  // namespace hunt

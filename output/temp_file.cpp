@@ -5,6 +5,8 @@
 
 #include <filesystem>
 
+#include "output/temp_names.h"
+
 namespace hunt {
 
 namespace {
@@ -23,7 +25,7 @@ std::string temp_template(const std::string& target, const char* tag) {
   std::filesystem::path p(target);
   if (p.filename().empty()) p = p.parent_path();  // "frames/" is the directory frames
   const std::string name =
-      "." + p.filename().string() + "." + tag + "." + std::to_string(::getpid()) + ".XXXXXX";
+      "." + p.filename().string() + "." + tag + ".hunt-" + temp_token() + "-XXXXXX";
   return (p.parent_path() / name).string();
 }
 

@@ -1,9 +1,7 @@
 // How an output is prepared before it is renamed into place: under the hidden name
-// DIR/.NAME.TAG.PID.XXXXXX (TAG: tmp for a file, staging for a directory; XXXXXX: random, made
-// by mkostemp/mkdtemp, which create with O_EXCL and so never follow a planted symlink), with
-// the mode a plain creat() or mkdir() would give it. Every layer that writes files (render's
-// PNGs and SVGs, sim's outputs) uses these, so the next command cleans any leftover
-// (output/temp_names.h).
+// DIR/.NAME.TAG.hunt-TOKEN-XXXXXX (output/temp_names.h; TAG: tmp for a file, staging for a
+// directory; XXXXXX: random, made by mkostemp/mkdtemp or by openat/mkdirat with O_EXCL, which
+// never follow a planted symlink), with the mode a plain creat() or mkdir() would give it.
 #pragma once
 
 #include <string>

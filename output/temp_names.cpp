@@ -1,53 +1,165 @@
 #include "output/temp_names.h"
 
-#include <signal.h>
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
-#include <filesystem>
-#include <regex>
+#include <cstdio>
+#include <mutex>
 #include <vector>
 
+#include "output/output_dir.h"
+#include "output/output_fault.h"
 #include "output/output_lock.h"
+#include "output/temp_file.h"
 
 namespace hunt {
 
-namespace fs = std::filesystem;
+namespace {
 
-std::optional<pid_t> temp_owner(const std::string& filename) {
-  // The random part is optional: earlier versions named temporaries .NAME.tmp.PID.
-  static const std::regex re(R"(\..+\.(tmp|staging)\.([0-9]{1,9})(\.[A-Za-z0-9]{6})?)");
-  std::smatch m;
-  if (!std::regex_match(filename, m, re)) return std::nullopt;
-  return static_cast<pid_t>(std::stol(m[2].str()));
+uint64_t random64() {
+  uint64_t v = 0;
+  if (::getrandom(&v, sizeof v, 0) != static_cast<ssize_t>(sizeof v))
+    v = static_cast<uint64_t>(::getpid()) * 0x9E3779B97F4A7C15ull ^
+        static_cast<uint64_t>(reinterpret_cast<uintptr_t>(&v));
+  return v;
 }
 
-int remove_stale_temps(const OutputLock& lock, bool recursive) {
-  const fs::path dir = lock.dir().empty() ? "." : lock.dir();
-  std::error_code ec;
-  std::vector<fs::path> stale;
-  auto consider = [&](const fs::directory_entry& e) {
-    const std::optional<pid_t> pid = temp_owner(e.path().filename().string());
-    if (!pid) return false;
-    // Alive (or not ours to signal): leave it. Only a process that is gone is stale.
-    if (*pid != ::getpid() && ::kill(*pid, 0) != 0 && errno == ESRCH) stale.push_back(e.path());
-    return true;
-  };
-  if (recursive) {
-    for (auto it = fs::recursive_directory_iterator(
-             dir, fs::directory_options::skip_permission_denied, ec);
-         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-      if (consider(*it)) it.disable_recursion_pending();  // a staging directory goes whole
-  } else {
-    for (const auto& e : fs::directory_iterator(dir, ec)) consider(e);
+constexpr char kAlnum[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+
+std::string random_suffix() {
+  uint64_t v = random64();
+  std::string s(6, 'a');
+  for (char& c : s) {
+    c = kAlnum[v % 62];
+    v /= 62;
   }
+  return s;
+}
+
+std::string temp_name_for(const std::string& name, const char* tag) {
+  return "." + name + "." + tag + ".hunt-" + temp_token() + "-" + random_suffix();
+}
+
+void note(const OutputDir& dir) {
+  if (dir.lock()) dir.lock()->note_temps_in(dir.below_lock());
+}
+
+}  // namespace
+
+const std::string& temp_token() {
+  static std::mutex mu;
+  static pid_t owner = 0;
+  static std::string token;
+  std::lock_guard<std::mutex> lock(mu);
+  if (owner != ::getpid()) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(random64()));
+    token = buf;
+    owner = ::getpid();
+  }
+  return token;
+}
+
+bool is_temp_of(const std::string& f, const std::string& token) {
+  // .NAME.(tmp|staging).hunt-TOKEN-XXXXXX with a non-empty NAME.
+  const std::string tail = ".hunt-" + token + "-";
+  if (f.size() < 1 + 1 + 4 + tail.size() + 6 || f[0] != '.') return false;
+  const size_t at = f.size() - 6 - tail.size();
+  if (f.compare(at, tail.size(), tail) != 0) return false;
+  for (size_t i = f.size() - 6; i < f.size(); ++i)
+    if (!std::isalnum(static_cast<unsigned char>(f[i]))) return false;
+  const std::string head = f.substr(0, at);
+  for (const char* tag : {".tmp", ".staging"}) {
+    const std::string t = tag;
+    if (head.size() > t.size() + 1 && head.compare(head.size() - t.size(), t.size(), t) == 0)
+      return true;
+  }
+  return false;
+}
+
+int make_temp_file(const OutputDir& dir, const std::string& name, std::string& temp_name) {
+  note(dir);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    temp_name = temp_name_for(name, "tmp");
+    const int fd = ::openat(dir.fd(), temp_name.c_str(),
+                            O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+                            0666 & ~process_umask());
+    if (fd >= 0) {
+      ::fchmod(fd, 0666 & ~process_umask());
+      return fd;
+    }
+    if (errno != EEXIST) throw_output_fault(dir.path_of(name), "cannot create its temporary file", errno);
+  }
+  throw_output_fault(dir.path_of(name), "cannot create its temporary file", EEXIST);
+}
+
+std::string make_temp_dir(const OutputDir& dir, const std::string& name) {
+  note(dir);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const std::string t = temp_name_for(name, "staging");
+    if (::mkdirat(dir.fd(), t.c_str(), 0777 & ~process_umask()) == 0) return t;
+    if (errno != EEXIST)
+      throw_output_fault(dir.path_of(name), "cannot create its staging directory", errno);
+  }
+  throw_output_fault(dir.path_of(name), "cannot create its staging directory", EEXIST);
+}
+
+bool remove_tree_at(int dir_fd, const std::string& name) {
+  if (::unlinkat(dir_fd, name.c_str(), 0) == 0 || errno == ENOENT) return true;
+  if (errno != EISDIR && errno != EPERM) return false;
+  const int fd = ::openat(dir_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  DIR* d = ::fdopendir(fd);
+  if (!d) {
+    ::close(fd);
+    return false;
+  }
+  std::vector<std::string> names;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n != "." && n != "..") names.push_back(n);
+  }
+  for (const std::string& n : names) remove_tree_at(::dirfd(d), n);
+  ::closedir(d);
+  return ::unlinkat(dir_fd, name.c_str(), AT_REMOVEDIR) == 0 || errno == ENOENT;
+}
+
+int remove_temps_of(int root_fd, const std::string& below, const std::string& token) {
+  int fd = ::dup(root_fd);
+  if (fd < 0) return 0;
+  size_t start = 0;
+  while (start < below.size()) {
+    size_t slash = below.find('/', start);
+    if (slash == std::string::npos) slash = below.size();
+    const std::string part = below.substr(start, slash - start);
+    start = slash + 1;
+    if (part.empty() || part == ".") continue;
+    if (part == "..") {
+      ::close(fd);
+      return 0;
+    }
+    const int next = ::openat(fd, part.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    ::close(fd);
+    if (next < 0) return 0;  // gone, or a link now: nothing of ours to remove there
+    fd = next;
+  }
+  DIR* d = ::fdopendir(fd);
+  if (!d) {
+    ::close(fd);
+    return 0;
+  }
+  std::vector<std::string> ours;
+  while (const dirent* e = ::readdir(d))
+    if (is_temp_of(e->d_name, token)) ours.push_back(e->d_name);
   int removed = 0;
-  for (const auto& p : stale) {
-    std::error_code rec;
-    // remove_all removes a symlink itself, never what it points to.
-    if (fs::remove_all(p, rec) > 0 && !rec) ++removed;
-  }
+  for (const std::string& n : ours)
+    if (remove_tree_at(::dirfd(d), n)) ++removed;
+  ::closedir(d);
   return removed;
 }
 

@@ -1,23 +1,36 @@
-// The hidden names that outputs are prepared under (output/temp_file.h: DIR/.NAME.TAG.PID.XXXXXX).
-// The pid says which process a leftover belongs to: a run killed with SIGKILL cannot remove
-// its own, so the next command that locks DIR removes those of processes that are gone.
+// The hidden names outputs are prepared under: DIR/.NAME.tmp.hunt-TOKEN-XXXXXX (a file) and
+// DIR/.NAME.staging.hunt-TOKEN-XXXXXX (a directory). TOKEN is this process's random token
+// (16 hex digits, drawn once per process), XXXXXX is random per temporary; each is created with
+// O_CREAT|O_EXCL (or mkdirat) relative to the folder's descriptor, so a name planted in advance
+// or a symlink is never written through.
+//
+// A name alone proves nothing (a user may call a file `.notes.tmp.999999`, a world may be named
+// `.r.tmp.999999`): a temporary is removed after a crash only when the manifest of a dead
+// writer (output/output_lock.h) names its token and its folder.
 #pragma once
 
-#include <optional>
 #include <string>
-#include <sys/types.h>
-
-#include "output/temp_file.h"
 
 namespace hunt {
 
-class OutputLock;
+class OutputDir;
 
-// The pid in a temporary's file name (not a path), or nothing if it is not one of ours.
-std::optional<pid_t> temp_owner(const std::string& filename);
-// Removes DIR's temporaries (files and staging directories) whose process has ended; with
-// `recursive`, also those in DIR's subdirectories (`hunt batch --traces`: traces/p0_s1/...).
-// The lock proves no other hunt command is preparing outputs in DIR. Returns how many it removed.
-int remove_stale_temps(const OutputLock& lock, bool recursive = false);
+// This process's token (a fork gets a new one).
+const std::string& temp_token();
+// Whether FILENAME (not a path) is a temporary made with TOKEN.
+bool is_temp_of(const std::string& filename, const std::string& token);
+
+// A new temporary file for NAME in DIR, noted in DIR's lock's manifest: returns its descriptor
+// (O_WRONLY, the mode creat() would give) and puts its name in `temp_name`. OutputFaultError
+// when it cannot be made.
+int make_temp_file(const OutputDir& dir, const std::string& name, std::string& temp_name);
+// A new staging directory for NAME in DIR, noted the same way; returns its name.
+std::string make_temp_dir(const OutputDir& dir, const std::string& name);
+// Removes NAME in the folder DIR_FD and, for a directory, all it holds, following no link
+// (a link inside is removed, never what it names). Returns whether NAME is gone.
+bool remove_tree_at(int dir_fd, const std::string& name);
+// Removes the temporaries made with TOKEN in the folder BELOW (a relative path, "" or "." for
+// ROOT_FD itself, walked without following links). Returns how many it removed.
+int remove_temps_of(int root_fd, const std::string& below, const std::string& token);
 
 }  // namespace hunt

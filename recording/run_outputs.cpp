@@ -2,7 +2,7 @@
 
 #include "io/world_writer.h"
 #include "output/output_path.h"
-#include "output/temp_names.h"
+#include "output/output_set.h"
 #include "recording/trace_budget.h"
 #include "hunt/errors.h"
 #include "strategies/catalog.h"
@@ -11,17 +11,10 @@ namespace hunt {
 
 namespace {
 
-// The directory made (MadeDirs has noted what was missing), locked, and cleared of the
-// temporaries a killed run left (their processes are gone: we hold the lock).
-OutputLock make_and_lock(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw UsageError(dir.string() + ": cannot create the output directory" +
-                     (ec ? ": " + ec.message() : ""));
-  OutputLock lock = OutputLock::acquire(dir.string());
-  remove_stale_temps(lock);
-  return lock;
+// The directory made (MadeDirs has noted what was missing) and held by its descriptor.
+OutputDir make_dir(const std::filesystem::path& dir) {
+  OutputDir d = OutputDir::open(dir, /*create=*/true);
+  return d;
 }
 
 }  // namespace
@@ -44,11 +37,17 @@ RunOutputs::RunOutputs(const WorldSpec& spec, const std::filesystem::path& dir, 
                                           max_bytes && *max_bytes == budget_.limit())
                        : 0),
       made_(dir),
-      lock_(make_and_lock(dir)),
-      shapes_(output_child(dir, "shapes.csv", "output"), &budget_),
+      out_(make_dir(dir)),
+      // Locked (a second writer is refused), and cleared of the temporaries a killed run's
+      // manifest names (output/output_lock.h).
+      lock_(OutputLock::acquire(out_)),
+      shapes_((out_.attach(lock_), out_), &budget_),
       chain_(nullptr, nullptr) {
+  // Every name this run replaces is checked before it starts: a link, or a directory where a
+  // file goes, is refused now rather than after the episode.
+  for (const char* name : {"trace.csv", "world.yaml", "summary.json"}) out_.require_file_slot(name);
   if (!trace.write) return;
-  trace_file_.emplace(output_child(dir, "trace.csv", "output").string());
+  trace_file_.emplace(out_, "trace.csv");
   writer_.emplace(*trace_file_, cols_.team, cols_.evader, trace.sensors);
   writer_->set_byte_limit(trace_limit_);
   writer_->set_budget(&budget_);
@@ -66,10 +65,10 @@ void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) 
   // The resolved world (every override, default and draw applied, no randomize block): what
   // `hunt render DIR` reads, and a world that runs this episode again.
   const std::string world = world_to_yaml(spec, &strategy_catalog());
-  world_.emplace(output_child(dir_, "world.yaml", "output").string());
+  world_.emplace(out_, "world.yaml");
   budget_.take(world.size(), world_->path());
   world_->write(world);
-  summary_.emplace(output_child(dir_, "summary.json", "output").string());
+  summary_.emplace(out_, "summary.json");
   budget_.take(summary_json.size(), summary_->path());
   summary_->write(summary_json);
   if (trace_file_) trace_file_->finish();
@@ -78,24 +77,19 @@ void RunOutputs::finish(const WorldSpec& spec, const std::string& summary_json) 
   summary_->finish();
 }
 
-void RunOutputs::commit() {
-  // summary.json last: a directory with a new summary has the new trace and world beside it.
-  if (trace_file_) {
-    trace_file_->commit();
-  } else {
-    // No trace this time: an earlier run's would describe another episode.
-    const std::filesystem::path old = output_child(dir_, "trace.csv", "output");
-    std::error_code ec;
-    std::filesystem::remove(old, ec);
-    if (ec)
-      throw UsageError(old.string() +
-                       ": cannot remove the earlier run's trace (this run writes "
-                       "none): " +
-                       ec.message());
-  }
-  shapes_.commit();
-  world_->commit();
-  summary_->commit();
+void RunOutputs::commit(StagedDir* frames, AtomicFile* video) {
+  OutputSet set(out_);
+  if (frames) set.add(*frames);
+  if (video) set.add(*video);
+  // No trace this time: an earlier run's would describe another episode.
+  if (trace_file_)
+    set.add(*trace_file_);
+  else
+    set.remove("trace.csv");
+  shapes_.add_to(set);
+  set.add(*world_);
+  set.add(*summary_);  // last: a directory with a new summary has the new trace and world
+  set.commit();
   made_.keep();
 }
 

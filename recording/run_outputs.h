@@ -19,7 +19,9 @@
 #include "output/atomic_file.h"
 #include "engine/run_episode.h"
 #include "output/made_dirs.h"
+#include "output/output_dir.h"
 #include "output/output_lock.h"
+#include "output/staged_dir.h"
 #include "engine/chain_recorder.h"
 #include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
@@ -54,8 +56,12 @@ class RunOutputs {
 
   // world.yaml (the resolved world) and summary.json, written aside, then every file flushed.
   void finish(const WorldSpec& spec, const std::string& summary_json);
-  // Renames them into place, summary.json last, and keeps the directories made.
-  void commit();
+  // Switches them in as one set (output/output_set.h), with the frames and the video a run
+  // made beside them when given, summary.json last; keeps the directories made. On a failure
+  // the directory holds the earlier set whole.
+  void commit(StagedDir* frames = nullptr, AtomicFile* video = nullptr);
+  // The output directory, held by its descriptor (output/output_dir.h).
+  const OutputDir& out() const { return out_; }
 
  private:
   std::filesystem::path dir_;
@@ -64,6 +70,7 @@ class RunOutputs {
   TraceOptions trace_options_;
   uint64_t trace_limit_;
   MadeDirs made_;
+  OutputDir out_;
   OutputLock lock_;
   std::optional<AtomicFile> trace_file_;
   std::optional<TraceWriter> writer_;

@@ -11,13 +11,15 @@ namespace hunt {
 
 double shape_number(double v) { return std::strtod(fmt_double12(v).c_str(), nullptr); }
 
-ShapesWriter::ShapesWriter(std::filesystem::path file, ByteBudget* budget)
-    : path_(std::move(file)), budget_(budget) {}
+ShapesWriter::ShapesWriter(const OutputDir& dir, ByteBudget* budget)
+    : dir_(dir), path_(dir.path_of("shapes.csv")), budget_(budget) {
+  dir.require_file_slot("shapes.csv");  // a link or directory there: refused before the run
+}
 
 void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRecord& tick) {
   if (!tick.team || (tick.team->circles.empty() && tick.team->lines.empty())) return;
   if (!file_) {
-    file_ = std::make_unique<AtomicFile>(path_.string());
+    file_ = std::make_unique<AtomicFile>(dir_, "shapes.csv");
     const std::string header = "step,shape,x,y,radius,x2,y2,label\n";
     if (budget_) budget_->take(header.size(), path_.string());
     file_->write(header);
@@ -65,8 +67,14 @@ void ShapesWriter::commit() {
     file_->commit();
     return;
   }
-  std::error_code ec;
-  std::filesystem::remove(path_, ec);
+  dir_.remove_file("shapes.csv", "the earlier run's shapes (this run drew none)");
+}
+
+void ShapesWriter::add_to(OutputSet& set) {
+  if (file_)
+    set.add(*file_);
+  else
+    set.remove("shapes.csv");
 }
 
 }  // namespace hunt

@@ -16,6 +16,7 @@
 #include "engine/simulation.h"
 #include "output/atomic_file.h"
 #include "output/byte_budget.h"
+#include "output/output_set.h"
 
 namespace hunt {
 
@@ -25,17 +26,21 @@ double shape_number(double v);
 
 class ShapesWriter final : public Recorder {
  public:
-  // `file`: DIR/shapes.csv; `budget` (may be null) is charged for every row before it is
-  // written. The temporary file is made at the first shape.
-  ShapesWriter(std::filesystem::path file, ByteBudget* budget);
+  // shapes.csv in DIR (which must outlive it); `budget` (may be null) is charged for every row
+  // before it is written. The temporary file is made at the first shape.
+  ShapesWriter(const OutputDir& dir, ByteBudget* budget);
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override;
   // Written whole (nothing when no shape was drawn).
   void finish();
   // Renames it into place; when this run drew no shape, takes away an earlier run's file,
   // which would describe another episode.
   void commit();
+  // Its place in a set of outputs switched together (output/output_set.h): the file, or the
+  // removal of an earlier one.
+  void add_to(OutputSet& set);
 
  private:
+  const OutputDir& dir_;
   std::filesystem::path path_;
   ByteBudget* budget_;
   std::unique_ptr<AtomicFile> file_;

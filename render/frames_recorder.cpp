@@ -1,12 +1,16 @@
 #include "render/frames_recorder.h"
 
+#include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
@@ -14,6 +18,7 @@
 #include <vector>
 
 #include "engine/number_format.h"
+#include "hunt/errors.h"
 #include "recording/shapes_writer.h"
 #include "physics/box2d_world.h"
 
@@ -248,21 +253,35 @@ void encode_video(const std::string& frames_dir, AtomicFile& mp4, ByteBudget* bu
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error("cannot start ffmpeg");
+  const std::string kept = "; nothing was replaced: the earlier outputs are kept as they were";
+  if (const int e = posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, argv.data(), environ); e != 0)
+    throw UsageError("ffmpeg could not be started to encode " + mp4.path() + ": " +
+                     std::strerror(e) + kept);
   int status = 0;
-  const bool waited = ::waitpid(pid, &status, 0) >= 0;
-  if (budget) {
-    std::error_code ec;
-    const uintmax_t size = fs::file_size(mp4.temp_path(), ec);
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  // What ffmpeg left, seen through the folder's descriptor (a lying ffmpeg may remove it).
+  struct stat st {};
+  const bool there = ::fstatat(mp4.dir_fd(), mp4.temp_name().c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+                     S_ISREG(st.st_mode);
+  const uint64_t size = there ? static_cast<uint64_t>(st.st_size) : 0;
+  if (budget && there) {
     // At the limit ffmpeg cut the video short (or failed for it): it did not fit.
-    if (!ec && size >= limit)
+    if (size >= limit)
       budget->refuse(size, name + " (ffmpeg stopped at the limit: -fs " + std::to_string(limit) +
                                ", what was left less a margin for ffmpeg's overshoot)");
-    if (!ec) budget->take(size, name);
+    budget->take(size, name);
   }
-  if (!waited || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("ffmpeg failed to encode " + mp4.path());
+  if (WIFSIGNALED(status))
+    throw UsageError("ffmpeg was killed by signal " + std::to_string(WTERMSIG(status)) +
+                     " while encoding " + mp4.path() + kept);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw UsageError("ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) +
+                     ") to encode " + mp4.path() + " (its messages are above)" + kept);
+  // Exit 0 is not enough: a video that is not there, or is empty, is no video.
+  if (!there || size == 0)
+    throw UsageError("ffmpeg exited with status 0 but wrote " +
+                     std::string(there ? "an empty file" : "no file") + " for " + mp4.path() + kept);
 }
 
 void encode_video(const std::string& frames_dir, const std::string& mp4, int fps) {

@@ -8,6 +8,7 @@
 
 #include "hunt/errors.h"
 #include "recording/shapes_reader.h"
+#include "output/output_dir.h"
 #include "recording/shapes_writer.h"
 #include "recording/trace_reader.h"
 #include "test_helpers.h"
@@ -41,7 +42,8 @@ TEST(Shapes, RoundTripStepByStep) {
   TempDir d;
   const fs::path file = d / "shapes.csv";
   ByteBudget budget(1 << 20, d.path().string(), "test");
-  ShapesWriter w(file, &budget);
+  const OutputDir dir = OutputDir::open(d.path(), false);
+  ShapesWriter w(dir, &budget);
   record(w, 0, TeamDecision{});  // nothing drawn yet: no file
   EXPECT_FALSE(fs::exists(file));
   record(w, 3,
@@ -86,7 +88,8 @@ TEST(Shapes, ARunThatDrawsNothingTakesAnEarlierFileAway) {
   TempDir d;
   const fs::path file = d / "shapes.csv";
   spit(file, "step,shape,x,y,radius,x2,y2,label\n1,circle,0,0,1,,,\n");
-  ShapesWriter w(file, nullptr);
+  const OutputDir dir = OutputDir::open(d.path(), false);
+  ShapesWriter w(dir, nullptr);
   record(w, 1, TeamDecision{});
   w.finish();
   w.commit();
@@ -97,7 +100,8 @@ TEST(Shapes, ARunThatDrawsNothingTakesAnEarlierFileAway) {
 TEST(Shapes, TheBudgetRefusesARowPastIt) {
   TempDir d;
   ByteBudget budget(40, d.path().string(), "--max-bytes");
-  ShapesWriter w(d / "shapes.csv", &budget);
+  const OutputDir dir = OutputDir::open(d.path(), false);
+  ShapesWriter w(dir, &budget);
   EXPECT_THROW(
       record(w, 1, drawn({{Vec2(1, 2), 3, "a label long enough to pass forty bytes"}}, {})),
       OutputBudgetError);

@@ -132,7 +132,7 @@ TEST(OutputSafety, StaleTempsOfLiveProcessesAndOtherFilesAreKept) {
   spit(d / "notes.tmp.txt", "mine");
   spit(d / ".hidden", "mine");
   const hunt::OutputLock lock = hunt::OutputLock::acquire(d.path().string());
-  EXPECT_EQ(hunt::remove_stale_temps(lock), 0);
+  EXPECT_EQ(lock.stale_removed(), 0);  // no dead writer's manifest: nothing is proven stale
   EXPECT_TRUE(fs::exists(d / live));
   EXPECT_TRUE(fs::exists(d / "notes.tmp.txt"));
   EXPECT_TRUE(fs::exists(d / ".hidden"));
@@ -402,43 +402,7 @@ TEST(OutputSafety, WorldNamedOutsideTheOutputDirectoryExits2) {
   EXPECT_FALSE(fs::exists(d / "cwd/out"));
 }
 
-TEST(OutputSafety, RenderThroughASymlinkedFramesDirectoryKeepsTheLink) {
-  TempDir d;
-  const fs::path out = d / "run";
-  earlier_run(out);
-  fs::create_directories(d / "elsewhere");
-  spit(d / "elsewhere/frame_000000.png", "an earlier frame");
-  fs::create_directory_symlink(d / "elsewhere", out / "frames");
-  const Proc p = run_hunt("render " + q(out) + " --every 100 -q");
-  ASSERT_EQ(p.status, 0) << p.out;
-  EXPECT_TRUE(fs::is_symlink(out / "frames"));
-  EXPECT_TRUE(fs::exists(d / "elsewhere/frame_000100.png"));
-  EXPECT_NE(slurp(d / "elsewhere/frame_000000.png"), "an earlier frame");
-  EXPECT_TRUE(temporaries(out).empty());
-  EXPECT_TRUE(temporaries(d.path()).empty());
-}
-
-TEST(OutputSafety, StaleTempsInSubdirectoriesAreRemovedWhenAsked) {
-  // A pid that has ended: a child that exited and was reaped.
-  const pid_t dead = fork();
-  if (dead == 0) _exit(0);
-  wait_status(dead);
-  TempDir d;
-  fs::create_directories(d / "traces/p0_s1");
-  const std::string stale = ".trace.csv.tmp." + std::to_string(dead) + ".abcdef";
-  spit(d / "traces/p0_s1" / stale, "x");
-  const hunt::OutputLock lock = hunt::OutputLock::acquire(d.path().string());
-  EXPECT_EQ(hunt::remove_stale_temps(lock), 0);  // one level only
-  EXPECT_TRUE(fs::exists(d / "traces/p0_s1" / stale));
-  EXPECT_EQ(hunt::remove_stale_temps(lock, true), 1);
-  EXPECT_FALSE(fs::exists(d / "traces/p0_s1" / stale));
-  EXPECT_TRUE(fs::is_directory(d / "traces/p0_s1"));
-}
-
 TEST(OutputSafety, BatchRemovesTheTempsOfAKilledBatchHereAndInItsTraces) {
-  const pid_t dead = fork();
-  if (dead == 0) _exit(0);
-  wait_status(dead);
   TempDir d;
   spit(d / "s.yaml",
        "name: t\nworld: " + world("greedy_arena.yaml") +
@@ -446,13 +410,17 @@ TEST(OutputSafety, BatchRemovesTheTempsOfAKilledBatchHereAndInItsTraces) {
   const std::string cmd =
       "batch " + (d / "s.yaml").string() + " --quiet --traces --out " + (d / "o").string();
   ASSERT_EQ(run_hunt(cmd).status, 0);
-  // What a batch killed with SIGKILL mid-write leaves: a results.csv temp and a trace temp.
-  const std::string tag = ".tmp." + std::to_string(dead) + ".abcdef";
+  // What a batch killed with SIGKILL mid-write leaves: a results.csv temp, an episode's
+  // staging folder, and its lock file naming them (the manifest: its token and folders).
+  const std::string token = "0123456789abcdef";
+  const std::string tag = ".tmp.hunt-" + token + "-abcdef";
   spit(d / "o" / (".results.csv" + tag), "x");
-  spit(d / "o/traces/p0_s1" / (".trace.csv" + tag), "x");
+  fs::create_directories(d / "o/traces" / (".p0_s2.staging.hunt-" + token + "-abcdef"));
+  spit(d / "o/traces" / (".p0_s2.staging.hunt-" + token + "-abcdef") / "trace.csv", "x");
+  spit(d / "o/.hunt.lock", "token " + token + "\ndir .\ndir traces\n");
   const Proc p = run_hunt(cmd + " --resume");
   ASSERT_EQ(p.status, 0) << p.out;
   EXPECT_FALSE(fs::exists(d / "o" / (".results.csv" + tag)));
-  EXPECT_FALSE(fs::exists(d / "o/traces/p0_s1" / (".trace.csv" + tag)));
+  EXPECT_FALSE(fs::exists(d / "o/traces" / (".p0_s2.staging.hunt-" + token + "-abcdef")));
   EXPECT_TRUE(fs::exists(d / "o/traces/p0_s1/trace.csv"));
 }
