@@ -559,6 +559,7 @@ static int batch_run(const BatchOptions& o) {
     std::vector<std::string> drawn;
     std::set<std::string> seen;
     std::vector<RandomizeEntry> first_entries;
+    const PolledScope checking(o.stop);  // the visit reads the flags at every point
     visit_points(
         sweep,
         [&](size_t p, WorldTemplate&& w) {
@@ -586,8 +587,10 @@ static int batch_run(const BatchOptions& o) {
                 << " per episode (random:... columns)\n";
     return 0;
   }
-  const std::vector<WorldTemplate> specs =
-      load_points(sweep, o.stop);                                    // validates everything first
+  const std::vector<WorldTemplate> specs = [&] {
+    const PolledScope checking(o.stop);  // the loading reads the flags at every point
+    return load_points(sweep, o.stop);   // validates everything first
+  }();
   const std::vector<std::string> drawn = check_draws(sweep, specs);  // every drawn world too
   const fs::path out = o.out.empty() ? sweep_results_dir("out", sweep) : fs::path(o.out);
   const fs::path results_path = out / "results.csv";
@@ -620,7 +623,6 @@ static int batch_run(const BatchOptions& o) {
   const ResultsSchema schema = schema_of(sweep, identity.fingerprint);
   std::set<std::pair<size_t, uint64_t>> done;
   if (out_dir.exists("results.csv")) {
-    const UnpolledScope busy(o.stop);  // a SIGTERM while the rows are read ends the batch
     if (!o.resume) throw UsageError(results_path.string() + " already exists: " + o.existing_hint);
     const std::string text = out_dir.read_file("results.csv", "results.csv");
     require_header(first_line(text), header, results_path);  // the columns first: an older file
@@ -738,6 +740,7 @@ static int batch_run(const BatchOptions& o) {
   const int started = std::min<int>(n_threads, static_cast<int>(std::max<size_t>(1, jobs.size())));
   std::atomic<int> active{started};
   std::vector<std::thread> threads;
+  std::optional<PolledScope> running(std::in_place, o.stop);  // the episodes read the flags at every tick
   for (int t = 0; t < started; ++t)
     threads.emplace_back([&] {
       worker();
@@ -757,6 +760,7 @@ static int batch_run(const BatchOptions& o) {
     }
   }
   for (auto& th : threads) th.join();
+  running.reset();
   ::fsync(fd);
   ::close(fd);
   progress.print(true);
@@ -780,7 +784,6 @@ static int batch_run(const BatchOptions& o) {
   // Canonical results.csv (sorted by grid point and seed, read back from disk: memory
   // stays flat while the episodes run), and the aggregate of everything done so far. No flag is
   // read meanwhile: a SIGTERM ends the batch at once (its rows are on disk already).
-  const UnpolledScope busy(o.stop);
   const ResultsTable written =
       read_results_table(read_all(results_path), results_path.string(), &schema);
   const std::string results = canonical_results(written);

@@ -11,7 +11,7 @@ std::atomic<StopFlags*> g_flags{nullptr};
 extern "C" void set_stop_flags(int sig) {
   StopFlags* f = g_flags.load();
   if (!f) return;
-  if (sig == SIGTERM && f->unpolled.load()) end_by_signal(sig);
+  if (sig == SIGTERM && !f->polled.load()) end_by_signal(sig);
   if (sig == SIGTERM || f->interrupted.load()) f->abandon.store(true);
   f->interrupted.store(true);
 }

@@ -19,29 +19,31 @@ namespace hunt {
 struct StopFlags {
   std::atomic<bool> interrupted{false};
   std::atomic<bool> abandon{false};
-  // Set while the holder does work that reads no flag (reading a results.csv back, the final
-  // aggregate): a SIGTERM then ends the process at once, its temporaries removed, instead of
-  // waiting for a check that may never come (a busy or spinning batch must honour SIGTERM).
-  std::atomic<bool> unpolled{false};
+  // Set only while the holder's work reads these flags (a batch checking its grid points or
+  // running its episodes). At any other moment (reading a results.csv back, an aggregate, a
+  // figure's drawing) a SIGTERM ends the process at once, its temporaries removed, instead of
+  // waiting for a check that may never come: a busy or spinning command honours SIGTERM.
+  std::atomic<bool> polled{false};
   static_assert(std::atomic<bool>::is_always_lock_free);
 };
 
 // While it lives, SIGINT and SIGTERM set `flags` as StopFlags says instead of their earlier
 // disposition, which the destructor puts back (unless keep()). One scope at a time per process.
-// While it lives, `flags.unpolled` is set (the work between is not watching the flags).
-class UnpolledScope {
+// While it lives, `flags.polled` is set: the work it spans reads the flags often. Nests.
+class PolledScope {
  public:
-  explicit UnpolledScope(StopFlags* flags) : flags_(flags) {
-    if (flags_) flags_->unpolled.store(true);
+  explicit PolledScope(StopFlags* flags) : flags_(flags) {
+    if (flags_) was_ = flags_->polled.exchange(true);
   }
-  ~UnpolledScope() {
-    if (flags_) flags_->unpolled.store(false);
+  ~PolledScope() {
+    if (flags_) flags_->polled.store(was_);
   }
-  UnpolledScope(const UnpolledScope&) = delete;
-  UnpolledScope& operator=(const UnpolledScope&) = delete;
+  PolledScope(const PolledScope&) = delete;
+  PolledScope& operator=(const PolledScope&) = delete;
 
  private:
   StopFlags* flags_;
+  bool was_ = false;
 };
 
 class StopSignalScope {

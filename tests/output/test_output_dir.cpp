@@ -105,15 +105,15 @@ TEST(TempNames, OnlyTheTokensOwnNamesMatch) {
 
 namespace {
 
-// A child that holds a StopSignalScope, marks its work unpolled or not, raises SIGTERM, and
+// A child that holds a StopSignalScope, marks its work polled or not, raises SIGTERM, and
 // exits 7 if it lives on.
-int term_child(bool unpolled) {
+int term_child(bool polled) {
   const pid_t pid = fork();
   if (pid == 0) {
     hunt::install_cleanup_handlers();
     static hunt::StopFlags flags;
     hunt::StopSignalScope scope(flags);
-    hunt::UnpolledScope busy(unpolled ? &flags : nullptr);
+    hunt::PolledScope watching(polled ? &flags : nullptr);
     ::raise(SIGTERM);
     _exit(flags.abandon.load() ? 7 : 8);
   }
@@ -125,11 +125,11 @@ int term_child(bool unpolled) {
 }  // namespace
 
 TEST(StopFlags, SigtermEndsWorkThatReadsNoFlag) {
-  const int busy = term_child(true);
+  const int busy = term_child(false);
   ASSERT_TRUE(WIFSIGNALED(busy)) << busy;
   EXPECT_EQ(WTERMSIG(busy), SIGTERM);
   // Where the flags are read (episodes running), SIGTERM only asks them to stop.
-  const int polled = term_child(false);
+  const int polled = term_child(true);
   ASSERT_TRUE(WIFEXITED(polled));
   EXPECT_EQ(WEXITSTATUS(polled), 7);
 }

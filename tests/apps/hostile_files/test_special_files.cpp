@@ -1,7 +1,8 @@
 // A FIFO or a device (/dev/zero) where hunt expects a file it reads back (results.csv and
 // sweep.json under --resume, results.csv for stats, summary.json and shapes.csv for view, the
 // font in $HUNT_FONT_DIR) is refused as "not a regular file" (exit 2) without blocking on the FIFO
-// or reading the device until memory runs out.
+// or reading the device until memory runs out; the device, reached through a link, is refused
+// as a link inside an output folder.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -23,7 +24,15 @@ void plant(const fs::path& where, Kind kind) {
     fs::create_symlink("/dev/zero", where);
 }
 
-class SpecialFiles : public ::testing::TestWithParam<Kind> {};
+class SpecialFiles : public ::testing::TestWithParam<Kind> {
+ protected:
+  // Inside an output folder the link to /dev/zero is refused as a link (docs/output-safety.md):
+  // it is never followed to the device.
+  static std::string refusal() {
+    return GetParam() == Kind::Fifo ? ": is not a regular file"
+                                    : ": is a symbolic link; hunt follows no link";
+  }
+};
 
 }  // namespace
 
@@ -34,7 +43,7 @@ TEST_P(SpecialFiles, ResultsCsvUnderResume) {
   const Proc p =
       guarded("batch " + sweep.string() + " --quiet --resume --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_THAT(p.out, HasSubstr((d / "o/results.csv").string() + ": is not a regular file"));
+  EXPECT_THAT(p.out, HasSubstr((d / "o/results.csv").string() + refusal()));
 }
 
 TEST_P(SpecialFiles, SweepJsonUnderResume) {
@@ -44,7 +53,7 @@ TEST_P(SpecialFiles, SweepJsonUnderResume) {
   const Proc p =
       guarded("batch " + sweep.string() + " --quiet --resume --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_THAT(p.out, HasSubstr((d / "o/sweep.json").string() + ": is not a regular file"));
+  EXPECT_THAT(p.out, HasSubstr((d / "o/sweep.json").string() + refusal()));
 }
 
 TEST_P(SpecialFiles, ResultsCsvForStats) {
@@ -53,7 +62,7 @@ TEST_P(SpecialFiles, ResultsCsvForStats) {
   plant(d / "o/results.csv", GetParam());
   const Proc p = guarded("stats " + (d / "o").string() + " --quiet");
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_THAT(p.out, HasSubstr("not a regular file"));
+  EXPECT_THAT(p.out, HasSubstr((d / "o/results.csv").string() + refusal()));
 }
 
 TEST_P(SpecialFiles, SummaryJsonForView) {
@@ -65,7 +74,7 @@ TEST_P(SpecialFiles, SummaryJsonForView) {
   plant(d / "r/summary.json", GetParam());
   const Proc p = guarded("view " + (d / "r").string());
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_THAT(p.out, HasSubstr((d / "r/summary.json").string() + ": is not a regular file"));
+  EXPECT_THAT(p.out, HasSubstr((d / "r/summary.json").string() + refusal()));
   EXPECT_FALSE(fs::exists(d / "r/view.html"));
 }
 
@@ -79,7 +88,7 @@ TEST_P(SpecialFiles, ShapesCsvForView) {
   plant(d / "r/shapes.csv", GetParam());
   const Proc p = guarded("view " + (d / "r").string());
   EXPECT_EQ(p.status, 2) << p.out;
-  EXPECT_THAT(p.out, HasSubstr((d / "r/shapes.csv").string() + ": is not a regular file"));
+  EXPECT_THAT(p.out, HasSubstr((d / "r/shapes.csv").string() + refusal()));
   EXPECT_FALSE(fs::exists(d / "r/view.html"));
 }
 

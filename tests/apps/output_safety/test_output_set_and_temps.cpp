@@ -109,10 +109,17 @@ TEST(Temporaries, AHuntLikeNameWithoutAManifestIsKept) {
   TempDir d;
   const fs::path out = d / "run";
   fs::create_directories(out);
+  // Today's form and the old form with a pid that is gone: neither proves it is hunt's.
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  wait_status(dead);
   const std::string forged = ".trace.csv.tmp.hunt-0123456789abcdef-abcdef";
+  const std::string old_form = ".trace.csv.tmp." + std::to_string(dead) + ".abcdef";
   spit(out / forged, "not proven ours");
+  spit(out / old_form, "not proven ours either");
   ASSERT_EQ(run_hunt("run " + kArena + " --set max_steps=20 -q --out " + q(out)).status, 0);
   EXPECT_EQ(slurp(out / forged), "not proven ours");
+  EXPECT_EQ(slurp(out / old_form), "not proven ours either");
 }
 
 TEST(Temporaries, ADeadWritersManifestRemovesExactlyItsTemporaries) {
