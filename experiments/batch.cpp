@@ -678,8 +678,7 @@ static int batch_run(const BatchOptions& o) {
         const WorldSpec spec = episode_world(specs[j.point], j.seed);
         EpisodeResult r;
         if (o.traces) {
-          const std::string ep_name =
-              "p" + std::to_string(j.point) + "_s" + std::to_string(j.seed);
+          const std::string ep_name = "p" + std::to_string(j.point) + "_s" + std::to_string(j.seed);
           const fs::path dir = out / "traces" / ep_name;
           const EpisodeColumns cols = episode_columns(spec);
           // One trace at most the cap of a run's (recording/trace_budget.h), and all within the
@@ -740,7 +739,8 @@ static int batch_run(const BatchOptions& o) {
   const int started = std::min<int>(n_threads, static_cast<int>(std::max<size_t>(1, jobs.size())));
   std::atomic<int> active{started};
   std::vector<std::thread> threads;
-  std::optional<PolledScope> running(std::in_place, o.stop);  // the episodes read the flags at every tick
+  std::optional<PolledScope> running(std::in_place,
+                                     o.stop);  // the episodes read the flags at every tick
   for (int t = 0; t < started; ++t)
     threads.emplace_back([&] {
       worker();

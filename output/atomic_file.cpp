@@ -82,7 +82,8 @@ void AtomicFile::commit() {
   struct stat st {};
   if (::fstatat(dir_fd_, name_.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISREG(st.st_mode)) {
     if (S_ISLNK(st.st_mode)) throw UsageError(link_refusal(path_));
-    throw UsageError(path_ + ": is " + (S_ISDIR(st.st_mode) ? "a directory" : "not a regular file") +
+    throw UsageError(path_ + ": is " +
+                     (S_ISDIR(st.st_mode) ? "a directory" : "not a regular file") +
                      ", where hunt writes a file; it was not replaced");
   }
   if (::renameat(dir_fd_, tmp_.c_str(), dir_fd_, name_.c_str()) != 0)

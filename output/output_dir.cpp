@@ -124,7 +124,8 @@ void OutputDir::refuse_link(const std::string& name) const {
 }
 
 bool OutputDir::same_as(const OutputDir& other) const {
-  struct stat a {}, b{};
+  struct stat a {
+  }, b{};
   return ::fstat(fd_, &a) == 0 && ::fstat(other.fd_, &b) == 0 && a.st_dev == b.st_dev &&
          a.st_ino == b.st_ino;
 }

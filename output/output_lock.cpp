@@ -84,9 +84,9 @@ OutputLock OutputLock::acquire(const OutputDir& d, Mode mode) {
   for (int attempt = 0;; ++attempt) {
     // O_NOFOLLOW: a symlink planted at the lock name is refused, never used to create a file
     // elsewhere. O_CLOEXEC: a child (ffmpeg) must not keep the lock after this process ends.
-    const int fd = writable ? ::openat(dir_fd, kFileName,
-                                       O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644)
-                            : ::openat(dir_fd, kFileName, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    const int fd =
+        writable ? ::openat(dir_fd, kFileName, O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644)
+                 : ::openat(dir_fd, kFileName, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0) {
       const int e = errno;
       if (!writer && !writable && e == ENOENT)
@@ -103,8 +103,8 @@ OutputLock OutputLock::acquire(const OutputDir& d, Mode mode) {
       ::close(fd);
       ::close(dir_fd);
       if (readers)
-        throw UsageError(dir + ": another hunt command is reading this output directory (" +
-                         path + " is locked); wait for it or choose another --out");
+        throw UsageError(dir + ": another hunt command is reading this output directory (" + path +
+                         " is locked); wait for it or choose another --out");
       if (e == EWOULDBLOCK)
         throw UsageError(dir + ": another hunt command is writing into this output directory (" +
                          path + " is locked); wait for it" +

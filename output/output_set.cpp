@@ -112,8 +112,8 @@ void OutputSet::commit() {
       // What came out must be what went in: an earlier file where a file goes, a directory
       // where the frames go (a directory planted since the check is put back, not removed).
       const OutputDir::Kind now = m.exchanged ? dir_.kind(m.temp) : OutputDir::Kind::Missing;
-      const bool wrong = m.exchanged && now != (m.directory ? OutputDir::Kind::Directory
-                                                            : OutputDir::Kind::File);
+      const bool wrong =
+          m.exchanged && now != (m.directory ? OutputDir::Kind::Directory : OutputDir::Kind::File);
       if (rc != 0 || wrong) {
         undo(std::make_reverse_iterator(it + 1));
         if (wrong)

@@ -100,8 +100,9 @@ void StagedDir::commit(const std::string& keep_regex) {
   const bool there = ::fstatat(parent_fd_, name_.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0;
   if (there && S_ISLNK(st.st_mode)) throw UsageError(link_refusal(target_));
   if (there && !S_ISDIR(st.st_mode))
-    throw UsageError(target_ + ": is a file, where hunt writes a directory of frames; it was "
-                               "not replaced");
+    throw UsageError(target_ +
+                     ": is a file, where hunt writes a directory of frames; it was "
+                     "not replaced");
   if (!there) {
     if (::renameat2(parent_fd_, staging_.c_str(), parent_fd_, name_.c_str(), RENAME_NOREPLACE) != 0)
       throw_output_fault(target_, "cannot be renamed into place", errno);

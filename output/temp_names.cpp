@@ -86,14 +86,15 @@ int make_temp_file(const OutputDir& dir, const std::string& name, std::string& t
   note(dir);
   for (int attempt = 0; attempt < 100; ++attempt) {
     temp_name = temp_name_for(name, "tmp");
-    const int fd = ::openat(dir.fd(), temp_name.c_str(),
-                            O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
-                            0666 & ~process_umask());
+    const int fd =
+        ::openat(dir.fd(), temp_name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+                 0666 & ~process_umask());
     if (fd >= 0) {
       ::fchmod(fd, 0666 & ~process_umask());
       return fd;
     }
-    if (errno != EEXIST) throw_output_fault(dir.path_of(name), "cannot create its temporary file", errno);
+    if (errno != EEXIST)
+      throw_output_fault(dir.path_of(name), "cannot create its temporary file", errno);
   }
   throw_output_fault(dir.path_of(name), "cannot create its temporary file", EEXIST);
 }

@@ -262,8 +262,9 @@ void encode_video(const std::string& frames_dir, AtomicFile& mp4, ByteBudget* bu
   }
   // What ffmpeg left, seen through the folder's descriptor (a lying ffmpeg may remove it).
   struct stat st {};
-  const bool there = ::fstatat(mp4.dir_fd(), mp4.temp_name().c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
-                     S_ISREG(st.st_mode);
+  const bool there =
+      ::fstatat(mp4.dir_fd(), mp4.temp_name().c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+      S_ISREG(st.st_mode);
   const uint64_t size = there ? static_cast<uint64_t>(st.st_size) : 0;
   if (budget && there) {
     // At the limit ffmpeg cut the video short (or failed for it): it did not fit.
@@ -281,7 +282,8 @@ void encode_video(const std::string& frames_dir, AtomicFile& mp4, ByteBudget* bu
   // Exit 0 is not enough: a video that is not there, or is empty, is no video.
   if (!there || size == 0)
     throw UsageError("ffmpeg exited with status 0 but wrote " +
-                     std::string(there ? "an empty file" : "no file") + " for " + mp4.path() + kept);
+                     std::string(there ? "an empty file" : "no file") + " for " + mp4.path() +
+                     kept);
 }
 
 void encode_video(const std::string& frames_dir, const std::string& mp4, int fps) {

@@ -80,7 +80,7 @@ TEST(Interrupts, AScopeSetsItsFlagsAndRestoresTheHandlers) {
   {
     hunt::StopSignalScope scope(term);
     const hunt::PolledScope watching(&term);  // work that reads the flags (episodes running)
-    raise(SIGTERM);  // stop now: both at once
+    raise(SIGTERM);                           // stop now: both at once
     EXPECT_TRUE(term.interrupted.load() && term.abandon.load());
   }
   expect_same(before, now());

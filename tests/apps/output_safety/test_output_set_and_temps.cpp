@@ -32,7 +32,8 @@ TEST(OutputSet, ADirectoryAtSummaryOrWorldKeepsTheEarlierSetWhole) {
     fs::remove(out / name);
     fs::create_directories(out / name / "inside");
     const auto before = snapshot(out);
-    const Proc p = guarded("run " + kArena + " --out " + q(out) + " --seed 2 --set max_steps=300 -q");
+    const Proc p =
+        guarded("run " + kArena + " --out " + q(out) + " --seed 2 --set max_steps=300 -q");
     EXPECT_EQ(p.status, 2) << name << ": " << p.out;
     EXPECT_THAT(p.out, HasSubstr((out / name).string() + ": is a directory")) << name;
     EXPECT_THAT(p.out, Not(HasSubstr("internal error")));
@@ -200,17 +201,17 @@ TEST(ReaderLocks, ReadersShareAndAWriterWaitsForThem) {
 // --- faults named as what they are ------------------------------------------------------------
 
 TEST(OutputFaults, FfmpegThatWritesNothingOrFailsKeepsTheEarlierSet) {
-  for (const std::string& script : {std::string("exit 0\n"),
-                                    std::string("for a; do last=$a; done\nrm -f \"$last\"\nexit 0\n"),
-                                    std::string("echo 'ffmpeg: simulated failure' >&2\nexit 1\n")}) {
+  for (const std::string& script :
+       {std::string("exit 0\n"), std::string("for a; do last=$a; done\nrm -f \"$last\"\nexit 0\n"),
+        std::string("echo 'ffmpeg: simulated failure' >&2\nexit 1\n")}) {
     TempDir d;
     const fs::path out = d / "run";
     earlier_rendered_run(out);
     const auto before = snapshot(out);
     const fs::path bin = fake_ffmpeg(d, script);
-    const Proc p = run_command("PATH=" + bin.string() + ":$PATH timeout 120 " + HUNT_EXE +
-                               " run " + kArena + " --out " + q(out) +
-                               " --seed 2 --set max_steps=300 -q --frames --every 100 --video 2>&1");
+    const Proc p = run_command(
+        "PATH=" + bin.string() + ":$PATH timeout 120 " + HUNT_EXE + " run " + kArena + " --out " +
+        q(out) + " --seed 2 --set max_steps=300 -q --frames --every 100 --video 2>&1");
     EXPECT_EQ(p.status, 2) << script << p.out;
     EXPECT_THAT(p.out, HasSubstr("ffmpeg")) << script;
     EXPECT_THAT(p.out, HasSubstr("the earlier outputs are kept")) << script;
@@ -247,8 +248,8 @@ TEST(OutputFaults, DiskFullWhileABatchWritesIsNamed) {
   // budget: a batch without --traces has none) meets ENOSPC.
   run_command("dd if=/dev/zero of=" + (disk.dir / "filler").string() +
               " bs=1k count=60 2>/dev/null");
-  const Proc p = guarded("batch " + (d / "s.yaml").string() + " --quiet --out " +
-                         (disk.dir / "o").string());
+  const Proc p =
+      guarded("batch " + (d / "s.yaml").string() + " --quiet --out " + (disk.dir / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr("the disk is full (No space left on device)"));
   EXPECT_THAT(p.out, Not(HasSubstr("internal error")));

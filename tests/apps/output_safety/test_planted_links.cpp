@@ -41,8 +41,8 @@ TEST(PlantedLinks, BatchTracesFolderLinked) {
   const fs::path o = outside(d);
   fs::create_directories(d / "o");
   fs::create_directory_symlink(o, d / "o/traces");
-  const Proc p = guarded("batch " + (d / "s.yaml").string() + " --quiet --traces --out " +
-                         (d / "o").string());
+  const Proc p =
+      guarded("batch " + (d / "s.yaml").string() + " --quiet --traces --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr((d / "o/traces").string() + ": " + kRefusal));
   expect_untouched(o);
@@ -55,8 +55,8 @@ TEST(PlantedLinks, BatchEpisodeFolderLinked) {
   const fs::path o = outside(d);
   fs::create_directories(d / "o/traces");
   fs::create_directory_symlink(o, d / "o/traces/p0_s1");
-  const Proc p = guarded("batch " + (d / "s.yaml").string() + " --quiet --traces --out " +
-                         (d / "o").string());
+  const Proc p =
+      guarded("batch " + (d / "s.yaml").string() + " --quiet --traces --out " + (d / "o").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr((d / "o/traces/p0_s1").string() + ": " + kRefusal));
   expect_untouched(o);
@@ -136,8 +136,7 @@ TEST(PlantedLinks, RunOutputFilesLinked) {
     EXPECT_EQ(p.status, 2) << name << ": " << p.out;
     EXPECT_THAT(p.out, HasSubstr((out / name).string() + ": " + kRefusal)) << name;
     EXPECT_EQ(slurp(d / "victim"), "precious") << name;
-    EXPECT_FALSE(fs::exists(out / "summary.json") && !fs::is_symlink(out / "summary.json"))
-        << name;
+    EXPECT_FALSE(fs::exists(out / "summary.json") && !fs::is_symlink(out / "summary.json")) << name;
   }
 }
 
@@ -173,8 +172,8 @@ TEST(PlantedLinks, MergeIntoAFolderWithALinkedResultsCsv) {
   fs::create_directories(d / "m");
   spit(d / "victim", "precious");
   fs::create_symlink(d / "victim", d / "m/results.csv");
-  const Proc p = guarded("batch --merge " + (d / "o").string() + " --quiet --out " +
-                         (d / "m").string());
+  const Proc p =
+      guarded("batch --merge " + (d / "o").string() + " --quiet --out " + (d / "m").string());
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr((d / "m/results.csv").string() + ": " + kRefusal));
   EXPECT_EQ(slurp(d / "victim"), "precious");
