@@ -1,5 +1,6 @@
 #include "output/output_dir.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -22,6 +23,26 @@ std::string link_refusal(const fs::path& where) {
   return where.string() +
          ": is a symbolic link; hunt follows no link inside an output directory (remove it, "
          "or choose another --out)";
+}
+
+bool dir_entries_at(int dir_fd, const std::string& name, std::vector<DirEntry>& out) {
+  const int fd = ::openat(dir_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  DIR* d = ::fdopendir(fd);
+  if (!d) {
+    ::close(fd);
+    return false;
+  }
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n == "." || n == "..") continue;
+    struct stat st {};
+    const bool regular =
+        ::fstatat(::dirfd(d), n.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
+    out.push_back({n, regular});
+  }
+  ::closedir(d);
+  return true;
 }
 
 namespace {

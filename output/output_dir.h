@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "output/regular_file.h"
 
@@ -82,6 +83,14 @@ class OutputDir {
   const OutputLock* lock_ = nullptr;
   std::string rel_;
 };
+
+// The entries of the folder NAME in DIR_FD (opened without following a link; "." for DIR_FD
+// itself), each with whether it is a regular file; false when it cannot be read.
+struct DirEntry {
+  std::string name;
+  bool regular = false;
+};
+bool dir_entries_at(int dir_fd, const std::string& name, std::vector<DirEntry>& out);
 
 // "DIR/NAME: is a symbolic link; hunt follows no link inside an output directory (…)": the
 // refusal every no-follow open gives.

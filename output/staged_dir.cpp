@@ -1,6 +1,5 @@
 #include "output/staged_dir.h"
 
-#include <dirent.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <sys/stat.h>
@@ -32,28 +31,6 @@ OutputDir parent_dir(const std::string& target) {
   return OutputDir::open(t.has_parent_path() ? t.parent_path() : fs::path("."), false);
 }
 
-// The names in the directory NAME of DIR_FD (opened without following a link); false when it
-// cannot be read.
-bool list_dir(int dir_fd, const std::string& name, std::vector<std::pair<std::string, bool>>& out) {
-  const int fd = ::openat(dir_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-  if (fd < 0) return false;
-  DIR* d = ::fdopendir(fd);
-  if (!d) {
-    ::close(fd);
-    return false;
-  }
-  while (const dirent* e = ::readdir(d)) {
-    const std::string n = e->d_name;
-    if (n == "." || n == "..") continue;
-    struct stat st {};
-    const bool regular =
-        ::fstatat(::dirfd(d), n.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
-    out.emplace_back(n, regular);
-  }
-  ::closedir(d);
-  return true;
-}
-
 }  // namespace
 
 StagedDir::StagedDir(const OutputDir& parent, std::string name)
@@ -81,10 +58,10 @@ bool StagedDir::switchable_whole(const std::string& keep_regex) const {
   if (::fstatat(parent_fd_, name_.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) return true;
   if (!S_ISDIR(st.st_mode)) return false;
   const std::regex keep(keep_regex);
-  std::vector<std::pair<std::string, bool>> names;
-  if (!list_dir(parent_fd_, name_, names)) return false;
-  for (const auto& [n, regular] : names)
-    if (!regular || !std::regex_match(n, keep)) return false;
+  std::vector<DirEntry> names;
+  if (!dir_entries_at(parent_fd_, name_, names)) return false;
+  for (const DirEntry& e : names)
+    if (!e.regular || !std::regex_match(e.name, keep)) return false;
   return true;
 }
 
@@ -129,14 +106,14 @@ void StagedDir::commit(const std::string& keep_regex) {
     }
   } closer{target_fd, staging_fd};
   if (target_fd < 0 || staging_fd < 0) throw_output_fault(target_, "cannot be opened", errno);
-  std::vector<std::pair<std::string, bool>> old, fresh;
-  list_dir(parent_fd_, name_, old);
-  for (const auto& [n, regular] : old)
-    if (std::regex_match(n, keep)) ::unlinkat(target_fd, n.c_str(), 0);
-  list_dir(parent_fd_, staging_, fresh);
-  for (const auto& [n, regular] : fresh)
-    if (::renameat(staging_fd, n.c_str(), target_fd, n.c_str()) != 0)
-      throw_output_fault(fs::path(target_) / n, "cannot be renamed into place", errno);
+  std::vector<DirEntry> old, fresh;
+  dir_entries_at(parent_fd_, name_, old);
+  for (const DirEntry& e : old)
+    if (std::regex_match(e.name, keep)) ::unlinkat(target_fd, e.name.c_str(), 0);
+  dir_entries_at(parent_fd_, staging_, fresh);
+  for (const DirEntry& e : fresh)
+    if (::renameat(staging_fd, e.name.c_str(), target_fd, e.name.c_str()) != 0)
+      throw_output_fault(fs::path(target_) / e.name, "cannot be renamed into place", errno);
   switched();
 }
 

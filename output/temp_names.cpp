@@ -1,6 +1,5 @@
 #include "output/temp_names.h"
 
-#include <dirent.h>
 #include <fcntl.h>
 #include <sys/random.h>
 #include <sys/stat.h>
@@ -115,18 +114,10 @@ bool remove_tree_at(int dir_fd, const std::string& name) {
   if (errno != EISDIR && errno != EPERM) return false;
   const int fd = ::openat(dir_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return false;
-  DIR* d = ::fdopendir(fd);
-  if (!d) {
-    ::close(fd);
-    return false;
-  }
-  std::vector<std::string> names;
-  while (const dirent* e = ::readdir(d)) {
-    const std::string n = e->d_name;
-    if (n != "." && n != "..") names.push_back(n);
-  }
-  for (const std::string& n : names) remove_tree_at(::dirfd(d), n);
-  ::closedir(d);
+  std::vector<DirEntry> entries;
+  dir_entries_at(fd, ".", entries);
+  for (const DirEntry& e : entries) remove_tree_at(fd, e.name);
+  ::close(fd);
   return ::unlinkat(dir_fd, name.c_str(), AT_REMOVEDIR) == 0 || errno == ENOENT;
 }
 
@@ -149,18 +140,12 @@ int remove_temps_of(int root_fd, const std::string& below, const std::string& to
     if (next < 0) return 0;  // gone, or a link now: nothing of ours to remove there
     fd = next;
   }
-  DIR* d = ::fdopendir(fd);
-  if (!d) {
-    ::close(fd);
-    return 0;
-  }
-  std::vector<std::string> ours;
-  while (const dirent* e = ::readdir(d))
-    if (is_temp_of(e->d_name, token)) ours.push_back(e->d_name);
+  std::vector<DirEntry> entries;
+  dir_entries_at(fd, ".", entries);
   int removed = 0;
-  for (const std::string& n : ours)
-    if (remove_tree_at(::dirfd(d), n)) ++removed;
-  ::closedir(d);
+  for (const DirEntry& e : entries)
+    if (is_temp_of(e.name, token) && remove_tree_at(fd, e.name)) ++removed;
+  ::close(fd);
   return removed;
 }
 
