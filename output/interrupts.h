@@ -19,11 +19,33 @@ namespace hunt {
 struct StopFlags {
   std::atomic<bool> interrupted{false};
   std::atomic<bool> abandon{false};
+  // Set only while the holder's work reads these flags (a batch checking its grid points or
+  // running its episodes). At any other moment (reading a results.csv back, an aggregate, a
+  // figure's drawing) a SIGTERM ends the process at once, its temporaries removed, instead of
+  // waiting for a check that may never come: a busy or spinning command honours SIGTERM.
+  std::atomic<bool> polled{false};
   static_assert(std::atomic<bool>::is_always_lock_free);
 };
 
 // While it lives, SIGINT and SIGTERM set `flags` as StopFlags says instead of their earlier
 // disposition, which the destructor puts back (unless keep()). One scope at a time per process.
+// While it lives, `flags.polled` is set: the work it spans reads the flags often. Nests.
+class PolledScope {
+ public:
+  explicit PolledScope(StopFlags* flags) : flags_(flags) {
+    if (flags_) was_ = flags_->polled.exchange(true);
+  }
+  ~PolledScope() {
+    if (flags_) flags_->polled.store(was_);
+  }
+  PolledScope(const PolledScope&) = delete;
+  PolledScope& operator=(const PolledScope&) = delete;
+
+ private:
+  StopFlags* flags_;
+  bool was_ = false;
+};
+
 class StopSignalScope {
  public:
   explicit StopSignalScope(StopFlags& flags);
@@ -45,5 +67,8 @@ class StopSignalScope {
 // parent told us to ignore, nohup, stays ignored): remove the live temporaries, then end the
 // process by the signal (its exit status shows it). For a program's main; idempotent.
 void install_cleanup_handlers();
+// What those handlers do: remove the live temporaries, then end the process by `sig`.
+// Async-signal-safe.
+[[noreturn]] void end_by_signal(int sig);
 
 }  // namespace hunt

@@ -45,8 +45,8 @@ std::string fan_text(const std::vector<int>& c) {
   return s;
 }
 
-FanWriter::FanWriter(std::filesystem::path file, ByteBudget* budget)
-    : file_(std::move(file), "step,directions", "the evader's directions", budget) {}
+FanWriter::FanWriter(const OutputDir& dir, ByteBudget* budget)
+    : file_(dir, "fan.csv", "step,directions", "the evader's directions", budget) {}
 
 void FanWriter::record(const WorldSpec&, const SimState& state, const TickRecord& tick) {
   if (!tick.evader || tick.evader->directions.empty()) return;
@@ -60,5 +60,7 @@ void FanWriter::record(const WorldSpec&, const SimState& state, const TickRecord
 void FanWriter::finish() { file_.finish(); }
 
 void FanWriter::commit() { file_.commit(); }
+
+void FanWriter::add_to(OutputSet& set) { file_.add_to(set); }
 
 }  // namespace hunt

@@ -35,15 +35,17 @@ std::string fan_text(const std::vector<int>& centidegrees);
 
 class FanWriter final : public Recorder {
  public:
-  // `file`: DIR/fan.csv; `budget` (may be null) is charged for every row before it is written.
-  // The temporary file is made at the first row.
-  FanWriter(std::filesystem::path file, ByteBudget* budget);
+  // fan.csv in DIR (which must outlive it); `budget` (may be null) is charged for every row
+  // before it is written. The temporary file is made at the first row.
+  FanWriter(const OutputDir& dir, ByteBudget* budget);
   void record(const WorldSpec& spec, const SimState& state, const TickRecord& tick) override;
   // Written whole (nothing when no step had directions).
   void finish();
   // Renames it into place; when this run had no directions, takes away an earlier run's file,
   // which would describe another episode.
   void commit();
+  // Its place in a set of outputs switched together (output/output_set.h).
+  void add_to(OutputSet& set);
 
  private:
   StepCsvWriter file_;

@@ -9,8 +9,8 @@ namespace hunt {
 
 double shape_number(double v) { return std::strtod(fmt_double12(v).c_str(), nullptr); }
 
-ShapesWriter::ShapesWriter(std::filesystem::path file, ByteBudget* budget)
-    : file_(std::move(file), "step,shape,x,y,radius,x2,y2,label", "the shapes", budget) {}
+ShapesWriter::ShapesWriter(const OutputDir& dir, ByteBudget* budget)
+    : file_(dir, "shapes.csv", "step,shape,x,y,radius,x2,y2,label", "the shapes", budget) {}
 
 void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRecord& tick) {
   if (!tick.team || (tick.team->circles.empty() && tick.team->lines.empty())) return;
@@ -46,5 +46,7 @@ void ShapesWriter::record(const WorldSpec&, const SimState& state, const TickRec
 void ShapesWriter::finish() { file_.finish(); }
 
 void ShapesWriter::commit() { file_.commit(); }
+
+void ShapesWriter::add_to(OutputSet& set) { file_.add_to(set); }
 
 }  // namespace hunt

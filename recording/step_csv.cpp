@@ -7,13 +7,20 @@
 
 namespace hunt {
 
-StepCsvWriter::StepCsvWriter(std::filesystem::path file, std::string header, std::string what,
-                             ByteBudget* budget)
-    : path_(std::move(file)), header_(std::move(header)), what_(std::move(what)), budget_(budget) {}
+StepCsvWriter::StepCsvWriter(const OutputDir& dir, std::string name, std::string header,
+                             std::string what, ByteBudget* budget)
+    : dir_(dir),
+      name_(std::move(name)),
+      path_(dir.path_of(name_)),
+      header_(std::move(header)),
+      what_(std::move(what)),
+      budget_(budget) {
+  dir.require_file_slot(name_);
+}
 
 void StepCsvWriter::append(const std::string& rows) {
   if (!file_) {
-    file_ = std::make_unique<AtomicFile>(path_.string());
+    file_ = std::make_unique<AtomicFile>(dir_, name_);
     const std::string header = header_ + "\n";
     if (budget_) budget_->take(header.size(), path_.string());
     file_->write(header);
@@ -34,8 +41,14 @@ void StepCsvWriter::commit() {
     file_->commit();
     return;
   }
-  std::error_code ec;
-  std::filesystem::remove(path_, ec);
+  dir_.remove_file(name_, "the earlier run's " + name_ + " (this run has no rows for it)");
+}
+
+void StepCsvWriter::add_to(OutputSet& set) {
+  if (file_)
+    set.add(*file_);
+  else
+    set.remove(name_);
 }
 
 bool open_step_csv(const std::string& path, const std::string& header, const std::string& kind,

@@ -13,20 +13,28 @@
 
 #include "output/atomic_file.h"
 #include "output/byte_budget.h"
+#include "output/output_dir.h"
+#include "output/output_set.h"
 
 namespace hunt {
 
 class StepCsvWriter {
  public:
-  // `header` without its line end; `what` names the rows in the cap's message ("the shapes").
-  StepCsvWriter(std::filesystem::path file, std::string header, std::string what,
+  // NAME in DIR (which must outlive it; a link or a directory there is refused now, before the
+  // run); `header` without its line end; `what` names the rows in messages ("the shapes").
+  StepCsvWriter(const OutputDir& dir, std::string name, std::string header, std::string what,
                 ByteBudget* budget);
   // Appends whole lines, making the temporary file (with its header) at the first.
   void append(const std::string& rows);
   void finish();
   void commit();
+  // Its place in a set of outputs switched together (output/output_set.h): the file, or the
+  // removal of an earlier one.
+  void add_to(OutputSet& set);
 
  private:
+  const OutputDir& dir_;
+  std::string name_;
   std::filesystem::path path_;
   std::string header_, what_;
   ByteBudget* budget_;

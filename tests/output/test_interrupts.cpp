@@ -79,7 +79,8 @@ TEST(Interrupts, AScopeSetsItsFlagsAndRestoresTheHandlers) {
   hunt::StopFlags term;
   {
     hunt::StopSignalScope scope(term);
-    raise(SIGTERM);  // stop now: both at once
+    const hunt::PolledScope watching(&term);  // work that reads the flags (episodes running)
+    raise(SIGTERM);                           // stop now: both at once
     EXPECT_TRUE(term.interrupted.load() && term.abandon.load());
   }
   expect_same(before, now());

@@ -63,7 +63,8 @@ TEST(Fan, RoundTripStepByStep) {
   TempDir d;
   const fs::path file = d / "fan.csv";
   ByteBudget budget(1 << 20, d.path().string(), "test");
-  FanWriter w(file, &budget);
+  const OutputDir dir = OutputDir::open(d.path(), false);
+  FanWriter w(dir, &budget);
   record(w, 0, {});  // no directions yet: no file
   EXPECT_FALSE(fs::exists(file));
   const std::vector<double> a = fan(10.0, 24, {0, 1, 2, 23}), b = {0.5, -3.0};
@@ -88,7 +89,7 @@ TEST(Fan, RoundTripStepByStep) {
     EXPECT_EQ(f.evader_directions, want) << "step " << step;
   }
   // A run without directions takes an earlier run's file away.
-  FanWriter none(file, nullptr);
+  FanWriter none(dir, nullptr);
   none.finish();
   none.commit();
   EXPECT_FALSE(fs::exists(file));
