@@ -112,14 +112,15 @@ int check_command(const CheckOptions& c) {
   // --seed: the world `hunt run` runs at that seed (drawn for it), so that `--resolved` prints
   // what that run writes as DIR/world.yaml.
   if (c.seed) {
-    const WorldSpec spec = load_world_for_run(c.world, c.sets, c.strategy, c.seed);
+    const WorldSpec spec = load_world_for_run(c.world, c.sets, strategy_option(c.strategy), c.seed);
     std::cout << (c.resolved ? world_to_yaml(spec, &strategy_catalog()) : describe_world(spec));
     return 0;
   }
   // The world as written: its randomize entries are listed, not drawn; the world of its own
   // seed is drawn once, so that an entry that makes an invalid world is reported here too.
   std::vector<std::string> sets = c.sets;
-  if (!c.strategy.empty()) sets.push_back("team.strategy=" + c.strategy);  // as load_world_for_run
+  const std::string strategy = strategy_option(c.strategy);
+  if (!strategy.empty()) sets.push_back("team.strategy=" + strategy);  // as load_world_for_run
   const WorldTemplate world = [&] {
     try {
       return WorldTemplate::from_file(c.world, sets, strategy_catalog());

@@ -17,7 +17,7 @@ namespace hunt {
 struct RunOptions {
   std::string world;
   std::optional<uint64_t> seed;
-  std::string strategy;
+  std::optional<std::string> strategy;  // --strategy (given empty: refused, not ignored)
   std::vector<std::string> sets;
   std::string out;
   bool quiet = false;
@@ -32,7 +32,7 @@ struct RunOptions {
 struct ProbeOptions {
   std::string world;
   std::optional<uint64_t> seed;
-  std::string strategy;
+  std::optional<std::string> strategy;  // --strategy (given empty: refused, not ignored)
   std::vector<std::string> sets;
   int step = 0;  // --step K: after K ticks (0: the initial state)
 };
@@ -59,8 +59,8 @@ struct FiguresOptions {
 struct CheckOptions {
   std::string world;
   std::optional<uint64_t>
-      seed;              // --seed: the world of that seed, drawn as `hunt run --seed` draws it
-  std::string strategy;  // --strategy: team.strategy, as `hunt run --strategy`
+      seed;  // --seed: the world of that seed, drawn as `hunt run --seed` draws it
+  std::optional<std::string> strategy;  // --strategy: team.strategy, as `hunt run --strategy`
   std::vector<std::string> sets;
   bool resolved = false;
 };
@@ -92,6 +92,9 @@ struct ViewOptions {
 // Loads a world with the strategy catalog, --set overrides, --strategy and --seed.
 WorldSpec load_world_for_run(const std::string& path, const std::vector<std::string>& sets,
                              const std::string& strategy, std::optional<uint64_t> seed);
+// The --strategy NAME given, or "" when none was: a UsageError unless NAME is a plain word
+// (engine/text_rules.h), so that neither '' (once ignored) nor a YAML text passes as one.
+std::string strategy_option(const std::optional<std::string>& strategy);
 
 int run_command(const RunOptions& o);
 int check_command(const CheckOptions& o);

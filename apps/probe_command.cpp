@@ -48,7 +48,7 @@ std::string hit_text(const SectorReading& r) {
 
 int probe_command(const ProbeOptions& o, std::ostream& out, std::ostream& err) {
   if (o.step < 0) throw UsageError("--step " + std::to_string(o.step) + ": must be 0 or more");
-  const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
+  const WorldSpec spec = load_world_for_run(o.world, o.sets, strategy_option(o.strategy), o.seed);
 
   Episode episode(spec);
   parts_of(episode).world.disable_snapshots();

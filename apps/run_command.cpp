@@ -16,11 +16,19 @@
 #include "recording/run_outputs.h"
 #include "output/staged_dir.h"
 #include "engine/summary.h"
+#include "engine/text_rules.h"
 #include "engine/trajectory_fingerprint.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
 namespace hunt {
+
+std::string strategy_option(const std::optional<std::string>& strategy) {
+  if (!strategy) return "";
+  if (const std::string p = strategy_name_problem(*strategy); !p.empty())
+    throw UsageError(p[0] == '\'' ? "--strategy " + p : "--strategy '" + *strategy + "': " + p);
+  return *strategy;
+}
 
 WorldSpec load_world_for_run(const std::string& path, const std::vector<std::string>& sets,
                              const std::string& strategy, std::optional<uint64_t> seed) {
@@ -57,7 +65,7 @@ int run_command(const RunOptions& o) {
           "--video needs ffmpeg on PATH (e.g. apt-get install ffmpeg); "
           "run without --video for the PNG frames only");
   }
-  const WorldSpec spec = load_world_for_run(o.world, o.sets, o.strategy, o.seed);
+  const WorldSpec spec = load_world_for_run(o.world, o.sets, strategy_option(o.strategy), o.seed);
   const std::filesystem::path out = o.out.empty()
                                         ? output_child("out", spec.name, "the world's name")
                                         : std::filesystem::path(o.out);

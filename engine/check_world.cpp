@@ -16,6 +16,7 @@
 #include "engine/key_path.h"
 #include "engine/noise_model.h"
 #include "engine/number_format.h"
+#include "engine/text_rules.h"
 #include "engine/world_checks.h"
 #include "hunt/limits.h"
 #include "hunt/registry.h"
@@ -322,6 +323,10 @@ const StrategyInfo* check_strategy(Checks& c, const StrategySpec& s, const std::
   const std::string kind_name = kind == StrategyInfo::Kind::Team ? "team" : "evader";
   const StrategyInfo* info = catalog.find(kind, s.name);
   fine = false;
+  if (const std::string p = strategy_name_problem(s.name); !info && !p.empty()) {
+    c.add(key_path_join(at, "strategy"), p);
+    return nullptr;
+  }
   if (!info) {
     c.add(key_path_join(at, "strategy"),
           unknown_problem(s.name, catalog.names(kind), kind_name + " strategy", ""));
@@ -551,6 +556,10 @@ std::vector<CheckedProblem> world_problems(const WorldSpec& w, const StrategyCat
   Checks c;
   // The header.
   if (const std::string p = name_problem(w.name); !p.empty()) c.add("name", p);
+  if (const std::string p = text_problem(w.description, true); !p.empty())
+    c.add("description", "the description " + p);
+  if (const std::string p = text_problem(w.narrative, false); !p.empty())
+    c.add("narrative", "the narrative's name " + p);
   if (c.at_least("max_steps", w.max_steps, 1) && w.max_steps > limits::kMaxSteps)
     c.add(
         "max_steps",

@@ -1,5 +1,6 @@
 #include "hunt/world_spec.h"
 
+#include "engine/text_rules.h"
 #include "hunt/limits.h"
 
 namespace hunt {
@@ -40,7 +41,8 @@ std::string name_problem(const std::string& name) {
              "' (a name is one folder of the output path, not a path)";
     if (c < 0x20 || c == 0x7F) return "must not contain control characters or NUL";
   }
-  return "";
+  // Bytes that are not UTF-8 (YAML's \N, \_) or a C1 control make a folder no tool shows.
+  return text_problem(name, false);
 }
 
 }  // namespace hunt

@@ -10,9 +10,19 @@ std::string clip(const std::string& s) {
   return out;
 }
 
+bool plain_untagged(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "?"; }
+
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return (n.Tag() == "!" ? "the string '" : "'") + clip(n.Scalar()) + "'";
+  if (n.IsScalar()) {
+    const std::string& tag = n.Tag();
+    const std::string text = "'" + clip(n.Scalar()) + "'";
+    if (tag == "?") return text;
+    if (tag == "!") return "the string " + text;
+    const std::string core = "tag:yaml.org,2002:";  // the `!!` of YAML's own tags
+    const std::string shown = tag.rfind(core, 0) == 0 ? "!!" + tag.substr(core.size()) : tag;
+    return text + " tagged " + clip(shown) + " (a tag is refused where a value is read)";
+  }
   if (n.IsSequence()) {
     const size_t k = n.size();
     return "a list of " + std::to_string(k) + (k == 1 ? " item" : " items");

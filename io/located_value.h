@@ -34,8 +34,13 @@ struct Val {
 
 // At most 40 characters of s, for a message.
 std::string clip(const std::string& s);
-// How a node reads in "expected X, got Y".
+// How a node reads in "expected X, got Y" (a quoted scalar as "the string '…'", a tagged one
+// with its tag).
 std::string describe(const YAML::Node& n);
+// Whether `n` is a scalar written plain and untagged: only such a scalar is read as a number, a
+// whole number, a seed or a bool. A quoted "200" and a tagged `!!str 200` are strings, and a
+// `!!int 200` is refused too (one spelling for a number, whatever the YAML reader makes of tags).
+bool plain_untagged(const YAML::Node& n);
 
 // A value written over a read tree without changing it: the drawn values of one episode,
 // so that the tree is read once per world and shared by every draw.

@@ -2,11 +2,12 @@
 #include "engine/did_you_mean.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "hunt/errors.h"
 #include "hunt/limits.h"
+#include "io/located_value.h"
+#include "io/scalar_reader.h"
 #include "engine/number_format.h"
 #include "io/yaml_overrides.h"
 
@@ -27,39 +28,28 @@ Where where(const YAML::Node& n, Where fallback) {
   return {m.line + 1, m.column + 1};
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 class BlockReader {
  public:
   explicit BlockReader(const std::string& source) : source_(source) {}
   [[noreturn]] void fail(Where w, const std::string& key, const std::string& problem) const {
     throw InputError(source_, w.line, w.col, key, problem);
   }
-  // A finite number written as a plain YAML scalar (a quoted "2" is a string).
+  // A finite number written as a plain, untagged YAML scalar (a quoted "2" is a string), read
+  // as the world's numbers are (io/scalar_reader.h).
   double number(const YAML::Node& n, Where w, const std::string& key) const {
-    if (!n.IsScalar() || n.Tag() == "!") fail(w, key, "expected a number, got " + describe(n));
-    std::string s = n.Scalar();
-    if (s.empty()) fail(w, key, "expected a number, got nothing");
-    const std::string t = lower(s[0] == '+' || s[0] == '-' ? s.substr(1) : s);
-    if (t == ".inf" || t == ".nan" || t == "inf" || t == "nan" || t == "infinity")
-      fail(w, key, "non-finite number '" + s + "' is not allowed");
-    if (!s.empty() && s[0] == '+') s = s.substr(1);
+    if (!plain_untagged(n)) fail(w, key, "expected a number, got " + describe(n));
     double x = 0.0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
-      fail(w, key, "expected a number, got '" + n.Scalar() + "'");
-    if (!std::isfinite(x)) fail(w, key, "number '" + n.Scalar() + "' is out of range");
-    return x;
-  }
-  static std::string describe(const YAML::Node& n) {
-    if (!n.IsDefined() || n.IsNull()) return "nothing";
-    if (n.IsScalar()) return (n.Tag() == "!" ? "the string '" : "'") + n.Scalar() + "'";
-    if (n.IsSequence())
-      return "a list of " + std::to_string(n.size()) + (n.size() == 1 ? " item" : " items");
-    return "a map";
+    switch (parse_number(n.Scalar(), x)) {
+      case NumberParse::Ok:
+        return x;
+      case NumberParse::NonFinite:
+        fail(w, key, "non-finite number '" + n.Scalar() + "' is not allowed");
+      case NumberParse::OutOfRange:
+        fail(w, key, "number '" + clip(n.Scalar()) + "' is out of range");
+      case NumberParse::NotANumber:
+        break;
+    }
+    fail(w, key, "expected a number, got '" + clip(n.Scalar()) + "'");
   }
 
  private:
@@ -122,8 +112,7 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block, const 
     const Where dw = where(d, kw);
     if (!d.IsMap() || d.size() != 1)
       r.fail(dw, key,
-             std::string("expected one distribution: ") + kDistributions + ", got " +
-                 BlockReader::describe(d));
+             std::string("expected one distribution: ") + kDistributions + ", got " + describe(d));
     const auto dist_kv = *d.begin();
     const Where nw = where(dist_kv.first, dw);
     const std::string name = dist_kv.first.IsScalar() ? dist_kv.first.Scalar() : "";
@@ -150,7 +139,7 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block, const 
       if (!args.IsSequence() || args.size() != n)
         r.fail(aw, akey,
                std::string("expected ") + std::to_string(n) + " numbers " + shape + ", got " +
-                   BlockReader::describe(args));
+                   describe(args));
       for (size_t i = 0; i < n; ++i) e.args.push_back(r.number(args[i], where(args[i], aw), akey));
     };
     switch (e.dist) {
@@ -176,7 +165,7 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block, const 
         } else {
           r.fail(aw, akey,
                  "expected a half-width a or a list [a1, a2, ...], one per component, got " +
-                     BlockReader::describe(args));
+                     describe(args));
         }
         for (size_t i = 0; i < e.args.size(); ++i)
           if (e.args[i] < 0)
@@ -186,8 +175,7 @@ std::vector<RandomizeEntry> read_randomize_block(const YAML::Node& block, const 
       case Distribution::Choice:
         if (!args.IsSequence() || args.size() == 0)
           r.fail(aw, akey,
-                 "expected a non-empty list of values [v1, v2, ...], got " +
-                     BlockReader::describe(args));
+                 "expected a non-empty list of values [v1, v2, ...], got " + describe(args));
         for (const auto& v : args) {
           if (!v.IsDefined() || v.IsNull()) r.fail(where(v, aw), akey, "a value is empty");
           e.choices.push_back(randomize_flow_text(v));

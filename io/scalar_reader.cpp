@@ -51,9 +51,9 @@ NumberParse parse_number(const std::string& s, double& out) {
 }
 
 double read_number(const Ctx& ctx, const Val& v) {
-  // A quoted "2.5" is a string in YAML; accepting it would hide a type error.
-  if (!v.node.IsScalar() || v.node.Tag() == "!")
-    ctx.fail(v, "expected a number, got " + describe(v.node));
+  // A quoted "2.5" is a string in YAML, and a tag says what the writer meant a value to be:
+  // accepting either would hide a type error.
+  if (!plain_untagged(v.node)) ctx.fail(v, "expected a number, got " + describe(v.node));
   double x = 0.0;
   switch (parse_number(v.node.Scalar(), x)) {
     case NumberParse::Ok:

@@ -9,8 +9,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "engine/text_rules.h"
 #include "hunt/limits.h"
 #include "hunt/plugin_loader.h"
+#include "io/located_value.h"
 #include "io/randomize_reader.h"
 #include "hunt/world_loader.h"
 #include "io/yaml_document.h"
@@ -120,6 +122,9 @@ bool is_seed_set(const std::string& kv) {
 uint64_t read_u64(const Reader& r, const YAML::Node& n, const std::string& key, Where at) {
   const Where w = where(n, at);
   if (!n.IsScalar()) r.fail(w, key, "expected a non-negative integer");
+  // A quoted "5" or a tagged !!str 5 is a string, as in a world file (io/located_value.h).
+  if (!plain_untagged(n))
+    r.fail(w, key, "expected a non-negative integer written plain, got " + describe(n));
   const std::string s = n.Scalar();
   if (s.empty() || s.size() > 19)
     r.fail(w, key, "expected a non-negative integer, got '" + s + "'");
@@ -276,6 +281,8 @@ SweepSpec load_sweep_text(const std::string& text, const std::string& source,
         r.fail(vw, k, problem);
     } else if (k == "description") {
       if (!kv.second.IsScalar()) r.fail(vw, k, "expected text");
+      if (const std::string problem = text_problem(kv.second.Scalar(), true); !problem.empty())
+        r.fail(vw, k, "the description " + problem);
     } else if (k == "plugins") {
       // Loaded now, before the grid points' worlds are read (relative: from the sweep's folder).
       if (!kv.second.IsSequence()) r.fail(vw, k, "expected a list of plugin paths");

@@ -24,7 +24,7 @@ namespace {
 // As the file writes it: true/false for a boolean, else a number (its range is check_world's).
 double read_param(const Ctx& ctx, const Val& v, const ParamInfo& p) {
   if (p.type == ParamInfo::Type::Bool) {
-    const std::string s = v.node.IsScalar() && v.node.Tag() != "!" ? v.node.Scalar() : "";
+    const std::string s = plain_untagged(v.node) ? v.node.Scalar() : "";
     if (s == "true" || s == "True" || s == "TRUE") return 1.0;
     if (s == "false" || s == "False" || s == "FALSE") return 0.0;
     ctx.fail(v, "expected true or false, got " + describe(v.node));
@@ -266,13 +266,17 @@ void convert(const Ctx& ctx, const Val& root, WorldSpec& w, AgentBody& defaults)
   const Val& name = top.require("name");
   w.name = read_string(ctx, name);
   ctx.read(name);
-  if (const Val* v = top.find("description")) w.description = read_string(ctx, *v);
+  if (const Val* v = top.find("description")) {
+    w.description = read_string(ctx, *v);
+    ctx.read(*v);
+  }
   // The name is the apps' to check (the engine knows no narratives); here only its form.
   if (const Val* v = top.find("narrative")) {
     w.narrative = read_string(ctx, *v);
     if (w.narrative.empty())
       ctx.fail(*v, "must not be empty (a narrative's name; leave the key out for none)");
     w.narrative_at = {ctx.file_of(v->loc), v->loc.line, v->loc.col};
+    ctx.read(*v);
   }
   if (const Val* v = top.find_section("plugins")) w.plugins = read_plugins(ctx, *v);
   if (const Val* v = top.find("seed")) w.seed = read_seed(ctx, *v);

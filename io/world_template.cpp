@@ -183,7 +183,7 @@ YAML::Node tree_at(const YAML::Node& root, const std::vector<Patch>& patches,
 
 double jitter_base(const RandomizeEntry& e, const YAML::Node& n, const std::string& key) {
   double x = 0.0;
-  if (!n.IsScalar() || n.Tag() == "!" || parse_number(n.Scalar(), x) != NumberParse::Ok)
+  if (!plain_untagged(n) || parse_number(n.Scalar(), x) != NumberParse::Ok)
     entry_fail(e, "a jitter adds to numbers, and " + key + " is " + describe(n));
   return x;
 }

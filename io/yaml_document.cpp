@@ -16,6 +16,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
+#include "engine/text_rules.h"
 #include "hunt/limits.h"
 #include "hunt/world_loader.h"
 
@@ -43,34 +44,6 @@ TextPos position_of(const std::string& text, size_t offset) {
 std::string hex_byte(unsigned char c) {
   const char* digits = "0123456789abcdef";
   return std::string("0x") + digits[c >> 4] + digits[c & 15];
-}
-
-// Length of the well-formed UTF-8 sequence at text[i] (RFC 3629: no overlongs,
-// surrogates or code points past U+10FFFF), or 0.
-size_t utf8_sequence_length(const std::string& text, size_t i) {
-  auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  size_t len;
-  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) {
-    len = 2;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    len = 3;
-    if (c == 0xE0) lo = 0xA0;
-    if (c == 0xED) hi = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    len = 4;
-    if (c == 0xF0) lo = 0x90;
-    if (c == 0xF4) hi = 0x8F;
-  } else {
-    return 0;
-  }
-  if (i + len > text.size()) return 0;
-  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (size_t k = 2; k < len; ++k)
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  return len;
 }
 
 // Rejects what is not UTF-8 text: bad sequences, NUL and other control bytes (YAML
@@ -131,7 +104,7 @@ class DocumentStart : public YAML::EventHandler {
 }
 
 YAML::Node parse_document_impl(const std::string& text, const std::string& source,
-                               const std::string& what) {
+                               const std::string& what, bool allow_empty) {
   try {
     // Not YAML::LoadAll: yaml-cpp 0.7 (Debian 12) loops forever, allocating, on a stream
     // whose next token starts no node (a stray ',' say): each call returns an empty
@@ -148,7 +121,10 @@ YAML::Node parse_document_impl(const std::string& text, const std::string& sourc
         fail_at(source, m, "not valid YAML: this token starts no YAML node");
       starts.push_back(m);
     }
-    if (starts.empty()) throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
+    if (starts.empty()) {
+      if (allow_empty) return YAML::Node();
+      throw InputError(source, 1, 1, "", "the file is empty (no YAML document)");
+    }
     if (starts.size() > 1)
       fail_at(source, starts[1],
               "more than one YAML document ('---'); a " + what + " holds exactly one");
@@ -172,7 +148,13 @@ void check_text(const std::string& text, const std::string& source) {
 YAML::Node parse_yaml_text(const std::string& text, const std::string& source,
                            const std::string& what) {
   check_text(text, source);
-  return parse_document_impl(text, source, what);
+  return parse_document_impl(text, source, what, false);
+}
+
+YAML::Node parse_yaml_value(const std::string& text, const std::string& source,
+                            const std::string& what) {
+  check_text(text, source);
+  return parse_document_impl(text, source, what, true);
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {

@@ -14,6 +14,9 @@ void check_text(const std::string& text, const std::string& source);
 // check_text, then parse exactly one document; `what` names the kind of file in messages.
 YAML::Node parse_yaml_text(const std::string& text, const std::string& source,
                            const std::string& what);
+// The same for a value given on its own (`--set KEY=VALUE`'s): empty text is a null node.
+YAML::Node parse_yaml_value(const std::string& text, const std::string& source,
+                            const std::string& what);
 // The whole file; InputError (1:1) when it is missing, unreadable, not a regular file
 // (directory, FIFO, device) or over limits::kMaxInputBytes. Never blocks on a FIFO.
 std::string read_text_file(const std::string& path, const std::string& what);

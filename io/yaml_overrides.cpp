@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "hunt/errors.h"
+#include "io/yaml_document.h"
 
 namespace hunt {
 
@@ -36,14 +37,15 @@ Override parse_override(const std::string& text) {
   ov.steps = parse_key_path(key, origin, false);
   ov.path = key_path_text(ov.steps);
   ov.value_column = static_cast<int>(eq) + 2;
+  // As a file's text is read: UTF-8 without control bytes, and one YAML document (a second,
+  // after '---', would be dropped unread).
   try {
-    ov.value = YAML::Load(text.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
-    const int col = e.mark.is_null()   ? ov.value_column
-                    : e.mark.line == 0 ? ov.value_column + e.mark.column
-                                       : e.mark.column + 1;
-    throw InputError(origin, line, col, ov.path, "VALUE is not valid YAML: " + e.msg);
+    ov.value = parse_yaml_value(text.substr(eq + 1), origin, "--set VALUE");
+  } catch (const InputError& e) {
+    const int col = e.line() == 1 ? ov.value_column + e.column() - 1 : e.column();
+    const bool is_not = e.problem().rfind("not ", 0) == 0;  // "not valid YAML: ..."
+    throw InputError(origin, e.line(), col, ov.path,
+                     (is_not ? "VALUE is " : "VALUE: ") + e.problem());
   }
   return ov;
 }

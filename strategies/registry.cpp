@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "engine/text_rules.h"
 #include "hunt/registry.h"
 #include "strategies/catalog.h"
 
@@ -65,6 +66,9 @@ void check_new(const Registry& r, const StrategyInfo& info, bool has_factory) {
   const std::string what = (info.kind == StrategyInfo::Kind::Team ? "team" : "evader") +
                            std::string(" strategy '") + info.name + "'";
   if (info.name.empty()) throw std::invalid_argument("a strategy needs a name");
+  // A name a world file, a sweep and --strategy can write (the built-ins' form).
+  if (const std::string p = strategy_name_problem(info.name); !p.empty())
+    throw std::invalid_argument(what + ": " + p);
   if (r.catalog.find(info.kind, info.name)) {
     const StrategyFamily& runtime = r.families.back();
     bool built_in = true;
@@ -87,6 +91,8 @@ void check_new(const Registry& r, const StrategyInfo& info, bool has_factory) {
   std::set<std::string> names;
   for (const ParamInfo& p : info.params) {
     if (p.name.empty()) throw std::invalid_argument(what + ": a parameter needs a name");
+    if (const std::string problem = param_name_problem(p.name); !problem.empty())
+      throw std::invalid_argument(what + ": " + problem);
     if (!names.insert(p.name).second)
       throw std::invalid_argument(what + ": parameter '" + p.name + "' is listed twice");
     if (!default_in_range(p))

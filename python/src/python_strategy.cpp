@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/text_rules.h"
 #include "hunt/limits.h"
 #include "hunt/problem.h"
 #include "hunt/registry.h"
@@ -19,19 +20,6 @@ namespace py = pybind11;
 namespace hunt::python {
 
 namespace {
-
-// A registered name is a state name too (its robots' default), a path component of nothing,
-// and never looks like the provenance of an unregistered object ("python:...").
-std::string strategy_name_problem(const std::string& name) {
-  if (name.empty() || name.size() > static_cast<size_t>(32))
-    return "a strategy name has 1 to 32 characters";
-  if (!std::isalnum(static_cast<unsigned char>(name[0])))
-    return "'" + name + "': a strategy name starts with a letter or digit";
-  for (const char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      return "'" + name + "': a strategy name holds letters, digits, '_', '-' and '.' only";
-  return "";
-}
 
 Kinematics kinematics_of(const std::string& k) {
   if (k == "step") return Kinematics::Step;
@@ -59,6 +47,8 @@ StrategyInfo strategy_info(const PyStrategyInfo& in, StrategyInfo::Kind kind) {
     ParamInfo p;
     p.name = q.name;
     if (q.name.empty()) throw py::value_error(what + " '" + in.name + "': params: a key is empty");
+    if (const std::string problem = param_name_problem(q.name); !problem.empty())
+      throw py::value_error(what + " '" + in.name + "': params: " + problem);
     if (!std::isfinite(q.default_value))
       throw py::value_error(where + ": the default must be a finite number");
     if (std::abs(q.default_value) > limits::kMaxParamMagnitude)

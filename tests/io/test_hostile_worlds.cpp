@@ -17,8 +17,13 @@
 #include <vector>
 
 #include "engine/convex_polygon.h"
+#include "hostile_world.h"
+#include "engine/text_rules.h"
 #include "hunt/limits.h"
+#include "hunt/registry.h"
+#include "hunt/sweep_spec.h"
 #include "hunt/world_loader.h"
+#include "io/world_writer.h"
 #include "io/yaml_document.h"
 #include "physics/box2d_world.h"
 #include "strategies/catalog.h"
@@ -28,20 +33,16 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// Line 1..: a valid world; BODY lines are appended (line numbers below count from here).
-const char* const kBase =
-    "name: hostile\n"                            // 1
-    "bounds: [-10, -10, 10, 10]\n"               // 2
-    "obstacles:\n"                               // 3
-    "  - box: {center: [5, 5], size: [1, 1]}\n"  // 4
-    "robots:\n"                                  // 5
-    "  - {id: 1, pose: [-5, -5, 0]}\n"           // 6
-    "  - {id: 2, pose: [-5, 5, 0]}\n"            // 7
-    "evader:\n"                                  // 8
-    "  pose: [0, 0, 0]\n"                        // 9
-    "  strategy: safety-motion\n"                // 10
-    "team:\n"                                    // 11
-    "  strategy: greedy\n";                      // 12
+std::string source_world(const std::string& name) {
+  std::string p = HUNT_SOURCE_DIR;
+  p += "/worlds/";
+  p += name;
+  return p;
+}
+
+// Line 1..: a valid world (tests/hostile_world.h); BODY lines are appended (line numbers below
+// count from there).
+const char* const kBase = hunt_test::kHostileWorld;
 
 struct Refusal {
   bool refused = false;
@@ -61,18 +62,7 @@ Refusal load(const std::string& text, const std::vector<std::string>& sets = {})
 
 // kBase with one line replaced (1-based).
 std::string with_line(int line, const std::string& replacement) {
-  std::string out;
-  int n = 1;
-  const std::string base = kBase;
-  size_t i = 0;
-  while (i < base.size()) {
-    const size_t j = base.find('\n', i);
-    const std::string l = base.substr(i, j - i);
-    out += (n == line ? replacement : l) + "\n";
-    ++n;
-    i = j + 1;
-  }
-  return out;
+  return hunt_test::hostile_world_with_line(line, replacement);
 }
 
 TEST(HostileWorlds, BaseWorldLoads) { EXPECT_FALSE(load(kBase).refused) << load(kBase).message; }
@@ -337,6 +327,356 @@ TEST(HostileWorlds, NameProblemAllowsOrdinaryNames) {
   EXPECT_EQ(name_problem(std::string(255, 'n')), "");
   EXPECT_EQ(name_problem("..."), "");
   EXPECT_NE(name_problem(std::string("a\0b", 3)), "");
+}
+
+// ---------------------------------------------------------------------------------------
+// Strict scalars: a number, a whole number, a seed or a bool is a plain, untagged scalar. A
+// quoted "200" was refused while `!!str 200` was read as the number 200; both are strings.
+
+struct StrictCase {
+  const char* what;
+  std::string text;  // replaces line 12 (`  strategy: greedy`), or the whole world when line = 0
+  std::vector<std::string> sets;
+  int line;
+  std::string key;
+  std::string said;
+};
+
+void PrintTo(const StrictCase& c, std::ostream* os) { *os << c.what; }
+
+class StrictScalar : public ::testing::TestWithParam<StrictCase> {};
+
+TEST_P(StrictScalar, RefusedAtItsKey) {
+  const StrictCase& c = GetParam();
+  const Refusal r = load(with_line(12, c.text), c.sets);
+  ASSERT_TRUE(r.refused) << c.what;
+  EXPECT_EQ(r.line, c.line) << c.what << ": " << r.message;
+  EXPECT_GT(r.col, 0) << c.what;
+  EXPECT_EQ(r.key, c.key) << c.what << ": " << r.message;
+  EXPECT_THAT(r.message, HasSubstr(c.said)) << c.what;
+}
+
+const std::string kTeam = "  strategy: greedy";
+
+INSTANTIATE_TEST_SUITE_P(
+    TagsAndQuotes, StrictScalar,
+    ::testing::Values(
+        StrictCase{"!!str max_steps",
+                   kTeam + "\nmax_steps: !!str 200",
+                   {},
+                   13,
+                   "max_steps",
+                   "'200' tagged !!str"},
+        StrictCase{"quoted max_steps",
+                   kTeam + "\nmax_steps: \"200\"",
+                   {},
+                   13,
+                   "max_steps",
+                   "the string '200'"},
+        StrictCase{"!!int max_steps",
+                   kTeam + "\nmax_steps: !!int 200",
+                   {},
+                   13,
+                   "max_steps",
+                   "tagged !!int"},
+        StrictCase{"!!float dt", kTeam + "\ndt: !!float 0.1", {}, 13, "dt", "tagged !!float"},
+        StrictCase{"local tag dt", kTeam + "\ndt: !mine 0.1", {}, 13, "dt", "tagged !mine"},
+        StrictCase{"!!str seed", kTeam + "\nseed: !!str 5", {}, 13, "seed", "tagged !!str"},
+        StrictCase{"quoted seed", kTeam + "\nseed: '5'", {}, 13, "seed", "the string '5'"},
+        StrictCase{"!!str in a pose",
+                   kTeam + "\nrobot_defaults: {radius: !!str 0.2}",
+                   {},
+                   13,
+                   "robot_defaults.radius",
+                   "tagged !!str"},
+        StrictCase{"!!str parameter",
+                   "  strategy: greedy\n  params: {d_safe: !!str 0.3}",
+                   {},
+                   13,
+                   "team.params.d_safe",
+                   "tagged !!str"},
+        StrictCase{"!!str bool parameter",
+                   "  strategy: bcsla\n  params: {catch_exit: !!str true}",
+                   {},
+                   13,
+                   "team.params.catch_exit",
+                   "expected true or false"},
+        StrictCase{"!!str in a draw",
+                   kTeam + "\nrandomize: {max_steps: {uniform: [!!str 10, 20]}}",
+                   {},
+                   13,
+                   "randomize.max_steps.uniform",
+                   "tagged !!str"},
+        StrictCase{"quoted in a draw",
+                   kTeam + "\nrandomize: {max_steps: {uniform: [\"10\", 20]}}",
+                   {},
+                   13,
+                   "randomize.max_steps.uniform",
+                   "the string '10'"},
+        StrictCase{
+            "!!str through --set", kTeam, {"max_steps=!!str 200"}, 1, "max_steps", "tagged !!str"},
+        StrictCase{"quoted through --set",
+                   kTeam,
+                   {"max_steps=\"200\""},
+                   1,
+                   "max_steps",
+                   "the string '200'"},
+        StrictCase{"!!str pose through --set",
+                   kTeam,
+                   {"evader.pose=[0, !!str 1, 0]"},
+                   1,
+                   "evader.pose[1]",
+                   "tagged !!str"}));
+
+TEST(StrictScalar, PlainNumbersStillRead) {
+  EXPECT_FALSE(load(with_line(12, kTeam + "\nmax_steps: 200\ndt: 0.1\nseed: 5")).refused);
+  EXPECT_FALSE(load(kBase, {"max_steps=200", "evader.pose=[0, 1, 0]"}).refused);
+}
+
+// ---------------------------------------------------------------------------------------
+// Text after YAML's escapes: yaml-cpp reads `\N` and `\_` as the single bytes 0x85 and 0xA0,
+// which are not UTF-8; they passed the file's UTF-8 check (made before parsing), so `hunt check`
+// said OK and `hunt run` failed writing them ("internal error").
+
+struct TextCase {
+  const char* what;
+  int line;  // of kBase, replaced by text
+  std::string text;
+  std::vector<std::string> sets;
+  std::string key;
+  std::string said;
+};
+
+void PrintTo(const TextCase& c, std::ostream* os) { *os << c.what; }
+
+class BadText : public ::testing::TestWithParam<TextCase> {};
+
+TEST_P(BadText, RefusedAtItsKey) {
+  const TextCase& c = GetParam();
+  const Refusal r = load(with_line(c.line, c.text), c.sets);
+  ASSERT_TRUE(r.refused) << c.what;
+  EXPECT_GT(r.line, 0) << c.what;
+  EXPECT_EQ(r.key, c.key) << c.what << ": " << r.message;
+  EXPECT_THAT(r.message, HasSubstr(c.said)) << c.what;
+  EXPECT_THAT(r.message, HasSubstr("the rule: UTF-8 text without control characters")) << c.what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Escapes, BadText,
+    ::testing::Values(
+        TextCase{"\\N in the name", 1, "name: \"a\\Nb\"", {}, "name", "byte 0x85 at byte 1"},
+        TextCase{"\\_ in the name", 1, "name: \"a\\_b\"", {}, "name", "byte 0xa0 at byte 1"},
+        TextCase{"U+0085 in the name", 1, "name: \"a\\x85b\"", {}, "name", "U+0085"},
+        TextCase{"U+009F in the name", 1, "name: \"\\u009f\"", {}, "name", "U+009F"},
+        TextCase{"\\N in the description",
+                 1,
+                 "name: hostile\ndescription: \"x\\Ny\"",
+                 {},
+                 "description",
+                 "byte 0x85"},
+        TextCase{"\\_ in the description",
+                 1,
+                 "name: hostile\ndescription: \"\\_\"",
+                 {},
+                 "description",
+                 "byte 0xa0"},
+        TextCase{"bell in the description",
+                 1,
+                 "name: hostile\ndescription: \"ding\\a\"",
+                 {},
+                 "description",
+                 "U+0007"},
+        TextCase{"\\N in the narrative",
+                 1,
+                 "name: hostile\nnarrative: \"\\N\"",
+                 {},
+                 "narrative",
+                 "byte 0x85"},
+        TextCase{"\\N through --set", 1, "name: hostile", {"name=\"a\\Nb\""}, "name", "byte 0x85"},
+        TextCase{"\\_ description through --set",
+                 1,
+                 "name: hostile",
+                 {"description=\"\\_\""},
+                 "description",
+                 "byte 0xa0"}));
+
+TEST(BadText, RawBytesInASetValueAreRefusedThere) {
+  // `--set $'name=\xff'`: no file's UTF-8 check saw the argument; it was an internal error.
+  const Refusal r = load(kBase, {"name=\xff"});
+  ASSERT_TRUE(r.refused);
+  EXPECT_EQ(r.line, 1);
+  EXPECT_EQ(r.col, 6);
+  EXPECT_EQ(r.key, "name");
+  EXPECT_THAT(r.message, HasSubstr("--set name=\xff:1:6: name: VALUE is not UTF-8 text"));
+  const Refusal tab = load(kBase, {"description=a\x01z"});
+  ASSERT_TRUE(tab.refused);
+  EXPECT_THAT(tab.message, HasSubstr("control character 0x01"));
+}
+
+TEST(BadText, TheCharactersThemselvesAreFine) {
+  // U+00A0 and U+0085 written as \u escapes are UTF-8; a no-break space is no control.
+  EXPECT_FALSE(load(with_line(1, "name: \"a\\u00A0b\"")).refused);
+  EXPECT_FALSE(load(with_line(1, "name: \"a\xc2\xa0z\"")).refused);
+  const Refusal r = load(with_line(1, "name: hostile\ndescription: \"two\\nlines\\tand a tab\""));
+  EXPECT_FALSE(r.refused) << r.message;
+}
+
+TEST(BadText, TextProblemIsTheRule) {
+  EXPECT_EQ(text_problem("plain \xe2\x80\xa8 text \xf0\x9f\x90\x8d", false), "");
+  EXPECT_NE(text_problem("a\nb", false), "");
+  EXPECT_EQ(text_problem("a\nb\tc", true), "");
+  EXPECT_NE(text_problem("a\rb", true), "");
+  EXPECT_NE(text_problem("\xc2\x80", true), "");      // U+0080
+  EXPECT_EQ(text_problem("\xc2\xa0", true), "");      // U+00A0
+  EXPECT_NE(text_problem("\xed\xa0\x80", true), "");  // a surrogate
+  EXPECT_NE(text_problem("\xc0\xaf", true), "");      // an overlong '/'
+  EXPECT_NE(text_problem("\xe2\x82", true), "");      // cut short
+}
+
+// What a run writes as its world.yaml reads back to the same bytes (the issue's description
+// with \N made a run whose own world.yaml was then refused).
+TEST(BadText, NamesAndDescriptionsRoundTripThroughTheWrittenWorld) {
+  const std::vector<std::pair<std::string, std::string>> texts{
+      {"plain", "plain"},
+      {"nbsp\xc2\xa0here", " leading and trailing "},
+      {"\xe2\x80\xa8line-sep", "two\nlines\n"},
+      {"#hash", "# not a comment"},
+      {"- dash", "key: value, [flow] {map}"},
+      {"200", "true"},
+      {"null", "~"},
+      {"'quotes\" both", "tab\there"},
+      {"emoji \xf0\x9f\x90\x8d", "\xc3\xa9t\xc3\xa9 \xe2\x80\x94 ok"},
+      {"yes", ""},
+      {"*star", "&anchor !tag %percent @at `tick"},
+  };
+  for (const auto& [name, description] : texts) {
+    WorldSpec w = load_world_text(kBase, "w.yaml", {}, strategy_catalog());
+    w.name = name;
+    w.description = description;
+    const std::string yaml = world_to_yaml(w, &strategy_catalog());
+    WorldSpec back;
+    try {
+      back = load_world_text(yaml, "world.yaml", {}, strategy_catalog());
+    } catch (const InputError& e) {
+      ADD_FAILURE() << name << ": " << e.what() << "\n" << yaml;
+      continue;
+    }
+    EXPECT_EQ(back.name, name) << yaml;
+    EXPECT_EQ(back.description, description) << yaml;
+    EXPECT_EQ(world_to_yaml(back, &strategy_catalog()), yaml);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Strategy names are plain words; `--set` holds one YAML document.
+
+TEST(StrategyNames, AreRefusedUnlessPlainWords) {
+  for (const std::string& bad :
+       {std::string("\"\""), std::string("\"gree dy\""), std::string("\"greedy\\n\""),
+        std::string("\"-greedy\""), std::string("\"a/b\""), std::string(40, 'g')}) {
+    const Refusal r = load(with_line(12, "  strategy: " + bad));
+    ASSERT_TRUE(r.refused) << bad;
+    EXPECT_EQ(r.line, 12) << bad;
+    EXPECT_EQ(r.col, 13) << bad;
+    EXPECT_EQ(r.key, "team.strategy") << bad;
+    EXPECT_THAT(r.message, HasSubstr("a strategy name")) << bad << ": " << r.message;
+  }
+  const Refusal ev = load(with_line(10, "  strategy: \"safety motion\""));
+  ASSERT_TRUE(ev.refused);
+  EXPECT_EQ(ev.key, "evader.strategy");
+  EXPECT_THAT(ev.message, HasSubstr("a strategy name holds letters"));
+  // A well-formed unknown name still gets the catalog's suggestion.
+  EXPECT_THAT(load(with_line(12, "  strategy: greedi")).message, HasSubstr("greedy"));
+}
+
+TEST(StrategyNames, RegistrationTakesOnlyNamesAFileCanWrite) {
+  StrategyInfo info = *strategy_catalog().find(StrategyInfo::Kind::Team, "greedy");
+  const auto factory = [](const WorldSpec&) -> std::unique_ptr<Team> { return nullptr; };
+  for (const std::string& bad : {"two words", "x=y", "", "t\xc3\xa9am"}) {
+    info.name = bad;
+    EXPECT_THROW(register_team_strategy(info, factory), std::invalid_argument) << bad;
+  }
+  info.name = "hostile-param-names";
+  for (const std::string& bad : {"a.b", "a b", "1st", "x=1", "a#b"}) {
+    StrategyInfo with = info;
+    with.params.back().name = bad;
+    EXPECT_THROW(register_team_strategy(with, factory), std::invalid_argument) << bad;
+  }
+  // Every built-in name and parameter keeps the rule it now holds others to.
+  for (const StrategyInfo& s : strategy_catalog().strategies) {
+    EXPECT_EQ(strategy_name_problem(s.name), "") << s.name;
+    for (const ParamInfo& p : s.params) EXPECT_EQ(param_name_problem(p.name), "") << p.name;
+  }
+}
+
+TEST(SetDocuments, ASecondDocumentIsRefused) {
+  // yaml-cpp's Load kept the first document of `max_steps=200\n---\n300` and dropped the rest.
+  const Refusal r = load(kBase, {"max_steps=200\n---\n300"});
+  ASSERT_TRUE(r.refused);
+  EXPECT_EQ(r.line, 3);
+  EXPECT_EQ(r.col, 1);
+  EXPECT_EQ(r.key, "max_steps");
+  EXPECT_THAT(r.message, HasSubstr("more than one YAML document"));
+  const Refusal r2 = load(kBase, {"name=a\n--- b"});
+  ASSERT_TRUE(r2.refused);
+  EXPECT_THAT(r2.message, HasSubstr("more than one YAML document"));
+  // An empty value is still a null (a map to fill), and a comment is still a comment.
+  EXPECT_FALSE(load(kBase, {"max_steps=200 # two hundred"}).refused);
+}
+
+// ---------------------------------------------------------------------------------------
+// Sweeps: seeds are plain whole numbers; a sweep's name and description follow the text rule.
+
+struct SweepCase {
+  const char* what;
+  std::string line;  // the sweep's third line
+  std::string key;
+  std::string said;
+};
+
+void PrintTo(const SweepCase& c, std::ostream* os) { *os << c.what; }
+
+class StrictSweep : public ::testing::TestWithParam<SweepCase> {};
+
+TEST_P(StrictSweep, RefusedAtItsKey) {
+  const SweepCase& c = GetParam();
+  const std::string text = "name: s\nworld: " + source_world("greedy_open.yaml") + "\n" + c.line +
+                           "\n" + (c.line.rfind("seeds", 0) == 0 ? "" : "seeds: [1]\n");
+  try {
+    (void)load_sweep_text(text, "s.yaml", ".");
+    ADD_FAILURE() << c.what << ": loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "s.yaml") << c.what;
+    EXPECT_EQ(e.line(), 3) << c.what << ": " << e.what();
+    EXPECT_EQ(e.key(), c.key) << c.what << ": " << e.what();
+    EXPECT_THAT(e.what(), HasSubstr(c.said)) << c.what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Seeds, StrictSweep,
+    ::testing::Values(
+        SweepCase{"quoted seed", "seeds: [\"1\", 2]", "seeds[0]", "the string '1'"},
+        SweepCase{"!!str seed", "seeds: [1, !!str 2]", "seeds[1]", "tagged !!str"},
+        SweepCase{"quoted from", "seeds: {from: '1', count: 3}", "seeds.from", "the string '1'"},
+        SweepCase{"!!int count", "seeds: {from: 1, count: !!int 3}", "seeds.count", "tagged !!int"},
+        SweepCase{"\\N in the description", "description: \"a\\Nb\"", "description", "byte 0x85"},
+        SweepCase{"bell in the description", "description: \"\\a\"", "description", "U+0007"}));
+
+TEST(StrictSweep, NameAfterEscapesIsUtf8) {
+  for (const char* name : {"\"a\\Nb\"", "\"a\\_b\"", "\"\\x85\""}) {
+    const std::string text = std::string("name: ") + name +
+                             "\nworld: " + source_world("greedy_open.yaml") + "\nseeds: [1]\n";
+    try {
+      (void)load_sweep_text(text, "s.yaml", ".");
+      ADD_FAILURE() << name << ": loaded";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 1) << name;
+      EXPECT_EQ(e.column(), 7) << name;
+      EXPECT_EQ(e.key(), "name") << name;
+      EXPECT_THAT(e.what(), HasSubstr("the rule: UTF-8 text")) << name;
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------
