@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "output/atomic_file.h"
 #include "output/interrupts.h"
@@ -173,6 +174,11 @@ int figures_command(const FiguresOptions& o) {
     std::optional<render::DrawList> made;
     try {
       made = f->make(ctx);
+    } catch (const std::out_of_range& e) {
+      // A robot or a step the figure's world lacks: a file of --worlds that is not the shipped
+      // world of that name (the figure's own checks name the file where they can).
+      throw UsageError(f->id + ": the worlds in " + ctx.worlds.string() +
+                       " are not the shipped ones this figure plots (" + e.what() + ")");
     } catch (const figures::Interrupted& e) {
       std::cerr << "hunt figures: " << f->id << ": " << e.what() << "\n";
       write_file_atomic((out / "index.html").string(), index_html(out));

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "render/frames_recorder.h"
+#include "hunt/errors.h"
 #include "hunt/world_loader.h"
 #include "strategies/catalog.h"
 
@@ -57,15 +58,31 @@ class CaptureRecorder final : public Recorder {
 
 }  // namespace
 
+namespace {
+
+// A world a figure cannot plot is the --worlds folder's fault (a file of that name that is not
+// the shipped world): bad input, named by its file.
+[[noreturn]] void not_the_figure_world(const WorldSpec& spec, const std::string& problem) {
+  throw UsageError((spec.source.empty() ? "world '" + spec.name + "'" : spec.source) +
+                   ": not the world this figure plots (" + problem +
+                   "); --worlds names a folder of the shipped worlds");
+}
+
+}  // namespace
+
 int FigureRun::column(const std::string& name) const {
   for (size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return static_cast<int>(i);
-  throw std::runtime_error("figure: the run of '" + spec.name + "' has no trace column '" + name +
-                           "'");
+  not_the_figure_world(spec, "its strategies '" + spec.team.name + "' and '" +
+                                 spec.evader_strategy.name + "' write no trace column '" + name +
+                                 "'");
 }
 
 std::vector<Vec2> FigureRun::series(const std::string& name, int agent) const {
   const int c = column(name);
+  if (agent < 0 || static_cast<size_t>(agent) > spec.robots.size())
+    not_the_figure_world(spec, "it has no agent " + std::to_string(agent) + ", " +
+                                   std::to_string(spec.robots.size()) + " robots and the evader");
   std::vector<Vec2> out;
   out.reserve(steps.size());
   for (const auto& s : steps) out.emplace_back(s.frame.time, s.extra.at(agent)[c]);
@@ -73,8 +90,7 @@ std::vector<Vec2> FigureRun::series(const std::string& name, int agent) const {
 }
 
 const FigureStep& FigureRun::at_step(int step) const {
-  if (steps.empty())
-    throw std::runtime_error("figure: the run of '" + spec.name + "' recorded nothing");
+  if (steps.empty()) not_the_figure_world(spec, "its run recorded no step");
   for (const auto& s : steps)
     if (s.frame.step >= step) return s;
   return steps.back();

@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "hostile_world.h"
 #include "test_helpers.h"
 
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using namespace hunt_test;
 namespace fs = std::filesystem;
 
@@ -25,29 +27,8 @@ Proc hunt_guarded(const std::string& args) {
   return run_command("timeout 120 " + std::string(HUNT_EXE) + " " + args + " 2>&1");
 }
 
-const char* const kWorld =
-    "name: hostile\n"                            // 1
-    "bounds: [-10, -10, 10, 10]\n"               // 2
-    "obstacles:\n"                               // 3
-    "  - box: {center: [5, 5], size: [1, 1]}\n"  // 4
-    "robots:\n"                                  // 5
-    "  - {id: 1, pose: [-5, -5, 0]}\n"           // 6
-    "  - {id: 2, pose: [-5, 5, 0]}\n"            // 7
-    "evader:\n"                                  // 8
-    "  pose: [0, 0, 0]\n"                        // 9
-    "  strategy: safety-motion\n"                // 10
-    "team:\n"                                    // 11
-    "  strategy: greedy\n";                      // 12
-
 std::string replace_line(int line, const std::string& text) {
-  std::string out, base = kWorld;
-  int n = 1;
-  for (size_t i = 0; i < base.size();) {
-    const size_t j = base.find('\n', i);
-    out += (n++ == line ? text : base.substr(i, j - i)) + "\n";
-    i = j + 1;
-  }
-  return out;
+  return hostile_world_with_line(line, text);
 }
 
 struct CrashWorld {
@@ -297,6 +278,134 @@ TEST_F(DamagedTrace, SensorNanIsRefused) {
   const Proc p = render();
   EXPECT_EQ(p.status, 2) << p.out;
   EXPECT_THAT(p.out, HasSubstr("trace.csv:2: column 's8': 'nan' is not finite"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Strict scalars and text, end to end: each used to pass `hunt check` (and then break `hunt run`
+// with exit 1 "internal error", or run with a value the file did not mean).
+
+// `hunt check W ARGS` and `hunt run W ARGS --out D/o` both exit 2 with `said`, writing nothing.
+void expect_refused(const TempDir& d, const fs::path& w, const std::string& args,
+                    const std::string& said) {
+  const Proc check = hunt_guarded("check " + w.string() + " " + args);
+  EXPECT_EQ(check.status, 2) << args << "\n" << check.out;
+  EXPECT_THAT(check.out, HasSubstr(said)) << args;
+  EXPECT_THAT(check.out, Not(HasSubstr("internal error"))) << args;
+  const Proc run =
+      hunt_guarded("run " + w.string() + " " + args + " --quiet --out " + (d / "o").string());
+  EXPECT_EQ(run.status, 2) << args << "\n" << run.out;
+  EXPECT_THAT(run.out, HasSubstr(said)) << args;
+  EXPECT_FALSE(fs::exists(d / "o")) << args;
+}
+
+TEST(HostileCliText, EscapesThatAreNotUtf8AreRefusedByCheckAndRun) {
+  TempDir d;
+  const fs::path w = d / "w.yaml";
+  spit(w, replace_line(1, "name: \"a\\Nb\""));
+  expect_refused(d, w, "", w.string() + ":1:7: name: is not UTF-8: byte 0x85");
+  spit(w, replace_line(1, "name: hostile\ndescription: \"x\\_y\""));
+  expect_refused(d, w, "", w.string() + ":2:14: description: the description is not UTF-8");
+  spit(w, replace_line(1, "name: \"\\u0085\""));
+  expect_refused(d, w, "", w.string() + ":1:7: name: contains the control character U+0085");
+}
+
+TEST(HostileCliText, RawBytesAndDocumentsInSetAreLocated) {
+  TempDir d;
+  const fs::path w = d / "w.yaml";
+  spit(w, kHostileWorld);
+  // The shell is sh: the raw byte and the newlines go in single quotes as they are.
+  expect_refused(d, w, "--set 'name=\xff'", "--set name=\xff:1:6: name: VALUE is not UTF-8 text");
+  expect_refused(d, w, "--set 'description=\"\\N\"'", "description: the description is not UTF-8");
+  expect_refused(d, w, "--set 'max_steps=200\n---\n300'",
+                 ":3:1: max_steps: VALUE: more than one YAML document");
+}
+
+TEST(HostileCliScalars, TaggedAndQuotedNumbersAreRefusedAlike) {
+  TempDir d;
+  const fs::path w = d / "w.yaml";
+  spit(w, kHostileWorld);
+  expect_refused(d, w, "--set 'max_steps=!!str 200'",
+                 "--set max_steps=!!str 200:1:11: max_steps: expected a number, got '200' tagged "
+                 "!!str");
+  expect_refused(d, w, "--set 'max_steps=\"200\"'",
+                 "max_steps: expected a number, got the string '200'");
+  spit(w, replace_line(12, "  strategy: greedy\nmax_steps: !!str 200"));
+  expect_refused(d, w, "", w.string() + ":13:12: max_steps: expected a number, got '200' tagged");
+  spit(w, replace_line(12, "  strategy: greedy\nseed: \"7\""));
+  expect_refused(d, w, "", w.string() + ":13:7: seed: expected a number, got the string '7'");
+}
+
+TEST(HostileCliScalars, AnEmptyOrWordlessStrategyIsRefusedNotIgnored) {
+  TempDir d;
+  const fs::path w = d / "w.yaml";
+  spit(w, kHostileWorld);
+  expect_refused(d, w, "--strategy ''", "--strategy '': a strategy name has 1 to 32 characters");
+  expect_refused(d, w, "--strategy 'greedy # x'", "--strategy 'greedy # x': a strategy name holds");
+  expect_refused(d, w, "--strategy '{a: 1}'", "a strategy name");
+  const Proc probe = hunt_guarded("probe " + w.string() + " --strategy ''");
+  EXPECT_EQ(probe.status, 2) << probe.out;
+  spit(w, replace_line(12, "  strategy: \"gree dy\""));
+  expect_refused(d, w, "", w.string() + ":12:13: team.strategy: 'gree dy': a strategy name holds");
+}
+
+TEST(HostileCliScalars, QuotedSeedsOfASweepAreRefused) {
+  TempDir d;
+  spit(d / "w.yaml", kHostileWorld);
+  for (const std::string& seeds : {"[\"1\", 2]", "{from: '1', count: 2}", "[1, !!str 2]"}) {
+    spit(d / "s.yaml", "name: s\nworld: w.yaml\nseeds: " + seeds + "\n");
+    const Proc p =
+        hunt_guarded("batch " + (d / "s.yaml").string() + " --quiet --out " + (d / "o").string());
+    EXPECT_EQ(p.status, 2) << seeds << "\n" << p.out;
+    EXPECT_THAT(p.out, HasSubstr((d / "s.yaml").string() + ":3:")) << seeds;
+    EXPECT_THAT(p.out, HasSubstr("expected a non-negative integer written plain")) << seeds;
+    EXPECT_FALSE(fs::exists(d / "o")) << seeds;
+  }
+}
+
+// What a run writes as its world.yaml, run again, writes the same world.yaml: names and
+// descriptions read back byte for byte (a description with \N once made a run whose own
+// world.yaml was then refused).
+TEST(HostileCliText, ARunsOwnWorldReadsBackByteIdentically) {
+  TempDir d;
+  const std::string name =
+      "n\xc2\xa0"
+      "b \xf0\x9f\x90\x8d #1";
+  spit(d / "w.yaml",
+       replace_line(
+           1,
+           "name: \"n\\u00A0b \xf0\x9f\x90\x8d #1\"\n"
+           "description: |\n  two \"lines\" # not a comment\n  and\ta tab, \xe2\x80\xa8 ok\n"
+           "max_steps: 20"));
+  const Proc first =
+      hunt_guarded("run " + (d / "w.yaml").string() + " --quiet --out " + (d / "o1").string());
+  ASSERT_EQ(first.status, 0) << first.out;
+  const std::string written = slurp(d / "o1/world.yaml");
+  const Proc again = hunt_guarded("run " + (d / "o1/world.yaml").string() + " --quiet --out " +
+                                  (d / "o2").string());
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_EQ(slurp(d / "o2/world.yaml"), written);
+  EXPECT_THAT(slurp(d / "o2/summary.json"), HasSubstr(name));
+  const Proc check = hunt_guarded("check " + (d / "o2/world.yaml").string());
+  EXPECT_EQ(check.status, 0) << check.out;
+  EXPECT_THAT(check.out, HasSubstr(name));
+}
+
+// `hunt figures --worlds DIR` whose file of a shipped name is another world: exit 1 "internal
+// error: figure: the run of ... has no trace column", now exit 2 naming the file.
+TEST(HostileCliFigures, AWorldThatIsNotTheFiguresIsNamed) {
+  TempDir d;
+  fs::create_directories(d / "worlds");
+  for (const auto& e : fs::directory_iterator(source_dir() + "/worlds"))
+    if (e.path().extension() == ".yaml") fs::copy(e.path(), d / "worlds" / e.path().filename());
+  fs::copy(world("greedy_open.yaml"), d / "worlds/lilcs_sim1.yaml",
+           fs::copy_options::overwrite_existing);
+  const Proc p = hunt_guarded("figures --only lilcs-fig2 --worlds " + (d / "worlds").string() +
+                              " --out " + (d / "f").string());
+  EXPECT_EQ(p.status, 2) << p.out;
+  EXPECT_THAT(p.out, HasSubstr((d / "worlds/lilcs_sim1.yaml").string() +
+                               ": not the world this figure plots"));
+  EXPECT_THAT(p.out, HasSubstr("no trace column 'm_state'"));
+  EXPECT_THAT(p.out, Not(HasSubstr("internal error")));
 }
 
 }  // namespace
