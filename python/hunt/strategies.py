@@ -10,6 +10,7 @@ runs any command of the command line with it.
 import numbers as _numbers
 
 from . import _hunt
+from .world import _plain
 
 
 class Param:
@@ -28,7 +29,7 @@ def _param(name, spec):
         raise TypeError(f"params: key {name!r}: expected a string")
     out = _hunt._Param()
     out.name = name
-    d = p.default
+    d = _plain(p.default)  # np.bool_, np.int64, np.float64 as bool, int, float
     if isinstance(d, bool):
         out.type = "bool"
     elif isinstance(d, _numbers.Integral):
@@ -39,7 +40,7 @@ def _param(name, spec):
         raise TypeError(f"params: {name}: the default {d!r} is not a number or a bool")
     out.default = float(d)
     for bound in ("lo", "hi"):
-        v = getattr(p, bound)
+        v = _plain(getattr(p, bound))
         if v is not None:
             if isinstance(v, bool) or not isinstance(v, _numbers.Real):
                 raise TypeError(f"params: {name}: {bound} {v!r} is not a number")

@@ -134,10 +134,10 @@ def test_a_registered_strategys_own_check_refuses_worlds_like_a_built_ins(in_sou
     hunt.register_team_strategy("py-pairs", lambda w: HeadForEvader(), check=pairs_only)
     with pytest.raises(hunt.InputError,
                        match=r"greedy_arena\.yaml:\d+:\d+: robots: this team hunts in pairs"):
-        hunt.load_world("worlds/greedy_arena.yaml", {"team": "{strategy: py-pairs}"})
+        hunt.load_world("worlds/greedy_arena.yaml", {"team": {"strategy": "py-pairs"}})
     assert seen == [[1, 2, 3, 4]]
-    two = "[{id: 1, pose: [-6, -6, 45]}, {id: 2, pose: [-5, -6, 90]}]"
-    world = hunt.load_world("worlds/greedy_arena.yaml", {"team": "{strategy: py-pairs}", "robots": two})
+    two = [{"id": 1, "pose": [-6, -6, 45]}, {"id": 2, "pose": [-5, -6, 90]}]
+    world = hunt.load_world("worlds/greedy_arena.yaml", {"team": {"strategy": "py-pairs"}, "robots": two})
     assert world.robot_ids == [1, 2]
     assert hunt.run(world, seed=7)["strategy"] == "py-pairs"
 
@@ -149,7 +149,7 @@ def test_a_registered_strategys_own_check_refuses_worlds_like_a_built_ins(in_sou
 
     hunt.register_team_strategy("py-raising-check", lambda w: HeadForEvader(), check=raises)
     with pytest.raises(KeyError, match="from check"):
-        hunt.load_world("worlds/greedy_arena.yaml", {"team": "{strategy: py-raising-check}"})
+        hunt.load_world("worlds/greedy_arena.yaml", {"team": {"strategy": "py-raising-check"}})
 
 
 class _Reenters:
