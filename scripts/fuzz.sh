@@ -4,7 +4,7 @@
 #
 #   scripts/fuzz.sh [--build DIR] [SECONDS] [TARGET...]
 #                                   TARGET: world_loader, set_overrides, sweep_parser,
-#                                   trace_reader, simulation, results_table
+#                                   trace_reader, simulation, results_table, view_page
 #
 # --build DIR uses the targets of another configured tree that has them (the `debug` preset
 # builds them beside the sanitizer tests, so the test script compiles the project once for
@@ -54,7 +54,7 @@ mkdir -p "$B"
 nice cmake --build "$B" --target hunt_fuzz -j "$(nproc)" >"$B/fuzz-build.log" 2>&1 || { tail -n 40 "$B/fuzz-build.log"; exit 2; }
 
 targets=("$@")
-if [ ${#targets[@]} -eq 0 ]; then targets=(world_loader set_overrides sweep_parser trace_reader simulation results_table); fi
+if [ ${#targets[@]} -eq 0 ]; then targets=(world_loader set_overrides sweep_parser trace_reader simulation results_table view_page); fi
 
 # The shipped inputs each target also starts from (read only: libFuzzer adds to the first
 # corpus directory only).
