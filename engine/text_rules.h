@@ -12,7 +12,7 @@ namespace hunt {
 // code points past U+10FFFF), or 0.
 size_t utf8_sequence_length(const std::string& text, size_t i);
 
-// Why `text` is not UTF-8 text without control characters (C0 U+0000-U+001F, DEL U+007F, C1
+// Why `text` is not UTF-8 text without control characters (U+0000-U+001F, DEL U+007F and
 // U+0080-U+009F; with `lines`, tab and newline are allowed), or "" when it is. The problem
 // names the offending byte's offset and says the rule.
 std::string text_problem(const std::string& text, bool lines);

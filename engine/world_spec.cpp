@@ -41,7 +41,7 @@ std::string name_problem(const std::string& name) {
              "' (a name is one folder of the output path, not a path)";
     if (c < 0x20 || c == 0x7F) return "must not contain control characters or NUL";
   }
-  // Bytes that are not UTF-8 (YAML's \N, \_) or a C1 control make a folder no tool shows.
+  // Bytes that are not UTF-8 (YAML's \N, \_) or a U+0080-U+009F control: a folder no tool shows.
   return text_problem(name, false);
 }
 

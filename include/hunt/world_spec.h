@@ -84,7 +84,7 @@ const char* to_string(SensorModel m);
 
 // Why `name` cannot name a world or a sweep, or "" when it can: a name is one component of
 // the output path, so it is non-empty, at most limits::kMaxNameBytes bytes, not "." or "..",
-// and is UTF-8 text with no '/', '\\', control character (C0, DEL or C1) or NUL.
+// and is UTF-8 text with no '/', '\\', control character (U+0000-U+001F, U+007F-U+009F) or NUL.
 std::string name_problem(const std::string& name);
 
 // Where a value was written: the world file (or the `--set KEY=VALUE` argument that wrote
