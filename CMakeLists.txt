@@ -143,7 +143,8 @@ set_target_properties(hunt_gl PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY $
 hunt_layer(hunt_viewer STATIC viewer)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 target_link_libraries(hunt_viewer PUBLIC hunt_render PRIVATE ZLIB::ZLIB PkgConfig::NETTLE)
-set(HUNT_VIEW_ASSETS kRunHtml=viewer/assets/run.html kBatchHtml=viewer/assets/batch.html
+set(HUNT_VIEW_ASSETS kHeadHtml=viewer/assets/head.html kRunHtml=viewer/assets/run.html
+    kBatchHtml=viewer/assets/batch.html
     kViewCss=viewer/assets/view.css kRunJs=viewer/assets/run.js kBatchJs=viewer/assets/batch.js)
 set(HUNT_VIEW_INPUTS "")
 set(HUNT_VIEW_DEPENDS "")
@@ -328,6 +329,10 @@ if(HUNT_BUILD_TESTS)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs_tables.sh --check
                      --hunt $<TARGET_FILE:hunt> --jobs 2)
     set_tests_properties(docs_tables PROPERTIES TIMEOUT 1200)
+    # ... and it hands hunt batch a --jobs only when given one (a stand-in hunt, no runs).
+    add_test(NAME docs_tables_options
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/docs_tables_options_test.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR})
     # Every yaml and sh example of README.md and docs/*.md runs as written (tests/docs/), and
     # the checker itself fails on broken examples.
     add_test(NAME docs_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/docs_examples.py

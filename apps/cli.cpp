@@ -153,7 +153,11 @@ int hunt_main(int argc, char** argv) {
       ->take_last()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--out", run.out, "Output directory (default: out/<world name>)");
-  run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing on success");
+  auto* run_quiet = run_cmd->add_flag("--quiet,-q", run.quiet,
+                                      "Print nothing on success (default: one line, the outcome, "
+                                      "the steps and where the files are)");
+  run_cmd->add_flag("--json", run.json, "Print summary.json on stdout instead of the one line")
+      ->excludes(run_quiet);
   run_cmd->add_flag("--reproducible", run.reproducible,
                     "Write wall_seconds as null so repeated runs are byte-identical");
   run_cmd->add_flag("--trace-sensors", run.trace_sensors,
@@ -298,6 +302,13 @@ int hunt_main(int argc, char** argv) {
   stats_cmd->add_flag("--facts-max", stats.facts_max,
                       "With --table: also each recorded fact's maximum per row");
   stats_cmd
+      ->add_option("--below", stats.below,
+                   "With --table: also count the runs whose recorded FACT is below X, per row "
+                   "(\"k of m\", m the runs that have the fact): FACT=X, comma-separated, "
+                   "repeatable")
+      ->delimiter(',')
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  stats_cmd
       ->add_option("--digits", stats.digits,
                    "Significant digits of the facts in the tables (default 4)")
       ->check(CLI::Range(1, 17));
@@ -324,6 +335,10 @@ int hunt_main(int argc, char** argv) {
       "  rmst_steps           restricted mean steps: the mean over all n runs, a censored run "
       "counted\n"
       "                       at its steps (at most max_steps)\n"
+      "  rmst_ci95_*          its 95% interval: mean +- 1.96 s/sqrt(n), clipped to the runs' "
+      "range\n"
+      "  never_found          runs in which no robot ever saw the evader (first_seen empty), and\n"
+      "                       never_found_share, that over n\n"
       "paired.csv, per combination of the other keys, n = pairs (seeds run with both A and B):\n"
       "  both_captured        pairs where both succeeded; median_diff_steps, a_faster, b_faster "
       "and\n"

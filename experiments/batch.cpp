@@ -41,6 +41,7 @@
 #include "experiments/sweep_identity.h"
 #include "output/temp_names.h"
 #include "recording/trace_budget.h"
+#include "recording/fan_writer.h"
 #include "recording/shapes_writer.h"
 #include "recording/trace_writer.h"
 #include "engine/trajectory_fingerprint.h"
@@ -57,8 +58,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kResultColumns =
-    "seed,outcome,steps,capture_step,collisions,min_clearance,fingerprint,sweep_fingerprint,wall_"
-    "seconds";
+    "seed,outcome,steps,capture_step,first_seen,collisions,min_clearance,fingerprint,sweep_"
+    "fingerprint,wall_seconds";
 
 // `drawn`: the keys of the values randomize draws (random:KEY columns), in column order.
 std::string results_header(const SweepSpec& s, const std::vector<std::string>& drawn) {
@@ -360,6 +361,8 @@ std::string result_line(const SweepSpec& s, const std::vector<std::string>& draw
   l +=
       "," + std::to_string(seed) + "," + to_string(r.outcome) + "," + std::to_string(r.steps) + ",";
   if (r.capture_step) l += std::to_string(*r.capture_step);
+  l += ",";
+  if (r.first_seen) l += std::to_string(*r.first_seen);  // empty: the evader was never found
   l += "," + std::to_string(r.collisions) + ",";
   if (std::isfinite(r.min_clearance)) l += fmt_double(r.min_clearance);
   l += ",";
@@ -601,7 +604,8 @@ static int batch_run(const BatchOptions& o) {
   if (fs::exists(results_path, ec)) {
     if (!o.resume) throw UsageError(results_path.string() + " already exists: " + o.existing_hint);
     const std::string text = read_all(results_path);
-    require_header(first_line(text), header, results_path);  // the columns first: an older file
+    refuse_other_sweep(out, identity);  // another sweep's folder: named, whatever its columns
+    require_header(first_line(text), header, results_path);  // the columns: an older file
     require_same_sweep(out, identity);                       // then only this sweep's own rows
     const ResultsTable t = read_results_table(text, results_path.string(), &schema);
     for (const auto& e : t.episodes) done.insert({e.point, e.seed});
@@ -671,7 +675,9 @@ static int batch_run(const BatchOptions& o) {
           w.set_byte_limit(limit);
           w.set_budget(&*budget);
           ShapesWriter shapes(dir / "shapes.csv", &*budget);
-          ChainRecorder both(&w, &shapes);
+          FanWriter fan(dir / "fan.csv", &*budget);
+          ChainRecorder geometry(&shapes, &fan);
+          ChainRecorder both(&w, &geometry);
           r = run_episode(spec, &both, &stop.abandon);
           if (r.outcome == Outcome::Running) return;  // abandoned: no trace, no row
           const std::string summary = summary_json(spec, r, !o.reproducible);
@@ -681,8 +687,10 @@ static int batch_run(const BatchOptions& o) {
           budget->take(summary.size() + world.size(),
                        (dir / "summary.json").string() + " and world.yaml");
           shapes.finish();
+          fan.finish();
           trace.commit();
           shapes.commit();
+          fan.commit();
           write_file_atomic((dir / "summary.json").string(), summary);
           write_file_atomic((dir / "world.yaml").string(), world);
         } else {
