@@ -4,6 +4,7 @@
 # seeded random values at load_world's overrides and ParallelEnv.step's actions.
 import math
 import random
+import re
 
 import numpy as np
 import pytest
@@ -77,6 +78,7 @@ def test_numpy_defaults_keep_their_kind(in_source, tmp_path):
     hunt.register_team_strategy("py-numpy-defaults", lambda w: got.append(dict(w.team_params)) or _Still(),
                                 params={"on": np.bool_(True), "n": np.int64(3), "g": np.float64(0.5)})
     text = open("worlds/lilcs_sim1.yaml").read().replace("team:\n  strategy: lilcs", "team:\n  strategy: py-numpy-defaults")
+    text = re.sub(r"(?m)^narrative:.*\n", "", text)  # the paper's narrative tells of its lilcs team
     f = tmp_path / "w.yaml"
     f.write_text(text)
     hunt.run(hunt.load_world(f, {"max_steps": 2}))
