@@ -80,8 +80,9 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
   // Every folder is held by its descriptor (output/output_dir.h): a link planted at a file or
   // folder hunt reads or writes there is refused, naming it, before anything is written.
   OutputDir in = OutputDir::open(dir, false);
-  for (const char* name : {"trace.csv", "shapes.csv", "fan.csv", "world.yaml", "summary.json", "frames",
-                           "results.csv", "aggregate.csv", "sweep.json", "traces", "view.html"})
+  for (const char* name :
+       {"trace.csv", "shapes.csv", "fan.csv", "world.yaml", "summary.json", "frames", "results.csv",
+        "aggregate.csv", "sweep.json", "traces", "view.html"})
     in.refuse_link(name);
   fs::path page_dir = page.parent_path();
   if (page_dir.empty()) page_dir = ".";

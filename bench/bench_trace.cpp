@@ -21,9 +21,8 @@ namespace fs = std::filesystem;
 
 void BM_TraceShare(benchmark::State& state) {
   const bool trace = state.range(0) != 0;
-  const hunt::WorldSpec spec =
-      hunt::load_world_file(std::string(HUNT_SOURCE_DIR) + "/worlds/bcsla_sim2_env1.yaml", {},
-                              hunt::strategy_catalog());
+  const hunt::WorldSpec spec = hunt::load_world_file(
+      std::string(HUNT_SOURCE_DIR) + "/worlds/bcsla_sim2_env1.yaml", {}, hunt::strategy_catalog());
   const hunt::EpisodeColumns cols = hunt::episode_columns(spec);
   const std::string path =
       (fs::temp_directory_path() / ("hunt-bench-trace-" + std::to_string(::getpid()) + ".csv"))

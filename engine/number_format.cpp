@@ -202,7 +202,7 @@ bool twelve_digits(double m, uint64_t& n, int& exp) {
   }
   if (!(s >= 1e11 + 1e-3 && s < 1e12 - 1e-2)) return false;
   const double whole = static_cast<double>(static_cast<int64_t>(s));  // floor: s > 0
-  const double frac = s - whole;  // exact: s < 2^53
+  const double frac = s - whole;                                      // exact: s < 2^53
   if (std::fabs(frac - 0.5) < 1e-3) return false;
   n = static_cast<uint64_t>(whole) + (frac > 0.5 ? 1 : 0);
   if (n == 1'000'000'000'000ULL) {  // 9.999999999996 → 10.0000000000

@@ -500,7 +500,7 @@ DrawList environment(const Context& ctx, const std::string& file, const std::str
 struct Fig7Point {
   double d = 0;
   long runs = 0, captured = 0, never_found = 0;
-  double rate = 0, lo = 0, hi = 0;           // capture rate, Wilson 95%
+  double rate = 0, lo = 0, hi = 0;            // capture rate, Wilson 95%
   double rmst = 0, rmst_lo = 0, rmst_hi = 0;  // steps restricted to max_steps, 95%
   double nf = 0, nf_lo = 0, nf_hi = 0;        // never-found share, Wilson 95%
 };
@@ -538,7 +538,8 @@ std::map<std::string, std::vector<Fig7Point>> read_fig7(const std::filesystem::p
     p.rmst_lo = f[c_rmst_lo].empty() ? p.rmst : std::stod(f[c_rmst_lo]);
     p.rmst_hi = f[c_rmst_hi].empty() ? p.rmst : std::stod(f[c_rmst_hi]);
     if (f[c_nf].empty())
-      throw std::runtime_error(csv.string() + ": no never_found count (results.csv of an older "
+      throw std::runtime_error(csv.string() +
+                               ": no never_found count (results.csv of an older "
                                "hunt, without first_seen: run the sweep again)");
     p.never_found = std::stol(f[c_nf]);
     const Interval95 nf = wilson_interval(p.never_found, p.runs);
@@ -600,8 +601,9 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
   title.bold = true;
   title.anchor = Anchor::Center;
   title.valign = VAlign::Middle;
-  d.text({W / 2.0, 22}, "Fig. 7(" + std::string(stem.back() == '1' ? "a" : "b") + "): " + env +
-                            ", n = " + std::to_string(runs) + " seeds per point",
+  d.text({W / 2.0, 22},
+         "Fig. 7(" + std::string(stem.back() == '1' ? "a" : "b") + "): " + env +
+             ", n = " + std::to_string(runs) + " seeds per point",
          title);
   // The legend: one row, the four approaches.
   {
@@ -627,11 +629,13 @@ DrawList fig7(const Context& ctx, const std::string& stem, const std::string& en
   rate.title = "(i) capture rate, with its Wilson 95% interval";
   rate.ylabel = "capture rate";
   rate.ylim = std::make_pair(-0.03, 1.05);
-  steps.title = "(ii) steps, restricted mean: a timeout counts as max\\_steps = " +
-                std::to_string(cap) + " (dashed); 95% interval";
+  steps.title =
+      "(ii) steps, restricted mean: a timeout counts as max\\_steps = " + std::to_string(cap) +
+      " (dashed); 95% interval";
   steps.ylabel = "steps (RMST)";
   steps.ylim = std::make_pair(0.0, cap * 1.06);
-  steps.refs.push_back({false, static_cast<double>(cap), "", Stroke(Color::rgb(0x555555), 1.2, {6, 4})});
+  steps.refs.push_back(
+      {false, static_cast<double>(cap), "", Stroke(Color::rgb(0x555555), 1.2, {6, 4})});
   lost.title = "(iii) evader never seen by any robot: share of runs, Wilson 95% interval";
   lost.ylabel = "never found";
   lost.xlabel = "initial distance d (m)";
@@ -706,7 +710,8 @@ std::string fig7_caption(const Context& ctx, const std::string& stem, const std:
          "= " +
          std::to_string(cap) +
          " (the dashed line), so it is defined at every point and a point on the line captured "
-         "nothing (mean ± 1.96 s/√n, clipped to the runs' smallest and largest steps); (iii) the share of runs in which no robot ever saw the "
+         "nothing (mean ± 1.96 s/√n, clipped to the runs' smallest and largest steps); (iii) the "
+         "share of runs in which no robot ever saw the "
          "evader (summary.json's first_seen empty; Wilson interval) — those runs fail in the "
          "search, the others that do not capture fail after finding it" +
          std::string(alike ? " (the same share for every approach at each d: they search alike "
@@ -754,12 +759,16 @@ void add_bcsla_figures(Registry& r) {
          }});
   r.add({"bcsla-fig7a",
          {"BCSLA paper, Fig. 7(a): ",
-          [](const Context& c) { return fig7_caption(c, "bcsla_fig7_env1", "environment 1 (sparse clutter)"); }},
+          [](const Context& c) {
+            return fig7_caption(c, "bcsla_fig7_env1", "environment 1 (sparse clutter)");
+          }},
          [](const Context& c) { return fig7(c, "bcsla_fig7_env1", "environment 1 (sparse)"); },
          {"bcsla_fig7_env1"}});
   r.add({"bcsla-fig7b",
          {"BCSLA paper, Fig. 7(b): ",
-          [](const Context& c) { return fig7_caption(c, "bcsla_fig7_env2", "environment 2 (dense clutter)"); }},
+          [](const Context& c) {
+            return fig7_caption(c, "bcsla_fig7_env2", "environment 2 (dense clutter)");
+          }},
          [](const Context& c) { return fig7(c, "bcsla_fig7_env2", "environment 2 (dense)"); },
          {"bcsla_fig7_env2"}});
 }

@@ -586,7 +586,8 @@ DrawList fig3(const Context& ctx) {
     ls.anchor = Anchor::Left;
     ls.valign = VAlign::Bottom;
     for (int i = 0; i <= n; ++i) {
-      ls.color = (i < n ? robot_color(spec, i) : render::kEvaderColor).mix(render::colors::black, 0.25f);
+      ls.color =
+          (i < n ? robot_color(spec, i) : render::kEvaderColor).mix(render::colors::black, 0.25f);
       const std::string name =
           i < n ? "S_" + std::to_string(spec.robots[i].id) : std::string("S_T");
       halo_text(d, px(paths[i].front()) + Vec2(9, -9), name, ls);

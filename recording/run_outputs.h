@@ -1,7 +1,7 @@
-// The outputs of one run in a directory (trace.csv, shapes.csv, fan.csv, world.yaml, summary.json), as `hunt
-// run` and hunt::write_run make them: checked before anything exists (the trace's bound against the
-// budget), the missing directories made and taken away again on failure, the directory locked
-// (a second writer is refused) and cleared of a killed run's temporaries, every file written
+// The outputs of one run in a directory (trace.csv, shapes.csv, fan.csv, world.yaml, summary.json),
+// as `hunt run` and hunt::write_run make them: checked before anything exists (the trace's bound
+// against the budget), the missing directories made and taken away again on failure, the directory
+// locked (a second writer is refused) and cleared of a killed run's temporaries, every file written
 // whole before any replaces the earlier one, summary.json last. What else a run writes (frames,
 // the video) goes between finish() and commit(), charged to the same budget. Without a trace
 // (`hunt run --no-trace`) there is no trace.csv: an earlier one in the directory is removed

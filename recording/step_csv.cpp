@@ -60,7 +60,8 @@ bool open_step_csv(const std::string& path, const std::string& header, const std
     throw TraceError(path + ": " + *p + ", not a " + kind);
   in.open(path);
   std::string first;
-  if (!in || !std::getline(in, first)) throw TraceError(path + ": cannot read it (a run's " + kind + ")");
+  if (!in || !std::getline(in, first))
+    throw TraceError(path + ": cannot read it (a run's " + kind + ")");
   if (!first.empty() && first.back() == '\r') first.pop_back();
   if (first != header)
     throw TraceError(path + ":1: not a " + kind + " header (expected " + header + ")");

@@ -262,7 +262,8 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
       std::vector<Vec2> pts = simplify_polyline(px, 0.4);
       const SceneAgent& a = frame.agents[i];
       // Each robot's trail in its own colour (robot_colors.h), as in the viewer.
-      const Color c = a.evader ? kEvaderColor.with_alpha(0.55f) : robot_color(a.id).with_alpha(0.7f);
+      const Color c =
+          a.evader ? kEvaderColor.with_alpha(0.55f) : robot_color(a.id).with_alpha(0.7f);
       d.mark("trails", static_cast<int>(i));
       d.polyline(std::move(pts), Stroke(c, std::max(1.0, 1.4 * k)));
     }
@@ -396,10 +397,11 @@ DrawList draw_scene(const WorldSpec& spec, const SceneFrame& frame, const SceneO
     const double r = rpx(a);
     const Color fill = agent_color(a);
     // A robot's outline and id are its identity colour (robot_colors.h); the fill its state.
-    const Color edge = a.evader ? Color::rgb(0x7a0000) : a.failed ? Color::rgb(0x8a8a8a)
-                                                                  : robot_color(a.id);
-    d.circle(c, r, fill, Stroke(edge, a.evader || a.failed ? std::max(1.0, 1.2 * k)
-                                                           : std::max(1.8, 2.2 * k)));
+    const Color edge = a.evader   ? Color::rgb(0x7a0000)
+                       : a.failed ? Color::rgb(0x8a8a8a)
+                                  : robot_color(a.id);
+    d.circle(c, r, fill,
+             Stroke(edge, a.evader || a.failed ? std::max(1.0, 1.2 * k) : std::max(1.8, 2.2 * k)));
     const Vec2 u(std::cos(a.pose.heading), -std::sin(a.pose.heading));
     if (!a.failed)
       d.line(c + u * (0.4 * r), c + u * (r + 3 * k),

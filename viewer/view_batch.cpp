@@ -115,10 +115,10 @@ std::string hex_of(const render::Color& c) {
 }
 
 struct KeyPlot {
-  std::string svg;     // empty: no values
+  std::string svg;                       // empty: no values
   std::pair<double, double> ylim{0, 0};  // the y range drawn (every value and interval in it)
-  std::string legend;  // HTML, below the plot (a legend inside would hide points)
-  bool bars = false;   // intervals drawn
+  std::string legend;                    // HTML, below the plot (a legend inside would hide points)
+  bool bars = false;                     // intervals drawn
   std::string note;
 };
 
@@ -414,16 +414,15 @@ std::string batch_page_html(const fs::path& dir, BatchPageStats* stats) {
     info +=
         "; no traces kept (`hunt batch --traces` keeps them, and `hunt view` then makes their "
         "pages)";
-  std::string html =
-      fill_template(view_assets::kBatchHtml,
-                    {{"HEAD", page_head(page_csp_meta({"\n" + std::string(view_assets::kBatchJs) +
-                                                       "\n"}),
-                                        html_escape(name))},
-                     {"TITLE", html_escape(name)},
-                     {"INFO", html_escape(info)},
-                     {"TABLE", table},
-                     {"PLOTS", plots},
-                     {"JS", view_assets::kBatchJs}});
+  std::string html = fill_template(
+      view_assets::kBatchHtml,
+      {{"HEAD", page_head(page_csp_meta({"\n" + std::string(view_assets::kBatchJs) + "\n"}),
+                          html_escape(name))},
+       {"TITLE", html_escape(name)},
+       {"INFO", html_escape(info)},
+       {"TABLE", table},
+       {"PLOTS", plots},
+       {"JS", view_assets::kBatchJs}});
   if (stats) {
     stats->points = static_cast<int>(points.size());
     stats->episodes_linked = linked;

@@ -311,11 +311,16 @@ double round_to(double v, double q) { return std::round(v / q) * q; }
 char hit_letter(const SectorReading& s) {
   if (!s.hit) return '.';
   switch (s.what) {
-    case HitKind::Wall: return 'w';
-    case HitKind::Obstacle: return 'o';
-    case HitKind::Robot: return 'r';
-    case HitKind::Evader: return 'e';
-    case HitKind::None: break;
+    case HitKind::Wall:
+      return 'w';
+    case HitKind::Obstacle:
+      return 'o';
+    case HitKind::Robot:
+      return 'r';
+    case HitKind::Evader:
+      return 'e';
+    case HitKind::None:
+      break;
   }
   return '.';
 }
@@ -441,8 +446,8 @@ TraceFacts read_facts(const RunDir& run, const render::SceneOptions& opt) {
     struct Want {
       const char *column, *title, *unit;
     };
-    const Want want[] = {{"L", "L", "m"},        {"delta", "δ", "°"},  {"u1", "u_1", "m/s"},
-                         {"u2", "u_2", "°"},     {"u3", "u_3", "m/s"}, {"u4", "u_4", "rad/s"}};
+    const Want want[] = {{"L", "L", "m"},    {"delta", "δ", "°"},  {"u1", "u_1", "m/s"},
+                         {"u2", "u_2", "°"}, {"u3", "u_3", "m/s"}, {"u4", "u_4", "rad/s"}};
     for (const Want& w : want) {
       const auto it = std::find(f.extra.begin(), f.extra.end(), w.column);
       if (it != f.extra.end())
@@ -715,7 +720,7 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   int chunk_first = 0;
   std::string prev_legend, prev_static;
   std::optional<render::Rect> clip;
-  json obstacles = nullptr;  // {svg, origin} when stored once
+  json obstacles = nullptr;                               // {svg, origin} when stored once
   std::map<double, std::pair<double, double>> fan_radii;  // view scale -> fan line from, to (px)
   std::string fan_line;  // a fan line's SVG element, its points "@"
   CircleDefs circle_defs;
@@ -945,19 +950,17 @@ std::string run_page_html(const RunDir& run, const ViewSettings& settings_in, Ru
   // What grows with the run, one value or more per kept step, compressed as a chunk is (the
   // page inflates it first): the kept steps, the views and where each starts, the trails.
   {
-    const json bulk = {{"kept", kept_steps}, {"views", views}, {"view_of", view_of},
-                       {"trails", trails}};
-    meta["bulk"] =
-        base64(zlib_compress(bulk.dump(-1, ' ', false, json::error_handler_t::replace)));
+    const json bulk = {
+        {"kept", kept_steps}, {"views", views}, {"view_of", view_of}, {"trails", trails}};
+    meta["bulk"] = base64(zlib_compress(bulk.dump(-1, ' ', false, json::error_handler_t::replace)));
   }
-  std::string html =
-      fill_template(view_assets::kRunHtml,
-                    {{"HEAD", page_head(page_csp_meta({"\n" + std::string(view_assets::kRunJs) +
-                                                       "\n"}),
-                                        html_escape(title))},
-                     {"TITLE", html_escape(title)},
-                     {"DATA", json_island(meta)},
-                     {"JS", view_assets::kRunJs}});
+  std::string html = fill_template(
+      view_assets::kRunHtml,
+      {{"HEAD", page_head(page_csp_meta({"\n" + std::string(view_assets::kRunJs) + "\n"}),
+                          html_escape(title))},
+       {"TITLE", html_escape(title)},
+       {"DATA", json_island(meta)},
+       {"JS", view_assets::kRunJs}});
   if (stats) {
     stats->steps = nsteps;
     stats->kept = static_cast<int>(kept_steps.size());

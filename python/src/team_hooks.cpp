@@ -17,15 +17,11 @@ namespace {
 
 // summary.json's own keys: a strategy's block may not take one.
 const std::set<std::string>& summary_keys() {
-  static const std::set<std::string> k = {"world",        "strategy",      "evader_strategy",
-                                          "seed",         "random",        "outcome",
-                                          "captured",     "steps",         "capture_step",
-                                          "first_seen",
-                                          "robots",       "failed_robots", "teleports",
-                                          "collisions",   "min_clearance", "fingerprint",
-                                          "wall_seconds", "max_steps",     "dt",
-                                          "world_file",   "capture",       "narrative",
-                                          "team_params",  "evader_params"};
+  static const std::set<std::string> k = {
+      "world",     "strategy",   "evader_strategy", "seed",        "random",       "outcome",
+      "captured",  "steps",      "capture_step",    "first_seen",  "robots",       "failed_robots",
+      "teleports", "collisions", "min_clearance",   "fingerprint", "wall_seconds", "max_steps",
+      "dt",        "world_file", "capture",         "narrative",   "team_params",  "evader_params"};
   return k;
 }
 

@@ -139,8 +139,8 @@ TEST(BcslaFigures, Fig5ShowsTheMomentsOfSimulation1InStepOrder) {
 // only lines it draws, with its "N m" label), draws T at the evader, and its legend says T is
 // the evader.
 TEST(SceneFigures, HaveAScaleBarAndTAtTheEvader) {
-  for (const char* id : {"bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c", "bcsla-fig5d",
-                         "lilcs-fig4a", "lilcs-fig4b", "lilcs-fig4c", "lilcs-fig4d"}) {
+  for (const char* id : {"bcsla-fig5a", "bcsla-fig5b", "bcsla-fig5c", "bcsla-fig5d", "lilcs-fig4a",
+                         "lilcs-fig4b", "lilcs-fig4c", "lilcs-fig4d"}) {
     SCOPED_TRACE(id);
     const auto list = make(id);
     bool bar_text = false, bar_line = false, t = false, legend = false;

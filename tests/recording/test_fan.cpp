@@ -83,7 +83,7 @@ TEST(Fan, RoundTripStepByStep) {
   for (int step : {1, 2, 3, 4, 5}) {
     f.step = step;
     r.fill(f);
-    const std::vector<double> want = step == 2 ? fan_as_recorded(a)
+    const std::vector<double> want = step == 2   ? fan_as_recorded(a)
                                      : step == 4 ? fan_as_recorded(b)
                                                  : std::vector<double>{};
     EXPECT_EQ(f.evader_directions, want) << "step " << step;

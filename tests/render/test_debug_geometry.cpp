@@ -81,10 +81,10 @@ std::string difference(const DrawList& live, const DrawList& replay) {
   const size_t n = std::min(live.items().size(), replay.items().size());
   for (size_t i = 0; i < n; ++i) {
     const auto ml = live.mark_of(i), mr = replay.mark_of(i);
-    if (ml.layer != mr.layer || ml.agent != mr.agent || !same_item(live.items()[i], replay.items()[i]))
-      return "item " + std::to_string(i) + " (" + ml.layer + " / " + mr.layer +
-             "): live " + svg_element(live.items()[i]) + " replay " +
-             svg_element(replay.items()[i]);
+    if (ml.layer != mr.layer || ml.agent != mr.agent ||
+        !same_item(live.items()[i], replay.items()[i]))
+      return "item " + std::to_string(i) + " (" + ml.layer + " / " + mr.layer + "): live " +
+             svg_element(live.items()[i]) + " replay " + svg_element(replay.items()[i]);
   }
   if (live.items().size() != replay.items().size())
     return std::to_string(live.items().size()) + " items live, " +
@@ -105,8 +105,8 @@ TEST(DebugGeometry, ABcslaRunsReplayDrawsWhatItsLiveFramesDraw) {
   // BCSLA's besieging and catch circles once it has T (from step 1149), every robot's ideal
   // point, the leader, and its evader's fan of feasible directions, every step.
   hunt_test::TempDir d;
-  const WorldSpec spec = load_world_file(hunt_test::world("bcsla_sim1.yaml"),
-                                         {"max_steps=1500"}, strategy_catalog());
+  const WorldSpec spec =
+      load_world_file(hunt_test::world("bcsla_sim1.yaml"), {"max_steps=1500"}, strategy_catalog());
   Capture live;
   {
     RunOutputs outputs(spec, d / "run", false, std::nullopt);

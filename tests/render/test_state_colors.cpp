@@ -11,15 +11,16 @@
 using namespace hunt::render;
 
 TEST(StateColors, EveryBuiltInStateHasAColourOfItsOwn) {
-  const char* const states[] = {
-      "search",  "pursue",   "surround", "catch",     "predict", "idle",  "start",  // hunting
-      "flee",    "turn",     "static",                                             // evaders
-      "align",   "hold",     "approach", "retreat",                                // DDR robot
-      "optimal", "adversary", "random",  "blind"};                                 // DDR evaders
+  const char* const states[] = {"search",  "pursue",    "surround", "catch",
+                                "predict", "idle",      "start",                // hunting
+                                "flee",    "turn",      "static",               // evaders
+                                "align",   "hold",      "approach", "retreat",  // DDR robot
+                                "optimal", "adversary", "random",   "blind"};   // DDR evaders
   std::map<std::string, std::string> by_colour;
   for (const char* s : states) {
     const Color c = state_color(s);
-    const std::string key = std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b);
+    const std::string key =
+        std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b);
     const auto [it, fresh] = by_colour.emplace(key, s);
     EXPECT_TRUE(fresh) << s << " and " << it->second << " share a colour";
     EXPECT_FALSE(c == kEvaderColor) << s;

@@ -174,8 +174,8 @@ TEST(View, PageIsWrittenAtomically) {
   EXPECT_NE(ok.out.find("view.html (61 of 61 steps"), std::string::npos) << ok.out;
   const std::string before = slurp(d / "x/view.html");
   ASSERT_GT(before.size(), 10000u);
-  EXPECT_EQ(files_in(d / "x"),
-            (std::vector<std::string>{"fan.csv", "summary.json", "trace.csv", "view.html", "world.yaml"}));
+  EXPECT_EQ(files_in(d / "x"), (std::vector<std::string>{"fan.csv", "summary.json", "trace.csv",
+                                                         "view.html", "world.yaml"}));
 
   std::string trace = slurp(d / "x/trace.csv");
   size_t at = 0;
@@ -186,8 +186,8 @@ TEST(View, PageIsWrittenAtomically) {
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("trace.csv:150:"), std::string::npos) << bad.out;
   EXPECT_EQ(slurp(d / "x/view.html"), before);
-  EXPECT_EQ(files_in(d / "x"),
-            (std::vector<std::string>{"fan.csv", "summary.json", "trace.csv", "view.html", "world.yaml"}));
+  EXPECT_EQ(files_in(d / "x"), (std::vector<std::string>{"fan.csv", "summary.json", "trace.csv",
+                                                         "view.html", "world.yaml"}));
 }
 
 TEST(View, PageIsSelfContainedAndEmbedsTheRepositorysScript) {

@@ -28,12 +28,18 @@ std::string unbase64(const std::string& in) {
   int val = 0, bits = -8;
   for (unsigned char c : in) {
     int d = -1;
-    if (c >= 'A' && c <= 'Z') d = c - 'A';
-    else if (c >= 'a' && c <= 'z') d = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') d = c - '0' + 52;
-    else if (c == '+') d = 62;
-    else if (c == '/') d = 63;
-    else continue;
+    if (c >= 'A' && c <= 'Z')
+      d = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      d = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      d = c - '0' + 52;
+    else if (c == '+')
+      d = 62;
+    else if (c == '/')
+      d = 63;
+    else
+      continue;
     val = (val << 6) + d;
     bits += 6;
     if (bits >= 0) {
@@ -71,17 +77,14 @@ nlohmann::json page_data(const std::string& html) {
   return d;
 }
 
-
-
 }  // namespace
 
 TEST(ViewDebugging, ABcslaRunsPageColoursItsRobotsAndListsEveryStateEntry) {
   TempDir d;
   const std::string x = (d / "x").string();
-  ASSERT_EQ(run_hunt("run " + world("bcsla_sim1.yaml") +
-                     " --trace-sensors --quiet --out " + x)
-                .status,
-            0);
+  ASSERT_EQ(
+      run_hunt("run " + world("bcsla_sim1.yaml") + " --trace-sensors --quiet --out " + x).status,
+      0);
   ASSERT_TRUE(fs::exists(d / "x/fan.csv"));
   const Proc v = run_hunt("view " + x);
   ASSERT_EQ(v.status, 0) << v.out;
@@ -97,7 +100,8 @@ TEST(ViewDebugging, ABcslaRunsPageColoursItsRobotsAndListsEveryStateEntry) {
     // Its trail in that colour.
     bool found = false;
     for (const auto& t : data["trails"])
-      if (t["a"] == a) found = t["svg"].get<std::string>().find("stroke=\"" + hex + "\"") != std::string::npos;
+      if (t["a"] == a)
+        found = t["svg"].get<std::string>().find("stroke=\"" + hex + "\"") != std::string::npos;
     EXPECT_TRUE(found) << "robot " << a << "'s trail is not " << hex;
   }
   EXPECT_EQ(agents.back()["color"], "#e41a1c");
@@ -127,19 +131,21 @@ TEST(ViewDebugging, ABcslaRunsPageColoursItsRobotsAndListsEveryStateEntry) {
   // see it again at step 1718 before catch (robot 4 failed at step 420).
   EXPECT_EQ(kinds["seen"], 3);
   EXPECT_EQ(kinds["resight"], 3);
-  for (const char* s : {"search", "surround", "predict", "catch"}) EXPECT_TRUE(entered.count(s)) << s;
+  for (const char* s : {"search", "surround", "predict", "catch"})
+    EXPECT_TRUE(entered.count(s)) << s;
 }
 
 TEST(ViewDebugging, DdrPlotsHaveUnitsOnTheirAxes) {
   TempDir d;
   const std::string x = (d / "x").string();
-  ASSERT_EQ(run_hunt("run " + world("ddr_decrease.yaml") + " --set max_steps=200 --quiet --out " + x)
-                .status,
-            0);
+  ASSERT_EQ(
+      run_hunt("run " + world("ddr_decrease.yaml") + " --set max_steps=200 --quiet --out " + x)
+          .status,
+      0);
   ASSERT_EQ(run_hunt("view " + x + " --quiet").status, 0);
   const auto data = page_data(slurp(d / "x/view.html"));
-  std::map<std::string, std::string> unit = {{"L", "(m)"},   {"delta", "(°)"}, {"u1", "(m/s)"},
-                                             {"u2", "(°)"},  {"u3", "(m/s)"},  {"u4", "(rad/s)"}};
+  std::map<std::string, std::string> unit = {{"L", "(m)"},  {"delta", "(°)"}, {"u1", "(m/s)"},
+                                             {"u2", "(°)"}, {"u3", "(m/s)"},  {"u4", "(rad/s)"}};
   ASSERT_EQ(data["plots"].size(), 6u);
   for (const auto& p : data["plots"]) {
     const std::string svg = p["svg"], col = p["column"];
@@ -174,9 +180,12 @@ TEST(ViewDebugging, BatchPageIsTitledByTheSweepAndItsRangesHoldTheIntervals) {
       std::string cell;
       bool q = false;
       for (char c : line) {
-        if (c == '"') q = !q;
-        else if (c == ',' && !q) f.push_back(std::exchange(cell, ""));
-        else cell += c;
+        if (c == '"')
+          q = !q;
+        else if (c == ',' && !q)
+          f.push_back(std::exchange(cell, ""));
+        else
+          cell += c;
       }
       f.push_back(cell);
       rows.push_back(f);
@@ -195,9 +204,11 @@ TEST(ViewDebugging, BatchPageIsTitledByTheSweepAndItsRangesHoldTheIntervals) {
         vmax = std::max(vmax, std::stod(rows[r][c]));
       }
   ASSERT_LT(vmin, vmax) << "no intervals to check";
-  std::regex fig(R"re(data-column="km_median_steps" data-key="([^"]+)" data-ylim="([-\d.e]+) ([-\d.e]+)")re");
+  std::regex fig(
+      R"re(data-column="km_median_steps" data-key="([^"]+)" data-ylim="([-\d.e]+) ([-\d.e]+)")re");
   int figures = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), fig); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), fig); it != std::sregex_iterator();
+       ++it) {
     ++figures;
     EXPECT_LE(std::stod((*it)[2]), vmin) << (*it)[1];
     EXPECT_GE(std::stod((*it)[3]), vmax) << (*it)[1];
@@ -215,8 +226,8 @@ TEST(ViewDebugging, BatchPageIsTitledByTheSweepAndItsRangesHoldTheIntervals) {
   ASSERT_FALSE(num.empty());
   const auto lines_of = [](const std::string& svg, const std::string& colour) {
     size_t n = 0;
-    for (size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1))
-    {
+    for (size_t at = svg.find("<polyline"); at != std::string::npos;
+         at = svg.find("<polyline", at + 1)) {
       // The series' line: its colour at full opacity (an interval bar is the same colour at 0.6).
       const std::string el = svg.substr(at, svg.find('>', at) - at);
       n += el.find("stroke=\"" + colour + "\"") != std::string::npos &&

@@ -29,7 +29,9 @@ std::string cell(const std::string& csv, size_t row, const std::string& name) {
   return "";
 }
 
-nlohmann::json summary_of(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
+nlohmann::json summary_of(const fs::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "summary.json"));
+}
 
 // A static evader across the arena that robots with a 0.3 m range do not find in 100 steps,
 // and one 2 m from them that a 12 m range sees at once.
@@ -58,12 +60,13 @@ TEST(FirstSeen, ANeverFoundRunHasItEmptyAndCountsInTheShare) {
     ASSERT_FALSE(seen.empty()) << row;
     const std::string seed = cell(results, row, "seed");
     const fs::path run = d / ("run" + seed);
-    ASSERT_EQ(run_hunt("run " + world("greedy_arena.yaml") +
-                       " --set max_steps=100 --set evader.strategy=static"
-                       " --set robot_defaults.sensing_range=12 --set 'evader.pose=[-4,-4,0]' --seed " +
-                       seed + " --reproducible --out " + run.string())
-                  .status,
-              0);
+    ASSERT_EQ(
+        run_hunt("run " + world("greedy_arena.yaml") +
+                 " --set max_steps=100 --set evader.strategy=static"
+                 " --set robot_defaults.sensing_range=12 --set 'evader.pose=[-4,-4,0]' --seed " +
+                 seed + " --reproducible --out " + run.string())
+            .status,
+        0);
     EXPECT_EQ(summary_of(run)["first_seen"].get<int>(), std::stoi(seen)) << seed;
     EXPECT_EQ(std::stoi(seen), 1);  // in view from the start: the first tick decides on it
   }
@@ -94,10 +97,10 @@ TEST(FirstSeen, ANeverFoundRunHasItEmptyAndCountsInTheShare) {
 // its view first held the evader) are the same tick: both are the decision the sighting made.
 TEST(FirstSeen, IsTheBcslaTeamsOwnFirstSighting) {
   TempDir d;
-  ASSERT_EQ(run_hunt("run " + world("bcsla_sim1.yaml") + " --reproducible --out " +
-                     (d / "o").string())
-                .status,
-            0);
+  ASSERT_EQ(
+      run_hunt("run " + world("bcsla_sim1.yaml") + " --reproducible --out " + (d / "o").string())
+          .status,
+      0);
   const nlohmann::json s = summary_of(d / "o");
   ASSERT_TRUE(s["first_seen"].is_number_integer());
   EXPECT_EQ(s["first_seen"].get<int>(), s["bcsla"]["first_seen_at"].get<int>());
@@ -149,8 +152,8 @@ TEST(FirstSeen, RestrictedMeanInterval) {
   EXPECT_EQ(*both.lo, 100.0);
   EXPECT_EQ(*both.hi, 300.0);
   // Three timeouts at 4000 and one capture at 100: mean 3025, the upper bound clipped to 4000.
-  const auto cut = hunt::restricted_mean_interval(
-      {{4000, false}, {4000, false}, {4000, false}, {100, true}});
+  const auto cut =
+      hunt::restricted_mean_interval({{4000, false}, {4000, false}, {4000, false}, {100, true}});
   EXPECT_EQ(*cut.hi, 4000.0);
   EXPECT_FALSE(hunt::restricted_mean_interval({{5, true}}).lo);
 }

@@ -103,7 +103,7 @@ TEST_P(SpecialFiles, FanCsvForViewAndRender) {
   for (const char* command : {"view ", "render "}) {
     const Proc p = guarded(command + (d / "r").string());
     EXPECT_EQ(p.status, 2) << command << p.out;
-    EXPECT_THAT(p.out, HasSubstr((d / "r/fan.csv").string() + ": is not a regular file"));
+    EXPECT_THAT(p.out, HasSubstr((d / "r/fan.csv").string() + refusal()));
   }
   EXPECT_FALSE(fs::exists(d / "r/view.html"));
   EXPECT_FALSE(fs::exists(d / "r/frames"));
