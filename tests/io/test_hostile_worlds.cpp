@@ -592,7 +592,9 @@ TEST(StrategyNames, AreRefusedUnlessPlainWords) {
 TEST(StrategyNames, RegistrationTakesOnlyNamesAFileCanWrite) {
   StrategyInfo info = *strategy_catalog().find(StrategyInfo::Kind::Team, "greedy");
   const auto factory = [](const WorldSpec&) -> std::unique_ptr<Team> { return nullptr; };
-  for (const std::string& bad : {"two words", "x=y", "", "t\xc3\xa9am"}) {
+  for (const std::string& bad : {"two words", "x=y", "",
+                                 "t\xc3\xa9"
+                                 "am"}) {
     info.name = bad;
     EXPECT_THROW(register_team_strategy(info, factory), std::invalid_argument) << bad;
   }
