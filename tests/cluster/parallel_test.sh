@@ -22,9 +22,9 @@ cleanup() {
 trap cleanup EXIT
 fail() { echo "parallel_test: FAIL: $*"; [ -f "$T/jobs.log" ] && cat "$T/jobs.log"; exit 1; }
 
-# bcsla_fig7_env1 with its own keys and 3 seeds instead of 20 (84 episodes, 21 a shard).
+# bcsla_fig7_env1 with its own keys and 3 seeds instead of its 100 (84 episodes, 21 a shard).
 SWEEP="$T/fig7_env1_small.yaml"
-sed -e "s|^world: \.\./worlds/|world: $ROOT/worlds/|" -e 's|^seeds: {from: 1, count: 20}|seeds: {from: 1, count: 3}|' \
+sed -e "s|^world: \.\./worlds/|world: $ROOT/worlds/|" -e 's|^seeds: {from: 1, count: [0-9]*}|seeds: {from: 1, count: 3}|' \
   "$ROOT/sweeps/bcsla_fig7_env1.yaml" > "$SWEEP"
 grep -q "count: 3}" "$SWEEP" || fail "could not reduce sweeps/bcsla_fig7_env1.yaml (its seeds line changed?)"
 PER_SHARD=21

@@ -94,10 +94,10 @@ for _ in $(seq 120); do
 done
 [ "$state" = "idle" ] || fail "node $NODE is not idle after 60 s (state: '$state')"
 
-# The sweep: bcsla_fig7_env1 with its own keys, 5 seeds instead of 20 (140 episodes), its
+# The sweep: bcsla_fig7_env1 with its own keys, 5 seeds instead of its 100 (140 episodes), its
 # world named by absolute path so it can be read from the temporary directory.
 SWEEP="$T/fig7_env1_small.yaml"
-sed -e "s|^world: \.\./worlds/|world: $ROOT/worlds/|" -e 's|^seeds: {from: 1, count: 20}|seeds: {from: 1, count: 5}|' \
+sed -e "s|^world: \.\./worlds/|world: $ROOT/worlds/|" -e 's|^seeds: {from: 1, count: [0-9]*}|seeds: {from: 1, count: 5}|' \
   "$ROOT/sweeps/bcsla_fig7_env1.yaml" > "$SWEEP"
 grep -q "count: 5}" "$SWEEP" || fail "could not reduce sweeps/bcsla_fig7_env1.yaml (its seeds line changed?)"
 TOTAL=140
